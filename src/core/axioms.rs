@@ -1,0 +1,450 @@
+//! The category axioms, checked with counterexamples.
+//!
+//! [`check_category`] runs, in order: the composition table is total on composable pairs and
+//! lands in the right hom-set; each identity is an endo-arrow of its object and a two-sided unit;
+//! composition is associative. Associativity is checked one of two ways:
+//!
+//! * [`AssocMethod::Reference`]: the obvious loop over every composable triple `(h, g, f)`.
+//! * [`AssocMethod::Generators`]: Light's test. Choose a set `G` of arrows that generates every
+//!   arrow under composition, then test only the triples `(h, g, a)` with `a ∈ G`.
+//!
+//! # Why Light's test is sound
+//!
+//! Let `P` be the set of arrows `a` such that `(h∘g)∘a = h∘(g∘a)` for every composable pair
+//! `h, g` with `dom g = cod a`. If `a, b ∈ P` are composable (`cod b = dom a`), then for every
+//! composable `h, g` with `dom g = cod a`:
+//!
+//! ```text
+//! (h∘g)∘(a∘b) = ((h∘g)∘a)∘b      (b ∈ P, with the pair h∘g, a)
+//!             = (h∘(g∘a))∘b      (a ∈ P)
+//!             = h∘((g∘a)∘b)      (b ∈ P, with the pair h, g∘a)
+//!             = h∘(g∘(a∘b))      (b ∈ P, with the pair g, a)
+//! ```
+//!
+//! so `a∘b ∈ P`: `P` is closed under composition. Nothing in this uses associativity; it uses
+//! only that composites exist for composable pairs and have the right domain and codomain, which
+//! the earlier checks establish (when they fail, the generator method falls back to the
+//! reference loop, so the two methods agree on every input). Hence if `G ⊆ P` and every arrow
+//! lies in the closure of `G` under binary composition, every arrow lies in `P`, which is
+//! associativity. The generating set is chosen greedily: arrows are visited in order, and one
+//! not yet in the closure becomes a generator, after which the closure is extended by composing
+//! each new element with every element already in it on either side. The closure is computed
+//! with arbitrary binary products (not words read left to right), exactly as the argument needs.
+//! Identities are always put in `G`, so the result does not depend on the unit laws either.
+//!
+//! Cost: the reference visits every composable triple (`m³` for a monoid of `m` elements); the
+//! generator test visits `|G|·m²` for a monoid, and building `G` visits each composable pair
+//! once (`m²`).
+
+use super::explicit::FiniteCategory;
+use super::ids::{ArrowId, ObjId};
+use bitvec::prelude::*;
+use std::fmt;
+
+/// How associativity is checked.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum AssocMethod {
+    /// Every composable triple.
+    Reference,
+    /// Light's test on a generating set (sound; see the module doc).
+    #[default]
+    Generators,
+}
+
+/// One way an explicit table fails to be a category. Arrow and object ids refer to the category
+/// checked; [`Violation::describe`] renders them with names.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Violation {
+    /// `g∘f` is composable but has no entry.
+    MissingComposite {
+        /// Second arrow.
+        g: ArrowId,
+        /// First arrow.
+        f: ArrowId,
+    },
+    /// `g∘f = h` but `h` is not in `dom f → cod g`.
+    WrongHomSet {
+        /// Second arrow.
+        g: ArrowId,
+        /// First arrow.
+        f: ArrowId,
+        /// The composite given.
+        h: ArrowId,
+    },
+    /// The identity of `object` is not an arrow `object → object`.
+    IdentityNotEndo {
+        /// The object.
+        object: ObjId,
+        /// Its given identity.
+        identity: ArrowId,
+    },
+    /// `1_Y ∘ f != f` for `f: X → Y`.
+    LeftUnit {
+        /// The arrow.
+        f: ArrowId,
+        /// The identity `1_Y`.
+        identity: ArrowId,
+        /// What `1_Y ∘ f` is.
+        found: ArrowId,
+    },
+    /// `f ∘ 1_X != f` for `f: X → Y`.
+    RightUnit {
+        /// The arrow.
+        f: ArrowId,
+        /// The identity `1_X`.
+        identity: ArrowId,
+        /// What `f ∘ 1_X` is.
+        found: ArrowId,
+    },
+    /// `(h∘g)∘f != h∘(g∘f)`.
+    NotAssociative {
+        /// Third arrow.
+        h: ArrowId,
+        /// Second arrow.
+        g: ArrowId,
+        /// First arrow.
+        f: ArrowId,
+        /// `h∘g`.
+        hg: ArrowId,
+        /// `(h∘g)∘f`.
+        left: ArrowId,
+        /// `g∘f`.
+        gf: ArrowId,
+        /// `h∘(g∘f)`.
+        right: ArrowId,
+    },
+}
+
+impl Violation {
+    /// A short machine name of the kind of violation.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Violation::MissingComposite { .. } => "missing_composite",
+            Violation::WrongHomSet { .. } => "wrong_hom_set",
+            Violation::IdentityNotEndo { .. } => "identity_not_endo",
+            Violation::LeftUnit { .. } => "left_unit",
+            Violation::RightUnit { .. } => "right_unit",
+            Violation::NotAssociative { .. } => "not_associative",
+        }
+    }
+
+    /// The counterexample in words, with the category's names, so that a person can check it.
+    pub fn describe(&self, c: &FiniteCategory) -> String {
+        let a = |x: ArrowId| c.arrow_name(x).into_owned();
+        let o = |x: ObjId| c.object_name(x).into_owned();
+        let sig = |x: ArrowId| format!("{}: {} → {}", a(x), o(c.dom(x)), o(c.cod(x)));
+        match *self {
+            Violation::MissingComposite { g, f } => format!(
+                "composite {}∘{} is missing ({} then {})",
+                a(g),
+                a(f),
+                sig(f),
+                sig(g)
+            ),
+            Violation::WrongHomSet { g, f, h } => format!(
+                "composite {}∘{} = {} lands in the wrong hom-set: expected {} → {}, found {}",
+                a(g),
+                a(f),
+                a(h),
+                o(c.dom(f)),
+                o(c.cod(g)),
+                sig(h)
+            ),
+            Violation::IdentityNotEndo { object, identity } => format!(
+                "identity of {} is {}, which is not an arrow {} → {}",
+                o(object),
+                sig(identity),
+                o(object),
+                o(object)
+            ),
+            Violation::LeftUnit { f, identity, found } => format!(
+                "left unit law fails: {}∘{} = {}, expected {}",
+                a(identity),
+                a(f),
+                a(found),
+                a(f)
+            ),
+            Violation::RightUnit { f, identity, found } => format!(
+                "right unit law fails: {}∘{} = {}, expected {}",
+                a(f),
+                a(identity),
+                a(found),
+                a(f)
+            ),
+            Violation::NotAssociative { h, g, f, hg, left, gf, right } => format!(
+                "not associative: ({h}∘{g})∘{f} = {hg}∘{f} = {left} but {h}∘({g}∘{f}) = {h}∘{gf} = {right}",
+                h = a(h),
+                g = a(g),
+                f = a(f),
+                hg = a(hg),
+                left = a(left),
+                gf = a(gf),
+                right = a(right)
+            ),
+        }
+    }
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{self:?}")
+    }
+}
+
+/// The outcome of an axiom check: the violations found, up to a limit.
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
+pub struct Report {
+    /// The first violations found, in the order the checks run.
+    pub violations: Vec<Violation>,
+    /// Whether more violations exist than were kept.
+    pub truncated: bool,
+}
+
+impl Report {
+    /// Whether no violation was found.
+    pub fn is_valid(&self) -> bool {
+        self.violations.is_empty()
+    }
+}
+
+struct Collector {
+    report: Report,
+    limit: usize,
+}
+
+impl Collector {
+    fn new(limit: usize) -> Self {
+        Collector {
+            report: Report::default(),
+            limit: limit.max(1),
+        }
+    }
+    /// Records a violation; returns `true` when the limit is reached and checking should stop.
+    fn push(&mut self, v: Violation) -> bool {
+        if self.report.violations.len() < self.limit {
+            self.report.violations.push(v);
+            false
+        } else {
+            self.report.truncated = true;
+            true
+        }
+    }
+    fn full(&self) -> bool {
+        self.report.truncated
+    }
+}
+
+/// Checks every axiom of a category, keeping at most `limit` violations.
+///
+/// Associativity is only checked once the table is total and well-typed (otherwise its
+/// composites are not all defined); a table that fails those checks is reported with those
+/// failures and the unit-law failures.
+pub fn check_category(c: &FiniteCategory, method: AssocMethod, limit: usize) -> Report {
+    let mut col = Collector::new(limit);
+    let typed = check_typing(c, &mut col);
+    if col.full() {
+        return col.report;
+    }
+    check_units(c, &mut col);
+    if col.full() || !typed {
+        return col.report;
+    }
+    let v = match method {
+        AssocMethod::Reference => assoc_reference(c, limit),
+        AssocMethod::Generators => assoc_generators(c, limit),
+    };
+    for x in v {
+        if col.push(x) {
+            break;
+        }
+    }
+    col.report
+}
+
+/// Whether every composable pair has a composite in the right hom-set.
+fn check_typing(c: &FiniteCategory, col: &mut Collector) -> bool {
+    let mut ok = true;
+    for g in c.arrows() {
+        for (f, h) in c.row(g) {
+            match h {
+                None => {
+                    ok = false;
+                    if col.push(Violation::MissingComposite { g, f }) {
+                        return false;
+                    }
+                }
+                Some(h) => {
+                    if c.dom(h) != c.dom(f) || c.cod(h) != c.cod(g) {
+                        ok = false;
+                        if col.push(Violation::WrongHomSet { g, f, h }) {
+                            return false;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    ok
+}
+
+fn check_units(c: &FiniteCategory, col: &mut Collector) {
+    let mut endo = bitvec![0; c.n_objects()];
+    for x in c.objects() {
+        let i = c.identity(x);
+        if c.dom(i) != x || c.cod(i) != x {
+            if col.push(Violation::IdentityNotEndo {
+                object: x,
+                identity: i,
+            }) {
+                return;
+            }
+        } else {
+            endo.set(x.index(), true);
+        }
+    }
+    for f in c.arrows() {
+        let (x, y) = (c.dom(f), c.cod(f));
+        if endo[y.index()] {
+            let i = c.identity(y);
+            if let Some(found) = c.compose(i, f) {
+                if found != f
+                    && col.push(Violation::LeftUnit {
+                        f,
+                        identity: i,
+                        found,
+                    })
+                {
+                    return;
+                }
+            }
+        }
+        if endo[x.index()] {
+            let i = c.identity(x);
+            if let Some(found) = c.compose(f, i) {
+                if found != f
+                    && col.push(Violation::RightUnit {
+                        f,
+                        identity: i,
+                        found,
+                    })
+                {
+                    return;
+                }
+            }
+        }
+    }
+}
+
+/// Checks one triple; returns the violation if `(h∘g)∘f != h∘(g∘f)`. Triples with an undefined
+/// composite are skipped (the typing check reports those).
+#[inline]
+fn triple(c: &FiniteCategory, h: ArrowId, g: ArrowId, f: ArrowId) -> Option<Violation> {
+    let hg = c.compose(h, g)?;
+    let gf = c.compose(g, f)?;
+    let left = c.compose(hg, f)?;
+    let right = c.compose(h, gf)?;
+    (left != right).then_some(Violation::NotAssociative {
+        h,
+        g,
+        f,
+        hg,
+        left,
+        gf,
+        right,
+    })
+}
+
+/// The reference associativity check: every composable triple `(h, g, f)`, in id order of `f`,
+/// then `g`, then `h`. Returns at most `limit` violations.
+pub fn assoc_reference(c: &FiniteCategory, limit: usize) -> Vec<Violation> {
+    let mut out = Vec::new();
+    for f in c.arrows() {
+        if assoc_at(c, f, limit, &mut out) {
+            break;
+        }
+    }
+    out
+}
+
+/// Tests every triple `(h, g, f)` for the fixed first arrow `f`; `true` when `limit` is reached.
+fn assoc_at(c: &FiniteCategory, f: ArrowId, limit: usize, out: &mut Vec<Violation>) -> bool {
+    for &g in c.outgoing(c.cod(f)) {
+        for &h in c.outgoing(c.cod(g)) {
+            if let Some(v) = triple(c, h, g, f) {
+                out.push(v);
+                if out.len() >= limit {
+                    return true;
+                }
+            }
+        }
+    }
+    false
+}
+
+/// A generating set of arrows under binary composition, identities included, chosen greedily
+/// in id order (see the module doc). Requires a total, well-typed table for the closure to be
+/// meaningful; on other tables it still returns a set whose closure is every arrow.
+pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
+    let m = c.n_arrows();
+    let mut inset = bitvec![0; m];
+    let mut gens = Vec::new();
+    let mut work: Vec<ArrowId> = Vec::new();
+    let add = |a: ArrowId, inset: &mut BitVec, work: &mut Vec<ArrowId>| {
+        if !inset[a.index()] {
+            inset.set(a.index(), true);
+            work.push(a);
+        }
+    };
+    let order = c.objects().map(|x| c.identity(x)).chain(c.arrows());
+    for a in order {
+        if inset[a.index()] {
+            continue;
+        }
+        gens.push(a);
+        add(a, &mut inset, &mut work);
+        while let Some(e) = work.pop() {
+            // e ∘ x for x already in the set with cod x = dom e; x ∘ e for cod e = dom x.
+            let incoming: Vec<ArrowId> = c
+                .incoming(c.dom(e))
+                .iter()
+                .copied()
+                .filter(|x| inset[x.index()])
+                .collect();
+            for x in incoming {
+                if let Some(p) = c.compose(e, x) {
+                    add(p, &mut inset, &mut work);
+                }
+            }
+            let outgoing: Vec<ArrowId> = c
+                .outgoing(c.cod(e))
+                .iter()
+                .copied()
+                .filter(|x| inset[x.index()])
+                .collect();
+            for x in outgoing {
+                if let Some(p) = c.compose(x, e) {
+                    add(p, &mut inset, &mut work);
+                }
+            }
+        }
+    }
+    gens
+}
+
+/// Light's test: associativity checked on the triples whose first arrow is a generator. Falls
+/// back to [`assoc_reference`] when the table is not total and well-typed, so that the two
+/// checks agree on every input.
+pub fn assoc_generators(c: &FiniteCategory, limit: usize) -> Vec<Violation> {
+    let mut tmp = Collector::new(1);
+    if !check_typing(c, &mut tmp) {
+        return assoc_reference(c, limit);
+    }
+    let mut out = Vec::new();
+    for a in generating_set(c) {
+        if assoc_at(c, a, limit, &mut out) {
+            break;
+        }
+    }
+    out
+}

@@ -1,0 +1,302 @@
+//! Functors and natural transformations between thin categories.
+//!
+//! Between preorders a functor is a monotone map of objects (the arrow map is forced), a
+//! natural transformation `F ⇒ G` exists exactly when `F x ≤ G x` for every `x` (it is unique,
+//! and naturality is automatic because every square of a thin category commutes), and it is a
+//! natural isomorphism exactly when also `G x ≤ F x`. Witnesses therefore consist of object maps
+//! and reachability facts, which these checks look up in the bitsets.
+//!
+//! Monotonicity is checked on the generating relation: `≤` on the source is the
+//! reflexive-transitive closure of its generating edges and `≤` on the target is reflexive and
+//! transitive, so `F` is monotone exactly when `F a ≤ F b` for each generating edge `a → b`.
+//! [`check_monotone_reference`] checks every pair `x ≤ y` instead, for tests.
+
+use super::ids::ObjId;
+use super::thin::Preorder;
+
+/// A functor between thin categories: its object map.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct MonotoneMap {
+    /// The image of each object.
+    pub objects: Vec<ObjId>,
+}
+
+impl MonotoneMap {
+    /// The identity of `p`.
+    pub fn identity(p: &Preorder) -> Self {
+        MonotoneMap {
+            objects: p.objects().collect(),
+        }
+    }
+
+    /// First `self`, then `g`; `None` if an image is out of range of `g`.
+    pub fn then(&self, g: &MonotoneMap) -> Option<MonotoneMap> {
+        Some(MonotoneMap {
+            objects: self
+                .objects
+                .iter()
+                .map(|x| g.objects.get(x.index()).copied())
+                .collect::<Option<_>>()?,
+        })
+    }
+}
+
+/// One way a map fails to be a functor of thin categories, or a witness fails.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ThinViolation {
+    /// The object map has the wrong length.
+    WrongLength {
+        /// The number of objects of the source.
+        expected: usize,
+        /// The length of the map.
+        found: usize,
+    },
+    /// An image is not an object of the target.
+    OutOfRange {
+        /// The source object.
+        object: ObjId,
+        /// Its image.
+        image: usize,
+    },
+    /// `x ≤ y` but not `F x ≤ F y`.
+    NotMonotone {
+        /// The source of the arrow.
+        x: ObjId,
+        /// The target of the arrow.
+        y: ObjId,
+    },
+    /// No component `F x → G x` (not `F x ≤ G x`).
+    NoComponent {
+        /// The object.
+        object: ObjId,
+    },
+    /// The component `F x → G x` is not invertible (not `G x ≤ F x`).
+    NotInvertible {
+        /// The object.
+        object: ObjId,
+    },
+    /// A composite is not the identity on the nose.
+    NotIdentity {
+        /// "G∘F" or "F∘G".
+        which: &'static str,
+        /// The object where it differs.
+        object: ObjId,
+    },
+}
+
+impl ThinViolation {
+    /// A short machine name.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            ThinViolation::WrongLength { .. } => "wrong_length",
+            ThinViolation::OutOfRange { .. } => "object_out_of_range",
+            ThinViolation::NotMonotone { .. } => "not_monotone",
+            ThinViolation::NoComponent { .. } => "no_component",
+            ThinViolation::NotInvertible { .. } => "not_invertible",
+            ThinViolation::NotIdentity { .. } => "not_identity",
+        }
+    }
+
+    /// The counterexample in words (`src` names the objects of the source).
+    pub fn describe(&self, src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> String {
+        let so = |x: ObjId| src.object_name(x).into_owned();
+        let img = |x: ObjId| {
+            f.objects
+                .get(x.index())
+                .filter(|y| y.index() < dst.n_objects())
+                .map(|&y| dst.object_name(y).into_owned())
+                .unwrap_or_else(|| "?".into())
+        };
+        match *self {
+            ThinViolation::WrongLength { expected, found } => {
+                format!("the object map has {found} entries, expected {expected}")
+            }
+            ThinViolation::OutOfRange { object, image } => format!(
+                "object {} is sent to {image}, which is not an object of the target ({} objects)",
+                so(object),
+                dst.n_objects()
+            ),
+            ThinViolation::NotMonotone { x, y } => format!(
+                "arrow {} → {} is sent to {} → {}, which is not an arrow of the target",
+                so(x),
+                so(y),
+                img(x),
+                img(y)
+            ),
+            ThinViolation::NoComponent { object } => {
+                format!(
+                    "no component at {}: the first image does not reach the second",
+                    so(object)
+                )
+            }
+            ThinViolation::NotInvertible { object } => format!(
+                "component at {} is not invertible: the second image does not reach the first",
+                so(object)
+            ),
+            ThinViolation::NotIdentity { which, object } => {
+                format!("{which} is not the identity at {}", so(object))
+            }
+        }
+    }
+}
+
+fn check_shape(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Vec<ThinViolation> {
+    if f.objects.len() != src.n_objects() {
+        return vec![ThinViolation::WrongLength {
+            expected: src.n_objects(),
+            found: f.objects.len(),
+        }];
+    }
+    src.objects()
+        .filter(|x| f.objects[x.index()].index() >= dst.n_objects())
+        .map(|x| ThinViolation::OutOfRange {
+            object: x,
+            image: f.objects[x.index()].index(),
+        })
+        .collect()
+}
+
+/// Checks that `f` is a functor `src → dst` (monotone), on the generating edges.
+pub fn check_monotone(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    limit: usize,
+) -> Vec<ThinViolation> {
+    let mut out = check_shape(src, dst, f);
+    if !out.is_empty() {
+        out.truncate(limit.max(1));
+        return out;
+    }
+    for &(x, y) in src.generating_edges() {
+        if !dst.le(f.objects[x.index()], f.objects[y.index()]) {
+            out.push(ThinViolation::NotMonotone { x, y });
+            if out.len() >= limit.max(1) {
+                break;
+            }
+        }
+    }
+    out
+}
+
+/// Checks monotonicity on every pair `x ≤ y` (quadratic; the reference for tests).
+pub fn check_monotone_reference(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    limit: usize,
+) -> Vec<ThinViolation> {
+    let mut out = check_shape(src, dst, f);
+    if !out.is_empty() {
+        out.truncate(limit.max(1));
+        return out;
+    }
+    for x in src.objects() {
+        for y in src.objects() {
+            if src.le(x, y) && !dst.le(f.objects[x.index()], f.objects[y.index()]) {
+                out.push(ThinViolation::NotMonotone { x, y });
+                if out.len() >= limit.max(1) {
+                    return out;
+                }
+            }
+        }
+    }
+    out
+}
+
+/// Checks that there is a natural transformation `f ⇒ g` (and, when `require_iso`, a natural
+/// isomorphism) between monotone maps `src → dst`. Both maps are checked first.
+pub fn check_thin_natural(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+    require_iso: bool,
+    limit: usize,
+) -> Vec<ThinViolation> {
+    for m in [f, g] {
+        let v = check_monotone(src, dst, m, limit);
+        if !v.is_empty() {
+            return v;
+        }
+    }
+    let mut out = Vec::new();
+    for x in src.objects() {
+        let (fx, gx) = (f.objects[x.index()], g.objects[x.index()]);
+        if !dst.le(fx, gx) {
+            out.push(ThinViolation::NoComponent { object: x });
+        } else if require_iso && !dst.le(gx, fx) {
+            out.push(ThinViolation::NotInvertible { object: x });
+        }
+        if out.len() >= limit.max(1) {
+            break;
+        }
+    }
+    out
+}
+
+/// Checks an isomorphism of thin categories: monotone `f`, `g` with `g∘f = Id`, `f∘g = Id`.
+pub fn check_thin_isomorphism(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+) -> Result<(), ThinViolation> {
+    first(check_monotone(p, q, f, 1))?;
+    first(check_monotone(q, p, g, 1))?;
+    for x in p.objects() {
+        if g.objects[f.objects[x.index()].index()] != x {
+            return Err(ThinViolation::NotIdentity {
+                which: "G∘F",
+                object: x,
+            });
+        }
+    }
+    for y in q.objects() {
+        if f.objects[g.objects[y.index()].index()] != y {
+            return Err(ThinViolation::NotIdentity {
+                which: "F∘G",
+                object: y,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Checks an equivalence of thin categories: monotone `f`, `g` with `x ≅ g(f x)` for every
+/// object `x` of `p` (the unit) and `f(g y) ≅ y` for every `y` of `q` (the counit).
+pub fn check_thin_equivalence(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+) -> Result<(), ThinViolation> {
+    first(check_monotone(p, q, f, 1))?;
+    first(check_monotone(q, p, g, 1))?;
+    let gf = f.then(g).expect("checked maps compose");
+    let fg = g.then(f).expect("checked maps compose");
+    first(check_thin_natural(
+        p,
+        p,
+        &MonotoneMap::identity(p),
+        &gf,
+        true,
+        1,
+    ))?;
+    first(check_thin_natural(
+        q,
+        q,
+        &fg,
+        &MonotoneMap::identity(q),
+        true,
+        1,
+    ))
+}
+
+fn first(v: Vec<ThinViolation>) -> Result<(), ThinViolation> {
+    match v.into_iter().next() {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}

@@ -1,0 +1,17 @@
+//! catcheck verifies finite categories exactly and applies them to soft robotics.
+//!
+//! The architecture follows a trust boundary: [`core`] is a small, plain checking core
+//! (categories, functors, natural transformations and their checks); everything else computes
+//! answers (theory files, search, counts, simulations) and hands its witnesses to the core.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
+//! | [`theory`] | the JSON theory-file format and the composition-table format |
+//! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+
+#![deny(missing_docs)]
+
+pub mod construct;
+pub mod core;
+pub mod theory;

@@ -1,0 +1,1 @@
+//! Theory files (placeholder, filled in next).
