@@ -28,3 +28,38 @@ pub use thin_functor::{
     check_monotone, check_thin_equivalence, check_thin_isomorphism, check_thin_natural,
     MonotoneMap, ThinViolation,
 };
+
+/// A finite category in either representation.
+#[derive(Debug, Clone)]
+pub enum AnyCategory {
+    /// An explicit composition table.
+    Explicit(FiniteCategory),
+    /// A thin category stored as a preorder.
+    Thin(Preorder),
+}
+
+impl AnyCategory {
+    /// The number of objects.
+    pub fn n_objects(&self) -> usize {
+        match self {
+            AnyCategory::Explicit(c) => c.n_objects(),
+            AnyCategory::Thin(p) => p.n_objects(),
+        }
+    }
+
+    /// The number of arrows, exactly.
+    pub fn n_arrows(&self) -> num_bigint::BigUint {
+        match self {
+            AnyCategory::Explicit(c) => num_bigint::BigUint::from(c.n_arrows()),
+            AnyCategory::Thin(p) => p.n_arrows(),
+        }
+    }
+
+    /// "explicit" or "thin".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            AnyCategory::Explicit(_) => "explicit",
+            AnyCategory::Thin(_) => "thin",
+        }
+    }
+}

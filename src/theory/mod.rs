@@ -1,1 +1,756 @@
-//! Theory files (placeholder, filled in next).
+//! Theory files: catcheck's JSON format, and the composition-table format of the public
+//! database of small categories.
+//!
+//! The format is documented in `docs/theory-format.md`. A theory file is one JSON object with
+//! an `entries` array; each entry has a `kind` and a `name`. Every later capability adds kinds
+//! to the same format. Readers never panic and never trust the input: every error names the
+//! file, the JSON path (`entries[2].arrows[3].dom`) or line, what was expected and what was
+//! found. A file that is well-formed but describes an invalid category is *not* a reading
+//! error: it is read, and the checks of [`crate::core`] report the violation.
+
+pub mod json;
+pub mod spec;
+pub mod table;
+
+use crate::core::explicit::{BuildError, FiniteCategory};
+use crate::core::functor::{Functor, NaturalTransformation};
+use crate::core::ids::{ArrowId, ObjId};
+use crate::core::thin::Preorder;
+use crate::core::thin_functor::MonotoneMap;
+use crate::core::AnyCategory;
+use hashbrown::HashMap;
+use json::{each, require, with_key, Node};
+use serde_json::Value;
+use std::fmt;
+use std::path::Path;
+
+/// The largest theory file read (bytes).
+pub const MAX_FILE_BYTES: u64 = 1 << 30;
+
+/// An error reading a theory file: where and what.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct TheoryError {
+    /// The file (empty when reading a string).
+    pub file: String,
+    /// The JSON path, or `line L, column C`.
+    pub location: String,
+    /// What was expected and what was found.
+    pub message: String,
+}
+
+impl TheoryError {
+    /// An error at a location (the file is filled in by the reader).
+    pub fn at(location: &str, message: impl Into<String>) -> Self {
+        TheoryError {
+            file: String::new(),
+            location: location.to_string(),
+            message: message.into(),
+        }
+    }
+
+    fn in_file(mut self, file: &str) -> Self {
+        if self.file.is_empty() {
+            self.file = file.to_string();
+        }
+        self
+    }
+}
+
+impl fmt::Display for TheoryError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match (self.file.is_empty(), self.location.is_empty()) {
+            (false, false) => write!(f, "{}: {}: {}", self.file, self.location, self.message),
+            (false, true) => write!(f, "{}: {}", self.file, self.message),
+            (true, false) => write!(f, "{}: {}", self.location, self.message),
+            (true, true) => write!(f, "{}", self.message),
+        }
+    }
+}
+
+impl std::error::Error for TheoryError {}
+
+/// A theory file, read and resolved.
+#[derive(Debug, Clone)]
+pub struct Theory {
+    /// The file it was read from.
+    pub file: String,
+    /// The entries, in file order.
+    pub entries: Vec<Entry>,
+}
+
+/// One named entry.
+#[derive(Debug, Clone)]
+pub struct Entry {
+    /// Its name.
+    pub name: String,
+    /// Its JSON path (`entries[3]`).
+    pub path: String,
+    /// The optional free-text description.
+    pub description: Option<String>,
+    /// What it is.
+    pub body: Body,
+}
+
+/// The kinds of entries.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub enum Body {
+    /// An explicit category (`"kind": "category"`).
+    Category(CategoryEntry),
+    /// A thin category given by a generating relation (`"kind": "thin"`).
+    Thin(Preorder),
+    /// A functor between two categories of the file (`"kind": "functor"`).
+    Functor(FunctorEntry),
+    /// A natural transformation between two functors of the file (`"kind": "natural"`).
+    Natural(NaturalEntry),
+}
+
+/// An explicit category with the JSON paths of its given composites.
+#[derive(Debug, Clone)]
+pub struct CategoryEntry {
+    /// The category (possibly invalid: the checks say).
+    pub category: FiniteCategory,
+    /// For each composite given in the file, `(g, f)` → its JSON path.
+    pub composite_paths: HashMap<(ArrowId, ArrowId), String>,
+}
+
+/// The map of a functor entry.
+#[derive(Debug, Clone)]
+pub enum FunctorMap {
+    /// Between explicit categories.
+    Explicit(Functor),
+    /// Between thin categories.
+    Thin(MonotoneMap),
+}
+
+/// A functor entry.
+#[derive(Debug, Clone)]
+pub struct FunctorEntry {
+    /// The name of the source category entry.
+    pub source: String,
+    /// The name of the target category entry.
+    pub target: String,
+    /// The maps.
+    pub map: FunctorMap,
+}
+
+/// A natural transformation entry.
+#[derive(Debug, Clone)]
+pub struct NaturalEntry {
+    /// The name of the source functor entry.
+    pub source: String,
+    /// The name of the target functor entry.
+    pub target: String,
+    /// The components (explicit functors), or `None` between thin functors.
+    pub components: Option<NaturalTransformation>,
+    /// Whether the entry claims a natural isomorphism.
+    pub iso: bool,
+}
+
+impl Theory {
+    /// The entry called `name`.
+    pub fn get(&self, name: &str) -> Option<&Entry> {
+        self.entries.iter().find(|e| e.name == name)
+    }
+
+    /// The category of the entry called `name`, if it is a category (of either kind).
+    pub fn category(&self, name: &str) -> Option<AnyCategory> {
+        self.get(name).and_then(|e| e.as_category())
+    }
+
+    /// The names of the entries that are categories.
+    pub fn category_names(&self) -> Vec<&str> {
+        self.entries
+            .iter()
+            .filter(|e| e.as_category().is_some())
+            .map(|e| e.name.as_str())
+            .collect()
+    }
+}
+
+impl Entry {
+    /// The entry's kind as written in the file.
+    pub fn kind(&self) -> &'static str {
+        match self.body {
+            Body::Category(_) => "category",
+            Body::Thin(_) => "thin",
+            Body::Functor(_) => "functor",
+            Body::Natural(_) => "natural",
+        }
+    }
+
+    /// This entry as a category, if it is one.
+    pub fn as_category(&self) -> Option<AnyCategory> {
+        match &self.body {
+            Body::Category(c) => Some(AnyCategory::Explicit(c.category.clone())),
+            Body::Thin(p) => Some(AnyCategory::Thin(p.clone())),
+            _ => None,
+        }
+    }
+}
+
+/// Reads and resolves a theory file.
+pub fn load_file(path: &Path) -> Result<Theory, TheoryError> {
+    let name = path.display().to_string();
+    let text = read_text(path)?;
+    parse_str(&text, &name)
+}
+
+/// Reads a file as UTF-8 text, with a size limit.
+pub fn read_text(path: &Path) -> Result<String, TheoryError> {
+    let name = path.display().to_string();
+    let meta = std::fs::metadata(path)
+        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(TheoryError::at(
+            "",
+            format!(
+                "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
+                meta.len()
+            ),
+        )
+        .in_file(&name));
+    }
+    let bytes = std::fs::read(path)
+        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
+    String::from_utf8(bytes)
+        .map_err(|e| TheoryError::at("", format!("not UTF-8 text: {e}")).in_file(&name))
+}
+
+/// Parses a theory file from text (`file` names it in errors).
+pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
+    let value: Value = serde_json::from_str(text).map_err(|e| {
+        TheoryError::at(
+            &format!("line {}, column {}", e.line(), e.column()),
+            format!("malformed JSON: {e}"),
+        )
+        .in_file(file)
+    })?;
+    parse_value(&value)
+        .map(|entries| Theory {
+            file: file.to_string(),
+            entries,
+        })
+        .map_err(|e| e.in_file(file))
+}
+
+fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
+    let root = Node::root(value);
+    root.only_keys(&["catcheck", "description", "entries"])?;
+    with_key(root, "catcheck", |v| match v {
+        None => Ok(()),
+        Some(v) if v.value.as_u64() == Some(1) => Ok(()),
+        Some(v) => Err(v.error("the format version 1")),
+    })?;
+    let mut entries: Vec<Entry> = Vec::new();
+    let mut seen: HashMap<String, String> = HashMap::new();
+    require(root, "entries", |list| {
+        each(list, |_, node| {
+            let name = require(node, "name", |n| n.str().map(str::to_string))?;
+            if let Some(first) = seen.get(&name) {
+                return Err(TheoryError::at(
+                    &node.key_path("name"),
+                    format!("duplicate entry name {name:?} (first at {first})"),
+                ));
+            }
+            let kind = require(node, "kind", |k| k.str().map(str::to_string))?;
+            let description = with_key(node, "description", |d| {
+                d.map(|d| d.str().map(str::to_string)).transpose()
+            })?;
+            let body = match kind.as_str() {
+                "category" => Body::Category(parse_category(node)?),
+                "thin" => Body::Thin(parse_thin(node)?),
+                "functor" => Body::Functor(parse_functor(node, &entries)?),
+                "natural" => Body::Natural(parse_natural(node, &entries)?),
+                other => {
+                    return Err(TheoryError::at(
+                        &node.key_path("kind"),
+                        format!("unknown kind {other:?} (known: category, thin, functor, natural)"),
+                    ))
+                }
+            };
+            seen.insert(name.clone(), node.path().to_string());
+            entries.push(Entry {
+                name,
+                path: node.path().to_string(),
+                description,
+                body,
+            });
+            Ok(())
+        })
+    })?;
+    Ok(entries)
+}
+
+/// Reads a list of unique names.
+pub fn parse_names(
+    node: Node<'_>,
+    what: &str,
+) -> Result<(Vec<String>, HashMap<String, usize>), TheoryError> {
+    let mut names = Vec::new();
+    let mut index = HashMap::new();
+    each(node, |i, n| {
+        let s = n.str()?.to_string();
+        if index.insert(s.clone(), i).is_some() {
+            return Err(n.fail(format!("duplicate {what} name {s:?}")));
+        }
+        names.push(s);
+        Ok(())
+    })?;
+    Ok((names, index))
+}
+
+/// Looks a name up, with an error naming the kind of thing and the path.
+pub fn lookup(
+    node: Node<'_>,
+    index: &HashMap<String, usize>,
+    what: &str,
+) -> Result<usize, TheoryError> {
+    let s = node.str()?;
+    index
+        .get(s)
+        .copied()
+        .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")))
+}
+
+fn build_error(node: Node<'_>, e: BuildError) -> TheoryError {
+    node.fail(e.to_string())
+}
+
+fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "objects",
+        "arrows",
+        "identities",
+        "composition",
+        "composition_table",
+    ])?;
+    let (onames, oindex) = require(node, "objects", |n| parse_names(n, "object"))?;
+    let mut anames: Vec<String> = Vec::new();
+    let mut aindex: HashMap<String, usize> = HashMap::new();
+    let mut dom = Vec::new();
+    let mut cod = Vec::new();
+    require(node, "arrows", |list| {
+        each(list, |i, a| {
+            let (name, d, c) = match a.value {
+                Value::Array(v) if v.len() == 3 => {
+                    let p = [a.index_path(0), a.index_path(1), a.index_path(2)];
+                    let name = Node::with_path(&v[0], &p[0]).str()?.to_string();
+                    let d = lookup(Node::with_path(&v[1], &p[1]), &oindex, "object")?;
+                    let c = lookup(Node::with_path(&v[2], &p[2]), &oindex, "object")?;
+                    (name, d, c)
+                }
+                Value::Object(_) => {
+                    a.only_keys(&["name", "dom", "cod"])?;
+                    let name = require(a, "name", |n| n.str().map(str::to_string))?;
+                    let d = require(a, "dom", |n| lookup(n, &oindex, "object"))?;
+                    let c = require(a, "cod", |n| lookup(n, &oindex, "object"))?;
+                    (name, d, c)
+                }
+                _ => {
+                    return Err(
+                        a.error("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]")
+                    )
+                }
+            };
+            if aindex.insert(name.clone(), i).is_some() {
+                return Err(a.fail(format!("duplicate arrow name {name:?}")));
+            }
+            anames.push(name);
+            dom.push(ObjId::new(d).expect("object index fits"));
+            cod.push(ObjId::new(c).expect("object index fits"));
+            Ok(())
+        })
+    })?;
+    let n_listed = anames.len();
+    // Identities: given, or implicit arrows named 1_X.
+    let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
+    with_key(node, "identities", |ids| {
+        let Some(ids) = ids else { return Ok(()) };
+        for (k, v) in ids.object()? {
+            let p = ids.key_path(k);
+            let vn = Node::with_path(v, &p);
+            let x = *oindex
+                .get(k)
+                .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
+            let a = lookup(vn, &aindex, "arrow")?;
+            identity[x] = Some(a);
+        }
+        Ok(())
+    })?;
+    for (x, slot) in identity.iter_mut().enumerate() {
+        if slot.is_none() {
+            let name = format!("1_{}", onames[x]);
+            if aindex.contains_key(&name) {
+                return Err(TheoryError::at(
+                    node.path(),
+                    format!(
+                        "object {:?} has no identity given, and the implicit name {name:?} is taken by an arrow; list it under \"identities\"",
+                        onames[x]
+                    ),
+                ));
+            }
+            let i = anames.len();
+            aindex.insert(name.clone(), i);
+            anames.push(name);
+            dom.push(ObjId::new(x).expect("fits"));
+            cod.push(ObjId::new(x).expect("fits"));
+            *slot = Some(i);
+        }
+    }
+    let ids: Vec<ArrowId> = identity
+        .iter()
+        .map(|i| ArrowId::new(i.expect("filled")).expect("fits"))
+        .collect();
+    let mut c =
+        FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| build_error(node, e))?;
+    let mut composite_paths = HashMap::new();
+    let has_triples = node.object()?.contains_key("composition");
+    let has_table = node.object()?.contains_key("composition_table");
+    if has_triples && has_table {
+        return Err(node.fail("give \"composition\" or \"composition_table\", not both"));
+    }
+    with_key(node, "composition", |comp| {
+        let Some(comp) = comp else { return Ok(()) };
+        each(comp, |_, t| {
+            let v = t.array()?;
+            if v.len() != 3 {
+                return Err(t.error("a triple [g, f, h] meaning g∘f = h"));
+            }
+            let p: Vec<String> = (0..3).map(|i| t.index_path(i)).collect();
+            let g = lookup(Node::with_path(&v[0], &p[0]), &aindex, "arrow")?;
+            let f = lookup(Node::with_path(&v[1], &p[1]), &aindex, "arrow")?;
+            let h = lookup(Node::with_path(&v[2], &p[2]), &aindex, "arrow")?;
+            let (g, f, h) = (aid(g), aid(f), aid(h));
+            set(&mut c, t, g, f, h, &anames)?;
+            composite_paths.insert((g, f), t.path().to_string());
+            Ok(())
+        })
+    })?;
+    with_key(node, "composition_table", |tab| {
+        let Some(tab) = tab else { return Ok(()) };
+        let given = n_listed;
+        let rows = tab.array()?;
+        if rows.len() != given {
+            return Err(tab.fail(format!(
+                "expected {given} rows (one per listed arrow, in order), found {}",
+                rows.len()
+            )));
+        }
+        each(tab, |gi, row| {
+            let cells = row.array()?;
+            if cells.len() != given {
+                return Err(row.fail(format!("expected {given} entries, found {}", cells.len())));
+            }
+            each(row, |fi, cell| {
+                if cell.value.is_null() {
+                    return Ok(());
+                }
+                let h = lookup(cell, &aindex, "arrow")?;
+                set(&mut c, cell, aid(gi), aid(fi), aid(h), &anames)?;
+                composite_paths.insert((aid(gi), aid(fi)), cell.path().to_string());
+                Ok(())
+            })
+        })
+    })?;
+    c.fill_identity_composites();
+    c.set_names(Some(onames), Some(anames))
+        .map_err(|e| build_error(node, e))?;
+    Ok(CategoryEntry {
+        category: c,
+        composite_paths,
+    })
+}
+
+fn aid(i: usize) -> ArrowId {
+    ArrowId::new(i).expect("arrow index fits")
+}
+
+fn set(
+    c: &mut FiniteCategory,
+    at: Node<'_>,
+    g: ArrowId,
+    f: ArrowId,
+    h: ArrowId,
+    names: &[String],
+) -> Result<(), TheoryError> {
+    c.set_composite(g, f, h).map_err(|e| match e {
+        BuildError::NotComposable { .. } => at.fail(format!(
+            "composite {}∘{} given, but {} ends where {} does not start",
+            names[g.index()],
+            names[f.index()],
+            names[f.index()],
+            names[g.index()]
+        )),
+        BuildError::Conflict { old, new, .. } => at.fail(format!(
+            "composite {}∘{} given twice: first {}, now {}",
+            names[g.index()],
+            names[f.index()],
+            names[old.index()],
+            names[new.index()]
+        )),
+        other => at.fail(other.to_string()),
+    })
+}
+
+fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
+    node.only_keys(&["kind", "name", "description", "objects", "relation"])?;
+    let (names, index) = require(node, "objects", |n| parse_names(n, "object"))?;
+    let mut edges = Vec::new();
+    with_key(node, "relation", |rel| {
+        let Some(rel) = rel else { return Ok(()) };
+        each(rel, |_, e| {
+            let v = e.array()?;
+            if v.len() != 2 {
+                return Err(e.error("a pair [x, y] meaning x → y"));
+            }
+            let (p0, p1) = (e.index_path(0), e.index_path(1));
+            let a = lookup(Node::with_path(&v[0], &p0), &index, "object")?;
+            let b = lookup(Node::with_path(&v[1], &p1), &index, "object")?;
+            edges.push((a, b));
+            Ok(())
+        })
+    })?;
+    let mut p =
+        Preorder::from_relation(names.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
+    p.set_names(Some(names))
+        .map_err(|e| node.fail(e.to_string()))?;
+    Ok(p)
+}
+
+fn category_ref(
+    node: Node<'_>,
+    key: &str,
+    entries: &[Entry],
+) -> Result<(String, AnyCategory), TheoryError> {
+    require(node, key, |n| {
+        let s = n.str()?;
+        let e = entries.iter().find(|e| e.name == s).ok_or_else(|| {
+            n.fail(format!(
+                "unknown category {s:?} (categories must come before the entries that use them)"
+            ))
+        })?;
+        let c = e
+            .as_category()
+            .ok_or_else(|| n.fail(format!("{s:?} is a {}, not a category", e.kind())))?;
+        Ok((s.to_string(), c))
+    })
+}
+
+fn object_index(c: &AnyCategory) -> HashMap<String, usize> {
+    let mut m = HashMap::new();
+    for i in 0..c.n_objects() {
+        let x = ObjId::new(i).expect("fits");
+        let name = match c {
+            AnyCategory::Explicit(c) => c.object_name(x).into_owned(),
+            AnyCategory::Thin(p) => p.object_name(x).into_owned(),
+        };
+        m.insert(name, i);
+    }
+    m
+}
+
+fn arrow_index(c: &FiniteCategory) -> HashMap<String, usize> {
+    c.arrows()
+        .map(|a| (c.arrow_name(a).into_owned(), a.index()))
+        .collect()
+}
+
+fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "source",
+        "target",
+        "objects",
+        "arrows",
+    ])?;
+    let (sname, src) = category_ref(node, "source", entries)?;
+    let (tname, dst) = category_ref(node, "target", entries)?;
+    let (si, ti) = (object_index(&src), object_index(&dst));
+    let mut objects: Vec<Option<ObjId>> = vec![None; src.n_objects()];
+    require(node, "objects", |m| {
+        for (k, v) in m.object()? {
+            let p = m.key_path(k);
+            let vn = Node::with_path(v, &p);
+            let x = *si
+                .get(k)
+                .ok_or_else(|| vn.fail(format!("unknown object {k:?} of {sname:?}")))?;
+            let y = lookup(vn, &ti, &format!("object of {tname:?}"))?;
+            objects[x] = Some(ObjId::new(y).expect("fits"));
+        }
+        Ok(())
+    })?;
+    let names_of = |i: usize| -> String {
+        let x = ObjId::new(i).expect("fits");
+        match &src {
+            AnyCategory::Explicit(c) => c.object_name(x).into_owned(),
+            AnyCategory::Thin(p) => p.object_name(x).into_owned(),
+        }
+    };
+    let objects: Vec<ObjId> = objects
+        .iter()
+        .enumerate()
+        .map(|(i, o)| {
+            o.ok_or_else(|| {
+                node.fail(format!(
+                    "object {:?} has no image under \"objects\"",
+                    names_of(i)
+                ))
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let map = match (&src, &dst) {
+        (AnyCategory::Thin(_), AnyCategory::Thin(_)) => {
+            if node.object()?.contains_key("arrows") {
+                return Err(
+                    node.fail("a functor between thin categories is given by \"objects\" alone")
+                );
+            }
+            FunctorMap::Thin(MonotoneMap { objects })
+        }
+        (AnyCategory::Explicit(s), AnyCategory::Explicit(t)) => {
+            let (sa, ta) = (arrow_index(s), arrow_index(t));
+            let mut arrows: Vec<Option<ArrowId>> = vec![None; s.n_arrows()];
+            with_key(node, "arrows", |m| {
+                let Some(m) = m else { return Ok(()) };
+                for (k, v) in m.object()? {
+                    let p = m.key_path(k);
+                    let vn = Node::with_path(v, &p);
+                    let a = *sa
+                        .get(k)
+                        .ok_or_else(|| vn.fail(format!("unknown arrow {k:?} of {sname:?}")))?;
+                    let b = lookup(vn, &ta, &format!("arrow of {tname:?}"))?;
+                    arrows[a] = Some(aid(b));
+                }
+                Ok(())
+            })?;
+            // An identity left out goes to the identity of the image.
+            for x in s.objects() {
+                let i = s.identity(x).index();
+                if arrows[i].is_none() {
+                    arrows[i] = Some(t.identity(objects[x.index()]));
+                }
+            }
+            let arrows = arrows
+                .iter()
+                .enumerate()
+                .map(|(i, a)| {
+                    a.ok_or_else(|| {
+                        node.fail(format!(
+                            "arrow {:?} has no image under \"arrows\"",
+                            s.arrow_name(aid(i))
+                        ))
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            FunctorMap::Explicit(Functor { objects, arrows })
+        }
+        _ => {
+            return Err(node.fail(format!(
+                "functors between a {} and a {} category are not supported; convert one side",
+                src.kind(),
+                dst.kind()
+            )))
+        }
+    };
+    Ok(FunctorEntry {
+        source: sname,
+        target: tname,
+        map,
+    })
+}
+
+fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "source",
+        "target",
+        "components",
+        "iso",
+    ])?;
+    let fref = |key: &str| -> Result<FunctorEntry, TheoryError> {
+        require(node, key, |n| {
+            let s = n.str()?;
+            match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
+                Some(Body::Functor(f)) => Ok(f.clone()),
+                Some(_) => Err(n.fail(format!("{s:?} is not a functor"))),
+                None => Err(n.fail(format!(
+                    "unknown functor {s:?} (functors must come before the entries that use them)"
+                ))),
+            }
+        })
+    };
+    let (f, g) = (fref("source")?, fref("target")?);
+    if f.source != g.source || f.target != g.target {
+        return Err(node.fail(format!(
+            "the functors go {} → {} and {} → {}; a natural transformation needs the same source and target",
+            f.source, f.target, g.source, g.target
+        )));
+    }
+    let iso = with_key(node, "iso", |v| v.map(|v| v.bool()).transpose())?.unwrap_or(false);
+    let src = entries
+        .iter()
+        .find(|e| e.name == f.source)
+        .and_then(|e| e.as_category())
+        .expect("checked");
+    let dst = entries
+        .iter()
+        .find(|e| e.name == f.target)
+        .and_then(|e| e.as_category())
+        .expect("checked");
+    let components = match (&src, &dst) {
+        (AnyCategory::Explicit(s), AnyCategory::Explicit(t)) => {
+            let (si, ta) = (object_index(&src), arrow_index(t));
+            let mut comps: Vec<Option<ArrowId>> = vec![None; s.n_objects()];
+            require(node, "components", |m| {
+                for (k, v) in m.object()? {
+                    let p = m.key_path(k);
+                    let vn = Node::with_path(v, &p);
+                    let x = *si.get(k).ok_or_else(|| {
+                        vn.fail(format!("unknown object {k:?} of {:?}", f.source))
+                    })?;
+                    comps[x] = Some(aid(lookup(vn, &ta, &format!("arrow of {:?}", f.target))?));
+                }
+                Ok(())
+            })?;
+            let comps = comps
+                .iter()
+                .enumerate()
+                .map(|(i, c)| {
+                    c.ok_or_else(|| {
+                        node.fail(format!(
+                            "object {:?} has no component",
+                            s.object_name(ObjId::new(i).expect("fits"))
+                        ))
+                    })
+                })
+                .collect::<Result<_, _>>()?;
+            Some(NaturalTransformation { components: comps })
+        }
+        _ => {
+            if node.object()?.contains_key("components") {
+                return Err(node.fail(
+                    "between thin categories the components are implied; leave out \"components\"",
+                ));
+            }
+            None
+        }
+    };
+    Ok(NaturalEntry {
+        source: f_name(node, "source")?,
+        target: f_name(node, "target")?,
+        components,
+        iso,
+    })
+}
+
+fn f_name(node: Node<'_>, key: &str) -> Result<String, TheoryError> {
+    require(node, key, |n| n.str().map(str::to_string))
+}

@@ -1,0 +1,171 @@
+//! Walking untrusted JSON with the path of every value, so that each error says where.
+//!
+//! A [`Node`] is a JSON value together with its path (`entries[2].arrows[3].dom`). Every
+//! accessor returns a [`TheoryError`] naming the path, what was expected and what was found.
+
+use super::TheoryError;
+use serde_json::Value;
+
+/// A JSON value and where it sits in the file.
+#[derive(Clone, Copy)]
+pub struct Node<'a> {
+    /// The value.
+    pub value: &'a Value,
+    path: &'a str,
+}
+
+/// The owned path of a node (kept separately so that child nodes can borrow it).
+pub struct PathBuf(pub String);
+
+/// What a JSON value is, in words ("a string", "the number 3", ...).
+pub fn describe(v: &Value) -> String {
+    match v {
+        Value::Null => "null".into(),
+        Value::Bool(b) => format!("the boolean {b}"),
+        Value::Number(n) => format!("the number {n}"),
+        Value::String(s) => {
+            let s: String = s.chars().take(40).collect();
+            format!("the string {s:?}")
+        }
+        Value::Array(a) => format!("an array of {} elements", a.len()),
+        Value::Object(o) => format!("an object with {} keys", o.len()),
+    }
+}
+
+impl<'a> Node<'a> {
+    /// The root node of a document.
+    pub fn root(value: &'a Value) -> Self {
+        Node { value, path: "" }
+    }
+
+    /// A node with an explicit path.
+    pub fn with_path(value: &'a Value, path: &'a str) -> Self {
+        Node { value, path }
+    }
+
+    /// The path of this node (`(root)` for the document itself).
+    pub fn path(&self) -> &str {
+        if self.path.is_empty() {
+            "(root)"
+        } else {
+            self.path
+        }
+    }
+
+    /// The path of a key below this node.
+    pub fn key_path(&self, key: &str) -> String {
+        if self.path.is_empty() {
+            key.to_string()
+        } else {
+            format!("{}.{key}", self.path)
+        }
+    }
+
+    /// The path of an index below this node.
+    pub fn index_path(&self, i: usize) -> String {
+        format!("{}[{i}]", self.path)
+    }
+
+    /// An error at this node.
+    pub fn error(&self, expected: impl Into<String>) -> TheoryError {
+        TheoryError::at(
+            self.path(),
+            format!(
+                "expected {}, found {}",
+                expected.into(),
+                describe(self.value)
+            ),
+        )
+    }
+
+    /// An error at this node with a free message.
+    pub fn fail(&self, message: impl Into<String>) -> TheoryError {
+        TheoryError::at(self.path(), message.into())
+    }
+
+    /// This node as an object.
+    pub fn object(&self) -> Result<&'a serde_json::Map<String, Value>, TheoryError> {
+        self.value
+            .as_object()
+            .ok_or_else(|| self.error("an object"))
+    }
+
+    /// This node as an array.
+    pub fn array(&self) -> Result<&'a [Value], TheoryError> {
+        self.value
+            .as_array()
+            .map(|v| v.as_slice())
+            .ok_or_else(|| self.error("an array"))
+    }
+
+    /// This node as a string.
+    pub fn str(&self) -> Result<&'a str, TheoryError> {
+        self.value.as_str().ok_or_else(|| self.error("a string"))
+    }
+
+    /// This node as a non-negative integer that fits `usize`.
+    pub fn usize(&self) -> Result<usize, TheoryError> {
+        self.value
+            .as_u64()
+            .and_then(|v| usize::try_from(v).ok())
+            .ok_or_else(|| self.error("a non-negative integer"))
+    }
+
+    /// This node as a boolean.
+    pub fn bool(&self) -> Result<bool, TheoryError> {
+        self.value.as_bool().ok_or_else(|| self.error("a boolean"))
+    }
+
+    /// Rejects keys other than `allowed` (a misspelt key is an error, not silently ignored).
+    pub fn only_keys(&self, allowed: &[&str]) -> Result<(), TheoryError> {
+        for k in self.object()?.keys() {
+            if !allowed.contains(&k.as_str()) {
+                return Err(TheoryError::at(
+                    &self.key_path(k),
+                    format!("unknown key {k:?} (allowed here: {})", allowed.join(", ")),
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Calls `f` with the child of `node` at `key` (with its path), if present.
+pub fn with_key<'a, T>(
+    node: Node<'a>,
+    key: &str,
+    f: impl FnOnce(Option<Node<'_>>) -> Result<T, TheoryError>,
+) -> Result<T, TheoryError> {
+    let obj = node.object()?;
+    match obj.get(key) {
+        None => f(None),
+        Some(v) => {
+            let p = node.key_path(key);
+            f(Some(Node::with_path(v, &p)))
+        }
+    }
+}
+
+/// Calls `f` with the child of `node` at `key`, which must be present.
+pub fn require<'a, T>(
+    node: Node<'a>,
+    key: &str,
+    f: impl FnOnce(Node<'_>) -> Result<T, TheoryError>,
+) -> Result<T, TheoryError> {
+    with_key(node, key, |c| match c {
+        Some(c) => f(c),
+        None => Err(TheoryError::at(node.path(), format!("missing key {key:?}"))),
+    })
+}
+
+/// Calls `f` with every element of the array `node` and its path.
+pub fn each<'a>(
+    node: Node<'a>,
+    mut f: impl FnMut(usize, Node<'_>) -> Result<(), TheoryError>,
+) -> Result<(), TheoryError> {
+    for (i, v) in node.array()?.iter().enumerate() {
+        let p = node.index_path(i);
+        f(i, Node::with_path(v, &p))?;
+    }
+    Ok(())
+}

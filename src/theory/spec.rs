@@ -1,0 +1,139 @@
+//! Naming a category on the command line, the same for every command: `FILE#name` (an entry of
+//! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
+//! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
+
+use super::{load_file, read_text, table, Theory, TheoryError};
+use crate::core::AnyCategory;
+use std::path::Path;
+
+/// A category named on the command line.
+#[derive(Debug, Clone)]
+pub struct NamedCategory {
+    /// How it was named (`file#name`, `file:3`).
+    pub label: String,
+    /// The category.
+    pub category: AnyCategory,
+}
+
+/// Splits `FILE#name`.
+pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
+    match spec.rsplit_once('#') {
+        Some((f, n)) if !n.is_empty() => (f, Some(n)),
+        _ => (spec, None),
+    }
+}
+
+/// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`).
+pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
+    let (file, name) = split_entry(spec);
+    let theory = load_file(Path::new(file))?;
+    let err = |m: String| TheoryError {
+        file: file.to_string(),
+        location: String::new(),
+        message: m,
+    };
+    let name = match name {
+        Some(n) => n.to_string(),
+        None => {
+            let cats = theory.category_names();
+            match cats.as_slice() {
+                [one] => one.to_string(),
+                [] => return Err(err("the file holds no category".into())),
+                many => {
+                    return Err(err(format!(
+                        "the file holds {} categories; name one as {file}#NAME (one of: {})",
+                        many.len(),
+                        many.join(", ")
+                    )))
+                }
+            }
+        }
+    };
+    let entry = theory.get(&name).ok_or_else(|| {
+        err(format!(
+            "no entry named {name:?} (entries: {})",
+            names(&theory)
+        ))
+    })?;
+    let category = entry.as_category().ok_or_else(|| {
+        err(format!(
+            "entry {name:?} is a {}, not a category",
+            entry.kind()
+        ))
+    })?;
+    Ok((
+        NamedCategory {
+            label: format!("{file}#{name}"),
+            category,
+        },
+        theory,
+    ))
+}
+
+fn names(t: &Theory) -> String {
+    t.entries
+        .iter()
+        .map(|e| e.name.as_str())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The category of a table file line named by `spec` (`FILE:K` or `FILE`).
+pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
+    let (file, line) = match spec.rsplit_once(':') {
+        Some((f, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()) => (f, Some(k)),
+        _ => (spec, None),
+    };
+    let text = read_text(Path::new(file))?;
+    let err = |loc: String, m: String| TheoryError {
+        file: file.to_string(),
+        location: loc,
+        message: m,
+    };
+    let all: Vec<(usize, &str)> = table::lines(&text).collect();
+    let (k, l) = match line {
+        Some(k) => {
+            let k: usize = k
+                .parse()
+                .map_err(|_| err(String::new(), format!("line number {k:?} out of range")))?;
+            let l = text
+                .lines()
+                .nth(k.wrapping_sub(1))
+                .filter(|l| !l.trim().is_empty())
+                .ok_or_else(|| {
+                    err(
+                        String::new(),
+                        format!(
+                            "no table on line {k} (the file has {} lines)",
+                            text.lines().count()
+                        ),
+                    )
+                })?;
+            (k, l)
+        }
+        None => match all.as_slice() {
+            [(k, l)] => (*k, *l),
+            [] => return Err(err(String::new(), "the file holds no table".into())),
+            many => {
+                return Err(err(
+                    String::new(),
+                    format!(
+                        "the file holds {} tables; pick one as {file}:LINE",
+                        many.len()
+                    ),
+                ))
+            }
+        },
+    };
+    let loc = format!("line {k}");
+    let m = table::parse_matrix(l, &loc).map_err(|mut e| {
+        e.file = file.to_string();
+        e
+    })?;
+    let c = table::from_matrix(&m)
+        .map_err(|e| err(loc.clone(), format!("not a category: {}", e.reason)))?;
+    Ok(NamedCategory {
+        label: format!("{file}:{k}"),
+        category: AnyCategory::Explicit(c),
+    })
+}
