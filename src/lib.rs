@@ -9,9 +9,13 @@
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
+//! | [`enumerate`] | every category with n arrows, once up to isomorphism |
 
 #![deny(missing_docs)]
 
+pub mod canon;
 pub mod construct;
 pub mod core;
+pub mod enumerate;
 pub mod theory;

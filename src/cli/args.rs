@@ -19,6 +19,12 @@ pub struct Cli {
 pub enum Command {
     /// Check every entry of a theory file (or every line of a composition-table file).
     Check(CheckArgs),
+    /// Print the canonical form of a category (equal forms exactly for isomorphic categories).
+    Canon(CanonArgs),
+    /// Generate every category with n arrows, once up to isomorphism, and count them.
+    Enumerate(EnumerateArgs),
+    /// Benchmarks (each checks its answers and compares with a baseline in the same run).
+    Bench(BenchArgs),
 }
 
 /// `catcheck check`.
@@ -56,4 +62,80 @@ pub enum AssocArg {
     Generators,
     /// Every composable triple.
     Reference,
+}
+
+/// `catcheck canon`.
+#[derive(Debug, Args)]
+pub struct CanonArgs {
+    /// The category: `FILE#name` (theory file), or with `--format table` a table file (`FILE:K`
+    /// for line K; without `:K` every line gets its canonical table).
+    pub category: String,
+    /// Input format.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Machine output: one JSON object per category (JSON Lines).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck enumerate`.
+#[derive(Debug, Args)]
+pub struct EnumerateArgs {
+    /// The number of arrows (identities included).
+    #[arg(long)]
+    pub arrows: usize,
+    /// Only categories with this many objects.
+    #[arg(long)]
+    pub objects: Option<usize>,
+    /// Only skeletal categories (no two distinct isomorphic objects).
+    #[arg(long)]
+    pub skeletal: bool,
+    /// Write every generated category to this file, one composition table per line.
+    #[arg(long)]
+    pub emit: Option<PathBuf>,
+    /// Also compute the canonical form of every generated category and check that no two are
+    /// equal, and that the skeleton of each is among the skeletal categories generated.
+    #[arg(long)]
+    pub verify: bool,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The benchmark.
+    #[command(subcommand)]
+    pub command: BenchCommand,
+}
+
+/// The benchmarks.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Canonical-form throughput against nauty's and Traces' canonical labelling (dreadnaut).
+    Canon(BenchCanonArgs),
+}
+
+/// `catcheck bench canon`.
+#[derive(Debug, Args)]
+pub struct BenchCanonArgs {
+    /// Categories with this many arrows from the enumerator (all of them) are the input.
+    #[arg(long, default_value_t = 5)]
+    pub arrows: usize,
+    /// Also a relabelled copy of each (random, seeded), so that classes have two members.
+    #[arg(long, default_value_t = 1)]
+    pub copies: usize,
+    /// Groups Z_n (n = 2..=max) and products added as larger inputs.
+    #[arg(long, default_value_t = 0)]
+    pub groups_up_to: usize,
+    /// The seed of the relabellings.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The dreadnaut executable.
+    #[arg(long, default_value = "dreadnaut")]
+    pub dreadnaut: String,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
 }

@@ -38,6 +38,11 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Canon(a) => canon::run(a),
+        args::Command::Enumerate(a) => enumerate::run(a),
+        args::Command::Bench(a) => match a.command {
+            args::BenchCommand::Canon(b) => bench_canon::run(b),
+        },
     };
     match result {
         Ok(code) => code,
@@ -48,4 +53,7 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_canon;
+mod canon;
 mod check;
+mod enumerate;

@@ -1,0 +1,144 @@
+//! `catcheck canon`: canonical forms. Each form is re-checked by the core (the relabelling must
+//! be an isomorphism from the input) before it is printed.
+
+use super::args::{CanonArgs, Format};
+use super::CliError;
+use catcheck::canon::{canonical_form, CanonError};
+use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::AnyCategory;
+use catcheck::theory::{read_text, spec, table};
+use std::path::Path;
+
+/// The largest thin category converted to an explicit one for its canonical form.
+const MAX_THIN_ARROWS: u64 = 100_000;
+
+enum Outcome {
+    Form(catcheck::canon::Canonical),
+    Invalid(String),
+    Budget(u64),
+}
+
+fn canon_of(label: &str, c: &FiniteCategory) -> Result<Outcome, CliError> {
+    match canonical_form(c) {
+        Ok(cf) => {
+            cf.verify(c).map_err(|e| {
+                CliError(format!(
+                    "bug: the canonical relabelling of {label} failed the core's isomorphism check: {e}"
+                ))
+            })?;
+            Ok(Outcome::Form(cf))
+        }
+        Err(CanonError::NotACategory(s)) => Ok(Outcome::Invalid(s)),
+        Err(CanonError::OutOfBudget { nodes }) => Ok(Outcome::Budget(nodes)),
+        Err(e) => Err(CliError(format!("{label}: {e}"))),
+    }
+}
+
+fn explicit(label: &str, c: AnyCategory) -> Result<FiniteCategory, CliError> {
+    match c {
+        AnyCategory::Explicit(c) => Ok(c),
+        AnyCategory::Thin(p) => {
+            let n = p.n_arrows();
+            if n > num_bigint::BigUint::from(MAX_THIN_ARROWS) {
+                return Err(CliError(format!(
+                    "{label}: a thin category with {n} arrows, above the limit of {MAX_THIN_ARROWS} for an explicit canonical form"
+                )));
+            }
+            catcheck::construct::from_preorder(&p).map_err(|e| CliError(format!("{label}: {e}")))
+        }
+    }
+}
+
+/// Runs `catcheck canon`.
+pub fn run(a: CanonArgs) -> Result<i32, CliError> {
+    let items: Vec<(String, Result<FiniteCategory, String>)> = match a.format {
+        Format::Theory => {
+            let (nc, _) = spec::resolve_theory(&a.category)?;
+            let c = explicit(&nc.label, nc.category)?;
+            vec![(nc.label, Ok(c))]
+        }
+        Format::Table => {
+            let is_line = matches!(a.category.rsplit_once(':'),
+                Some((_, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()));
+            if is_line {
+                let nc = spec::resolve_table(&a.category)?;
+                let c = explicit(&nc.label, nc.category)?;
+                vec![(nc.label, Ok(c))]
+            } else {
+                let text = read_text(Path::new(&a.category))?;
+                let mut v = Vec::new();
+                for (k, l) in table::lines(&text) {
+                    let loc = format!("line {k}");
+                    let m = table::parse_matrix(l, &loc).map_err(|mut e| {
+                        e.file = a.category.clone();
+                        e
+                    })?;
+                    let label = format!("{}:{k}", a.category);
+                    v.push((label, table::from_matrix(&m).map_err(|e| e.reason)));
+                }
+                if v.is_empty() {
+                    return Err(CliError(format!("{}: the file holds no table", a.category)));
+                }
+                v
+            }
+        }
+    };
+    let mut status = super::EXIT_HOLDS;
+    for (label, c) in items {
+        let outcome = match &c {
+            Ok(c) => canon_of(&label, c)?,
+            Err(reason) => Outcome::Invalid(reason.clone()),
+        };
+        match outcome {
+            Outcome::Form(cf) => {
+                let c = c.as_ref().expect("a category");
+                if a.json {
+                    let j = serde_json::json!({
+                        "label": label,
+                        "objects": c.n_objects(),
+                        "arrows": c.n_arrows(),
+                        "canonical": serde_json::from_str::<serde_json::Value>(&cf.table_line())
+                            .expect("a table line is JSON"),
+                        "hash": format!("{:016x}", cf.hash()),
+                        "arrow_map": cf.arrows,
+                        "object_map": cf.objects,
+                        "search": {"nodes": cf.stats.nodes, "leaves": cf.stats.leaves,
+                                   "automorphisms": cf.stats.automorphisms},
+                        "verified": true,
+                    });
+                    println!("{j}");
+                } else {
+                    println!("{}", cf.table_line());
+                    eprintln!(
+                        "{label}: {} objects, {} arrows, hash {:016x} ({} search nodes; relabelling re-checked by the core)",
+                        c.n_objects(),
+                        c.n_arrows(),
+                        cf.hash(),
+                        cf.stats.nodes
+                    );
+                }
+            }
+            Outcome::Invalid(reason) => {
+                status = status.max(super::EXIT_FAILS);
+                if a.json {
+                    println!(
+                        "{}",
+                        serde_json::json!({"label": label, "error": format!("not a category: {reason}")})
+                    );
+                } else {
+                    println!("# {label}: not a category: {reason}");
+                }
+            }
+            Outcome::Budget(nodes) => {
+                status = status.max(super::EXIT_UNDECIDED);
+                let msg = format!("undecided: the canonical search stopped after {nodes} tree nodes (the budget)");
+                if a.json {
+                    println!("{}", serde_json::json!({"label": label, "undecided": msg}));
+                } else {
+                    println!("# {label}: {msg}");
+                }
+            }
+        }
+    }
+    Ok(status)
+}

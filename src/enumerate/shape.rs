@@ -1,0 +1,295 @@
+//! Object structures ("shapes"): how many non-identity arrows go from each object to each other,
+//! one representative per isomorphism class, and the symmetry group of the arrow layout.
+//!
+//! A shape on `k` objects is a `k×k` matrix `c` of natural numbers, `c[x][y]` the number of
+//! non-identity arrows `x → y` (a multigraph with loops). Two categories can be isomorphic only
+//! if their shapes are conjugate under a permutation of the objects, so the enumerator visits
+//! one shape per conjugacy class: the shape whose row-major matrix is lexicographically smallest
+//! among its `k!` conjugates (orderly: a matrix is kept exactly when it is its own minimum).
+//!
+//! Shapes that cannot carry a category are dropped: when `c[x][y] > 0` and `c[y][z] > 0` with
+//! `x ≠ z`, composites `x → z` must exist, so `c[x][z] > 0`.
+//!
+//! # The layout and its group
+//!
+//! The arrows of a shape are laid out as: the identities `0..k` (arrow `x` is `1_x`), then the
+//! non-identity arrows grouped by hom-set in row-major order of `(dom, cod)`. An isomorphism
+//! between two categories with this layout is an object permutation `σ` with `c∘σ = c` together
+//! with a bijection `hom(x, y) → hom(σx, σy)` for each hom-set, and every such pair is a layout
+//! permutation. [`Layout::group`] lists these permutations (each as an arrow permutation), up to
+//! their action on the non-identity arrows (which determines the action on every composition
+//! table: the identities that can appear as composites belong to objects with a non-identity
+//! arrow, and those are moved as their arrows are).
+//!
+//! Complexity: shapes are enumerated as all matrices with the given sum, each compared with its
+//! `k!` conjugates; the group has `|Aut c| · Π c[x][y]!` elements. Both are small for the sizes
+//! the enumerator reaches (n ≤ 8: at most 5,040 layout permutations, for the monoids).
+
+use hashbrown::HashSet;
+
+/// All permutations of `0..k` (k ≤ 8 in practice), in lexicographic order.
+pub fn permutations(k: usize) -> Vec<Vec<u8>> {
+    fn rec(k: usize, cur: &mut Vec<u8>, used: &mut Vec<bool>, out: &mut Vec<Vec<u8>>) {
+        if cur.len() == k {
+            out.push(cur.clone());
+            return;
+        }
+        for i in 0..k {
+            if !used[i] {
+                used[i] = true;
+                cur.push(i as u8);
+                rec(k, cur, used, out);
+                cur.pop();
+                used[i] = false;
+            }
+        }
+    }
+    let mut out = Vec::new();
+    rec(k, &mut Vec::new(), &mut vec![false; k], &mut out);
+    out
+}
+
+/// An object structure: `counts[x*k + y]` non-identity arrows `x → y`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct Shape {
+    /// The number of objects.
+    pub k: usize,
+    /// Row-major `k×k` counts of non-identity arrows.
+    pub counts: Vec<u8>,
+}
+
+impl Shape {
+    /// The number of arrows (identities included).
+    pub fn n_arrows(&self) -> usize {
+        self.k + self.counts.iter().map(|&c| c as usize).sum::<usize>()
+    }
+
+    fn can_compose(&self) -> bool {
+        let k = self.k;
+        let c = |x: usize, y: usize| self.counts[x * k + y];
+        for x in 0..k {
+            for y in 0..k {
+                if c(x, y) == 0 {
+                    continue;
+                }
+                for z in 0..k {
+                    if z != x && c(y, z) > 0 && c(x, z) == 0 {
+                        return false;
+                    }
+                }
+            }
+        }
+        true
+    }
+
+    fn conjugate_cmp(&self, p: &[u8]) -> std::cmp::Ordering {
+        let k = self.k;
+        for x in 0..k {
+            for y in 0..k {
+                let a = self.counts[p[x] as usize * k + p[y] as usize];
+                let b = self.counts[x * k + y];
+                if a != b {
+                    return a.cmp(&b);
+                }
+            }
+        }
+        std::cmp::Ordering::Equal
+    }
+}
+
+/// The shapes with `n` arrows on `k` objects, one per conjugacy class, that can carry a
+/// category, in lexicographic order of their matrices.
+pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
+    if k > n || (k == 0 && n > 0) {
+        return Vec::new();
+    }
+    let s = n - k;
+    let perms = permutations(k);
+    let mut out = Vec::new();
+    let mut counts = vec![0u8; k * k];
+    // All compositions of s into k*k parts, in lexicographic order.
+    fn rec(
+        i: usize,
+        left: usize,
+        counts: &mut Vec<u8>,
+        k: usize,
+        perms: &[Vec<u8>],
+        out: &mut Vec<Shape>,
+    ) {
+        if i == counts.len() {
+            if left == 0 {
+                let sh = Shape {
+                    k,
+                    counts: counts.clone(),
+                };
+                if sh.can_compose()
+                    && perms
+                        .iter()
+                        .all(|p| sh.conjugate_cmp(p) != std::cmp::Ordering::Less)
+                {
+                    out.push(sh);
+                }
+            }
+            return;
+        }
+        if i + 1 == counts.len() {
+            counts[i] = left as u8;
+            rec(i + 1, 0, counts, k, perms, out);
+            counts[i] = 0;
+            return;
+        }
+        for v in 0..=left {
+            counts[i] = v as u8;
+            rec(i + 1, left - v, counts, k, perms, out);
+        }
+        counts[i] = 0;
+    }
+    if k == 0 {
+        return vec![Shape {
+            k: 0,
+            counts: Vec::new(),
+        }];
+    }
+    rec(0, s, &mut counts, k, &perms, &mut out);
+    out
+}
+
+/// The arrow layout of a shape: identities first, then the hom-sets in row-major order.
+#[derive(Debug, Clone)]
+pub struct Layout {
+    /// The shape.
+    pub shape: Shape,
+    /// The number of arrows.
+    pub n: usize,
+    /// Domain of each arrow.
+    pub dom: Vec<u8>,
+    /// Codomain of each arrow.
+    pub cod: Vec<u8>,
+    /// `hom[x*k + y]`: the arrows `x → y` in index order (the identity first when `x = y`).
+    pub hom: Vec<Vec<u8>>,
+}
+
+impl Layout {
+    /// The layout of a shape.
+    pub fn new(shape: &Shape) -> Layout {
+        let k = shape.k;
+        let mut dom: Vec<u8> = (0..k as u8).collect();
+        let mut cod: Vec<u8> = (0..k as u8).collect();
+        let mut hom = vec![Vec::new(); k * k];
+        for x in 0..k {
+            hom[x * k + x].push(x as u8);
+        }
+        for x in 0..k {
+            for y in 0..k {
+                for _ in 0..shape.counts[x * k + y] {
+                    hom[x * k + y].push(dom.len() as u8);
+                    dom.push(x as u8);
+                    cod.push(y as u8);
+                }
+            }
+        }
+        Layout {
+            shape: shape.clone(),
+            n: dom.len(),
+            dom,
+            cod,
+            hom,
+        }
+    }
+
+    /// Whether arrow `a` is an identity.
+    #[inline]
+    pub fn is_identity(&self, a: usize) -> bool {
+        a < self.shape.k
+    }
+
+    /// The layout permutations other than those acting trivially on non-identity arrows, each
+    /// as an arrow permutation `perm[a]` (see the module doc). Deduplicated by their action on
+    /// the non-identity arrows.
+    pub fn group(&self) -> Vec<Vec<u8>> {
+        let k = self.shape.k;
+        let n = self.n;
+        if n == k {
+            return Vec::new();
+        }
+        let mut seen: HashSet<Vec<u8>> = HashSet::new();
+        let mut out = Vec::new();
+        let trivial: Vec<u8> = (k as u8..n as u8).collect();
+        seen.insert(trivial);
+        for sigma in permutations(k) {
+            if self.shape.conjugate_cmp(&sigma) != std::cmp::Ordering::Equal {
+                continue;
+            }
+            // sigma maps x to sigma[x] with c[sigma x][sigma y] = c[x][y].
+            let homs: Vec<(usize, usize)> = (0..k * k)
+                .filter(|&i| self.shape.counts[i] > 0)
+                .map(|i| (i / k, i % k))
+                .collect();
+            let mut perm: Vec<u8> = vec![0; n];
+            for x in 0..k {
+                perm[x] = sigma[x];
+            }
+            self.extend(&homs, 0, &sigma, &mut perm, &mut seen, &mut out);
+        }
+        out
+    }
+
+    fn extend(
+        &self,
+        homs: &[(usize, usize)],
+        i: usize,
+        sigma: &[u8],
+        perm: &mut Vec<u8>,
+        seen: &mut HashSet<Vec<u8>>,
+        out: &mut Vec<Vec<u8>>,
+    ) {
+        let k = self.shape.k;
+        if i == homs.len() {
+            let key = perm[k..].to_vec();
+            if seen.insert(key) {
+                out.push(perm.clone());
+            }
+            return;
+        }
+        let (x, y) = homs[i];
+        let skip = usize::from(x == y); // the identity is not permuted
+        let src: Vec<u8> = self.hom[x * k + y][skip..].to_vec();
+        let (sx, sy) = (sigma[x] as usize, sigma[y] as usize);
+        let dst: Vec<u8> = self.hom[sx * k + sy][skip..].to_vec();
+        for p in permutations(src.len()) {
+            for (j, &a) in src.iter().enumerate() {
+                perm[a as usize] = dst[p[j] as usize];
+            }
+            self.extend(homs, i + 1, sigma, perm, seen, out);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shape_counts_small() {
+        // n = 2: one object with one extra endo-arrow, or two discrete objects.
+        assert_eq!(shapes(2, 1).len(), 1);
+        assert_eq!(shapes(2, 2).len(), 1);
+        // n = 3, k = 2: one non-identity arrow between the two objects (one shape up to iso) or
+        // a loop on one of them.
+        assert_eq!(shapes(3, 2).len(), 2);
+    }
+
+    #[test]
+    fn group_sizes() {
+        let sh = Shape {
+            k: 1,
+            counts: vec![3],
+        };
+        assert_eq!(Layout::new(&sh).group().len(), 5); // 3! - 1
+        let sh = Shape {
+            k: 2,
+            counts: vec![1, 0, 0, 1],
+        };
+        assert_eq!(Layout::new(&sh).group().len(), 1); // the swap
+    }
+}
