@@ -85,3 +85,86 @@ pub fn write_dreadnaut(g: &ColouredGraph, out: &mut String) {
     }
     out.push_str("]\nx z\n");
 }
+
+/// Which canonical-labelling algorithm of dreadnaut.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    /// nauty (dense), dreadnaut's `An`.
+    Nauty,
+    /// Traces, dreadnaut's `At`.
+    Traces,
+}
+
+/// Runs `dreadnaut` on the graphs in one process and returns, for each graph, the hash codes
+/// dreadnaut prints for its canonical graph (`z`), and the wall time of the run.
+///
+/// Equal hashes are what nauty/Traces claim for isomorphic graphs (the hash of the canonical
+/// graph, not a proof; the benchmark and the tests compare the partition into classes with the
+/// one given by exact canonical forms). Errors (dreadnaut missing, output not understood) are
+/// returned as text.
+pub fn run_dreadnaut(
+    exe: &str,
+    graphs: &[ColouredGraph],
+    alg: Algorithm,
+) -> Result<(Vec<String>, std::time::Duration), String> {
+    use std::io::Write as _;
+    let mut script = String::from(match alg {
+        Algorithm::Nauty => "An -a -m c\n",
+        Algorithm::Traces => "At -a -m c\n",
+    });
+    for g in graphs {
+        write_dreadnaut(g, &mut script);
+    }
+    script.push_str("q\n");
+    let start = std::time::Instant::now();
+    let mut child = std::process::Command::new(exe)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| format!("cannot run {exe}: {e}"))?;
+    let mut stdin = child.stdin.take().ok_or("no stdin")?;
+    let writer = std::thread::spawn(move || stdin.write_all(script.as_bytes()));
+    let out = child
+        .wait_with_output()
+        .map_err(|e| format!("{exe}: {e}"))?;
+    let elapsed = start.elapsed();
+    writer
+        .join()
+        .map_err(|_| "writer thread failed".to_string())?
+        .map_err(|e| format!("writing to {exe}: {e}"))?;
+    let text = String::from_utf8_lossy(&out.stdout);
+    let hashes: Vec<String> = text
+        .lines()
+        .map(str::trim)
+        .filter(|l| l.starts_with('[') && l.ends_with(']'))
+        .filter(|l| !l.starts_with("[fixing"))
+        .map(|l| l.to_string())
+        .collect();
+    if hashes.len() != graphs.len() {
+        return Err(format!(
+            "{exe} printed {} hashes for {} graphs; stderr: {}",
+            hashes.len(),
+            graphs.len(),
+            String::from_utf8_lossy(&out.stderr).trim()
+        ));
+    }
+    Ok((hashes, elapsed))
+}
+
+/// Whether `exe` runs (for skipping cross-checks with a printed reason).
+pub fn dreadnaut_available(exe: &str) -> Result<(), String> {
+    match std::process::Command::new(exe)
+        .stdin(std::process::Stdio::piped())
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+    {
+        Ok(mut c) => {
+            drop(c.stdin.take());
+            let _ = c.wait();
+            Ok(())
+        }
+        Err(e) => Err(format!("{exe} cannot be run ({e}); install nauty (apt-get install -y nauty)")),
+    }
+}

@@ -1,0 +1,215 @@
+//! Tests of the canonical form: invariance under relabelling (proptest), completeness on known
+//! non-isomorphic pairs, agreement with nauty and Traces, and the `catcheck canon` command.
+
+use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm};
+use catcheck::canon::{canonical_form, CanonError};
+use catcheck::construct::{
+    cyclic_group, disjoint_union, opposite, product, product_group, relabel, transformation_monoid,
+};
+use catcheck::core::explicit::FiniteCategory;
+use catcheck::enumerate::{enumerate, Options};
+use proptest::prelude::*;
+use rand::seq::SliceRandom;
+use rand::SeedableRng;
+use std::collections::HashMap;
+use std::process::Command;
+
+fn all(n: usize) -> Vec<FiniteCategory> {
+    let mut v = Vec::new();
+    enumerate(
+        &Options {
+            arrows: n,
+            objects: None,
+            skeletal: false,
+        },
+        &mut |f| v.push(f.category()),
+    );
+    v
+}
+
+fn shuffle(c: &FiniteCategory, seed: u64) -> FiniteCategory {
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
+    let mut op: Vec<usize> = (0..c.n_objects()).collect();
+    let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
+    op.shuffle(&mut rng);
+    ap.shuffle(&mut rng);
+    relabel(c, &op, &ap).expect("relabel").0
+}
+
+fn form(c: &FiniteCategory) -> Vec<u32> {
+    let cf = canonical_form(c).expect("canonical form");
+    cf.verify(c).expect("the core accepts the relabelling");
+    cf.certificate
+}
+
+/// Larger categories with many automorphisms and several objects.
+fn zoo() -> Vec<(&'static str, FiniteCategory)> {
+    let z2 = cyclic_group(2);
+    let z2_2 = product(&z2, &z2).unwrap();
+    let z2_3 = product(&z2_2, &z2).unwrap();
+    let z2_4 = product(&z2_3, &z2).unwrap();
+    let z2_5 = product(&z2_4, &z2).unwrap();
+    let s3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]);
+    let full_t3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0], vec![0, 0, 2]]);
+    vec![
+        ("Z8", cyclic_group(8)),
+        ("Z2xZ4", product_group(2, 4)),
+        ("Z2^3", z2_3),
+        ("Z4xZ4", product_group(4, 4)),
+        ("Z2xZ8", product_group(2, 8)),
+        ("Z2^4", z2_4),
+        ("Z2^5", z2_5),
+        ("S3", s3.clone()),
+        ("T3", full_t3.clone()),
+        ("T3op", opposite(&full_t3)),
+        ("S3+S3", disjoint_union(&s3, &s3).unwrap()),
+        ("S3xZ2", product(&s3, &z2).unwrap()),
+    ]
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// A random relabelling of any category with 5 arrows gets its source's form.
+    #[test]
+    fn relabelling_keeps_the_form(i in 0usize..329, seed in any::<u64>()) {
+        thread_local!(static CATS: Vec<FiniteCategory> = all(5));
+        let c = CATS.with(|v| v[i].clone());
+        prop_assert_eq!(form(&shuffle(&c, seed)), form(&c));
+    }
+
+    /// The same for the larger, more symmetric categories.
+    #[test]
+    fn relabelling_keeps_the_form_zoo(i in 0usize..12, seed in any::<u64>()) {
+        let (name, c) = zoo().swap_remove(i);
+        prop_assert_eq!(form(&shuffle(&c, seed)), form(&c), "{}", name);
+    }
+}
+
+#[test]
+fn relabelled_enumerations_collide_only_with_their_source() {
+    // Every category with 6 arrows relabelled: the forms of the copies are exactly the forms of
+    // the sources, which are pairwise distinct.
+    let cats = all(6);
+    let mut index = HashMap::new();
+    for (i, c) in cats.iter().enumerate() {
+        assert!(index.insert(form(c), i).is_none());
+    }
+    for (i, c) in cats.iter().enumerate() {
+        assert_eq!(index.get(&form(&shuffle(c, i as u64))), Some(&i));
+    }
+}
+
+#[test]
+fn non_isomorphic_pairs_differ() {
+    let z = zoo();
+    let forms: Vec<Vec<u32>> = z.iter().map(|(_, c)| form(c)).collect();
+    for i in 0..z.len() {
+        for j in 0..i {
+            assert_ne!(forms[i], forms[j], "{} vs {}", z[i].0, z[j].0);
+        }
+    }
+}
+
+#[test]
+fn invalid_input_has_no_form() {
+    let mut c = FiniteCategory::new(
+        1,
+        vec![catcheck::core::ObjId::new(0).unwrap(); 2],
+        vec![catcheck::core::ObjId::new(0).unwrap(); 2],
+        vec![catcheck::core::ArrowId::new(0).unwrap()],
+    )
+    .unwrap();
+    c.fill_identity_composites();
+    // a∘a missing
+    assert!(matches!(canonical_form(&c), Err(CanonError::NotACategory(_))));
+}
+
+#[test]
+fn agrees_with_nauty_and_traces() {
+    if let Err(why) = dreadnaut_available("dreadnaut") {
+        eprintln!("skipped: {why}");
+        return;
+    }
+    let mut cats: Vec<FiniteCategory> = Vec::new();
+    for n in 1..=5 {
+        for c in all(n) {
+            cats.push(shuffle(&c, cats.len() as u64));
+            cats.push(c);
+        }
+    }
+    cats.extend(zoo().into_iter().map(|(_, c)| c));
+    let ours: Vec<Vec<u32>> = cats.iter().map(form).collect();
+    let graphs: Vec<_> = cats.iter().map(to_graph).collect();
+    for alg in [Algorithm::Nauty, Algorithm::Traces] {
+        let (hashes, _) = run_dreadnaut("dreadnaut", &graphs, alg).expect("dreadnaut runs");
+        for i in 0..cats.len() {
+            for j in 0..i {
+                assert_eq!(
+                    ours[i] == ours[j],
+                    hashes[i] == hashes[j],
+                    "{alg:?} disagrees on {} and {}",
+                    catcheck::theory::table::to_line(&cats[i]),
+                    catcheck::theory::table::to_line(&cats[j])
+                );
+            }
+        }
+    }
+}
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .expect("runs");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn cli_theory_entries() {
+    let f = "tests/data/canon/small.json";
+    let (c1, o1, e1) = run(&["canon", &format!("{f}#Z2")]);
+    let (c2, o2, _) = run(&["canon", &format!("{f}#Z2_renamed")]);
+    assert_eq!((c1, c2), (0, 0), "{e1}");
+    assert_eq!(o1, o2);
+    assert_eq!(o1.trim(), "[[0, 1], [1, 0]]");
+    let (_, l, _) = run(&["canon", &format!("{f}#left_zero")]);
+    let (_, r, _) = run(&["canon", &format!("{f}#right_zero")]);
+    assert_ne!(l, r, "a monoid and its opposite, not isomorphic");
+    let (code, out, _) = run(&["canon", &format!("{f}#left_zero"), "--json"]);
+    assert_eq!(code, 0);
+    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    assert_eq!(j["verified"], true);
+    assert_eq!(j["arrows"], 3);
+    // A file with several categories needs a name.
+    let (code, _, err) = run(&["canon", f]);
+    assert_eq!(code, 2);
+    assert!(err.contains("#NAME"), "{err}");
+    let (code, _, err) = run(&["canon", &format!("{f}#nope")]);
+    assert_eq!(code, 2);
+    assert!(err.contains("nope"), "{err}");
+}
+
+#[test]
+fn cli_table_file() {
+    let f = "tests/data/canon/tables.txt";
+    let (code, out, _) = run(&["canon", "--format", "table", f]);
+    assert_eq!(code, 1, "one line is not a category");
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 6);
+    assert_eq!(lines[0], lines[1]);
+    assert_eq!(lines[0], lines[2]);
+    assert_eq!(lines[3], lines[5]);
+    assert!(lines[4].starts_with("# ") && lines[4].contains("not a category"));
+    let (code, out, _) = run(&["canon", "--format", "table", &format!("{f}:6"), "--json"]);
+    assert_eq!(code, 0);
+    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    assert_eq!(j["canonical"].to_string(), "[[0,3,3],[3,1,2],[2,3,3]]");
+    let (code, _, err) = run(&["canon", "--format", "table", "tests/data/canon/missing.txt"]);
+    assert_eq!(code, 2);
+    assert!(err.contains("missing.txt"), "{err}");
+}
