@@ -1,7 +1,7 @@
 //! Tests of the canonical form: invariance under relabelling (proptest), completeness on known
 //! non-isomorphic pairs, agreement with nauty and Traces, and the `catcheck canon` command.
 
-use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm};
+use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm, Mode};
 use catcheck::canon::{canonical_form, CanonError};
 use catcheck::construct::{
     cyclic_group, disjoint_union, opposite, product, product_group, relabel, transformation_monoid,
@@ -122,7 +122,10 @@ fn invalid_input_has_no_form() {
     .unwrap();
     c.fill_identity_composites();
     // a∘a missing
-    assert!(matches!(canonical_form(&c), Err(CanonError::NotACategory(_))));
+    assert!(matches!(
+        canonical_form(&c),
+        Err(CanonError::NotACategory(_))
+    ));
 }
 
 #[test]
@@ -142,7 +145,8 @@ fn agrees_with_nauty_and_traces() {
     let ours: Vec<Vec<u32>> = cats.iter().map(form).collect();
     let graphs: Vec<_> = cats.iter().map(to_graph).collect();
     for alg in [Algorithm::Nauty, Algorithm::Traces] {
-        let (hashes, _) = run_dreadnaut("dreadnaut", &graphs, alg).expect("dreadnaut runs");
+        let (hashes, _) =
+            run_dreadnaut("dreadnaut", &graphs, alg, Mode::Canonical).expect("dreadnaut runs");
         for i in 0..cats.len() {
             for j in 0..i {
                 assert_eq!(

@@ -61,7 +61,11 @@ fn totals_up_to_5() {
             &mut |_| {},
         );
         assert_eq!(s.total(), TOTALS[n], "n = {n}");
-        assert_eq!(s.by_objects.get(&1).copied().unwrap_or(0), MONOIDS[n], "monoids n = {n}");
+        assert_eq!(
+            s.by_objects.get(&1).copied().unwrap_or(0),
+            MONOIDS[n],
+            "monoids n = {n}"
+        );
     }
 }
 
@@ -91,7 +95,11 @@ fn heavy_totals_6_and_7() {
         assert_eq!(code, 0, "{err}");
         let j = last_json(&out);
         assert_eq!(j["count"], TOTALS[n].to_string(), "n = {n}");
-        assert_eq!(j["by_objects"]["1"], MONOIDS[n].to_string(), "monoids n = {n}");
+        assert_eq!(
+            j["by_objects"]["1"],
+            MONOIDS[n].to_string(),
+            "monoids n = {n}"
+        );
     }
     let (code, out, err) = run(&["enumerate", "--arrows", "6", "--verify", "--json"]);
     assert_eq!(code, 0, "{err}");
@@ -139,7 +147,9 @@ fn emit_file_round_trips() {
     for (k, l) in lines {
         let m = table::parse_matrix(l, &format!("line {k}")).unwrap();
         let c = table::from_matrix(&m).expect("a category structure");
-        assert!(check_category(&c, AssocMethod::Reference, 1).violations.is_empty());
+        assert!(check_category(&c, AssocMethod::Reference, 1)
+            .violations
+            .is_empty());
         *by.entry(c.n_objects()).or_insert(0) += 1;
     }
     assert_eq!(by, BTreeMap::from([(1, 35), (2, 16), (3, 3), (4, 1)]));
@@ -173,7 +183,9 @@ fn skeletal_filter_and_skeletons() {
         assert_eq!(count, expected_skeletal[n], "n = {n}");
         for c in all(n) {
             let s = skeleton(&c);
-            assert!(check_category(&s, AssocMethod::Reference, 1).violations.is_empty());
+            assert!(check_category(&s, AssocMethod::Reference, 1)
+                .violations
+                .is_empty());
             let is_sk = s.n_objects() == c.n_objects();
             assert_eq!(is_sk, skeletal_by_table(&c), "{}", table::to_line(&c));
             assert!(
@@ -192,7 +204,10 @@ fn skeletal_filter_and_skeletons() {
 fn skeletal_by_table(c: &FiniteCategory) -> bool {
     for x in c.objects() {
         for y in c.objects() {
-            if x < y && c.hom(x, y).any(|f| catcheck::core::functor::inverse(c, f).is_some()) {
+            if x < y
+                && c.hom(x, y)
+                    .any(|f| catcheck::core::functor::inverse(c, f).is_some())
+            {
                 return false;
             }
         }
@@ -210,7 +225,10 @@ fn is_skeletal_agrees_with_definition() {
                 skeletal: false,
             },
             &mut |f| {
-                assert_eq!(is_skeletal(f.layout, f.table), skeletal_by_table(&f.category()));
+                assert_eq!(
+                    is_skeletal(f.layout, f.table),
+                    skeletal_by_table(&f.category())
+                );
             },
         );
     }
@@ -269,7 +287,10 @@ fn brute_all_tables(n: usize) -> BTreeMap<usize, usize> {
         let Ok(c) = table::from_matrix(&m) else {
             continue;
         };
-        if !check_category(&c, AssocMethod::Reference, 1).violations.is_empty() {
+        if !check_category(&c, AssocMethod::Reference, 1)
+            .violations
+            .is_empty()
+        {
             continue;
         }
         classes
@@ -309,7 +330,11 @@ fn brute_typed(n: usize) -> BTreeMap<usize, usize> {
                 .collect();
             let cands: Vec<Vec<usize>> = cells
                 .iter()
-                .map(|&(g, f)| (0..n).filter(|&h| dom[h] == dom[f] && cod[h] == cod[g]).collect())
+                .map(|&(g, f)| {
+                    (0..n)
+                        .filter(|&h| dom[h] == dom[f] && cod[h] == cod[g])
+                        .collect()
+                })
                 .collect();
             if cands.iter().any(|c| c.is_empty()) {
                 continue;

@@ -52,9 +52,8 @@ pub fn to_graph(c: &FiniteCategory) -> ColouredGraph {
     }
 }
 
-/// Appends the dreadnaut commands that read `g`, compute its canonical labelling and print the
-/// hash of the canonical graph (`x z`).
-pub fn write_dreadnaut(g: &ColouredGraph, out: &mut String) {
+/// Appends the dreadnaut commands that read `g` and its colouring.
+pub fn write_dreadnaut_graph(g: &ColouredGraph, out: &mut String) {
     let _ = writeln!(out, "n={} g", g.n);
     let mut adj = vec![Vec::new(); g.n];
     for &(a, b) in &g.edges {
@@ -83,7 +82,7 @@ pub fn write_dreadnaut(g: &ColouredGraph, out: &mut String) {
         first = false;
         let _ = write!(out, "{}:{}", c.start, c.end - 1);
     }
-    out.push_str("]\nx z\n");
+    out.push_str("]\n");
 }
 
 /// Which canonical-labelling algorithm of dreadnaut.
@@ -95,25 +94,42 @@ pub enum Algorithm {
     Traces,
 }
 
-/// Runs `dreadnaut` on the graphs in one process and returns, for each graph, the hash codes
-/// dreadnaut prints for its canonical graph (`z`), and the wall time of the run.
+/// What a dreadnaut run does with each graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Only read it (the parsing baseline of the benchmark).
+    Read,
+    /// Compute its canonical labelling (`x`), printing nothing but the statistics.
+    Label,
+    /// Compute its canonical labelling and print the canonical graph (`x b`); the run returns
+    /// a 128-bit hash of each canonical graph's adjacency lists.
+    Canonical,
+}
+
+/// Runs `dreadnaut` on the graphs in one process, returning one key per graph in
+/// [`Mode::Canonical`] (two graphs get equal keys exactly when their canonical graphs printed by
+/// dreadnaut are equal, up to a 128-bit hash collision) and the wall time of the run.
 ///
-/// Equal hashes are what nauty/Traces claim for isomorphic graphs (the hash of the canonical
-/// graph, not a proof; the benchmark and the tests compare the partition into classes with the
-/// one given by exact canonical forms). Errors (dreadnaut missing, output not understood) are
-/// returned as text.
+/// dreadnaut's own `z` hash codes are not used: they are weak on these graphs (`Z32` and
+/// `Z2×Z16` get the same three codes from nauty 2.8.6).
 pub fn run_dreadnaut(
     exe: &str,
     graphs: &[ColouredGraph],
     alg: Algorithm,
-) -> Result<(Vec<String>, std::time::Duration), String> {
+    mode: Mode,
+) -> Result<(Vec<u128>, std::time::Duration), String> {
     use std::io::Write as _;
     let mut script = String::from(match alg {
         Algorithm::Nauty => "An -a -m c\n",
         Algorithm::Traces => "At -a -m c\n",
     });
     for g in graphs {
-        write_dreadnaut(g, &mut script);
+        write_dreadnaut_graph(g, &mut script);
+        match mode {
+            Mode::Read => {}
+            Mode::Label => script.push_str("x\n"),
+            Mode::Canonical => script.push_str("x b \"@@\\n\"\n"),
+        }
     }
     script.push_str("q\n");
     let start = std::time::Instant::now();
@@ -133,23 +149,55 @@ pub fn run_dreadnaut(
         .join()
         .map_err(|_| "writer thread failed".to_string())?
         .map_err(|e| format!("writing to {exe}: {e}"))?;
+    if mode != Mode::Canonical {
+        return Ok((Vec::new(), elapsed));
+    }
     let text = String::from_utf8_lossy(&out.stdout);
-    let hashes: Vec<String> = text
-        .lines()
-        .map(str::trim)
-        .filter(|l| l.starts_with('[') && l.ends_with(']'))
-        .filter(|l| !l.starts_with("[fixing"))
-        .map(|l| l.to_string())
-        .collect();
-    if hashes.len() != graphs.len() {
+    let mut keys = Vec::with_capacity(graphs.len());
+    let mut chunk: Vec<&str> = Vec::new();
+    for line in text.lines() {
+        if line == "@@" {
+            keys.push(key_of(&chunk));
+            chunk.clear();
+        } else {
+            chunk.push(line);
+        }
+    }
+    if keys.len() != graphs.len() {
         return Err(format!(
-            "{exe} printed {} hashes for {} graphs; stderr: {}",
-            hashes.len(),
+            "{exe} printed {} canonical graphs for {} graphs; stderr: {}",
+            keys.len(),
             graphs.len(),
             String::from_utf8_lossy(&out.stderr).trim()
         ));
     }
-    Ok((hashes, elapsed))
+    Ok((keys, elapsed))
+}
+
+/// Whether a line starts an adjacency list as dreadnaut prints it (`  12 :  3 4;`).
+fn is_adjacency(line: &str) -> bool {
+    let t = line.trim_start();
+    let digits = t.bytes().take_while(|b| b.is_ascii_digit()).count();
+    digits > 0 && t[digits..].trim_start().starts_with(':')
+}
+
+/// The key of one printed canonical graph: the lines from the first adjacency line (`v : ...`)
+/// on (statistics such as Traces' `Level 1: ...` and the labelling come before it), hashed with
+/// two differently seeded 64-bit hashers.
+fn key_of(chunk: &[&str]) -> u128 {
+    use std::hash::{Hash, Hasher};
+    let start = chunk
+        .iter()
+        .position(|l| is_adjacency(l))
+        .unwrap_or(chunk.len());
+    let mut a = std::collections::hash_map::DefaultHasher::new();
+    let mut b = std::collections::hash_map::DefaultHasher::new();
+    0xA5A5u16.hash(&mut b);
+    for l in &chunk[start..] {
+        l.trim().hash(&mut a);
+        l.trim().hash(&mut b);
+    }
+    ((a.finish() as u128) << 64) | b.finish() as u128
 }
 
 /// Whether `exe` runs (for skipping cross-checks with a printed reason).
@@ -165,6 +213,8 @@ pub fn dreadnaut_available(exe: &str) -> Result<(), String> {
             let _ = c.wait();
             Ok(())
         }
-        Err(e) => Err(format!("{exe} cannot be run ({e}); install nauty (apt-get install -y nauty)")),
+        Err(e) => Err(format!(
+            "{exe} cannot be run ({e}); install nauty (apt-get install -y nauty)"
+        )),
     }
 }

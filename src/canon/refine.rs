@@ -5,8 +5,8 @@
 //!
 //! ```text
 //! ( col[a], col[1_dom a], col[1_cod a],
-//!   sorted [(col[f], col[a∘f]) : cod f = dom a],
-//!   sorted [(col[h], col[h∘a]) : dom h = cod a] )
+//!   sorted [(col[f], col[a∘f], a∘f = a, a∘f = f) : cod f = dom a],
+//!   sorted [(col[h], col[h∘a], h∘a = a, h∘a = h) : dom h = cod a] )
 //! ```
 //!
 //! and renumbers arrows by the rank of their signature among the distinct signatures. The first
@@ -24,21 +24,46 @@ use crate::core::explicit::FiniteCategory;
 use crate::core::ids::ArrowId;
 
 /// The initial colouring: by (is an identity, is an endo-arrow, |hom(dom, cod)|,
-/// |hom(cod, dom)|), ranked.
+/// |hom(cod, dom)|, and for an endo-arrow the index and period of its powers `a, a², a³, …`,
+/// e.g. the order of a group element), ranked.
 pub fn initial(c: &FiniteCategory) -> Vec<u32> {
-    let keys: Vec<[u32; 4]> = c
+    let keys: Vec<[u32; 6]> = c
         .arrows()
         .map(|a| {
             let (x, y) = (c.dom(a), c.cod(a));
+            let (index, period) = if x == y { powers(c, a) } else { (0, 0) };
             [
                 u32::from(c.identity(x) != a),
                 u32::from(x != y),
                 c.hom(x, y).count() as u32,
                 c.hom(y, x).count() as u32,
+                index,
+                period,
             ]
         })
         .collect();
     rank(&keys)
+}
+
+/// The index and period of the monogenic semigroup of an endo-arrow: the powers `a^1, a^2, ...`
+/// repeat from `a^index` on with period `period`. Bounded by the number of arrows; a table with
+/// a missing composite (not a category) stops the walk and gives `(0, 0)`.
+fn powers(c: &FiniteCategory, a: ArrowId) -> (u32, u32) {
+    let m = c.n_arrows();
+    let mut first_seen = vec![u32::MAX; m];
+    let mut p = a;
+    for k in 1..=(m as u32 + 1) {
+        if first_seen[p.index()] != u32::MAX {
+            let i = first_seen[p.index()];
+            return (i, k - i);
+        }
+        first_seen[p.index()] = k;
+        match c.compose(a, p) {
+            Some(q) => p = q,
+            None => return (0, 0),
+        }
+    }
+    (0, 0)
 }
 
 /// Ranks keys: equal keys get equal colours, colours ordered as the keys.
@@ -63,10 +88,7 @@ pub fn refine(c: &FiniteCategory, col: &mut Vec<u32>) {
         return;
     }
     loop {
-        let sigs: Vec<Vec<u32>> = c
-            .arrows()
-            .map(|a| signature(c, col, a))
-            .collect();
+        let sigs: Vec<Vec<u32>> = c.arrows().map(|a| signature(c, col, a)).collect();
         let new = rank(&sigs);
         let k2 = n_colours(&new);
         *col = new;
@@ -79,15 +101,12 @@ pub fn refine(c: &FiniteCategory, col: &mut Vec<u32>) {
 
 fn signature(c: &FiniteCategory, col: &[u32], a: ArrowId) -> Vec<u32> {
     let (x, y) = (c.dom(a), c.cod(a));
-    let mut row: Vec<u64> = c
-        .row(a)
-        .map(|(f, h)| pair(col[f.index()], h.map(|h| col[h.index()])))
-        .collect();
+    let mut row: Vec<u64> = c.row(a).map(|(f, h)| key(col, a, f, h)).collect();
     row.sort_unstable();
     let mut column: Vec<u64> = c
         .outgoing(y)
         .iter()
-        .map(|&h| pair(col[h.index()], c.compose(h, a).map(|v| col[v.index()])))
+        .map(|&h| key(col, a, h, c.compose(h, a)))
         .collect();
     column.sort_unstable();
     let mut s = Vec::with_capacity(5 + 2 * (row.len() + column.len()));
@@ -107,7 +126,18 @@ fn signature(c: &FiniteCategory, col: &[u32], a: ArrowId) -> Vec<u32> {
     s
 }
 
+/// The key of one composite `v` of `a` with `other` (either side): the colours of `other` and of
+/// `v`, and whether `v` is `a` itself or `other` itself (two bits). Colours are below `2^30`
+/// (at most `u32::MAX` arrows would not fit, but the limit of composable pairs keeps `m` far
+/// below that), so the key packs into 64 bits.
 #[inline]
-fn pair(a: u32, b: Option<u32>) -> u64 {
-    ((a as u64) << 32) | b.unwrap_or(u32::MAX) as u64
+fn key(col: &[u32], a: ArrowId, other: ArrowId, v: Option<ArrowId>) -> u64 {
+    let (vc, same_a, same_other) = match v {
+        Some(v) => (col[v.index()] as u64, v == a, v == other),
+        None => ((1u64 << 31) - 1, false, false),
+    };
+    ((col[other.index()] as u64) << 33)
+        | (vc << 2)
+        | (u64::from(same_a) << 1)
+        | u64::from(same_other)
 }

@@ -131,7 +131,9 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             }
             Outcome::Budget(nodes) => {
                 status = status.max(super::EXIT_UNDECIDED);
-                let msg = format!("undecided: the canonical search stopped after {nodes} tree nodes (the budget)");
+                let msg = format!(
+                    "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
+                );
                 if a.json {
                     println!("{}", serde_json::json!({"label": label, "undecided": msg}));
                 } else {

@@ -13,8 +13,11 @@ use std::collections::BTreeMap;
 use std::io::{IsTerminal, Write};
 
 fn cert_bytes(c: &catcheck::core::explicit::FiniteCategory) -> Result<Vec<u8>, CliError> {
-    let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES)
-        .map_err(|e| CliError(format!("bug: canonical form failed on a generated category: {e}")))?;
+    let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES).map_err(|e| {
+        CliError(format!(
+            "bug: canonical form failed on a generated category: {e}"
+        ))
+    })?;
     Ok(cf.certificate.iter().map(|&x| x as u8).collect())
 }
 
@@ -35,9 +38,14 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         }
     }
     let mut emit = match &a.emit {
-        Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(|e| {
-            CliError(format!("--emit {}: cannot create the file: {e}", p.display()))
-        })?)),
+        Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(
+            |e| {
+                CliError(format!(
+                    "--emit {}: cannot create the file: {e}",
+                    p.display()
+                ))
+            },
+        )?)),
         None => None,
     };
     let opts = Options {
@@ -144,7 +152,10 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         if let Some(e) = error {
             return Err(e);
         }
-        let missing = skeleton_certs.iter().filter(|k| !skeletal.contains(*k)).count();
+        let missing = skeleton_certs
+            .iter()
+            .filter(|k| !skeletal.contains(*k))
+            .count();
         if missing > 0 {
             return Err(CliError(format!(
                 "bug: {missing} skeletons of generated categories are not among the skeletal categories generated"
@@ -176,7 +187,12 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         sk.insert(k.to_string(), s.to_string());
     }
     if a.skeletal {
-        println!("{:>8}  {:>12}  {:>12}", "total", "-", stats.skeletal_total());
+        println!(
+            "{:>8}  {:>12}  {:>12}",
+            "total",
+            "-",
+            stats.skeletal_total()
+        );
     } else {
         println!(
             "{:>8}  {:>12}  {:>12}",

@@ -35,14 +35,19 @@ pub fn iso_classes(c: &FiniteCategory) -> Vec<usize> {
 /// The skeleton: the full subcategory on the smallest object of each isomorphism class.
 pub fn skeleton(c: &FiniteCategory) -> FiniteCategory {
     let rep = iso_classes(c);
-    let keep: Vec<ObjId> = c.objects().filter(|x| rep[x.index()] == x.index()).collect();
+    let keep: Vec<ObjId> = c
+        .objects()
+        .filter(|x| rep[x.index()] == x.index())
+        .collect();
     let mut new_obj = vec![usize::MAX; c.n_objects()];
     for (i, x) in keep.iter().enumerate() {
         new_obj[x.index()] = i;
     }
     let arrows: Vec<usize> = c
         .arrows()
-        .filter(|&a| new_obj[c.dom(a).index()] != usize::MAX && new_obj[c.cod(a).index()] != usize::MAX)
+        .filter(|&a| {
+            new_obj[c.dom(a).index()] != usize::MAX && new_obj[c.cod(a).index()] != usize::MAX
+        })
         .map(|a| a.index())
         .collect();
     let mut new_arrow = vec![usize::MAX; c.n_arrows()];
@@ -59,7 +64,10 @@ pub fn skeleton(c: &FiniteCategory) -> FiniteCategory {
             )
         })
         .collect();
-    let ids: Vec<usize> = keep.iter().map(|&x| new_arrow[c.identity(x).index()]).collect();
+    let ids: Vec<usize> = keep
+        .iter()
+        .map(|&x| new_arrow[c.identity(x).index()])
+        .collect();
     crate::construct::from_fn(keep.len(), &ends, &ids, |g, f| {
         let h = c
             .compose(aid(arrows[g]), aid(arrows[f]))
