@@ -5,8 +5,8 @@
 //!
 //! # Why every category is produced exactly once
 //!
-//! Cells are the composable pairs `(g, f)` of non-identity arrows, in a fixed order (row-major
-//! in `(g, f)`). A table `T` assigns each cell an arrow; a layout permutation `π` acts by
+//! Cells are the composable pairs `(g, f)` of non-identity arrows, in a fixed order (nested
+//! squares: by `max(g, f)`, then `(g, f)`). A table `T` assigns each cell an arrow; a layout permutation `π` acts by
 //! `(π·T)(πg, πf) = π(T(g, f))`. Two tables in one layout give isomorphic categories exactly when
 //! they are in one orbit (see [`super::shape`]), so keeping the tables with `T ≤ π·T`
 //! (lexicographically, cells in order, arrows compared by index) for every `π` keeps exactly
@@ -33,6 +33,13 @@ use super::shape::Layout;
 /// The value of an unknown or undefined cell.
 pub const NONE: u8 = u8::MAX;
 
+/// The order in which cells are filled (and compared by the lex-leader test): by nested squares,
+/// `max(g, f)` first, so that a prefix is the table of the first arrows among themselves and a
+/// permutation that moves few arrows is decided early; then by `(g, f)`.
+fn cell_order_key(g: u8, f: u8) -> (u8, u8, u8) {
+    (g.max(f), g, f)
+}
+
 /// The backtracking state for one layout.
 pub struct Filler<'a> {
     lay: &'a Layout,
@@ -47,6 +54,9 @@ pub struct Filler<'a> {
     inv_cell: Vec<Vec<u16>>,
     /// For each cell index, the index in `tab`.
     cell_slot: Vec<usize>,
+    /// Per depth, the permutations whose lex-leader comparison is still undecided, with the
+    /// position where it resumes (see [`Filler::lex_filter`]).
+    levels: Vec<Vec<(u16, u16)>>,
     /// Search nodes visited.
     pub nodes: u64,
 }
@@ -62,18 +72,21 @@ impl<'a> Filler<'a> {
             tab[c * n + f] = f as u8; // 1_c ∘ f
             tab[f * n + d] = f as u8; // f ∘ 1_d
         }
-        let mut cells = Vec::new();
-        let mut cand = Vec::new();
-        let mut cell_index = vec![u16::MAX; n * n];
+        let mut cells: Vec<(u8, u8)> = Vec::new();
         for g in k..n {
             for f in k..n {
                 if lay.cod[f] == lay.dom[g] {
-                    cell_index[g * n + f] = cells.len() as u16;
                     cells.push((g as u8, f as u8));
-                    let (x, y) = (lay.dom[f] as usize, lay.cod[g] as usize);
-                    cand.push(lay.hom[x * k + y].clone());
                 }
             }
+        }
+        cells.sort_by_key(|&(g, f)| cell_order_key(g, f));
+        let mut cand = Vec::new();
+        let mut cell_index = vec![u16::MAX; n * n];
+        for (i, &(g, f)) in cells.iter().enumerate() {
+            cell_index[g as usize * n + f as usize] = i as u16;
+            let (x, y) = (lay.dom[f as usize] as usize, lay.cod[g as usize] as usize);
+            cand.push(lay.hom[x * k + y].clone());
         }
         let perms = lay.group();
         let mut inv_cell = Vec::with_capacity(perms.len());
@@ -95,6 +108,8 @@ impl<'a> Filler<'a> {
             .iter()
             .map(|&(g, f)| g as usize * n + f as usize)
             .collect();
+        let mut levels = vec![Vec::new(); cells.len() + 1];
+        levels[0] = (0..perms.len() as u16).map(|i| (i, 0)).collect();
         Filler {
             lay,
             n,
@@ -104,6 +119,7 @@ impl<'a> Filler<'a> {
             perms,
             inv_cell,
             cell_slot,
+            levels,
             nodes: 0,
         }
     }
@@ -134,13 +150,21 @@ impl<'a> Filler<'a> {
         }
         let (g, f) = self.cells[ci];
         let slot = self.cell_slot[ci];
+        let src = std::mem::take(&mut self.levels[ci]);
+        let mut dst = std::mem::take(&mut self.levels[ci + 1]);
         for vi in 0..self.cand[ci].len() {
             let v = self.cand[ci][vi];
             self.tab[slot] = v;
-            if self.assoc_ok(g as usize, f as usize, v as usize) && self.lex_ok(ci) {
+            if self.assoc_ok(g as usize, f as usize, v as usize)
+                && self.lex_filter(ci, &src, &mut dst)
+            {
+                self.levels[ci + 1] = dst;
                 self.rec(ci + 1, visit);
+                dst = std::mem::take(&mut self.levels[ci + 1]);
             }
         }
+        self.levels[ci] = src;
+        self.levels[ci + 1] = dst;
         self.tab[slot] = NONE;
     }
 
@@ -212,14 +236,19 @@ impl<'a> Filler<'a> {
         true
     }
 
-    /// The lex-leader test on the prefix `0..=ci`.
-    fn lex_ok(&self, ci: usize) -> bool {
-        let ncell = self.cells.len();
-        for (perm, inv) in self.perms.iter().zip(&self.inv_cell) {
-            for p in 0..ncell {
-                if p > ci {
-                    break;
-                }
+    /// The lex-leader test on the prefix `0..=ci`, incrementally: `src` holds the permutations
+    /// still undecided on the prefix `0..ci` with the position where each comparison stopped
+    /// (every earlier position compared equal, and stays equal in the subtree). Each is resumed;
+    /// one found smaller rejects the prefix (`false`), one found greater is dropped for the
+    /// whole subtree, and the rest go to `dst` with their new position.
+    fn lex_filter(&self, ci: usize, src: &[(u16, u16)], dst: &mut Vec<(u16, u16)>) -> bool {
+        dst.clear();
+        for &(pi, pos) in src {
+            let perm = &self.perms[pi as usize];
+            let inv = &self.inv_cell[pi as usize];
+            let mut p = pos as usize;
+            let mut keep = true;
+            while p <= ci {
                 let q = inv[p] as usize;
                 if q > ci {
                     break;
@@ -230,8 +259,13 @@ impl<'a> Filler<'a> {
                     return false;
                 }
                 if vq > vp {
+                    keep = false;
                     break;
                 }
+                p += 1;
+            }
+            if keep {
+                dst.push((pi, p as u16));
             }
         }
         true
