@@ -71,11 +71,11 @@ fn totals_up_to_5() {
 
 #[test]
 fn cli_json_totals_up_to_5() {
-    for n in 0..=5 {
+    for (n, total) in TOTALS.iter().enumerate().take(6) {
         let (code, out, err) = run(&["enumerate", "--arrows", &n.to_string(), "--json"]);
         assert_eq!(code, 0, "{err}");
         let j = last_json(&out);
-        assert_eq!(j["count"], TOTALS[n].to_string(), "n = {n}");
+        assert_eq!(j["count"], total.to_string(), "n = {n}");
     }
     let (code, out, _) = run(&["enumerate", "--arrows", "5", "--objects", "1", "--json"]);
     assert_eq!(code, 0);
@@ -166,7 +166,7 @@ fn skeletal_filter_and_skeletons() {
     // in size to its iso classes, and among the skeletal categories with at most n arrows.
     let mut skeletal_forms: HashSet<Vec<u32>> = HashSet::new();
     let expected_skeletal = [1u64, 1, 3, 11, 54, 328];
-    for n in 0..=5 {
+    for (n, &expected) in expected_skeletal.iter().enumerate() {
         let mut count = 0;
         enumerate(
             &Options {
@@ -180,7 +180,7 @@ fn skeletal_filter_and_skeletons() {
                 skeletal_forms.insert(canonical_form(&f.category()).unwrap().certificate);
             },
         );
-        assert_eq!(count, expected_skeletal[n], "n = {n}");
+        assert_eq!(count, expected, "n = {n}");
         for c in all(n) {
             let s = skeleton(&c);
             assert!(check_category(&s, AssocMethod::Reference, 1)

@@ -41,7 +41,8 @@ pub fn to_graph(c: &FiniteCategory) -> ColouredGraph {
             i += 1;
         }
     }
-    let mut cells = vec![0..m];
+    let mut cells: Vec<std::ops::Range<u32>> = Vec::with_capacity(5);
+    cells.push(0..m);
     if p > 0 {
         cells.extend([t0..l0, l0..r0, r0..p0, p0..p0 + p]);
     }

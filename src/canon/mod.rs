@@ -176,7 +176,7 @@ pub fn canonical_form_with_budget(
     if let Some(v) = rep.violations.first() {
         return Err(CanonError::NotACategory(v.describe(c)));
     }
-    Ok(canonical_form_unchecked(c, max_nodes)?)
+    canonical_form_unchecked(c, max_nodes)
 }
 
 /// As [`canonical_form_with_budget`] for a category already known to be valid (the enumerator's

@@ -106,10 +106,10 @@ fn certificate(c: &FiniteCategory, lab: &[u32]) -> Vec<u32> {
         at[p as usize] = a as u32;
     }
     let mut cert = Vec::with_capacity(m * m);
-    for p in 0..m {
-        let g = ArrowId::from_u32(at[p]);
-        for q in 0..m {
-            let f = ArrowId::from_u32(at[q]);
+    for &gp in &at {
+        let g = ArrowId::from_u32(gp);
+        for &fq in &at {
+            let f = ArrowId::from_u32(fq);
             cert.push(match c.compose(g, f) {
                 Some(h) => lab[h.index()],
                 None => m as u32,

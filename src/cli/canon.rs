@@ -13,7 +13,7 @@ use std::path::Path;
 const MAX_THIN_ARROWS: u64 = 100_000;
 
 enum Outcome {
-    Form(catcheck::canon::Canonical),
+    Form(Box<catcheck::canon::Canonical>),
     Invalid(String),
     Budget(u64),
 }
@@ -26,7 +26,7 @@ fn canon_of(label: &str, c: &FiniteCategory) -> Result<Outcome, CliError> {
                     "bug: the canonical relabelling of {label} failed the core's isomorphism check: {e}"
                 ))
             })?;
-            Ok(Outcome::Form(cf))
+            Ok(Outcome::Form(Box::new(cf)))
         }
         Err(CanonError::NotACategory(s)) => Ok(Outcome::Invalid(s)),
         Err(CanonError::OutOfBudget { nodes }) => Ok(Outcome::Budget(nodes)),

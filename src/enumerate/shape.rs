@@ -226,9 +226,7 @@ impl Layout {
                 .map(|i| (i / k, i % k))
                 .collect();
             let mut perm: Vec<u8> = vec![0; n];
-            for x in 0..k {
-                perm[x] = sigma[x];
-            }
+            perm[..k].copy_from_slice(&sigma[..k]);
             self.extend(&homs, 0, &sigma, &mut perm, &mut seen, &mut out);
         }
         out
