@@ -189,6 +189,14 @@ fn cli_theory_entries() {
     let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
     assert_eq!(j["verified"], true);
     assert_eq!(j["arrows"], 3);
+    // A thin category gets the form of the same category built explicitly.
+    let (code, out, err) = run(&["canon", &format!("{f}#chain3"), "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let chain = catcheck::construct::free_category(3, &[(0, 1), (1, 2)], 100).unwrap();
+    let expected = canonical_form(&chain).unwrap().table_line();
+    let expected: serde_json::Value = serde_json::from_str(&expected).unwrap();
+    assert_eq!(j["canonical"], expected);
     // A file with several categories needs a name.
     let (code, _, err) = run(&["canon", f]);
     assert_eq!(code, 2);

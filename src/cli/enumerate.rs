@@ -173,13 +173,17 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         .map(|k| format!(" and {k} objects"))
         .unwrap_or_default();
     println!("{what} with {} arrows{obj}, up to isomorphism", a.arrows);
-    println!("{:>8}  {:>12}  {:>12}", "objects", "categories", "skeletal");
+    if a.skeletal {
+        println!("{:>8}  {:>12}", "objects", "skeletal");
+    } else {
+        println!("{:>8}  {:>12}  {:>12}", "objects", "categories", "skeletal");
+    }
     let mut by = BTreeMap::new();
     let mut sk = BTreeMap::new();
     for (&k, &cnt) in &stats.by_objects {
         let s = stats.skeletal_by_objects[&k];
         if a.skeletal {
-            println!("{k:>8}  {:>12}  {s:>12}", "-");
+            println!("{k:>8}  {s:>12}");
         } else {
             println!("{k:>8}  {cnt:>12}  {s:>12}");
         }
@@ -187,12 +191,7 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         sk.insert(k.to_string(), s.to_string());
     }
     if a.skeletal {
-        println!(
-            "{:>8}  {:>12}  {:>12}",
-            "total",
-            "-",
-            stats.skeletal_total()
-        );
+        println!("{:>8}  {:>12}", "total", stats.skeletal_total());
     } else {
         println!(
             "{:>8}  {:>12}  {:>12}",
