@@ -9,9 +9,11 @@
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`gripper`] | the gripper simulator of Section 3: Fig. 4, calibration, generated transition systems |
 
 #![deny(missing_docs)]
 
 pub mod construct;
 pub mod core;
+pub mod gripper;
 pub mod theory;

@@ -38,6 +38,10 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Gripper(a) => gripper::run(a),
+        args::Command::Bench(a) => match a.command {
+            args::BenchCommand::Gripper(b) => gripper::bench(b),
+        },
     };
     match result {
         Ok(code) => code,
@@ -49,3 +53,4 @@ pub fn run() -> i32 {
 }
 
 mod check;
+mod gripper;

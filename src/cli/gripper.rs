@@ -1,0 +1,212 @@
+//! `catcheck gripper ...` and `catcheck bench gripper`: flag handling and output; the work is
+//! in `catcheck::gripper`.
+
+use super::args::{
+    BenchGripperArgs, GripperArgs, GripperCalibrateArgs, GripperCommand, GripperModelArgs,
+    GripperRunArgs, GripperSimulateArgs, TargetArg,
+};
+use super::CliError;
+use catcheck::gripper::{
+    simulate, stats::MAX_RUNS, target::parse_profile, FullRecompute, Incremental, Keep, Model,
+    Params, Progress, TargetKind,
+};
+use std::path::Path;
+
+/// Runs `catcheck gripper`.
+pub fn run(a: GripperArgs) -> Result<i32, CliError> {
+    match a.command {
+        GripperCommand::Simulate(s) => run_simulate(s),
+        GripperCommand::Fig4(_) => Err(CliError("fig4: not yet".into())),
+        GripperCommand::Calibrate(c) => run_calibrate(c),
+        GripperCommand::Mob(_) => Err(CliError("mob: not yet".into())),
+    }
+}
+
+/// Runs `catcheck bench gripper`.
+pub fn bench(_a: BenchGripperArgs) -> Result<i32, CliError> {
+    Err(CliError("bench gripper: not yet".into()))
+}
+
+pub(super) fn target_kind(
+    target: TargetArg,
+    file: &Option<std::path::PathBuf>,
+    n: usize,
+) -> Result<TargetKind, CliError> {
+    match file {
+        Some(path) => {
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| CliError(format!("{shown}: cannot read the target file: {e}")))?;
+            Ok(TargetKind::Profile(parse_profile(&text, &shown, n)?))
+        }
+        None => Ok(match target {
+            TargetArg::A => TargetKind::A,
+            TargetArg::B => TargetKind::B,
+        }),
+    }
+}
+
+pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
+    // The pixel count is checked before a target file is read against it.
+    if m.n < 4 || !m.n.is_power_of_two() || m.n > catcheck::gripper::params::MAX_N {
+        return Err(CliError(format!(
+            "--n {}: the pixel count must be a power of two between 4 and {}",
+            m.n,
+            catcheck::gripper::params::MAX_N
+        )));
+    }
+    Ok(Params {
+        n: m.n,
+        target: target_kind(m.target, &m.target_file, m.n)?,
+        waves: m.waves,
+        smin: m.smin,
+        smax: m.smax,
+        unit: m.unit,
+        cycles: m.cycles,
+    })
+}
+
+pub(super) fn check_runs(r: &GripperRunArgs) -> Result<usize, CliError> {
+    if r.runs == 0 {
+        return Err(CliError("--runs 0: at least one run is needed".into()));
+    }
+    if r.runs > MAX_RUNS {
+        return Err(CliError(format!(
+            "--runs {}: at most {MAX_RUNS} runs",
+            r.runs
+        )));
+    }
+    Ok(threads(r.threads))
+}
+
+pub(super) fn threads(t: usize) -> usize {
+    if t == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        t
+    }
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text)
+        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+}
+
+fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
+    let p = params(&a.model)?;
+    let threads = check_runs(&a.run)?;
+    let model: Model = p.model()?;
+    let keep = Keep {
+        scales: a.scales,
+        per_run: false,
+    };
+    let progress = Progress::new("gripper simulate", a.run.runs as u64);
+    let start = std::time::Instant::now();
+    let stats = progress.show_while(|| {
+        if a.reference {
+            simulate::<FullRecompute>(
+                &model,
+                a.run.seed,
+                a.run.runs,
+                threads,
+                keep,
+                Some(&progress),
+            )
+        } else {
+            simulate::<Incremental>(
+                &model,
+                a.run.seed,
+                a.run.runs,
+                threads,
+                keep,
+                Some(&progress),
+            )
+        }
+    });
+    let secs = start.elapsed().as_secs_f64();
+    let csv = stats.csv(a.scales);
+    match &a.out {
+        Some(path) => write_file(path, &csv)?,
+        None if !a.json => print!("{csv}"),
+        None => {}
+    }
+    if a.json {
+        let c = model.cycles;
+        let summary = serde_json::json!({
+            "n": model.n, "target": p.target.name(), "smin": model.smin, "smax": model.smax,
+            "unit": model.unit, "cycles": c, "runs": stats.runs, "seed": a.run.seed,
+            "threads": threads, "tracker": if a.reference { "full" } else { "incremental" },
+            "ra_initial": stats.ra_mean(0), "ra_final": stats.ra_mean(c),
+            "ra_final_sem": stats.ra_sem(c),
+            "seconds": secs,
+            "cycles_per_second": (stats.runs * c) as f64 / secs,
+            "csv": a.out.as_ref().map(|p| p.display().to_string()),
+        });
+        println!("{summary}");
+    }
+    Ok(0)
+}
+
+fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
+    use catcheck::gripper::calibrate::{evaluate, PAPER_CROSSOVERS};
+    let threads = check_runs(&a.run)?;
+    if a.units.is_empty() {
+        return Err(CliError("--units: give at least one unit".into()));
+    }
+    let progress = Progress::new("gripper calibrate", (a.units.len() * 4 * a.run.runs) as u64);
+    let results = progress.show_while(|| {
+        a.units
+            .iter()
+            .map(|&u| {
+                evaluate(
+                    u,
+                    a.cycles,
+                    a.run.runs,
+                    a.run.seed,
+                    threads,
+                    Some(&progress),
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()
+    })?;
+    let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
+    let best = results
+        .iter()
+        .min_by(|x, y| x.score.total_cmp(&y.score))
+        .map(|r| r.unit);
+    if a.json {
+        let v = serde_json::json!({
+            "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
+            "seed": a.run.seed, "results": results, "best_unit": best,
+        });
+        println!("{v}");
+        return Ok(0);
+    }
+    let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
+    println!(
+        "# TARGET A, S_min = 2..5, S_max = 7, N = 1024, {} runs, {} cycles, seed {}",
+        a.run.runs, a.cycles, a.run.seed
+    );
+    println!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first");
+    println!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore");
+    for r in &results {
+        println!(
+            "{}\t{}\t{}\t{}\t{}\t{:.1}\t{:.4},{:.4},{:.4},{:.4}\t{:.4}",
+            r.unit,
+            show(r.crossovers[0]),
+            show(r.crossovers[1]),
+            show(r.crossovers[2]),
+            show(r.identical_until),
+            r.initial_particles,
+            r.ra_final[0],
+            r.ra_final[1],
+            r.ra_final[2],
+            r.ra_final[3],
+            r.score
+        );
+    }
+    if let Some(b) = best {
+        println!("best unit: {b}");
+    }
+    Ok(0)
+}

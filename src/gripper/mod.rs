@@ -1,0 +1,34 @@
+//! The gripper of Section 3 of the paper (THEORY.md section 5): simulation, the Fig. 4 panels,
+//! the calibration of the height unit, and the transition systems that the simulator generates
+//! for the categories of mobility.
+//!
+//! | file | what |
+//! |---|---|
+//! | [`error`] | every rejection, saying what and where |
+//! | [`target`] | TARGET A and B (eq. 15), target files |
+//! | [`params`] | parameters, validation, the exact integer model |
+//! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
+//! | [`reference`] | the full-recomputation tracker the incremental one is tested against |
+//! | [`stats`] | many runs over threads; exact sums over runs; progress |
+//! | [`crossover`] | crossover cycles of `R_a` curves |
+//! | [`calibrate`] | the height unit from the paper's crossovers |
+//!
+//! Design decisions are recorded in each module's doc; the central one (exact integer
+//! arithmetic, so that ties are exact and incremental == full recomputation bit for bit) is in
+//! [`params`].
+
+pub mod calibrate;
+pub mod crossover;
+pub mod error;
+pub mod params;
+pub mod reference;
+pub mod sim;
+pub mod stats;
+pub mod target;
+
+pub use error::GripperError;
+pub use params::{Model, Params, DEFAULT_UNIT, SUBUNITS};
+pub use reference::FullRecompute;
+pub use sim::{Fitness, Incremental, Move, Sim, Step};
+pub use stats::{simulate, Keep, Progress, Stats};
+pub use target::TargetKind;

@@ -1,0 +1,302 @@
+//! Many runs of one configuration, over threads, and the statistics over runs.
+//!
+//! Run `r` always uses the random stream [`run_rng`](super::sim::run_rng)`(seed, r)`, whichever
+//! thread takes it, and the per-cycle sums over runs are exact integers (`R_a` is an integer in
+//! the simulator, see [`super::params`]), so the sums, and everything printed from them, are the
+//! same for every thread count and every schedule. Threads are `std::thread::scope`d workers
+//! pulling run indices from an atomic counter; no dependency is needed for that.
+
+use super::params::Model;
+use super::sim::{Fitness, Sim};
+use std::io::IsTerminal;
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// The largest number of runs accepted in one configuration (keeps the exact sums of squares
+/// inside `u128`).
+pub const MAX_RUNS: usize = 1 << 20;
+
+/// What to keep besides the means.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Keep {
+    /// The winning scale's distribution per cycle.
+    pub scales: bool,
+    /// Every run's `R_a` trajectory (for resampling).
+    pub per_run: bool,
+}
+
+/// Sums over runs, per cycle (index 0 is the flat start, index `t` the state after `t` cycles).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stats {
+    /// Runs.
+    pub runs: usize,
+    /// Cycles per run.
+    pub cycles: usize,
+    /// Scales (`S_min`, number of scales), for the scale distribution.
+    pub smin: u32,
+    /// Number of scales.
+    pub n_scales: usize,
+    /// `Σ_runs` of the integer `R_a`.
+    pub ra_sum: Vec<i128>,
+    /// `Σ_runs` of its square (`None` at a cycle where the exact sum would overflow).
+    pub ra_sq: Vec<Option<u128>>,
+    /// `Σ_runs` of the particles moved in the cycle.
+    pub particles: Vec<u64>,
+    /// Per cycle, `n_scales + 1` counts: runs won by each scale, then runs where nothing moved.
+    pub scale_counts: Vec<u32>,
+    /// Per run (run-major), the integer `R_a` at every cycle, if kept.
+    pub per_run: Vec<i64>,
+    /// Factor from the integer `R_a` to real units.
+    pub ra_factor: f64,
+}
+
+impl Stats {
+    fn empty(model: &Model, keep: Keep) -> Stats {
+        let c = model.cycles + 1;
+        let ns = model.n_scales();
+        Stats {
+            runs: 0,
+            cycles: model.cycles,
+            smin: model.smin,
+            n_scales: ns,
+            ra_sum: vec![0; c],
+            ra_sq: vec![Some(0); c],
+            particles: vec![0; c],
+            scale_counts: if keep.scales {
+                vec![0; c * (ns + 1)]
+            } else {
+                Vec::new()
+            },
+            per_run: Vec::new(),
+            ra_factor: model.ra_real(1.0),
+        }
+    }
+
+    fn merge(&mut self, o: &Stats) {
+        self.runs += o.runs;
+        for i in 0..self.ra_sum.len() {
+            self.ra_sum[i] += o.ra_sum[i];
+            self.ra_sq[i] = match (self.ra_sq[i], o.ra_sq[i]) {
+                (Some(a), Some(b)) => a.checked_add(b),
+                _ => None,
+            };
+            self.particles[i] += o.particles[i];
+        }
+        for (a, b) in self.scale_counts.iter_mut().zip(&o.scale_counts) {
+            *a += b;
+        }
+    }
+
+    /// Mean `R_a` (real units) at cycle `t`.
+    pub fn ra_mean(&self, t: usize) -> f64 {
+        self.ra_sum[t] as f64 / self.runs as f64 * self.ra_factor
+    }
+
+    /// Standard error of the mean `R_a` at cycle `t` (0 for one run; NaN on overflow).
+    pub fn ra_sem(&self, t: usize) -> f64 {
+        let n = self.runs as i128;
+        if n < 2 {
+            return 0.0;
+        }
+        let Some(sq) = self.ra_sq[t] else {
+            return f64::NAN;
+        };
+        // n·Σx² − (Σx)², exact when it fits.
+        let s = self.ra_sum[t];
+        let var_num = (sq as i128)
+            .checked_mul(n)
+            .and_then(|a| s.checked_mul(s).map(|b| a - b));
+        let var = match var_num {
+            Some(v) => v as f64 / (n * (n - 1)) as f64,
+            None => {
+                let m = s as f64 / n as f64;
+                (sq as f64 - n as f64 * m * m) / (n - 1) as f64
+            }
+        };
+        (var.max(0.0) / n as f64).sqrt() * self.ra_factor
+    }
+
+    /// Mean particles moved in cycle `t`.
+    pub fn particles_mean(&self, t: usize) -> f64 {
+        self.particles[t] as f64 / self.runs as f64
+    }
+
+    /// Fraction of runs in which scale `smin + k` won at cycle `t` (`k = n_scales`: nothing
+    /// moved).
+    pub fn scale_fraction(&self, t: usize, k: usize) -> f64 {
+        self.scale_counts[t * (self.n_scales + 1) + k] as f64 / self.runs as f64
+    }
+
+    /// The CSV of `catcheck gripper simulate`.
+    pub fn csv(&self, scales: bool) -> String {
+        let mut out = String::from("cycle,ra_mean,ra_sem,particles_mean");
+        let with_scales = scales && !self.scale_counts.is_empty();
+        if with_scales {
+            for k in 0..self.n_scales {
+                out.push_str(&format!(",win_s{}", self.smin + k as u32));
+            }
+            out.push_str(",win_none");
+        }
+        out.push('\n');
+        for t in 0..=self.cycles {
+            out.push_str(&format!(
+                "{t},{:.8},{:.8},{:.4}",
+                self.ra_mean(t),
+                self.ra_sem(t),
+                self.particles_mean(t)
+            ));
+            if with_scales {
+                for k in 0..=self.n_scales {
+                    out.push_str(&format!(",{:.4}", self.scale_fraction(t, k)));
+                }
+            }
+            out.push('\n');
+        }
+        out
+    }
+}
+
+/// Progress over a batch of runs, printed to standard error only when it is a terminal.
+#[derive(Debug)]
+pub struct Progress {
+    done: AtomicU64,
+    total: u64,
+    label: String,
+    finished: AtomicBool,
+    start: Instant,
+}
+
+impl Progress {
+    /// A progress counter for `total` runs.
+    pub fn new(label: &str, total: u64) -> Progress {
+        Progress {
+            done: AtomicU64::new(0),
+            total,
+            label: label.to_string(),
+            finished: AtomicBool::new(false),
+            start: Instant::now(),
+        }
+    }
+
+    fn tick(&self) {
+        self.done.fetch_add(1, Ordering::Relaxed);
+    }
+
+    /// Runs `f` while a thread prints the progress (if standard error is a terminal).
+    pub fn show_while<T>(&self, f: impl FnOnce() -> T) -> T {
+        let tty = std::io::stderr().is_terminal();
+        std::thread::scope(|sc| {
+            if tty {
+                sc.spawn(|| {
+                    while !self.finished.load(Ordering::Relaxed) {
+                        self.print();
+                        std::thread::sleep(Duration::from_millis(200));
+                    }
+                    self.print();
+                    eprintln!();
+                });
+            }
+            let r = f();
+            self.finished.store(true, Ordering::Relaxed);
+            r
+        })
+    }
+
+    fn print(&self) {
+        let d = self.done.load(Ordering::Relaxed);
+        eprint!(
+            "\r{}: {d}/{} runs, {:.1} s",
+            self.label,
+            self.total,
+            self.start.elapsed().as_secs_f64()
+        );
+    }
+}
+
+/// Runs `runs` runs of `model` from the flat start over `threads` threads.
+pub fn simulate<F: Fitness>(
+    model: &Model,
+    seed: u64,
+    runs: usize,
+    threads: usize,
+    keep: Keep,
+    progress: Option<&Progress>,
+) -> Stats {
+    let threads = threads.clamp(1, runs.max(1));
+    let next = AtomicUsize::new(0);
+    let parts: Vec<(Stats, Vec<(usize, Vec<i64>)>)> = std::thread::scope(|sc| {
+        let handles: Vec<_> = (0..threads)
+            .map(|_| {
+                sc.spawn(|| {
+                    let mut st = Stats::empty(model, keep);
+                    let mut kept = Vec::new();
+                    loop {
+                        let r = next.fetch_add(1, Ordering::Relaxed);
+                        if r >= runs {
+                            break;
+                        }
+                        let traj = run_into::<F>(model, seed, r as u64, &mut st, keep);
+                        if keep.per_run {
+                            kept.push((r, traj));
+                        }
+                        if let Some(p) = progress {
+                            p.tick();
+                        }
+                    }
+                    (st, kept)
+                })
+            })
+            .collect();
+        handles
+            .into_iter()
+            .map(|h| h.join().expect("simulation thread"))
+            .collect()
+    });
+    let mut total = Stats::empty(model, keep);
+    let mut kept_all: Vec<(usize, Vec<i64>)> = Vec::new();
+    for (st, kept) in parts {
+        total.merge(&st);
+        kept_all.extend(kept);
+    }
+    if keep.per_run {
+        kept_all.sort_by_key(|(r, _)| *r);
+        total.per_run = kept_all.into_iter().flat_map(|(_, v)| v).collect();
+    }
+    total
+}
+
+fn run_into<F: Fitness>(
+    model: &Model,
+    seed: u64,
+    run: u64,
+    st: &mut Stats,
+    keep: Keep,
+) -> Vec<i64> {
+    let mut sim: Sim<F> = Sim::new(model, seed, run);
+    let ns = model.n_scales();
+    let mut traj = if keep.per_run {
+        Vec::with_capacity(model.cycles + 1)
+    } else {
+        Vec::new()
+    };
+    let mut record = |st: &mut Stats, t: usize, ra: i64, scale: Option<u32>, particles: u32| {
+        st.ra_sum[t] += ra as i128;
+        let sq = (ra as u128) * (ra as u128);
+        st.ra_sq[t] = st.ra_sq[t].and_then(|a| a.checked_add(sq));
+        st.particles[t] += particles as u64;
+        if keep.scales {
+            let k = scale.map_or(ns, |s| (s - model.smin) as usize);
+            st.scale_counts[t * (ns + 1) + k] += 1;
+        }
+        if keep.per_run {
+            traj.push(ra);
+        }
+    };
+    record(st, 0, sim.ra_int(), None, 0);
+    for t in 1..=model.cycles {
+        let step = sim.step();
+        record(st, t, sim.ra_int(), step.scale, step.particles);
+    }
+    st.runs += 1;
+    traj
+}
