@@ -2,8 +2,8 @@
 //! in `catcheck::gripper`.
 
 use super::args::{
-    BenchGripperArgs, GripperArgs, GripperCalibrateArgs, GripperCommand, GripperModelArgs,
-    GripperRunArgs, GripperSimulateArgs, TargetArg,
+    BenchGripperArgs, GripperArgs, GripperCalibrateArgs, GripperCommand, GripperFig4Args,
+    GripperModelArgs, GripperRunArgs, GripperSimulateArgs, TargetArg,
 };
 use super::CliError;
 use catcheck::gripper::{
@@ -16,7 +16,7 @@ use std::path::Path;
 pub fn run(a: GripperArgs) -> Result<i32, CliError> {
     match a.command {
         GripperCommand::Simulate(s) => run_simulate(s),
-        GripperCommand::Fig4(_) => Err(CliError("fig4: not yet".into())),
+        GripperCommand::Fig4(f) => run_fig4(f),
         GripperCommand::Calibrate(c) => run_calibrate(c),
         GripperCommand::Mob(_) => Err(CliError("mob: not yet".into())),
     }
@@ -208,5 +208,61 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     if let Some(b) = best {
         println!("best unit: {b}");
     }
+    Ok(0)
+}
+
+fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
+    use catcheck::gripper::fig4::{write_fig4, Fig4Config};
+    let threads = check_runs(&a.run)?;
+    std::fs::create_dir_all(&a.out).map_err(|e| {
+        CliError(format!(
+            "{}: cannot create the directory: {e}",
+            a.out.display()
+        ))
+    })?;
+    let cfg = Fig4Config {
+        unit: a.unit,
+        cycles: a.cycles,
+        runs: a.run.runs,
+        seed: a.run.seed,
+        threads,
+    };
+    let progress = Progress::new("gripper fig4 (D, F)", (8 * a.run.runs) as u64);
+    let s = progress.show_while(|| write_fig4(&a.out, &cfg, Some(&progress)))?;
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string(&s).map_err(|e| CliError(e.to_string()))?
+        );
+        return Ok(0);
+    }
+    let show = |c: Option<usize>| c.map_or("none".to_string(), |c| c.to_string());
+    println!("wrote {} files to {}", s.files.len(), a.out.display());
+    println!(
+        "TARGET A crossovers 5->4, 4->3, 3->2: {}, {}, {} (paper: 375, 888, 1398)",
+        show(s.crossovers_a[0]),
+        show(s.crossovers_a[1]),
+        show(s.crossovers_a[2])
+    );
+    println!(
+        "TARGET B crossovers 5->4, 4->3, 3->2: {}, {}, {}",
+        show(s.crossovers_b[0]),
+        show(s.crossovers_b[1]),
+        show(s.crossovers_b[2])
+    );
+    println!(
+        "TARGET A curves identical until cycle {} (paper: about 200)",
+        show(s.identical_until_a)
+    );
+    println!(
+        "R_a (S_min = 2) at the start and at cycle {}: A {:.4} -> {:.4}, B {:.4} -> {:.4}",
+        a.cycles, s.ra_a.0, s.ra_a.1, s.ra_b.0, s.ra_b.1
+    );
+    println!(
+        "panels D and F: {} cycles in {:.2} s ({:.2e} cycles/s, {threads} threads)",
+        s.cycles_simulated,
+        s.seconds,
+        s.cycles_simulated as f64 / s.seconds
+    );
     Ok(0)
 }

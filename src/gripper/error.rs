@@ -35,6 +35,13 @@ pub enum GripperError {
         /// What was expected and found.
         why: String,
     },
+    /// A file could not be written or read.
+    Io {
+        /// The file.
+        path: String,
+        /// The system's message.
+        why: String,
+    },
     /// The parameters would overflow the exact integer arithmetic.
     TooLarge {
         /// What is too large.
@@ -58,6 +65,7 @@ impl fmt::Display for GripperError {
                 location: None,
                 why,
             } => write!(f, "{path}: {why}"),
+            GripperError::Io { path, why } => write!(f, "{path}: {why}"),
             GripperError::TooLarge { why } => write!(f, "too large: {why}"),
         }
     }

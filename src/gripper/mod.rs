@@ -11,6 +11,8 @@
 //! | [`reference`] | the full-recomputation tracker the incremental one is tested against |
 //! | [`stats`] | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
+//! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
+//! | [`svg`] | a small hand-written SVG chart writer |
 //! | [`calibrate`] | the height unit from the paper's crossovers |
 //!
 //! Design decisions are recorded in each module's doc; the central one (exact integer
@@ -20,10 +22,12 @@
 pub mod calibrate;
 pub mod crossover;
 pub mod error;
+pub mod fig4;
 pub mod params;
 pub mod reference;
 pub mod sim;
 pub mod stats;
+pub mod svg;
 pub mod target;
 
 pub use error::GripperError;

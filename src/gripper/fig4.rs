@@ -1,0 +1,467 @@
+//! The panels of the paper's Fig. 4, as CSV (the data) and SVG (a chart of it).
+//!
+//! | panel | file | what | the paper |
+//! |---|---|---|---|
+//! | A | `fig4a` | TARGET A | one spatial frequency |
+//! | B | `fig4b` | TARGET B | two frequencies, same `R_a` as A |
+//! | C | `fig4c` | gripper snapshots, TARGET B, one run, `S = 2..7` | the gripper approaches TARGET B |
+//! | D | `fig4d` | mean `R_a`, TARGET A, `S_min = 2, 3, 4, 5` (red, green, blue, cyan) | crossovers 375, 888, 1398; identical until ~200 |
+//! | D (B) | `fig4d_b` | the same for TARGET B | (not in the paper) |
+//! | E | `fig4e` | states and transitions of the block model per scale (exact, log10) | ~10^75 / 10^77 at S = 3, ~10^3 / 10^4 at S = 7 |
+//! | F | `fig4f` | mean `R_a`, TARGET A (red) and B (blue), `S_min = 2` | A decreases faster |
+//! | G | `fig4g` | particles moved, averaged over cycles `t−9..t`, A and B, mean over runs and run 0 | 64 until ~100, drop near 200, oscillation for B |
+//!
+//! Panel E counts arrangements of `B = M = N/2^S` blocks over `M` areas (`C(2M−1, M−1)`) and
+//! one-block moves between adjacent areas (`2(M−1)·C(2M−2, M−1)`: for each ordered adjacent
+//! pair, the arrangements with a block in the source area), as exact integers; a unit test
+//! checks both against enumeration. (THEORY.md section 4; `catcheck count` computes the same.)
+
+use super::crossover::crossover_int;
+use super::params::Params;
+use super::sim::{Incremental, Sim};
+use super::stats::{simulate, Keep, Progress, Stats};
+use super::svg::{Chart, Series, Style};
+use super::target::TargetKind;
+use super::GripperError;
+use num_bigint::BigUint;
+use std::path::Path;
+
+/// The configuration of `catcheck gripper fig4`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Fig4Config {
+    /// Height unit.
+    pub unit: f64,
+    /// Cycles per run.
+    pub cycles: usize,
+    /// Runs per curve.
+    pub runs: usize,
+    /// Seed.
+    pub seed: u64,
+    /// Threads.
+    pub threads: usize,
+}
+
+/// What `fig4` produced.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Fig4Summary {
+    /// Files written (names within the directory).
+    pub files: Vec<String>,
+    /// Crossovers 5→4, 4→3, 3→2 for TARGET A.
+    pub crossovers_a: [Option<usize>; 3],
+    /// The same for TARGET B.
+    pub crossovers_b: [Option<usize>; 3],
+    /// First cycle at which the TARGET A curves of panel D differ.
+    pub identical_until_a: Option<usize>,
+    /// Mean `R_a` at the flat start and at the last cycle, A and B (`S_min = 2`).
+    pub ra_a: (f64, f64),
+    /// The same for B.
+    pub ra_b: (f64, f64),
+    /// Seconds spent simulating panels D and F.
+    pub seconds: f64,
+    /// Cycles simulated for panels D and F.
+    pub cycles_simulated: u64,
+}
+
+fn write(dir: &Path, name: &str, text: &str, files: &mut Vec<String>) -> Result<(), GripperError> {
+    let p = dir.join(name);
+    std::fs::write(&p, text).map_err(|e| GripperError::Io {
+        path: p.display().to_string(),
+        why: format!("cannot write: {e}"),
+    })?;
+    files.push(name.to_string());
+    Ok(())
+}
+
+/// Exact counts of the block model with `m` blocks over `m` areas: (states, transitions).
+pub fn block_counts(m: usize) -> (BigUint, BigUint) {
+    let binom = |n: usize, k: usize| -> BigUint {
+        let mut r = BigUint::from(1u32);
+        for i in 0..k {
+            r = r * BigUint::from(n - i) / BigUint::from(i + 1);
+        }
+        r
+    };
+    if m == 0 {
+        return (BigUint::from(1u32), BigUint::from(0u32));
+    }
+    let states = binom(2 * m - 1, m - 1);
+    let trans = if m >= 2 {
+        BigUint::from(2 * (m - 1)) * binom(2 * m - 2, m - 1)
+    } else {
+        BigUint::from(0u32)
+    };
+    (states, trans)
+}
+
+/// `log10` of a big integer (to about 12 significant digits).
+pub fn log10_big(x: &BigUint) -> f64 {
+    let s = x.to_string();
+    if s == "0" {
+        return f64::NEG_INFINITY;
+    }
+    let digits = s.len().min(15);
+    let lead: f64 = s[..digits].parse().unwrap_or(1.0);
+    lead.log10() + (s.len() - digits) as f64
+}
+
+fn profile_panel(
+    dir: &Path,
+    name: &str,
+    title: &str,
+    target: &TargetKind,
+    files: &mut Vec<String>,
+) -> Result<(), GripperError> {
+    let v = target.profile(1024, 8);
+    let mut csv = String::from("x,target\n");
+    for (x, t) in v.iter().enumerate() {
+        csv.push_str(&format!("{x},{t:.8}\n"));
+    }
+    write(dir, &format!("{name}.csv"), &csv, files)?;
+    let chart = Chart {
+        title: title.into(),
+        xlabel: "pixel x".into(),
+        ylabel: "TARGET(x)".into(),
+        series: vec![Series::new(
+            target.name(),
+            "black",
+            Style::Line,
+            v.iter().enumerate().map(|(x, &t)| (x as f64, t)).collect(),
+        )],
+        ..Chart::default()
+    };
+    write(dir, &format!("{name}.svg"), &chart.to_svg(), files)
+}
+
+fn ra_series(st: &Stats, name: &str, color: &str) -> Series {
+    Series::new(
+        name,
+        color,
+        Style::Line,
+        (0..=st.cycles).map(|t| (t as f64, st.ra_mean(t))).collect(),
+    )
+}
+
+fn window10(st: &[f64]) -> Vec<f64> {
+    (0..st.len())
+        .map(|t| {
+            let lo = t.saturating_sub(9).max(1);
+            if t == 0 {
+                0.0
+            } else {
+                st[lo..=t].iter().sum::<f64>() / (t + 1 - lo) as f64
+            }
+        })
+        .collect()
+}
+
+/// Writes every panel into `dir` (which must exist).
+pub fn write_fig4(
+    dir: &Path,
+    cfg: &Fig4Config,
+    progress: Option<&Progress>,
+) -> Result<Fig4Summary, GripperError> {
+    let mut files = Vec::new();
+    profile_panel(
+        dir,
+        "fig4a",
+        "Fig. 4A: TARGET A = sin(2πx/N·8)",
+        &TargetKind::A,
+        &mut files,
+    )?;
+    profile_panel(
+        dir,
+        "fig4b",
+        "Fig. 4B: TARGET B = 0.8·(sin(2πx/N·4) + sin(2πx/N·8))",
+        &TargetKind::B,
+        &mut files,
+    )?;
+    let params = |target: TargetKind, smin: u32| Params {
+        unit: cfg.unit,
+        cycles: cfg.cycles,
+        ..Params::paper(target, smin)
+    };
+
+    // Panels D and F: 2 targets x 4 S_min.
+    let start = std::time::Instant::now();
+    let mut curves: Vec<Vec<Stats>> = Vec::new();
+    for target in [TargetKind::A, TargetKind::B] {
+        let mut v = Vec::new();
+        for smin in 2..=5 {
+            let m = params(target.clone(), smin).model()?;
+            v.push(simulate::<Incremental>(
+                &m,
+                cfg.seed,
+                cfg.runs,
+                cfg.threads,
+                Keep::default(),
+                progress,
+            ));
+        }
+        curves.push(v);
+    }
+    let seconds = start.elapsed().as_secs_f64();
+    let cycles_simulated = 8 * (cfg.runs * cfg.cycles) as u64;
+    let colors = ["red", "green", "blue", "cyan"];
+    let mut cross = [[None; 3]; 2];
+    for (ti, tname) in ["A", "B"].iter().enumerate() {
+        let v = &curves[ti];
+        cross[ti] = [
+            crossover_int(&v[3].ra_sum, &v[2].ra_sum),
+            crossover_int(&v[2].ra_sum, &v[1].ra_sum),
+            crossover_int(&v[1].ra_sum, &v[0].ra_sum),
+        ];
+        let mut csv = String::from("cycle");
+        for smin in 2..=5 {
+            csv.push_str(&format!(",ra_smin{smin},sem_smin{smin}"));
+        }
+        csv.push('\n');
+        for t in 0..=cfg.cycles {
+            csv.push_str(&t.to_string());
+            for st in v {
+                csv.push_str(&format!(",{:.8},{:.8}", st.ra_mean(t), st.ra_sem(t)));
+            }
+            csv.push('\n');
+        }
+        let name = if ti == 0 { "fig4d" } else { "fig4d_b" };
+        write(dir, &format!("{name}.csv"), &csv, &mut files)?;
+        let labels = ["5→4", "4→3", "3→2"];
+        let chart = Chart {
+            title: format!(
+                "Fig. 4{}: R_a, TARGET {tname}, S_max = 7, {} runs",
+                if ti == 0 { "D" } else { "D (B)" },
+                cfg.runs
+            ),
+            xlabel: "cycle".into(),
+            ylabel: "R_a".into(),
+            series: (0..4)
+                .map(|k| ra_series(&v[k], &format!("S_min = {}", k + 2), colors[k]))
+                .collect(),
+            markers: cross[ti]
+                .iter()
+                .zip(labels)
+                .filter_map(|(c, l)| c.map(|c| (c as f64, format!("{l} at {c}"))))
+                .collect(),
+            log_x: false,
+        };
+        write(dir, &format!("{name}.svg"), &chart.to_svg(), &mut files)?;
+    }
+    let identical_until_a = (0..=cfg.cycles)
+        .find(|&t| (1..4).any(|k| curves[0][k].ra_sum[t] != curves[0][0].ra_sum[t]));
+
+    // Panel F.
+    let (a2, b2) = (&curves[0][0], &curves[1][0]);
+    let mut csv = String::from("cycle,ra_a,sem_a,ra_b,sem_b\n");
+    for t in 0..=cfg.cycles {
+        csv.push_str(&format!(
+            "{t},{:.8},{:.8},{:.8},{:.8}\n",
+            a2.ra_mean(t),
+            a2.ra_sem(t),
+            b2.ra_mean(t),
+            b2.ra_sem(t)
+        ));
+    }
+    write(dir, "fig4f.csv", &csv, &mut files)?;
+    let chart = Chart {
+        title: format!("Fig. 4F: R_a, TARGET A and B, S_min = 2, {} runs", cfg.runs),
+        xlabel: "cycle".into(),
+        ylabel: "R_a".into(),
+        series: vec![
+            ra_series(a2, "TARGET A", "red"),
+            ra_series(b2, "TARGET B", "blue"),
+        ],
+        ..Chart::default()
+    };
+    write(dir, "fig4f.svg", &chart.to_svg(), &mut files)?;
+
+    // Panel G: particles, window t-9..t; mean over runs and run 0.
+    let run0 = |target: TargetKind| -> Result<Vec<f64>, GripperError> {
+        let m = params(target, 2).model()?;
+        let mut sim: Sim<Incremental> = Sim::new(&m, cfg.seed, 0);
+        let mut v = vec![0.0];
+        for _ in 0..cfg.cycles {
+            v.push(sim.step().particles as f64);
+        }
+        Ok(window10(&v))
+    };
+    let mean_a = window10(
+        &(0..=cfg.cycles)
+            .map(|t| a2.particles_mean(t))
+            .collect::<Vec<_>>(),
+    );
+    let mean_b = window10(
+        &(0..=cfg.cycles)
+            .map(|t| b2.particles_mean(t))
+            .collect::<Vec<_>>(),
+    );
+    let (r0a, r0b) = (run0(TargetKind::A)?, run0(TargetKind::B)?);
+    let mut csv = String::from("cycle,a_mean,b_mean,a_run0,b_run0\n");
+    for t in 0..=cfg.cycles {
+        csv.push_str(&format!(
+            "{t},{:.4},{:.4},{:.1},{:.1}\n",
+            mean_a[t], mean_b[t], r0a[t], r0b[t]
+        ));
+    }
+    write(dir, "fig4g.csv", &csv, &mut files)?;
+    let pts = |v: &[f64]| {
+        v.iter()
+            .enumerate()
+            .skip(1)
+            .map(|(t, &y)| (t as f64, y))
+            .collect()
+    };
+    let chart = Chart {
+        title: "Fig. 4G: particles moved, mean of cycles t-9..t".into(),
+        xlabel: "cycle".into(),
+        ylabel: "particles".into(),
+        series: vec![
+            Series::new("A, mean of runs", "red", Style::Line, pts(&mean_a)),
+            Series::new("B, mean of runs", "blue", Style::Line, pts(&mean_b)),
+            Series::new("A, run 0", "#f4a", Style::Dashed, pts(&r0a)),
+            Series::new("B, run 0", "#4af", Style::Dashed, pts(&r0b)),
+        ],
+        ..Chart::default()
+    };
+    write(dir, "fig4g.svg", &chart.to_svg(), &mut files)?;
+
+    // Panel C: snapshots of one run, TARGET B.
+    let m = params(TargetKind::B, 2).model()?;
+    let snaps: Vec<usize> = [0usize, 50, 100, 200, 500, 1000, 3000]
+        .into_iter()
+        .filter(|&c| c <= cfg.cycles)
+        .collect();
+    let mut sim: Sim<Incremental> = Sim::new(&m, cfg.seed, 0);
+    let mut shots: Vec<Vec<f64>> = Vec::new();
+    let mut t = 0;
+    for &c in &snaps {
+        while t < c {
+            sim.step();
+            t += 1;
+        }
+        shots.push(sim.heights().iter().map(|&g| g as f64 * cfg.unit).collect());
+    }
+    let mut csv = String::from("x,target");
+    for c in &snaps {
+        csv.push_str(&format!(",gripper_t{c}"));
+    }
+    csv.push('\n');
+    for x in 0..m.n {
+        csv.push_str(&format!("{x},{:.8}", m.target_real[x]));
+        for s in &shots {
+            csv.push_str(&format!(",{:.6}", s[x]));
+        }
+        csv.push('\n');
+    }
+    write(dir, "fig4c.csv", &csv, &mut files)?;
+    let palette = ["#999", "#c8a", "#a6c", "#46c", "#2a8", "#c60", "#d00"];
+    let mut series = vec![Series::new(
+        "TARGET B",
+        "black",
+        Style::Dashed,
+        m.target_real
+            .iter()
+            .enumerate()
+            .map(|(x, &v)| (x as f64, v))
+            .collect(),
+    )];
+    for (k, c) in snaps.iter().enumerate() {
+        series.push(Series::new(
+            &format!("cycle {c}"),
+            palette[k % palette.len()],
+            Style::Line,
+            shots[k]
+                .iter()
+                .enumerate()
+                .map(|(x, &v)| (x as f64, v))
+                .collect(),
+        ));
+    }
+    let chart = Chart {
+        title: "Fig. 4C: GRIPPER(x) from the flat start, TARGET B, run 0".into(),
+        xlabel: "pixel x".into(),
+        ylabel: "height".into(),
+        series,
+        ..Chart::default()
+    };
+    write(dir, "fig4c.svg", &chart.to_svg(), &mut files)?;
+
+    // Panel E.
+    let mut csv = String::from("scale,areas,states,transitions,log10_states,log10_transitions\n");
+    let mut st_pts = Vec::new();
+    let mut tr_pts = Vec::new();
+    for s in 0..=9u32 {
+        let m = 1024usize >> s;
+        let (st, tr) = block_counts(m);
+        let (ls, lt) = (log10_big(&st), log10_big(&tr));
+        csv.push_str(&format!("{s},{m},{st},{tr},{ls:.3},{lt:.3}\n"));
+        st_pts.push((s as f64, ls));
+        tr_pts.push((s as f64, lt));
+    }
+    write(dir, "fig4e.csv", &csv, &mut files)?;
+    let chart = Chart {
+        title: "Fig. 4E: block model, N = 1024, B = M blocks (exact counts)".into(),
+        xlabel: "scale S".into(),
+        ylabel: "log10 count".into(),
+        series: vec![
+            Series::new("states", "red", Style::Circles, st_pts),
+            Series::new("transitions", "blue", Style::Squares, tr_pts),
+        ],
+        ..Chart::default()
+    };
+    write(dir, "fig4e.svg", &chart.to_svg(), &mut files)?;
+
+    Ok(Fig4Summary {
+        files,
+        crossovers_a: cross[0],
+        crossovers_b: cross[1],
+        identical_until_a,
+        ra_a: (a2.ra_mean(0), a2.ra_mean(cfg.cycles)),
+        ra_b: (b2.ra_mean(0), b2.ra_mean(cfg.cycles)),
+        seconds,
+        cycles_simulated,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn brute(m: usize) -> (u64, u64) {
+        // every arrangement of m blocks over m areas, and its one-block moves
+        fn rec(i: usize, left: usize, cur: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {
+            if i + 1 == cur.len() {
+                cur[i] = left;
+                out.push(cur.clone());
+                return;
+            }
+            for c in 0..=left {
+                cur[i] = c;
+                rec(i + 1, left - c, cur, out);
+            }
+        }
+        let mut all = Vec::new();
+        rec(0, m, &mut vec![0; m], &mut all);
+        let mut moves = 0u64;
+        for a in &all {
+            for i in 0..m.saturating_sub(1) {
+                moves += (a[i] > 0) as u64 + (a[i + 1] > 0) as u64;
+            }
+        }
+        (all.len() as u64, moves)
+    }
+
+    #[test]
+    fn block_counts_match_enumeration() {
+        for m in 1..=7 {
+            let (s, t) = block_counts(m);
+            let (bs, bt) = brute(m);
+            assert_eq!(s, BigUint::from(bs), "states, m = {m}");
+            assert_eq!(t, BigUint::from(bt), "transitions, m = {m}");
+        }
+        // the paper's orders of magnitude: S = 7 (8 areas), S = 3 (128 areas)
+        let (s, t) = block_counts(8);
+        assert_eq!((s, t), (BigUint::from(6435u32), BigUint::from(48048u32)));
+        let (s, t) = block_counts(128);
+        assert_eq!(log10_big(&s).floor(), 75.0);
+        assert_eq!(log10_big(&t).floor(), 77.0);
+    }
+}

@@ -1,0 +1,321 @@
+//! A small hand-written SVG line and scatter chart: enough for the Fig. 4 panels and the
+//! accuracy charts, with no plotting dependency. Output is deterministic text (fixed number
+//! formatting), so charts can be compared across runs.
+
+use std::fmt::Write;
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Style {
+    /// A polyline.
+    Line,
+    /// A dashed polyline.
+    Dashed,
+    /// Circles at the points.
+    Circles,
+    /// Squares at the points.
+    Squares,
+}
+
+/// One series of a chart.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Legend text.
+    pub name: String,
+    /// An SVG colour.
+    pub color: String,
+    /// How it is drawn.
+    pub style: Style,
+    /// The points `(x, y)`; non-finite points are skipped.
+    pub points: Vec<(f64, f64)>,
+}
+
+impl Series {
+    /// A series.
+    pub fn new(name: &str, color: &str, style: Style, points: Vec<(f64, f64)>) -> Series {
+        Series {
+            name: name.to_string(),
+            color: color.to_string(),
+            style,
+            points,
+        }
+    }
+}
+
+/// A chart: title, axis labels, series, optional vertical markers.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Chart {
+    /// Title (top).
+    pub title: String,
+    /// x axis label.
+    pub xlabel: String,
+    /// y axis label.
+    pub ylabel: String,
+    /// The series.
+    pub series: Vec<Series>,
+    /// Vertical markers `(x, label)`.
+    pub markers: Vec<(f64, String)>,
+    /// Logarithmic x axis (base 10; non-positive x skipped).
+    pub log_x: bool,
+}
+
+fn nice_step(span: f64, target: f64) -> f64 {
+    let raw = span / target;
+    let mag = 10f64.powf(raw.log10().floor());
+    let f = raw / mag;
+    let nice = if f < 1.5 {
+        1.0
+    } else if f < 3.0 {
+        2.0
+    } else if f < 7.0 {
+        5.0
+    } else {
+        10.0
+    };
+    nice * mag
+}
+
+fn esc(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+}
+
+fn fmt_tick(v: f64) -> String {
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if a >= 1e5 || a < 1e-3 {
+        format!("{v:.0e}")
+    } else {
+        let s = format!("{v:.4}");
+        let s = s.trim_end_matches('0').trim_end_matches('.');
+        s.to_string()
+    }
+}
+
+impl Chart {
+    /// The SVG document.
+    pub fn to_svg(&self) -> String {
+        let (w, h) = (720.0, 440.0);
+        let (l, r, t, b) = (80.0, 170.0, 40.0, 55.0);
+        let tx = |x: f64| if self.log_x { x.log10() } else { x };
+        let pts = || {
+            self.series
+                .iter()
+                .flat_map(|s| s.points.iter())
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!self.log_x || *x > 0.0))
+        };
+        let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
+        for &(x, y) in pts() {
+            x0 = x0.min(tx(x));
+            x1 = x1.max(tx(x));
+            y0 = y0.min(y);
+            y1 = y1.max(y);
+        }
+        if x0 > x1 {
+            (x0, x1, y0, y1) = (0.0, 1.0, 0.0, 1.0);
+        }
+        if x1 - x0 < 1e-12 {
+            x1 = x0 + 1.0;
+        }
+        if y1 - y0 < 1e-12 {
+            y1 = y0 + 1.0;
+        }
+        let pad = (y1 - y0) * 0.05;
+        let (y0, y1) = (y0 - pad, y1 + pad);
+        let pw = w - l - r;
+        let ph = h - t - b;
+        let sx = |x: f64| l + (tx(x) - x0) / (x1 - x0) * pw;
+        let sxt = |xt: f64| l + (xt - x0) / (x1 - x0) * pw;
+        let sy = |y: f64| t + (y1 - y) / (y1 - y0) * ph;
+        let mut o = String::new();
+        let _ = writeln!(
+            o,
+            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+        );
+        let _ = writeln!(o, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+        let _ = writeln!(
+            o,
+            r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
+            l + pw / 2.0,
+            esc(&self.title)
+        );
+        let _ = writeln!(
+            o,
+            r##"<rect x="{l}" y="{t}" width="{pw}" height="{ph}" fill="none" stroke="#444"/>"##
+        );
+        // y ticks
+        let ys = nice_step(y1 - y0, 6.0);
+        let mut v = (y0 / ys).ceil() * ys;
+        while v <= y1 + 1e-12 {
+            let y = sy(v);
+            let _ = writeln!(
+                o,
+                r##"<line x1="{l}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"##,
+                l + pw,
+                l - 6.0,
+                y + 4.0,
+                fmt_tick(v)
+            );
+            v += ys;
+        }
+        // x ticks
+        if self.log_x {
+            let mut e = x0.floor();
+            while e <= x1 + 1e-12 {
+                if e >= x0 - 1e-12 {
+                    let x = sxt(e);
+                    let _ = writeln!(
+                        o,
+                        r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#ddd"/><text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"##,
+                        t + ph,
+                        t + ph + 16.0,
+                        fmt_tick(10f64.powf(e))
+                    );
+                }
+                e += 1.0;
+            }
+        } else {
+            let xs = nice_step(x1 - x0, 8.0);
+            let mut v = (x0 / xs).ceil() * xs;
+            while v <= x1 + 1e-12 {
+                let x = sxt(v);
+                let _ = writeln!(
+                    o,
+                    r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#ddd"/><text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"##,
+                    t + ph,
+                    t + ph + 16.0,
+                    fmt_tick(v)
+                );
+                v += xs;
+            }
+        }
+        let _ = writeln!(
+            o,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            l + pw / 2.0,
+            h - 12.0,
+            esc(&self.xlabel)
+        );
+        let _ = writeln!(
+            o,
+            r#"<text x="18" y="{0}" text-anchor="middle" transform="rotate(-90 18 {0})">{1}</text>"#,
+            t + ph / 2.0,
+            esc(&self.ylabel)
+        );
+        for (mx, label) in &self.markers {
+            if !mx.is_finite() {
+                continue;
+            }
+            let x = sx(*mx);
+            let _ = writeln!(
+                o,
+                r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#888" stroke-dasharray="3,3"/><text x="{:.2}" y="{:.2}" font-size="10" fill="#555">{}</text>"##,
+                t + ph,
+                x + 3.0,
+                t + 12.0,
+                esc(label)
+            );
+        }
+        for (i, s) in self.series.iter().enumerate() {
+            let good: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!self.log_x || *x > 0.0))
+                .collect();
+            match s.style {
+                Style::Line | Style::Dashed => {
+                    let mut d = String::new();
+                    for (k, (x, y)) in good.iter().enumerate() {
+                        let _ = write!(
+                            d,
+                            "{}{:.2},{:.2}",
+                            if k == 0 { "M" } else { " L" },
+                            sx(*x),
+                            sy(*y)
+                        );
+                    }
+                    let dash = if s.style == Style::Dashed {
+                        r#" stroke-dasharray="6,4""#
+                    } else {
+                        ""
+                    };
+                    let _ = writeln!(
+                        o,
+                        r#"<path d="{d}" fill="none" stroke="{}" stroke-width="1.5"{dash}/>"#,
+                        s.color
+                    );
+                }
+                Style::Circles => {
+                    for (x, y) in &good {
+                        let _ = writeln!(
+                            o,
+                            r#"<circle cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="{}" stroke-width="1.5"/>"#,
+                            sx(*x),
+                            sy(*y),
+                            s.color
+                        );
+                    }
+                }
+                Style::Squares => {
+                    for (x, y) in &good {
+                        let _ = writeln!(
+                            o,
+                            r#"<rect x="{:.2}" y="{:.2}" width="8" height="8" fill="none" stroke="{}" stroke-width="1.5"/>"#,
+                            sx(*x) - 4.0,
+                            sy(*y) - 4.0,
+                            s.color
+                        );
+                    }
+                }
+            }
+            let ly = t + 10.0 + 18.0 * i as f64;
+            let lx = l + pw + 12.0;
+            let _ = writeln!(
+                o,
+                r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="2"/><text x="{}" y="{}">{}</text>"#,
+                lx + 18.0,
+                s.color,
+                lx + 24.0,
+                ly + 4.0,
+                esc(&s.name)
+            );
+        }
+        o.push_str("</svg>\n");
+        o
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn chart_is_well_formed_text() {
+        let c = Chart {
+            title: "t <1>".into(),
+            xlabel: "x".into(),
+            ylabel: "y".into(),
+            series: vec![
+                Series::new("a", "red", Style::Line, vec![(0.0, 1.0), (1.0, 2.0)]),
+                Series::new(
+                    "b",
+                    "blue",
+                    Style::Circles,
+                    vec![(0.5, f64::NAN), (1.0, 0.0)],
+                ),
+            ],
+            markers: vec![(0.5, "m".into())],
+            log_x: false,
+        };
+        let s = c.to_svg();
+        assert!(s.starts_with("<svg") && s.ends_with("</svg>\n"));
+        assert!(s.contains("t &lt;1&gt;"));
+        assert!(!s.contains("NaN"));
+        // empty chart does not panic
+        let _ = Chart::default().to_svg();
+    }
+}
