@@ -8,6 +8,7 @@
 //! | [`target`] | TARGET A and B (eq. 15), target files |
 //! | [`params`] | parameters, validation, the exact integer model |
 //! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
+//! | [`blockmax`] | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
 //! | [`reference`] | the full-recomputation tracker the incremental one is tested against |
 //! | [`stats`] | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
@@ -19,6 +20,7 @@
 //! arithmetic, so that ties are exact and incremental == full recomputation bit for bit) is in
 //! [`params`].
 
+pub mod blockmax;
 pub mod calibrate;
 pub mod crossover;
 pub mod error;

@@ -49,6 +49,18 @@ impl Fitness for FullRecompute {
         &self.keys
     }
 
+    fn best(&self) -> (i64, usize) {
+        let best = self.keys.iter().copied().max().unwrap_or(0);
+        (best, self.keys.iter().filter(|&&k| k == best).count())
+    }
+
+    fn nth_best(&self, best: i64, r: usize) -> usize {
+        (0..self.keys.len())
+            .filter(|&i| self.keys[i] == best)
+            .nth(r)
+            .unwrap_or(0)
+    }
+
     fn d(&self, model: &Model, s: u32, p: usize) -> i64 {
         d_of(&self.hsum[(s - model.smin) as usize], p)
     }

@@ -21,6 +21,7 @@
 //!
 //! Total height is conserved: `2^S` units leave and `2^S` arrive.
 
+use super::blockmax::BlockMax;
 use super::params::Model;
 use rand::rngs::StdRng;
 use rand::{Rng, SeedableRng};
@@ -69,6 +70,11 @@ pub trait Fitness {
     fn new(model: &Model) -> Self;
     /// The keys (`|D|·2^(S_max−S)`), flat, scale by scale (see [`Model::offsets`]).
     fn keys(&self) -> &[i64];
+    /// The maximal key and how many areas attain it.
+    fn best(&self) -> (i64, usize);
+    /// The flat index of the `r`-th area (left to right, scale by scale) attaining the maximum
+    /// `best` (as returned by [`Fitness::best`]).
+    fn nth_best(&self, best: i64, r: usize) -> usize;
     /// The signed `D` of area `p` at scale `s`.
     fn d(&self, model: &Model, s: u32, p: usize) -> i64;
     /// `Σ_x |N·H_x − ΣH|`.
@@ -91,15 +97,21 @@ pub fn d_of(h: &[i64], a: usize) -> i64 {
     }
 }
 
-/// The incremental tracker: area sums at every scale and `R_a` updated pixel by pixel (or area
-/// by area at scales at least as coarse as the move's), keys recomputed only for the areas
-/// whose sums or whose neighbours' sums changed.
+/// The incremental tracker: only what a move touches is updated.
+///
+/// - `R_a`: the terms `A_x = N·H_x − ΣH` of the changed pixels (`ΣH` is constant: total
+///   height is conserved).
+/// - Area sums: at the finest scale, the move's area (sub-area by sub-area) and each neighbour
+///   pixel; at each coarser scale, the areas over the move's pixel span, from their two halves.
+/// - Keys: the areas over the span and one more on each side (their neighbours' sums changed);
+///   then the [`BlockMax`] blocks meeting those ranges.
 #[derive(Debug, Clone)]
 pub struct Incremental {
     hsum: Vec<Vec<i64>>,
     keys: Vec<i64>,
+    blocks: BlockMax,
+    a: Vec<i64>,
     ra: i64,
-    htot: i64,
 }
 
 impl Incremental {
@@ -122,23 +134,35 @@ impl Fitness for Incremental {
                     .collect::<Vec<_>>(),
             );
         }
-        let ra = model
+        let a: Vec<i64> = model
             .target
             .iter()
-            .map(|&t| (-(n as i64) * t - htot).abs())
-            .sum();
+            .map(|&t| -(n as i64) * t - htot)
+            .collect();
+        let ra = a.iter().map(|v| v.abs()).sum();
         let mut me = Incremental {
             hsum,
             keys: vec![0; model.n_keys()],
+            blocks: BlockMax::new(&[]),
+            a,
             ra,
-            htot,
         };
         for si in 0..model.n_scales() {
             for a in 0..me.hsum[si].len() {
                 me.keys[model.offsets[si] + a] = me.key(model, si, a);
             }
         }
+        me.blocks = BlockMax::new(&me.keys);
         me
+    }
+
+    fn best(&self) -> (i64, usize) {
+        let (b, c) = self.blocks.best();
+        (b, c as usize)
+    }
+
+    fn nth_best(&self, best: i64, r: usize) -> usize {
+        self.blocks.select(&self.keys, best, r as u32)
     }
 
     fn keys(&self) -> &[i64] {
@@ -153,57 +177,72 @@ impl Fitness for Incremental {
         self.ra
     }
 
-    fn apply(&mut self, model: &Model, g: &[i64], mv: &Move) {
-        let n = model.n as i64;
+    fn apply(&mut self, model: &Model, _g: &[i64], mv: &Move) {
         let q = model.q;
+        let nq = model.n as i64 * q;
         let big_s = mv.s;
         let len = 1usize << big_s;
         let start = mv.p << big_s;
-        // R_a: every changed pixel.
+        // R_a.
         let mut ra = self.ra;
-        let mut touch = |x: usize, delta: i64| {
-            let h_new = q * g[x] - model.target[x];
-            let h_old = h_new - delta * q;
-            ra += (n * h_new - self.htot).abs() - (n * h_old - self.htot).abs();
-        };
         for x in start..start + len {
-            touch(x, mv.dir);
+            let old = self.a[x];
+            let new = old + mv.dir * nq;
+            self.a[x] = new;
+            ra += new.abs() - old.abs();
         }
         for &x in &mv.pixels {
-            touch(x, -mv.dir);
+            let old = self.a[x];
+            let new = old - mv.dir * nq;
+            self.a[x] = new;
+            ra += new.abs() - old.abs();
         }
         self.ra = ra;
-        // Area sums.
-        for (si, s) in (model.smin..=model.smax).enumerate() {
-            let h = &mut self.hsum[si];
-            if s >= big_s {
-                let shift = s - big_s;
-                h[mv.p >> shift] += mv.dir * len as i64 * q;
-                for &x in &mv.pixels {
-                    h[x >> s] -= mv.dir * q;
-                }
-            } else {
-                let sub = 1i64 << s;
-                let k = big_s - s;
-                for a in (mv.p << k)..((mv.p + 1) << k) {
-                    h[a] += mv.dir * sub * q;
-                }
-                for &x in &mv.pixels {
-                    h[x >> s] -= mv.dir * q;
-                }
-            }
-        }
-        // Keys of the touched areas and their neighbours.
+        // The pixel span of the move (the area and its neighbours).
         let m_big = model.n >> big_s;
         let lo = (if mv.p > 0 { mv.p - 1 } else { mv.p }) << big_s;
         let hi = (if mv.p + 1 < m_big { mv.p + 2 } else { mv.p + 1 }) << big_s;
+        // Area sums at the finest scale.
+        let s0 = model.smin;
+        {
+            let h = &mut self.hsum[0];
+            let k = big_s - s0;
+            let sub = (1i64 << s0) * q * mv.dir;
+            for v in &mut h[(mv.p << k)..((mv.p + 1) << k)] {
+                *v += sub;
+            }
+            for &x in &mv.pixels {
+                h[x >> s0] -= mv.dir * q;
+            }
+        }
+        // Coarser scales from their halves, over the span.
+        for si in 1..model.n_scales() {
+            let s = s0 + si as u32;
+            let (fine, coarse) = self.hsum.split_at_mut(si);
+            let fine = &fine[si - 1];
+            let coarse = &mut coarse[0];
+            for a in (lo >> s)..=((hi - 1) >> s) {
+                coarse[a] = fine[2 * a] + fine[2 * a + 1];
+            }
+        }
+        // Keys over the span and one area beyond on each side, and their blocks.
         for si in 0..model.n_scales() {
-            let s = model.smin + si as u32;
+            let s = s0 + si as u32;
             let m = model.n >> s;
             let a0 = (lo >> s).saturating_sub(1);
             let a1 = (((hi - 1) >> s) + 1).min(m - 1);
+            let o = model.offsets[si];
+            let shift = model.smax - s;
+            let h = &self.hsum[si];
             for a in a0..=a1 {
-                self.keys[model.offsets[si] + a] = self.key(model, si, a);
+                let d = if a == 0 {
+                    2 * (h[0] - h[1])
+                } else if a == m - 1 {
+                    2 * (h[m - 1] - h[m - 2])
+                } else {
+                    2 * h[a] - h[a - 1] - h[a + 1]
+                };
+                self.blocks.set(&mut self.keys, o + a, d.abs() << shift);
             }
         }
     }
@@ -268,37 +307,20 @@ impl<'m, F: Fitness> Sim<'m, F> {
     /// One cycle (STEPS 1-4).
     pub fn step(&mut self) -> Step {
         let model = self.model;
-        let keys = self.fit.keys();
-        let mut best = 0i64;
-        let mut count = 0usize;
-        let mut first = 0usize;
-        for (i, &k) in keys.iter().enumerate() {
-            if k > best {
-                best = k;
-                count = 1;
-                first = i;
-            } else if k == best {
-                count += 1;
-            }
-        }
-        if best == 0 {
+        let (best, count) = self.fit.best();
+        if best <= 0 {
             return Step {
                 scale: None,
                 area: 0,
                 particles: 0,
             };
         }
-        let flat = if count == 1 {
-            first
+        let r = if count == 1 {
+            0
         } else {
-            let r = self.rng.gen_range(0..count);
-            keys.iter()
-                .enumerate()
-                .filter(|&(_, &k)| k == best)
-                .nth(r)
-                .map(|(i, _)| i)
-                .unwrap_or(first)
+            self.rng.gen_range(0..count)
         };
+        let flat = self.fit.nth_best(best, r);
         let (s, p) = model.decode(flat);
         let d = self.fit.d(model, s, p);
         let dir = if d > 0 { -1 } else { 1 };
