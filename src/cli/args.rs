@@ -271,7 +271,7 @@ pub struct BenchGripperArgs {
     #[arg(long, default_value_t = 200)]
     pub runs: usize,
     /// Runs timed for the NumPy reference (batched over runs).
-    #[arg(long, default_value_t = 32)]
+    #[arg(long, default_value_t = 200)]
     pub numpy_runs: usize,
     /// Cycles per run.
     #[arg(long, default_value_t = 3000)]

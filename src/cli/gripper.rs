@@ -22,9 +22,156 @@ pub fn run(a: GripperArgs) -> Result<i32, CliError> {
     }
 }
 
-/// Runs `catcheck bench gripper`.
-pub fn bench(_a: BenchGripperArgs) -> Result<i32, CliError> {
-    Err(CliError("bench gripper: not yet".into()))
+/// Runs `catcheck bench gripper`: catcheck on one thread and on all threads, the NumPy
+/// reference on the same parameters in the same run, the figures and their ratios; checks that
+/// the thread counts give identical statistics and that NumPy's mean `R_a` agrees within
+/// 4 standard errors (exit 1 if not).
+pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
+    if a.runs == 0 || a.numpy_runs == 0 {
+        return Err(CliError(
+            "--runs and --numpy-runs must be at least 1".into(),
+        ));
+    }
+    let p = Params {
+        cycles: a.cycles,
+        ..Params::paper(TargetKind::A, a.smin)
+    };
+    let model = p.model()?;
+    let all = threads(0);
+    let time = |t: usize| {
+        let start = std::time::Instant::now();
+        let st = simulate::<Incremental>(&model, 1, a.runs, t, Keep::default(), None);
+        (st, start.elapsed().as_secs_f64())
+    };
+    let (st1, s1) = time(1);
+    let (stn, sn) = time(all);
+    if st1 != stn {
+        eprintln!("catcheck: bench gripper: 1 thread and {all} threads gave different statistics");
+        return Ok(super::EXIT_FAILS);
+    }
+    let cycles = (a.runs * a.cycles) as f64;
+    let (cps1, cpsn) = (cycles / s1, cycles / sn);
+    let mut out = serde_json::json!({
+        "model": {"n": 1024, "target": "A", "smin": a.smin, "smax": 7, "unit": model.unit,
+                  "cycles": a.cycles},
+        "catcheck": {"runs": a.runs, "threads": all, "seconds_1": s1, "seconds_all": sn,
+                     "cycles_per_second_1": cps1, "cycles_per_second_all": cpsn,
+                     "ra_final": stn.ra_mean(a.cycles), "ra_final_sem": stn.ra_sem(a.cycles)},
+    });
+    let script = if a.script.exists() {
+        a.script.clone()
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(&a.script)
+    };
+    let np = std::process::Command::new(&a.python)
+        .arg(&script)
+        .args([
+            "--runs",
+            &a.numpy_runs.to_string(),
+            "--cycles",
+            &a.cycles.to_string(),
+        ])
+        .args([
+            "--smin",
+            &a.smin.to_string(),
+            "--unit",
+            &model.unit.to_string(),
+        ])
+        .output();
+    let mut code = 0;
+    let numpy: Result<serde_json::Value, String> = match np {
+        Err(e) => Err(format!("cannot run {}: {e}", a.python)),
+        Ok(o) if !o.status.success() => Err(format!(
+            "{} {} failed (is NumPy installed?): {}",
+            a.python,
+            script.display(),
+            String::from_utf8_lossy(&o.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        )),
+        Ok(o) => serde_json::from_slice(&o.stdout).map_err(|e| format!("bad output: {e}")),
+    };
+    match numpy {
+        Err(reason) => {
+            out["numpy"] = serde_json::json!({"skipped": reason});
+        }
+        Ok(v) => {
+            let ncps = v["cycles_per_second"].as_f64().unwrap_or(f64::NAN);
+            let mut checks = Vec::new();
+            if let Some(ra) = v["ra"].as_object() {
+                for (c, e) in ra {
+                    let t: usize = c.parse().unwrap_or(0);
+                    let (m, sem) = (
+                        e["mean"].as_f64().unwrap_or(f64::NAN),
+                        e["sem"].as_f64().unwrap_or(f64::NAN),
+                    );
+                    let (cm, csem) = (stn.ra_mean(t), stn.ra_sem(t));
+                    let tol = 4.0 * (sem * sem + csem * csem).sqrt() + 1e-9;
+                    let ok = (m - cm).abs() <= tol;
+                    if !ok {
+                        code = super::EXIT_FAILS;
+                    }
+                    checks.push(serde_json::json!({"cycle": t, "numpy": m, "numpy_sem": sem,
+                        "catcheck": cm, "catcheck_sem": csem, "agree": ok}));
+                }
+            }
+            checks.sort_by_key(|c| c["cycle"].as_u64());
+            out["numpy"] = serde_json::json!({"runs": a.numpy_runs,
+                "seconds": v["seconds"], "cycles_per_second": ncps,
+                "ratio_1_thread": cps1 / ncps, "ratio_all_threads": cpsn / ncps,
+                "ra_checks": checks});
+        }
+    }
+    if a.json {
+        println!("{out}");
+        return Ok(code);
+    }
+    println!(
+        "gripper, N = 1024, TARGET A, S = {}..7, unit {}, {} cycles per run",
+        a.smin, model.unit, a.cycles
+    );
+    println!(
+        "catcheck, 1 thread:   {:>12.0} cycles/s ({} runs in {:.2} s)",
+        cps1, a.runs, s1
+    );
+    println!(
+        "catcheck, {all} threads:  {:>12.0} cycles/s ({} runs in {:.2} s; statistics identical to 1 thread)",
+        cpsn, a.runs, sn
+    );
+    match out["numpy"].get("skipped") {
+        Some(r) => println!("NumPy reference: skipped: {}", r.as_str().unwrap_or("")),
+        None => {
+            let n = &out["numpy"];
+            println!(
+                "NumPy reference:      {:>12.0} cycles/s ({} runs batched, {:.2} s)",
+                n["cycles_per_second"].as_f64().unwrap_or(f64::NAN),
+                a.numpy_runs,
+                n["seconds"].as_f64().unwrap_or(f64::NAN)
+            );
+            println!(
+                "ratio: {:.1}x on 1 thread, {:.1}x on {all} threads",
+                n["ratio_1_thread"].as_f64().unwrap_or(f64::NAN),
+                n["ratio_all_threads"].as_f64().unwrap_or(f64::NAN)
+            );
+            for c in n["ra_checks"].as_array().into_iter().flatten() {
+                println!(
+                    "  R_a at cycle {:>5}: catcheck {:.5} ± {:.5}, NumPy {:.5} ± {:.5}: {}",
+                    c["cycle"],
+                    c["catcheck"].as_f64().unwrap_or(f64::NAN),
+                    c["catcheck_sem"].as_f64().unwrap_or(f64::NAN),
+                    c["numpy"].as_f64().unwrap_or(f64::NAN),
+                    c["numpy_sem"].as_f64().unwrap_or(f64::NAN),
+                    if c["agree"].as_bool() == Some(true) {
+                        "agree"
+                    } else {
+                        "DISAGREE"
+                    }
+                );
+            }
+        }
+    }
+    Ok(code)
 }
 
 pub(super) fn target_kind(
