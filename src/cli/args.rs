@@ -81,6 +81,10 @@ pub enum GripperCommand {
     Fig4(GripperFig4Args),
     /// Find the height unit that reproduces the paper's crossovers (375, 888, 1398).
     Calibrate(GripperCalibrateArgs),
+    /// Speed against accuracy: runs (10 to 1000) against the standard errors of the crossovers
+    /// and of R_a and against the time taken; the incremental tracker against full
+    /// recomputation. CSV and SVG in a directory.
+    Accuracy(GripperAccuracyArgs),
     /// Build the transition system of all runs of a small gripper (every random choice and
     /// every tie a branch) and write it as a theory file.
     Mob(GripperMobArgs),
@@ -201,6 +205,49 @@ pub struct GripperCalibrateArgs {
     #[command(flatten)]
     pub run: GripperRunArgs,
     /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck gripper accuracy`.
+#[derive(Debug, Args)]
+pub struct GripperAccuracyArgs {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Numbers of runs, comma-separated (the largest is also the bootstrap pool).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "10,20,50,100,200,500,1000"
+    )]
+    pub runs_list: Vec<usize>,
+    /// Bootstrap resamples per number of runs.
+    #[arg(long, default_value_t = 100)]
+    pub resamples: usize,
+    /// Cycles per run.
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+    /// Height unit.
+    #[arg(long, default_value_t = catcheck::gripper::DEFAULT_UNIT)]
+    pub unit: f64,
+    /// Pixel counts for the incremental-against-full comparison, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "128,256,512,1024,2048,4096"
+    )]
+    pub tracker_n: Vec<usize>,
+    /// Runs per pixel count in that comparison.
+    #[arg(long, default_value_t = 4)]
+    pub tracker_runs: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (0: all available cores).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Print the tables as JSON.
     #[arg(long)]
     pub json: bool,
 }

@@ -14,12 +14,14 @@
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
 //! | [`svg`] | a small hand-written SVG chart writer |
+//! | [`accuracy`] | runs against standard error and time; incremental against full recomputation |
 //! | [`calibrate`] | the height unit from the paper's crossovers |
 //!
 //! Design decisions are recorded in each module's doc; the central one (exact integer
 //! arithmetic, so that ties are exact and incremental == full recomputation bit for bit) is in
 //! [`params`].
 
+pub mod accuracy;
 pub mod blockmax;
 pub mod calibrate;
 pub mod crossover;

@@ -1,0 +1,180 @@
+//! Speed against accuracy: how the standard errors of the crossover cycles and of `R_a` fall
+//! with the number of runs, what each number of runs costs in time, and what the incremental
+//! tracker saves against full recomputation.
+//!
+//! The crossovers are statistics of mean curves, with no closed-form error; their standard
+//! error for `n` runs is estimated by the bootstrap: `n` runs are drawn with replacement from a
+//! pool of simulated runs (the largest `n`), the four mean curves are formed, the crossovers
+//! found; the standard deviation over resamples is the standard error. (For `n` equal to the
+//! pool this is the ordinary bootstrap; for smaller `n` it is the bootstrap of an `n`-run
+//! experiment.) The standard error of `R_a` is the usual `s/√n` at the given cycle. The time is
+//! measured: the four curves are simulated afresh with `n` runs.
+
+use super::crossover::crossover_int;
+use super::params::Params;
+use super::reference::FullRecompute;
+use super::sim::{Fitness, Incremental};
+use super::stats::{simulate, Keep, Progress};
+use super::target::TargetKind;
+use super::GripperError;
+use rand::{Rng, SeedableRng};
+
+/// One row of the runs-against-error table.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct AccuracyRow {
+    /// Runs.
+    pub runs: usize,
+    /// Mean crossover (over resamples) 5→4, 4→3, 3→2.
+    pub crossover_mean: [f64; 3],
+    /// Their standard errors.
+    pub crossover_se: [f64; 3],
+    /// Resamples in which a crossover was missing, per crossover.
+    pub crossover_missing: [usize; 3],
+    /// Standard error of the mean `R_a` (`S_min = 2`) at the last cycle.
+    pub ra_se: f64,
+    /// Seconds to simulate the four curves with this many runs.
+    pub seconds: f64,
+}
+
+/// Runs against error and time, for TARGET A, `S_min = 2..5`.
+pub fn runs_vs_error(
+    unit: f64,
+    cycles: usize,
+    runs_list: &[usize],
+    resamples: usize,
+    seed: u64,
+    threads: usize,
+    progress: Option<&Progress>,
+) -> Result<Vec<AccuracyRow>, GripperError> {
+    let pool = runs_list.iter().copied().max().unwrap_or(0);
+    let models = (2..=5)
+        .map(|smin| {
+            Params {
+                unit,
+                cycles,
+                ..Params::paper(TargetKind::A, smin)
+            }
+            .model()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let keep = Keep {
+        scales: false,
+        per_run: true,
+    };
+    let pooled: Vec<_> = models
+        .iter()
+        .map(|m| simulate::<Incremental>(m, seed, pool, threads, keep, progress))
+        .collect();
+    let len = cycles + 1;
+    let mut rows = Vec::new();
+    let mut rng = rand::rngs::StdRng::seed_from_u64(seed ^ 0xB007);
+    for &n in runs_list {
+        let start = std::time::Instant::now();
+        let fresh: Vec<_> = models
+            .iter()
+            .map(|m| simulate::<Incremental>(m, seed, n, threads, Keep::default(), progress))
+            .collect();
+        let seconds = start.elapsed().as_secs_f64();
+        let ra_se = fresh[0].ra_sem(cycles);
+        let mut xs: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        let mut missing = [0usize; 3];
+        let mut sums = vec![vec![0i128; len]; 4];
+        for _ in 0..resamples {
+            for s in sums.iter_mut() {
+                s.iter_mut().for_each(|v| *v = 0);
+            }
+            for _ in 0..n {
+                let r = rng.gen_range(0..pool);
+                for (k, st) in pooled.iter().enumerate() {
+                    let traj = &st.per_run[r * len..(r + 1) * len];
+                    for (a, &b) in sums[k].iter_mut().zip(traj) {
+                        *a += b as i128;
+                    }
+                }
+            }
+            let c = [
+                crossover_int(&sums[3], &sums[2]),
+                crossover_int(&sums[2], &sums[1]),
+                crossover_int(&sums[1], &sums[0]),
+            ];
+            for i in 0..3 {
+                match c[i] {
+                    Some(v) => xs[i].push(v as f64),
+                    None => missing[i] += 1,
+                }
+            }
+        }
+        let stat = |v: &Vec<f64>| -> (f64, f64) {
+            if v.is_empty() {
+                return (f64::NAN, f64::NAN);
+            }
+            let m = v.iter().sum::<f64>() / v.len() as f64;
+            let var =
+                v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (v.len().max(2) - 1) as f64;
+            (m, var.sqrt())
+        };
+        let s = [stat(&xs[0]), stat(&xs[1]), stat(&xs[2])];
+        rows.push(AccuracyRow {
+            runs: n,
+            crossover_mean: [s[0].0, s[1].0, s[2].0],
+            crossover_se: [s[0].1, s[1].1, s[2].1],
+            crossover_missing: missing,
+            ra_se,
+            seconds,
+        });
+    }
+    Ok(rows)
+}
+
+/// One row of the incremental-against-full table.
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct TrackerRow {
+    /// Pixels.
+    pub n: usize,
+    /// Coarsest scale used (`log2 N − 3`, so the coarsest scale has 8 areas as in the paper).
+    pub smax: u32,
+    /// Cycles per second, incremental tracker (one thread).
+    pub incremental: f64,
+    /// Cycles per second, full recomputation (one thread).
+    pub full: f64,
+    /// Whether the two gave identical statistics.
+    pub identical: bool,
+}
+
+fn timed<F: Fitness>(m: &super::Model, runs: usize) -> (super::Stats, f64) {
+    let start = std::time::Instant::now();
+    let st = simulate::<F>(m, 1, runs, 1, Keep::default(), None);
+    let secs = start.elapsed().as_secs_f64();
+    (st, (runs * m.cycles) as f64 / secs)
+}
+
+/// Incremental against full recomputation for `N = 2^k`, TARGET A, `S_min = 2`, one thread.
+pub fn incremental_vs_full(
+    ns: &[usize],
+    unit: f64,
+    cycles: usize,
+    runs: usize,
+) -> Result<Vec<TrackerRow>, GripperError> {
+    let mut rows = Vec::new();
+    for &n in ns {
+        let smax = n.trailing_zeros().saturating_sub(3).max(2);
+        let m = Params {
+            n,
+            smax,
+            unit,
+            cycles,
+            ..Params::paper(TargetKind::A, 2)
+        }
+        .model()?;
+        let (a, inc) = timed::<Incremental>(&m, runs);
+        let (b, full) = timed::<FullRecompute>(&m, runs);
+        rows.push(TrackerRow {
+            n,
+            smax,
+            incremental: inc,
+            full,
+            identical: a == b,
+        });
+    }
+    Ok(rows)
+}
