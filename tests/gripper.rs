@@ -388,3 +388,62 @@ fn bad_unit_and_missing_file() {
     let e = run_bad(&["gripper", "simulate", "--target-file", "/nonexistent/t.txt"]);
     assert!(e.contains("/nonexistent/t.txt"), "{e}");
 }
+
+// ---- gripper mob ----
+
+#[test]
+fn mob_writes_the_theory_file_contract() {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["gripper", "mob", "--n", "16", "--smin", "2"])
+        .output()
+        .expect("run catcheck");
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["catcheck"], 1);
+    let e = &v["entries"][0];
+    assert_eq!(e["kind"], "composite");
+    assert_eq!(e["name"], "gripper_n16_a_smin2");
+    assert_eq!(e["initial"], 0);
+    let n = e["n_states"].as_u64().expect("n_states") as usize;
+    assert_eq!(n, 24);
+    let steps = e["steps"].as_array().expect("steps");
+    assert_eq!(steps.len(), 50);
+    for s in steps {
+        let a = s[0].as_u64().expect("index") as usize;
+        let b = s[1].as_u64().expect("index") as usize;
+        assert!(a < n && b < n && a != b);
+    }
+    let robot = e["parts"]["robot"]["projection"].as_array().expect("robot");
+    let target = e["parts"]["target"]["projection"].as_array().expect("target");
+    assert_eq!((robot.len(), target.len()), (n, n));
+    assert_eq!(robot[0], "0,0,0,0", "state 0 is the flat start");
+    // held exactly at the states without successors
+    for (i, t) in target.iter().enumerate() {
+        let has_succ = steps.iter().any(|s| s[0].as_u64() == Some(i as u64));
+        assert_eq!(t == "held", !has_succ, "state {i}");
+    }
+}
+
+#[test]
+fn mob_refuses_above_the_state_cap_with_status_3() {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["gripper", "mob", "--n", "16", "--smin", "1", "--max-states", "100"])
+        .output()
+        .expect("run catcheck");
+    assert_eq!(out.status.code(), Some(3));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("more than --max-states 100 states"), "{e}");
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["gripper", "mob", "--n", "16", "--smin", "1", "--horizon", "5"])
+        .output()
+        .expect("run catcheck");
+    assert_eq!(out.status.code(), Some(3));
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains("not closed within --horizon 5"), "{e}");
+}
+
+#[test]
+fn mob_rejects_large_n() {
+    let e = run_bad(&["gripper", "mob", "--n", "128"]);
+    assert!(e.contains("--n 128"), "{e}");
+}

@@ -144,6 +144,15 @@ pub enum TargetArg {
     B,
 }
 
+/// The target part's state in `gripper mob`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TargetStateArg {
+    /// "held" at rest, "free" otherwise.
+    Held,
+    /// One state.
+    Constant,
+}
+
 /// `catcheck gripper simulate`.
 #[derive(Debug, Args)]
 pub struct GripperSimulateArgs {
@@ -277,11 +286,15 @@ pub struct GripperMobArgs {
     #[arg(long, default_value_t = 0.5)]
     pub unit: f64,
     /// Horizon: cycles explored from the flat start.
-    #[arg(long, default_value_t = 1000)]
+    #[arg(long, default_value_t = 200)]
     pub horizon: usize,
     /// Refuse (exit 3) above this many states.
     #[arg(long, default_value_t = 200_000)]
     pub max_states: usize,
+    /// The target part's state: `held` ("held" when the gripper is at rest, "free" otherwise)
+    /// or `constant` (one state).
+    #[arg(long, value_enum, default_value = "held")]
+    pub target_state: TargetStateArg,
     /// Write the system even if the horizon cut it (states at the horizon keep no successors;
     /// the description says how many).
     #[arg(long)]

@@ -3,7 +3,8 @@
 
 use super::args::{
     BenchGripperArgs, GripperAccuracyArgs, GripperArgs, GripperCalibrateArgs, GripperCommand,
-    GripperFig4Args, GripperModelArgs, GripperRunArgs, GripperSimulateArgs, TargetArg,
+    GripperFig4Args, GripperMobArgs, GripperModelArgs, GripperRunArgs, GripperSimulateArgs,
+    TargetArg, TargetStateArg,
 };
 use super::CliError;
 use catcheck::gripper::{
@@ -19,7 +20,7 @@ pub fn run(a: GripperArgs) -> Result<i32, CliError> {
         GripperCommand::Fig4(f) => run_fig4(f),
         GripperCommand::Calibrate(c) => run_calibrate(c),
         GripperCommand::Accuracy(x) => run_accuracy(x),
-        GripperCommand::Mob(_) => Err(CliError("mob: not yet".into())),
+        GripperCommand::Mob(m) => run_mob(m),
     }
 }
 
@@ -599,6 +600,108 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
     if !all_identical {
         eprintln!("catcheck: the incremental and full trackers disagreed");
         return Ok(super::EXIT_FAILS);
+    }
+    Ok(0)
+}
+
+fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
+    use catcheck::gripper::mob::{check_model, explore, TargetState, MOB_MAX_N};
+    if a.n < 4 || !a.n.is_power_of_two() || a.n > MOB_MAX_N {
+        return Err(CliError(format!(
+            "--n {}: gripper mob needs a power of two between 4 and {MOB_MAX_N}",
+            a.n
+        )));
+    }
+    let log2n = a.n.trailing_zeros();
+    let p = Params {
+        n: a.n,
+        target: target_kind(a.target, &a.target_file, a.n)?,
+        waves: a.waves,
+        smin: a.smin,
+        smax: a.smax.unwrap_or(log2n - 1),
+        unit: a.unit,
+        cycles: a.horizon.max(1),
+    };
+    p.model()?; // every parameter check of the simulator
+    let profile = p.target.profile(p.n, p.waves);
+    let model = Model::new(&p, &profile, 1)?;
+    check_model(&model)?;
+    let sys = match explore(&model, a.horizon, a.max_states, a.allow_open) {
+        Ok(s) => s,
+        Err(refusal) => {
+            eprintln!("catcheck: gripper mob: {refusal}");
+            return Ok(super::EXIT_UNDECIDED);
+        }
+    };
+    let (ts, ts_name) = match a.target_state {
+        TargetStateArg::Held => (TargetState::Held, "held"),
+        TargetStateArg::Constant => (TargetState::Constant, "constant"),
+    };
+    let tname = p.target.name();
+    let name = format!("gripper_n{}_{}_smin{}", a.n, tname.to_lowercase(), a.smin);
+    let rest = sys.rest.iter().filter(|&&r| r).count();
+    let max_depth = sys.depth.iter().copied().max().unwrap_or(0);
+    let target_units: Vec<String> = model.target.iter().map(|t| t.to_string()).collect();
+    let description = format!(
+        "All runs of the gripper of Section 3 from the flat start: N = {} pixels, TARGET {} \
+         (waves {}) quantised to whole units of {} ({}), scales {}..{}; every tie and every \
+         choice of pixels is a branch. A state is the gripper's sum over each area of scale \
+         S_min = {} (its shape at its own resolution: an exact lumping, since every R is a \
+         function of these sums); the robot projection is that shape. The target is constant \
+         in the simulator, so its state here is {}. {} states, {} transitions, {} rest states, \
+         deepest state {} cycles from the start{}.",
+        a.n,
+        tname,
+        a.waves,
+        a.unit,
+        target_units.join(","),
+        model.smin,
+        model.smax,
+        model.smin,
+        if ts == TargetState::Held {
+            "whether it is held: \"held\" when the gripper is at rest (no area has R > 0), \
+             \"free\" otherwise"
+        } else {
+            "a single constant state"
+        },
+        sys.states.len(),
+        sys.steps.len(),
+        rest,
+        max_depth,
+        if sys.open > 0 {
+            format!(
+                "; CUT by the horizon of {} cycles: {} states at the horizon are not at rest and \
+                 have no successors here",
+                a.horizon, sys.open
+            )
+        } else {
+            String::new()
+        }
+    );
+    let doc = sys.theory_json(&name, &description, ts);
+    let text = serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))? + "\n";
+    match &a.out {
+        Some(path) => write_file(path, &text)?,
+        None => print!("{text}"),
+    }
+    if a.json || a.out.is_some() {
+        let v = serde_json::json!({
+            "name": name, "n": a.n, "target": tname, "smin": model.smin, "smax": model.smax,
+            "unit": a.unit, "target_state": ts_name, "states": sys.states.len(),
+            "transitions": sys.steps.len(), "rest_states": rest,
+            "all_reach_rest": sys.all_reach_rest(), "max_depth": max_depth,
+            "open": sys.open, "out": a.out.as_ref().map(|p| p.display().to_string()),
+        });
+        if a.json {
+            println!("{v}");
+        } else {
+            eprintln!(
+                "{name}: {} states, {} transitions, {rest} rest states, every state reaches rest: {}",
+                sys.states.len(),
+                sys.steps.len(),
+                sys.all_reach_rest()
+            );
+        }
     }
     Ok(0)
 }

@@ -13,6 +13,7 @@
 //! | [`stats`] | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
+//! | [`mob`] | the branching transition system of all runs of a small gripper, as a theory file |
 //! | [`svg`] | a small hand-written SVG chart writer |
 //! | [`accuracy`] | runs against standard error and time; incremental against full recomputation |
 //! | [`calibrate`] | the height unit from the paper's crossovers |
@@ -27,6 +28,7 @@ pub mod calibrate;
 pub mod crossover;
 pub mod error;
 pub mod fig4;
+pub mod mob;
 pub mod params;
 pub mod reference;
 pub mod sim;
