@@ -397,7 +397,11 @@ fn mob_writes_the_theory_file_contract() {
         .args(["gripper", "mob", "--n", "16", "--smin", "2"])
         .output()
         .expect("run catcheck");
-    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
     assert_eq!(v["catcheck"], 1);
     let e = &v["entries"][0];
@@ -414,7 +418,9 @@ fn mob_writes_the_theory_file_contract() {
         assert!(a < n && b < n && a != b);
     }
     let robot = e["parts"]["robot"]["projection"].as_array().expect("robot");
-    let target = e["parts"]["target"]["projection"].as_array().expect("target");
+    let target = e["parts"]["target"]["projection"]
+        .as_array()
+        .expect("target");
     assert_eq!((robot.len(), target.len()), (n, n));
     assert_eq!(robot[0], "0,0,0,0", "state 0 is the flat start");
     // held exactly at the states without successors
@@ -427,14 +433,32 @@ fn mob_writes_the_theory_file_contract() {
 #[test]
 fn mob_refuses_above_the_state_cap_with_status_3() {
     let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(["gripper", "mob", "--n", "16", "--smin", "1", "--max-states", "100"])
+        .args([
+            "gripper",
+            "mob",
+            "--n",
+            "16",
+            "--smin",
+            "1",
+            "--max-states",
+            "100",
+        ])
         .output()
         .expect("run catcheck");
     assert_eq!(out.status.code(), Some(3));
     let e = String::from_utf8_lossy(&out.stderr);
     assert!(e.contains("more than --max-states 100 states"), "{e}");
     let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(["gripper", "mob", "--n", "16", "--smin", "1", "--horizon", "5"])
+        .args([
+            "gripper",
+            "mob",
+            "--n",
+            "16",
+            "--smin",
+            "1",
+            "--horizon",
+            "5",
+        ])
         .output()
         .expect("run catcheck");
     assert_eq!(out.status.code(), Some(3));

@@ -293,7 +293,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
         });
         println!("{summary}");
     }
-    Ok(0)
+    Ok(super::EXIT_HOLDS)
 }
 
 fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
@@ -329,7 +329,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             "seed": a.run.seed, "results": results, "best_unit": best,
         });
         println!("{v}");
-        return Ok(0);
+        return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
     println!(
@@ -357,7 +357,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     if let Some(b) = best {
         println!("best unit: {b}");
     }
-    Ok(0)
+    Ok(super::EXIT_HOLDS)
 }
 
 fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
@@ -383,7 +383,7 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
             "{}",
             serde_json::to_string(&s).map_err(|e| CliError(e.to_string()))?
         );
-        return Ok(0);
+        return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("none".to_string(), |c| c.to_string());
     println!("wrote {} files to {}", s.files.len(), a.out.display());
@@ -413,7 +413,7 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
         s.seconds,
         s.cycles_simulated as f64 / s.seconds
     );
-    Ok(0)
+    Ok(super::EXIT_HOLDS)
 }
 
 fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
@@ -601,7 +601,7 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
         eprintln!("catcheck: the incremental and full trackers disagreed");
         return Ok(super::EXIT_FAILS);
     }
-    Ok(0)
+    Ok(super::EXIT_HOLDS)
 }
 
 fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
@@ -703,5 +703,5 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
             );
         }
     }
-    Ok(0)
+    Ok(super::EXIT_HOLDS)
 }

@@ -63,7 +63,7 @@ impl Params {
     /// Checks the parameters and builds the model.
     pub fn model(&self) -> Result<Model, GripperError> {
         let n = self.n;
-        if n < 4 || n > MAX_N || !n.is_power_of_two() {
+        if !(4..=MAX_N).contains(&n) || !n.is_power_of_two() {
             return Err(GripperError::BadPixelCount {
                 n,
                 why: format!("the pixel count must be a power of two between 4 and {MAX_N}"),
@@ -111,16 +111,16 @@ impl Params {
                 why: "at least one cycle is needed".into(),
             });
         }
-        if self.waves == 0 || self.waves % 2 != 0 {
-            if !matches!(self.target, TargetKind::Profile(_)) {
-                return Err(GripperError::BadParameter {
-                    name: "--waves",
-                    why: format!(
-                        "must be a positive even number (TARGET B has waves/2 slow periods), got {}",
-                        self.waves
-                    ),
-                });
-            }
+        if (self.waves == 0 || !self.waves.is_multiple_of(2))
+            && !matches!(self.target, TargetKind::Profile(_))
+        {
+            return Err(GripperError::BadParameter {
+                name: "--waves",
+                why: format!(
+                    "must be a positive even number (TARGET B has waves/2 slow periods), got {}",
+                    self.waves
+                ),
+            });
         }
         let profile = self.target.profile(n, self.waves);
         if profile.len() != n {

@@ -213,6 +213,9 @@ impl Progress {
     }
 }
 
+/// A thread's kept per-run trajectories, by run index.
+type KeptRuns = Vec<(usize, Vec<i64>)>;
+
 /// Runs `runs` runs of `model` from the flat start over `threads` threads.
 pub fn simulate<F: Fitness>(
     model: &Model,
@@ -224,7 +227,7 @@ pub fn simulate<F: Fitness>(
 ) -> Stats {
     let threads = threads.clamp(1, runs.max(1));
     let next = AtomicUsize::new(0);
-    let parts: Vec<(Stats, Vec<(usize, Vec<i64>)>)> = std::thread::scope(|sc| {
+    let parts: Vec<(Stats, KeptRuns)> = std::thread::scope(|sc| {
         let handles: Vec<_> = (0..threads)
             .map(|_| {
                 sc.spawn(|| {
