@@ -225,8 +225,17 @@ pub(super) fn check_runs(r: &GripperRunArgs) -> Result<usize, CliError> {
             r.runs
         )));
     }
+    if r.threads > MAX_THREADS {
+        return Err(CliError(format!(
+            "--threads {}: at most {MAX_THREADS}",
+            r.threads
+        )));
+    }
     Ok(threads(r.threads))
 }
+
+/// The most worker threads accepted.
+const MAX_THREADS: usize = 1024;
 
 pub(super) fn threads(t: usize) -> usize {
     if t == 0 {
@@ -435,10 +444,24 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
             "--tracker-n: pixel counts must be powers of two between 32 and 65536".into(),
         ));
     }
-    if a.tracker_runs == 0 {
+    let pool = a.runs_list.iter().copied().max().unwrap_or(0);
+    if pool.saturating_mul(a.cycles.saturating_add(1)) > 100_000_000 {
+        return Err(CliError(format!(
+            "--runs-list up to {pool} with --cycles {}: the bootstrap pool would keep more than \
+             10^8 values per curve; use fewer runs or cycles",
+            a.cycles
+        )));
+    }
+    if a.tracker_runs == 0 || a.tracker_runs > MAX_RUNS {
         return Err(CliError(
             "--tracker-runs 0: at least one run is needed".into(),
         ));
+    }
+    if a.threads > MAX_THREADS {
+        return Err(CliError(format!(
+            "--threads {}: at most {MAX_THREADS}",
+            a.threads
+        )));
     }
     let threads = threads(a.threads);
     std::fs::create_dir_all(&a.out).map_err(|e| {

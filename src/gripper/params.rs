@@ -23,6 +23,9 @@ pub const SUBUNITS: i64 = 1 << 16;
 /// The largest pixel count accepted (`2^16`).
 pub const MAX_N: usize = 1 << 16;
 
+/// The largest number of cycles per run accepted (the per-cycle statistics are kept in memory).
+pub const MAX_CYCLES: usize = 1_000_000;
+
 /// The default height unit, `1/64` of the sines' amplitude: found by `catcheck gripper calibrate`
 /// (docs/gripper.md), it reproduces the paper's crossovers 375, 888, 1398.
 pub const DEFAULT_UNIT: f64 = 0.015625;
@@ -105,10 +108,10 @@ impl Params {
                 ),
             });
         }
-        if self.cycles == 0 {
+        if self.cycles == 0 || self.cycles > MAX_CYCLES {
             return Err(GripperError::BadParameter {
                 name: "--cycles",
-                why: "at least one cycle is needed".into(),
+                why: format!("between 1 and {MAX_CYCLES} cycles, got {}", self.cycles),
             });
         }
         if (self.waves == 0 || !self.waves.is_multiple_of(2))
@@ -164,6 +167,12 @@ impl Model {
     pub fn new(p: &Params, profile: &[f64], q: i64) -> Result<Model, GripperError> {
         let n = p.n;
         let scale = q as f64 / p.unit;
+        if !scale.is_finite() {
+            return Err(GripperError::BadParameter {
+                name: "--unit",
+                why: format!("{:?} is too small a height unit", p.unit),
+            });
+        }
         let mut target = Vec::with_capacity(n);
         let limit = (1i64 << 40) as f64;
         for (x, &t) in profile.iter().enumerate() {
@@ -171,7 +180,7 @@ impl Model {
             if !v.is_finite() || v.abs() > limit {
                 return Err(GripperError::TooLarge {
                     why: format!(
-                        "target pixel {x} is {t}, which is more than 2^40 / {q} units of {} \
+                        "target pixel {x} is {t}, which is more than 2^40 / {q} units of {:?} \
                          (raise --unit)",
                         p.unit
                     ),
