@@ -7,6 +7,7 @@
 //! | [`error`] | every rejection, saying what and where |
 //! | [`target`] | TARGET A and B (eq. 15), target files |
 //! | [`params`] | parameters, validation, the exact integer model |
+//! | [`rng`] | xoshiro256++ per run, seeded from `(seed, run)` |
 //! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
 //! | [`blockmax`] | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
 //! | [`reference`] | the full-recomputation tracker the incremental one is tested against |
@@ -31,6 +32,7 @@ pub mod fig4;
 pub mod mob;
 pub mod params;
 pub mod reference;
+pub mod rng;
 pub mod sim;
 pub mod stats;
 pub mod svg;

@@ -23,20 +23,14 @@
 
 use super::blockmax::BlockMax;
 use super::params::Model;
-use rand::rngs::StdRng;
-use rand::{Rng, SeedableRng};
+use rand::Rng;
 
-/// SplitMix64's finaliser: a bijective mix of 64 bits.
-pub fn splitmix64(mut z: u64) -> u64 {
-    z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);
-    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-    z ^ (z >> 31)
-}
+pub use super::rng::splitmix64;
+use super::rng::Xoshiro256pp;
 
 /// The random stream of run `run` under `seed`: independent of which thread runs it.
-pub fn run_rng(seed: u64, run: u64) -> StdRng {
-    StdRng::seed_from_u64(splitmix64(seed ^ splitmix64(run)))
+pub fn run_rng(seed: u64, run: u64) -> Xoshiro256pp {
+    Xoshiro256pp::for_run(seed, run)
 }
 
 /// One move: at scale `s`, area `p`, the area's pixels change by `dir` units and the listed
@@ -256,7 +250,7 @@ pub struct Sim<'m, F: Fitness> {
     fit: F,
     scratch: Vec<usize>,
     mv: Move,
-    rng: StdRng,
+    rng: Xoshiro256pp,
 }
 
 impl<'m, F: Fitness> Sim<'m, F> {
