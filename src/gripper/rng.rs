@@ -27,7 +27,7 @@ pub struct Xoshiro256pp {
 impl Xoshiro256pp {
     /// The stream of run `run` under `seed` (the state is filled by SplitMix64, never all zero).
     pub fn for_run(seed: u64, run: u64) -> Xoshiro256pp {
-        let mut z = seed ^ splitmix64(run ^ 0x5EED_0F_C0FF_EE00);
+        let mut z = seed ^ splitmix64(run ^ 0x5EED_0FC0_FFEE_0000);
         let mut s = [0u64; 4];
         for v in &mut s {
             z = z.wrapping_add(0x9E37_79B9_7F4A_7C15);

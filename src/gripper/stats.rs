@@ -1,10 +1,10 @@
 //! Many runs of one configuration, over threads, and the statistics over runs.
 //!
-//! Run `r` always uses the random stream [`run_rng`](super::sim::run_rng)`(seed, r)` (xoshiro256++, see
-//! [`super::rng`]), whichever
-//! thread takes it, and the per-cycle sums over runs are exact integers (`R_a` is an integer in
-//! the simulator, see [`super::params`]), so the sums, and everything printed from them, are the
-//! same for every thread count and every schedule. Threads are `std::thread::scope`d workers
+//! Run `r` always uses the random stream [`run_rng`](super::sim::run_rng)`(seed, r)`
+//! (xoshiro256++, see [`super::rng`]), whichever thread takes it, and the per-cycle sums over
+//! runs are exact integers (`R_a` is an integer in the simulator, see [`super::params`]), so the
+//! sums, and everything printed from them, are the same for every thread count and every
+//! schedule. Threads are `std::thread::scope`d workers
 //! pulling run indices from an atomic counter; no dependency is needed for that.
 
 use super::params::Model;
