@@ -247,8 +247,8 @@ pub struct GripperAccuracyArgs {
         default_value = "128,256,512,1024,2048,4096"
     )]
     pub tracker_n: Vec<usize>,
-    /// Runs per pixel count in that comparison.
-    #[arg(long, default_value_t = 4)]
+    /// Runs per pixel count in that comparison (each timed three times, best kept).
+    #[arg(long, default_value_t = 8)]
     pub tracker_runs: usize,
     /// Seed.
     #[arg(long, default_value_t = 1)]

@@ -484,7 +484,7 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
             Some(&progress),
         )
     })?;
-    let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles.min(1000), a.tracker_runs)?;
+    let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles, a.tracker_runs)?;
     let mut csv = String::from(
         "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
     );

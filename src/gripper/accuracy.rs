@@ -133,7 +133,7 @@ pub struct TrackerRow {
     pub n: usize,
     /// Coarsest scale used (`log2 N − 3`, so the coarsest scale has 8 areas as in the paper).
     pub smax: u32,
-    /// Cycles per second, incremental tracker (one thread).
+    /// Cycles per second, incremental tracker (one thread, best of three).
     pub incremental: f64,
     /// Cycles per second, full recomputation (one thread).
     pub full: f64,
@@ -141,11 +141,19 @@ pub struct TrackerRow {
     pub identical: bool,
 }
 
+/// The statistics and the best of three timings (cycles per second, one thread): the machine
+/// may be shared, and the fastest repetition is the least disturbed.
 fn timed<F: Fitness>(m: &super::Model, runs: usize) -> (super::Stats, f64) {
     let start = std::time::Instant::now();
     let st = simulate::<F>(m, 1, runs, 1, Keep::default(), None);
-    let secs = start.elapsed().as_secs_f64();
-    (st, (runs * m.cycles) as f64 / secs)
+    let mut best = start.elapsed().as_secs_f64();
+    for _ in 0..2 {
+        let start = std::time::Instant::now();
+        let again = simulate::<F>(m, 1, runs, 1, Keep::default(), None);
+        best = best.min(start.elapsed().as_secs_f64());
+        debug_assert_eq!(again, st);
+    }
+    (st, (runs * m.cycles) as f64 / best)
 }
 
 /// Incremental against full recomputation for `N = 2^k`, TARGET A, `S_min = 2`, one thread.
