@@ -58,6 +58,7 @@ def main():
         return float(ra.mean()), float(sem)
 
     start = time.perf_counter()
+    cpu_start = time.process_time()
     ra_at[0] = ra_stats()
     for cycle in range(1, a.cycles + 1):
         h = Q * g - t
@@ -107,11 +108,13 @@ def main():
         if cycle in checkpoints:
             ra_at[cycle] = ra_stats()
     secs = time.perf_counter() - start
+    cpu = time.process_time() - cpu_start
     json.dump(
         {
             "n": n, "target": a.target, "smin": smin, "smax": smax, "unit": a.unit,
-            "cycles": a.cycles, "runs": runs, "seconds": secs,
+            "cycles": a.cycles, "runs": runs, "seconds": secs, "cpu_seconds": cpu,
             "cycles_per_second": runs * a.cycles / secs,
+            "cycles_per_cpu_second": runs * a.cycles / cpu,
             "ra": {str(c): {"mean": m, "sem": e} for c, (m, e) in sorted(ra_at.items())},
         },
         sys.stdout,

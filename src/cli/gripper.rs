@@ -41,23 +41,31 @@ pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
     let model = p.model()?;
     let all = threads(0);
     let time = |t: usize| {
+        let cpu0 = cpu_seconds();
         let start = std::time::Instant::now();
         let st = simulate::<Incremental>(&model, 1, a.runs, t, Keep::default(), None);
-        (st, start.elapsed().as_secs_f64())
+        let wall = start.elapsed().as_secs_f64();
+        (
+            st,
+            wall,
+            cpu0.and_then(|c0| cpu_seconds().map(|c1| c1 - c0)),
+        )
     };
-    let (st1, s1) = time(1);
-    let (stn, sn) = time(all);
+    let (st1, s1, cpu1) = time(1);
+    let (stn, sn, _) = time(all);
     if st1 != stn {
         eprintln!("catcheck: bench gripper: 1 thread and {all} threads gave different statistics");
         return Ok(super::EXIT_FAILS);
     }
     let cycles = (a.runs * a.cycles) as f64;
     let (cps1, cpsn) = (cycles / s1, cycles / sn);
+    let cpu_cps1 = cpu1.map(|c| cycles / c);
     let mut out = serde_json::json!({
         "model": {"n": 1024, "target": "A", "smin": a.smin, "smax": 7, "unit": model.unit,
                   "cycles": a.cycles},
         "catcheck": {"runs": a.runs, "threads": all, "seconds_1": s1, "seconds_all": sn,
                      "cycles_per_second_1": cps1, "cycles_per_second_all": cpsn,
+                     "cpu_seconds_1": cpu1, "cycles_per_cpu_second_1": cpu_cps1,
                      "ra_final": stn.ra_mean(a.cycles), "ra_final_sem": stn.ra_sem(a.cycles)},
     });
     let script = if a.script.exists() {
@@ -100,6 +108,7 @@ pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
         }
         Ok(v) => {
             let ncps = v["cycles_per_second"].as_f64().unwrap_or(f64::NAN);
+            let ncpu = v["cycles_per_cpu_second"].as_f64();
             let mut checks = Vec::new();
             if let Some(ra) = v["ra"].as_object() {
                 for (c, e) in ra {
@@ -121,7 +130,9 @@ pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
             checks.sort_by_key(|c| c["cycle"].as_u64());
             out["numpy"] = serde_json::json!({"runs": a.numpy_runs,
                 "seconds": v["seconds"], "cycles_per_second": ncps,
+                "cycles_per_cpu_second": ncpu,
                 "ratio_1_thread": cps1 / ncps, "ratio_all_threads": cpsn / ncps,
+                "cpu_ratio_1_thread": cpu_cps1.zip(ncpu).map(|(a, b)| a / b),
                 "ra_checks": checks});
         }
     }
@@ -152,10 +163,18 @@ pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
                 n["seconds"].as_f64().unwrap_or(f64::NAN)
             );
             println!(
-                "ratio: {:.1}x on 1 thread, {:.1}x on {all} threads",
+                "ratio (wall clock): {:.1}x on 1 thread, {:.1}x on {all} threads",
                 n["ratio_1_thread"].as_f64().unwrap_or(f64::NAN),
                 n["ratio_all_threads"].as_f64().unwrap_or(f64::NAN)
             );
+            if let Some(r) = n["cpu_ratio_1_thread"].as_f64() {
+                println!(
+                    "ratio (CPU time, 1 thread; robust to a shared machine): {r:.1}x \
+                     ({:.0} against {:.0} cycles per CPU second)",
+                    cpu_cps1.unwrap_or(f64::NAN),
+                    n["cycles_per_cpu_second"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
             for c in n["ra_checks"].as_array().into_iter().flatten() {
                 println!(
                     "  R_a at cycle {:>5}: catcheck {:.5} ± {:.5}, NumPy {:.5} ± {:.5}: {}",
@@ -174,6 +193,18 @@ pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
         }
     }
     Ok(code)
+}
+
+/// This process's CPU time (user + system), from `/proc/self/stat` (Linux; `USER_HZ` = 100
+/// ticks per second, fixed by the kernel ABI). `None` elsewhere.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name (which is parenthesised and may contain spaces).
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
 }
 
 pub(super) fn target_kind(
