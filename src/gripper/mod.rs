@@ -10,7 +10,7 @@
 //! | [`rng`] | xoshiro256++ per run, seeded from `(seed, run)` |
 //! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
 //! | [`blockmax`] | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
-//! | [`reference`] | the full-recomputation tracker the incremental one is tested against |
+//! | [`reference`](mod@reference) | the full-recomputation tracker the incremental one is tested against |
 //! | [`stats`] | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
