@@ -47,10 +47,17 @@ impl BlockMax {
         for blk in (lo >> self.shift)..=(hi >> self.shift) {
             let start = blk << self.shift;
             let end = (start + (1 << self.shift)).min(keys.len());
-            let part = &keys[start..end];
-            let m = part.iter().copied().max().unwrap_or(i64::MIN);
+            let (mut m, mut c) = (i64::MIN, 0u32);
+            for &v in &keys[start..end] {
+                if v > m {
+                    m = v;
+                    c = 1;
+                } else if v == m {
+                    c += 1;
+                }
+            }
             self.max[blk] = m;
-            self.cnt[blk] = part.iter().filter(|&&v| v == m).count() as u32;
+            self.cnt[blk] = c;
         }
     }
 

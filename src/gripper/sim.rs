@@ -16,14 +16,15 @@
 //!    (the gripper fits at every considered scale) and the cycle moves 0 particles.
 //! 3. If `D_P > 0` the `2^S` pixels of `P` are lowered by one unit, else raised.
 //! 4. Interior area: `2^(S−1)` distinct pixels drawn uniformly in the left neighbour, then
-//!    `2^(S−1)` in the right one, change by one unit the other way (partial Fisher-Yates). Edge
+//!    `2^(S−1)` in the right one, change by one unit the other way (a uniform subset: a random
+//!    bit mask with the right popcount, see `Sim::draw`). Edge
 //!    area: all `2^S` pixels of its one neighbour change (the edge rule).
 //!
 //! Total height is conserved: `2^S` units leave and `2^S` arrive.
 
 use super::blockmax::BlockMax;
 use super::params::Model;
-use rand::Rng;
+use rand::{Rng, RngCore};
 
 pub use super::rng::splitmix64;
 use super::rng::Xoshiro256pp;
@@ -209,8 +210,16 @@ impl Fitness for Incremental {
                 h[x >> s0] -= mv.dir * q;
             }
         }
+        // From the first scale at which the whole span lies in one area, no sum changes (the
+        // move conserves particles), so neither does any key there or above.
+        let live = (0..model.n_scales())
+            .find(|&si| {
+                let s = s0 + si as u32;
+                lo >> s == (hi - 1) >> s
+            })
+            .unwrap_or(model.n_scales());
         // Coarser scales from their halves, over the span.
-        for si in 1..model.n_scales() {
+        for si in 1..live {
             let s = s0 + si as u32;
             let (fine, coarse) = self.hsum.split_at_mut(si);
             let fine = &fine[si - 1];
@@ -220,7 +229,7 @@ impl Fitness for Incremental {
             }
         }
         // Keys over the span and one area beyond on each side, and their blocks.
-        for si in 0..model.n_scales() {
+        for si in 0..live {
             let s = s0 + si as u32;
             let m = model.n >> s;
             let a0 = (lo >> s).saturating_sub(1);
@@ -286,9 +295,27 @@ impl<'m, F: Fitness> Sim<'m, F> {
         self.fit.ra_int()
     }
 
-    /// Draws `k` distinct pixels uniformly among `len` starting at `start` (partial
-    /// Fisher-Yates) and appends them to the move.
+    /// Draws `k` distinct pixels uniformly among `len` starting at `start` and appends them to
+    /// the move. For `len <= 64`: a uniformly random `len`-bit mask, redrawn until it has
+    /// exactly `k` bits (conditioned on its popcount a uniform mask is a uniform `k`-subset; for
+    /// `k = len/2` about 3 draws at `len = 8`, 10 at `len = 64`). Beyond: partial Fisher-Yates.
     fn draw(&mut self, start: usize, len: usize, k: usize) {
+        if len <= 64 {
+            let full = if len == 64 {
+                u64::MAX
+            } else {
+                (1u64 << len) - 1
+            };
+            let mut m = self.rng.next_u64() & full;
+            while m.count_ones() as usize != k {
+                m = self.rng.next_u64() & full;
+            }
+            while m != 0 {
+                self.mv.pixels.push(start + m.trailing_zeros() as usize);
+                m &= m - 1;
+            }
+            return;
+        }
         self.scratch.clear();
         self.scratch.extend(0..len);
         for i in 0..k {
