@@ -163,16 +163,21 @@ impl Chart {
         }
         // x ticks
         if self.log_x {
+            // ticks at 1, 2 and 5 times each power of ten within the range
             let mut e = x0.floor();
             while e <= x1 + 1e-12 {
-                if e >= x0 - 1e-12 {
-                    let x = sxt(e);
+                for f in [1.0f64, 2.0, 5.0] {
+                    let v = e + f.log10();
+                    if v < x0 - 1e-12 || v > x1 + 1e-12 {
+                        continue;
+                    }
+                    let x = sxt(v);
                     let _ = writeln!(
                         o,
                         r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#ddd"/><text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"##,
                         t + ph,
                         t + ph + 16.0,
-                        fmt_tick(10f64.powf(e))
+                        fmt_tick(f * 10f64.powf(e))
                     );
                 }
                 e += 1.0;
