@@ -680,6 +680,12 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     let profile = p.target.profile(p.n, p.waves);
     let model = Model::new(&p, &profile, 1)?;
     check_model(&model)?;
+    if a.json && a.out.is_none() {
+        return Err(CliError(
+            "--json needs --out FILE (without it the theory file itself goes to standard output)"
+                .into(),
+        ));
+    }
     let sys = match explore(&model, a.horizon, a.max_states, a.allow_open) {
         Ok(s) => s,
         Err(refusal) => {
