@@ -471,3 +471,59 @@ fn mob_rejects_large_n() {
     let e = run_bad(&["gripper", "mob", "--n", "128"]);
     assert!(e.contains("--n 128"), "{e}");
 }
+
+// ---- panel and chart writers ----
+
+#[test]
+fn fig4_writes_every_panel() {
+    let dir = std::env::temp_dir().join(format!("catcheck-fig4-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let cfg = catcheck::gripper::fig4::Fig4Config {
+        unit: catcheck::gripper::DEFAULT_UNIT,
+        cycles: 300,
+        runs: 3,
+        seed: 1,
+        threads: 2,
+    };
+    let s = catcheck::gripper::fig4::write_fig4(&dir, &cfg, None).expect("fig4");
+    for panel in ["a", "b", "c", "d", "d_b", "e", "f", "g"] {
+        for ext in ["csv", "svg"] {
+            let name = format!("fig4{panel}.{ext}");
+            assert!(s.files.contains(&name), "{name}");
+            let text = std::fs::read_to_string(dir.join(&name)).expect("written");
+            assert!(!text.is_empty());
+            if ext == "svg" {
+                assert!(text.starts_with("<svg") && text.trim_end().ends_with("</svg>"));
+            }
+        }
+    }
+    let d = std::fs::read_to_string(dir.join("fig4d.csv")).expect("fig4d");
+    assert_eq!(d.lines().count(), 302);
+    assert!(d.starts_with("cycle,ra_smin2,sem_smin2,"));
+    let e = std::fs::read_to_string(dir.join("fig4e.csv")).expect("fig4e");
+    assert!(e.contains("\n7,8,6435,48048,"), "{e}");
+    assert_eq!(s.cycles_simulated, 8 * 3 * 300);
+}
+
+#[test]
+fn accuracy_tables_are_consistent() {
+    let rows = catcheck::gripper::accuracy::runs_vs_error(
+        catcheck::gripper::DEFAULT_UNIT,
+        600,
+        &[2, 4],
+        5,
+        1,
+        2,
+        None,
+    )
+    .expect("accuracy");
+    assert_eq!(rows.iter().map(|r| r.runs).collect::<Vec<_>>(), vec![2, 4]);
+    for r in &rows {
+        assert!(r.ra_se > 0.0 && r.seconds >= 0.0);
+        let found = 5 - r.crossover_missing[0];
+        assert!(found == 0 || r.crossover_mean[0] > 100.0);
+    }
+    let t = catcheck::gripper::accuracy::incremental_vs_full(&[64, 128], 0.05, 200, 2)
+        .expect("trackers");
+    assert!(t.iter().all(|r| r.identical));
+}
