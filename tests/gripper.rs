@@ -527,3 +527,46 @@ fn accuracy_tables_are_consistent() {
         .expect("trackers");
     assert!(t.iter().all(|r| r.identical));
 }
+
+// ---- property: the incremental tracker equals full recomputation on random models ----
+
+mod random_models {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn arb_model() -> impl Strategy<Value = Model> {
+        (3u32..=8)
+            .prop_flat_map(|log2n| {
+                let n = 1usize << log2n;
+                (
+                    Just(n),
+                    1u32..log2n,
+                    1u32..log2n,
+                    proptest::collection::vec(-2.0f64..2.0, n),
+                    prop_oneof![Just(0.05f64), Just(0.25), Just(1.0), 0.01f64..1.5],
+                )
+            })
+            .prop_map(|(n, a, b, profile, unit)| {
+                let (smin, smax) = (a.min(b), a.max(b));
+                Params {
+                    n,
+                    target: TargetKind::Profile(profile),
+                    waves: 8,
+                    smin,
+                    smax,
+                    unit,
+                    cycles: 150,
+                }
+                .model()
+                .expect("valid by construction")
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(48))]
+        #[test]
+        fn incremental_equals_full_on_random_models(m in arb_model(), seed in any::<u64>(), run in 0u64..1000) {
+            assert_same_trajectory(&m, seed, run);
+        }
+    }
+}
