@@ -237,15 +237,21 @@ impl Fitness for Incremental {
             let o = model.offsets[si];
             let shift = model.smax - s;
             let h = &self.hsum[si];
-            for a in a0..=a1 {
-                let d = if a == 0 {
-                    2 * (h[0] - h[1])
-                } else if a == m - 1 {
-                    2 * (h[m - 1] - h[m - 2])
-                } else {
-                    2 * h[a] - h[a - 1] - h[a + 1]
-                };
-                self.blocks.set(&mut self.keys, o + a, d.abs() << shift);
+            // Edges apart, D is 2·h[a] − h[a−1] − h[a+1]: over windows of three sums.
+            let (i0, i1) = (a0.max(1), a1.min(m - 2));
+            if a0 == 0 {
+                let d = 2 * (h[0] - h[1]);
+                self.blocks.set(&mut self.keys, o, d.abs() << shift);
+            }
+            if i0 <= i1 {
+                for (k, w) in h[i0 - 1..=i1 + 1].windows(3).enumerate() {
+                    let d = 2 * w[1] - w[0] - w[2];
+                    self.blocks.set(&mut self.keys, o + i0 + k, d.abs() << shift);
+                }
+            }
+            if a1 == m - 1 {
+                let d = 2 * (h[m - 1] - h[m - 2]);
+                self.blocks.set(&mut self.keys, o + m - 1, d.abs() << shift);
             }
         }
     }
