@@ -180,11 +180,11 @@ impl Fitness for Incremental {
         let start = mv.p << big_s;
         // R_a.
         let mut ra = self.ra;
-        for x in start..start + len {
-            let old = self.a[x];
-            let new = old + mv.dir * nq;
-            self.a[x] = new;
-            ra += new.abs() - old.abs();
+        let up = mv.dir * nq;
+        for v in &mut self.a[start..start + len] {
+            let old = *v;
+            *v += up;
+            ra += v.abs() - old.abs();
         }
         for &x in &mv.pixels {
             let old = self.a[x];
@@ -365,8 +365,8 @@ impl<'m, F: Fitness> Sim<'m, F> {
             self.draw((p - 1) * len, len, len / 2);
             self.draw((p + 1) * len, len, len / 2);
         }
-        for x in p * len..(p + 1) * len {
-            self.g[x] += dir;
+        for v in &mut self.g[p * len..(p + 1) * len] {
+            *v += dir;
         }
         for &x in &self.mv.pixels {
             self.g[x] -= dir;
