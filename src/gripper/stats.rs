@@ -124,8 +124,12 @@ impl Stats {
 
     /// Fraction of runs in which scale `smin + k` won at cycle `t` (`k = n_scales`: nothing
     /// moved).
+    /// NaN if the distribution was not kept ([`Keep::scales`]) or the indices are out of range.
     pub fn scale_fraction(&self, t: usize, k: usize) -> f64 {
-        self.scale_counts[t * (self.n_scales + 1) + k] as f64 / self.runs as f64
+        match self.scale_counts.get(t * (self.n_scales + 1) + k) {
+            Some(&c) if k <= self.n_scales => c as f64 / self.runs as f64,
+            _ => f64::NAN,
+        }
     }
 
     /// The CSV of `catcheck gripper simulate`.
