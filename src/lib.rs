@@ -9,9 +9,11 @@
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
 
 #![deny(missing_docs)]
 
 pub mod construct;
 pub mod core;
+pub mod count;
 pub mod theory;

@@ -1,0 +1,207 @@
+//! The exact method: binomial coefficients as big integers, by prime factorisation and a
+//! balanced product tree.
+//!
+//! By Legendre's formula the exponent of a prime `p` in `n!` is `Σ_{i≥1} ⌊n / p^i⌋`, so the
+//! exponent of `p` in `C(n, k) = n! / (k! (n-k)!)` is
+//! `Σ_{i≥1} (⌊n / p^i⌋ - ⌊k / p^i⌋ - ⌊(n-k) / p^i⌋)`, each term 0 or 1 (Kummer: the number of
+//! carries when adding `k` and `n - k` in base `p`). Every prime factor is at most `n`, so
+//! `C(n, k)` is the product of `p^e` over the primes `p ≤ n`: the primes come from a sieve
+//! ([`primes`](super::primes)), are packed into 64-bit words, and the words are multiplied by a
+//! balanced product tree ([`product`](super::product)). No division of big numbers is ever done,
+//! which is what makes this faster than the multiplicative formula `Π (n-k+i)/i`.
+//!
+//! Transitions come from states by one exact division by a machine word (see the
+//! [module doc](super)).
+//!
+//! # Arguments
+//! [`binomial`]`(n, k)`; [`exact_counts`]`(model)`.
+//!
+//! # Returns
+//! `C(n, k)` (0 for `k > n`); both counts of the model, or [`CountError::TooLargeForExact`].
+//!
+//! # Complexity
+//! `O(n log log n)` for the sieve and the exponents, `O(M(w) log w)` for the product tree, where
+//! `w ≈ n / 64` is the number of words of the result and `M` the cost of multiplication
+//! (`malachite-nz`: FFT for large operands). Decimal conversion (`to_string`) is
+//! `malachite-nz`'s subquadratic divide-and-conquer.
+//!
+//! # Example
+//! ```
+//! use catcheck::count::binomial;
+//! assert_eq!(binomial(255, 127).to_string().len(), 76);
+//! assert_eq!(binomial(5, 7).to_string(), "0");
+//! ```
+
+use super::model::{BlockModel, CountError, MAX_EXACT_TOP};
+use super::primes::primes_up_to;
+use super::product::{pack_words, product_tree};
+use malachite_base::num::arithmetic::traits::DivExact;
+use malachite_base::num::logic::traits::SignificantBits;
+use malachite_nz::natural::Natural;
+
+/// The exponent of the prime `p` in `n!` (Legendre's formula).
+pub fn legendre(n: u64, p: u64) -> u64 {
+    let mut e = 0;
+    let mut m = n;
+    while m > 0 {
+        m /= p;
+        e += m;
+    }
+    e
+}
+
+/// `C(n, k)`, exactly (0 when `k > n`).
+///
+/// Memory and time grow with `n` (about `n / 16` bytes of sieve, `n` bits of result): callers
+/// bound `n` (the block model by [`MAX_EXACT_TOP`]).
+pub fn binomial(n: u64, k: u64) -> Natural {
+    if k > n {
+        return Natural::from(0u64);
+    }
+    let k = k.min(n - k);
+    if k == 0 {
+        return Natural::from(1u64);
+    }
+    let primes = primes_up_to(n);
+    let powers = primes.iter().filter_map(|&p| {
+        let e = legendre(n, p) - legendre(k, p) - legendre(n - k, p);
+        (e > 0).then_some((p, e))
+    });
+    product_tree(&pack_words(powers))
+}
+
+/// The two counts of a block model, exactly.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ExactCounts {
+    /// `C(B + M - 1, M - 1)`.
+    pub states: Natural,
+    /// `2 (M - 1) · C(B + M - 2, M - 1)`.
+    pub transitions: Natural,
+}
+
+impl ExactCounts {
+    /// Both counts in decimal, converted on two threads at once (the conversion of a number of
+    /// hundreds of thousands of digits costs more than computing it).
+    pub fn to_decimal(&self) -> (String, String) {
+        std::thread::scope(|s| {
+            let t = s.spawn(|| self.transitions.to_string());
+            let states = self.states.to_string();
+            // The spawned closure cannot panic short of running out of memory; propagate if so.
+            let transitions = t.join().unwrap_or_else(|e| std::panic::resume_unwind(e));
+            (states, transitions)
+        })
+    }
+}
+
+/// Both counts of `model`, exactly.
+///
+/// # Errors
+/// [`CountError::TooLargeForExact`] when `B + M - 1 > MAX_EXACT_TOP`.
+pub fn exact_counts(model: &BlockModel) -> Result<ExactCounts, CountError> {
+    let (a, k) = model.states_binomial();
+    if a > MAX_EXACT_TOP {
+        return Err(CountError::TooLargeForExact { top: a });
+    }
+    let states = binomial(a, k);
+    let (b, m) = (model.blocks(), model.areas());
+    let transitions = if m == 1 || b == 0 {
+        Natural::from(0u64)
+    } else {
+        // C(a-1, k) = C(a, k) · B / a; both factors fit a u64 since a ≤ 2^27.
+        (&states * Natural::from(2 * (m - 1) * b)).div_exact(Natural::from(a))
+    };
+    Ok(ExactCounts {
+        states,
+        transitions,
+    })
+}
+
+/// `(ln t, s)` with `x ≈ t · 2^s`, `t` the top 64 bits of `x` (relative error below `2^-63`);
+/// `(-inf, 0)` for zero.
+pub(crate) fn ln_parts(x: &Natural) -> (f64, u64) {
+    let bits = x.significant_bits();
+    if bits <= 64 {
+        let t = u64::try_from(x).unwrap_or(u64::MAX);
+        return ((t as f64).ln(), 0);
+    }
+    let s = bits - 64;
+    let top = u64::try_from(&(x >> s)).unwrap_or(u64::MAX);
+    ((top as f64).ln(), s)
+}
+
+/// `log10 x` to about 15 significant digits (`-inf` for zero).
+pub fn log10_natural(x: &Natural) -> f64 {
+    let (lt, s) = ln_parts(x);
+    (lt + s as f64 * std::f64::consts::LN_2) / std::f64::consts::LN_10
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pascal(n: usize) -> Vec<Vec<Natural>> {
+        let mut rows: Vec<Vec<Natural>> = vec![vec![Natural::from(1u64)]];
+        for i in 1..=n {
+            let prev = &rows[i - 1];
+            let mut row = vec![Natural::from(1u64); i + 1];
+            for j in 1..i {
+                row[j] = &prev[j - 1] + &prev[j];
+            }
+            rows.push(row);
+        }
+        rows
+    }
+
+    #[test]
+    fn matches_pascals_triangle() {
+        let rows = pascal(300);
+        for n in 0..=300u64 {
+            for k in 0..=n + 2 {
+                let want = rows[n as usize]
+                    .get(k as usize)
+                    .cloned()
+                    .unwrap_or(Natural::from(0u64));
+                assert_eq!(binomial(n, k), want, "C({n}, {k})");
+            }
+        }
+    }
+
+    #[test]
+    fn matches_malachites_own_binomial() {
+        use malachite_base::num::arithmetic::traits::BinomialCoefficient;
+        for (n, k) in [
+            (2047u64, 1023u64),
+            (100_000, 3),
+            (100_000, 49_999),
+            (65_535, 32_767),
+        ] {
+            let want = Natural::binomial_coefficient(Natural::from(n), Natural::from(k));
+            assert_eq!(binomial(n, k), want, "C({n}, {k})");
+        }
+    }
+
+    #[test]
+    fn legendre_formula() {
+        assert_eq!(legendre(10, 2), 8); // 10! = 2^8 · 3^4 · 5^2 · 7
+        assert_eq!(legendre(10, 3), 4);
+        assert_eq!(legendre(10, 11), 0);
+    }
+
+    #[test]
+    fn log10_of_big_numbers() {
+        assert_eq!(log10_natural(&Natural::from(0u64)), f64::NEG_INFINITY);
+        assert!((log10_natural(&Natural::from(1000u64)) - 3.0).abs() < 1e-15);
+        let big = Natural::from(10u64).pow_ref(700);
+        assert!((log10_natural(&big) - 700.0).abs() < 1e-12);
+    }
+
+    trait PowRef {
+        fn pow_ref(&self, e: u64) -> Natural;
+    }
+    impl PowRef for Natural {
+        fn pow_ref(&self, e: u64) -> Natural {
+            use malachite_base::num::arithmetic::traits::Pow;
+            self.clone().pow(e)
+        }
+    }
+}
