@@ -19,6 +19,10 @@ pub struct Cli {
 pub enum Command {
     /// Check every entry of a theory file (or every line of a composition-table file).
     Check(CheckArgs),
+    /// Count the states and transitions of the block model of Fig. 4E (exactly by default).
+    Count(CountArgs),
+    /// Benchmarks: each checks its answers and reports timings (never as pass or fail).
+    Bench(BenchArgs),
 }
 
 /// `catcheck check`.
@@ -56,4 +60,78 @@ pub enum AssocArg {
     Generators,
     /// Every composable triple.
     Reference,
+}
+
+/// `catcheck count`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("which_scales").required(true).args(["scale", "all_scales"])))]
+pub struct CountArgs {
+    /// N, the number of pixels: a power of two, 1 ..= 2^40.
+    #[arg(long)]
+    pub n: u64,
+    /// S, the scale: M = N / 2^S areas (0 ..= log2 N).
+    #[arg(long)]
+    pub scale: Option<u32>,
+    /// Every scale from 0 to log2 N, as a table (JSON Lines with --json).
+    #[arg(long)]
+    pub all_scales: bool,
+    /// B, the number of blocks (default: B = M at each scale, as in the paper).
+    #[arg(long)]
+    pub blocks: Option<u64>,
+    /// Counting method.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub method: CountMethodArg,
+    /// Machine output: one JSON object (one per line with --all-scales); exact counts are
+    /// strings of decimal digits.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Counting method of `catcheck count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CountMethodArg {
+    /// Big integers: prime factorisation and a balanced product tree.
+    Exact,
+    /// Floating-point product with a proven error bound; refuses on overflow.
+    F64,
+    /// Log-gamma estimate with an error bound.
+    Lgamma,
+}
+
+/// `catcheck bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The benchmark.
+    #[command(subcommand)]
+    pub command: BenchCommand,
+}
+
+/// The benchmarks.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Speed against accuracy of the count methods, against Python's math.comb (and GMP).
+    Count(BenchCountArgs),
+}
+
+/// `catcheck bench count`.
+#[derive(Debug, Args)]
+pub struct BenchCountArgs {
+    /// Smallest N as log2 N (scale 0: M = B = N).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub min_log2_n: u32,
+    /// Largest N as log2 N (the full range is 22; Python needs ~30 s at 20).
+    #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub max_log2_n: u32,
+    /// Largest N, as log2 N, at which Python's math.comb is run (it is quadratic-time).
+    #[arg(long, default_value_t = 20)]
+    pub python_max_log2_n: u32,
+    /// Skip the Python and GMP baselines.
+    #[arg(long)]
+    pub no_python: bool,
+    /// Output directory for bench-count.csv and bench-count.svg.
+    #[arg(long, default_value = "out/bench-count")]
+    pub out: PathBuf,
+    /// Each measurement repeats until this many milliseconds have passed, and takes the best.
+    #[arg(long, default_value_t = 200)]
+    pub min_time_ms: u64,
 }

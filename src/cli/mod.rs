@@ -38,6 +38,10 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Count(a) => count::run(a),
+        args::Command::Bench(b) => match b.command {
+            args::BenchCommand::Count(a) => bench_count::run(a),
+        },
     };
     match result {
         Ok(code) => code,
@@ -49,3 +53,7 @@ pub fn run() -> i32 {
 }
 
 mod check;
+
+mod bench_count;
+mod count;
+mod svg;

@@ -118,8 +118,7 @@ impl Estimate {
     /// `1e-16` (in exact rational arithmetic for an `f64` value; in double-double arithmetic on
     /// the logarithm otherwise). Zero against zero is 0; a non-zero estimate of zero is `inf`.
     pub fn relative_error(&self, exact: &Natural) -> f64 {
-        let zero = Natural::from(0u64);
-        if *exact == zero {
+        if *exact == 0u64 {
             return if self.is_zero() { 0.0 } else { f64::INFINITY };
         }
         if self.is_zero() {
@@ -152,7 +151,7 @@ impl Estimate {
 
 /// `x / y` as an `f64` (`y > 0`).
 fn ratio(x: &Natural, y: &Natural) -> f64 {
-    if *x == Natural::from(0u64) {
+    if *x == 0u64 {
         return 0.0;
     }
     let (lx, sx) = ln_parts(x);

@@ -103,30 +103,43 @@ pub fn exact_counts(model: &BlockModel) -> Result<ExactCounts, CountError> {
         return Err(CountError::TooLargeForExact { top: a });
     }
     let states = binomial(a, k);
-    let (b, m) = (model.blocks(), model.areas());
-    let transitions = if m == 1 || b == 0 {
-        Natural::from(0u64)
-    } else {
-        // C(a-1, k) = C(a, k) · B / a; both factors fit a u64 since a ≤ 2^27.
-        (&states * Natural::from(2 * (m - 1) * b)).div_exact(Natural::from(a))
-    };
+    let transitions = transitions_from_states(model, &states);
     Ok(ExactCounts {
         states,
         transitions,
     })
 }
 
-/// `(ln t, s)` with `x ≈ t · 2^s`, `t` the top 64 bits of `x` (relative error below `2^-63`);
-/// `(-inf, 0)` for zero.
+/// `transitions = states · 2 (M - 1) B / (B + M - 1)`, one exact division by a word (see the
+/// [module doc](super)); `states` must be `C(B + M - 1, M - 1)` with `B + M - 1 ≤ MAX_EXACT_TOP`.
+pub fn transitions_from_states(model: &BlockModel, states: &Natural) -> Natural {
+    let (b, m) = (model.blocks(), model.areas());
+    if m == 1 || b == 0 {
+        return Natural::from(0u64);
+    }
+    // Both factors fit a u64 since B + M - 1 ≤ 2^27.
+    (states * Natural::from(2 * (m - 1) * b)).div_exact(Natural::from(b + m - 1))
+}
+
+/// `(ln m, e)` with `x ≈ m · 2^e` and `1 ≤ m < 2` (relative error below `2^-52`); `(-inf, 0)`
+/// for zero. Keeping `ln m` below `ln 2` keeps its absolute error near `1e-16`.
 pub(crate) fn ln_parts(x: &Natural) -> (f64, u64) {
     let bits = x.significant_bits();
-    if bits <= 64 {
-        let t = u64::try_from(x).unwrap_or(u64::MAX);
-        return ((t as f64).ln(), 0);
+    if bits == 0 {
+        return (f64::NEG_INFINITY, 0);
     }
-    let s = bits - 64;
-    let top = u64::try_from(&(x >> s)).unwrap_or(u64::MAX);
-    ((top as f64).ln(), s)
+    let (top, shift) = if bits <= 64 {
+        (u64::try_from(x).unwrap_or(u64::MAX), 0)
+    } else {
+        (
+            u64::try_from(&(x >> (bits - 64))).unwrap_or(u64::MAX),
+            bits - 64,
+        )
+    };
+    // top has exactly min(bits, 64) bits: scale it into [1, 2) (exact power-of-two scaling).
+    let top_bits = bits - shift;
+    let m = top as f64 / 2f64.powi(top_bits as i32 - 1);
+    (m.ln(), shift + top_bits - 1)
 }
 
 /// `log10 x` to about 15 significant digits (`-inf` for zero).

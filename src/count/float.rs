@@ -11,7 +11,7 @@
 //! Transitions multiply by `2 (M - 1)` (exact in `f64`): one more rounding.
 //!
 //! # Arguments
-//! [`f64_counts`]`(model)`.
+//! [`f64_counts`]`(model)`, or one count: [`f64_states`], [`f64_transitions`].
 //!
 //! # Returns
 //! Both counts as [`Estimate`]s with their bounds, or the overflow.
@@ -64,29 +64,42 @@ fn overflow(what: &'static str, ln: f64) -> CountError {
     }
 }
 
+/// The states of `model` by the `f64` product.
+///
+/// # Errors
+/// [`CountError::Overflow`] when the count is above `f64::MAX`.
+pub fn f64_states(model: &BlockModel) -> Result<Estimate, CountError> {
+    let (a, k) = model.states_binomial();
+    let (s, rs) = binomial_f64(a, k).ok_or_else(|| overflow("states", ln_binomial(a, k)))?;
+    Ok(Estimate::from_value(s, bound(rs)))
+}
+
+/// The transitions of `model` by the `f64` product.
+///
+/// # Errors
+/// [`CountError::Overflow`] when the count is above `f64::MAX`.
+pub fn f64_transitions(model: &BlockModel) -> Result<Estimate, CountError> {
+    let (f, a, k) = model.transitions_binomial();
+    if f == 0 || k > a {
+        return Ok(Estimate::zero());
+    }
+    let ln = || (f as f64).ln() + ln_binomial(a, k);
+    let (c, rc) = binomial_f64(a, k).ok_or_else(|| overflow("transitions", ln()))?;
+    let t = c * f as f64;
+    if !t.is_finite() {
+        return Err(overflow("transitions", ln()));
+    }
+    Ok(Estimate::from_value(t, bound(rc + 1)))
+}
+
 /// Both counts of `model` by the `f64` product.
 ///
 /// # Errors
-/// [`CountError::Overflow`] when a count is above `f64::MAX`.
+/// [`CountError::Overflow`] when a count is above `f64::MAX` (states first).
 pub fn f64_counts(model: &BlockModel) -> Result<ApproxCounts, CountError> {
-    let (a, k) = model.states_binomial();
-    let (s, rs) = binomial_f64(a, k).ok_or_else(|| overflow("states", ln_binomial(a, k)))?;
-    let states = Estimate::from_value(s, bound(rs));
-    let (f, a2, k2) = model.transitions_binomial();
-    let transitions = if f == 0 || k2 > a2 {
-        Estimate::zero()
-    } else {
-        let ln = || (f as f64).ln() + ln_binomial(a2, k2);
-        let (c, rc) = binomial_f64(a2, k2).ok_or_else(|| overflow("transitions", ln()))?;
-        let t = c * f as f64;
-        if !t.is_finite() {
-            return Err(overflow("transitions", ln()));
-        }
-        Estimate::from_value(t, bound(rc + 1))
-    };
     Ok(ApproxCounts {
-        states,
-        transitions,
+        states: f64_states(model)?,
+        transitions: f64_transitions(model)?,
     })
 }
 

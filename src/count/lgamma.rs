@@ -1,7 +1,8 @@
 //! The log-gamma method: `ln C(n, k) = ln Γ(n+1) - ln Γ(k+1) - ln Γ(n-k+1)`.
 //!
-//! `ln Γ` is Stirling's series `(x - ½) ln x - x + ½ ln 2π + 1/(12x) - 1/(360x³) + 1/(1260x⁵)
-//! - 1/(1680x⁷) + 1/(1188x⁹)`, truncated where its next term is below `2e-16` for `x ≥ 15`;
+//! `ln Γ` is Stirling's series
+//! `(x - ½) ln x - x + ½ ln 2π + 1/(12x) - 1/(360x³) + 1/(1260x⁵) - 1/(1680x⁷) + 1/(1188x⁹)`,
+//! truncated where its next term is below `2e-16` for `x ≥ 15`;
 //! smaller `x` is first raised above 15 with `Γ(x + 1) = x Γ(x)`, and a smaller integer `x`
 //! is `ln (x-1)!` of the exact factorial. (Rust's `f64::ln_gamma` is
 //! not stable, and a dozen lines avoid a dependency.)

@@ -72,6 +72,7 @@
 //! ```
 
 pub mod brute;
+pub mod closed;
 pub mod estimate;
 pub mod exact;
 pub mod float;
@@ -81,8 +82,8 @@ pub mod primes;
 pub mod product;
 
 pub use estimate::Estimate;
-pub use exact::{binomial, exact_counts, log10_natural, ExactCounts};
-pub use float::f64_counts;
+pub use exact::{binomial, exact_counts, log10_natural, transitions_from_states, ExactCounts};
+pub use float::{f64_counts, f64_states, f64_transitions};
 pub use lgamma::lgamma_counts;
 pub use model::{BlockModel, CountError, Method, MAX_EXACT_TOP, MAX_SIZE};
 

@@ -60,7 +60,10 @@ mod tests {
     use super::primes_up_to;
 
     fn is_prime(n: u64) -> bool {
-        n >= 2 && (2..n).take_while(|d| d * d <= n).all(|d| n % d != 0)
+        n >= 2
+            && (2..n)
+                .take_while(|d| d * d <= n)
+                .all(|d| !n.is_multiple_of(d))
     }
 
     #[test]
