@@ -10,7 +10,7 @@
 //! ```
 //! use catcheck::count::{f64_counts, BlockModel};
 //! let c = f64_counts(&BlockModel::new(1024, 7, None).unwrap()).unwrap();
-//! assert_eq!(c.states.to_scientific(), "6.43500000000000e3");
+//! assert_eq!(c.states.to_scientific(), "6.4350000000000e3");
 //! assert!(c.states.rel_bound() < 1e-14);
 //! ```
 

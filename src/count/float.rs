@@ -25,7 +25,7 @@
 //! use catcheck::count::{f64_counts, BlockModel, CountError};
 //! let c = f64_counts(&BlockModel::new(1024, 3, None).unwrap()).unwrap();
 //! assert!((c.states.log10() - 75.46).abs() < 0.01);
-//! let e = f64_counts(&BlockModel::new(1024, 0, None)).unwrap_err();
+//! let e = f64_counts(&BlockModel::new(1024, 0, None).unwrap()).unwrap_err();
 //! assert!(matches!(e, CountError::Overflow { what: "states", .. }));
 //! ```
 
