@@ -28,22 +28,32 @@ const BASELINE: &str = include_str!("../../scripts/count_baseline.py");
 /// Errors of zero are drawn at this height on the log axis.
 const ZERO_FLOOR: f64 = 1e-17;
 
-/// Runs `f` at least once and until `min_time` has passed; the first result and the best time.
+/// Runs `f` at least once and until `min_time` has passed; the first result and the best time
+/// per call. Fast functions run in batches of calls (each batch at least 100 µs) so that the
+/// clock's resolution does not show.
 fn measure<T>(min_time: Duration, mut f: impl FnMut() -> T) -> (T, f64, u64) {
     let t0 = Instant::now();
     let first = f();
-    let mut best = t0.elapsed();
-    let mut total = best;
-    let mut reps = 1u64;
-    while total < min_time && reps < 10_000_000 {
+    let once = t0.elapsed().as_secs_f64();
+    let batch = if once >= 1e-4 {
+        1
+    } else {
+        ((1e-4 / once.max(1e-9)).ceil() as u64).min(1_000_000)
+    };
+    let mut best = once;
+    let mut total = t0.elapsed();
+    let mut calls = 1u64;
+    while total < min_time {
         let t = Instant::now();
-        std::hint::black_box(f());
+        for _ in 0..batch {
+            std::hint::black_box(f());
+        }
         let dt = t.elapsed();
-        best = best.min(dt);
+        best = best.min(dt.as_secs_f64() / batch as f64);
         total += dt;
-        reps += 1;
+        calls += batch;
     }
-    (first, best.as_secs_f64(), reps)
+    (first, best, calls)
 }
 
 /// An approximate method's outcome at one `N`.
@@ -326,7 +336,7 @@ fn print_table(rows: &[Row]) {
         "scale 0 (M = B = N); seconds are the best of repeated runs; ratio = baseline time / exact time"
     );
     println!(
-        "{:>5} {:>8} {:>9} {:>10} {:>10} {:>17} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
+        "{:>5} {:>8} {:>9} {:>10} {:>10} {:>21} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
         "log2N",
         "N",
         "digits",
@@ -347,7 +357,7 @@ fn print_table(rows: &[Row]) {
         let (ps, pr) = baseline_cells(&r.python, r.exact_s);
         let (gs, gr) = baseline_cells(&r.gmp, r.exact_s);
         println!(
-            "{:>5} {:>8} {:>9} {:>10} {:>10} {:>17} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
+            "{:>5} {:>8} {:>9} {:>10} {:>10} {:>21} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
             r.log2,
             r.n,
             r.digits,
@@ -550,7 +560,7 @@ fn svg_text(rows: &[Row]) -> String {
                     .collect(),
             },
         ],
-        note: "one point per N per method; larger N lies further right".into(),
+        note: "one point per N per method (exact: error 0, drawn at 1e-17)".into(),
     };
     chart(&[time, error, tradeoff])
 }

@@ -80,9 +80,13 @@ pub struct ExactCounts {
 }
 
 impl ExactCounts {
-    /// Both counts in decimal, converted on two threads at once (the conversion of a number of
-    /// hundreds of thousands of digits costs more than computing it).
+    /// Both counts in decimal, converted on two threads at once when they are large (the
+    /// conversion of a number of hundreds of thousands of digits costs more than computing it).
     pub fn to_decimal(&self) -> (String, String) {
+        // Below some 10,000 digits a thread costs more than it saves.
+        if self.states.significant_bits() < 1 << 15 {
+            return (self.states.to_string(), self.transitions.to_string());
+        }
         std::thread::scope(|s| {
             let t = s.spawn(|| self.transitions.to_string());
             let states = self.states.to_string();
