@@ -153,19 +153,24 @@ fn f64_overflows_at_the_two_finest_scales_of_n_1024() {
             }
             1 => {
                 let st = st.unwrap();
-                assert!(st.relative_error(&exact.states) <= st.rel_bound());
+                let err = st.relative_error(&exact.states);
+                eprintln!(
+                    "f64 N = 1024 S = 1 states: error {err:.2e}, bound {:.2e}",
+                    st.rel_bound()
+                );
+                assert!(err <= st.rel_bound());
                 assert!(
                     matches!(tr, Err(CountError::Overflow { what: "transitions", log10 }) if (log10 - 309.06).abs() < 0.01)
                 );
             }
             _ => {
-                for (e, x) in [
-                    (st.unwrap(), &exact.states),
-                    (tr.unwrap(), &exact.transitions),
+                for (name, e, x) in [
+                    ("states", st.unwrap(), &exact.states),
+                    ("transitions", tr.unwrap(), &exact.transitions),
                 ] {
                     let err = e.relative_error(x);
                     eprintln!(
-                        "f64 N = 1024 S = {s}: error {err:.2e}, bound {:.2e}",
+                        "f64 N = 1024 S = {s} {name}: error {err:.2e}, bound {:.2e}",
                         e.rel_bound()
                     );
                     assert!(err <= e.rel_bound(), "S = {s}: {err} > {}", e.rel_bound());
