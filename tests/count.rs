@@ -622,3 +622,44 @@ fn cli_bench_runs_and_checks() {
     assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// Piped output stays quiet on stderr (progress is only for a terminal), also for a count large
+/// enough to show progress on one.
+#[test]
+fn cli_is_quiet_when_piped() {
+    let (code, out, err) = catcheck(&["count", "--n", "131072", "--scale", "0"]);
+    assert_eq!(code, 0);
+    assert!(err.is_empty(), "{err}");
+    assert!(
+        out.contains("(log10 78910."),
+        "{}",
+        &out[..200.min(out.len())]
+    );
+}
+
+#[test]
+fn cli_edge_sizes() {
+    let (code, out, _) = catcheck(&["count", "--n", "1", "--scale", "0"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("C(1, 0) = 1 ") && out.contains("0·C(0, 0) = 0 "),
+        "{out}"
+    );
+    let (code, out, _) = catcheck(&[
+        "count", "--n", "8", "--scale", "1", "--blocks", "0", "--json",
+    ]);
+    assert_eq!(code, 0);
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(
+        (v["states"].as_str(), v["transitions"].as_str()),
+        (Some("1"), Some("0"))
+    );
+    for method in ["f64", "lgamma"] {
+        let (code, out, _) = catcheck(&[
+            "count", "--n", "8", "--scale", "3", "--method", method, "--json",
+        ]);
+        assert_eq!(code, 0);
+        let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+        assert_eq!(v["transitions"], "0", "{method}: {out}");
+    }
+}
