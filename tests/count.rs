@@ -663,3 +663,39 @@ fn cli_edge_sizes() {
         assert_eq!(v["transitions"], "0", "{method}: {out}");
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(256))]
+    /// No input panics: any `N`, `S`, `B` is either refused with an error or counted; the
+    /// approximate methods give finite logarithms or an overflow error, never `inf` or `NaN`.
+    #[test]
+    fn no_input_panics(
+        n in prop_oneof![any::<u64>(), (0u32..64).prop_map(|e| 1u64 << e)],
+        scale in prop_oneof![any::<u32>(), 0u32..45],
+        blocks in proptest::option::of(prop_oneof![any::<u64>(), 0u64..5000, Just(1u64 << 40)]),
+    ) {
+        let Ok(model) = BlockModel::new(n, scale, blocks) else { return Ok(()); };
+        let lg = lgamma_counts(&model);
+        for e in [lg.states, lg.transitions] {
+            prop_assert!(e.is_zero() || (e.ln().is_finite() && e.rel_bound().is_finite()));
+            let s = e.to_scientific();
+            prop_assert!(!s.contains("inf") && !s.contains("NaN"), "{}", s);
+        }
+        for r in [f64_states(&model), f64_transitions(&model)] {
+            match r {
+                Ok(e) => prop_assert!(e.value().unwrap().is_finite()),
+                Err(CountError::Overflow { log10, .. }) => prop_assert!(log10 > 308.0),
+                Err(e) => prop_assert!(false, "unexpected {}", e),
+            }
+        }
+        let (top, _) = model.states_binomial();
+        if top <= 1 << 12 {
+            prop_assert!(exact_counts(&model).is_ok());
+        } else if top > catcheck::count::MAX_EXACT_TOP {
+            prop_assert!(
+                matches!(exact_counts(&model), Err(CountError::TooLargeForExact { .. })),
+                "expected the exact method to refuse",
+            );
+        }
+    }
+}

@@ -11,7 +11,7 @@
 //! `C(B + M - 1, M - 1)` and `2 (M - 1) · C(B + M - 2, M - 1)`.
 //!
 //! # Complexity
-//! That of [`binomial`](super::binomial) with top `B + M - 1`: callers keep it small.
+//! That of [`binomial`] with top `B + M - 1`: callers keep it small.
 //!
 //! # Example
 //! ```
