@@ -11,6 +11,8 @@
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
 
 #![deny(missing_docs)]
+// The reference checks are written as the plain index loops of the definitions, on purpose.
+#![allow(clippy::needless_range_loop)]
 
 pub mod construct;
 pub mod core;

@@ -11,6 +11,7 @@ pub const EXIT_FAILS: i32 = 1;
 /// Input or usage error.
 pub const EXIT_USAGE: i32 = 2;
 /// Undecided within the limits.
+#[allow(dead_code)]
 pub const EXIT_UNDECIDED: i32 = 3;
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.

@@ -149,10 +149,11 @@ impl FunctorViolation {
             FunctorViolation::Identity { object } => {
                 let fx = fun.objects[object.index()];
                 format!(
-                    "F(1_{}) = F({}) = {}, but 1_{} = {}",
-                    so(object),
+                    "F sends the identity {} of {} to {}, but the identity of F({}) = {} is {}",
                     sa(src.identity(object)),
+                    so(object),
                     da(fun.arrows[src.identity(object).index()]),
+                    so(object),
                     dobj(fx),
                     da(dst.identity(fx))
                 )
@@ -161,7 +162,7 @@ impl FunctorViolation {
                 let (fg, ff) = (fun.arrows[g.index()], fun.arrows[f.index()]);
                 let right = dst
                     .compose(fg, ff)
-                    .map(|a| da(a))
+                    .map(da)
                     .unwrap_or_else(|| "undefined".to_string());
                 format!(
                     "F({}∘{}) = F({}) = {}, but F({})∘F({}) = {}∘{} = {}",

@@ -1,0 +1,342 @@
+//! One test per rejection path of the theory-file reader: each asserts where and what.
+
+use catcheck::theory::{parse_str, spec, table};
+
+fn err(text: &str) -> String {
+    match parse_str(text, "t.json") {
+        Ok(_) => panic!("accepted: {text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+fn cat(body: &str) -> String {
+    format!(r#"{{"entries": [{{"kind": "category", "name": "C", {body}}}]}}"#)
+}
+
+#[test]
+fn malformed_json_names_line_and_column() {
+    let e = err("{\"entries\": [\n  {\"kind\": }\n]}");
+    assert!(e.starts_with("t.json: line 2, column"), "{e}");
+    assert!(e.contains("malformed JSON"), "{e}");
+}
+
+#[test]
+fn root_must_be_an_object_with_entries() {
+    assert!(err("[1, 2]").contains("(root): expected an object, found an array of 2 elements"));
+    assert!(err("{}").contains("missing key \"entries\""));
+    assert!(err(r#"{"entries": 3}"#).contains("entries: expected an array, found the number 3"));
+}
+
+#[test]
+fn unknown_top_level_key() {
+    let e = err(r#"{"entries": [], "entires": []}"#);
+    assert!(e.contains("entires: unknown key \"entires\""), "{e}");
+}
+
+#[test]
+fn wrong_version() {
+    assert!(err(r#"{"catcheck": 2, "entries": []}"#)
+        .contains("catcheck: expected the format version 1, found the number 2"));
+}
+
+#[test]
+fn unknown_kind() {
+    let e = err(r#"{"entries": [{"kind": "categroy", "name": "C"}]}"#);
+    assert!(
+        e.contains("entries[0].kind: unknown kind \"categroy\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn missing_name() {
+    assert!(
+        err(r#"{"entries": [{"kind": "category"}]}"#).contains("entries[0]: missing key \"name\"")
+    );
+}
+
+#[test]
+fn duplicate_entry_names() {
+    let e = err(r#"{"entries": [
+        {"kind": "thin", "name": "P", "objects": ["a"]},
+        {"kind": "thin", "name": "P", "objects": ["b"]}]}"#);
+    assert!(
+        e.contains("entries[1].name: duplicate entry name \"P\" (first at entries[0])"),
+        "{e}"
+    );
+}
+
+#[test]
+fn wrong_type_for_objects() {
+    let e = err(&cat(r#""objects": "A", "arrows": []"#));
+    assert!(
+        e.contains("entries[0].objects: expected an array, found the string \"A\""),
+        "{e}"
+    );
+    let e = err(&cat(r#""objects": ["A", 3], "arrows": []"#));
+    assert!(
+        e.contains("entries[0].objects[1]: expected a string, found the number 3"),
+        "{e}"
+    );
+}
+
+#[test]
+fn duplicate_object_name() {
+    let e = err(&cat(r#""objects": ["A", "A"], "arrows": []"#));
+    assert!(
+        e.contains("entries[0].objects[1]: duplicate object name \"A\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn duplicate_arrow_name() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["f", "A", "A"], ["f", "A", "A"]]"#,
+    ));
+    assert!(
+        e.contains("entries[0].arrows[1]: duplicate arrow name \"f\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn unknown_object_in_arrow() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "B"}]"#,
+    ));
+    assert!(
+        e.contains("entries[0].arrows[0].cod: unknown object \"B\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn malformed_arrow() {
+    let e = err(&cat(r#""objects": ["A"], "arrows": [["f", "A"]]"#));
+    assert!(e.contains("entries[0].arrows[0]: expected an arrow"), "{e}");
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "A", "codd": 1}]"#,
+    ));
+    assert!(e.contains("entries[0].arrows[0].codd: unknown key"), "{e}");
+}
+
+#[test]
+fn unknown_arrow_in_composition() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "g", "f"]]"#,
+    ));
+    assert!(
+        e.contains("entries[0].composition[0][1]: unknown arrow \"g\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn composite_of_non_composable_pair() {
+    let e = err(&cat(
+        r#""objects": ["A", "B"], "arrows": [["f", "A", "B"]], "composition": [["f", "f", "f"]]"#,
+    ));
+    assert!(
+        e.contains(
+            "entries[0].composition[0]: composite f∘f given, but f ends where f does not start"
+        ),
+        "{e}"
+    );
+}
+
+#[test]
+fn composite_given_twice_differently() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"], ["f", "f", "1_A"]]"#,
+    ));
+    assert!(
+        e.contains("entries[0].composition[1]: composite f∘f given twice: first f, now 1_A"),
+        "{e}"
+    );
+}
+
+#[test]
+fn malformed_triple() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f"]]"#,
+    ));
+    assert!(
+        e.contains("entries[0].composition[0]: expected a triple [g, f, h]"),
+        "{e}"
+    );
+}
+
+#[test]
+fn implicit_identity_name_taken() {
+    let e = err(&cat(r#""objects": ["A"], "arrows": [["1_A", "A", "A"]]"#));
+    assert!(e.contains("implicit name \"1_A\" is taken"), "{e}");
+}
+
+#[test]
+fn identity_names_unknown_object_or_arrow() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"B": "e"}"#,
+    ));
+    assert!(
+        e.contains("entries[0].identities.B: unknown object \"B\""),
+        "{e}"
+    );
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"A": "x"}"#,
+    ));
+    assert!(
+        e.contains("entries[0].identities.A: unknown arrow \"x\""),
+        "{e}"
+    );
+}
+
+#[test]
+fn composition_and_table_both_given() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [], "composition": [], "composition_table": []"#,
+    ));
+    assert!(e.contains("not both"), "{e}");
+}
+
+#[test]
+fn composition_table_of_wrong_size() {
+    let e = err(&cat(
+        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition_table": [["f"], ["f"]]"#,
+    ));
+    assert!(
+        e.contains("entries[0].composition_table: expected 1 rows"),
+        "{e}"
+    );
+}
+
+#[test]
+fn too_many_composable_pairs() {
+    // 10,001 endo-arrows on one object: 100,020,001 composable pairs, above the 10^8 budget.
+    let arrows: Vec<String> = (0..10_000)
+        .map(|i| format!("[\"a{i}\", \"*\", \"*\"]"))
+        .collect();
+    let text = cat(&format!(
+        r#""objects": ["*"], "arrows": [{}]"#,
+        arrows.join(",")
+    ));
+    let e = err(&text);
+    assert!(
+        e.contains("100020001 composable pairs, above the limit of 100000000"),
+        "{e}"
+    );
+}
+
+#[test]
+fn functor_errors() {
+    let base = r#"{"kind": "category", "name": "C", "objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"]]}"#;
+    let f = |body: &str| {
+        format!(r#"{{"entries": [{base}, {{"kind": "functor", "name": "F", {body}}}]}}"#)
+    };
+    assert!(err(&f(r#""source": "D", "target": "C", "objects": {}"#))
+        .contains("entries[1].source: unknown category \"D\""));
+    assert!(err(&f(r#""source": "C", "target": "C", "objects": {}"#))
+        .contains("object \"A\" has no image"));
+    assert!(
+        err(&f(r#""source": "C", "target": "C", "objects": {"A": "B"}"#))
+            .contains("entries[1].objects.A: unknown object of \"C\" \"B\"")
+    );
+    assert!(
+        err(&f(r#""source": "C", "target": "C", "objects": {"A": "A"}"#))
+            .contains("arrow \"f\" has no image")
+    );
+    assert!(err(&f(
+        r#""source": "C", "target": "C", "objects": {"A": "A"}, "arrows": {"g": "f"}"#
+    ))
+    .contains("entries[1].arrows.g: unknown arrow \"g\""));
+}
+
+#[test]
+fn natural_errors() {
+    let text = r#"{"entries": [
+        {"kind": "category", "name": "C", "objects": ["A"], "arrows": []},
+        {"kind": "category", "name": "D", "objects": ["B"], "arrows": []},
+        {"kind": "functor", "name": "F", "source": "C", "target": "C", "objects": {"A": "A"}},
+        {"kind": "functor", "name": "G", "source": "C", "target": "D", "objects": {"A": "B"}},
+        {"kind": "natural", "name": "t", "source": "F", "target": "G", "components": {}}]}"#;
+    assert!(err(text).contains("needs the same source and target"));
+    let text = r#"{"entries": [
+        {"kind": "category", "name": "C", "objects": ["A"], "arrows": []},
+        {"kind": "natural", "name": "t", "source": "C", "target": "C", "components": {}}]}"#;
+    assert!(err(text).contains("entries[1].source: \"C\" is not a functor"));
+}
+
+#[test]
+fn thin_errors() {
+    let e = err(
+        r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a", "b"]]}]}"#,
+    );
+    assert!(
+        e.contains("entries[0].relation[0][1]: unknown object \"b\""),
+        "{e}"
+    );
+    let e = err(
+        r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a"]]}]}"#,
+    );
+    assert!(e.contains("entries[0].relation[0]: expected a pair"), "{e}");
+}
+
+#[test]
+fn deep_nesting_is_an_error_not_a_crash() {
+    let text = format!("{}{}", "[".repeat(100_000), "]".repeat(100_000));
+    assert!(err(&text).contains("malformed JSON"));
+}
+
+#[test]
+fn table_rejections() {
+    assert!(table::parse_matrix("[[0, 1]", "line 1")
+        .unwrap_err()
+        .message
+        .contains("malformed table"));
+    assert!(table::parse_matrix("[[0, 1], [1]]", "line 1")
+        .unwrap_err()
+        .message
+        .contains("row 1: expected 2 entries"));
+    assert!(table::parse_matrix("[[0, 5], [1, 1]]", "line 1")
+        .unwrap_err()
+        .message
+        .contains("row 0, column 1: expected an arrow index 0..=2, found 5"));
+    assert!(table::parse_matrix("[[0, -1], [1, 1]]", "line 1")
+        .unwrap_err()
+        .message
+        .contains("found -1"));
+    // Well-formed but not a category: arrow 1 has no identity on its domain side.
+    let m = table::parse_matrix("[[0, 2], [2, 2]]", "line 1").unwrap();
+    assert!(table::from_matrix(&m)
+        .unwrap_err()
+        .reason
+        .contains("arrow 1 has 0 identities"));
+}
+
+#[test]
+fn command_line_names() {
+    let dir = std::env::temp_dir().join(format!("catcheck-spec-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let two = dir.join("two.json");
+    std::fs::write(&two, r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"]}, {"kind": "thin", "name": "Q", "objects": ["b"]}]}"#).unwrap();
+    let f = two.display().to_string();
+    let e = spec::resolve_theory(&f).unwrap_err().to_string();
+    assert!(e.contains("holds 2 categories; name one as"), "{e}");
+    assert!(spec::resolve_theory(&format!("{f}#Q")).is_ok());
+    let e = spec::resolve_theory(&format!("{f}#R"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no entry named \"R\""), "{e}");
+    let t = dir.join("t.txt");
+    std::fs::write(&t, "[[0]]\n[[0, 2], [2, 1]]\n").unwrap();
+    let tf = t.display().to_string();
+    assert!(spec::resolve_table(&tf)
+        .unwrap_err()
+        .to_string()
+        .contains("holds 2 tables"));
+    assert!(spec::resolve_table(&format!("{tf}:2")).is_ok());
+    assert!(spec::resolve_table(&format!("{tf}:7"))
+        .unwrap_err()
+        .to_string()
+        .contains("no table on line 7"));
+}
