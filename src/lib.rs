@@ -8,12 +8,14 @@
 //! |---|---|
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
+//! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
 
 #![deny(missing_docs)]
 // The reference checks are written as the plain index loops of the definitions, on purpose.
 #![allow(clippy::needless_range_loop)]
 
+pub mod check;
 pub mod construct;
 pub mod core;
 pub mod theory;

@@ -175,3 +175,20 @@ fn light_test_visits_fewer_triples_on_a_cyclic_group() {
     // The identity and the generator 1.
     assert_eq!(gens.len(), 2, "{gens:?}");
 }
+
+#[test]
+fn light_test_on_a_chain_uses_the_covers() {
+    let p = catcheck::core::thin::Preorder::from_relation(
+        30,
+        &(0..29).map(|i| (i, i + 1)).collect::<Vec<_>>(),
+    )
+    .unwrap();
+    let c = construct::from_preorder(&p).unwrap();
+    let gens = generating_set(&c);
+    // 30 identities and 29 covers.
+    assert_eq!(gens.len(), 59);
+    for g in gens {
+        let (x, y) = (c.dom(g).index(), c.cod(g).index());
+        assert!(y == x || y == x + 1, "{x} -> {y} is not a cover");
+    }
+}

@@ -19,6 +19,40 @@ pub struct Cli {
 pub enum Command {
     /// Check every entry of a theory file (or every line of a composition-table file).
     Check(CheckArgs),
+    /// Benchmarks that check their answers and measure against a baseline in the same run.
+    Bench(BenchArgs),
+}
+
+/// `catcheck bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Which benchmark.
+    #[command(subcommand)]
+    pub command: BenchCommand,
+}
+
+/// The benchmarks.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Axiom checks on large explicit categories: Light's test against every triple.
+    Axioms(BenchAxiomsArgs),
+}
+
+/// `catcheck bench axioms`.
+#[derive(Debug, Args)]
+pub struct BenchAxiomsArgs {
+    /// Orders of the groups Z_n x Z_m (as one-object categories), written NxM.
+    #[arg(long, value_delimiter = ',', default_values_t = ["20x10".to_string(), "25x20".to_string(), "40x25".to_string(), "50x40".to_string(), "100x50".to_string(), "100x100".to_string()])]
+    pub groups: Vec<String>,
+    /// Sizes of the posets (a chain and a grid of each size), as explicit categories.
+    #[arg(long, value_delimiter = ',', default_values_t = [50usize, 100, 200])]
+    pub posets: Vec<usize>,
+    /// Run the reference (every triple) only up to this many composable triples.
+    #[arg(long, default_value_t = 2_000_000_000)]
+    pub max_reference_triples: u64,
+    /// Machine output (JSON Lines, one object per case).
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `catcheck check`.

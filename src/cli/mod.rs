@@ -39,6 +39,9 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Bench(b) => match b.command {
+            args::BenchCommand::Axioms(a) => bench_axioms::run(a),
+        },
     };
     match result {
         Ok(code) => code,
@@ -49,4 +52,5 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_axioms;
 mod check;

@@ -26,8 +26,10 @@
 //! the earlier checks establish (when they fail, the generator method falls back to the
 //! reference loop, so the two methods agree on every input). Hence if `G ⊆ P` and every arrow
 //! lies in the closure of `G` under binary composition, every arrow lies in `P`, which is
-//! associativity. The generating set is chosen greedily: arrows are visited in order, and one
-//! not yet in the closure becomes a generator, after which the closure is extended by composing
+//! associativity. The generating set is chosen greedily: arrows are visited in order (the
+//! identities, then the arrows that are not a composite of two non-identity arrows, which every
+//! generating set must contain, then the rest by id), and one not yet in the closure becomes a
+//! generator, after which the closure is extended by composing
 //! each new element with every element already in it on either side. The closure is computed
 //! with arbitrary binary products (not words read left to right), exactly as the argument needs.
 //! Identities are always put in `G`, so the result does not depend on the unit laws either.
@@ -396,7 +398,28 @@ pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
             work.push(a);
         }
     };
-    let order = c.objects().map(|x| c.identity(x)).chain(c.arrows());
+    // Arrows that are not a composite of two non-identity arrows must be in every generating
+    // set; visiting them first keeps the greedy choice small (for a poset they are the covers,
+    // whose closure is everything).
+    let mut is_identity = bitvec![0; m];
+    for x in c.objects() {
+        is_identity.set(c.identity(x).index(), true);
+    }
+    let mut decomposable = bitvec![0; m];
+    for g in c.arrows().filter(|g| !is_identity[g.index()]) {
+        for (f, h) in c.row(g) {
+            if let Some(h) = h {
+                if !is_identity[f.index()] {
+                    decomposable.set(h.index(), true);
+                }
+            }
+        }
+    }
+    let order = c
+        .objects()
+        .map(|x| c.identity(x))
+        .chain(c.arrows().filter(|a| !decomposable[a.index()]))
+        .chain(c.arrows());
     for a in order {
         if inset[a.index()] {
             continue;

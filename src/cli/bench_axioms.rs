@@ -1,0 +1,124 @@
+//! `catcheck bench axioms`: the axiom check on large explicit categories with both
+//! associativity methods, timed in the same run; asserts that both accept.
+
+use super::args::BenchAxiomsArgs;
+use super::{CliError, EXIT_HOLDS};
+use catcheck::construct;
+use catcheck::core::axioms::{check_category, AssocMethod};
+use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::thin::Preorder;
+use serde_json::json;
+use std::time::Instant;
+
+/// The number of composable triples of `c`.
+fn triples(c: &FiniteCategory) -> u128 {
+    let mut t = 0u128;
+    for f in c.arrows() {
+        for &g in c.outgoing(c.cod(f)) {
+            t += c.outgoing(c.cod(g)).len() as u128;
+        }
+    }
+    t
+}
+
+/// The poset `{0..a} × {0..b}` under the product order (a grid), plus, when `a = 1`, the chain.
+fn grid(a: usize, b: usize) -> Preorder {
+    let idx = |i: usize, j: usize| i * b + j;
+    let mut edges = Vec::new();
+    for i in 0..a {
+        for j in 0..b {
+            if i + 1 < a {
+                edges.push((idx(i, j), idx(i + 1, j)));
+            }
+            if j + 1 < b {
+                edges.push((idx(i, j), idx(i, j + 1)));
+            }
+        }
+    }
+    Preorder::from_relation(a * b, &edges).expect("valid relation")
+}
+
+fn time(c: &FiniteCategory, m: AssocMethod) -> (f64, bool) {
+    let t = Instant::now();
+    let ok = check_category(c, m, 1).is_valid();
+    (t.elapsed().as_secs_f64(), ok)
+}
+
+/// Runs the benchmark.
+pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
+    let mut cases: Vec<(String, FiniteCategory)> = Vec::new();
+    for g in &a.groups {
+        let (n, m) = g
+            .split_once('x')
+            .and_then(|(n, m)| Some((n.parse::<usize>().ok()?, m.parse::<usize>().ok()?)))
+            .filter(|&(n, m)| n > 0 && m > 0 && n * m <= 10_000)
+            .ok_or_else(|| {
+                CliError(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
+            })?;
+        cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m)));
+    }
+    for &n in &a.posets {
+        if n == 0 || n > 2000 {
+            return Err(CliError(format!("--posets {n}: expected 1..=2000")));
+        }
+        // The chain of n elements and a grid of about n elements.
+        let k = (1..=n)
+            .filter(|k| n % k == 0 && k * k <= n)
+            .max()
+            .unwrap_or(1);
+        for (label, p) in [
+            (format!("chain {n}"), grid(1, n)),
+            (format!("grid {k}x{}", n / k), grid(k, n / k)),
+        ] {
+            let c = construct::from_preorder(&p).map_err(|e| CliError(format!("{label}: {e}")))?;
+            cases.push((label, c));
+        }
+    }
+    if !a.json {
+        println!(
+            "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12} {:>8}",
+            "category", "arrows", "pairs", "triples", "reference s", "light s", "ratio"
+        );
+    }
+    for (name, c) in cases {
+        let t = triples(&c);
+        let (tl, okl) = time(&c, AssocMethod::Generators);
+        let reference =
+            (t <= a.max_reference_triples as u128).then(|| time(&c, AssocMethod::Reference));
+        if !okl || reference.map(|r| !r.1).unwrap_or(false) {
+            return Err(CliError(format!(
+                "bug: a valid category was rejected: {name}"
+            )));
+        }
+        let ratio = reference.map(|(tr, _)| tr / tl);
+        if a.json {
+            println!(
+                "{}",
+                json!({"category": name, "arrows": c.n_arrows(), "pairs": c.n_composable_pairs(),
+                       "triples": t.to_string(), "reference_seconds": reference.map(|r| r.0),
+                       "light_seconds": tl, "ratio": ratio, "accepted": true})
+            );
+        } else {
+            let rs = reference
+                .map(|r| format!("{:.3}", r.0))
+                .unwrap_or_else(|| "skipped".into());
+            let ra = ratio
+                .map(|r| format!("{r:.1}x"))
+                .unwrap_or_else(|| "-".into());
+            println!(
+                "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12.4} {:>8}",
+                name,
+                c.n_arrows(),
+                c.n_composable_pairs(),
+                t,
+                rs,
+                tl,
+                ra
+            );
+        }
+    }
+    if !a.json {
+        println!("both methods accepted every category; \"skipped\": more triples than --max-reference-triples");
+    }
+    Ok(EXIT_HOLDS)
+}
