@@ -71,18 +71,18 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
                 ));
             }
             v.summary = format!(
-                "category, {} objects, {} arrows",
-                c.n_objects(),
-                c.n_arrows()
+                "category, {}, {}",
+                plural(c.n_objects(), "object"),
+                plural(c.n_arrows(), "arrow")
             );
             v.extra = json!({"objects": c.n_objects(), "arrows": c.n_arrows().to_string(), "truncated": r.truncated});
         }
         Body::Thin(p) => {
             v.summary = format!(
-                "thin category, {} objects, {} arrows, {} strongly connected components",
-                p.n_objects(),
+                "thin category, {}, {} arrows, {}",
+                plural(p.n_objects(), "object"),
                 p.n_arrows(),
-                p.n_components()
+                plural(p.n_components(), "strongly connected component")
             );
             v.extra = json!({"objects": p.n_objects(), "arrows": p.n_arrows().to_string(), "components": p.n_components()});
         }
@@ -244,5 +244,14 @@ pub fn fuzz_one(bytes: &[u8]) {
                 }
             }
         }
+    }
+}
+
+/// `1 object`, `2 objects`.
+pub fn plural(n: usize, word: &str) -> String {
+    if n == 1 {
+        format!("1 {word}")
+    } else {
+        format!("{n} {word}s")
     }
 }

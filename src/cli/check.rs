@@ -2,7 +2,7 @@
 
 use super::args::{AssocArg, CheckArgs, Format};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
-use catcheck::check::{check_entry, err, Verdict};
+use catcheck::check::{check_entry, err, plural, Verdict};
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::theory::{self, table};
 use serde_json::{json, Value};
@@ -86,9 +86,9 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                             let r = check_category(&c, m, limit);
                             v.valid = r.is_valid();
                             v.summary = format!(
-                                "category, {} objects, {} arrows",
-                                c.n_objects(),
-                                c.n_arrows()
+                                "category, {}, {}",
+                                plural(c.n_objects(), "object"),
+                                plural(c.n_arrows(), "arrow")
                             );
                             v.extra = json!({"line": k, "objects": c.n_objects(), "arrows": c.n_arrows().to_string()});
                             for x in &r.violations {
