@@ -254,7 +254,16 @@ pub fn check_category(c: &FiniteCategory, method: AssocMethod, limit: usize) -> 
     }
     let v = match method {
         AssocMethod::Reference => assoc_reference(c, limit),
-        AssocMethod::Generators => assoc_generators(c, limit),
+        AssocMethod::Generators => {
+            // With the unit laws established, identities are in P (the module doc's set):
+            // (h∘g)∘1 = h∘g = h∘(g∘1). They need not be tested.
+            let units_ok = col.report.violations.is_empty();
+            let gens: Vec<ArrowId> = generating_set(c)
+                .into_iter()
+                .filter(|&a| !(units_ok && c.identity(c.dom(a)) == a))
+                .collect();
+            assoc_on(c, &gens, limit)
+        }
     };
     for x in v {
         if col.push(x) {
@@ -463,11 +472,83 @@ pub fn assoc_generators(c: &FiniteCategory, limit: usize) -> Vec<Violation> {
     if !check_typing(c, &mut tmp) {
         return assoc_reference(c, limit);
     }
+    assoc_on(c, &generating_set(c), limit)
+}
+
+/// Associativity on the triples whose first arrow is in `first` (sound as a full check when
+/// `first` generates every arrow and the table is total and well-typed).
+fn assoc_on(c: &FiniteCategory, first: &[ArrowId], limit: usize) -> Vec<Violation> {
     let mut out = Vec::new();
-    for a in generating_set(c) {
-        if assoc_at(c, a, limit, &mut out) {
+    let mut column = vec![super::explicit::NO_ARROW; c.n_arrows()];
+    for &a in first {
+        if assoc_at_cached(c, a, &mut column, limit, &mut out) {
             break;
         }
     }
     out
+}
+
+/// The same triples as [`assoc_at`], visited in a cache-friendly order: the column `x∘f` is
+/// copied into `column` (indexed by arrow id) first, and for each `h` the arrows `g` are visited
+/// together, so that both remaining lookups (`h∘g` and `h∘(g∘f)`) fall in the row of `h`.
+/// `column` must hold [`NO_ARROW`](super::explicit::NO_ARROW) everywhere on entry, and does
+/// again on return.
+fn assoc_at_cached(
+    c: &FiniteCategory,
+    f: ArrowId,
+    column: &mut [u32],
+    limit: usize,
+    out: &mut Vec<Violation>,
+) -> bool {
+    let outs = c.outgoing(c.cod(f));
+    for &x in outs {
+        column[x.index()] = c
+            .compose(x, f)
+            .map(|a| a.raw())
+            .unwrap_or(super::explicit::NO_ARROW);
+    }
+    // The arrows g out of cod f, grouped by their codomain.
+    let mut gs: Vec<ArrowId> = outs.to_vec();
+    gs.sort_by_key(|g| c.cod(*g));
+    let mut done = false;
+    'groups: for group in gs.chunk_by(|a, b| c.cod(*a) == c.cod(*b)) {
+        for &h in c.outgoing(c.cod(group[0])) {
+            for &g in group {
+                let gf = column[g.index()];
+                let Some(hg) = c.compose(h, g) else { continue };
+                if gf == super::explicit::NO_ARROW {
+                    continue;
+                }
+                let gf = ArrowId::from_u32(gf);
+                // (h∘g)∘f: hg starts where g does, at cod f, so its column entry is cached.
+                let left = column[hg.index()];
+                let Some(right) = c.compose(h, gf) else {
+                    continue;
+                };
+                if left == super::explicit::NO_ARROW || c.dom(hg) != c.cod(f) {
+                    continue;
+                }
+                let left = ArrowId::from_u32(left);
+                if left != right {
+                    out.push(Violation::NotAssociative {
+                        h,
+                        g,
+                        f,
+                        hg,
+                        left,
+                        gf,
+                        right,
+                    });
+                    if out.len() >= limit {
+                        done = true;
+                        break 'groups;
+                    }
+                }
+            }
+        }
+    }
+    for &x in outs {
+        column[x.index()] = super::explicit::NO_ARROW;
+    }
+    done
 }
