@@ -11,6 +11,7 @@ pub const EXIT_FAILS: i32 = 1;
 /// Input or usage error.
 pub const EXIT_USAGE: i32 = 2;
 /// Undecided within the limits.
+#[allow(dead_code)]
 pub const EXIT_UNDECIDED: i32 = 3;
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.
@@ -38,10 +39,11 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
-        args::Command::Count(a) => count::run(a),
         args::Command::Bench(b) => match b.command {
+            args::BenchCommand::Axioms(a) => bench_axioms::run(a),
             args::BenchCommand::Count(a) => bench_count::run(a),
         },
+        args::Command::Count(a) => count::run(a),
     };
     match result {
         Ok(code) => code,
@@ -52,6 +54,7 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_axioms;
 mod check;
 
 mod bench_count;
