@@ -46,7 +46,7 @@ impl Cell {
     fn value_text(&self) -> String {
         match self {
             Cell::Exact(d, _) => d.clone(),
-            Cell::Approx(e) if e.is_zero() => "0".to_string(),
+            Cell::Approx(e) if e.is_exact() => e.to_scientific(),
             Cell::Approx(e) => format!("≈{}", e.to_scientific()),
             Cell::Overflow(_) => "overflow".to_string(),
         }
@@ -228,7 +228,7 @@ fn json_row(model: &BlockModel, method: Method, s: &Cell, t: &Cell) -> String {
 fn method_note(method: Method, c: &Cell) -> String {
     match (method, c) {
         (Method::Exact, _) => String::new(),
-        (_, Cell::Approx(e)) if e.is_zero() => "; exactly zero".to_string(),
+        (_, Cell::Approx(e)) if e.is_exact() => "; exact".to_string(),
         (Method::F64, Cell::Approx(e)) => {
             format!("; f64 product, relative error ≤ {:.1e}", e.rel_bound())
         }
@@ -302,7 +302,7 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
             let (sa, sk) = model.states_binomial();
             let (f, ta, tk) = model.transitions_binomial();
             let eq = |c: &Cell| match c {
-                Cell::Approx(e) if !e.is_zero() => "≈",
+                Cell::Approx(e) if !e.is_exact() => "≈",
                 _ => "=",
             };
             out.push_str(&format!(

@@ -59,6 +59,11 @@ impl Estimate {
         }
     }
 
+    /// Whether the estimate is known to be exact (its error bound is 0).
+    pub fn is_exact(&self) -> bool {
+        self.rel_bound == 0.0
+    }
+
     /// Whether the count is (exactly) zero.
     pub fn is_zero(&self) -> bool {
         self.value == Some(0.0)
@@ -93,12 +98,17 @@ impl Estimate {
     }
 
     /// Scientific notation with [`significant_digits`](Self::significant_digits) digits:
-    /// `6.43500e3`; `0` for zero.
+    /// `6.43500e3`; an integer when the estimate is known to be exact (`0`, `1`).
     pub fn to_scientific(&self) -> String {
         if self.is_zero() {
             return "0".to_string();
         }
         let d = self.significant_digits();
+        if let (Some(v), true) = (self.value, self.is_exact()) {
+            if v.fract() == 0.0 && v < 9_007_199_254_740_992.0 {
+                return format!("{v:.0}");
+            }
+        }
         if let Some(v) = self.value {
             return format!("{:.*e}", d - 1, v);
         }
@@ -166,6 +176,7 @@ mod tests {
     #[test]
     fn scientific_notation() {
         assert_eq!(Estimate::zero().to_scientific(), "0");
+        assert_eq!(Estimate::from_value(1.0, 0.0).to_scientific(), "1");
         assert_eq!(
             Estimate::from_value(6435.0, 1e-6).to_scientific(),
             "6.43500e3"

@@ -91,7 +91,11 @@ pub fn ln_binomial(n: u64, k: u64) -> f64 {
 pub fn lgamma_counts(model: &BlockModel) -> ApproxCounts {
     let (a, k) = model.states_binomial();
     let (ls, bs) = ln_binomial_with_bound(a, k);
-    let states = Estimate::from_ln(ls, bs.exp_m1());
+    let states = if ls == 0.0 && bs == 0.0 {
+        Estimate::from_value(1.0, 0.0) // C(a, 0) = 1, exactly
+    } else {
+        Estimate::from_ln(ls, bs.exp_m1())
+    };
     let (f, a2, k2) = model.transitions_binomial();
     let transitions = if f == 0 || k2 > a2 {
         Estimate::zero()
