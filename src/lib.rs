@@ -9,9 +9,11 @@
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
 
 #![deny(missing_docs)]
 
 pub mod construct;
 pub mod core;
+pub mod mob;
 pub mod theory;

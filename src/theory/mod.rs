@@ -103,6 +103,12 @@ pub enum Body {
     Functor(FunctorEntry),
     /// A natural transformation between two functors of the file (`"kind": "natural"`).
     Natural(NaturalEntry),
+    /// A transition system, denoting its `Mob` (`"kind": "transition_system"`).
+    TransitionSystem(Box<crate::mob::theory::SystemEntry>),
+    /// A composite system with parts, denoting its `Mob` (`"kind": "composite"`).
+    Composite(Box<crate::mob::theory::CompositeEntry>),
+    /// The block model, denoting its `Mob` (`"kind": "block_model"`).
+    BlockModel(Box<crate::mob::theory::BlockModelEntry>),
 }
 
 /// An explicit category with the JSON paths of its given composites.
@@ -176,6 +182,9 @@ impl Entry {
             Body::Thin(_) => "thin",
             Body::Functor(_) => "functor",
             Body::Natural(_) => "natural",
+            Body::TransitionSystem(_) => "transition_system",
+            Body::Composite(_) => "composite",
+            Body::BlockModel(_) => "block_model",
         }
     }
 
@@ -184,6 +193,9 @@ impl Entry {
         match &self.body {
             Body::Category(c) => Some(AnyCategory::Explicit(c.category.clone())),
             Body::Thin(p) => Some(AnyCategory::Thin(p.clone())),
+            Body::TransitionSystem(t) => Some(AnyCategory::Thin(t.mob.preorder.clone())),
+            Body::Composite(c) => Some(AnyCategory::Thin(c.composite.mob.preorder.clone())),
+            Body::BlockModel(b) => Some(AnyCategory::Thin(b.mob.preorder.clone())),
             _ => None,
         }
     }
@@ -262,10 +274,22 @@ fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
                 "thin" => Body::Thin(parse_thin(node)?),
                 "functor" => Body::Functor(parse_functor(node, &entries)?),
                 "natural" => Body::Natural(parse_natural(node, &entries)?),
+                "transition_system" => Body::TransitionSystem(Box::new(
+                    crate::mob::theory::parse_transition_system(node)?,
+                )),
+                "composite" => Body::Composite(Box::new(crate::mob::theory::parse_composite(
+                    node, &entries,
+                )?)),
+                "block_model" => {
+                    Body::BlockModel(Box::new(crate::mob::theory::parse_block_model(node)?))
+                }
+                "coarse_grain" => {
+                    Body::Functor(crate::mob::theory::parse_coarse_grain(node, &entries)?)
+                }
                 other => {
                     return Err(TheoryError::at(
                         &node.key_path("kind"),
-                        format!("unknown kind {other:?} (known: category, thin, functor, natural)"),
+                        format!("unknown kind {other:?} (known: category, thin, functor, natural, transition_system, composite, block_model, coarse_grain)"),
                     ))
                 }
             };

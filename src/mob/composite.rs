@@ -1,0 +1,206 @@
+//! Composite systems and their parts (THEORY.md section 3).
+//!
+//! A composite system is a transition system whose states `σ` project onto its parts (robot,
+//! target, any subsystem). A part is given either
+//! - by its projection alone (*derived*): the part's `Mob_{φ_i}` has as objects the projections
+//!   of the composite states reachable from `φ`, and as arrows the reachability of the projected
+//!   one-step relation `p(σ) → p(σ')` for every step `σ → σ'` between reachable states; the
+//!   projection `P_i: Mob_φ → Mob_{φ_i}` is then a functor by construction (and the core checks
+//!   it anyway); or
+//! - with *dynamics of its own* (a transition system): its `Mob` is that system's from its own
+//!   initial state, and the projection must be *checked*: every reachable composite state must
+//!   project onto a state of that `Mob`, `P_i(φ) = φ_i`, and every composite step must go to an
+//!   arrow. A failure is kept with the part, naming the offending state or step, and every
+//!   command that needs the projection reports it.
+//!
+//! Complexity: `O(n + e)` per part plus building the part's preorder.
+
+use super::system::Mob;
+use crate::core::ids::ObjId;
+use crate::core::thin::Preorder;
+use crate::core::thin_functor::{check_monotone, MonotoneMap};
+use hashbrown::HashMap;
+
+/// One part of a composite.
+#[derive(Debug, Clone)]
+pub struct Part {
+    /// Its name (`robot`, `target`, ...).
+    pub name: String,
+    /// Its category of mobility.
+    pub mob: Preorder,
+    /// Its initial state as an object of `mob`.
+    pub initial: ObjId,
+    /// The projection functor `Mob(composite) → mob`, checked by the core; or why it is not one.
+    pub projection: Result<MonotoneMap, String>,
+    /// Whether the part came with dynamics of its own.
+    pub own_dynamics: bool,
+}
+
+/// How a part is given.
+#[derive(Debug, Clone)]
+pub enum PartSpec {
+    /// By a label per composite state.
+    Derived {
+        /// The part's name.
+        name: String,
+        /// One label per composite state (reachable or not).
+        labels: Vec<String>,
+    },
+    /// With its own dynamics.
+    Own {
+        /// The part's name.
+        name: String,
+        /// One state of `system` per composite state.
+        states: Vec<usize>,
+        /// The same as written (the names of those states).
+        labels: Vec<String>,
+        /// The part's `Mob`.
+        system: Mob,
+        /// The name of the system entry (for messages).
+        system_name: String,
+    },
+}
+
+/// A composite system: its `Mob` and its parts.
+#[derive(Debug, Clone)]
+pub struct Composite {
+    /// `Mob_φ` of the composite.
+    pub mob: Mob,
+    /// The parts, in file order.
+    pub parts: Vec<Part>,
+}
+
+impl Composite {
+    /// Builds the parts. Label vectors must have one entry per composite state (the reader
+    /// checks this and reports the JSON path; here a wrong length is an error too).
+    pub fn new(mob: Mob, specs: Vec<PartSpec>) -> Result<Composite, String> {
+        let mut parts = Vec::with_capacity(specs.len());
+        for s in specs {
+            parts.push(match s {
+                PartSpec::Derived { name, labels } => derived(&mob, name, &labels)?,
+                PartSpec::Own {
+                    name,
+                    states,
+                    labels,
+                    system,
+                    system_name,
+                } => own(&mob, name, &states, &labels, system, &system_name)?,
+            });
+        }
+        Ok(Composite { mob, parts })
+    }
+
+    /// The part called `name`.
+    pub fn part(&self, name: &str) -> Option<&Part> {
+        self.parts.iter().find(|p| p.name == name)
+    }
+}
+
+fn check_len(mob: &Mob, name: &str, len: usize) -> Result<(), String> {
+    if len != mob.n_system_states() {
+        return Err(format!(
+            "the projection onto {name} has {len} labels, but the composite has {} states (one label per state)",
+            mob.n_system_states()
+        ));
+    }
+    Ok(())
+}
+
+fn derived(mob: &Mob, name: String, labels: &[String]) -> Result<Part, String> {
+    check_len(mob, &name, labels.len())?;
+    let c = &mob.preorder;
+    let mut index: HashMap<&str, u32> = HashMap::new();
+    let mut names: Vec<String> = Vec::new();
+    let mut objects = Vec::with_capacity(c.n_objects());
+    for x in c.objects() {
+        let l = labels[mob.state_of(x)].as_str();
+        let next = names.len() as u32;
+        let i = *index.entry(l).or_insert_with(|| {
+            names.push(l.to_string());
+            next
+        });
+        objects.push(ObjId::from_u32(i));
+    }
+    let edges: Vec<(usize, usize)> = c
+        .generating_edges()
+        .iter()
+        .map(|&(a, b)| (objects[a.index()].index(), objects[b.index()].index()))
+        .collect();
+    let mut p = Preorder::from_relation(names.len(), &edges).map_err(|e| e.to_string())?;
+    p.set_names(Some(names)).map_err(|e| e.to_string())?;
+    let f = MonotoneMap { objects };
+    if let Some(v) = check_monotone(c, &p, &f, 1).first() {
+        return Err(format!(
+            "bug: the derived projection onto {name} is not a functor: {}",
+            v.describe(c, &p, &f)
+        ));
+    }
+    let initial = f.objects[mob.initial.index()];
+    Ok(Part {
+        name,
+        mob: p,
+        initial,
+        projection: Ok(f),
+        own_dynamics: false,
+    })
+}
+
+fn own(
+    mob: &Mob,
+    name: String,
+    states: &[usize],
+    labels: &[String],
+    system: Mob,
+    system_name: &str,
+) -> Result<Part, String> {
+    check_len(mob, &name, states.len())?;
+    let c = &mob.preorder;
+    let p = system.preorder.clone();
+    let initial = system.initial;
+    let mut objects = Vec::with_capacity(c.n_objects());
+    let mut problem = None;
+    for x in c.objects() {
+        let s = states[mob.state_of(x)];
+        match system.object_of(s) {
+            Some(o) => objects.push(o),
+            None => {
+                problem = Some(format!(
+                    "composite state {} projects onto {name} state {}, which is not reachable from the initial state {} of {system_name:?}: no functor Mob(composite) → Mob({name})",
+                    c.object_name(x),
+                    labels.get(mob.state_of(x)).cloned().unwrap_or_else(|| s.to_string()),
+                    p.object_name(initial)
+                ));
+                break;
+            }
+        }
+    }
+    let projection = match problem {
+        Some(m) => Err(m),
+        None => {
+            let f = MonotoneMap { objects };
+            let phi = f.objects[mob.initial.index()];
+            if phi != initial {
+                Err(format!(
+                    "the projection onto {name} sends the initial state {} to {}, not to the initial state {} of {system_name:?}",
+                    c.object_name(mob.initial),
+                    p.object_name(phi),
+                    p.object_name(initial)
+                ))
+            } else if let Some(v) = check_monotone(c, &p, &f, 1).first() {
+                Err(format!(
+                    "the projection onto {name} is not a functor Mob(composite) → Mob({name}): composite step {}",
+                    v.describe(c, &p, &f).trim_start_matches("arrow ")
+                ))
+            } else {
+                Ok(f)
+            }
+        }
+    };
+    Ok(Part {
+        name,
+        mob: p,
+        initial,
+        projection,
+        own_dynamics: true,
+    })
+}

@@ -1,0 +1,507 @@
+//! Definitions 9-14 of the paper, as THEORY.md section 3 fixes them, checked together for a
+//! composite (its `Mob`, the robot's `Mob` and projection, and optionally the target's).
+//!
+//! | Def. | name | what is checked |
+//! |---|---|---|
+//! | 9 | control | sections `s` of `P_robot` (`P_robot ∘ s = Id`): exists, how many, one of them |
+//! | 10 | hard | `Mob(composite) ≅ Mob(robot)`; also whether `P_robot` itself is an isomorphism |
+//! | 11 | soft | `Mob(composite) ≃ Mob(robot)`; also whether `P_robot` itself is an equivalence |
+//! | 12 | critical state | `Mob` from `c` ≅ the target's `Mob` from `P_target(c)` |
+//! | 13 | effective | every state has an arrow to a critical state |
+//! | 14 | effectively soft | soft (11) and some critical state; effective (13) beside it |
+//!
+//! Every positive answer is re-checked by the core before it is reported; a failed re-check
+//! is an error whose message starts with `bug:`. Definitions 12-14 need a target part; without
+//! one they are reported as not applicable.
+
+use super::critical::{critical_states, not_reaching, ComponentVerdict};
+use super::section::{check_section, sections};
+use super::thin_iso::{
+    thin_equivalence, thin_functor_is_equivalence, thin_isomorphism, Budget, Decision,
+};
+use crate::core::ids::ObjId;
+use crate::core::thin::Preorder;
+use crate::core::thin_functor::{check_monotone, check_thin_isomorphism, MonotoneMap};
+use serde_json::{json, Value};
+
+/// The verdict on one definition.
+#[derive(Debug, Clone)]
+pub struct Verdict {
+    /// The definition's number (9-14).
+    pub def: u8,
+    /// Its name.
+    pub name: &'static str,
+    /// Holds, does not hold, or undecided / not applicable (`None`).
+    pub holds: Option<bool>,
+    /// The one-line explanation: witness or counterexample.
+    pub detail: String,
+    /// The same for `--json`.
+    pub json: Value,
+}
+
+/// The report of `catcheck robot`.
+#[derive(Debug, Clone)]
+pub struct RobotReport {
+    /// One verdict per definition, 9 to 14.
+    pub verdicts: Vec<Verdict>,
+    /// Whether a target part was given (Definitions 12-14 apply).
+    pub has_target: bool,
+}
+
+impl RobotReport {
+    /// The verdict on definition `def`.
+    pub fn get(&self, def: u8) -> Option<&Verdict> {
+        self.verdicts.iter().find(|v| v.def == def)
+    }
+}
+
+/// Options of the checks.
+#[derive(Debug, Clone)]
+pub struct Options {
+    /// Search nodes for the sections of Definition 9.
+    pub max_section_nodes: u64,
+    /// Budget of each isomorphism or equivalence search.
+    pub budget: Budget,
+    /// How many examples to name in a line.
+    pub examples: usize,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            max_section_nodes: 1_000_000,
+            budget: Budget::default(),
+            examples: 3,
+        }
+    }
+}
+
+fn names(p: &Preorder, xs: &[ObjId], n: usize) -> String {
+    let mut s: Vec<String> = xs
+        .iter()
+        .take(n)
+        .map(|&x| p.object_name(x).into_owned())
+        .collect();
+    if xs.len() > n {
+        s.push(format!("... ({} more)", xs.len() - n));
+    }
+    s.join(", ")
+}
+
+fn verdict(
+    def: u8,
+    name: &'static str,
+    holds: Option<bool>,
+    detail: String,
+    extra: Value,
+) -> Verdict {
+    let mut j = json!({"def": def, "name": name, "holds": holds, "detail": detail});
+    if let (Value::Object(m), Value::Object(e)) = (&mut j, extra) {
+        m.extend(e);
+    }
+    Verdict {
+        def,
+        name,
+        holds,
+        detail,
+        json: j,
+    }
+}
+
+/// Whether `p` is an isomorphism `c → r`: `Ok(inverse)` re-checked by the core, or why not.
+pub fn projection_is_isomorphism(
+    c: &Preorder,
+    r: &Preorder,
+    p: &MonotoneMap,
+) -> Result<MonotoneMap, String> {
+    let mut inv: Vec<Option<ObjId>> = vec![None; r.n_objects()];
+    for x in c.objects() {
+        let y = p.objects[x.index()];
+        if let Some(x0) = inv[y.index()] {
+            return Err(format!(
+                "not injective: composite states {} and {} both go to {}",
+                c.object_name(x0),
+                c.object_name(x),
+                r.object_name(y)
+            ));
+        }
+        inv[y.index()] = Some(x);
+    }
+    let g: Vec<ObjId> = r
+        .objects()
+        .map(|y| {
+            inv[y.index()].ok_or_else(|| {
+                format!(
+                    "not surjective: no composite state goes to {}",
+                    r.object_name(y)
+                )
+            })
+        })
+        .collect::<Result<_, _>>()?;
+    let g = MonotoneMap { objects: g };
+    match check_thin_isomorphism(c, r, p, &g) {
+        Ok(()) => Ok(g),
+        Err(e) => Err(format!(
+            "bijective on objects but its inverse is not a functor: {}",
+            e.describe(r, c, &g)
+        )),
+    }
+}
+
+/// Checks Definitions 9-14. `pr` and `target.1` must be functors (checked here first; a
+/// failure is an `Err`).
+pub fn robot_report(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    target: Option<(&Preorder, &MonotoneMap)>,
+    opts: &Options,
+) -> Result<RobotReport, String> {
+    if let Some(v) = check_monotone(c, r, pr, 1).first() {
+        return Err(format!(
+            "the projection onto the robot is not a functor: {}",
+            v.describe(c, r, pr)
+        ));
+    }
+    if let Some((t, pt)) = target {
+        if let Some(v) = check_monotone(c, t, pt, 1).first() {
+            return Err(format!(
+                "the projection onto the target is not a functor: {}",
+                v.describe(c, t, pt)
+            ));
+        }
+    }
+    let ex = opts.examples;
+    let mut out = Vec::new();
+
+    // Definition 9.
+    let s = sections(c, r, pr, opts.max_section_nodes);
+    let v9 = if let Some(rho) = s.empty_fibre {
+        verdict(
+            9,
+            "control",
+            Some(false),
+            format!(
+                "does not hold: robot state {} is the projection of no composite state, so P_robot has no section",
+                r.object_name(rho)
+            ),
+            json!({"sections": "0", "complete": true}),
+        )
+    } else if let Some(sec) = &s.example {
+        check_section(c, r, pr, sec)
+            .map_err(|e| format!("bug: the section found is rejected: {e}"))?;
+        let robots: Vec<ObjId> = r.objects().collect();
+        let shown: Vec<String> = robots
+            .iter()
+            .take(ex)
+            .map(|&rho| {
+                let x = sec.objects[rho.index()];
+                match target {
+                    Some((t, pt)) => format!(
+                        "{} ↦ {} (target {})",
+                        r.object_name(rho),
+                        c.object_name(x),
+                        t.object_name(pt.objects[x.index()])
+                    ),
+                    None => format!("{} ↦ {}", r.object_name(rho), c.object_name(x)),
+                }
+            })
+            .collect();
+        let more = if robots.len() > ex {
+            format!(", ... ({} more)", robots.len() - ex)
+        } else {
+            String::new()
+        };
+        let count = if s.complete {
+            format!("{}", s.count)
+        } else {
+            format!(
+                "at least {} (search stopped after {} nodes)",
+                s.count, s.nodes
+            )
+        };
+        let drives = if target.is_some() {
+            "; the robot controls the target through s: robot state η puts the target at P_target(s(η))"
+        } else {
+            ""
+        };
+        let sec_json: Vec<Value> = r
+            .objects()
+            .map(|rho| json!([r.object_name(rho), c.object_name(sec.objects[rho.index()])]))
+            .take(1000)
+            .collect();
+        verdict(
+            9,
+            "control",
+            Some(true),
+            format!(
+                "holds: {count} sections s of P_robot (P_robot∘s = Id, re-checked by the core); one: {}{more}{drives}",
+                shown.join(", ")
+            ),
+            json!({"sections": s.count.to_string(), "complete": s.complete, "example": sec_json}),
+        )
+    } else if s.complete {
+        verdict(
+            9,
+            "control",
+            Some(false),
+            "does not hold: exhaustive search, no functor s with P_robot∘s = Id (every choice of fibres breaks an arrow of Mob(robot))".into(),
+            json!({"sections": "0", "complete": true}),
+        )
+    } else {
+        verdict(
+            9,
+            "control",
+            None,
+            format!(
+                "undecided: no section found within {} search nodes",
+                s.nodes
+            ),
+            json!({"sections": "0", "complete": false}),
+        )
+    };
+    out.push(v9);
+
+    // Definition 10.
+    let p_iso = projection_is_isomorphism(c, r, pr);
+    let iso = thin_isomorphism(c, r, &opts.budget);
+    let p_iso_text = match &p_iso {
+        Ok(_) => "P_robot is an isomorphism (inverse re-checked by the core)".to_string(),
+        Err(why) => format!("P_robot is not an isomorphism ({why})"),
+    };
+    let v10 = match &iso {
+        Decision::Yes((f, g)) => {
+            check_thin_isomorphism(c, r, f, g).map_err(|e| {
+                format!(
+                    "bug: isomorphism rejected by the core: {}",
+                    e.describe(c, r, f)
+                )
+            })?;
+            verdict(
+                10,
+                "hard",
+                Some(true),
+                format!(
+                    "holds: Mob(composite) ≅ Mob(robot) ({} objects each, isomorphism re-checked by the core); {p_iso_text}",
+                    c.n_objects()
+                ),
+                json!({"projection_is_isomorphism": p_iso.is_ok()}),
+            )
+        }
+        Decision::No(why) => verdict(
+            10,
+            "hard",
+            Some(false),
+            format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; {p_iso_text}"),
+            json!({"projection_is_isomorphism": p_iso.is_ok()}),
+        ),
+        Decision::Undecided(why) => verdict(
+            10,
+            "hard",
+            if p_iso.is_ok() { Some(true) } else { None },
+            format!("isomorphism search undecided: {why}; {p_iso_text}"),
+            json!({"projection_is_isomorphism": p_iso.is_ok()}),
+        ),
+    };
+    out.push(v10);
+
+    // Definition 11.
+    let p_eq = thin_functor_is_equivalence(c, r, pr);
+    if let Ok(g) = &p_eq {
+        crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
+            format!(
+                "bug: quasi-inverse rejected by the core: {}",
+                e.describe(c, r, pr)
+            )
+        })?;
+    }
+    let p_eq_text = match &p_eq {
+        Ok(_) => "P_robot is an equivalence (full, faithful, essentially surjective; quasi-inverse re-checked by the core)".to_string(),
+        Err(why) => format!("P_robot is not an equivalence ({why})"),
+    };
+    let eqv = thin_equivalence(c, r, &opts.budget);
+    let soft = match &eqv {
+        Decision::Yes((f, g)) => {
+            crate::core::check_thin_equivalence(c, r, f, g).map_err(|e| {
+                format!(
+                    "bug: equivalence rejected by the core: {}",
+                    e.describe(c, r, f)
+                )
+            })?;
+            Some(true)
+        }
+        Decision::No(_) => Some(false),
+        Decision::Undecided(_) => p_eq.is_ok().then_some(true),
+    };
+    let v11 = match &eqv {
+        Decision::Yes(_) => verdict(
+            11,
+            "soft",
+            Some(true),
+            format!(
+                "holds: Mob(composite) ≃ Mob(robot) (skeletons of {} objects; F, G re-checked by the core); {p_eq_text}",
+                c.n_components()
+            ),
+            json!({"projection_is_equivalence": p_eq.is_ok()}),
+        ),
+        Decision::No(why) => verdict(
+            11,
+            "soft",
+            Some(false),
+            format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; {p_eq_text}"),
+            json!({"projection_is_equivalence": p_eq.is_ok()}),
+        ),
+        Decision::Undecided(why) => verdict(
+            11,
+            "soft",
+            soft,
+            format!("equivalence search undecided: {why}; {p_eq_text}"),
+            json!({"projection_is_equivalence": p_eq.is_ok()}),
+        ),
+    };
+    out.push(v11);
+
+    // Definitions 12-14.
+    let Some((t, pt)) = target else {
+        for (d, n) in [
+            (12u8, "critical state"),
+            (13, "effective"),
+            (14, "effectively soft"),
+        ] {
+            out.push(verdict(
+                d,
+                n,
+                None,
+                "not applicable: needs a composite with a target part".into(),
+                json!({"applicable": false}),
+            ));
+        }
+        return Ok(RobotReport {
+            verdicts: out,
+            has_target: false,
+        });
+    };
+    let cs = critical_states(c, t, pt, &opts.budget)?;
+    let n_crit = cs.critical.len();
+    let via: usize = cs
+        .critical
+        .iter()
+        .filter(|x| {
+            matches!(
+                cs.components[c.component(**x)],
+                ComponentVerdict::Critical {
+                    via_projection: true
+                }
+            )
+        })
+        .count();
+    let first_not = cs.components.iter().find_map(|v| match v {
+        ComponentVerdict::NotCritical(why) => Some(why.clone()),
+        _ => None,
+    });
+    let und = cs.undecided.len();
+    let mut detail12 = format!(
+        "{n_crit} of {} states are critical{}",
+        c.n_objects(),
+        if n_crit > 0 {
+            format!(
+                ": {} ({via} of them through P_target itself; isomorphisms re-checked by the core)",
+                names(c, &cs.critical, ex)
+            )
+        } else {
+            String::new()
+        }
+    );
+    if und > 0 {
+        detail12.push_str(&format!("; {und} undecided (search budget)"));
+    }
+    if let Some(w) = &first_not {
+        detail12.push_str(&format!("; not critical, e.g.: {w}"));
+    }
+    let crit_json: Vec<String> = cs
+        .critical
+        .iter()
+        .take(1000)
+        .map(|&x| c.object_name(x).into_owned())
+        .collect();
+    out.push(verdict(
+        12,
+        "critical state",
+        if n_crit > 0 { Some(true) } else if und > 0 { None } else { Some(false) },
+        detail12,
+        json!({"critical": n_crit, "undecided": und, "through_projection": via, "examples": crit_json}),
+    ));
+    let (fail, unknown) = not_reaching(c, &cs);
+    let effective = if !fail.is_empty() {
+        Some(false)
+    } else if !unknown.is_empty() {
+        None
+    } else {
+        Some(true)
+    };
+    let detail13 = match effective {
+        Some(true) => "holds: every state has an arrow to a critical state".to_string(),
+        Some(false) => format!(
+            "does not hold: {} of {} states have no arrow to any critical state, e.g. {}",
+            fail.len(),
+            c.n_objects(),
+            names(c, &fail, ex)
+        ),
+        None => format!(
+            "undecided: {} states reach only components left undecided",
+            unknown.len()
+        ),
+    };
+    let fail_json: Vec<String> = fail
+        .iter()
+        .take(1000)
+        .map(|&x| c.object_name(x).into_owned())
+        .collect();
+    out.push(verdict(
+        13,
+        "effective",
+        effective,
+        detail13,
+        json!({"not_reaching": fail.len(), "examples": fail_json}),
+    ));
+    let has_crit = if n_crit > 0 {
+        Some(true)
+    } else if und > 0 {
+        None
+    } else {
+        Some(false)
+    };
+    let es = match (soft, has_crit) {
+        (Some(true), Some(true)) => Some(true),
+        (Some(false), _) | (_, Some(false)) => Some(false),
+        _ => None,
+    };
+    let eff_word = match effective {
+        Some(true) => "effective: yes",
+        Some(false) => "effective: no",
+        None => "effective: undecided",
+    };
+    let detail14 = match es {
+        Some(true) => format!("holds: soft, with {n_crit} critical states ({eff_word})"),
+        Some(false) => format!(
+            "does not hold: {} ({eff_word})",
+            match (soft, has_crit) {
+                (Some(false), Some(false)) => "not soft and no critical state".to_string(),
+                (Some(false), _) => "not soft".to_string(),
+                _ => "no critical state".to_string(),
+            }
+        ),
+        None => format!("undecided ({eff_word})"),
+    };
+    out.push(verdict(
+        14,
+        "effectively soft",
+        es,
+        detail14,
+        json!({"effective": effective}),
+    ));
+    Ok(RobotReport {
+        verdicts: out,
+        has_target: true,
+    })
+}

@@ -1,0 +1,373 @@
+//! Reading the theory-file kinds of categories of mobility (docs/theory-format.md):
+//! `transition_system`, `composite`, `block_model` and `coarse_grain`.
+//!
+//! Each reader checks everything against the file before anything is built: states named in
+//! steps exist, projections have one label per composite state, sizes are within
+//! [`super::max_states`], a coarse-graining joins two block models of the same `N` and `B` at
+//! scales `S` and `S + 1`. Every error names the JSON path. The categories are built while
+//! reading, so that every command can take them as thin categories.
+
+use super::block::BlockModel;
+use super::coarse::{check as check_coarse, check_pair, coarse_map, CoarseError};
+use super::composite::{Composite, PartSpec};
+use super::system::{Mob, TransitionSystem};
+use crate::theory::json::{each, require, with_key, Node};
+use crate::theory::{Body, Entry, FunctorEntry, FunctorMap, TheoryError};
+use hashbrown::HashMap;
+use serde_json::Value;
+
+/// A `transition_system` entry.
+#[derive(Debug, Clone)]
+pub struct SystemEntry {
+    /// The system as given.
+    pub system: TransitionSystem,
+    /// Its `Mob` from the initial state.
+    pub mob: Mob,
+}
+
+/// A `composite` entry.
+#[derive(Debug, Clone)]
+pub struct CompositeEntry {
+    /// The composite with its parts.
+    pub composite: Composite,
+    /// The transition system entry it was built from, if named.
+    pub system: Option<String>,
+}
+
+/// A `block_model` entry.
+#[derive(Debug, Clone)]
+pub struct BlockModelEntry {
+    /// The model.
+    pub model: BlockModel,
+    /// The initial arrangement.
+    pub initial: Vec<u64>,
+    /// Its `Mob`.
+    pub mob: Mob,
+}
+
+struct States {
+    n: usize,
+    names: Vec<String>,
+    index: HashMap<String, usize>,
+    named: bool,
+}
+
+fn parse_states(node: Node<'_>) -> Result<States, TheoryError> {
+    let obj = node.object()?;
+    match (obj.contains_key("states"), obj.contains_key("n_states")) {
+        (true, true) => Err(node.fail("give \"states\" or \"n_states\", not both")),
+        (false, false) => {
+            Err(node.fail("missing key \"states\" (a list of names) or \"n_states\" (a count)"))
+        }
+        (true, false) => {
+            let (names, index) = require(node, "states", |n| {
+                let len = n.array()?.len();
+                let limit = super::max_states();
+                if len > limit {
+                    return Err(n.fail(format!(
+                        "{len} states, above the limit of {limit} (raise it with --max-states)"
+                    )));
+                }
+                crate::theory::parse_names(n, "state")
+            })?;
+            Ok(States {
+                n: names.len(),
+                names,
+                index,
+                named: true,
+            })
+        }
+        (false, true) => {
+            let n = require(node, "n_states", |n| {
+                let k = n.usize()?;
+                let limit = super::max_states();
+                if k > limit {
+                    return Err(n.fail(format!(
+                        "{k} states, above the limit of {limit} (raise it with --max-states)"
+                    )));
+                }
+                if k == 0 {
+                    return Err(
+                        n.fail("a transition system needs at least one state (the initial one)")
+                    );
+                }
+                Ok(k)
+            })?;
+            Ok(States {
+                n,
+                names: (0..n).map(|i| i.to_string()).collect(),
+                index: HashMap::new(),
+                named: false,
+            })
+        }
+    }
+}
+
+fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
+    match n.value {
+        Value::String(s) if st.named => st
+            .index
+            .get(s.as_str())
+            .copied()
+            .ok_or_else(|| n.fail(format!("unknown state {s:?}"))),
+        Value::String(s) => Err(n.fail(format!(
+            "unknown state {s:?}: the states are given by \"n_states\", so name them by index 0..{}",
+            st.n - 1
+        ))),
+        Value::Number(_) => {
+            let i = n.usize()?;
+            if i >= st.n {
+                Err(n.fail(format!(
+                    "state index {i} out of range (there are {} states, 0..{})",
+                    st.n,
+                    st.n - 1
+                )))
+            } else {
+                Ok(i)
+            }
+        }
+        _ => Err(n.error("a state (name or index)")),
+    }
+}
+
+fn parse_inline_system(node: Node<'_>) -> Result<TransitionSystem, TheoryError> {
+    let st = parse_states(node)?;
+    let initial = require(node, "initial", |n| state_ref(n, &st))?;
+    let mut steps = Vec::new();
+    require(node, "steps", |list| {
+        each(list, |_, e| {
+            let v = e.array()?;
+            if v.len() != 2 {
+                return Err(e.error("a pair [from, to]"));
+            }
+            let (p0, p1) = (e.index_path(0), e.index_path(1));
+            let a = state_ref(Node::with_path(&v[0], &p0), &st)?;
+            let b = state_ref(Node::with_path(&v[1], &p1), &st)?;
+            steps.push((a, b));
+            Ok(())
+        })
+    })?;
+    TransitionSystem::new(st.n, initial, steps, Some(st.names))
+        .map_err(|e| node.fail(e.to_string()))
+}
+
+/// Reads a `transition_system` entry.
+pub fn parse_transition_system(node: Node<'_>) -> Result<SystemEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "states",
+        "n_states",
+        "initial",
+        "steps",
+    ])?;
+    let system = parse_inline_system(node)?;
+    let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
+    Ok(SystemEntry { system, mob })
+}
+
+fn label(n: Node<'_>) -> Result<String, TheoryError> {
+    match n.value {
+        Value::String(s) => Ok(s.clone()),
+        Value::Number(_) => n.usize().map(|i| i.to_string()),
+        _ => Err(n.error("a label (a string or a non-negative integer)")),
+    }
+}
+
+/// Reads a `composite` entry.
+pub fn parse_composite(node: Node<'_>, entries: &[Entry]) -> Result<CompositeEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "states",
+        "n_states",
+        "initial",
+        "steps",
+        "system",
+        "parts",
+    ])?;
+    let obj = node.object()?;
+    let (system, sys_name) = if obj.contains_key("system") {
+        for k in ["states", "n_states", "initial", "steps"] {
+            if obj.contains_key(k) {
+                return Err(node.fail(format!(
+                    "give the composite's dynamics inline or as \"system\", not both (found \"system\" and {k:?})"
+                )));
+            }
+        }
+        let (name, e) = system_ref(node, "system", entries)?;
+        (e.system.clone(), Some(name))
+    } else {
+        (parse_inline_system(node)?, None)
+    };
+    let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
+    let n = system.n_states();
+    let mut specs = Vec::new();
+    require(node, "parts", |parts| {
+        let m = parts.object()?;
+        if m.is_empty() {
+            return Err(parts.fail("a composite needs at least one part (robot, target, ...)"));
+        }
+        for (pname, pv) in m {
+            let pp = parts.key_path(pname);
+            let part = Node::with_path(pv, &pp);
+            part.only_keys(&["projection", "system"])?;
+            let labels = require(part, "projection", |proj| {
+                let v = proj.array()?;
+                if v.len() != n {
+                    return Err(proj.fail(format!(
+                        "expected {n} labels (one per composite state, in state order), found {}",
+                        v.len()
+                    )));
+                }
+                let mut out = Vec::with_capacity(n);
+                each(proj, |_, l| {
+                    out.push(label(l)?);
+                    Ok(())
+                })?;
+                Ok(out)
+            })?;
+            let own = part.object()?.contains_key("system");
+            if own {
+                let (sname, e) = system_ref(part, "system", entries)?;
+                let names: HashMap<String, usize> = (0..e.system.n_states())
+                    .map(|i| (e.system.state_name(i), i))
+                    .collect();
+                let states = require(part, "projection", |proj| {
+                    let mut out = Vec::with_capacity(n);
+                    each(proj, |i, l| {
+                        let s = &labels[i];
+                        let k = names.get(s).copied().ok_or_else(|| {
+                            l.fail(format!(
+                                "unknown state {s:?} of the part's system {sname:?}"
+                            ))
+                        })?;
+                        out.push(k);
+                        Ok(())
+                    })?;
+                    Ok(out)
+                })?;
+                specs.push(PartSpec::Own {
+                    name: pname.clone(),
+                    states,
+                    labels,
+                    system: e.mob.clone(),
+                    system_name: sname,
+                });
+            } else {
+                specs.push(PartSpec::Derived {
+                    name: pname.clone(),
+                    labels,
+                });
+            }
+        }
+        Ok(())
+    })?;
+    let composite = Composite::new(mob, specs).map_err(|e| node.fail(e))?;
+    Ok(CompositeEntry {
+        composite,
+        system: sys_name,
+    })
+}
+
+fn system_ref<'e>(
+    node: Node<'_>,
+    key: &str,
+    entries: &'e [Entry],
+) -> Result<(String, &'e SystemEntry), TheoryError> {
+    require(node, key, |n| {
+        let s = n.str()?;
+        match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
+            Some(Body::TransitionSystem(t)) => Ok((s.to_string(), &**t)),
+            Some(_) => Err(n.fail(format!("{s:?} is not a transition_system entry"))),
+            None => Err(n.fail(format!(
+                "unknown transition system {s:?} (entries must come before the entries that use them)"
+            ))),
+        }
+    })
+}
+
+fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
+    with_key(node, key, |v| {
+        v.map(|v| {
+            v.value
+                .as_u64()
+                .ok_or_else(|| v.error("a non-negative integer"))
+        })
+        .transpose()
+    })
+}
+
+/// Reads a `block_model` entry and builds its `Mob` (refused above [`super::max_states`]).
+pub fn parse_block_model(node: Node<'_>) -> Result<BlockModelEntry, TheoryError> {
+    node.only_keys(&[
+        "kind",
+        "name",
+        "description",
+        "n",
+        "scale",
+        "blocks",
+        "initial",
+    ])?;
+    let n = u64_key(node, "n")?.ok_or_else(|| node.fail("missing key \"n\""))?;
+    let scale = u64_key(node, "scale")?.ok_or_else(|| node.fail("missing key \"scale\""))?;
+    let blocks = u64_key(node, "blocks")?;
+    let model = BlockModel::new(n, scale, blocks).map_err(|e| {
+        let key = match e {
+            super::BlockError::BadN(_) => "n",
+            super::BlockError::BadScale { .. } => "scale",
+            _ => "blocks",
+        };
+        TheoryError::at(&node.key_path(key), e.to_string())
+    })?;
+    let initial = with_key(node, "initial", |v| {
+        let Some(v) = v else { return Ok(None) };
+        let mut out = Vec::new();
+        each(v, |_, c| {
+            out.push(c.value.as_u64().ok_or_else(|| c.error("a block count"))?);
+            Ok(())
+        })?;
+        model
+            .check_initial(&out)
+            .map_err(|e| v.fail(e.to_string()))?;
+        Ok(Some(out))
+    })?;
+    let mob = model
+        .build_from(super::max_states(), initial.as_deref())
+        .map_err(|e| node.fail(e.to_string()))?;
+    Ok(BlockModelEntry {
+        model,
+        initial: initial.unwrap_or_else(|| model.default_initial()),
+        mob,
+    })
+}
+
+/// Reads a `coarse_grain` entry: a functor entry between two block models.
+pub fn parse_coarse_grain(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, TheoryError> {
+    node.only_keys(&["kind", "name", "description", "source", "target"])?;
+    let block = |key: &str| -> Result<(String, &BlockModelEntry), TheoryError> {
+        require(node, key, |n| {
+            let s = n.str()?;
+            match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
+                Some(Body::BlockModel(b)) => Ok((s.to_string(), &**b)),
+                Some(_) => Err(n.fail(format!("{s:?} is not a block_model entry"))),
+                None => Err(n.fail(format!(
+                    "unknown block model {s:?} (entries must come before the entries that use them)"
+                ))),
+            }
+        })
+    };
+    let (sname, fine) = block("source")?;
+    let (tname, coarse) = block("target")?;
+    check_pair(&fine.model, &coarse.model).map_err(|e| node.fail(e.to_string()))?;
+    let f = coarse_map(&fine.model, &coarse.model, super::max_states())
+        .map_err(|e| node.fail(e.to_string()))?;
+    check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e: CoarseError| node.fail(e.to_string()))?;
+    Ok(FunctorEntry {
+        source: sname,
+        target: tname,
+        map: FunctorMap::Thin(f),
+    })
+}
