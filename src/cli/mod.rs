@@ -38,6 +38,8 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Mob(a) => mob::run(a),
+        args::Command::Robot(a) => robot::run(a),
     };
     match result {
         Ok(code) => code,
@@ -49,3 +51,5 @@ pub fn run() -> i32 {
 }
 
 mod check;
+mod mob;
+mod robot;

@@ -22,6 +22,7 @@ use super::thin_iso::{
 use crate::core::ids::ObjId;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_monotone, check_thin_isomorphism, MonotoneMap};
+use num_bigint::BigUint;
 use serde_json::{json, Value};
 
 /// The verdict on one definition.
@@ -86,6 +87,24 @@ fn names(p: &Preorder, xs: &[ObjId], n: usize) -> String {
         s.push(format!("... ({} more)", xs.len() - n));
     }
     s.join(", ")
+}
+
+/// A big integer for a line of text: in full up to 30 digits, else its leading digits, length
+/// and order of magnitude (the exact value is in the JSON output).
+pub fn big(x: &BigUint) -> String {
+    let s = x.to_string();
+    if s.len() <= 30 {
+        return s;
+    }
+    format!(
+        "{}…{} ({} digits, about {}.{}e{}; exact in --json)",
+        &s[..12],
+        &s[s.len() - 6..],
+        s.len(),
+        &s[..1],
+        &s[1..3],
+        s.len() - 1
+    )
 }
 
 fn verdict(
@@ -213,12 +232,18 @@ pub fn robot_report(
             String::new()
         };
         let count = if s.complete {
-            format!("{}", s.count)
+            big(&s.count)
         } else {
             format!(
                 "at least {} (search stopped after {} nodes)",
-                s.count, s.nodes
+                big(&s.count),
+                s.nodes
             )
+        };
+        let plural = if s.complete && s.count == BigUint::from(1u32) {
+            "section"
+        } else {
+            "sections"
         };
         let drives = if target.is_some() {
             "; the robot controls the target through s: robot state η puts the target at P_target(s(η))"
@@ -235,7 +260,7 @@ pub fn robot_report(
             "control",
             Some(true),
             format!(
-                "holds: {count} sections s of P_robot (P_robot∘s = Id, re-checked by the core); one: {}{more}{drives}",
+                "holds: {count} {plural} s of P_robot (P_robot∘s = Id, re-checked by the core); one: {}{more}{drives}",
                 shown.join(", ")
             ),
             json!({"sections": s.count.to_string(), "complete": s.complete, "example": sec_json}),
@@ -339,8 +364,9 @@ pub fn robot_report(
             "soft",
             Some(true),
             format!(
-                "holds: Mob(composite) ≃ Mob(robot) (skeletons of {} objects; F, G re-checked by the core); {p_eq_text}",
-                c.n_components()
+                "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {} object{}; F, G re-checked by the core); {p_eq_text}",
+                c.n_components(),
+                if c.n_components() == 1 { "" } else { "s" }
             ),
             json!({"projection_is_equivalence": p_eq.is_ok()}),
         ),
