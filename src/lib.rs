@@ -9,9 +9,11 @@
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 
 #![deny(missing_docs)]
 
 pub mod construct;
 pub mod core;
+pub mod search;
 pub mod theory;

@@ -38,6 +38,15 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
+        args::Command::Functors(a) => search::functors(a),
+        args::Command::Iso(a) => search::iso(a),
+        args::Command::Skeleton(a) => search::skeleton(a),
+        args::Command::Equivalence(a) => search::equivalence(a),
+        args::Command::Funcat(a) => search::funcat(a),
+        args::Command::Verify(a) => search::verify(a),
+        args::Command::Bench(a) => match a.command {
+            args::BenchCommand::Iso(b) => bench_iso::run(b),
+        },
     };
     match result {
         Ok(code) => code,
@@ -48,4 +57,6 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_iso;
 mod check;
+mod search;

@@ -1,0 +1,189 @@
+//! Deciding whether two finite categories are equivalent (and whether they are isomorphic).
+//!
+//! # Design
+//!
+//! `C ≃ D` exactly when their skeletons are isomorphic (THEORY.md section 2). With the
+//! skeleton equivalences `(R_C, I_C, i)` and `(R_D, I_D, j)` of [`super::skeleton`] and an
+//! isomorphism `φ: Sk C → Sk D` with inverse `ψ`, the witness is
+//! `F = I_D φ R_C`, `G = I_C ψ R_D`, `η_x = i_x: x → G F x = rep(x)` and
+//! `ε_y = j_y⁻¹: F G y = rep(y) → y`. It is re-checked by [`crate::core::check_equivalence`]
+//! before it is returned. Thin categories: isomorphism of the posets of components
+//! ([`super::thin`]), re-checked by [`crate::core::check_thin_equivalence`]. Equivalence is
+//! invariant under hom-set sizes (an equivalence is full and faithful), so an explicit
+//! category with a hom-set of two or more arrows is not equivalent to a thin one.
+
+use super::budget::Budget;
+use super::iso::{as_preorder, isomorphism, Answer, AnyIso, Decision};
+use super::skeleton::skeleton;
+use super::thin::{component_isomorphism, equivalence_from_matching, Matching};
+use crate::core::functor::inverse;
+use crate::core::thin_functor::{check_thin_equivalence, MonotoneMap};
+use crate::core::{
+    check_equivalence, AnyCategory, EquivalenceWitness, FiniteCategory, Functor,
+    NaturalTransformation, Preorder,
+};
+
+/// An equivalence witness of either kind.
+#[derive(Debug, Clone)]
+pub enum AnyEquivalence {
+    /// Between explicit categories.
+    Explicit(EquivalenceWitness),
+    /// Between thin categories: `F`, `G` (the natural isomorphisms are implied by
+    /// reachability).
+    Thin(MonotoneMap, MonotoneMap),
+}
+
+/// Decides `c ≃ d` for valid explicit categories. `Err` only for a bug (a failed re-check) or
+/// a skeleton that cannot be built.
+pub fn equivalence(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    budget: &Budget,
+) -> Result<Answer<EquivalenceWitness>, String> {
+    let (sc, sd) = (skeleton(c)?, skeleton(d)?);
+    if sc.category.n_objects() != sd.category.n_objects() {
+        return Ok(Answer {
+            decision: Decision::No(format!(
+                "the skeletons have different numbers of objects: {} and {} isomorphism classes",
+                sc.category.n_objects(),
+                sd.category.n_objects()
+            )),
+            nodes: 0,
+        });
+    }
+    let r = isomorphism(&sc.category, &sd.category, budget)?;
+    let phi = match r.decision {
+        Decision::Yes(w) => w,
+        Decision::No(why) => {
+            return Ok(Answer {
+                decision: Decision::No(format!("the skeletons are not isomorphic: {why}")),
+                nodes: r.nodes,
+            })
+        }
+        Decision::Undecided(why) => {
+            return Ok(Answer {
+                decision: Decision::Undecided(format!("comparing the skeletons: {why}")),
+                nodes: r.nodes,
+            })
+        }
+    };
+    let compose = |a: &Functor, b: &Functor, e: &Functor| -> Result<Functor, String> {
+        a.then(b)
+            .and_then(|ab| ab.then(e))
+            .ok_or_else(|| "bug: the functors do not compose".to_string())
+    };
+    let f = compose(&sc.witness.forward, &phi.forward, &sd.witness.backward)?;
+    let g = compose(&sd.witness.forward, &phi.backward, &sc.witness.backward)?;
+    let unit = sc.witness.unit.clone();
+    let counit = NaturalTransformation {
+        components: sd
+            .witness
+            .unit
+            .components
+            .iter()
+            .map(|&j| inverse(d, j).ok_or_else(|| "bug: an isomorphism has no inverse".to_string()))
+            .collect::<Result<_, _>>()?,
+    };
+    let w = EquivalenceWitness {
+        forward: f,
+        backward: g,
+        unit,
+        counit,
+    };
+    check_equivalence(c, d, &w)
+        .map_err(|e| format!("bug: the equivalence found fails the core's check: {e}"))?;
+    Ok(Answer {
+        decision: Decision::Yes(w),
+        nodes: r.nodes,
+    })
+}
+
+/// Decides `p ≃ q` for thin categories.
+pub fn thin_equivalence(
+    p: &Preorder,
+    q: &Preorder,
+    budget: &Budget,
+) -> Result<Answer<(MonotoneMap, MonotoneMap)>, String> {
+    let (m, stats) = component_isomorphism(p, q, false, budget);
+    let decision = match m {
+        Matching::Found(m) => {
+            let (f, g) = equivalence_from_matching(p, q, &m);
+            check_thin_equivalence(p, q, &f, &g).map_err(|e| {
+                format!(
+                    "bug: the equivalence found fails the core's check: {}",
+                    e.kind()
+                )
+            })?;
+            Decision::Yes((f, g))
+        }
+        Matching::None(r) => Decision::No(format!("the skeletons are not isomorphic: {r}")),
+        Matching::Undecided(s) => Decision::Undecided(format!(
+            "search budget exhausted after {} nodes comparing the skeletons",
+            s.nodes
+        )),
+    };
+    Ok(Answer {
+        decision,
+        nodes: stats.nodes,
+    })
+}
+
+/// Decides `a ≃ b` for categories of either kind.
+pub fn any_equivalence(
+    a: &AnyCategory,
+    b: &AnyCategory,
+    budget: &Budget,
+) -> Result<Answer<AnyEquivalence>, String> {
+    let thin = |r: Answer<(MonotoneMap, MonotoneMap)>| Answer {
+        nodes: r.nodes,
+        decision: match r.decision {
+            Decision::Yes((f, g)) => Decision::Yes(AnyEquivalence::Thin(f, g)),
+            Decision::No(s) => Decision::No(s),
+            Decision::Undecided(s) => Decision::Undecided(s),
+        },
+    };
+    let mixed = |c: &FiniteCategory,
+                 q: &Preorder,
+                 flip: bool|
+     -> Result<Answer<AnyEquivalence>, String> {
+        match as_preorder(c) {
+            Ok(p) => {
+                let r = if flip {
+                    thin_equivalence(q, &p, budget)?
+                } else {
+                    thin_equivalence(&p, q, budget)?
+                };
+                Ok(thin(r))
+            }
+            Err((x, y, k)) => Ok(Answer {
+                decision: Decision::No(format!(
+                    "one category is thin, the other has {k} arrows {} → {} (an equivalence is full and faithful, so hom-set sizes agree)",
+                    c.object_name(x),
+                    c.object_name(y)
+                )),
+                nodes: 0,
+            }),
+        }
+    };
+    match (a, b) {
+        (AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => {
+            let r = equivalence(c, d, budget)?;
+            Ok(Answer {
+                nodes: r.nodes,
+                decision: match r.decision {
+                    Decision::Yes(w) => Decision::Yes(AnyEquivalence::Explicit(w)),
+                    Decision::No(s) => Decision::No(s),
+                    Decision::Undecided(s) => Decision::Undecided(s),
+                },
+            })
+        }
+        (AnyCategory::Thin(p), AnyCategory::Thin(q)) => Ok(thin(thin_equivalence(p, q, budget)?)),
+        (AnyCategory::Explicit(c), AnyCategory::Thin(q)) => mixed(c, q, false),
+        (AnyCategory::Thin(p), AnyCategory::Explicit(d)) => mixed(d, p, true),
+    }
+}
+
+/// Whether an isomorphism answer is positive, for callers holding both answers.
+pub fn iso_is_yes(a: &Answer<AnyIso>) -> bool {
+    matches!(a.decision, Decision::Yes(_))
+}

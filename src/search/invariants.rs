@@ -1,0 +1,297 @@
+//! Isomorphism invariants of explicit categories: counts, hom-set size profiles, local arrow
+//! properties, and colour refinement on the composition structure.
+//!
+//! # Colour refinement
+//!
+//! Every arrow starts with a colour made of its local properties ([`super::props`]) and the
+//! size of its hom-set; every object with the sizes of its endomorphism monoid and its in- and
+//! out-degree. A round recolours each arrow `a` by its colour, the colours of its ends, and the
+//! multisets `{(colour b, colour(b∘a))}` over the arrows `b` after it and
+//! `{(colour b, colour(a∘b))}` over the arrows `b` before it; each object by its colour and the
+//! multisets of colours of its outgoing and incoming arrows. Colours are 64-bit hashes and
+//! multisets are sums of mixed hashes, so a round costs `O(composable pairs)`.
+//!
+//! Soundness does not depend on the hash being collision-free: the colour of an arrow is a
+//! function of the isomorphism type of the category with that arrow marked, so an isomorphism
+//! maps every arrow to one of the same colour. Hence different colour histograms prove that the
+//! categories are not isomorphic, and restricting the search to colour-preserving maps loses
+//! no isomorphism. A collision only makes the refinement weaker.
+//!
+//! The two categories are refined in lockstep with the same function, round by round, until
+//! the number of colour classes stops growing.
+
+use super::props::arrow_props;
+use crate::core::FiniteCategory;
+use hashbrown::HashMap;
+
+#[inline]
+fn mix(mut x: u64) -> u64 {
+    // splitmix64 finaliser
+    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    x ^ (x >> 31)
+}
+
+#[inline]
+fn h2(a: u64, b: u64) -> u64 {
+    mix(a.rotate_left(17) ^ mix(b))
+}
+
+/// The colours of one category.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Colours {
+    /// One colour per object.
+    pub objects: Vec<u64>,
+    /// One colour per arrow.
+    pub arrows: Vec<u64>,
+}
+
+fn initial(c: &FiniteCategory) -> Colours {
+    let props = arrow_props(c);
+    let n = c.n_objects();
+    let mut end = vec![0u64; n];
+    for a in c.arrows() {
+        if c.dom(a) == c.cod(a) {
+            end[c.dom(a).index()] += 1;
+        }
+    }
+    let objects: Vec<u64> = c
+        .objects()
+        .map(|x| {
+            h2(
+                h2(end[x.index()], c.outgoing(x).len() as u64),
+                c.incoming(x).len() as u64,
+            )
+        })
+        .collect();
+    let arrows = c
+        .arrows()
+        .map(|a| {
+            let p = props[a.index()];
+            let flags = p.identity as u64
+                | (p.endo as u64) << 1
+                | (p.iso as u64) << 2
+                | (p.idempotent as u64) << 3;
+            let hom = c.hom(c.dom(a), c.cod(a)).count() as u64;
+            h2(
+                h2(flags, (p.power.0 as u64) << 32 | p.power.1 as u64),
+                h2(
+                    hom,
+                    h2(objects[c.dom(a).index()], objects[c.cod(a).index()]),
+                ),
+            )
+        })
+        .collect();
+    Colours { objects, arrows }
+}
+
+fn round(c: &FiniteCategory, old: &Colours) -> Colours {
+    let arrows = c
+        .arrows()
+        .map(|a| {
+            let mut after = 0u64;
+            for &b in c.outgoing(c.cod(a)) {
+                if let Some(ba) = c.compose(b, a) {
+                    after =
+                        after.wrapping_add(mix(h2(old.arrows[b.index()], old.arrows[ba.index()])));
+                }
+            }
+            let mut before = 0u64;
+            for &b in c.incoming(c.dom(a)) {
+                if let Some(ab) = c.compose(a, b) {
+                    before = before
+                        .wrapping_add(mix(h2(old.arrows[b.index()], old.arrows[ab.index()]) ^ 1));
+                }
+            }
+            h2(
+                h2(old.arrows[a.index()], after),
+                h2(
+                    before,
+                    h2(old.objects[c.dom(a).index()], old.objects[c.cod(a).index()]),
+                ),
+            )
+        })
+        .collect();
+    let objects = c
+        .objects()
+        .map(|x| {
+            let out: u64 = c
+                .outgoing(x)
+                .iter()
+                .fold(0u64, |s, a| s.wrapping_add(mix(old.arrows[a.index()])));
+            let inc: u64 = c
+                .incoming(x)
+                .iter()
+                .fold(0u64, |s, a| s.wrapping_add(mix(old.arrows[a.index()] ^ 2)));
+            h2(old.objects[x.index()], h2(out, inc))
+        })
+        .collect();
+    Colours { objects, arrows }
+}
+
+fn histogram(v: &[u64]) -> Vec<(u64, usize)> {
+    let mut m: HashMap<u64, usize> = HashMap::new();
+    for &x in v {
+        *m.entry(x).or_insert(0) += 1;
+    }
+    let mut h: Vec<(u64, usize)> = m.into_iter().collect();
+    h.sort_unstable();
+    h
+}
+
+fn classes(c: &Colours) -> usize {
+    let mut o: Vec<u64> = c.objects.clone();
+    o.sort_unstable();
+    o.dedup();
+    let mut a: Vec<u64> = c.arrows.clone();
+    a.sort_unstable();
+    a.dedup();
+    o.len() + a.len()
+}
+
+/// The outcome of refining two categories together.
+#[derive(Debug, Clone)]
+pub enum Refined {
+    /// The colour histograms agree after `rounds` rounds (stable): the colours.
+    Same {
+        /// Colours of the first category.
+        left: Colours,
+        /// Colours of the second category.
+        right: Colours,
+        /// The number of rounds run.
+        rounds: usize,
+    },
+    /// The histograms differ after `round` rounds (0: the initial colouring).
+    Differ {
+        /// The round.
+        round: usize,
+        /// "objects" or "arrows".
+        what: &'static str,
+        /// The number of colour classes of that kind in each category.
+        classes: (usize, usize),
+    },
+}
+
+/// Refines the colourings of `a` and `b` in lockstep (see the module doc), at most
+/// `max_rounds` rounds.
+///
+/// Complexity: `O(rounds · composable pairs)`.
+pub fn refine(a: &FiniteCategory, b: &FiniteCategory, max_rounds: usize) -> Refined {
+    let (mut ca, mut cb) = (initial(a), initial(b));
+    let mut prev = 0usize;
+    let mut r = 0usize;
+    loop {
+        for (what, x, y) in [
+            ("objects", &ca.objects, &cb.objects),
+            ("arrows", &ca.arrows, &cb.arrows),
+        ] {
+            let (hx, hy) = (histogram(x), histogram(y));
+            if hx != hy {
+                return Refined::Differ {
+                    round: r,
+                    what,
+                    classes: (hx.len(), hy.len()),
+                };
+            }
+        }
+        let k = classes(&ca);
+        if (r > 0 && k == prev) || r >= max_rounds || k == a.n_objects() + a.n_arrows() {
+            return Refined::Same {
+                left: ca,
+                right: cb,
+                rounds: r,
+            };
+        }
+        prev = k;
+        ca = round(a, &ca);
+        cb = round(b, &cb);
+        r += 1;
+    }
+}
+
+/// Cheap invariants, compared in order; returns the first that differs, in words.
+pub fn first_difference(a: &FiniteCategory, b: &FiniteCategory) -> Option<String> {
+    if a.n_objects() != b.n_objects() {
+        return Some(format!(
+            "different numbers of objects: {} and {}",
+            a.n_objects(),
+            b.n_objects()
+        ));
+    }
+    if a.n_arrows() != b.n_arrows() {
+        return Some(format!(
+            "different numbers of arrows: {} and {}",
+            a.n_arrows(),
+            b.n_arrows()
+        ));
+    }
+    if a.n_composable_pairs() != b.n_composable_pairs() {
+        return Some(format!(
+            "different numbers of composable pairs: {} and {}",
+            a.n_composable_pairs(),
+            b.n_composable_pairs()
+        ));
+    }
+    let profile = |c: &FiniteCategory| {
+        let mut m: HashMap<(u32, u32), u64> = HashMap::new();
+        for f in c.arrows() {
+            *m.entry((c.dom(f).raw(), c.cod(f).raw())).or_insert(0) += 1;
+        }
+        let mut endo = Vec::new();
+        let mut other = Vec::new();
+        for (&(x, y), &k) in &m {
+            if x == y {
+                endo.push(k);
+            } else {
+                other.push(k);
+            }
+        }
+        endo.sort_unstable();
+        other.sort_unstable();
+        (endo, other)
+    };
+    let (pa, pb) = (profile(a), profile(b));
+    if pa.0 != pb.0 {
+        return Some(format!(
+            "different sizes of endomorphism monoids: {:?} and {:?}",
+            pa.0, pb.0
+        ));
+    }
+    if pa.1 != pb.1 {
+        return Some(format!(
+            "different multisets of sizes of non-empty hom-sets between distinct objects: {:?} and {:?}",
+            pa.1, pb.1
+        ));
+    }
+    let (qa, qb) = (arrow_props(a), arrow_props(b));
+    let count = |q: &[super::props::ArrowProps], f: &dyn Fn(&super::props::ArrowProps) -> bool| {
+        q.iter().filter(|p| f(p)).count()
+    };
+    type Test = (&'static str, fn(&super::props::ArrowProps) -> bool);
+    let tests: [Test; 2] = [
+        ("isomorphisms", |p| p.iso),
+        ("idempotents", |p| p.idempotent),
+    ];
+    for (name, t) in tests {
+        let (x, y) = (count(&qa, &t), count(&qb, &t));
+        if x != y {
+            return Some(format!("different numbers of {name}: {x} and {y}"));
+        }
+    }
+    let mut oa: Vec<(u32, u32)> = qa.iter().filter(|p| p.endo).map(|p| p.power).collect();
+    let mut ob: Vec<(u32, u32)> = qb.iter().filter(|p| p.endo).map(|p| p.power).collect();
+    oa.sort_unstable();
+    ob.sort_unstable();
+    if oa != ob {
+        return Some(
+            "different multisets of (index, period) of endomorphisms (element orders)".to_string(),
+        );
+    }
+    None
+}
+
+/// The colour classes as a list of arrows per class size, for messages.
+pub fn class_count(c: &[u64]) -> usize {
+    histogram(c).len()
+}

@@ -1,0 +1,205 @@
+//! Skeletons of explicit categories.
+//!
+//! # Design
+//!
+//! Two objects are isomorphic when some arrow between them has an inverse. The classes are
+//! found with a union-find over the invertible arrows; the representative of a class is its
+//! smallest object. The skeleton is the full subcategory on the representatives (its arrows are
+//! the arrows of `C` between representatives, in id order, with their names). For each object
+//! `x` an isomorphism `i_x: x → rep(x)` is chosen (the identity on representatives), and the
+//! retraction `R: C → Sk` sends `f: x → y` to `i_y ∘ f ∘ i_x⁻¹`. With the inclusion `I`,
+//! `η_x = i_x: x → I R x` and `ε = 1` (since `R I = Id`), `(R, I, η, ε)` is an equivalence
+//! `C ≃ Sk`, which [`skeleton`] re-checks with [`crate::core::check_equivalence`].
+//!
+//! # Complexity
+//!
+//! `O(Σ_a |hom(cod a, dom a)|)` to find the invertible arrows, then `O(composable pairs)` for
+//! the skeleton's table and `O(arrows)` for the retraction.
+//!
+//! # Example
+//!
+//! ```
+//! use catcheck::construct::from_fn;
+//! use catcheck::search::skeleton::skeleton;
+//! // two isomorphic objects: 0 ⇄ 1 with f, g inverse
+//! let ends = [(0, 0), (1, 1), (0, 1), (1, 0)];
+//! let c = from_fn(2, &ends, &[0, 1], |g, f| match (g, f) {
+//!     (x, 0) | (x, 1) => x, (0, x) | (1, x) => x,
+//!     (2, 3) => 1, (3, 2) => 0, _ => unreachable!(),
+//! }).unwrap();
+//! let s = skeleton(&c).unwrap();
+//! assert_eq!(s.category.n_objects(), 1);
+//! ```
+
+use super::props::arrow_props;
+use crate::construct::from_fn;
+use crate::core::functor::inverse;
+use crate::core::{
+    check_equivalence, ArrowId, EquivalenceWitness, FiniteCategory, Functor, NaturalTransformation,
+    ObjId,
+};
+
+/// The skeleton of an explicit category with the equivalence witnessing it.
+#[derive(Debug, Clone)]
+pub struct Skeleton {
+    /// The isomorphism classes of objects, each in object order.
+    pub classes: Vec<Vec<ObjId>>,
+    /// The representative of each class (its smallest object), in class order.
+    pub representatives: Vec<ObjId>,
+    /// The skeleton (object `k` is representative `k`).
+    pub category: FiniteCategory,
+    /// The equivalence `C ≃ Sk`: retraction `R`, inclusion `I`, `η_x = i_x`, `ε = 1`.
+    pub witness: EquivalenceWitness,
+    /// For each arrow of the skeleton, the arrow of `C` it is.
+    pub arrow_in_source: Vec<ArrowId>,
+}
+
+fn find(parent: &mut [usize], mut x: usize) -> usize {
+    while parent[x] != x {
+        parent[x] = parent[parent[x]];
+        x = parent[x];
+    }
+    x
+}
+
+/// Computes the skeleton of a valid explicit category. `Err` when the skeleton cannot be built
+/// (too large) or, as a bug, when the core rejects the equivalence.
+pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
+    let n = c.n_objects();
+    let props = arrow_props(c);
+    let mut parent: Vec<usize> = (0..n).collect();
+    for a in c.arrows() {
+        if props[a.index()].iso {
+            let (x, y) = (
+                find(&mut parent, c.dom(a).index()),
+                find(&mut parent, c.cod(a).index()),
+            );
+            if x != y {
+                let (lo, hi) = (x.min(y), x.max(y));
+                parent[hi] = lo;
+            }
+        }
+    }
+    let root: Vec<usize> = (0..n).map(|x| find(&mut parent, x)).collect();
+    let mut class_index = vec![usize::MAX; n];
+    let mut classes: Vec<Vec<ObjId>> = Vec::new();
+    let mut reps = Vec::new();
+    for x in 0..n {
+        let r = root[x];
+        if class_index[r] == usize::MAX {
+            class_index[r] = classes.len();
+            classes.push(Vec::new());
+            reps.push(ObjId::from_u32(r as u32));
+        }
+        classes[class_index[r]].push(ObjId::from_u32(x as u32));
+    }
+    let class_of: Vec<usize> = (0..n).map(|x| class_index[root[x]]).collect();
+    // i_x: x → rep(x), an isomorphism (the identity on representatives).
+    let mut iso_to_rep = Vec::with_capacity(n);
+    let mut iso_from_rep = Vec::with_capacity(n);
+    for x in c.objects() {
+        let r = reps[class_of[x.index()]];
+        let i = if r == x {
+            c.identity(x)
+        } else {
+            c.hom(x, r).find(|a| props[a.index()].iso).ok_or_else(|| {
+                format!(
+                    "bug: no isomorphism from object {} to its representative",
+                    x.index()
+                )
+            })?
+        };
+        let inv = inverse(c, i).ok_or_else(|| "bug: an isomorphism has no inverse".to_string())?;
+        iso_to_rep.push(i);
+        iso_from_rep.push(inv);
+    }
+    // The skeleton: arrows of C between representatives.
+    let mut skel_index = vec![u32::MAX; c.n_arrows()];
+    let mut arrow_in_source = Vec::new();
+    let mut ends = Vec::new();
+    let rep_pos: Vec<usize> = {
+        let mut v = vec![usize::MAX; n];
+        for (k, r) in reps.iter().enumerate() {
+            v[r.index()] = k;
+        }
+        v
+    };
+    for a in c.arrows() {
+        let (x, y) = (c.dom(a).index(), c.cod(a).index());
+        if rep_pos[x] != usize::MAX && rep_pos[y] != usize::MAX {
+            skel_index[a.index()] = arrow_in_source.len() as u32;
+            arrow_in_source.push(a);
+            ends.push((rep_pos[x], rep_pos[y]));
+        }
+    }
+    let ids: Vec<usize> = reps
+        .iter()
+        .map(|&r| skel_index[c.identity(r).index()] as usize)
+        .collect();
+    let mut fail = None;
+    let mut sk = from_fn(reps.len(), &ends, &ids, |g, f| {
+        match c.compose(arrow_in_source[g], arrow_in_source[f]) {
+            Some(h) => skel_index[h.index()] as usize,
+            None => {
+                fail = Some(());
+                0
+            }
+        }
+    })
+    .map_err(|e| format!("the skeleton cannot be built: {e}"))?;
+    if fail.is_some() {
+        return Err("the category's composition table has holes (check it first)".into());
+    }
+    let onames: Vec<String> = reps
+        .iter()
+        .map(|&r| c.object_name(r).into_owned())
+        .collect();
+    let anames: Vec<String> = arrow_in_source
+        .iter()
+        .map(|&a| c.arrow_name(a).into_owned())
+        .collect();
+    sk.set_names(Some(onames), Some(anames))
+        .map_err(|e| format!("bug: {e}"))?;
+    // Retraction R and inclusion I.
+    let mut r_arrows = Vec::with_capacity(c.n_arrows());
+    for f in c.arrows() {
+        let (x, y) = (c.dom(f), c.cod(f));
+        let g = c
+            .compose(f, iso_from_rep[x.index()])
+            .and_then(|g| c.compose(iso_to_rep[y.index()], g))
+            .ok_or_else(|| {
+                "the category's composition table has holes (check it first)".to_string()
+            })?;
+        r_arrows.push(ArrowId::from_u32(skel_index[g.index()]));
+    }
+    let retraction = Functor {
+        objects: c
+            .objects()
+            .map(|x| ObjId::from_u32(class_of[x.index()] as u32))
+            .collect(),
+        arrows: r_arrows,
+    };
+    let inclusion = Functor {
+        objects: reps.clone(),
+        arrows: arrow_in_source.clone(),
+    };
+    let witness = EquivalenceWitness {
+        forward: retraction,
+        backward: inclusion,
+        unit: NaturalTransformation {
+            components: iso_to_rep,
+        },
+        counit: NaturalTransformation {
+            components: sk.objects().map(|k| sk.identity(k)).collect(),
+        },
+    };
+    check_equivalence(c, &sk, &witness)
+        .map_err(|e| format!("bug: the skeleton's equivalence fails the core's check: {e}"))?;
+    Ok(Skeleton {
+        classes,
+        representatives: reps,
+        category: sk,
+        witness,
+        arrow_in_source,
+    })
+}
