@@ -10,10 +10,12 @@
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
 //! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
+//! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 
 #![deny(missing_docs)]
 
 pub mod construct;
 pub mod core;
 pub mod mob;
+pub mod search;
 pub mod theory;

@@ -21,7 +21,7 @@ fn thin(e: &Entry) -> Option<&Preorder> {
     }
 }
 
-fn comps(p: &Preorder) -> String {
+fn n_comps(p: &Preorder) -> String {
     match p.n_components() {
         1 => "1 strongly connected component".into(),
         k => format!("{k} strongly connected components"),
@@ -72,11 +72,11 @@ fn from_composite<'a>(file: &str, e: &'a Entry) -> Result<Scene<'a>, CliError> {
         "composite {}: {} reachable states ({}); robot: {} states ({}){}",
         e.name,
         c.n_objects(),
-        comps(c),
+        n_comps(c),
         robot.mob.n_objects(),
-        comps(&robot.mob),
+        n_comps(&robot.mob),
         match target {
-            Some((t, _)) => format!("; target: {} states ({})", t.n_objects(), comps(t)),
+            Some((t, _)) => format!("; target: {} states ({})", t.n_objects(), n_comps(t)),
             None => "; no target part".into(),
         }
     );
@@ -151,10 +151,10 @@ fn pick<'a>(file: &str, name: Option<&str>, t: &'a Theory) -> Result<Scene<'a>, 
                 "{} as the composite ({} states, {}), {} as the robot ({} states, {}), {} as P_robot; no target part",
                 src.name,
                 c.n_objects(),
-                comps(c),
+                n_comps(c),
                 dst.name,
                 r.n_objects(),
-                comps(r),
+                n_comps(r),
                 fe.name
             ),
         });
@@ -176,8 +176,8 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     let opts = Options {
         max_section_nodes: a.max_section_nodes,
         budget: Budget {
-            max_nodes: a.max_nodes,
-            ..Budget::default()
+            max_nodes: Some(a.max_nodes),
+            deadline: None,
         },
         examples: a.examples,
     };

@@ -87,7 +87,7 @@ pub fn critical_states(
         }
         let (a, am) = from_object(c, x);
         let (b, bm) = from_object(t, y);
-        let v = match thin_isomorphism(&a, &b, budget) {
+        let v = match thin_isomorphism(&a, &b, budget)? {
             Decision::Yes((f, g)) => {
                 if let Err(e) = check_thin_isomorphism(&a, &b, &f, &g) {
                     return Err(format!(

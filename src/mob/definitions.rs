@@ -71,7 +71,10 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             max_section_nodes: 1_000_000,
-            budget: Budget::default(),
+            budget: Budget {
+                max_nodes: Some(10_000_000),
+                deadline: None,
+            },
             examples: 3,
         }
     }
@@ -289,7 +292,7 @@ pub fn robot_report(
 
     // Definition 10.
     let p_iso = projection_is_isomorphism(c, r, pr);
-    let iso = thin_isomorphism(c, r, &opts.budget);
+    let iso = thin_isomorphism(c, r, &opts.budget)?;
     let p_iso_text = match &p_iso {
         Ok(_) => "P_robot is an isomorphism (inverse re-checked by the core)".to_string(),
         Err(why) => format!("P_robot is not an isomorphism ({why})"),
@@ -344,7 +347,7 @@ pub fn robot_report(
         Ok(_) => "P_robot is an equivalence (full, faithful, essentially surjective; quasi-inverse re-checked by the core)".to_string(),
         Err(why) => format!("P_robot is not an equivalence ({why})"),
     };
-    let eqv = thin_equivalence(c, r, &opts.budget);
+    let eqv = thin_equivalence(c, r, &opts.budget)?;
     let soft = match &eqv {
         Decision::Yes((f, g)) => {
             crate::core::check_thin_equivalence(c, r, f, g).map_err(|e| {
