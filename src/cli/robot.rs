@@ -181,7 +181,13 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         },
         examples: a.examples,
     };
-    let rep = robot_report(scene.c, scene.r, scene.pr, scene.target, &opts).map_err(CliError)?;
+    let rep = robot_report(scene.c, scene.r, scene.pr, scene.target, &opts).map_err(|e| {
+        if e.starts_with("bug:") {
+            CliError(e)
+        } else {
+            CliError(format!("{}: {e}", scene.label))
+        }
+    })?;
     let head = if rep.has_target { 14 } else { 11 };
     let holds = rep.get(head).and_then(|v| v.holds);
     if a.json {

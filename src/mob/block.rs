@@ -107,11 +107,11 @@ impl fmt::Display for BlockError {
                 count_command,
             } => {
                 match states {
-                    Some(s) => write!(f, "the {model} has {s} arrangements")?,
+                    Some(s) => write!(f, "the {model} has {} arrangements", short_decimal_str(s))?,
                     None => write!(f, "the {model} has far more arrangements")?,
                 }
                 if let Some(m) = moves {
-                    write!(f, " and {m} moves")?;
+                    write!(f, " and {} moves", short_decimal_str(m))?;
                 }
                 write!(
                     f,
@@ -574,4 +574,29 @@ pub fn log10(x: &BigUint) -> f64 {
         let top = (x >> shift).to_f64().unwrap_or(0.0);
         top.log10() + shift as f64 * std::f64::consts::LOG10_2
     }
+}
+
+/// A big integer for a line of text: in full up to 30 digits, else its leading and trailing
+/// digits, its length and its order of magnitude.
+pub fn short_decimal(x: &BigUint) -> String {
+    short_decimal_str(&x.to_string())
+}
+
+/// As [`short_decimal`] for a decimal string.
+pub fn short_decimal_str(s: &str) -> String {
+    if s.len() <= 30 {
+        return s.to_string();
+    }
+    let lead: f64 = s[..4].parse::<f64>().unwrap_or(0.0) / 1000.0;
+    let (mut m, mut e) = ((lead * 100.0).round() / 100.0, s.len() - 1);
+    if m >= 10.0 {
+        m /= 10.0;
+        e += 1;
+    }
+    format!(
+        "{}…{} ({} digits, about {m:.2}e{e})",
+        &s[..12],
+        &s[s.len() - 6..],
+        s.len(),
+    )
 }

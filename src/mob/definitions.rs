@@ -14,6 +14,7 @@
 //! is an error whose message starts with `bug:`. Definitions 12-14 need a target part; without
 //! one they are reported as not applicable.
 
+use super::block::short_decimal;
 use super::critical::{critical_states, not_reaching, ComponentVerdict};
 use super::section::{check_section, sections};
 use super::thin_iso::{
@@ -92,22 +93,13 @@ fn names(p: &Preorder, xs: &[ObjId], n: usize) -> String {
     s.join(", ")
 }
 
-/// A big integer for a line of text: in full up to 30 digits, else its leading digits, length
-/// and order of magnitude (the exact value is in the JSON output).
-pub fn big(x: &BigUint) -> String {
-    let s = x.to_string();
-    if s.len() <= 30 {
-        return s;
+fn big(x: &BigUint) -> String {
+    let s = short_decimal(x);
+    if s.contains('…') {
+        format!("{s}, exact in --json,")
+    } else {
+        s
     }
-    format!(
-        "{}…{} ({} digits, about {}.{}e{}; exact in --json)",
-        &s[..12],
-        &s[s.len() - 6..],
-        s.len(),
-        &s[..1],
-        &s[1..3],
-        s.len() - 1
-    )
 }
 
 fn verdict(

@@ -1,0 +1,308 @@
+//! The `catcheck mob` and `catcheck robot` commands: the scenes' verdicts, the output of
+//! `catcheck mob`, and one test per rejection path (exit status 2, message asserted).
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run catcheck");
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+fn last_json(stdout: &str) -> serde_json::Value {
+    serde_json::from_str(stdout.lines().last().expect("a line")).expect("JSON")
+}
+
+fn holds(j: &serde_json::Value, def: u64) -> serde_json::Value {
+    j["definitions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d["def"] == def)
+        .unwrap()["holds"]
+        .clone()
+}
+
+fn def(j: &serde_json::Value, def: u64) -> serde_json::Value {
+    j["definitions"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|d| d["def"] == def)
+        .unwrap()
+        .clone()
+}
+
+#[test]
+fn rigid_gripper_is_hard_and_every_state_is_critical() {
+    let (code, out, err) = run(&["robot", "theories/rigid_gripper.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(holds(&j, 9), true);
+    assert_eq!(def(&j, 9)["sections"], "1");
+    assert_eq!(holds(&j, 10), true);
+    assert_eq!(def(&j, 10)["projection_is_isomorphism"], true);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 12)["critical"], 4);
+    assert_eq!(holds(&j, 13), true);
+    assert_eq!(holds(&j, 14), true);
+}
+
+#[test]
+fn jamming_gripper_is_soft_not_hard_with_two_critical_states() {
+    let (code, out, err) = run(&["robot", "theories/jamming_gripper.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(def(&j, 9)["sections"], "10");
+    assert_eq!(holds(&j, 10), false);
+    assert_eq!(def(&j, 10)["projection_is_isomorphism"], false);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 11)["projection_is_equivalence"], true);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(
+        def(&j, 12)["examples"],
+        serde_json::json!(["(1,1,1) jammed down", "(1,1,1) jammed up"])
+    );
+    assert_eq!(holds(&j, 13), true);
+    assert_eq!(holds(&j, 14), true);
+}
+
+#[test]
+fn too_soft_gripper_is_soft_but_not_effective() {
+    let (code, out, err) = run(&["robot", "theories/too_soft_gripper.json", "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let j = last_json(&out);
+    assert_eq!(def(&j, 9)["sections"], "100");
+    assert_eq!(holds(&j, 10), false);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 12)["critical"], 0);
+    assert_eq!(holds(&j, 13), false);
+    assert_eq!(def(&j, 13)["not_reaching"], 21);
+    assert_eq!(holds(&j, 14), false);
+}
+
+#[test]
+fn gripper_s7_is_soft_not_hard_through_coarse_graining() {
+    let (code, out, err) = run(&["robot", "theories/gripper_s7.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(holds(&j, 10), false);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 11)["projection_is_equivalence"], true);
+    assert_eq!(holds(&j, 12), serde_json::Value::Null);
+    // Sections of coarse-graining: a coarse count a splits into two fine counts in a + 1 ways.
+    let mut expect = num_bigint::BigUint::from(1u32);
+    for a in 0..=8u32 {
+        for b in 0..=8 - a {
+            for c in 0..=8 - a - b {
+                let d = 8 - a - b - c;
+                expect *= (a + 1) * (b + 1) * (c + 1) * (d + 1);
+            }
+        }
+    }
+    assert_eq!(def(&j, 9)["sections"], expect.to_string());
+}
+
+#[test]
+fn equivalence_of_gripper_s7_says_equivalent_not_isomorphic() {
+    let (code, out, err) = run(&["equivalence", "theories/gripper_s7.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(j["equivalent"], true);
+    assert_eq!(j["isomorphic"], false);
+}
+
+#[test]
+fn mob_prints_the_sizes_of_the_block_models() {
+    let (code, out, err) = run(&["mob", "theories/gripper_s7.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    let e = &j["entries"][0];
+    assert_eq!(e["objects"], 6435);
+    assert_eq!(e["generating_transitions"], 48048);
+    assert_eq!(e["arrows"], (6435u64 * 6435).to_string());
+    assert_eq!(e["components"], 1);
+    assert_eq!(e["skeleton_objects"], 1);
+    let e = &j["entries"][1];
+    assert_eq!(e["objects"], 165);
+    assert_eq!(e["generating_transitions"], 720);
+    let (code, out, _) = run(&["mob", "--block", "1024,7,8"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("objects: 6435"), "{out}");
+    assert!(out.contains("generating transitions: 48048"), "{out}");
+}
+
+#[test]
+fn mob_of_a_composite_and_its_hasse_diagram() {
+    let (code, out, err) = run(&["mob", "theories/jamming_gripper.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let e = &last_json(&out)["entries"][0];
+    assert_eq!(e["objects"], 12);
+    assert_eq!(e["components"], 2);
+    assert_eq!(e["skeleton_arrows"], "3");
+    // 10 soft states x 10 + 2 x 2 jammed among themselves + 10 x 2 soft to jammed.
+    assert_eq!(e["arrows"], "124");
+    let (code, out, _) = run(&[
+        "mob",
+        "theories/rigid_gripper.json#pick_and_place",
+        "--dot",
+        "-",
+    ]);
+    assert_eq!(code, 0);
+    assert!(out.starts_with("digraph"), "{out}");
+    assert_eq!(out.matches("->").count(), 1, "{out}");
+    assert!(out.contains("(+2 isomorphic)"), "{out}");
+}
+
+#[test]
+fn dot_refuses_above_its_cap() {
+    let (code, _, err) = run(&[
+        "mob",
+        "theories/too_soft_gripper.json",
+        "--dot",
+        "-",
+        "--dot-max",
+        "1",
+    ]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("the skeleton has 2 objects, above the --dot-max limit of 1"),
+        "{err}"
+    );
+}
+
+fn rejects(args: &[&str], needle: &str) {
+    let (code, out, err) = run(args);
+    assert_eq!(code, 2, "stdout: {out}\nstderr: {err}");
+    assert!(err.contains(needle), "expected {needle:?} in: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn rejects_a_projection_of_the_wrong_length() {
+    rejects(
+        &["robot", "tests/data/mob/wrong_length.json"],
+        "entries[0].parts.robot.projection: expected 3 labels (one per composite state, in state order), found 2",
+    );
+}
+
+#[test]
+fn rejects_a_step_naming_an_unknown_state() {
+    rejects(
+        &["mob", "tests/data/mob/unknown_state_name.json"],
+        "entries[0].steps[1][1]: unknown state \"r\"",
+    );
+    rejects(
+        &["mob", "tests/data/mob/unknown_state_index.json"],
+        "entries[0].steps[1][1]: state index 3 out of range (there are 3 states, 0..2)",
+    );
+}
+
+#[test]
+fn rejects_a_projection_that_is_not_a_functor() {
+    rejects(
+        &["robot", "tests/data/mob/not_a_functor.json"],
+        "composite step c → o is sent to closed → open",
+    );
+    rejects(
+        &["robot", "tests/data/mob/unreachable_part_state.json"],
+        "composite state b projects onto robot state broken, which is not reachable",
+    );
+}
+
+#[test]
+fn rejects_a_candidate_functor_that_is_not_a_functor() {
+    rejects(
+        &["robot", "tests/data/mob/candidate_not_functor.json"],
+        "the projection onto the robot is not a functor: arrow a → b is sent to y → x",
+    );
+}
+
+#[test]
+fn refuses_the_block_model_at_scale_6_with_its_exact_size() {
+    let needle =
+        "has 300540195 arrangements and 4653525600 moves, above the limit of 1000000 states";
+    rejects(&["mob", "tests/data/mob/s6_too_large.json"], needle);
+    rejects(
+        &["mob", "--block", "1024,6"],
+        "catcheck count --n 1024 --scale 6",
+    );
+    rejects(
+        &[
+            "equivalence",
+            "tests/data/mob/s6_too_large.json",
+            "tests/data/mob/s6_too_large.json",
+        ],
+        needle,
+    );
+    rejects(
+        &["mob", "--block", "1024,0"],
+        "has 284854572418…987875 (615 digits, about 2.85e614) arrangements",
+    );
+}
+
+#[test]
+fn max_states_raises_and_lowers_the_limit() {
+    rejects(
+        &["mob", "theories/gripper_s7.json", "--max-states", "6000"],
+        "has 6435 arrangements and 48048 moves, above the limit of 6000 states",
+    );
+    let (code, out, _) = run(&["mob", "--block", "64,3,6", "--max-states", "2000"]);
+    assert_eq!(code, 0);
+    assert!(out.contains("objects: 1716"), "{out}");
+    rejects(
+        &["mob", "tests/data/mob/too_many_states.json"],
+        "entries[0].n_states: 5000000 states, above the limit of 1000000 (raise it with --max-states)",
+    );
+}
+
+#[test]
+fn rejects_bad_block_model_parameters() {
+    rejects(
+        &["mob", "tests/data/mob/bad_n.json"],
+        "entries[0].n: n must be a power of two between 1 and 2^40, found 1000",
+    );
+    rejects(
+        &["mob", "tests/data/mob/bad_scale.json"],
+        "entries[0].scale: scale must be between 0 and log2(n) = 10 for n = 1024, found 11",
+    );
+    rejects(
+        &["mob", "tests/data/mob/bad_initial.json"],
+        "entries[0].initial: the initial counts sum to 3, but there are 4 blocks",
+    );
+    rejects(
+        &["mob", "tests/data/mob/coarse_mismatch.json"],
+        "entries[2]: coarse-graining goes from scale S to S + 1, found scales 3 and 5",
+    );
+    rejects(
+        &["mob", "--block", "12,1"],
+        "--block: n must be a power of two",
+    );
+    rejects(
+        &["mob", "--block", "1024"],
+        "--block: expected N,SCALE or N,SCALE,BLOCKS",
+    );
+    rejects(
+        &["mob", "--block", "1024,x"],
+        "--block: SCALE must be a non-negative integer",
+    );
+}
+
+#[test]
+fn robot_needs_a_robot_part_and_a_composite() {
+    rejects(
+        &["robot", "tests/data/mob/unknown_state_name.json"],
+        "unknown state \"r\"",
+    );
+    rejects(
+        &["robot", "tests/data/mob/too_few.json"],
+        "needs a composite entry",
+    );
+}
