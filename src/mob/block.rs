@@ -366,6 +366,24 @@ impl Ranker {
         }
     }
 
+    /// The ranker of the arrangements of `b` blocks over `m >= 1` areas (any `m`, not only the
+    /// block model's powers of two), if there are at most `limit` of them.
+    pub fn with_limit(m: usize, b: usize, limit: usize) -> Option<Ranker> {
+        if m == 0 || (m as u128) * (b as u128 + 2) > 1 << 30 {
+            return None;
+        }
+        let n = (b + m - 1) as u128;
+        let k = ((m - 1).min(b)) as u128;
+        let mut r: u128 = 1;
+        for i in 0..k {
+            r = r * (n - i) / (i + 1);
+            if r > limit as u128 {
+                return None;
+            }
+        }
+        Some(Ranker::new(m, b, r as u64))
+    }
+
     /// `C(p, j)` for `j - 1 <= p <= j + B`.
     #[inline]
     fn c(&self, p: usize, j: usize) -> u64 {
