@@ -145,3 +145,34 @@ write("theories/too_soft_gripper.json",
       "every state the composite can do more than the box, so no state has an arrow to a critical "
       "state. Too soft to be effective.",
       [s.entry("creeping", f"{name((3, 0, 0))} soft down", "The bag with fine grains, the vacuum, the arm and the box.")])
+
+# The universal gripper at scale 7 for N = 1024, as a composite with a target (the composite
+# version of theories/gripper_s7.json): the bag is the block model at scale 7 (8 grains over 8
+# areas), the robot sees it at scale 8 (4 areas) together with its vacuum and arm, the target is
+# a flat box which the bag fits in the flat arrangement.
+ARR7 = arrangements(8, 8)
+index = {a: i for i, a in enumerate(ARR7)}
+fit7 = (1,) * 8
+n7 = len(ARR7)
+jd, ju = n7, n7 + 1
+steps = [[index[a], index[b]] for a in ARR7 for b in moves(a)]
+steps += [[index[fit7], jd], [jd, ju], [ju, jd]]
+
+
+def coarse(a):
+    return tuple(a[2 * i] + a[2 * i + 1] for i in range(len(a) // 2))
+
+
+robot = [f"{name(coarse(a))} soft down" for a in ARR7] + [
+    f"{name(coarse(fit7))} jammed down", f"{name(coarse(fit7))} jammed up"]
+target = ["down"] * n7 + ["down", "lifted"]
+entry = {"kind": "composite", "name": "gripper_s7",
+         "description": "The bag, the vacuum, the arm and the box; states are named by the bag's arrangement at scale 7, the vacuum and the arm, and the steps are given by state index.",
+         "states": [f"{name(a)} soft down" for a in ARR7] + [f"{name(fit7)} jammed down", f"{name(fit7)} jammed up"],
+         "initial": index[(8, 0, 0, 0, 0, 0, 0, 0)], "steps": steps,
+         "parts": {"robot": {"projection": robot}, "target": {"projection": target}}}
+with open("theories/gripper_s7_composite.json", "w") as f:
+    json.dump({"catcheck": 1, "description":
+               "The universal gripper of theories/gripper_s7.json as a composite with a target. The bag is the block model at scale 7 for N = 1024 (8 grains over 8 areas: 6,435 arrangements, 48,048 moves); the robot acts at scale 8, seeing the bag's 4 coarse areas together with its vacuum and arm; the target is a flat box, which the bag fits in the flat arrangement (1,1,1,1,1,1,1,1). There the vacuum freezes the bag and the box can be lifted and put down. Soft (the coarse-grained view is an equivalence), not hard, two critical states, effective.",
+               "entries": [entry]}, f, separators=(",", ":"))
+    f.write("\n")

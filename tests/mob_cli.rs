@@ -306,3 +306,42 @@ fn robot_needs_a_robot_part_and_a_composite() {
         "needs a composite entry",
     );
 }
+
+#[test]
+fn gripper_s7_composite_is_effectively_soft_with_two_critical_states() {
+    let (code, out, err) = run(&["robot", "theories/gripper_s7_composite.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(holds(&j, 10), false);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 11)["projection_is_equivalence"], true);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(holds(&j, 13), true);
+    assert_eq!(holds(&j, 14), true);
+    let (_, out2, _) = run(&["robot", "theories/gripper_s7.json", "--json"]);
+    // The same sections as coarse-graining alone: the jammed states are forced.
+    assert_eq!(
+        def(&j, 9)["sections"],
+        def(&last_json(&out2), 9)["sections"]
+    );
+}
+
+#[test]
+fn every_scene_has_a_description() {
+    for f in [
+        "gripper_s7",
+        "gripper_s7_composite",
+        "rigid_gripper",
+        "jamming_gripper",
+        "too_soft_gripper",
+    ] {
+        let text =
+            std::fs::read_to_string(format!("{}/theories/{f}.json", env!("CARGO_MANIFEST_DIR")))
+                .unwrap();
+        let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+        assert!(
+            v["description"].as_str().is_some_and(|d| d.len() > 100),
+            "{f}"
+        );
+    }
+}
