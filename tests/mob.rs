@@ -211,8 +211,8 @@ proptest! {
             }
         }
         prop_assert_eq!(mob.preorder.n_arrows(), BigUint::from(arrows));
-        for s in 0..n {
-            prop_assert_eq!(mob.object_of(s).is_some(), r[init][s]);
+        for (s, &reached) in r[init].iter().enumerate() {
+            prop_assert_eq!(mob.object_of(s).is_some(), reached);
         }
         // Mob from x: the up-set, with the order restricted.
         for x in mob.preorder.objects() {

@@ -350,8 +350,8 @@ impl Ranker {
     fn new(m: usize, b: usize, total: u64) -> Ranker {
         let w = b + 2;
         let mut table = vec![0u64; m * w];
-        for d in 0..w {
-            table[d] = 1;
+        for t in table.iter_mut().take(w) {
+            *t = 1;
         }
         for j in 1..m {
             for d in 1..w {
@@ -473,12 +473,8 @@ fn counts_from_positions(pos: &[usize], m: usize, b: usize) -> Vec<u32> {
     // p_0 = -1, p_M = B + M - 1; c_j = p_j - p_{j-1} - 1.
     let mut out = Vec::with_capacity(m);
     let mut prev: isize = -1;
-    for j in 1..=m {
-        let p = if j == m {
-            (b + m - 1) as isize
-        } else {
-            pos[j] as isize
-        };
+    let bars = pos[1..m].iter().map(|&p| p as isize);
+    for p in bars.chain(std::iter::once((b + m - 1) as isize)) {
         out.push((p - prev - 1) as u32);
         prev = p;
     }

@@ -55,7 +55,7 @@ pub enum PartSpec {
         /// The same as written (the names of those states).
         labels: Vec<String>,
         /// The part's `Mob`.
-        system: Mob,
+        system: Box<Mob>,
         /// The name of the system entry (for messages).
         system_name: String,
     },
@@ -84,7 +84,7 @@ impl Composite {
                     labels,
                     system,
                     system_name,
-                } => own(&mob, name, &states, &labels, system, &system_name)?,
+                } => own(&mob, name, &states, &labels, *system, &system_name)?,
             });
         }
         Ok(Composite { mob, parts })

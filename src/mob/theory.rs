@@ -253,7 +253,7 @@ pub fn parse_composite(node: Node<'_>, entries: &[Entry]) -> Result<CompositeEnt
                     name: pname.clone(),
                     states,
                     labels,
-                    system: e.mob.clone(),
+                    system: Box::new(e.mob.clone()),
                     system_name: sname,
                 });
             } else {
