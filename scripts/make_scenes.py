@@ -146,6 +146,26 @@ write("theories/too_soft_gripper.json",
       "state. Too soft to be effective.",
       [s.entry("creeping", f"{name((3, 0, 0))} soft down", "The bag with fine grains, the vacuum, the arm and the box.")])
 
+# Clumsy: the vacuum can be switched on before the bag has conformed, and freezes it for good.
+s = Scene()
+bag(s, "soft", "down", "down")
+bag(s, "jammed", "down", "down")
+s.state(f"{fit} jammed up", "jammed up", "lifted")
+soft_moves(s, "soft", "down")
+for a in ARR:
+    s.step(f"{name(a)} soft down", f"{name(a)} jammed down")
+s.step(f"{fit} jammed down", f"{fit} jammed up")
+s.step(f"{fit} jammed up", f"{fit} jammed down")
+write("theories/clumsy_gripper.json",
+      "The universal gripper of jamming_gripper.json with a careless controller: the vacuum can be "
+      "switched on in any arrangement, and freezes the bag for good. Jammed in the flat "
+      "arrangement, the box is gripped and can be lifted: those two states are critical. Jammed in "
+      "any other arrangement, the box cannot be lifted and nothing moves any more: a dead end with "
+      "no arrow to a critical state, so the category is not effective. Nor is the robot soft: "
+      "from the robot's view (vacuum and arm) every jammed-down state looks alike, but in the "
+      "composite they are nine different dead ends.",
+      [s.entry("clumsy", f"{name((3, 0, 0))} soft down", "The bag, a careless vacuum, the arm and the box.")])
+
 # The universal gripper at scale 7 for N = 1024, as a composite with a target (the composite
 # version of theories/gripper_s7.json): the bag is the block model at scale 7 (8 grains over 8
 # areas), the robot sees it at scale 8 (4 areas) together with its vacuum and arm, the target is

@@ -334,6 +334,7 @@ fn every_scene_has_a_description() {
         "rigid_gripper",
         "jamming_gripper",
         "too_soft_gripper",
+        "clumsy_gripper",
     ] {
         let text =
             std::fs::read_to_string(format!("{}/theories/{f}.json", env!("CARGO_MANIFEST_DIR")))
@@ -344,4 +345,35 @@ fn every_scene_has_a_description() {
             "{f}"
         );
     }
+}
+
+#[test]
+fn reads_the_gripper_simulators_shape_and_tells_same_size_from_isomorphic() {
+    // State 3 (oscillating with 4) has an up-set of 2 states, like the target's from "free"
+    // (free → held), but a 2-cycle is not a 2-chain: not critical. States 1 and 2 are.
+    let (code, out, err) = run(&["robot", "tests/data/mob/gripper_shape.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(holds(&j, 10), true);
+    assert_eq!(def(&j, 10)["projection_is_isomorphism"], true);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(def(&j, 12)["examples"], serde_json::json!(["1", "2"]));
+    assert_eq!(holds(&j, 13), false);
+    assert_eq!(def(&j, 13)["examples"], serde_json::json!(["3", "4"]));
+    assert_eq!(holds(&j, 14), true);
+}
+
+#[test]
+fn clumsy_gripper_has_critical_states_but_is_neither_effective_nor_soft() {
+    let (code, out, err) = run(&["robot", "theories/clumsy_gripper.json", "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let j = last_json(&out);
+    assert_eq!(def(&j, 9)["sections"], "10");
+    assert_eq!(holds(&j, 10), false);
+    assert_eq!(holds(&j, 11), false);
+    assert_eq!(def(&j, 11)["projection_is_equivalence"], false);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(holds(&j, 13), false);
+    assert_eq!(def(&j, 13)["not_reaching"], 9);
+    assert_eq!(holds(&j, 14), false);
 }

@@ -78,10 +78,19 @@ pub fn critical_states(
             .map(|d| tsizes[d])
             .sum();
         if up != tup {
+            let obj = |k: usize| {
+                if k == 1 {
+                    "1 object".to_string()
+                } else {
+                    format!("{k} objects")
+                }
+            };
             components.push(ComponentVerdict::NotCritical(format!(
-                "Mob from {} has {up} objects, the target's Mob from {} has {tup}",
+                "Mob from {} has {}, the target's Mob from {} has {}",
                 c.object_name(x),
-                t.object_name(y)
+                obj(up),
+                t.object_name(y),
+                obj(tup)
             )));
             continue;
         }
