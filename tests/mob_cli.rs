@@ -377,3 +377,38 @@ fn clumsy_gripper_has_critical_states_but_is_neither_effective_nor_soft() {
     assert_eq!(def(&j, 13)["not_reaching"], 9);
     assert_eq!(holds(&j, 14), false);
 }
+
+#[test]
+fn a_search_out_of_budget_is_undecided_exit_3() {
+    // P_robot (constant) is a functor but not an equivalence, so soft needs the search.
+    let (code, out, err) = run(&["robot", "tests/data/mob/needs_search.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(holds(&j, 11), true);
+    assert_eq!(def(&j, 11)["projection_is_equivalence"], false);
+    assert_eq!(holds(&j, 10), true);
+    let (code, out, err) = run(&[
+        "robot",
+        "tests/data/mob/needs_search.json",
+        "--json",
+        "--max-nodes",
+        "0",
+    ]);
+    assert_eq!(code, 3, "{err}");
+    assert_eq!(holds(&last_json(&out), 11), serde_json::Value::Null);
+    // A critical state that needs the search is undecided too, and so is Def. 13. States 0 and
+    // 1 are critical (a 2-cycle, like the target's u ⇄ v) though P_target is constant on them.
+    let f = "tests/data/mob/critical_needs_search.json";
+    let (code, out, _) = run(&["robot", f, "--json"]);
+    assert_eq!(code, 0);
+    let j = last_json(&out);
+    assert_eq!(def(&j, 12)["critical"], 4);
+    assert_eq!(def(&j, 12)["through_projection"], 2);
+    assert_eq!(holds(&j, 13), true);
+    let (code, out, _) = run(&["robot", f, "--json", "--max-nodes", "0"]);
+    assert_eq!(code, 0);
+    let j = last_json(&out);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(def(&j, 12)["undecided"], 2);
+    assert_eq!(holds(&j, 13), serde_json::Value::Null);
+}

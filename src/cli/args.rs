@@ -319,6 +319,10 @@ pub struct RobotArgs {
     /// Search nodes of each isomorphism or equivalence search (undecided beyond).
     #[arg(long, default_value_t = 10_000_000)]
     pub max_nodes: u64,
+    /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
+    /// (undecided beyond).
+    #[arg(long)]
+    pub timeout: Option<f64>,
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]
     pub examples: usize,

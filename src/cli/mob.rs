@@ -7,6 +7,7 @@ use catcheck::mob::{self, hasse, BlockModel};
 use catcheck::theory::{load_file, spec::split_entry, Body, Entry};
 use num_bigint::BigUint;
 use serde_json::{json, Value};
+use std::io::IsTerminal;
 use std::path::Path;
 
 struct Item<'a> {
@@ -130,9 +131,22 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     let mut items: Vec<Item<'_>> = Vec::new();
     if let Some(b) = &a.block {
         let m = parse_block(b)?;
+        let noisy = std::io::stderr().is_terminal() && m.n_states_at_most(100_000).is_none();
+        let t0 = std::time::Instant::now();
+        if noisy {
+            eprintln!(
+                "building the Mob of the {} ({} arrangements, {} moves)...",
+                m.describe(),
+                mob::block::short_decimal(&m.n_states()),
+                mob::block::short_decimal(&m.n_moves())
+            );
+        }
         owned_block = m
             .build(a.max_states)
             .map_err(|e| CliError(format!("--block {b}: {e}")))?;
+        if noisy {
+            eprintln!("built in {:.2} s", t0.elapsed().as_secs_f64());
+        }
         items.push(Item {
             name: format!("block {b}"),
             what: m.describe(),

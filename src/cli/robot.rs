@@ -177,7 +177,17 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         max_section_nodes: a.max_section_nodes,
         budget: Budget {
             max_nodes: Some(a.max_nodes),
-            deadline: None,
+            deadline: match a.timeout {
+                None => None,
+                Some(t) if t.is_finite() && (0.0..1e9).contains(&t) => {
+                    Some(std::time::Instant::now() + std::time::Duration::from_secs_f64(t))
+                }
+                Some(t) => {
+                    return Err(CliError(format!(
+                        "--timeout: expected a number of seconds between 0 and 1e9, found {t}"
+                    )))
+                }
+            },
         },
         examples: a.examples,
     };

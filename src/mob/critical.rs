@@ -96,6 +96,38 @@ pub fn critical_states(
         }
         let (a, am) = from_object(c, x);
         let (b, bm) = from_object(t, y);
+        // First: does P_target restricted to the up-sets give an isomorphism (re-checked)?
+        let mut pos = vec![u32::MAX; t.n_objects()];
+        for (i, m) in bm.iter().enumerate() {
+            pos[m.index()] = i as u32;
+        }
+        let restricted: Option<Vec<ObjId>> = am
+            .iter()
+            .map(|m| {
+                let i = pos[pt.objects[m.index()].index()];
+                (i != u32::MAX).then(|| ObjId::from_u32(i))
+            })
+            .collect();
+        let via_projection = restricted.is_some_and(|objects| {
+            let pf = MonotoneMap { objects };
+            let mut inv = vec![ObjId::from_u32(0); b.n_objects()];
+            let mut hit = vec![false; b.n_objects()];
+            for (i, &o) in pf.objects.iter().enumerate() {
+                if hit[o.index()] {
+                    return false;
+                }
+                hit[o.index()] = true;
+                inv[o.index()] = ObjId::from_u32(i as u32);
+            }
+            hit.iter().all(|&h| h)
+                && check_thin_isomorphism(&a, &b, &pf, &MonotoneMap { objects: inv }).is_ok()
+        });
+        if via_projection {
+            components.push(ComponentVerdict::Critical {
+                via_projection: true,
+            });
+            continue;
+        }
         let v = match thin_isomorphism(&a, &b, budget)? {
             Decision::Yes((f, g)) => {
                 if let Err(e) = check_thin_isomorphism(&a, &b, &f, &g) {
@@ -105,34 +137,9 @@ pub fn critical_states(
                         e.describe(&a, &b, &f)
                     ));
                 }
-                // Is P restricted to the up-set an isomorphism onto the target's up-set?
-                let mut pos = vec![u32::MAX; t.n_objects()];
-                for (i, m) in bm.iter().enumerate() {
-                    pos[m.index()] = i as u32;
+                ComponentVerdict::Critical {
+                    via_projection: false,
                 }
-                let restricted: Option<Vec<ObjId>> = am
-                    .iter()
-                    .map(|m| {
-                        let i = pos[pt.objects[m.index()].index()];
-                        (i != u32::MAX).then(|| ObjId::from_u32(i))
-                    })
-                    .collect();
-                let via_projection = restricted.is_some_and(|objects| {
-                    let pf = MonotoneMap { objects };
-                    let mut inv = vec![ObjId::from_u32(0); b.n_objects()];
-                    let mut hit = vec![false; b.n_objects()];
-                    for (i, &o) in pf.objects.iter().enumerate() {
-                        if hit[o.index()] {
-                            return false;
-                        }
-                        hit[o.index()] = true;
-                        inv[o.index()] = ObjId::from_u32(i as u32);
-                    }
-                    hit.iter().all(|&h| h)
-                        && check_thin_isomorphism(&a, &b, &pf, &MonotoneMap { objects: inv })
-                            .is_ok()
-                });
-                ComponentVerdict::Critical { via_projection }
             }
             Decision::No(why) => ComponentVerdict::NotCritical(format!(
                 "Mob from {} is not isomorphic to the target's Mob from {}: {why}",

@@ -282,104 +282,111 @@ pub fn robot_report(
     };
     out.push(v9);
 
-    // Definition 10.
+    // Definition 10. The projection is tried first: when it is an isomorphism it is the witness.
     let p_iso = projection_is_isomorphism(c, r, pr);
-    let iso = thin_isomorphism(c, r, &opts.budget)?;
-    let p_iso_text = match &p_iso {
-        Ok(_) => "P_robot is an isomorphism (inverse re-checked by the core)".to_string(),
-        Err(why) => format!("P_robot is not an isomorphism ({why})"),
-    };
-    let v10 = match &iso {
-        Decision::Yes((f, g)) => {
-            check_thin_isomorphism(c, r, f, g).map_err(|e| {
-                format!(
-                    "bug: isomorphism rejected by the core: {}",
-                    e.describe(c, r, f)
+    let v10 = match &p_iso {
+        Ok(_) => verdict(
+            10,
+            "hard",
+            Some(true),
+            format!(
+                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} objects each; inverse re-checked by the core)",
+                c.n_objects()
+            ),
+            json!({"projection_is_isomorphism": true}),
+        ),
+        Err(pwhy) => match thin_isomorphism(c, r, &opts.budget)? {
+            Decision::Yes((f, g)) => {
+                check_thin_isomorphism(c, r, &f, &g).map_err(|e| {
+                    format!("bug: isomorphism rejected by the core: {}", e.describe(c, r, &f))
+                })?;
+                verdict(
+                    10,
+                    "hard",
+                    Some(true),
+                    format!(
+                        "holds: Mob(composite) ≅ Mob(robot) ({} objects each; isomorphism re-checked by the core), though P_robot itself is not one ({pwhy})",
+                        c.n_objects()
+                    ),
+                    json!({"projection_is_isomorphism": false}),
                 )
-            })?;
-            verdict(
+            }
+            Decision::No(why) => verdict(
                 10,
                 "hard",
-                Some(true),
-                format!(
-                    "holds: Mob(composite) ≅ Mob(robot) ({} objects each, isomorphism re-checked by the core); {p_iso_text}",
-                    c.n_objects()
-                ),
-                json!({"projection_is_isomorphism": p_iso.is_ok()}),
-            )
-        }
-        Decision::No(why) => verdict(
-            10,
-            "hard",
-            Some(false),
-            format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; {p_iso_text}"),
-            json!({"projection_is_isomorphism": p_iso.is_ok()}),
-        ),
-        Decision::Undecided(why) => verdict(
-            10,
-            "hard",
-            if p_iso.is_ok() { Some(true) } else { None },
-            format!("isomorphism search undecided: {why}; {p_iso_text}"),
-            json!({"projection_is_isomorphism": p_iso.is_ok()}),
-        ),
+                Some(false),
+                format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an isomorphism ({pwhy})"),
+                json!({"projection_is_isomorphism": false}),
+            ),
+            Decision::Undecided(why) => verdict(
+                10,
+                "hard",
+                None,
+                format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})"),
+                json!({"projection_is_isomorphism": false}),
+            ),
+        },
     };
     out.push(v10);
 
-    // Definition 11.
+    // Definition 11. Likewise: when the projection is an equivalence it is the witness.
     let p_eq = thin_functor_is_equivalence(c, r, pr);
-    if let Ok(g) = &p_eq {
-        crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
-            format!(
-                "bug: quasi-inverse rejected by the core: {}",
-                e.describe(c, r, pr)
-            )
-        })?;
-    }
-    let p_eq_text = match &p_eq {
-        Ok(_) => "P_robot is an equivalence (full, faithful, essentially surjective; quasi-inverse re-checked by the core)".to_string(),
-        Err(why) => format!("P_robot is not an equivalence ({why})"),
-    };
-    let eqv = thin_equivalence(c, r, &opts.budget)?;
-    let soft = match &eqv {
-        Decision::Yes((f, g)) => {
-            crate::core::check_thin_equivalence(c, r, f, g).map_err(|e| {
-                format!(
-                    "bug: equivalence rejected by the core: {}",
-                    e.describe(c, r, f)
-                )
-            })?;
-            Some(true)
+    let skel = |k: usize| {
+        if k == 1 {
+            "1 object".to_string()
+        } else {
+            format!("{k} objects")
         }
-        Decision::No(_) => Some(false),
-        Decision::Undecided(_) => p_eq.is_ok().then_some(true),
     };
-    let v11 = match &eqv {
-        Decision::Yes(_) => verdict(
-            11,
-            "soft",
-            Some(true),
-            format!(
-                "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {} object{}; F, G re-checked by the core); {p_eq_text}",
-                c.n_components(),
-                if c.n_components() == 1 { "" } else { "s" }
+    let v11 = match &p_eq {
+        Ok(g) => {
+            crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
+                format!("bug: quasi-inverse rejected by the core: {}", e.describe(c, r, pr))
+            })?;
+            verdict(
+                11,
+                "soft",
+                Some(true),
+                format!(
+                    "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse re-checked by the core)",
+                    skel(c.n_components())
+                ),
+                json!({"projection_is_equivalence": true}),
+            )
+        }
+        Err(pwhy) => match thin_equivalence(c, r, &opts.budget)? {
+            Decision::Yes((f, g)) => {
+                crate::core::check_thin_equivalence(c, r, &f, &g).map_err(|e| {
+                    format!("bug: equivalence rejected by the core: {}", e.describe(c, r, &f))
+                })?;
+                verdict(
+                    11,
+                    "soft",
+                    Some(true),
+                    format!(
+                        "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core), though P_robot itself is not an equivalence ({pwhy})",
+                        skel(c.n_components())
+                    ),
+                    json!({"projection_is_equivalence": false}),
+                )
+            }
+            Decision::No(why) => verdict(
+                11,
+                "soft",
+                Some(false),
+                format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an equivalence ({pwhy})"),
+                json!({"projection_is_equivalence": false}),
             ),
-            json!({"projection_is_equivalence": p_eq.is_ok()}),
-        ),
-        Decision::No(why) => verdict(
-            11,
-            "soft",
-            Some(false),
-            format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; {p_eq_text}"),
-            json!({"projection_is_equivalence": p_eq.is_ok()}),
-        ),
-        Decision::Undecided(why) => verdict(
-            11,
-            "soft",
-            soft,
-            format!("equivalence search undecided: {why}; {p_eq_text}"),
-            json!({"projection_is_equivalence": p_eq.is_ok()}),
-        ),
+            Decision::Undecided(why) => verdict(
+                11,
+                "soft",
+                None,
+                format!("undecided: {why}; P_robot is not an equivalence ({pwhy})"),
+                json!({"projection_is_equivalence": false}),
+            ),
+        },
     };
+    let soft = v11.holds;
     out.push(v11);
 
     // Definitions 12-14.
