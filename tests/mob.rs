@@ -277,3 +277,21 @@ proptest! {
         }
     }
 }
+
+/// `CATCHECK_HEAVY=1`: the block model at scale 6 with 8 blocks (490,314 arrangements, 5,116,320
+/// moves) and its coarse-graining to scale 7, checked by the core.
+#[test]
+fn heavy_block_model_at_scale_6() {
+    if std::env::var("CATCHECK_HEAVY").ok().as_deref() != Some("1") {
+        eprintln!("skipped: set CATCHECK_HEAVY=1");
+        return;
+    }
+    let fine = BlockModel::new(1024, 6, Some(8)).unwrap();
+    let coarse = BlockModel::new(1024, 7, Some(8)).unwrap();
+    let (f, (mf, mc)) = coarse_grain(&fine, &coarse, 1_000_000).unwrap();
+    assert_eq!(mf.preorder.n_objects(), 490_314);
+    assert_eq!(mf.n_generating(), 5_116_320);
+    assert_eq!(mf.preorder.n_components(), 1);
+    assert_eq!(mc.preorder.n_objects(), 6435);
+    assert!(check_monotone(&mf.preorder, &mc.preorder, &f, 1).is_empty());
+}

@@ -36,10 +36,13 @@ fn thin_of(e: &Entry) -> Option<(&Preorder, String, Vec<String>)> {
                 .iter()
                 .map(|p| {
                     format!(
-                        "part {}: {} objects, {} components ({}){}",
+                        "part {}: {} objects, {} ({}){}",
                         p.name,
                         p.mob.n_objects(),
-                        p.mob.n_components(),
+                        match p.mob.n_components() {
+                            1 => "1 component".to_string(),
+                            k => format!("{k} components"),
+                        },
                         if p.own_dynamics {
                             "own dynamics"
                         } else {

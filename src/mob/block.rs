@@ -23,9 +23,10 @@
 //! component rather than assume it.
 //!
 //! **Memory.** Building the `Mob` holds the moves as a `(usize, usize)` list (16 bytes a move),
-//! the preorder's sorted copy (8 bytes) and adjacency (4 bytes), and per arrangement about 30
-//! bytes of component bookkeeping; with about `M - 1/2` moves per arrangement at `B = M` this is
-//! `28·(M - 1/2) + 30` bytes an arrangement at the peak (see `docs/mob.md` for measurements).
+//! the preorder's sorted copy (8 bytes) and adjacency (4 bytes), and per arrangement the
+//! component bookkeeping; measured, about 28 bytes a move plus 46 bytes an arrangement at the
+//! peak, so about 480 bytes an arrangement at `B = M = 16` (`docs/mob.md` has the figures: the
+//! largest built on a 24 GiB machine has 17,383,860 arrangements, 6.7 GiB, 29 s).
 //!
 //! Example:
 //! ```
@@ -130,8 +131,8 @@ impl fmt::Display for BlockError {
 
 impl std::error::Error for BlockError {}
 
-/// A rough upper figure for the peak bytes per arrangement when building at `B = M = 16`
-/// (documented and measured in `docs/mob.md`).
+/// The peak bytes per arrangement when building at `B = M = 16`, from the measured 28 bytes a
+/// move and 46 bytes an arrangement (`docs/mob.md`).
 pub const BYTES_PER_STATE_HINT: usize = 480;
 
 /// The block model: `N` pixels, scale `S`, `M = N / 2^S` areas, `B` blocks.
