@@ -295,3 +295,35 @@ fn heavy_block_model_at_scale_6() {
     assert_eq!(mc.preorder.n_objects(), 6435);
     assert!(check_monotone(&mf.preorder, &mc.preorder, &f, 1).is_empty());
 }
+
+fn preorder() -> impl Strategy<Value = Preorder> {
+    (1usize..6).prop_flat_map(|n| {
+        proptest::collection::vec((0..n, 0..n), 0..(2 * n))
+            .prop_map(move |e| Preorder::from_relation(n, &e).unwrap())
+    })
+}
+
+proptest! {
+    #[test]
+    fn functor_is_equivalence_matches_brute_force(
+        p in preorder(),
+        q in preorder(),
+        img in proptest::collection::vec(0usize..6, 6),
+    ) {
+        let f = MonotoneMap {
+            objects: (0..p.n_objects())
+                .map(|i| ObjId::from_u32((img[i] % q.n_objects()) as u32))
+                .collect(),
+        };
+        if !check_monotone(&p, &q, &f, 1).is_empty() {
+            return Ok(());
+        }
+        let o = |i: usize| ObjId::from_u32(i as u32);
+        let full = (0..p.n_objects()).all(|x| {
+            (0..p.n_objects()).all(|y| !q.le(f.objects[x], f.objects[y]) || p.le(o(x), o(y)))
+        });
+        let ess = (0..q.n_objects()).all(|y| f.objects.iter().any(|&fx| q.iso(fx, o(y))));
+        let got = catcheck::mob::thin_iso::thin_functor_is_equivalence(&p, &q, &f);
+        prop_assert_eq!(got.is_ok(), full && ess, "{:?}", got);
+    }
+}

@@ -201,7 +201,7 @@ fn rejects_a_step_naming_an_unknown_state() {
     );
     rejects(
         &["mob", "tests/data/mob/unknown_state_index.json"],
-        "entries[0].steps[1][1]: state index 3 out of range (there are 3 states, 0..2)",
+        "entries[0].steps[1][1]: state index 3 out of range (there are 3 states)",
     );
 }
 

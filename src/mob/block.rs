@@ -47,8 +47,8 @@ use std::fmt;
 
 /// The largest `N` accepted (`2^40`).
 pub const MAX_N: u64 = 1 << 40;
-/// The largest block count accepted (`2^40`).
-pub const MAX_BLOCKS: u64 = 1 << 40;
+/// The largest block count accepted (`2^31`; counts are stored as `u32`).
+pub const MAX_BLOCKS: u64 = 1 << 31;
 /// Arrangements are named (`(1,0,2)`) only up to this many states; beyond, by their rank.
 pub const MAX_NAMED: usize = 1_000_000;
 
@@ -98,7 +98,7 @@ impl fmt::Display for BlockError {
                 n.trailing_zeros()
             ),
             BlockError::BadBlocks(b) => {
-                write!(f, "blocks must be at most 2^40, found {b}")
+                write!(f, "blocks must be at most 2^31, found {b}")
             }
             BlockError::TooLarge {
                 model,

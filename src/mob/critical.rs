@@ -16,10 +16,11 @@
 //! tried before the isomorphism search.
 //!
 //! A composite is *effective* (Definition 13) when every state has an arrow to some critical
-//! state: each component's reachability bitset is intersected with the critical components.
+//! state: one pass over the condensation in topological order marks the components that reach a
+//! critical one.
 //!
 //! Complexity: per component, `O(n + e)` to build the two up-sets and then the isomorphism
-//! test; `O(k²/64)` for effectiveness.
+//! test; `O(n + e)` for effectiveness.
 
 use super::system::from_object;
 use super::thin_iso::{thin_isomorphism, Budget, Decision};
@@ -171,22 +172,24 @@ pub fn critical_states(
 /// undecided component; the second vector holds the states that reach only undecided ones.
 pub fn not_reaching(c: &Preorder, cs: &CriticalStates) -> (Vec<ObjId>, Vec<ObjId>) {
     let k = c.n_components();
-    let crit: Vec<bool> = cs
-        .components
-        .iter()
-        .map(|v| matches!(v, ComponentVerdict::Critical { .. }))
-        .collect();
-    let und: Vec<bool> = cs
-        .components
-        .iter()
-        .map(|v| matches!(v, ComponentVerdict::Undecided(_)))
-        .collect();
+    // Components are numbered so that every component reachable from `d` has a number no
+    // larger than `d`'s: one pass in increasing order over the generating edges suffices.
+    let mut out_edges: Vec<Vec<usize>> = vec![Vec::new(); k];
+    for &(a, b) in c.generating_edges() {
+        let (ca, cb) = (c.component(a), c.component(b));
+        if ca != cb {
+            out_edges[ca].push(cb);
+        }
+    }
     let mut reaches_crit = vec![false; k];
     let mut reaches_und = vec![false; k];
     for d in 0..k {
-        for e in c.reachable_components(d).iter_ones() {
-            reaches_crit[d] |= crit[e];
-            reaches_und[d] |= und[e];
+        reaches_crit[d] = matches!(cs.components[d], ComponentVerdict::Critical { .. });
+        reaches_und[d] = matches!(cs.components[d], ComponentVerdict::Undecided(_));
+        for &e in &out_edges[d] {
+            debug_assert!(e < d);
+            reaches_crit[d] |= reaches_crit[e];
+            reaches_und[d] |= reaches_und[e];
         }
     }
     let mut fail = Vec::new();

@@ -112,15 +112,14 @@ fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
             .ok_or_else(|| n.fail(format!("unknown state {s:?}"))),
         Value::String(s) => Err(n.fail(format!(
             "unknown state {s:?}: the states are given by \"n_states\", so name them by index 0..{}",
-            st.n - 1
+            st.n.saturating_sub(1)
         ))),
         Value::Number(_) => {
             let i = n.usize()?;
             if i >= st.n {
                 Err(n.fail(format!(
-                    "state index {i} out of range (there are {} states, 0..{})",
-                    st.n,
-                    st.n - 1
+                    "state index {i} out of range (there are {} states)",
+                    st.n
                 )))
             } else {
                 Ok(i)

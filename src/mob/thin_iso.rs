@@ -34,30 +34,58 @@ pub fn thin_equivalence(
 /// `x ≤ y`; faithfulness is automatic between thin categories) or not essentially surjective
 /// (an object of `q` isomorphic to no image).
 ///
-/// Complexity: `O(k²)` for `k` components of `p` (fullness only depends on components), `O(n)`
-/// for the rest.
+/// Fullness without the quadratic loop: let `π` send a component of `p` to the component of
+/// its image. A full functor reflects isomorphism, so `π` must be injective; then, since a
+/// functor maps the up-set of `c` into the up-set of `π c`, `F` is full exactly when the up-set of
+/// `c` has as many components as the up-set of `π c` has components in the image of `π`.
+///
+/// Complexity: `O(n + k_p · k_q / 64)` for `k_p`, `k_q` components.
 pub fn thin_functor_is_equivalence(
     p: &Preorder,
     q: &Preorder,
     f: &MonotoneMap,
 ) -> Result<MonotoneMap, String> {
-    let k = p.n_components();
+    use bitvec::prelude::*;
+    let (kp, kq) = (p.n_components(), q.n_components());
     let rep = |c: usize| p.members(c)[0];
-    for c in 0..k {
-        for d in 0..k {
-            let (x, y) = (rep(c), rep(d));
-            if !p.component_le(c, d) && q.le(f.objects[x.index()], f.objects[y.index()]) {
-                return Err(format!(
-                    "not full: F {} ≤ F {} but not {} ≤ {}",
-                    p.object_name(x),
-                    p.object_name(y),
-                    p.object_name(x),
-                    p.object_name(y)
-                ));
-            }
+    let pi: Vec<usize> = (0..kp)
+        .map(|c| q.component(f.objects[rep(c).index()]))
+        .collect();
+    let not_full = |x: ObjId, y: ObjId| {
+        format!(
+            "not full: F {} ≤ F {} but not {} ≤ {}",
+            p.object_name(x),
+            p.object_name(y),
+            p.object_name(x),
+            p.object_name(y)
+        )
+    };
+    let mut back: Vec<Option<usize>> = vec![None; kq];
+    for c in 0..kp {
+        if let Some(d) = back[pi[c]] {
+            // F c ≅ F d but c, d are different components: one direction fails.
+            let (x, y) = if p.component_le(c, d) { (d, c) } else { (c, d) };
+            return Err(not_full(rep(x), rep(y)));
+        }
+        back[pi[c]] = Some(c);
+    }
+    let mut image: BitVec = bitvec![0; kq];
+    for &e in &pi {
+        image.set(e, true);
+    }
+    for c in 0..kp {
+        let mut up = q.reachable_components(pi[c]).to_bitvec();
+        up &= &image;
+        if up.count_ones() != p.reachable_components(c).count_ones() {
+            let d = up
+                .iter_ones()
+                .filter_map(|e| back[e])
+                .find(|&d| !p.component_le(c, d))
+                .expect("a functor maps up-sets into up-sets, so a count mismatch has a witness");
+            return Err(not_full(rep(c), rep(d)));
         }
     }
-    let mut hit: Vec<Option<ObjId>> = vec![None; q.n_components()];
+    let mut hit: Vec<Option<ObjId>> = vec![None; kq];
     for x in p.objects() {
         let d = q.component(f.objects[x.index()]);
         hit[d].get_or_insert(x);
