@@ -61,13 +61,13 @@ pub fn thin_functor_is_equivalence(
         )
     };
     let mut back: Vec<Option<usize>> = vec![None; kq];
-    for c in 0..kp {
-        if let Some(d) = back[pi[c]] {
+    for (c, &e) in pi.iter().enumerate() {
+        if let Some(d) = back[e] {
             // F c ≅ F d but c, d are different components: one direction fails.
             let (x, y) = if p.component_le(c, d) { (d, c) } else { (c, d) };
             return Err(not_full(rep(x), rep(y)));
         }
-        back[pi[c]] = Some(c);
+        back[e] = Some(c);
     }
     let mut image: BitVec = bitvec![0; kq];
     for &e in &pi {
