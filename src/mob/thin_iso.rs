@@ -73,16 +73,17 @@ pub fn thin_functor_is_equivalence(
     for &e in &pi {
         image.set(e, true);
     }
-    for c in 0..kp {
-        let mut up = q.reachable_components(pi[c]).to_bitvec();
+    for (c, &e) in pi.iter().enumerate() {
+        let mut up = q.reachable_components(e).to_bitvec();
         up &= &image;
         if up.count_ones() != p.reachable_components(c).count_ones() {
-            let d = up
+            // A functor maps up-sets into up-sets, so a count mismatch has a witness.
+            return Err(up
                 .iter_ones()
                 .filter_map(|e| back[e])
                 .find(|&d| !p.component_le(c, d))
-                .expect("a functor maps up-sets into up-sets, so a count mismatch has a witness");
-            return Err(not_full(rep(c), rep(d)));
+                .map(|d| not_full(rep(c), rep(d)))
+                .unwrap_or_else(|| "not a functor: it does not map up-sets into up-sets".into()));
         }
     }
     let mut hit: Vec<Option<ObjId>> = vec![None; kq];
