@@ -370,3 +370,45 @@ pub fn parse_coarse_grain(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEn
         map: FunctorMap::Thin(f),
     })
 }
+
+/// For `catcheck check`: what is wrong with an entry of one of this module's kinds (empty when
+/// nothing is: transition systems, block models and coarse-grainings are valid by construction;
+/// a composite can have a part with dynamics of its own whose projection is not a functor).
+pub fn problems(e: &Entry) -> Vec<String> {
+    match &e.body {
+        Body::Composite(c) => c
+            .composite
+            .parts
+            .iter()
+            .filter_map(|p| p.projection.as_ref().err().cloned())
+            .collect(),
+        _ => Vec::new(),
+    }
+}
+
+/// For `catcheck check`: a one-line summary of an entry of one of this module's kinds.
+pub fn summary(e: &Entry) -> Option<String> {
+    let size = |p: &crate::core::Preorder| {
+        format!(
+            "Mob with {} objects, {} generating transitions, {} strongly connected components",
+            p.n_objects(),
+            p.generating_edges().len(),
+            p.n_components()
+        )
+    };
+    match &e.body {
+        Body::TransitionSystem(t) => Some(format!("transition system: {}", size(&t.mob.preorder))),
+        Body::Composite(c) => Some(format!(
+            "composite: {}; parts {}",
+            size(&c.composite.mob.preorder),
+            c.composite
+                .parts
+                .iter()
+                .map(|p| p.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )),
+        Body::BlockModel(b) => Some(format!("{}: {}", b.model.describe(), size(&b.mob.preorder))),
+        _ => None,
+    }
+}
