@@ -412,3 +412,35 @@ fn a_search_out_of_budget_is_undecided_exit_3() {
     assert_eq!(def(&j, 12)["undecided"], 2);
     assert_eq!(holds(&j, 13), serde_json::Value::Null);
 }
+
+#[test]
+fn critical_through_projection_is_the_stricter_reading() {
+    let f = "tests/data/mob/critical_needs_search.json";
+    let (code, out, _) = run(&["robot", f, "--json", "--critical", "through-projection"]);
+    assert_eq!(code, 0);
+    let j = last_json(&out);
+    assert_eq!(def(&j, 12)["critical"], 2);
+    assert_eq!(def(&j, 12)["examples"], serde_json::json!(["2", "3"]));
+    // States 0 and 1 reach no state critical in this reading.
+    assert_eq!(holds(&j, 13), false);
+    assert_eq!(def(&j, 13)["examples"], serde_json::json!(["0", "1"]));
+}
+
+#[test]
+fn check_problems_name_the_bad_projection() {
+    let t = catcheck::theory::load_file(std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/data/mob/not_a_functor.json"
+    )))
+    .unwrap();
+    let e = t.get("c").unwrap();
+    let p = catcheck::mob::theory::problems(e);
+    assert_eq!(p.len(), 1);
+    assert!(
+        p[0].contains("composite step c → o is sent to closed → open"),
+        "{p:?}"
+    );
+    assert!(catcheck::mob::theory::summary(e)
+        .unwrap()
+        .starts_with("composite: Mob with 2 objects"));
+}

@@ -326,7 +326,20 @@ pub struct RobotArgs {
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]
     pub examples: usize,
+    /// Definition 12: `isomorphic` (THEORY.md: Mob from c is isomorphic to the target's Mob from
+    /// P_target(c)) or `through-projection` (P_target itself restricts to an isomorphism).
+    #[arg(long, value_enum, default_value = "isomorphic")]
+    pub critical: CriticalArg,
     /// Machine output: the last line is one JSON object.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The reading of Definition 12 (`catcheck robot --critical`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CriticalArg {
+    /// Any isomorphism of the two categories (THEORY.md).
+    Isomorphic,
+    /// The projection onto the target restricts to an isomorphism.
+    ThroughProjection,
 }

@@ -190,6 +190,7 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
             },
         },
         examples: a.examples,
+        critical_through_projection: a.critical == super::args::CriticalArg::ThroughProjection,
     };
     let rep = robot_report(scene.c, scene.r, scene.pr, scene.target, &opts).map_err(|e| {
         if e.starts_with("bug:") {

@@ -6,7 +6,8 @@
 //! `P_target(c)` *in the target's own category of mobility*, that is by the projected step
 //! relation of the whole composite). The isomorphism asked for is any isomorphism of thin
 //! categories, as THEORY.md states it; whether the projection itself restricts to one is
-//! reported beside it. The target's `Mob` from `P_target(c)` may contain target moves that the
+//! reported beside it, and is the alternative reading `--critical through-projection`
+//! ([`critical_states_with`]). The target's `Mob` from `P_target(c)` may contain target moves that the
 //! composite can make only from other states (a lift that needs a grip): such a `c` is not
 //! critical, because the target can do more than the composite from `c` lets it.
 //!
@@ -60,6 +61,19 @@ pub fn critical_states(
     t: &Preorder,
     pt: &MonotoneMap,
     budget: &Budget,
+) -> Result<CriticalStates, String> {
+    critical_states_with(c, t, pt, budget, false)
+}
+
+/// As [`critical_states`]; with `through_projection`, a state is critical only when `P_target`
+/// itself restricts to an isomorphism (the `--critical through-projection` reading), and no
+/// isomorphism search is run.
+pub fn critical_states_with(
+    c: &Preorder,
+    t: &Preorder,
+    pt: &MonotoneMap,
+    budget: &Budget,
+    through_projection: bool,
 ) -> Result<CriticalStates, String> {
     let k = c.n_components();
     let sizes: Vec<usize> = (0..k).map(|d| c.members(d).len()).collect();
@@ -127,6 +141,14 @@ pub fn critical_states(
             components.push(ComponentVerdict::Critical {
                 via_projection: true,
             });
+            continue;
+        }
+        if through_projection {
+            components.push(ComponentVerdict::NotCritical(format!(
+                "P_target does not restrict to an isomorphism from Mob from {} onto the target's Mob from {}",
+                c.object_name(x),
+                t.object_name(y)
+            )));
             continue;
         }
         let v = match thin_isomorphism(&a, &b, budget)? {

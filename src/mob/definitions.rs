@@ -15,7 +15,7 @@
 //! one they are reported as not applicable.
 
 use super::block::short_decimal;
-use super::critical::{critical_states, not_reaching, ComponentVerdict};
+use super::critical::{critical_states_with, not_reaching, ComponentVerdict};
 use super::section::{check_section, sections};
 use super::thin_iso::{
     thin_equivalence, thin_functor_is_equivalence, thin_isomorphism, Budget, Decision,
@@ -66,6 +66,8 @@ pub struct Options {
     pub budget: Budget,
     /// How many examples to name in a line.
     pub examples: usize,
+    /// Definition 12 read as "`P_target` restricts to an isomorphism" instead of "isomorphic".
+    pub critical_through_projection: bool,
 }
 
 impl Default for Options {
@@ -77,6 +79,7 @@ impl Default for Options {
                 deadline: None,
             },
             examples: 3,
+            critical_through_projection: false,
         }
     }
 }
@@ -409,7 +412,7 @@ pub fn robot_report(
             has_target: false,
         });
     };
-    let cs = critical_states(c, t, pt, &opts.budget)?;
+    let cs = critical_states_with(c, t, pt, &opts.budget, opts.critical_through_projection)?;
     let n_crit = cs.critical.len();
     let via: usize = cs
         .critical
