@@ -1,0 +1,115 @@
+//! Cross-check of catcheck's isomorphism verdicts against nauty and Traces (`dreadnaut`),
+//! through the coloured-graph encodings of `catcheck::search::nauty`, on a few hundred random
+//! pairs. Skipped, with the reason printed, when `dreadnaut` is not installed
+//! (`apt-get install nauty`).
+
+mod common;
+
+use catcheck::construct::opposite;
+use catcheck::core::{FiniteCategory, Preorder};
+use catcheck::search::iso::{isomorphism, thin_isomorphism};
+use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
+use catcheck::search::Budget;
+use common::*;
+use rand::Rng;
+
+fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
+    let mut r = rng(2024);
+    let mut out = Vec::new();
+    for _ in 0..50 {
+        let c = random_category(&mut r, 40);
+        let (d, _) = random_relabel(&mut r, &c);
+        out.push((c.clone(), d));
+        if let Some(m) = mutate(&mut r, &c) {
+            let (m, _) = random_relabel(&mut r, &m);
+            out.push((c.clone(), m));
+        }
+        let (o, _) = random_relabel(&mut r, &opposite(&c));
+        out.push((c, o));
+    }
+    // random monoids of equal size: often isomorphic, often not
+    let monoids: Vec<FiniteCategory> = (0..80)
+        .map(|_| {
+            let g = r.gen_range(1..=2);
+            random_monoid(&mut r, 3, g)
+        })
+        .collect();
+    for i in 0..monoids.len() {
+        for j in i + 1..monoids.len() {
+            if monoids[i].n_arrows() == monoids[j].n_arrows() && out.len() < 260 && r.gen_bool(0.3)
+            {
+                out.push((monoids[i].clone(), monoids[j].clone()));
+            }
+        }
+    }
+    out
+}
+
+fn thin_pairs() -> Vec<(Preorder, Preorder)> {
+    let mut r = rng(99);
+    let mut out = Vec::new();
+    for _ in 0..60 {
+        let n = r.gen_range(2..=12);
+        let p = random_preorder(&mut r, n, 0.15);
+        let mut perm: Vec<usize> = (0..n).collect();
+        rand::seq::SliceRandom::shuffle(perm.as_mut_slice(), &mut r);
+        let edges: Vec<(usize, usize)> = p
+            .generating_edges()
+            .iter()
+            .map(|&(a, b)| (perm[a.index()], perm[b.index()]))
+            .collect();
+        out.push((p.clone(), Preorder::from_relation(n, &edges).unwrap()));
+        out.push((p, random_preorder(&mut r, n, 0.15)));
+    }
+    out
+}
+
+#[test]
+fn verdicts_agree_with_nauty_and_traces() {
+    if !dreadnaut_available() {
+        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+        return;
+    }
+    let mut agree = [0usize; 2];
+    let mut yes = 0;
+    let ps = pairs();
+    assert!(ps.len() >= 200, "{} pairs", ps.len());
+    for (k, (a, b)) in ps.iter().enumerate() {
+        let ours = isomorphism(a, b, &Budget::unlimited())
+            .unwrap()
+            .decision
+            .as_bool()
+            .expect("decided");
+        yes += ours as usize;
+        let (ga, gb) = (category_graph(a), category_graph(b));
+        for (i, engine) in [Engine::Nauty, Engine::Traces].into_iter().enumerate() {
+            let theirs = compare(&ga, &gb, engine, 1).unwrap();
+            assert_eq!(
+                ours, theirs.isomorphic,
+                "pair {k}: catcheck says {ours}, {engine:?} says {}",
+                theirs.isomorphic
+            );
+            agree[i] += 1;
+        }
+    }
+    let tps = thin_pairs();
+    for (k, (p, q)) in tps.iter().enumerate() {
+        let ours = thin_isomorphism(p, q, &Budget::unlimited())
+            .unwrap()
+            .decision
+            .as_bool()
+            .expect("decided");
+        let (gp, gq) = (thin_graph(p), thin_graph(q));
+        for engine in [Engine::Nauty, Engine::Traces] {
+            let theirs = compare(&gp, &gq, engine, 1).unwrap();
+            assert_eq!(ours, theirs.isomorphic, "thin pair {k} ({engine:?})");
+        }
+    }
+    println!(
+        "{} explicit pairs ({yes} isomorphic) and {} thin pairs agree with nauty and Traces",
+        ps.len(),
+        tps.len()
+    );
+    // both verdicts occur, so the comparison means something
+    assert!(yes > 20 && yes < ps.len() - 20, "{yes} of {}", ps.len());
+}
