@@ -267,6 +267,12 @@ pub struct BenchIsoArgs {
     /// Random seed.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Only the families whose name contains this text.
+    #[arg(long)]
+    pub family: Option<String>,
+    /// Give up on nauty or Traces after this many seconds per run (the row then shows `>`).
+    #[arg(long, default_value_t = 20)]
+    pub nauty_timeout: u64,
     /// Machine output (one JSON object per row, then a summary object).
     #[arg(long)]
     pub json: bool,

@@ -131,12 +131,15 @@ fn round(c: &FiniteCategory, old: &Colours) -> Colours {
 }
 
 fn histogram(v: &[u64]) -> Vec<(u64, usize)> {
-    let mut m: HashMap<u64, usize> = HashMap::new();
-    for &x in v {
-        *m.entry(x).or_insert(0) += 1;
+    let mut s = v.to_vec();
+    s.sort_unstable();
+    let mut h: Vec<(u64, usize)> = Vec::new();
+    for x in s {
+        match h.last_mut() {
+            Some((y, n)) if *y == x => *n += 1,
+            _ => h.push((x, 1)),
+        }
     }
-    let mut h: Vec<(u64, usize)> = m.into_iter().collect();
-    h.sort_unstable();
     h
 }
 

@@ -160,13 +160,16 @@ pub enum Engine {
 }
 
 /// The verdict of dreadnaut with its reported CPU time (seconds, summed over both labellings
-/// and every repetition).
+/// and every repetition; dreadnaut rounds each to 0.01 s) and the wall-clock time of the whole
+/// process (reading the graphs included).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NautyResult {
     /// Whether the canonical graphs are identical.
     pub isomorphic: bool,
     /// The CPU time dreadnaut reported.
     pub cpu_seconds: f64,
+    /// The wall-clock time of the dreadnaut process.
+    pub wall_seconds: f64,
 }
 
 /// Whether `dreadnaut` can be run.
@@ -193,22 +196,49 @@ pub fn compare(
     engine: Engine,
     repeat: usize,
 ) -> Result<NautyResult, String> {
+    compare_with_timeout(a, b, engine, repeat, None)
+}
+
+/// As [`compare`], killing dreadnaut (the child process started here, by its id) after
+/// `timeout`; `Ok(None)` then.
+pub fn compare_with_timeout(
+    a: &ColouredGraph,
+    b: &ColouredGraph,
+    engine: Engine,
+    repeat: usize,
+    timeout: Option<std::time::Duration>,
+) -> Result<NautyResult, String> {
+    match run_dreadnaut(a, b, engine, repeat, timeout)? {
+        Some(r) => Ok(r),
+        None => Err("timeout".to_string()),
+    }
+}
+
+fn run_dreadnaut(
+    a: &ColouredGraph,
+    b: &ColouredGraph,
+    engine: Engine,
+    repeat: usize,
+    timeout: Option<std::time::Duration>,
+) -> Result<Option<NautyResult>, String> {
     if a.n != b.n
         || a.cells
             .iter()
             .map(Vec::len)
             .ne(b.cells.iter().map(Vec::len))
     {
-        return Ok(NautyResult {
+        return Ok(Some(NautyResult {
             isomorphic: false,
             cpu_seconds: 0.0,
-        });
+            wall_seconds: 0.0,
+        }));
     }
     let mode = match engine {
         Engine::Nauty => "As",
         Engine::Traces => "At",
     };
     let reps = "x ".repeat(repeat.max(1));
+    let start = std::time::Instant::now();
     let mut script = format!("{mode} -a -m c\n");
     script.push_str(&dreadnaut_graph(a));
     script.push_str(&format!("{reps}@\n"));
@@ -222,11 +252,36 @@ pub fn compare(
         .map_err(|e| format!("cannot run dreadnaut: {e}"))?;
     let mut stdin = child.stdin.take().ok_or("no stdin")?;
     let writer = std::thread::spawn(move || stdin.write_all(script.as_bytes()));
-    let out = child
-        .wait_with_output()
-        .map_err(|e| format!("dreadnaut failed: {e}"))?;
+    let mut stdout = child.stdout.take().ok_or("no stdout")?;
+    let reader = std::thread::spawn(move || {
+        let mut s = Vec::new();
+        let _ = std::io::Read::read_to_end(&mut stdout, &mut s);
+        s
+    });
+    loop {
+        match child.try_wait() {
+            Ok(Some(_)) => break,
+            Ok(None) => {
+                if timeout.is_some_and(|t| start.elapsed() > t) {
+                    let _ = child.kill();
+                    let _ = child.wait();
+                    let _ = writer.join();
+                    let _ = reader.join();
+                    return Ok(None);
+                }
+                std::thread::sleep(std::time::Duration::from_millis(2));
+            }
+            Err(e) => return Err(format!("dreadnaut failed: {e}")),
+        }
+    }
+    let wall = start.elapsed().as_secs_f64();
     let _ = writer.join();
-    let text = String::from_utf8_lossy(&out.stdout);
+    let stdout_bytes = reader.join().unwrap_or_default();
+    let mut stderr_text = String::new();
+    if let Some(mut e) = child.stderr.take() {
+        let _ = std::io::Read::read_to_string(&mut e, &mut stderr_text);
+    }
+    let text = String::from_utf8_lossy(&stdout_bytes);
     let mut cpu = 0.0;
     for line in text.lines() {
         if let Some(i) = line.find("cpu time = ") {
@@ -239,20 +294,22 @@ pub fn compare(
         }
     }
     if text.contains("h and h' are identical") {
-        Ok(NautyResult {
+        Ok(Some(NautyResult {
             isomorphic: true,
             cpu_seconds: cpu,
-        })
+            wall_seconds: wall,
+        }))
     } else if text.contains("h and h' are different") {
-        Ok(NautyResult {
+        Ok(Some(NautyResult {
             isomorphic: false,
             cpu_seconds: cpu,
-        })
+            wall_seconds: wall,
+        }))
     } else {
         Err(format!(
             "dreadnaut gave no verdict: {}{}",
             text.chars().take(500).collect::<String>(),
-            String::from_utf8_lossy(&out.stderr)
+            stderr_text
         ))
     }
 }

@@ -20,7 +20,6 @@ use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, SearchStats};
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{ObjId, Preorder};
-use bitvec::prelude::*;
 use hashbrown::HashMap;
 
 #[inline]
@@ -31,60 +30,67 @@ fn mix(mut x: u64) -> u64 {
     x ^ (x >> 31)
 }
 
-fn transpose(p: &Preorder) -> Vec<BitVec> {
-    let k = p.n_components();
-    let mut t = vec![bitvec![0; k]; k];
-    for c in 0..k {
-        for d in p.reachable_components(c).iter_ones() {
-            t[d].set(c, true);
-        }
-    }
-    t
-}
-
-fn colours(p: &Preorder, down: &[BitVec], weighted: bool, rounds: usize) -> Vec<Vec<u64>> {
-    let k = p.n_components();
-    let mut col: Vec<u64> = (0..k)
+fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
+    (0..p.n_components())
         .map(|c| {
             let size = if weighted {
                 p.members(c).len() as u64
             } else {
                 0
             };
-            mix(mix(size)
-                ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21)
-                ^ (down[c].count_ones() as u64).rotate_left(42))
+            mix(mix(size) ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21))
         })
-        .collect();
-    let mut all = vec![col.clone()];
-    for _ in 0..rounds {
-        let next: Vec<u64> = (0..k)
-            .map(|c| {
-                let up = p
-                    .reachable_components(c)
-                    .iter_ones()
-                    .filter(|&d| d != c)
-                    .fold(0u64, |s, d| s.wrapping_add(mix(col[d])));
-                let dn = down[c]
-                    .iter_ones()
-                    .filter(|&d| d != c)
-                    .fold(0u64, |s, d| s.wrapping_add(mix(col[d] ^ 1)));
-                mix(col[c] ^ mix(up).rotate_left(13) ^ mix(dn).rotate_left(29))
-            })
-            .collect();
-        col = next;
-        all.push(col.clone());
+        .collect()
+}
+
+/// One round: each component's colour with the multisets of colours of its strict up-set and
+/// strict down-set (the down-sets are accumulated while the up-sets are read, so no transposed
+/// closure is needed). `O(reachable pairs)`.
+fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
+    let k = p.n_components();
+    let mut up = vec![0u64; k];
+    let mut down = vec![0u64; k];
+    for c in 0..k {
+        let mc = mix(col[c] ^ 1);
+        let mut u = 0u64;
+        for d in p.reachable_components(c).iter_ones() {
+            if d != c {
+                u = u.wrapping_add(mix(col[d]));
+                down[d] = down[d].wrapping_add(mc);
+            }
+        }
+        up[c] = u;
     }
-    all
+    (0..k)
+        .map(|c| mix(col[c] ^ mix(up[c]).rotate_left(13) ^ mix(down[c]).rotate_left(29)))
+        .collect()
+}
+
+/// Whether the bijection `m` of components preserves reachability both ways, checked on the
+/// generating edges (as [`crate::core::thin_functor`] argues, that suffices). `O(edges)`.
+fn preserves(p: &Preorder, q: &Preorder, m: &[usize]) -> bool {
+    let mut inv = vec![0usize; m.len()];
+    for (c, &d) in m.iter().enumerate() {
+        inv[d] = c;
+    }
+    p.generating_edges()
+        .iter()
+        .all(|&(a, b)| q.component_le(m[p.component(a)], m[p.component(b)]))
+        && q.generating_edges()
+            .iter()
+            .all(|&(a, b)| p.component_le(inv[q.component(a)], inv[q.component(b)]))
 }
 
 fn hist(v: &[u64]) -> Vec<(u64, usize)> {
-    let mut m: HashMap<u64, usize> = HashMap::new();
-    for &x in v {
-        *m.entry(x).or_insert(0) += 1;
+    let mut s = v.to_vec();
+    s.sort_unstable();
+    let mut h: Vec<(u64, usize)> = Vec::new();
+    for x in s {
+        match h.last_mut() {
+            Some((y, n)) if *y == x => *n += 1,
+            _ => h.push((x, 1)),
+        }
     }
-    let mut h: Vec<_> = m.into_iter().collect();
-    h.sort_unstable();
     h
 }
 
@@ -152,18 +158,13 @@ pub fn component_isomorphism(
             empty,
         );
     }
-    let (dp, dq) = (transpose(p), transpose(q));
-    // Refine until the class count is stable (at most k rounds); compare every round.
+    // Refine in lockstep until the class count is stable; compare every round.
     let mut rounds = 0;
-    let (mut cp, mut cq);
+    let mut cp = initial_colours(p, weighted);
+    let mut cq = initial_colours(q, weighted);
     let mut prev = 0;
+    let mut discrete = false;
     loop {
-        cp = colours(p, &dp, weighted, rounds)
-            .pop()
-            .expect("round 0 exists");
-        cq = colours(q, &dq, weighted, rounds)
-            .pop()
-            .expect("round 0 exists");
         let (hp, hq) = (hist(&cp), hist(&cq));
         if hp != hq {
             return (
@@ -175,11 +176,33 @@ pub fn component_isomorphism(
                 empty,
             );
         }
-        if (rounds > 0 && hp.len() == prev) || hp.len() == k || rounds >= k {
+        if hp.len() == k {
+            discrete = true;
+            break;
+        }
+        if (rounds > 0 && hp.len() == prev) || rounds >= k {
             break;
         }
         prev = hp.len();
+        cp = refine_round(p, &cp);
+        cq = refine_round(q, &cq);
         rounds += 1;
+    }
+    if discrete {
+        // Every class is a single component: an isomorphism preserves colours, so the only
+        // candidate is the colour-preserving bijection.
+        let pos: HashMap<u64, usize> = cq.iter().enumerate().map(|(d, &c)| (c, d)).collect();
+        let m: Vec<usize> = cp.iter().map(|c| pos[c]).collect();
+        return if preserves(p, q, &m) {
+            (Matching::Found(m), empty)
+        } else {
+            (
+                Matching::None(format!(
+                    "after {rounds} rounds of colour refinement every colour class is one component, and the only colour-preserving bijection does not preserve reachability"
+                )),
+                empty,
+            )
+        };
     }
     // Candidates by colour.
     let mut by_colour: HashMap<u64, Vec<u32>> = HashMap::new();
@@ -188,52 +211,139 @@ pub fn component_isomorphism(
     }
     let mut order: Vec<usize> = (0..k).collect();
     order.sort_by_key(|&c| (by_colour[&cp[c]].len(), c));
-    let mut used = vec![false; k];
-    let mut assigned: Vec<usize> = Vec::new();
-    let mut result = None;
-    let stats = backtrack(
-        k,
-        &order,
-        |c, val| {
-            // keep `used` and `assigned` in sync with `val` (the driver assigns in order)
-            assigned.retain(|&x| val[x] != UNSET);
-            for u in used.iter_mut() {
-                *u = false;
-            }
-            for &x in &assigned {
-                used[val[x] as usize] = true;
-            }
-            let out: Vec<u32> = by_colour[&cp[c]]
-                .iter()
-                .copied()
-                .filter(|&d| {
-                    !used[d as usize]
-                        && assigned.iter().all(|&x| {
-                            let e = val[x] as usize;
-                            p.component_le(c, x) == q.component_le(d as usize, e)
-                                && p.component_le(x, c) == q.component_le(e, d as usize)
-                        })
-                })
-                .collect();
-            assigned.push(c);
-            out
-        },
-        budget,
-        |val| {
-            result = Some(val.iter().map(|&d| d as usize).collect::<Vec<_>>());
-            false
-        },
-    );
-    match result {
-        Some(m) => (Matching::Found(m), stats),
-        None if stats.completion == super::budget::Completion::Complete => (
+    let cands: Vec<&[u32]> = (0..k).map(|c| by_colour[&cp[c]].as_slice()).collect();
+    let stats = match_components(p, q, &order, &cands, budget);
+    match stats.0 {
+        Some(m) => (Matching::Found(m), stats.1),
+        None if stats.1.completion == super::budget::Completion::Complete => (
             Matching::None(format!(
                 "exhausted search: no reachability-preserving bijection of components ({} nodes)",
-                stats.nodes
+                stats.1.nodes
             )),
-            stats,
+            stats.1,
         ),
-        None => (Matching::Undecided(stats), stats),
+        None => (Matching::Undecided(stats.1), stats.1),
+    }
+}
+
+/// The condensation's generating edges, as out- and in-neighbour lists of components.
+fn condensed_adjacency(p: &Preorder) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
+    let k = p.n_components();
+    let (mut out, mut inc) = (vec![Vec::new(); k], vec![Vec::new(); k]);
+    for &(a, b) in p.generating_edges() {
+        let (c, d) = (p.component(a), p.component(b));
+        if c != d {
+            out[c].push(d as u32);
+            inc[d].push(c as u32);
+        }
+    }
+    for v in out.iter_mut().chain(inc.iter_mut()) {
+        v.sort_unstable();
+        v.dedup();
+    }
+    (out, inc)
+}
+
+/// Backtracking over the components of `p` in `order`, each to an unused candidate of
+/// `cands[c]`. A choice among several candidates is checked against every component already
+/// matched (reachability both ways, `O(k)`); a forced choice (one candidate left by colour) only
+/// against its neighbours in the generating edges, `O(degree)`. A complete matching is accepted
+/// only if [`preserves`] holds, so the weaker check on forced choices loses nothing: both
+/// checks are necessary conditions, and the final one is sufficient.
+fn match_components(
+    p: &Preorder,
+    q: &Preorder,
+    order: &[usize],
+    cands: &[&[u32]],
+    budget: &Budget,
+) -> (Option<Vec<usize>>, SearchStats) {
+    let k = p.n_components();
+    let mut stats = SearchStats {
+        nodes: 0,
+        found: 0,
+        completion: super::budget::Completion::Complete,
+    };
+    let (pout, pin) = condensed_adjacency(p);
+    let (qout, qin) = condensed_adjacency(q);
+    let mut phi = vec![UNSET; k];
+    let mut psi = vec![UNSET; k];
+    let mut assigned: Vec<usize> = Vec::with_capacity(k);
+    // frame: (position in candidate list)
+    let mut frames: Vec<usize> = Vec::with_capacity(k);
+    let consistent =
+        |c: usize, d: usize, phi: &[u32], psi: &[u32], assigned: &[usize], full: bool| {
+            if full {
+                assigned.iter().all(|&x| {
+                    let e = phi[x] as usize;
+                    p.component_le(c, x) == q.component_le(d, e)
+                        && p.component_le(x, c) == q.component_le(e, d)
+                })
+            } else {
+                pout[c].iter().all(|&x| {
+                    phi[x as usize] == UNSET || q.component_le(d, phi[x as usize] as usize)
+                }) && pin[c].iter().all(|&x| {
+                    phi[x as usize] == UNSET || q.component_le(phi[x as usize] as usize, d)
+                }) && qout[d].iter().all(|&e| {
+                    psi[e as usize] == UNSET || p.component_le(c, psi[e as usize] as usize)
+                }) && qin[d].iter().all(|&e| {
+                    psi[e as usize] == UNSET || p.component_le(psi[e as usize] as usize, c)
+                })
+            }
+        };
+    frames.push(0);
+    loop {
+        let depth = frames.len() - 1;
+        if depth == k {
+            let m: Vec<usize> = phi.iter().map(|&d| d as usize).collect();
+            if preserves(p, q, &m) {
+                stats.found = 1;
+                return (Some(m), stats);
+            }
+            frames.pop();
+        } else {
+            let c = order[depth];
+            // undo this level's previous choice
+            if phi[c] != UNSET {
+                psi[phi[c] as usize] = UNSET;
+                phi[c] = UNSET;
+                assigned.pop();
+            }
+            let list = cands[c];
+            let free = list.iter().filter(|&&d| psi[d as usize] == UNSET).count();
+            let pos = frames.last_mut().expect("a frame per level");
+            let mut chosen = None;
+            while *pos < list.len() {
+                let d = list[*pos] as usize;
+                *pos += 1;
+                if psi[d] != UNSET {
+                    continue;
+                }
+                stats.nodes += 1;
+                if budget.exhausted(stats.nodes) {
+                    stats.completion = super::budget::Completion::OutOfBudget;
+                    return (None, stats);
+                }
+                if consistent(c, d, &phi, &psi, &assigned, free > 1) {
+                    chosen = Some(d);
+                    break;
+                }
+            }
+            match chosen {
+                Some(d) => {
+                    phi[c] = d as u32;
+                    psi[d] = c as u32;
+                    assigned.push(c);
+                    frames.push(0);
+                    continue;
+                }
+                None => {
+                    frames.pop();
+                }
+            }
+        }
+        if frames.is_empty() {
+            return (None, stats);
+        }
     }
 }
 
