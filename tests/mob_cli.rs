@@ -380,7 +380,8 @@ fn clumsy_gripper_has_critical_states_but_is_neither_effective_nor_soft() {
 
 #[test]
 fn a_search_out_of_budget_is_undecided_exit_3() {
-    // P_robot (constant) is a functor but not an equivalence, so soft needs the search.
+    // P_robot (constant) is a functor but neither an isomorphism nor an equivalence, so hard and
+    // soft need the search (three interchangeable states: it cannot be decided without nodes).
     let (code, out, err) = run(&["robot", "tests/data/mob/needs_search.json", "--json"]);
     assert_eq!(code, 0, "{err}");
     let j = last_json(&out);
@@ -405,12 +406,17 @@ fn a_search_out_of_budget_is_undecided_exit_3() {
     assert_eq!(def(&j, 12)["critical"], 4);
     assert_eq!(def(&j, 12)["through_projection"], 2);
     assert_eq!(holds(&j, 13), true);
+    // State 0's Mob (a bottom below three states) is isomorphic to the target's from p, but not
+    // through P_target: that needs the search, so with no budget it is undecided.
+    let f = "tests/data/mob/critical_undecided.json";
+    let (code, out, _) = run(&["robot", f, "--json"]);
+    assert_eq!(code, 0);
+    assert_eq!(def(&last_json(&out), 12)["critical"], 8);
     let (code, out, _) = run(&["robot", f, "--json", "--max-nodes", "0"]);
     assert_eq!(code, 0);
     let j = last_json(&out);
-    assert_eq!(def(&j, 12)["critical"], 2);
-    assert_eq!(def(&j, 12)["undecided"], 2);
-    assert_eq!(holds(&j, 13), serde_json::Value::Null);
+    assert_eq!(def(&j, 12)["critical"], 7);
+    assert_eq!(def(&j, 12)["undecided"], 1);
 }
 
 #[test]
