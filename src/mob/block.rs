@@ -439,7 +439,7 @@ impl Ranker {
         RankIter::new(self)
     }
 
-    /// Every move as `(rank, rank)`, in rank order of the source.
+    /// Every move as `(rank, rank)`, sorted.
     pub fn all_moves(&self) -> Vec<(usize, usize)> {
         let per = if self.b == 0 {
             0
@@ -449,8 +449,13 @@ impl Ranker {
         let mut out = Vec::with_capacity(self.total.saturating_mul(per));
         let mut it = self.iter();
         let mut r = 0u64;
+        let mut buf: Vec<u64> = Vec::with_capacity(2 * self.m);
+        // Sorted by source, then target: the preorder's sort then finds the list in order.
         while it.advance() {
-            it.moves(r, |t| out.push((r as usize, t as usize)));
+            buf.clear();
+            it.moves(r, |t| buf.push(t));
+            buf.sort_unstable();
+            out.extend(buf.iter().map(|&t| (r as usize, t as usize)));
             r += 1;
         }
         out
