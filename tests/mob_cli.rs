@@ -65,6 +65,14 @@ fn jamming_gripper_is_soft_not_hard_with_two_critical_states() {
     assert_eq!(def(&j, 10)["projection_is_isomorphism"], false);
     assert_eq!(holds(&j, 11), true);
     assert_eq!(def(&j, 11)["projection_is_equivalence"], true);
+    assert_eq!(
+        def(&j, 11)["witness"]["backward"],
+        serde_json::json!([
+            ["soft down", "(3,0,0) soft down"],
+            ["jammed down", "(1,1,1) jammed down"],
+            ["jammed up", "(1,1,1) jammed up"]
+        ])
+    );
     assert_eq!(def(&j, 12)["critical"], 2);
     assert_eq!(
         def(&j, 12)["examples"],

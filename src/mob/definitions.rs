@@ -96,6 +96,38 @@ fn names(p: &Preorder, xs: &[ObjId], n: usize) -> String {
     s.join(", ")
 }
 
+/// `a ↦ b, c ↦ d, ... (k more)` for the first `n` objects.
+fn map_text(src: &Preorder, dst: &Preorder, f: &MonotoneMap, n: usize) -> String {
+    let mut v: Vec<String> = src
+        .objects()
+        .take(n)
+        .map(|x| {
+            format!(
+                "{} ↦ {}",
+                src.object_name(x),
+                dst.object_name(f.objects[x.index()])
+            )
+        })
+        .collect();
+    if src.n_objects() > n {
+        v.push(format!(
+            "... ({} more; --json gives up to 1000)",
+            src.n_objects() - n
+        ));
+    }
+    v.join(", ")
+}
+
+/// The object map as `[[x, F x], ...]` (at most 1000 pairs).
+fn map_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Value {
+    Value::Array(
+        src.objects()
+            .take(1000)
+            .map(|x| json!([src.object_name(x), dst.object_name(f.objects[x.index()])]))
+            .collect(),
+    )
+}
+
 fn big(x: &BigUint) -> String {
     let s = short_decimal(x);
     if s.contains('…') {
@@ -288,15 +320,17 @@ pub fn robot_report(
     // Definition 10. The projection is tried first: when it is an isomorphism it is the witness.
     let p_iso = projection_is_isomorphism(c, r, pr);
     let v10 = match &p_iso {
-        Ok(_) => verdict(
+        Ok(g) => verdict(
             10,
             "hard",
             Some(true),
             format!(
-                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} objects each; inverse re-checked by the core)",
-                c.n_objects()
+                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} objects each; inverse re-checked by the core): {}",
+                c.n_objects(),
+                map_text(c, r, pr, ex)
             ),
-            json!({"projection_is_isomorphism": true}),
+            json!({"projection_is_isomorphism": true,
+                   "witness": {"forward": map_json(c, r, pr), "backward": map_json(r, c, g)}}),
         ),
         Err(pwhy) => match thin_isomorphism(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
@@ -308,10 +342,12 @@ pub fn robot_report(
                     "hard",
                     Some(true),
                     format!(
-                        "holds: Mob(composite) ≅ Mob(robot) ({} objects each; isomorphism re-checked by the core), though P_robot itself is not one ({pwhy})",
-                        c.n_objects()
+                        "holds: Mob(composite) ≅ Mob(robot) ({} objects each; isomorphism re-checked by the core): {}; though P_robot itself is not one ({pwhy})",
+                        c.n_objects(),
+                        map_text(c, r, &f, ex)
                     ),
-                    json!({"projection_is_isomorphism": false}),
+                    json!({"projection_is_isomorphism": false,
+                           "witness": {"forward": map_json(c, r, &f), "backward": map_json(r, c, &g)}}),
                 )
             }
             Decision::No(why) => verdict(
@@ -333,7 +369,10 @@ pub fn robot_report(
     out.push(v10);
 
     // Definition 11. Likewise: when the projection is an equivalence it is the witness.
-    let p_eq = thin_functor_is_equivalence(c, r, pr);
+    let p_eq = match &p_iso {
+        Ok(g) => Ok(g.clone()),
+        Err(_) => thin_functor_is_equivalence(c, r, pr),
+    };
     let skel = |k: usize| {
         if k == 1 {
             "1 object".to_string()
@@ -351,10 +390,12 @@ pub fn robot_report(
                 "soft",
                 Some(true),
                 format!(
-                    "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse re-checked by the core)",
-                    skel(c.n_components())
+                    "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse G re-checked by the core, η and ε are reachability facts): G: {}",
+                    skel(c.n_components()),
+                    map_text(r, c, g, ex)
                 ),
-                json!({"projection_is_equivalence": true}),
+                json!({"projection_is_equivalence": true,
+                       "witness": {"forward": map_json(c, r, pr), "backward": map_json(r, c, g)}}),
             )
         }
         Err(pwhy) => match thin_equivalence(c, r, &opts.budget)? {
@@ -367,10 +408,13 @@ pub fn robot_report(
                     "soft",
                     Some(true),
                     format!(
-                        "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core), though P_robot itself is not an equivalence ({pwhy})",
-                        skel(c.n_components())
+                        "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core): F: {}; G: {}; though P_robot itself is not an equivalence ({pwhy})",
+                        skel(c.n_components()),
+                        map_text(c, r, &f, ex),
+                        map_text(r, c, &g, ex)
                     ),
-                    json!({"projection_is_equivalence": false}),
+                    json!({"projection_is_equivalence": false,
+                           "witness": {"forward": map_json(c, r, &f), "backward": map_json(r, c, &g)}}),
                 )
             }
             Decision::No(why) => verdict(

@@ -86,14 +86,17 @@ pub fn thin_functor_is_equivalence(
                 .unwrap_or_else(|| "not a functor: it does not map up-sets into up-sets".into()));
         }
     }
+    // G y: a preimage of y itself when there is one (then F G y = y), else of an isomorphic one.
     let mut hit: Vec<Option<ObjId>> = vec![None; kq];
+    let mut exact: Vec<Option<ObjId>> = vec![None; q.n_objects()];
     for x in p.objects() {
-        let d = q.component(f.objects[x.index()]);
-        hit[d].get_or_insert(x);
+        let y = f.objects[x.index()];
+        hit[q.component(y)].get_or_insert(x);
+        exact[y.index()].get_or_insert(x);
     }
     let mut g = Vec::with_capacity(q.n_objects());
     for y in q.objects() {
-        match hit[q.component(y)] {
+        match exact[y.index()].or(hit[q.component(y)]) {
             Some(x) => g.push(x),
             None => {
                 return Err(format!(
