@@ -198,6 +198,11 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         }
     }
     if let Some(out) = &a.dot {
+        if out == "-" && a.json {
+            return Err(CliError(
+                "--dot - writes the drawing to standard output; with --json give --dot FILE".into(),
+            ));
+        }
         if items.len() != 1 {
             return Err(CliError(format!(
                 "--dot draws one category; the file holds {}: name one as FILE#NAME",

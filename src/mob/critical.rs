@@ -22,6 +22,21 @@
 //!
 //! Complexity: per component, `O(n + e)` to build the two up-sets and then the isomorphism
 //! test; `O(n + e)` for effectiveness.
+//!
+//! Example:
+//! ```
+//! use catcheck::core::{MonotoneMap, ObjId, Preorder};
+//! use catcheck::mob::critical::{critical_states, not_reaching};
+//! use catcheck::search::Budget;
+//! // Composite: a → b → c; the target only sees "moving" (a, b) and "held" (c).
+//! let c = Preorder::from_relation(3, &[(0, 1), (1, 2)]).unwrap();
+//! let t = Preorder::from_relation(2, &[(0, 1)]).unwrap();
+//! let o = ObjId::from_u32;
+//! let pt = MonotoneMap { objects: vec![o(0), o(0), o(1)] };
+//! let cs = critical_states(&c, &t, &pt, &Budget::unlimited()).unwrap();
+//! assert_eq!(cs.critical, vec![o(1), o(2)]); // from a there are 3 states, the target has 2
+//! assert!(not_reaching(&c, &cs).0.is_empty()); // effective
+//! ```
 
 use super::system::from_object;
 use super::thin_iso::{thin_isomorphism, Budget, Decision};

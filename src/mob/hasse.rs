@@ -6,6 +6,16 @@
 //! successor: one bitset union per condensation edge.
 //!
 //! Complexity: `O(e_c · k / 64)` for `k` components and `e_c` condensation edges.
+//!
+//! Example:
+//! ```
+//! use catcheck::core::Preorder;
+//! use catcheck::mob::hasse::hasse_edges;
+//! // 0 → 1 → 2 and 0 → 2: only the covers remain.
+//! let p = Preorder::from_relation(3, &[(0, 1), (1, 2), (0, 2)]).unwrap();
+//! let e = hasse_edges(&p);
+//! assert_eq!(e.len(), 2);
+//! ```
 
 use crate::core::thin::Preorder;
 use bitvec::prelude::*;

@@ -14,8 +14,26 @@
 //! The section returned is re-checked: by the core ([`check_monotone`]) for being a functor, and
 //! for `P ∘ s = Id` by comparing object maps (the identity on the nose is a plain equality).
 //!
+//! Arguments: the composite's `Mob` `c`, the part's `Mob` `r`, the projection `p: c → r`, a
+//! node budget. Returns: [`Sections`] (one re-checkable section, the exact count or a lower
+//! bound, or the part object with an empty fibre).
+//!
 //! Complexity: exponential in the worst case (it is a constraint satisfaction problem), bounded
 //! by `max_nodes`; `O(k·d)` per node for `k` part objects and domain size `d`.
+//!
+//! Example:
+//! ```
+//! use catcheck::core::{MonotoneMap, ObjId, Preorder};
+//! use catcheck::mob::section::{check_section, sections};
+//! // The composite a ⇄ b → c projects onto the part x → y (a, b ↦ x; c ↦ y).
+//! let c = Preorder::from_relation(3, &[(0, 1), (1, 0), (1, 2)]).unwrap();
+//! let r = Preorder::from_relation(2, &[(0, 1)]).unwrap();
+//! let o = ObjId::from_u32;
+//! let p = MonotoneMap { objects: vec![o(0), o(0), o(1)] };
+//! let s = sections(&c, &r, &p, 1000);
+//! assert_eq!(s.count, 2u32.into()); // s(x) = a or b, s(y) = c
+//! assert!(check_section(&c, &r, &p, s.example.as_ref().unwrap()).is_ok());
+//! ```
 
 use crate::core::ids::ObjId;
 use crate::core::thin::Preorder;
