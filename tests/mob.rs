@@ -327,3 +327,122 @@ proptest! {
         prop_assert_eq!(got.is_ok(), full && ess, "{:?}", got);
     }
 }
+
+fn json_value() -> impl Strategy<Value = serde_json::Value> {
+    use serde_json::json;
+    let leaf = prop_oneof![
+        Just(json!(null)),
+        Just(json!(-1)),
+        Just(json!(0)),
+        Just(json!(1)),
+        Just(json!(3)),
+        Just(json!(1024)),
+        Just(json!(4294967296u64)),
+        Just(json!(1.5)),
+        Just(json!("a")),
+        Just(json!("b")),
+        Just(json!("S")),
+        Just(json!(true)),
+    ];
+    leaf.prop_recursive(3, 24, 4, |inner| {
+        prop_oneof![
+            proptest::collection::vec(inner.clone(), 0..4).prop_map(serde_json::Value::Array),
+            proptest::collection::vec(
+                (
+                    prop_oneof![
+                        Just("states"),
+                        Just("n_states"),
+                        Just("initial"),
+                        Just("steps"),
+                        Just("parts"),
+                        Just("robot"),
+                        Just("target"),
+                        Just("projection"),
+                        Just("system"),
+                        Just("n"),
+                        Just("scale"),
+                        Just("blocks"),
+                        Just("source")
+                    ],
+                    inner
+                ),
+                0..4
+            )
+            .prop_map(|kv| serde_json::Value::Object(
+                kv.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
+            )),
+        ]
+    })
+}
+
+proptest! {
+    /// The readers of the mob kinds never panic, whatever the entry holds.
+    #[test]
+    fn mob_readers_never_panic(
+        kinds in proptest::collection::vec(
+            prop_oneof![Just("transition_system"), Just("composite"), Just("block_model"), Just("coarse_grain")],
+            1..4),
+        bodies in proptest::collection::vec(json_value(), 4),
+    ) {
+        let mut entries = Vec::new();
+        for (i, k) in kinds.iter().enumerate() {
+            let mut e = match bodies[i].clone() {
+                serde_json::Value::Object(m) => m,
+                _ => serde_json::Map::new(),
+            };
+            e.insert("kind".into(), serde_json::json!(k));
+            e.insert("name".into(), serde_json::json!(["a", "b", "S", "T"][i]));
+            entries.push(serde_json::Value::Object(e));
+        }
+        let text = serde_json::json!({"entries": entries}).to_string();
+        let _ = catcheck::theory::parse_str(&text, "fuzz.json");
+    }
+}
+
+fn count_leaves(v: &serde_json::Value) -> usize {
+    match v {
+        serde_json::Value::Array(a) => a.iter().map(count_leaves).sum(),
+        serde_json::Value::Object(m) => m.values().map(count_leaves).sum(),
+        _ => 1,
+    }
+}
+
+/// Replaces the `n`-th leaf (depth first); returns whether it was found.
+fn replace_leaf(v: &mut serde_json::Value, n: &mut usize, new: &serde_json::Value) -> bool {
+    match v {
+        serde_json::Value::Array(a) => a.iter_mut().any(|x| replace_leaf(x, n, new)),
+        serde_json::Value::Object(m) => m.values_mut().any(|x| replace_leaf(x, n, new)),
+        leaf => {
+            if *n == 0 {
+                *leaf = new.clone();
+                true
+            } else {
+                *n -= 1;
+                false
+            }
+        }
+    }
+}
+
+proptest! {
+    /// One leaf of a scene replaced by another value: read or rejected, never a panic.
+    #[test]
+    fn mutated_scenes_never_panic(
+        file in prop_oneof![
+            Just("theories/rigid_gripper.json"),
+            Just("theories/jamming_gripper.json"),
+            Just("theories/gripper_s7.json"),
+            Just("tests/data/mob/named_system.json"),
+        ],
+        picks in proptest::collection::vec((any::<usize>(), json_value()), 1..3),
+    ) {
+        let path = format!("{}/{file}", env!("CARGO_MANIFEST_DIR"));
+        let mut v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+        for (i, new) in picks {
+            let mut k = i % count_leaves(&v);
+            prop_assert!(replace_leaf(&mut v, &mut k, &new));
+        }
+        let _ = catcheck::theory::parse_str(&v.to_string(), "mutated.json");
+    }
+}

@@ -458,3 +458,21 @@ fn check_problems_name_the_bad_projection() {
         .unwrap()
         .starts_with("composite: Mob with 2 objects"));
 }
+
+#[test]
+fn composite_and_part_with_named_systems() {
+    let (code, out, err) = run(&["robot", "tests/data/mob/named_system.json", "--json"]);
+    assert_eq!(code, 1, "{err}");
+    let j = last_json(&out);
+    // s(up), s(down) must lie in one strongly connected component: {0, 1} or {3, 2}.
+    assert_eq!(def(&j, 9)["sections"], "2");
+    assert_eq!(holds(&j, 11), false);
+    assert_eq!(def(&j, 12)["critical"], 0);
+    let (code, out, _) = run(&["mob", "tests/data/mob/named_system.json#c", "--json"]);
+    assert_eq!(code, 0);
+    assert_eq!(last_json(&out)["entries"][0]["arrows"], "12");
+    rejects(
+        &["robot", "tests/data/mob/system_and_inline.json"],
+        "entries[1]: give the composite's dynamics inline or as \"system\", not both (found \"system\" and \"steps\")",
+    );
+}
