@@ -122,7 +122,7 @@ impl fmt::Display for BlockError {
             }
             BlockError::TooManyAreas(m) => write!(
                 f,
-                "{m} areas are too many to build (at most 2^30 / (blocks + 2))"
+                "{m} areas with this many blocks are too many to build: the ranking table needs areas × (blocks + 2) entries, at most 2^30"
             ),
             BlockError::BadInitial(m) => write!(f, "{m}"),
         }

@@ -168,7 +168,7 @@ impl Theory {
     pub fn category_names(&self) -> Vec<&str> {
         self.entries
             .iter()
-            .filter(|e| e.as_category().is_some())
+            .filter(|e| e.is_category())
             .map(|e| e.name.as_str())
             .collect()
     }
@@ -186,6 +186,18 @@ impl Entry {
             Body::Composite(_) => "composite",
             Body::BlockModel(_) => "block_model",
         }
+    }
+
+    /// Whether this entry is a category (without building a copy of it).
+    pub fn is_category(&self) -> bool {
+        matches!(
+            self.body,
+            Body::Category(_)
+                | Body::Thin(_)
+                | Body::TransitionSystem(_)
+                | Body::Composite(_)
+                | Body::BlockModel(_)
+        )
     }
 
     /// This entry as a category, if it is one.
