@@ -476,3 +476,40 @@ fn composite_and_part_with_named_systems() {
         "entries[1]: give the composite's dynamics inline or as \"system\", not both (found \"system\" and \"steps\")",
     );
 }
+
+#[test]
+fn graphviz_reads_the_hasse_diagram() {
+    use std::io::Write;
+    let have_dot = Command::new("dot").arg("-V").output().is_ok();
+    if !have_dot {
+        eprintln!("skipped: Graphviz `dot` is not installed (apt-get install graphviz)");
+        return;
+    }
+    for f in [
+        "theories/clumsy_gripper.json",
+        "tests/data/mob/critical_undecided.json",
+    ] {
+        let (code, dot, _) = run(&["mob", f, "--dot", "-"]);
+        assert_eq!(code, 0);
+        let mut child = Command::new("dot")
+            .arg("-Tsvg")
+            .stdin(std::process::Stdio::piped())
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        child
+            .stdin
+            .take()
+            .unwrap()
+            .write_all(dot.as_bytes())
+            .unwrap();
+        let out = child.wait_with_output().unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(String::from_utf8_lossy(&out.stdout).contains("<svg"));
+    }
+}
