@@ -36,6 +36,10 @@ pub enum Command {
     /// The size of a category of mobility (objects, transitions, arrows, components, skeleton).
     Mob(MobArgs),
     /// Definitions 9-14 (control, hard, soft, critical states, effective, effectively soft).
+    ///
+    /// One line per definition: holds or not, with the witness or counterexample. Exit status:
+    /// 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part), 1 not,
+    /// 2 input error, 3 undecided (a search budget ran out).
     Robot(RobotArgs),
 }
 
