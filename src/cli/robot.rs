@@ -4,7 +4,7 @@ use super::args::RobotArgs;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::thin::Preorder;
 use catcheck::core::thin_functor::MonotoneMap;
-use catcheck::mob::definitions::{robot_report, Options};
+use catcheck::mob::definitions::{plural, robot_report, Options};
 use catcheck::mob::thin_iso::Budget;
 use catcheck::mob::{self};
 use catcheck::theory::{load_file, spec::split_entry, Body, Entry, FunctorMap, Theory};
@@ -69,14 +69,18 @@ fn from_composite<'a>(file: &str, e: &'a Entry) -> Result<Scene<'a>, CliError> {
     };
     let c = &comp.mob.preorder;
     let summary = format!(
-        "composite {}: {} reachable states ({}); robot: {} states ({}){}",
+        "composite {}: {} reachable ({}); robot: {} ({}){}",
         e.name,
-        c.n_objects(),
+        plural(c.n_objects(), "state"),
         n_comps(c),
-        robot.mob.n_objects(),
+        plural(robot.mob.n_objects(), "state"),
         n_comps(&robot.mob),
         match target {
-            Some((t, _)) => format!("; target: {} states ({})", t.n_objects(), n_comps(t)),
+            Some((t, _)) => format!(
+                "; target: {} ({})",
+                plural(t.n_objects(), "state"),
+                n_comps(t)
+            ),
             None => "; no target part".into(),
         }
     );

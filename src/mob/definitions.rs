@@ -128,6 +128,15 @@ fn map_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Value {
     )
 }
 
+/// `1 state`, `2 states`.
+pub fn plural(n: usize, what: &str) -> String {
+    if n == 1 {
+        format!("1 {what}")
+    } else {
+        format!("{n} {what}s")
+    }
+}
+
 fn big(x: &BigUint) -> String {
     let s = short_decimal(x);
     if s.contains('…') {
@@ -325,8 +334,8 @@ pub fn robot_report(
             "hard",
             Some(true),
             format!(
-                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} objects each; inverse re-checked by the core): {}",
-                c.n_objects(),
+                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} each; inverse re-checked by the core): {}",
+                plural(c.n_objects(), "object"),
                 map_text(c, r, pr, ex)
             ),
             json!({"projection_is_isomorphism": true,
@@ -342,8 +351,8 @@ pub fn robot_report(
                     "hard",
                     Some(true),
                     format!(
-                        "holds: Mob(composite) ≅ Mob(robot) ({} objects each; isomorphism re-checked by the core): {}; though P_robot itself is not one ({pwhy})",
-                        c.n_objects(),
+                        "holds: Mob(composite) ≅ Mob(robot) ({} each; isomorphism re-checked by the core): {}; though P_robot itself is not one ({pwhy})",
+                        plural(c.n_objects(), "object"),
                         map_text(c, r, &f, ex)
                     ),
                     json!({"projection_is_isomorphism": false,
@@ -476,8 +485,9 @@ pub fn robot_report(
     });
     let und = cs.undecided.len();
     let mut detail12 = format!(
-        "{n_crit} of {} states are critical{}",
-        c.n_objects(),
+        "{n_crit} of {} {} critical{}",
+        plural(c.n_objects(), "state"),
+        if n_crit == 1 { "is" } else { "are" },
         if n_crit > 0 {
             format!(
                 ": {} ({via} of them through P_target itself; isomorphisms re-checked by the core)",
@@ -557,7 +567,10 @@ pub fn robot_report(
         None => "effective: undecided",
     };
     let detail14 = match es {
-        Some(true) => format!("holds: soft, with {n_crit} critical states ({eff_word})"),
+        Some(true) => format!(
+            "holds: soft, with {} ({eff_word})",
+            plural(n_crit, "critical state")
+        ),
         Some(false) => format!(
             "does not hold: {} ({eff_word})",
             match (soft, has_crit) {
