@@ -513,3 +513,15 @@ fn graphviz_reads_the_hasse_diagram() {
         assert!(String::from_utf8_lossy(&out.stdout).contains("<svg"));
     }
 }
+
+#[test]
+fn reads_a_file_written_by_catcheck_gripper_mob() {
+    // Written by `catcheck gripper mob --n 16 --smin 2 --out FILE` (branch gripper, 8ecd472).
+    let (code, out, err) = run(&["robot", "tests/data/mob/gripper_n16_a_smin2.json", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(def(&j, 10)["projection_is_isomorphism"], true);
+    assert_eq!(def(&j, 12)["critical"], 3);
+    assert_eq!(holds(&j, 13), true);
+    assert_eq!(holds(&j, 14), true);
+}
