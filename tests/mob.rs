@@ -67,6 +67,7 @@ fn ranking_is_a_bijection_and_moves_are_the_brute_force_moves() {
             }
             assert_eq!(i as usize, all.len());
             let edges = r.all_moves();
+            assert_eq!(edges, catcheck::mob::block::hashed_moves(&r), "m={m} b={b}");
             let brute: usize = all.iter().map(|a| brute_moves(a).len()).sum();
             assert_eq!(edges.len(), brute);
         }

@@ -261,6 +261,19 @@ pub struct BenchArgs {
 pub enum BenchCommand {
     /// catcheck's isomorphism test against nauty and Traces on the same pairs.
     Iso(BenchIsoArgs),
+    /// The block model's moves by combinatorial ranking against hashing every arrangement.
+    Mob(BenchMobArgs),
+}
+
+/// `catcheck bench mob`.
+#[derive(Debug, Args)]
+pub struct BenchMobArgs {
+    /// Small sizes only (a quick run).
+    #[arg(long)]
+    pub quick: bool,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `catcheck bench iso`.

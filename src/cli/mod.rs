@@ -48,6 +48,7 @@ pub fn run() -> i32 {
         args::Command::Verify(a) => search::verify(a),
         args::Command::Bench(a) => match a.command {
             args::BenchCommand::Iso(b) => bench_iso::run(b),
+            args::BenchCommand::Mob(b) => bench_mob::run(b),
         },
     };
     match result {
@@ -60,6 +61,7 @@ pub fn run() -> i32 {
 }
 
 mod bench_iso;
+mod bench_mob;
 mod check;
 mod mob;
 mod robot;

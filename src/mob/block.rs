@@ -584,6 +584,42 @@ impl<'a> RankIter<'a> {
     }
 }
 
+/// The straightforward construction the ranking replaces, for tests and `catcheck bench mob`:
+/// every arrangement enumerated and numbered in a hash map, every move's target looked up. The
+/// numbering is the ranker's (arrangements are enumerated in rank order), so the two
+/// constructions give the same sorted move list.
+///
+/// Complexity: `O(n · M)` expected for `n` arrangements, with a hash of `M` counts per look-up.
+pub fn hashed_moves(rk: &Ranker) -> Vec<(usize, usize)> {
+    use hashbrown::HashMap;
+    let mut index: HashMap<Vec<u32>, u32> = HashMap::with_capacity(rk.total());
+    let mut all: Vec<Vec<u32>> = Vec::with_capacity(rk.total());
+    let mut it = rk.iter();
+    while let Some(c) = it.next_counts() {
+        index.insert(c.to_vec(), all.len() as u32);
+        all.push(c.to_vec());
+    }
+    let mut out = Vec::new();
+    let mut buf: Vec<usize> = Vec::new();
+    let mut b = vec![0u32; rk.areas()];
+    for (r, a) in all.iter().enumerate() {
+        buf.clear();
+        for i in 0..a.len().saturating_sub(1) {
+            for (src, dst) in [(i, i + 1), (i + 1, i)] {
+                if a[src] > 0 {
+                    b.copy_from_slice(a);
+                    b[src] -= 1;
+                    b[dst] += 1;
+                    buf.push(index[&b] as usize);
+                }
+            }
+        }
+        buf.sort_unstable();
+        out.extend(buf.iter().map(|&t| (r, t)));
+    }
+    out
+}
+
 /// `log10` of a big integer (for messages).
 pub fn log10(x: &BigUint) -> f64 {
     let bits = x.bits();
