@@ -5,7 +5,7 @@
 //! an identity; a move across the boundary of two pairs goes to a move of the coarse model. So
 //! the map is monotone on the generating moves, hence a functor of the thin categories; the map
 //! is computed by ranking the summed arrangement and then handed to
-//! [`check_monotone`](crate::core::check_monotone), which checks it on every generating move. The
+//! [`check_monotone`], which checks it on every generating move. The
 //! map is also onto (every coarse arrangement splits into a fine one), and since both `Mob`s are
 //! one strongly connected component it is an equivalence: that is what
 //! `catcheck equivalence theories/gripper_s7.json` shows.
