@@ -11,6 +11,8 @@
 //! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
 //! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
+//! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
+//! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 
 #![deny(missing_docs)]
 // The reference checks are written as the plain index loops of the definitions, on purpose.
@@ -20,4 +22,6 @@ pub mod check;
 pub mod construct;
 pub mod core;
 pub mod count;
+pub mod mob;
+pub mod search;
 pub mod theory;

@@ -39,11 +39,21 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
-        args::Command::Bench(b) => match b.command {
-            args::BenchCommand::Axioms(a) => bench_axioms::run(a),
-            args::BenchCommand::Count(a) => bench_count::run(a),
-        },
         args::Command::Count(a) => count::run(a),
+        args::Command::Mob(a) => mob::run(a),
+        args::Command::Robot(a) => robot::run(a),
+        args::Command::Functors(a) => search::functors(a),
+        args::Command::Iso(a) => search::iso(a),
+        args::Command::Skeleton(a) => search::skeleton(a),
+        args::Command::Equivalence(a) => search::equivalence(a),
+        args::Command::Funcat(a) => search::funcat(a),
+        args::Command::Verify(a) => search::verify(a),
+        args::Command::Bench(a) => match a.command {
+            args::BenchCommand::Axioms(b) => bench_axioms::run(b),
+            args::BenchCommand::Count(b) => bench_count::run(b),
+            args::BenchCommand::Iso(b) => bench_iso::run(b),
+            args::BenchCommand::Mob(b) => bench_mob::run(b),
+        },
     };
     match result {
         Ok(code) => code,
@@ -55,8 +65,12 @@ pub fn run() -> i32 {
 }
 
 mod bench_axioms;
-mod check;
-
 mod bench_count;
+mod bench_iso;
+mod bench_mob;
+mod check;
 mod count;
+mod mob;
+mod robot;
+mod search;
 mod svg;
