@@ -8,12 +8,22 @@
 //! |---|---|
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
+//! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
 //! | [`gripper`] | the gripper simulator of Section 3: Fig. 4, calibration, generated transition systems |
+//! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
+//! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 
 #![deny(missing_docs)]
+// The reference checks are written as the plain index loops of the definitions, on purpose.
+#![allow(clippy::needless_range_loop)]
 
+pub mod check;
 pub mod construct;
 pub mod core;
+pub mod count;
 pub mod gripper;
+pub mod mob;
+pub mod search;
 pub mod theory;

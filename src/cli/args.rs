@@ -19,11 +19,33 @@ pub struct Cli {
 pub enum Command {
     /// Check every entry of a theory file (or every line of a composition-table file).
     Check(CheckArgs),
+    /// Count the states and transitions of the block model of Fig. 4E (exactly by default).
+    Count(CountArgs),
+    /// Find functors between two finite categories (count, list, or the first).
+    Functors(FunctorsArgs),
+    /// Decide whether two categories are isomorphic.
+    Iso(IsoArgs),
+    /// The skeleton of a category: isomorphism classes, representatives, retraction.
+    Skeleton(SkeletonArgs),
+    /// Decide whether two categories are equivalent (and whether isomorphic).
+    Equivalence(EquivalenceArgs),
+    /// Build the functor category Fun(A, B).
+    Funcat(FuncatArgs),
+    /// Re-check a certificate with the checking core only.
+    Verify(VerifyArgs),
     /// The gripper simulator of Section 3 (Fig. 4), its calibration, and the transition systems
     /// it generates.
     Gripper(GripperArgs),
-    /// Benchmarks (each checks its answer and reports ratios against a baseline run beside it).
+    /// Benchmarks.
     Bench(BenchArgs),
+    /// The size of a category of mobility (objects, transitions, arrows, components, skeleton).
+    Mob(MobArgs),
+    /// Definitions 9-14 (control, hard, soft, critical states, effective, effectively soft).
+    ///
+    /// One line per definition: holds or not, with the witness or counterexample. Exit status:
+    /// 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part), 1 not,
+    /// 2 input error, 3 undecided (a search budget ran out).
+    Robot(RobotArgs),
 }
 
 /// `catcheck check`.
@@ -61,6 +83,376 @@ pub enum AssocArg {
     Generators,
     /// Every composable triple.
     Reference,
+}
+
+// ---- issue 4: search (functors, iso, skeleton, equivalence, funcat, verify, bench iso) ----
+
+/// Search limits shared by the search commands.
+#[derive(Debug, Args, Clone)]
+pub struct BudgetArgs {
+    /// Stop after this many search nodes (the answer is then "undecided", exit status 3).
+    #[arg(long)]
+    pub max_nodes: Option<u64>,
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3).
+    #[arg(long)]
+    pub timeout: Option<f64>,
+}
+
+/// `catcheck functors`.
+#[derive(Debug, Args)]
+pub struct FunctorsArgs {
+    /// The source category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub source: String,
+    /// The target category.
+    pub target: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Print the exact number of functors.
+    #[arg(long, group = "mode")]
+    pub count: bool,
+    /// Print every functor (JSON Lines with `--json`).
+    #[arg(long, group = "mode")]
+    pub all: bool,
+    /// Print the first functor found (the default).
+    #[arg(long, group = "mode")]
+    pub first: bool,
+    /// Fix an image: `X=Y` (object or arrow names; prefix `object:` or `arrow:` when a name
+    /// is both). Repeatable.
+    #[arg(long, value_name = "X=Y")]
+    pub fix: Vec<String>,
+    /// Only full functors (surjective on every hom-set).
+    #[arg(long)]
+    pub full: bool,
+    /// Only faithful functors (injective on every hom-set).
+    #[arg(long)]
+    pub faithful: bool,
+    /// Only functors bijective on objects.
+    #[arg(long)]
+    pub bijective_on_objects: bool,
+    /// Only sections `s` of the functor entry `FILE#P` (`P: target → source`, `P ∘ s = Id`).
+    #[arg(long, value_name = "FILE#P")]
+    pub section_of: Option<String>,
+    /// Stop listing or counting after this many functors (the count is then a lower bound:
+    /// undecided, exit status 3).
+    #[arg(long)]
+    pub limit: Option<u64>,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the first functor found as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck iso`.
+#[derive(Debug, Args)]
+pub struct IsoArgs {
+    /// The first category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub left: String,
+    /// The second category.
+    pub right: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the isomorphism as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck skeleton`.
+#[derive(Debug, Args)]
+pub struct SkeletonArgs {
+    /// The category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub category: String,
+    /// Input format.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Write the skeleton as a theory file (with the source, the retraction and the inclusion
+    /// for explicit categories).
+    #[arg(long, value_name = "OUT.json")]
+    pub emit: Option<PathBuf>,
+    /// Write the equivalence of the category with its skeleton as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck equivalence`.
+#[derive(Debug, Args)]
+pub struct EquivalenceArgs {
+    /// A theory file holding the two categories (or `--left`, `--right`), or two category
+    /// specs (`FILE#name`, `FILE`, `FILE:K`).
+    #[arg(num_args = 1..=2, required = true)]
+    pub files: Vec<String>,
+    /// The entry of the file that is the first category.
+    #[arg(long)]
+    pub left: Option<String>,
+    /// The entry of the file that is the second category.
+    #[arg(long)]
+    pub right: Option<String>,
+    /// Input format.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the equivalence as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck funcat`.
+#[derive(Debug, Args)]
+pub struct FuncatArgs {
+    /// The source category A.
+    pub source: String,
+    /// The target category B.
+    pub target: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Refuse when Fun(A, B) has more objects (functors).
+    #[arg(long, default_value_t = 10_000)]
+    pub max_objects: u64,
+    /// Refuse when Fun(A, B) has more arrows (natural transformations).
+    #[arg(long, default_value_t = 200_000)]
+    pub max_arrows: u64,
+    /// Write Fun(A, B) as a theory file.
+    #[arg(long, value_name = "OUT.json")]
+    pub emit: Option<PathBuf>,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck verify`.
+#[derive(Debug, Args)]
+pub struct VerifyArgs {
+    /// The certificate.
+    pub certificate: PathBuf,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The benchmark.
+    #[command(subcommand)]
+    pub command: BenchCommand,
+}
+
+/// The benchmarks.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Axiom checks on large explicit categories: Light's test against every triple.
+    Axioms(BenchAxiomsArgs),
+    /// Speed against accuracy of the count methods, against Python's math.comb (and GMP).
+    Count(BenchCountArgs),
+    /// catcheck's isomorphism test against nauty and Traces on the same pairs.
+    Iso(BenchIsoArgs),
+    /// The block model's moves by combinatorial ranking against hashing every arrangement.
+    Mob(BenchMobArgs),
+    /// The gripper simulator: cycles per second on one thread and on all threads, against the
+    /// NumPy reference (scripts/gripper_reference.py) run on the same parameters.
+    Gripper(BenchGripperArgs),
+}
+
+/// `catcheck bench mob`.
+#[derive(Debug, Args)]
+pub struct BenchMobArgs {
+    /// Small sizes only (a quick run).
+    #[arg(long)]
+    pub quick: bool,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench iso`.
+#[derive(Debug, Args)]
+pub struct BenchIsoArgs {
+    /// Small sizes only (a quick run).
+    #[arg(long)]
+    pub quick: bool,
+    /// Pairs per family and size.
+    #[arg(long, default_value_t = 3)]
+    pub pairs: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Only the families whose name contains this text.
+    #[arg(long)]
+    pub family: Option<String>,
+    /// Give up on nauty or Traces after this many seconds per run (the row then shows `>`).
+    #[arg(long, default_value_t = 20)]
+    pub nauty_timeout: u64,
+    /// Machine output (one JSON object per row, then a summary object).
+    #[arg(long)]
+    pub json: bool,
+}
+
+// ---- issue 5: mob (catcheck mob, catcheck robot) ----
+
+/// `catcheck mob`.
+#[derive(Debug, Args)]
+pub struct MobArgs {
+    /// The theory file, or FILE#name for one entry (all category entries when no name is given).
+    #[arg(required_unless_present = "block")]
+    pub file: Option<String>,
+    /// A block model instead of a file: N,SCALE or N,SCALE,BLOCKS (blocks default N/2^SCALE).
+    #[arg(long, value_name = "N,S[,B]", conflicts_with = "file")]
+    pub block: Option<String>,
+    /// Refuse to build a transition system or block model with more states than this.
+    #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
+    pub max_states: usize,
+    /// Write the Hasse diagram of the skeleton in Graphviz DOT to this file (`-`: stdout).
+    #[arg(long, value_name = "FILE")]
+    pub dot: Option<String>,
+    /// The largest skeleton drawn by --dot.
+    #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
+    pub dot_max: usize,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck robot`.
+///
+/// Exit status: 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part),
+/// 1 not, 2 input error, 3 undecided.
+#[derive(Debug, Args)]
+pub struct RobotArgs {
+    /// The theory file holding one composite (FILE#name to pick one), or two categories and a
+    /// functor between them (read as P_robot: composite → robot, with no target part).
+    pub file: String,
+    /// Refuse to build a transition system or block model with more states than this.
+    #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
+    pub max_states: usize,
+    /// Search nodes for the sections of Definition 9 (the count is a lower bound beyond).
+    #[arg(long, default_value_t = 1_000_000)]
+    pub max_section_nodes: u64,
+    /// Search nodes of each isomorphism or equivalence search (undecided beyond).
+    #[arg(long, default_value_t = 10_000_000)]
+    pub max_nodes: u64,
+    /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
+    /// (undecided beyond).
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    /// How many examples to name per line.
+    #[arg(long, default_value_t = 3)]
+    pub examples: usize,
+    /// Definition 12: `isomorphic` (THEORY.md: Mob from c is isomorphic to the target's Mob from
+    /// P_target(c)) or `through-projection` (P_target itself restricts to an isomorphism).
+    #[arg(long, value_enum, default_value = "isomorphic")]
+    pub critical: CriticalArg,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The reading of Definition 12 (`catcheck robot --critical`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CriticalArg {
+    /// Any isomorphism of the two categories (THEORY.md).
+    Isomorphic,
+    /// The projection onto the target restricts to an isomorphism.
+    ThroughProjection,
+}
+
+/// `catcheck bench axioms`.
+#[derive(Debug, Args)]
+pub struct BenchAxiomsArgs {
+    /// Orders of the groups Z_n x Z_m (as one-object categories), written NxM.
+    #[arg(long, value_delimiter = ',', default_values_t = ["20x10".to_string(), "25x20".to_string(), "40x25".to_string(), "50x40".to_string(), "100x50".to_string(), "100x100".to_string()])]
+    pub groups: Vec<String>,
+    /// Sizes of the posets (a chain and a grid of each size), as explicit categories.
+    #[arg(long, value_delimiter = ',', default_values_t = [50usize, 100, 200])]
+    pub posets: Vec<usize>,
+    /// Run the reference (every triple) only up to this many composable triples.
+    #[arg(long, default_value_t = 2_000_000_000)]
+    pub max_reference_triples: u64,
+    /// Machine output (JSON Lines, one object per case).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck count`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("which_scales").required(true).args(["scale", "all_scales"])))]
+pub struct CountArgs {
+    /// N, the number of pixels: a power of two, 1 ..= 2^40.
+    #[arg(long)]
+    pub n: u64,
+    /// S, the scale: M = N / 2^S areas (0 ..= log2 N).
+    #[arg(long)]
+    pub scale: Option<u32>,
+    /// Every scale from 0 to log2 N, as a table (JSON Lines with --json).
+    #[arg(long)]
+    pub all_scales: bool,
+    /// B, the number of blocks (default: B = M at each scale, as in the paper).
+    #[arg(long)]
+    pub blocks: Option<u64>,
+    /// Counting method.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub method: CountMethodArg,
+    /// Machine output: one JSON object (one per line with --all-scales); exact counts are
+    /// strings of decimal digits.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Counting method of `catcheck count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CountMethodArg {
+    /// Big integers: prime factorisation and a balanced product tree.
+    Exact,
+    /// Floating-point product with a proven error bound; refuses on overflow.
+    F64,
+    /// Log-gamma estimate with an error bound.
+    Lgamma,
+}
+
+/// `catcheck bench count`.
+#[derive(Debug, Args)]
+pub struct BenchCountArgs {
+    /// Smallest N as log2 N (scale 0: M = B = N).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub min_log2_n: u32,
+    /// Largest N as log2 N (the issue's full range is 22; Python needs ~30 s at 20).
+    #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub max_log2_n: u32,
+    /// Largest N, as log2 N, at which Python's math.comb is run (it is quadratic-time).
+    #[arg(long, default_value_t = 20)]
+    pub python_max_log2_n: u32,
+    /// Skip the Python and GMP baselines.
+    #[arg(long)]
+    pub no_python: bool,
+    /// Output directory for bench-count.csv and bench-count.svg.
+    #[arg(long, default_value = "out/bench-count")]
+    pub out: PathBuf,
+    /// Each measurement repeats until this many milliseconds have passed, and takes the best.
+    #[arg(long, default_value_t = 200)]
+    pub min_time_ms: u64,
 }
 
 /// `catcheck gripper`.
@@ -306,22 +698,6 @@ pub struct GripperMobArgs {
     /// (use with --out).
     #[arg(long)]
     pub json: bool,
-}
-
-/// `catcheck bench`.
-#[derive(Debug, Args)]
-pub struct BenchArgs {
-    /// The benchmark.
-    #[command(subcommand)]
-    pub command: BenchCommand,
-}
-
-/// The benchmarks.
-#[derive(Debug, Subcommand)]
-pub enum BenchCommand {
-    /// The gripper simulator: cycles per second on one thread and on all threads, against the
-    /// NumPy reference (scripts/gripper_reference.py) run on the same parameters.
-    Gripper(BenchGripperArgs),
 }
 
 /// `catcheck bench gripper`.

@@ -26,8 +26,10 @@
 //! the earlier checks establish (when they fail, the generator method falls back to the
 //! reference loop, so the two methods agree on every input). Hence if `G ⊆ P` and every arrow
 //! lies in the closure of `G` under binary composition, every arrow lies in `P`, which is
-//! associativity. The generating set is chosen greedily: arrows are visited in order, and one
-//! not yet in the closure becomes a generator, after which the closure is extended by composing
+//! associativity. The generating set is chosen greedily: arrows are visited in order (the
+//! identities, then the arrows that are not a composite of two non-identity arrows, which every
+//! generating set must contain, then the rest by id), and one not yet in the closure becomes a
+//! generator, after which the closure is extended by composing
 //! each new element with every element already in it on either side. The closure is computed
 //! with arbitrary binary products (not words read left to right), exactly as the argument needs.
 //! Identities are always put in `G`, so the result does not depend on the unit laws either.
@@ -252,7 +254,16 @@ pub fn check_category(c: &FiniteCategory, method: AssocMethod, limit: usize) -> 
     }
     let v = match method {
         AssocMethod::Reference => assoc_reference(c, limit),
-        AssocMethod::Generators => assoc_generators(c, limit),
+        AssocMethod::Generators => {
+            // With the unit laws established, identities are in P (the module doc's set):
+            // (h∘g)∘1 = h∘g = h∘(g∘1). They need not be tested.
+            let units_ok = col.report.violations.is_empty();
+            let gens: Vec<ArrowId> = generating_set(c)
+                .into_iter()
+                .filter(|&a| !(units_ok && c.identity(c.dom(a)) == a))
+                .collect();
+            assoc_on(c, &gens, limit)
+        }
     };
     for x in v {
         if col.push(x) {
@@ -396,7 +407,28 @@ pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
             work.push(a);
         }
     };
-    let order = c.objects().map(|x| c.identity(x)).chain(c.arrows());
+    // Arrows that are not a composite of two non-identity arrows must be in every generating
+    // set; visiting them first keeps the greedy choice small (for a poset they are the covers,
+    // whose closure is everything).
+    let mut is_identity = bitvec![0; m];
+    for x in c.objects() {
+        is_identity.set(c.identity(x).index(), true);
+    }
+    let mut decomposable = bitvec![0; m];
+    for g in c.arrows().filter(|g| !is_identity[g.index()]) {
+        for (f, h) in c.row(g) {
+            if let Some(h) = h {
+                if !is_identity[f.index()] {
+                    decomposable.set(h.index(), true);
+                }
+            }
+        }
+    }
+    let order = c
+        .objects()
+        .map(|x| c.identity(x))
+        .chain(c.arrows().filter(|a| !decomposable[a.index()]))
+        .chain(c.arrows());
     for a in order {
         if inset[a.index()] {
             continue;
@@ -440,11 +472,83 @@ pub fn assoc_generators(c: &FiniteCategory, limit: usize) -> Vec<Violation> {
     if !check_typing(c, &mut tmp) {
         return assoc_reference(c, limit);
     }
+    assoc_on(c, &generating_set(c), limit)
+}
+
+/// Associativity on the triples whose first arrow is in `first` (sound as a full check when
+/// `first` generates every arrow and the table is total and well-typed).
+fn assoc_on(c: &FiniteCategory, first: &[ArrowId], limit: usize) -> Vec<Violation> {
     let mut out = Vec::new();
-    for a in generating_set(c) {
-        if assoc_at(c, a, limit, &mut out) {
+    let mut column = vec![super::explicit::NO_ARROW; c.n_arrows()];
+    for &a in first {
+        if assoc_at_cached(c, a, &mut column, limit, &mut out) {
             break;
         }
     }
     out
+}
+
+/// The same triples as [`assoc_at`], visited in a cache-friendly order: the column `x∘f` is
+/// copied into `column` (indexed by arrow id) first, and for each `h` the arrows `g` are visited
+/// together, so that both remaining lookups (`h∘g` and `h∘(g∘f)`) fall in the row of `h`.
+/// `column` must hold [`NO_ARROW`](super::explicit::NO_ARROW) everywhere on entry, and does
+/// again on return.
+fn assoc_at_cached(
+    c: &FiniteCategory,
+    f: ArrowId,
+    column: &mut [u32],
+    limit: usize,
+    out: &mut Vec<Violation>,
+) -> bool {
+    let outs = c.outgoing(c.cod(f));
+    for &x in outs {
+        column[x.index()] = c
+            .compose(x, f)
+            .map(|a| a.raw())
+            .unwrap_or(super::explicit::NO_ARROW);
+    }
+    // The arrows g out of cod f, grouped by their codomain.
+    let mut gs: Vec<ArrowId> = outs.to_vec();
+    gs.sort_by_key(|g| c.cod(*g));
+    let mut done = false;
+    'groups: for group in gs.chunk_by(|a, b| c.cod(*a) == c.cod(*b)) {
+        for &h in c.outgoing(c.cod(group[0])) {
+            for &g in group {
+                let gf = column[g.index()];
+                let Some(hg) = c.compose(h, g) else { continue };
+                if gf == super::explicit::NO_ARROW {
+                    continue;
+                }
+                let gf = ArrowId::from_u32(gf);
+                // (h∘g)∘f: hg starts where g does, at cod f, so its column entry is cached.
+                let left = column[hg.index()];
+                let Some(right) = c.compose(h, gf) else {
+                    continue;
+                };
+                if left == super::explicit::NO_ARROW || c.dom(hg) != c.cod(f) {
+                    continue;
+                }
+                let left = ArrowId::from_u32(left);
+                if left != right {
+                    out.push(Violation::NotAssociative {
+                        h,
+                        g,
+                        f,
+                        hg,
+                        left,
+                        gf,
+                        right,
+                    });
+                    if out.len() >= limit {
+                        done = true;
+                        break 'groups;
+                    }
+                }
+            }
+        }
+    }
+    for &x in outs {
+        column[x.index()] = super::explicit::NO_ARROW;
+    }
+    done
 }
