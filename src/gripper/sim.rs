@@ -246,7 +246,8 @@ impl Fitness for Incremental {
             if i0 <= i1 {
                 for (k, w) in h[i0 - 1..=i1 + 1].windows(3).enumerate() {
                     let d = 2 * w[1] - w[0] - w[2];
-                    self.blocks.set(&mut self.keys, o + i0 + k, d.abs() << shift);
+                    self.blocks
+                        .set(&mut self.keys, o + i0 + k, d.abs() << shift);
                 }
             }
             if a1 == m - 1 {
