@@ -12,9 +12,9 @@
 //! | G | `fig4g` | particles moved, averaged over cycles `t−9..t`, A and B, mean over runs and run 0 | 64 until ~100, drop near 200, oscillation for B |
 //!
 //! Panel E counts arrangements of `B = M = N/2^S` blocks over `M` areas (`C(2M−1, M−1)`) and
-//! one-block moves between adjacent areas (`2(M−1)·C(2M−2, M−1)`: for each ordered adjacent
-//! pair, the arrangements with a block in the source area), as exact integers; a unit test
-//! checks both against enumeration. (THEORY.md section 4; `catcheck count` computes the same.)
+//! one-block moves between adjacent areas (`2(M−1)·C(2M−2, M−1)`), as exact integers, with the
+//! closed forms of [`crate::count::closed`] (the counts `catcheck count` prints, tested there
+//! against enumeration; THEORY.md section 4).
 
 use super::crossover::crossover_int;
 use super::params::Params;
@@ -23,7 +23,8 @@ use super::stats::{simulate, Keep, Progress, Stats};
 use super::svg::{Chart, Series, Style};
 use super::target::TargetKind;
 use super::GripperError;
-use num_bigint::BigUint;
+use crate::count::closed;
+use crate::count::exact::log10_natural;
 use std::path::Path;
 
 /// The configuration of `catcheck gripper fig4`.
@@ -70,38 +71,6 @@ fn write(dir: &Path, name: &str, text: &str, files: &mut Vec<String>) -> Result<
     })?;
     files.push(name.to_string());
     Ok(())
-}
-
-/// Exact counts of the block model with `m` blocks over `m` areas: (states, transitions).
-pub fn block_counts(m: usize) -> (BigUint, BigUint) {
-    let binom = |n: usize, k: usize| -> BigUint {
-        let mut r = BigUint::from(1u32);
-        for i in 0..k {
-            r = r * BigUint::from(n - i) / BigUint::from(i + 1);
-        }
-        r
-    };
-    if m == 0 {
-        return (BigUint::from(1u32), BigUint::from(0u32));
-    }
-    let states = binom(2 * m - 1, m - 1);
-    let trans = if m >= 2 {
-        BigUint::from(2 * (m - 1)) * binom(2 * m - 2, m - 1)
-    } else {
-        BigUint::from(0u32)
-    };
-    (states, trans)
-}
-
-/// `log10` of a big integer (to about 12 significant digits).
-pub fn log10_big(x: &BigUint) -> f64 {
-    let s = x.to_string();
-    if s == "0" {
-        return f64::NEG_INFINITY;
-    }
-    let digits = s.len().min(15);
-    let lead: f64 = s[..digits].parse().unwrap_or(1.0);
-    lead.log10() + (s.len() - digits) as f64
 }
 
 fn profile_panel(
@@ -390,8 +359,11 @@ pub fn write_fig4(
     let mut tr_pts = Vec::new();
     for s in 0..=9u32 {
         let m = 1024usize >> s;
-        let (st, tr) = block_counts(m);
-        let (ls, lt) = (log10_big(&st), log10_big(&tr));
+        let (st, tr) = (
+            closed::states(m as u64, m as u64),
+            closed::transitions(m as u64, m as u64),
+        );
+        let (ls, lt) = (log10_natural(&st), log10_natural(&tr));
         csv.push_str(&format!("{s},{m},{st},{tr},{ls:.3},{lt:.3}\n"));
         st_pts.push((s as f64, ls));
         tr_pts.push((s as f64, lt));
@@ -425,43 +397,12 @@ pub fn write_fig4(
 mod tests {
     use super::*;
 
-    fn brute(m: usize) -> (u64, u64) {
-        // every arrangement of m blocks over m areas, and its one-block moves
-        fn rec(i: usize, left: usize, cur: &mut Vec<usize>, out: &mut Vec<Vec<usize>>) {
-            if i + 1 == cur.len() {
-                cur[i] = left;
-                out.push(cur.clone());
-                return;
-            }
-            for c in 0..=left {
-                cur[i] = c;
-                rec(i + 1, left - c, cur, out);
-            }
-        }
-        let mut all = Vec::new();
-        rec(0, m, &mut vec![0; m], &mut all);
-        let mut moves = 0u64;
-        for a in &all {
-            for i in 0..m.saturating_sub(1) {
-                moves += (a[i] > 0) as u64 + (a[i + 1] > 0) as u64;
-            }
-        }
-        (all.len() as u64, moves)
-    }
-
     #[test]
-    fn block_counts_match_enumeration() {
-        for m in 1..=7 {
-            let (s, t) = block_counts(m);
-            let (bs, bt) = brute(m);
-            assert_eq!(s, BigUint::from(bs), "states, m = {m}");
-            assert_eq!(t, BigUint::from(bt), "transitions, m = {m}");
-        }
-        // the paper's orders of magnitude: S = 7 (8 areas), S = 3 (128 areas)
-        let (s, t) = block_counts(8);
-        assert_eq!((s, t), (BigUint::from(6435u32), BigUint::from(48048u32)));
-        let (s, t) = block_counts(128);
-        assert_eq!(log10_big(&s).floor(), 75.0);
-        assert_eq!(log10_big(&t).floor(), 77.0);
+    fn panel_e_counts_have_the_papers_magnitudes() {
+        // S = 7 (8 areas) and S = 3 (128 areas) of N = 1024
+        assert_eq!(closed::states(8, 8).to_string(), "6435");
+        assert_eq!(closed::transitions(8, 8).to_string(), "48048");
+        assert_eq!(log10_natural(&closed::states(128, 128)).floor(), 75.0);
+        assert_eq!(log10_natural(&closed::transitions(128, 128)).floor(), 77.0);
     }
 }
