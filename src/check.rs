@@ -193,9 +193,14 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
             }
             v.valid = v.errors.is_empty();
         }
-        #[allow(unreachable_patterns)]
+        // Transition systems, composites and block models: valid by construction, except a
+        // composite part with dynamics of its own whose projection is not a functor.
         _ => {
-            v.summary = e.kind().to_string();
+            v.summary = crate::mob::theory::summary(e).unwrap_or_else(|| e.kind().to_string());
+            for p in crate::mob::theory::problems(e) {
+                v.errors.push(err("projection_not_a_functor", p, None));
+            }
+            v.valid = v.errors.is_empty();
         }
     }
     v

@@ -6,6 +6,13 @@
 mod cli;
 
 fn main() {
+    // Rust ignores SIGPIPE, so printing into a closed pipe (`catcheck ... | head`) would panic;
+    // restore the default action, under which the process ends quietly as other tools do.
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_DFL before any thread starts is sound.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
     let code = cli::run();
     std::process::exit(code);
 }

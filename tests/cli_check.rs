@@ -146,3 +146,22 @@ fn usage_errors_exit_2() {
     assert_eq!(catcheck(&["frobnicate"]).0, 2);
     assert_eq!(catcheck(&["check", "--format", "xml", "x"]).0, 2);
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // More than a pipe buffer of output (every digit of the counts at every scale of N = 2^20).
+    let mut child = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["count", "--n", "1048576", "--all-scales"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The read end is dropped here: the next write fails with EPIPE.
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
