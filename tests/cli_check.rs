@@ -151,9 +151,13 @@ fn usage_errors_exit_2() {
 fn a_closed_pipe_ends_the_output_quietly() {
     use std::io::Read;
     use std::process::Stdio;
-    // More than a pipe buffer of output (every digit of the counts at every scale of N = 2^20).
+    // More than a pipe buffer of output: 100,000 one-line verdicts.
+    let dir = std::env::temp_dir().join(format!("catcheck-pipe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.txt");
+    std::fs::write(&big, "[[0]]\n".repeat(100_000)).unwrap();
     let mut child = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(["count", "--n", "1048576", "--all-scales"])
+        .args(["check", "--format", "table", big.to_str().unwrap()])
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
