@@ -146,3 +146,26 @@ fn usage_errors_exit_2() {
     assert_eq!(catcheck(&["frobnicate"]).0, 2);
     assert_eq!(catcheck(&["check", "--format", "xml", "x"]).0, 2);
 }
+
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::io::Read;
+    use std::process::Stdio;
+    // More than a pipe buffer of output: 100,000 one-line verdicts.
+    let dir = std::env::temp_dir().join(format!("catcheck-pipe-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let big = dir.join("big.txt");
+    std::fs::write(&big, "[[0]]\n".repeat(100_000)).unwrap();
+    let mut child = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["check", "--format", "table", big.to_str().unwrap()])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    let mut first = [0u8; 16];
+    child.stdout.take().unwrap().read_exact(&mut first).unwrap();
+    // The read end is dropped here: the next write fails with EPIPE.
+    let out = child.wait_with_output().unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(!err.contains("panicked"), "{err}");
+}
