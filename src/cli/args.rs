@@ -19,12 +19,37 @@ pub struct Cli {
 pub enum Command {
     /// Check every entry of a theory file (or every line of a composition-table file).
     Check(CheckArgs),
+    /// Count the states and transitions of the block model of Fig. 4E (exactly by default).
+    Count(CountArgs),
+    /// Find functors between two finite categories (count, list, or the first).
+    Functors(FunctorsArgs),
+    /// Decide whether two categories are isomorphic.
+    Iso(IsoArgs),
+    /// The skeleton of a category: isomorphism classes, representatives, retraction.
+    Skeleton(SkeletonArgs),
+    /// Decide whether two categories are equivalent (and whether isomorphic).
+    Equivalence(EquivalenceArgs),
+    /// Build the functor category Fun(A, B).
+    Funcat(FuncatArgs),
+    /// Re-check a certificate with the checking core only.
+    Verify(VerifyArgs),
+    /// The gripper simulator of Section 3 (Fig. 4), its calibration, and the transition systems
+    /// it generates.
+    Gripper(GripperArgs),
+    /// Benchmarks.
+    Bench(BenchArgs),
+    /// The size of a category of mobility (objects, transitions, arrows, components, skeleton).
+    Mob(MobArgs),
+    /// Definitions 9-14 (control, hard, soft, critical states, effective, effectively soft).
+    ///
+    /// One line per definition: holds or not, with the witness or counterexample. Exit status:
+    /// 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part), 1 not,
+    /// 2 input error, 3 undecided (a search budget ran out).
+    Robot(RobotArgs),
     /// Print the canonical form of a category (equal forms exactly for isomorphic categories).
     Canon(CanonArgs),
     /// Generate every category with n arrows, once up to isomorphism, and count them.
     Enumerate(EnumerateArgs),
-    /// Benchmarks (each checks its answers and compares with a baseline in the same run).
-    Bench(BenchArgs),
 }
 
 /// `catcheck check`.
@@ -64,6 +89,651 @@ pub enum AssocArg {
     Reference,
 }
 
+// ---- issue 4: search (functors, iso, skeleton, equivalence, funcat, verify, bench iso) ----
+
+/// Search limits shared by the search commands.
+#[derive(Debug, Args, Clone)]
+pub struct BudgetArgs {
+    /// Stop after this many search nodes (the answer is then "undecided", exit status 3).
+    #[arg(long)]
+    pub max_nodes: Option<u64>,
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3).
+    #[arg(long)]
+    pub timeout: Option<f64>,
+}
+
+/// `catcheck functors`.
+#[derive(Debug, Args)]
+pub struct FunctorsArgs {
+    /// The source category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub source: String,
+    /// The target category.
+    pub target: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Print the exact number of functors.
+    #[arg(long, group = "mode")]
+    pub count: bool,
+    /// Print every functor (JSON Lines with `--json`).
+    #[arg(long, group = "mode")]
+    pub all: bool,
+    /// Print the first functor found (the default).
+    #[arg(long, group = "mode")]
+    pub first: bool,
+    /// Fix an image: `X=Y` (object or arrow names; prefix `object:` or `arrow:` when a name
+    /// is both). Repeatable.
+    #[arg(long, value_name = "X=Y")]
+    pub fix: Vec<String>,
+    /// Only full functors (surjective on every hom-set).
+    #[arg(long)]
+    pub full: bool,
+    /// Only faithful functors (injective on every hom-set).
+    #[arg(long)]
+    pub faithful: bool,
+    /// Only functors bijective on objects.
+    #[arg(long)]
+    pub bijective_on_objects: bool,
+    /// Only sections `s` of the functor entry `FILE#P` (`P: target → source`, `P ∘ s = Id`).
+    #[arg(long, value_name = "FILE#P")]
+    pub section_of: Option<String>,
+    /// Stop listing or counting after this many functors (the count is then a lower bound:
+    /// undecided, exit status 3).
+    #[arg(long)]
+    pub limit: Option<u64>,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the first functor found as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck iso`.
+#[derive(Debug, Args)]
+pub struct IsoArgs {
+    /// The first category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub left: String,
+    /// The second category.
+    pub right: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the isomorphism as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck skeleton`.
+#[derive(Debug, Args)]
+pub struct SkeletonArgs {
+    /// The category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    pub category: String,
+    /// Input format.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Write the skeleton as a theory file (with the source, the retraction and the inclusion
+    /// for explicit categories).
+    #[arg(long, value_name = "OUT.json")]
+    pub emit: Option<PathBuf>,
+    /// Write the equivalence of the category with its skeleton as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck equivalence`.
+#[derive(Debug, Args)]
+pub struct EquivalenceArgs {
+    /// A theory file holding the two categories (or `--left`, `--right`), or two category
+    /// specs (`FILE#name`, `FILE`, `FILE:K`).
+    #[arg(num_args = 1..=2, required = true)]
+    pub files: Vec<String>,
+    /// The entry of the file that is the first category.
+    #[arg(long)]
+    pub left: Option<String>,
+    /// The entry of the file that is the second category.
+    #[arg(long)]
+    pub right: Option<String>,
+    /// Input format.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Write the equivalence as a certificate.
+    #[arg(long, value_name = "OUT.json")]
+    pub certificate: Option<PathBuf>,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck funcat`.
+#[derive(Debug, Args)]
+pub struct FuncatArgs {
+    /// The source category A.
+    pub source: String,
+    /// The target category B.
+    pub target: String,
+    /// Input format of both categories.
+    #[arg(long, value_enum, default_value = "theory")]
+    pub format: Format,
+    /// Refuse when Fun(A, B) has more objects (functors).
+    #[arg(long, default_value_t = 10_000)]
+    pub max_objects: u64,
+    /// Refuse when Fun(A, B) has more arrows (natural transformations).
+    #[arg(long, default_value_t = 200_000)]
+    pub max_arrows: u64,
+    /// Write Fun(A, B) as a theory file.
+    #[arg(long, value_name = "OUT.json")]
+    pub emit: Option<PathBuf>,
+    /// Search limits.
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck verify`.
+#[derive(Debug, Args)]
+pub struct VerifyArgs {
+    /// The certificate.
+    pub certificate: PathBuf,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// The benchmark.
+    #[command(subcommand)]
+    pub command: BenchCommand,
+}
+
+/// The benchmarks.
+#[derive(Debug, Subcommand)]
+pub enum BenchCommand {
+    /// Axiom checks on large explicit categories: Light's test against every triple.
+    Axioms(BenchAxiomsArgs),
+    /// Speed against accuracy of the count methods, against Python's math.comb (and GMP).
+    Count(BenchCountArgs),
+    /// catcheck's isomorphism test against nauty and Traces on the same pairs.
+    Iso(BenchIsoArgs),
+    /// The block model's moves by combinatorial ranking against hashing every arrangement.
+    Mob(BenchMobArgs),
+    /// The gripper simulator: cycles per second on one thread and on all threads, against the
+    /// NumPy reference (scripts/gripper_reference.py) run on the same parameters.
+    Gripper(BenchGripperArgs),
+    /// Canonical-form throughput against nauty's and Traces' canonical labelling (dreadnaut).
+    Canon(BenchCanonArgs),
+}
+
+/// `catcheck bench mob`.
+#[derive(Debug, Args)]
+pub struct BenchMobArgs {
+    /// Small sizes only (a quick run).
+    #[arg(long)]
+    pub quick: bool,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench iso`.
+#[derive(Debug, Args)]
+pub struct BenchIsoArgs {
+    /// Small sizes only (a quick run).
+    #[arg(long)]
+    pub quick: bool,
+    /// Pairs per family and size.
+    #[arg(long, default_value_t = 3)]
+    pub pairs: usize,
+    /// Random seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Only the families whose name contains this text.
+    #[arg(long)]
+    pub family: Option<String>,
+    /// Give up on nauty or Traces after this many seconds per run (the row then shows `>`).
+    #[arg(long, default_value_t = 20)]
+    pub nauty_timeout: u64,
+    /// Machine output (one JSON object per row, then a summary object).
+    #[arg(long)]
+    pub json: bool,
+}
+
+// ---- issue 5: mob (catcheck mob, catcheck robot) ----
+
+/// `catcheck mob`.
+#[derive(Debug, Args)]
+pub struct MobArgs {
+    /// The theory file, or FILE#name for one entry (all category entries when no name is given).
+    #[arg(required_unless_present = "block")]
+    pub file: Option<String>,
+    /// A block model instead of a file: N,SCALE or N,SCALE,BLOCKS (blocks default N/2^SCALE).
+    #[arg(long, value_name = "N,S[,B]", conflicts_with = "file")]
+    pub block: Option<String>,
+    /// Refuse to build a transition system or block model with more states than this.
+    #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
+    pub max_states: usize,
+    /// Write the Hasse diagram of the skeleton in Graphviz DOT to this file (`-`: stdout).
+    #[arg(long, value_name = "FILE")]
+    pub dot: Option<String>,
+    /// The largest skeleton drawn by --dot.
+    #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
+    pub dot_max: usize,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck robot`.
+///
+/// Exit status: 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part),
+/// 1 not, 2 input error, 3 undecided.
+#[derive(Debug, Args)]
+pub struct RobotArgs {
+    /// The theory file holding one composite (FILE#name to pick one), or two categories and a
+    /// functor between them (read as P_robot: composite → robot, with no target part).
+    pub file: String,
+    /// Refuse to build a transition system or block model with more states than this.
+    #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
+    pub max_states: usize,
+    /// Search nodes for the sections of Definition 9 (the count is a lower bound beyond).
+    #[arg(long, default_value_t = 1_000_000)]
+    pub max_section_nodes: u64,
+    /// Search nodes of each isomorphism or equivalence search (undecided beyond).
+    #[arg(long, default_value_t = 10_000_000)]
+    pub max_nodes: u64,
+    /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
+    /// (undecided beyond).
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    /// How many examples to name per line.
+    #[arg(long, default_value_t = 3)]
+    pub examples: usize,
+    /// Definition 12: `isomorphic` (THEORY.md: Mob from c is isomorphic to the target's Mob from
+    /// P_target(c)) or `through-projection` (P_target itself restricts to an isomorphism).
+    #[arg(long, value_enum, default_value = "isomorphic")]
+    pub critical: CriticalArg,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The reading of Definition 12 (`catcheck robot --critical`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CriticalArg {
+    /// Any isomorphism of the two categories (THEORY.md).
+    Isomorphic,
+    /// The projection onto the target restricts to an isomorphism.
+    ThroughProjection,
+}
+
+/// `catcheck bench axioms`.
+#[derive(Debug, Args)]
+pub struct BenchAxiomsArgs {
+    /// Orders of the groups Z_n x Z_m (as one-object categories), written NxM.
+    #[arg(long, value_delimiter = ',', default_values_t = ["20x10".to_string(), "25x20".to_string(), "40x25".to_string(), "50x40".to_string(), "100x50".to_string(), "100x100".to_string()])]
+    pub groups: Vec<String>,
+    /// Sizes of the posets (a chain and a grid of each size), as explicit categories.
+    #[arg(long, value_delimiter = ',', default_values_t = [50usize, 100, 200])]
+    pub posets: Vec<usize>,
+    /// Run the reference (every triple) only up to this many composable triples.
+    #[arg(long, default_value_t = 2_000_000_000)]
+    pub max_reference_triples: u64,
+    /// Machine output (JSON Lines, one object per case).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck count`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("which_scales").required(true).args(["scale", "all_scales"])))]
+pub struct CountArgs {
+    /// N, the number of pixels: a power of two, 1 ..= 2^40.
+    #[arg(long)]
+    pub n: u64,
+    /// S, the scale: M = N / 2^S areas (0 ..= log2 N).
+    #[arg(long)]
+    pub scale: Option<u32>,
+    /// Every scale from 0 to log2 N, as a table (JSON Lines with --json).
+    #[arg(long)]
+    pub all_scales: bool,
+    /// B, the number of blocks (default: B = M at each scale, as in the paper).
+    #[arg(long)]
+    pub blocks: Option<u64>,
+    /// Counting method.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub method: CountMethodArg,
+    /// Machine output: one JSON object (one per line with --all-scales); exact counts are
+    /// strings of decimal digits.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Counting method of `catcheck count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum CountMethodArg {
+    /// Big integers: prime factorisation and a balanced product tree.
+    Exact,
+    /// Floating-point product with a proven error bound; refuses on overflow.
+    F64,
+    /// Log-gamma estimate with an error bound.
+    Lgamma,
+}
+
+/// `catcheck bench count`.
+#[derive(Debug, Args)]
+pub struct BenchCountArgs {
+    /// Smallest N as log2 N (scale 0: M = B = N).
+    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub min_log2_n: u32,
+    /// Largest N as log2 N (the issue's full range is 22; Python needs ~30 s at 20).
+    #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(0..=26))]
+    pub max_log2_n: u32,
+    /// Largest N, as log2 N, at which Python's math.comb is run (it is quadratic-time).
+    #[arg(long, default_value_t = 20)]
+    pub python_max_log2_n: u32,
+    /// Skip the Python and GMP baselines.
+    #[arg(long)]
+    pub no_python: bool,
+    /// Output directory for bench-count.csv and bench-count.svg.
+    #[arg(long, default_value = "out/bench-count")]
+    pub out: PathBuf,
+    /// Each measurement repeats until this many milliseconds have passed, and takes the best.
+    #[arg(long, default_value_t = 200)]
+    pub min_time_ms: u64,
+}
+
+/// `catcheck gripper`.
+#[derive(Debug, Args)]
+pub struct GripperArgs {
+    /// The subcommand.
+    #[command(subcommand)]
+    pub command: GripperCommand,
+}
+
+/// The gripper subcommands.
+#[derive(Debug, Subcommand)]
+pub enum GripperCommand {
+    /// Simulate runs from the flat start; CSV with one row per cycle (row 0 is the flat start):
+    /// cycle, ra_mean, ra_sem, particles_mean [, win_sK ... win_none with --scales].
+    Simulate(GripperSimulateArgs),
+    /// Reproduce the panels of the paper's Fig. 4 as CSV and SVG files in a directory.
+    Fig4(GripperFig4Args),
+    /// Find the height unit that reproduces the paper's crossovers (375, 888, 1398).
+    Calibrate(GripperCalibrateArgs),
+    /// Speed against accuracy: runs (10 to 1000) against the standard errors of the crossovers
+    /// and of R_a and against the time taken; the incremental tracker against full
+    /// recomputation. CSV and SVG in a directory.
+    Accuracy(GripperAccuracyArgs),
+    /// Build the transition system of all runs of a small gripper (every random choice and
+    /// every tie a branch) and write it as a theory file.
+    Mob(GripperMobArgs),
+}
+
+/// The model's flags, shared by the gripper subcommands that simulate.
+#[derive(Debug, Clone, Args)]
+pub struct GripperModelArgs {
+    /// Pixels N (a power of two).
+    #[arg(long, default_value_t = 1024)]
+    pub n: usize,
+    /// Target profile: A = sin(2πx/N·w), B = 0.8·(sin(2πx/N·w/2) + sin(2πx/N·w)).
+    #[arg(long, value_enum, default_value = "a")]
+    pub target: TargetArg,
+    /// Target profile read from a file: N numbers separated by spaces, commas or newlines
+    /// (`#` starts a comment). Overrides --target.
+    #[arg(long, value_name = "FILE")]
+    pub target_file: Option<PathBuf>,
+    /// Periods w of the fast sine over the N pixels (the paper: 8).
+    #[arg(long, default_value_t = 8)]
+    pub waves: u32,
+    /// Finest scale S_min (areas of 2^S_min pixels).
+    #[arg(long, default_value_t = 2)]
+    pub smin: u32,
+    /// Coarsest scale S_max (at most log2 N − 1).
+    #[arg(long, default_value_t = 7)]
+    pub smax: u32,
+    /// Height unit (one particle's height, in the target's units). The default reproduces the
+    /// paper's crossovers (`catcheck gripper calibrate`, docs/gripper.md).
+    #[arg(long, default_value_t = catcheck::gripper::DEFAULT_UNIT)]
+    pub unit: f64,
+    /// Cycles per run.
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+}
+
+/// How runs are executed.
+#[derive(Debug, Clone, Args)]
+pub struct GripperRunArgs {
+    /// Runs from the flat start, averaged.
+    #[arg(long, default_value_t = 1000)]
+    pub runs: usize,
+    /// Seed: run r uses a stream derived from (seed, r), so output does not depend on --threads.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (0: all available cores).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+}
+
+/// A built-in target.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TargetArg {
+    /// TARGET A (one spatial frequency).
+    A,
+    /// TARGET B (two spatial frequencies).
+    B,
+}
+
+/// The target part's state in `gripper mob`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum TargetStateArg {
+    /// "held" at rest, "free" otherwise.
+    Held,
+    /// One state.
+    Constant,
+}
+
+/// `catcheck gripper simulate`.
+#[derive(Debug, Args)]
+pub struct GripperSimulateArgs {
+    /// The model.
+    #[command(flatten)]
+    pub model: GripperModelArgs,
+    /// Runs, seed, threads.
+    #[command(flatten)]
+    pub run: GripperRunArgs,
+    /// Write the CSV here instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Add the winning scale's distribution (fraction of runs per scale, and none) per cycle.
+    #[arg(long)]
+    pub scales: bool,
+    /// Use the full-recomputation reference tracker instead of the incremental one (same
+    /// output, slower).
+    #[arg(long)]
+    pub reference: bool,
+    /// Print a JSON summary to standard output (the CSV then goes only to --out).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck gripper fig4`.
+#[derive(Debug, Args)]
+pub struct GripperFig4Args {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Height unit.
+    #[arg(long, default_value_t = catcheck::gripper::DEFAULT_UNIT)]
+    pub unit: f64,
+    /// Cycles per run.
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+    /// Runs, seed, threads.
+    #[command(flatten)]
+    pub run: GripperRunArgs,
+    /// Print a JSON summary (files written, crossovers) to standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck gripper calibrate`.
+#[derive(Debug, Args)]
+pub struct GripperCalibrateArgs {
+    /// Candidate height units, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.01,0.0125,0.014,0.015,0.015625,0.016,0.017,0.02,0.025,0.03"
+    )]
+    pub units: Vec<f64>,
+    /// Cycles per run (must exceed the last crossover, 1398).
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+    /// Runs, seed, threads.
+    #[command(flatten)]
+    pub run: GripperRunArgs,
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck gripper accuracy`.
+#[derive(Debug, Args)]
+pub struct GripperAccuracyArgs {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Numbers of runs, comma-separated (the largest is also the bootstrap pool).
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "10,20,50,100,200,500,1000"
+    )]
+    pub runs_list: Vec<usize>,
+    /// Bootstrap resamples per number of runs.
+    #[arg(long, default_value_t = 100)]
+    pub resamples: usize,
+    /// Cycles per run.
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+    /// Height unit.
+    #[arg(long, default_value_t = catcheck::gripper::DEFAULT_UNIT)]
+    pub unit: f64,
+    /// Pixel counts for the incremental-against-full comparison, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "128,256,512,1024,2048,4096"
+    )]
+    pub tracker_n: Vec<usize>,
+    /// Runs per pixel count in that comparison (each timed three times, best kept).
+    #[arg(long, default_value_t = 8)]
+    pub tracker_runs: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Worker threads (0: all available cores).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Print the tables as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck gripper mob`.
+#[derive(Debug, Args)]
+pub struct GripperMobArgs {
+    /// Pixels N (a power of two, 8 to 32 is the useful range).
+    #[arg(long, default_value_t = 16)]
+    pub n: usize,
+    /// Target profile.
+    #[arg(long, value_enum, default_value = "a")]
+    pub target: TargetArg,
+    /// Target profile read from a file (N numbers). Overrides --target.
+    #[arg(long, value_name = "FILE")]
+    pub target_file: Option<PathBuf>,
+    /// Periods of the fast sine over the N pixels.
+    #[arg(long, default_value_t = 2)]
+    pub waves: u32,
+    /// Finest scale.
+    #[arg(long, default_value_t = 1)]
+    pub smin: u32,
+    /// Coarsest scale (default: log2 N − 1).
+    #[arg(long)]
+    pub smax: Option<u32>,
+    /// Height unit: the target is quantised to whole units of this size.
+    #[arg(long, default_value_t = 0.5)]
+    pub unit: f64,
+    /// Horizon: cycles explored from the flat start.
+    #[arg(long, default_value_t = 200)]
+    pub horizon: usize,
+    /// Refuse (exit 3) above this many states.
+    #[arg(long, default_value_t = 200_000)]
+    pub max_states: usize,
+    /// The target part's state: `held` ("held" when the gripper is at rest, "free" otherwise)
+    /// or `constant` (one state).
+    #[arg(long, value_enum, default_value = "held")]
+    pub target_state: TargetStateArg,
+    /// Write the system even if the horizon cut it (states at the horizon keep no successors;
+    /// the description says how many).
+    #[arg(long)]
+    pub allow_open: bool,
+    /// Write the theory file here instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print a JSON summary (states, transitions, critical-state labels) to standard output
+    /// (use with --out).
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck bench gripper`.
+#[derive(Debug, Args)]
+pub struct BenchGripperArgs {
+    /// Runs timed for catcheck.
+    #[arg(long, default_value_t = 200)]
+    pub runs: usize,
+    /// Runs timed for the NumPy reference (batched over runs).
+    #[arg(long, default_value_t = 200)]
+    pub numpy_runs: usize,
+    /// Cycles per run.
+    #[arg(long, default_value_t = 3000)]
+    pub cycles: usize,
+    /// Finest scale.
+    #[arg(long, default_value_t = 2)]
+    pub smin: u32,
+    /// The Python interpreter for the reference.
+    #[arg(long, default_value = "python3")]
+    pub python: String,
+    /// The reference script.
+    #[arg(long, default_value = "scripts/gripper_reference.py")]
+    pub script: PathBuf,
+    /// Print the figures as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+// ---- issue 7: canonical forms and enumeration (canon, enumerate, bench canon) ----
+
 /// `catcheck canon`.
 #[derive(Debug, Args)]
 pub struct CanonArgs {
@@ -100,21 +770,6 @@ pub struct EnumerateArgs {
     /// Machine output: the last line is one JSON object.
     #[arg(long)]
     pub json: bool,
-}
-
-/// `catcheck bench`.
-#[derive(Debug, Args)]
-pub struct BenchArgs {
-    /// The benchmark.
-    #[command(subcommand)]
-    pub command: BenchCommand,
-}
-
-/// The benchmarks.
-#[derive(Debug, Subcommand)]
-pub enum BenchCommand {
-    /// Canonical-form throughput against nauty's and Traces' canonical labelling (dreadnaut).
-    Canon(BenchCanonArgs),
 }
 
 /// `catcheck bench canon`.

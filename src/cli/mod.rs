@@ -11,6 +11,7 @@ pub const EXIT_FAILS: i32 = 1;
 /// Input or usage error.
 pub const EXIT_USAGE: i32 = 2;
 /// Undecided within the limits.
+#[allow(dead_code)]
 pub const EXIT_UNDECIDED: i32 = 3;
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.
@@ -38,11 +39,26 @@ pub fn run() -> i32 {
     };
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
-        args::Command::Canon(a) => canon::run(a),
-        args::Command::Enumerate(a) => enumerate::run(a),
+        args::Command::Count(a) => count::run(a),
+        args::Command::Mob(a) => mob::run(a),
+        args::Command::Robot(a) => robot::run(a),
+        args::Command::Functors(a) => search::functors(a),
+        args::Command::Iso(a) => search::iso(a),
+        args::Command::Skeleton(a) => search::skeleton(a),
+        args::Command::Equivalence(a) => search::equivalence(a),
+        args::Command::Funcat(a) => search::funcat(a),
+        args::Command::Verify(a) => search::verify(a),
+        args::Command::Gripper(a) => gripper::run(a),
         args::Command::Bench(a) => match a.command {
+            args::BenchCommand::Gripper(b) => gripper::bench(b),
+            args::BenchCommand::Axioms(b) => bench_axioms::run(b),
+            args::BenchCommand::Count(b) => bench_count::run(b),
+            args::BenchCommand::Iso(b) => bench_iso::run(b),
+            args::BenchCommand::Mob(b) => bench_mob::run(b),
             args::BenchCommand::Canon(b) => bench_canon::run(b),
         },
+        args::Command::Canon(a) => canon::run(a),
+        args::Command::Enumerate(a) => enumerate::run(a),
     };
     match result {
         Ok(code) => code,
@@ -53,7 +69,17 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_axioms;
 mod bench_canon;
+mod bench_count;
+mod bench_iso;
+mod bench_mob;
 mod canon;
 mod check;
+mod count;
 mod enumerate;
+mod gripper;
+mod mob;
+mod robot;
+mod search;
+mod svg;

@@ -1,0 +1,767 @@
+//! `catcheck gripper ...` and `catcheck bench gripper`: flag handling and output; the work is
+//! in `catcheck::gripper`.
+
+use super::args::{
+    BenchGripperArgs, GripperAccuracyArgs, GripperArgs, GripperCalibrateArgs, GripperCommand,
+    GripperFig4Args, GripperMobArgs, GripperModelArgs, GripperRunArgs, GripperSimulateArgs,
+    TargetArg, TargetStateArg,
+};
+use super::CliError;
+use catcheck::gripper::{
+    simulate, stats::MAX_RUNS, target::parse_profile, FullRecompute, Incremental, Keep, Model,
+    Params, Progress, TargetKind,
+};
+use std::path::Path;
+
+/// Runs `catcheck gripper`.
+pub fn run(a: GripperArgs) -> Result<i32, CliError> {
+    match a.command {
+        GripperCommand::Simulate(s) => run_simulate(s),
+        GripperCommand::Fig4(f) => run_fig4(f),
+        GripperCommand::Calibrate(c) => run_calibrate(c),
+        GripperCommand::Accuracy(x) => run_accuracy(x),
+        GripperCommand::Mob(m) => run_mob(m),
+    }
+}
+
+/// Runs `catcheck bench gripper`: catcheck on one thread and on all threads, the NumPy
+/// reference on the same parameters in the same run, the figures and their ratios; checks that
+/// the thread counts give identical statistics and that NumPy's mean `R_a` agrees within
+/// 4 standard errors (exit 1 if not).
+pub fn bench(a: BenchGripperArgs) -> Result<i32, CliError> {
+    if a.runs == 0 || a.numpy_runs == 0 {
+        return Err(CliError(
+            "--runs and --numpy-runs must be at least 1".into(),
+        ));
+    }
+    let p = Params {
+        cycles: a.cycles,
+        ..Params::paper(TargetKind::A, a.smin)
+    };
+    let model = p.model()?;
+    let all = threads(0);
+    let time = |t: usize| {
+        let cpu0 = cpu_seconds();
+        let start = std::time::Instant::now();
+        let st = simulate::<Incremental>(&model, 1, a.runs, t, Keep::default(), None);
+        let wall = start.elapsed().as_secs_f64();
+        (
+            st,
+            wall,
+            cpu0.and_then(|c0| cpu_seconds().map(|c1| c1 - c0)),
+        )
+    };
+    let (st1, s1, cpu1) = time(1);
+    let (stn, sn, _) = time(all);
+    if st1 != stn {
+        eprintln!("catcheck: bench gripper: 1 thread and {all} threads gave different statistics");
+        return Ok(super::EXIT_FAILS);
+    }
+    let cycles = (a.runs * a.cycles) as f64;
+    let (cps1, cpsn) = (cycles / s1, cycles / sn);
+    let cpu_cps1 = cpu1.map(|c| cycles / c);
+    let mut out = serde_json::json!({
+        "model": {"n": 1024, "target": "A", "smin": a.smin, "smax": 7, "unit": model.unit,
+                  "cycles": a.cycles},
+        "catcheck": {"runs": a.runs, "threads": all, "seconds_1": s1, "seconds_all": sn,
+                     "cycles_per_second_1": cps1, "cycles_per_second_all": cpsn,
+                     "cpu_seconds_1": cpu1, "cycles_per_cpu_second_1": cpu_cps1,
+                     "ra_final": stn.ra_mean(a.cycles), "ra_final_sem": stn.ra_sem(a.cycles)},
+    });
+    let script = if a.script.exists() {
+        a.script.clone()
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join(&a.script)
+    };
+    let np = std::process::Command::new(&a.python)
+        .arg(&script)
+        .args([
+            "--runs",
+            &a.numpy_runs.to_string(),
+            "--cycles",
+            &a.cycles.to_string(),
+        ])
+        .args([
+            "--smin",
+            &a.smin.to_string(),
+            "--unit",
+            &model.unit.to_string(),
+        ])
+        .output();
+    let mut code = 0;
+    let numpy: Result<serde_json::Value, String> = match np {
+        Err(e) => Err(format!("cannot run {}: {e}", a.python)),
+        Ok(o) if !o.status.success() => Err(format!(
+            "{} {} failed (is NumPy installed?): {}",
+            a.python,
+            script.display(),
+            String::from_utf8_lossy(&o.stderr)
+                .lines()
+                .last()
+                .unwrap_or("")
+        )),
+        Ok(o) => serde_json::from_slice(&o.stdout).map_err(|e| format!("bad output: {e}")),
+    };
+    match numpy {
+        Err(reason) => {
+            out["numpy"] = serde_json::json!({"skipped": reason});
+        }
+        Ok(v) => {
+            let ncps = v["cycles_per_second"].as_f64().unwrap_or(f64::NAN);
+            let ncpu = v["cycles_per_cpu_second"].as_f64();
+            let mut checks = Vec::new();
+            if let Some(ra) = v["ra"].as_object() {
+                for (c, e) in ra {
+                    let t: usize = c.parse().unwrap_or(0);
+                    let (m, sem) = (
+                        e["mean"].as_f64().unwrap_or(f64::NAN),
+                        e["sem"].as_f64().unwrap_or(f64::NAN),
+                    );
+                    let (cm, csem) = (stn.ra_mean(t), stn.ra_sem(t));
+                    let tol = 4.0 * (sem * sem + csem * csem).sqrt() + 1e-9;
+                    let ok = (m - cm).abs() <= tol;
+                    if !ok {
+                        code = super::EXIT_FAILS;
+                    }
+                    checks.push(serde_json::json!({"cycle": t, "numpy": m, "numpy_sem": sem,
+                        "catcheck": cm, "catcheck_sem": csem, "agree": ok}));
+                }
+            }
+            checks.sort_by_key(|c| c["cycle"].as_u64());
+            out["numpy"] = serde_json::json!({"runs": a.numpy_runs,
+                "seconds": v["seconds"], "cycles_per_second": ncps,
+                "cycles_per_cpu_second": ncpu,
+                "ratio_1_thread": cps1 / ncps, "ratio_all_threads": cpsn / ncps,
+                "cpu_ratio_1_thread": cpu_cps1.zip(ncpu).map(|(a, b)| a / b),
+                "ra_checks": checks});
+        }
+    }
+    if a.json {
+        println!("{out}");
+        return Ok(code);
+    }
+    println!(
+        "gripper, N = 1024, TARGET A, S = {}..7, unit {}, {} cycles per run",
+        a.smin, model.unit, a.cycles
+    );
+    println!(
+        "catcheck, 1 thread:   {:>12.0} cycles/s ({} runs in {:.2} s)",
+        cps1, a.runs, s1
+    );
+    println!(
+        "catcheck, {all} threads:  {:>12.0} cycles/s ({} runs in {:.2} s; statistics identical to 1 thread)",
+        cpsn, a.runs, sn
+    );
+    match out["numpy"].get("skipped") {
+        Some(r) => println!("NumPy reference: skipped: {}", r.as_str().unwrap_or("")),
+        None => {
+            let n = &out["numpy"];
+            println!(
+                "NumPy reference:      {:>12.0} cycles/s ({} runs batched, {:.2} s)",
+                n["cycles_per_second"].as_f64().unwrap_or(f64::NAN),
+                a.numpy_runs,
+                n["seconds"].as_f64().unwrap_or(f64::NAN)
+            );
+            println!(
+                "ratio (wall clock): {:.1}x on 1 thread, {:.1}x on {all} threads",
+                n["ratio_1_thread"].as_f64().unwrap_or(f64::NAN),
+                n["ratio_all_threads"].as_f64().unwrap_or(f64::NAN)
+            );
+            if let Some(r) = n["cpu_ratio_1_thread"].as_f64() {
+                println!(
+                    "ratio (CPU time, 1 thread; robust to a shared machine): {r:.1}x \
+                     ({:.0} against {:.0} cycles per CPU second)",
+                    cpu_cps1.unwrap_or(f64::NAN),
+                    n["cycles_per_cpu_second"].as_f64().unwrap_or(f64::NAN)
+                );
+            }
+            for c in n["ra_checks"].as_array().into_iter().flatten() {
+                println!(
+                    "  R_a at cycle {:>5}: catcheck {:.5} ± {:.5}, NumPy {:.5} ± {:.5}: {}",
+                    c["cycle"],
+                    c["catcheck"].as_f64().unwrap_or(f64::NAN),
+                    c["catcheck_sem"].as_f64().unwrap_or(f64::NAN),
+                    c["numpy"].as_f64().unwrap_or(f64::NAN),
+                    c["numpy_sem"].as_f64().unwrap_or(f64::NAN),
+                    if c["agree"].as_bool() == Some(true) {
+                        "agree"
+                    } else {
+                        "DISAGREE"
+                    }
+                );
+            }
+        }
+    }
+    Ok(code)
+}
+
+/// This process's CPU time (user + system), from `/proc/self/stat` (Linux; `USER_HZ` = 100
+/// ticks per second, fixed by the kernel ABI). `None` elsewhere.
+fn cpu_seconds() -> Option<f64> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the command name (which is parenthesised and may contain spaces).
+    let rest = stat.rsplit_once(')')?.1;
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let utime: f64 = f.get(11)?.parse().ok()?;
+    let stime: f64 = f.get(12)?.parse().ok()?;
+    Some((utime + stime) / 100.0)
+}
+
+pub(super) fn target_kind(
+    target: TargetArg,
+    file: &Option<std::path::PathBuf>,
+    n: usize,
+) -> Result<TargetKind, CliError> {
+    match file {
+        Some(path) => {
+            let shown = path.display().to_string();
+            let text = std::fs::read_to_string(path)
+                .map_err(|e| CliError(format!("{shown}: cannot read the target file: {e}")))?;
+            Ok(TargetKind::Profile(parse_profile(&text, &shown, n)?))
+        }
+        None => Ok(match target {
+            TargetArg::A => TargetKind::A,
+            TargetArg::B => TargetKind::B,
+        }),
+    }
+}
+
+pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
+    // The pixel count is checked before a target file is read against it.
+    if m.n < 4 || !m.n.is_power_of_two() || m.n > catcheck::gripper::params::MAX_N {
+        return Err(CliError(format!(
+            "--n {}: the pixel count must be a power of two between 4 and {}",
+            m.n,
+            catcheck::gripper::params::MAX_N
+        )));
+    }
+    Ok(Params {
+        n: m.n,
+        target: target_kind(m.target, &m.target_file, m.n)?,
+        waves: m.waves,
+        smin: m.smin,
+        smax: m.smax,
+        unit: m.unit,
+        cycles: m.cycles,
+    })
+}
+
+pub(super) fn check_runs(r: &GripperRunArgs) -> Result<usize, CliError> {
+    if r.runs == 0 {
+        return Err(CliError("--runs 0: at least one run is needed".into()));
+    }
+    if r.runs > MAX_RUNS {
+        return Err(CliError(format!(
+            "--runs {}: at most {MAX_RUNS} runs",
+            r.runs
+        )));
+    }
+    if r.threads > MAX_THREADS {
+        return Err(CliError(format!(
+            "--threads {}: at most {MAX_THREADS}",
+            r.threads
+        )));
+    }
+    Ok(threads(r.threads))
+}
+
+/// The most worker threads accepted.
+const MAX_THREADS: usize = 1024;
+
+pub(super) fn threads(t: usize) -> usize {
+    if t == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        t
+    }
+}
+
+fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text)
+        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+}
+
+fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
+    let p = params(&a.model)?;
+    let threads = check_runs(&a.run)?;
+    let model: Model = p.model()?;
+    let keep = Keep {
+        scales: a.scales,
+        per_run: false,
+    };
+    let progress = Progress::new("gripper simulate", a.run.runs as u64);
+    let start = std::time::Instant::now();
+    let stats = progress.show_while(|| {
+        if a.reference {
+            simulate::<FullRecompute>(
+                &model,
+                a.run.seed,
+                a.run.runs,
+                threads,
+                keep,
+                Some(&progress),
+            )
+        } else {
+            simulate::<Incremental>(
+                &model,
+                a.run.seed,
+                a.run.runs,
+                threads,
+                keep,
+                Some(&progress),
+            )
+        }
+    });
+    let secs = start.elapsed().as_secs_f64();
+    let csv = stats.csv(a.scales);
+    match &a.out {
+        Some(path) => write_file(path, &csv)?,
+        None if !a.json => print!("{csv}"),
+        None => {}
+    }
+    if a.json {
+        let c = model.cycles;
+        let summary = serde_json::json!({
+            "n": model.n, "target": p.target.name(), "smin": model.smin, "smax": model.smax,
+            "unit": model.unit, "cycles": c, "runs": stats.runs, "seed": a.run.seed,
+            "threads": threads, "tracker": if a.reference { "full" } else { "incremental" },
+            "ra_initial": stats.ra_mean(0), "ra_final": stats.ra_mean(c),
+            "ra_final_sem": stats.ra_sem(c),
+            "seconds": secs,
+            "cycles_per_second": (stats.runs * c) as f64 / secs,
+            "csv": a.out.as_ref().map(|p| p.display().to_string()),
+        });
+        println!("{summary}");
+    }
+    Ok(super::EXIT_HOLDS)
+}
+
+fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
+    use catcheck::gripper::calibrate::{evaluate, PAPER_CROSSOVERS};
+    let threads = check_runs(&a.run)?;
+    if a.units.is_empty() {
+        return Err(CliError("--units: give at least one unit".into()));
+    }
+    let progress = Progress::new("gripper calibrate", (a.units.len() * 4 * a.run.runs) as u64);
+    let results = progress.show_while(|| {
+        a.units
+            .iter()
+            .map(|&u| {
+                evaluate(
+                    u,
+                    a.cycles,
+                    a.run.runs,
+                    a.run.seed,
+                    threads,
+                    Some(&progress),
+                )
+            })
+            .collect::<Result<Vec<_>, _>>()
+    })?;
+    let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
+    let best = results
+        .iter()
+        .min_by(|x, y| x.score.total_cmp(&y.score))
+        .map(|r| r.unit);
+    if a.json {
+        let v = serde_json::json!({
+            "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
+            "seed": a.run.seed, "results": results, "best_unit": best,
+        });
+        println!("{v}");
+        return Ok(super::EXIT_HOLDS);
+    }
+    let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
+    println!(
+        "# TARGET A, S_min = 2..5, S_max = 7, N = 1024, {} runs, {} cycles, seed {}",
+        a.run.runs, a.cycles, a.run.seed
+    );
+    println!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first");
+    println!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore");
+    for r in &results {
+        println!(
+            "{}\t{}\t{}\t{}\t{}\t{:.1}\t{:.4},{:.4},{:.4},{:.4}\t{:.4}",
+            r.unit,
+            show(r.crossovers[0]),
+            show(r.crossovers[1]),
+            show(r.crossovers[2]),
+            show(r.identical_until),
+            r.initial_particles,
+            r.ra_final[0],
+            r.ra_final[1],
+            r.ra_final[2],
+            r.ra_final[3],
+            r.score
+        );
+    }
+    if let Some(b) = best {
+        println!("best unit: {b}");
+    }
+    Ok(super::EXIT_HOLDS)
+}
+
+fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
+    use catcheck::gripper::fig4::{write_fig4, Fig4Config};
+    let threads = check_runs(&a.run)?;
+    std::fs::create_dir_all(&a.out).map_err(|e| {
+        CliError(format!(
+            "{}: cannot create the directory: {e}",
+            a.out.display()
+        ))
+    })?;
+    let cfg = Fig4Config {
+        unit: a.unit,
+        cycles: a.cycles,
+        runs: a.run.runs,
+        seed: a.run.seed,
+        threads,
+    };
+    let progress = Progress::new("gripper fig4 (D, F)", (8 * a.run.runs) as u64);
+    let s = progress.show_while(|| write_fig4(&a.out, &cfg, Some(&progress)))?;
+    if a.json {
+        println!(
+            "{}",
+            serde_json::to_string(&s).map_err(|e| CliError(e.to_string()))?
+        );
+        return Ok(super::EXIT_HOLDS);
+    }
+    let show = |c: Option<usize>| c.map_or("none".to_string(), |c| c.to_string());
+    println!("wrote {} files to {}", s.files.len(), a.out.display());
+    println!(
+        "TARGET A crossovers 5->4, 4->3, 3->2: {}, {}, {} (paper: 375, 888, 1398)",
+        show(s.crossovers_a[0]),
+        show(s.crossovers_a[1]),
+        show(s.crossovers_a[2])
+    );
+    println!(
+        "TARGET B crossovers 5->4, 4->3, 3->2: {}, {}, {}",
+        show(s.crossovers_b[0]),
+        show(s.crossovers_b[1]),
+        show(s.crossovers_b[2])
+    );
+    println!(
+        "TARGET A curves identical until cycle {} (paper: about 200)",
+        show(s.identical_until_a)
+    );
+    println!(
+        "R_a (S_min = 2) at the start and at cycle {}: A {:.4} -> {:.4}, B {:.4} -> {:.4}",
+        a.cycles, s.ra_a.0, s.ra_a.1, s.ra_b.0, s.ra_b.1
+    );
+    println!(
+        "panels D and F: {} cycles in {:.2} s ({:.2e} cycles/s, {threads} threads)",
+        s.cycles_simulated,
+        s.seconds,
+        s.cycles_simulated as f64 / s.seconds
+    );
+    Ok(super::EXIT_HOLDS)
+}
+
+fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
+    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error};
+    use catcheck::gripper::svg::{Chart, Series, Style};
+    if a.runs_list.is_empty() || a.runs_list.contains(&0) || a.resamples == 0 {
+        return Err(CliError(
+            "--runs-list needs positive numbers of runs and --resamples at least 1".into(),
+        ));
+    }
+    if a.runs_list.iter().any(|&r| r > MAX_RUNS) {
+        return Err(CliError(format!("--runs-list: at most {MAX_RUNS} runs")));
+    }
+    if a.tracker_n
+        .iter()
+        .any(|&n| n < 32 || !n.is_power_of_two() || n > (1 << 16))
+    {
+        return Err(CliError(
+            "--tracker-n: pixel counts must be powers of two between 32 and 65536".into(),
+        ));
+    }
+    let pool = a.runs_list.iter().copied().max().unwrap_or(0);
+    if pool.saturating_mul(a.cycles.saturating_add(1)) > 100_000_000 {
+        return Err(CliError(format!(
+            "--runs-list up to {pool} with --cycles {}: the bootstrap pool would keep more than \
+             10^8 values per curve; use fewer runs or cycles",
+            a.cycles
+        )));
+    }
+    if a.tracker_runs == 0 || a.tracker_runs > MAX_RUNS {
+        return Err(CliError(
+            "--tracker-runs 0: at least one run is needed".into(),
+        ));
+    }
+    if a.threads > MAX_THREADS {
+        return Err(CliError(format!(
+            "--threads {}: at most {MAX_THREADS}",
+            a.threads
+        )));
+    }
+    let threads = threads(a.threads);
+    std::fs::create_dir_all(&a.out).map_err(|e| {
+        CliError(format!(
+            "{}: cannot create the directory: {e}",
+            a.out.display()
+        ))
+    })?;
+    let pool = a.runs_list.iter().copied().max().unwrap_or(0);
+    let total: usize = 4 * (pool + a.runs_list.iter().sum::<usize>());
+    let progress = Progress::new("gripper accuracy", total as u64);
+    let rows = progress.show_while(|| {
+        runs_vs_error(
+            a.unit,
+            a.cycles,
+            &a.runs_list,
+            a.resamples,
+            a.seed,
+            threads,
+            Some(&progress),
+        )
+    })?;
+    let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles, a.tracker_runs)?;
+    let mut csv = String::from(
+        "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
+    );
+    for r in &rows {
+        csv.push_str(&format!(
+            "{},{:.1},{:.2},{:.1},{:.2},{:.1},{:.2},{:.6},{:.3}\n",
+            r.runs,
+            r.crossover_mean[0],
+            r.crossover_se[0],
+            r.crossover_mean[1],
+            r.crossover_se[1],
+            r.crossover_mean[2],
+            r.crossover_se[2],
+            r.ra_se,
+            r.seconds
+        ));
+    }
+    write_file(&a.out.join("runs_vs_error.csv"), &csv)?;
+    let pts = |f: &dyn Fn(&catcheck::gripper::accuracy::AccuracyRow) -> f64| {
+        rows.iter()
+            .map(|r| (r.runs as f64, f(r)))
+            .collect::<Vec<_>>()
+    };
+    let chart = Chart {
+        title: format!(
+            "Standard error of the crossover cycles against runs ({} bootstrap resamples)",
+            a.resamples
+        ),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "standard error (cycles)".into(),
+        series: vec![
+            Series::new(
+                "5→4 (paper 375)",
+                "cyan",
+                Style::Line,
+                pts(&|r| r.crossover_se[0]),
+            ),
+            Series::new(
+                "4→3 (paper 888)",
+                "blue",
+                Style::Line,
+                pts(&|r| r.crossover_se[1]),
+            ),
+            Series::new(
+                "3→2 (paper 1398)",
+                "green",
+                Style::Line,
+                pts(&|r| r.crossover_se[2]),
+            ),
+        ],
+        log_x: true,
+        ..Chart::default()
+    };
+    write_file(&a.out.join("runs_vs_crossover_se.svg"), &chart.to_svg())?;
+    let chart = Chart {
+        title: format!(
+            "Standard error of R_a at cycle {} (S_min = 2) against runs",
+            a.cycles
+        ),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "standard error of R_a".into(),
+        series: vec![Series::new(
+            "S_min = 2",
+            "red",
+            Style::Line,
+            pts(&|r| r.ra_se),
+        )],
+        log_x: true,
+        ..Chart::default()
+    };
+    write_file(&a.out.join("runs_vs_ra_se.svg"), &chart.to_svg())?;
+    let chart = Chart {
+        title: format!("Time for the four R_a curves of Fig. 4D ({threads} threads)"),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "seconds".into(),
+        series: vec![Series::new(
+            "seconds",
+            "black",
+            Style::Line,
+            pts(&|r| r.seconds),
+        )],
+        log_x: true,
+        ..Chart::default()
+    };
+    write_file(&a.out.join("runs_vs_time.svg"), &chart.to_svg())?;
+    let mut csv =
+        String::from("n,smax,incremental_cycles_per_s,full_cycles_per_s,speedup,identical\n");
+    for r in &trk {
+        csv.push_str(&format!(
+            "{},{},{:.0},{:.0},{:.2},{}\n",
+            r.n,
+            r.smax,
+            r.incremental,
+            r.full,
+            r.incremental / r.full,
+            r.identical
+        ));
+    }
+    write_file(&a.out.join("incremental_vs_full.csv"), &csv)?;
+    let chart = Chart {
+        title: "Incremental update against full recomputation (1 thread, identical output)".into(),
+        xlabel: "pixels N (log scale)".into(),
+        ylabel: "cycles per second".into(),
+        series: vec![
+            Series::new(
+                "incremental",
+                "red",
+                Style::Line,
+                trk.iter().map(|r| (r.n as f64, r.incremental)).collect(),
+            ),
+            Series::new(
+                "full recomputation",
+                "blue",
+                Style::Line,
+                trk.iter().map(|r| (r.n as f64, r.full)).collect(),
+            ),
+        ],
+        log_x: true,
+        ..Chart::default()
+    };
+    write_file(&a.out.join("incremental_vs_full.svg"), &chart.to_svg())?;
+    let all_identical = trk.iter().all(|r| r.identical);
+    if a.json {
+        let v = serde_json::json!({"runs_vs_error": rows, "incremental_vs_full": trk});
+        println!("{v}");
+    } else {
+        print!(
+            "{}",
+            std::fs::read_to_string(a.out.join("runs_vs_error.csv")).unwrap_or_default()
+        );
+        print!(
+            "{}",
+            std::fs::read_to_string(a.out.join("incremental_vs_full.csv")).unwrap_or_default()
+        );
+    }
+    if !all_identical {
+        eprintln!("catcheck: the incremental and full trackers disagreed");
+        return Ok(super::EXIT_FAILS);
+    }
+    Ok(super::EXIT_HOLDS)
+}
+
+fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
+    use catcheck::gripper::mob::{check_model, explore, TargetState, MOB_MAX_N};
+    if a.n < 4 || !a.n.is_power_of_two() || a.n > MOB_MAX_N {
+        return Err(CliError(format!(
+            "--n {}: gripper mob needs a power of two between 4 and {MOB_MAX_N}",
+            a.n
+        )));
+    }
+    let log2n = a.n.trailing_zeros();
+    let p = Params {
+        n: a.n,
+        target: target_kind(a.target, &a.target_file, a.n)?,
+        waves: a.waves,
+        smin: a.smin,
+        smax: a.smax.unwrap_or(log2n - 1),
+        unit: a.unit,
+        cycles: a.horizon.max(1),
+    };
+    p.model()?; // every parameter check of the simulator
+    let profile = p.target.profile(p.n, p.waves);
+    let model = Model::new(&p, &profile, 1)?;
+    check_model(&model)?;
+    if a.json && a.out.is_none() {
+        return Err(CliError(
+            "--json needs --out FILE (without it the theory file itself goes to standard output)"
+                .into(),
+        ));
+    }
+    let sys = match explore(&model, a.horizon, a.max_states, a.allow_open) {
+        Ok(s) => s,
+        Err(refusal) => {
+            eprintln!("catcheck: gripper mob: {refusal}");
+            return Ok(super::EXIT_UNDECIDED);
+        }
+    };
+    let (ts, ts_name) = match a.target_state {
+        TargetStateArg::Held => (TargetState::Held, "held"),
+        TargetStateArg::Constant => (TargetState::Constant, "constant"),
+    };
+    let tname = p.target.name();
+    let name = format!("gripper_n{}_{}_smin{}", a.n, tname.to_lowercase(), a.smin);
+    let rest = sys.rest.iter().filter(|&&r| r).count();
+    let max_depth = sys.depth.iter().copied().max().unwrap_or(0);
+    let target_units: Vec<String> = model.target.iter().map(|t| t.to_string()).collect();
+    let description = format!(
+        "All runs of the gripper of Section 3 from the flat start: N = {} pixels, TARGET {} \
+         (waves {}) quantised to whole units of {} ({}), scales {}..{}; every tie and every \
+         choice of pixels is a branch. A state is the gripper's sum over each area of scale \
+         S_min = {} (its shape at its own resolution: an exact lumping, since every R is a \
+         function of these sums); the robot projection is that shape. The target is constant \
+         in the simulator, so its state here is {}. {} states, {} transitions, {} rest states, \
+         deepest state {} cycles from the start{}.",
+        a.n,
+        tname,
+        a.waves,
+        a.unit,
+        target_units.join(","),
+        model.smin,
+        model.smax,
+        model.smin,
+        if ts == TargetState::Held {
+            "whether it is held: \"held\" when the gripper is at rest (no area has R > 0), \
+             \"free\" otherwise"
+        } else {
+            "a single constant state"
+        },
+        sys.states.len(),
+        sys.steps.len(),
+        rest,
+        max_depth,
+        if sys.open > 0 {
+            format!(
+                "; CUT by the horizon of {} cycles: {} states at the horizon are not at rest and \
+                 have no successors here",
+                a.horizon, sys.open
+            )
+        } else {
+            String::new()
+        }
+    );
+    let doc = sys.theory_json(&name, &description, ts);
+    let text = serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))? + "\n";
+    match &a.out {
+        Some(path) => write_file(path, &text)?,
+        None => print!("{text}"),
+    }
+    if a.json || a.out.is_some() {
+        let v = serde_json::json!({
+            "name": name, "n": a.n, "target": tname, "smin": model.smin, "smax": model.smax,
+            "unit": a.unit, "target_state": ts_name, "states": sys.states.len(),
+            "transitions": sys.steps.len(), "rest_states": rest,
+            "all_reach_rest": sys.all_reach_rest(), "max_depth": max_depth,
+            "open": sys.open, "out": a.out.as_ref().map(|p| p.display().to_string()),
+        });
+        if a.json {
+            println!("{v}");
+        } else {
+            eprintln!(
+                "{name}: {} states, {} transitions, {rest} rest states, every state reaches rest: {}",
+                sys.states.len(),
+                sys.steps.len(),
+                sys.all_reach_rest()
+            );
+        }
+    }
+    Ok(super::EXIT_HOLDS)
+}
