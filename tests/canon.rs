@@ -225,3 +225,47 @@ fn cli_table_file() {
     assert_eq!(code, 2);
     assert!(err.contains("missing.txt"), "{err}");
 }
+
+/// The canonical form against the search module's isomorphism test (an independent engine:
+/// invariants, refinement and backtracking with witnesses re-checked by the core), on every pair
+/// of categories with 4 arrows, each also against a relabelled copy of the other.
+#[test]
+fn agrees_with_the_isomorphism_search() {
+    use catcheck::search::budget::Budget;
+    use catcheck::search::iso::{isomorphism, Decision};
+    let mut cats = all(4);
+    cats.extend(all(3));
+    let forms: Vec<Vec<u32>> = cats.iter().map(form).collect();
+    for i in 0..cats.len() {
+        for j in 0..=i {
+            let other = shuffle(&cats[j], (i * 1000 + j) as u64);
+            let a = isomorphism(&cats[i], &other, &Budget::unlimited()).expect("no bug");
+            let iso = match a.decision {
+                Decision::Yes(_) => true,
+                Decision::No(_) => false,
+                Decision::Undecided(s) => panic!("undecided: {s}"),
+            };
+            assert_eq!(iso, forms[i] == forms[j], "pair {i}, {j}");
+            assert_eq!(iso, i == j);
+        }
+    }
+}
+
+/// The enumerator's skeleton helper against the search module's skeleton (with its equivalence
+/// witness checked by the core): isomorphic, by canonical forms, for every category with at most
+/// 5 arrows.
+#[test]
+fn skeleton_agrees_with_the_search_module() {
+    for n in 1..=5 {
+        for c in all(n) {
+            let mine = catcheck::enumerate::skeleton(&c);
+            let theirs = catcheck::search::skeleton::skeleton(&c).expect("skeleton");
+            assert_eq!(
+                form(&mine),
+                form(&theirs.category),
+                "{}",
+                catcheck::theory::table::to_line(&c)
+            );
+        }
+    }
+}
