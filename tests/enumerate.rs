@@ -1,7 +1,7 @@
 //! Tests of `catcheck enumerate`: the published totals, an independent brute-force count, the
 //! core's axiom check on every emitted category, distinct canonical forms, skeletons.
 //!
-//! Heavy runs (n = 6, 7 totals through the binary) need `CATCHECK_HEAVY=1`.
+//! Heavy runs (n = 6, 7, 8 totals through the binary) need `CATCHECK_HEAVY=1`.
 
 use catcheck::canon::canonical_form;
 use catcheck::core::axioms::{check_category, AssocMethod};
@@ -104,6 +104,21 @@ fn heavy_totals_6_and_7() {
     let (code, out, err) = run(&["enumerate", "--arrows", "6", "--verify", "--json"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(last_json(&out)["verified"], true);
+}
+
+/// n = 8 (1,723,286 categories, about two minutes in a release build): with
+/// `CATCHECK_HEAVY=1`, and best run as `cargo test --release`.
+#[test]
+fn heavy_total_8() {
+    if !heavy() {
+        eprintln!("skipped: set CATCHECK_HEAVY=1 for n = 8");
+        return;
+    }
+    let (code, out, err) = run(&["enumerate", "--arrows", "8", "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let j = last_json(&out);
+    assert_eq!(j["count"], "1723286");
+    assert_eq!(j["by_objects"]["1"], "1668997"); // OEIS A058129, n = 8
 }
 
 #[test]
