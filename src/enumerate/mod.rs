@@ -23,7 +23,7 @@
 //! one, and the core accepts each).
 //!
 //! A category is skeletal when no two distinct objects are isomorphic; [`is_skeletal`] tests it
-//! on the table, and [`skeleton`] builds the full subcategory on one object per isomorphism
+//! on the table, and [`skeleton()`] builds the full subcategory on one object per isomorphism
 //! class (used to check the skeletal counts: the skeleton of every category with `n` arrows is
 //! among the skeletal categories with at most `n` arrows).
 //!
