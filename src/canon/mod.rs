@@ -49,6 +49,10 @@ use crate::core::ids::{ArrowId, ObjId};
 pub use search::SearchStats;
 use std::fmt;
 
+/// The largest category given a canonical form: the certificates are `m×m` tables, three of
+/// which are held at a time (64 MiB each at this size).
+pub const MAX_ARROWS: usize = 4096;
+
 /// The default node budget of the canonical search.
 pub const DEFAULT_MAX_NODES: u64 = 10_000_000;
 
@@ -58,6 +62,11 @@ pub const DEFAULT_MAX_NODES: u64 = 10_000_000;
 pub enum CanonError {
     /// The input is not a category (the first violation, described).
     NotACategory(String),
+    /// More arrows than [`MAX_ARROWS`].
+    TooLarge {
+        /// The number of arrows.
+        arrows: usize,
+    },
     /// The search exceeded its node budget.
     OutOfBudget {
         /// Nodes visited.
@@ -69,6 +78,10 @@ impl fmt::Display for CanonError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CanonError::NotACategory(s) => write!(f, "not a category: {s}"),
+            CanonError::TooLarge { arrows } => write!(
+                f,
+                "{arrows} arrows, above the limit of {MAX_ARROWS} for a canonical form"
+            ),
             CanonError::OutOfBudget { nodes } => write!(
                 f,
                 "the canonical search stopped after {nodes} tree nodes (the budget) without finishing"
@@ -172,6 +185,11 @@ pub fn canonical_form_with_budget(
     c: &FiniteCategory,
     max_nodes: u64,
 ) -> Result<Canonical, CanonError> {
+    if c.n_arrows() > MAX_ARROWS {
+        return Err(CanonError::TooLarge {
+            arrows: c.n_arrows(),
+        });
+    }
     let rep = check_category(c, AssocMethod::Generators, 1);
     if let Some(v) = rep.violations.first() {
         return Err(CanonError::NotACategory(v.describe(c)));
@@ -180,7 +198,8 @@ pub fn canonical_form_with_budget(
 }
 
 /// As [`canonical_form_with_budget`] for a category already known to be valid (the enumerator's
-/// output); on an invalid table the result is meaningless but nothing panics.
+/// output) and of at most [`MAX_ARROWS`] arrows; the caller guarantees both (an invalid table
+/// may panic in the relabelling).
 pub fn canonical_form_unchecked(
     c: &FiniteCategory,
     max_nodes: u64,

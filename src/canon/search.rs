@@ -1,7 +1,7 @@
 //! Individualisation-refinement search for the canonical labelling.
 //!
 //! The search tree: the root is the refined initial colouring; a node whose colouring is not
-//! discrete picks its target cell (the first cell with two or more arrows), and has one child
+//! discrete picks its target cell (the first of the largest cells), and has one child
 //! per arrow `a` of that cell: the colouring with `a` individualised (given a colour of its own
 //! just before the rest of its cell), refined. A leaf is a discrete colouring, i.e. a labelling
 //! `λ` of the arrows; its certificate is the relabelled composition table
@@ -142,12 +142,14 @@ impl Search<'_> {
         if k == self.m {
             return Ok(self.leaf(col));
         }
-        // Target cell: the first colour with two or more arrows.
+        // Target cell: the first of the largest cells (individualising in a large cell tends to
+        // refine most: a generator of a cyclic group makes everything discrete).
         let mut size = vec![0u32; k];
         for &x in &col {
             size[x as usize] += 1;
         }
-        let t = size.iter().position(|&s| s >= 2).expect("not discrete") as u32;
+        let largest = *size.iter().max().expect("not discrete");
+        let t = size.iter().position(|&s| s == largest).expect("present") as u32;
         let cell: Vec<u32> = (0..self.m as u32)
             .filter(|&a| col[a as usize] == t)
             .collect();

@@ -10,7 +10,7 @@ use catcheck::theory::{read_text, spec, table};
 use std::path::Path;
 
 /// The largest thin category converted to an explicit one for its canonical form.
-const MAX_THIN_ARROWS: u64 = 100_000;
+const MAX_THIN_ARROWS: u64 = catcheck::canon::MAX_ARROWS as u64;
 
 enum Outcome {
     Form(Box<catcheck::canon::Canonical>),
