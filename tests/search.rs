@@ -138,7 +138,8 @@ fn functors_agree_with_brute_force_on_random_small_categories() {
             let s: std::collections::HashSet<ObjId> = f.objects.iter().copied().collect();
             s.len() == d.n_objects() && c.n_objects() == d.n_objects()
         };
-        let cases: [(Constraints, &dyn Fn(&Functor) -> bool); 3] = [
+        type Case<'a> = (Constraints, &'a dyn Fn(&Functor) -> bool);
+        let cases: [Case; 3] = [
             (
                 Constraints {
                     full: true,

@@ -249,7 +249,8 @@ fn verify_fails_closed() {
     ]);
     assert_eq!(code, 0);
     let good: Value = serde_json::from_str(&std::fs::read_to_string(&cert).unwrap()).unwrap();
-    let cases: Vec<(&str, Box<dyn Fn(&mut Value)>, i32, &str)> = vec![
+    type Case = (&'static str, Box<dyn Fn(&mut Value)>, i32, &'static str);
+    let cases: Vec<Case> = vec![
         (
             "unknown top key",
             Box::new(|v| v["extra"] = 1.into()),

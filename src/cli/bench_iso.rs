@@ -28,6 +28,7 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
+#[allow(clippy::large_enum_variant)] // a handful of inputs, built once
 enum Pair {
     Explicit(FiniteCategory, FiniteCategory),
     Thin(Preorder, Preorder),

@@ -41,7 +41,7 @@ const SHOW: usize = 40;
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     let timeout = match b.timeout {
         None => None,
-        Some(t) if t.is_finite() && t >= 0.0 && t < 1e9 => Some(Duration::from_secs_f64(t)),
+        Some(t) if (0.0..1e9).contains(&t) => Some(Duration::from_secs_f64(t)),
         Some(t) => {
             return Err(CliError(format!(
                 "--timeout: expected a non-negative number of seconds, found {t}"
@@ -144,6 +144,7 @@ fn show_functor(v: &Value) {
 
 // ---------------------------------------------------------------- functors
 
+#[allow(clippy::large_enum_variant)] // one value per run
 enum Side {
     Explicit(FiniteCategory, FiniteCategory),
     Thin(Preorder, Preorder),
@@ -404,7 +405,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         write_json(path, cert)?;
     }
     let complete = stats.completion == Completion::Complete && (!hit_limit || mode == "first");
-    let undecided = !complete && !(mode == "first" && found > 0);
+    let undecided = !(complete || mode == "first" && found > 0);
     let what = format!("{} → {}", src.label, dst.label);
     let mut out = json!({
         "command": "functors",

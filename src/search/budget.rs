@@ -37,7 +37,7 @@ impl Budget {
                 return true;
             }
         }
-        if nodes % 1024 == 0 {
+        if nodes.is_multiple_of(1024) {
             if let Some(d) = self.deadline {
                 return Instant::now() >= d;
             }

@@ -84,8 +84,7 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
     let mut class_index = vec![usize::MAX; n];
     let mut classes: Vec<Vec<ObjId>> = Vec::new();
     let mut reps = Vec::new();
-    for x in 0..n {
-        let r = root[x];
+    for (x, &r) in root.iter().enumerate() {
         if class_index[r] == usize::MAX {
             class_index[r] = classes.len();
             classes.push(Vec::new());

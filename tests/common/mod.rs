@@ -191,7 +191,7 @@ pub fn z4_semidirect_z4() -> FiniteCategory {
     };
     let ends = vec![(0, 0); 16];
     // arrow g∘f = f then g: in a group, g·f
-    from_fn(1, &ends, &[0], |g, f| mul(g, f)).unwrap()
+    from_fn(1, &ends, &[0], mul).unwrap()
 }
 
 /// `Z2 × Q8`: element `(s, q)` is arrow `8s + q`, `q` indexing `±1, ±i, ±j, ±k`.
