@@ -1,7 +1,7 @@
 //! Functor search, isomorphism, skeletons, equivalence and functor categories, against
 //! independent computations (gcd, brute force over all maps) and metamorphic properties.
 
-mod common;
+mod search_gen;
 
 use catcheck::construct::{cyclic_group, from_preorder, product_group};
 use catcheck::core::thin_functor::{check_monotone_reference, MonotoneMap};
@@ -17,7 +17,7 @@ use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::skeleton::skeleton;
 use catcheck::search::thin::{monotone_maps, ThinConstraints};
 use catcheck::search::Budget;
-use common::*;
+use search_gen::*;
 use proptest::prelude::*;
 
 fn gcd(a: usize, b: usize) -> usize {

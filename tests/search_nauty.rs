@@ -3,14 +3,14 @@
 //! pairs. Skipped, with the reason printed, when `dreadnaut` is not installed
 //! (`apt-get install nauty`).
 
-mod common;
+mod search_gen;
 
 use catcheck::construct::opposite;
 use catcheck::core::{FiniteCategory, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
-use common::*;
+use search_gen::*;
 use rand::Rng;
 
 fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {

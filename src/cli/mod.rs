@@ -11,6 +11,7 @@ pub const EXIT_FAILS: i32 = 1;
 /// Input or usage error.
 pub const EXIT_USAGE: i32 = 2;
 /// Undecided within the limits.
+#[allow(dead_code)]
 pub const EXIT_UNDECIDED: i32 = 3;
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.
@@ -44,8 +45,9 @@ pub fn run() -> i32 {
         args::Command::Equivalence(a) => search::equivalence(a),
         args::Command::Funcat(a) => search::funcat(a),
         args::Command::Verify(a) => search::verify(a),
-        args::Command::Bench(a) => match a.command {
-            args::BenchCommand::Iso(b) => bench_iso::run(b),
+        args::Command::Bench(b) => match b.command {
+            args::BenchCommand::Axioms(a) => bench_axioms::run(a),
+            args::BenchCommand::Iso(a) => bench_iso::run(a),
         },
     };
     match result {
@@ -57,6 +59,7 @@ pub fn run() -> i32 {
     }
 }
 
+mod bench_axioms;
 mod bench_iso;
 mod check;
 mod search;
