@@ -17,8 +17,8 @@ use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::skeleton::skeleton;
 use catcheck::search::thin::{monotone_maps, ThinConstraints};
 use catcheck::search::Budget;
-use search_gen::*;
 use proptest::prelude::*;
+use search_gen::*;
 
 fn gcd(a: usize, b: usize) -> usize {
     if b == 0 {

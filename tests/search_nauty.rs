@@ -10,8 +10,8 @@ use catcheck::core::{FiniteCategory, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
-use search_gen::*;
 use rand::Rng;
+use search_gen::*;
 
 fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
     let mut r = rng(2024);

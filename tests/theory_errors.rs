@@ -345,7 +345,15 @@ fn command_line_names() {
 fn thin_closure_beyond_the_memory_budget() {
     // 100,000 unrelated objects: 100,000 components, 10^10 bits of closure, above 2^33.
     let names: Vec<String> = (0..100_000).map(|i| format!("\"x{i}\"")).collect();
-    let text = format!(r#"{{"entries": [{{"kind": "thin", "name": "P", "objects": [{}]}}]}}"#, names.join(","));
+    let text = format!(
+        r#"{{"entries": [{{"kind": "thin", "name": "P", "objects": [{}]}}]}}"#,
+        names.join(",")
+    );
     let e = err(&text);
-    assert!(e.contains("entries[0]: the reachability closure of 100000 components needs 10000000000 bits"), "{e}");
+    assert!(
+        e.contains(
+            "entries[0]: the reachability closure of 100000 components needs 10000000000 bits"
+        ),
+        "{e}"
+    );
 }

@@ -70,7 +70,7 @@ fn load(spec: &str, format: Format) -> Result<NamedCategory, CliError> {
 }
 
 fn write_json(path: &Path, v: &Value) -> Result<(), CliError> {
-    let text = serde_json::to_string_pretty(v).map_err(|e| CliError(format!("bug: {e}")))?;
+    let text = serde_json::to_string(v).map_err(|e| CliError(format!("bug: {e}")))?;
     std::fs::write(path, text + "\n")
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }

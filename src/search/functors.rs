@@ -485,31 +485,50 @@ fn steps(src: &FiniteCategory, cons: &Constraints) -> Vec<Step> {
         obj_order.sort_by_key(|&x| (osize[&col.src_objects[x as usize]], x));
     }
     let gens = generators(src, &order);
+    // generators incident to each object, in generator order
+    let mut incident: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for (i, &g) in gens.iter().enumerate() {
+        incident[src.dom(g).index()].push(i);
+        if src.cod(g) != src.dom(g) {
+            incident[src.cod(g).index()].push(i);
+        }
+    }
     let mut placed = vec![false; n];
     let mut used = vec![false; gens.len()];
     let mut out = Vec::new();
-    let mut n_placed = 0;
-    while n_placed < n {
-        // an unplaced object adjacent to a placed one through a generator, else the first
-        let next = gens
-            .iter()
-            .find_map(|&g| {
-                let (d, c) = (src.dom(g).index(), src.cod(g).index());
-                match (placed[d], placed[c]) {
-                    (true, false) => Some(c as u32),
-                    (false, true) => Some(d as u32),
-                    _ => None,
+    let mut queue = std::collections::VecDeque::new();
+    let mut queued = vec![false; n];
+    let mut next_root = 0usize;
+    loop {
+        // breadth-first along the generators; a new root (in preferred order) when stuck
+        let x = match queue.pop_front() {
+            Some(x) => x,
+            None => {
+                while next_root < n && queued[obj_order[next_root] as usize] {
+                    next_root += 1;
                 }
-            })
-            .or_else(|| obj_order.iter().copied().find(|&x| !placed[x as usize]))
-            .expect("an unplaced object exists");
-        placed[next as usize] = true;
-        n_placed += 1;
-        out.push(Step::Obj(next));
-        for (i, &g) in gens.iter().enumerate() {
-            if !used[i] && placed[src.dom(g).index()] && placed[src.cod(g).index()] {
+                if next_root == n {
+                    break;
+                }
+                let r = obj_order[next_root] as usize;
+                queued[r] = true;
+                r
+            }
+        };
+        placed[x] = true;
+        out.push(Step::Obj(x as u32));
+        for &i in &incident[x] {
+            let g = gens[i];
+            let (d, c) = (src.dom(g).index(), src.cod(g).index());
+            if !used[i] && placed[d] && placed[c] {
                 used[i] = true;
                 out.push(Step::Arr(g.raw()));
+            }
+            for y in [d, c] {
+                if !queued[y] {
+                    queued[y] = true;
+                    queue.push_back(y);
+                }
             }
         }
     }
