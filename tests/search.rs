@@ -217,6 +217,26 @@ fn functors_between_posets_are_the_monotone_maps() {
             |_| true,
         );
         assert_eq!(thin.found, want, "thin path");
+        // full (order-reflecting) and bijective-on-objects maps, against the explicit engine
+        for (full, boo) in [(true, false), (false, true), (true, true)] {
+            let tc = ThinConstraints {
+                full,
+                bijective_on_objects: boo,
+                ..Default::default()
+            };
+            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true).found;
+            let ec = Constraints {
+                full,
+                bijective_on_objects: boo,
+                ..Default::default()
+            };
+            let (pe, qe) = (from_preorder(&p).unwrap(), from_preorder(&q).unwrap());
+            assert_eq!(
+                t,
+                count(&pe, &qe, &ec),
+                "full {full}, bijective on objects {boo}"
+            );
+        }
         let (pe, qe) = (from_preorder(&p).unwrap(), from_preorder(&q).unwrap());
         assert_eq!(
             count(&pe, &qe, &Constraints::default()),
