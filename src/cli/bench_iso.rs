@@ -99,7 +99,7 @@ fn theirs(
             return Ok(Some((diff / extra as f64).max(0.0)));
         }
         let per = (diff / extra as f64).max(1e-5);
-        extra = ((0.3 / per).ceil() as usize).clamp(extra * 2, 4096);
+        extra = ((0.3 / per).ceil() as usize).clamp((extra * 2).min(4096), 4096);
     }
 }
 
@@ -192,7 +192,18 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
     if let Some(f) = &a.family {
         cases.retain(|(family, _, _)| family.contains(f.as_str()));
     }
-    let mut rows = Vec::new();
+    let fmt = |s: Option<f64>| match s {
+        Some(s) => format!("{:.3}", s * 1e3),
+        None => format!("> {}", timeout.as_secs() * 1000),
+    };
+    let mut all_faster = true;
+    if !a.json {
+        println!(
+            "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
+            "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
+        );
+    }
+    let mut rows = 0usize;
     for (family, size, pairs) in &cases {
         if progress {
             eprintln!("bench iso: {family} {size} ...");
@@ -220,28 +231,18 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
         row.ours /= k;
         row.nauty = row.nauty.map(|s| s / k);
         row.traces = row.traces.map(|s| s / k);
-        rows.push(row);
-    }
-    let fmt = |s: Option<f64>| match s {
-        Some(s) => format!("{:.3}", s * 1e3),
-        None => format!("> {}", timeout.as_secs() * 1000),
-    };
-    let mut all_faster = true;
-    if !a.json {
-        println!(
-            "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
-            "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
-        );
-    }
-    for row in &rows {
+        rows += 1;
         let base = match (row.nauty, row.traces) {
             (Some(x), Some(y)) => Some(x.min(y)),
             (Some(x), None) | (None, Some(x)) => Some(x),
             (None, None) => None,
         };
-        // a baseline of 0.00 reported seconds is below dreadnaut's resolution
-        let ratio = base.map(|b| row.ours / b.max(1e-9));
-        if ratio.is_none_or(|r| r >= 1.0) && base.is_some() {
+        // both engines over the timeout: the ratio is at most ours / timeout
+        let (ratio, bound) = match base {
+            Some(b) => (row.ours / b.max(1e-9), false),
+            None => (row.ours / timeout.as_secs_f64(), true),
+        };
+        if ratio >= 1.0 {
             all_faster = false;
         }
         if a.json {
@@ -250,7 +251,7 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
                 json!({"family": row.family, "size": row.size, "pairs": row.pairs,
                        "catcheck_ms": row.ours * 1e3,
                        "nauty_ms": row.nauty.map(|s| s * 1e3), "traces_ms": row.traces.map(|s| s * 1e3),
-                       "ratio": ratio})
+                       "ratio": ratio, "ratio_is_upper_bound": bound})
             );
         } else {
             println!(
@@ -261,13 +262,15 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
                 row.ours * 1e3,
                 fmt(row.nauty),
                 fmt(row.traces),
-                ratio
-                    .map(|r| format!("{r:.3}"))
-                    .unwrap_or_else(|| "< ?".into())
+                if bound {
+                    format!("< {ratio:.1e}")
+                } else {
+                    format!("{ratio:.3}")
+                }
             );
         }
     }
-    let summary = json!({"command": "bench iso", "rows": rows.len(), "answers_checked": true,
+    let summary = json!({"command": "bench iso", "rows": rows, "answers_checked": true,
                          "faster_than_the_better_engine_on_every_row": all_faster, "seed": a.seed});
     if a.json {
         println!("{summary}");
