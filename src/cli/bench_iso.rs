@@ -88,18 +88,27 @@ fn theirs(
         }
     };
     let Some(base) = run(1)? else { return Ok(None) };
-    // a first estimate from the single run, so that slow graphs are not repeated much
+    // R grows at most eightfold per step, so that a noisy first estimate cannot make a run
+    // exceed the timeout; a timeout then falls back on the last estimate.
     let mut extra = 1usize;
+    let mut last = None;
     loop {
         let Some(t) = run(1 + extra)? else {
-            return Ok(None);
+            // the longer run timed out: the last estimate, or the lower bound it implies
+            let bound = (timeout.as_secs_f64() - base).max(0.0) / (1 + extra) as f64;
+            return Ok(Some(last.unwrap_or(bound)));
         };
         let diff = t - base;
         if diff >= 0.2 || extra >= 4096 {
             return Ok(Some((diff / extra as f64).max(0.0)));
         }
+        if diff > 0.0 {
+            last = Some(diff / extra as f64);
+        }
         let per = (diff / extra as f64).max(1e-5);
-        extra = ((0.3 / per).ceil() as usize).clamp((extra * 2).min(4096), 4096);
+        extra = ((0.3 / per).ceil() as usize)
+            .clamp(extra * 2, extra * 8)
+            .min(4096);
     }
 }
 
