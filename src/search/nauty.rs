@@ -10,9 +10,12 @@
 //! `e` with `a∘e` defined), so two categories are isomorphic exactly when these coloured
 //! graphs are.
 //!
-//! Thin category: one vertex per strongly connected component, coloured by its size, and for
-//! each covering pair `c < d` of the poset of components (its Hasse diagram, which determines
-//! it) a path `c – e – e' – d` through two gadget vertices of two more colours.
+//! Thin category: one vertex per strongly connected component, for each covering pair `c < d`
+//! of the poset of components (its Hasse diagram, which determines it) a path `c – e – e' – d`
+//! through two gadget vertices of two more colours, and one vertex per object (a fourth colour)
+//! adjacent to its component. The object vertices make nauty label every object, as an
+//! isomorphism of the thin categories must map them: without them the graph would be that of
+//! the skeleton with component sizes, which decides the same question with less work.
 //!
 //! `dreadnaut` is run as an external process: `As` (sparse nauty) or `At` (Traces), the
 //! canonical labelling of both graphs, and `#` to compare them. Its reported CPU time (to
@@ -97,25 +100,28 @@ pub fn hasse(p: &Preorder) -> Vec<(usize, usize)> {
 pub fn thin_graph(p: &Preorder) -> ColouredGraph {
     let k = p.n_components();
     let h = hasse(p);
-    let n = k + 2 * h.len();
+    let n_obj = p.n_objects();
+    let n = k + 2 * h.len() + n_obj;
     let mut adj = vec![Vec::new(); n];
-    let mut sizes: Vec<usize> = (0..k).map(|c| p.members(c).len()).collect();
-    sizes.sort_unstable();
-    sizes.dedup();
-    let mut cells = vec![Vec::new(); sizes.len() + 2];
+    let mut cells = vec![Vec::new(); 3];
     for c in 0..k {
-        let s = sizes
-            .binary_search(&p.members(c).len())
-            .expect("size listed");
-        cells[s].push(c as u32);
+        cells[0].push(c as u32);
     }
     for (i, &(c, d)) in h.iter().enumerate() {
         let (e, e2) = (k + 2 * i, k + 2 * i + 1);
         push_edge(&mut adj, c, e);
         push_edge(&mut adj, e, e2);
         push_edge(&mut adj, e2, d);
-        cells[sizes.len()].push(e as u32);
-        cells[sizes.len() + 1].push(e2 as u32);
+        cells[1].push(e as u32);
+        cells[2].push(e2 as u32);
+    }
+    // every object, attached to its component
+    let base = k + 2 * h.len();
+    cells.push(Vec::new());
+    for x in p.objects() {
+        let v = base + x.index();
+        push_edge(&mut adj, p.component(x), v);
+        cells[3].push(v as u32);
     }
     ColouredGraph { n, adj, cells }
 }

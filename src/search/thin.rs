@@ -30,15 +30,62 @@ fn mix(mut x: u64) -> u64 {
     x ^ (x >> 31)
 }
 
+/// Round 0: size (when weighted) and the sizes of the up-set and of the down-set of each
+/// component (the down-set sizes by one counting pass over the closure).
+/// Calls `f` on each set bit of `b`, a word at a time (bitvec's `iter_ones` is slower here);
+/// falls back on `iter_ones` when `b` does not start at a word boundary.
+#[inline]
+fn for_each_one(b: &bitvec::slice::BitSlice, mut f: impl FnMut(usize)) {
+    let len = b.len();
+    #[inline(always)]
+    fn word(w: usize, mut x: usize, len: usize, f: &mut impl FnMut(usize)) {
+        let bits = usize::BITS as usize;
+        let base = w * bits;
+        if base + bits > len {
+            x &= (1usize << (len - base)) - 1;
+        }
+        while x != 0 {
+            f(base + x.trailing_zeros() as usize);
+            x &= x - 1;
+        }
+    }
+    match b.domain() {
+        bitvec::domain::Domain::Region {
+            head: None,
+            body,
+            tail,
+        } => {
+            for (w, &x) in body.iter().enumerate() {
+                word(w, x, len, &mut f);
+            }
+            if let Some(t) = tail {
+                word(body.len(), t.load_value(), len, &mut f);
+            }
+        }
+        _ => {
+            for i in b.iter_ones() {
+                f(i);
+            }
+        }
+    }
+}
+
 fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
-    (0..p.n_components())
+    let k = p.n_components();
+    let mut down = vec![0u64; k];
+    for c in 0..k {
+        for_each_one(p.reachable_components(c), |d| down[d] += 1);
+    }
+    (0..k)
         .map(|c| {
             let size = if weighted {
                 p.members(c).len() as u64
             } else {
                 0
             };
-            mix(mix(size) ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21))
+            mix(mix(size)
+                ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21)
+                ^ down[c].rotate_left(42))
         })
         .collect()
 }
@@ -50,16 +97,17 @@ fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
     let k = p.n_components();
     let mut up = vec![0u64; k];
     let mut down = vec![0u64; k];
+    let mixed: Vec<u64> = col.iter().map(|&x| mix(x)).collect();
     for c in 0..k {
         let mc = mix(col[c] ^ 1);
         let mut u = 0u64;
-        for d in p.reachable_components(c).iter_ones() {
-            if d != c {
-                u = u.wrapping_add(mix(col[d]));
-                down[d] = down[d].wrapping_add(mc);
-            }
-        }
-        up[c] = u;
+        for_each_one(p.reachable_components(c), |d| {
+            u = u.wrapping_add(mixed[d]);
+            down[d] = down[d].wrapping_add(mc);
+        });
+        // the loop counted c itself (reflexivity): take it out again
+        up[c] = u.wrapping_sub(mixed[c]);
+        down[c] = down[c].wrapping_sub(mc);
     }
     (0..k)
         .map(|c| mix(col[c] ^ mix(up[c]).rotate_left(13) ^ mix(down[c]).rotate_left(29)))
@@ -180,7 +228,8 @@ pub fn component_isomorphism(
             discrete = true;
             break;
         }
-        if (rounds > 0 && hp.len() == prev) || rounds >= k {
+        // stable, or nearly discrete (the search settles the rest cheaply): stop refining
+        if (rounds > 0 && hp.len() == prev) || rounds >= k || hp.len() * 10 >= k * 9 {
             break;
         }
         prev = hp.len();
@@ -226,6 +275,12 @@ pub fn component_isomorphism(
     }
 }
 
+/// A real choice among at most this many free candidates is checked against every matched
+/// component; with more (a large class of interchangeable components, typically related by
+/// automorphisms) only against its neighbours, which is much cheaper and still a necessary
+/// condition (the complete matching is checked by [`preserves`]).
+const FULL_CHECK_MAX_FREE: usize = 4;
+
 /// The condensation's generating edges, as out- and in-neighbour lists of components.
 fn condensed_adjacency(p: &Preorder) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
     let k = p.n_components();
@@ -245,9 +300,10 @@ fn condensed_adjacency(p: &Preorder) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
 }
 
 /// Backtracking over the components of `p` in `order`, each to an unused candidate of
-/// `cands[c]`. A choice among several candidates is checked against every component already
-/// matched (reachability both ways, `O(k)`); a forced choice (one candidate left by colour) only
-/// against its neighbours in the generating edges, `O(degree)`. A complete matching is accepted
+/// `cands[c]`. A choice among a few candidates (at most [`FULL_CHECK_MAX_FREE`]) is checked
+/// against every component already matched (reachability both ways, `O(k)`); a forced choice
+/// (one candidate left by colour) or one among many only against its neighbours in the
+/// generating edges, `O(degree)`. A complete matching is accepted
 /// only if [`preserves`] holds, so the weaker check on forced choices loses nothing: both
 /// checks are necessary conditions, and the final one is sufficient.
 fn match_components(
@@ -323,7 +379,14 @@ fn match_components(
                     stats.completion = super::budget::Completion::OutOfBudget;
                     return (None, stats);
                 }
-                if consistent(c, d, &phi, &psi, &assigned, free > 1) {
+                if consistent(
+                    c,
+                    d,
+                    &phi,
+                    &psi,
+                    &assigned,
+                    free > 1 && free <= FULL_CHECK_MAX_FREE,
+                ) {
                     chosen = Some(d);
                     break;
                 }
