@@ -3,15 +3,15 @@
 //! pairs. Skipped, with the reason printed, when `dreadnaut` is not installed
 //! (`apt-get install nauty`).
 
-mod common;
+mod search_gen;
 
 use catcheck::construct::opposite;
 use catcheck::core::{FiniteCategory, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
-use common::*;
 use rand::Rng;
+use search_gen::*;
 
 fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
     let mut r = rng(2024);

@@ -28,6 +28,7 @@ use serde_json::json;
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
+#[allow(clippy::large_enum_variant)] // a handful of inputs, built once
 enum Pair {
     Explicit(FiniteCategory, FiniteCategory),
     Thin(Preorder, Preorder),
@@ -87,18 +88,27 @@ fn theirs(
         }
     };
     let Some(base) = run(1)? else { return Ok(None) };
-    // a first estimate from the single run, so that slow graphs are not repeated much
+    // R grows at most eightfold per step, so that a noisy first estimate cannot make a run
+    // exceed the timeout; a timeout then falls back on the last estimate.
     let mut extra = 1usize;
+    let mut last = None;
     loop {
         let Some(t) = run(1 + extra)? else {
-            return Ok(None);
+            // the longer run timed out: the last estimate, or the lower bound it implies
+            let bound = (timeout.as_secs_f64() - base).max(0.0) / (1 + extra) as f64;
+            return Ok(Some(last.unwrap_or(bound)));
         };
         let diff = t - base;
         if diff >= 0.2 || extra >= 4096 {
             return Ok(Some((diff / extra as f64).max(0.0)));
         }
+        if diff > 0.0 {
+            last = Some(diff / extra as f64);
+        }
         let per = (diff / extra as f64).max(1e-5);
-        extra = ((0.3 / per).ceil() as usize).clamp(extra * 2, 4096);
+        extra = ((0.3 / per).ceil() as usize)
+            .clamp(extra * 2, extra * 8)
+            .min(4096);
     }
 }
 
@@ -191,7 +201,18 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
     if let Some(f) = &a.family {
         cases.retain(|(family, _, _)| family.contains(f.as_str()));
     }
-    let mut rows = Vec::new();
+    let fmt = |s: Option<f64>| match s {
+        Some(s) => format!("{:.3}", s * 1e3),
+        None => format!("> {}", timeout.as_secs() * 1000),
+    };
+    let mut all_faster = true;
+    if !a.json {
+        println!(
+            "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
+            "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
+        );
+    }
+    let mut rows = 0usize;
     for (family, size, pairs) in &cases {
         if progress {
             eprintln!("bench iso: {family} {size} ...");
@@ -219,28 +240,18 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
         row.ours /= k;
         row.nauty = row.nauty.map(|s| s / k);
         row.traces = row.traces.map(|s| s / k);
-        rows.push(row);
-    }
-    let fmt = |s: Option<f64>| match s {
-        Some(s) => format!("{:.3}", s * 1e3),
-        None => format!("> {}", timeout.as_secs() * 1000),
-    };
-    let mut all_faster = true;
-    if !a.json {
-        println!(
-            "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
-            "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
-        );
-    }
-    for row in &rows {
+        rows += 1;
         let base = match (row.nauty, row.traces) {
             (Some(x), Some(y)) => Some(x.min(y)),
             (Some(x), None) | (None, Some(x)) => Some(x),
             (None, None) => None,
         };
-        // a baseline of 0.00 reported seconds is below dreadnaut's resolution
-        let ratio = base.map(|b| row.ours / b.max(1e-9));
-        if ratio.is_none_or(|r| r >= 1.0) && base.is_some() {
+        // both engines over the timeout: the ratio is at most ours / timeout
+        let (ratio, bound) = match base {
+            Some(b) => (row.ours / b.max(1e-9), false),
+            None => (row.ours / timeout.as_secs_f64(), true),
+        };
+        if ratio >= 1.0 {
             all_faster = false;
         }
         if a.json {
@@ -249,7 +260,7 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
                 json!({"family": row.family, "size": row.size, "pairs": row.pairs,
                        "catcheck_ms": row.ours * 1e3,
                        "nauty_ms": row.nauty.map(|s| s * 1e3), "traces_ms": row.traces.map(|s| s * 1e3),
-                       "ratio": ratio})
+                       "ratio": ratio, "ratio_is_upper_bound": bound})
             );
         } else {
             println!(
@@ -260,13 +271,15 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
                 row.ours * 1e3,
                 fmt(row.nauty),
                 fmt(row.traces),
-                ratio
-                    .map(|r| format!("{r:.3}"))
-                    .unwrap_or_else(|| "< ?".into())
+                if bound {
+                    format!("< {ratio:.1e}")
+                } else {
+                    format!("{ratio:.3}")
+                }
             );
         }
     }
-    let summary = json!({"command": "bench iso", "rows": rows.len(), "answers_checked": true,
+    let summary = json!({"command": "bench iso", "rows": rows, "answers_checked": true,
                          "faster_than_the_better_engine_on_every_row": all_faster, "seed": a.seed});
     if a.json {
         println!("{summary}");
