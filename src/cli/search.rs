@@ -36,7 +36,7 @@ use std::path::Path;
 use std::time::Duration;
 
 /// Human output shows at most this many entries of a map.
-const SHOW: usize = 40;
+const SHOW: usize = 6;
 
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     let timeout = match b.timeout {
@@ -763,11 +763,65 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory),
     }
 }
 
+/// The functor entry of the file (when both categories are entries of one theory file) that
+/// goes from the left category to the right one, and whether it is an equivalence: `Ok` with
+/// the witness built from it (re-checked by the core), or why not.
+#[allow(clippy::type_complexity)]
+fn candidate(
+    l: &NamedCategory,
+    r: &NamedCategory,
+) -> Result<Option<(String, Result<AnyEquivalence, String>)>, CliError> {
+    use catcheck::search::candidate::{
+        explicit_functor_is_equivalence, thin_functor_is_equivalence,
+    };
+    let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(&l.label), split_entry(&r.label)) else {
+        return Ok(None);
+    };
+    if lf != rf {
+        return Ok(None);
+    }
+    let t = load_file(Path::new(lf))?;
+    for e in &t.entries {
+        let Body::Functor(fe) = &e.body else { continue };
+        if fe.source != ln || fe.target != rn {
+            continue;
+        }
+        let verdict = match (&fe.map, &l.category, &r.category) {
+            (FunctorMap::Thin(f), AnyCategory::Thin(p), AnyCategory::Thin(q)) => {
+                match check_monotone(p, q, f, 1).into_iter().next() {
+                    Some(v) => Err(format!("not a functor: {}", v.describe(p, q, f))),
+                    None => thin_functor_is_equivalence(p, q, f)
+                        .map(|g| AnyEquivalence::Thin(f.clone(), g)),
+                }
+            }
+            (FunctorMap::Explicit(f), AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => {
+                explicit_functor_is_equivalence(c, d, f).map(AnyEquivalence::Explicit)
+            }
+            _ => continue,
+        };
+        if let Err(why) = &verdict {
+            if why.starts_with("bug:") {
+                return Err(CliError(why.clone()));
+            }
+        }
+        return Ok(Some((e.name.clone(), verdict)));
+    }
+    Ok(None)
+}
+
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
     let (l, r) = two_categories(&a)?;
-    let eq = any_equivalence(&l.category, &r.category, &bud).map_err(CliError)?;
+    let cand = candidate(&l, &r)?;
+    let eq = match &cand {
+        // The file's own functor is an equivalence: it is the witness.
+        Some((_, Ok(w))) => catcheck::search::iso::Answer {
+            decision: Decision::Yes(w.clone()),
+            nodes: 0,
+        },
+        _ => any_equivalence(&l.category, &r.category, &bud).map_err(CliError)?,
+    };
     let iso = match &eq.decision {
         Decision::No(why) => Decision::No(format!("not equivalent, so not isomorphic: {why}")),
         _ => {
@@ -786,6 +840,16 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         "isomorphic_reason": iso.reason(),
         "nodes": eq.nodes,
     });
+    if let Some((name, verdict)) = &cand {
+        out["candidate"] = json!({
+            "functor": name,
+            "equivalence": verdict.is_ok(),
+            "reason": match verdict {
+                Ok(_) => "full, faithful and essentially surjective; witness re-checked by the core".to_string(),
+                Err(why) => why.clone(),
+            },
+        });
+    }
     if let Decision::Yes(w) = &eq.decision {
         let (wj, cert) = match w {
             AnyEquivalence::Explicit(w) => {
@@ -836,9 +900,29 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
             eq.decision.reason()
         );
         println!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason());
+        if let Some(c) = out.get("candidate") {
+            let yes = c["equivalence"].as_bool() == Some(true);
+            println!(
+                "candidate {}: {} ({})",
+                c["functor"].as_str().unwrap_or(""),
+                if yes {
+                    "an equivalence"
+                } else {
+                    "not an equivalence"
+                },
+                c["reason"].as_str().unwrap_or("")
+            );
+        }
         if let Some(f) = out["witness"].get("forward") {
             println!("F: {} → {}", l.label, r.label);
             show_functor(f);
+        }
+        if let Some(g) = out["witness"].get("backward") {
+            println!("G: {} → {}", r.label, l.label);
+            show_functor(g);
+        }
+        if let Some(Decision::Yes(AnyEquivalence::Thin(..))) = Some(&eq.decision) {
+            println!("η: Id ⇒ G∘F and ε: F∘G ⇒ Id: each component is a reachability fact x ≅ G(F x), F(G y) ≅ y, checked by the core");
         }
     }
     Ok(exit_of(&eq.decision))

@@ -15,6 +15,7 @@
 //! | [`iso`] | isomorphism of categories (explicit and thin) |
 //! | [`skeleton`] | skeletons of explicit categories with the equivalence witnessing them |
 //! | [`equivalence`] | equivalence, decided as isomorphism of skeletons |
+//! | [`candidate`] | whether a given functor is an equivalence (full, faithful, essentially surjective) |
 //! | [`thin`] | the fast path for thin categories (preorders, never expanded) |
 //! | [`funcat`] | functor categories `Fun(A, B)` |
 //! | [`certificate`] | certificates: writing witnesses, and re-checking them with the core only |
@@ -24,6 +25,7 @@
 
 pub mod backtrack;
 pub mod budget;
+pub mod candidate;
 pub mod certificate;
 pub mod emit;
 pub mod equivalence;
