@@ -1,7 +1,7 @@
 //! Functor search, isomorphism, skeletons, equivalence and functor categories, against
 //! independent computations (gcd, brute force over all maps) and metamorphic properties.
 
-mod common;
+mod search_gen;
 
 use catcheck::construct::{cyclic_group, from_preorder, product_group};
 use catcheck::core::thin_functor::{check_monotone_reference, MonotoneMap};
@@ -17,8 +17,8 @@ use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::skeleton::skeleton;
 use catcheck::search::thin::{monotone_maps, ThinConstraints};
 use catcheck::search::Budget;
-use common::*;
 use proptest::prelude::*;
+use search_gen::*;
 
 fn gcd(a: usize, b: usize) -> usize {
     if b == 0 {
@@ -138,7 +138,8 @@ fn functors_agree_with_brute_force_on_random_small_categories() {
             let s: std::collections::HashSet<ObjId> = f.objects.iter().copied().collect();
             s.len() == d.n_objects() && c.n_objects() == d.n_objects()
         };
-        let cases: [(Constraints, &dyn Fn(&Functor) -> bool); 3] = [
+        type Case<'a> = (Constraints, &'a dyn Fn(&Functor) -> bool);
+        let cases: [Case; 3] = [
             (
                 Constraints {
                     full: true,
@@ -216,6 +217,26 @@ fn functors_between_posets_are_the_monotone_maps() {
             |_| true,
         );
         assert_eq!(thin.found, want, "thin path");
+        // full (order-reflecting) and bijective-on-objects maps, against the explicit engine
+        for (full, boo) in [(true, false), (false, true), (true, true)] {
+            let tc = ThinConstraints {
+                full,
+                bijective_on_objects: boo,
+                ..Default::default()
+            };
+            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true).found;
+            let ec = Constraints {
+                full,
+                bijective_on_objects: boo,
+                ..Default::default()
+            };
+            let (pe, qe) = (from_preorder(&p).unwrap(), from_preorder(&q).unwrap());
+            assert_eq!(
+                t,
+                count(&pe, &qe, &ec),
+                "full {full}, bijective on objects {boo}"
+            );
+        }
         let (pe, qe) = (from_preorder(&p).unwrap(), from_preorder(&q).unwrap());
         assert_eq!(
             count(&pe, &qe, &Constraints::default()),
