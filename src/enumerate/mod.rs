@@ -119,7 +119,7 @@ impl Stats {
 ///
 /// Returns the counts per object number. Panics if `opts.arrows > MAX_ARROWS` (callers check).
 ///
-/// Complexity: exponential in `n`; n = 7 takes seconds, see docs/enumerate.md for the figures.
+/// Complexity: exponential in `n`; n = 7 takes seconds, see the README for the figures.
 pub fn enumerate(opts: &Options, visit: &mut dyn FnMut(&Found)) -> Stats {
     enumerate_with_progress(opts, visit, &mut |_, _, _| {})
 }

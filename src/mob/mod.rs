@@ -46,7 +46,7 @@ pub use definitions::{robot_report, RobotReport, Verdict};
 pub use system::{Mob, SystemError, TransitionSystem};
 
 /// The default limit on the number of states of a transition system or block model that is
-/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see `docs/mob.md`).
+/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see the README).
 pub const DEFAULT_MAX_STATES: usize = 1_000_000;
 
 static MAX_STATES: AtomicUsize = AtomicUsize::new(DEFAULT_MAX_STATES);
