@@ -113,3 +113,72 @@ fn verdicts_agree_with_nauty_and_traces() {
     // both verdicts occur, so the comparison means something
     assert!(yes > 20 && yes < ps.len() - 20, "{yes} of {}", ps.len());
 }
+
+/// Large posets (1000 and 2000 elements, the sizes of `catcheck bench iso`), where catcheck
+/// refines on the Hasse diagram: relabelled copies given by other generating relations, and
+/// copies with one generating edge moved (mostly not isomorphic). The verdicts must be
+/// Traces' (and nauty's, up to 1000 elements); every "yes" is re-checked by the core inside `thin_isomorphism`.
+#[test]
+fn large_poset_verdicts_agree_with_nauty_and_traces() {
+    use catcheck::search::families::random_poset as degree_poset;
+    if !dreadnaut_available() {
+        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+        return;
+    }
+    let mut r = rng(4242);
+    let mut verdicts = [0usize; 2];
+    for round in 0..8 {
+        let n = if round < 4 { 1000 } else { 2000 };
+        let degree = [3.0, 1.0][round % 2];
+        let p = degree_poset(&mut r, n, degree);
+        let mut edges: Vec<(usize, usize)> = p
+            .generating_edges()
+            .iter()
+            .map(|&(a, b)| (a.index(), b.index()))
+            .collect();
+        for _ in 0..n / 2 {
+            // a redundant generator: some x ≤ y of the order
+            let x = r.gen_range(0..n);
+            let y = r.gen_range(0..n);
+            let (xo, yo) = (
+                catcheck::core::ObjId::from_u32(x as u32),
+                catcheck::core::ObjId::from_u32(y as u32),
+            );
+            if x != y && p.le(xo, yo) {
+                edges.push((x, y));
+            }
+        }
+        let mut moved = edges.clone();
+        let i = r.gen_range(0..moved.len());
+        moved[i].1 = r.gen_range(0..n);
+        let mut perm: Vec<usize> = (0..n).collect();
+        rand::seq::SliceRandom::shuffle(perm.as_mut_slice(), &mut r);
+        for es in [&edges, &moved] {
+            let mut es: Vec<(usize, usize)> = es.iter().map(|&(a, b)| (perm[a], perm[b])).collect();
+            rand::seq::SliceRandom::shuffle(es.as_mut_slice(), &mut r);
+            let q = Preorder::from_relation(n, &es).unwrap();
+            let ours = thin_isomorphism(&p, &q, &Budget::unlimited())
+                .unwrap()
+                .decision
+                .as_bool()
+                .expect("decided");
+            verdicts[ours as usize] += 1;
+            let (gp, gq) = (thin_graph(&p), thin_graph(&q));
+            // nauty takes seconds on some 2000-element graphs: Traces alone there
+            let engines: &[Engine] = if n <= 1000 {
+                &[Engine::Nauty, Engine::Traces]
+            } else {
+                &[Engine::Traces]
+            };
+            for &engine in engines {
+                let theirs = compare(&gp, &gq, engine, 1).unwrap();
+                assert_eq!(ours, theirs.isomorphic, "round {round} ({engine:?})");
+            }
+        }
+    }
+    println!(
+        "16 large thin pairs agree with Traces (and nauty up to 1000 elements) ({} isomorphic, {} not)",
+        verdicts[1], verdicts[0]
+    );
+    assert!(verdicts[0] > 0 && verdicts[1] >= 8, "{verdicts:?}");
+}

@@ -9,9 +9,19 @@
 //! preserves the component sizes and reachability both ways (members of matched components
 //! are then matched in any order). They are equivalent exactly when the posets of components
 //! are isomorphic, sizes ignored. Both reduce to [`component_isomorphism`], which refines
-//! colours on the components (size, then the multisets of colours of the strict up-set and
-//! down-set, as in [`super::invariants`]) and backtracks over colour-preserving maps, checking
-//! each new pair against every pair already matched (`O(k)` per candidate with bitsets).
+//! colours on the components and backtracks over colour-preserving maps. The refinement runs
+//! first on the Hasse diagram of the poset of components (its transitive reduction, computed
+//! from the generating edges and the bitsets, so it depends on the order only): size, up-set
+//! size and longest chains above and below, then the multisets of colours of the upper and
+//! lower covers, `O(covers)` a round instead of `O(reachable pairs)` (for random posets about
+//! `1.5n` covers against `n²/4` pairs). Posets are isomorphic exactly when their Hasse
+//! diagrams are, so nothing is lost; only when that refinement stabilises far from discrete
+//! does it bring in the whole reachability relation (the multisets of colours of the strict
+//! up-set and down-set, as in [`super::invariants`]). The search checks a forced choice
+//! against its covers and a real choice among a few candidates against every pair already
+//! matched (`O(k)` with bitsets); a complete matching is accepted only if it preserves
+//! reachability both ways on every generating edge, and the isomorphism built from it is
+//! re-checked by the core.
 //!
 //! Witnesses are object maps (the arrow maps are forced) whose checks in
 //! [`crate::core::thin_functor`] are reachability look-ups.
@@ -20,7 +30,6 @@ use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, SearchStats};
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{ObjId, Preorder};
-use hashbrown::HashMap;
 
 #[inline]
 fn mix(mut x: u64) -> u64 {
@@ -114,6 +123,177 @@ fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
         .collect()
 }
 
+/// The Hasse diagram of the poset of components (the transitive reduction of the
+/// condensation), in compressed rows: `up[up_start[c]..up_start[c + 1]]` are the components
+/// covering `c`, `down[..]` those covered by `c`. It is determined by the order alone, not by
+/// the generating relation, so colours refined on it are isomorphism invariants.
+struct Hasse {
+    up_start: Vec<u32>,
+    up: Vec<u32>,
+    down_start: Vec<u32>,
+    down: Vec<u32>,
+}
+
+impl Hasse {
+    fn ups(&self, c: usize) -> &[u32] {
+        &self.up[self.up_start[c] as usize..self.up_start[c + 1] as usize]
+    }
+
+    fn downs(&self, c: usize) -> &[u32] {
+        &self.down[self.down_start[c] as usize..self.down_start[c + 1] as usize]
+    }
+}
+
+/// Every cover `c < d` is a generating edge of the condensation (a longer path would pass
+/// through a component strictly between), and a condensation edge `c → d` is a cover unless
+/// `d` is reachable from another out-neighbour `e` of `c`. Such an `e` has a larger number
+/// than `d` (components are numbered so that `e ≤ d` implies `e ≥ d`), so the out-neighbours
+/// are taken in decreasing order and each is tested against those before it: pairwise look-ups
+/// for a short list, one bitset union per neighbour for a long one. `O(Σ min(deg², deg·k/64))`.
+fn hasse(p: &Preorder) -> Hasse {
+    let k = p.n_components();
+    // the condensation's edges in compressed rows (counting sort by source), each row sorted
+    // and deduplicated in place
+    let mut start = vec![0u32; k + 1];
+    for &(a, b) in p.generating_edges() {
+        let (c, d) = (p.component(a), p.component(b));
+        if c != d {
+            start[c + 1] += 1;
+        }
+    }
+    for c in 0..k {
+        start[c + 1] += start[c];
+    }
+    let mut fill: Vec<u32> = start[..k].to_vec();
+    let mut adj = vec![0u32; start[k] as usize];
+    for &(a, b) in p.generating_edges() {
+        let (c, d) = (p.component(a), p.component(b));
+        if c != d {
+            adj[fill[c] as usize] = d as u32;
+            fill[c] += 1;
+        }
+    }
+    let mut up_start = Vec::with_capacity(k + 1);
+    let mut up: Vec<u32> = Vec::with_capacity(adj.len());
+    let mut indeg = vec![0u32; k];
+    let mut seen = bitvec::vec::BitVec::<usize, bitvec::order::Lsb0>::new();
+    up_start.push(0);
+    for c in 0..k {
+        let nb = &mut adj[start[c] as usize..start[c + 1] as usize];
+        nb.sort_unstable();
+        let mut len = 0;
+        for i in 0..nb.len() {
+            if len == 0 || nb[i] != nb[len - 1] {
+                nb[len] = nb[i];
+                len += 1;
+            }
+        }
+        let nb = &nb[..len];
+        // take the neighbours in decreasing order
+        if nb.len() <= 2 + k / 64 {
+            for (i, &d) in nb.iter().enumerate().rev() {
+                if !nb[i + 1..]
+                    .iter()
+                    .any(|&e| p.component_le(e as usize, d as usize))
+                {
+                    up.push(d);
+                    indeg[d as usize] += 1;
+                }
+            }
+        } else {
+            seen.clear();
+            seen.resize(k, false);
+            for &d in nb.iter().rev() {
+                if !seen[d as usize] {
+                    up.push(d);
+                    indeg[d as usize] += 1;
+                }
+                seen |= p.reachable_components(d as usize);
+            }
+        }
+        up_start.push(up.len() as u32);
+    }
+    let mut down_start = Vec::with_capacity(k + 1);
+    down_start.push(0u32);
+    for c in 0..k {
+        down_start.push(down_start[c] + indeg[c]);
+    }
+    let mut fill: Vec<u32> = down_start[..k].to_vec();
+    let mut down = vec![0u32; up.len()];
+    for c in 0..k {
+        for i in up_start[c] as usize..up_start[c + 1] as usize {
+            let d = up[i] as usize;
+            down[fill[d] as usize] = c as u32;
+            fill[d] += 1;
+        }
+    }
+    Hasse {
+        up_start,
+        up,
+        down_start,
+        down,
+    }
+}
+
+/// Round 0 on the Hasse diagram: the size (when weighted), the size of the up-set (`up`, a
+/// popcount of the component's row), and the lengths of the longest chains above and below (two passes
+/// in the components' topological numbering). `O(k²/64 + covers)`: no scan of the reachable
+/// pairs.
+fn hasse_initial_colours(p: &Preorder, h: &Hasse, up: &[u32], weighted: bool) -> Vec<u64> {
+    let k = p.n_components();
+    // components above c have smaller numbers: increasing order settles them first
+    let mut above = vec![0u32; k];
+    for c in 0..k {
+        above[c] = h
+            .ups(c)
+            .iter()
+            .map(|&d| above[d as usize] + 1)
+            .max()
+            .unwrap_or(0);
+    }
+    let mut below = vec![0u32; k];
+    for c in (0..k).rev() {
+        below[c] = h
+            .downs(c)
+            .iter()
+            .map(|&d| below[d as usize] + 1)
+            .max()
+            .unwrap_or(0);
+    }
+    (0..k)
+        .map(|c| {
+            let size = if weighted {
+                p.members(c).len() as u64
+            } else {
+                0
+            };
+            mix(mix(size)
+                ^ (up[c] as u64).rotate_left(17)
+                ^ (above[c] as u64).rotate_left(34)
+                ^ (below[c] as u64).rotate_left(51))
+        })
+        .collect()
+}
+
+/// One round on the Hasse diagram: each component's colour with the multisets of colours of
+/// its upper and its lower covers. `O(covers)`.
+fn hasse_round(h: &Hasse, col: &[u64]) -> Vec<u64> {
+    let mixed: Vec<u64> = col.iter().map(|&x| mix(x)).collect();
+    (0..col.len())
+        .map(|c| {
+            let u = h
+                .ups(c)
+                .iter()
+                .fold(0u64, |a, &d| a.wrapping_add(mixed[d as usize]));
+            let d = h
+                .downs(c)
+                .iter()
+                .fold(0u64, |a, &d| a.wrapping_add(mixed[d as usize]));
+            mix(col[c] ^ mix(u ^ 0x5555).rotate_left(11) ^ mix(d ^ 0xAAAA).rotate_left(37))
+        })
+        .collect()
+}
+
 /// Whether the bijection `m` of components preserves reachability both ways, checked on the
 /// generating edges (as [`crate::core::thin_functor`] argues, that suffices). `O(edges)`.
 fn preserves(p: &Preorder, q: &Preorder, m: &[usize]) -> bool {
@@ -127,6 +307,14 @@ fn preserves(p: &Preorder, q: &Preorder, m: &[usize]) -> bool {
         && q.generating_edges()
             .iter()
             .all(|&(a, b)| p.component_le(inv[q.component(a)], inv[q.component(b)]))
+}
+
+/// The number of distinct colours.
+fn class_count(v: &[u64]) -> usize {
+    let mut s = v.to_vec();
+    s.sort_unstable();
+    s.dedup();
+    s.len()
 }
 
 fn hist(v: &[u64]) -> Vec<(u64, usize)> {
@@ -156,8 +344,10 @@ pub enum Matching {
 /// Finds a bijection between the components of `p` and `q` preserving reachability both ways
 /// (and, when `weighted`, the number of members of each component).
 ///
-/// Complexity: `O(k²)` bits for the transposed closure, `O(k²)` per refinement round, then the
-/// search: `O(k)` per node.
+/// Complexity: `O(k²/64)` for the up-set sizes and the Hasse diagram (`O(Σ min(deg², deg·k/64))`
+/// over the condensation's edges), `O(covers + k log k)` per round on the Hasse diagram,
+/// `O(reachable pairs)` per round on the reachability relation when that is needed, then the
+/// search: `O(degree)` or `O(k)` per node.
 pub fn component_isomorphism(
     p: &Preorder,
     q: &Preorder,
@@ -192,12 +382,15 @@ pub fn component_isomorphism(
             );
         }
     }
-    let rel = |r: &Preorder| -> usize {
+    // the size of each component's up-set, one popcount of its row
+    let ups = |r: &Preorder| -> Vec<u32> {
         (0..r.n_components())
-            .map(|c| r.reachable_components(c).count_ones())
-            .sum()
+            .map(|c| r.reachable_components(c).count_ones() as u32)
+            .collect()
     };
-    let (ra, rb) = (rel(p), rel(q));
+    let (up_p, up_q) = (ups(p), ups(q));
+    let rel = |u: &[u32]| -> usize { u.iter().map(|&x| x as usize).sum() };
+    let (ra, rb) = (rel(&up_p), rel(&up_q));
     if ra != rb {
         return (
             Matching::None(format!(
@@ -206,42 +399,105 @@ pub fn component_isomorphism(
             empty,
         );
     }
-    // Refine in lockstep until the class count is stable; compare every round.
+    // Refine in lockstep. First on the Hasse diagram (`O(covers)` a round) until the class
+    // count is stable; then, unless the colouring is discrete or nearly so, on the whole
+    // reachability relation as well (`O(reachable pairs)` a round, each round followed by one
+    // on the Hasse diagram) until stable again. Every colour is an isomorphism invariant, so
+    // both phases are sound; the second makes the colouring at least as fine as the
+    // reachability refinement alone would. The class count of `p` decides when to stop; the
+    // colour histograms of `p` and `q` are compared when the phase changes and at the end (a
+    // difference at any round would persist: each colour hashes the previous one).
+    let (hp_graph, hq_graph) = (hasse(p), hasse(q));
     let mut rounds = 0;
-    let mut cp = initial_colours(p, weighted);
-    let mut cq = initial_colours(q, weighted);
+    let mut cp = hasse_initial_colours(p, &hp_graph, &up_p, weighted);
+    let mut cq = hasse_initial_colours(q, &hq_graph, &up_q, weighted);
     let mut prev = 0;
-    let mut discrete = false;
+    let mut on_reachability = false;
+    let differ = |cp: &[u64], cq: &[u64], rounds: usize, on_reachability: bool| {
+        let (hp, hq) = (hist(cp), hist(cq));
+        (hp != hq).then(|| {
+            let what = if on_reachability {
+                "the Hasse diagram and the reachability relation"
+            } else {
+                "the Hasse diagram"
+            };
+            format!(
+                "colour refinement on {what} separates them after {rounds} rounds ({} and {} colour classes)",
+                hp.len(),
+                hq.len()
+            )
+        })
+    };
     loop {
-        let (hp, hq) = (hist(&cp), hist(&cq));
-        if hp != hq {
-            return (
-                Matching::None(format!(
-                    "colour refinement on the reachability relation separates them after {rounds} rounds ({} and {} colour classes)",
-                    hp.len(),
-                    hq.len()
-                )),
-                empty,
-            );
-        }
-        if hp.len() == k {
-            discrete = true;
+        let classes = class_count(&cp);
+        if classes == k {
             break;
         }
-        // stable, or nearly discrete (the search settles the rest cheaply): stop refining
-        if (rounds > 0 && hp.len() == prev) || rounds >= k || hp.len() * 10 >= k * 9 {
+        let stable = rounds > 0 && classes == prev;
+        // nearly discrete: the search settles the rest cheaply
+        let nearly = classes * 10 >= k * 9;
+        if rounds >= 2 * k || (stable && (on_reachability || nearly)) || (on_reachability && nearly)
+        {
             break;
         }
-        prev = hp.len();
-        cp = refine_round(p, &cp);
-        cq = refine_round(q, &cq);
+        if stable {
+            if let Some(why) = differ(&cp, &cq, rounds, on_reachability) {
+                return (Matching::None(why), empty);
+            }
+            // the Hasse diagram is exhausted: bring in the reachability relation, starting
+            // from its round 0 (up- and down-set sizes) combined with the colours so far
+            on_reachability = true;
+            let ip = initial_colours(p, weighted);
+            let iq = initial_colours(q, weighted);
+            for (x, y) in cp.iter_mut().zip(ip) {
+                *x = mix(*x ^ y.rotate_left(7));
+            }
+            for (x, y) in cq.iter_mut().zip(iq) {
+                *x = mix(*x ^ y.rotate_left(7));
+            }
+        }
+        prev = classes;
+        if on_reachability {
+            cp = hasse_round(&hp_graph, &refine_round(p, &cp));
+            cq = hasse_round(&hq_graph, &refine_round(q, &cq));
+        } else {
+            cp = hasse_round(&hp_graph, &cp);
+            cq = hasse_round(&hq_graph, &cq);
+        }
         rounds += 1;
     }
-    if discrete {
+    // Both sides' components sorted by colour: equal colour sequences (equal histograms) or
+    // not isomorphic; then the runs of equal colour are the classes, aligned on both sides.
+    let sorted = |col: &[u64]| -> Vec<(u64, u32)> {
+        let mut v: Vec<(u64, u32)> = col
+            .iter()
+            .enumerate()
+            .map(|(c, &x)| (x, c as u32))
+            .collect();
+        v.sort_unstable();
+        v
+    };
+    let (sp, sq) = (sorted(&cp), sorted(&cq));
+    if sp.iter().zip(&sq).any(|(a, b)| a.0 != b.0) {
+        let why = differ(&cp, &cq, rounds, on_reachability)
+            .expect("different colour sequences are different histograms");
+        return (Matching::None(why), empty);
+    }
+    let mut runs: Vec<(usize, usize)> = Vec::new();
+    for i in 0..k {
+        if i == 0 || sp[i].0 != sp[i - 1].0 {
+            runs.push((i, i + 1));
+        } else {
+            runs.last_mut().expect("a run is open").1 = i + 1;
+        }
+    }
+    if runs.len() == k {
         // Every class is a single component: an isomorphism preserves colours, so the only
         // candidate is the colour-preserving bijection.
-        let pos: HashMap<u64, usize> = cq.iter().enumerate().map(|(d, &c)| (c, d)).collect();
-        let m: Vec<usize> = cp.iter().map(|c| pos[c]).collect();
+        let mut m = vec![0usize; k];
+        for (a, b) in sp.iter().zip(&sq) {
+            m[a.1 as usize] = b.1 as usize;
+        }
         return if preserves(p, q, &m) {
             (Matching::Found(m), empty)
         } else {
@@ -253,15 +509,19 @@ pub fn component_isomorphism(
             )
         };
     }
-    // Candidates by colour.
-    let mut by_colour: HashMap<u64, Vec<u32>> = HashMap::new();
-    for (d, &c) in cq.iter().enumerate() {
-        by_colour.entry(c).or_default().push(d as u32);
+    // Candidates by colour: the components of `q` in the run of `c`'s colour.
+    let q_sorted: Vec<u32> = sq.iter().map(|x| x.1).collect();
+    let mut cands: Vec<&[u32]> = vec![&[]; k];
+    let mut order: Vec<(usize, usize)> = Vec::with_capacity(k);
+    for &(lo, hi) in &runs {
+        for x in &sp[lo..hi] {
+            cands[x.1 as usize] = &q_sorted[lo..hi];
+            order.push((hi - lo, x.1 as usize));
+        }
     }
-    let mut order: Vec<usize> = (0..k).collect();
-    order.sort_by_key(|&c| (by_colour[&cp[c]].len(), c));
-    let cands: Vec<&[u32]> = (0..k).map(|c| by_colour[&cp[c]].as_slice()).collect();
-    let stats = match_components(p, q, &order, &cands, budget);
+    order.sort_unstable();
+    let order: Vec<usize> = order.into_iter().map(|x| x.1).collect();
+    let stats = match_components(p, q, &order, &cands, (&hp_graph, &hq_graph), budget);
     match stats.0 {
         Some(m) => (Matching::Found(m), stats.1),
         None if stats.1.completion == super::budget::Completion::Complete => (
@@ -281,29 +541,11 @@ pub fn component_isomorphism(
 /// condition (the complete matching is checked by [`preserves`]).
 const FULL_CHECK_MAX_FREE: usize = 4;
 
-/// The condensation's generating edges, as out- and in-neighbour lists of components.
-fn condensed_adjacency(p: &Preorder) -> (Vec<Vec<u32>>, Vec<Vec<u32>>) {
-    let k = p.n_components();
-    let (mut out, mut inc) = (vec![Vec::new(); k], vec![Vec::new(); k]);
-    for &(a, b) in p.generating_edges() {
-        let (c, d) = (p.component(a), p.component(b));
-        if c != d {
-            out[c].push(d as u32);
-            inc[d].push(c as u32);
-        }
-    }
-    for v in out.iter_mut().chain(inc.iter_mut()) {
-        v.sort_unstable();
-        v.dedup();
-    }
-    (out, inc)
-}
-
 /// Backtracking over the components of `p` in `order`, each to an unused candidate of
 /// `cands[c]`. A choice among a few candidates (at most [`FULL_CHECK_MAX_FREE`]) is checked
 /// against every component already matched (reachability both ways, `O(k)`); a forced choice
 /// (one candidate left by colour) or one among many only against its neighbours in the
-/// generating edges, `O(degree)`. A complete matching is accepted
+/// Hasse diagram, `O(degree)`. A complete matching is accepted
 /// only if [`preserves`] holds, so the weaker check on forced choices loses nothing: both
 /// checks are necessary conditions, and the final one is sufficient.
 fn match_components(
@@ -311,6 +553,7 @@ fn match_components(
     q: &Preorder,
     order: &[usize],
     cands: &[&[u32]],
+    (hp, hq): (&Hasse, &Hasse),
     budget: &Budget,
 ) -> (Option<Vec<usize>>, SearchStats) {
     let k = p.n_components();
@@ -319,8 +562,6 @@ fn match_components(
         found: 0,
         completion: super::budget::Completion::Complete,
     };
-    let (pout, pin) = condensed_adjacency(p);
-    let (qout, qin) = condensed_adjacency(q);
     let mut phi = vec![UNSET; k];
     let mut psi = vec![UNSET; k];
     let mut assigned: Vec<usize> = Vec::with_capacity(k);
@@ -335,13 +576,13 @@ fn match_components(
                         && p.component_le(x, c) == q.component_le(e, d)
                 })
             } else {
-                pout[c].iter().all(|&x| {
+                hp.ups(c).iter().all(|&x| {
                     phi[x as usize] == UNSET || q.component_le(d, phi[x as usize] as usize)
-                }) && pin[c].iter().all(|&x| {
+                }) && hp.downs(c).iter().all(|&x| {
                     phi[x as usize] == UNSET || q.component_le(phi[x as usize] as usize, d)
-                }) && qout[d].iter().all(|&e| {
+                }) && hq.ups(d).iter().all(|&e| {
                     psi[e as usize] == UNSET || p.component_le(c, psi[e as usize] as usize)
-                }) && qin[d].iter().all(|&e| {
+                }) && hq.downs(d).iter().all(|&e| {
                     psi[e as usize] == UNSET || p.component_le(psi[e as usize] as usize, c)
                 })
             }
@@ -583,4 +824,61 @@ pub fn monotone_maps(
             visit(&m)
         },
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::Rng;
+
+    /// The Hasse diagram equals the transitive reduction read off the order by brute force
+    /// (`c < d` with nothing strictly between), whatever the generating relation: sparse,
+    /// dense (the whole order, so that long neighbour lists take the bitset branch), with
+    /// cycles (components of several objects).
+    #[test]
+    fn hasse_is_the_transitive_reduction() {
+        let mut r = crate::search::families::rng(5);
+        for round in 0..60 {
+            let n = r.gen_range(1..=150);
+            let density = [0.02, 0.1, 0.5][round % 3];
+            let mut edges = Vec::new();
+            for a in 0..n {
+                for b in 0..n {
+                    if a != b && r.gen_bool(density / if a < b { 1.0 } else { 20.0 }) {
+                        edges.push((a, b));
+                    }
+                }
+            }
+            let p0 = Preorder::from_relation(n, &edges).unwrap();
+            // the same order generated by all its pairs
+            let all: Vec<(usize, usize)> = (0..n)
+                .flat_map(|a| (0..n).map(move |b| (a, b)))
+                .filter(|&(a, b)| p0.le(ObjId::from_u32(a as u32), ObjId::from_u32(b as u32)))
+                .collect();
+            let p1 = Preorder::from_relation(n, &all).unwrap();
+            for p in [&p0, &p1] {
+                let k = p.n_components();
+                let h = hasse(p);
+                for c in 0..k {
+                    let lt = |x: usize, y: usize| x != y && p.component_le(x, y);
+                    let mut want: Vec<u32> = (0..k)
+                        .filter(|&d| lt(c, d) && !(0..k).any(|e| lt(c, e) && lt(e, d)))
+                        .map(|d| d as u32)
+                        .collect();
+                    let mut got = h.ups(c).to_vec();
+                    want.sort_unstable();
+                    got.sort_unstable();
+                    assert_eq!(got, want, "round {round}, component {c}: upper covers");
+                    let mut want: Vec<u32> = (0..k)
+                        .filter(|&d| lt(d, c) && !(0..k).any(|e| lt(d, e) && lt(e, c)))
+                        .map(|d| d as u32)
+                        .collect();
+                    let mut got = h.downs(c).to_vec();
+                    want.sort_unstable();
+                    got.sort_unstable();
+                    assert_eq!(got, want, "round {round}, component {c}: lower covers");
+                }
+            }
+        }
+    }
 }
