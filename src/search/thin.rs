@@ -79,6 +79,30 @@ fn for_each_one(b: &bitvec::slice::BitSlice, mut f: impl FnMut(usize)) {
     }
 }
 
+/// `words |= b`, a word at a time (`words` holds at least `b.len()` bits, Lsb0 as the rows of
+/// [`Preorder`]); bit by bit when `b` does not start at a word boundary.
+fn or_into(words: &mut [usize], b: &bitvec::slice::BitSlice) {
+    match b.domain() {
+        bitvec::domain::Domain::Region {
+            head: None,
+            body,
+            tail,
+        } => {
+            for (w, &x) in words.iter_mut().zip(body) {
+                *w |= x;
+            }
+            if let Some(t) = tail {
+                words[body.len()] |= t.load_value();
+            }
+        }
+        _ => {
+            for i in b.iter_ones() {
+                words[i / usize::BITS as usize] |= 1 << (i % usize::BITS as usize);
+            }
+        }
+    }
+}
+
 fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
     let k = p.n_components();
     let mut down = vec![0u64; k];
@@ -176,7 +200,7 @@ fn hasse(p: &Preorder) -> Hasse {
     let mut up_start = Vec::with_capacity(k + 1);
     let mut up: Vec<u32> = Vec::with_capacity(adj.len());
     let mut indeg = vec![0u32; k];
-    let mut seen = bitvec::vec::BitVec::<usize, bitvec::order::Lsb0>::new();
+    let mut seen: Vec<usize> = Vec::new();
     up_start.push(0);
     for c in 0..k {
         let nb = &mut adj[start[c] as usize..start[c + 1] as usize];
@@ -190,7 +214,7 @@ fn hasse(p: &Preorder) -> Hasse {
         }
         let nb = &nb[..len];
         // take the neighbours in decreasing order
-        if nb.len() <= 2 + k / 64 {
+        if nb.len() <= 8 + k / 64 {
             for (i, &d) in nb.iter().enumerate().rev() {
                 if !nb[i + 1..]
                     .iter()
@@ -202,13 +226,14 @@ fn hasse(p: &Preorder) -> Hasse {
             }
         } else {
             seen.clear();
-            seen.resize(k, false);
+            seen.resize(k.div_ceil(usize::BITS as usize), 0);
             for &d in nb.iter().rev() {
-                if !seen[d as usize] {
-                    up.push(d);
-                    indeg[d as usize] += 1;
+                let d = d as usize;
+                if seen[d / usize::BITS as usize] >> (d % usize::BITS as usize) & 1 == 0 {
+                    up.push(d as u32);
+                    indeg[d] += 1;
                 }
-                seen |= p.reachable_components(d as usize);
+                or_into(&mut seen, p.reachable_components(d));
             }
         }
         up_start.push(up.len() as u32);
