@@ -176,6 +176,16 @@ impl Hasse {
 /// for a short list, one bitset union per neighbour for a long one. `O(Σ min(deg², deg·k/64))`.
 fn hasse(p: &Preorder) -> Hasse {
     let k = p.n_components();
+    if k <= 1 {
+        // no covers; skips the pass over the generating edges (all inside the one component,
+        // as in a strongly connected category of mobility)
+        return Hasse {
+            up_start: vec![0; k + 1],
+            up: Vec::new(),
+            down_start: vec![0; k + 1],
+            down: Vec::new(),
+        };
+    }
     // the condensation's edges in compressed rows (counting sort by source), each row sorted
     // and deduplicated in place
     let mut start = vec![0u32; k + 1];
