@@ -168,4 +168,6 @@ fn a_closed_pipe_ends_the_output_quietly() {
     let out = child.wait_with_output().unwrap();
     let err = String::from_utf8_lossy(&out.stderr);
     assert!(!err.contains("panicked"), "{err}");
+    // The status of a process ended by a closed pipe, as for other Unix tools.
+    assert_eq!(out.status.code(), Some(141), "{err}");
 }
