@@ -117,15 +117,17 @@ fn nat_json(src: &FiniteCategory, dst: &FiniteCategory, t: &NaturalTransformatio
 
 fn show_map(label: &str, v: &Value) {
     if let Some(m) = v.as_object() {
+        // A short map is shown whole; a long one by its first SHOW pairs and a count.
+        let shown = if m.len() <= 2 * SHOW { m.len() } else { SHOW };
         let items: Vec<String> = m
             .iter()
-            .take(SHOW)
+            .take(shown)
             .map(|(k, v)| format!("{k} ↦ {}", v.as_str().unwrap_or("?")))
             .collect();
-        let more = if m.len() > SHOW {
+        let more = if m.len() > shown {
             format!(
                 ", ... ({} more; --json or --certificate gives all)",
-                m.len() - SHOW
+                m.len() - shown
             )
         } else {
             String::new()
