@@ -169,3 +169,15 @@ pub fn each<'a>(
     }
     Ok(())
 }
+
+/// Calls `f` with every key of the object `node` and the node of its value (with its path).
+pub fn each_key<'a>(
+    node: Node<'a>,
+    mut f: impl FnMut(&str, Node<'_>) -> Result<(), TheoryError>,
+) -> Result<(), TheoryError> {
+    for (k, v) in node.object()? {
+        let p = node.key_path(k);
+        f(k, Node::with_path(v, &p))?;
+    }
+    Ok(())
+}

@@ -19,7 +19,7 @@ use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::AnyCategory;
 use hashbrown::HashMap;
-use json::{each, require, with_key, Node};
+use json::{each, each_key, require, with_key, Node};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
@@ -406,16 +406,14 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
     with_key(node, "identities", |ids| {
         let Some(ids) = ids else { return Ok(()) };
-        for (k, v) in ids.object()? {
-            let p = ids.key_path(k);
-            let vn = Node::with_path(v, &p);
+        each_key(ids, |k, vn| {
             let x = *oindex
                 .get(k)
                 .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
             let a = lookup(vn, &aindex, "arrow")?;
             identity[x] = Some(a);
-        }
-        Ok(())
+            Ok(())
+        })
     })?;
     for (x, slot) in identity.iter_mut().enumerate() {
         if slot.is_none() {
@@ -610,16 +608,14 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     let (si, ti) = (object_index(&src), object_index(&dst));
     let mut objects: Vec<Option<ObjId>> = vec![None; src.n_objects()];
     require(node, "objects", |m| {
-        for (k, v) in m.object()? {
-            let p = m.key_path(k);
-            let vn = Node::with_path(v, &p);
+        each_key(m, |k, vn| {
             let x = *si
                 .get(k)
                 .ok_or_else(|| vn.fail(format!("unknown object {k:?} of {sname:?}")))?;
             let y = lookup(vn, &ti, &format!("object of {tname:?}"))?;
             objects[x] = Some(ObjId::new(y).expect("fits"));
-        }
-        Ok(())
+            Ok(())
+        })
     })?;
     let names_of = |i: usize| -> String {
         let x = ObjId::new(i).expect("fits");
@@ -654,16 +650,14 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             let mut arrows: Vec<Option<ArrowId>> = vec![None; s.n_arrows()];
             with_key(node, "arrows", |m| {
                 let Some(m) = m else { return Ok(()) };
-                for (k, v) in m.object()? {
-                    let p = m.key_path(k);
-                    let vn = Node::with_path(v, &p);
+                each_key(m, |k, vn| {
                     let a = *sa
                         .get(k)
                         .ok_or_else(|| vn.fail(format!("unknown arrow {k:?} of {sname:?}")))?;
                     let b = lookup(vn, &ta, &format!("arrow of {tname:?}"))?;
                     arrows[a] = Some(aid(b));
-                }
-                Ok(())
+                    Ok(())
+                })
             })?;
             // An identity left out goes to the identity of the image.
             for x in s.objects() {
@@ -746,15 +740,13 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
             let (si, ta) = (object_index(&src), arrow_index(t));
             let mut comps: Vec<Option<ArrowId>> = vec![None; s.n_objects()];
             require(node, "components", |m| {
-                for (k, v) in m.object()? {
-                    let p = m.key_path(k);
-                    let vn = Node::with_path(v, &p);
+                each_key(m, |k, vn| {
                     let x = *si.get(k).ok_or_else(|| {
                         vn.fail(format!("unknown object {k:?} of {:?}", f.source))
                     })?;
                     comps[x] = Some(aid(lookup(vn, &ta, &format!("arrow of {:?}", f.target))?));
-                }
-                Ok(())
+                    Ok(())
+                })
             })?;
             let comps = comps
                 .iter()
