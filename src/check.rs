@@ -8,8 +8,9 @@
 use crate::core::axioms::{check_category, AssocMethod, Violation};
 use crate::core::functor::{check_functor, check_natural};
 use crate::core::thin_functor::{check_monotone, check_thin_natural};
-use crate::core::AnyCategory;
+use crate::core::CategoryRef;
 use crate::theory::{Body, CategoryEntry, Entry, FunctorMap, Theory};
+use hashbrown::HashSet;
 use serde_json::{json, Value};
 
 /// One entry's verdict.
@@ -48,8 +49,17 @@ fn violation_path(e: &CategoryEntry, v: &Violation) -> Option<String> {
     e.composite_paths.get(&key).cloned()
 }
 
-/// Checks one entry of a theory, keeping at most `limit` counterexamples.
-pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdict {
+/// Checks one entry of a theory, keeping at most `limit` counterexamples. `invalid` names the
+/// explicit categories of the file already found invalid (entries refer only to earlier ones, so
+/// [`check_theory`] knows them by the time they are used): a functor or transformation between
+/// them is reported as not checkable, without checking their axioms again.
+pub fn check_entry(
+    t: &Theory,
+    e: &Entry,
+    m: AssocMethod,
+    limit: usize,
+    invalid: &HashSet<String>,
+) -> Verdict {
     let mut v = Verdict {
         name: e.name.clone(),
         kind: e.kind(),
@@ -87,14 +97,15 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
             v.extra = json!({"objects": p.n_objects(), "arrows": p.n_arrows().to_string(), "components": p.n_components()});
         }
         Body::Functor(fe) => {
-            let (Some(src), Some(dst)) = (t.category(&fe.source), t.category(&fe.target)) else {
+            let (Some(src), Some(dst)) = (t.category_view(&fe.source), t.category_view(&fe.target))
+            else {
                 v.valid = false;
                 v.errors
                     .push(err("unresolved", "source or target missing".into(), None));
                 return v;
             };
             v.summary = format!("functor {} → {}", fe.source, fe.target);
-            if let Some(bad) = invalid_category(t, &[&fe.source, &fe.target], m) {
+            if let Some(bad) = invalid_category(&[&fe.source, &fe.target], invalid) {
                 v.valid = false;
                 v.errors.push(err(
                     "invalid_category",
@@ -103,13 +114,13 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
                 ));
                 return v;
             }
-            match (&fe.map, &src, &dst) {
-                (FunctorMap::Explicit(f), AnyCategory::Explicit(s), AnyCategory::Explicit(d)) => {
+            match (&fe.map, src, dst) {
+                (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
                     for x in check_functor(s, d, f, limit) {
                         v.errors.push(err(x.kind(), x.describe(s, d, f), None));
                     }
                 }
-                (FunctorMap::Thin(f), AnyCategory::Thin(s), AnyCategory::Thin(d)) => {
+                (FunctorMap::Thin(f), CategoryRef::Thin(s), CategoryRef::Thin(d)) => {
                     for x in check_monotone(s, d, f, limit) {
                         v.errors.push(err(x.kind(), x.describe(s, d, f), None));
                     }
@@ -124,7 +135,7 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
         }
         Body::Natural(ne) => {
             let fun = |n: &str| match t.get(n).map(|e| &e.body) {
-                Some(Body::Functor(f)) => Some(f.clone()),
+                Some(Body::Functor(f)) => Some(f),
                 _ => None,
             };
             let (Some(f), Some(g)) = (fun(&ne.source), fun(&ne.target)) else {
@@ -148,7 +159,7 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
                 f.source,
                 f.target
             );
-            if let Some(bad) = invalid_category(t, &[&f.source, &f.target], m) {
+            if let Some(bad) = invalid_category(&[&f.source, &f.target], invalid) {
                 v.valid = false;
                 v.errors.push(err(
                     "invalid_category",
@@ -158,15 +169,15 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
                 return v;
             }
             let (src, dst) = (
-                t.category(&f.source).expect("resolved"),
-                t.category(&f.target).expect("resolved"),
+                t.category_view(&f.source).expect("resolved"),
+                t.category_view(&f.target).expect("resolved"),
             );
-            match (&f.map, &g.map, &src, &dst, &ne.components) {
+            match (&f.map, &g.map, src, dst, &ne.components) {
                 (
                     FunctorMap::Explicit(ff),
                     FunctorMap::Explicit(gg),
-                    AnyCategory::Explicit(s),
-                    AnyCategory::Explicit(d),
+                    CategoryRef::Explicit(s),
+                    CategoryRef::Explicit(d),
                     Some(tt),
                 ) => {
                     for x in check_natural(s, d, ff, gg, tt, ne.iso, limit) {
@@ -177,8 +188,8 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
                 (
                     FunctorMap::Thin(ff),
                     FunctorMap::Thin(gg),
-                    AnyCategory::Thin(s),
-                    AnyCategory::Thin(d),
+                    CategoryRef::Thin(s),
+                    CategoryRef::Thin(d),
                     None,
                 ) => {
                     for x in check_thin_natural(s, d, ff, gg, ne.iso, limit) {
@@ -207,21 +218,25 @@ pub fn check_entry(t: &Theory, e: &Entry, m: AssocMethod, limit: usize) -> Verdi
 }
 
 /// The first of `names` that is an invalid explicit category.
-fn invalid_category(t: &Theory, names: &[&str], m: AssocMethod) -> Option<String> {
-    names.iter().find_map(|n| match t.get(n).map(|e| &e.body) {
-        Some(Body::Category(c)) if !check_category(&c.category, m, 1).is_valid() => {
-            Some(n.to_string())
-        }
-        _ => None,
-    })
+fn invalid_category(names: &[&str], invalid: &HashSet<String>) -> Option<String> {
+    names
+        .iter()
+        .find(|n| invalid.contains(**n))
+        .map(|n| n.to_string())
 }
 
-/// Checks every entry of a theory.
+/// Checks every entry of a theory, in file order; each category's axioms are checked once.
 pub fn check_theory(t: &Theory, m: AssocMethod, limit: usize) -> Vec<Verdict> {
-    t.entries
-        .iter()
-        .map(|e| check_entry(t, e, m, limit))
-        .collect()
+    let mut invalid = HashSet::new();
+    let mut out = Vec::with_capacity(t.entries.len());
+    for e in &t.entries {
+        let v = check_entry(t, e, m, limit, &invalid);
+        if matches!(e.body, Body::Category(_)) && !v.valid {
+            invalid.insert(e.name.clone());
+        }
+        out.push(v);
+    }
+    out
 }
 
 /// Reads `bytes` as a theory file and as a table file and checks everything in them; the fuzz

@@ -171,3 +171,31 @@ fn a_closed_pipe_ends_the_output_quietly() {
     // The status of a process ended by a closed pipe, as for other Unix tools.
     assert_eq!(out.status.code(), Some(141), "{err}");
 }
+
+#[test]
+fn a_functor_into_an_invalid_category_is_not_checked() {
+    let dir = std::env::temp_dir().join(format!("catcheck-inv-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = dir.join("inv.json");
+    std::fs::write(
+        &f,
+        r#"{"entries": [
+        {"kind": "category", "name": "C", "objects": ["A", "B", "C"], "arrows": [["f", "A", "B"], ["g", "B", "C"]]},
+        {"kind": "functor", "name": "F", "source": "C", "target": "C",
+         "objects": {"A": "A", "B": "B", "C": "C"}, "arrows": {"f": "f", "g": "g"}}]}"#,
+    )
+    .unwrap();
+    let (code, out, _) = catcheck(&["check", "--json", f.to_str().unwrap()]);
+    assert_eq!(code, 1);
+    let v: Vec<serde_json::Value> = out
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(v[0]["errors"][0]["kind"], "missing_composite");
+    assert_eq!(v[1]["valid"], false);
+    assert_eq!(v[1]["errors"][0]["kind"], "invalid_category");
+    assert!(v[1]["errors"][0]["message"]
+        .as_str()
+        .unwrap()
+        .contains("C is not a valid category"));
+}

@@ -2,7 +2,7 @@
 
 use super::args::{AssocArg, CheckArgs, Format};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
-use catcheck::check::{check_entry, err, plural, Verdict};
+use catcheck::check::{check_theory, err, plural, Verdict};
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::theory::{self, table};
 use serde_json::{json, Value};
@@ -45,8 +45,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
         Format::Theory => {
             let t = theory::load_file(&a.file)?;
             let mut all = true;
-            for e in &t.entries {
-                let v = check_entry(&t, e, m, limit);
+            for (e, v) in t.entries.iter().zip(check_theory(&t, m, limit)) {
                 all &= v.valid;
                 print(&v, a.json, &e.name);
             }

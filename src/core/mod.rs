@@ -38,7 +38,59 @@ pub enum AnyCategory {
     Thin(Preorder),
 }
 
+/// A borrowed view of a finite category in either representation (what [`AnyCategory`] holds,
+/// without copying it: a category of mobility can have millions of objects).
+#[derive(Debug, Clone, Copy)]
+pub enum CategoryRef<'a> {
+    /// An explicit composition table.
+    Explicit(&'a FiniteCategory),
+    /// A thin category stored as a preorder.
+    Thin(&'a Preorder),
+}
+
+impl CategoryRef<'_> {
+    /// The number of objects.
+    pub fn n_objects(&self) -> usize {
+        match self {
+            CategoryRef::Explicit(c) => c.n_objects(),
+            CategoryRef::Thin(p) => p.n_objects(),
+        }
+    }
+
+    /// The name of object `x`.
+    pub fn object_name(&self, x: ObjId) -> String {
+        match self {
+            CategoryRef::Explicit(c) => c.object_name(x).into_owned(),
+            CategoryRef::Thin(p) => p.object_name(x).into_owned(),
+        }
+    }
+
+    /// "explicit" or "thin".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            CategoryRef::Explicit(_) => "explicit",
+            CategoryRef::Thin(_) => "thin",
+        }
+    }
+
+    /// An owned copy.
+    pub fn to_owned(&self) -> AnyCategory {
+        match self {
+            CategoryRef::Explicit(c) => AnyCategory::Explicit((*c).clone()),
+            CategoryRef::Thin(p) => AnyCategory::Thin((*p).clone()),
+        }
+    }
+}
+
 impl AnyCategory {
+    /// A borrowed view.
+    pub fn view(&self) -> CategoryRef<'_> {
+        match self {
+            AnyCategory::Explicit(c) => CategoryRef::Explicit(c),
+            AnyCategory::Thin(p) => CategoryRef::Thin(p),
+        }
+    }
+
     /// The number of objects.
     pub fn n_objects(&self) -> usize {
         match self {

@@ -17,7 +17,7 @@ use crate::core::functor::{Functor, NaturalTransformation};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
-use crate::core::AnyCategory;
+use crate::core::{AnyCategory, CategoryRef};
 use hashbrown::HashMap;
 use json::{each, each_key, require, with_key, Node};
 use serde_json::Value;
@@ -164,6 +164,11 @@ impl Theory {
         self.get(name).and_then(|e| e.as_category())
     }
 
+    /// A borrowed view of the category of the entry called `name`, if it is one.
+    pub fn category_view(&self, name: &str) -> Option<CategoryRef<'_>> {
+        self.get(name).and_then(|e| e.view())
+    }
+
     /// The names of the entries that are categories.
     pub fn category_names(&self) -> Vec<&str> {
         self.entries
@@ -200,14 +205,19 @@ impl Entry {
         )
     }
 
-    /// This entry as a category, if it is one.
+    /// This entry as a category, if it is one (a copy; see [`Entry::view`]).
     pub fn as_category(&self) -> Option<AnyCategory> {
+        self.view().map(|v| v.to_owned())
+    }
+
+    /// A borrowed view of this entry's category, if it is one.
+    pub fn view(&self) -> Option<CategoryRef<'_>> {
         match &self.body {
-            Body::Category(c) => Some(AnyCategory::Explicit(c.category.clone())),
-            Body::Thin(p) => Some(AnyCategory::Thin(p.clone())),
-            Body::TransitionSystem(t) => Some(AnyCategory::Thin(t.mob.preorder.clone())),
-            Body::Composite(c) => Some(AnyCategory::Thin(c.composite.mob.preorder.clone())),
-            Body::BlockModel(b) => Some(AnyCategory::Thin(b.mob.preorder.clone())),
+            Body::Category(c) => Some(CategoryRef::Explicit(&c.category)),
+            Body::Thin(p) => Some(CategoryRef::Thin(p)),
+            Body::TransitionSystem(t) => Some(CategoryRef::Thin(&t.mob.preorder)),
+            Body::Composite(c) => Some(CategoryRef::Thin(&c.composite.mob.preorder)),
+            Body::BlockModel(b) => Some(CategoryRef::Thin(&b.mob.preorder)),
             _ => None,
         }
     }
@@ -555,11 +565,11 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
     Ok(p)
 }
 
-fn category_ref(
+fn category_ref<'e>(
     node: Node<'_>,
     key: &str,
-    entries: &[Entry],
-) -> Result<(String, AnyCategory), TheoryError> {
+    entries: &'e [Entry],
+) -> Result<(String, CategoryRef<'e>), TheoryError> {
     require(node, key, |n| {
         let s = n.str()?;
         let e = entries.iter().find(|e| e.name == s).ok_or_else(|| {
@@ -568,23 +578,16 @@ fn category_ref(
             ))
         })?;
         let c = e
-            .as_category()
+            .view()
             .ok_or_else(|| n.fail(format!("{s:?} is a {}, not a category", e.kind())))?;
         Ok((s.to_string(), c))
     })
 }
 
-fn object_index(c: &AnyCategory) -> HashMap<String, usize> {
-    let mut m = HashMap::new();
-    for i in 0..c.n_objects() {
-        let x = ObjId::new(i).expect("fits");
-        let name = match c {
-            AnyCategory::Explicit(c) => c.object_name(x).into_owned(),
-            AnyCategory::Thin(p) => p.object_name(x).into_owned(),
-        };
-        m.insert(name, i);
-    }
-    m
+fn object_index(c: CategoryRef<'_>) -> HashMap<String, usize> {
+    (0..c.n_objects())
+        .map(|i| (c.object_name(ObjId::new(i).expect("fits")), i))
+        .collect()
 }
 
 fn arrow_index(c: &FiniteCategory) -> HashMap<String, usize> {
@@ -605,7 +608,7 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     ])?;
     let (sname, src) = category_ref(node, "source", entries)?;
     let (tname, dst) = category_ref(node, "target", entries)?;
-    let (si, ti) = (object_index(&src), object_index(&dst));
+    let (si, ti) = (object_index(src), object_index(dst));
     let mut objects: Vec<Option<ObjId>> = vec![None; src.n_objects()];
     require(node, "objects", |m| {
         each_key(m, |k, vn| {
@@ -617,13 +620,7 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             Ok(())
         })
     })?;
-    let names_of = |i: usize| -> String {
-        let x = ObjId::new(i).expect("fits");
-        match &src {
-            AnyCategory::Explicit(c) => c.object_name(x).into_owned(),
-            AnyCategory::Thin(p) => p.object_name(x).into_owned(),
-        }
-    };
+    let names_of = |i: usize| src.object_name(ObjId::new(i).expect("fits"));
     let objects: Vec<ObjId> = objects
         .iter()
         .enumerate()
@@ -636,8 +633,8 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             })
         })
         .collect::<Result<_, _>>()?;
-    let map = match (&src, &dst) {
-        (AnyCategory::Thin(_), AnyCategory::Thin(_)) => {
+    let map = match (src, dst) {
+        (CategoryRef::Thin(_), CategoryRef::Thin(_)) => {
             if node.object()?.contains_key("arrows") {
                 return Err(
                     node.fail("a functor between thin categories is given by \"objects\" alone")
@@ -645,7 +642,7 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             }
             FunctorMap::Thin(MonotoneMap { objects })
         }
-        (AnyCategory::Explicit(s), AnyCategory::Explicit(t)) => {
+        (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
             let (sa, ta) = (arrow_index(s), arrow_index(t));
             let mut arrows: Vec<Option<ArrowId>> = vec![None; s.n_arrows()];
             with_key(node, "arrows", |m| {
@@ -728,16 +725,16 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
     let src = entries
         .iter()
         .find(|e| e.name == f.source)
-        .and_then(|e| e.as_category())
+        .and_then(|e| e.view())
         .expect("checked");
     let dst = entries
         .iter()
         .find(|e| e.name == f.target)
-        .and_then(|e| e.as_category())
+        .and_then(|e| e.view())
         .expect("checked");
-    let components = match (&src, &dst) {
-        (AnyCategory::Explicit(s), AnyCategory::Explicit(t)) => {
-            let (si, ta) = (object_index(&src), arrow_index(t));
+    let components = match (src, dst) {
+        (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
+            let (si, ta) = (object_index(src), arrow_index(t));
             let mut comps: Vec<Option<ArrowId>> = vec![None; s.n_objects()];
             require(node, "components", |m| {
                 each_key(m, |k, vn| {
