@@ -128,14 +128,7 @@ fn map_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Value {
     )
 }
 
-/// `1 state`, `2 states`.
-pub fn plural(n: usize, what: &str) -> String {
-    if n == 1 {
-        format!("1 {what}")
-    } else {
-        format!("{n} {what}s")
-    }
-}
+pub use crate::check::plural;
 
 fn big(x: &BigUint) -> String {
     let s = short_decimal(x);
@@ -382,13 +375,6 @@ pub fn robot_report(
         Ok(g) => Ok(g.clone()),
         Err(_) => thin_functor_is_equivalence(c, r, pr),
     };
-    let skel = |k: usize| {
-        if k == 1 {
-            "1 object".to_string()
-        } else {
-            format!("{k} objects")
-        }
-    };
     let v11 = match &p_eq {
         Ok(g) => {
             crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
@@ -400,7 +386,7 @@ pub fn robot_report(
                 Some(true),
                 format!(
                     "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse G re-checked by the core, η and ε are reachability facts): G: {}",
-                    skel(c.n_components()),
+                    plural(c.n_components(), "object"),
                     map_text(r, c, g, ex)
                 ),
                 json!({"projection_is_equivalence": true,
@@ -418,7 +404,7 @@ pub fn robot_report(
                     Some(true),
                     format!(
                         "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core): F: {}; G: {}; though P_robot itself is not an equivalence ({pwhy})",
-                        skel(c.n_components()),
+                        plural(c.n_components(), "object"),
                         map_text(c, r, &f, ex),
                         map_text(r, c, &g, ex)
                     ),

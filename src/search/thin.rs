@@ -103,6 +103,15 @@ fn or_into(words: &mut [usize], b: &bitvec::slice::BitSlice) {
     }
 }
 
+/// The component size as a colour (0 when sizes do not count, as for equivalence).
+fn size_colour(p: &Preorder, c: usize, weighted: bool) -> u64 {
+    if weighted {
+        p.members(c).len() as u64
+    } else {
+        0
+    }
+}
+
 fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
     let k = p.n_components();
     let mut down = vec![0u64; k];
@@ -111,11 +120,7 @@ fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
     }
     (0..k)
         .map(|c| {
-            let size = if weighted {
-                p.members(c).len() as u64
-            } else {
-                0
-            };
+            let size = size_colour(p, c, weighted);
             mix(mix(size)
                 ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21)
                 ^ down[c].rotate_left(42))
@@ -297,11 +302,7 @@ fn hasse_initial_colours(p: &Preorder, h: &Hasse, up: &[u32], weighted: bool) ->
     }
     (0..k)
         .map(|c| {
-            let size = if weighted {
-                p.members(c).len() as u64
-            } else {
-                0
-            };
+            let size = size_colour(p, c, weighted);
             mix(mix(size)
                 ^ (up[c] as u64).rotate_left(17)
                 ^ (above[c] as u64).rotate_left(34)
