@@ -29,8 +29,10 @@ use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion};
-use catcheck::theory::spec::{resolve_table, resolve_theory, split_entry, NamedCategory};
-use catcheck::theory::{load_file, read_text, Body, FunctorMap};
+use catcheck::theory::spec::{
+    resolve_in, resolve_table, resolve_theory, split_entry, NamedCategory,
+};
+use catcheck::theory::{load_file, read_text, Body, FunctorMap, Theory};
 use serde_json::{json, Map, Value};
 use std::path::Path;
 use std::time::Duration;
@@ -56,6 +58,16 @@ fn load(spec: &str, format: Format) -> Result<NamedCategory, CliError> {
         Format::Theory => resolve_theory(spec).map(|(n, _)| n)?,
         Format::Table => resolve_table(spec)?,
     };
+    valid(named)
+}
+
+/// A category of an already loaded theory, checked as [`load`] checks it.
+fn load_in(t: &Theory, file: &str, name: &str) -> Result<NamedCategory, CliError> {
+    valid(resolve_in(t, file, Some(name))?)
+}
+
+/// Rejects an explicit category that fails the axioms (the search engines assume valid input).
+fn valid(named: NamedCategory) -> Result<NamedCategory, CliError> {
     if let AnyCategory::Explicit(c) = &named.category {
         let r = check_category(c, AssocMethod::Generators, 1);
         if let Some(v) = r.violations.first() {
@@ -724,7 +736,11 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 
 // ---------------------------------------------------------------- equivalence
 
-fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory), CliError> {
+/// The two categories of `catcheck equivalence`, and the theory file they both come from (for
+/// its candidate functor), loaded once.
+fn two_categories(
+    a: &EquivalenceArgs,
+) -> Result<(NamedCategory, NamedCategory, Option<Theory>), CliError> {
     match a.files.as_slice() {
         [l, r] => {
             if a.left.is_some() || a.right.is_some() {
@@ -732,7 +748,16 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory),
                     "--left/--right name entries of one file; with two specs, name them as FILE#NAME".into(),
                 ));
             }
-            Ok((load(l, a.format)?, load(r, a.format)?))
+            if a.format == Format::Theory {
+                // Two entries of one file: read it once.
+                if let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(l), split_entry(r)) {
+                    if lf == rf {
+                        let t = load_file(Path::new(lf))?;
+                        return Ok((load_in(&t, lf, ln)?, load_in(&t, rf, rn)?, Some(t)));
+                    }
+                }
+            }
+            Ok((load(l, a.format)?, load(r, a.format)?, None))
         }
         [file] => {
             if a.format == Format::Table {
@@ -740,10 +765,10 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory),
                     "with --format table, give two specs FILE:K FILE:L".into(),
                 ));
             }
+            let t = load_file(Path::new(file))?;
             let (l, r) = match (&a.left, &a.right) {
                 (Some(l), Some(r)) => (l.clone(), r.clone()),
                 (None, None) => {
-                    let t = load_file(Path::new(file))?;
                     let cats = t.category_names();
                     if cats.len() != 2 {
                         return Err(CliError(format!(
@@ -756,10 +781,7 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory),
                 }
                 _ => return Err(CliError("give both --left and --right".into())),
             };
-            Ok((
-                load(&format!("{file}#{l}"), a.format)?,
-                load(&format!("{file}#{r}"), a.format)?,
-            ))
+            Ok((load_in(&t, file, &l)?, load_in(&t, file, &r)?, Some(t)))
         }
         _ => Err(CliError("expected one file or two category specs".into())),
     }
@@ -772,17 +794,15 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(NamedCategory, NamedCategory),
 fn candidate(
     l: &NamedCategory,
     r: &NamedCategory,
+    t: Option<&Theory>,
 ) -> Result<Option<(String, Result<AnyEquivalence, String>)>, CliError> {
     use catcheck::search::candidate::{
         explicit_functor_is_equivalence, thin_functor_is_equivalence,
     };
-    let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(&l.label), split_entry(&r.label)) else {
+    let (Some(t), (_, Some(ln)), (_, Some(rn))) = (t, split_entry(&l.label), split_entry(&r.label))
+    else {
         return Ok(None);
     };
-    if lf != rf {
-        return Ok(None);
-    }
-    let t = load_file(Path::new(lf))?;
     for e in &t.entries {
         let Body::Functor(fe) = &e.body else { continue };
         if fe.source != ln || fe.target != rn {
@@ -814,8 +834,8 @@ fn candidate(
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
-    let (l, r) = two_categories(&a)?;
-    let cand = candidate(&l, &r)?;
+    let (l, r, theory) = two_categories(&a)?;
+    let cand = candidate(&l, &r, theory.as_ref())?;
     let eq = match &cand {
         // The file's own functor is an equivalence: it is the witness.
         Some((_, Ok(w))) => catcheck::search::iso::Answer {

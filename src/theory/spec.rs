@@ -27,6 +27,17 @@ pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
 pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
     let (file, name) = split_entry(spec);
     let theory = load_file(Path::new(file))?;
+    let named = resolve_in(&theory, file, name)?;
+    Ok((named, theory))
+}
+
+/// The category of the entry `name` of an already loaded theory (`None`: its only category);
+/// `file` names it in labels and errors.
+pub fn resolve_in(
+    theory: &Theory,
+    file: &str,
+    name: Option<&str>,
+) -> Result<NamedCategory, TheoryError> {
     let err = |m: String| TheoryError {
         file: file.to_string(),
         location: String::new(),
@@ -52,7 +63,7 @@ pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError
     let entry = theory.get(&name).ok_or_else(|| {
         err(format!(
             "no entry named {name:?} (entries: {})",
-            names(&theory)
+            names(theory)
         ))
     })?;
     let category = entry.as_category().ok_or_else(|| {
@@ -61,13 +72,10 @@ pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError
             entry.kind()
         ))
     })?;
-    Ok((
-        NamedCategory {
-            label: format!("{file}#{name}"),
-            category,
-        },
-        theory,
-    ))
+    Ok(NamedCategory {
+        label: format!("{file}#{name}"),
+        category,
+    })
 }
 
 fn names(t: &Theory) -> String {
