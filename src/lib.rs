@@ -24,7 +24,8 @@
 pub mod canon;
 pub mod check;
 pub mod construct;
-pub mod core;
+/// The checking kernel, re-exported from the `catcheck-core` crate.
+pub use catcheck_core as core;
 pub mod count;
 pub mod enumerate;
 pub mod gripper;

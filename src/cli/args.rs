@@ -367,7 +367,7 @@ pub struct RobotArgs {
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]
     pub examples: usize,
-    /// Definition 12: `isomorphic` (THEORY.md: Mob from c is isomorphic to the target's Mob from
+    /// Definition 12: `isomorphic` (docs/semantics.md: Mob from c is isomorphic to the target's Mob from
     /// P_target(c)) or `through-projection` (P_target itself restricts to an isomorphism).
     #[arg(long, value_enum, default_value = "isomorphic")]
     pub critical: CriticalArg,
@@ -379,7 +379,7 @@ pub struct RobotArgs {
 /// The reading of Definition 12 (`catcheck robot --critical`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum CriticalArg {
-    /// Any isomorphism of the two categories (THEORY.md).
+    /// Any isomorphism of the two categories (docs/semantics.md).
     Isomorphic,
     /// The projection onto the target restricts to an isomorphism.
     ThroughProjection,

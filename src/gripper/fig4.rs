@@ -14,7 +14,7 @@
 //! Panel E counts arrangements of `B = M = N/2^S` blocks over `M` areas (`C(2M−1, M−1)`) and
 //! one-block moves between adjacent areas (`2(M−1)·C(2M−2, M−1)`), as exact integers, with the
 //! closed forms of [`crate::count::closed`] (the counts `catcheck count` prints, tested there
-//! against enumeration; THEORY.md section 4).
+//! against enumeration; docs/semantics.md section 4).
 
 use super::crossover::crossover_int;
 use super::params::Params;

@@ -29,7 +29,7 @@
 //! - `target`: the target is held constant by the simulator, so its state is not its shape. By
 //!   default ([`TargetState::Held`]) it is whether it is held: `"held"` when the gripper is at
 //!   rest (it fits the target at every considered scale: no move applies), `"free"` otherwise.
-//!   Under THEORY.md Def. 12 the rest states are then critical (`Mob` from a rest state is one
+//!   Under docs/semantics.md Def. 12 the rest states are then critical (`Mob` from a rest state is one
 //!   object, like the target's `Mob` from `held`), and so is a free state whose whole future is
 //!   one step to a single rest state (like `free → held`). With [`TargetState::Constant`] (one
 //!   label for all states) exactly the rest states are critical. Either way a state that only

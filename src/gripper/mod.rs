@@ -1,4 +1,4 @@
-//! The gripper of Section 3 of the paper (THEORY.md section 5): simulation, the Fig. 4 panels,
+//! The gripper of Section 3 of the paper (docs/semantics.md section 5): simulation, the Fig. 4 panels,
 //! the calibration of the height unit, and the transition systems that the simulator generates
 //! for the categories of mobility.
 //!

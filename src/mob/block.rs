@@ -1,4 +1,4 @@
-//! The block model of Fig. 4E (THEORY.md section 4), as a generated transition system.
+//! The block model of Fig. 4E (docs/semantics.md section 4), as a generated transition system.
 //!
 //! `N` pixels (a power of two), scale `S`, `M = N / 2^S` areas in a row, `B` blocks. A state is
 //! an arrangement `(c_1, ..., c_M)` of non-negative counts with sum `B`; a transition moves one

@@ -1,4 +1,4 @@
-//! Coarse-graining the block model from scale `S` to `S + 1` (THEORY.md section 4).
+//! Coarse-graining the block model from scale `S` to `S + 1` (docs/semantics.md section 4).
 //!
 //! The arrangement `(c_1, ..., c_M)` at scale `S` goes to `(c_1 + c_2, c_3 + c_4, ...)` at
 //! scale `S + 1` (same `N`, same `B`, half as many areas). A move inside a pair of areas goes to

@@ -1,4 +1,4 @@
-//! Composite systems and their parts (THEORY.md section 3).
+//! Composite systems and their parts (docs/semantics.md section 3).
 //!
 //! A composite system is a transition system whose states `σ` project onto its parts (robot,
 //! target, any subsystem). A part is given either

@@ -5,7 +5,7 @@
 //! `P_target(c)` (the full subcategory of `Mob(target)` on the target states reachable from
 //! `P_target(c)` *in the target's own category of mobility*, that is by the projected step
 //! relation of the whole composite). The isomorphism asked for is any isomorphism of thin
-//! categories, as THEORY.md states it; whether the projection itself restricts to one is
+//! categories, as docs/semantics.md states it; whether the projection itself restricts to one is
 //! reported beside it, and is the alternative reading `--critical through-projection`
 //! ([`critical_states_with`]). The target's `Mob` from `P_target(c)` may contain target moves that the
 //! composite can make only from other states (a lift that needs a grip): such a `c` is not

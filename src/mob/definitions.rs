@@ -1,4 +1,4 @@
-//! Definitions 9-14 of the paper, as THEORY.md section 3 fixes them, checked together for a
+//! Definitions 9-14 of the paper, as docs/semantics.md section 3 fixes them, checked together for a
 //! composite (its `Mob`, the robot's `Mob` and projection, and optionally the target's).
 //!
 //! | Def. | name | what is checked |

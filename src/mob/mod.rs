@@ -1,4 +1,4 @@
-//! Categories of mobility (THEORY.md sections 3 and 4): transition systems and their `Mob`, the
+//! Categories of mobility (docs/semantics.md sections 3 and 4): transition systems and their `Mob`, the
 //! block model of Fig. 4E, coarse-graining, composite systems with projections, and the paper's
 //! Definitions 9-14.
 //!

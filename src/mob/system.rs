@@ -1,4 +1,4 @@
-//! Transition systems and their categories of mobility (THEORY.md section 3).
+//! Transition systems and their categories of mobility (docs/semantics.md section 3).
 //!
 //! A [`TransitionSystem`] has states `0..n`, a one-step relation and an initial state `φ`.
 //! [`Mob`] is its category of mobility `Mob_φ`: the thin category whose objects are the states

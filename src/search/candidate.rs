@@ -2,7 +2,7 @@
 //! isomorphisms built from it and re-checked by the core.
 //!
 //! A functor is an equivalence exactly when it is full, faithful and essentially surjective
-//! (THEORY.md section 2). Theory files often name the functor they mean (the coarse-graining of
+//! (docs/semantics.md section 2). Theory files often name the functor they mean (the coarse-graining of
 //! the block model, a projection of a composite): `catcheck equivalence` reports whether that
 //! candidate is itself an equivalence, and uses it for the witness when it is.
 //!

@@ -2,7 +2,7 @@
 //!
 //! # Design
 //!
-//! `C ≃ D` exactly when their skeletons are isomorphic (THEORY.md section 2). With the
+//! `C ≃ D` exactly when their skeletons are isomorphic (docs/semantics.md section 2). With the
 //! skeleton equivalences `(R_C, I_C, i)` and `(R_D, I_D, j)` of [`super::skeleton`] and an
 //! isomorphism `φ: Sk C → Sk D` with inverse `ψ`, the witness is
 //! `F = I_D φ R_C`, `G = I_C ψ R_D`, `η_x = i_x: x → G F x = rep(x)` and

@@ -101,7 +101,7 @@ pub fn random_monoid(r: &mut StdRng, k: usize, lo: usize, hi: usize) -> Option<F
     None
 }
 
-/// The block model's transition system (THEORY.md section 4) with `m` areas and `b` blocks:
+/// The block model's transition system (docs/semantics.md section 4) with `m` areas and `b` blocks:
 /// states are the arrangements (compositions of `b` into `m` parts), a step moves one block to
 /// an adjacent area. Returns its category of mobility from the arrangement with every block in
 /// the first area (every state is reachable, and every step can be undone, so it is one

@@ -1,5 +1,5 @@
 //! Search above the checking core: functors, isomorphism, skeletons, equivalence, functor
-//! categories and certificates (THEORY.md section 2).
+//! categories and certificates (docs/semantics.md section 2).
 //!
 //! Everything here computes answers; nothing here is trusted. Every positive answer carries a
 //! witness (functors, components of natural isomorphisms, or object maps between thin

@@ -1,14 +1,19 @@
-//! The checking core: finite categories, functors, natural transformations, and the checks of
-//! THEORY.md sections 1 and 2.
+//! The checking kernel of catcheck: finite categories, functors, natural transformations, and
+//! the checks of docs/semantics.md sections 1 and 2.
 //!
-//! This module tree depends on nothing else in the crate. Everything above it (search,
+//! This crate depends on no other part of catcheck. Everything above it (search,
 //! skeletons, generators, the simulator) hands its answers here to be checked, never the
 //! reverse. The reference checks are the obvious loops over the definitions, so that they can be
 //! trusted by reading them; the faster checks beside them (Light's associativity test,
 //! monotonicity on generating edges) are tested against the reference ones. Nothing unknown in a
 //! witness is ever accepted: a wrong length or an out-of-range id is a violation.
 
+#![deny(missing_docs)]
+// The reference checks are written as the plain index loops of the definitions, on purpose.
+#![allow(clippy::needless_range_loop)]
+
 pub mod axioms;
+pub mod category;
 pub mod explicit;
 pub mod functor;
 pub mod ids;
@@ -16,6 +21,7 @@ pub mod thin;
 pub mod thin_functor;
 
 pub use axioms::{check_category, AssocMethod, Report, Violation};
+pub use category::{Category, Checked, InvalidCategory};
 pub use explicit::{BuildError, FiniteCategory};
 pub use functor::{
     check_equivalence, check_functor, check_isomorphism, check_natural, EquivalenceWitness,

@@ -1,7 +1,7 @@
 //! Functors and natural transformations between explicit categories, and the witness checks of
 //! isomorphism and equivalence built from them.
 //!
-//! Every check here is the plain loop over the definition of THEORY.md section 2: a functor
+//! Every check here is the plain loop over the definition of docs/semantics.md section 2: a functor
 //! preserves `dom`, `cod`, identities and every composite; a natural transformation has
 //! components of the right type and a commuting square for every arrow; an isomorphism of
 //! categories is a pair of functors composing to identities on the nose; an equivalence is a

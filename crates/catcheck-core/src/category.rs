@@ -1,0 +1,145 @@
+//! Checked categories: the only way into search, isomorphism, skeletons and equivalence.
+//!
+//! A [`FiniteCategory`] is a composition table that is well-formed as data (ids in range, one
+//! identity per object) but may break the axioms: it is what a reader produces and what
+//! `catcheck check` reports on. A [`Category`] is a table that [`check_category`] has accepted.
+//! Its field is private and its only constructors run the check, so a function that takes a
+//! `Category` can rely on the unit laws and associativity without checking them again. A
+//! [`Preorder`] is always a category (its arrows are a reflexive-transitive closure), so it
+//! needs no wrapper; [`Checked`] holds either kind.
+//!
+//! ```
+//! use catcheck_core::{Category, FiniteCategory, ArrowId, ObjId};
+//! // One object, two arrows: the identity and an idempotent e (e∘e = e).
+//! let mut t = FiniteCategory::new(1, vec![ObjId::from_u32(0); 2], vec![ObjId::from_u32(0); 2],
+//!     vec![ArrowId::from_u32(0)]).unwrap();
+//! t.fill_identity_composites();
+//! let e = ArrowId::from_u32(1);
+//! t.set_composite(e, e, e).unwrap();
+//! let c = Category::new(t).expect("a monoid is a category");
+//! assert_eq!(c.n_arrows(), 2);
+//! ```
+
+use crate::axioms::{check_category, AssocMethod, Report};
+use crate::explicit::FiniteCategory;
+use crate::thin::Preorder;
+use std::fmt;
+use std::ops::Deref;
+
+/// An explicit finite category whose axioms have been checked (see the module doc).
+#[derive(Debug, Clone)]
+pub struct Category {
+    table: FiniteCategory,
+}
+
+/// A table that is not a category: the table back, and the check's report (at least one
+/// violation).
+#[derive(Debug, Clone)]
+pub struct InvalidCategory {
+    /// The table that was rejected.
+    pub table: FiniteCategory,
+    /// The violations found (at most the limit asked for; `truncated` when there are more).
+    pub report: Report,
+}
+
+impl fmt::Display for InvalidCategory {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self.report.violations.first() {
+            Some(v) => write!(f, "not a category: {}", v.describe(&self.table)),
+            None => write!(f, "not a category"),
+        }
+    }
+}
+
+impl std::error::Error for InvalidCategory {}
+
+impl Category {
+    /// Checks `table` (Light's associativity test, which is exact; see [`crate::axioms`]) and
+    /// returns it as a category, or the first violation.
+    pub fn new(table: FiniteCategory) -> Result<Category, Box<InvalidCategory>> {
+        Category::check_with(table, AssocMethod::Generators, 1)
+    }
+
+    /// Checks `table` with the given associativity method, keeping at most `limit` violations
+    /// in the error.
+    pub fn check_with(
+        table: FiniteCategory,
+        method: AssocMethod,
+        limit: usize,
+    ) -> Result<Category, Box<InvalidCategory>> {
+        let report = check_category(&table, method, limit);
+        if report.is_valid() {
+            Ok(Category { table })
+        } else {
+            Err(Box::new(InvalidCategory { table, report }))
+        }
+    }
+
+    /// The checked table.
+    pub fn table(&self) -> &FiniteCategory {
+        &self.table
+    }
+
+    /// The table, giving up the guarantee.
+    pub fn into_table(self) -> FiniteCategory {
+        self.table
+    }
+}
+
+impl Deref for Category {
+    type Target = FiniteCategory;
+    fn deref(&self) -> &FiniteCategory {
+        &self.table
+    }
+}
+
+impl AsRef<FiniteCategory> for Category {
+    fn as_ref(&self) -> &FiniteCategory {
+        &self.table
+    }
+}
+
+/// A checked category in either representation.
+#[derive(Debug, Clone)]
+pub enum Checked {
+    /// An explicit category that passed the check.
+    Explicit(Category),
+    /// A thin category (always valid).
+    Thin(Preorder),
+}
+
+impl Checked {
+    /// The number of objects.
+    pub fn n_objects(&self) -> usize {
+        match self {
+            Checked::Explicit(c) => c.n_objects(),
+            Checked::Thin(p) => p.n_objects(),
+        }
+    }
+
+    /// "explicit" or "thin".
+    pub fn kind(&self) -> &'static str {
+        match self {
+            Checked::Explicit(_) => "explicit",
+            Checked::Thin(_) => "thin",
+        }
+    }
+
+    /// An unchecked view, for the functions that accept either.
+    pub fn view(&self) -> crate::CategoryRef<'_> {
+        match self {
+            Checked::Explicit(c) => crate::CategoryRef::Explicit(c.table()),
+            Checked::Thin(p) => crate::CategoryRef::Thin(p),
+        }
+    }
+}
+
+impl crate::AnyCategory {
+    /// Checks an explicit category (a thin one is always valid) and returns it checked.
+    pub fn check(self) -> Result<Checked, Box<InvalidCategory>> {
+        match self {
+            crate::AnyCategory::Explicit(t) => Category::new(t).map(Checked::Explicit),
+            crate::AnyCategory::Thin(p) => Ok(Checked::Thin(p)),
+        }
+    }
+}
