@@ -1057,9 +1057,10 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
             EXIT_FAILS,
             json!({"command": "verify", "file": file, "verified": false, "reason": format!("rejected: {m}")}),
         ),
-        Err(CertError::Malformed(m)) => (
+        // Malformed (and any kind of error added later): "not a valid certificate: ...".
+        Err(e) => (
             EXIT_USAGE,
-            json!({"command": "verify", "file": file, "verified": false, "reason": format!("not a valid certificate: {m}")}),
+            json!({"command": "verify", "file": file, "verified": false, "reason": e.to_string()}),
         ),
     };
     if a.json {

@@ -188,11 +188,35 @@ impl Violation {
     }
 }
 
+/// The violation with ids (`a3`, `o1`) instead of names; [`Violation::describe`] gives names.
 impl fmt::Display for Violation {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{self:?}")
+        match *self {
+            Violation::MissingComposite { g, f: a } => {
+                write!(f, "composite {g:?}∘{a:?} is missing")
+            }
+            Violation::WrongHomSet { g, f: a, h } => {
+                write!(f, "composite {g:?}∘{a:?} = {h:?} lands in the wrong hom-set")
+            }
+            Violation::IdentityNotEndo { object, identity } => write!(
+                f,
+                "identity {identity:?} of {object:?} is not an arrow {object:?} → {object:?}"
+            ),
+            Violation::LeftUnit { f: a, identity, found } => {
+                write!(f, "left unit law fails: {identity:?}∘{a:?} = {found:?}")
+            }
+            Violation::RightUnit { f: a, identity, found } => {
+                write!(f, "right unit law fails: {a:?}∘{identity:?} = {found:?}")
+            }
+            Violation::NotAssociative { h, g, f: a, left, right, .. } => write!(
+                f,
+                "not associative: ({h:?}∘{g:?})∘{a:?} = {left:?} but {h:?}∘({g:?}∘{a:?}) = {right:?}"
+            ),
+        }
     }
 }
+
+impl std::error::Error for Violation {}
 
 /// The outcome of an axiom check: the violations found, up to a limit.
 #[derive(Debug, Clone, Default, PartialEq, Eq)]

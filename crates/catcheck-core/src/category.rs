@@ -34,7 +34,8 @@ pub struct Category {
 
 /// A table that is not a category: the table back, and the check's report (at least one
 /// violation).
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct InvalidCategory {
     /// The table that was rejected.
     pub table: FiniteCategory,

@@ -181,6 +181,41 @@ impl FunctorViolation {
     }
 }
 
+/// The violation with ids (`a3`, `o1`); [`FunctorViolation::describe`] gives names.
+impl std::fmt::Display for FunctorViolation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            FunctorViolation::WrongLength {
+                what,
+                expected,
+                found,
+            } => write!(f, "the {what} map has {found} entries, expected {expected}"),
+            FunctorViolation::ObjectOutOfRange { object, image } => write!(
+                f,
+                "object {object:?} is sent to {image}, which is not an object of the target"
+            ),
+            FunctorViolation::ArrowOutOfRange { arrow, image } => write!(
+                f,
+                "arrow {arrow:?} is sent to {image}, which is not an arrow of the target"
+            ),
+            FunctorViolation::DomCod { f: a } => write!(
+                f,
+                "the image of arrow {a:?} does not go from the image of its domain to the image of its codomain"
+            ),
+            FunctorViolation::Identity { object } => write!(
+                f,
+                "the identity of {object:?} is not sent to the identity of its image"
+            ),
+            FunctorViolation::Composition { g, f: a, gf } => write!(
+                f,
+                "F({g:?}∘{a:?}) = F({gf:?}) differs from F({g:?})∘F({a:?})"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for FunctorViolation {}
+
 /// Checks the functor laws of `fun: src → dst`, returning at most `limit` violations.
 ///
 /// The categories are assumed valid (check them first); the maps are not trusted at all.
@@ -406,6 +441,40 @@ impl NaturalityViolation {
     }
 }
 
+/// The violation with ids (`a3`, `o1`); [`NaturalityViolation::describe`] gives names.
+impl std::fmt::Display for NaturalityViolation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            NaturalityViolation::Functor { which, violation } => {
+                write!(f, "the {which} functor is not a functor: {violation}")
+            }
+            NaturalityViolation::Mismatch => {
+                write!(f, "the two functors do not have the same source and target")
+            }
+            NaturalityViolation::WrongLength { expected, found } => write!(
+                f,
+                "{found} components given, expected {expected} (one per object)"
+            ),
+            NaturalityViolation::ArrowOutOfRange { object, image } => write!(
+                f,
+                "component at {object:?} is {image}, which is not an arrow of the target"
+            ),
+            NaturalityViolation::ComponentType { object } => write!(
+                f,
+                "component at {object:?} is not an arrow from the first functor's image to the second's"
+            ),
+            NaturalityViolation::NotNatural { f: a } => {
+                write!(f, "the naturality square of {a:?} does not commute")
+            }
+            NaturalityViolation::NotInvertible { object } => {
+                write!(f, "component at {object:?} has no inverse")
+            }
+        }
+    }
+}
+
+impl std::error::Error for NaturalityViolation {}
+
 /// The inverse of `a` in `c`, if it has one.
 pub fn inverse(c: &FiniteCategory, a: ArrowId) -> Option<ArrowId> {
     let (x, y) = (c.dom(a), c.cod(a));
@@ -511,6 +580,8 @@ pub enum WitnessError {
         which: &'static str,
         /// The first violation.
         violation: FunctorViolation,
+        /// It, in words with the categories' names.
+        description: String,
     },
     /// `G∘F` or `F∘G` is not the identity.
     NotIdentity {
@@ -523,32 +594,41 @@ pub enum WitnessError {
     Natural {
         /// "unit" or "counit".
         which: &'static str,
-        /// The first violation, described.
-        violation: String,
+        /// The first violation.
+        violation: NaturalityViolation,
+        /// It, in words with the categories' names.
+        description: String,
     },
 }
 
 impl std::fmt::Display for WitnessError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            WitnessError::Functor { which, violation } => {
-                write!(
-                    f,
-                    "the {which} functor is not a functor ({})",
-                    violation.kind()
-                )
-            }
+            WitnessError::Functor {
+                which, description, ..
+            } => write!(f, "the {which} functor is not a functor: {description}"),
             WitnessError::NotIdentity { which, at } => {
                 write!(f, "{which} is not the identity: {at}")
             }
-            WitnessError::Natural { which, violation } => {
-                write!(f, "the {which} is not a natural isomorphism: {violation}")
-            }
+            WitnessError::Natural {
+                which, description, ..
+            } => write!(
+                f,
+                "the {which} is not a natural isomorphism: {description}"
+            ),
         }
     }
 }
 
-impl std::error::Error for WitnessError {}
+impl std::error::Error for WitnessError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            WitnessError::Functor { violation, .. } => Some(violation),
+            WitnessError::Natural { violation, .. } => Some(violation),
+            WitnessError::NotIdentity { .. } => None,
+        }
+    }
+}
 
 fn functor_ok(
     which: &'static str,
@@ -557,7 +637,11 @@ fn functor_ok(
     f: &Functor,
 ) -> Result<(), WitnessError> {
     match check_functor(src, dst, f, 1).into_iter().next() {
-        Some(violation) => Err(WitnessError::Functor { which, violation }),
+        Some(violation) => Err(WitnessError::Functor {
+            which,
+            description: violation.describe(src, dst, f),
+            violation,
+        }),
         None => Ok(()),
     }
 }
@@ -634,7 +718,8 @@ pub fn check_equivalence(
     {
         return Err(WitnessError::Natural {
             which: "unit",
-            violation: v.describe(c, c, &idc, &gf, &w.unit),
+            description: v.describe(c, c, &idc, &gf, &w.unit),
+            violation: v,
         });
     }
     if let Some(v) = check_natural(d, d, &fg, &idd, &w.counit, true, 1)
@@ -643,7 +728,8 @@ pub fn check_equivalence(
     {
         return Err(WitnessError::Natural {
             which: "counit",
-            violation: v.describe(d, d, &fg, &idd, &w.counit),
+            description: v.describe(d, d, &fg, &idd, &w.counit),
+            violation: v,
         });
     }
     Ok(())

@@ -1,19 +1,69 @@
-//! The checking kernel of catcheck: finite categories, functors, natural transformations, and
-//! the checks of docs/semantics.md sections 1 and 2.
+//! The checking kernel of catcheck: finite categories, functors, natural transformations, the
+//! checks of docs/semantics.md sections 1 and 2, and the verifier of certificates.
 //!
-//! This crate depends on no other part of catcheck. Everything above it (search,
-//! skeletons, generators, the simulator) hands its answers here to be checked, never the
-//! reverse. The reference checks are the obvious loops over the definitions, so that they can be
-//! trusted by reading them; the faster checks beside them (Light's associativity test,
-//! monotonicity on generating edges) are tested against the reference ones. Nothing unknown in a
-//! witness is ever accepted: a wrong length or an out-of-range id is a violation.
+//! This is the code to audit in order to trust catcheck. It depends on no other part of
+//! catcheck: everything above it (search, skeletons, generators, the simulator) hands its
+//! answers here to be checked, never the reverse. The reference checks are the plain loops of
+//! the definitions, so that they can be trusted by reading them; the faster checks beside them
+//! (Light's associativity test, monotonicity on generating edges) are tested against them.
+//! Nothing unknown or unchecked in a witness is ever accepted: a wrong length, an
+//! out-of-range id or an unknown key is a rejection. The crate's README gives the trust
+//! argument file by file.
+//!
+//! ```
+//! use catcheck_core::{
+//!     check_functor, check_isomorphism, ArrowId, Category, FiniteCategory, Functor, IsoWitness,
+//!     ObjId,
+//! };
+//! let (x, id, s) = (ObjId::from_u32(0), ArrowId::from_u32(0), ArrowId::from_u32(1));
+//! // Z/2 as a category: one object, its identity (arrow 0) and an involution s (arrow 1).
+//! let mut table = FiniteCategory::new(1, vec![x, x], vec![x, x], vec![id]).unwrap();
+//! table.fill_identity_composites(); // 1∘f = f = f∘1
+//! table.set_composite(s, s, id).unwrap(); // s∘s = 1
+//! // Only a successful axiom check makes a `Category`.
+//! let z2 = Category::new(table.clone()).expect("Z/2 is a category");
+//!
+//! // The identity functor, and the map sending s to the identity, are functors Z/2 → Z/2 ...
+//! let identity = Functor { objects: vec![x], arrows: vec![id, s] };
+//! let trivial = Functor { objects: vec![x], arrows: vec![id, id] };
+//! assert!(check_functor(&z2, &z2, &identity, 1).is_empty());
+//! assert!(check_functor(&z2, &z2, &trivial, 1).is_empty());
+//! // ... the first is an isomorphism, the second is not: G∘F is not the identity.
+//! let iso = IsoWitness { forward: identity.clone(), backward: identity };
+//! assert!(check_isomorphism(&z2, &z2, &iso).is_ok());
+//! let not_iso = IsoWitness { forward: trivial.clone(), backward: trivial };
+//! assert!(check_isomorphism(&z2, &z2, &not_iso).is_err());
+//!
+//! // A table that breaks an axiom is refused, with its counterexample.
+//! let mut broken = FiniteCategory::new(1, vec![x, x], vec![x, x], vec![id]).unwrap();
+//! broken.fill_identity_composites();
+//! broken.set_composite(s, s, s).unwrap(); // s∘s = s: fine (an idempotent) ...
+//! assert!(Category::new(broken).is_ok());
+//! let mut broken = FiniteCategory::new(1, vec![x, x], vec![x, x], vec![id]).unwrap();
+//! broken.set_composite(s, s, id).unwrap(); // ... but with no unit composites filled in,
+//! let e = Category::new(broken).unwrap_err(); // 1∘s is missing.
+//! assert_eq!(e.report.violations[0].kind(), "missing_composite");
+//! ```
+//!
+//! | module | what |
+//! |---|---|
+//! | [`ids`] | `ObjId`, `ArrowId`: small `u32` ids |
+//! | [`explicit`] | `FiniteCategory`: an explicit composition table, possibly invalid |
+//! | [`axioms`] | `check_category`: the axioms, by the reference loop or Light's test |
+//! | [`category`] | `Category`: a table the check accepted; `Checked` for either kind |
+//! | [`thin`] | `Preorder`: thin categories as reachability bitsets |
+//! | [`functor`] | functors, natural transformations, isomorphism and equivalence witnesses |
+//! | [`thin_functor`] | the same between thin categories (monotone maps) |
+//! | [`certificate`] | `verify`: re-checking a certificate file with this crate alone |
 
+#![forbid(unsafe_code)]
 #![deny(missing_docs)]
 // The reference checks are written as the plain index loops of the definitions, on purpose.
 #![allow(clippy::needless_range_loop)]
 
 pub mod axioms;
 pub mod category;
+pub mod certificate;
 pub mod explicit;
 pub mod functor;
 pub mod ids;

@@ -141,6 +141,38 @@ impl ThinViolation {
     }
 }
 
+/// The violation with ids (`o1`); [`ThinViolation::describe`] gives names.
+impl std::fmt::Display for ThinViolation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match *self {
+            ThinViolation::WrongLength { expected, found } => {
+                write!(f, "the object map has {found} entries, expected {expected}")
+            }
+            ThinViolation::OutOfRange { object, image } => write!(
+                f,
+                "object {object:?} is sent to {image}, which is not an object of the target"
+            ),
+            ThinViolation::NotMonotone { x, y } => write!(
+                f,
+                "the arrow {x:?} → {y:?} is not sent to an arrow of the target"
+            ),
+            ThinViolation::NoComponent { object } => write!(
+                f,
+                "no component at {object:?}: the first image does not reach the second"
+            ),
+            ThinViolation::NotInvertible { object } => write!(
+                f,
+                "component at {object:?} is not invertible: the second image does not reach the first"
+            ),
+            ThinViolation::NotIdentity { which, object } => {
+                write!(f, "{which} is not the identity at {object:?}")
+            }
+        }
+    }
+}
+
+impl std::error::Error for ThinViolation {}
+
 fn check_shape(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Vec<ThinViolation> {
     if f.objects.len() != src.n_objects() {
         return vec![ThinViolation::WrongLength {

@@ -1,0 +1,414 @@
+//! The certificate verifier: re-checks a witness written to a file, with this crate alone.
+//!
+//! # Format
+//!
+//! ```json
+//! { "catcheck_certificate": 1,
+//!   "claim": "isomorphism" | "equivalence" | "functor",
+//!   "left": ENTRY, "right": ENTRY,
+//!   "witness": { "forward": MAP, "backward": MAP, "unit": [ARROW...], "counit": [ARROW...] } }
+//! ```
+//!
+//! `left` and `right` are theory-file entries of kind `"category"` or `"thin"` (both of the
+//! same kind, with different names; docs/theory-format.md), read by this crate's own reader
+//! (`certificate/entry.rs`). A MAP is `{"objects": [OBJ...], "arrows": [ARROW...]}` of 0-based
+//! indices in the order the entry lists them (identities that the entry leaves implicit come
+//! after the listed arrows), or `{"objects": [...]}` between thin categories. `isomorphism`
+//! needs `forward` and `backward`; `equivalence` also needs `unit` and `counit` between explicit
+//! categories (between thin ones the natural isomorphisms are implied and must be left out);
+//! `functor` needs only `forward`. The library writes certificates with
+//! `catcheck::search::certificate::certificate`.
+//!
+//! # Verification fails closed
+//!
+//! [`verify`] rejects any unknown key, unknown claim, unknown version, a missing part, an index
+//! that is not a non-negative integer, categories of different kinds, an invalid category and
+//! any witness a check rejects. Every decision is made by this crate's checks:
+//! [`Category::new`], [`check_functor`], [`check_isomorphism`], [`check_equivalence`],
+//! [`check_monotone`], [`check_thin_isomorphism`] and [`check_thin_equivalence`]. The reader
+//! only turns JSON into tables; it never decides that something holds.
+//!
+//! # Errors
+//!
+//! A [`CertError`] is either [`CertError::Malformed`] (the text is not a certificate this
+//! verifier reads: the `catcheck verify` exit status 2) with the JSON path of the problem
+//! (`left.arrows[3]`, `witness.forward.objects[0]`) or the line and column of malformed JSON, or
+//! [`CertError::Rejected`] (a well-formed certificate that a check refuses: exit status 1), with
+//! the typed violation.
+//!
+//! ```
+//! use catcheck_core::certificate::{verify, CertError, Claim};
+//! // Z/2: one object and an involution s (s∘s = 1); the identity 1_* is implicit, so it is
+//! // arrow 1, after the listed arrow s. The identity functor is an isomorphism Z/2 ≅ Z/2.
+//! let text = r#"{
+//!   "catcheck_certificate": 1, "claim": "isomorphism",
+//!   "left":  {"kind": "category", "name": "L", "objects": ["*"], "arrows": [["s", "*", "*"]],
+//!             "composition": [["s", "s", "1_*"]]},
+//!   "right": {"kind": "category", "name": "R", "objects": ["*"], "arrows": [["s", "*", "*"]],
+//!             "composition": [["s", "s", "1_*"]]},
+//!   "witness": {"forward":  {"objects": [0], "arrows": [0, 1]},
+//!               "backward": {"objects": [0], "arrows": [0, 1]}}}"#;
+//! assert_eq!(verify(text).unwrap().claim, Claim::Isomorphism);
+//! // Sending s to the identity gives functors, but not inverse ones: rejected.
+//! let bad = text.replace("[0, 1]", "[1, 1]");
+//! assert!(matches!(verify(&bad), Err(CertError::Rejected(_))));
+//! // A misspelt key is never ignored: malformed, with its JSON path.
+//! let typo = text.replace("\"backward\"", "\"backwards\"");
+//! let e = verify(&typo).unwrap_err().to_string();
+//! assert!(e.contains("witness.backwards: unknown key"), "{e}");
+//! //! ```
+
+mod entry;
+mod json;
+
+use crate::category::{Checked, InvalidCategory};
+use crate::functor::{
+    check_equivalence, check_functor, check_isomorphism, EquivalenceWitness, Functor,
+    FunctorViolation, IsoWitness, NaturalTransformation, WitnessError,
+};
+use crate::ids::{ArrowId, ObjId, MAX_ID};
+use crate::thin_functor::{
+    check_monotone, check_thin_equivalence, check_thin_isomorphism, MonotoneMap, ThinViolation,
+};
+use crate::AnyCategory;
+use json::{describe, Node};
+use serde_json::Value;
+use std::fmt;
+
+/// The claim of a certificate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Claim {
+    /// `left ≅ right`.
+    Isomorphism,
+    /// `left ≃ right`.
+    Equivalence,
+    /// `forward` is a functor `left → right`.
+    Functor,
+}
+
+impl Claim {
+    /// The name used in the file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Claim::Isomorphism => "isomorphism",
+            Claim::Equivalence => "equivalence",
+            Claim::Functor => "functor",
+        }
+    }
+
+    /// The claim with this name in the file, if there is one.
+    pub fn from_name(name: &str) -> Option<Claim> {
+        [Claim::Isomorphism, Claim::Equivalence, Claim::Functor]
+            .into_iter()
+            .find(|c| c.name() == name)
+    }
+}
+
+/// What a verified certificate establishes.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Verified {
+    /// The claim.
+    pub claim: Claim,
+    /// "explicit" or "thin".
+    pub kind: &'static str,
+}
+
+/// Why a certificate was not accepted.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum CertError {
+    /// The text is not a certificate this verifier reads (`catcheck verify` exits with 2).
+    Malformed(Malformed),
+    /// It is well-formed, but a check rejects it (`catcheck verify` exits with 1).
+    Rejected(Rejection),
+}
+
+impl fmt::Display for CertError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CertError::Malformed(m) => write!(f, "not a valid certificate: {m}"),
+            CertError::Rejected(r) => write!(f, "certificate rejected: {r}"),
+        }
+    }
+}
+
+impl std::error::Error for CertError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            CertError::Malformed(m) => Some(m),
+            CertError::Rejected(r) => Some(r),
+        }
+    }
+}
+
+/// Where and why the text is not a certificate.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct Malformed {
+    /// The JSON path of the offending value (`left.arrows[3]`, `(root)` for the document), or
+    /// `line L, column C` when the text is not JSON.
+    pub at: String,
+    /// What was expected and what was found.
+    pub message: String,
+}
+
+impl fmt::Display for Malformed {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.at, self.message)
+    }
+}
+
+impl std::error::Error for Malformed {}
+
+/// Which category of the certificate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Side {
+    /// `left`.
+    Left,
+    /// `right`.
+    Right,
+}
+
+impl Side {
+    /// "left" or "right", the key in the file.
+    pub fn name(self) -> &'static str {
+        match self {
+            Side::Left => "left",
+            Side::Right => "right",
+        }
+    }
+}
+
+/// The check that refused a well-formed certificate.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Rejection {
+    /// `left` or `right` breaks an axiom of a category.
+    NotACategory {
+        /// Which one.
+        side: Side,
+        /// The table and the first violation.
+        error: Box<InvalidCategory>,
+    },
+    /// The `forward` map of a `functor` claim between explicit categories is not a functor.
+    NotAFunctor {
+        /// The first violation.
+        violation: FunctorViolation,
+        /// It, in words with the categories' names.
+        description: String,
+    },
+    /// An isomorphism or equivalence witness between explicit categories is refused.
+    Witness(WitnessError),
+    /// The `forward` map of a `functor` claim between thin categories is not monotone.
+    NotMonotone {
+        /// The first violation.
+        violation: ThinViolation,
+        /// It, in words with the categories' names.
+        description: String,
+    },
+    /// An isomorphism or equivalence witness between thin categories is refused.
+    ThinWitness(ThinViolation),
+}
+
+impl fmt::Display for Rejection {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Rejection::NotACategory { side, error } => {
+                write!(f, "{} is not a category", side.name())?;
+                match error.report.violations.first() {
+                    Some(v) => write!(f, ": {}", v.describe(&error.table)),
+                    None => Ok(()),
+                }
+            }
+            Rejection::NotAFunctor { description, .. }
+            | Rejection::NotMonotone { description, .. } => {
+                write!(f, "not a functor: {description}")
+            }
+            Rejection::Witness(e) => write!(f, "{e}"),
+            Rejection::ThinWitness(v) => write!(f, "the witness is refused: {v}"),
+        }
+    }
+}
+
+impl std::error::Error for Rejection {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            Rejection::NotACategory { error, .. } => Some(error.as_ref()),
+            Rejection::NotAFunctor { violation, .. } => Some(violation),
+            Rejection::Witness(e) => Some(e),
+            Rejection::NotMonotone { violation, .. } | Rejection::ThinWitness(violation) => {
+                Some(violation)
+            }
+        }
+    }
+}
+
+const TOP_KEYS: &[&str] = &["catcheck_certificate", "claim", "left", "right", "witness"];
+
+/// Re-checks a certificate with this crate only. See the module documentation.
+pub fn verify(text: &str) -> Result<Verified, CertError> {
+    let value: Value = serde_json::from_str(text).map_err(|e| {
+        CertError::Malformed(Malformed {
+            at: format!("line {}, column {}", e.line(), e.column()),
+            message: format!("malformed JSON: {e}"),
+        })
+    })?;
+    let root = Node::root(&value);
+    root.only_keys(TOP_KEYS)?;
+    let version = root.require("catcheck_certificate")?;
+    if version.value.as_u64() != Some(1) {
+        return Err(version.fail(format!(
+            "expected version 1, found {}",
+            describe(version.value)
+        )));
+    }
+    let claim_node = root.require("claim")?;
+    let claim = claim_node
+        .value
+        .as_str()
+        .and_then(Claim::from_name)
+        .ok_or_else(|| {
+            claim_node.expected("the claim \"isomorphism\", \"equivalence\" or \"functor\"")
+        })?;
+    let (left_name, left) = entry::read_entry(root.require("left")?)?;
+    let right_node = root.require("right")?;
+    let (right_name, right) = entry::read_entry(right_node)?;
+    if left_name == right_name {
+        return Err(right_node.require("name")?.fail(format!(
+            "duplicate entry name {right_name:?} (left has it too)"
+        )));
+    }
+    if left.kind() != right.kind() {
+        return Err(root.fail(format!(
+            "left and right must both be explicit (\"category\") or both thin, found {} and {}",
+            left.kind(),
+            right.kind()
+        )));
+    }
+    let check = |side: Side, c: AnyCategory| {
+        c.check()
+            .map_err(|error| CertError::Rejected(Rejection::NotACategory { side, error }))
+    };
+    let left = check(Side::Left, left)?;
+    let right = check(Side::Right, right)?;
+    let witness = root.require("witness")?;
+    witness.object()?;
+    let keys: &[&str] = match (claim, &left) {
+        (Claim::Functor, _) => &["forward"],
+        (Claim::Equivalence, Checked::Explicit(_)) => &["forward", "backward", "unit", "counit"],
+        _ => &["forward", "backward"],
+    };
+    witness.only_keys(keys)?;
+    let rejected = |r: Rejection| CertError::Rejected(r);
+    match (&left, &right) {
+        (Checked::Explicit(c), Checked::Explicit(d)) => {
+            let forward = functor_of(witness.require("forward")?)?;
+            match claim {
+                Claim::Functor => {
+                    if let Some(v) = check_functor(c, d, &forward, 1).into_iter().next() {
+                        let description = v.describe(c, d, &forward);
+                        return Err(rejected(Rejection::NotAFunctor {
+                            violation: v,
+                            description,
+                        }));
+                    }
+                }
+                Claim::Isomorphism => {
+                    let w = IsoWitness {
+                        forward,
+                        backward: functor_of(witness.require("backward")?)?,
+                    };
+                    check_isomorphism(c, d, &w).map_err(|e| rejected(Rejection::Witness(e)))?;
+                }
+                Claim::Equivalence => {
+                    let w = EquivalenceWitness {
+                        forward,
+                        backward: functor_of(witness.require("backward")?)?,
+                        unit: transformation_of(witness.require("unit")?)?,
+                        counit: transformation_of(witness.require("counit")?)?,
+                    };
+                    check_equivalence(c, d, &w).map_err(|e| rejected(Rejection::Witness(e)))?;
+                }
+            }
+            Ok(Verified {
+                claim,
+                kind: "explicit",
+            })
+        }
+        (Checked::Thin(p), Checked::Thin(q)) => {
+            let forward = monotone_of(witness.require("forward")?)?;
+            match claim {
+                Claim::Functor => {
+                    if let Some(v) = check_monotone(p, q, &forward, 1).into_iter().next() {
+                        let description = v.describe(p, q, &forward);
+                        return Err(rejected(Rejection::NotMonotone {
+                            violation: v,
+                            description,
+                        }));
+                    }
+                }
+                Claim::Isomorphism | Claim::Equivalence => {
+                    let backward = monotone_of(witness.require("backward")?)?;
+                    let r = if claim == Claim::Isomorphism {
+                        check_thin_isomorphism(p, q, &forward, &backward)
+                    } else {
+                        check_thin_equivalence(p, q, &forward, &backward)
+                    };
+                    r.map_err(|v| rejected(Rejection::ThinWitness(v)))?;
+                }
+            }
+            Ok(Verified {
+                claim,
+                kind: "thin",
+            })
+        }
+        // Unreachable after the kind comparison above; refused rather than assumed.
+        _ => Err(root.fail("left and right must both be explicit (\"category\") or both thin")),
+    }
+}
+
+/// An array of indices (`u32` ids no larger than [`MAX_ID`]).
+fn indices(node: Node<'_, '_>) -> Result<Vec<u32>, CertError> {
+    node.items()?
+        .map(|x| {
+            x.value
+                .as_u64()
+                .filter(|&n| n <= u64::from(MAX_ID))
+                .map(|n| n as u32)
+                .ok_or_else(|| x.expected("a non-negative integer index"))
+        })
+        .collect()
+}
+
+/// `{"objects": [...], "arrows": [...]}`.
+fn functor_of(node: Node<'_, '_>) -> Result<Functor, CertError> {
+    node.only_keys(&["objects", "arrows"])?;
+    Ok(Functor {
+        objects: indices(node.require("objects")?)?
+            .into_iter()
+            .map(ObjId::from_u32)
+            .collect(),
+        arrows: indices(node.require("arrows")?)?
+            .into_iter()
+            .map(ArrowId::from_u32)
+            .collect(),
+    })
+}
+
+/// `{"objects": [...]}`.
+fn monotone_of(node: Node<'_, '_>) -> Result<MonotoneMap, CertError> {
+    node.only_keys(&["objects"])?;
+    Ok(MonotoneMap {
+        objects: indices(node.require("objects")?)?
+            .into_iter()
+            .map(ObjId::from_u32)
+            .collect(),
+    })
+}
+
+/// `[ARROW...]`, one component per object.
+fn transformation_of(node: Node<'_, '_>) -> Result<NaturalTransformation, CertError> {
+    Ok(NaturalTransformation {
+        components: indices(node)?.into_iter().map(ArrowId::from_u32).collect(),
+    })
+}
