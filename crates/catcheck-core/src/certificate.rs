@@ -367,6 +367,13 @@ pub fn verify(text: &str) -> Result<Verified, CertError> {
     }
 }
 
+/// Reads one `"category"` or `"thin"` entry with the verifier's reader: its name and its
+/// category, not yet checked (pass it to [`AnyCategory::check`]). The paths in errors are
+/// relative to the entry (`arrows[3]`). The verifier reads `left` and `right` with this.
+pub fn read_entry(entry: &Value) -> Result<(String, AnyCategory), CertError> {
+    entry::read_entry(Node::root(entry))
+}
+
 /// An array of indices (`u32` ids no larger than [`MAX_ID`]).
 fn indices(node: Node<'_, '_>) -> Result<Vec<u32>, CertError> {
     node.items()?
