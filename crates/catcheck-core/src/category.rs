@@ -3,10 +3,26 @@
 //! A [`FiniteCategory`] is a composition table that is well-formed as data (ids in range, one
 //! identity per object) but may break the axioms: it is what a reader produces and what
 //! `catcheck check` reports on. A [`Category`] is a table that [`check_category`] has accepted.
-//! Its field is private and its only constructors run the check, so a function that takes a
-//! `Category` can rely on the unit laws and associativity without checking them again. A
-//! [`Preorder`] is always a category (its arrows are a reflexive-transitive closure), so it
-//! needs no wrapper; [`Checked`] holds either kind.
+//!
+//! # The invariant
+//!
+//! Its field is private and its only constructors, [`Category::new`] and
+//! [`Category::check_with`], run the full check, so a function that takes a `Category` can rely
+//! on the table being total on composable pairs, well-typed, unital and associative without
+//! checking again. There is no mutable access: [`Category::table`] and `Deref` give
+//! `&FiniteCategory` only, and [`Category::into_table`] gives the guarantee up. A [`Preorder`]
+//! is always a category (its arrows are a reflexive-transitive closure), so it needs no
+//! wrapper; [`Checked`] holds either kind, and [`AnyCategory::check`](crate::AnyCategory::check)
+//! makes one from either.
+//!
+//! # Design decisions
+//!
+//! * [`Category::new`] uses Light's associativity test ([`AssocMethod::Generators`]), which is
+//!   exact (the proof is in [`crate::axioms`]) and tested against the reference loop;
+//!   [`Category::check_with`] lets a caller ask for the reference loop instead.
+//! * The error, [`InvalidCategory`], hands the table back with the report, so a caller can
+//!   describe the counterexample with the table's names ([`crate::Violation::describe`]). It
+//!   is boxed because a table can be large and `Result<Category, _>` should stay small.
 //!
 //! ```
 //! use catcheck_core::{Category, FiniteCategory, ArrowId, ObjId};
@@ -26,14 +42,15 @@ use crate::thin::Preorder;
 use std::fmt;
 use std::ops::Deref;
 
-/// An explicit finite category whose axioms have been checked (see the module doc).
+/// An explicit finite category whose axioms have been checked (see the module doc for the
+/// invariant). Derefs to the [`FiniteCategory`] it wraps, read-only.
 #[derive(Debug, Clone)]
 pub struct Category {
     table: FiniteCategory,
 }
 
 /// A table that is not a category: the table back, and the check's report (at least one
-/// violation).
+/// violation). Its `Display` is the first violation, with the table's names.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct InvalidCategory {
@@ -56,13 +73,14 @@ impl std::error::Error for InvalidCategory {}
 
 impl Category {
     /// Checks `table` (Light's associativity test, which is exact; see [`crate::axioms`]) and
-    /// returns it as a category, or the first violation.
+    /// returns it as a category, or the table back with the first violation.
     pub fn new(table: FiniteCategory) -> Result<Category, Box<InvalidCategory>> {
         Category::check_with(table, AssocMethod::Generators, 1)
     }
 
     /// Checks `table` with the given associativity method, keeping at most `limit` violations
-    /// in the error.
+    /// in the error (at least one; `report.truncated` says whether there are more). Both
+    /// methods accept exactly the same tables.
     pub fn check_with(
         table: FiniteCategory,
         method: AssocMethod,
@@ -81,7 +99,8 @@ impl Category {
         &self.table
     }
 
-    /// The table, giving up the guarantee.
+    /// The table, giving up the guarantee (to modify it, for instance; it must be checked
+    /// again to become a `Category`).
     pub fn into_table(self) -> FiniteCategory {
         self.table
     }
@@ -126,7 +145,7 @@ impl Checked {
         }
     }
 
-    /// An unchecked view, for the functions that accept either.
+    /// A borrowed view, for the functions that accept either kind checked or not.
     pub fn view(&self) -> crate::CategoryRef<'_> {
         match self {
             Checked::Explicit(c) => crate::CategoryRef::Explicit(c.table()),
@@ -136,7 +155,8 @@ impl Checked {
 }
 
 impl crate::AnyCategory {
-    /// Checks an explicit category (a thin one is always valid) and returns it checked.
+    /// Checks an explicit category with [`Category::new`] (a thin one is always valid) and
+    /// returns it checked, or the table back with its first violation.
     pub fn check(self) -> Result<Checked, Box<InvalidCategory>> {
         match self {
             crate::AnyCategory::Explicit(t) => Category::new(t).map(Checked::Explicit),
