@@ -612,10 +612,7 @@ impl std::fmt::Display for WitnessError {
             }
             WitnessError::Natural {
                 which, description, ..
-            } => write!(
-                f,
-                "the {which} is not a natural isomorphism: {description}"
-            ),
+            } => write!(f, "the {which} is not a natural isomorphism: {description}"),
         }
     }
 }

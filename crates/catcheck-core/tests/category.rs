@@ -68,13 +68,25 @@ fn an_invalid_table_gives_its_violation_and_the_table_back() {
         let e = Category::check_with(t.clone(), method, 1).unwrap_err();
         assert_eq!(e.table, t);
         assert_eq!(e.report.violations.len(), 1);
-        let Violation::NotAssociative { h, g, f, left, right, .. } = e.report.violations[0] else {
+        let Violation::NotAssociative {
+            h,
+            g,
+            f,
+            left,
+            right,
+            ..
+        } = e.report.violations[0]
+        else {
             panic!("{:?}", e.report)
         };
         assert_eq!(t.compose(t.compose(h, g).unwrap(), f), Some(left));
         assert_eq!(t.compose(h, t.compose(g, f).unwrap()), Some(right));
         assert_ne!(left, right);
-        assert!(e.to_string().starts_with("not a category: not associative: "), "{e}");
+        assert!(
+            e.to_string()
+                .starts_with("not a category: not associative: "),
+            "{e}"
+        );
     }
     // A hole: the error names it.
     let e = Category::new(monoid(3, &[Some(2), Some(0), None, Some(1)])).unwrap_err();
@@ -82,8 +94,13 @@ fn an_invalid_table_gives_its_violation_and_the_table_back() {
         e.report.violations[0],
         Violation::MissingComposite { g: a(2), f: a(1) }
     );
-    assert_eq!(e.to_string(), "not a category: composite 2∘1 is missing (1: 0 → 0 then 2: 0 → 0)");
-    let e = AnyCategory::Explicit(monoid(2, &[None])).check().unwrap_err();
+    assert_eq!(
+        e.to_string(),
+        "not a category: composite 2∘1 is missing (1: 0 → 0 then 2: 0 → 0)"
+    );
+    let e = AnyCategory::Explicit(monoid(2, &[None]))
+        .check()
+        .unwrap_err();
     assert_eq!(e.report.violations[0].kind(), "missing_composite");
     // A unit law that fails, and the limit on the number of violations.
     let x = ObjId::from_u32(0);
@@ -136,7 +153,10 @@ fn exhaustive(m: u32, holes: bool) -> (usize, usize) {
         assert_eq!(r, Category::new(t.clone()).is_ok());
         if table.iter().all(Option::is_some) {
             let reference = assoc_reference(&t, 1).is_empty();
-            assert_eq!(reference, r, "{table:?}: total tables fail only associativity");
+            assert_eq!(
+                reference, r,
+                "{table:?}: total tables fail only associativity"
+            );
         }
         accepted += r as usize;
     }
@@ -202,7 +222,11 @@ fn reference_and_light_agree_on_random_two_object_tables() {
         }
         let reference = check_category(&t, AssocMethod::Reference, 1);
         let light = check_category(&t, AssocMethod::Generators, 1);
-        assert_eq!(reference.is_valid(), light.is_valid(), "{reference:?} {light:?}");
+        assert_eq!(
+            reference.is_valid(),
+            light.is_valid(),
+            "{reference:?} {light:?}"
+        );
         // The checks before associativity are shared, so the first violation's kind agrees.
         assert_eq!(
             reference.violations.first().map(Violation::kind),
@@ -241,7 +265,13 @@ fn reference_and_light_agree_on_random_two_object_tables() {
         }
     }
     // The generator reaches every outcome, so the agreement above is not vacuous.
-    for k in ["valid", "missing_composite", "wrong_hom_set", "left_unit", "not_associative"] {
+    for k in [
+        "valid",
+        "missing_composite",
+        "wrong_hom_set",
+        "left_unit",
+        "not_associative",
+    ] {
         assert!(kinds.contains(k), "{k} never produced: {kinds:?}");
     }
 }

@@ -199,7 +199,12 @@ fn reader_refuses_an_implicit_identity_name_that_is_taken() {
     let e = json!({"kind": "category", "name": "C", "objects": ["X"],
                    "arrows": [["1_X", "X", "X"]]});
     let err = read_entry(&e).unwrap_err().to_string();
-    assert!(err.contains("(root): object \"X\" has no identity given, and the implicit name \"1_X\" is taken"), "{err}");
+    assert!(
+        err.contains(
+            "(root): object \"X\" has no identity given, and the implicit name \"1_X\" is taken"
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -337,7 +342,10 @@ fn rejects_a_bad_version() {
         c["catcheck_certificate"] = v.clone();
         let (at, message) = malformed(&c);
         assert_eq!(at, "catcheck_certificate");
-        assert!(message.starts_with("expected version 1, found"), "{v}: {message}");
+        assert!(
+            message.starts_with("expected version 1, found"),
+            "{v}: {message}"
+        );
     }
     let mut c = z3_iso();
     c.as_object_mut().unwrap().remove("catcheck_certificate");
@@ -511,8 +519,12 @@ fn rejects_an_invalid_category() {
 fn rejects_a_non_associative_category() {
     // a∘a = b, a∘b = a, b∘a = b, b∘b = b: (a∘a)∘a = b∘a = b, but a∘(a∘a) = a∘b = a.
     let mut c = z3_iso();
-    c["left"]["composition"] =
-        json!([["a", "a", "b"], ["a", "b", "a"], ["b", "a", "b"], ["b", "b", "b"]]);
+    c["left"]["composition"] = json!([
+        ["a", "a", "b"],
+        ["a", "b", "a"],
+        ["b", "a", "b"],
+        ["b", "b", "b"]
+    ]);
     let r = rejected(&c);
     let Rejection::NotACategory { side, error } = &r else {
         panic!("{r:?}")
@@ -520,7 +532,8 @@ fn rejects_a_non_associative_category() {
     assert_eq!(*side, Side::Left);
     assert_eq!(error.report.violations[0].kind(), "not_associative");
     assert!(
-        r.to_string().starts_with("left is not a category: not associative"),
+        r.to_string()
+            .starts_with("left is not a category: not associative"),
         "{r}"
     );
 }

@@ -127,7 +127,9 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
                     lookup(a.require("cod")?, &oindex, "object")?,
                 )
             }
-            _ => return Err(a.expected("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]")),
+            _ => {
+                return Err(a.expected("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]"))
+            }
         };
         if aindex.insert(Cow::Borrowed(name), anames.len()).is_some() {
             return Err(a.fail(format!("duplicate arrow name {name:?}")));
@@ -169,8 +171,8 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
         };
         ids.push(arrow(node, i)?);
     }
-    let mut c = FiniteCategory::new(onames.len(), dom, cod, ids)
-        .map_err(|e| node.fail(e.to_string()))?;
+    let mut c =
+        FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| node.fail(e.to_string()))?;
     let triples = node.get("composition")?;
     let table = node.get("composition_table")?;
     if triples.is_some() && table.is_some() {
@@ -211,7 +213,12 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
                     continue;
                 }
                 let h = arrow(cell, lookup(cell, &aindex, "arrow")?)?;
-                set(&mut c, cell, [arrow(cell, gi)?, arrow(cell, fi)?, h], &anames)?;
+                set(
+                    &mut c,
+                    cell,
+                    [arrow(cell, gi)?, arrow(cell, fi)?, h],
+                    &anames,
+                )?;
             }
         }
     }

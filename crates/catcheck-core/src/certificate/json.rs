@@ -114,7 +114,9 @@ impl<'v, 'p> Node<'v, 'p> {
 
     /// This value as an object.
     pub fn object(&self) -> Result<&'v Map<String, Value>, CertError> {
-        self.value.as_object().ok_or_else(|| self.expected("an object"))
+        self.value
+            .as_object()
+            .ok_or_else(|| self.expected("an object"))
     }
 
     /// This value as an array.
