@@ -24,7 +24,7 @@
 //! [`verify`] rejects any unknown key, unknown claim, unknown version, a missing part, an index
 //! that is not a non-negative integer, categories of different kinds, an invalid category and
 //! any witness a check rejects. Every decision is made by this crate's checks:
-//! [`Category::new`], [`check_functor`], [`check_isomorphism`], [`check_equivalence`],
+//! [`Category::new`](crate::Category::new), [`check_functor`], [`check_isomorphism`], [`check_equivalence`],
 //! [`check_monotone`], [`check_thin_isomorphism`] and [`check_thin_equivalence`]. The reader
 //! only turns JSON into tables; it never decides that something holds.
 //!

@@ -683,3 +683,82 @@ fn errors_are_std_errors_with_sources() {
     assert!(inner.source().is_some(), "the functor violation");
     assert!(e.to_string().starts_with("certificate rejected: "));
 }
+
+// ---------------------------------------------------------------- untrusted input never panics
+
+/// Every value of `v`, with a way to reach it: the paths of all nodes.
+fn paths(v: &Value, at: &mut Vec<Value>, out: &mut Vec<Vec<Value>>) {
+    out.push(at.clone());
+    match v {
+        Value::Array(a) => {
+            for (i, x) in a.iter().enumerate() {
+                at.push(json!(i));
+                paths(x, at, out);
+                at.pop();
+            }
+        }
+        Value::Object(o) => {
+            for (k, x) in o {
+                at.push(json!(k));
+                paths(x, at, out);
+                at.pop();
+            }
+        }
+        _ => {}
+    }
+}
+
+fn node_mut<'a>(v: &'a mut Value, path: &[Value]) -> &'a mut Value {
+    path.iter().fold(v, |v, k| match k {
+        Value::String(k) => &mut v[k.as_str()],
+        k => &mut v[k.as_u64().unwrap() as usize],
+    })
+}
+
+#[test]
+fn every_one_value_replacement_is_answered_without_a_panic() {
+    let replacements = [
+        json!(null),
+        json!(0),
+        json!(1),
+        json!(2),
+        json!(99),
+        json!(-1),
+        json!(4294967294u64),
+        json!("*"),
+        json!("1_*"),
+        json!([]),
+        json!({}),
+        json!(["a", "a", "a"]),
+    ];
+    let mut answered = [0usize; 3];
+    for good in [
+        z3_iso(),
+        twins_equivalence(),
+        thin_iso(),
+        thin_equivalence(),
+    ] {
+        let mut all = Vec::new();
+        paths(&good, &mut Vec::new(), &mut all);
+        for path in all.iter().filter(|p| !p.is_empty()) {
+            for r in &replacements {
+                let mut v = good.clone();
+                *node_mut(&mut v, path) = r.clone();
+                let slot = match run(&v) {
+                    Ok(_) => 0,
+                    Err(CertError::Malformed(_)) => 1,
+                    Err(CertError::Rejected(_)) => 2,
+                    Err(e) => panic!("{e}"),
+                };
+                answered[slot] += 1;
+            }
+        }
+        // Truncations of the text are malformed JSON, never a panic or an acceptance.
+        let text = good.to_string();
+        for cut in (0..text.len()).filter(|&i| text.is_char_boundary(i)) {
+            assert!(matches!(verify(&text[..cut]), Err(CertError::Malformed(_))));
+        }
+    }
+    // All three outcomes occur, so the loop exercised the checks, not only the reader.
+    assert!(answered.iter().all(|&n| n > 0), "{answered:?}");
+}
