@@ -8,6 +8,7 @@
 //! |---|---|
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
+//! | [`chart`] | charts as SVG text: the Fig. 4 panels, the accuracy and benchmark charts |
 //! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
 //! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
@@ -16,12 +17,14 @@
 //! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 //! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
+//! | [`status`] | exit statuses and the progress line of the command-line programs |
 
 #![deny(missing_docs)]
 // The reference checks are written as the plain index loops of the definitions, on purpose.
 #![allow(clippy::needless_range_loop)]
 
 pub mod canon;
+pub mod chart;
 pub mod check;
 pub mod construct;
 /// The checking kernel, re-exported from the `catcheck-core` crate.
@@ -31,4 +34,5 @@ pub mod enumerate;
 pub mod gripper;
 pub mod mob;
 pub mod search;
+pub mod status;
 pub mod theory;

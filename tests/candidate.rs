@@ -1,13 +1,11 @@
 //! `catcheck equivalence` with a candidate functor named in the file: whether it is itself an
 //! equivalence (full, faithful, essentially surjective), and its witness re-checked by the core.
 
-mod common;
-
 use catcheck::construct;
 use catcheck::core::functor::{check_equivalence, Functor};
 use catcheck::core::ids::{ArrowId, ObjId};
 use catcheck::search::candidate::explicit_functor_is_equivalence;
-use common::*;
+use catcheck_gen::strategies::*;
 use proptest::prelude::*;
 use std::process::Command;
 

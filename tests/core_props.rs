@@ -1,8 +1,6 @@
 #![allow(clippy::needless_range_loop)]
 //! Properties of the checking core on generated categories (see `common` for the generators).
 
-mod common;
-
 use catcheck::construct;
 use catcheck::core::axioms::{
     assoc_generators, assoc_reference, check_category, generating_set, AssocMethod,
@@ -12,7 +10,7 @@ use catcheck::core::functor::{
 };
 use catcheck::core::ids::{ArrowId, ObjId};
 use catcheck::core::thin_functor::{check_monotone, check_monotone_reference, MonotoneMap};
-use common::*;
+use catcheck_gen::strategies::*;
 use proptest::prelude::*;
 
 fn valid(c: &catcheck::core::FiniteCategory, m: AssocMethod) -> bool {

@@ -571,58 +571,6 @@ fn cli_lgamma_at_the_largest_sizes() {
     assert!(err.contains("overflow"), "{err}");
 }
 
-#[test]
-fn cli_bench_rejects_bad_ranges() {
-    let (code, _, err) = catcheck(&[
-        "bench",
-        "count",
-        "--min-log2-n",
-        "10",
-        "--max-log2-n",
-        "4",
-        "--no-python",
-    ]);
-    assert_eq!(code, 2);
-    assert!(
-        err.contains("--min-log2-n 10 is above --max-log2-n 4"),
-        "{err}"
-    );
-    let (code, _, err) = catcheck(&["bench", "count", "--max-log2-n", "40"]);
-    assert_eq!(code, 2);
-    assert!(err.contains("--max-log2-n"), "{err}");
-}
-
-/// A short benchmark run: it writes its CSV and SVG and its checks hold (timings are not looked
-/// at).
-#[test]
-fn cli_bench_runs_and_checks() {
-    let dir = std::env::temp_dir().join(format!("catcheck-bench-count-{}", std::process::id()));
-    let d = dir.to_str().unwrap();
-    let (code, out, err) = catcheck(&[
-        "bench",
-        "count",
-        "--min-log2-n",
-        "4",
-        "--max-log2-n",
-        "10",
-        "--min-time-ms",
-        "1",
-        "--out",
-        d,
-    ]);
-    assert_eq!(code, 0, "{out}\n{err}");
-    assert!(out.contains("checks: all hold"), "{out}");
-    let csv = std::fs::read_to_string(dir.join("bench-count.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 7 * 5, "{csv}");
-    assert!(
-        csv.contains(",f64,") && csv.contains("overflow-states"),
-        "{csv}"
-    );
-    let svg = std::fs::read_to_string(dir.join("bench-count.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"));
-    let _ = std::fs::remove_dir_all(&dir);
-}
-
 /// Piped output stays quiet on stderr (progress is only for a terminal), also for a count large
 /// enough to show progress on one.
 #[test]

@@ -1,8 +1,6 @@
 //! Functor search, isomorphism, skeletons, equivalence and functor categories, against
 //! independent computations (gcd, brute force over all maps) and metamorphic properties.
 
-mod search_gen;
-
 use catcheck::construct::{cyclic_group, from_preorder, product_group};
 use catcheck::core::thin_functor::{check_monotone_reference, MonotoneMap};
 use catcheck::core::{
@@ -17,8 +15,9 @@ use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::skeleton::skeleton;
 use catcheck::search::thin::{monotone_maps, ThinConstraints};
 use catcheck::search::Budget;
+use catcheck_gen::families::*;
+use catcheck_gen::random::*;
 use proptest::prelude::*;
-use search_gen::*;
 
 fn gcd(a: usize, b: usize) -> usize {
     if b == 0 {
@@ -504,7 +503,7 @@ fn brute_profile(p: &Preorder) -> Vec<(usize, usize, usize, usize)> {
 
 #[test]
 fn large_random_posets_under_other_generators_are_isomorphic_with_checked_witnesses() {
-    use catcheck::search::families::random_poset as degree_poset;
+    use catcheck_gen::random::random_poset_with_degree as degree_poset;
     let mut r = rng(2026);
     for (n, degree, extra) in [(2000, 3.0, 2000), (2000, 1.0, 500), (1000, 3.0, usize::MAX)] {
         let p = degree_poset(&mut r, n, degree);
@@ -547,7 +546,7 @@ fn large_random_posets_under_other_generators_are_isomorphic_with_checked_witnes
 
 #[test]
 fn large_random_posets_with_one_cover_moved_are_decided_soundly() {
-    use catcheck::search::families::random_poset as degree_poset;
+    use catcheck_gen::random::random_poset_with_degree as degree_poset;
     let mut r = rng(77);
     let (mut yes_count, mut no_count) = (0, 0);
     for round in 0..12 {

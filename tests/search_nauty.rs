@@ -3,15 +3,14 @@
 //! pairs. Skipped, with the reason printed, when `dreadnaut` is not installed
 //! (`apt-get install nauty`).
 
-mod search_gen;
-
 use catcheck::construct::opposite;
 use catcheck::core::{FiniteCategory, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
+use catcheck_gen::families::*;
+use catcheck_gen::random::*;
 use rand::Rng;
-use search_gen::*;
 
 fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
     let mut r = rng(2024);
@@ -120,7 +119,7 @@ fn verdicts_agree_with_nauty_and_traces() {
 /// Traces' (and nauty's, up to 1000 elements); every "yes" is re-checked by the core inside `thin_isomorphism`.
 #[test]
 fn large_poset_verdicts_agree_with_nauty_and_traces() {
-    use catcheck::search::families::random_poset as degree_poset;
+    use catcheck_gen::random::random_poset_with_degree as degree_poset;
     if !dreadnaut_available() {
         println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
         return;

@@ -36,8 +36,10 @@ pub enum Command {
     /// The gripper simulator of Section 3 (Fig. 4), its calibration, and the transition systems
     /// it generates.
     Gripper(GripperArgs),
-    /// Benchmarks.
-    Bench(BenchArgs),
+    /// Moved: the benchmarks are the program `catcheck-bench`
+    /// (`cargo run --release -p catcheck-bench -- SUB ...`); this only says so (exit status 2).
+    #[command(hide = true, disable_help_flag = true)]
+    Bench(MovedBenchArgs),
     /// The size of a category of mobility (objects, transitions, arrows, components, skeleton).
     Mob(MobArgs),
     /// Definitions 9-14 (control, hard, soft, critical states, effective, effectively soft).
@@ -89,7 +91,7 @@ pub enum AssocArg {
     Reference,
 }
 
-// ---- issue 4: search (functors, iso, skeleton, equivalence, funcat, verify, bench iso) ----
+// ---- issue 4: search (functors, iso, skeleton, equivalence, funcat, verify) ----
 
 /// Search limits shared by the search commands.
 #[derive(Debug, Args, Clone)]
@@ -257,64 +259,12 @@ pub struct VerifyArgs {
     pub json: bool,
 }
 
-/// `catcheck bench`.
+/// `catcheck bench ...`: the arguments, kept only to name the new command in the message.
 #[derive(Debug, Args)]
-pub struct BenchArgs {
-    /// The benchmark.
-    #[command(subcommand)]
-    pub command: BenchCommand,
-}
-
-/// The benchmarks.
-#[derive(Debug, Subcommand)]
-pub enum BenchCommand {
-    /// Axiom checks on large explicit categories: Light's test against every triple.
-    Axioms(BenchAxiomsArgs),
-    /// Speed against accuracy of the count methods, against Python's math.comb (and GMP).
-    Count(BenchCountArgs),
-    /// catcheck's isomorphism test against nauty and Traces on the same pairs.
-    Iso(BenchIsoArgs),
-    /// The block model's moves by combinatorial ranking against hashing every arrangement.
-    Mob(BenchMobArgs),
-    /// The gripper simulator: cycles per second on one thread and on all threads, against the
-    /// NumPy reference (scripts/gripper_reference.py) run on the same parameters.
-    Gripper(BenchGripperArgs),
-    /// Canonical-form throughput against nauty's and Traces' canonical labelling (dreadnaut).
-    Canon(BenchCanonArgs),
-}
-
-/// `catcheck bench mob`.
-#[derive(Debug, Args)]
-pub struct BenchMobArgs {
-    /// Small sizes only (a quick run).
-    #[arg(long)]
-    pub quick: bool,
-    /// Machine output: the last line is one JSON object.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// `catcheck bench iso`.
-#[derive(Debug, Args)]
-pub struct BenchIsoArgs {
-    /// Small sizes only (a quick run).
-    #[arg(long)]
-    pub quick: bool,
-    /// Pairs per family and size.
-    #[arg(long, default_value_t = 3)]
-    pub pairs: usize,
-    /// Random seed.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// Only the families whose name contains this text.
-    #[arg(long)]
-    pub family: Option<String>,
-    /// Give up on nauty or Traces after this many seconds per run (the row then shows `>`).
-    #[arg(long, default_value_t = 20)]
-    pub nauty_timeout: u64,
-    /// Machine output (one JSON object per row, then a summary object).
-    #[arg(long)]
-    pub json: bool,
+pub struct MovedBenchArgs {
+    /// Everything after `bench`.
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true, num_args = 0..)]
+    pub rest: Vec<String>,
 }
 
 // ---- issue 5: mob (catcheck mob, catcheck robot) ----
@@ -385,23 +335,6 @@ pub enum CriticalArg {
     ThroughProjection,
 }
 
-/// `catcheck bench axioms`.
-#[derive(Debug, Args)]
-pub struct BenchAxiomsArgs {
-    /// Orders of the groups Z_n x Z_m (as one-object categories), written NxM.
-    #[arg(long, value_delimiter = ',', default_values_t = ["20x10".to_string(), "25x20".to_string(), "40x25".to_string(), "50x40".to_string(), "100x50".to_string(), "100x100".to_string()])]
-    pub groups: Vec<String>,
-    /// Sizes of the posets (a chain and a grid of each size), as explicit categories.
-    #[arg(long, value_delimiter = ',', default_values_t = [50usize, 100, 200])]
-    pub posets: Vec<usize>,
-    /// Run the reference (every triple) only up to this many composable triples.
-    #[arg(long, default_value_t = 2_000_000_000)]
-    pub max_reference_triples: u64,
-    /// Machine output (JSON Lines, one object per case).
-    #[arg(long)]
-    pub json: bool,
-}
-
 /// `catcheck count`.
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("which_scales").required(true).args(["scale", "all_scales"])))]
@@ -436,29 +369,6 @@ pub enum CountMethodArg {
     F64,
     /// Log-gamma estimate with an error bound.
     Lgamma,
-}
-
-/// `catcheck bench count`.
-#[derive(Debug, Args)]
-pub struct BenchCountArgs {
-    /// Smallest N as log2 N (scale 0: M = B = N).
-    #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=26))]
-    pub min_log2_n: u32,
-    /// Largest N as log2 N (the issue's full range is 22; Python needs ~30 s at 20).
-    #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(0..=26))]
-    pub max_log2_n: u32,
-    /// Largest N, as log2 N, at which Python's math.comb is run (it is quadratic-time).
-    #[arg(long, default_value_t = 20)]
-    pub python_max_log2_n: u32,
-    /// Skip the Python and GMP baselines.
-    #[arg(long)]
-    pub no_python: bool,
-    /// Output directory for bench-count.csv and bench-count.svg.
-    #[arg(long, default_value = "out/bench-count")]
-    pub out: PathBuf,
-    /// Each measurement repeats until this many milliseconds have passed, and takes the best.
-    #[arg(long, default_value_t = 200)]
-    pub min_time_ms: u64,
 }
 
 /// `catcheck gripper`.
@@ -706,33 +616,7 @@ pub struct GripperMobArgs {
     pub json: bool,
 }
 
-/// `catcheck bench gripper`.
-#[derive(Debug, Args)]
-pub struct BenchGripperArgs {
-    /// Runs timed for catcheck.
-    #[arg(long, default_value_t = 200)]
-    pub runs: usize,
-    /// Runs timed for the NumPy reference (batched over runs).
-    #[arg(long, default_value_t = 200)]
-    pub numpy_runs: usize,
-    /// Cycles per run.
-    #[arg(long, default_value_t = 3000)]
-    pub cycles: usize,
-    /// Finest scale.
-    #[arg(long, default_value_t = 2)]
-    pub smin: u32,
-    /// The Python interpreter for the reference.
-    #[arg(long, default_value = "python3")]
-    pub python: String,
-    /// The reference script.
-    #[arg(long, default_value = "scripts/gripper_reference.py")]
-    pub script: PathBuf,
-    /// Print the figures as JSON.
-    #[arg(long)]
-    pub json: bool,
-}
-
-// ---- issue 7: canonical forms and enumeration (canon, enumerate, bench canon) ----
+// ---- issue 7: canonical forms and enumeration (canon, enumerate) ----
 
 /// `catcheck canon`.
 #[derive(Debug, Args)]
@@ -767,29 +651,6 @@ pub struct EnumerateArgs {
     /// equal, and that the skeleton of each is among the skeletal categories generated.
     #[arg(long)]
     pub verify: bool,
-    /// Machine output: the last line is one JSON object.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// `catcheck bench canon`.
-#[derive(Debug, Args)]
-pub struct BenchCanonArgs {
-    /// Categories with this many arrows from the enumerator (all of them) are the input.
-    #[arg(long, default_value_t = 5)]
-    pub arrows: usize,
-    /// Also a relabelled copy of each (random, seeded), so that classes have two members.
-    #[arg(long, default_value_t = 1)]
-    pub copies: usize,
-    /// Groups Z_n (n = 2..=max) and products added as larger inputs.
-    #[arg(long, default_value_t = 0)]
-    pub groups_up_to: usize,
-    /// The seed of the relabellings.
-    #[arg(long, default_value_t = 1)]
-    pub seed: u64,
-    /// The dreadnaut executable.
-    #[arg(long, default_value = "dreadnaut")]
-    pub dreadnaut: String,
     /// Machine output: the last line is one JSON object.
     #[arg(long)]
     pub json: bool,

@@ -4,15 +4,7 @@ use clap::Parser;
 
 pub mod args;
 
-/// The property holds.
-pub const EXIT_HOLDS: i32 = 0;
-/// The property does not hold.
-pub const EXIT_FAILS: i32 = 1;
-/// Input or usage error.
-pub const EXIT_USAGE: i32 = 2;
-/// Undecided within the limits.
-#[allow(dead_code)]
-pub const EXIT_UNDECIDED: i32 = 3;
+pub use catcheck::status::{EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.
 #[derive(Debug)]
@@ -22,6 +14,21 @@ impl<T: std::fmt::Display> From<T> for CliError {
     fn from(e: T) -> Self {
         CliError(e.to_string())
     }
+}
+
+/// The message of `catcheck bench ...`: the benchmarks are the program `catcheck-bench` now,
+/// with the same subcommands and flags.
+fn moved_bench(rest: &[String]) -> CliError {
+    let args = if rest.is_empty() {
+        "SUB ...".to_string()
+    } else {
+        rest.join(" ")
+    };
+    CliError(format!(
+        "the benchmarks moved out of catcheck into their own program: run \
+         `cargo run --release -p catcheck-bench -- {args}` (subcommands: axioms, count, iso, \
+         mob, gripper, canon)"
+    ))
 }
 
 /// Parses the command line and runs the command; returns the exit status.
@@ -49,14 +56,7 @@ pub fn run() -> i32 {
         args::Command::Funcat(a) => search::funcat(a),
         args::Command::Verify(a) => search::verify(a),
         args::Command::Gripper(a) => gripper::run(a),
-        args::Command::Bench(a) => match a.command {
-            args::BenchCommand::Gripper(b) => gripper::bench(b),
-            args::BenchCommand::Axioms(b) => bench_axioms::run(b),
-            args::BenchCommand::Count(b) => bench_count::run(b),
-            args::BenchCommand::Iso(b) => bench_iso::run(b),
-            args::BenchCommand::Mob(b) => bench_mob::run(b),
-            args::BenchCommand::Canon(b) => bench_canon::run(b),
-        },
+        args::Command::Bench(a) => Err(moved_bench(&a.rest)),
         args::Command::Canon(a) => canon::run(a),
         args::Command::Enumerate(a) => enumerate::run(a),
     };
@@ -69,11 +69,6 @@ pub fn run() -> i32 {
     }
 }
 
-mod bench_axioms;
-mod bench_canon;
-mod bench_count;
-mod bench_iso;
-mod bench_mob;
 mod canon;
 mod check;
 mod count;
@@ -82,4 +77,3 @@ mod gripper;
 mod mob;
 mod robot;
 mod search;
-mod svg;

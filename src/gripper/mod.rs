@@ -15,7 +15,6 @@
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
 //! | [`mob`] | the branching transition system of all runs of a small gripper, as a theory file |
-//! | [`svg`] | a small hand-written SVG chart writer |
 //! | [`accuracy`] | runs against standard error and time; incremental against full recomputation |
 //! | [`calibrate`] | the height unit from the paper's crossovers |
 //!
@@ -35,7 +34,6 @@ pub mod reference;
 pub mod rng;
 pub mod sim;
 pub mod stats;
-pub mod svg;
 pub mod target;
 
 pub use error::GripperError;

@@ -20,7 +20,6 @@
 //! | [`funcat`] | functor categories `Fun(A, B)` |
 //! | [`certificate`] | certificates: writing witnesses, and re-checking them with the core only |
 //! | [`emit`] | writing categories as theory-file entries |
-//! | [`families`] | input families of the isomorphism benchmark (groups, posets, monoids, block model) |
 //! | [`nauty`] | encoding categories as coloured graphs for nauty and Traces (tests, benchmark) |
 
 pub mod backtrack;
@@ -29,7 +28,6 @@ pub mod candidate;
 pub mod certificate;
 pub mod emit;
 pub mod equivalence;
-pub mod families;
 pub mod funcat;
 pub mod functors;
 pub mod invariants;

@@ -873,7 +873,7 @@ mod tests {
     /// cycles (components of several objects).
     #[test]
     fn hasse_is_the_transitive_reduction() {
-        let mut r = crate::search::families::rng(5);
+        let mut r = <rand::rngs::StdRng as rand::SeedableRng>::seed_from_u64(5);
         for round in 0..60 {
             let n = r.gen_range(1..=150);
             let density = [0.02, 0.1, 0.5][round % 3];

@@ -1,4 +1,4 @@
-//! `catcheck bench canon`: canonical-form throughput against nauty's and Traces' canonical
+//! `catcheck-bench canon`: canonical-form throughput against nauty's and Traces' canonical
 //! labelling (dreadnaut), on the same categories in the same run.
 //!
 //! Input: every category with `--arrows` arrows (from the enumerator), each with `--copies`
@@ -6,19 +6,19 @@
 //! (catcheck by canonical certificate, dreadnaut by its canonical graph, printed in a second,
 //! untimed run); the three
 //! partitions must agree and have exactly one class per source category, otherwise the
-//! benchmark fails with "bug:". catcheck's time is in-process on categories in memory; dreadnaut's
+//! benchmark fails with "wrong answer". catcheck's time is in-process on categories in memory; dreadnaut's
 //! is the wall time of one process labelling all graphs minus the wall time of a run that only
 //! reads the same graphs (start-up and parsing), both measured in the same run.
 
-use super::args::BenchCanonArgs;
-use super::CliError;
+use crate::args::CanonArgs;
+use crate::error::BenchError;
 use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm, Mode};
 use catcheck::canon::{canonical_form_unchecked, DEFAULT_MAX_NODES};
-use catcheck::construct::{cyclic_group, product_group, relabel};
+use catcheck::construct::{cyclic_group, product_group};
 use catcheck::core::explicit::FiniteCategory;
 use catcheck::enumerate::{enumerate, Options, MAX_ARROWS};
-use rand::seq::SliceRandom;
-use rand::SeedableRng;
+use catcheck::status::EXIT_HOLDS;
+use catcheck_gen::random::{random_relabel, rng};
 use std::collections::HashMap;
 use std::time::Instant;
 
@@ -45,10 +45,10 @@ fn first_disagreement(a: &[usize], b: &[usize]) -> (usize, usize) {
     (0, 0)
 }
 
-/// Runs `catcheck bench canon`.
-pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
+/// Runs `catcheck-bench canon`.
+pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     if a.arrows > MAX_ARROWS.min(8) {
-        return Err(CliError(format!(
+        return Err(BenchError::Usage(format!(
             "--arrows {}: at most 8 for the benchmark",
             a.arrows
         )));
@@ -71,17 +71,12 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
         }
     }
     // Z_d x Z_(n/d) is isomorphic to Z_n when gcd = 1: such sources are not distinct classes.
-    let mut rng = rand::rngs::StdRng::seed_from_u64(a.seed);
+    let mut rng = rng(a.seed);
     let mut inputs: Vec<(usize, FiniteCategory)> = Vec::new();
     for (i, (_, c)) in sources.iter().enumerate() {
         inputs.push((i, c.clone()));
         for _ in 0..a.copies {
-            let mut op: Vec<usize> = (0..c.n_objects()).collect();
-            let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
-            op.shuffle(&mut rng);
-            ap.shuffle(&mut rng);
-            let (r, _) = relabel(c, &op, &ap)?;
-            inputs.push((i, r));
+            inputs.push((i, random_relabel(&mut rng, c).0));
         }
     }
     let n_inputs = inputs.len();
@@ -102,15 +97,13 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
     let mut ours = Vec::with_capacity(n_inputs);
     for (_, c) in &inputs {
         let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES)
-            .map_err(|e| CliError(format!("bug: canonical form failed: {e}")))?;
+            .map_err(|e| BenchError::Library(format!("canonical form failed: {e}")))?;
         ours.push(cf);
     }
     let ours_time = t.elapsed();
     for (cf, (_, c)) in ours.iter().zip(&inputs) {
         cf.verify(c).map_err(|e| {
-            CliError(format!(
-                "bug: canonical relabelling rejected by the core: {e}"
-            ))
+            BenchError::WrongAnswer(format!("canonical relabelling rejected by the core: {e}"))
         })?;
     }
     let ours_classes = classes(
@@ -125,7 +118,7 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
         .map(|(_, c)| {
             canonical_form_unchecked(c, DEFAULT_MAX_NODES)
                 .map(|f| f.certificate)
-                .map_err(|e| CliError(format!("bug: {e}")))
+                .map_err(|e| BenchError::Library(format!("canonical form failed: {e}")))
         })
         .collect::<Result<_, _>>()?;
     let expected = classes(
@@ -135,8 +128,8 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
             .collect::<Vec<_>>(),
     );
     if ours_classes != expected {
-        return Err(CliError(
-            "bug: a relabelled copy got a canonical form different from its source's".into(),
+        return Err(BenchError::WrongAnswer(
+            "a relabelled copy got a canonical form different from its source's".into(),
         ));
     }
     let n_classes = ours_classes.iter().max().map(|&m| m + 1).unwrap_or(0);
@@ -169,17 +162,17 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
             let enc = t.elapsed();
             let vertices: usize = graphs.iter().map(|g| g.n).sum();
             let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Algorithm::Nauty, Mode::Read)
-                .map_err(CliError)?;
+                .map_err(BenchError::Baseline)?;
             for (name, alg) in [("nauty", Algorithm::Nauty), ("Traces", Algorithm::Traces)] {
-                let (_, d) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label).map_err(CliError)?;
-                let (hashes, _) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical).map_err(CliError)?;
+                let (_, d) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label)
+                    .map_err(BenchError::Baseline)?;
+                let (hashes, _) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical)
+                    .map_err(BenchError::Baseline)?;
                 let theirs = classes(&hashes);
                 if theirs != expected {
                     let (i, j) = first_disagreement(&theirs, &expected);
-                    return Err(CliError(format!(
-                        "bug: {name}'s classes differ from catcheck's canonical forms: inputs {} and {} (sources {} and {}) are {} by {name} and {} by catcheck",
+                    return Err(BenchError::WrongAnswer(format!(
+                        "{name}'s classes differ from catcheck's canonical forms: inputs {} and {} (sources {} and {}) are {} by {name} and {} by catcheck",
                         i, j, sources[inputs[i].0].0, sources[inputs[j].0].0,
                         if theirs[i] == theirs[j] { "isomorphic" } else { "not isomorphic" },
                         if expected[i] == expected[j] { "isomorphic" } else { "not isomorphic" },
@@ -219,5 +212,5 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
                 "skipped": skipped, "agree": true})
         );
     }
-    Ok(super::EXIT_HOLDS)
+    Ok(EXIT_HOLDS)
 }

@@ -1,9 +1,9 @@
-//! `catcheck bench iso`: catcheck's isomorphism test against nauty's and Traces' on the same
+//! `catcheck-bench iso`: catcheck's isomorphism test against nauty's and Traces' on the same
 //! pairs, in the same run.
 //!
 //! Each pair is a category and a random relabelling of it, so every answer must be "yes"; the
 //! benchmark checks catcheck's answer (re-checked by the core inside) and both engines'
-//! answers, and fails (exit status 2, "bug:") on any other. catcheck's time is the whole
+//! answers, and fails (exit status 2, "wrong answer") on any other. catcheck's time is the whole
 //! decision (invariants, refinement, search, the core's re-check), measured in-process and
 //! averaged over repetitions until at least 50 ms have passed. nauty's and Traces' times are
 //! the time dreadnaut spends canonically labelling both graphs, measured as the difference of
@@ -12,20 +12,21 @@
 //! rounded to 0.01 s per labelling, too coarse here). The baseline of a row is the faster
 //! engine; the ratio is catcheck's time over it (below 1: catcheck faster).
 
-use super::args::BenchIsoArgs;
-use super::CliError;
+use crate::args::IsoArgs;
+use crate::error::{library, BenchError};
 use catcheck::core::{FiniteCategory, Preorder};
-use catcheck::search::families::{
-    abelian_group, block_model_mob, dihedral_group, random_monoid, random_poset, relabelled,
-    relabelled_preorder, rng,
-};
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::nauty::{
     category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
 };
 use catcheck::search::Budget;
+use catcheck::status::{self, EXIT_HOLDS};
+use catcheck_gen::families::{abelian_group, block_model_mob, dihedral_group};
+use catcheck_gen::random::{
+    random_monoid_sized, random_poset_with_degree, random_relabel, relabelled_preorder, rng,
+};
+use rand::rngs::StdRng;
 use serde_json::json;
-use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
 #[allow(clippy::large_enum_variant)] // a handful of inputs, built once
@@ -34,18 +35,23 @@ enum Pair {
     Thin(Preorder, Preorder),
 }
 
-fn ours(p: &Pair) -> Result<f64, CliError> {
-    let once = || -> Result<(), CliError> {
+/// A random relabelling of `c`.
+fn relabelled(r: &mut StdRng, c: &FiniteCategory) -> FiniteCategory {
+    random_relabel(r, c).0
+}
+
+fn ours(p: &Pair) -> Result<f64, BenchError> {
+    let once = || -> Result<(), BenchError> {
         let ok = match p {
             Pair::Explicit(a, b) => matches!(
                 isomorphism(a, b, &Budget::unlimited())
-                    .map_err(CliError)?
+                    .map_err(library)?
                     .decision,
                 Decision::Yes(_)
             ),
             Pair::Thin(a, b) => matches!(
                 thin_isomorphism(a, b, &Budget::unlimited())
-                    .map_err(CliError)?
+                    .map_err(library)?
                     .decision,
                 Decision::Yes(_)
             ),
@@ -53,8 +59,8 @@ fn ours(p: &Pair) -> Result<f64, CliError> {
         if ok {
             Ok(())
         } else {
-            Err(CliError(
-                "bug: catcheck says a relabelled copy is not isomorphic".into(),
+            Err(BenchError::WrongAnswer(
+                "catcheck says a relabelled copy is not isomorphic".into(),
             ))
         }
     };
@@ -76,15 +82,15 @@ fn theirs(
     gb: &ColouredGraph,
     e: Engine,
     timeout: Duration,
-) -> Result<Option<f64>, CliError> {
-    let run = |repeat: usize| -> Result<Option<f64>, CliError> {
+) -> Result<Option<f64>, BenchError> {
+    let run = |repeat: usize| -> Result<Option<f64>, BenchError> {
         match compare_with_timeout(ga, gb, e, repeat, Some(timeout)) {
             Ok(r) if r.isomorphic => Ok(Some(r.wall_seconds)),
-            Ok(_) => Err(CliError(format!(
-                "bug: {e:?} says a relabelled copy is not isomorphic (encoding error)"
+            Ok(_) => Err(BenchError::WrongAnswer(format!(
+                "{e:?} says a relabelled copy is not isomorphic (encoding error)"
             ))),
             Err(m) if m == "timeout" => Ok(None),
-            Err(m) => Err(CliError(m)),
+            Err(m) => Err(BenchError::Baseline(m)),
         }
     };
     let Some(base) = run(1)? else { return Ok(None) };
@@ -121,15 +127,15 @@ struct Row {
     traces: Option<f64>,
 }
 
-/// Runs `catcheck bench iso`.
-pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
+/// Runs `catcheck-bench iso`.
+pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
     if !dreadnaut_available() {
-        return Err(CliError(
+        return Err(BenchError::Baseline(
             "dreadnaut (nauty) is not installed; `apt-get install nauty` provides the baseline"
                 .into(),
         ));
     }
-    let progress = std::io::stderr().is_terminal();
+    let progress = status::shown();
     let mut r = rng(a.seed);
     let orders: &[usize] = if a.quick {
         &[16, 32, 64]
@@ -169,7 +175,7 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
     for &n in posets {
         let pairs = (0..a.pairs)
             .map(|_| {
-                let p = random_poset(&mut r, n, 3.0);
+                let p = random_poset_with_degree(&mut r, n, 3.0);
                 let q = relabelled_preorder(&mut r, &p);
                 Pair::Thin(p, q)
             })
@@ -179,8 +185,9 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
     for &(lo, hi) in monoids {
         let mut pairs = Vec::new();
         for _ in 0..a.pairs {
-            let m = random_monoid(&mut r, 5, lo, hi)
-                .ok_or_else(|| CliError(format!("no random monoid of size {lo}..{hi} found")))?;
+            let m = random_monoid_sized(&mut r, 5, lo, hi).ok_or_else(|| {
+                BenchError::Library(format!("no random monoid of size {lo}..{hi} found"))
+            })?;
             let m2 = relabelled(&mut r, &m);
             pairs.push(Pair::Explicit(m, m2));
         }
@@ -215,7 +222,7 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
     let mut rows = 0usize;
     for (family, size, pairs) in &cases {
         if progress {
-            eprintln!("bench iso: {family} {size} ...");
+            eprintln!("catcheck-bench: iso: {family} {size} ...");
         }
         let mut row = Row {
             family,
@@ -288,5 +295,5 @@ pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
             "all answers checked; catcheck faster than the better of nauty and Traces on every row: {all_faster}"
         );
     }
-    Ok(0)
+    Ok(EXIT_HOLDS)
 }

@@ -1,46 +1,12 @@
-//! A small hand-written SVG line and scatter chart: enough for the Fig. 4 panels and the
-//! accuracy charts, with no plotting dependency. Output is deterministic text (fixed number
-//! formatting), so charts can be compared across runs.
+//! One chart: a linear y axis, a linear or logarithmic (base 10) x axis, vertical markers, and
+//! the legend at the right. The Fig. 4 panels and the gripper's accuracy charts.
+//!
+//! Ticks are at "nice" steps (1, 2 or 5 times a power of ten) on a linear axis and at 1, 2 and
+//! 5 times each power of ten on a logarithmic one; the y range is padded by 5% so that no line
+//! runs along the frame.
 
+use super::{drawable, escape, Series, Style};
 use std::fmt::Write;
-
-/// How a series is drawn.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Style {
-    /// A polyline.
-    Line,
-    /// A dashed polyline.
-    Dashed,
-    /// Circles at the points.
-    Circles,
-    /// Squares at the points.
-    Squares,
-}
-
-/// One series of a chart.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    /// Legend text.
-    pub name: String,
-    /// An SVG colour.
-    pub color: String,
-    /// How it is drawn.
-    pub style: Style,
-    /// The points `(x, y)`; non-finite points are skipped.
-    pub points: Vec<(f64, f64)>,
-}
-
-impl Series {
-    /// A series.
-    pub fn new(name: &str, color: &str, style: Style, points: Vec<(f64, f64)>) -> Series {
-        Series {
-            name: name.to_string(),
-            color: color.to_string(),
-            style,
-            points,
-        }
-    }
-}
 
 /// A chart: title, axis labels, series, optional vertical markers.
 #[derive(Debug, Clone, PartialEq, Default)]
@@ -75,12 +41,6 @@ fn nice_step(span: f64, target: f64) -> f64 {
     nice * mag
 }
 
-fn esc(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('<', "&lt;")
-        .replace('>', "&gt;")
-}
-
 fn fmt_tick(v: f64) -> String {
     if v == 0.0 {
         return "0".into();
@@ -105,7 +65,7 @@ impl Chart {
             self.series
                 .iter()
                 .flat_map(|s| s.points.iter())
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!self.log_x || *x > 0.0))
+                .filter(|(x, y)| drawable(*x, *y, self.log_x, false))
         };
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
         for &(x, y) in pts() {
@@ -140,7 +100,7 @@ impl Chart {
             o,
             r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
             l + pw / 2.0,
-            esc(&self.title)
+            escape(&self.title)
         );
         let _ = writeln!(
             o,
@@ -202,13 +162,13 @@ impl Chart {
             r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
             l + pw / 2.0,
             h - 12.0,
-            esc(&self.xlabel)
+            escape(&self.xlabel)
         );
         let _ = writeln!(
             o,
             r#"<text x="18" y="{0}" text-anchor="middle" transform="rotate(-90 18 {0})">{1}</text>"#,
             t + ph / 2.0,
-            esc(&self.ylabel)
+            escape(&self.ylabel)
         );
         for (mx, label) in &self.markers {
             if !mx.is_finite() {
@@ -221,18 +181,13 @@ impl Chart {
                 t + ph,
                 x + 3.0,
                 t + 12.0,
-                esc(label)
+                escape(label)
             );
         }
         for (i, s) in self.series.iter().enumerate() {
-            let good: Vec<(f64, f64)> = s
-                .points
-                .iter()
-                .copied()
-                .filter(|(x, y)| x.is_finite() && y.is_finite() && (!self.log_x || *x > 0.0))
-                .collect();
+            let good = s.drawable(self.log_x, false);
             match s.style {
-                Style::Line | Style::Dashed => {
+                Style::Line | Style::Dashed | Style::LinePoints => {
                     let mut d = String::new();
                     for (k, (x, y)) in good.iter().enumerate() {
                         let _ = write!(
@@ -253,6 +208,17 @@ impl Chart {
                         r#"<path d="{d}" fill="none" stroke="{}" stroke-width="1.5"{dash}/>"#,
                         s.color
                     );
+                    if s.style == Style::LinePoints {
+                        for (x, y) in &good {
+                            let _ = writeln!(
+                                o,
+                                r#"<circle cx="{:.2}" cy="{:.2}" r="3" fill="{}"/>"#,
+                                sx(*x),
+                                sy(*y),
+                                s.color
+                            );
+                        }
+                    }
                 }
                 Style::Circles => {
                     for (x, y) in &good {
@@ -286,7 +252,7 @@ impl Chart {
                 s.color,
                 lx + 24.0,
                 ly + 4.0,
-                esc(&s.name)
+                escape(&s.name)
             );
         }
         o.push_str("</svg>\n");
@@ -322,5 +288,74 @@ mod tests {
         assert!(!s.contains("NaN"));
         // empty chart does not panic
         let _ = Chart::default().to_svg();
+    }
+
+    /// Each series has its marks and one legend entry with its escaped name; markers are drawn
+    /// dashed with their label.
+    #[test]
+    fn series_legend_and_markers() {
+        let c = Chart {
+            title: "T".into(),
+            xlabel: "x".into(),
+            ylabel: "y".into(),
+            series: vec![
+                Series::new(
+                    "lines & co",
+                    "red",
+                    Style::Line,
+                    vec![(0.0, 1.0), (2.0, 3.0)],
+                ),
+                Series::new(
+                    "dashed",
+                    "green",
+                    Style::Dashed,
+                    vec![(0.0, 2.0), (2.0, 1.0)],
+                ),
+                Series::new(
+                    "squares",
+                    "blue",
+                    Style::Squares,
+                    vec![(1.0, 1.0), (2.0, 2.0)],
+                ),
+                Series::new(
+                    "dots",
+                    "black",
+                    Style::LinePoints,
+                    vec![(1.0, 2.0), (2.0, 2.5)],
+                ),
+            ],
+            markers: vec![(1.5, "cross <here>".into())],
+            log_x: false,
+        };
+        let s = c.to_svg();
+        assert_eq!(s.matches("<path ").count(), 3, "{s}");
+        assert_eq!(s.matches(r#"stroke-dasharray="6,4""#).count(), 1);
+        assert_eq!(s.matches(r#"width="8" height="8""#).count(), 2);
+        assert_eq!(s.matches(r#"r="3" fill="black""#).count(), 2);
+        for name in ["lines &amp; co", "dashed", "squares", "dots"] {
+            assert_eq!(s.matches(&format!(">{name}</text>")).count(), 1, "{name}");
+        }
+        assert!(s.contains(r#"stroke-dasharray="3,3""#) && s.contains(">cross &lt;here&gt;<"));
+    }
+
+    /// A logarithmic x axis has ticks at 1, 2 and 5 times the powers of ten and skips points
+    /// at x <= 0.
+    #[test]
+    fn log_x_axis() {
+        let c = Chart {
+            series: vec![Series::new(
+                "s",
+                "red",
+                Style::Circles,
+                vec![(0.0, 1.0), (10.0, 1.0), (1000.0, 2.0)],
+            )],
+            log_x: true,
+            ..Chart::default()
+        };
+        let s = c.to_svg();
+        for tick in [">10<", ">20<", ">50<", ">100<", ">200<", ">500<", ">1000<"] {
+            assert!(s.contains(tick), "{tick}: {s}");
+        }
+        assert_eq!(s.matches("<circle ").count(), 2);
     }
 }

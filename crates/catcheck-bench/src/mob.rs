@@ -1,15 +1,16 @@
-//! `catcheck bench mob`: the block model's moves by combinatorial ranking (`Ranker::all_moves`)
+//! `catcheck-bench mob`: the block model's moves by combinatorial ranking (`Ranker::all_moves`)
 //! against the straightforward construction that numbers every arrangement in a hash map
 //! (`block::hashed_moves`), on the same models in the same run.
 //!
 //! Both constructions must give the same sorted move list (checked; a difference is a bug,
-//! exit status 2). Each is timed in-process, repeated until at least 50 ms have passed, and the
+//! exit status 2, "wrong answer"). Each is timed in-process, repeated until at least 50 ms have passed, and the
 //! ratio is hashed time over ranked time (above 1: ranking faster). The time to build the whole
 //! `Mob` (moves, then the core's preorder) is shown beside them.
 
-use super::args::BenchMobArgs;
-use super::CliError;
+use crate::args::MobArgs;
+use crate::error::{library, BenchError};
 use catcheck::mob::block::{hashed_moves, BlockModel};
+use catcheck::status::EXIT_HOLDS;
 use serde_json::json;
 use std::time::{Duration, Instant};
 
@@ -27,8 +28,8 @@ fn time<T>(mut f: impl FnMut() -> T) -> (T, f64) {
     (out, start.elapsed().as_secs_f64() / reps as f64)
 }
 
-/// Runs `catcheck bench mob`.
-pub fn run(a: BenchMobArgs) -> Result<i32, CliError> {
+/// Runs `catcheck-bench mob`.
+pub fn run(a: MobArgs) -> Result<i32, BenchError> {
     let mut models = vec![(1024u64, 7u64, 8u64), (1024, 6, 6), (1024, 6, 8)];
     if !a.quick {
         models.extend([(1024, 6, 9), (1024, 6, 10)]);
@@ -41,27 +42,29 @@ pub fn run(a: BenchMobArgs) -> Result<i32, CliError> {
         );
     }
     for (n, s, b) in models {
-        let m = BlockModel::new(n, s, Some(b)).map_err(|e| CliError(e.to_string()))?;
-        let rk = m.ranker(usize::MAX).map_err(|e| CliError(e.to_string()))?;
+        let m = BlockModel::new(n, s, Some(b)).map_err(library)?;
+        let rk = m.ranker(usize::MAX).map_err(library)?;
         let (ranked, t_rank) = time(|| rk.all_moves());
         let (hashed, t_hash) = time(|| hashed_moves(&rk));
         if ranked != hashed {
-            return Err(CliError(format!(
-                "bug: ranked and hashed moves differ for N={n}, S={s}, B={b}"
+            return Err(BenchError::WrongAnswer(format!(
+                "ranked and hashed moves differ for N={n}, S={s}, B={b}"
             )));
         }
         if m.n_moves() != num_bigint::BigUint::from(ranked.len()) {
-            return Err(CliError(format!(
-                "bug: {} moves built, the closed form says {}",
+            return Err(BenchError::WrongAnswer(format!(
+                "{} moves built, the closed form says {}",
                 ranked.len(),
                 m.n_moves()
             )));
         }
         drop(hashed);
         let (mob, t_mob) = time(|| m.build(usize::MAX));
-        let mob = mob.map_err(|e| CliError(e.to_string()))?;
+        let mob = mob.map_err(library)?;
         if mob.preorder.n_components() != 1 {
-            return Err(CliError("bug: the block model is not one component".into()));
+            return Err(BenchError::WrongAnswer(
+                "the block model is not one component".into(),
+            ));
         }
         let label = format!("{n},{s},{b}");
         if !a.json {
@@ -84,5 +87,5 @@ pub fn run(a: BenchMobArgs) -> Result<i32, CliError> {
     if a.json {
         println!("{}", json!({"bench": "mob", "rows": rows}));
     }
-    Ok(0)
+    Ok(EXIT_HOLDS)
 }

@@ -1,4 +1,4 @@
-//! `catcheck bench count`: speed against accuracy of the three count methods, with Python's
+//! `catcheck-bench count`: speed against accuracy of the three count methods, with Python's
 //! `math.comb` (and GMP through `gmpy2`, when installed) as baselines measured in the same run.
 //!
 //! For each `N = 2^e` from `--min-log2-n` to `--max-log2-n`, at scale 0 (`M = B = N`, the largest
@@ -11,19 +11,19 @@
 //! is within its stated bound. Timings never decide anything. Writes `bench-count.csv` and
 //! `bench-count.svg` into `--out`.
 
-use super::args::BenchCountArgs;
-use super::svg::{chart, Panel, Series};
-use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
+use crate::args::CountArgs;
+use crate::error::{library, BenchError};
+use catcheck::chart::{panels, Panel, Series, Style};
 use catcheck::count::{
     exact_counts, f64_states, f64_transitions, lgamma_counts, BlockModel, Estimate, ExactCounts,
 };
+use catcheck::status::{self, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
 use std::fmt::Write as _;
-use std::io::IsTerminal;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
 /// The baseline script, compiled in so that the benchmark runs from any directory.
-const BASELINE: &str = include_str!("../../scripts/count_baseline.py");
+const BASELINE: &str = include_str!("../../../scripts/count_baseline.py");
 
 /// Errors of zero are drawn at this height on the log axis.
 const ZERO_FLOOR: f64 = 1e-17;
@@ -93,12 +93,7 @@ struct Row {
 }
 
 fn progress(msg: &str) {
-    let mut err = std::io::stderr();
-    if err.is_terminal() {
-        use std::io::Write;
-        let _ = write!(err, "\r\x1b[Kcatcheck: bench count: {msg}");
-        let _ = err.flush();
-    }
+    status::line("catcheck-bench: count", msg);
 }
 
 /// Worst measured error and worst bound over both counts; whether each is within its bound.
@@ -177,11 +172,11 @@ fn fmt_s(s: f64) -> String {
     format!("{s:.3e}")
 }
 
-/// Runs `catcheck bench count`.
-pub fn run(a: BenchCountArgs) -> Result<i32, CliError> {
+/// Runs `catcheck-bench count`.
+pub fn run(a: CountArgs) -> Result<i32, BenchError> {
     if a.min_log2_n > a.max_log2_n {
         eprintln!(
-            "catcheck: --min-log2-n {} is above --max-log2-n {}",
+            "catcheck-bench: --min-log2-n {} is above --max-log2-n {}",
             a.min_log2_n, a.max_log2_n
         );
         return Ok(EXIT_USAGE);
@@ -202,7 +197,7 @@ pub fn run(a: BenchCountArgs) -> Result<i32, CliError> {
     let mut rows = Vec::new();
     let mut failures = Vec::new();
     for e in a.min_log2_n..=a.max_log2_n {
-        let model = BlockModel::new(1 << e, 0, None).map_err(|x| CliError(x.to_string()))?;
+        let model = BlockModel::new(1 << e, 0, None).map_err(library)?;
         progress(&format!("N = 2^{e}: exact"));
         let (first, exact_s, exact_reps) = measure(min_time, || {
             exact_counts(&model).map(|c| {
@@ -210,7 +205,7 @@ pub fn run(a: BenchCountArgs) -> Result<i32, CliError> {
                 (c, d)
             })
         });
-        let (exact, digits) = first.map_err(|x| CliError(x.to_string()))?;
+        let (exact, digits) = first.map_err(library)?;
         progress(&format!("N = 2^{e}: f64"));
         let (fs, f64_s, f64_reps) =
             measure(min_time, || (f64_states(&model), f64_transitions(&model)));
@@ -273,7 +268,7 @@ pub fn run(a: BenchCountArgs) -> Result<i32, CliError> {
         };
         let python = baseline("math", &python_off, a.python_max_log2_n);
         let gmp = baseline("gmpy2", &gmp_off, u32::MAX);
-        progress("");
+        status::clear();
         rows.push(Row {
             log2: e,
             n: 1 << e,
@@ -288,13 +283,13 @@ pub fn run(a: BenchCountArgs) -> Result<i32, CliError> {
     }
     print_table(&rows);
     std::fs::create_dir_all(&a.out)
-        .map_err(|e| CliError(format!("--out {}: cannot create: {e}", a.out.display())))?;
+        .map_err(|e| BenchError::Usage(format!("--out {}: cannot create: {e}", a.out.display())))?;
     let csv = a.out.join("bench-count.csv");
     let svg = a.out.join("bench-count.svg");
     std::fs::write(&csv, csv_text(&rows))
-        .map_err(|e| CliError(format!("{}: cannot write: {e}", csv.display())))?;
+        .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", csv.display())))?;
     std::fs::write(&svg, svg_text(&rows))
-        .map_err(|e| CliError(format!("{}: cannot write: {e}", svg.display())))?;
+        .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", svg.display())))?;
     println!("wrote {} and {}", csv.display(), svg.display());
     if failures.is_empty() {
         println!("checks: all hold (exact digits equal the baselines'; errors within bounds)");
@@ -463,17 +458,19 @@ fn svg_text(rows: &[Row]) -> String {
     const GMP: &str = "#ff7f0e";
     let time = Panel {
         title: "Time against N (scale 0, M = B = N)".into(),
-        x_label: "N (pixels)".into(),
-        y_label: "seconds (best of repeats)".into(),
+        xlabel: "N (pixels)".into(),
+        ylabel: "seconds (best of repeats)".into(),
         series: vec![
             Series {
                 name: "exact (+ decimal)".into(),
-                color: EXACT,
+                color: EXACT.into(),
+                style: Style::LinePoints,
                 points: rows.iter().map(|r| (n(r), r.exact_s)).collect(),
             },
             Series {
                 name: "f64".into(),
-                color: F64,
+                color: F64.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter(|r| matches!(r.f64m, Approx::Ok { .. }))
@@ -482,12 +479,14 @@ fn svg_text(rows: &[Row]) -> String {
             },
             Series {
                 name: "lgamma".into(),
-                color: LGAMMA,
+                color: LGAMMA.into(),
+                style: Style::LinePoints,
                 points: rows.iter().map(|r| (n(r), approx_t(&r.lgamma))).collect(),
             },
             Series {
                 name: "python math.comb".into(),
-                color: PY,
+                color: PY.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| base_t(&r.python).map(|t| (n(r), t)))
@@ -495,7 +494,8 @@ fn svg_text(rows: &[Row]) -> String {
             },
             Series {
                 name: "gmpy2 (GMP)".into(),
-                color: GMP,
+                color: GMP.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| base_t(&r.gmp).map(|t| (n(r), t)))
@@ -506,17 +506,19 @@ fn svg_text(rows: &[Row]) -> String {
     };
     let error = Panel {
         title: "Relative error against N".into(),
-        x_label: "N (pixels)".into(),
-        y_label: "|estimate / exact - 1|".into(),
+        xlabel: "N (pixels)".into(),
+        ylabel: "|estimate / exact - 1|".into(),
         series: vec![
             Series {
                 name: "exact (0)".into(),
-                color: EXACT,
+                color: EXACT.into(),
+                style: Style::LinePoints,
                 points: rows.iter().map(|r| (n(r), ZERO_FLOOR)).collect(),
             },
             Series {
                 name: "f64".into(),
-                color: F64,
+                color: F64.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| approx_e(&r.f64m).map(|e| (n(r), e)))
@@ -524,7 +526,8 @@ fn svg_text(rows: &[Row]) -> String {
             },
             Series {
                 name: "lgamma".into(),
-                color: LGAMMA,
+                color: LGAMMA.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| approx_e(&r.lgamma).map(|e| (n(r), e)))
@@ -535,17 +538,19 @@ fn svg_text(rows: &[Row]) -> String {
     };
     let tradeoff = Panel {
         title: "Speed against accuracy".into(),
-        x_label: "seconds".into(),
-        y_label: "relative error".into(),
+        xlabel: "seconds".into(),
+        ylabel: "relative error".into(),
         series: vec![
             Series {
                 name: "exact".into(),
-                color: EXACT,
+                color: EXACT.into(),
+                style: Style::LinePoints,
                 points: rows.iter().map(|r| (r.exact_s, ZERO_FLOOR)).collect(),
             },
             Series {
                 name: "f64".into(),
-                color: F64,
+                color: F64.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| approx_e(&r.f64m).map(|e| (approx_t(&r.f64m), e)))
@@ -553,7 +558,8 @@ fn svg_text(rows: &[Row]) -> String {
             },
             Series {
                 name: "lgamma".into(),
-                color: LGAMMA,
+                color: LGAMMA.into(),
+                style: Style::LinePoints,
                 points: rows
                     .iter()
                     .filter_map(|r| approx_e(&r.lgamma).map(|e| (approx_t(&r.lgamma), e)))
@@ -562,5 +568,5 @@ fn svg_text(rows: &[Row]) -> String {
         ],
         note: "one point per N per method (exact: error 0, drawn at 1e-17)".into(),
     };
-    chart(&[time, error, tradeoff])
+    panels(&[time, error, tradeoff])
 }

@@ -1,14 +1,15 @@
-//! Generators of valid categories from constructions, shared by every test file.
+//! proptest strategies of categories valid by construction: posets, cyclic and product groups,
+//! free categories on small DAGs, monoids of transformations of a small set, products,
+//! opposites and disjoint unions of those, and random relabellings.
 //!
-//! Each strategy builds a category that is valid by construction: posets, cyclic and product
-//! groups, free categories on small DAGs, monoids of transformations of a small set, products,
-//! opposites and disjoint unions of those.
-
-#![allow(dead_code)]
+//! The strategies are kept small (a few hundred arrows at most) so that the reference checks
+//! stay fast; [`cases`] scales the number of cases with `CATCHECK_HEAVY=1`. A strategy's shape
+//! is part of the replay format of the `*.proptest-regressions` files: changing it changes what
+//! a stored seed replays.
 
 use catcheck::construct;
-use catcheck::core::explicit::FiniteCategory;
-use catcheck::core::thin::Preorder;
+use catcheck_core::explicit::FiniteCategory;
+use catcheck_core::thin::Preorder;
 use proptest::prelude::*;
 
 /// A random relation on `n` objects.

@@ -1,12 +1,13 @@
-//! `catcheck bench axioms`: the axiom check on large explicit categories with both
+//! `catcheck-bench axioms`: the axiom check on large explicit categories with both
 //! associativity methods, timed in the same run; asserts that both accept.
 
-use super::args::BenchAxiomsArgs;
-use super::{CliError, EXIT_HOLDS};
+use crate::args::AxiomsArgs;
+use crate::error::BenchError;
 use catcheck::construct;
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::core::explicit::FiniteCategory;
-use catcheck::core::thin::Preorder;
+use catcheck::status::EXIT_HOLDS;
+use catcheck_gen::families::grid;
 use serde_json::json;
 use std::time::Instant;
 
@@ -21,23 +22,6 @@ fn triples(c: &FiniteCategory) -> u128 {
     t
 }
 
-/// The poset `{0..a} × {0..b}` under the product order (a grid), plus, when `a = 1`, the chain.
-fn grid(a: usize, b: usize) -> Preorder {
-    let idx = |i: usize, j: usize| i * b + j;
-    let mut edges = Vec::new();
-    for i in 0..a {
-        for j in 0..b {
-            if i + 1 < a {
-                edges.push((idx(i, j), idx(i + 1, j)));
-            }
-            if j + 1 < b {
-                edges.push((idx(i, j), idx(i, j + 1)));
-            }
-        }
-    }
-    Preorder::from_relation(a * b, &edges).expect("valid relation")
-}
-
 fn time(c: &FiniteCategory, m: AssocMethod) -> (f64, bool) {
     let t = Instant::now();
     let ok = check_category(c, m, 1).is_valid();
@@ -45,7 +29,7 @@ fn time(c: &FiniteCategory, m: AssocMethod) -> (f64, bool) {
 }
 
 /// Runs the benchmark.
-pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
+pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
     let mut cases: Vec<(String, FiniteCategory)> = Vec::new();
     for g in &a.groups {
         let (n, m) = g
@@ -53,13 +37,15 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
             .and_then(|(n, m)| Some((n.parse::<usize>().ok()?, m.parse::<usize>().ok()?)))
             .filter(|&(n, m)| n > 0 && m > 0 && n * m <= 10_000)
             .ok_or_else(|| {
-                CliError(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
+                BenchError::Usage(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
             })?;
         cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m)));
     }
     for &n in &a.posets {
         if n == 0 || n > 2000 {
-            return Err(CliError(format!("--posets {n}: expected 1..=2000")));
+            return Err(BenchError::Usage(format!(
+                "--posets {n}: expected 1..=2000"
+            )));
         }
         // The chain of n elements and a grid of about n elements.
         let k = (1..=n)
@@ -70,7 +56,8 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
             (format!("chain {n}"), grid(1, n)),
             (format!("grid {k}x{}", n / k), grid(k, n / k)),
         ] {
-            let c = construct::from_preorder(&p).map_err(|e| CliError(format!("{label}: {e}")))?;
+            let c = construct::from_preorder(&p)
+                .map_err(|e| BenchError::Library(format!("{label}: {e}")))?;
             cases.push((label, c));
         }
     }
@@ -86,8 +73,8 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
         let reference =
             (t <= a.max_reference_triples as u128).then(|| time(&c, AssocMethod::Reference));
         if !okl || reference.map(|r| !r.1).unwrap_or(false) {
-            return Err(CliError(format!(
-                "bug: a valid category was rejected: {name}"
+            return Err(BenchError::WrongAnswer(format!(
+                "a valid category was rejected: {name}"
             )));
         }
         let ratio = reference.map(|(tr, _)| tr / tl);

@@ -1,0 +1,63 @@
+//! `catcheck-bench`: catcheck's benchmarks, out of the shipped `catcheck` binary. Each
+//! benchmark checks its answers and measures against its baseline in the same run, as
+//! `catcheck bench SUB` did, with the same subcommands and flags:
+//! `cargo run --release -p catcheck-bench -- SUB ...`.
+//!
+//! | file | benchmark |
+//! |---|---|
+//! | [`axioms`] | Light's associativity test against every triple |
+//! | [`count`] | the count methods against Python's `math.comb` and GMP; CSV and SVG |
+//! | [`iso`] | the isomorphism test against nauty and Traces |
+//! | [`mob`] | the block model's moves by ranking against hashing |
+//! | [`gripper`] | the simulator on one and on all threads against the NumPy reference |
+//! | [`canon`] | canonical forms against nauty's and Traces' canonical labelling |
+//!
+//! Exit statuses ([`catcheck::status`]): 0 every check holds, 1 a check of `count` or `gripper`
+//! fails, 2 a usage error, a wrong answer or a baseline that could not be run. Timings never
+//! decide the exit status.
+
+mod args;
+mod axioms;
+mod canon;
+mod count;
+mod error;
+mod gripper;
+mod iso;
+mod mob;
+
+use args::{BenchCommand, Cli};
+use catcheck::status::{EXIT_HOLDS, EXIT_USAGE};
+use clap::Parser;
+use error::BenchError;
+
+fn main() {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            let code = match e.kind() {
+                clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion => {
+                    EXIT_HOLDS
+                }
+                _ => EXIT_USAGE,
+            };
+            let _ = e.print();
+            std::process::exit(code);
+        }
+    };
+    let result: Result<i32, BenchError> = match cli.command {
+        BenchCommand::Axioms(a) => axioms::run(a),
+        BenchCommand::Count(a) => count::run(a),
+        BenchCommand::Iso(a) => iso::run(a),
+        BenchCommand::Mob(a) => mob::run(a),
+        BenchCommand::Gripper(a) => gripper::run(a),
+        BenchCommand::Canon(a) => canon::run(a),
+    };
+    let code = match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("catcheck-bench: {e}");
+            EXIT_USAGE
+        }
+    };
+    std::process::exit(code);
+}
