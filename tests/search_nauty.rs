@@ -8,7 +8,6 @@ use catcheck::core::{FiniteCategory, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
-use catcheck_gen::families::*;
 use catcheck_gen::random::*;
 use rand::Rng;
 

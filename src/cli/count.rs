@@ -13,7 +13,7 @@ use catcheck::count::{
     BlockModel, CountError, Estimate, ExactCounts, Method, MAX_EXACT_TOP, MAX_SIZE,
 };
 use serde_json::{json, Value};
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::time::Instant;
 
 /// One count as printed.
@@ -97,19 +97,7 @@ fn describe(e: &CountError, a: &CountArgs) -> CliError {
 }
 
 fn progress(msg: &str) {
-    let mut err = std::io::stderr();
-    if err.is_terminal() {
-        let _ = write!(err, "\r\x1b[Kcatcheck: count: {msg}");
-        let _ = err.flush();
-    }
-}
-
-fn progress_done() {
-    let mut err = std::io::stderr();
-    if err.is_terminal() {
-        let _ = write!(err, "\r\x1b[K");
-        let _ = err.flush();
-    }
+    catcheck::status::line("catcheck: count", msg);
 }
 
 /// Both counts of one model by one method.
@@ -154,7 +142,7 @@ fn compute(model: &BlockModel, method: Method) -> Result<(Cell, Cell), CountErro
             let (s, t) = c.to_decimal();
             lap("decimal conversion of both (two threads)");
             if big {
-                progress_done();
+                catcheck::status::clear();
             }
             (
                 Cell::Exact(s, log10_natural(&c.states)),
