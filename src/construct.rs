@@ -1,12 +1,67 @@
 //! Constructions of finite categories: the examples, the test generators and the benchmarks all
-//! draw on these. Each returns a category that is valid by construction (the tests check that
-//! the core agrees).
+//! draw on these.
+//!
+//! # Design
+//!
+//! Every construction returns a checked [`Category`]: the table is built, then handed to
+//! [`Category::new`] (Light's associativity test, exact and fast), so a value of this module can
+//! go straight into search, isomorphism, skeletons and equivalence. There is no public way to
+//! build an unchecked table here; the kernel's [`FiniteCategory`] builder is the place for raw
+//! (possibly invalid) tables. A construction that is valid by its mathematics but fails the
+//! check is reported as [`ConstructError::NotACategory`] (only [`from_fn`] and [`monoid`], whose
+//! composition is given by the caller, can meet that on purpose).
 
 use crate::core::explicit::{BuildError, FiniteCategory, DEFAULT_MAX_PAIRS};
 use crate::core::functor::Functor;
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::thin::Preorder;
+use crate::core::{Category, InvalidCategory};
 use hashbrown::HashMap;
+use std::fmt;
+
+/// Why a construction gave no category.
+#[derive(Debug, Clone)]
+#[non_exhaustive]
+pub enum ConstructError {
+    /// The table could not be built (too many ids or composable pairs, an id out of range).
+    Build(BuildError),
+    /// The table was built but is not a category (the kernel's report).
+    NotACategory(Box<InvalidCategory>),
+    /// The graph of [`free_category`] has a cycle: its free category is infinite.
+    Cyclic,
+    /// [`free_category`] would have more than `limit` arrows (paths).
+    TooManyPaths {
+        /// The limit given.
+        limit: usize,
+    },
+}
+
+impl fmt::Display for ConstructError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ConstructError::Build(e) => write!(f, "{e}"),
+            ConstructError::NotACategory(e) => write!(f, "{e}"),
+            ConstructError::Cyclic => {
+                write!(f, "the graph has a cycle: its free category is infinite")
+            }
+            ConstructError::TooManyPaths { limit } => write!(f, "more than {limit} paths"),
+        }
+    }
+}
+
+impl std::error::Error for ConstructError {}
+
+impl From<BuildError> for ConstructError {
+    fn from(e: BuildError) -> Self {
+        ConstructError::Build(e)
+    }
+}
+
+impl From<Box<InvalidCategory>> for ConstructError {
+    fn from(e: Box<InvalidCategory>) -> Self {
+        ConstructError::NotACategory(e)
+    }
+}
 
 fn oid(i: usize) -> ObjId {
     ObjId::new(i).expect("object id in range")
@@ -16,9 +71,11 @@ fn aid(i: usize) -> ArrowId {
     ArrowId::new(i).expect("arrow id in range")
 }
 
-/// Builds a category from arrows and a composition function (called for every composable
-/// pair, with arrow indices `g`, `f`, returning the index of `g∘f`).
-pub fn from_fn(
+/// Builds the raw table of arrows with the given ends and identities, whose composite `g∘f` is
+/// `compose(g, f)` for every composable pair. Crate-internal: the callers check the result
+/// (or, as the enumerator's inner loop, know it is a category by construction and check it
+/// when they hand it out).
+pub(crate) fn table_from_fn(
     n_objects: usize,
     ends: &[(usize, usize)],
     identities: &[usize],
@@ -39,34 +96,54 @@ pub fn from_fn(
     Ok(c)
 }
 
+/// A table the construction knows to be a category, checked by the kernel.
+fn checked(t: FiniteCategory, what: &str) -> Category {
+    Category::new(t).unwrap_or_else(|e| panic!("{what} is a category, but the kernel says {e}"))
+}
+
+/// Builds a category from arrows and a composition function (called for every composable
+/// pair, with arrow indices `g`, `f`, returning the index of `g∘f`), and checks it.
+pub fn from_fn(
+    n_objects: usize,
+    ends: &[(usize, usize)],
+    identities: &[usize],
+    compose: impl FnMut(usize, usize) -> usize,
+) -> Result<Category, ConstructError> {
+    Ok(Category::new(table_from_fn(
+        n_objects, ends, identities, compose,
+    )?)?)
+}
+
 /// A monoid as a one-object category from its multiplication table `table[g][f] = g·f` (applied
-/// as "`f` then `g`") and its unit.
-pub fn monoid(table: &[Vec<usize>], unit: usize) -> Result<FiniteCategory, BuildError> {
+/// as "`f` then `g`") and its unit; [`ConstructError::NotACategory`] when the table is not
+/// associative or `unit` is not a unit.
+pub fn monoid(table: &[Vec<usize>], unit: usize) -> Result<Category, ConstructError> {
     let m = table.len();
     let ends = vec![(0, 0); m];
     from_fn(1, &ends, &[unit], |g, f| table[g][f])
 }
 
-/// The cyclic group `Z_n` as a one-object category (arrow `i` is `i mod n`).
-pub fn cyclic_group(n: usize) -> FiniteCategory {
+/// The cyclic group `Z_n` (`n ≥ 1`) as a one-object category (arrow `i` is `i mod n`).
+pub fn cyclic_group(n: usize) -> Category {
     product_group(n, 1)
 }
 
-/// The group `Z_n × Z_m` as a one-object category (arrow `i·m + j` is `(i, j)`).
-pub fn product_group(n: usize, m: usize) -> FiniteCategory {
+/// The group `Z_n × Z_m` (`n, m ≥ 1`) as a one-object category (arrow `i·m + j` is `(i, j)`).
+pub fn product_group(n: usize, m: usize) -> Category {
     let size = n * m;
     let ends = vec![(0, 0); size];
-    from_fn(1, &ends, &[0], |g, f| {
+    let t = table_from_fn(1, &ends, &[0], |g, f| {
         let (a, b) = (g / m, g % m);
         let (c, d) = (f / m, f % m);
         ((a + c) % n) * m + (b + d) % m
     })
-    .expect("a product of cyclic groups is a category")
+    .expect("a product of cyclic groups fits");
+    checked(t, "a product of cyclic groups")
 }
 
 /// The monoid of all transformations of `{0..k}` generated by `generators` (each a vector of
 /// length `k`), under composition, with the identity; arrow 0 is the identity.
-pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> FiniteCategory {
+pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> Category {
     let id: Vec<usize> = (0..k).collect();
     let mut elems: Vec<Vec<usize>> = vec![id.clone()];
     let mut index: HashMap<Vec<usize>, usize> = HashMap::new();
@@ -84,15 +161,16 @@ pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> FiniteCateg
         i += 1;
     }
     let ends = vec![(0, 0); elems.len()];
-    from_fn(1, &ends, &[0], |g, f| {
+    let t = table_from_fn(1, &ends, &[0], |g, f| {
         let t: Vec<usize> = elems[f].iter().map(|&x| elems[g][x]).collect();
         index[&t]
     })
-    .expect("a transformation monoid is a category")
+    .expect("a transformation monoid fits");
+    checked(t, "a transformation monoid")
 }
 
 /// A preorder as an explicit category: one arrow `x → y` per pair `x ≤ y`, named `x<=y`.
-pub fn from_preorder(p: &Preorder) -> Result<FiniteCategory, BuildError> {
+pub fn from_preorder(p: &Preorder) -> Result<Category, ConstructError> {
     let n = p.n_objects();
     let mut ends = Vec::new();
     let mut index = HashMap::new();
@@ -106,14 +184,14 @@ pub fn from_preorder(p: &Preorder) -> Result<FiniteCategory, BuildError> {
     }
     let ids: Vec<usize> = (0..n).map(|x| index[&(x, x)]).collect();
     let ends2 = ends.clone();
-    let mut c = from_fn(n, &ends, &ids, |g, f| index[&(ends2[f].0, ends2[g].1)])?;
+    let mut c = table_from_fn(n, &ends, &ids, |g, f| index[&(ends2[f].0, ends2[g].1)])?;
     let onames: Vec<String> = p.objects().map(|x| p.object_name(x).into_owned()).collect();
     let anames: Vec<String> = ends
         .iter()
         .map(|&(x, y)| format!("{}<={}", onames[x], onames[y]))
         .collect();
     c.set_names(Some(onames), Some(anames))?;
-    Ok(c)
+    Ok(Category::new(c)?)
 }
 
 /// The free category on a directed acyclic graph: arrows are the paths (identities included).
@@ -123,7 +201,7 @@ pub fn free_category(
     n: usize,
     edges: &[(usize, usize)],
     max_arrows: usize,
-) -> Result<FiniteCategory, String> {
+) -> Result<Category, ConstructError> {
     // paths as sequences of edge indices; identity = empty path at x.
     let mut paths: Vec<(usize, usize, Vec<usize>)> = (0..n).map(|x| (x, x, Vec::new())).collect();
     let mut frontier: Vec<usize> = (0..n).collect();
@@ -135,12 +213,12 @@ pub fn free_category(
                     let mut seq = paths[p].2.clone();
                     seq.push(e);
                     if seq.len() > n {
-                        return Err("the graph has a cycle: its free category is infinite".into());
+                        return Err(ConstructError::Cyclic);
                     }
                     paths.push((paths[p].0, b, seq));
                     next.push(paths.len() - 1);
                     if paths.len() > max_arrows {
-                        return Err(format!("more than {max_arrows} paths"));
+                        return Err(ConstructError::TooManyPaths { limit: max_arrows });
                     }
                 }
             }
@@ -156,7 +234,7 @@ pub fn free_category(
     // Empty paths collide in `index`; identities are looked up by object instead.
     let ends: Vec<(usize, usize)> = paths.iter().map(|p| (p.0, p.1)).collect();
     let ids: Vec<usize> = (0..n).collect();
-    let c = from_fn(n, &ends, &ids, |g, f| {
+    from_fn(n, &ends, &ids, |g, f| {
         if paths[f].2.is_empty() {
             return g;
         }
@@ -167,27 +245,26 @@ pub fn free_category(
         s.extend_from_slice(&paths[g].2);
         index[&s]
     })
-    .map_err(|e| e.to_string())?;
-    Ok(c)
 }
 
 /// The opposite category (arrow ids and identities kept, ends swapped).
-pub fn opposite(c: &FiniteCategory) -> FiniteCategory {
+pub fn opposite(c: &Category) -> Category {
     let ends: Vec<(usize, usize)> = c
         .arrows()
         .map(|a| (c.cod(a).index(), c.dom(a).index()))
         .collect();
     let ids: Vec<usize> = c.objects().map(|x| c.identity(x).index()).collect();
-    from_fn(c.n_objects(), &ends, &ids, |g, f| {
+    let t = table_from_fn(c.n_objects(), &ends, &ids, |g, f| {
         c.compose(aid(f), aid(g))
-            .expect("the source is a valid category")
+            .expect("the source is a category")
             .index()
     })
-    .expect("the opposite of a category is a category")
+    .expect("the opposite has as many pairs as the category");
+    checked(t, "the opposite of a category")
 }
 
 /// The product `C × D` (arrow `(a, b)` has index `a·|D| + b`, object `(x, y)` has `x·|D₀| + y`).
-pub fn product(c: &FiniteCategory, d: &FiniteCategory) -> Result<FiniteCategory, BuildError> {
+pub fn product(c: &Category, d: &Category) -> Result<Category, ConstructError> {
     let (dn, dm) = (d.n_objects(), d.n_arrows());
     let mut ends = Vec::with_capacity(c.n_arrows() * dm);
     for a in c.arrows() {
@@ -204,20 +281,18 @@ pub fn product(c: &FiniteCategory, d: &FiniteCategory) -> Result<FiniteCategory,
             ids.push(c.identity(x).index() * dm + d.identity(y).index());
         }
     }
-    from_fn(c.n_objects() * dn, &ends, &ids, |g, f| {
+    let t = table_from_fn(c.n_objects() * dn, &ends, &ids, |g, f| {
         let (ga, gb) = (g / dm, g % dm);
         let (fa, fb) = (f / dm, f % dm);
-        let a = c.compose(aid(ga), aid(fa)).expect("valid source").index();
-        let b = d.compose(aid(gb), aid(fb)).expect("valid source").index();
+        let a = c.compose(aid(ga), aid(fa)).expect("a category").index();
+        let b = d.compose(aid(gb), aid(fb)).expect("a category").index();
         a * dm + b
-    })
+    })?;
+    Ok(checked(t, "a product of categories"))
 }
 
 /// The disjoint union `C + D` (the arrows and objects of `D` come after those of `C`).
-pub fn disjoint_union(
-    c: &FiniteCategory,
-    d: &FiniteCategory,
-) -> Result<FiniteCategory, BuildError> {
+pub fn disjoint_union(c: &Category, d: &Category) -> Result<Category, ConstructError> {
     let (cn, cm) = (c.n_objects(), c.n_arrows());
     let mut ends: Vec<(usize, usize)> = c
         .arrows()
@@ -229,22 +304,33 @@ pub fn disjoint_union(
     );
     let mut ids: Vec<usize> = c.objects().map(|x| c.identity(x).index()).collect();
     ids.extend(d.objects().map(|x| d.identity(x).index() + cm));
-    from_fn(cn + d.n_objects(), &ends, &ids, |g, f| {
+    let t = table_from_fn(cn + d.n_objects(), &ends, &ids, |g, f| {
         if g < cm {
-            c.compose(aid(g), aid(f)).expect("valid source").index()
+            c.compose(aid(g), aid(f)).expect("a category").index()
         } else {
             d.compose(aid(g - cm), aid(f - cm))
-                .expect("valid source")
+                .expect("a category")
                 .index()
                 + cm
         }
-    })
+    })?;
+    Ok(checked(t, "a disjoint union of categories"))
 }
 
 /// Relabels a category: object `x` becomes `obj_perm[x]`, arrow `a` becomes `arrow_perm[a]`.
 /// Returns the relabelled category and the isomorphism functor from the source to it.
 /// The permutations must be permutations of the right sizes.
 pub fn relabel(
+    c: &Category,
+    obj_perm: &[usize],
+    arrow_perm: &[usize],
+) -> Result<(Category, Functor), ConstructError> {
+    let (r, fun) = relabel_table(c, obj_perm, arrow_perm)?;
+    Ok((checked(r, "a relabelled category"), fun))
+}
+
+/// [`relabel`] on a table, before the check.
+fn relabel_table(
     c: &FiniteCategory,
     obj_perm: &[usize],
     arrow_perm: &[usize],
@@ -262,8 +348,8 @@ pub fn relabel(
     for x in c.objects() {
         ids[obj_perm[x.index()]] = arrow_perm[c.identity(x).index()];
     }
-    let r = from_fn(c.n_objects(), &ends, &ids, |g, f| {
-        let h = c.compose(aid(inv[g]), aid(inv[f])).expect("valid source");
+    let r = table_from_fn(c.n_objects(), &ends, &ids, |g, f| {
+        let h = c.compose(aid(inv[g]), aid(inv[f])).expect("a category");
         arrow_perm[h.index()]
     })?;
     let fun = Functor {

@@ -10,6 +10,7 @@
 //! | [`theory`] | the JSON theory-file format and the composition-table format |
 //! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`hasse`] | the Hasse diagram (covering pairs) of the poset of components of a preorder |
 //! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
 //! | [`gripper`] | the gripper simulator of Section 3: Fig. 4, calibration, generated transition systems |
 //! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
@@ -29,6 +30,7 @@ pub use catcheck_core as core;
 pub mod count;
 pub mod enumerate;
 pub mod gripper;
+pub mod hasse;
 pub mod mob;
 pub mod search;
 pub mod theory;

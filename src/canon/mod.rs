@@ -18,13 +18,14 @@
 //! form is an invariant because every step commutes with isomorphisms, and complete because the
 //! table it prints determines the category (see [`search`] for the argument).
 //!
-//! The canonical category is built with [`crate::construct::relabel`], and
-//! [`Canonical::verify`] hands the relabelling and its inverse to the core's
-//! [`crate::core::check_isomorphism`], so every printed form comes with a checked isomorphism
-//! from the input.
+//! The input is a checked [`Category`] (an invalid table has no canonical form; the kernel's
+//! [`Category::new`] refuses it first). The canonical category is built with
+//! [`crate::construct::relabel`], and [`canonical_form`] hands the relabelling and its inverse
+//! to the core's [`crate::core::check_isomorphism`] ([`Canonical::verify`]) before returning,
+//! so every form comes with a checked isomorphism from the input.
 //!
-//! [`graph`] encodes a category as a vertex-coloured graph for nauty and Traces (the benchmark
-//! and the cross-check tests).
+//! [`crate::search::nauty`] encodes a category as a vertex-coloured graph for nauty and Traces
+//! (the benchmark and the cross-check tests).
 //!
 //! # Example
 //!
@@ -38,14 +39,12 @@
 //! a.verify(&z4).unwrap();
 //! ```
 
-pub mod graph;
 pub mod refine;
 pub mod search;
 
-use crate::core::axioms::{check_category, AssocMethod};
-use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_isomorphism, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
+use crate::core::Category;
 pub use search::SearchStats;
 use std::fmt;
 
@@ -60,8 +59,6 @@ pub const DEFAULT_MAX_NODES: u64 = 10_000_000;
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum CanonError {
-    /// The input is not a category (the first violation, described).
-    NotACategory(String),
     /// More arrows than [`MAX_ARROWS`].
     TooLarge {
         /// The number of arrows.
@@ -72,12 +69,21 @@ pub enum CanonError {
         /// Nodes visited.
         nodes: u64,
     },
+    /// The relabelling found is not an isomorphism onto the canonical category (an internal
+    /// error: the kernel's reason).
+    WitnessRejected(String),
+}
+
+impl CanonError {
+    /// Whether this is an internal error (a failed re-check).
+    pub fn is_internal(&self) -> bool {
+        matches!(self, CanonError::WitnessRejected(_))
+    }
 }
 
 impl fmt::Display for CanonError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            CanonError::NotACategory(s) => write!(f, "not a category: {s}"),
             CanonError::TooLarge { arrows } => write!(
                 f,
                 "{arrows} arrows, above the limit of {MAX_ARROWS} for a canonical form"
@@ -85,6 +91,10 @@ impl fmt::Display for CanonError {
             CanonError::OutOfBudget { nodes } => write!(
                 f,
                 "the canonical search stopped after {nodes} tree nodes (the budget) without finishing"
+            ),
+            CanonError::WitnessRejected(s) => write!(
+                f,
+                "internal error: the canonical relabelling fails the kernel's isomorphism check: {s}"
             ),
         }
     }
@@ -99,8 +109,8 @@ pub struct Canonical {
     pub arrows: Vec<usize>,
     /// `objects[x]`: the canonical index of object `x` (in the order of the identities).
     pub objects: Vec<usize>,
-    /// The canonical category (the input relabelled).
-    pub category: FiniteCategory,
+    /// The canonical category (the input relabelled), checked by the kernel.
+    pub category: Category,
     /// The certificate: the canonical table, row-major, `m` for undefined.
     pub certificate: Vec<u32>,
     /// Search counters.
@@ -127,8 +137,8 @@ impl Canonical {
     }
 
     /// Re-checks with the core that the relabelling is an isomorphism from `source` onto the
-    /// canonical category.
-    pub fn verify(&self, source: &FiniteCategory) -> Result<(), String> {
+    /// canonical category ([`canonical_form`] has done so before returning).
+    pub fn verify(&self, source: &Category) -> Result<(), CanonError> {
         let inv = |p: &[usize]| {
             let mut v = vec![0usize; p.len()];
             for (i, &x) in p.iter().enumerate() {
@@ -153,7 +163,7 @@ impl Canonical {
                 backward: bwd,
             },
         )
-        .map_err(|e| e.to_string())
+        .map_err(|e| CanonError::WitnessRejected(e.to_string()))
     }
 }
 
@@ -167,43 +177,27 @@ fn aid(i: usize) -> ArrowId {
 /// The canonical form of a category, with the default node budget.
 ///
 /// # Arguments
-/// `c`: an explicit category; it is checked first (an invalid table has no canonical form).
+/// `c`: a checked explicit category.
 ///
 /// # Returns
 /// The canonical labelling and the relabelled category; two inputs give equal
-/// [`Canonical::certificate`]s (and table lines) exactly when they are isomorphic.
+/// [`Canonical::certificate`]s (and table lines) exactly when they are isomorphic. The
+/// relabelling has been re-checked by the kernel.
 ///
 /// # Complexity
 /// Refinement is `O(P log P)` per round for `P` composable pairs; the search is exponential in
 /// the worst case and small for the categories met in practice (see [`search`]).
-pub fn canonical_form(c: &FiniteCategory) -> Result<Canonical, CanonError> {
+pub fn canonical_form(c: &Category) -> Result<Canonical, CanonError> {
     canonical_form_with_budget(c, DEFAULT_MAX_NODES)
 }
 
 /// As [`canonical_form`] with a budget on search-tree nodes.
-pub fn canonical_form_with_budget(
-    c: &FiniteCategory,
-    max_nodes: u64,
-) -> Result<Canonical, CanonError> {
+pub fn canonical_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical, CanonError> {
     if c.n_arrows() > MAX_ARROWS {
         return Err(CanonError::TooLarge {
             arrows: c.n_arrows(),
         });
     }
-    let rep = check_category(c, AssocMethod::Generators, 1);
-    if let Some(v) = rep.violations.first() {
-        return Err(CanonError::NotACategory(v.describe(c)));
-    }
-    canonical_form_unchecked(c, max_nodes)
-}
-
-/// As [`canonical_form_with_budget`] for a category already known to be valid (the enumerator's
-/// output) and of at most [`MAX_ARROWS`] arrows; the caller guarantees both (an invalid table
-/// may panic in the relabelling).
-pub fn canonical_form_unchecked(
-    c: &FiniteCategory,
-    max_nodes: u64,
-) -> Result<Canonical, CanonError> {
     let col = refine::initial(c);
     let (lab, cert, stats) = search::canonical_labelling(c, col, max_nodes)
         .map_err(|e| CanonError::OutOfBudget { nodes: e.nodes })?;
@@ -215,12 +209,14 @@ pub fn canonical_form_unchecked(
         objects[x.index()] = i;
     }
     let (category, _) = crate::construct::relabel(c, &objects, &arrows)
-        .map_err(|e| CanonError::NotACategory(e.to_string()))?;
-    Ok(Canonical {
+        .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
+    let cf = Canonical {
         arrows,
         objects,
         category,
         certificate: cert,
         stats,
-    })
+    };
+    cf.verify(c)?;
+    Ok(cf)
 }

@@ -21,12 +21,13 @@
 //! `P` composable pairs.
 
 use crate::core::explicit::FiniteCategory;
+use crate::core::Category;
 use crate::core::ids::ArrowId;
 
 /// The initial colouring: by (is an identity, is an endo-arrow, |hom(dom, cod)|,
 /// |hom(cod, dom)|, and for an endo-arrow the index and period of its powers `a, a², a³, …`,
 /// e.g. the order of a group element), ranked.
-pub fn initial(c: &FiniteCategory) -> Vec<u32> {
+pub fn initial(c: &Category) -> Vec<u32> {
     let keys: Vec<[u32; 6]> = c
         .arrows()
         .map(|a| {
@@ -82,7 +83,12 @@ pub fn n_colours(col: &[u32]) -> usize {
 }
 
 /// Refines `col` to the coarsest stable colouring below it (in place).
-pub fn refine(c: &FiniteCategory, col: &mut Vec<u32>) {
+pub fn refine(c: &Category, col: &mut Vec<u32>) {
+    refine_table(c, col)
+}
+
+/// [`refine`] on the table (the search's nodes hold the table of a checked category).
+pub(crate) fn refine_table(c: &FiniteCategory, col: &mut Vec<u32>) {
     let mut k = n_colours(col);
     if k == c.n_arrows() {
         return;

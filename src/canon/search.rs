@@ -34,8 +34,9 @@
 //! visited are about the number of orbits along the first path times the tree depth for the
 //! categories met in practice. Each leaf costs `O(m²)` for its certificate.
 
-use super::refine::{n_colours, refine};
+use super::refine::{n_colours, refine, refine_table};
 use crate::core::explicit::FiniteCategory;
+use crate::core::Category;
 use crate::core::ids::ArrowId;
 
 /// Counters of one search.
@@ -73,17 +74,17 @@ struct Search<'a> {
     max_nodes: u64,
 }
 
-/// Finds the canonical labelling `lab[a]` (the position of arrow `a`) of a valid category,
+/// Finds the canonical labelling `lab[a]` (the position of arrow `a`) of a category,
 /// starting from a refined colouring, within `max_nodes` tree nodes.
 ///
 /// Returns the labelling, its certificate and the counters.
 pub fn canonical_labelling(
-    c: &FiniteCategory,
+    c: &Category,
     col: Vec<u32>,
     max_nodes: u64,
 ) -> Result<(Vec<u32>, Vec<u32>, SearchStats), OutOfBudget> {
     let mut s = Search {
-        c,
+        c: c.table(),
         m: c.n_arrows(),
         first: None,
         best: None,
@@ -187,7 +188,7 @@ impl Search<'_> {
                 }
             }
             child[a as usize] = t;
-            refine(self.c, &mut child);
+            refine_table(self.c, &mut child);
             self.path.push(a);
             let r = self.rec(child);
             self.path.pop();

@@ -23,9 +23,13 @@
 //! one, and the core accepts each).
 //!
 //! A category is skeletal when no two distinct objects are isomorphic; [`is_skeletal`] tests it
-//! on the table, and [`skeleton()`] builds the full subcategory on one object per isomorphism
-//! class (used to check the skeletal counts: the skeleton of every category with `n` arrows is
-//! among the skeletal categories with at most `n` arrows).
+//! on the table. [`census`] runs the enumerator for `catcheck enumerate`: every category it hands
+//! out is a checked [`Category`] (the kernel's check, Light's test), and with `verify` it also
+//! checks with canonical forms that no two are isomorphic and that the skeleton of each
+//! ([`crate::search::skeleton`]) is among the skeletal categories with at most `n` arrows.
+//!
+//! The inner loop (the filler) works on raw byte tables of its own layout; only the categories
+//! it emits are built as tables and checked, so the checks cost a small fraction of the run.
 //!
 //! # Example
 //!
@@ -38,14 +42,18 @@
 
 pub mod fill;
 pub mod shape;
-pub mod skeleton;
 
 pub use fill::is_skeletal;
 pub use shape::{shapes, Layout, Shape};
-pub use skeleton::skeleton;
 
+use crate::canon::{canonical_form, CanonError};
 use crate::core::explicit::FiniteCategory;
+use crate::core::{Category, InvalidCategory};
+use crate::search::skeleton::skeleton;
+use crate::search::SearchError;
+use hashbrown::HashSet;
 use std::collections::BTreeMap;
+use std::fmt;
 
 /// The largest number of arrows accepted (arrow ids are bytes in the search).
 pub const MAX_ARROWS: usize = 12;
@@ -72,20 +80,22 @@ pub struct Found<'a> {
 }
 
 impl Found<'_> {
-    /// The category as an explicit [`FiniteCategory`].
-    pub fn category(&self) -> FiniteCategory {
-        to_category(self.layout, self.table)
+    /// The category, checked by the kernel (Light's test); `Err` would be a defect of the
+    /// enumerator (the tests check that it never happens).
+    pub fn category(&self) -> Result<Category, Box<InvalidCategory>> {
+        Category::new(to_table(self.layout, self.table))
     }
 }
 
-/// Builds the explicit category of a full table in a layout.
-pub fn to_category(lay: &Layout, table: &[u8]) -> FiniteCategory {
+/// The explicit table of a full table in a layout (a category by construction; checked by
+/// [`Found::category`]).
+fn to_table(lay: &Layout, table: &[u8]) -> FiniteCategory {
     let n = lay.n;
     let ends: Vec<(usize, usize)> = (0..n)
         .map(|a| (lay.dom[a] as usize, lay.cod[a] as usize))
         .collect();
     let ids: Vec<usize> = (0..lay.shape.k).collect();
-    crate::construct::from_fn(lay.shape.k, &ends, &ids, |g, f| table[g * n + f] as usize)
+    crate::construct::table_from_fn(lay.shape.k, &ends, &ids, |g, f| table[g * n + f] as usize)
         .expect("a layout of at most MAX_ARROWS arrows fits")
 }
 
@@ -170,4 +180,184 @@ pub fn enumerate_with_progress(
         stats.skeletal_by_objects.insert(k, skel);
     }
     stats
+}
+
+/// What [`census`] runs.
+#[derive(Debug, Clone)]
+pub struct Census {
+    /// What to enumerate.
+    pub options: Options,
+    /// Also check with canonical forms that the categories are pairwise non-isomorphic and that
+    /// every skeleton is among the skeletal categories with at most `options.arrows` arrows.
+    pub verify: bool,
+}
+
+/// The outcome of the checks of [`Census::verify`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Verified {
+    /// The number of distinct canonical forms (the number of categories).
+    pub distinct_forms: usize,
+    /// The number of distinct skeletons, all found among the skeletal categories.
+    pub distinct_skeletons: usize,
+}
+
+/// The result of [`census`].
+#[derive(Debug, Clone)]
+pub struct CensusReport {
+    /// The counts.
+    pub stats: Stats,
+    /// The verification, when asked for.
+    pub verified: Option<Verified>,
+}
+
+/// Why a census stopped. Every variant but [`EnumerateError::Visit`] is an internal error: a
+/// check of the enumerator's output failed.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum EnumerateError {
+    /// A generated table is not a category.
+    NotACategory(Box<InvalidCategory>),
+    /// Two generated categories have the same canonical form (the table line of the second).
+    DuplicateForm(String),
+    /// Skeletons of generated categories missing from the skeletal categories generated.
+    SkeletonsMissing(usize),
+    /// A canonical form could not be computed.
+    Canon(CanonError),
+    /// A skeleton could not be computed.
+    Skeleton(SearchError),
+    /// The visitor failed (e.g. writing the tables to a file).
+    Visit(std::io::Error),
+}
+
+impl EnumerateError {
+    /// Whether this is an internal error (a failed check of the enumerator's output).
+    pub fn is_internal(&self) -> bool {
+        !matches!(self, EnumerateError::Visit(_))
+    }
+}
+
+impl fmt::Display for EnumerateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            EnumerateError::NotACategory(e) => write!(
+                f,
+                "internal error: the enumerator produced a table that is not a category ({e}): {}",
+                crate::theory::table::to_line(&e.table)
+            ),
+            EnumerateError::DuplicateForm(t) => write!(
+                f,
+                "internal error: two generated categories have the same canonical form: {t}"
+            ),
+            EnumerateError::SkeletonsMissing(k) => write!(
+                f,
+                "internal error: {k} skeletons of generated categories are not among the skeletal categories generated"
+            ),
+            EnumerateError::Canon(e) => {
+                write!(f, "internal error: canonical form of a generated category: {e}")
+            }
+            EnumerateError::Skeleton(e) => {
+                write!(f, "internal error: skeleton of a generated category: {e}")
+            }
+            EnumerateError::Visit(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for EnumerateError {}
+
+fn form(c: &Category) -> Result<Vec<u8>, EnumerateError> {
+    let cf = canonical_form(c).map_err(EnumerateError::Canon)?;
+    Ok(cf.certificate.iter().map(|&x| x as u8).collect())
+}
+
+/// Runs the enumerator for `catcheck enumerate`: calls `visit` on every category (checked by
+/// the kernel), `progress` as [`enumerate_with_progress`] does, and with `census.verify` checks
+/// the results with canonical forms (see [`Census::verify`]).
+///
+/// Panics if `census.options.arrows > MAX_ARROWS` (callers check).
+pub fn census(
+    census: &Census,
+    visit: &mut dyn FnMut(&Category) -> std::io::Result<()>,
+    progress: &mut dyn FnMut(usize, usize, usize),
+) -> Result<CensusReport, EnumerateError> {
+    let mut error: Option<EnumerateError> = None;
+    let mut forms: HashSet<Vec<u8>> = HashSet::new();
+    let mut skeleton_forms: HashSet<Vec<u8>> = HashSet::new();
+    let mut each = |found: &Found| -> Result<(), EnumerateError> {
+        let c = found.category().map_err(EnumerateError::NotACategory)?;
+        if census.verify {
+            if !forms.insert(form(&c)?) {
+                return Err(EnumerateError::DuplicateForm(
+                    crate::theory::table::to_line(&c),
+                ));
+            }
+            let s = skeleton(&c).map_err(EnumerateError::Skeleton)?;
+            skeleton_forms.insert(form(&s.category)?);
+        }
+        visit(&c).map_err(EnumerateError::Visit)
+    };
+    let stats = enumerate_with_progress(
+        &census.options,
+        &mut |found| {
+            if error.is_none() {
+                if let Err(e) = each(found) {
+                    error = Some(e);
+                }
+            }
+        },
+        progress,
+    );
+    if let Some(e) = error {
+        return Err(e);
+    }
+    if !census.verify {
+        return Ok(CensusReport {
+            stats,
+            verified: None,
+        });
+    }
+    // Every skeleton must be among the skeletal categories with at most n arrows.
+    let mut skeletal: HashSet<Vec<u8>> = HashSet::new();
+    for m in 0..=census.options.arrows {
+        let o = Options {
+            arrows: m,
+            objects: None,
+            skeletal: true,
+        };
+        enumerate_with_progress(
+            &o,
+            &mut |f| {
+                if error.is_none() {
+                    match f
+                        .category()
+                        .map_err(EnumerateError::NotACategory)
+                        .and_then(|c| form(&c))
+                    {
+                        Ok(k) => {
+                            skeletal.insert(k);
+                        }
+                        Err(e) => error = Some(e),
+                    }
+                }
+            },
+            &mut |_, _, _| {},
+        );
+    }
+    if let Some(e) = error {
+        return Err(e);
+    }
+    let missing = skeleton_forms
+        .iter()
+        .filter(|k| !skeletal.contains(*k))
+        .count();
+    if missing > 0 {
+        return Err(EnumerateError::SkeletonsMissing(missing));
+    }
+    Ok(CensusReport {
+        stats,
+        verified: Some(Verified {
+            distinct_forms: forms.len(),
+            distinct_skeletons: skeleton_forms.len(),
+        }),
+    })
 }

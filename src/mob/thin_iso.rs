@@ -16,7 +16,9 @@ pub fn thin_isomorphism(
     q: &Preorder,
     budget: &Budget,
 ) -> Result<Decision<(MonotoneMap, MonotoneMap)>, String> {
-    crate::search::iso::thin_isomorphism(p, q, budget).map(|a| a.decision)
+    crate::search::iso::thin_isomorphism(p, q, budget)
+        .map(|a| a.decision)
+        .map_err(|e| e.to_string())
 }
 
 /// Decides `p ≃ q` (witness re-checked by the core); `Err` only for a failed re-check (a bug).
@@ -25,7 +27,17 @@ pub fn thin_equivalence(
     q: &Preorder,
     budget: &Budget,
 ) -> Result<Decision<(MonotoneMap, MonotoneMap)>, String> {
-    crate::search::equivalence::thin_equivalence(p, q, budget).map(|a| a.decision)
+    crate::search::equivalence::thin_equivalence(p, q, budget)
+        .map(|a| a.decision)
+        .map_err(|e| e.to_string())
 }
 
-pub use crate::search::candidate::thin_functor_is_equivalence;
+/// Whether the given map is an equivalence (see [`crate::search::candidate`]): the
+/// quasi-inverse, or why not in words.
+pub fn thin_functor_is_equivalence(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+) -> Result<MonotoneMap, String> {
+    crate::search::candidate::thin_functor_is_equivalence(p, q, f).map_err(|e| e.to_string())
+}

@@ -11,15 +11,66 @@
 //! identity when `d` is itself an image). Then `G g = F⁻¹(u_{d'}⁻¹ ∘ g ∘ u_d)` for `g: d → d'`
 //! (unique by full faithfulness), `ε_d = u_d`, and `η_X = F⁻¹(u_{F X}⁻¹)`: `X → G F X`. All of it is
 //! re-checked by [`check_equivalence`].
+//!
+//! The functor given is checked by the kernel first ([`check_functor`], [`check_monotone`]);
+//! a map that is not a functor is [`CandidateError::NotAFunctor`].
 
-use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{
     check_equivalence, check_functor, inverse, EquivalenceWitness, Functor, NaturalTransformation,
 };
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::thin::Preorder;
-use crate::core::thin_functor::{check_thin_equivalence, MonotoneMap};
+use crate::core::thin_functor::{check_monotone, check_thin_equivalence, MonotoneMap};
+use crate::core::Category;
 use hashbrown::HashMap;
+use std::fmt;
+
+/// Why a given functor is not an equivalence (each with the objects and arrows concerned, in
+/// words), or why its witness could not be returned.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum CandidateError {
+    /// The map is not a functor (the kernel's first violation).
+    NotAFunctor(String),
+    /// Two arrows of one hom-set have the same image.
+    NotFaithful(String),
+    /// An arrow between images is the image of no arrow.
+    NotFull(String),
+    /// An object is isomorphic to no image.
+    NotEssentiallySurjective(String),
+    /// The quasi-inverse built was rejected by the kernel (an internal error).
+    WitnessRejected(String),
+}
+
+impl CandidateError {
+    /// Whether this is an internal error (a failed re-check) rather than an answer.
+    pub fn is_internal(&self) -> bool {
+        matches!(self, CandidateError::WitnessRejected(_))
+    }
+}
+
+impl fmt::Display for CandidateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CandidateError::NotAFunctor(s) => write!(f, "not a functor: {s}"),
+            CandidateError::NotFaithful(s) => write!(f, "not faithful: {s}"),
+            CandidateError::NotFull(s) => write!(f, "not full: {s}"),
+            CandidateError::NotEssentiallySurjective(s) => {
+                write!(f, "not essentially surjective: {s}")
+            }
+            CandidateError::WitnessRejected(s) => write!(
+                f,
+                "internal error: the witness built from the candidate fails the kernel's check: {s}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for CandidateError {}
+
+fn rejected(what: &str) -> CandidateError {
+    CandidateError::WitnessRejected(what.to_string())
+}
 
 /// Whether the functor `f: c → d` between explicit categories is an equivalence: `Ok` with a
 /// witness re-checked by the core, or why not (not a functor, not faithful, not full, not
@@ -27,12 +78,12 @@ use hashbrown::HashMap;
 ///
 /// Complexity: `O(Σ_{X,Y} |C(X, Y)| + |D₀|·|C₀|·h)` with `h` the largest hom-set.
 pub fn explicit_functor_is_equivalence(
-    c: &FiniteCategory,
-    d: &FiniteCategory,
+    c: &Category,
+    d: &Category,
     f: &Functor,
-) -> Result<EquivalenceWitness, String> {
+) -> Result<EquivalenceWitness, CandidateError> {
     if let Some(v) = check_functor(c, d, f, 1).into_iter().next() {
-        return Err(format!("not a functor: {}", v.describe(c, d, f)));
+        return Err(CandidateError::NotAFunctor(v.describe(c, d, f)));
     }
     // Faithful and full: F restricted to each hom-set is a bijection onto the image hom-set.
     for x in c.objects() {
@@ -42,24 +93,24 @@ pub fn explicit_functor_is_equivalence(
             for a in c.hom(x, y) {
                 let img = f.arrows[a.index()];
                 if let Some(b) = seen.insert(img, a) {
-                    return Err(format!(
-                        "not faithful: {} and {} both go to {}",
+                    return Err(CandidateError::NotFaithful(format!(
+                        "{} and {} both go to {}",
                         c.arrow_name(b),
                         c.arrow_name(a),
                         d.arrow_name(img)
-                    ));
+                    )));
                 }
             }
             for g in d.hom(fx, fy) {
                 if !seen.contains_key(&g) {
-                    return Err(format!(
-                        "not full: {}: F{} → F{} is the image of no arrow {} → {}",
+                    return Err(CandidateError::NotFull(format!(
+                        "{}: F{} → F{} is the image of no arrow {} → {}",
                         d.arrow_name(g),
                         c.object_name(x),
                         c.object_name(y),
                         c.object_name(x),
                         c.object_name(y)
-                    ));
+                    )));
                 }
             }
         }
@@ -89,10 +140,10 @@ pub fn explicit_functor_is_equivalence(
                 u.push(a);
             }
             None => {
-                return Err(format!(
-                    "not essentially surjective: {} is isomorphic to no image",
+                return Err(CandidateError::NotEssentiallySurjective(format!(
+                    "{} is isomorphic to no image",
                     d.object_name(y)
-                ))
+                )))
             }
         }
     }
@@ -104,13 +155,14 @@ pub fn explicit_functor_is_equivalence(
     for g in d.arrows() {
         let (s, t) = (d.dom(g), d.cod(g));
         let us = u[s.index()];
-        let ut_inv = inverse(d, u[t.index()]).ok_or("bug: a chosen isomorphism has no inverse")?;
+        let ut_inv = inverse(d, u[t.index()])
+            .ok_or_else(|| rejected("a chosen isomorphism has no inverse"))?;
         let conj = d
             .compose(g, us)
             .and_then(|x| d.compose(ut_inv, x))
-            .ok_or("bug: composites of a valid category are defined")?;
+            .ok_or_else(|| rejected("a composite of the category is undefined"))?;
         let a = pre(g_obj[s.index()], g_obj[t.index()], conj)
-            .ok_or("bug: full functor without a preimage")?;
+            .ok_or_else(|| rejected("a full functor without a preimage"))?;
         g_arr.push(a);
     }
     let backward = Functor {
@@ -120,9 +172,10 @@ pub fn explicit_functor_is_equivalence(
     let mut eta = Vec::with_capacity(c.n_objects());
     for x in c.objects() {
         let fx = f.objects[x.index()];
-        let inv = inverse(d, u[fx.index()]).ok_or("bug: a chosen isomorphism has no inverse")?;
+        let inv = inverse(d, u[fx.index()])
+            .ok_or_else(|| rejected("a chosen isomorphism has no inverse"))?;
         let gfx = backward.objects[fx.index()];
-        eta.push(pre(x, gfx, inv).ok_or("bug: full functor without a preimage")?);
+        eta.push(pre(x, gfx, inv).ok_or_else(|| rejected("a full functor without a preimage"))?);
     }
     let w = EquivalenceWitness {
         forward: f.clone(),
@@ -130,15 +183,14 @@ pub fn explicit_functor_is_equivalence(
         unit: NaturalTransformation { components: eta },
         counit: NaturalTransformation { components: u },
     };
-    check_equivalence(c, d, &w)
-        .map_err(|e| format!("bug: the witness built from the candidate fails the core: {e}"))?;
+    check_equivalence(c, d, &w).map_err(|e| CandidateError::WitnessRejected(e.to_string()))?;
     Ok(w)
 }
 
-/// Whether the functor `f: p → q` (already checked monotone) is an equivalence: `Ok(G)` with a
-/// quasi-inverse re-checked by the core, or why not: not full (`x`, `y` with `F x ≤ F y` but not
-/// `x ≤ y`; faithfulness is automatic between thin categories) or not essentially surjective
-/// (an object of `q` isomorphic to no image).
+/// Whether the map `f: p → q` is an equivalence: `Ok(G)` with a quasi-inverse re-checked by the
+/// core, or why not: not a functor (not monotone, checked by the kernel first), not full (`x`,
+/// `y` with `F x ≤ F y` but not `x ≤ y`; faithfulness is automatic between thin categories) or
+/// not essentially surjective (an object of `q` isomorphic to no image).
 ///
 /// Fullness without the quadratic loop: let `π` send a component of `p` to the component of
 /// its image. A full functor reflects isomorphism, so `π` must be injective; then, since a
@@ -150,22 +202,24 @@ pub fn thin_functor_is_equivalence(
     p: &Preorder,
     q: &Preorder,
     f: &MonotoneMap,
-) -> Result<MonotoneMap, String> {
-    use crate::core::ids::ObjId;
+) -> Result<MonotoneMap, CandidateError> {
     use bitvec::prelude::*;
+    if let Some(v) = check_monotone(p, q, f, 1).into_iter().next() {
+        return Err(CandidateError::NotAFunctor(v.describe(p, q, f)));
+    }
     let (kp, kq) = (p.n_components(), q.n_components());
     let rep = |c: usize| p.members(c)[0];
     let pi: Vec<usize> = (0..kp)
         .map(|c| q.component(f.objects[rep(c).index()]))
         .collect();
     let not_full = |x: ObjId, y: ObjId| {
-        format!(
-            "not full: F {} ≤ F {} but not {} ≤ {}",
+        CandidateError::NotFull(format!(
+            "F {} ≤ F {} but not {} ≤ {}",
             p.object_name(x),
             p.object_name(y),
             p.object_name(x),
             p.object_name(y)
-        )
+        ))
     };
     let mut back: Vec<Option<usize>> = vec![None; kq];
     for (c, &e) in pi.iter().enumerate() {
@@ -190,7 +244,9 @@ pub fn thin_functor_is_equivalence(
                 .filter_map(|e| back[e])
                 .find(|&d| !p.component_le(c, d))
                 .map(|d| not_full(rep(c), rep(d)))
-                .unwrap_or_else(|| "not a functor: it does not map up-sets into up-sets".into()));
+                .unwrap_or_else(|| {
+                    CandidateError::NotAFunctor("it does not map up-sets into up-sets".into())
+                }));
         }
     }
     // G y: a preimage of y itself when there is one (then F G y = y), else of an isomorphic one.
@@ -206,15 +262,15 @@ pub fn thin_functor_is_equivalence(
         match exact[y.index()].or(hit[q.component(y)]) {
             Some(x) => g.push(x),
             None => {
-                return Err(format!(
-                    "not essentially surjective: no object goes to one isomorphic to {}",
+                return Err(CandidateError::NotEssentiallySurjective(format!(
+                    "no object goes to one isomorphic to {}",
                     q.object_name(y)
-                ))
+                )))
             }
         }
     }
     let g = MonotoneMap { objects: g };
     check_thin_equivalence(p, q, f, &g)
         .map(|()| g.clone())
-        .map_err(|e| format!("bug: {}", e.describe(p, q, f)))
+        .map_err(|e| CandidateError::WitnessRejected(e.describe(p, q, f)))
 }

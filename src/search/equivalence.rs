@@ -13,14 +13,15 @@
 //! category with a hom-set of two or more arrows is not equivalent to a thin one.
 
 use super::budget::Budget;
-use super::iso::{as_preorder, isomorphism, Answer, AnyIso, Decision};
+use super::error::SearchError;
+use super::iso::{as_preorder, isomorphism, Answer, Decision, NotThin};
 use super::skeleton::skeleton;
 use super::thin::{component_isomorphism, equivalence_from_matching, Matching};
 use crate::core::functor::inverse;
 use crate::core::thin_functor::{check_thin_equivalence, MonotoneMap};
 use crate::core::{
-    check_equivalence, AnyCategory, EquivalenceWitness, FiniteCategory, Functor,
-    NaturalTransformation, Preorder,
+    check_equivalence, Category, Checked, EquivalenceWitness, Functor, NaturalTransformation,
+    Preorder,
 };
 
 /// An equivalence witness of either kind.
@@ -33,13 +34,13 @@ pub enum AnyEquivalence {
     Thin(MonotoneMap, MonotoneMap),
 }
 
-/// Decides `c ≃ d` for valid explicit categories. `Err` only for a bug (a failed re-check) or
-/// a skeleton that cannot be built.
+/// Decides `c ≃ d` for explicit categories. `Err` only when the kernel rejects a witness built
+/// on the way ([`SearchError::WitnessRejected`], an internal error).
 pub fn equivalence(
-    c: &FiniteCategory,
-    d: &FiniteCategory,
+    c: &Category,
+    d: &Category,
     budget: &Budget,
-) -> Result<Answer<EquivalenceWitness>, String> {
+) -> Result<Answer<EquivalenceWitness>, SearchError> {
     let (sc, sd) = (skeleton(c)?, skeleton(d)?);
     if sc.category.n_objects() != sd.category.n_objects() {
         return Ok(Answer {
@@ -67,10 +68,10 @@ pub fn equivalence(
             })
         }
     };
-    let compose = |a: &Functor, b: &Functor, e: &Functor| -> Result<Functor, String> {
-        a.then(b)
-            .and_then(|ab| ab.then(e))
-            .ok_or_else(|| "bug: the functors do not compose".to_string())
+    let compose = |a: &Functor, b: &Functor, e: &Functor| -> Result<Functor, SearchError> {
+        a.then(b).and_then(|ab| ab.then(e)).ok_or_else(|| {
+            SearchError::rejected("the equivalence built", "the functors do not compose")
+        })
     };
     let f = compose(&sc.witness.forward, &phi.forward, &sd.witness.backward)?;
     let g = compose(&sd.witness.forward, &phi.backward, &sc.witness.backward)?;
@@ -81,7 +82,11 @@ pub fn equivalence(
             .unit
             .components
             .iter()
-            .map(|&j| inverse(d, j).ok_or_else(|| "bug: an isomorphism has no inverse".to_string()))
+            .map(|&j| {
+                inverse(d, j).ok_or_else(|| {
+                    SearchError::rejected("the equivalence built", "an isomorphism has no inverse")
+                })
+            })
             .collect::<Result<_, _>>()?,
     };
     let w = EquivalenceWitness {
@@ -90,30 +95,26 @@ pub fn equivalence(
         unit,
         counit,
     };
-    check_equivalence(c, d, &w)
-        .map_err(|e| format!("bug: the equivalence found fails the core's check: {e}"))?;
+    check_equivalence(c, d, &w).map_err(|e| SearchError::rejected("the equivalence found", e))?;
     Ok(Answer {
         decision: Decision::Yes(w),
         nodes: r.nodes,
     })
 }
 
-/// Decides `p ≃ q` for thin categories.
+/// Decides `p ≃ q` for thin categories. `Err` only when the kernel rejects the witness (an
+/// internal error).
 pub fn thin_equivalence(
     p: &Preorder,
     q: &Preorder,
     budget: &Budget,
-) -> Result<Answer<(MonotoneMap, MonotoneMap)>, String> {
+) -> Result<Answer<(MonotoneMap, MonotoneMap)>, SearchError> {
     let (m, stats) = component_isomorphism(p, q, false, budget);
     let decision = match m {
         Matching::Found(m) => {
             let (f, g) = equivalence_from_matching(p, q, &m);
-            check_thin_equivalence(p, q, &f, &g).map_err(|e| {
-                format!(
-                    "bug: the equivalence found fails the core's check: {}",
-                    e.kind()
-                )
-            })?;
+            check_thin_equivalence(p, q, &f, &g)
+                .map_err(|e| SearchError::rejected("the equivalence found", e.kind()))?;
             Decision::Yes((f, g))
         }
         Matching::None(r) => Decision::No(format!("the skeletons are not isomorphic: {r}")),
@@ -128,24 +129,17 @@ pub fn thin_equivalence(
     })
 }
 
-/// Decides `a ≃ b` for categories of either kind.
+/// Decides `a ≃ b` for checked categories of either kind.
 pub fn any_equivalence(
-    a: &AnyCategory,
-    b: &AnyCategory,
+    a: &Checked,
+    b: &Checked,
     budget: &Budget,
-) -> Result<Answer<AnyEquivalence>, String> {
-    let thin = |r: Answer<(MonotoneMap, MonotoneMap)>| Answer {
-        nodes: r.nodes,
-        decision: match r.decision {
-            Decision::Yes((f, g)) => Decision::Yes(AnyEquivalence::Thin(f, g)),
-            Decision::No(s) => Decision::No(s),
-            Decision::Undecided(s) => Decision::Undecided(s),
-        },
-    };
-    let mixed = |c: &FiniteCategory,
+) -> Result<Answer<AnyEquivalence>, SearchError> {
+    let thin = |r: Answer<(MonotoneMap, MonotoneMap)>| r.map(|(f, g)| AnyEquivalence::Thin(f, g));
+    let mixed = |c: &Category,
                  q: &Preorder,
                  flip: bool|
-     -> Result<Answer<AnyEquivalence>, String> {
+     -> Result<Answer<AnyEquivalence>, SearchError> {
         match as_preorder(c) {
             Ok(p) => {
                 let r = if flip {
@@ -155,35 +149,23 @@ pub fn any_equivalence(
                 };
                 Ok(thin(r))
             }
-            Err((x, y, k)) => Ok(Answer {
+            Err(NotThin::HomSet { from, to, arrows }) => Ok(Answer {
                 decision: Decision::No(format!(
-                    "one category is thin, the other has {k} arrows {} → {} (an equivalence is full and faithful, so hom-set sizes agree)",
-                    c.object_name(x),
-                    c.object_name(y)
+                    "one category is thin, the other has {arrows} arrows {} → {} (an equivalence is full and faithful, so hom-set sizes agree)",
+                    c.object_name(from),
+                    c.object_name(to)
                 )),
                 nodes: 0,
             }),
+            Err(NotThin::TooLarge(e)) => Err(SearchError::PreorderTooLarge(e)),
         }
     };
     match (a, b) {
-        (AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => {
-            let r = equivalence(c, d, budget)?;
-            Ok(Answer {
-                nodes: r.nodes,
-                decision: match r.decision {
-                    Decision::Yes(w) => Decision::Yes(AnyEquivalence::Explicit(w)),
-                    Decision::No(s) => Decision::No(s),
-                    Decision::Undecided(s) => Decision::Undecided(s),
-                },
-            })
+        (Checked::Explicit(c), Checked::Explicit(d)) => {
+            Ok(equivalence(c, d, budget)?.map(AnyEquivalence::Explicit))
         }
-        (AnyCategory::Thin(p), AnyCategory::Thin(q)) => Ok(thin(thin_equivalence(p, q, budget)?)),
-        (AnyCategory::Explicit(c), AnyCategory::Thin(q)) => mixed(c, q, false),
-        (AnyCategory::Thin(p), AnyCategory::Explicit(d)) => mixed(d, p, true),
+        (Checked::Thin(p), Checked::Thin(q)) => Ok(thin(thin_equivalence(p, q, budget)?)),
+        (Checked::Explicit(c), Checked::Thin(q)) => mixed(c, q, false),
+        (Checked::Thin(p), Checked::Explicit(d)) => mixed(d, p, true),
     }
-}
-
-/// Whether an isomorphism answer is positive, for callers holding both answers.
-pub fn iso_is_yes(a: &Answer<AnyIso>) -> bool {
-    matches!(a.decision, Decision::Yes(_))
 }

@@ -3,7 +3,7 @@
 //! category of mobility, and random relabellings. Deterministic given the seed.
 
 use crate::construct::{from_fn, relabel, transformation_monoid};
-use crate::core::{FiniteCategory, Preorder};
+use crate::core::{Category, Preorder};
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -15,7 +15,7 @@ pub fn rng(seed: u64) -> StdRng {
 
 /// The abelian group `Z_{n1} × ... × Z_{nk}` as a one-object category (mixed-radix
 /// encoding of elements, arrow 0 the identity).
-pub fn abelian_group(orders: &[usize]) -> FiniteCategory {
+pub fn abelian_group(orders: &[usize]) -> Category {
     let size: usize = orders.iter().product();
     let ends = vec![(0, 0); size];
     from_fn(1, &ends, &[0], |g, f| {
@@ -33,7 +33,7 @@ pub fn abelian_group(orders: &[usize]) -> FiniteCategory {
 
 /// The dihedral group of order `2n` (rotations `r^i` are arrows `i`, reflections `s r^i`
 /// are `n + i`).
-pub fn dihedral_group(n: usize) -> FiniteCategory {
+pub fn dihedral_group(n: usize) -> Category {
     let ends = vec![(0, 0); 2 * n];
     // element (k, i) = s^k r^i; (s^k r^i)(s^l r^j) = s^(k+l) r^((-1)^l i + j)
     from_fn(1, &ends, &[0], |g, f| {
@@ -46,7 +46,7 @@ pub fn dihedral_group(n: usize) -> FiniteCategory {
 }
 
 /// A random relabelling of `c` (objects and arrows permuted).
-pub fn relabelled(r: &mut StdRng, c: &FiniteCategory) -> FiniteCategory {
+pub fn relabelled(r: &mut StdRng, c: &Category) -> Category {
     let mut op: Vec<usize> = (0..c.n_objects()).collect();
     op.shuffle(r);
     let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
@@ -87,7 +87,7 @@ pub fn relabelled_preorder(r: &mut StdRng, p: &Preorder) -> Preorder {
 
 /// A random transformation monoid on `k` points with two generators whose size lies in
 /// `lo..=hi` (tries until one does, at most 10 000 times).
-pub fn random_monoid(r: &mut StdRng, k: usize, lo: usize, hi: usize) -> Option<FiniteCategory> {
+pub fn random_monoid(r: &mut StdRng, k: usize, lo: usize, hi: usize) -> Option<Category> {
     for _ in 0..10_000 {
         let gens: Vec<Vec<usize>> = (0..2)
             .map(|_| (0..k).map(|_| r.gen_range(0..k)).collect())

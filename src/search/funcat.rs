@@ -21,18 +21,20 @@
 
 use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, Completion};
-use super::functors::{search, Constraints};
-use crate::construct::from_fn;
+use super::functors::{search_unchecked, Constraints};
+use crate::construct::table_from_fn;
 use crate::core::{
-    check_functor, check_natural, ArrowId, FiniteCategory, Functor, NaturalTransformation, ObjId,
+    check_functor, check_natural, ArrowId, BuildError, Category, FiniteCategory, Functor,
+    NaturalTransformation, ObjId,
 };
 use hashbrown::HashMap;
 
 /// A functor category with what its objects and arrows are.
 #[derive(Debug, Clone)]
 pub struct FunctorCategory {
-    /// `Fun(A, B)`: object `i` is `functors[i]`, arrow `j` is `transformations[j]`.
-    pub category: FiniteCategory,
+    /// `Fun(A, B)`: object `i` is `functors[i]`, arrow `j` is `transformations[j]`; checked by
+    /// the kernel.
+    pub category: Category,
     /// The functors `A → B`.
     pub functors: Vec<Functor>,
     /// The natural transformations: `(source functor, target functor, components)`.
@@ -59,8 +61,29 @@ pub enum FuncatError {
         /// How many were found so far.
         so_far: u64,
     },
-    /// An internal error (a failed re-check) or a table too large to build.
-    Other(String),
+    /// The table is too large to build.
+    Build(BuildError),
+    /// Something built was rejected by the kernel (an internal error).
+    WitnessRejected {
+        /// What was rejected.
+        what: &'static str,
+        /// The kernel's reason.
+        reason: String,
+    },
+}
+
+impl FuncatError {
+    /// Whether this is an internal error (a failed re-check).
+    pub fn is_internal(&self) -> bool {
+        matches!(self, FuncatError::WitnessRejected { .. })
+    }
+}
+
+fn rejected(what: &'static str, reason: impl std::fmt::Display) -> FuncatError {
+    FuncatError::WitnessRejected {
+        what,
+        reason: reason.to_string(),
+    }
 }
 
 impl std::fmt::Display for FuncatError {
@@ -74,14 +97,21 @@ impl std::fmt::Display for FuncatError {
                 f,
                 "the search budget ran out while counting the {what} of Fun(A, B) ({so_far} found so far)"
             ),
-            FuncatError::Other(m) => write!(f, "{m}"),
+            FuncatError::Build(e) => write!(f, "Fun(A, B) cannot be built: {e}"),
+            FuncatError::WitnessRejected { what, reason } => write!(
+                f,
+                "internal error: {what} fails the kernel's check: {reason}"
+            ),
         }
     }
 }
 
-/// Every natural transformation `f ⇒ g` (functors `a → b`), with `visit` returning whether to
-/// go on. Returns the number found and whether the search completed.
-pub fn transformations(
+impl std::error::Error for FuncatError {}
+
+/// Every natural transformation `f ⇒ g` (functors `a → b`, which the caller has checked), with
+/// `visit` returning whether to go on. Returns the number found and whether the search
+/// completed.
+fn transformations(
     a: &FiniteCategory,
     b: &FiniteCategory,
     f: &Functor,
@@ -137,16 +167,17 @@ pub fn transformations(
     (stats.found, stats.completion)
 }
 
-/// Builds `Fun(a, b)` for valid categories, refusing with the exact size beyond the limits.
+/// Builds `Fun(a, b)`, refusing with the exact size beyond the limits. Every functor and
+/// natural transformation is re-checked by the kernel, and so is the category built.
 pub fn functor_category(
-    a: &FiniteCategory,
-    b: &FiniteCategory,
+    a: &Category,
+    b: &Category,
     max_objects: u64,
     max_arrows: u64,
     budget: &Budget,
 ) -> Result<FunctorCategory, FuncatError> {
     let mut functors: Vec<Functor> = Vec::new();
-    let stats = search(a, b, &Constraints::default(), budget, |f| {
+    let stats = search_unchecked(a, b, &Constraints::default(), budget, |f| {
         if (functors.len() as u64) < max_objects {
             functors.push(f.clone());
         }
@@ -167,10 +198,7 @@ pub fn functor_category(
     }
     for f in &functors {
         if let Some(v) = check_functor(a, b, f, 1).into_iter().next() {
-            return Err(FuncatError::Other(format!(
-                "bug: a functor found fails the core's check: {}",
-                v.describe(a, b, f)
-            )));
+            return Err(rejected("a functor found", v.describe(a, b, f)));
         }
     }
     let k = functors.len();
@@ -212,10 +240,10 @@ pub fn functor_category(
             .into_iter()
             .next()
         {
-            return Err(FuncatError::Other(format!(
-                "bug: a natural transformation found fails the core's check: {}",
-                v.describe(a, b, &functors[*i], &functors[*j], t)
-            )));
+            return Err(rejected(
+                "a natural transformation found",
+                v.describe(a, b, &functors[*i], &functors[*j], t),
+            ));
         }
     }
     let index: HashMap<(usize, usize, Vec<ArrowId>), usize> = trans
@@ -231,12 +259,15 @@ pub fn functor_category(
             .map(|x| b.identity(f.objects[x.index()]))
             .collect();
         let id = index.get(&(i, i, comps)).copied().ok_or_else(|| {
-            FuncatError::Other("bug: the identity transformation was not found".into())
+            rejected(
+                "the list of transformations",
+                "the identity transformation is not among them",
+            )
         })?;
         ids.push(id);
     }
     let mut missing = false;
-    let mut cat = from_fn(k, &ends, &ids, |s, t| {
+    let mut cat = table_from_fn(k, &ends, &ids, |s, t| {
         // s ∘ t: first t: F ⇒ G, then s: G ⇒ H
         let (fi, _, tt) = &trans[t];
         let (_, hi, ss) = &trans[s];
@@ -254,16 +285,18 @@ pub fn functor_category(
             }
         }
     })
-    .map_err(|e| FuncatError::Other(format!("Fun(A, B) cannot be built: {e}")))?;
+    .map_err(FuncatError::Build)?;
     if missing {
-        return Err(FuncatError::Other(
-            "bug: a composite of natural transformations is not among those found".into(),
+        return Err(rejected(
+            "the list of transformations",
+            "a composite of natural transformations is not among them",
         ));
     }
     let onames: Vec<String> = (0..k).map(|i| format!("F{i}")).collect();
     let anames: Vec<String> = (0..trans.len()).map(|j| format!("t{j}")).collect();
     cat.set_names(Some(onames), Some(anames))
-        .map_err(|e| FuncatError::Other(format!("bug: {e}")))?;
+        .map_err(|e| rejected("the names of Fun(A, B)", e))?;
+    let cat = Category::new(cat).map_err(|e| rejected("Fun(A, B)", e))?;
     Ok(FunctorCategory {
         category: cat,
         functors,

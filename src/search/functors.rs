@@ -25,9 +25,11 @@
 //!
 //! # Arguments, Returns, Complexity
 //!
-//! [`search`] takes two valid categories (check them first: on an invalid table the leaves are
-//! still re-checked by the caller, but counts mean nothing), the constraints, a budget and a
-//! visitor called with each functor found (return `false` to stop). It returns the statistics.
+//! [`search`] takes two checked categories, the constraints, a budget and a visitor called with
+//! each functor found (return `false` to stop). Every functor is re-checked by the kernel
+//! ([`crate::core::check_functor`]) before the visitor sees it, and a `section_of` constraint is
+//! checked to be a functor first. It returns the statistics, or a [`SearchError`]: the
+//! constraint is not a functor, or (an internal error) a functor found fails the re-check.
 //! The worst case is exponential in the number of steps (there may be that many functors);
 //! each node costs the propagation of the arrows it determines, `O(in + out degree)` each.
 //!
@@ -37,13 +39,14 @@
 //! use catcheck::construct::cyclic_group;
 //! use catcheck::search::{functors::{search, Constraints}, Budget};
 //! let (z4, z6) = (cyclic_group(4), cyclic_group(6));
-//! let stats = search(&z4, &z6, &Constraints::default(), &Budget::unlimited(), |_| true);
+//! let stats = search(&z4, &z6, &Constraints::default(), &Budget::unlimited(), |_| true).unwrap();
 //! assert_eq!(stats.found, 2); // gcd(4, 6)
 //! ```
 
 use super::budget::{Budget, Completion, SearchStats};
+use super::error::SearchError;
 use super::props::{arrow_props, ArrowProps};
-use crate::core::{ArrowId, FiniteCategory, Functor, ObjId};
+use crate::core::{check_functor, ArrowId, Category, FiniteCategory, Functor, ObjId};
 
 const NONE: u32 = u32::MAX;
 
@@ -79,8 +82,8 @@ pub struct Constraints {
     pub bijective_on_objects: bool,
     /// Bijective on objects and on arrows (an isomorphism of categories).
     pub isomorphism: bool,
-    /// Only sections of this functor `P: target → source` (`P ∘ F = Id`). `P` must be a
-    /// functor (check it first).
+    /// Only sections of this functor `P: target → source` (`P ∘ F = Id`). [`search`] checks
+    /// that `P` is a functor.
     pub section_of: Option<Functor>,
     /// Images must have the same colour.
     pub colours: Option<Colouring>,
@@ -414,7 +417,7 @@ impl<'a> State<'a> {
 
 /// A set of non-identity arrows that, with the identities, generates every arrow of `c` under
 /// composition; chosen greedily in the given order (arrows not listed come after, in id order).
-pub fn generators(c: &FiniteCategory, order: &[ArrowId]) -> Vec<ArrowId> {
+fn generators(c: &FiniteCategory, order: &[ArrowId]) -> Vec<ArrowId> {
     let m = c.n_arrows();
     let mut inset = vec![false; m];
     let mut members: Vec<ArrowId> = Vec::new();
@@ -536,8 +539,58 @@ fn steps(src: &FiniteCategory, cons: &Constraints) -> Vec<Step> {
 }
 
 /// Searches the functors `src → dst` satisfying `cons`, calling `visit` on each (stop by
-/// returning `false`). See the module documentation.
+/// returning `false`); each is re-checked by the kernel first. See the module documentation.
 pub fn search(
+    src: &Category,
+    dst: &Category,
+    cons: &Constraints,
+    budget: &Budget,
+    mut visit: impl FnMut(&Functor) -> bool,
+) -> Result<SearchStats, SearchError> {
+    if let Some(p) = &cons.section_of {
+        if let Some(v) = check_functor(dst, src, p, 1).into_iter().next() {
+            return Err(SearchError::SectionNotAFunctor {
+                reason: v.kind().to_string(),
+            });
+        }
+    }
+    let mut rejected = None;
+    let stats = search_unchecked(src, dst, cons, budget, |f| {
+        if let Some(v) = check_functor(src, dst, f, 1).into_iter().next() {
+            rejected = Some(SearchError::rejected(
+                "a functor found",
+                v.describe(src, dst, f),
+            ));
+            return false;
+        }
+        visit(f)
+    });
+    match rejected {
+        Some(e) => Err(e),
+        None => Ok(stats),
+    }
+}
+
+/// The first functor satisfying `cons`, if any (re-checked by the kernel), with the
+/// statistics.
+pub fn first(
+    src: &Category,
+    dst: &Category,
+    cons: &Constraints,
+    budget: &Budget,
+) -> Result<(Option<Functor>, SearchStats), SearchError> {
+    let mut out = None;
+    let stats = search(src, dst, cons, budget, |f| {
+        out = Some(f.clone());
+        false
+    })?;
+    Ok((out, stats))
+}
+
+/// The search engine itself, on tables the caller knows to be categories, without the
+/// re-check of each leaf (the callers re-check what they return: an isomorphism as a whole, the
+/// functors of a functor category).
+pub(crate) fn search_unchecked(
     src: &FiniteCategory,
     dst: &FiniteCategory,
     cons: &Constraints,
@@ -683,15 +736,15 @@ pub fn search(
     }
 }
 
-/// The first functor satisfying `cons`, if any, with the statistics.
-pub fn first(
+/// [`first`] without the re-check (see [`search_unchecked`]).
+pub(crate) fn first_unchecked(
     src: &FiniteCategory,
     dst: &FiniteCategory,
     cons: &Constraints,
     budget: &Budget,
 ) -> (Option<Functor>, SearchStats) {
     let mut out = None;
-    let stats = search(src, dst, cons, budget, |f| {
+    let stats = search_unchecked(src, dst, cons, budget, |f| {
         out = Some(f.clone());
         false
     });

@@ -21,7 +21,7 @@
 //! the number of colour classes stops growing.
 
 use super::props::arrow_props;
-use crate::core::FiniteCategory;
+use crate::core::{Category, FiniteCategory};
 use hashbrown::HashMap;
 
 #[inline]
@@ -180,7 +180,7 @@ pub enum Refined {
 /// `max_rounds` rounds.
 ///
 /// Complexity: `O(rounds · composable pairs)`.
-pub fn refine(a: &FiniteCategory, b: &FiniteCategory, max_rounds: usize) -> Refined {
+pub fn refine(a: &Category, b: &Category, max_rounds: usize) -> Refined {
     let (mut ca, mut cb) = (initial(a), initial(b));
     let mut prev = 0usize;
     let mut r = 0usize;
@@ -214,7 +214,7 @@ pub fn refine(a: &FiniteCategory, b: &FiniteCategory, max_rounds: usize) -> Refi
 }
 
 /// Cheap invariants, compared in order; returns the first that differs, in words.
-pub fn first_difference(a: &FiniteCategory, b: &FiniteCategory) -> Option<String> {
+pub fn first_difference(a: &Category, b: &Category) -> Option<String> {
     if a.n_objects() != b.n_objects() {
         return Some(format!(
             "different numbers of objects: {} and {}",

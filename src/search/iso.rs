@@ -7,13 +7,16 @@
 //! ([`super::invariants::refine`]); either can reject, with the invariant in words. Otherwise the
 //! functor search of [`super::functors`] looks for a colour-preserving functor that is bijective
 //! on objects and arrows. Its inverse is read off, and the pair is re-checked by
-//! [`crate::core::check_isomorphism`] before it is returned: a failed re-check is an error
-//! (a bug), never an answer. An exhausted search is a negative answer that says so; a search
+//! [`crate::core::check_isomorphism`] before it is returned: a failed re-check is
+//! [`SearchError::WitnessRejected`], never an answer. An exhausted search is a negative answer that says so; a search
 //! out of budget is [`Decision::Undecided`].
 //!
 //! Thin categories go to [`super::thin`] (isomorphism of preorders on the bitsets). A thin and
 //! an explicit category are compared by reading the explicit one as a preorder when all its
 //! hom-sets have at most one arrow (otherwise they are not isomorphic: a hom-set size differs).
+//!
+//! Inputs are checked categories ([`Category`], [`Preorder`], or [`Checked`] for either), so an
+//! answer is never given about a table that breaks the axioms.
 //!
 //! # Example
 //!
@@ -27,15 +30,17 @@
 //! ```
 
 use super::budget::{Budget, Completion, SearchStats};
-use super::functors::{first, Colouring, Constraints};
+use super::error::SearchError;
+use super::functors::{first_unchecked, Colouring, Constraints};
 use super::invariants::{first_difference, refine, Refined};
 use super::thin::{component_isomorphism, iso_from_matching, Matching};
 use crate::core::thin_functor::{check_thin_isomorphism, MonotoneMap};
-use crate::core::{check_isomorphism, AnyCategory, ArrowId, FiniteCategory, Functor, ObjId};
-use crate::core::{IsoWitness, Preorder};
+use crate::core::{check_isomorphism, ArrowId, Category, Checked, FiniteCategory, Functor, ObjId};
+use crate::core::{IsoWitness, Preorder, ThinError};
+use std::fmt;
 
 /// A three-way answer with a witness when positive.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Decision<W> {
     /// The property holds; the witness (already re-checked by the core).
     Yes(W),
@@ -62,6 +67,15 @@ impl<W> Decision<W> {
             Decision::No(r) | Decision::Undecided(r) => r,
         }
     }
+
+    /// The same answer with the witness mapped.
+    pub fn map<V>(self, f: impl FnOnce(W) -> V) -> Decision<V> {
+        match self {
+            Decision::Yes(w) => Decision::Yes(f(w)),
+            Decision::No(r) => Decision::No(r),
+            Decision::Undecided(r) => Decision::Undecided(r),
+        }
+    }
 }
 
 /// An isomorphism witness of either kind.
@@ -82,8 +96,18 @@ pub struct Answer<W> {
     pub nodes: u64,
 }
 
+impl<W> Answer<W> {
+    /// The same answer with the witness mapped.
+    pub fn map<V>(self, f: impl FnOnce(W) -> V) -> Answer<V> {
+        Answer {
+            decision: self.decision.map(f),
+            nodes: self.nodes,
+        }
+    }
+}
+
 /// The inverse of a functor that is bijective on objects and arrows.
-pub fn inverse_functor(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> Functor {
+pub(crate) fn inverse_functor(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> Functor {
     let mut objects = vec![ObjId::default(); d.n_objects()];
     let mut arrows = vec![ArrowId::default(); d.n_arrows()];
     for x in c.objects() {
@@ -102,16 +126,16 @@ fn out_of_budget(stats: &SearchStats, what: &str) -> String {
     )
 }
 
-/// Decides `c ≅ d` for explicit categories (both assumed valid). `Err` only on a failed
-/// re-check (a bug).
+/// Decides `c ≅ d` for explicit categories. `Err` only when the kernel rejects the witness
+/// found ([`SearchError::WitnessRejected`], an internal error).
 ///
 /// Complexity: invariants and refinement `O(rounds · composable pairs)`; the search is
 /// exponential in the number of generators in the worst case.
 pub fn isomorphism(
-    c: &FiniteCategory,
-    d: &FiniteCategory,
+    c: &Category,
+    d: &Category,
     budget: &Budget,
-) -> Result<Answer<IsoWitness>, String> {
+) -> Result<Answer<IsoWitness>, SearchError> {
     if let Some(r) = first_difference(c, d) {
         return Ok(Answer {
             decision: Decision::No(r),
@@ -145,7 +169,7 @@ pub fn isomorphism(
         }),
         ..Constraints::default()
     };
-    let (found, stats) = first(c, d, &cons, budget);
+    let (found, stats) = first_unchecked(c, d, &cons, budget);
     let decision = match found {
         Some(f) => {
             let w = IsoWitness {
@@ -153,7 +177,7 @@ pub fn isomorphism(
                 forward: f,
             };
             check_isomorphism(c, d, &w)
-                .map_err(|e| format!("bug: the isomorphism found fails the core's check: {e}"))?;
+                .map_err(|e| SearchError::rejected("the isomorphism found", e))?;
             Decision::Yes(w)
         }
         None if stats.completion == Completion::Complete => Decision::No(format!(
@@ -168,12 +192,13 @@ pub fn isomorphism(
     })
 }
 
-/// Decides `p ≅ q` for thin categories. `Err` only on a failed re-check (a bug).
+/// Decides `p ≅ q` for thin categories. `Err` only when the kernel rejects the witness found
+/// (an internal error).
 pub fn thin_isomorphism(
     p: &Preorder,
     q: &Preorder,
     budget: &Budget,
-) -> Result<Answer<(MonotoneMap, MonotoneMap)>, String> {
+) -> Result<Answer<(MonotoneMap, MonotoneMap)>, SearchError> {
     if p.n_objects() != q.n_objects() {
         return Ok(Answer {
             decision: Decision::No(format!(
@@ -188,12 +213,8 @@ pub fn thin_isomorphism(
     let decision = match m {
         Matching::Found(m) => {
             let (f, g) = iso_from_matching(p, q, &m);
-            check_thin_isomorphism(p, q, &f, &g).map_err(|e| {
-                format!(
-                    "bug: the isomorphism found fails the core's check: {}",
-                    e.kind()
-                )
-            })?;
+            check_thin_isomorphism(p, q, &f, &g)
+                .map_err(|e| SearchError::rejected("the isomorphism found", e.kind()))?;
             Decision::Yes((f, g))
         }
         Matching::None(r) => Decision::No(r),
@@ -205,74 +226,98 @@ pub fn thin_isomorphism(
     })
 }
 
-/// The preorder of an explicit category whose hom-sets have at most one arrow, or the first
-/// hom-set with more (`(x, y, size)`).
-pub fn as_preorder(c: &FiniteCategory) -> Result<Preorder, (ObjId, ObjId, usize)> {
+/// Why an explicit category was not read as a preorder.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum NotThin {
+    /// A hom-set has two or more arrows.
+    HomSet {
+        /// The domain of the hom-set.
+        from: ObjId,
+        /// The codomain of the hom-set.
+        to: ObjId,
+        /// Its number of arrows (at least 2).
+        arrows: usize,
+    },
+    /// The preorder's closure would exceed the kernel's memory budget.
+    TooLarge(ThinError),
+}
+
+impl fmt::Display for NotThin {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NotThin::HomSet { from, to, arrows } => write!(
+                f,
+                "{arrows} arrows between objects {} and {}",
+                from.index(),
+                to.index()
+            ),
+            NotThin::TooLarge(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for NotThin {}
+
+/// The preorder of an explicit category whose hom-sets have at most one arrow (the same
+/// category, up to the identity-on-objects isomorphism), or why not.
+pub fn as_preorder(c: &Category) -> Result<Preorder, NotThin> {
     let mut seen = hashbrown::HashMap::new();
     for a in c.arrows() {
         let k = seen.entry((c.dom(a), c.cod(a))).or_insert(0usize);
         *k += 1;
         if *k > 1 {
-            return Err((c.dom(a), c.cod(a), c.hom(c.dom(a), c.cod(a)).count()));
+            return Err(NotThin::HomSet {
+                from: c.dom(a),
+                to: c.cod(a),
+                arrows: c.hom(c.dom(a), c.cod(a)).count(),
+            });
         }
     }
     let edges: Vec<(usize, usize)> = c
         .arrows()
         .map(|a| (c.dom(a).index(), c.cod(a).index()))
         .collect();
-    let mut p = Preorder::from_relation(c.n_objects(), &edges)
-        .map_err(|_| (ObjId::default(), ObjId::default(), 0))?;
+    let mut p = Preorder::from_relation(c.n_objects(), &edges).map_err(NotThin::TooLarge)?;
     if let Some(names) = c.object_names() {
         let _ = p.set_names(Some(names.to_vec()));
     }
     Ok(p)
 }
 
-/// Decides `a ≅ b` for categories of either kind.
+/// Decides `a ≅ b` for checked categories of either kind.
 pub fn any_isomorphism(
-    a: &AnyCategory,
-    b: &AnyCategory,
+    a: &Checked,
+    b: &Checked,
     budget: &Budget,
-) -> Result<Answer<AnyIso>, String> {
-    let thin = |r: Answer<(MonotoneMap, MonotoneMap)>| Answer {
-        nodes: r.nodes,
-        decision: match r.decision {
-            Decision::Yes((f, g)) => Decision::Yes(AnyIso::Thin(f, g)),
-            Decision::No(s) => Decision::No(s),
-            Decision::Undecided(s) => Decision::Undecided(s),
-        },
-    };
+) -> Result<Answer<AnyIso>, SearchError> {
+    let thin = |r: Answer<(MonotoneMap, MonotoneMap)>| r.map(|(f, g)| AnyIso::Thin(f, g));
     match (a, b) {
-        (AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => {
-            let r = isomorphism(c, d, budget)?;
-            Ok(Answer {
-                nodes: r.nodes,
-                decision: match r.decision {
-                    Decision::Yes(w) => Decision::Yes(AnyIso::Explicit(w)),
-                    Decision::No(s) => Decision::No(s),
-                    Decision::Undecided(s) => Decision::Undecided(s),
-                },
-            })
+        (Checked::Explicit(c), Checked::Explicit(d)) => {
+            Ok(isomorphism(c, d, budget)?.map(AnyIso::Explicit))
         }
-        (AnyCategory::Thin(p), AnyCategory::Thin(q)) => Ok(thin(thin_isomorphism(p, q, budget)?)),
-        (AnyCategory::Explicit(c), AnyCategory::Thin(q)) => match as_preorder(c) {
+        (Checked::Thin(p), Checked::Thin(q)) => Ok(thin(thin_isomorphism(p, q, budget)?)),
+        (Checked::Explicit(c), Checked::Thin(q)) => match as_preorder(c) {
             Ok(p) => Ok(thin(thin_isomorphism(&p, q, budget)?)),
-            Err((x, y, k)) => Ok(not_thin(c, x, y, k, "first")),
+            Err(e) => not_thin(c, e, "first"),
         },
-        (AnyCategory::Thin(p), AnyCategory::Explicit(d)) => match as_preorder(d) {
+        (Checked::Thin(p), Checked::Explicit(d)) => match as_preorder(d) {
             Ok(q) => Ok(thin(thin_isomorphism(p, &q, budget)?)),
-            Err((x, y, k)) => Ok(not_thin(d, x, y, k, "second")),
+            Err(e) => not_thin(d, e, "second"),
         },
     }
 }
 
-fn not_thin<W>(c: &FiniteCategory, x: ObjId, y: ObjId, k: usize, which: &str) -> Answer<W> {
-    Answer {
-        decision: Decision::No(format!(
-            "the other category is thin, but the {which} has {k} arrows {} → {}",
-            c.object_name(x),
-            c.object_name(y)
-        )),
-        nodes: 0,
+fn not_thin<W>(c: &FiniteCategory, e: NotThin, which: &str) -> Result<Answer<W>, SearchError> {
+    match e {
+        NotThin::HomSet { from, to, arrows } => Ok(Answer {
+            decision: Decision::No(format!(
+                "the other category is thin, but the {which} has {arrows} arrows {} → {}",
+                c.object_name(from),
+                c.object_name(to)
+            )),
+            nodes: 0,
+        }),
+        NotThin::TooLarge(e) => Err(SearchError::PreorderTooLarge(e)),
     }
 }

@@ -1,5 +1,7 @@
 //! Categories as coloured graphs for nauty and Traces (`dreadnaut`), the independent tool the
-//! tests cross-check against and the benchmark compares with.
+//! tests cross-check against and the benchmarks compare with: the one graph type, the one pair
+//! of encodings and the one way of running `dreadnaut` of the library (the canonical-form
+//! benchmark and the isomorphism benchmark both use them).
 //!
 //! # Encodings
 //!
@@ -11,20 +13,59 @@
 //! graphs are.
 //!
 //! Thin category: one vertex per strongly connected component, for each covering pair `c < d`
-//! of the poset of components (its Hasse diagram, which determines it) a path `c – e – e' – d`
+//! of the poset of components (its Hasse diagram, [`crate::hasse::covers`], which determines
+//! it) a path `c – e – e' – d`
 //! through two gadget vertices of two more colours, and one vertex per object (a fourth colour)
 //! adjacent to its component. The object vertices make nauty label every object, as an
 //! isomorphism of the thin categories must map them: without them the graph would be that of
 //! the skeleton with component sizes, which decides the same question with less work.
 //!
-//! `dreadnaut` is run as an external process: `As` (sparse nauty) or `At` (Traces), the
-//! canonical labelling of both graphs, and `#` to compare them. Its reported CPU time (to
-//! 0.01 s) is the time it spent labelling.
+//! `dreadnaut` is run as an external process (started here and ended by its own id on a
+//! timeout): [`compare`] labels two graphs canonically and compares them with `#` (its
+//! reported CPU time, to 0.01 s, is the time it spent labelling); [`run_dreadnaut`] labels many
+//! graphs in one process and returns a key per canonical graph.
 
-use crate::core::{FiniteCategory, Preorder};
-use bitvec::prelude::*;
+use crate::core::{Category, Preorder};
+use crate::hasse::covers;
+use std::fmt;
 use std::io::Write;
 use std::process::{Command, Stdio};
+use std::time::{Duration, Instant};
+
+/// Why `dreadnaut` gave no answer.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum NautyError {
+    /// The program could not be started.
+    NotRunnable {
+        /// The program.
+        exe: String,
+        /// The operating system's reason.
+        reason: String,
+    },
+    /// Talking to the process failed (a pipe, waiting for it).
+    Io(String),
+    /// The run was stopped after its timeout.
+    Timeout,
+    /// The output held no verdict, or not one canonical graph per graph given.
+    NoVerdict(String),
+}
+
+impl fmt::Display for NautyError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            NautyError::NotRunnable { exe, reason } => write!(
+                f,
+                "{exe} cannot be run ({reason}); install nauty (apt-get install -y nauty)"
+            ),
+            NautyError::Io(s) => write!(f, "dreadnaut failed: {s}"),
+            NautyError::Timeout => write!(f, "timeout"),
+            NautyError::NoVerdict(s) => write!(f, "dreadnaut gave no verdict: {s}"),
+        }
+    }
+}
+
+impl std::error::Error for NautyError {}
 
 /// A vertex-coloured undirected graph: `adj[v]` lists the neighbours `w > v`; `cells` is the
 /// ordered colour partition.
@@ -44,7 +85,7 @@ fn push_edge(adj: &mut [Vec<u32>], a: usize, b: usize) {
 }
 
 /// The graph of an explicit category (see the module doc).
-pub fn category_graph(c: &FiniteCategory) -> ColouredGraph {
+pub fn category_graph(c: &Category) -> ColouredGraph {
     let m = c.n_arrows();
     let pairs = c.n_composable_pairs();
     let n = m + 3 * pairs;
@@ -74,32 +115,10 @@ pub fn category_graph(c: &FiniteCategory) -> ColouredGraph {
     ColouredGraph { n: t, adj, cells }
 }
 
-/// The covering pairs `(c, d)`, `c < d`, of the poset of components of `p`.
-pub fn hasse(p: &Preorder) -> Vec<(usize, usize)> {
-    let k = p.n_components();
-    let mut out = Vec::new();
-    for c in 0..k {
-        let mut strict: BitVec = p.reachable_components(c).to_bitvec();
-        strict.set(c, false);
-        let mut covered = bitvec![0; k];
-        for e in strict.iter_ones() {
-            let mut up: BitVec = p.reachable_components(e).to_bitvec();
-            up.set(e, false);
-            covered |= &up;
-        }
-        for d in strict.iter_ones() {
-            if !covered[d] {
-                out.push((c, d));
-            }
-        }
-    }
-    out
-}
-
 /// The graph of a thin category (see the module doc).
 pub fn thin_graph(p: &Preorder) -> ColouredGraph {
     let k = p.n_components();
-    let h = hasse(p);
+    let h: Vec<(usize, usize)> = covers(p).pairs().collect();
     let n_obj = p.n_objects();
     let n = k + 2 * h.len() + n_obj;
     let mut adj = vec![Vec::new(); n];
@@ -161,8 +180,20 @@ pub fn dreadnaut_graph(g: &ColouredGraph) -> String {
 pub enum Engine {
     /// Sparse nauty (`As`).
     Nauty,
+    /// Dense nauty (`An`).
+    DenseNauty,
     /// Traces (`At`).
     Traces,
+}
+
+impl Engine {
+    fn command(self) -> &'static str {
+        match self {
+            Engine::Nauty => "As",
+            Engine::DenseNauty => "An",
+            Engine::Traces => "At",
+        }
+    }
 }
 
 /// The verdict of dreadnaut with its reported CPU time (seconds, summed over both labellings
@@ -178,90 +209,61 @@ pub struct NautyResult {
     pub wall_seconds: f64,
 }
 
-/// Whether `dreadnaut` can be run.
-pub fn dreadnaut_available() -> bool {
-    Command::new("dreadnaut")
+/// Whether `exe` (normally `"dreadnaut"`) can be run; why not otherwise (for skipping
+/// cross-checks with a printed reason).
+pub fn dreadnaut_available(exe: &str) -> Result<(), NautyError> {
+    match Command::new(exe)
         .stdin(Stdio::piped())
         .stdout(Stdio::null())
         .stderr(Stdio::null())
         .spawn()
-        .and_then(|mut c| {
+    {
+        Ok(mut c) => {
             if let Some(mut i) = c.stdin.take() {
                 let _ = i.write_all(b"q\n");
             }
-            c.wait()
-        })
-        .map(|s| s.success())
-        .unwrap_or(false)
-}
-
-/// Compares two graphs with dreadnaut, labelling each `repeat` times (for timing).
-pub fn compare(
-    a: &ColouredGraph,
-    b: &ColouredGraph,
-    engine: Engine,
-    repeat: usize,
-) -> Result<NautyResult, String> {
-    compare_with_timeout(a, b, engine, repeat, None)
-}
-
-/// As [`compare`], killing dreadnaut (the child process started here, by its id) after
-/// `timeout`; `Ok(None)` then.
-pub fn compare_with_timeout(
-    a: &ColouredGraph,
-    b: &ColouredGraph,
-    engine: Engine,
-    repeat: usize,
-    timeout: Option<std::time::Duration>,
-) -> Result<NautyResult, String> {
-    match run_dreadnaut(a, b, engine, repeat, timeout)? {
-        Some(r) => Ok(r),
-        None => Err("timeout".to_string()),
+            c.wait().map_err(|e| NautyError::Io(e.to_string()))?;
+            Ok(())
+        }
+        Err(e) => Err(NautyError::NotRunnable {
+            exe: exe.to_string(),
+            reason: e.to_string(),
+        }),
     }
 }
 
-fn run_dreadnaut(
-    a: &ColouredGraph,
-    b: &ColouredGraph,
-    engine: Engine,
-    repeat: usize,
-    timeout: Option<std::time::Duration>,
-) -> Result<Option<NautyResult>, String> {
-    if a.n != b.n
-        || a.cells
-            .iter()
-            .map(Vec::len)
-            .ne(b.cells.iter().map(Vec::len))
-    {
-        return Ok(Some(NautyResult {
-            isomorphic: false,
-            cpu_seconds: 0.0,
-            wall_seconds: 0.0,
-        }));
-    }
-    let mode = match engine {
-        Engine::Nauty => "As",
-        Engine::Traces => "At",
-    };
-    let reps = "x ".repeat(repeat.max(1));
-    let start = std::time::Instant::now();
-    let mut script = format!("{mode} -a -m c\n");
-    script.push_str(&dreadnaut_graph(a));
-    script.push_str(&format!("{reps}@\n"));
-    script.push_str(&dreadnaut_graph(b));
-    script.push_str(&format!("{reps}#\nq\n"));
-    let mut child = Command::new("dreadnaut")
+/// What a run printed, and how long it took.
+struct Output {
+    stdout: String,
+    stderr: String,
+    wall: Duration,
+}
+
+/// Runs `exe` on `script`, killing it (the child started here, by its id) after `timeout`.
+fn run(exe: &str, script: String, timeout: Option<Duration>) -> Result<Output, NautyError> {
+    let start = Instant::now();
+    let mut child = Command::new(exe)
         .stdin(Stdio::piped())
         .stdout(Stdio::piped())
         .stderr(Stdio::piped())
         .spawn()
-        .map_err(|e| format!("cannot run dreadnaut: {e}"))?;
-    let mut stdin = child.stdin.take().ok_or("no stdin")?;
+        .map_err(|e| NautyError::NotRunnable {
+            exe: exe.to_string(),
+            reason: e.to_string(),
+        })?;
+    let io = |what: &str| NautyError::Io(format!("no {what} pipe"));
+    let mut stdin = child.stdin.take().ok_or_else(|| io("stdin"))?;
     let writer = std::thread::spawn(move || stdin.write_all(script.as_bytes()));
-    let mut stdout = child.stdout.take().ok_or("no stdout")?;
+    let mut stdout = child.stdout.take().ok_or_else(|| io("stdout"))?;
     let reader = std::thread::spawn(move || {
         let mut s = Vec::new();
         let _ = std::io::Read::read_to_end(&mut stdout, &mut s);
+        s
+    });
+    let mut stderr = child.stderr.take().ok_or_else(|| io("stderr"))?;
+    let err_reader = std::thread::spawn(move || {
+        let mut s = Vec::new();
+        let _ = std::io::Read::read_to_end(&mut stderr, &mut s);
         s
     });
     loop {
@@ -273,23 +275,67 @@ fn run_dreadnaut(
                     let _ = child.wait();
                     let _ = writer.join();
                     let _ = reader.join();
-                    return Ok(None);
+                    let _ = err_reader.join();
+                    return Err(NautyError::Timeout);
                 }
-                std::thread::sleep(std::time::Duration::from_millis(2));
+                std::thread::sleep(Duration::from_millis(2));
             }
-            Err(e) => return Err(format!("dreadnaut failed: {e}")),
+            Err(e) => return Err(NautyError::Io(e.to_string())),
         }
     }
-    let wall = start.elapsed().as_secs_f64();
-    let _ = writer.join();
-    let stdout_bytes = reader.join().unwrap_or_default();
-    let mut stderr_text = String::new();
-    if let Some(mut e) = child.stderr.take() {
-        let _ = std::io::Read::read_to_string(&mut e, &mut stderr_text);
+    let wall = start.elapsed();
+    writer
+        .join()
+        .map_err(|_| NautyError::Io("the writer thread failed".into()))?
+        .map_err(|e| NautyError::Io(format!("writing to {exe}: {e}")))?;
+    let stdout = reader.join().unwrap_or_default();
+    let stderr = err_reader.join().unwrap_or_default();
+    Ok(Output {
+        stdout: String::from_utf8_lossy(&stdout).into_owned(),
+        stderr: String::from_utf8_lossy(&stderr).into_owned(),
+        wall,
+    })
+}
+
+/// Compares two graphs with dreadnaut, labelling each `repeat` times (for timing).
+pub fn compare(
+    a: &ColouredGraph,
+    b: &ColouredGraph,
+    engine: Engine,
+    repeat: usize,
+) -> Result<NautyResult, NautyError> {
+    compare_with_timeout(a, b, engine, repeat, None)
+}
+
+/// As [`compare`], killing dreadnaut after `timeout` ([`NautyError::Timeout`] then).
+pub fn compare_with_timeout(
+    a: &ColouredGraph,
+    b: &ColouredGraph,
+    engine: Engine,
+    repeat: usize,
+    timeout: Option<Duration>,
+) -> Result<NautyResult, NautyError> {
+    if a.n != b.n
+        || a.cells
+            .iter()
+            .map(Vec::len)
+            .ne(b.cells.iter().map(Vec::len))
+    {
+        return Ok(NautyResult {
+            isomorphic: false,
+            cpu_seconds: 0.0,
+            wall_seconds: 0.0,
+        });
     }
-    let text = String::from_utf8_lossy(&stdout_bytes);
+    let reps = "x ".repeat(repeat.max(1));
+    let mut script = format!("{} -a -m c\n", engine.command());
+    script.push_str(&dreadnaut_graph(a));
+    script.push_str(&format!("{reps}@\n"));
+    script.push_str(&dreadnaut_graph(b));
+    script.push_str(&format!("{reps}#\nq\n"));
+    let out = run("dreadnaut", script, timeout)?;
     let mut cpu = 0.0;
-    for line in text.lines() {
+    for line in out.stdout.lines() {
         if let Some(i) = line.find("cpu time = ") {
             let rest = &line[i + 11..];
             let num: String = rest
@@ -299,23 +345,105 @@ fn run_dreadnaut(
             cpu += num.parse::<f64>().unwrap_or(0.0);
         }
     }
-    if text.contains("h and h' are identical") {
-        Ok(Some(NautyResult {
-            isomorphic: true,
-            cpu_seconds: cpu,
-            wall_seconds: wall,
-        }))
-    } else if text.contains("h and h' are different") {
-        Ok(Some(NautyResult {
-            isomorphic: false,
-            cpu_seconds: cpu,
-            wall_seconds: wall,
-        }))
+    let isomorphic = if out.stdout.contains("h and h' are identical") {
+        true
+    } else if out.stdout.contains("h and h' are different") {
+        false
     } else {
-        Err(format!(
-            "dreadnaut gave no verdict: {}{}",
-            text.chars().take(500).collect::<String>(),
-            stderr_text
-        ))
+        return Err(NautyError::NoVerdict(format!(
+            "{}{}",
+            out.stdout.chars().take(500).collect::<String>(),
+            out.stderr
+        )));
+    };
+    Ok(NautyResult {
+        isomorphic,
+        cpu_seconds: cpu,
+        wall_seconds: out.wall.as_secs_f64(),
+    })
+}
+
+/// What a [`run_dreadnaut`] run does with each graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Mode {
+    /// Only read it (the parsing baseline of the benchmark).
+    Read,
+    /// Compute its canonical labelling (`x`), printing nothing but the statistics.
+    Label,
+    /// Compute its canonical labelling and print the canonical graph (`x b`); the run returns
+    /// a 128-bit hash of each canonical graph's adjacency lists.
+    Canonical,
+}
+
+/// Runs `exe` (dreadnaut) on the graphs in one process, returning one key per graph in
+/// [`Mode::Canonical`] (two graphs get equal keys exactly when their canonical graphs printed by
+/// dreadnaut are equal, up to a 128-bit hash collision) and the wall time of the run.
+///
+/// dreadnaut's own `z` hash codes are not used: they are weak on these graphs (`Z32` and
+/// `Z2×Z16` get the same three codes from nauty 2.8.6).
+pub fn run_dreadnaut(
+    exe: &str,
+    graphs: &[ColouredGraph],
+    engine: Engine,
+    mode: Mode,
+) -> Result<(Vec<u128>, Duration), NautyError> {
+    let mut script = format!("{} -a -m c\n", engine.command());
+    for g in graphs {
+        script.push_str(&dreadnaut_graph(g));
+        match mode {
+            Mode::Read => {}
+            Mode::Label => script.push_str("x\n"),
+            Mode::Canonical => script.push_str("x b \"@@\\n\"\n"),
+        }
     }
+    script.push_str("q\n");
+    let out = run(exe, script, None)?;
+    if mode != Mode::Canonical {
+        return Ok((Vec::new(), out.wall));
+    }
+    let mut keys = Vec::with_capacity(graphs.len());
+    let mut chunk: Vec<&str> = Vec::new();
+    for line in out.stdout.lines() {
+        if line == "@@" {
+            keys.push(key_of(&chunk));
+            chunk.clear();
+        } else {
+            chunk.push(line);
+        }
+    }
+    if keys.len() != graphs.len() {
+        return Err(NautyError::NoVerdict(format!(
+            "{exe} printed {} canonical graphs for {} graphs; stderr: {}",
+            keys.len(),
+            graphs.len(),
+            out.stderr.trim()
+        )));
+    }
+    Ok((keys, out.wall))
+}
+
+/// Whether a line starts an adjacency list as dreadnaut prints it (`  12 :  3 4;`).
+fn is_adjacency(line: &str) -> bool {
+    let t = line.trim_start();
+    let digits = t.bytes().take_while(|b| b.is_ascii_digit()).count();
+    digits > 0 && t[digits..].trim_start().starts_with(':')
+}
+
+/// The key of one printed canonical graph: the lines from the first adjacency line (`v : ...`)
+/// on (statistics such as Traces' `Level 1: ...` and the labelling come before it), hashed with
+/// two differently seeded 64-bit hashers.
+fn key_of(chunk: &[&str]) -> u128 {
+    use std::hash::{Hash, Hasher};
+    let start = chunk
+        .iter()
+        .position(|l| is_adjacency(l))
+        .unwrap_or(chunk.len());
+    let mut a = std::collections::hash_map::DefaultHasher::new();
+    let mut b = std::collections::hash_map::DefaultHasher::new();
+    0xA5A5u16.hash(&mut b);
+    for l in &chunk[start..] {
+        l.trim().hash(&mut a);
+        l.trim().hash(&mut b);
+    }
+    ((a.finish() as u128) << 64) | b.finish() as u128
 }

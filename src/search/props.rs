@@ -52,10 +52,10 @@ impl ArrowProps {
     }
 }
 
-/// The properties of every arrow of `c` (assumed a valid category).
+/// The properties of every arrow of `c` (a category: the callers hold a checked one).
 ///
 /// Complexity: `O(Σ_a |hom(cod a, dom a)| + Σ_endo |End|)`.
-pub fn arrow_props(c: &FiniteCategory) -> Vec<ArrowProps> {
+pub(crate) fn arrow_props(c: &FiniteCategory) -> Vec<ArrowProps> {
     let mut out = Vec::with_capacity(c.n_arrows());
     let mut seen: HashMap<ArrowId, u32> = HashMap::new();
     for a in c.arrows() {

@@ -1,4 +1,5 @@
-//! Skeletons of explicit categories.
+//! Skeletons of explicit categories (the one skeleton of the library: the enumerator's skeletal
+//! counts use it too).
 //!
 //! # Design
 //!
@@ -9,7 +10,8 @@
 //! `x` an isomorphism `i_x: x → rep(x)` is chosen (the identity on representatives), and the
 //! retraction `R: C → Sk` sends `f: x → y` to `i_y ∘ f ∘ i_x⁻¹`. With the inclusion `I`,
 //! `η_x = i_x: x → I R x` and `ε = 1` (since `R I = Id`), `(R, I, η, ε)` is an equivalence
-//! `C ≃ Sk`, which [`skeleton`] re-checks with [`crate::core::check_equivalence`].
+//! `C ≃ Sk`, which [`skeleton`] re-checks with [`crate::core::check_equivalence`]. The skeleton
+//! itself is handed out as a checked [`Category`].
 //!
 //! # Complexity
 //!
@@ -26,17 +28,17 @@
 //! let c = from_fn(2, &ends, &[0, 1], |g, f| match (g, f) {
 //!     (x, 0) | (x, 1) => x, (0, x) | (1, x) => x,
 //!     (2, 3) => 1, (3, 2) => 0, _ => unreachable!(),
-//! }).unwrap();
+//! }).unwrap(); // a checked Category
 //! let s = skeleton(&c).unwrap();
 //! assert_eq!(s.category.n_objects(), 1);
 //! ```
 
+use super::error::SearchError;
 use super::props::arrow_props;
-use crate::construct::from_fn;
+use crate::construct::table_from_fn;
 use crate::core::functor::inverse;
 use crate::core::{
-    check_equivalence, ArrowId, EquivalenceWitness, FiniteCategory, Functor, NaturalTransformation,
-    ObjId,
+    check_equivalence, ArrowId, Category, EquivalenceWitness, Functor, NaturalTransformation, ObjId,
 };
 
 /// The skeleton of an explicit category with the equivalence witnessing it.
@@ -46,8 +48,8 @@ pub struct Skeleton {
     pub classes: Vec<Vec<ObjId>>,
     /// The representative of each class (its smallest object), in class order.
     pub representatives: Vec<ObjId>,
-    /// The skeleton (object `k` is representative `k`).
-    pub category: FiniteCategory,
+    /// The skeleton (object `k` is representative `k`), checked by the kernel.
+    pub category: Category,
     /// The equivalence `C ≃ Sk`: retraction `R`, inclusion `I`, `η_x = i_x`, `ε = 1`.
     pub witness: EquivalenceWitness,
     /// For each arrow of the skeleton, the arrow of `C` it is.
@@ -62,9 +64,10 @@ fn find(parent: &mut [usize], mut x: usize) -> usize {
     x
 }
 
-/// Computes the skeleton of a valid explicit category. `Err` when the skeleton cannot be built
-/// (too large) or, as a bug, when the core rejects the equivalence.
-pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
+/// Computes the skeleton of an explicit category with the equivalence `C ≃ Sk`. `Err` only when
+/// the kernel rejects what was built ([`SearchError::WitnessRejected`], an internal error): a
+/// full subcategory is never larger than the category.
+pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
     let n = c.n_objects();
     let props = arrow_props(c);
     let mut parent: Vec<usize> = (0..n).collect();
@@ -102,13 +105,15 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
             c.identity(x)
         } else {
             c.hom(x, r).find(|a| props[a.index()].iso).ok_or_else(|| {
-                format!(
-                    "bug: no isomorphism from object {} to its representative",
-                    x.index()
+                SearchError::rejected(
+                    "the skeleton's classes",
+                    format!("no isomorphism from object {} to its representative", x.index()),
                 )
             })?
         };
-        let inv = inverse(c, i).ok_or_else(|| "bug: an isomorphism has no inverse".to_string())?;
+        let inv = inverse(c, i).ok_or_else(|| {
+            SearchError::rejected("the skeleton's classes", "an isomorphism has no inverse")
+        })?;
         iso_to_rep.push(i);
         iso_from_rep.push(inv);
     }
@@ -136,7 +141,7 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
         .map(|&r| skel_index[c.identity(r).index()] as usize)
         .collect();
     let mut fail = None;
-    let mut sk = from_fn(reps.len(), &ends, &ids, |g, f| {
+    let mut sk = table_from_fn(reps.len(), &ends, &ids, |g, f| {
         match c.compose(arrow_in_source[g], arrow_in_source[f]) {
             Some(h) => skel_index[h.index()] as usize,
             None => {
@@ -145,9 +150,12 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
             }
         }
     })
-    .map_err(|e| format!("the skeleton cannot be built: {e}"))?;
+    .map_err(SearchError::TooLarge)?;
     if fail.is_some() {
-        return Err("the category's composition table has holes (check it first)".into());
+        return Err(SearchError::rejected(
+            "the skeleton",
+            "a composite of the category is undefined",
+        ));
     }
     let onames: Vec<String> = reps
         .iter()
@@ -158,7 +166,8 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
         .map(|&a| c.arrow_name(a).into_owned())
         .collect();
     sk.set_names(Some(onames), Some(anames))
-        .map_err(|e| format!("bug: {e}"))?;
+        .map_err(|e| SearchError::rejected("the skeleton's names", e))?;
+    let sk = Category::new(sk).map_err(|e| SearchError::rejected("the skeleton", e))?;
     // Retraction R and inclusion I.
     let mut r_arrows = Vec::with_capacity(c.n_arrows());
     for f in c.arrows() {
@@ -167,7 +176,7 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
             .compose(f, iso_from_rep[x.index()])
             .and_then(|g| c.compose(iso_to_rep[y.index()], g))
             .ok_or_else(|| {
-                "the category's composition table has holes (check it first)".to_string()
+                SearchError::rejected("the retraction", "a composite of the category is undefined")
             })?;
         r_arrows.push(ArrowId::from_u32(skel_index[g.index()]));
     }
@@ -193,7 +202,7 @@ pub fn skeleton(c: &FiniteCategory) -> Result<Skeleton, String> {
         },
     };
     check_equivalence(c, &sk, &witness)
-        .map_err(|e| format!("bug: the skeleton's equivalence fails the core's check: {e}"))?;
+        .map_err(|e| SearchError::rejected("the skeleton's equivalence", e))?;
     Ok(Skeleton {
         classes,
         representatives: reps,

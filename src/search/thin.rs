@@ -28,6 +28,9 @@
 
 use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, SearchStats};
+use super::error::SearchError;
+use crate::core::thin_functor::{check_monotone, check_thin_equivalence};
+use crate::hasse::{covers, Covers};
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{ObjId, Preorder};
 
@@ -74,30 +77,6 @@ fn for_each_one(b: &bitvec::slice::BitSlice, mut f: impl FnMut(usize)) {
         _ => {
             for i in b.iter_ones() {
                 f(i);
-            }
-        }
-    }
-}
-
-/// `words |= b`, a word at a time (`words` holds at least `b.len()` bits, Lsb0 as the rows of
-/// [`Preorder`]); bit by bit when `b` does not start at a word boundary.
-fn or_into(words: &mut [usize], b: &bitvec::slice::BitSlice) {
-    match b.domain() {
-        bitvec::domain::Domain::Region {
-            head: None,
-            body,
-            tail,
-        } => {
-            for (w, &x) in words.iter_mut().zip(body) {
-                *w |= x;
-            }
-            if let Some(t) = tail {
-                words[body.len()] |= t.load_value();
-            }
-        }
-        _ => {
-            for i in b.iter_ones() {
-                words[i / usize::BITS as usize] |= 1 << (i % usize::BITS as usize);
             }
         }
     }
@@ -152,134 +131,11 @@ fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
         .collect()
 }
 
-/// The Hasse diagram of the poset of components (the transitive reduction of the
-/// condensation), in compressed rows: `up[up_start[c]..up_start[c + 1]]` are the components
-/// covering `c`, `down[..]` those covered by `c`. It is determined by the order alone, not by
-/// the generating relation, so colours refined on it are isomorphism invariants.
-struct Hasse {
-    up_start: Vec<u32>,
-    up: Vec<u32>,
-    down_start: Vec<u32>,
-    down: Vec<u32>,
-}
-
-impl Hasse {
-    fn ups(&self, c: usize) -> &[u32] {
-        &self.up[self.up_start[c] as usize..self.up_start[c + 1] as usize]
-    }
-
-    fn downs(&self, c: usize) -> &[u32] {
-        &self.down[self.down_start[c] as usize..self.down_start[c + 1] as usize]
-    }
-}
-
-/// Every cover `c < d` is a generating edge of the condensation (a longer path would pass
-/// through a component strictly between), and a condensation edge `c → d` is a cover unless
-/// `d` is reachable from another out-neighbour `e` of `c`. Such an `e` has a larger number
-/// than `d` (components are numbered so that `e ≤ d` implies `e ≥ d`), so the out-neighbours
-/// are taken in decreasing order and each is tested against those before it: pairwise look-ups
-/// for a short list, one bitset union per neighbour for a long one. `O(Σ min(deg², deg·k/64))`.
-fn hasse(p: &Preorder) -> Hasse {
-    let k = p.n_components();
-    if k <= 1 {
-        // no covers; skips the pass over the generating edges (all inside the one component,
-        // as in a strongly connected category of mobility)
-        return Hasse {
-            up_start: vec![0; k + 1],
-            up: Vec::new(),
-            down_start: vec![0; k + 1],
-            down: Vec::new(),
-        };
-    }
-    // the condensation's edges in compressed rows (counting sort by source), each row sorted
-    // and deduplicated in place
-    let mut start = vec![0u32; k + 1];
-    for &(a, b) in p.generating_edges() {
-        let (c, d) = (p.component(a), p.component(b));
-        if c != d {
-            start[c + 1] += 1;
-        }
-    }
-    for c in 0..k {
-        start[c + 1] += start[c];
-    }
-    let mut fill: Vec<u32> = start[..k].to_vec();
-    let mut adj = vec![0u32; start[k] as usize];
-    for &(a, b) in p.generating_edges() {
-        let (c, d) = (p.component(a), p.component(b));
-        if c != d {
-            adj[fill[c] as usize] = d as u32;
-            fill[c] += 1;
-        }
-    }
-    let mut up_start = Vec::with_capacity(k + 1);
-    let mut up: Vec<u32> = Vec::with_capacity(adj.len());
-    let mut indeg = vec![0u32; k];
-    let mut seen: Vec<usize> = Vec::new();
-    up_start.push(0);
-    for c in 0..k {
-        let nb = &mut adj[start[c] as usize..start[c + 1] as usize];
-        nb.sort_unstable();
-        let mut len = 0;
-        for i in 0..nb.len() {
-            if len == 0 || nb[i] != nb[len - 1] {
-                nb[len] = nb[i];
-                len += 1;
-            }
-        }
-        let nb = &nb[..len];
-        // take the neighbours in decreasing order
-        if nb.len() <= 8 + k / 64 {
-            for (i, &d) in nb.iter().enumerate().rev() {
-                if !nb[i + 1..]
-                    .iter()
-                    .any(|&e| p.component_le(e as usize, d as usize))
-                {
-                    up.push(d);
-                    indeg[d as usize] += 1;
-                }
-            }
-        } else {
-            seen.clear();
-            seen.resize(k.div_ceil(usize::BITS as usize), 0);
-            for &d in nb.iter().rev() {
-                let d = d as usize;
-                if seen[d / usize::BITS as usize] >> (d % usize::BITS as usize) & 1 == 0 {
-                    up.push(d as u32);
-                    indeg[d] += 1;
-                }
-                or_into(&mut seen, p.reachable_components(d));
-            }
-        }
-        up_start.push(up.len() as u32);
-    }
-    let mut down_start = Vec::with_capacity(k + 1);
-    down_start.push(0u32);
-    for c in 0..k {
-        down_start.push(down_start[c] + indeg[c]);
-    }
-    let mut fill: Vec<u32> = down_start[..k].to_vec();
-    let mut down = vec![0u32; up.len()];
-    for c in 0..k {
-        for i in up_start[c] as usize..up_start[c + 1] as usize {
-            let d = up[i] as usize;
-            down[fill[d] as usize] = c as u32;
-            fill[d] += 1;
-        }
-    }
-    Hasse {
-        up_start,
-        up,
-        down_start,
-        down,
-    }
-}
-
 /// Round 0 on the Hasse diagram: the size (when weighted), the size of the up-set (`up`, a
 /// popcount of the component's row), and the lengths of the longest chains above and below (two passes
 /// in the components' topological numbering). `O(k²/64 + covers)`: no scan of the reachable
 /// pairs.
-fn hasse_initial_colours(p: &Preorder, h: &Hasse, up: &[u32], weighted: bool) -> Vec<u64> {
+fn hasse_initial_colours(p: &Preorder, h: &Covers, up: &[u32], weighted: bool) -> Vec<u64> {
     let k = p.n_components();
     // components above c have smaller numbers: increasing order settles them first
     let mut above = vec![0u32; k];
@@ -313,7 +169,7 @@ fn hasse_initial_colours(p: &Preorder, h: &Hasse, up: &[u32], weighted: bool) ->
 
 /// One round on the Hasse diagram: each component's colour with the multisets of colours of
 /// its upper and its lower covers. `O(covers)`.
-fn hasse_round(h: &Hasse, col: &[u64]) -> Vec<u64> {
+fn hasse_round(h: &Covers, col: &[u64]) -> Vec<u64> {
     let mixed: Vec<u64> = col.iter().map(|&x| mix(x)).collect();
     (0..col.len())
         .map(|c| {
@@ -443,7 +299,7 @@ pub fn component_isomorphism(
     // reachability refinement alone would. The class count of `p` decides when to stop; the
     // colour histograms of `p` and `q` are compared when the phase changes and at the end (a
     // difference at any round would persist: each colour hashes the previous one).
-    let (hp_graph, hq_graph) = (hasse(p), hasse(q));
+    let (hp_graph, hq_graph) = (covers(p), covers(q));
     let mut rounds = 0;
     let mut cp = hasse_initial_colours(p, &hp_graph, &up_p, weighted);
     let mut cq = hasse_initial_colours(q, &hq_graph, &up_q, weighted);
@@ -589,7 +445,7 @@ fn match_components(
     q: &Preorder,
     order: &[usize],
     cands: &[&[u32]],
-    (hp, hq): (&Hasse, &Hasse),
+    (hp, hq): (&Covers, &Covers),
     budget: &Budget,
 ) -> (Option<Vec<usize>>, SearchStats) {
     let k = p.n_components();
@@ -724,8 +580,9 @@ pub fn equivalence_from_matching(
 
 /// The skeleton of `p` (the poset of its components), with the retraction `p → skeleton`
 /// (each object to its component) and the inclusion `skeleton → p` (each component to its
-/// first member).
-pub fn skeleton(p: &Preorder) -> (Preorder, MonotoneMap, MonotoneMap) {
+/// first member); the equivalence is re-checked by the kernel (`Err` only when it is rejected,
+/// an internal error).
+pub fn skeleton(p: &Preorder) -> Result<(Preorder, MonotoneMap, MonotoneMap), SearchError> {
     let s = p.skeleton();
     let r = MonotoneMap {
         objects: p
@@ -736,7 +593,9 @@ pub fn skeleton(p: &Preorder) -> (Preorder, MonotoneMap, MonotoneMap) {
     let i = MonotoneMap {
         objects: (0..p.n_components()).map(|c| p.members(c)[0]).collect(),
     };
-    (s, r, i)
+    check_thin_equivalence(p, &s, &r, &i)
+        .map_err(|e| SearchError::rejected("the skeleton's equivalence", e.kind()))?;
+    Ok((s, r, i))
 }
 
 /// Constraints on monotone maps.
@@ -753,11 +612,44 @@ pub struct ThinConstraints {
 }
 
 /// Searches the monotone maps `p → q` (the functors between thin categories; every functor
-/// of thin categories is faithful). `visit` returns whether to go on.
+/// of thin categories is faithful). `visit` returns whether to go on. Each map is re-checked
+/// by the kernel ([`check_monotone`]) before `visit` sees it, and a `section_of` constraint is
+/// checked to be monotone first ([`SearchError::SectionNotAFunctor`]).
 ///
 /// Complexity: exponential in the worst case; `O(n)` per node (the checks against the objects
 /// already placed).
 pub fn monotone_maps(
+    p: &Preorder,
+    q: &Preorder,
+    cons: &ThinConstraints,
+    budget: &Budget,
+    mut visit: impl FnMut(&MonotoneMap) -> bool,
+) -> Result<SearchStats, SearchError> {
+    if let Some(s) = &cons.section_of {
+        if let Some(v) = check_monotone(q, p, s, 1).into_iter().next() {
+            return Err(SearchError::SectionNotAFunctor {
+                reason: v.kind().to_string(),
+            });
+        }
+    }
+    let mut rejected = None;
+    let stats = monotone_maps_unchecked(p, q, cons, budget, |f| {
+        if let Some(v) = check_monotone(p, q, f, 1).into_iter().next() {
+            rejected = Some(SearchError::rejected(
+                "a monotone map found",
+                v.describe(p, q, f),
+            ));
+            return false;
+        }
+        visit(f)
+    });
+    match rejected {
+        Some(e) => Err(e),
+        None => Ok(stats),
+    }
+}
+
+fn monotone_maps_unchecked(
     p: &Preorder,
     q: &Preorder,
     cons: &ThinConstraints,
@@ -860,61 +752,4 @@ pub fn monotone_maps(
             visit(&m)
         },
     )
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use rand::Rng;
-
-    /// The Hasse diagram equals the transitive reduction read off the order by brute force
-    /// (`c < d` with nothing strictly between), whatever the generating relation: sparse,
-    /// dense (the whole order, so that long neighbour lists take the bitset branch), with
-    /// cycles (components of several objects).
-    #[test]
-    fn hasse_is_the_transitive_reduction() {
-        let mut r = crate::search::families::rng(5);
-        for round in 0..60 {
-            let n = r.gen_range(1..=150);
-            let density = [0.02, 0.1, 0.5][round % 3];
-            let mut edges = Vec::new();
-            for a in 0..n {
-                for b in 0..n {
-                    if a != b && r.gen_bool(density / if a < b { 1.0 } else { 20.0 }) {
-                        edges.push((a, b));
-                    }
-                }
-            }
-            let p0 = Preorder::from_relation(n, &edges).unwrap();
-            // the same order generated by all its pairs
-            let all: Vec<(usize, usize)> = (0..n)
-                .flat_map(|a| (0..n).map(move |b| (a, b)))
-                .filter(|&(a, b)| p0.le(ObjId::from_u32(a as u32), ObjId::from_u32(b as u32)))
-                .collect();
-            let p1 = Preorder::from_relation(n, &all).unwrap();
-            for p in [&p0, &p1] {
-                let k = p.n_components();
-                let h = hasse(p);
-                for c in 0..k {
-                    let lt = |x: usize, y: usize| x != y && p.component_le(x, y);
-                    let mut want: Vec<u32> = (0..k)
-                        .filter(|&d| lt(c, d) && !(0..k).any(|e| lt(c, e) && lt(e, d)))
-                        .map(|d| d as u32)
-                        .collect();
-                    let mut got = h.ups(c).to_vec();
-                    want.sort_unstable();
-                    got.sort_unstable();
-                    assert_eq!(got, want, "round {round}, component {c}: upper covers");
-                    let mut want: Vec<u32> = (0..k)
-                        .filter(|&d| lt(d, c) && !(0..k).any(|e| lt(d, e) && lt(e, c)))
-                        .map(|d| d as u32)
-                        .collect();
-                    let mut got = h.downs(c).to_vec();
-                    want.sort_unstable();
-                    got.sort_unstable();
-                    assert_eq!(got, want, "round {round}, component {c}: lower covers");
-                }
-            }
-        }
-    }
 }
