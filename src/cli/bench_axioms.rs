@@ -55,7 +55,7 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
             .ok_or_else(|| {
                 CliError(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
             })?;
-        cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m)));
+        cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m).into_table()));
     }
     for &n in &a.posets {
         if n == 0 || n > 2000 {
@@ -71,7 +71,7 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
             (format!("grid {k}x{}", n / k), grid(k, n / k)),
         ] {
             let c = construct::from_preorder(&p).map_err(|e| CliError(format!("{label}: {e}")))?;
-            cases.push((label, c));
+            cases.push((label, c.into_table()));
         }
     }
     if !a.json {

@@ -12,10 +12,10 @@
 
 use super::args::BenchCanonArgs;
 use super::CliError;
-use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm, Mode};
-use catcheck::canon::{canonical_form_unchecked, DEFAULT_MAX_NODES};
+use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
+use catcheck::canon::{canonical_form_with_budget, DEFAULT_MAX_NODES};
 use catcheck::construct::{cyclic_group, product_group, relabel};
-use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::Category;
 use catcheck::enumerate::{enumerate, Options, MAX_ARROWS};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
@@ -53,15 +53,22 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
             a.arrows
         )));
     }
-    let mut sources: Vec<(String, FiniteCategory)> = Vec::new();
+    let mut sources: Vec<(String, Category)> = Vec::new();
+    let mut invalid = None;
     enumerate(
         &Options {
             arrows: a.arrows,
             objects: None,
             skeletal: false,
         },
-        &mut |f| sources.push((format!("n{}#{}", a.arrows, sources.len()), f.category())),
+        &mut |f| match f.category() {
+            Ok(c) => sources.push((format!("n{}#{}", a.arrows, sources.len()), c)),
+            Err(e) => invalid = Some(e.to_string()),
+        },
     );
+    if let Some(e) = invalid {
+        return Err(CliError(e));
+    }
     for n in 2..=a.groups_up_to {
         sources.push((format!("Z{n}"), cyclic_group(n)));
         for d in 2..n {
@@ -72,7 +79,7 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
     }
     // Z_d x Z_(n/d) is isomorphic to Z_n when gcd = 1: such sources are not distinct classes.
     let mut rng = rand::rngs::StdRng::seed_from_u64(a.seed);
-    let mut inputs: Vec<(usize, FiniteCategory)> = Vec::new();
+    let mut inputs: Vec<(usize, Category)> = Vec::new();
     for (i, (_, c)) in sources.iter().enumerate() {
         inputs.push((i, c.clone()));
         for _ in 0..a.copies {
@@ -101,7 +108,7 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
     let t = Instant::now();
     let mut ours = Vec::with_capacity(n_inputs);
     for (_, c) in &inputs {
-        let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES)
+        let cf = canonical_form_with_budget(c, DEFAULT_MAX_NODES)
             .map_err(|e| CliError(format!("bug: canonical form failed: {e}")))?;
         ours.push(cf);
     }
@@ -123,7 +130,7 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
     let src_forms: Vec<Vec<u32>> = sources
         .iter()
         .map(|(_, c)| {
-            canonical_form_unchecked(c, DEFAULT_MAX_NODES)
+            canonical_form_with_budget(c, DEFAULT_MAX_NODES)
                 .map(|f| f.certificate)
                 .map_err(|e| CliError(format!("bug: {e}")))
         })
@@ -161,20 +168,20 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
     match dreadnaut_available(&a.dreadnaut) {
         Err(why) => {
             println!("nauty and Traces skipped: {why}");
-            skipped = Some(why);
+            skipped = Some(why.to_string());
         }
         Ok(()) => {
             let t = Instant::now();
-            let graphs: Vec<_> = inputs.iter().map(|(_, c)| to_graph(c)).collect();
+            let graphs: Vec<_> = inputs.iter().map(|(_, c)| category_graph(c)).collect();
             let enc = t.elapsed();
             let vertices: usize = graphs.iter().map(|g| g.n).sum();
-            let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Algorithm::Nauty, Mode::Read)
-                .map_err(CliError)?;
-            for (name, alg) in [("nauty", Algorithm::Nauty), ("Traces", Algorithm::Traces)] {
+            let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Engine::DenseNauty, Mode::Read)
+                .map_err(|e| CliError(e.to_string()))?;
+            for (name, alg) in [("nauty", Engine::DenseNauty), ("Traces", Engine::Traces)] {
                 let (_, d) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label).map_err(CliError)?;
+                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label).map_err(|e| CliError(e.to_string()))?;
                 let (hashes, _) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical).map_err(CliError)?;
+                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical).map_err(|e| CliError(e.to_string()))?;
                 let theirs = classes(&hashes);
                 if theirs != expected {
                     let (i, j) = first_disagreement(&theirs, &expected);

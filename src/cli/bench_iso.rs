@@ -14,7 +14,7 @@
 
 use super::args::BenchIsoArgs;
 use super::CliError;
-use catcheck::core::{FiniteCategory, Preorder};
+use catcheck::core::{Category, Preorder};
 use catcheck::search::families::{
     abelian_group, block_model_mob, dihedral_group, random_monoid, random_poset, relabelled,
     relabelled_preorder, rng,
@@ -22,6 +22,7 @@ use catcheck::search::families::{
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::nauty::{
     category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
+    NautyError,
 };
 use catcheck::search::Budget;
 use serde_json::json;
@@ -30,7 +31,7 @@ use std::time::{Duration, Instant};
 
 #[allow(clippy::large_enum_variant)] // a handful of inputs, built once
 enum Pair {
-    Explicit(FiniteCategory, FiniteCategory),
+    Explicit(Category, Category),
     Thin(Preorder, Preorder),
 }
 
@@ -39,13 +40,13 @@ fn ours(p: &Pair) -> Result<f64, CliError> {
         let ok = match p {
             Pair::Explicit(a, b) => matches!(
                 isomorphism(a, b, &Budget::unlimited())
-                    .map_err(CliError)?
+                    .map_err(|e| CliError(e.to_string()))?
                     .decision,
                 Decision::Yes(_)
             ),
             Pair::Thin(a, b) => matches!(
                 thin_isomorphism(a, b, &Budget::unlimited())
-                    .map_err(CliError)?
+                    .map_err(|e| CliError(e.to_string()))?
                     .decision,
                 Decision::Yes(_)
             ),
@@ -83,8 +84,8 @@ fn theirs(
             Ok(_) => Err(CliError(format!(
                 "bug: {e:?} says a relabelled copy is not isomorphic (encoding error)"
             ))),
-            Err(m) if m == "timeout" => Ok(None),
-            Err(m) => Err(CliError(m)),
+            Err(NautyError::Timeout) => Ok(None),
+            Err(m) => Err(CliError(m.to_string())),
         }
     };
     let Some(base) = run(1)? else { return Ok(None) };
@@ -123,7 +124,7 @@ struct Row {
 
 /// Runs `catcheck bench iso`.
 pub fn run(a: BenchIsoArgs) -> Result<i32, CliError> {
-    if !dreadnaut_available() {
+    if dreadnaut_available("dreadnaut").is_err() {
         return Err(CliError(
             "dreadnaut (nauty) is not installed; `apt-get install nauty` provides the baseline"
                 .into(),

@@ -1,11 +1,12 @@
-//! `catcheck canon`: canonical forms. Each form is re-checked by the core (the relabelling must
-//! be an isomorphism from the input) before it is printed.
+//! `catcheck canon`: canonical forms. Each input is checked by the kernel first (a table that is
+//! not a category is reported as such), and each form comes from the library with its
+//! relabelling re-checked by the kernel (an isomorphism from the input).
 
 use super::args::{CanonArgs, Format};
 use super::CliError;
 use catcheck::canon::{canonical_form, CanonError};
 use catcheck::core::explicit::FiniteCategory;
-use catcheck::core::AnyCategory;
+use catcheck::core::{AnyCategory, Category};
 use catcheck::theory::{read_text, spec, table};
 use std::path::Path;
 
@@ -18,25 +19,28 @@ enum Outcome {
     Budget(u64),
 }
 
-fn canon_of(label: &str, c: &FiniteCategory) -> Result<Outcome, CliError> {
+fn canon_of(label: &str, c: &Category) -> Result<Outcome, CliError> {
     match canonical_form(c) {
-        Ok(cf) => {
-            cf.verify(c).map_err(|e| {
-                CliError(format!(
-                    "bug: the canonical relabelling of {label} failed the core's isomorphism check: {e}"
-                ))
-            })?;
-            Ok(Outcome::Form(Box::new(cf)))
-        }
-        Err(CanonError::NotACategory(s)) => Ok(Outcome::Invalid(s)),
+        Ok(cf) => Ok(Outcome::Form(Box::new(cf))),
         Err(CanonError::OutOfBudget { nodes }) => Ok(Outcome::Budget(nodes)),
         Err(e) => Err(CliError(format!("{label}: {e}"))),
     }
 }
 
-fn explicit(label: &str, c: AnyCategory) -> Result<FiniteCategory, CliError> {
+/// The kernel's check: the category, or the first violation in words.
+fn checked(t: FiniteCategory) -> Result<Category, String> {
+    Category::new(t).map_err(|e| {
+        e.report
+            .violations
+            .first()
+            .map(|v| v.describe(&e.table))
+            .unwrap_or_default()
+    })
+}
+
+fn explicit(label: &str, c: AnyCategory) -> Result<Result<Category, String>, CliError> {
     match c {
-        AnyCategory::Explicit(c) => Ok(c),
+        AnyCategory::Explicit(c) => Ok(checked(c)),
         AnyCategory::Thin(p) => {
             let n = p.n_arrows();
             if n > num_bigint::BigUint::from(MAX_THIN_ARROWS) {
@@ -44,18 +48,20 @@ fn explicit(label: &str, c: AnyCategory) -> Result<FiniteCategory, CliError> {
                     "{label}: a thin category with {n} arrows, above the limit of {MAX_THIN_ARROWS} for an explicit canonical form"
                 )));
             }
-            catcheck::construct::from_preorder(&p).map_err(|e| CliError(format!("{label}: {e}")))
+            catcheck::construct::from_preorder(&p)
+                .map(Ok)
+                .map_err(|e| CliError(format!("{label}: {e}")))
         }
     }
 }
 
 /// Runs `catcheck canon`.
 pub fn run(a: CanonArgs) -> Result<i32, CliError> {
-    let items: Vec<(String, Result<FiniteCategory, String>)> = match a.format {
+    let items: Vec<(String, Result<Category, String>)> = match a.format {
         Format::Theory => {
             let (nc, _) = spec::resolve_theory(&a.category)?;
             let c = explicit(&nc.label, nc.category)?;
-            vec![(nc.label, Ok(c))]
+            vec![(nc.label, c)]
         }
         Format::Table => {
             let is_line = matches!(a.category.rsplit_once(':'),
@@ -63,7 +69,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             if is_line {
                 let nc = spec::resolve_table(&a.category)?;
                 let c = explicit(&nc.label, nc.category)?;
-                vec![(nc.label, Ok(c))]
+                vec![(nc.label, c)]
             } else {
                 let text = read_text(Path::new(&a.category))?;
                 let mut v = Vec::new();
@@ -74,7 +80,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         e
                     })?;
                     let label = format!("{}:{k}", a.category);
-                    v.push((label, table::from_matrix(&m).map_err(|e| e.reason)));
+                    v.push((label, table::from_matrix(&m).map_err(|e| e.reason).and_then(checked)));
                 }
                 if v.is_empty() {
                     return Err(CliError(format!("{}: the file holds no table", a.category)));

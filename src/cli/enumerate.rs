@@ -1,25 +1,14 @@
 //! `catcheck enumerate`: every category with n arrows, once up to isomorphism, with counts per
-//! object number. Every generated category is re-checked by the core's axiom check before it is
-//! counted or written; `--verify` also checks with canonical forms that no two are isomorphic and
-//! that the skeleton of each is among the skeletal categories with at most n arrows.
+//! object number. The library hands out every generated category checked by the kernel's axiom
+//! check; `--verify` also checks with canonical forms that no two are isomorphic and that the
+//! skeleton of each is among the skeletal categories with at most n arrows
+//! ([`catcheck::enumerate::census`]).
 
 use super::args::EnumerateArgs;
 use super::CliError;
-use catcheck::canon::{canonical_form_unchecked, DEFAULT_MAX_NODES};
-use catcheck::core::axioms::{check_category, AssocMethod};
-use catcheck::enumerate::{enumerate_with_progress, skeleton, Options, MAX_ARROWS};
-use hashbrown::HashSet;
+use catcheck::enumerate::{census, Census, Options, MAX_ARROWS};
 use std::collections::BTreeMap;
 use std::io::{IsTerminal, Write};
-
-fn cert_bytes(c: &catcheck::core::explicit::FiniteCategory) -> Result<Vec<u8>, CliError> {
-    let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES).map_err(|e| {
-        CliError(format!(
-            "bug: canonical form failed on a generated category: {e}"
-        ))
-    })?;
-    Ok(cf.certificate.iter().map(|&x| x as u8).collect())
-}
 
 /// Runs `catcheck enumerate`.
 pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
@@ -48,63 +37,21 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         )?)),
         None => None,
     };
-    let opts = Options {
-        arrows: a.arrows,
-        objects: a.objects,
-        skeletal: a.skeletal,
+    let run = Census {
+        options: Options {
+            arrows: a.arrows,
+            objects: a.objects,
+            skeletal: a.skeletal,
+        },
+        verify: a.verify,
     };
     let start = std::time::Instant::now();
     let tty = std::io::stderr().is_terminal();
-    let mut error: Option<CliError> = None;
-    let mut certs: HashSet<Vec<u8>> = HashSet::new();
-    let mut skeleton_certs: HashSet<Vec<u8>> = HashSet::new();
-    let stats = enumerate_with_progress(
-        &opts,
-        &mut |found| {
-            if error.is_some() {
-                return;
-            }
-            let c = found.category();
-            let rep = check_category(&c, AssocMethod::Reference, 1);
-            if let Some(v) = rep.violations.first() {
-                error = Some(CliError(format!(
-                    "bug: the enumerator produced a table that is not a category ({}): {}",
-                    v.describe(&c),
-                    catcheck::theory::table::to_line(&c)
-                )));
-                return;
-            }
-            if a.verify {
-                match cert_bytes(&c) {
-                    Ok(k) => {
-                        if !certs.insert(k) {
-                            error = Some(CliError(format!(
-                                "bug: two generated categories have the same canonical form: {}",
-                                catcheck::theory::table::to_line(&c)
-                            )));
-                            return;
-                        }
-                    }
-                    Err(e) => {
-                        error = Some(e);
-                        return;
-                    }
-                }
-                match cert_bytes(&skeleton(&c)) {
-                    Ok(k) => {
-                        skeleton_certs.insert(k);
-                    }
-                    Err(e) => {
-                        error = Some(e);
-                        return;
-                    }
-                }
-            }
-            if let Some(w) = emit.as_mut() {
-                if let Err(e) = writeln!(w, "{}", catcheck::theory::table::to_line(&c)) {
-                    error = Some(CliError(format!("--emit: cannot write: {e}")));
-                }
-            }
+    let report = census(
+        &run,
+        &mut |c| match emit.as_mut() {
+            Some(w) => writeln!(w, "{}", catcheck::theory::table::to_line(c)),
+            None => Ok(()),
         },
         &mut |k, i, total| {
             if tty {
@@ -114,55 +61,20 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
                 }
             }
         },
-    );
-    if let Some(e) = error {
-        return Err(e);
-    }
+    )
+    .map_err(|e| {
+        if e.is_internal() {
+            CliError(e.to_string())
+        } else {
+            CliError(format!("--emit: cannot write: {e}"))
+        }
+    })?;
     if let Some(mut w) = emit {
         w.flush()
             .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
     }
+    let stats = &report.stats;
     let seconds = start.elapsed().as_secs_f64();
-    // Skeleton check: every skeleton must be among the skeletal categories with <= n arrows.
-    let mut skeleton_checked = None;
-    if a.verify {
-        let mut skeletal: HashSet<Vec<u8>> = HashSet::new();
-        let mut error = None;
-        for m in 0..=a.arrows {
-            let o = Options {
-                arrows: m,
-                objects: None,
-                skeletal: true,
-            };
-            enumerate_with_progress(
-                &o,
-                &mut |f| {
-                    if error.is_none() {
-                        match cert_bytes(&f.category()) {
-                            Ok(k) => {
-                                skeletal.insert(k);
-                            }
-                            Err(e) => error = Some(e),
-                        }
-                    }
-                },
-                &mut |_, _, _| {},
-            );
-        }
-        if let Some(e) = error {
-            return Err(e);
-        }
-        let missing = skeleton_certs
-            .iter()
-            .filter(|k| !skeletal.contains(*k))
-            .count();
-        if missing > 0 {
-            return Err(CliError(format!(
-                "bug: {missing} skeletons of generated categories are not among the skeletal categories generated"
-            )));
-        }
-        skeleton_checked = Some(skeleton_certs.len());
-    }
     let what = if a.skeletal {
         "skeletal categories"
     } else {
@@ -204,10 +116,11 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         "{} shapes, {} search nodes, {seconds:.2} s; every category re-checked by the core{}",
         stats.shapes,
         stats.nodes,
-        match skeleton_checked {
-            Some(s) => format!(
-                "; verified: {} distinct canonical forms, the {s} distinct skeletons are all among the skeletal categories with <= {} arrows",
-                certs.len(),
+        match report.verified {
+            Some(v) => format!(
+                "; verified: {} distinct canonical forms, the {} distinct skeletons are all among the skeletal categories with <= {} arrows",
+                v.distinct_forms,
+                v.distinct_skeletons,
                 a.arrows
             ),
             None => String::new(),

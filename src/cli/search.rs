@@ -1,9 +1,10 @@
 //! `catcheck functors`, `iso`, `skeleton`, `equivalence`, `funcat` and `verify`.
 //!
-//! Every positive answer is re-checked by the core before it is printed (the library does the
-//! re-check for isomorphisms, equivalences and skeletons; every functor listed or counted here
-//! goes through `check_functor` or `check_monotone`). A failed re-check is exit status 2 with
-//! a message starting with `bug:`.
+//! Each command parses its arguments, loads its categories (checked by the kernel: an explicit
+//! table that breaks the axioms is refused here with its violation), makes one library call and
+//! prints the result. Every positive answer was re-checked by the kernel inside the library
+//! (functors, isomorphisms, equivalences, skeletons, functor categories); a failed re-check is a
+//! typed internal error, reported with exit status 2.
 
 use super::args::{
     BudgetArgs, EquivalenceArgs, Format, FuncatArgs, FunctorsArgs, IsoArgs, SkeletonArgs,
@@ -11,29 +12,33 @@ use super::args::{
 };
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
 use catcheck::construct::from_preorder;
-use catcheck::core::thin_functor::{check_monotone, MonotoneMap};
+use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
-    check_category, check_functor, AnyCategory, ArrowId, AssocMethod, EquivalenceWitness,
-    FiniteCategory, Functor, NaturalTransformation, ObjId, Preorder,
+    AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
+    NaturalTransformation, ObjId, Preorder,
 };
+use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
 use catcheck::search::emit::{
-    category_entry, functor_entry, names, theory_file, thin_entry, thin_names,
+    functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, FunctorMap as NamedMap,
+    TheoryFile, ThinEntry,
 };
 use catcheck::search::equivalence::{any_equivalence, AnyEquivalence};
-use catcheck::search::funcat::functor_category;
+use catcheck::search::funcat::{functor_category, FuncatError};
 use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
-use catcheck::search::{Budget, Completion};
+use catcheck::search::{Budget, Completion, SearchError};
 use catcheck::theory::spec::{
     resolve_in, resolve_table, resolve_theory, split_entry, NamedCategory,
 };
 use catcheck::theory::{load_file, read_text, Body, FunctorMap, Theory};
-use serde_json::{json, Map, Value};
+use serde::Serialize;
+use serde_json::{json, Value};
+use std::collections::BTreeMap;
 use std::path::Path;
 use std::time::Duration;
 
@@ -53,78 +58,104 @@ fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     Ok(Budget::new(b.max_nodes, timeout))
 }
 
-fn load(spec: &str, format: Format) -> Result<NamedCategory, CliError> {
+/// A category named on the command line, checked by the kernel.
+struct Loaded {
+    /// How it was named (`file#name`, `file:3`).
+    label: String,
+    /// The category.
+    category: Checked,
+}
+
+fn load(spec: &str, format: Format) -> Result<Loaded, CliError> {
     let named = match format {
         Format::Theory => resolve_theory(spec).map(|(n, _)| n)?,
         Format::Table => resolve_table(spec)?,
     };
-    valid(named)
+    checked(named)
 }
 
 /// A category of an already loaded theory, checked as [`load`] checks it.
-fn load_in(t: &Theory, file: &str, name: &str) -> Result<NamedCategory, CliError> {
-    valid(resolve_in(t, file, Some(name))?)
+fn load_in(t: &Theory, file: &str, name: &str) -> Result<Loaded, CliError> {
+    checked(resolve_in(t, file, Some(name))?)
 }
 
-/// Rejects an explicit category that fails the axioms (the search engines assume valid input).
-fn valid(named: NamedCategory) -> Result<NamedCategory, CliError> {
-    if let AnyCategory::Explicit(c) = &named.category {
-        let r = check_category(c, AssocMethod::Generators, 1);
-        if let Some(v) = r.violations.first() {
-            return Err(CliError(format!(
-                "{} is not a category ({}); `catcheck check` reports why",
-                named.label,
-                v.describe(c)
-            )));
-        }
+/// The kernel's check: an explicit category that fails the axioms is refused.
+fn checked(named: NamedCategory) -> Result<Loaded, CliError> {
+    let NamedCategory { label, category } = named;
+    match category.check() {
+        Ok(category) => Ok(Loaded { label, category }),
+        Err(e) => Err(CliError(format!(
+            "{label} is not a category ({}); `catcheck check` reports why",
+            e.report
+                .violations
+                .first()
+                .map(|v| v.describe(&e.table))
+                .unwrap_or_default()
+        ))),
     }
-    Ok(named)
 }
 
-fn write_json(path: &Path, v: &Value) -> Result<(), CliError> {
-    let text = serde_json::to_string(v).map_err(|e| CliError(format!("bug: {e}")))?;
+/// A library error: the message (an internal error says so), exit status 2.
+fn internal(e: impl std::fmt::Display) -> CliError {
+    CliError(e.to_string())
+}
+
+fn write_json(path: &Path, v: &impl Serialize) -> Result<(), CliError> {
+    let text = serde_json::to_string(v).map_err(internal)?;
     std::fs::write(path, text + "\n")
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 
-fn obj_names(c: &AnyCategory) -> Vec<String> {
+fn obj_names(c: &Checked) -> Vec<String> {
     match c {
-        AnyCategory::Explicit(c) => names(c).0,
-        AnyCategory::Thin(p) => thin_names(p),
+        Checked::Explicit(c) => names(c).0,
+        Checked::Thin(p) => thin_names(p),
     }
 }
 
-fn functor_json(src: &FiniteCategory, dst: &FiniteCategory, f: &Functor) -> Value {
-    let (so, sa) = names(src);
-    let (to, ta) = names(dst);
-    let mut objects = Map::new();
-    for (x, y) in f.objects.iter().enumerate() {
-        objects.insert(so[x].clone(), json!(to[y.index()]));
-    }
-    let mut arrows = Map::new();
-    for (a, b) in f.arrows.iter().enumerate() {
-        arrows.insert(sa[a].clone(), json!(ta[b.index()]));
-    }
-    json!({"objects": objects, "arrows": arrows})
+/// The certificate writer's view of a checked category.
+fn any(c: &Checked) -> AnyCategory {
+    c.view().to_owned()
 }
 
-fn monotone_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Value {
+fn functor_json(src: &FiniteCategory, dst: &FiniteCategory, f: &Functor) -> NamedMap {
+    functor_map(src, dst, f)
+}
+
+/// A monotone map by names (`{"objects": ..}`).
+#[derive(Serialize)]
+struct MonotoneJson {
+    objects: BTreeMap<String, String>,
+}
+
+fn monotone_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> MonotoneJson {
     let (so, to) = (thin_names(src), thin_names(dst));
-    let mut objects = Map::new();
-    for (x, y) in f.objects.iter().enumerate() {
-        objects.insert(so[x].clone(), json!(to[y.index()]));
+    MonotoneJson {
+        objects: f
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(x, y)| (so[x].clone(), to[y.index()].clone()))
+            .collect(),
     }
-    json!({ "objects": objects })
 }
 
-fn nat_json(src: &FiniteCategory, dst: &FiniteCategory, t: &NaturalTransformation) -> Value {
+fn nat_json(
+    src: &FiniteCategory,
+    dst: &FiniteCategory,
+    t: &NaturalTransformation,
+) -> BTreeMap<String, String> {
     let so = names(src).0;
     let ta = names(dst).1;
-    let mut m = Map::new();
-    for (x, a) in t.components.iter().enumerate() {
-        m.insert(so[x].clone(), json!(ta[a.index()]));
-    }
-    Value::Object(m)
+    t.components
+        .iter()
+        .enumerate()
+        .map(|(x, a)| (so[x].clone(), ta[a.index()].clone()))
+        .collect()
+}
+
+fn to_value(v: impl Serialize) -> Value {
+    serde_json::to_value(v).unwrap_or(Value::Null)
 }
 
 fn show_map(label: &str, v: &Value) {
@@ -160,16 +191,16 @@ fn show_functor(v: &Value) {
 
 #[allow(clippy::large_enum_variant)] // one value per run
 enum Side {
-    Explicit(FiniteCategory, FiniteCategory),
+    Explicit(Category, Category),
     Thin(Preorder, Preorder),
 }
 
 const MAX_EXPAND_ARROWS: u64 = 1_000_000;
 
-fn expand(c: &AnyCategory, label: &str) -> Result<FiniteCategory, CliError> {
+fn expand(c: &Checked, label: &str) -> Result<Category, CliError> {
     match c {
-        AnyCategory::Explicit(c) => Ok(c.clone()),
-        AnyCategory::Thin(p) => {
+        Checked::Explicit(c) => Ok(c.clone()),
+        Checked::Thin(p) => {
             let m = p.n_arrows();
             if m > num_bigint::BigUint::from(MAX_EXPAND_ARROWS) {
                 return Err(CliError(format!(
@@ -181,11 +212,7 @@ fn expand(c: &AnyCategory, label: &str) -> Result<FiniteCategory, CliError> {
     }
 }
 
-fn parse_fix(
-    fix: &str,
-    src: &AnyCategory,
-    dst: &AnyCategory,
-) -> Result<(bool, usize, usize), CliError> {
+fn parse_fix(fix: &str, src: &Checked, dst: &Checked) -> Result<(bool, usize, usize), CliError> {
     let Some((l, r)) = fix.split_once('=') else {
         return Err(CliError(format!("--fix {fix:?}: expected X=Y")));
     };
@@ -196,14 +223,14 @@ fn parse_fix(
     } else {
         (None, l)
     };
-    let lookup = |c: &AnyCategory, name: &str, object: bool| -> Option<usize> {
+    let lookup = |c: &Checked, name: &str, object: bool| -> Option<usize> {
         match c {
-            AnyCategory::Explicit(c) => {
+            Checked::Explicit(c) => {
                 let (o, a) = names(c);
                 let v = if object { o } else { a };
                 v.iter().position(|n| n == name)
             }
-            AnyCategory::Thin(p) => {
+            Checked::Thin(p) => {
                 if object {
                     thin_names(p).iter().position(|n| n == name)
                 } else {
@@ -230,6 +257,61 @@ fn parse_fix(
     Ok((object, x, y))
 }
 
+/// What `catcheck functors` reports.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Mode {
+    /// The first functor found (`--all` and `--count` not given).
+    First,
+    /// Every functor, listed.
+    All,
+    /// The number of functors.
+    Count,
+}
+
+impl Mode {
+    fn name(self) -> &'static str {
+        match self {
+            Mode::First => "first",
+            Mode::All => "all",
+            Mode::Count => "count",
+        }
+    }
+}
+
+/// One functor found, by names, and its certificate.
+struct FoundMap {
+    json: Value,
+    cert: Value,
+}
+
+/// A `--section-of` functor, read from its theory file.
+fn section_of(spec: &str) -> Result<FunctorMap, CliError> {
+    let (file, name) = split_entry(spec);
+    let name = name.ok_or_else(|| {
+        CliError(format!(
+            "--section-of {spec:?}: expected FILE#NAME of a functor entry"
+        ))
+    })?;
+    let t = load_file(Path::new(file))?;
+    let e = t
+        .get(name)
+        .ok_or_else(|| CliError(format!("--section-of: {file} has no entry named {name:?}")))?;
+    let Body::Functor(fe) = &e.body else {
+        return Err(CliError(format!(
+            "--section-of: entry {name:?} is a {}, not a functor",
+            e.kind()
+        )));
+    };
+    Ok(fe.map.clone())
+}
+
+fn section_error(e: SearchError) -> CliError {
+    match e {
+        SearchError::SectionNotAFunctor { .. } => CliError(format!("--section-of: {e}")),
+        e => internal(e),
+    }
+}
+
 /// Runs `catcheck functors`.
 pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
@@ -239,72 +321,54 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     for f in &a.fix {
         fixes.push(parse_fix(f, &src.category, &dst.category)?);
     }
-    let section = match &a.section_of {
-        None => None,
-        Some(spec) => {
-            let (file, name) = split_entry(spec);
-            let name = name.ok_or_else(|| {
-                CliError(format!(
-                    "--section-of {spec:?}: expected FILE#NAME of a functor entry"
-                ))
-            })?;
-            let t = load_file(Path::new(file))?;
-            let e = t.get(name).ok_or_else(|| {
-                CliError(format!("--section-of: {file} has no entry named {name:?}"))
-            })?;
-            let Body::Functor(fe) = &e.body else {
-                return Err(CliError(format!(
-                    "--section-of: entry {name:?} is a {}, not a functor",
-                    e.kind()
-                )));
-            };
-            Some(fe.map.clone())
-        }
-    };
+    let section = a.section_of.as_deref().map(section_of).transpose()?;
     let side = match (&src.category, &dst.category) {
-        (AnyCategory::Thin(p), AnyCategory::Thin(q)) => Side::Thin(p.clone(), q.clone()),
+        (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
         _ => Side::Explicit(
             expand(&src.category, &src.label)?,
             expand(&dst.category, &dst.label)?,
         ),
     };
     let mode = if a.count {
-        "count"
+        Mode::Count
     } else if a.all {
-        "all"
+        Mode::All
     } else {
-        "first"
+        Mode::First
     };
     let limit = a.limit.unwrap_or(u64::MAX);
     let mut found: u64 = 0;
-    let mut first_json: Option<Value> = None;
-    let mut first_cert: Option<Value> = None;
-    let mut bug: Option<String> = None;
+    let mut first: Option<FoundMap> = None;
     let mut hit_limit = false;
     let json_out = a.json;
-    let emit = |v: Value, n: u64| {
-        if mode == "all" {
+    // Called with each functor the library found and re-checked; returns whether to go on.
+    let mut each = |v: Value, cert: &dyn Fn() -> Value| -> bool {
+        found += 1;
+        if first.is_none() {
+            first = Some(FoundMap {
+                json: v.clone(),
+                cert: cert(),
+            });
+        }
+        if mode == Mode::All {
             if json_out {
-                println!("{}", json!({"index": n, "functor": v}));
+                println!("{}", json!({"index": found - 1, "functor": v}));
             } else {
-                println!("functor {n}:");
+                println!("functor {}:", found - 1);
                 show_functor(&v);
             }
         }
+        if found >= limit {
+            hit_limit = true;
+            return false;
+        }
+        mode != Mode::First
     };
     let stats = match &side {
         Side::Explicit(c, d) => {
             let section_of = match section {
                 None => None,
-                Some(FunctorMap::Explicit(p)) => {
-                    if let Some(v) = check_functor(d, c, &p, 1).into_iter().next() {
-                        return Err(CliError(format!(
-                            "--section-of: the functor is not a functor from the target to the source: {}",
-                            v.kind()
-                        )));
-                    }
-                    Some(p)
-                }
+                Some(FunctorMap::Explicit(p)) => Some(p),
                 Some(FunctorMap::Thin(_)) => {
                     return Err(CliError(
                         "--section-of: a functor between thin categories, but the search is between explicit ones".into(),
@@ -327,44 +391,21 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                         .push((ArrowId::from_u32(x as u32), ArrowId::from_u32(y as u32)));
                 }
             }
+            let (ca, da) = (
+                AnyCategory::Explicit(c.table().clone()),
+                AnyCategory::Explicit(d.table().clone()),
+            );
             functor_search(c, d, &cons, &bud, |f| {
-                if let Some(v) = check_functor(c, d, f, 1).into_iter().next() {
-                    bug = Some(format!(
-                        "bug: a functor found fails the core's check: {}",
-                        v.describe(c, d, f)
-                    ));
-                    return false;
-                }
-                found += 1;
-                let v = functor_json(c, d, f);
-                if first_json.is_none() {
-                    first_json = Some(v.clone());
-                    first_cert = Some(certificate(
-                        &AnyCategory::Explicit(c.clone()),
-                        &AnyCategory::Explicit(d.clone()),
-                        &Witness::Functor(f),
-                    ));
-                }
-                emit(v, found - 1);
-                if found >= limit {
-                    hit_limit = true;
-                    return false;
-                }
-                mode != "first"
+                each(to_value(functor_json(c, d, f)), &|| {
+                    certificate(&ca, &da, &Witness::Functor(f))
+                })
             })
+            .map_err(section_error)?
         }
         Side::Thin(p, q) => {
             let section_of = match section {
                 None => None,
-                Some(FunctorMap::Thin(s)) => {
-                    if let Some(v) = check_monotone(q, p, &s, 1).into_iter().next() {
-                        return Err(CliError(format!(
-                            "--section-of: the functor is not a functor from the target to the source: {}",
-                            v.kind()
-                        )));
-                    }
-                    Some(s)
-                }
+                Some(FunctorMap::Thin(s)) => Some(s),
                 Some(FunctorMap::Explicit(_)) => {
                     return Err(CliError(
                         "--section-of: a functor between explicit categories, but the search is between thin ones".into(),
@@ -385,52 +426,31 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 bijective_on_objects: a.bijective_on_objects,
                 section_of,
             };
+            let (pa, qa) = (AnyCategory::Thin(p.clone()), AnyCategory::Thin(q.clone()));
             monotone_maps(p, q, &cons, &bud, |f| {
-                if let Some(v) = check_monotone(p, q, f, 1).into_iter().next() {
-                    bug = Some(format!(
-                        "bug: a monotone map found fails the core's check: {}",
-                        v.describe(p, q, f)
-                    ));
-                    return false;
-                }
-                found += 1;
-                let v = monotone_json(p, q, f);
-                if first_json.is_none() {
-                    first_json = Some(v.clone());
-                    first_cert = Some(certificate(
-                        &AnyCategory::Thin(p.clone()),
-                        &AnyCategory::Thin(q.clone()),
-                        &Witness::Monotone(f),
-                    ));
-                }
-                emit(v, found - 1);
-                if found >= limit {
-                    hit_limit = true;
-                    return false;
-                }
-                mode != "first"
+                each(to_value(monotone_json(p, q, f)), &|| {
+                    certificate(&pa, &qa, &Witness::Monotone(f))
+                })
             })
+            .map_err(section_error)?
         }
     };
-    if let Some(b) = bug {
-        return Err(CliError(b));
+    if let (Some(path), Some(f)) = (&a.certificate, &first) {
+        write_json(path, &f.cert)?;
     }
-    if let (Some(path), Some(cert)) = (&a.certificate, &first_cert) {
-        write_json(path, cert)?;
-    }
-    let complete = stats.completion == Completion::Complete && (!hit_limit || mode == "first");
-    let undecided = !(complete || mode == "first" && found > 0);
+    let complete = stats.completion == Completion::Complete && (!hit_limit || mode == Mode::First);
+    let undecided = !(complete || mode == Mode::First && found > 0);
     let what = format!("{} → {}", src.label, dst.label);
     let mut out = json!({
         "command": "functors",
         "source": src.label,
         "target": dst.label,
-        "mode": mode,
+        "mode": mode.name(),
         "complete": complete,
         "nodes": stats.nodes,
     });
     match mode {
-        "count" | "all" => {
+        Mode::Count | Mode::All => {
             out["count"] = json!(found.to_string());
             if !complete {
                 out["count_is_lower_bound"] = json!(true);
@@ -441,10 +461,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 });
             }
         }
-        _ => {
+        Mode::First => {
             out["found"] = json!(found > 0);
-            if let Some(v) = &first_json {
-                out["functor"] = v.clone();
+            if let Some(f) = &first {
+                out["functor"] = f.json.clone();
             }
             if found == 0 {
                 out["reason"] = json!(if complete {
@@ -462,7 +482,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         println!("{out}");
     } else {
         match mode {
-            "count" | "all" => {
+            Mode::Count | Mode::All => {
                 if complete {
                     println!("{found} functors {what}");
                 } else {
@@ -472,10 +492,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                     );
                 }
             }
-            _ => match &first_json {
-                Some(v) => {
+            Mode::First => match &first {
+                Some(f) => {
                     println!("a functor {what} (re-checked by the core):");
-                    show_functor(v);
+                    show_functor(&f.json);
                 }
                 None => println!(
                     "{}: {}",
@@ -496,31 +516,35 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
 
 // ---------------------------------------------------------------- iso
 
-fn iso_witness_json(a: &AnyCategory, b: &AnyCategory, w: &AnyIso) -> Value {
+/// An explicit isomorphism or equivalence witness by names.
+#[derive(Serialize)]
+struct PairJson<M> {
+    backward: M,
+    forward: M,
+}
+
+fn iso_witness_json(a: &Checked, b: &Checked, w: &AnyIso) -> Value {
     match (w, a, b) {
-        (AnyIso::Explicit(w), AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => json!({
-            "forward": functor_json(c, d, &w.forward),
-            "backward": functor_json(d, c, &w.backward),
+        (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => to_value(PairJson {
+            forward: functor_json(c, d, &w.forward),
+            backward: functor_json(d, c, &w.backward),
         }),
-        (AnyIso::Thin(f, g), _, _) => {
-            let (p, q) = (thin_view(a), thin_view(b));
-            match (p, q) {
-                (Some(p), Some(q)) => json!({
-                    "forward": monotone_json(&p, &q, f),
-                    "backward": monotone_json(&q, &p, g),
-                }),
-                _ => json!(null),
-            }
-        }
-        _ => json!(null),
+        (AnyIso::Thin(f, g), _, _) => match (thin_view(a), thin_view(b)) {
+            (Some(p), Some(q)) => to_value(PairJson {
+                forward: monotone_json(&p, &q, f),
+                backward: monotone_json(&q, &p, g),
+            }),
+            _ => Value::Null,
+        },
+        _ => Value::Null,
     }
 }
 
 /// The preorder a thin witness refers to (an explicit thin category read as a preorder).
-fn thin_view(c: &AnyCategory) -> Option<Preorder> {
+fn thin_view(c: &Checked) -> Option<Preorder> {
     match c {
-        AnyCategory::Thin(p) => Some(p.clone()),
-        AnyCategory::Explicit(c) => as_preorder(c).ok(),
+        Checked::Thin(p) => Some(p.clone()),
+        Checked::Explicit(c) => as_preorder(c).ok(),
     }
 }
 
@@ -544,7 +568,7 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
     let l = load(&a.left, a.format)?;
     let r = load(&a.right, a.format)?;
-    let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(CliError)?;
+    let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
     let mut out = json!({
         "command": "iso",
         "left": l.label,
@@ -579,12 +603,22 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     Ok(exit_of(&ans.decision))
 }
 
-fn iso_certificate(a: &AnyCategory, b: &AnyCategory, w: &AnyIso) -> Result<Value, CliError> {
+/// The preorders of a thin witness between `a` and `b` (an explicit one read as a preorder, as
+/// the library did to find the witness).
+fn thin_pair(a: &Checked, b: &Checked) -> Result<(Preorder, Preorder), CliError> {
+    match (thin_view(a), thin_view(b)) {
+        (Some(p), Some(q)) => Ok((p, q)),
+        _ => Err(CliError(
+            "internal error: a thin witness between categories that are not both thin".into(),
+        )),
+    }
+}
+
+fn iso_certificate(a: &Checked, b: &Checked, w: &AnyIso) -> Result<Value, CliError> {
     Ok(match w {
-        AnyIso::Explicit(w) => certificate(a, b, &Witness::Iso(w)),
+        AnyIso::Explicit(w) => certificate(&any(a), &any(b), &Witness::Iso(w)),
         AnyIso::Thin(f, g) => {
-            let p = thin_view(a).ok_or_else(|| CliError("bug: thin witness".into()))?;
-            let q = thin_view(b).ok_or_else(|| CliError("bug: thin witness".into()))?;
+            let (p, q) = thin_pair(a, b)?;
             certificate(
                 &AnyCategory::Thin(p),
                 &AnyCategory::Thin(q),
@@ -596,93 +630,116 @@ fn iso_certificate(a: &AnyCategory, b: &AnyCategory, w: &AnyIso) -> Result<Value
 
 // ---------------------------------------------------------------- skeleton
 
+/// The size of a skeleton.
+#[derive(Serialize)]
+struct SizeJson {
+    arrows: String,
+    objects: usize,
+}
+
+/// The equivalence of an explicit skeleton by names.
+#[derive(Serialize)]
+struct SkeletonWitnessJson {
+    counit: BTreeMap<String, String>,
+    inclusion: NamedMap,
+    retraction: NamedMap,
+    unit: BTreeMap<String, String>,
+}
+
+/// The equivalence of a thin skeleton by names.
+#[derive(Serialize)]
+struct ThinSkeletonWitnessJson {
+    inclusion: MonotoneJson,
+    retraction: MonotoneJson,
+}
+
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     let c = load(&a.category, a.format)?;
     let onames = obj_names(&c.category);
-    let (classes, reps, out, emitted, cert): (Vec<Vec<usize>>, Vec<usize>, Value, Value, Value) =
-        match &c.category {
-            AnyCategory::Explicit(cat) => {
-                let s = explicit_skeleton(cat).map_err(CliError)?;
-                let classes: Vec<Vec<usize>> = s
-                    .classes
-                    .iter()
-                    .map(|k| k.iter().map(|x| x.index()).collect())
-                    .collect();
-                let reps: Vec<usize> = s.representatives.iter().map(|x| x.index()).collect();
-                let w = &s.witness;
-                let out = json!({
-                    "skeleton": {"objects": s.category.n_objects(), "arrows": s.category.n_arrows().to_string()},
-                    "witness": {
-                        "retraction": functor_json(cat, &s.category, &w.forward),
-                        "inclusion": functor_json(&s.category, cat, &w.backward),
-                        "unit": nat_json(cat, cat, &w.unit),
-                        "counit": nat_json(&s.category, &s.category, &w.counit),
-                    }
-                });
-                let emitted = theory_file(
-                    &format!(
-                        "the skeleton of {}, with its retraction and inclusion",
-                        c.label
-                    ),
-                    vec![
-                        category_entry("C", cat),
-                        category_entry("skeleton", &s.category),
-                        functor_entry(
-                            "retraction",
-                            ("C", cat),
-                            ("skeleton", &s.category),
-                            &w.forward,
-                        ),
-                        functor_entry(
-                            "inclusion",
-                            ("skeleton", &s.category),
-                            ("C", cat),
-                            &w.backward,
-                        ),
-                    ],
-                );
-                let cert = certificate(
-                    &c.category,
-                    &AnyCategory::Explicit(s.category.clone()),
-                    &Witness::Equivalence(w),
-                );
-                (classes, reps, out, emitted, cert)
-            }
-            AnyCategory::Thin(p) => {
-                let (s, r, i) = thin_skeleton(p);
-                catcheck::core::check_thin_equivalence(p, &s, &r, &i).map_err(|e| {
-                    CliError(format!(
-                        "bug: the skeleton's equivalence fails the core's check: {}",
-                        e.kind()
-                    ))
-                })?;
-                let classes: Vec<Vec<usize>> = (0..p.n_components())
-                    .map(|k| p.members(k).iter().map(|x| x.index()).collect())
-                    .collect();
-                let reps: Vec<usize> = classes.iter().map(|k| k[0]).collect();
-                let out = json!({
-                    "skeleton": {"objects": s.n_objects(), "arrows": s.n_arrows().to_string()},
-                    "witness": {
-                        "retraction": monotone_json(p, &s, &r),
-                        "inclusion": monotone_json(&s, p, &i),
-                    }
-                });
-                let emitted = theory_file(
-                    &format!(
-                        "the skeleton of {} (its poset of strongly connected components)",
-                        c.label
-                    ),
-                    vec![thin_entry("skeleton", &s)],
-                );
-                let cert = certificate(
-                    &c.category,
-                    &AnyCategory::Thin(s.clone()),
-                    &Witness::Thin(Claim::Equivalence, &r, &i),
-                );
-                (classes, reps, out, emitted, cert)
-            }
-        };
+    let (classes, reps, out, emitted, cert): (
+        Vec<Vec<usize>>,
+        Vec<usize>,
+        Value,
+        TheoryFile,
+        Value,
+    ) = match &c.category {
+        Checked::Explicit(cat) => {
+            let s = explicit_skeleton(cat).map_err(internal)?;
+            let classes: Vec<Vec<usize>> = s
+                .classes
+                .iter()
+                .map(|k| k.iter().map(|x| x.index()).collect())
+                .collect();
+            let reps: Vec<usize> = s.representatives.iter().map(|x| x.index()).collect();
+            let w = &s.witness;
+            let sk = &s.category;
+            let out = json!({
+                "skeleton": SizeJson { objects: sk.n_objects(), arrows: sk.n_arrows().to_string() },
+                "witness": SkeletonWitnessJson {
+                    retraction: functor_json(cat, sk, &w.forward),
+                    inclusion: functor_json(sk, cat, &w.backward),
+                    unit: nat_json(cat, cat, &w.unit),
+                    counit: nat_json(sk, sk, &w.counit),
+                },
+            });
+            let emitted = TheoryFile::new(
+                &format!(
+                    "the skeleton of {}, with its retraction and inclusion",
+                    c.label
+                ),
+                vec![
+                    Entry::Category(CategoryEntry::new("C", cat)),
+                    Entry::Category(CategoryEntry::new("skeleton", sk)),
+                    Entry::Functor(FunctorEntry::new(
+                        "retraction",
+                        ("C", cat),
+                        ("skeleton", sk),
+                        &w.forward,
+                    )),
+                    Entry::Functor(FunctorEntry::new(
+                        "inclusion",
+                        ("skeleton", sk),
+                        ("C", cat),
+                        &w.backward,
+                    )),
+                ],
+            );
+            let cert = certificate(
+                &any(&c.category),
+                &AnyCategory::Explicit(sk.table().clone()),
+                &Witness::Equivalence(w),
+            );
+            (classes, reps, out, emitted, cert)
+        }
+        Checked::Thin(p) => {
+            let (s, r, i) = thin_skeleton(p).map_err(internal)?;
+            let classes: Vec<Vec<usize>> = (0..p.n_components())
+                .map(|k| p.members(k).iter().map(|x| x.index()).collect())
+                .collect();
+            let reps: Vec<usize> = classes.iter().map(|k| k[0]).collect();
+            let out = json!({
+                "skeleton": SizeJson { objects: s.n_objects(), arrows: s.n_arrows().to_string() },
+                "witness": ThinSkeletonWitnessJson {
+                    retraction: monotone_json(p, &s, &r),
+                    inclusion: monotone_json(&s, p, &i),
+                },
+            });
+            let emitted = TheoryFile::new(
+                &format!(
+                    "the skeleton of {} (its poset of strongly connected components)",
+                    c.label
+                ),
+                vec![Entry::Thin(ThinEntry::new("skeleton", &s))],
+            );
+            let cert = certificate(
+                &any(&c.category),
+                &AnyCategory::Thin(s.clone()),
+                &Witness::Thin(Claim::Equivalence, &r, &i),
+            );
+            (classes, reps, out, emitted, cert)
+        }
+    };
     if let Some(path) = &a.emit {
         write_json(path, &emitted)?;
     }
@@ -740,7 +797,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 /// its candidate functor), loaded once.
 fn two_categories(
     a: &EquivalenceArgs,
-) -> Result<(NamedCategory, NamedCategory, Option<Theory>), CliError> {
+) -> Result<(Loaded, Loaded, Option<Theory>), CliError> {
     match a.files.as_slice() {
         [l, r] => {
             if a.left.is_some() || a.right.is_some() {
@@ -788,14 +845,13 @@ fn two_categories(
 }
 
 /// The functor entry of the file (when both categories are entries of one theory file) that
-/// goes from the left category to the right one, and whether it is an equivalence: `Ok` with
-/// the witness built from it (re-checked by the core), or why not.
-#[allow(clippy::type_complexity)]
+/// goes from the left category to the right one, and whether it is an equivalence: the witness
+/// built from it (re-checked by the kernel in the library), or why not.
 fn candidate(
-    l: &NamedCategory,
-    r: &NamedCategory,
+    l: &Loaded,
+    r: &Loaded,
     t: Option<&Theory>,
-) -> Result<Option<(String, Result<AnyEquivalence, String>)>, CliError> {
+) -> Result<Option<(String, Result<AnyEquivalence, CandidateError>)>, CliError> {
     use catcheck::search::candidate::{
         explicit_functor_is_equivalence, thin_functor_is_equivalence,
     };
@@ -809,21 +865,17 @@ fn candidate(
             continue;
         }
         let verdict = match (&fe.map, &l.category, &r.category) {
-            (FunctorMap::Thin(f), AnyCategory::Thin(p), AnyCategory::Thin(q)) => {
-                match check_monotone(p, q, f, 1).into_iter().next() {
-                    Some(v) => Err(format!("not a functor: {}", v.describe(p, q, f))),
-                    None => thin_functor_is_equivalence(p, q, f)
-                        .map(|g| AnyEquivalence::Thin(f.clone(), g)),
-                }
+            (FunctorMap::Thin(f), Checked::Thin(p), Checked::Thin(q)) => {
+                thin_functor_is_equivalence(p, q, f).map(|g| AnyEquivalence::Thin(f.clone(), g))
             }
-            (FunctorMap::Explicit(f), AnyCategory::Explicit(c), AnyCategory::Explicit(d)) => {
+            (FunctorMap::Explicit(f), Checked::Explicit(c), Checked::Explicit(d)) => {
                 explicit_functor_is_equivalence(c, d, f).map(AnyEquivalence::Explicit)
             }
             _ => continue,
         };
-        if let Err(why) = &verdict {
-            if why.starts_with("bug:") {
-                return Err(CliError(why.clone()));
+        if let Err(e) = &verdict {
+            if e.is_internal() {
+                return Err(internal(e));
             }
         }
         return Ok(Some((e.name.clone(), verdict)));
@@ -842,13 +894,13 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
             decision: Decision::Yes(w.clone()),
             nodes: 0,
         },
-        _ => any_equivalence(&l.category, &r.category, &bud).map_err(CliError)?,
+        _ => any_equivalence(&l.category, &r.category, &bud).map_err(internal)?,
     };
     let iso = match &eq.decision {
         Decision::No(why) => Decision::No(format!("not equivalent, so not isomorphic: {why}")),
         _ => {
             any_isomorphism(&l.category, &r.category, &bud)
-                .map_err(CliError)?
+                .map_err(internal)?
                 .decision
         }
     };
@@ -868,30 +920,28 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
             "equivalence": verdict.is_ok(),
             "reason": match verdict {
                 Ok(_) => "full, faithful and essentially surjective; witness re-checked by the core".to_string(),
-                Err(why) => why.clone(),
+                Err(why) => why.to_string(),
             },
         });
     }
     if let Decision::Yes(w) = &eq.decision {
-        let (wj, cert) = match w {
-            AnyEquivalence::Explicit(w) => {
-                let (AnyCategory::Explicit(c), AnyCategory::Explicit(d)) =
-                    (&l.category, &r.category)
-                else {
-                    return Err(CliError("bug: explicit witness for thin categories".into()));
-                };
-                (
-                    equivalence_json(c, d, w),
-                    certificate(&l.category, &r.category, &Witness::Equivalence(w)),
-                )
+        let (wj, cert) = match (w, &l.category, &r.category) {
+            (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => (
+                equivalence_json(c, d, w),
+                certificate(&any(&l.category), &any(&r.category), &Witness::Equivalence(w)),
+            ),
+            (AnyEquivalence::Explicit(_), _, _) => {
+                return Err(CliError(
+                    "internal error: an explicit witness between thin categories".into(),
+                ))
             }
-            AnyEquivalence::Thin(f, g) => {
-                let p =
-                    thin_view(&l.category).ok_or_else(|| CliError("bug: thin witness".into()))?;
-                let q =
-                    thin_view(&r.category).ok_or_else(|| CliError("bug: thin witness".into()))?;
+            (AnyEquivalence::Thin(f, g), _, _) => {
+                let (p, q) = thin_pair(&l.category, &r.category)?;
                 (
-                    json!({"forward": monotone_json(&p, &q, f), "backward": monotone_json(&q, &p, g)}),
+                    to_value(PairJson {
+                        forward: monotone_json(&p, &q, f),
+                        backward: monotone_json(&q, &p, g),
+                    }),
                     certificate(
                         &AnyCategory::Thin(p.clone()),
                         &AnyCategory::Thin(q.clone()),
@@ -950,12 +1000,21 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     Ok(exit_of(&eq.decision))
 }
 
+/// An explicit equivalence by names.
+#[derive(Serialize)]
+struct EquivalenceJson {
+    backward: NamedMap,
+    counit: BTreeMap<String, String>,
+    forward: NamedMap,
+    unit: BTreeMap<String, String>,
+}
+
 fn equivalence_json(c: &FiniteCategory, d: &FiniteCategory, w: &EquivalenceWitness) -> Value {
-    json!({
-        "forward": functor_json(c, d, &w.forward),
-        "backward": functor_json(d, c, &w.backward),
-        "unit": nat_json(c, c, &w.unit),
-        "counit": nat_json(d, d, &w.counit),
+    to_value(EquivalenceJson {
+        forward: functor_json(c, d, &w.forward),
+        backward: functor_json(d, c, &w.backward),
+        unit: nat_json(c, c, &w.unit),
+        counit: nat_json(d, d, &w.counit),
     })
 }
 
@@ -972,7 +1031,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     );
     let fc = match functor_category(&c, &d, a.max_objects, a.max_arrows, &bud) {
         Ok(fc) => fc,
-        Err(catcheck::search::funcat::FuncatError::Undecided { what, so_far }) => {
+        Err(FuncatError::Undecided { what, so_far }) => {
             let msg = format!(
                 "undecided: the search budget ran out while counting the {what} of Fun(A, B) ({so_far} found so far)"
             );
@@ -986,16 +1045,18 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
             }
             return Ok(EXIT_UNDECIDED);
         }
-        Err(e) => return Err(CliError(e.to_string())),
+        Err(e) => return Err(internal(e)),
     };
     let cat = &fc.category;
     if let Some(path) = &a.emit {
-        let mut entries = vec![category_entry("Fun", cat)];
-        entries.insert(0, category_entry("B", &d));
-        entries.insert(0, category_entry("A", &c));
+        let entries = vec![
+            Entry::Category(CategoryEntry::new("A", &c)),
+            Entry::Category(CategoryEntry::new("B", &d)),
+            Entry::Category(CategoryEntry::new("Fun", cat)),
+        ];
         write_json(
             path,
-            &theory_file(
+            &TheoryFile::new(
                 &format!(
                     "Fun(A, B) for A = {}, B = {}: object Fi is functor i, arrow tj natural transformation j",
                     s.label, t.label
@@ -1007,7 +1068,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let functors: Vec<Value> = fc
         .functors
         .iter()
-        .map(|f| functor_json(&c, &d, f))
+        .map(|f| to_value(functor_json(&c, &d, f)))
         .collect();
     let out = json!({
         "command": "funcat",

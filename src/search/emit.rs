@@ -2,13 +2,23 @@
 //! whatever catcheck computes (a skeleton, a functor category) can be read back by every
 //! command.
 //!
+//! # Design
+//!
+//! Entries are typed structs ([`CategoryEntry`], [`ThinEntry`], [`FunctorEntry`],
+//! [`TheoryFile`]) serialised with serde; their fields are declared in the order of their JSON
+//! keys (alphabetical, as `serde_json` writes an object), so the files are the same bytes as
+//! those of earlier versions. Writing needs no axiom check: any table can be written (the reader
+//! checks what it reads).
+//!
 //! Names: the category's own names when they are present and unique, otherwise `o0, o1, ...`
 //! for objects and `a0, a1, ...` for arrows. Every arrow is listed (identities included, named
 //! under `"identities"`), and composites with an identity are left out (the reader fills
 //! them in); every other composable pair is one `[g, f, g∘f]` triple.
 
-use crate::core::{FiniteCategory, Functor, Preorder};
-use serde_json::{json, Map, Value};
+use crate::core::{ArrowId, FiniteCategory, Functor, Preorder};
+use serde::Serialize;
+use serde_json::Value;
+use std::collections::BTreeMap;
 
 fn unique(names: Option<&[String]>, n: usize, prefix: &str) -> Vec<String> {
     if let Some(v) = names {
@@ -35,77 +45,202 @@ pub fn thin_names(p: &Preorder) -> Vec<String> {
     unique(p.names(), p.n_objects(), "o")
 }
 
-/// `c` as a `"kind": "category"` entry.
+/// A `"kind": "category"` entry.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct CategoryEntry {
+    /// Every arrow as `[name, domain, codomain]`.
+    pub arrows: Vec<(String, String, String)>,
+    /// Every composite of two non-identity arrows as `[g, f, g∘f]`.
+    pub composition: Vec<(String, String, String)>,
+    /// The identity of each object.
+    pub identities: BTreeMap<String, String>,
+    kind: &'static str,
+    /// The entry's name.
+    pub name: String,
+    /// The objects.
+    pub objects: Vec<String>,
+}
+
+impl CategoryEntry {
+    /// `c` as an entry named `name`.
+    pub fn new(name: &str, c: &FiniteCategory) -> Self {
+        let (on, an) = names(c);
+        let arrows = c
+            .arrows()
+            .map(|a| {
+                (
+                    an[a.index()].clone(),
+                    on[c.dom(a).index()].clone(),
+                    on[c.cod(a).index()].clone(),
+                )
+            })
+            .collect();
+        let identities = c
+            .objects()
+            .map(|x| (on[x.index()].clone(), an[c.identity(x).index()].clone()))
+            .collect();
+        let is_id = |a: ArrowId| c.identity(c.dom(a)) == a;
+        let mut composition = Vec::new();
+        for g in c.arrows().filter(|&g| !is_id(g)) {
+            for (f, h) in c.row(g) {
+                if let (false, Some(h)) = (is_id(f), h) {
+                    composition.push((
+                        an[g.index()].clone(),
+                        an[f.index()].clone(),
+                        an[h.index()].clone(),
+                    ));
+                }
+            }
+        }
+        CategoryEntry {
+            arrows,
+            composition,
+            identities,
+            kind: "category",
+            name: name.to_string(),
+            objects: on,
+        }
+    }
+}
+
+/// A `"kind": "thin"` entry (the generating relation of a preorder).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct ThinEntry {
+    kind: &'static str,
+    /// The entry's name.
+    pub name: String,
+    /// The objects.
+    pub objects: Vec<String>,
+    /// The generating relation, pairs `[x, y]` for `x ≤ y`.
+    pub relation: Vec<(String, String)>,
+}
+
+impl ThinEntry {
+    /// `p` as an entry named `name`.
+    pub fn new(name: &str, p: &Preorder) -> Self {
+        let on = thin_names(p);
+        let relation = p
+            .generating_edges()
+            .iter()
+            .map(|&(a, b)| (on[a.index()].clone(), on[b.index()].clone()))
+            .collect();
+        ThinEntry {
+            kind: "thin",
+            name: name.to_string(),
+            objects: on,
+            relation,
+        }
+    }
+}
+
+/// A `"kind": "functor"` entry between two entries.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct FunctorEntry {
+    /// The image of each arrow, by name.
+    pub arrows: BTreeMap<String, String>,
+    kind: &'static str,
+    /// The entry's name.
+    pub name: String,
+    /// The image of each object, by name.
+    pub objects: BTreeMap<String, String>,
+    /// The source entry's name.
+    pub source: String,
+    /// The target entry's name.
+    pub target: String,
+}
+
+impl FunctorEntry {
+    /// `f: c → d` as an entry named `name` between entries named `source.0` and `target.0`.
+    pub fn new(
+        name: &str,
+        source: (&str, &FiniteCategory),
+        target: (&str, &FiniteCategory),
+        f: &Functor,
+    ) -> Self {
+        let map = functor_map(source.1, target.1, f);
+        FunctorEntry {
+            arrows: map.arrows,
+            kind: "functor",
+            name: name.to_string(),
+            objects: map.objects,
+            source: source.0.to_string(),
+            target: target.0.to_string(),
+        }
+    }
+}
+
+/// A functor between explicit categories by names (`{"arrows": .., "objects": ..}`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct FunctorMap {
+    /// The image of each arrow.
+    pub arrows: BTreeMap<String, String>,
+    /// The image of each object.
+    pub objects: BTreeMap<String, String>,
+}
+
+/// `f: c → d` by the names used when `c` and `d` are emitted.
+pub fn functor_map(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> FunctorMap {
+    let (so, sa) = names(c);
+    let (to, ta) = names(d);
+    FunctorMap {
+        objects: f
+            .objects
+            .iter()
+            .enumerate()
+            .map(|(x, y)| (so[x].clone(), to[y.index()].clone()))
+            .collect(),
+        arrows: f
+            .arrows
+            .iter()
+            .enumerate()
+            .map(|(a, b)| (sa[a].clone(), ta[b.index()].clone()))
+            .collect(),
+    }
+}
+
+/// An entry of a theory file written by catcheck.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(untagged)]
+pub enum Entry {
+    /// An explicit category.
+    Category(CategoryEntry),
+    /// A thin category.
+    Thin(ThinEntry),
+    /// A functor.
+    Functor(FunctorEntry),
+}
+
+/// A theory file (`{"catcheck": 1, "description": .., "entries": [..]}`).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct TheoryFile {
+    catcheck: u32,
+    /// What the file holds.
+    pub description: String,
+    /// The entries.
+    pub entries: Vec<Entry>,
+}
+
+impl TheoryFile {
+    /// A theory file holding `entries`.
+    pub fn new(description: &str, entries: Vec<Entry>) -> Self {
+        TheoryFile {
+            catcheck: 1,
+            description: description.to_string(),
+            entries,
+        }
+    }
+}
+
+fn value(v: impl Serialize) -> Value {
+    serde_json::to_value(v).expect("entries have string keys")
+}
+
+/// `c` as a `"kind": "category"` entry, as JSON ([`CategoryEntry`]).
 pub fn category_entry(name: &str, c: &FiniteCategory) -> Value {
-    let (on, an) = names(c);
-    let arrows: Vec<Value> = c
-        .arrows()
-        .map(|a| json!([an[a.index()], on[c.dom(a).index()], on[c.cod(a).index()]]))
-        .collect();
-    let mut ids = Map::new();
-    for x in c.objects() {
-        ids.insert(on[x.index()].clone(), json!(an[c.identity(x).index()]));
-    }
-    let is_id = |a: crate::core::ArrowId| c.identity(c.dom(a)) == a;
-    let mut comp = Vec::new();
-    for g in c.arrows() {
-        if is_id(g) {
-            continue;
-        }
-        for (f, h) in c.row(g) {
-            if is_id(f) {
-                continue;
-            }
-            if let Some(h) = h {
-                comp.push(json!([an[g.index()], an[f.index()], an[h.index()]]));
-            }
-        }
-    }
-    json!({
-        "kind": "category",
-        "name": name,
-        "objects": on,
-        "arrows": arrows,
-        "identities": Value::Object(ids),
-        "composition": comp,
-    })
+    value(CategoryEntry::new(name, c))
 }
 
-/// `p` as a `"kind": "thin"` entry (its generating relation).
+/// `p` as a `"kind": "thin"` entry, as JSON ([`ThinEntry`]).
 pub fn thin_entry(name: &str, p: &Preorder) -> Value {
-    let on = thin_names(p);
-    let rel: Vec<Value> = p
-        .generating_edges()
-        .iter()
-        .map(|&(a, b)| json!([on[a.index()], on[b.index()]]))
-        .collect();
-    json!({ "kind": "thin", "name": name, "objects": on, "relation": rel })
-}
-
-/// `f: c → d` as a `"kind": "functor"` entry between entries named `source` and `target`.
-pub fn functor_entry(
-    name: &str,
-    source: (&str, &FiniteCategory),
-    target: (&str, &FiniteCategory),
-    f: &Functor,
-) -> Value {
-    let (so, sa) = names(source.1);
-    let (to, ta) = names(target.1);
-    let mut objects = Map::new();
-    for (x, y) in f.objects.iter().enumerate() {
-        objects.insert(so[x].clone(), json!(to[y.index()]));
-    }
-    let mut arrows = Map::new();
-    for (a, b) in f.arrows.iter().enumerate() {
-        arrows.insert(sa[a].clone(), json!(ta[b.index()]));
-    }
-    json!({
-        "kind": "functor", "name": name, "source": source.0, "target": target.0,
-        "objects": Value::Object(objects), "arrows": Value::Object(arrows),
-    })
-}
-
-/// A theory file holding `entries`.
-pub fn theory_file(description: &str, entries: Vec<Value>) -> Value {
-    json!({ "catcheck": 1, "description": description, "entries": entries })
+    value(ThinEntry::new(name, p))
 }
