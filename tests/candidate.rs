@@ -6,7 +6,7 @@ mod common;
 use catcheck::construct;
 use catcheck::core::functor::{check_equivalence, Functor};
 use catcheck::core::ids::{ArrowId, ObjId};
-use catcheck::search::candidate::explicit_functor_is_equivalence;
+use catcheck::search::candidate::{explicit_functor_is_equivalence, CandidateError};
 use common::*;
 use proptest::prelude::*;
 use std::process::Command;
@@ -128,6 +128,7 @@ proptest! {
             arrows: (0..2 * m).map(|i| ArrowId::new(i % m).unwrap()).collect(),
         };
         let why = explicit_functor_is_equivalence(&u, &c, &f).unwrap_err();
-        prop_assert!(why.starts_with("not full"), "{}", why);
+        prop_assert!(matches!(why, CandidateError::NotFull(_)), "{}", why);
+        prop_assert!(why.to_string().starts_with("not full"), "{}", why);
     }
 }

@@ -1,20 +1,20 @@
 //! Tests of the canonical form: invariance under relabelling (proptest), completeness on known
 //! non-isomorphic pairs, agreement with nauty and Traces, and the `catcheck canon` command.
 
-use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm, Mode};
-use catcheck::canon::{canonical_form, CanonError};
+use catcheck::canon::canonical_form;
 use catcheck::construct::{
     cyclic_group, disjoint_union, opposite, product, product_group, relabel, transformation_monoid,
 };
-use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::{Category, FiniteCategory};
 use catcheck::enumerate::{enumerate, Options};
+use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use proptest::prelude::*;
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use std::collections::HashMap;
 use std::process::Command;
 
-fn all(n: usize) -> Vec<FiniteCategory> {
+fn all(n: usize) -> Vec<Category> {
     let mut v = Vec::new();
     enumerate(
         &Options {
@@ -22,12 +22,12 @@ fn all(n: usize) -> Vec<FiniteCategory> {
             objects: None,
             skeletal: false,
         },
-        &mut |f| v.push(f.category()),
+        &mut |f| v.push(f.category().expect("the kernel accepts every generated category")),
     );
     v
 }
 
-fn shuffle(c: &FiniteCategory, seed: u64) -> FiniteCategory {
+fn shuffle(c: &Category, seed: u64) -> Category {
     let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
     let mut op: Vec<usize> = (0..c.n_objects()).collect();
     let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
@@ -36,14 +36,14 @@ fn shuffle(c: &FiniteCategory, seed: u64) -> FiniteCategory {
     relabel(c, &op, &ap).expect("relabel").0
 }
 
-fn form(c: &FiniteCategory) -> Vec<u32> {
+fn form(c: &Category) -> Vec<u32> {
     let cf = canonical_form(c).expect("canonical form");
     cf.verify(c).expect("the core accepts the relabelling");
     cf.certificate
 }
 
 /// Larger categories with many automorphisms and several objects.
-fn zoo() -> Vec<(&'static str, FiniteCategory)> {
+fn zoo() -> Vec<(&'static str, Category)> {
     let z2 = cyclic_group(2);
     let z2_2 = product(&z2, &z2).unwrap();
     let z2_3 = product(&z2_2, &z2).unwrap();
@@ -73,7 +73,7 @@ proptest! {
     /// A random relabelling of any category with 5 arrows gets its source's form.
     #[test]
     fn relabelling_keeps_the_form(i in 0usize..329, seed in any::<u64>()) {
-        thread_local!(static CATS: Vec<FiniteCategory> = all(5));
+        thread_local!(static CATS: Vec<Category> = all(5));
         let c = CATS.with(|v| v[i].clone());
         prop_assert_eq!(form(&shuffle(&c, seed)), form(&c));
     }
@@ -121,11 +121,11 @@ fn invalid_input_has_no_form() {
     )
     .unwrap();
     c.fill_identity_composites();
-    // a∘a missing
-    assert!(matches!(
-        canonical_form(&c),
-        Err(CanonError::NotACategory(_))
-    ));
+    // a∘a missing: the kernel refuses the table, so it never reaches `canonical_form` (which
+    // takes a checked `Category` only).
+    let e = Category::new(c).expect_err("not a category");
+    assert!(!e.report.violations.is_empty());
+    assert!(e.to_string().starts_with("not a category"), "{e}");
 }
 
 #[test]
@@ -134,7 +134,7 @@ fn agrees_with_nauty_and_traces() {
         eprintln!("skipped: {why}");
         return;
     }
-    let mut cats: Vec<FiniteCategory> = Vec::new();
+    let mut cats: Vec<Category> = Vec::new();
     for n in 1..=5 {
         for c in all(n) {
             cats.push(shuffle(&c, cats.len() as u64));
@@ -143,8 +143,8 @@ fn agrees_with_nauty_and_traces() {
     }
     cats.extend(zoo().into_iter().map(|(_, c)| c));
     let ours: Vec<Vec<u32>> = cats.iter().map(form).collect();
-    let graphs: Vec<_> = cats.iter().map(to_graph).collect();
-    for alg in [Algorithm::Nauty, Algorithm::Traces] {
+    let graphs: Vec<_> = cats.iter().map(category_graph).collect();
+    for alg in [Engine::DenseNauty, Engine::Traces] {
         let (hashes, _) =
             run_dreadnaut("dreadnaut", &graphs, alg, Mode::Canonical).expect("dreadnaut runs");
         for i in 0..cats.len() {
@@ -251,21 +251,35 @@ fn agrees_with_the_isomorphism_search() {
     }
 }
 
-/// The enumerator's skeleton helper against the search module's skeleton (with its equivalence
-/// witness checked by the core): isomorphic, by canonical forms, for every category with at most
-/// 5 arrows.
+/// The skeleton (with its equivalence witness checked by the core inside the library) against
+/// a brute-force count of the isomorphism classes of objects, and skeletal (its own skeleton has
+/// the same canonical form), for every category with at most 5 arrows.
 #[test]
-fn skeleton_agrees_with_the_search_module() {
+fn skeleton_agrees_with_brute_force_classes() {
+    fn classes(c: &FiniteCategory) -> usize {
+        let iso = |x, y| {
+            c.hom(x, y).any(|f| {
+                c.hom(y, x).any(|g| {
+                    c.compose(g, f) == Some(c.identity(x)) && c.compose(f, g) == Some(c.identity(y))
+                })
+            })
+        };
+        let mut reps: Vec<catcheck::core::ObjId> = Vec::new();
+        for x in c.objects() {
+            if !reps.iter().any(|&r| iso(r, x)) {
+                reps.push(x);
+            }
+        }
+        reps.len()
+    }
     for n in 1..=5 {
         for c in all(n) {
-            let mine = catcheck::enumerate::skeleton(&c);
-            let theirs = catcheck::search::skeleton::skeleton(&c).expect("skeleton");
-            assert_eq!(
-                form(&mine),
-                form(&theirs.category),
-                "{}",
-                catcheck::theory::table::to_line(&c)
-            );
+            let s = catcheck::search::skeleton::skeleton(&c).expect("skeleton");
+            let line = catcheck::theory::table::to_line(&c);
+            assert_eq!(s.category.n_objects(), classes(&c), "{line}");
+            assert_eq!(classes(&s.category), s.category.n_objects(), "{line}");
+            let again = catcheck::search::skeleton::skeleton(&s.category).expect("skeleton");
+            assert_eq!(form(&again.category), form(&s.category), "{line}");
         }
     }
 }

@@ -6,7 +6,9 @@
 use catcheck::canon::canonical_form;
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::core::explicit::FiniteCategory;
-use catcheck::enumerate::{enumerate, is_skeletal, skeleton, Options};
+use catcheck::core::Category;
+use catcheck::enumerate::{enumerate, is_skeletal, Options};
+use catcheck::search::skeleton::skeleton;
 use catcheck::theory::table;
 use std::collections::{BTreeMap, HashSet};
 use std::process::Command;
@@ -20,7 +22,7 @@ fn heavy() -> bool {
     std::env::var("CATCHECK_HEAVY").is_ok_and(|v| v == "1")
 }
 
-fn all(n: usize) -> Vec<FiniteCategory> {
+fn all(n: usize) -> Vec<Category> {
     let mut v = Vec::new();
     enumerate(
         &Options {
@@ -28,7 +30,7 @@ fn all(n: usize) -> Vec<FiniteCategory> {
             objects: None,
             skeletal: false,
         },
-        &mut |f| v.push(f.category()),
+        &mut |f| v.push(f.category().expect("the kernel accepts every generated category")),
     );
     v
 }
@@ -192,12 +194,12 @@ fn skeletal_filter_and_skeletons() {
             &mut |f| {
                 assert!(f.skeletal);
                 count += 1;
-                skeletal_forms.insert(canonical_form(&f.category()).unwrap().certificate);
+                skeletal_forms.insert(canonical_form(&f.category().unwrap()).unwrap().certificate);
             },
         );
         assert_eq!(count, expected, "n = {n}");
         for c in all(n) {
-            let s = skeleton(&c);
+            let s = skeleton(&c).expect("skeleton").category;
             assert!(check_category(&s, AssocMethod::Reference, 1)
                 .violations
                 .is_empty());
@@ -242,7 +244,7 @@ fn is_skeletal_agrees_with_definition() {
             &mut |f| {
                 assert_eq!(
                     is_skeletal(f.layout, f.table),
-                    skeletal_by_table(&f.category())
+                    skeletal_by_table(&f.category().unwrap())
                 );
             },
         );

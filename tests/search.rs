@@ -7,7 +7,7 @@ use catcheck::construct::{cyclic_group, from_preorder, product_group};
 use catcheck::core::thin_functor::{check_monotone_reference, MonotoneMap};
 use catcheck::core::{
     check_category, check_equivalence, check_functor, check_isomorphism, ArrowId, AssocMethod,
-    FiniteCategory, Functor, ObjId, Preorder,
+    Category, FiniteCategory, Functor, ObjId, Preorder,
 };
 use catcheck::search::equivalence::{equivalence, thin_equivalence};
 use catcheck::search::funcat::functor_category;
@@ -28,7 +28,7 @@ fn gcd(a: usize, b: usize) -> usize {
     }
 }
 
-fn count(c: &FiniteCategory, d: &FiniteCategory, cons: &Constraints) -> u64 {
+fn count(c: &Category, d: &Category, cons: &Constraints) -> u64 {
     let mut bad = 0;
     let s = search(c, d, cons, &Budget::unlimited(), |f| {
         if !check_functor(c, d, f, 1).is_empty() {
@@ -37,7 +37,7 @@ fn count(c: &FiniteCategory, d: &FiniteCategory, cons: &Constraints) -> u64 {
         true
     });
     assert_eq!(bad, 0, "the engine produced a non-functor");
-    s.found
+    s.unwrap().found
 }
 
 /// Every functor by brute force: all object maps and all arrow maps, checked by the core.
@@ -216,7 +216,7 @@ fn functors_between_posets_are_the_monotone_maps() {
             &Budget::unlimited(),
             |_| true,
         );
-        assert_eq!(thin.found, want, "thin path");
+        assert_eq!(thin.unwrap().found, want, "thin path");
         // full (order-reflecting) and bijective-on-objects maps, against the explicit engine
         for (full, boo) in [(true, false), (false, true), (true, true)] {
             let tc = ThinConstraints {
@@ -224,7 +224,7 @@ fn functors_between_posets_are_the_monotone_maps() {
                 bijective_on_objects: boo,
                 ..Default::default()
             };
-            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true).found;
+            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true).unwrap().found;
             let ec = Constraints {
                 full,
                 bijective_on_objects: boo,
@@ -267,7 +267,8 @@ fn sections_of_a_projection() {
     search(&d, &c, &cons, &Budget::unlimited(), |s| {
         found.push(s.clone());
         true
-    });
+    })
+    .unwrap();
     assert_eq!(found.len(), 1);
     let ps = found[0].then(&p).unwrap();
     assert_eq!(ps, Functor::identity(&d));
@@ -384,7 +385,7 @@ fn groups_of_order_16_with_equal_element_orders_are_told_apart_by_the_search() {
             bijective_on_objects: true,
             ..Default::default()
         };
-        let s = search(a, b, &cons, &Budget::unlimited(), |_| true);
+        let s = search(a, b, &cons, &Budget::unlimited(), |_| true).unwrap();
         assert_eq!(s.found, 0);
         assert_eq!(s.completion, catcheck::search::Completion::Complete);
         assert!(s.nodes > 0, "the search did the work");
@@ -411,7 +412,7 @@ fn an_exhausted_budget_is_undecided() {
         bijective_on_objects: true,
         ..Default::default()
     };
-    let s = search(&z4z4, &semi, &cons, &Budget::new(Some(3), None), |_| true);
+    let s = search(&z4z4, &semi, &cons, &Budget::new(Some(3), None), |_| true).unwrap();
     assert_eq!(s.completion, catcheck::search::Completion::OutOfBudget);
 }
 

@@ -6,14 +6,14 @@
 mod search_gen;
 
 use catcheck::construct::opposite;
-use catcheck::core::{FiniteCategory, Preorder};
+use catcheck::core::{Category, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
 use rand::Rng;
 use search_gen::*;
 
-fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
+fn pairs() -> Vec<(Category, Category)> {
     let mut r = rng(2024);
     let mut out = Vec::new();
     for _ in 0..50 {
@@ -28,7 +28,7 @@ fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
         out.push((c, o));
     }
     // random monoids of equal size: often isomorphic, often not
-    let monoids: Vec<FiniteCategory> = (0..80)
+    let monoids: Vec<Category> = (0..80)
         .map(|_| {
             let g = r.gen_range(1..=2);
             random_monoid(&mut r, 3, g)
@@ -66,8 +66,8 @@ fn thin_pairs() -> Vec<(Preorder, Preorder)> {
 
 #[test]
 fn verdicts_agree_with_nauty_and_traces() {
-    if !dreadnaut_available() {
-        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+    if let Err(why) = dreadnaut_available("dreadnaut") {
+        println!("SKIPPED: {why}; dreadnaut (nauty) enables this cross-check");
         return;
     }
     let mut agree = [0usize; 2];
@@ -121,8 +121,8 @@ fn verdicts_agree_with_nauty_and_traces() {
 #[test]
 fn large_poset_verdicts_agree_with_nauty_and_traces() {
     use catcheck::search::families::random_poset as degree_poset;
-    if !dreadnaut_available() {
-        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+    if let Err(why) = dreadnaut_available("dreadnaut") {
+        println!("SKIPPED: {why}; dreadnaut (nauty) enables this cross-check");
         return;
     }
     let mut r = rng(4242);

@@ -7,7 +7,7 @@
 #![allow(dead_code)]
 
 use catcheck::construct;
-use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::Category;
 use catcheck::core::thin::Preorder;
 use proptest::prelude::*;
 
@@ -31,12 +31,12 @@ pub fn preorder(max_n: usize) -> impl Strategy<Value = Preorder> {
 }
 
 /// A poset or preorder as an explicit category.
-pub fn poset_category(max_n: usize) -> impl Strategy<Value = FiniteCategory> {
+pub fn poset_category(max_n: usize) -> impl Strategy<Value = Category> {
     preorder(max_n).prop_map(|p| construct::from_preorder(&p).expect("small"))
 }
 
 /// Cyclic and product groups.
-pub fn group() -> impl Strategy<Value = FiniteCategory> {
+pub fn group() -> impl Strategy<Value = Category> {
     prop_oneof![
         (1usize..=12).prop_map(construct::cyclic_group),
         (1usize..=4, 1usize..=4).prop_map(|(a, b)| construct::product_group(a, b)),
@@ -44,7 +44,7 @@ pub fn group() -> impl Strategy<Value = FiniteCategory> {
 }
 
 /// The free category on a random DAG (edges go from lower to higher index).
-pub fn free_dag() -> impl Strategy<Value = FiniteCategory> {
+pub fn free_dag() -> impl Strategy<Value = Category> {
     (1usize..=4)
         .prop_flat_map(|n| (Just(n), proptest::collection::vec((0..n, 0..n), 0..=5)))
         .prop_map(|(n, es)| {
@@ -54,7 +54,7 @@ pub fn free_dag() -> impl Strategy<Value = FiniteCategory> {
 }
 
 /// Monoids of transformations of `{0..k}` for `k <= 3`.
-pub fn transformation_monoid() -> impl Strategy<Value = FiniteCategory> {
+pub fn transformation_monoid() -> impl Strategy<Value = Category> {
     (1usize..=3)
         .prop_flat_map(|k| {
             (
@@ -66,7 +66,7 @@ pub fn transformation_monoid() -> impl Strategy<Value = FiniteCategory> {
 }
 
 /// A basic construction.
-pub fn basic() -> impl Strategy<Value = FiniteCategory> {
+pub fn basic() -> impl Strategy<Value = Category> {
     prop_oneof![
         poset_category(5),
         group(),
@@ -77,7 +77,7 @@ pub fn basic() -> impl Strategy<Value = FiniteCategory> {
 
 /// Any generated category: a basic one, or a product, opposite or disjoint union of basic ones
 /// (kept small).
-pub fn category() -> impl Strategy<Value = FiniteCategory> {
+pub fn category() -> impl Strategy<Value = Category> {
     prop_oneof![
         3 => basic(),
         1 => basic().prop_map(|c| construct::opposite(&c)),
@@ -94,7 +94,7 @@ pub fn permutation(n: usize) -> impl Strategy<Value = Vec<usize>> {
 }
 
 /// A category with random permutations of its objects and arrows.
-pub fn category_with_relabelling() -> impl Strategy<Value = (FiniteCategory, Vec<usize>, Vec<usize>)>
+pub fn category_with_relabelling() -> impl Strategy<Value = (Category, Vec<usize>, Vec<usize>)>
 {
     category().prop_flat_map(|c| {
         let (n, m) = (c.n_objects(), c.n_arrows());

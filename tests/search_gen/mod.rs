@@ -5,7 +5,8 @@
 use catcheck::construct::{
     disjoint_union, from_fn, from_preorder, opposite, product, relabel, transformation_monoid,
 };
-use catcheck::core::{check_category, AssocMethod, FiniteCategory, Functor, Preorder};
+use catcheck::construct::ConstructError;
+use catcheck::core::{check_category, AssocMethod, Category, Functor, Preorder};
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -43,7 +44,7 @@ pub fn random_preorder(r: &mut StdRng, n: usize, p: f64) -> Preorder {
 }
 
 /// A random transformation monoid on `k` points with `g` random generators.
-pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> FiniteCategory {
+pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> Category {
     let gens: Vec<Vec<usize>> = (0..g)
         .map(|_| (0..k).map(|_| r.gen_range(0..k)).collect())
         .collect();
@@ -51,7 +52,7 @@ pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> FiniteCategory {
 }
 
 /// A random small category of one of several shapes, with at most about `max_arrows` arrows.
-pub fn random_category(r: &mut StdRng, max_arrows: usize) -> FiniteCategory {
+pub fn random_category(r: &mut StdRng, max_arrows: usize) -> Category {
     loop {
         let c = match r.gen_range(0..6) {
             0 => {
@@ -93,7 +94,7 @@ pub fn random_category(r: &mut StdRng, max_arrows: usize) -> FiniteCategory {
 }
 
 /// A random relabelling of `c` and the isomorphism to it.
-pub fn random_relabel(r: &mut StdRng, c: &FiniteCategory) -> (FiniteCategory, Functor) {
+pub fn random_relabel(r: &mut StdRng, c: &Category) -> (Category, Functor) {
     let mut op: Vec<usize> = (0..c.n_objects()).collect();
     op.shuffle(r);
     let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
@@ -103,7 +104,7 @@ pub fn random_relabel(r: &mut StdRng, c: &FiniteCategory) -> (FiniteCategory, Fu
 
 /// `c` with one composition entry `g∘f` changed to another arrow of the same hom-set, when the
 /// result is still a category (tries a few times).
-pub fn mutate(r: &mut StdRng, c: &FiniteCategory) -> Option<FiniteCategory> {
+pub fn mutate(r: &mut StdRng, c: &Category) -> Option<Category> {
     let pairs: Vec<(usize, usize)> = c
         .arrows()
         .flat_map(|g| c.row(g).map(move |(f, _)| (g.index(), f.index())))
@@ -123,17 +124,21 @@ pub fn mutate(r: &mut StdRng, c: &FiniteCategory) -> Option<FiniteCategory> {
             .map(|a| (c.dom(a).index(), c.cod(a).index()))
             .collect();
         let ids: Vec<usize> = c.objects().map(|x| c.identity(x).index()).collect();
-        let d = from_fn(c.n_objects(), &ends, &ids, |a, b| {
+        let d = match from_fn(c.n_objects(), &ends, &ids, |a, b| {
             if (a, b) == (g, f) {
                 new
             } else {
                 c.compose(aid(a), aid(b)).unwrap().index()
             }
-        })
-        .ok()?;
-        if check_category(&d, AssocMethod::Reference, 1).is_valid() {
-            return Some(d);
-        }
+        }) {
+            Ok(d) => d,
+            // the kernel's check (Light's test) refused the mutated table: try another entry
+            Err(ConstructError::NotACategory(_)) => continue,
+            Err(_) => return None,
+        };
+        // the reference check agrees with the one `from_fn` ran
+        assert!(check_category(&d, AssocMethod::Reference, 1).is_valid());
+        return Some(d);
     }
     None
 }
@@ -144,7 +149,7 @@ fn aid(i: usize) -> catcheck::core::ArrowId {
 
 /// `c` with an isomorphic copy `x'` of object `x` added: objects `0..n` and `n` (the copy);
 /// the arrows `u → v` are the arrows `π u → π v` of `c` (`π` sends the copy to `x`).
-pub fn add_iso_copy(c: &FiniteCategory, x: usize) -> FiniteCategory {
+pub fn add_iso_copy(c: &Category, x: usize) -> Category {
     let n = c.n_objects();
     let pi = |u: usize| if u == n { x } else { u };
     let mut arrows: Vec<(usize, usize, usize)> = Vec::new(); // (u, v, arrow of c)
@@ -181,7 +186,7 @@ pub fn add_iso_copy(c: &FiniteCategory, x: usize) -> FiniteCategory {
 }
 
 /// `Z4 ⋊ Z4` with `b a b⁻¹ = a⁻¹`: element `a^i b^j` is arrow `4j + i`.
-pub fn z4_semidirect_z4() -> FiniteCategory {
+pub fn z4_semidirect_z4() -> Category {
     let mul = |x: usize, y: usize| {
         let (i, j) = (x % 4, x / 4);
         let (k, l) = (y % 4, y / 4);
@@ -194,7 +199,7 @@ pub fn z4_semidirect_z4() -> FiniteCategory {
 }
 
 /// `Z2 × Q8`: element `(s, q)` is arrow `8s + q`, `q` indexing `±1, ±i, ±j, ±k`.
-pub fn z2_times_q8() -> FiniteCategory {
+pub fn z2_times_q8() -> Category {
     // quaternion units as (sign, unit) with unit 0=1,1=i,2=j,3=k
     let qmul = |a: (u8, u8), b: (u8, u8)| -> (u8, u8) {
         let (sa, ua) = a;
@@ -224,7 +229,7 @@ pub fn z2_times_q8() -> FiniteCategory {
 }
 
 /// Element-order statistics of a one-object category (a group): sorted orders.
-pub fn element_orders(c: &FiniteCategory) -> Vec<usize> {
+pub fn element_orders(c: &Category) -> Vec<usize> {
     let e = c.identity(catcheck::core::ObjId::new(0).unwrap());
     let mut v: Vec<usize> = c
         .arrows()
