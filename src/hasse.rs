@@ -189,7 +189,6 @@ pub fn covers(p: &Preorder) -> Covers {
     }
 }
 
-
 impl Covers {
     /// The number of components.
     pub fn n_components(&self) -> usize {
@@ -209,7 +208,8 @@ impl Covers {
     /// The covering pairs `(c, d)`, `c < d` (`d` covers `c`), by component `c` in increasing
     /// order.
     pub fn pairs(&self) -> impl Iterator<Item = (usize, usize)> + '_ {
-        (0..self.n_components()).flat_map(move |c| self.ups(c).iter().map(move |&d| (c, d as usize)))
+        (0..self.n_components())
+            .flat_map(move |c| self.ups(c).iter().map(move |&d| (c, d as usize)))
     }
 }
 

@@ -4,6 +4,25 @@
 //! (categories, functors, natural transformations and their checks); everything else computes
 //! answers (theory files, search, counts, simulations) and hands its witnesses to the core.
 //!
+//! Search, isomorphism, skeletons, equivalence and canonical forms take checked categories: a
+//! composition table becomes a [`core::Category`] only through the kernel's axiom check, and
+//! the constructions of [`construct`] return checked categories.
+//!
+//! ```
+//! use catcheck::construct::{cyclic_group, product_group};
+//! use catcheck::core::{ArrowId, Category, FiniteCategory, ObjId};
+//! use catcheck::search::{iso::isomorphism, Budget};
+//! // Z6 ≅ Z2 × Z3, with a witness the kernel re-checked.
+//! let ans = isomorphism(&cyclic_group(6), &product_group(2, 3), &Budget::unlimited()).unwrap();
+//! assert_eq!(ans.decision.as_bool(), Some(true));
+//! // A table whose composite x∘x is missing is refused with its violation.
+//! let mut t = FiniteCategory::new(1, vec![ObjId::from_u32(0); 2], vec![ObjId::from_u32(0); 2],
+//!     vec![ArrowId::from_u32(0)]).unwrap();
+//! t.fill_identity_composites();
+//! let e = Category::new(t).unwrap_err();
+//! assert_eq!(e.report.violations[0].kind(), "missing_composite");
+//! ```
+//!
 //! | module | what |
 //! |---|---|
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |

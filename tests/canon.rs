@@ -22,7 +22,12 @@ fn all(n: usize) -> Vec<Category> {
             objects: None,
             skeletal: false,
         },
-        &mut |f| v.push(f.category().expect("the kernel accepts every generated category")),
+        &mut |f| {
+            v.push(
+                f.category()
+                    .expect("the kernel accepts every generated category"),
+            )
+        },
     );
     v
 }

@@ -224,7 +224,9 @@ fn functors_between_posets_are_the_monotone_maps() {
                 bijective_on_objects: boo,
                 ..Default::default()
             };
-            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true).unwrap().found;
+            let t = monotone_maps(&p, &q, &tc, &Budget::unlimited(), |_| true)
+                .unwrap()
+                .found;
             let ec = Constraints {
                 full,
                 bijective_on_objects: boo,

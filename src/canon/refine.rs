@@ -21,8 +21,8 @@
 //! `P` composable pairs.
 
 use crate::core::explicit::FiniteCategory;
-use crate::core::Category;
 use crate::core::ids::ArrowId;
+use crate::core::Category;
 
 /// The initial colouring: by (is an identity, is an endo-arrow, |hom(dom, cod)|,
 /// |hom(cod, dom)|, and for an endo-arrow the index and period of its powers `a, a², a³, …`,

@@ -36,8 +36,8 @@
 
 use super::refine::{n_colours, refine, refine_table};
 use crate::core::explicit::FiniteCategory;
-use crate::core::Category;
 use crate::core::ids::ArrowId;
+use crate::core::Category;
 
 /// Counters of one search.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]

@@ -55,7 +55,10 @@ pub fn run(a: BenchAxiomsArgs) -> Result<i32, CliError> {
             .ok_or_else(|| {
                 CliError(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
             })?;
-        cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m).into_table()));
+        cases.push((
+            format!("Z{n} x Z{m}"),
+            construct::product_group(n, m).into_table(),
+        ));
     }
     for &n in &a.posets {
         if n == 0 || n > 2000 {

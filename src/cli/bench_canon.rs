@@ -12,11 +12,11 @@
 
 use super::args::BenchCanonArgs;
 use super::CliError;
-use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use catcheck::canon::{canonical_form_with_budget, DEFAULT_MAX_NODES};
 use catcheck::construct::{cyclic_group, product_group, relabel};
 use catcheck::core::Category;
 use catcheck::enumerate::{enumerate, Options, MAX_ARROWS};
+use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use rand::seq::SliceRandom;
 use rand::SeedableRng;
 use std::collections::HashMap;
@@ -178,10 +178,10 @@ pub fn run(a: BenchCanonArgs) -> Result<i32, CliError> {
             let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Engine::DenseNauty, Mode::Read)
                 .map_err(|e| CliError(e.to_string()))?;
             for (name, alg) in [("nauty", Engine::DenseNauty), ("Traces", Engine::Traces)] {
-                let (_, d) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label).map_err(|e| CliError(e.to_string()))?;
-                let (hashes, _) =
-                    run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical).map_err(|e| CliError(e.to_string()))?;
+                let (_, d) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label)
+                    .map_err(|e| CliError(e.to_string()))?;
+                let (hashes, _) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical)
+                    .map_err(|e| CliError(e.to_string()))?;
                 let theirs = classes(&hashes);
                 if theirs != expected {
                     let (i, j) = first_disagreement(&theirs, &expected);

@@ -80,7 +80,12 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         e
                     })?;
                     let label = format!("{}:{k}", a.category);
-                    v.push((label, table::from_matrix(&m).map_err(|e| e.reason).and_then(checked)));
+                    v.push((
+                        label,
+                        table::from_matrix(&m)
+                            .map_err(|e| e.reason)
+                            .and_then(checked),
+                    ));
                 }
                 if v.is_empty() {
                     return Err(CliError(format!("{}: the file holds no table", a.category)));

@@ -795,9 +795,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 
 /// The two categories of `catcheck equivalence`, and the theory file they both come from (for
 /// its candidate functor), loaded once.
-fn two_categories(
-    a: &EquivalenceArgs,
-) -> Result<(Loaded, Loaded, Option<Theory>), CliError> {
+fn two_categories(a: &EquivalenceArgs) -> Result<(Loaded, Loaded, Option<Theory>), CliError> {
     match a.files.as_slice() {
         [l, r] => {
             if a.left.is_some() || a.right.is_some() {
@@ -928,7 +926,11 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         let (wj, cert) = match (w, &l.category, &r.category) {
             (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => (
                 equivalence_json(c, d, w),
-                certificate(&any(&l.category), &any(&r.category), &Witness::Equivalence(w)),
+                certificate(
+                    &any(&l.category),
+                    &any(&r.category),
+                    &Witness::Equivalence(w),
+                ),
             ),
             (AnyEquivalence::Explicit(_), _, _) => {
                 return Err(CliError(

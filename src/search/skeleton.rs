@@ -107,7 +107,10 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
             c.hom(x, r).find(|a| props[a.index()].iso).ok_or_else(|| {
                 SearchError::rejected(
                     "the skeleton's classes",
-                    format!("no isomorphism from object {} to its representative", x.index()),
+                    format!(
+                        "no isomorphism from object {} to its representative",
+                        x.index()
+                    ),
                 )
             })?
         };

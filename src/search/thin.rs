@@ -29,10 +29,10 @@
 use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, SearchStats};
 use super::error::SearchError;
-use crate::core::thin_functor::{check_monotone, check_thin_equivalence};
-use crate::hasse::{covers, Covers};
 use crate::core::thin_functor::MonotoneMap;
+use crate::core::thin_functor::{check_monotone, check_thin_equivalence};
 use crate::core::{ObjId, Preorder};
+use crate::hasse::{covers, Covers};
 
 #[inline]
 fn mix(mut x: u64) -> u64 {

@@ -7,8 +7,8 @@
 #![allow(dead_code)]
 
 use catcheck::construct;
-use catcheck::core::Category;
 use catcheck::core::thin::Preorder;
+use catcheck::core::Category;
 use proptest::prelude::*;
 
 /// A random relation on `n` objects.
@@ -94,8 +94,7 @@ pub fn permutation(n: usize) -> impl Strategy<Value = Vec<usize>> {
 }
 
 /// A category with random permutations of its objects and arrows.
-pub fn category_with_relabelling() -> impl Strategy<Value = (Category, Vec<usize>, Vec<usize>)>
-{
+pub fn category_with_relabelling() -> impl Strategy<Value = (Category, Vec<usize>, Vec<usize>)> {
     category().prop_flat_map(|c| {
         let (n, m) = (c.n_objects(), c.n_arrows());
         (Just(c), permutation(n), permutation(m))

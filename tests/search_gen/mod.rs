@@ -2,10 +2,10 @@
 //! mutations, isomorphic copies of objects, and groups of order 16.
 #![allow(dead_code)]
 
+use catcheck::construct::ConstructError;
 use catcheck::construct::{
     disjoint_union, from_fn, from_preorder, opposite, product, relabel, transformation_monoid,
 };
-use catcheck::construct::ConstructError;
 use catcheck::core::{check_category, AssocMethod, Category, Functor, Preorder};
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
