@@ -45,7 +45,6 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         },
         verify: a.verify,
     };
-    let start = std::time::Instant::now();
     let tty = std::io::stderr().is_terminal();
     let report = census(
         &run,
@@ -74,7 +73,7 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
             .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
     }
     let stats = &report.stats;
-    let seconds = start.elapsed().as_secs_f64();
+    let seconds = report.enumeration.as_secs_f64();
     let what = if a.skeletal {
         "skeletal categories"
     } else {

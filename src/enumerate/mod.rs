@@ -208,6 +208,9 @@ pub struct CensusReport {
     pub stats: Stats,
     /// The verification, when asked for.
     pub verified: Option<Verified>,
+    /// The wall-clock time of the enumeration itself (with the per-category checks, without
+    /// the second pass of the verification over the skeletal categories).
+    pub enumeration: std::time::Duration,
 }
 
 /// Why a census stopped. Every variant but [`EnumerateError::Visit`] is an internal error: a
@@ -296,6 +299,7 @@ pub fn census(
         }
         visit(&c).map_err(EnumerateError::Visit)
     };
+    let start = std::time::Instant::now();
     let stats = enumerate_with_progress(
         &census.options,
         &mut |found| {
@@ -307,6 +311,7 @@ pub fn census(
         },
         progress,
     );
+    let enumeration = start.elapsed();
     if let Some(e) = error {
         return Err(e);
     }
@@ -314,6 +319,7 @@ pub fn census(
         return Ok(CensusReport {
             stats,
             verified: None,
+            enumeration,
         });
     }
     // Every skeleton must be among the skeletal categories with at most n arrows.
@@ -359,5 +365,6 @@ pub fn census(
             distinct_forms: forms.len(),
             distinct_skeletons: skeleton_forms.len(),
         }),
+        enumeration,
     })
 }
