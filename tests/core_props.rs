@@ -160,7 +160,11 @@ proptest! {
 fn known_invalid_tables_are_caught_by_both_methods() {
     // {e, a, b}: e unit, a∘a = a, a∘b = b, b∘a = a, b∘b = a: (b∘a)∘b = b but b∘(a∘b) = a.
     let t = vec![vec![0, 1, 2], vec![1, 1, 2], vec![2, 1, 1]];
-    let c = construct::monoid(&t, 0).unwrap();
+    // `construct::monoid` checks its result: the table comes back with the violation.
+    let c = match construct::monoid(&t, 0) {
+        Err(construct::ConstructError::NotACategory(e)) => e.table,
+        other => panic!("a non-associative table was accepted: {other:?}"),
+    };
     for m in [AssocMethod::Reference, AssocMethod::Generators] {
         let r = check_category(&c, m, 10);
         assert!(!r.is_valid(), "{m:?} accepted a non-associative table");
