@@ -4,9 +4,10 @@
 //! no component lies strictly between. The covers are the transitive reduction of the
 //! condensation; they are determined by the order alone (not by the generating relation), so
 //! anything computed from them is an isomorphism invariant, and two posets are isomorphic
-//! exactly when their Hasse diagrams are. This is the one cover computation of the library:
-//! the thin isomorphism search refines colours on it, the nauty encoding of thin categories
-//! draws it, and the Graphviz output of the skeleton of a category of mobility lists it.
+//! exactly when their Hasse diagrams are. This is the cover computation of the library: the
+//! thin isomorphism search refines colours on it and the nauty encoding of thin categories
+//! draws it; [`Covers::pairs`] gives the same pairs as the Graphviz output of the skeleton of a
+//! category of mobility (`mob::hasse`).
 //!
 //! # Design
 //!
