@@ -848,11 +848,7 @@ type Candidate = (String, Result<AnyEquivalence, CandidateError>);
 /// The functor entry of the file (when both categories are entries of one theory file) that
 /// goes from the left category to the right one, and whether it is an equivalence: the witness
 /// built from it (re-checked by the kernel in the library), or why not.
-fn candidate(
-    l: &Loaded,
-    r: &Loaded,
-    t: Option<&Theory>,
-) -> Result<Option<Candidate>, CliError> {
+fn candidate(l: &Loaded, r: &Loaded, t: Option<&Theory>) -> Result<Option<Candidate>, CliError> {
     use catcheck::search::candidate::{
         explicit_functor_is_equivalence, thin_functor_is_equivalence,
     };
