@@ -411,3 +411,46 @@ fn hasse_covers_of_a_preorder() {
     want.sort();
     assert_eq!(pairs, want);
 }
+
+#[test]
+fn comparison_with_a_candidate_functor() {
+    use catcheck::search::equivalence::{compare, CandidateMap};
+    let b = Budget::unlimited();
+    let z4 = Checked::Explicit(cyclic_group(4));
+    let id = Functor::identity(&cyclic_group(4));
+    let cmp = compare(&z4, &z4, Some(CandidateMap::Explicit(&id)), &b).unwrap();
+    assert!(matches!(
+        cmp.candidate,
+        Some(Ok(AnyEquivalence::Explicit(_)))
+    ));
+    assert_eq!(cmp.equivalence.nodes, 0, "the candidate is the witness");
+    assert_eq!(cmp.isomorphism.as_bool(), Some(true));
+    // a candidate that is not a functor: the verdict says so, the search decides
+    let shift = Functor {
+        objects: vec![o(0)],
+        arrows: (0..4).map(|i| a((i + 1) % 4)).collect(),
+    };
+    let cmp = compare(&z4, &z4, Some(CandidateMap::Explicit(&shift)), &b).unwrap();
+    assert!(matches!(
+        cmp.candidate,
+        Some(Err(CandidateError::NotAFunctor(_)))
+    ));
+    assert_eq!(cmp.equivalence.decision.as_bool(), Some(true));
+    // a thin map between explicit categories is refused as a candidate
+    let m = MonotoneMap {
+        objects: vec![o(0)],
+    };
+    let cmp = compare(&z4, &z4, Some(CandidateMap::Thin(&m)), &b).unwrap();
+    assert!(matches!(
+        cmp.candidate,
+        Some(Err(CandidateError::NotAFunctor(_)))
+    ));
+    // not equivalent: not isomorphic either, without a second search
+    let z2 = Checked::Explicit(cyclic_group(2));
+    let cmp = compare(&z4, &z2, None, &b).unwrap();
+    assert_eq!(cmp.equivalence.decision.as_bool(), Some(false));
+    assert!(cmp
+        .isomorphism
+        .reason()
+        .starts_with("not equivalent, so not isomorphic"));
+}

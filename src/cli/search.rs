@@ -17,7 +17,6 @@ use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
-use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
@@ -25,7 +24,7 @@ use catcheck::search::emit::{
     functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, FunctorMap as NamedMap,
     TheoryFile, ThinEntry,
 };
-use catcheck::search::equivalence::{any_equivalence, AnyEquivalence};
+use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap};
 use catcheck::search::funcat::{functor_category, FuncatError};
 use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
@@ -842,76 +841,54 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(Loaded, Loaded, Option<Theory>
     }
 }
 
-/// A functor entry of the theory file and whether it is an equivalence.
-type Candidate = (String, Result<AnyEquivalence, CandidateError>);
-
 /// The functor entry of the file (when both categories are entries of one theory file) that
-/// goes from the left category to the right one, and whether it is an equivalence: the witness
-/// built from it (re-checked by the kernel in the library), or why not.
-fn candidate(l: &Loaded, r: &Loaded, t: Option<&Theory>) -> Result<Option<Candidate>, CliError> {
-    use catcheck::search::candidate::{
-        explicit_functor_is_equivalence, thin_functor_is_equivalence,
-    };
+/// goes from the left category to the right one, between categories of its kind.
+fn candidate<'t>(
+    l: &Loaded,
+    r: &Loaded,
+    t: Option<&'t Theory>,
+) -> Option<(&'t str, CandidateMap<'t>)> {
     let (Some(t), (_, Some(ln)), (_, Some(rn))) = (t, split_entry(&l.label), split_entry(&r.label))
     else {
-        return Ok(None);
+        return None;
     };
-    for e in &t.entries {
-        let Body::Functor(fe) = &e.body else { continue };
-        if fe.source != ln || fe.target != rn {
-            continue;
-        }
-        let verdict = match (&fe.map, &l.category, &r.category) {
-            (FunctorMap::Thin(f), Checked::Thin(p), Checked::Thin(q)) => {
-                thin_functor_is_equivalence(p, q, f).map(|g| AnyEquivalence::Thin(f.clone(), g))
-            }
-            (FunctorMap::Explicit(f), Checked::Explicit(c), Checked::Explicit(d)) => {
-                explicit_functor_is_equivalence(c, d, f).map(AnyEquivalence::Explicit)
-            }
-            _ => continue,
+    t.entries.iter().find_map(|e| {
+        let Body::Functor(fe) = &e.body else {
+            return None;
         };
-        if let Err(e) = &verdict {
-            if e.is_internal() {
-                return Err(internal(e));
-            }
+        if fe.source != ln || fe.target != rn {
+            return None;
         }
-        return Ok(Some((e.name.clone(), verdict)));
-    }
-    Ok(None)
+        match (&fe.map, &l.category, &r.category) {
+            (FunctorMap::Thin(f), Checked::Thin(_), Checked::Thin(_)) => {
+                Some((e.name.as_str(), CandidateMap::Thin(f)))
+            }
+            (FunctorMap::Explicit(f), Checked::Explicit(_), Checked::Explicit(_)) => {
+                Some((e.name.as_str(), CandidateMap::Explicit(f)))
+            }
+            _ => None,
+        }
+    })
 }
 
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
     let (l, r, theory) = two_categories(&a)?;
-    let cand = candidate(&l, &r, theory.as_ref())?;
-    let eq = match &cand {
-        // The file's own functor is an equivalence: it is the witness.
-        Some((_, Ok(w))) => catcheck::search::iso::Answer {
-            decision: Decision::Yes(w.clone()),
-            nodes: 0,
-        },
-        _ => any_equivalence(&l.category, &r.category, &bud).map_err(internal)?,
-    };
-    let iso = match &eq.decision {
-        Decision::No(why) => Decision::No(format!("not equivalent, so not isomorphic: {why}")),
-        _ => {
-            any_isomorphism(&l.category, &r.category, &bud)
-                .map_err(internal)?
-                .decision
-        }
-    };
+    let cand = candidate(&l, &r, theory.as_ref());
+    let cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
+    let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
     let mut out = json!({
         "command": "equivalence",
         "left": l.label,
         "right": r.label,
         "equivalent": decision_json(&eq.decision),
-        "isomorphic": decision_json(&iso),
+        "isomorphic": decision_json(iso),
         "reason": eq.decision.reason(),
         "isomorphic_reason": iso.reason(),
         "nodes": eq.nodes,
     });
-    if let Some((name, verdict)) = &cand {
+    if let (Some((name, _)), Some(verdict)) = (&cand, &cmp.candidate) {
         out["candidate"] = json!({
             "functor": name,
             "equivalence": verdict.is_ok(),
@@ -956,7 +933,7 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
             write_json(path, &cert)?;
         }
     }
-    if let Decision::Yes(w) = &iso {
+    if let Decision::Yes(w) = iso {
         out["isomorphism"] = iso_witness_json(&l.category, &r.category, w);
     }
     if a.json {

@@ -13,8 +13,11 @@
 //! category with a hom-set of two or more arrows is not equivalent to a thin one.
 
 use super::budget::Budget;
+use super::candidate::{
+    explicit_functor_is_equivalence, thin_functor_is_equivalence, CandidateError,
+};
 use super::error::SearchError;
-use super::iso::{as_preorder, isomorphism, Answer, Decision, NotThin};
+use super::iso::{any_isomorphism, as_preorder, isomorphism, Answer, AnyIso, Decision, NotThin};
 use super::skeleton::skeleton;
 use super::thin::{component_isomorphism, equivalence_from_matching, Matching};
 use crate::core::functor::inverse;
@@ -168,4 +171,72 @@ pub fn any_equivalence(
         (Checked::Explicit(c), Checked::Thin(q)) => mixed(c, q, false),
         (Checked::Thin(p), Checked::Explicit(d)) => mixed(d, p, true),
     }
+}
+
+/// A functor named by the caller as a candidate equivalence (`catcheck equivalence` takes the
+/// functor entry of the theory file between the two categories).
+#[derive(Debug, Clone, Copy)]
+pub enum CandidateMap<'a> {
+    /// Between explicit categories.
+    Explicit(&'a Functor),
+    /// Between thin categories.
+    Thin(&'a MonotoneMap),
+}
+
+/// Equivalence and isomorphism of two categories, with the verdict on a candidate functor.
+#[derive(Debug, Clone)]
+pub struct Comparison {
+    /// `a ≃ b`: the candidate itself when it is an equivalence (0 nodes), else the search.
+    pub equivalence: Answer<AnyEquivalence>,
+    /// `a ≅ b` (not searched when they are not equivalent).
+    pub isomorphism: Decision<AnyIso>,
+    /// Whether the candidate is an equivalence: the witness built from it, or why not.
+    pub candidate: Option<Result<AnyEquivalence, CandidateError>>,
+}
+
+/// Decides `a ≃ b` and `a ≅ b`, using `candidate` as the witness when it is an equivalence
+/// ([`super::candidate`]). A candidate of the other kind than the categories is
+/// [`CandidateError::NotAFunctor`]. `Err` only for an internal error (a witness the kernel
+/// rejected).
+pub fn compare(
+    a: &Checked,
+    b: &Checked,
+    candidate: Option<CandidateMap<'_>>,
+    budget: &Budget,
+) -> Result<Comparison, SearchError> {
+    let verdict = candidate.map(|m| match (m, a, b) {
+        (CandidateMap::Thin(f), Checked::Thin(p), Checked::Thin(q)) => {
+            thin_functor_is_equivalence(p, q, f).map(|g| AnyEquivalence::Thin(f.clone(), g))
+        }
+        (CandidateMap::Explicit(f), Checked::Explicit(c), Checked::Explicit(d)) => {
+            explicit_functor_is_equivalence(c, d, f).map(AnyEquivalence::Explicit)
+        }
+        _ => Err(CandidateError::NotAFunctor(
+            "a functor between categories of the other kind (explicit, thin)".into(),
+        )),
+    });
+    if let Some(Err(e)) = &verdict {
+        if e.is_internal() {
+            return Err(SearchError::rejected(
+                "the witness built from the candidate",
+                e,
+            ));
+        }
+    }
+    let equivalence = match &verdict {
+        Some(Ok(w)) => Answer {
+            decision: Decision::Yes(w.clone()),
+            nodes: 0,
+        },
+        _ => any_equivalence(a, b, budget)?,
+    };
+    let isomorphism = match &equivalence.decision {
+        Decision::No(why) => Decision::No(format!("not equivalent, so not isomorphic: {why}")),
+        _ => any_isomorphism(a, b, budget)?.decision,
+    };
+    Ok(Comparison {
+        equivalence,
+        isomorphism,
+        candidate: verdict,
+    })
 }
