@@ -21,7 +21,7 @@ use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
 use catcheck::search::emit::{
-    functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, FunctorMap as NamedMap,
+    functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, NamedFunctor as NamedMap,
     TheoryFile, ThinEntry,
 };
 use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap};

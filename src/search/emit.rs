@@ -171,7 +171,7 @@ impl FunctorEntry {
 
 /// A functor between explicit categories by names (`{"arrows": .., "objects": ..}`).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize)]
-pub struct FunctorMap {
+pub struct NamedFunctor {
     /// The image of each arrow.
     pub arrows: BTreeMap<String, String>,
     /// The image of each object.
@@ -179,10 +179,10 @@ pub struct FunctorMap {
 }
 
 /// `f: c → d` by the names used when `c` and `d` are emitted.
-pub fn functor_map(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> FunctorMap {
+pub fn functor_map(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> NamedFunctor {
     let (so, sa) = names(c);
     let (to, ta) = names(d);
-    FunctorMap {
+    NamedFunctor {
         objects: f
             .objects
             .iter()
