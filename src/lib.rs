@@ -4,6 +4,25 @@
 //! (categories, functors, natural transformations and their checks); everything else computes
 //! answers (theory files, search, counts, simulations) and hands its witnesses to the core.
 //!
+//! Search, isomorphism, skeletons, equivalence and canonical forms take checked categories: a
+//! composition table becomes a [`core::Category`] only through the kernel's axiom check, and
+//! the constructions of [`construct`] return checked categories.
+//!
+//! ```
+//! use catcheck::construct::{cyclic_group, product_group};
+//! use catcheck::core::{ArrowId, Category, FiniteCategory, ObjId};
+//! use catcheck::search::{iso::isomorphism, Budget};
+//! // Z6 ≅ Z2 × Z3, with a witness the kernel re-checked.
+//! let ans = isomorphism(&cyclic_group(6), &product_group(2, 3), &Budget::unlimited()).unwrap();
+//! assert_eq!(ans.decision.as_bool(), Some(true));
+//! // A table whose composite x∘x is missing is refused with its violation.
+//! let mut t = FiniteCategory::new(1, vec![ObjId::from_u32(0); 2], vec![ObjId::from_u32(0); 2],
+//!     vec![ArrowId::from_u32(0)]).unwrap();
+//! t.fill_identity_composites();
+//! let e = Category::new(t).unwrap_err();
+//! assert_eq!(e.report.violations[0].kind(), "missing_composite");
+//! ```
+//!
 //! | module | what |
 //! |---|---|
 //! | [`core`] | explicit and thin categories, functors, natural transformations, the checks |
@@ -11,6 +30,7 @@
 //! | [`chart`] | charts as SVG text: the Fig. 4 panels, the accuracy and benchmark charts |
 //! | [`check`] | the verdicts of `catcheck check`, entry by entry |
 //! | [`construct`] | constructions of categories (posets, groups, free categories, products, ...) |
+//! | [`hasse`] | the Hasse diagram (covering pairs) of the poset of components of a preorder |
 //! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
 //! | [`gripper`] | the gripper simulator of Section 3: Fig. 4, calibration, generated transition systems |
 //! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
@@ -32,6 +52,7 @@ pub use catcheck_core as core;
 pub mod count;
 pub mod enumerate;
 pub mod gripper;
+pub mod hasse;
 pub mod mob;
 pub mod search;
 pub mod status;

@@ -4,14 +4,14 @@
 //! (`apt-get install nauty`).
 
 use catcheck::construct::opposite;
-use catcheck::core::{FiniteCategory, Preorder};
+use catcheck::core::{Category, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
 use catcheck::search::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
 use catcheck_gen::random::*;
 use rand::Rng;
 
-fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
+fn pairs() -> Vec<(Category, Category)> {
     let mut r = rng(2024);
     let mut out = Vec::new();
     for _ in 0..50 {
@@ -26,7 +26,7 @@ fn pairs() -> Vec<(FiniteCategory, FiniteCategory)> {
         out.push((c, o));
     }
     // random monoids of equal size: often isomorphic, often not
-    let monoids: Vec<FiniteCategory> = (0..80)
+    let monoids: Vec<Category> = (0..80)
         .map(|_| {
             let g = r.gen_range(1..=2);
             random_monoid(&mut r, 3, g)
@@ -64,8 +64,8 @@ fn thin_pairs() -> Vec<(Preorder, Preorder)> {
 
 #[test]
 fn verdicts_agree_with_nauty_and_traces() {
-    if !dreadnaut_available() {
-        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+    if let Err(why) = dreadnaut_available("dreadnaut") {
+        println!("SKIPPED: {why}; dreadnaut (nauty) enables this cross-check");
         return;
     }
     let mut agree = [0usize; 2];
@@ -119,8 +119,8 @@ fn verdicts_agree_with_nauty_and_traces() {
 #[test]
 fn large_poset_verdicts_agree_with_nauty_and_traces() {
     use catcheck_gen::random::random_poset_with_degree as degree_poset;
-    if !dreadnaut_available() {
-        println!("SKIPPED: dreadnaut (nauty) is not installed; `apt-get install nauty` enables this cross-check");
+    if let Err(why) = dreadnaut_available("dreadnaut") {
+        println!("SKIPPED: {why}; dreadnaut (nauty) enables this cross-check");
         return;
     }
     let mut r = rng(4242);

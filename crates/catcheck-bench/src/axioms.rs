@@ -39,7 +39,10 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
             .ok_or_else(|| {
                 BenchError::Usage(format!("--groups {g}: expected NxM with 1 <= N*M <= 10000"))
             })?;
-        cases.push((format!("Z{n} x Z{m}"), construct::product_group(n, m)));
+        cases.push((
+            format!("Z{n} x Z{m}"),
+            construct::product_group(n, m).into_table(),
+        ));
     }
     for &n in &a.posets {
         if n == 0 || n > 2000 {
@@ -58,7 +61,7 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
         ] {
             let c = construct::from_preorder(&p)
                 .map_err(|e| BenchError::Library(format!("{label}: {e}")))?;
-            cases.push((label, c));
+            cases.push((label, c.into_table()));
         }
     }
     if !a.json {

@@ -12,11 +12,11 @@
 
 use crate::args::CanonArgs;
 use crate::error::BenchError;
-use catcheck::canon::graph::{dreadnaut_available, run_dreadnaut, to_graph, Algorithm, Mode};
-use catcheck::canon::{canonical_form_unchecked, DEFAULT_MAX_NODES};
+use catcheck::canon::{canonical_form_with_budget, DEFAULT_MAX_NODES};
 use catcheck::construct::{cyclic_group, product_group};
-use catcheck::core::explicit::FiniteCategory;
+use catcheck::core::Category;
 use catcheck::enumerate::{enumerate, Options, MAX_ARROWS};
+use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::random::{random_relabel, rng};
 use std::collections::HashMap;
@@ -53,15 +53,22 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             a.arrows
         )));
     }
-    let mut sources: Vec<(String, FiniteCategory)> = Vec::new();
+    let mut sources: Vec<(String, Category)> = Vec::new();
+    let mut invalid = None;
     enumerate(
         &Options {
             arrows: a.arrows,
             objects: None,
             skeletal: false,
         },
-        &mut |f| sources.push((format!("n{}#{}", a.arrows, sources.len()), f.category())),
+        &mut |f| match f.category() {
+            Ok(c) => sources.push((format!("n{}#{}", a.arrows, sources.len()), c)),
+            Err(e) => invalid = Some(e.to_string()),
+        },
     );
+    if let Some(e) = invalid {
+        return Err(BenchError::Library(e));
+    }
     for n in 2..=a.groups_up_to {
         sources.push((format!("Z{n}"), cyclic_group(n)));
         for d in 2..n {
@@ -72,7 +79,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     }
     // Z_d x Z_(n/d) is isomorphic to Z_n when gcd = 1: such sources are not distinct classes.
     let mut rng = rng(a.seed);
-    let mut inputs: Vec<(usize, FiniteCategory)> = Vec::new();
+    let mut inputs: Vec<(usize, Category)> = Vec::new();
     for (i, (_, c)) in sources.iter().enumerate() {
         inputs.push((i, c.clone()));
         for _ in 0..a.copies {
@@ -96,7 +103,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     let t = Instant::now();
     let mut ours = Vec::with_capacity(n_inputs);
     for (_, c) in &inputs {
-        let cf = canonical_form_unchecked(c, DEFAULT_MAX_NODES)
+        let cf = canonical_form_with_budget(c, DEFAULT_MAX_NODES)
             .map_err(|e| BenchError::Library(format!("canonical form failed: {e}")))?;
         ours.push(cf);
     }
@@ -116,7 +123,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     let src_forms: Vec<Vec<u32>> = sources
         .iter()
         .map(|(_, c)| {
-            canonical_form_unchecked(c, DEFAULT_MAX_NODES)
+            canonical_form_with_budget(c, DEFAULT_MAX_NODES)
                 .map(|f| f.certificate)
                 .map_err(|e| BenchError::Library(format!("canonical form failed: {e}")))
         })
@@ -154,20 +161,20 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     match dreadnaut_available(&a.dreadnaut) {
         Err(why) => {
             println!("nauty and Traces skipped: {why}");
-            skipped = Some(why);
+            skipped = Some(why.to_string());
         }
         Ok(()) => {
             let t = Instant::now();
-            let graphs: Vec<_> = inputs.iter().map(|(_, c)| to_graph(c)).collect();
+            let graphs: Vec<_> = inputs.iter().map(|(_, c)| category_graph(c)).collect();
             let enc = t.elapsed();
             let vertices: usize = graphs.iter().map(|g| g.n).sum();
-            let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Algorithm::Nauty, Mode::Read)
-                .map_err(BenchError::Baseline)?;
-            for (name, alg) in [("nauty", Algorithm::Nauty), ("Traces", Algorithm::Traces)] {
+            let (_, reading) = run_dreadnaut(&a.dreadnaut, &graphs, Engine::DenseNauty, Mode::Read)
+                .map_err(|e| BenchError::Baseline(e.to_string()))?;
+            for (name, alg) in [("nauty", Engine::DenseNauty), ("Traces", Engine::Traces)] {
                 let (_, d) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Label)
-                    .map_err(BenchError::Baseline)?;
+                    .map_err(|e| BenchError::Baseline(e.to_string()))?;
                 let (hashes, _) = run_dreadnaut(&a.dreadnaut, &graphs, alg, Mode::Canonical)
-                    .map_err(BenchError::Baseline)?;
+                    .map_err(|e| BenchError::Baseline(e.to_string()))?;
                 let theirs = classes(&hashes);
                 if theirs != expected {
                     let (i, j) = first_disagreement(&theirs, &expected);

@@ -14,10 +14,11 @@
 
 use crate::args::IsoArgs;
 use crate::error::{library, BenchError};
-use catcheck::core::{FiniteCategory, Preorder};
+use catcheck::core::{Category, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::nauty::{
     category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
+    NautyError,
 };
 use catcheck::search::Budget;
 use catcheck::status::{self, EXIT_HOLDS};
@@ -31,12 +32,12 @@ use std::time::{Duration, Instant};
 
 #[allow(clippy::large_enum_variant)] // a handful of inputs, built once
 enum Pair {
-    Explicit(FiniteCategory, FiniteCategory),
+    Explicit(Category, Category),
     Thin(Preorder, Preorder),
 }
 
 /// A random relabelling of `c`.
-fn relabelled(r: &mut StdRng, c: &FiniteCategory) -> FiniteCategory {
+fn relabelled(r: &mut StdRng, c: &Category) -> Category {
     random_relabel(r, c).0
 }
 
@@ -89,8 +90,8 @@ fn theirs(
             Ok(_) => Err(BenchError::WrongAnswer(format!(
                 "{e:?} says a relabelled copy is not isomorphic (encoding error)"
             ))),
-            Err(m) if m == "timeout" => Ok(None),
-            Err(m) => Err(BenchError::Baseline(m)),
+            Err(NautyError::Timeout) => Ok(None),
+            Err(m) => Err(BenchError::Baseline(m.to_string())),
         }
     };
     let Some(base) = run(1)? else { return Ok(None) };
@@ -129,7 +130,7 @@ struct Row {
 
 /// Runs `catcheck-bench iso`.
 pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
-    if !dreadnaut_available() {
+    if dreadnaut_available("dreadnaut").is_err() {
         return Err(BenchError::Baseline(
             "dreadnaut (nauty) is not installed; `apt-get install nauty` provides the baseline"
                 .into(),

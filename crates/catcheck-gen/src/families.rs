@@ -4,12 +4,12 @@
 
 use crate::random::aid;
 use catcheck::construct::from_fn;
-use catcheck_core::{FiniteCategory, ObjId, Preorder};
+use catcheck_core::{Category, ObjId, Preorder};
 use std::collections::HashMap;
 
 /// The abelian group `Z_{n1} × ... × Z_{nk}` as a one-object category (mixed-radix
 /// encoding of elements, arrow 0 the identity).
-pub fn abelian_group(orders: &[usize]) -> FiniteCategory {
+pub fn abelian_group(orders: &[usize]) -> Category {
     let size: usize = orders.iter().product();
     let ends = vec![(0, 0); size];
     from_fn(1, &ends, &[0], |g, f| {
@@ -27,7 +27,7 @@ pub fn abelian_group(orders: &[usize]) -> FiniteCategory {
 
 /// The dihedral group of order `2n` (rotations `r^i` are arrows `i`, reflections `s r^i`
 /// are `n + i`).
-pub fn dihedral_group(n: usize) -> FiniteCategory {
+pub fn dihedral_group(n: usize) -> Category {
     let ends = vec![(0, 0); 2 * n];
     // element (k, i) = s^k r^i; (s^k r^i)(s^l r^j) = s^(k+l) r^((-1)^l i + j)
     from_fn(1, &ends, &[0], |g, f| {
@@ -40,7 +40,7 @@ pub fn dihedral_group(n: usize) -> FiniteCategory {
 }
 
 /// `Z4 ⋊ Z4` with `b a b⁻¹ = a⁻¹`: element `a^i b^j` is arrow `4j + i`.
-pub fn z4_semidirect_z4() -> FiniteCategory {
+pub fn z4_semidirect_z4() -> Category {
     let mul = |x: usize, y: usize| {
         let (i, j) = (x % 4, x / 4);
         let (k, l) = (y % 4, y / 4);
@@ -53,7 +53,7 @@ pub fn z4_semidirect_z4() -> FiniteCategory {
 }
 
 /// `Z2 × Q8`: element `(s, q)` is arrow `8s + q`, `q` indexing `±1, ±i, ±j, ±k`.
-pub fn z2_times_q8() -> FiniteCategory {
+pub fn z2_times_q8() -> Category {
     // quaternion units as (sign, unit) with unit 0=1,1=i,2=j,3=k
     let qmul = |a: (u8, u8), b: (u8, u8)| -> (u8, u8) {
         let (sa, ua) = a;
@@ -83,7 +83,7 @@ pub fn z2_times_q8() -> FiniteCategory {
 }
 
 /// The element orders of a one-object category that is a group, sorted.
-pub fn element_orders(c: &FiniteCategory) -> Vec<usize> {
+pub fn element_orders(c: &Category) -> Vec<usize> {
     let e = c.identity(ObjId::new(0).expect("object 0"));
     let mut v: Vec<usize> = c
         .arrows()
@@ -164,7 +164,7 @@ pub fn block_model_mob(m: usize, b: usize) -> Preorder {
 
 /// `c` with an isomorphic copy `x'` of object `x` added: objects `0..n` and `n` (the copy);
 /// the arrows `u → v` are the arrows `π u → π v` of `c` (`π` sends the copy to `x`).
-pub fn add_iso_copy(c: &FiniteCategory, x: usize) -> FiniteCategory {
+pub fn add_iso_copy(c: &Category, x: usize) -> Category {
     let n = c.n_objects();
     let pi = |u: usize| ObjId::new(if u == n { x } else { u }).expect("an object index");
     let mut arrows: Vec<(usize, usize, usize)> = Vec::new(); // (u, v, arrow of c)

@@ -4,11 +4,12 @@
 //! Each generator draws from the [`StdRng`] it is given in a fixed order, so the same seed gives
 //! the same input (the isomorphism benchmark and the search tests rely on it).
 
+use catcheck::construct::ConstructError;
 use catcheck::construct::{
     disjoint_union, free_category, from_fn, from_preorder, opposite, product, relabel,
     transformation_monoid,
 };
-use catcheck_core::{check_category, ArrowId, AssocMethod, FiniteCategory, Functor, Preorder};
+use catcheck_core::{check_category, ArrowId, AssocMethod, Category, Functor, Preorder};
 use rand::rngs::StdRng;
 use rand::seq::SliceRandom;
 use rand::{Rng, SeedableRng};
@@ -55,7 +56,7 @@ pub fn random_preorder(r: &mut StdRng, n: usize, p: f64) -> Preorder {
 }
 
 /// A random transformation monoid on `k` points with `g` random generators.
-pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> FiniteCategory {
+pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> Category {
     let gens: Vec<Vec<usize>> = (0..g)
         .map(|_| (0..k).map(|_| r.gen_range(0..k)).collect())
         .collect();
@@ -64,12 +65,7 @@ pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> FiniteCategory {
 
 /// A random transformation monoid on `k` points with two generators whose size lies in
 /// `lo..=hi`: draws [`random_monoid`] until one does, at most 10 000 times (`None` then).
-pub fn random_monoid_sized(
-    r: &mut StdRng,
-    k: usize,
-    lo: usize,
-    hi: usize,
-) -> Option<FiniteCategory> {
+pub fn random_monoid_sized(r: &mut StdRng, k: usize, lo: usize, hi: usize) -> Option<Category> {
     (0..10_000)
         .map(|_| random_monoid(r, k, 2))
         .find(|m| (lo..=hi).contains(&m.n_arrows()))
@@ -78,7 +74,7 @@ pub fn random_monoid_sized(
 /// A random small category of one of several shapes (a monoid, a preorder, a free category on
 /// a DAG, a product, a disjoint union, an opposite), with at most `max_arrows` arrows (shapes
 /// are drawn again until one fits).
-pub fn random_category(r: &mut StdRng, max_arrows: usize) -> FiniteCategory {
+pub fn random_category(r: &mut StdRng, max_arrows: usize) -> Category {
     loop {
         let c = match r.gen_range(0..6) {
             0 => {
@@ -120,7 +116,7 @@ pub fn random_category(r: &mut StdRng, max_arrows: usize) -> FiniteCategory {
 }
 
 /// A random relabelling of `c` (objects and arrows permuted) and the isomorphism to it.
-pub fn random_relabel(r: &mut StdRng, c: &FiniteCategory) -> (FiniteCategory, Functor) {
+pub fn random_relabel(r: &mut StdRng, c: &Category) -> (Category, Functor) {
     let mut op: Vec<usize> = (0..c.n_objects()).collect();
     op.shuffle(r);
     let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
@@ -145,7 +141,7 @@ pub fn relabelled_preorder(r: &mut StdRng, p: &Preorder) -> Preorder {
 
 /// `c` with one composition entry `g∘f` changed to another arrow of the same hom-set, when the
 /// result is still a category (tries a few times; `None` if no try gives one).
-pub fn mutate(r: &mut StdRng, c: &FiniteCategory) -> Option<FiniteCategory> {
+pub fn mutate(r: &mut StdRng, c: &Category) -> Option<Category> {
     let pairs: Vec<(usize, usize)> = c
         .arrows()
         .flat_map(|g| c.row(g).map(move |(f, _)| (g.index(), f.index())))
@@ -165,7 +161,7 @@ pub fn mutate(r: &mut StdRng, c: &FiniteCategory) -> Option<FiniteCategory> {
             .map(|a| (c.dom(a).index(), c.cod(a).index()))
             .collect();
         let ids: Vec<usize> = c.objects().map(|x| c.identity(x).index()).collect();
-        let d = from_fn(c.n_objects(), &ends, &ids, |a, b| {
+        let d = match from_fn(c.n_objects(), &ends, &ids, |a, b| {
             if (a, b) == (g, f) {
                 new
             } else {
@@ -173,11 +169,15 @@ pub fn mutate(r: &mut StdRng, c: &FiniteCategory) -> Option<FiniteCategory> {
                     .expect("a composable pair of a category")
                     .index()
             }
-        })
-        .ok()?;
-        if check_category(&d, AssocMethod::Reference, 1).is_valid() {
-            return Some(d);
-        }
+        }) {
+            Ok(d) => d,
+            // the kernel's check (Light's test) refused the mutated table: try another entry
+            Err(ConstructError::NotACategory(_)) => continue,
+            Err(_) => return None,
+        };
+        // the reference check agrees with the one `from_fn` ran
+        assert!(check_category(&d, AssocMethod::Reference, 1).is_valid());
+        return Some(d);
     }
     None
 }
