@@ -1,16 +1,69 @@
-//! The fuzz target's body on the stable toolchain: the seed corpus, every crash the fuzzer
-//! found (named regression tests below), and mutated seeds from proptest. Never panics.
+//! The fuzz target's body on the stable toolchain: the seed corpus (every file under
+//! `theories/`, `tests/data/` and `fuzz/seeds/`, the folders fuzz/README.md hands to the fuzzer),
+//! every crash the fuzzer found (named regression tests below), and mutated seeds from proptest.
+//! Never panics.
 
 use catcheck::check::fuzz_one;
+use std::path::{Path, PathBuf};
 use proptest::prelude::*;
 
-fn seeds() -> Vec<Vec<u8>> {
-    let mut v = Vec::new();
-    for e in std::fs::read_dir("fuzz/seeds").unwrap() {
-        v.push(std::fs::read(e.unwrap().path()).unwrap());
+/// The folders whose files are the fuzz target's seed corpus (fuzz/README.md): every theory
+/// file, every input the tests read, and the hand-written seeds when there are any.
+const SEED_DIRS: [&str; 3] = ["theories", "tests/data", "fuzz/seeds"];
+
+/// Every file under `dir`, recursively, in a fixed order.
+fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return;
+    };
+    let mut paths: Vec<PathBuf> = entries.map(|e| e.unwrap().path()).collect();
+    paths.sort();
+    for p in paths {
+        if p.is_dir() {
+            files_under(&p, out);
+        } else {
+            out.push(p);
+        }
     }
+}
+
+fn seed_paths() -> Vec<PathBuf> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut v = Vec::new();
+    for d in SEED_DIRS {
+        files_under(&root.join(d), &mut v);
+    }
+    v
+}
+
+fn seeds() -> Vec<Vec<u8>> {
+    let v: Vec<Vec<u8>> = seed_paths()
+        .iter()
+        .map(|p| std::fs::read(p).unwrap())
+        .collect();
     assert!(!v.is_empty());
     v
+}
+
+/// The corpus covers every kind of input the former copies in `fuzz/seeds` did: theory files
+/// with every kind of entry, invalid ones, the Mob kinds and a composition-table file.
+#[test]
+fn seed_corpus_covers_the_inputs() {
+    let names: Vec<String> = seed_paths()
+        .iter()
+        .map(|p| p.strip_prefix(env!("CARGO_MANIFEST_DIR")).unwrap().display().to_string())
+        .collect();
+    for want in [
+        "theories/gripper_s7.json",
+        "theories/invalid/not_associative.json",
+        "theories/jamming_gripper.json",
+        "tests/data/tables.txt",
+        "tests/data/mob/critical_needs_search.json",
+        "tests/data/mob/s6_too_large.json",
+    ] {
+        assert!(names.iter().any(|n| n == want), "{want} is not replayed");
+    }
+    assert!(names.len() >= 35, "only {} seeds", names.len());
 }
 
 #[test]
