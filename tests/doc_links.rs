@@ -27,7 +27,13 @@ fn root() -> PathBuf {
 fn files() -> Vec<PathBuf> {
     let root = root();
     let out = std::process::Command::new("git")
-        .args(["ls-files", "-z", "--cached", "--others", "--exclude-standard"])
+        .args([
+            "ls-files",
+            "-z",
+            "--cached",
+            "--others",
+            "--exclude-standard",
+        ])
         .current_dir(&root)
         .output();
     let mut v: Vec<PathBuf> = match out {
@@ -195,7 +201,11 @@ fn anchors(text: &str) -> Vec<String> {
         }
         let s = slug(t[hashes..].trim().trim_end_matches('#'));
         let n = seen.entry(s.clone()).or_insert(0);
-        out.push(if *n == 0 { s.clone() } else { format!("{s}-{n}") });
+        out.push(if *n == 0 {
+            s.clone()
+        } else {
+            format!("{s}-{n}")
+        });
         *n += 1;
     }
     out
@@ -242,7 +252,11 @@ fn every_markdown_reference_resolves() {
                     resolve(rel, &r.path)
                 };
                 let Some(target) = target else {
-                    dangling.push(format!("{}:{n} -> {} (no such file)", rel.display(), r.path));
+                    dangling.push(format!(
+                        "{}:{n} -> {} (no such file)",
+                        rel.display(),
+                        r.path
+                    ));
                     continue;
                 };
                 let Some(a) = r.anchor.as_deref() else {
@@ -262,7 +276,10 @@ fn every_markdown_reference_resolves() {
             }
         }
     }
-    assert!(checked > 50, "only {checked} references found: is the scan broken?");
+    assert!(
+        checked > 50,
+        "only {checked} references found: is the scan broken?"
+    );
     assert!(
         dangling.is_empty(),
         "{} dangling references:\n{}",
@@ -273,7 +290,10 @@ fn every_markdown_reference_resolves() {
 
 #[test]
 fn references_are_found_as_written() {
-    let r = references("see [the guide](GUIDE.md#the-height-unit) and docs/semantics.md.", true);
+    let r = references(
+        "see [the guide](GUIDE.md#the-height-unit) and docs/semantics.md.",
+        true,
+    );
     assert_eq!(
         r,
         vec![
@@ -287,7 +307,10 @@ fn references_are_found_as_written() {
             },
         ]
     );
-    assert_eq!(references("`../GUIDE.md`, crates/catcheck-core/README.md", false).len(), 2);
+    assert_eq!(
+        references("`../GUIDE.md`, crates/catcheck-core/README.md", false).len(),
+        2
+    );
     assert!(references("https://github.com/o/r/blob/main/README.md", false).is_empty());
     assert!(references("every `*.md` file, a .md suffix, x.mdx", false).is_empty());
     assert_eq!(
@@ -327,5 +350,8 @@ fn references_resolve_from_the_folder_or_the_root() {
         resolve(Path::new("src/mob/block.rs"), "docs/semantics.md"),
         Some(PathBuf::from("docs/semantics.md"))
     );
-    assert_eq!(resolve(Path::new("src/lib.rs"), "docs/no-such-file.md"), None);
+    assert_eq!(
+        resolve(Path::new("src/lib.rs"), "docs/no-such-file.md"),
+        None
+    );
 }

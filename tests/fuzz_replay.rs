@@ -4,8 +4,8 @@
 //! Never panics.
 
 use catcheck::check::fuzz_one;
-use std::path::{Path, PathBuf};
 use proptest::prelude::*;
+use std::path::{Path, PathBuf};
 
 /// The folders whose files are the fuzz target's seed corpus (fuzz/README.md): every theory
 /// file, every input the tests read, and the hand-written seeds when there are any.
@@ -51,7 +51,12 @@ fn seeds() -> Vec<Vec<u8>> {
 fn seed_corpus_covers_the_inputs() {
     let names: Vec<String> = seed_paths()
         .iter()
-        .map(|p| p.strip_prefix(env!("CARGO_MANIFEST_DIR")).unwrap().display().to_string())
+        .map(|p| {
+            p.strip_prefix(env!("CARGO_MANIFEST_DIR"))
+                .unwrap()
+                .display()
+                .to_string()
+        })
         .collect();
     for want in [
         "theories/gripper_s7.json",
