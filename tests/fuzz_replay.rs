@@ -1,22 +1,38 @@
-//! The fuzz target's body on the stable toolchain: the seed corpus (every file under
-//! `theories/`, `tests/data/` and `fuzz/seeds/`, the folders fuzz/README.md hands to the fuzzer),
-//! every crash the fuzzer found (named regression tests below), and mutated seeds from proptest.
-//! Never panics.
+//! The fuzz target's body on the stable toolchain: the seed corpus, every crash the fuzzer
+//! found (named regression tests below), and mutated seeds from proptest. Never panics.
 
 use catcheck::check::fuzz_one;
 use proptest::prelude::*;
-use std::path::{Path, PathBuf};
+
+fn seeds() -> Vec<Vec<u8>> {
+    // The seed corpus is every file under the folders fuzz/README.md hands to the fuzzer.
+    let v: Vec<Vec<u8>> = seed_paths()
+        .iter()
+        .map(|p| std::fs::read(p).unwrap())
+        .collect();
+    assert!(!v.is_empty());
+    v
+}
 
 /// The folders whose files are the fuzz target's seed corpus (fuzz/README.md): every theory
-/// file, every input the tests read, and the hand-written seeds when there are any.
+/// file, every input the tests read, and hand-written seeds when there are any.
 const SEED_DIRS: [&str; 3] = ["theories", "tests/data", "fuzz/seeds"];
 
-/// Every file under `dir`, recursively, in a fixed order.
-fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
+/// Every file under the seed folders, recursively, in a fixed order.
+fn seed_paths() -> Vec<std::path::PathBuf> {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+    let mut v = Vec::new();
+    for d in SEED_DIRS {
+        files_under(&root.join(d), &mut v);
+    }
+    v
+}
+
+fn files_under(dir: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
     let Ok(entries) = std::fs::read_dir(dir) else {
         return;
     };
-    let mut paths: Vec<PathBuf> = entries.map(|e| e.unwrap().path()).collect();
+    let mut paths: Vec<std::path::PathBuf> = entries.map(|e| e.unwrap().path()).collect();
     paths.sort();
     for p in paths {
         if p.is_dir() {
@@ -27,36 +43,15 @@ fn files_under(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-fn seed_paths() -> Vec<PathBuf> {
-    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let mut v = Vec::new();
-    for d in SEED_DIRS {
-        files_under(&root.join(d), &mut v);
-    }
-    v
-}
-
-fn seeds() -> Vec<Vec<u8>> {
-    let v: Vec<Vec<u8>> = seed_paths()
-        .iter()
-        .map(|p| std::fs::read(p).unwrap())
-        .collect();
-    assert!(!v.is_empty());
-    v
-}
-
-/// The corpus covers every kind of input the former copies in `fuzz/seeds` did: theory files
-/// with every kind of entry, invalid ones, the Mob kinds and a composition-table file.
+/// The corpus holds every kind of input the former copies in `fuzz/seeds` did: theory files with
+/// every kind of entry, invalid ones, the kinds of the categories of mobility, and a
+/// composition-table file.
 #[test]
 fn seed_corpus_covers_the_inputs() {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
     let names: Vec<String> = seed_paths()
         .iter()
-        .map(|p| {
-            p.strip_prefix(env!("CARGO_MANIFEST_DIR"))
-                .unwrap()
-                .display()
-                .to_string()
-        })
+        .map(|p| p.strip_prefix(root).unwrap().display().to_string())
         .collect();
     for want in [
         "theories/gripper_s7.json",
