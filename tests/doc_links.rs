@@ -9,7 +9,8 @@
 //! skipped. An anchor (`#the-height-unit`, or `(#anchor)` inside a Markdown file) must be the
 //! GitHub slug of a heading of the target: lower case, punctuation removed, spaces turned into
 //! hyphens, `-1`, `-2`, ... appended to repeated headings; lines inside code fences are not
-//! headings.
+//! headings. A citation of numbered sections after a reference (`docs/semantics.md section 3`,
+//! `sections 3 and 4`) must name sections the target numbers (`## 3. ...`).
 //!
 //! This file itself is read for its comments only, so that the examples in its string literals
 //! are not taken for references.
@@ -80,11 +81,34 @@ fn walk(root: &Path, rel: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// A reference found in a line: the path as written and the anchor after it, if any.
+/// A reference found in a line: the path as written, the anchor after it, if any, and the
+/// numbered sections it cites (`docs/semantics.md section 3`, `sections 3 and 4`).
 #[derive(Debug, PartialEq)]
 struct Reference {
     path: String,
     anchor: Option<String>,
+    sections: Vec<u32>,
+}
+
+/// The section numbers cited right after a reference: ` section 3`, ` sections 1 and 2`.
+fn cited_sections(rest: &str) -> Vec<u32> {
+    let rest = rest.trim_start_matches(',');
+    let Some(list) = rest
+        .strip_prefix(" sections ")
+        .or_else(|| rest.strip_prefix(" section "))
+    else {
+        return Vec::new();
+    };
+    let mut out = Vec::new();
+    for word in list.split(' ') {
+        let word = word.trim_end_matches([',', '.', ')', ';', ':']);
+        match word.parse::<u32>() {
+            Ok(n) => out.push(n),
+            Err(_) if word == "and" || word.is_empty() => {}
+            Err(_) => break,
+        }
+    }
+    out
 }
 
 fn is_path_char(c: char) -> bool {
@@ -127,7 +151,13 @@ fn references(line: &str, markdown: bool) -> Vec<Reference> {
         let stem = path.trim_start_matches(['.', '/']);
         let url = before.ends_with("://") || before.ends_with(':') || path.contains("//");
         if stem.len() > 3 && !url {
-            out.push(Reference { path, anchor });
+            let rest: String = chars[end..].iter().collect();
+            let sections = cited_sections(&rest);
+            out.push(Reference {
+                path,
+                anchor,
+                sections,
+            });
         }
         i = end;
     }
@@ -139,6 +169,7 @@ fn references(line: &str, markdown: bool) -> Vec<Reference> {
             out.push(Reference {
                 path: String::new(),
                 anchor: Some(a),
+                sections: Vec::new(),
             });
             rest = tail;
         }
@@ -211,6 +242,30 @@ fn anchors(text: &str) -> Vec<String> {
     out
 }
 
+/// The numbers of the numbered headings (`## 3. Categories of mobility`) of a Markdown text.
+fn numbered_sections(text: &str) -> Vec<u32> {
+    let mut fence = false;
+    let mut out = Vec::new();
+    for line in text.lines() {
+        if line.trim_start().starts_with("```") {
+            fence = !fence;
+            continue;
+        }
+        let Some(rest) = line.strip_prefix("## ") else {
+            continue;
+        };
+        if fence {
+            continue;
+        }
+        if let Some((n, _)) = rest.split_once(". ") {
+            if let Ok(n) = n.parse() {
+                out.push(n);
+            }
+        }
+    }
+    out
+}
+
 /// The lines of a file that are searched: all of them, or the comments only for this file.
 fn searched_lines(rel: &Path, text: &str) -> Vec<(usize, String)> {
     let own = rel == Path::new("tests/doc_links.rs");
@@ -259,6 +314,20 @@ fn every_markdown_reference_resolves() {
                     ));
                     continue;
                 };
+                if !r.sections.is_empty() {
+                    let text = std::fs::read_to_string(root.join(&target)).unwrap_or_default();
+                    let have = numbered_sections(&text);
+                    for s in &r.sections {
+                        if !have.contains(s) {
+                            dangling.push(format!(
+                                "{}:{n} -> {} section {s} (no section {s} in {})",
+                                rel.display(),
+                                r.path,
+                                target.display()
+                            ));
+                        }
+                    }
+                }
                 let Some(a) = r.anchor.as_deref() else {
                     continue;
                 };
@@ -299,11 +368,13 @@ fn references_are_found_as_written() {
         vec![
             Reference {
                 path: "GUIDE.md".into(),
-                anchor: Some("the-height-unit".into())
+                anchor: Some("the-height-unit".into()),
+                sections: vec![]
             },
             Reference {
                 path: "docs/semantics.md".into(),
-                anchor: None
+                anchor: None,
+                sections: vec![]
             },
         ]
     );
@@ -317,9 +388,32 @@ fn references_are_found_as_written() {
         references("[up](#conventions)", true),
         vec![Reference {
             path: String::new(),
-            anchor: Some("conventions".into())
+            anchor: Some("conventions".into()),
+            sections: vec![]
         }]
     );
+    let cite = |s: &str| {
+        references(s, false)
+            .into_iter()
+            .map(|r| r.sections)
+            .collect::<Vec<_>>()
+    };
+    assert_eq!(cite("(docs/semantics.md section 4)."), vec![vec![4]]);
+    assert_eq!(
+        cite("docs/semantics.md sections 3 and 4: x"),
+        vec![vec![3, 4]]
+    );
+    assert_eq!(
+        cite("docs/semantics.md sections 1 and 2."),
+        vec![vec![1, 2]]
+    );
+    assert_eq!(cite("docs/semantics.md states it"), vec![Vec::<u32>::new()]);
+}
+
+#[test]
+fn numbered_sections_are_read() {
+    let text = "# t\n## 1. One\n```\n## 9. not one\n```\n## 2. Two\n### 3. not a section\n";
+    assert_eq!(numbered_sections(text), vec![1, 2]);
 }
 
 #[test]
