@@ -3,18 +3,27 @@
 //! Each entry kind is checked by the core: categories by the axiom checks, thin categories are
 //! valid by construction (the preorder is built by closure), functors by the functor laws (or
 //! monotonicity), natural transformations by naturality (and invertibility when claimed). A
-//! functor or transformation whose categories are invalid is reported as not checkable.
+//! functor or transformation whose categories are invalid is reported as not checkable. An entry
+//! of a kind added to the reader (see [`crate::theory::kind`]) is summarised and checked by its
+//! kind ([`Extension::summary`](crate::theory::Extension::summary),
+//! [`Extension::problems`](crate::theory::Extension::problems)): this module knows no added
+//! kind.
+//!
+//! The verdicts are typed values; their `serde::Serialize` form is the JSON of `catcheck check
+//! --json` (the caller serializes them).
 
 use crate::core::axioms::{check_category, AssocMethod, Violation};
+use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_functor, check_natural};
 use crate::core::thin_functor::{check_monotone, check_thin_natural};
 use crate::core::CategoryRef;
-use crate::theory::{Body, CategoryEntry, Entry, FunctorMap, Theory};
+use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory};
 use hashbrown::HashSet;
-use serde_json::{json, Value};
+use serde::Serialize;
+use std::fmt;
 
 /// One entry's verdict.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize)]
 pub struct Verdict {
     /// The entry's name (or `file:line` for a table line).
     pub name: String,
@@ -22,20 +31,89 @@ pub struct Verdict {
     pub kind: &'static str,
     /// Whether it is valid.
     pub valid: bool,
-    /// A one-line summary (sizes).
+    /// A one-line summary (sizes; not in the JSON).
+    #[serde(skip)]
     pub summary: String,
-    /// The counterexamples, each `{"kind", "message", "at"?}`.
-    pub errors: Vec<Value>,
-    /// Further JSON fields (sizes).
-    pub extra: Value,
+    /// The counterexamples.
+    pub errors: Vec<Counterexample>,
+    /// The sizes (JSON fields beside the others).
+    #[serde(flatten)]
+    pub sizes: Sizes,
 }
 
-/// A JSON error record.
-pub fn err(kind: &str, message: String, at: Option<&str>) -> Value {
-    match at {
-        Some(at) => json!({"kind": kind, "message": message, "at": at}),
-        None => json!({"kind": kind, "message": message}),
+/// One counterexample of a verdict: `{"kind", "message", "at"?}` in the JSON.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Counterexample {
+    /// A stable machine-readable kind.
+    pub kind: &'static str,
+    /// What is wrong, in words.
+    pub message: String,
+    /// Where in the file (a JSON path or `line K`), when known.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub at: Option<String>,
+}
+
+impl Counterexample {
+    fn new(kind: &'static str, message: String, at: Option<&str>) -> Self {
+        Counterexample {
+            kind,
+            message,
+            at: at.map(str::to_string),
+        }
     }
+}
+
+/// The sizes a verdict reports (each present only where it applies).
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+pub struct Sizes {
+    /// The line of a table file.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub line: Option<usize>,
+    /// The number of objects.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub objects: Option<usize>,
+    /// The number of arrows (a decimal string: it can exceed 2^64 for thin categories).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub arrows: Option<String>,
+    /// The number of strongly connected components (thin categories).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub components: Option<usize>,
+    /// Whether the counterexamples were cut at the limit (explicit categories).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub truncated: Option<bool>,
+}
+
+impl Verdict {
+    fn new(name: String, kind: &'static str) -> Self {
+        Verdict {
+            name,
+            kind,
+            valid: true,
+            summary: String::new(),
+            errors: Vec::new(),
+            sizes: Sizes::default(),
+        }
+    }
+
+    fn push(&mut self, kind: &'static str, message: String) {
+        self.errors.push(Counterexample::new(kind, message, None));
+    }
+
+    /// Invalid, with one counterexample (a functor or transformation that cannot be checked).
+    fn fail(mut self, kind: &'static str, message: String) -> Self {
+        self.valid = false;
+        self.push(kind, message);
+        self
+    }
+}
+
+/// `category, 2 objects, 3 arrows`.
+fn category_summary(c: &FiniteCategory) -> String {
+    format!(
+        "category, {}, {}",
+        plural(c.n_objects(), "object"),
+        plural(c.n_arrows(), "arrow")
+    )
 }
 
 /// Where in the file a violation's composite was given, if it was.
@@ -60,32 +138,26 @@ pub fn check_entry(
     limit: usize,
     invalid: &HashSet<String>,
 ) -> Verdict {
-    let mut v = Verdict {
-        name: e.name.clone(),
-        kind: e.kind(),
-        valid: true,
-        summary: String::new(),
-        errors: Vec::new(),
-        extra: json!({}),
-    };
+    let mut v = Verdict::new(e.name.clone(), e.kind());
     match &e.body {
         Body::Category(ce) => {
             let c = &ce.category;
             let r = check_category(c, m, limit);
             v.valid = r.is_valid();
             for x in &r.violations {
-                v.errors.push(err(
+                v.errors.push(Counterexample::new(
                     x.kind(),
                     x.describe(c),
                     violation_path(ce, x).as_deref(),
                 ));
             }
-            v.summary = format!(
-                "category, {}, {}",
-                plural(c.n_objects(), "object"),
-                plural(c.n_arrows(), "arrow")
-            );
-            v.extra = json!({"objects": c.n_objects(), "arrows": c.n_arrows().to_string(), "truncated": r.truncated});
+            v.summary = category_summary(c);
+            v.sizes = Sizes {
+                objects: Some(c.n_objects()),
+                arrows: Some(c.n_arrows().to_string()),
+                truncated: Some(r.truncated),
+                ..Sizes::default()
+            };
         }
         Body::Thin(p) => {
             v.summary = format!(
@@ -94,42 +166,40 @@ pub fn check_entry(
                 p.n_arrows(),
                 plural(p.n_components(), "strongly connected component")
             );
-            v.extra = json!({"objects": p.n_objects(), "arrows": p.n_arrows().to_string(), "components": p.n_components()});
+            v.sizes = Sizes {
+                objects: Some(p.n_objects()),
+                arrows: Some(p.n_arrows().to_string()),
+                components: Some(p.n_components()),
+                ..Sizes::default()
+            };
         }
         Body::Functor(fe) => {
             let (Some(src), Some(dst)) = (t.category_view(&fe.source), t.category_view(&fe.target))
             else {
-                v.valid = false;
-                v.errors
-                    .push(err("unresolved", "source or target missing".into(), None));
-                return v;
+                return v.fail("unresolved", "source or target missing".into());
             };
             v.summary = format!("functor {} → {}", fe.source, fe.target);
             if let Some(bad) = invalid_category(&[&fe.source, &fe.target], invalid) {
-                v.valid = false;
-                v.errors.push(err(
+                return v.fail(
                     "invalid_category",
                     format!("cannot check: {bad} is not a valid category"),
-                    None,
-                ));
-                return v;
+                );
             }
             match (&fe.map, src, dst) {
                 (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
                     for x in check_functor(s, d, f, limit) {
-                        v.errors.push(err(x.kind(), x.describe(s, d, f), None));
+                        v.push(x.kind(), x.describe(s, d, f));
                     }
                 }
                 (FunctorMap::Thin(f), CategoryRef::Thin(s), CategoryRef::Thin(d)) => {
                     for x in check_monotone(s, d, f, limit) {
-                        v.errors.push(err(x.kind(), x.describe(s, d, f), None));
+                        v.push(x.kind(), x.describe(s, d, f));
                     }
                 }
-                _ => v.errors.push(err(
+                _ => v.push(
                     "mismatch",
                     "functor kind does not match its categories".into(),
-                    None,
-                )),
+                ),
             }
             v.valid = v.errors.is_empty();
         }
@@ -139,13 +209,7 @@ pub fn check_entry(
                 _ => None,
             };
             let (Some(f), Some(g)) = (fun(&ne.source), fun(&ne.target)) else {
-                v.valid = false;
-                v.errors.push(err(
-                    "unresolved",
-                    "source or target functor missing".into(),
-                    None,
-                ));
-                return v;
+                return v.fail("unresolved", "source or target functor missing".into());
             };
             v.summary = format!(
                 "natural {} {} ⇒ {} ({} → {})",
@@ -160,18 +224,15 @@ pub fn check_entry(
                 f.target
             );
             if let Some(bad) = invalid_category(&[&f.source, &f.target], invalid) {
-                v.valid = false;
-                v.errors.push(err(
+                return v.fail(
                     "invalid_category",
                     format!("cannot check: {bad} is not a valid category"),
-                    None,
-                ));
-                return v;
+                );
             }
-            let (src, dst) = (
-                t.category_view(&f.source).expect("resolved"),
-                t.category_view(&f.target).expect("resolved"),
-            );
+            let (Some(src), Some(dst)) = (t.category_view(&f.source), t.category_view(&f.target))
+            else {
+                return v.fail("unresolved", "source or target missing".into());
+            };
             match (&f.map, &g.map, src, dst, &ne.components) {
                 (
                     FunctorMap::Explicit(ff),
@@ -181,8 +242,7 @@ pub fn check_entry(
                     Some(tt),
                 ) => {
                     for x in check_natural(s, d, ff, gg, tt, ne.iso, limit) {
-                        v.errors
-                            .push(err(x.kind(), x.describe(s, d, ff, gg, tt), None));
+                        v.push(x.kind(), x.describe(s, d, ff, gg, tt));
                     }
                 }
                 (
@@ -193,23 +253,21 @@ pub fn check_entry(
                     None,
                 ) => {
                     for x in check_thin_natural(s, d, ff, gg, ne.iso, limit) {
-                        v.errors.push(err(x.kind(), x.describe(s, d, ff), None));
+                        v.push(x.kind(), x.describe(s, d, ff));
                     }
                 }
-                _ => v.errors.push(err(
+                _ => v.push(
                     "mismatch",
                     "transformation kind does not match its functors".into(),
-                    None,
-                )),
+                ),
             }
             v.valid = v.errors.is_empty();
         }
-        // Transition systems, composites and block models: valid by construction, except a
-        // composite part with dynamics of its own whose projection is not a functor.
-        _ => {
-            v.summary = crate::mob::theory::summary(e).unwrap_or_else(|| e.kind().to_string());
-            for p in crate::mob::theory::problems(e) {
-                v.errors.push(err("projection_not_a_functor", p, None));
+        // An added kind summarises and checks its own entries.
+        Body::Extension(x) => {
+            v.summary = x.summary();
+            for p in x.problems() {
+                v.push(p.kind, p.message);
             }
             v.valid = v.errors.is_empty();
         }
@@ -239,21 +297,105 @@ pub fn check_theory(t: &Theory, m: AssocMethod, limit: usize) -> Vec<Verdict> {
     out
 }
 
-/// Reads `bytes` as a theory file and as a table file and checks everything in them; the fuzz
-/// target and its stable-toolchain replay test call this, which must never panic.
-pub fn fuzz_one(bytes: &[u8]) {
+/// The verdicts on the lines of a table file (`file` labels them `file:K`).
+#[derive(Debug, Clone)]
+pub struct TableCheck {
+    /// One verdict per table line, in file order.
+    pub verdicts: Vec<Verdict>,
+    /// Whether some line could not be read as a table (an input error, not an invalid
+    /// category).
+    pub unreadable: bool,
+}
+
+/// Why a table file could not be checked.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum CheckError {
+    /// The file holds no table line.
+    NoTables {
+        /// The file.
+        file: String,
+    },
+}
+
+impl fmt::Display for CheckError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CheckError::NoTables { file } => write!(f, "{file}: no tables in the file"),
+        }
+    }
+}
+
+impl std::error::Error for CheckError {}
+
+/// Checks every line of a table file's text, keeping at most `limit` counterexamples a line.
+pub fn check_table(
+    text: &str,
+    file: &str,
+    m: AssocMethod,
+    limit: usize,
+) -> Result<TableCheck, CheckError> {
+    let mut out = TableCheck {
+        verdicts: Vec::new(),
+        unreadable: false,
+    };
+    for (k, line) in table::lines(text) {
+        let loc = format!("line {k}");
+        let mut v = Verdict::new(format!("{file}:{k}"), "table");
+        v.valid = false;
+        v.sizes.line = Some(k);
+        match table::parse_matrix(line, &loc) {
+            Err(e) => {
+                out.unreadable = true;
+                v.summary = "unreadable".into();
+                v.errors
+                    .push(Counterexample::new("malformed", e.message, Some(&loc)));
+            }
+            Ok(mx) => match table::from_matrix(&mx) {
+                Err(nc) => {
+                    v.summary = format!("{} arrows", mx.len());
+                    v.errors
+                        .push(Counterexample::new("structure", nc.reason, Some(&loc)));
+                }
+                Ok(c) => {
+                    let r = check_category(&c, m, limit);
+                    v.valid = r.is_valid();
+                    v.summary = category_summary(&c);
+                    v.sizes.objects = Some(c.n_objects());
+                    v.sizes.arrows = Some(c.n_arrows().to_string());
+                    for x in &r.violations {
+                        v.errors
+                            .push(Counterexample::new(x.kind(), x.describe(&c), Some(&loc)));
+                    }
+                }
+            },
+        }
+        out.verdicts.push(v);
+    }
+    if out.verdicts.is_empty() {
+        return Err(CheckError::NoTables {
+            file: file.to_string(),
+        });
+    }
+    Ok(out)
+}
+
+/// Reads `bytes` as a theory file (with `kinds`) and as a table file and checks everything in
+/// them; the fuzz target and its stable-toolchain replay test call this, which must never
+/// panic.
+pub fn fuzz_one(bytes: &[u8], kinds: &Kinds) {
     let Ok(text) = std::str::from_utf8(bytes) else {
         return;
     };
-    if let Ok(t) = crate::theory::parse_str(text, "fuzz") {
+    if let Ok(t) = crate::theory::parse_str(text, "fuzz", kinds) {
         for m in [AssocMethod::Reference, AssocMethod::Generators] {
             let _ = check_theory(&t, m, 3);
         }
     }
-    for (k, line) in crate::theory::table::lines(text) {
-        if let Ok(mx) = crate::theory::table::parse_matrix(line, &format!("line {k}")) {
+    for (k, line) in table::lines(text) {
+        if let Ok(mx) = table::parse_matrix(line, &format!("line {k}")) {
             if mx.len() <= 64 {
-                if let Ok(c) = crate::theory::table::from_matrix(&mx) {
+                if let Ok(c) = table::from_matrix(&mx) {
                     let r = check_category(&c, AssocMethod::Reference, 3);
                     let g = check_category(&c, AssocMethod::Generators, 3);
                     assert_eq!(

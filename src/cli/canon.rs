@@ -53,7 +53,7 @@ fn explicit(label: &str, c: AnyCategory) -> Result<FiniteCategory, CliError> {
 pub fn run(a: CanonArgs) -> Result<i32, CliError> {
     let items: Vec<(String, Result<FiniteCategory, String>)> = match a.format {
         Format::Theory => {
-            let (nc, _) = spec::resolve_theory(&a.category)?;
+            let (nc, _) = catcheck::mob::read::resolve_theory(&a.category)?;
             let c = explicit(&nc.label, nc.category)?;
             vec![(nc.label, Ok(c))]
         }

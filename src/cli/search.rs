@@ -29,10 +29,9 @@ use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion};
-use catcheck::theory::spec::{
-    resolve_in, resolve_table, resolve_theory, split_entry, NamedCategory,
-};
-use catcheck::theory::{load_file, read_text, Body, FunctorMap, Theory};
+use catcheck::mob::read::{load_file, resolve_theory};
+use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
+use catcheck::theory::{read_text, Body, FunctorMap, Theory};
 use serde_json::{json, Map, Value};
 use std::path::Path;
 use std::time::Duration;

@@ -35,7 +35,7 @@ pub enum CoarseError {
     Mismatch(String),
     /// A model could not be built.
     Block(BlockError),
-    /// The core rejected the map (a bug).
+    /// The core rejected the map (an internal error: it is a functor by construction).
     Rejected(String),
 }
 
@@ -44,7 +44,10 @@ impl fmt::Display for CoarseError {
         match self {
             CoarseError::Mismatch(m) => write!(f, "{m}"),
             CoarseError::Block(e) => write!(f, "{e}"),
-            CoarseError::Rejected(m) => write!(f, "bug: the core rejects the coarse-graining: {m}"),
+            CoarseError::Rejected(m) => write!(
+                f,
+                "internal error: the core rejects the coarse-graining, a functor by construction: {m}"
+            ),
         }
     }
 }

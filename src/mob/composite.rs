@@ -17,9 +17,128 @@
 
 use super::system::Mob;
 use crate::core::ids::ObjId;
-use crate::core::thin::Preorder;
+use crate::core::thin::{Preorder, ThinError};
 use crate::core::thin_functor::{check_monotone, MonotoneMap};
 use hashbrown::HashMap;
+use std::fmt;
+
+/// Why a composite could not be built.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum CompositeError {
+    /// A projection has not one label per composite state.
+    LabelCount {
+        /// The part.
+        part: String,
+        /// The labels given.
+        labels: usize,
+        /// The composite's states.
+        states: usize,
+    },
+    /// A part's preorder could not be built.
+    Thin(ThinError),
+    /// The core rejects a derived projection (a functor by construction: an internal error).
+    DerivedRejected {
+        /// The part.
+        part: String,
+        /// The core's counterexample.
+        why: String,
+    },
+}
+
+impl fmt::Display for CompositeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CompositeError::LabelCount {
+                part,
+                labels,
+                states,
+            } => write!(
+                f,
+                "the projection onto {part} has {labels} labels, but the composite has {states} states (one label per state)"
+            ),
+            CompositeError::Thin(e) => write!(f, "{e}"),
+            CompositeError::DerivedRejected { part, why } => write!(
+                f,
+                "internal error: the core rejects the derived projection onto {part}, a functor by construction: {why}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for CompositeError {}
+
+/// Why the projection onto a part with dynamics of its own is not a functor.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ProjectionError {
+    /// A reachable composite state projects onto a state the part cannot reach.
+    Unreachable {
+        /// The part.
+        part: String,
+        /// The composite state.
+        state: String,
+        /// The part's state it projects onto.
+        image: String,
+        /// The part's initial state.
+        initial: String,
+        /// The part's system entry.
+        system: String,
+    },
+    /// The composite's initial state does not project onto the part's.
+    Initial {
+        /// The part.
+        part: String,
+        /// The composite's initial state.
+        state: String,
+        /// Its image.
+        image: String,
+        /// The part's initial state.
+        initial: String,
+        /// The part's system entry.
+        system: String,
+    },
+    /// A composite step goes to no arrow of the part's `Mob`.
+    Step {
+        /// The part.
+        part: String,
+        /// The core's counterexample (the step).
+        step: String,
+    },
+}
+
+impl fmt::Display for ProjectionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ProjectionError::Unreachable {
+                part,
+                state,
+                image,
+                initial,
+                system,
+            } => write!(
+                f,
+                "composite state {state} projects onto {part} state {image}, which is not reachable from the initial state {initial} of {system:?}: no functor Mob(composite) → Mob({part})"
+            ),
+            ProjectionError::Initial {
+                part,
+                state,
+                image,
+                initial,
+                system,
+            } => write!(
+                f,
+                "the projection onto {part} sends the initial state {state} to {image}, not to the initial state {initial} of {system:?}"
+            ),
+            ProjectionError::Step { part, step } => write!(
+                f,
+                "the projection onto {part} is not a functor Mob(composite) → Mob({part}): composite step {step}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for ProjectionError {}
 
 /// One part of a composite.
 #[derive(Debug, Clone)]
@@ -31,7 +150,7 @@ pub struct Part {
     /// Its initial state as an object of `mob`.
     pub initial: ObjId,
     /// The projection functor `Mob(composite) → mob`, checked by the core; or why it is not one.
-    pub projection: Result<MonotoneMap, String>,
+    pub projection: Result<MonotoneMap, ProjectionError>,
     /// Whether the part came with dynamics of its own.
     pub own_dynamics: bool,
 }
@@ -73,7 +192,7 @@ pub struct Composite {
 impl Composite {
     /// Builds the parts. Label vectors must have one entry per composite state (the reader
     /// checks this and reports the JSON path; here a wrong length is an error too).
-    pub fn new(mob: Mob, specs: Vec<PartSpec>) -> Result<Composite, String> {
+    pub fn new(mob: Mob, specs: Vec<PartSpec>) -> Result<Composite, CompositeError> {
         let mut parts = Vec::with_capacity(specs.len());
         for s in specs {
             parts.push(match s {
@@ -96,17 +215,18 @@ impl Composite {
     }
 }
 
-fn check_len(mob: &Mob, name: &str, len: usize) -> Result<(), String> {
+fn check_len(mob: &Mob, name: &str, len: usize) -> Result<(), CompositeError> {
     if len != mob.n_system_states() {
-        return Err(format!(
-            "the projection onto {name} has {len} labels, but the composite has {} states (one label per state)",
-            mob.n_system_states()
-        ));
+        return Err(CompositeError::LabelCount {
+            part: name.to_string(),
+            labels: len,
+            states: mob.n_system_states(),
+        });
     }
     Ok(())
 }
 
-fn derived(mob: &Mob, name: String, labels: &[String]) -> Result<Part, String> {
+fn derived(mob: &Mob, name: String, labels: &[String]) -> Result<Part, CompositeError> {
     check_len(mob, &name, labels.len())?;
     let c = &mob.preorder;
     let mut index: HashMap<&str, u32> = HashMap::new();
@@ -126,14 +246,14 @@ fn derived(mob: &Mob, name: String, labels: &[String]) -> Result<Part, String> {
         .iter()
         .map(|&(a, b)| (objects[a.index()].index(), objects[b.index()].index()))
         .collect();
-    let mut p = Preorder::from_relation(names.len(), &edges).map_err(|e| e.to_string())?;
-    p.set_names(Some(names)).map_err(|e| e.to_string())?;
+    let mut p = Preorder::from_relation(names.len(), &edges).map_err(CompositeError::Thin)?;
+    p.set_names(Some(names)).map_err(CompositeError::Thin)?;
     let f = MonotoneMap { objects };
     if let Some(v) = check_monotone(c, &p, &f, 1).first() {
-        return Err(format!(
-            "bug: the derived projection onto {name} is not a functor: {}",
-            v.describe(c, &p, &f)
-        ));
+        return Err(CompositeError::DerivedRejected {
+            part: name,
+            why: v.describe(c, &p, &f),
+        });
     }
     let initial = f.objects[mob.initial.index()];
     Ok(Part {
@@ -152,7 +272,7 @@ fn own(
     labels: &[String],
     system: Mob,
     system_name: &str,
-) -> Result<Part, String> {
+) -> Result<Part, CompositeError> {
     check_len(mob, &name, states.len())?;
     let c = &mob.preorder;
     let p = system.preorder.clone();
@@ -164,12 +284,16 @@ fn own(
         match system.object_of(s) {
             Some(o) => objects.push(o),
             None => {
-                problem = Some(format!(
-                    "composite state {} projects onto {name} state {}, which is not reachable from the initial state {} of {system_name:?}: no functor Mob(composite) → Mob({name})",
-                    c.object_name(x),
-                    labels.get(mob.state_of(x)).cloned().unwrap_or_else(|| s.to_string()),
-                    p.object_name(initial)
-                ));
+                problem = Some(ProjectionError::Unreachable {
+                    part: name.clone(),
+                    state: c.object_name(x).into_owned(),
+                    image: labels
+                        .get(mob.state_of(x))
+                        .cloned()
+                        .unwrap_or_else(|| s.to_string()),
+                    initial: p.object_name(initial).into_owned(),
+                    system: system_name.to_string(),
+                });
                 break;
             }
         }
@@ -180,17 +304,21 @@ fn own(
             let f = MonotoneMap { objects };
             let phi = f.objects[mob.initial.index()];
             if phi != initial {
-                Err(format!(
-                    "the projection onto {name} sends the initial state {} to {}, not to the initial state {} of {system_name:?}",
-                    c.object_name(mob.initial),
-                    p.object_name(phi),
-                    p.object_name(initial)
-                ))
+                Err(ProjectionError::Initial {
+                    part: name.clone(),
+                    state: c.object_name(mob.initial).into_owned(),
+                    image: p.object_name(phi).into_owned(),
+                    initial: p.object_name(initial).into_owned(),
+                    system: system_name.to_string(),
+                })
             } else if let Some(v) = check_monotone(c, &p, &f, 1).first() {
-                Err(format!(
-                    "the projection onto {name} is not a functor Mob(composite) → Mob({name}): composite step {}",
-                    v.describe(c, &p, &f).trim_start_matches("arrow ")
-                ))
+                Err(ProjectionError::Step {
+                    part: name.clone(),
+                    step: v
+                        .describe(c, &p, &f)
+                        .trim_start_matches("arrow ")
+                        .to_string(),
+                })
             } else {
                 Ok(f)
             }

@@ -40,6 +40,7 @@
 
 use super::system::from_object;
 use super::thin_iso::{thin_isomorphism, Budget, Decision};
+use super::MobError;
 use crate::core::ids::ObjId;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_thin_isomorphism, MonotoneMap};
@@ -76,7 +77,7 @@ pub fn critical_states(
     t: &Preorder,
     pt: &MonotoneMap,
     budget: &Budget,
-) -> Result<CriticalStates, String> {
+) -> Result<CriticalStates, MobError> {
     critical_states_with(c, t, pt, budget, false)
 }
 
@@ -89,7 +90,7 @@ pub fn critical_states_with(
     pt: &MonotoneMap,
     budget: &Budget,
     through_projection: bool,
-) -> Result<CriticalStates, String> {
+) -> Result<CriticalStates, MobError> {
     let k = c.n_components();
     let sizes: Vec<usize> = (0..k).map(|d| c.members(d).len()).collect();
     let tsizes: Vec<usize> = (0..t.n_components()).map(|d| t.members(d).len()).collect();
@@ -169,10 +170,9 @@ pub fn critical_states_with(
         let v = match thin_isomorphism(&a, &b, budget)? {
             Decision::Yes((f, g)) => {
                 if let Err(e) = check_thin_isomorphism(&a, &b, &f, &g) {
-                    return Err(format!(
-                        "bug: the isomorphism found for state {} is rejected by the core: {}",
-                        c.object_name(x),
-                        e.describe(&a, &b, &f)
+                    return Err(MobError::rejected(
+                        format!("the isomorphism found for state {}", c.object_name(x)),
+                        e.describe(&a, &b, &f),
                     ));
                 }
                 ComponentVerdict::Critical {

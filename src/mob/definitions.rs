@@ -11,8 +11,11 @@
 //! | 14 | effectively soft | soft (11) and some critical state; effective (13) beside it |
 //!
 //! Every positive answer is re-checked by the core before it is reported; a failed re-check
-//! is an error whose message starts with `bug:`. Definitions 12-14 need a target part; without
-//! one they are reported as not applicable.
+//! is [`MobError::WitnessRejected`]. Definitions 12-14 need a target part; without one they are
+//! reported as not applicable.
+//!
+//! The verdicts are typed values ([`Verdict`], [`Facts`]); their `serde::Serialize` form is the
+//! JSON of `catcheck robot --json` (the caller serializes them).
 
 use super::block::short_decimal;
 use super::critical::{critical_states_with, not_reaching, ComponentVerdict};
@@ -23,11 +26,13 @@ use super::thin_iso::{
 use crate::core::ids::ObjId;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_monotone, check_thin_isomorphism, MonotoneMap};
+use crate::check::plural;
+use crate::mob::MobError;
 use num_bigint::BigUint;
-use serde_json::{json, Value};
+use serde::Serialize;
 
 /// The verdict on one definition.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, Serialize)]
 pub struct Verdict {
     /// The definition's number (9-14).
     pub def: u8,
@@ -37,8 +42,82 @@ pub struct Verdict {
     pub holds: Option<bool>,
     /// The one-line explanation: witness or counterexample.
     pub detail: String,
-    /// The same for `--json`.
-    pub json: Value,
+    /// The facts behind it (JSON fields beside the others).
+    #[serde(flatten)]
+    pub facts: Facts,
+}
+
+/// An object map as pairs `[x, F x]` (at most 1000).
+pub type MapPairs = Vec<(String, String)>;
+
+/// A pair of functors `F: A → B`, `G: B → A` (the first 1000 objects of each).
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+pub struct Witness {
+    /// `F`.
+    pub forward: MapPairs,
+    /// `G`.
+    pub backward: MapPairs,
+}
+
+/// The facts behind a verdict, one shape per definition.
+#[derive(Debug, Clone, PartialEq, Eq, Serialize)]
+#[serde(untagged)]
+#[non_exhaustive]
+pub enum Facts {
+    /// Definition 9.
+    Control {
+        /// The number of sections found (a decimal string).
+        sections: String,
+        /// Whether the search was exhaustive.
+        complete: bool,
+        /// One section, as pairs `[robot state, composite state]`.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        example: Option<MapPairs>,
+    },
+    /// Definition 10.
+    Hard {
+        /// Whether `P_robot` itself is an isomorphism.
+        projection_is_isomorphism: bool,
+        /// The isomorphism and its inverse, when found.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        witness: Option<Witness>,
+    },
+    /// Definition 11.
+    Soft {
+        /// Whether `P_robot` itself is an equivalence.
+        projection_is_equivalence: bool,
+        /// The equivalence and a quasi-inverse, when found.
+        #[serde(skip_serializing_if = "Option::is_none")]
+        witness: Option<Witness>,
+    },
+    /// Definitions 12-14 without a target part (`applicable` is `false`).
+    NotApplicable {
+        /// Always `false`.
+        applicable: bool,
+    },
+    /// Definition 12.
+    Critical {
+        /// The critical states.
+        critical: usize,
+        /// The states left undecided.
+        undecided: usize,
+        /// The critical states through `P_target` itself.
+        through_projection: usize,
+        /// The first 1000 critical states.
+        examples: Vec<String>,
+    },
+    /// Definition 13.
+    Effective {
+        /// The states with no arrow to a critical state.
+        not_reaching: usize,
+        /// The first 1000 of them.
+        examples: Vec<String>,
+    },
+    /// Definition 14.
+    EffectivelySoft {
+        /// Definition 13's answer, beside it.
+        effective: Option<bool>,
+    },
 }
 
 /// The report of `catcheck robot`.
@@ -119,16 +198,34 @@ fn map_text(src: &Preorder, dst: &Preorder, f: &MonotoneMap, n: usize) -> String
 }
 
 /// The object map as `[[x, F x], ...]` (at most 1000 pairs).
-fn map_json(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Value {
-    Value::Array(
-        src.objects()
-            .take(1000)
-            .map(|x| json!([src.object_name(x), dst.object_name(f.objects[x.index()])]))
-            .collect(),
-    )
+fn map_pairs(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> MapPairs {
+    src.objects()
+        .take(1000)
+        .map(|x| {
+            (
+                src.object_name(x).into_owned(),
+                dst.object_name(f.objects[x.index()]).into_owned(),
+            )
+        })
+        .collect()
 }
 
-pub use crate::check::plural;
+/// `F` and `G` as a [`Witness`].
+fn witness(a: &Preorder, b: &Preorder, f: &MonotoneMap, g: &MonotoneMap) -> Option<Witness> {
+    Some(Witness {
+        forward: map_pairs(a, b, f),
+        backward: map_pairs(b, a, g),
+    })
+}
+
+/// The names of the first 1000 of `xs`.
+fn first_names(p: &Preorder, xs: &[ObjId]) -> Vec<String> {
+    xs.iter()
+        .take(1000)
+        .map(|&x| p.object_name(x).into_owned())
+        .collect()
+}
+
 
 fn big(x: &BigUint) -> String {
     let s = short_decimal(x);
@@ -144,23 +241,20 @@ fn verdict(
     name: &'static str,
     holds: Option<bool>,
     detail: String,
-    extra: Value,
+    facts: Facts,
 ) -> Verdict {
-    let mut j = json!({"def": def, "name": name, "holds": holds, "detail": detail});
-    if let (Value::Object(m), Value::Object(e)) = (&mut j, extra) {
-        m.extend(e);
-    }
     Verdict {
         def,
         name,
         holds,
         detail,
-        json: j,
+        facts,
     }
 }
 
-/// Whether `p` is an isomorphism `c → r`: `Ok(inverse)` re-checked by the core, or why not.
-pub fn projection_is_isomorphism(
+/// Whether `p` is an isomorphism `c → r`: `Ok(inverse)` re-checked by the core, or why not
+/// (in words, for the verdict's line).
+fn projection_is_isomorphism(
     c: &Preorder,
     r: &Preorder,
     p: &MonotoneMap,
@@ -200,26 +294,26 @@ pub fn projection_is_isomorphism(
 }
 
 /// Checks Definitions 9-14. `pr` and `target.1` must be functors (checked here first; a
-/// failure is an `Err`).
+/// failure is [`MobError::NotAFunctor`]).
 pub fn robot_report(
     c: &Preorder,
     r: &Preorder,
     pr: &MonotoneMap,
     target: Option<(&Preorder, &MonotoneMap)>,
     opts: &Options,
-) -> Result<RobotReport, String> {
+) -> Result<RobotReport, MobError> {
     if let Some(v) = check_monotone(c, r, pr, 1).first() {
-        return Err(format!(
-            "the projection onto the robot is not a functor: {}",
-            v.describe(c, r, pr)
-        ));
+        return Err(MobError::NotAFunctor {
+            part: "robot",
+            why: v.describe(c, r, pr),
+        });
     }
     if let Some((t, pt)) = target {
         if let Some(v) = check_monotone(c, t, pt, 1).first() {
-            return Err(format!(
-                "the projection onto the target is not a functor: {}",
-                v.describe(c, t, pt)
-            ));
+            return Err(MobError::NotAFunctor {
+                part: "target",
+                why: v.describe(c, t, pt),
+            });
         }
     }
     let ex = opts.examples;
@@ -236,11 +330,15 @@ pub fn robot_report(
                 "does not hold: robot state {} is the projection of no composite state, so P_robot has no section",
                 r.object_name(rho)
             ),
-            json!({"sections": "0", "complete": true}),
+            Facts::Control {
+                sections: "0".into(),
+                complete: true,
+                example: None,
+            },
         )
     } else if let Some(sec) = &s.example {
         check_section(c, r, pr, sec)
-            .map_err(|e| format!("bug: the section found is rejected: {e}"))?;
+            .map_err(|e| MobError::rejected("the section found", e.to_string()))?;
         let robots: Vec<ObjId> = r.objects().collect();
         let shown: Vec<String> = robots
             .iter()
@@ -282,11 +380,6 @@ pub fn robot_report(
         } else {
             ""
         };
-        let sec_json: Vec<Value> = r
-            .objects()
-            .map(|rho| json!([r.object_name(rho), c.object_name(sec.objects[rho.index()])]))
-            .take(1000)
-            .collect();
         verdict(
             9,
             "control",
@@ -295,7 +388,11 @@ pub fn robot_report(
                 "holds: {count} {plural} s of P_robot (P_robot∘s = Id, re-checked by the core); one: {}{more}{drives}",
                 shown.join(", ")
             ),
-            json!({"sections": s.count.to_string(), "complete": s.complete, "example": sec_json}),
+            Facts::Control {
+                sections: s.count.to_string(),
+                complete: s.complete,
+                example: Some(map_pairs(r, c, sec)),
+            },
         )
     } else if s.complete {
         verdict(
@@ -303,7 +400,11 @@ pub fn robot_report(
             "control",
             Some(false),
             "does not hold: exhaustive search, no functor s with P_robot∘s = Id (every choice of fibres breaks an arrow of Mob(robot))".into(),
-            json!({"sections": "0", "complete": true}),
+            Facts::Control {
+                sections: "0".into(),
+                complete: true,
+                example: None,
+            },
         )
     } else {
         verdict(
@@ -314,7 +415,11 @@ pub fn robot_report(
                 "undecided: no section found within {} search nodes",
                 s.nodes
             ),
-            json!({"sections": "0", "complete": false}),
+            Facts::Control {
+                sections: "0".into(),
+                complete: false,
+                example: None,
+            },
         )
     };
     out.push(v9);
@@ -331,13 +436,15 @@ pub fn robot_report(
                 plural(c.n_objects(), "object"),
                 map_text(c, r, pr, ex)
             ),
-            json!({"projection_is_isomorphism": true,
-                   "witness": {"forward": map_json(c, r, pr), "backward": map_json(r, c, g)}}),
+            Facts::Hard {
+                projection_is_isomorphism: true,
+                witness: witness(c, r, pr, g),
+            },
         ),
         Err(pwhy) => match thin_isomorphism(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 check_thin_isomorphism(c, r, &f, &g).map_err(|e| {
-                    format!("bug: isomorphism rejected by the core: {}", e.describe(c, r, &f))
+                    MobError::rejected("the isomorphism found", e.describe(c, r, &f))
                 })?;
                 verdict(
                     10,
@@ -348,8 +455,10 @@ pub fn robot_report(
                         plural(c.n_objects(), "object"),
                         map_text(c, r, &f, ex)
                     ),
-                    json!({"projection_is_isomorphism": false,
-                           "witness": {"forward": map_json(c, r, &f), "backward": map_json(r, c, &g)}}),
+                    Facts::Hard {
+                        projection_is_isomorphism: false,
+                        witness: witness(c, r, &f, &g),
+                    },
                 )
             }
             Decision::No(why) => verdict(
@@ -357,14 +466,20 @@ pub fn robot_report(
                 "hard",
                 Some(false),
                 format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an isomorphism ({pwhy})"),
-                json!({"projection_is_isomorphism": false}),
+                Facts::Hard {
+                    projection_is_isomorphism: false,
+                    witness: None,
+                },
             ),
             Decision::Undecided(why) => verdict(
                 10,
                 "hard",
                 None,
                 format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})"),
-                json!({"projection_is_isomorphism": false}),
+                Facts::Hard {
+                    projection_is_isomorphism: false,
+                    witness: None,
+                },
             ),
         },
     };
@@ -378,7 +493,7 @@ pub fn robot_report(
     let v11 = match &p_eq {
         Ok(g) => {
             crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
-                format!("bug: quasi-inverse rejected by the core: {}", e.describe(c, r, pr))
+                MobError::rejected("the quasi-inverse found", e.describe(c, r, pr))
             })?;
             verdict(
                 11,
@@ -389,14 +504,16 @@ pub fn robot_report(
                     plural(c.n_components(), "object"),
                     map_text(r, c, g, ex)
                 ),
-                json!({"projection_is_equivalence": true,
-                       "witness": {"forward": map_json(c, r, pr), "backward": map_json(r, c, g)}}),
+                Facts::Soft {
+                    projection_is_equivalence: true,
+                    witness: witness(c, r, pr, g),
+                },
             )
         }
         Err(pwhy) => match thin_equivalence(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 crate::core::check_thin_equivalence(c, r, &f, &g).map_err(|e| {
-                    format!("bug: equivalence rejected by the core: {}", e.describe(c, r, &f))
+                    MobError::rejected("the equivalence found", e.describe(c, r, &f))
                 })?;
                 verdict(
                     11,
@@ -408,8 +525,10 @@ pub fn robot_report(
                         map_text(c, r, &f, ex),
                         map_text(r, c, &g, ex)
                     ),
-                    json!({"projection_is_equivalence": false,
-                           "witness": {"forward": map_json(c, r, &f), "backward": map_json(r, c, &g)}}),
+                    Facts::Soft {
+                        projection_is_equivalence: false,
+                        witness: witness(c, r, &f, &g),
+                    },
                 )
             }
             Decision::No(why) => verdict(
@@ -417,14 +536,20 @@ pub fn robot_report(
                 "soft",
                 Some(false),
                 format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an equivalence ({pwhy})"),
-                json!({"projection_is_equivalence": false}),
+                Facts::Soft {
+                    projection_is_equivalence: false,
+                    witness: None,
+                },
             ),
             Decision::Undecided(why) => verdict(
                 11,
                 "soft",
                 None,
                 format!("undecided: {why}; P_robot is not an equivalence ({pwhy})"),
-                json!({"projection_is_equivalence": false}),
+                Facts::Soft {
+                    projection_is_equivalence: false,
+                    witness: None,
+                },
             ),
         },
     };
@@ -443,7 +568,7 @@ pub fn robot_report(
                 n,
                 None,
                 "not applicable: needs a composite with a target part".into(),
-                json!({"applicable": false}),
+                Facts::NotApplicable { applicable: false },
             ));
         }
         return Ok(RobotReport {
@@ -489,18 +614,17 @@ pub fn robot_report(
     if let Some(w) = &first_not {
         detail12.push_str(&format!("; not critical, e.g.: {w}"));
     }
-    let crit_json: Vec<String> = cs
-        .critical
-        .iter()
-        .take(1000)
-        .map(|&x| c.object_name(x).into_owned())
-        .collect();
     out.push(verdict(
         12,
         "critical state",
         if n_crit > 0 { Some(true) } else if und > 0 { None } else { Some(false) },
         detail12,
-        json!({"critical": n_crit, "undecided": und, "through_projection": via, "examples": crit_json}),
+        Facts::Critical {
+            critical: n_crit,
+            undecided: und,
+            through_projection: via,
+            examples: first_names(c, &cs.critical),
+        },
     ));
     let (fail, unknown) = not_reaching(c, &cs);
     let effective = if !fail.is_empty() {
@@ -523,17 +647,15 @@ pub fn robot_report(
             unknown.len()
         ),
     };
-    let fail_json: Vec<String> = fail
-        .iter()
-        .take(1000)
-        .map(|&x| c.object_name(x).into_owned())
-        .collect();
     out.push(verdict(
         13,
         "effective",
         effective,
         detail13,
-        json!({"not_reaching": fail.len(), "examples": fail_json}),
+        Facts::Effective {
+            not_reaching: fail.len(),
+            examples: first_names(c, &fail),
+        },
     ));
     let has_crit = if n_crit > 0 {
         Some(true)
@@ -572,7 +694,7 @@ pub fn robot_report(
         "effectively soft",
         es,
         detail14,
-        json!({"effective": effective}),
+        Facts::EffectivelySoft { effective },
     ));
     Ok(RobotReport {
         verdicts: out,

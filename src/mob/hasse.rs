@@ -17,6 +17,7 @@
 //! assert_eq!(e.len(), 2);
 //! ```
 
+use super::MobError;
 use crate::core::thin::Preorder;
 use bitvec::prelude::*;
 use std::fmt::Write;
@@ -58,14 +59,12 @@ fn esc(s: &str) -> String {
 }
 
 /// The Hasse diagram of the skeleton of `p` in DOT; each node is a component, labelled by a
-/// member's name and the component's size. `Err` with a message when the skeleton has more
-/// than `max` objects.
-pub fn to_dot(p: &Preorder, title: &str, max: usize) -> Result<String, String> {
+/// member's name and the component's size; refused when the skeleton has more than `max`
+/// objects.
+pub fn to_dot(p: &Preorder, title: &str, max: usize) -> Result<String, MobError> {
     let k = p.n_components();
     if k > max {
-        return Err(format!(
-            "the skeleton has {k} objects, above the --dot-max limit of {max}: a drawing that large is unreadable; raise --dot-max to draw it anyway"
-        ));
+        return Err(MobError::TooLargeToDraw { objects: k, max });
     }
     let mut s = String::new();
     let _ = writeln!(s, "digraph \"{}\" {{", esc(title));

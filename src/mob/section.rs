@@ -40,6 +40,28 @@ use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_monotone, MonotoneMap};
 use num_bigint::BigUint;
 use num_traits::{One, Zero};
+use std::fmt;
+
+/// Why a map is not a section of a projection.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum SectionError {
+    /// It is not a functor (the core's counterexample).
+    NotAFunctor(String),
+    /// `P ∘ s` is not the identity at this object of the robot's `Mob`.
+    NotIdentityAt(String),
+}
+
+impl fmt::Display for SectionError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            SectionError::NotAFunctor(m) => write!(f, "not a functor: {m}"),
+            SectionError::NotIdentityAt(x) => write!(f, "P∘s is not the identity at {x}"),
+        }
+    }
+}
+
+impl std::error::Error for SectionError {}
 
 /// The outcome of the search for sections.
 #[derive(Debug, Clone)]
@@ -250,14 +272,16 @@ pub fn check_section(
     r: &Preorder,
     p: &MonotoneMap,
     s: &MonotoneMap,
-) -> Result<(), String> {
+) -> Result<(), SectionError> {
     if let Some(v) = check_monotone(r, c, s, 1).first() {
-        return Err(format!("not a functor: {}", v.describe(r, c, s)));
+        return Err(SectionError::NotAFunctor(v.describe(r, c, s)));
     }
     for rho in r.objects() {
         let x = s.objects[rho.index()];
         if p.objects.get(x.index()) != Some(&rho) {
-            return Err(format!("P∘s is not the identity at {}", r.object_name(rho)));
+            return Err(SectionError::NotIdentityAt(
+                r.object_name(rho).into_owned(),
+            ));
         }
     }
     Ok(())

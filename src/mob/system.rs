@@ -44,13 +44,6 @@ pub enum SystemError {
         /// The number of states.
         n_states: usize,
     },
-    /// More states than the limit (`--max-states`).
-    TooManyStates {
-        /// The number of states asked for.
-        n_states: usize,
-        /// The limit.
-        limit: usize,
-    },
     /// The names do not match the states.
     NamesLength {
         /// The number of states.
@@ -78,10 +71,6 @@ impl fmt::Display for SystemError {
                 f,
                 "initial state {initial} out of range (there are {n_states} states)"
             ),
-            SystemError::TooManyStates { n_states, limit } => write!(
-                f,
-                "{n_states} states, above the limit of {limit} (raise it with --max-states)"
-            ),
             SystemError::NamesLength { n_states, names } => {
                 write!(f, "{names} state names for {n_states} states")
             }
@@ -102,18 +91,14 @@ pub struct TransitionSystem {
 }
 
 impl TransitionSystem {
-    /// A transition system; every step and the initial state are checked to be in range, and
-    /// `n_states` against [`super::max_states`].
+    /// A transition system; every step and the initial state are checked to be in range (the
+    /// reader checks `n_states` against [`super::MobOptions::max_states`] before this).
     pub fn new(
         n_states: usize,
         initial: usize,
         steps: Vec<(usize, usize)>,
         names: Option<Vec<String>>,
     ) -> Result<Self, SystemError> {
-        let limit = super::max_states();
-        if n_states > limit {
-            return Err(SystemError::TooManyStates { n_states, limit });
-        }
         if initial >= n_states {
             return Err(SystemError::InitialOutOfRange { initial, n_states });
         }

@@ -3,18 +3,157 @@
 //!
 //! Each reader checks everything against the file before anything is built: states named in
 //! steps exist, projections have one label per composite state, sizes are within
-//! [`super::max_states`], a coarse-graining joins two block models of the same `N` and `B` at
-//! scales `S` and `S + 1`. Every error names the JSON path. The categories are built while
+//! [`MobOptions::max_states`], a coarse-graining joins two block models of the same `N` and `B`
+//! at scales `S` and `S + 1`. Every error names the JSON path. The categories are built while
 //! reading, so that every command can take them as thin categories.
+//!
+//! The four kinds are registered with the basic reader by [`kinds`]; each kind's value carries
+//! the [`MobOptions`] of the call (no limit is global).
 
 use super::block::BlockModel;
-use super::coarse::{check as check_coarse, check_pair, coarse_map, CoarseError};
+use super::coarse::{check as check_coarse, check_pair, coarse_map};
 use super::composite::{Composite, PartSpec};
 use super::system::{Mob, TransitionSystem};
+use super::MobOptions;
+use crate::core::{CategoryRef, Preorder};
 use crate::theory::json::{each, require, with_key, Node};
-use crate::theory::{Body, Entry, FunctorEntry, FunctorMap, TheoryError};
+use crate::theory::{
+    Body, Entry, EntryKind, Extension, FunctorEntry, FunctorMap, Kinds, Problem, TheoryError,
+};
 use hashbrown::HashMap;
 use serde_json::Value;
+use std::sync::Arc;
+
+/// The basic kinds and the four kinds of this module, reading with `opts`.
+pub fn kinds(opts: &MobOptions) -> Kinds {
+    Kinds::basic()
+        .with(TransitionSystemKind(*opts))
+        .with(CompositeKind(*opts))
+        .with(BlockModelKind(*opts))
+        .with(CoarseGrainKind(*opts))
+}
+
+/// The kind `transition_system`.
+#[derive(Debug, Clone, Copy)]
+pub struct TransitionSystemKind(pub MobOptions);
+
+/// The kind `composite`.
+#[derive(Debug, Clone, Copy)]
+pub struct CompositeKind(pub MobOptions);
+
+/// The kind `block_model`.
+#[derive(Debug, Clone, Copy)]
+pub struct BlockModelKind(pub MobOptions);
+
+/// The kind `coarse_grain` (read as a functor entry between two block models).
+#[derive(Debug, Clone, Copy)]
+pub struct CoarseGrainKind(pub MobOptions);
+
+impl EntryKind for TransitionSystemKind {
+    fn name(&self) -> &'static str {
+        "transition_system"
+    }
+    fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
+        let e = parse_transition_system(node, &self.0)?;
+        Ok(Body::Extension(Arc::new(e)))
+    }
+}
+
+impl EntryKind for CompositeKind {
+    fn name(&self) -> &'static str {
+        "composite"
+    }
+    fn parse(&self, node: Node<'_>, entries: &[Entry]) -> Result<Body, TheoryError> {
+        let e = parse_composite(node, entries, &self.0)?;
+        Ok(Body::Extension(Arc::new(e)))
+    }
+}
+
+impl EntryKind for BlockModelKind {
+    fn name(&self) -> &'static str {
+        "block_model"
+    }
+    fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
+        let e = parse_block_model(node, &self.0)?;
+        Ok(Body::Extension(Arc::new(e)))
+    }
+}
+
+impl EntryKind for CoarseGrainKind {
+    fn name(&self) -> &'static str {
+        "coarse_grain"
+    }
+    fn parse(&self, node: Node<'_>, entries: &[Entry]) -> Result<Body, TheoryError> {
+        parse_coarse_grain(node, entries, &self.0).map(Body::Functor)
+    }
+}
+
+/// `Mob with 3 objects, 2 generating transitions, 2 strongly connected components`.
+fn size(p: &Preorder) -> String {
+    format!(
+        "Mob with {} objects, {} generating transitions, {} strongly connected components",
+        p.n_objects(),
+        p.generating_edges().len(),
+        p.n_components()
+    )
+}
+
+impl Extension for SystemEntry {
+    fn kind(&self) -> &'static str {
+        "transition_system"
+    }
+    fn view(&self) -> Option<CategoryRef<'_>> {
+        Some(CategoryRef::Thin(&self.mob.preorder))
+    }
+    fn summary(&self) -> String {
+        format!("transition system: {}", size(&self.mob.preorder))
+    }
+}
+
+impl Extension for CompositeEntry {
+    fn kind(&self) -> &'static str {
+        "composite"
+    }
+    fn view(&self) -> Option<CategoryRef<'_>> {
+        Some(CategoryRef::Thin(&self.composite.mob.preorder))
+    }
+    fn summary(&self) -> String {
+        format!(
+            "composite: {}; parts {}",
+            size(&self.composite.mob.preorder),
+            self.composite
+                .parts
+                .iter()
+                .map(|p| p.name.as_str())
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    }
+    /// A part with dynamics of its own whose projection is not a functor.
+    fn problems(&self) -> Vec<Problem> {
+        self.composite
+            .parts
+            .iter()
+            .filter_map(|p| p.projection.as_ref().err())
+            .map(|m| Problem {
+                kind: "projection_not_a_functor",
+                message: m.to_string(),
+            })
+            .collect()
+    }
+}
+
+impl Extension for BlockModelEntry {
+    fn kind(&self) -> &'static str {
+        "block_model"
+    }
+    fn view(&self) -> Option<CategoryRef<'_>> {
+        Some(CategoryRef::Thin(&self.mob.preorder))
+    }
+    fn summary(&self) -> String {
+        format!("{}: {}", self.model.describe(), size(&self.mob.preorder))
+    }
+}
 
 /// A `transition_system` entry.
 #[derive(Debug, Clone)]
@@ -52,7 +191,17 @@ struct States {
     named: bool,
 }
 
-fn parse_states(node: Node<'_>) -> Result<States, TheoryError> {
+fn too_many(n: Node<'_>, count: usize, opts: &MobOptions) -> Result<(), TheoryError> {
+    if count > opts.max_states {
+        return Err(n.fail(format!(
+            "{count} states, above the limit of {} (raise it with --max-states)",
+            opts.max_states
+        )));
+    }
+    Ok(())
+}
+
+fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError> {
     let obj = node.object()?;
     match (obj.contains_key("states"), obj.contains_key("n_states")) {
         (true, true) => Err(node.fail("give \"states\" or \"n_states\", not both")),
@@ -61,13 +210,7 @@ fn parse_states(node: Node<'_>) -> Result<States, TheoryError> {
         }
         (true, false) => {
             let (names, index) = require(node, "states", |n| {
-                let len = n.array()?.len();
-                let limit = super::max_states();
-                if len > limit {
-                    return Err(n.fail(format!(
-                        "{len} states, above the limit of {limit} (raise it with --max-states)"
-                    )));
-                }
+                too_many(n, n.array()?.len(), opts)?;
                 crate::theory::parse_names(n, "state")
             })?;
             Ok(States {
@@ -80,12 +223,7 @@ fn parse_states(node: Node<'_>) -> Result<States, TheoryError> {
         (false, true) => {
             let n = require(node, "n_states", |n| {
                 let k = n.usize()?;
-                let limit = super::max_states();
-                if k > limit {
-                    return Err(n.fail(format!(
-                        "{k} states, above the limit of {limit} (raise it with --max-states)"
-                    )));
-                }
+                too_many(n, k, opts)?;
                 if k == 0 {
                     return Err(
                         n.fail("a transition system needs at least one state (the initial one)")
@@ -129,8 +267,11 @@ fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
     }
 }
 
-fn parse_inline_system(node: Node<'_>) -> Result<TransitionSystem, TheoryError> {
-    let st = parse_states(node)?;
+fn parse_inline_system(
+    node: Node<'_>,
+    opts: &MobOptions,
+) -> Result<TransitionSystem, TheoryError> {
+    let st = parse_states(node, opts)?;
     let initial = require(node, "initial", |n| state_ref(n, &st))?;
     let mut steps = Vec::new();
     require(node, "steps", |list| {
@@ -151,7 +292,10 @@ fn parse_inline_system(node: Node<'_>) -> Result<TransitionSystem, TheoryError> 
 }
 
 /// Reads a `transition_system` entry.
-pub fn parse_transition_system(node: Node<'_>) -> Result<SystemEntry, TheoryError> {
+pub fn parse_transition_system(
+    node: Node<'_>,
+    opts: &MobOptions,
+) -> Result<SystemEntry, TheoryError> {
     node.only_keys(&[
         "kind",
         "name",
@@ -161,7 +305,7 @@ pub fn parse_transition_system(node: Node<'_>) -> Result<SystemEntry, TheoryErro
         "initial",
         "steps",
     ])?;
-    let system = parse_inline_system(node)?;
+    let system = parse_inline_system(node, opts)?;
     let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
     Ok(SystemEntry { system, mob })
 }
@@ -175,7 +319,11 @@ fn label(n: Node<'_>) -> Result<String, TheoryError> {
 }
 
 /// Reads a `composite` entry.
-pub fn parse_composite(node: Node<'_>, entries: &[Entry]) -> Result<CompositeEntry, TheoryError> {
+pub fn parse_composite(
+    node: Node<'_>,
+    entries: &[Entry],
+    opts: &MobOptions,
+) -> Result<CompositeEntry, TheoryError> {
     node.only_keys(&[
         "kind",
         "name",
@@ -199,7 +347,7 @@ pub fn parse_composite(node: Node<'_>, entries: &[Entry]) -> Result<CompositeEnt
         let (name, e) = system_ref(node, "system", entries)?;
         (e.system.clone(), Some(name))
     } else {
-        (parse_inline_system(node)?, None)
+        (parse_inline_system(node, opts)?, None)
     };
     let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
     let n = system.n_states();
@@ -264,7 +412,7 @@ pub fn parse_composite(node: Node<'_>, entries: &[Entry]) -> Result<CompositeEnt
         }
         Ok(())
     })?;
-    let composite = Composite::new(mob, specs).map_err(|e| node.fail(e))?;
+    let composite = Composite::new(mob, specs).map_err(|e| node.fail(e.to_string()))?;
     Ok(CompositeEntry {
         composite,
         system: sys_name,
@@ -278,14 +426,27 @@ fn system_ref<'e>(
 ) -> Result<(String, &'e SystemEntry), TheoryError> {
     require(node, key, |n| {
         let s = n.str()?;
-        match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
-            Some(Body::TransitionSystem(t)) => Ok((s.to_string(), &**t)),
-            Some(_) => Err(n.fail(format!("{s:?} is not a transition_system entry"))),
-            None => Err(n.fail(format!(
-                "unknown transition system {s:?} (entries must come before the entries that use them)"
-            ))),
-        }
+        entry_of(n, s, entries, "transition system", "transition_system")
     })
+}
+
+/// The entry called `s` as a `T` (`what`/`kind` name it in errors).
+fn entry_of<'e, T: Extension>(
+    n: Node<'_>,
+    s: &str,
+    entries: &'e [Entry],
+    what: &str,
+    kind: &str,
+) -> Result<(String, &'e T), TheoryError> {
+    match entries.iter().find(|e| e.name == s) {
+        Some(e) => match e.extension::<T>() {
+            Some(t) => Ok((s.to_string(), t)),
+            None => Err(n.fail(format!("{s:?} is not a {kind} entry"))),
+        },
+        None => Err(n.fail(format!(
+            "unknown {what} {s:?} (entries must come before the entries that use them)"
+        ))),
+    }
 }
 
 fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
@@ -299,8 +460,11 @@ fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
     })
 }
 
-/// Reads a `block_model` entry and builds its `Mob` (refused above [`super::max_states`]).
-pub fn parse_block_model(node: Node<'_>) -> Result<BlockModelEntry, TheoryError> {
+/// Reads a `block_model` entry and builds its `Mob` (refused above [`MobOptions::max_states`]).
+pub fn parse_block_model(
+    node: Node<'_>,
+    opts: &MobOptions,
+) -> Result<BlockModelEntry, TheoryError> {
     node.only_keys(&[
         "kind",
         "name",
@@ -334,7 +498,7 @@ pub fn parse_block_model(node: Node<'_>) -> Result<BlockModelEntry, TheoryError>
         Ok(Some(out))
     })?;
     let mob = model
-        .build_from(super::max_states(), initial.as_deref())
+        .build_from(opts.max_states, initial.as_deref())
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(BlockModelEntry {
         model,
@@ -344,26 +508,23 @@ pub fn parse_block_model(node: Node<'_>) -> Result<BlockModelEntry, TheoryError>
 }
 
 /// Reads a `coarse_grain` entry: a functor entry between two block models.
-pub fn parse_coarse_grain(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, TheoryError> {
+pub fn parse_coarse_grain(
+    node: Node<'_>,
+    entries: &[Entry],
+    opts: &MobOptions,
+) -> Result<FunctorEntry, TheoryError> {
     node.only_keys(&["kind", "name", "description", "source", "target"])?;
     let block = |key: &str| -> Result<(String, &BlockModelEntry), TheoryError> {
         require(node, key, |n| {
-            let s = n.str()?;
-            match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
-                Some(Body::BlockModel(b)) => Ok((s.to_string(), &**b)),
-                Some(_) => Err(n.fail(format!("{s:?} is not a block_model entry"))),
-                None => Err(n.fail(format!(
-                    "unknown block model {s:?} (entries must come before the entries that use them)"
-                ))),
-            }
+            entry_of(n, n.str()?, entries, "block model", "block_model")
         })
     };
     let (sname, fine) = block("source")?;
     let (tname, coarse) = block("target")?;
     check_pair(&fine.model, &coarse.model).map_err(|e| node.fail(e.to_string()))?;
-    let f = coarse_map(&fine.model, &coarse.model, super::max_states())
+    let f = coarse_map(&fine.model, &coarse.model, opts.max_states)
         .map_err(|e| node.fail(e.to_string()))?;
-    check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e: CoarseError| node.fail(e.to_string()))?;
+    check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e| node.fail(e.to_string()))?;
     Ok(FunctorEntry {
         source: sname,
         target: tname,
@@ -371,44 +532,3 @@ pub fn parse_coarse_grain(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEn
     })
 }
 
-/// For `catcheck check`: what is wrong with an entry of one of this module's kinds (empty when
-/// nothing is: transition systems, block models and coarse-grainings are valid by construction;
-/// a composite can have a part with dynamics of its own whose projection is not a functor).
-pub fn problems(e: &Entry) -> Vec<String> {
-    match &e.body {
-        Body::Composite(c) => c
-            .composite
-            .parts
-            .iter()
-            .filter_map(|p| p.projection.as_ref().err().cloned())
-            .collect(),
-        _ => Vec::new(),
-    }
-}
-
-/// For `catcheck check`: a one-line summary of an entry of one of this module's kinds.
-pub fn summary(e: &Entry) -> Option<String> {
-    let size = |p: &crate::core::Preorder| {
-        format!(
-            "Mob with {} objects, {} generating transitions, {} strongly connected components",
-            p.n_objects(),
-            p.generating_edges().len(),
-            p.n_components()
-        )
-    };
-    match &e.body {
-        Body::TransitionSystem(t) => Some(format!("transition system: {}", size(&t.mob.preorder))),
-        Body::Composite(c) => Some(format!(
-            "composite: {}; parts {}",
-            size(&c.composite.mob.preorder),
-            c.composite
-                .parts
-                .iter()
-                .map(|p| p.name.as_str())
-                .collect::<Vec<_>>()
-                .join(", ")
-        )),
-        Body::BlockModel(b) => Some(format!("{}: {}", b.model.describe(), size(&b.mob.preorder))),
-        _ => None,
-    }
-}

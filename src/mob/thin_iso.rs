@@ -5,27 +5,33 @@
 //! a *given* functor of thin categories is an equivalence (full, faithful, essentially
 //! surjective) and returns a quasi-inverse that the core re-checks.
 
+use super::MobError;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 pub use crate::search::iso::Decision;
 pub use crate::search::Budget;
 
-/// Decides `p ≅ q` (witness re-checked by the core); `Err` only for a failed re-check (a bug).
+/// Decides `p ≅ q` (witness re-checked by the core); `Err` only when the search fails (its
+/// witness rejected by the core: an internal error).
 pub fn thin_isomorphism(
     p: &Preorder,
     q: &Preorder,
     budget: &Budget,
-) -> Result<Decision<(MonotoneMap, MonotoneMap)>, String> {
-    crate::search::iso::thin_isomorphism(p, q, budget).map(|a| a.decision)
+) -> Result<Decision<(MonotoneMap, MonotoneMap)>, MobError> {
+    crate::search::iso::thin_isomorphism(p, q, budget)
+        .map(|a| a.decision)
+        .map_err(|e| MobError::Search(e.to_string()))
 }
 
-/// Decides `p ≃ q` (witness re-checked by the core); `Err` only for a failed re-check (a bug).
+/// Decides `p ≃ q` (witness re-checked by the core); `Err` only when the search fails.
 pub fn thin_equivalence(
     p: &Preorder,
     q: &Preorder,
     budget: &Budget,
-) -> Result<Decision<(MonotoneMap, MonotoneMap)>, String> {
-    crate::search::equivalence::thin_equivalence(p, q, budget).map(|a| a.decision)
+) -> Result<Decision<(MonotoneMap, MonotoneMap)>, MobError> {
+    crate::search::equivalence::thin_equivalence(p, q, budget)
+        .map(|a| a.decision)
+        .map_err(|e| MobError::Search(e.to_string()))
 }
 
 pub use crate::search::candidate::thin_functor_is_equivalence;

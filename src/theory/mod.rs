@@ -7,10 +7,18 @@
 //! file, the JSON path (`entries[2].arrows[3].dom`) or line, what was expected and what was
 //! found. A file that is well-formed but describes an invalid category is *not* a reading
 //! error: it is read, and the checks of [`crate::core`] report the violation.
+//!
+//! This reader knows the kinds `category`, `thin`, `functor` and `natural`; a layer above adds
+//! its own kinds through a [`Kinds`] value passed to [`parse_str`] and [`load_file`] (see
+//! [`kind`]; `crate::mob` adds the categories of mobility). The reader depends on the checking
+//! kernel alone.
 
 pub mod json;
+pub mod kind;
 pub mod spec;
 pub mod table;
+
+pub use kind::{EntryKind, Extension, Kinds, Problem};
 
 use crate::core::explicit::{BuildError, FiniteCategory};
 use crate::core::functor::{Functor, NaturalTransformation};
@@ -23,6 +31,7 @@ use json::{each, each_key, require, with_key, Node};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The largest theory file read (bytes).
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
@@ -103,12 +112,8 @@ pub enum Body {
     Functor(FunctorEntry),
     /// A natural transformation between two functors of the file (`"kind": "natural"`).
     Natural(NaturalEntry),
-    /// A transition system, denoting its `Mob` (`"kind": "transition_system"`).
-    TransitionSystem(Box<crate::mob::theory::SystemEntry>),
-    /// A composite system with parts, denoting its `Mob` (`"kind": "composite"`).
-    Composite(Box<crate::mob::theory::CompositeEntry>),
-    /// The block model, denoting its `Mob` (`"kind": "block_model"`).
-    BlockModel(Box<crate::mob::theory::BlockModelEntry>),
+    /// An entry of a kind added to the reader (see [`Kinds`]).
+    Extension(Arc<dyn Extension>),
 }
 
 /// An explicit category with the JSON paths of its given composites.
@@ -182,27 +187,26 @@ impl Theory {
 impl Entry {
     /// The entry's kind as written in the file.
     pub fn kind(&self) -> &'static str {
-        match self.body {
+        match &self.body {
             Body::Category(_) => "category",
             Body::Thin(_) => "thin",
             Body::Functor(_) => "functor",
             Body::Natural(_) => "natural",
-            Body::TransitionSystem(_) => "transition_system",
-            Body::Composite(_) => "composite",
-            Body::BlockModel(_) => "block_model",
+            Body::Extension(x) => x.kind(),
         }
     }
 
     /// Whether this entry is a category (without building a copy of it).
     pub fn is_category(&self) -> bool {
-        matches!(
-            self.body,
-            Body::Category(_)
-                | Body::Thin(_)
-                | Body::TransitionSystem(_)
-                | Body::Composite(_)
-                | Body::BlockModel(_)
-        )
+        self.view().is_some()
+    }
+
+    /// The body of an entry of an added kind, as its concrete type `T`.
+    pub fn extension<T: Extension>(&self) -> Option<&T> {
+        match &self.body {
+            Body::Extension(x) => x.downcast::<T>(),
+            _ => None,
+        }
     }
 
     /// This entry as a category, if it is one (a copy; see [`Entry::view`]).
@@ -215,19 +219,17 @@ impl Entry {
         match &self.body {
             Body::Category(c) => Some(CategoryRef::Explicit(&c.category)),
             Body::Thin(p) => Some(CategoryRef::Thin(p)),
-            Body::TransitionSystem(t) => Some(CategoryRef::Thin(&t.mob.preorder)),
-            Body::Composite(c) => Some(CategoryRef::Thin(&c.composite.mob.preorder)),
-            Body::BlockModel(b) => Some(CategoryRef::Thin(&b.mob.preorder)),
-            _ => None,
+            Body::Extension(x) => x.view(),
+            Body::Functor(_) | Body::Natural(_) => None,
         }
     }
 }
 
-/// Reads and resolves a theory file.
-pub fn load_file(path: &Path) -> Result<Theory, TheoryError> {
+/// Reads and resolves a theory file with the given kinds.
+pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let name = path.display().to_string();
     let text = read_text(path)?;
-    parse_str(&text, &name)
+    parse_str(&text, &name, kinds)
 }
 
 /// Reads a file as UTF-8 text, with a size limit.
@@ -251,8 +253,8 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
         .map_err(|e| TheoryError::at("", format!("not UTF-8 text: {e}")).in_file(&name))
 }
 
-/// Parses a theory file from text (`file` names it in errors).
-pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
+/// Parses a theory file from text (`file` names it in errors) with the given kinds.
+pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let value: Value = serde_json::from_str(text).map_err(|e| {
         TheoryError::at(
             &format!("line {}, column {}", e.line(), e.column()),
@@ -260,7 +262,7 @@ pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
         )
         .in_file(file)
     })?;
-    parse_value(&value)
+    parse_value(&value, kinds)
         .map(|entries| Theory {
             file: file.to_string(),
             entries,
@@ -268,7 +270,7 @@ pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
         .map_err(|e| e.in_file(file))
 }
 
-fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
+fn parse_value(value: &Value, kinds: &Kinds) -> Result<Vec<Entry>, TheoryError> {
     let root = Node::root(value);
     root.only_keys(&["catcheck", "description", "entries"])?;
     with_key(root, "catcheck", |v| match v {
@@ -296,24 +298,18 @@ fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
                 "thin" => Body::Thin(parse_thin(node)?),
                 "functor" => Body::Functor(parse_functor(node, &entries)?),
                 "natural" => Body::Natural(parse_natural(node, &entries)?),
-                "transition_system" => Body::TransitionSystem(Box::new(
-                    crate::mob::theory::parse_transition_system(node)?,
-                )),
-                "composite" => Body::Composite(Box::new(crate::mob::theory::parse_composite(
-                    node, &entries,
-                )?)),
-                "block_model" => {
-                    Body::BlockModel(Box::new(crate::mob::theory::parse_block_model(node)?))
-                }
-                "coarse_grain" => {
-                    Body::Functor(crate::mob::theory::parse_coarse_grain(node, &entries)?)
-                }
-                other => {
-                    return Err(TheoryError::at(
-                        &node.key_path("kind"),
-                        format!("unknown kind {other:?} (known: category, thin, functor, natural, transition_system, composite, block_model, coarse_grain)"),
-                    ))
-                }
+                other => match kinds.get(other) {
+                    Some(k) => k.parse(node, &entries)?,
+                    None => {
+                        return Err(TheoryError::at(
+                            &node.key_path("kind"),
+                            format!(
+                                "unknown kind {other:?} (known: {})",
+                                kinds.names().join(", ")
+                            ),
+                        ))
+                    }
+                },
             };
             seen.insert(name.clone(), node.path().to_string());
             entries.push(Entry {

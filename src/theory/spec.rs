@@ -2,7 +2,7 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{load_file, read_text, table, Theory, TheoryError};
+use super::{load_file, read_text, table, Kinds, Theory, TheoryError};
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -23,10 +23,11 @@ pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
     }
 }
 
-/// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`).
-pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
+/// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`), read with
+/// `kinds`.
+pub fn resolve_theory(spec: &str, kinds: &Kinds) -> Result<(NamedCategory, Theory), TheoryError> {
     let (file, name) = split_entry(spec);
-    let theory = load_file(Path::new(file))?;
+    let theory = load_file(Path::new(file), kinds)?;
     let named = resolve_in(&theory, file, name)?;
     Ok((named, theory))
 }
