@@ -1,8 +1,12 @@
 //! The fuzz target's body on the stable toolchain: the seed corpus, every crash the fuzzer
 //! found (named regression tests below), and mutated seeds from proptest. Never panics.
 
-use catcheck::check::fuzz_one;
 use proptest::prelude::*;
+
+/// The fuzz body with every kind the command line reads.
+fn fuzz_one(bytes: &[u8]) {
+    catcheck::check::fuzz_one(bytes, &catcheck::mob::kinds(&Default::default()));
+}
 
 fn seeds() -> Vec<Vec<u8>> {
     let mut v = Vec::new();

@@ -442,21 +442,24 @@ fn critical_through_projection_is_the_stricter_reading() {
 
 #[test]
 fn check_problems_name_the_bad_projection() {
-    let t = catcheck::theory::load_file(std::path::Path::new(concat!(
+    let t = catcheck::mob::read::load_file(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/mob/not_a_functor.json"
     )))
     .unwrap();
     let e = t.get("c").unwrap();
-    let p = catcheck::mob::theory::problems(e);
+    let catcheck::theory::Body::Extension(x) = &e.body else {
+        panic!("a composite is an entry of an added kind");
+    };
+    let p = x.problems();
     assert_eq!(p.len(), 1);
+    assert_eq!(p[0].kind, "projection_not_a_functor");
     assert!(
-        p[0].contains("composite step c → o is sent to closed → open"),
+        p[0].message
+            .contains("composite step c → o is sent to closed → open"),
         "{p:?}"
     );
-    assert!(catcheck::mob::theory::summary(e)
-        .unwrap()
-        .starts_with("composite: Mob with 2 objects"));
+    assert!(x.summary().starts_with("composite: Mob with 2 objects"));
 }
 
 #[test]

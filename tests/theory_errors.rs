@@ -1,6 +1,7 @@
 //! One test per rejection path of the theory-file reader: each asserts where and what.
 
-use catcheck::theory::{parse_str, spec, table};
+use catcheck::mob::read::{parse_str, resolve_theory};
+use catcheck::theory::{spec, table};
 
 fn err(text: &str) -> String {
     match parse_str(text, "t.json") {
@@ -320,12 +321,10 @@ fn command_line_names() {
     let two = dir.join("two.json");
     std::fs::write(&two, r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"]}, {"kind": "thin", "name": "Q", "objects": ["b"]}]}"#).unwrap();
     let f = two.display().to_string();
-    let e = spec::resolve_theory(&f).unwrap_err().to_string();
+    let e = resolve_theory(&f).unwrap_err().to_string();
     assert!(e.contains("holds 2 categories; name one as"), "{e}");
-    assert!(spec::resolve_theory(&format!("{f}#Q")).is_ok());
-    let e = spec::resolve_theory(&format!("{f}#R"))
-        .unwrap_err()
-        .to_string();
+    assert!(resolve_theory(&format!("{f}#Q")).is_ok());
+    let e = resolve_theory(&format!("{f}#R")).unwrap_err().to_string();
     assert!(e.contains("no entry named \"R\""), "{e}");
     let t = dir.join("t.txt");
     std::fs::write(&t, "[[0]]\n[[0, 2], [2, 1]]\n").unwrap();

@@ -3,5 +3,5 @@
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
-    catcheck::check::fuzz_one(data);
+    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&Default::default()));
 });

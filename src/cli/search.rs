@@ -16,6 +16,7 @@ use catcheck::core::{
     check_category, check_functor, AnyCategory, ArrowId, AssocMethod, EquivalenceWitness,
     FiniteCategory, Functor, NaturalTransformation, ObjId, Preorder,
 };
+use catcheck::mob::read::{load_file, resolve_theory};
 use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
@@ -29,7 +30,6 @@ use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion};
-use catcheck::mob::read::{load_file, resolve_theory};
 use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
 use catcheck::theory::{read_text, Body, FunctorMap, Theory};
 use serde_json::{json, Map, Value};

@@ -23,10 +23,10 @@ use super::section::{check_section, sections};
 use super::thin_iso::{
     thin_equivalence, thin_functor_is_equivalence, thin_isomorphism, Budget, Decision,
 };
+use crate::check::plural;
 use crate::core::ids::ObjId;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_monotone, check_thin_isomorphism, MonotoneMap};
-use crate::check::plural;
 use crate::mob::MobError;
 use num_bigint::BigUint;
 use serde::Serialize;
@@ -225,7 +225,6 @@ fn first_names(p: &Preorder, xs: &[ObjId]) -> Vec<String> {
         .map(|&x| p.object_name(x).into_owned())
         .collect()
 }
-
 
 fn big(x: &BigUint) -> String {
     let s = short_decimal(x);
@@ -617,7 +616,13 @@ pub fn robot_report(
     out.push(verdict(
         12,
         "critical state",
-        if n_crit > 0 { Some(true) } else if und > 0 { None } else { Some(false) },
+        if n_crit > 0 {
+            Some(true)
+        } else if und > 0 {
+            None
+        } else {
+            Some(false)
+        },
         detail12,
         Facts::Critical {
             critical: n_crit,

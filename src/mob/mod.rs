@@ -14,6 +14,8 @@
 //! | [`error`] | the typed errors of these checks |
 //! | [`hasse`] | the Hasse diagram of a skeleton, for Graphviz |
 //! | [`theory`] | the theory-file kinds `transition_system`, `composite`, `block_model`, `coarse_grain` |
+//! | [`scene`] | what `catcheck robot` checks: the scene of a theory file, and the answer |
+//! | [`sizes`] | the sizes `catcheck mob` reports |
 //! | [`read`] | reading theory files with the basic kinds and these (what the commands read) |
 //! | [`thin_iso`] | the isomorphism and equivalence tests on preorders this module calls |
 //!
@@ -40,7 +42,9 @@ pub mod definitions;
 pub mod error;
 pub mod hasse;
 pub mod read;
+pub mod scene;
 pub mod section;
+pub mod sizes;
 pub mod system;
 pub mod theory;
 pub mod thin_iso;

@@ -279,9 +279,7 @@ pub fn check_section(
     for rho in r.objects() {
         let x = s.objects[rho.index()];
         if p.objects.get(x.index()) != Some(&rho) {
-            return Err(SectionError::NotIdentityAt(
-                r.object_name(rho).into_owned(),
-            ));
+            return Err(SectionError::NotIdentityAt(r.object_name(rho).into_owned()));
         }
     }
     Ok(())

@@ -267,10 +267,7 @@ fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
     }
 }
 
-fn parse_inline_system(
-    node: Node<'_>,
-    opts: &MobOptions,
-) -> Result<TransitionSystem, TheoryError> {
+fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSystem, TheoryError> {
     let st = parse_states(node, opts)?;
     let initial = require(node, "initial", |n| state_ref(n, &st))?;
     let mut steps = Vec::new();
@@ -531,4 +528,3 @@ pub fn parse_coarse_grain(
         map: FunctorMap::Thin(f),
     })
 }
-

@@ -250,8 +250,12 @@ pub fn verify(text: &str) -> Result<Verified, CertError> {
         }
     };
     let theory = json!({"catcheck": 1, "entries": [get(o, "left", "$")?, get(o, "right", "$")?]});
-    let t = parse_str(&theory.to_string(), "certificate", &crate::theory::Kinds::basic())
-        .map_err(|e| bad(format!("left/right (read as entries[0], entries[1]): {e}")))?;
+    let t = parse_str(
+        &theory.to_string(),
+        "certificate",
+        &crate::theory::Kinds::basic(),
+    )
+    .map_err(|e| bad(format!("left/right (read as entries[0], entries[1]): {e}")))?;
     if t.entries.len() != 2 {
         return Err(bad("expected exactly two categories"));
     }
