@@ -528,3 +528,34 @@ fn reads_a_file_written_by_catcheck_gripper_mob() {
     assert_eq!(holds(&j, 13), true);
     assert_eq!(holds(&j, 14), true);
 }
+
+#[test]
+fn the_state_limit_travels_with_each_call() {
+    // The same file read twice in one process, with two limits, gives both answers (and a
+    // third read with the first limit gives the first answer again): no limit is global.
+    use catcheck::mob::read::load_file_with;
+    use catcheck::mob::MobOptions;
+    let f = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/theories/gripper_s7.json"
+    ));
+    let low = MobOptions { max_states: 6000 };
+    let high = MobOptions { max_states: 7000 };
+    let refused = |o: &MobOptions| load_file_with(f, o).map(|_| ()).unwrap_err().to_string();
+    assert!(
+        refused(&low)
+            .contains("has 6435 arrangements and 48048 moves, above the limit of 6000 states"),
+        "{}",
+        refused(&low)
+    );
+    let t = load_file_with(f, &high).expect("6435 states are within 7000");
+    assert!(t.category_names().len() >= 2);
+    assert!(refused(&low).contains("above the limit of 6000 states"));
+    // Two threads at once, each with its own limit.
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| load_file_with(f, &low).is_err());
+        let b = s.spawn(|| load_file_with(f, &high).is_ok());
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert!(a && b);
+}

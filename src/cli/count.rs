@@ -7,57 +7,36 @@
 
 use super::args::{CountArgs, CountMethodArg};
 use super::{CliError, EXIT_HOLDS};
-use catcheck::count::primes::primes_up_to;
 use catcheck::count::{
-    binomial, f64_states, f64_transitions, lgamma_counts, log10_natural, transitions_from_states,
-    BlockModel, CountError, Estimate, ExactCounts, Method, MAX_EXACT_TOP, MAX_SIZE,
+    count_by, BlockModel, Count, CountError, Method, Observer, MAX_EXACT_TOP, MAX_SIZE,
 };
 use serde_json::{json, Value};
 use std::io::{IsTerminal, Write};
 use std::time::Instant;
 
-/// One count as printed.
-enum Cell {
-    /// Exact decimal digits.
-    Exact(String, f64),
-    /// An estimate.
-    Approx(Estimate),
-    /// The `f64` method overflowed.
-    Overflow(f64),
+fn log10_text(c: &Count) -> String {
+    let l = c.log10();
+    if l.is_finite() {
+        format!("{l:.3}")
+    } else {
+        "-".to_string()
+    }
 }
 
-impl Cell {
-    fn log10(&self) -> f64 {
-        match self {
-            Cell::Exact(_, l) | Cell::Overflow(l) => *l,
-            Cell::Approx(e) => e.log10(),
-        }
+fn value_text(c: &Count) -> String {
+    match c {
+        Count::Exact(d, _) => d.clone(),
+        Count::Approx(e) if e.is_exact() => e.to_scientific(),
+        Count::Approx(e) => format!("≈{}", e.to_scientific()),
+        Count::Overflow(_) => "overflow".to_string(),
     }
+}
 
-    fn log10_text(&self) -> String {
-        let l = self.log10();
-        if l.is_finite() {
-            format!("{l:.3}")
-        } else {
-            "-".to_string()
-        }
-    }
-
-    fn value_text(&self) -> String {
-        match self {
-            Cell::Exact(d, _) => d.clone(),
-            Cell::Approx(e) if e.is_exact() => e.to_scientific(),
-            Cell::Approx(e) => format!("≈{}", e.to_scientific()),
-            Cell::Overflow(_) => "overflow".to_string(),
-        }
-    }
-
-    fn json_value(&self) -> Value {
-        match self {
-            Cell::Exact(d, _) => Value::String(d.clone()),
-            Cell::Approx(e) => Value::String(e.to_scientific()),
-            Cell::Overflow(_) => Value::Null,
-        }
+fn json_value(c: &Count) -> Value {
+    match c {
+        Count::Exact(d, _) => Value::String(d.clone()),
+        Count::Approx(e) => Value::String(e.to_scientific()),
+        Count::Overflow(_) => Value::Null,
     }
 }
 
@@ -96,84 +75,55 @@ fn describe(e: &CountError, a: &CountArgs) -> CliError {
     })
 }
 
-fn progress(msg: &str) {
-    let mut err = std::io::stderr();
-    if err.is_terminal() {
-        let _ = write!(err, "\r\x1b[Kcatcheck: count: {msg}");
-        let _ = err.flush();
+/// Progress on a terminal; timings with `CATCHECK_PROFILE` set.
+struct Watch {
+    profile: bool,
+    clock: Instant,
+    scale: u32,
+}
+
+impl Watch {
+    fn new(model: &BlockModel) -> Self {
+        Watch {
+            profile: std::env::var_os("CATCHECK_PROFILE").is_some(),
+            clock: Instant::now(),
+            scale: model.scale(),
+        }
+    }
+
+    fn clear_line(&self, text: &str) {
+        let mut err = std::io::stderr();
+        if err.is_terminal() {
+            let _ = write!(err, "\r\x1b[K{text}");
+            let _ = err.flush();
+        }
     }
 }
 
-fn progress_done() {
-    let mut err = std::io::stderr();
-    if err.is_terminal() {
-        let _ = write!(err, "\r\x1b[K");
-        let _ = err.flush();
+impl Observer for Watch {
+    fn progress(&mut self, what: &str) {
+        self.clear_line(&format!("catcheck: count: {what}"));
+    }
+    fn lap(&mut self, what: &str) {
+        if self.profile {
+            eprintln!(
+                "catcheck: profile: S = {}: {what}: {:.1} ms",
+                self.scale,
+                self.clock.elapsed().as_secs_f64() * 1e3
+            );
+        }
+        self.clock = Instant::now();
+    }
+    fn done(&mut self) {
+        self.clear_line("");
+    }
+    fn time_the_sieve(&self) -> bool {
+        self.profile
     }
 }
 
-/// Both counts of one model by one method.
-fn compute(model: &BlockModel, method: Method) -> Result<(Cell, Cell), CountError> {
-    Ok(match method {
-        Method::Exact => {
-            let (a, k) = model.states_binomial();
-            if a > MAX_EXACT_TOP {
-                return Err(CountError::TooLargeForExact { top: a });
-            }
-            let big = a >= 1 << 16;
-            let profile = std::env::var_os("CATCHECK_PROFILE").is_some();
-            let mut clock = Instant::now();
-            let mut lap = |what: &str| {
-                if profile {
-                    eprintln!(
-                        "catcheck: profile: S = {}: {what}: {:.1} ms",
-                        model.scale(),
-                        clock.elapsed().as_secs_f64() * 1e3
-                    );
-                }
-                clock = Instant::now();
-            };
-            if profile {
-                std::hint::black_box(primes_up_to(a));
-                lap("sieve alone (repeated inside the binomial)");
-            }
-            if big {
-                progress(&format!("S = {}: C({a}, {k}): product tree", model.scale()));
-            }
-            let states = binomial(a, k);
-            lap("states: sieve, exponents, product tree");
-            let transitions = transitions_from_states(model, &states);
-            lap("transitions: exact division");
-            let c = ExactCounts {
-                states,
-                transitions,
-            };
-            if big {
-                progress(&format!("S = {}: C({a}, {k}): to decimal", model.scale()));
-            }
-            let (s, t) = c.to_decimal();
-            lap("decimal conversion of both (two threads)");
-            if big {
-                progress_done();
-            }
-            (
-                Cell::Exact(s, log10_natural(&c.states)),
-                Cell::Exact(t, log10_natural(&c.transitions)),
-            )
-        }
-        Method::F64 => {
-            let cell = |r: Result<Estimate, CountError>| match r {
-                Ok(e) => Ok(Cell::Approx(e)),
-                Err(CountError::Overflow { log10, .. }) => Ok(Cell::Overflow(log10)),
-                Err(e) => Err(e),
-            };
-            (cell(f64_states(model))?, cell(f64_transitions(model))?)
-        }
-        Method::Lgamma => {
-            let c = lgamma_counts(model);
-            (Cell::Approx(c.states), Cell::Approx(c.transitions))
-        }
-    })
+fn compute(model: &BlockModel, method: Method) -> Result<(Count, Count), CountError> {
+    count_by(model, method, &mut Watch::new(model))
 }
 
 /// One line of `--json` output (fields in this order).
@@ -197,9 +147,9 @@ struct JsonRow {
     overflow: Vec<&'static str>,
 }
 
-fn json_row(model: &BlockModel, method: Method, s: &Cell, t: &Cell) -> String {
-    let bound = |c: &Cell| match c {
-        Cell::Approx(e) => Some(e.rel_bound()),
+fn json_row(model: &BlockModel, method: Method, s: &Count, t: &Count) -> String {
+    let bound = |c: &Count| match c {
+        Count::Approx(e) => Some(e.rel_bound()),
         _ => None,
     };
     let row = JsonRow {
@@ -209,8 +159,8 @@ fn json_row(model: &BlockModel, method: Method, s: &Cell, t: &Cell) -> String {
         blocks: model.blocks(),
         method: method.name(),
         exact: method == Method::Exact,
-        states: s.json_value(),
-        transitions: t.json_value(),
+        states: json_value(s),
+        transitions: json_value(t),
         // Non-finite (the log of a zero count) becomes null.
         log10_states: json!(s.log10()),
         log10_transitions: json!(t.log10()),
@@ -218,21 +168,21 @@ fn json_row(model: &BlockModel, method: Method, s: &Cell, t: &Cell) -> String {
         transitions_relative_error_bound: bound(t),
         overflow: [("states", s), ("transitions", t)]
             .into_iter()
-            .filter(|(_, c)| matches!(c, Cell::Overflow(_)))
+            .filter(|(_, c)| matches!(c, Count::Overflow(_)))
             .map(|(w, _)| w)
             .collect(),
     };
     serde_json::to_string(&row).unwrap_or_default()
 }
 
-fn method_note(method: Method, c: &Cell) -> String {
+fn method_note(method: Method, c: &Count) -> String {
     match (method, c) {
         (Method::Exact, _) => String::new(),
-        (_, Cell::Approx(e)) if e.is_exact() => "; exact".to_string(),
-        (Method::F64, Cell::Approx(e)) => {
+        (_, Count::Approx(e)) if e.is_exact() => "; exact".to_string(),
+        (Method::F64, Count::Approx(e)) => {
             format!("; f64 product, relative error ≤ {:.1e}", e.rel_bound())
         }
-        (_, Cell::Approx(e)) => format!("; log-gamma, relative error ≤ {:.1e}", e.rel_bound()),
+        (_, Count::Approx(e)) => format!("; log-gamma, relative error ≤ {:.1e}", e.rel_bound()),
         _ => String::new(),
     }
 }
@@ -273,10 +223,10 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
                     scale,
                     model.areas(),
                     model.blocks(),
-                    s.log10_text(),
-                    t.log10_text(),
-                    s.value_text(),
-                    t.value_text()
+                    log10_text(&s),
+                    log10_text(&t),
+                    value_text(&s),
+                    value_text(&t)
                 ));
             }
         }
@@ -285,7 +235,7 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
         let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, &a))?;
         let (s, t) = compute(&model, method).map_err(|e| describe(&e, &a))?;
         for c in [&s, &t] {
-            if let Cell::Overflow(l) = c {
+            if let Count::Overflow(l) = c {
                 let what = if std::ptr::eq(c, &s) {
                     "states"
                 } else {
@@ -301,8 +251,8 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
         } else {
             let (sa, sk) = model.states_binomial();
             let (f, ta, tk) = model.transitions_binomial();
-            let eq = |c: &Cell| match c {
-                Cell::Approx(e) if !e.is_exact() => "≈",
+            let eq = |c: &Count| match c {
+                Count::Approx(e) if !e.is_exact() => "≈",
                 _ => "=",
             };
             out.push_str(&format!(
@@ -316,15 +266,15 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
             out.push_str(&format!(
                 "states      = C({sa}, {sk}) {} {}  (log10 {}{})\n",
                 eq(&s),
-                s.value_text().trim_start_matches('≈'),
-                s.log10_text(),
+                value_text(&s).trim_start_matches('≈'),
+                log10_text(&s),
                 method_note(method, &s)
             ));
             out.push_str(&format!(
                 "transitions = {f}·C({ta}, {tk}) {} {}  (log10 {}{})\n",
                 eq(&t),
-                t.value_text().trim_start_matches('≈'),
-                t.log10_text(),
+                value_text(&t).trim_start_matches('≈'),
+                log10_text(&t),
                 method_note(method, &t)
             ));
         }

@@ -659,109 +659,55 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
 }
 
 fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::mob::{check_model, explore, TargetState, MOB_MAX_N};
-    if a.n < 4 || !a.n.is_power_of_two() || a.n > MOB_MAX_N {
-        return Err(CliError(format!(
-            "--n {}: gripper mob needs a power of two between 4 and {MOB_MAX_N}",
-            a.n
-        )));
-    }
-    let log2n = a.n.trailing_zeros();
-    let p = Params {
-        n: a.n,
-        target: target_kind(a.target, &a.target_file, a.n)?,
-        waves: a.waves,
-        smin: a.smin,
-        smax: a.smax.unwrap_or(log2n - 1),
-        unit: a.unit,
-        cycles: a.horizon.max(1),
-    };
-    p.model()?; // every parameter check of the simulator
-    let profile = p.target.profile(p.n, p.waves);
-    let model = Model::new(&p, &profile, 1)?;
-    check_model(&model)?;
+    use catcheck::gripper::mob::{check_pixels, generate, GenerateError, MobRequest, TargetState};
     if a.json && a.out.is_none() {
         return Err(CliError(
             "--json needs --out FILE (without it the theory file itself goes to standard output)"
                 .into(),
         ));
     }
-    let sys = match explore(&model, a.horizon, a.max_states, a.allow_open) {
-        Ok(s) => s,
-        Err(refusal) => {
+    check_pixels(a.n)?;
+    let req = MobRequest {
+        params: Params {
+            n: a.n,
+            target: target_kind(a.target, &a.target_file, a.n)?,
+            waves: a.waves,
+            smin: a.smin,
+            smax: a.smax.unwrap_or(a.n.trailing_zeros() - 1),
+            unit: a.unit,
+            cycles: a.horizon.max(1),
+        },
+        horizon: a.horizon,
+        max_states: a.max_states,
+        allow_open: a.allow_open,
+        target_state: match a.target_state {
+            TargetStateArg::Held => TargetState::Held,
+            TargetStateArg::Constant => TargetState::Constant,
+        },
+    };
+    let mut g = match generate(&req) {
+        Ok(g) => g,
+        Err(GenerateError::Refused(refusal)) => {
             eprintln!("catcheck: gripper mob: {refusal}");
             return Ok(super::EXIT_UNDECIDED);
         }
+        Err(e) => return Err(e.into()),
     };
-    let (ts, ts_name) = match a.target_state {
-        TargetStateArg::Held => (TargetState::Held, "held"),
-        TargetStateArg::Constant => (TargetState::Constant, "constant"),
-    };
-    let tname = p.target.name();
-    let name = format!("gripper_n{}_{}_smin{}", a.n, tname.to_lowercase(), a.smin);
-    let rest = sys.rest.iter().filter(|&&r| r).count();
-    let max_depth = sys.depth.iter().copied().max().unwrap_or(0);
-    let target_units: Vec<String> = model.target.iter().map(|t| t.to_string()).collect();
-    let description = format!(
-        "All runs of the gripper of Section 3 from the flat start: N = {} pixels, TARGET {} \
-         (waves {}) quantised to whole units of {} ({}), scales {}..{}; every tie and every \
-         choice of pixels is a branch. A state is the gripper's sum over each area of scale \
-         S_min = {} (its shape at its own resolution: an exact lumping, since every R is a \
-         function of these sums); the robot projection is that shape. The target is constant \
-         in the simulator, so its state here is {}. {} states, {} transitions, {} rest states, \
-         deepest state {} cycles from the start{}.",
-        a.n,
-        tname,
-        a.waves,
-        a.unit,
-        target_units.join(","),
-        model.smin,
-        model.smax,
-        model.smin,
-        if ts == TargetState::Held {
-            "whether it is held: \"held\" when the gripper is at rest (no area has R > 0), \
-             \"free\" otherwise"
-        } else {
-            "a single constant state"
-        },
-        sys.states.len(),
-        sys.steps.len(),
-        rest,
-        max_depth,
-        if sys.open > 0 {
-            format!(
-                "; CUT by the horizon of {} cycles: {} states at the horizon are not at rest and \
-                 have no successors here",
-                a.horizon, sys.open
-            )
-        } else {
-            String::new()
-        }
-    );
-    let doc = sys.theory_json(&name, &description, ts);
-    let text = serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))? + "\n";
+    // Through a `Value`: its keys come out sorted, as they always have.
+    let text = serde_json::to_value(&g.theory)?.to_string() + "\n";
     match &a.out {
         Some(path) => write_file(path, &text)?,
         None => print!("{text}"),
     }
-    if a.json || a.out.is_some() {
-        let v = serde_json::json!({
-            "name": name, "n": a.n, "target": tname, "smin": model.smin, "smax": model.smax,
-            "unit": a.unit, "target_state": ts_name, "states": sys.states.len(),
-            "transitions": sys.steps.len(), "rest_states": rest,
-            "all_reach_rest": sys.all_reach_rest(), "max_depth": max_depth,
-            "open": sys.open, "out": a.out.as_ref().map(|p| p.display().to_string()),
-        });
-        if a.json {
-            println!("{v}");
-        } else {
-            eprintln!(
-                "{name}: {} states, {} transitions, {rest} rest states, every state reaches rest: {}",
-                sys.states.len(),
-                sys.steps.len(),
-                sys.all_reach_rest()
-            );
-        }
+    g.summary.out = a.out.as_ref().map(|p| p.display().to_string());
+    let s = &g.summary;
+    if a.json {
+        println!("{}", serde_json::to_value(s)?);
+    } else if a.out.is_some() {
+        eprintln!(
+            "{}: {} states, {} transitions, {} rest states, every state reaches rest: {}",
+            s.name, s.states, s.transitions, s.rest_states, s.all_reach_rest
+        );
     }
     Ok(super::EXIT_HOLDS)
 }

@@ -58,7 +58,8 @@
 //! | `lgamma` | [`lgamma`] | `exp` of a log-gamma sum; never overflows, error grows with the size | 58 ns, relative error 1.3e-9 |
 //!
 //! Approximate results are [`Estimate`]s: a natural logarithm, an upper bound on the relative
-//! error, and never `inf` or `NaN`.
+//! error, and never `inf` or `NaN`. [`count_by`] (in [`by_method`]) gives both counts by a
+//! chosen method, as `catcheck count` prints them.
 //!
 //! # Example
 //!
@@ -72,6 +73,7 @@
 //! ```
 
 pub mod brute;
+pub mod by_method;
 pub mod closed;
 pub mod estimate;
 pub mod exact;
@@ -81,6 +83,7 @@ mod model;
 pub mod primes;
 pub mod product;
 
+pub use by_method::{count_by, Count, Observer, Quiet};
 pub use estimate::Estimate;
 pub use exact::{binomial, exact_counts, log10_natural, transitions_from_states, ExactCounts};
 pub use float::{f64_counts, f64_states, f64_transitions};

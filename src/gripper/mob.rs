@@ -36,11 +36,18 @@
 //!   oscillates (a limit cycle of the deterministic part of the dynamics) never becomes critical,
 //!   and the category is effective exactly when every state can reach rest.
 
-use super::params::Model;
+//!
+//! [`generate`] is `catcheck gripper mob`: it checks the parameters, explores the system and
+//! returns the theory file ([`TheoryFile`]) and a summary ([`MobSummary`]) as typed values whose
+//! `serde::Serialize` forms are the file and the `--json` line.
+
+use super::params::{Model, Params};
 use super::sim::d_of;
 use super::GripperError;
 use hashbrown::HashMap;
+use serde::Serialize;
 use std::collections::VecDeque;
+use std::fmt;
 
 /// What the target part's state is (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -49,6 +56,16 @@ pub enum TargetState {
     Held,
     /// One state.
     Constant,
+}
+
+impl TargetState {
+    /// Its name on the command line and in the summary (`held`, `constant`).
+    pub fn name(self) -> &'static str {
+        match self {
+            TargetState::Held => "held",
+            TargetState::Constant => "constant",
+        }
+    }
 }
 
 /// The explored system.
@@ -69,6 +86,7 @@ pub struct MobSystem {
 
 /// Why the build was refused.
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub enum MobRefusal {
     /// More states than the cap.
     TooManyStates {
@@ -104,8 +122,21 @@ impl std::fmt::Display for MobRefusal {
     }
 }
 
+impl std::error::Error for MobRefusal {}
+
 /// The largest pixel count accepted.
 pub const MOB_MAX_N: usize = 64;
+
+/// Checks the pixel count before anything else (a target file is read against it).
+pub fn check_pixels(n: usize) -> Result<(), GripperError> {
+    if n < 4 || !n.is_power_of_two() || n > MOB_MAX_N {
+        return Err(GripperError::BadPixelCount {
+            n,
+            why: format!("gripper mob needs a power of two between 4 and {MOB_MAX_N}"),
+        });
+    }
+    Ok(())
+}
 
 /// Checks that `model` is small enough for exhaustive branching.
 pub fn check_model(model: &Model) -> Result<(), GripperError> {
@@ -304,13 +335,8 @@ impl MobSystem {
         seen.iter().all(|&s| s)
     }
 
-    /// The theory-file entry (the format the Mob reader reads).
-    pub fn theory_json(
-        &self,
-        name: &str,
-        description: &str,
-        target: TargetState,
-    ) -> serde_json::Value {
+    /// The theory file of this system (the format the Mob reader reads).
+    pub fn theory_file(&self, name: &str, description: &str, target: TargetState) -> TheoryFile {
         let robot: Vec<String> = self
             .states
             .iter()
@@ -321,7 +347,7 @@ impl MobSystem {
                     .join(",")
             })
             .collect();
-        let tgt: Vec<&str> = self
+        let tgt: Vec<&'static str> = self
             .rest
             .iter()
             .map(|&r| match target {
@@ -330,19 +356,225 @@ impl MobSystem {
                 TargetState::Constant => "target",
             })
             .collect();
-        serde_json::json!({"catcheck": 1, "entries": [{
-            "kind": "composite",
-            "name": name,
-            "description": description,
-            "n_states": self.states.len(),
-            "initial": 0,
-            "steps": self.steps.iter().map(|&(a, b)| [a, b]).collect::<Vec<_>>(),
-            "parts": {
-                "robot": {"projection": robot},
-                "target": {"projection": tgt},
-            }
-        }]})
+        TheoryFile {
+            catcheck: 1,
+            entries: [CompositeEntry {
+                kind: "composite",
+                name: name.to_string(),
+                description: description.to_string(),
+                n_states: self.states.len(),
+                initial: 0,
+                steps: self.steps.iter().map(|&(a, b)| [a, b]).collect(),
+                parts: Parts {
+                    robot: Projection { projection: robot },
+                    target: Projection { projection: tgt },
+                },
+            }],
+        }
     }
+}
+
+/// A theory file of one composite entry (its `Serialize` form is the file).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct TheoryFile {
+    /// The format version (1).
+    pub catcheck: u32,
+    /// The one entry.
+    pub entries: [CompositeEntry; 1],
+}
+
+/// A `composite` entry with inline dynamics and two derived parts.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CompositeEntry {
+    /// `composite`.
+    pub kind: &'static str,
+    /// Its name.
+    pub name: String,
+    /// What it is, in words.
+    pub description: String,
+    /// Its states.
+    pub n_states: usize,
+    /// Its initial state (the flat start, 0).
+    pub initial: usize,
+    /// Its steps.
+    pub steps: Vec<[u32; 2]>,
+    /// Its parts.
+    pub parts: Parts,
+}
+
+/// The parts of the generated composite.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Parts {
+    /// The gripper's shape.
+    pub robot: Projection<String>,
+    /// The target's state.
+    pub target: Projection<&'static str>,
+}
+
+/// A part given by its projection (one label per state).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Projection<T> {
+    /// The labels.
+    pub projection: Vec<T>,
+}
+
+/// What `catcheck gripper mob` generates from.
+#[derive(Debug, Clone)]
+pub struct MobRequest {
+    /// The model's parameters (`cycles` is unused here).
+    pub params: Params,
+    /// Cycles explored from the flat start.
+    pub horizon: usize,
+    /// The cap on the number of states.
+    pub max_states: usize,
+    /// Whether a system cut by the horizon is written anyway.
+    pub allow_open: bool,
+    /// What the target part's state is.
+    pub target_state: TargetState,
+}
+
+/// The sizes of the generated system (the `--json` line of `catcheck gripper mob`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MobSummary {
+    /// The entry's name.
+    pub name: String,
+    /// Pixels.
+    pub n: usize,
+    /// The target's name.
+    pub target: &'static str,
+    /// Finest scale.
+    pub smin: u32,
+    /// Coarsest scale.
+    pub smax: u32,
+    /// The height unit.
+    pub unit: f64,
+    /// What the target part's state is.
+    pub target_state: &'static str,
+    /// States.
+    pub states: usize,
+    /// Transitions.
+    pub transitions: usize,
+    /// States at rest.
+    pub rest_states: usize,
+    /// Whether every state can reach rest.
+    pub all_reach_rest: bool,
+    /// The deepest state's cycles from the start.
+    pub max_depth: usize,
+    /// States at the horizon not at rest.
+    pub open: usize,
+    /// Where the file was written (filled in by the caller).
+    pub out: Option<String>,
+}
+
+/// The generated theory file and its summary.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Generated {
+    /// The file.
+    pub theory: TheoryFile,
+    /// Its summary.
+    pub summary: MobSummary,
+}
+
+/// Why nothing was generated.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum GenerateError {
+    /// A rejected parameter (an input error).
+    Gripper(GripperError),
+    /// The exploration was refused (too many states, or cut by the horizon: undecided).
+    Refused(MobRefusal),
+}
+
+impl fmt::Display for GenerateError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            GenerateError::Gripper(e) => write!(f, "{e}"),
+            GenerateError::Refused(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for GenerateError {}
+
+impl From<GripperError> for GenerateError {
+    fn from(e: GripperError) -> Self {
+        GenerateError::Gripper(e)
+    }
+}
+
+/// `catcheck gripper mob`: checks the parameters, explores every run from the flat start and
+/// returns the theory file with its summary.
+pub fn generate(req: &MobRequest) -> Result<Generated, GenerateError> {
+    let p = &req.params;
+    check_pixels(p.n)?;
+    p.model()?; // every parameter check of the simulator
+    let profile = p.target.profile(p.n, p.waves);
+    let model = Model::new(p, &profile, 1)?;
+    check_model(&model)?;
+    let sys = explore(&model, req.horizon, req.max_states, req.allow_open)
+        .map_err(GenerateError::Refused)?;
+    let ts = req.target_state;
+    let tname = p.target.name();
+    let name = format!("gripper_n{}_{}_smin{}", p.n, tname.to_lowercase(), p.smin);
+    let rest = sys.rest.iter().filter(|&&r| r).count();
+    let max_depth = sys.depth.iter().copied().max().unwrap_or(0);
+    let target_units: Vec<String> = model.target.iter().map(|t| t.to_string()).collect();
+    let description = format!(
+        "All runs of the gripper of Section 3 from the flat start: N = {} pixels, TARGET {} \
+         (waves {}) quantised to whole units of {} ({}), scales {}..{}; every tie and every \
+         choice of pixels is a branch. A state is the gripper's sum over each area of scale \
+         S_min = {} (its shape at its own resolution: an exact lumping, since every R is a \
+         function of these sums); the robot projection is that shape. The target is constant \
+         in the simulator, so its state here is {}. {} states, {} transitions, {} rest states, \
+         deepest state {} cycles from the start{}.",
+        p.n,
+        tname,
+        p.waves,
+        p.unit,
+        target_units.join(","),
+        model.smin,
+        model.smax,
+        model.smin,
+        if ts == TargetState::Held {
+            "whether it is held: \"held\" when the gripper is at rest (no area has R > 0), \
+             \"free\" otherwise"
+        } else {
+            "a single constant state"
+        },
+        sys.states.len(),
+        sys.steps.len(),
+        rest,
+        max_depth,
+        if sys.open > 0 {
+            format!(
+                "; CUT by the horizon of {} cycles: {} states at the horizon are not at rest and \
+                 have no successors here",
+                req.horizon, sys.open
+            )
+        } else {
+            String::new()
+        }
+    );
+    let summary = MobSummary {
+        name: name.clone(),
+        n: p.n,
+        target: tname,
+        smin: model.smin,
+        smax: model.smax,
+        unit: p.unit,
+        target_state: ts.name(),
+        states: sys.states.len(),
+        transitions: sys.steps.len(),
+        rest_states: rest,
+        all_reach_rest: sys.all_reach_rest(),
+        max_depth,
+        open: sys.open,
+        out: None,
+    };
+    Ok(Generated {
+        theory: sys.theory_file(&name, &description, ts),
+        summary,
+    })
 }
 
 #[cfg(test)]
