@@ -251,6 +251,47 @@ fn verdict(
     }
 }
 
+/// Definitions 10 and 11: the same shape of verdict, on an isomorphism or an equivalence.
+#[derive(Clone, Copy)]
+enum Pair {
+    Hard,
+    Soft,
+}
+
+impl Pair {
+    /// The verdict; `projection`: whether `P_robot` itself is the witness.
+    fn verdict(
+        self,
+        holds: Option<bool>,
+        detail: String,
+        projection: bool,
+        witness: Option<Witness>,
+    ) -> Verdict {
+        match self {
+            Pair::Hard => verdict(
+                10,
+                "hard",
+                holds,
+                detail,
+                Facts::Hard {
+                    projection_is_isomorphism: projection,
+                    witness,
+                },
+            ),
+            Pair::Soft => verdict(
+                11,
+                "soft",
+                holds,
+                detail,
+                Facts::Soft {
+                    projection_is_equivalence: projection,
+                    witness,
+                },
+            ),
+        }
+    }
+}
+
 /// Whether `p` is an isomorphism `c → r`: `Ok(inverse)` re-checked by the core, or why not
 /// (in words, for the verdict's line).
 fn projection_is_isomorphism(
@@ -426,60 +467,44 @@ pub fn robot_report(
     // Definition 10. The projection is tried first: when it is an isomorphism it is the witness.
     let p_iso = projection_is_isomorphism(c, r, pr);
     let v10 = match &p_iso {
-        Ok(g) => verdict(
-            10,
-            "hard",
-            Some(true),
-            format!(
+        Ok(g) => Pair::Hard.verdict(
+Some(true),
+format!(
                 "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} each; inverse re-checked by the core): {}",
                 plural(c.n_objects(), "object"),
                 map_text(c, r, pr, ex)
             ),
-            Facts::Hard {
-                projection_is_isomorphism: true,
-                witness: witness(c, r, pr, g),
-            },
-        ),
+true,
+witness(c, r, pr, g),
+),
         Err(pwhy) => match thin_isomorphism(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 check_thin_isomorphism(c, r, &f, &g).map_err(|e| {
                     MobError::rejected("the isomorphism found", e.describe(c, r, &f))
                 })?;
-                verdict(
-                    10,
-                    "hard",
-                    Some(true),
-                    format!(
+                Pair::Hard.verdict(
+Some(true),
+format!(
                         "holds: Mob(composite) ≅ Mob(robot) ({} each; isomorphism re-checked by the core): {}; though P_robot itself is not one ({pwhy})",
                         plural(c.n_objects(), "object"),
                         map_text(c, r, &f, ex)
                     ),
-                    Facts::Hard {
-                        projection_is_isomorphism: false,
-                        witness: witness(c, r, &f, &g),
-                    },
-                )
+false,
+witness(c, r, &f, &g),
+)
             }
-            Decision::No(why) => verdict(
-                10,
-                "hard",
-                Some(false),
-                format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an isomorphism ({pwhy})"),
-                Facts::Hard {
-                    projection_is_isomorphism: false,
-                    witness: None,
-                },
-            ),
-            Decision::Undecided(why) => verdict(
-                10,
-                "hard",
-                None,
-                format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})"),
-                Facts::Hard {
-                    projection_is_isomorphism: false,
-                    witness: None,
-                },
-            ),
+            Decision::No(why) => Pair::Hard.verdict(
+Some(false),
+format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an isomorphism ({pwhy})"),
+false,
+None,
+),
+            Decision::Undecided(why) => Pair::Hard.verdict(
+None,
+format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})"),
+false,
+None,
+),
         },
     };
     out.push(v10);
@@ -494,62 +519,46 @@ pub fn robot_report(
             crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
                 MobError::rejected("the quasi-inverse found", e.describe(c, r, pr))
             })?;
-            verdict(
-                11,
-                "soft",
-                Some(true),
-                format!(
+            Pair::Soft.verdict(
+Some(true),
+format!(
                     "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse G re-checked by the core, η and ε are reachability facts): G: {}",
                     plural(c.n_components(), "object"),
                     map_text(r, c, g, ex)
                 ),
-                Facts::Soft {
-                    projection_is_equivalence: true,
-                    witness: witness(c, r, pr, g),
-                },
-            )
+true,
+witness(c, r, pr, g),
+)
         }
         Err(pwhy) => match thin_equivalence(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 crate::core::check_thin_equivalence(c, r, &f, &g).map_err(|e| {
                     MobError::rejected("the equivalence found", e.describe(c, r, &f))
                 })?;
-                verdict(
-                    11,
-                    "soft",
-                    Some(true),
-                    format!(
+                Pair::Soft.verdict(
+Some(true),
+format!(
                         "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core): F: {}; G: {}; though P_robot itself is not an equivalence ({pwhy})",
                         plural(c.n_components(), "object"),
                         map_text(c, r, &f, ex),
                         map_text(r, c, &g, ex)
                     ),
-                    Facts::Soft {
-                        projection_is_equivalence: false,
-                        witness: witness(c, r, &f, &g),
-                    },
-                )
+false,
+witness(c, r, &f, &g),
+)
             }
-            Decision::No(why) => verdict(
-                11,
-                "soft",
-                Some(false),
-                format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an equivalence ({pwhy})"),
-                Facts::Soft {
-                    projection_is_equivalence: false,
-                    witness: None,
-                },
-            ),
-            Decision::Undecided(why) => verdict(
-                11,
-                "soft",
-                None,
-                format!("undecided: {why}; P_robot is not an equivalence ({pwhy})"),
-                Facts::Soft {
-                    projection_is_equivalence: false,
-                    witness: None,
-                },
-            ),
+            Decision::No(why) => Pair::Soft.verdict(
+Some(false),
+format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an equivalence ({pwhy})"),
+false,
+None,
+),
+            Decision::Undecided(why) => Pair::Soft.verdict(
+None,
+format!("undecided: {why}; P_robot is not an equivalence ({pwhy})"),
+false,
+None,
+),
         },
     };
     let soft = v11.holds;

@@ -26,65 +26,59 @@ use std::sync::Arc;
 
 /// The basic kinds and the four kinds of this module, reading with `opts`.
 pub fn kinds(opts: &MobOptions) -> Kinds {
-    Kinds::basic()
-        .with(TransitionSystemKind(*opts))
-        .with(CompositeKind(*opts))
-        .with(BlockModelKind(*opts))
-        .with(CoarseGrainKind(*opts))
+    [
+        Which::TransitionSystem,
+        Which::Composite,
+        Which::BlockModel,
+        Which::CoarseGrain,
+    ]
+    .into_iter()
+    .fold(Kinds::basic(), |k, which| {
+        k.with(MobKind { which, opts: *opts })
+    })
 }
 
-/// The kind `transition_system`.
-#[derive(Debug, Clone, Copy)]
-pub struct TransitionSystemKind(pub MobOptions);
-
-/// The kind `composite`.
-#[derive(Debug, Clone, Copy)]
-pub struct CompositeKind(pub MobOptions);
-
-/// The kind `block_model`.
-#[derive(Debug, Clone, Copy)]
-pub struct BlockModelKind(pub MobOptions);
-
-/// The kind `coarse_grain` (read as a functor entry between two block models).
-#[derive(Debug, Clone, Copy)]
-pub struct CoarseGrainKind(pub MobOptions);
-
-impl EntryKind for TransitionSystemKind {
-    fn name(&self) -> &'static str {
-        "transition_system"
-    }
-    fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
-        let e = parse_transition_system(node, &self.0)?;
-        Ok(Body::Extension(Arc::new(e)))
-    }
+/// The kinds of this module.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Which {
+    /// `transition_system`.
+    TransitionSystem,
+    /// `composite`.
+    Composite,
+    /// `block_model`.
+    BlockModel,
+    /// `coarse_grain` (read as a functor entry between two block models).
+    CoarseGrain,
 }
 
-impl EntryKind for CompositeKind {
+/// One kind of this module with the options it reads with.
+#[derive(Debug, Clone, Copy)]
+pub struct MobKind {
+    /// Which kind.
+    pub which: Which,
+    /// The limits.
+    pub opts: MobOptions,
+}
+
+impl EntryKind for MobKind {
     fn name(&self) -> &'static str {
-        "composite"
+        match self.which {
+            Which::TransitionSystem => "transition_system",
+            Which::Composite => "composite",
+            Which::BlockModel => "block_model",
+            Which::CoarseGrain => "coarse_grain",
+        }
     }
+
     fn parse(&self, node: Node<'_>, entries: &[Entry]) -> Result<Body, TheoryError> {
-        let e = parse_composite(node, entries, &self.0)?;
-        Ok(Body::Extension(Arc::new(e)))
-    }
-}
-
-impl EntryKind for BlockModelKind {
-    fn name(&self) -> &'static str {
-        "block_model"
-    }
-    fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
-        let e = parse_block_model(node, &self.0)?;
-        Ok(Body::Extension(Arc::new(e)))
-    }
-}
-
-impl EntryKind for CoarseGrainKind {
-    fn name(&self) -> &'static str {
-        "coarse_grain"
-    }
-    fn parse(&self, node: Node<'_>, entries: &[Entry]) -> Result<Body, TheoryError> {
-        parse_coarse_grain(node, entries, &self.0).map(Body::Functor)
+        let o = &self.opts;
+        Ok(match self.which {
+            Which::TransitionSystem => Body::Extension(Arc::new(parse_transition_system(node, o)?)),
+            Which::Composite => Body::Extension(Arc::new(parse_composite(node, entries, o)?)),
+            Which::BlockModel => Body::Extension(Arc::new(parse_block_model(node, o)?)),
+            Which::CoarseGrain => Body::Functor(parse_coarse_grain(node, entries, o)?),
+        })
     }
 }
 

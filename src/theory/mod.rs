@@ -412,14 +412,8 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
     with_key(node, "identities", |ids| {
         let Some(ids) = ids else { return Ok(()) };
-        each_key(ids, |k, vn| {
-            let x = *oindex
-                .get(k)
-                .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
-            let a = lookup(vn, &aindex, "arrow")?;
-            identity[x] = Some(a);
-            Ok(())
-        })
+        let unknown = |k: &str| format!("unknown object {k:?}");
+        read_map(ids, &oindex, unknown, &aindex, "arrow", &mut identity)
     })?;
     for (x, slot) in identity.iter_mut().enumerate() {
         if slot.is_none() {
@@ -507,6 +501,40 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
 
 fn aid(i: usize) -> ArrowId {
     ArrowId::new(i).expect("arrow index fits")
+}
+
+fn oid(i: usize) -> ObjId {
+    ObjId::new(i).expect("object index fits")
+}
+
+/// Reads an object `{key: value}` whose keys are names of `keys` and whose values are names of
+/// `values` (`what` they are, in errors): `slots[key] = value`.
+fn read_map(
+    m: Node<'_>,
+    keys: &HashMap<String, usize>,
+    unknown_key: impl Fn(&str) -> String,
+    values: &HashMap<String, usize>,
+    what: &str,
+    slots: &mut [Option<usize>],
+) -> Result<(), TheoryError> {
+    each_key(m, |k, vn| {
+        let x = *keys.get(k).ok_or_else(|| vn.fail(unknown_key(k)))?;
+        slots[x] = Some(lookup(vn, values, what)?);
+        Ok(())
+    })
+}
+
+/// The slots, all filled; or an error at `node` naming the first empty one.
+fn filled(
+    node: Node<'_>,
+    slots: &[Option<usize>],
+    missing: impl Fn(usize) -> String,
+) -> Result<Vec<usize>, TheoryError> {
+    slots
+        .iter()
+        .enumerate()
+        .map(|(i, s)| s.ok_or_else(|| node.fail(missing(i))))
+        .collect()
 }
 
 fn set(
@@ -605,30 +633,21 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     let (sname, src) = category_ref(node, "source", entries)?;
     let (tname, dst) = category_ref(node, "target", entries)?;
     let (si, ti) = (object_index(src), object_index(dst));
-    let mut objects: Vec<Option<ObjId>> = vec![None; src.n_objects()];
+    let mut objects: Vec<Option<usize>> = vec![None; src.n_objects()];
     require(node, "objects", |m| {
-        each_key(m, |k, vn| {
-            let x = *si
-                .get(k)
-                .ok_or_else(|| vn.fail(format!("unknown object {k:?} of {sname:?}")))?;
-            let y = lookup(vn, &ti, &format!("object of {tname:?}"))?;
-            objects[x] = Some(ObjId::new(y).expect("fits"));
-            Ok(())
-        })
+        let unknown = |k: &str| format!("unknown object {k:?} of {sname:?}");
+        let what = format!("object of {tname:?}");
+        read_map(m, &si, unknown, &ti, &what, &mut objects)
     })?;
-    let names_of = |i: usize| src.object_name(ObjId::new(i).expect("fits"));
-    let objects: Vec<ObjId> = objects
-        .iter()
-        .enumerate()
-        .map(|(i, o)| {
-            o.ok_or_else(|| {
-                node.fail(format!(
-                    "object {:?} has no image under \"objects\"",
-                    names_of(i)
-                ))
-            })
-        })
-        .collect::<Result<_, _>>()?;
+    let objects: Vec<ObjId> = filled(node, &objects, |i| {
+        format!(
+            "object {:?} has no image under \"objects\"",
+            src.object_name(oid(i))
+        )
+    })?
+    .into_iter()
+    .map(oid)
+    .collect();
     let map = match (src, dst) {
         (CategoryRef::Thin(_), CategoryRef::Thin(_)) => {
             if node.object()?.contains_key("arrows") {
@@ -640,37 +659,29 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
         }
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
             let (sa, ta) = (arrow_index(s), arrow_index(t));
-            let mut arrows: Vec<Option<ArrowId>> = vec![None; s.n_arrows()];
+            let mut arrows: Vec<Option<usize>> = vec![None; s.n_arrows()];
             with_key(node, "arrows", |m| {
                 let Some(m) = m else { return Ok(()) };
-                each_key(m, |k, vn| {
-                    let a = *sa
-                        .get(k)
-                        .ok_or_else(|| vn.fail(format!("unknown arrow {k:?} of {sname:?}")))?;
-                    let b = lookup(vn, &ta, &format!("arrow of {tname:?}"))?;
-                    arrows[a] = Some(aid(b));
-                    Ok(())
-                })
+                let unknown = |k: &str| format!("unknown arrow {k:?} of {sname:?}");
+                let what = format!("arrow of {tname:?}");
+                read_map(m, &sa, unknown, &ta, &what, &mut arrows)
             })?;
             // An identity left out goes to the identity of the image.
             for x in s.objects() {
                 let i = s.identity(x).index();
                 if arrows[i].is_none() {
-                    arrows[i] = Some(t.identity(objects[x.index()]));
+                    arrows[i] = Some(t.identity(objects[x.index()]).index());
                 }
             }
-            let arrows = arrows
-                .iter()
-                .enumerate()
-                .map(|(i, a)| {
-                    a.ok_or_else(|| {
-                        node.fail(format!(
-                            "arrow {:?} has no image under \"arrows\"",
-                            s.arrow_name(aid(i))
-                        ))
-                    })
-                })
-                .collect::<Result<_, _>>()?;
+            let arrows = filled(node, &arrows, |i| {
+                format!(
+                    "arrow {:?} has no image under \"arrows\"",
+                    s.arrow_name(aid(i))
+                )
+            })?
+            .into_iter()
+            .map(aid)
+            .collect();
             FunctorMap::Explicit(Functor { objects, arrows })
         }
         _ => {
@@ -731,28 +742,18 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
     let components = match (src, dst) {
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
             let (si, ta) = (object_index(src), arrow_index(t));
-            let mut comps: Vec<Option<ArrowId>> = vec![None; s.n_objects()];
+            let mut comps: Vec<Option<usize>> = vec![None; s.n_objects()];
             require(node, "components", |m| {
-                each_key(m, |k, vn| {
-                    let x = *si.get(k).ok_or_else(|| {
-                        vn.fail(format!("unknown object {k:?} of {:?}", f.source))
-                    })?;
-                    comps[x] = Some(aid(lookup(vn, &ta, &format!("arrow of {:?}", f.target))?));
-                    Ok(())
-                })
+                let unknown = |k: &str| format!("unknown object {k:?} of {:?}", f.source);
+                let what = format!("arrow of {:?}", f.target);
+                read_map(m, &si, unknown, &ta, &what, &mut comps)
             })?;
-            let comps = comps
-                .iter()
-                .enumerate()
-                .map(|(i, c)| {
-                    c.ok_or_else(|| {
-                        node.fail(format!(
-                            "object {:?} has no component",
-                            s.object_name(ObjId::new(i).expect("fits"))
-                        ))
-                    })
-                })
-                .collect::<Result<_, _>>()?;
+            let comps = filled(node, &comps, |i| {
+                format!("object {:?} has no component", s.object_name(oid(i)))
+            })?
+            .into_iter()
+            .map(aid)
+            .collect();
             Some(NaturalTransformation { components: comps })
         }
         _ => {
