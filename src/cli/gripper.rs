@@ -8,8 +8,8 @@ use super::args::{
 };
 use super::CliError;
 use catcheck::gripper::{
-    simulate, stats::MAX_RUNS, target::parse_profile, FullRecompute, Incremental, Keep, Model,
-    Params, Progress, TargetKind,
+    simulate, simulate_with, stats::MAX_RUNS, target::parse_profile, Incremental, Keep, Model,
+    Params, Progress, TargetKind, Tracker,
 };
 use std::path::Path;
 
@@ -291,26 +291,21 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
     };
     let progress = Progress::new("gripper simulate", a.run.runs as u64);
     let start = std::time::Instant::now();
+    let tracker = if a.reference {
+        Tracker::Full
+    } else {
+        Tracker::Incremental
+    };
     let stats = progress.show_while(|| {
-        if a.reference {
-            simulate::<FullRecompute>(
-                &model,
-                a.run.seed,
-                a.run.runs,
-                threads,
-                keep,
-                Some(&progress),
-            )
-        } else {
-            simulate::<Incremental>(
-                &model,
-                a.run.seed,
-                a.run.runs,
-                threads,
-                keep,
-                Some(&progress),
-            )
-        }
+        simulate_with(
+            tracker,
+            &model,
+            a.run.seed,
+            a.run.runs,
+            threads,
+            keep,
+            Some(&progress),
+        )
     });
     let secs = start.elapsed().as_secs_f64();
     let csv = stats.csv(a.scales);
@@ -324,7 +319,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
         let summary = serde_json::json!({
             "n": model.n, "target": p.target.name(), "smin": model.smin, "smax": model.smax,
             "unit": model.unit, "cycles": c, "runs": stats.runs, "seed": a.run.seed,
-            "threads": threads, "tracker": if a.reference { "full" } else { "incremental" },
+            "threads": threads, "tracker": tracker.name(),
             "ra_initial": stats.ra_mean(0), "ra_final": stats.ra_mean(c),
             "ra_final_sem": stats.ra_sem(c),
             "seconds": secs,
@@ -337,7 +332,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
 }
 
 fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::calibrate::{evaluate, PAPER_CROSSOVERS};
+    use catcheck::gripper::calibrate::{best_unit, evaluate, PAPER_CROSSOVERS};
     let threads = check_runs(&a.run)?;
     if a.units.is_empty() {
         return Err(CliError("--units: give at least one unit".into()));
@@ -359,10 +354,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             .collect::<Result<Vec<_>, _>>()
     })?;
     let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
-    let best = results
-        .iter()
-        .min_by(|x, y| x.score.total_cmp(&y.score))
-        .map(|r| r.unit);
+    let best = best_unit(&results);
     if a.json {
         let v = serde_json::json!({
             "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,

@@ -37,6 +37,14 @@ pub struct UnitResult {
     pub score: f64,
 }
 
+/// The unit of the best (lowest) score, if any.
+pub fn best_unit(results: &[UnitResult]) -> Option<f64> {
+    results
+        .iter()
+        .min_by(|x, y| x.score.total_cmp(&y.score))
+        .map(|r| r.unit)
+}
+
 /// The score of a set of crossovers against the paper's.
 pub fn score(c: &[Option<usize>; 3]) -> f64 {
     c.iter()

@@ -9,30 +9,22 @@
 
 /// The crossover cycle of `coarse` by `fine` (see the module doc), or `None`.
 pub fn crossover(coarse: &[f64], fine: &[f64]) -> Option<usize> {
+    crossover_of(coarse, fine)
+}
+
+/// The same, on integer sums (equal run counts), which avoids any rounding.
+pub fn crossover_int(coarse: &[i128], fine: &[i128]) -> Option<usize> {
+    crossover_of(coarse, fine)
+}
+
+fn crossover_of<T: PartialOrd>(coarse: &[T], fine: &[T]) -> Option<usize> {
     let len = coarse.len().min(fine.len());
-    if len == 0 {
-        return None;
-    }
     // Last cycle at which fine is not below coarse.
     let last_not_below = (0..len).rev().find(|&t| fine[t] >= coarse[t])?;
     if last_not_below + 1 >= len {
         return None;
     }
     // Fine must have been strictly above at some point.
-    if (0..=last_not_below).any(|t| fine[t] > coarse[t]) {
-        Some(last_not_below + 1)
-    } else {
-        None
-    }
-}
-
-/// The same, on integer sums (equal run counts), which avoids any rounding.
-pub fn crossover_int(coarse: &[i128], fine: &[i128]) -> Option<usize> {
-    let len = coarse.len().min(fine.len());
-    let last_not_below = (0..len).rev().find(|&t| fine[t] >= coarse[t])?;
-    if last_not_below + 1 >= len {
-        return None;
-    }
     if (0..=last_not_below).any(|t| fine[t] > coarse[t]) {
         Some(last_not_below + 1)
     } else {

@@ -42,5 +42,5 @@ pub use error::GripperError;
 pub use params::{Model, Params, DEFAULT_UNIT, SUBUNITS};
 pub use reference::FullRecompute;
 pub use sim::{Fitness, Incremental, Move, Sim, Step};
-pub use stats::{simulate, Keep, Progress, Stats};
+pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker};
 pub use target::TargetKind;

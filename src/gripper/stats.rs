@@ -221,6 +221,46 @@ impl Progress {
 /// A thread's kept per-run trajectories, by run index.
 type KeptRuns = Vec<(usize, Vec<i64>)>;
 
+/// Which tracker of the fitting measure a simulation uses (they agree bit for bit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Tracker {
+    /// The incremental tracker ([`crate::gripper::Incremental`]).
+    Incremental,
+    /// The full recomputation ([`crate::gripper::FullRecompute`]), the reference.
+    Full,
+}
+
+impl Tracker {
+    /// Its name in summaries (`incremental`, `full`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Tracker::Incremental => "incremental",
+            Tracker::Full => "full",
+        }
+    }
+}
+
+/// [`simulate`] with the tracker chosen at run time.
+pub fn simulate_with(
+    tracker: Tracker,
+    model: &Model,
+    seed: u64,
+    runs: usize,
+    threads: usize,
+    keep: Keep,
+    progress: Option<&Progress>,
+) -> Stats {
+    match tracker {
+        Tracker::Incremental => {
+            simulate::<crate::gripper::Incremental>(model, seed, runs, threads, keep, progress)
+        }
+        Tracker::Full => {
+            simulate::<crate::gripper::FullRecompute>(model, seed, runs, threads, keep, progress)
+        }
+    }
+}
+
 /// Runs `runs` runs of `model` from the flat start over `threads` threads.
 pub fn simulate<F: Fitness>(
     model: &Model,
