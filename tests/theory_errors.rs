@@ -356,3 +356,27 @@ fn thin_closure_beyond_the_memory_budget() {
         "{e}"
     );
 }
+
+#[test]
+fn errors_say_what_kind_they_are() {
+    use catcheck::theory::{read_text, ErrorKind, Kinds};
+    let kind = |text: &str| parse_str(text, "t.json").unwrap_err().kind;
+    assert_eq!(kind("{\"entries\": ["), ErrorKind::Syntax);
+    assert_eq!(kind(r#"{"entries": 3}"#), ErrorKind::Content);
+    let e = read_text(std::path::Path::new("no/such/file.json")).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Io);
+    assert_eq!(e.file, "no/such/file.json");
+    let e = resolve_theory("no/such/file.json#X").unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Io);
+    // The basic reader alone does not know the kinds of categories of mobility, and says which
+    // it knows.
+    let text = r#"{"entries": [{"kind": "transition_system", "name": "T"}]}"#;
+    let e = catcheck::theory::parse_str(text, "t.json", &Kinds::basic()).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Content);
+    assert!(
+        e.to_string().contains(
+            "unknown kind \"transition_system\" (known: category, thin, functor, natural)"
+        ),
+        "{e}"
+    );
+}

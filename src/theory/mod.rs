@@ -36,9 +36,25 @@ use std::sync::Arc;
 /// The largest theory file read (bytes).
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
+/// What kind of reading error a [`TheoryError`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The file could not be read, is too large or is not UTF-8 text.
+    Io,
+    /// The text is not JSON (or a table line is not a list of lists).
+    Syntax,
+    /// The JSON does not describe entries of the format (wrong key, type, name, reference).
+    Content,
+    /// A name on the command line (`FILE#name`, `FILE:K`) does not resolve.
+    Resolve,
+}
+
 /// An error reading a theory file: where and what.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct TheoryError {
+    /// What kind of error it is.
+    pub kind: ErrorKind,
     /// The file (empty when reading a string).
     pub file: String,
     /// The JSON path, or `line L, column C`.
@@ -48,10 +64,16 @@ pub struct TheoryError {
 }
 
 impl TheoryError {
-    /// An error at a location (the file is filled in by the reader).
+    /// An error in the content at a location (the file is filled in by the reader).
     pub fn at(location: &str, message: impl Into<String>) -> Self {
+        TheoryError::of(ErrorKind::Content, "", location, message)
+    }
+
+    /// An error of `kind` in `file` at `location`.
+    pub fn of(kind: ErrorKind, file: &str, location: &str, message: impl Into<String>) -> Self {
         TheoryError {
-            file: String::new(),
+            kind,
+            file: file.to_string(),
             location: location.to_string(),
             message: message.into(),
         }
@@ -235,32 +257,27 @@ pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
 /// Reads a file as UTF-8 text, with a size limit.
 pub fn read_text(path: &Path) -> Result<String, TheoryError> {
     let name = path.display().to_string();
-    let meta = std::fs::metadata(path)
-        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
+    let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
+    let meta = std::fs::metadata(path).map_err(|e| io(format!("cannot read: {e}")))?;
     if meta.len() > MAX_FILE_BYTES {
-        return Err(TheoryError::at(
-            "",
-            format!(
-                "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
-                meta.len()
-            ),
-        )
-        .in_file(&name));
+        return Err(io(format!(
+            "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
+            meta.len()
+        )));
     }
-    let bytes = std::fs::read(path)
-        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
-    String::from_utf8(bytes)
-        .map_err(|e| TheoryError::at("", format!("not UTF-8 text: {e}")).in_file(&name))
+    let bytes = std::fs::read(path).map_err(|e| io(format!("cannot read: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
 }
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
 pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let value: Value = serde_json::from_str(text).map_err(|e| {
-        TheoryError::at(
+        TheoryError::of(
+            ErrorKind::Syntax,
+            file,
             &format!("line {}, column {}", e.line(), e.column()),
             format!("malformed JSON: {e}"),
         )
-        .in_file(file)
     })?;
     parse_value(&value, kinds)
         .map(|entries| Theory {

@@ -2,7 +2,7 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{load_file, read_text, table, Kinds, Theory, TheoryError};
+use super::{load_file, read_text, table, ErrorKind, Kinds, Theory, TheoryError};
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -39,11 +39,7 @@ pub fn resolve_in(
     file: &str,
     name: Option<&str>,
 ) -> Result<NamedCategory, TheoryError> {
-    let err = |m: String| TheoryError {
-        file: file.to_string(),
-        location: String::new(),
-        message: m,
-    };
+    let err = |m: String| TheoryError::of(ErrorKind::Resolve, file, "", m);
     let name = match name {
         Some(n) => n.to_string(),
         None => {
@@ -94,11 +90,7 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         _ => (spec, None),
     };
     let text = read_text(Path::new(file))?;
-    let err = |loc: String, m: String| TheoryError {
-        file: file.to_string(),
-        location: loc,
-        message: m,
-    };
+    let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, file, &loc, m);
     let all: Vec<(usize, &str)> = table::lines(&text).collect();
     let (k, l) = match line {
         Some(k) => {
@@ -139,8 +131,14 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         e.file = file.to_string();
         e
     })?;
-    let c = table::from_matrix(&m)
-        .map_err(|e| err(loc.clone(), format!("not a category: {}", e.reason)))?;
+    let c = table::from_matrix(&m).map_err(|e| {
+        TheoryError::of(
+            ErrorKind::Content,
+            file,
+            &loc,
+            format!("not a category: {}", e.reason),
+        )
+    })?;
     Ok(NamedCategory {
         label: format!("{file}:{k}"),
         category: AnyCategory::Explicit(c),

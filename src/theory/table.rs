@@ -10,7 +10,7 @@
 //! is not composable, is well-formed but not a category: it is reported as invalid (exit 1),
 //! not as a reading error.
 
-use super::TheoryError;
+use super::{ErrorKind, TheoryError};
 use crate::core::explicit::{FiniteCategory, DEFAULT_MAX_PAIRS};
 use crate::core::ids::{ArrowId, ObjId};
 use serde_json::Value;
@@ -25,31 +25,35 @@ pub struct NotACategory {
     pub reason: String,
 }
 
+fn syntax(location: &str, message: impl Into<String>) -> TheoryError {
+    TheoryError::of(ErrorKind::Syntax, "", location, message)
+}
+
 /// Parses one line into a raw `n×n` matrix with entries in `0..=n`.
 pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, TheoryError> {
     let v: Value = serde_json::from_str(line).map_err(|e| {
-        TheoryError::at(
+        syntax(
             location,
             format!("malformed table (expected a list of lists of integers): {e}"),
         )
     })?;
-    let rows = v.as_array().ok_or_else(|| {
-        TheoryError::at(location, "expected a list of rows, found something else")
-    })?;
+    let rows = v
+        .as_array()
+        .ok_or_else(|| syntax(location, "expected a list of rows, found something else"))?;
     let n = rows.len();
     if n > MAX_TABLE_ARROWS {
-        return Err(TheoryError::at(
+        return Err(syntax(
             location,
             format!("{n} arrows, above the limit of {MAX_TABLE_ARROWS}"),
         ));
     }
     let mut m = Vec::with_capacity(n);
     for (i, r) in rows.iter().enumerate() {
-        let r = r.as_array().ok_or_else(|| {
-            TheoryError::at(location, format!("row {i}: expected a list of integers"))
-        })?;
+        let r = r
+            .as_array()
+            .ok_or_else(|| syntax(location, format!("row {i}: expected a list of integers")))?;
         if r.len() != n {
-            return Err(TheoryError::at(
+            return Err(syntax(
                 location,
                 format!(
                     "row {i}: expected {n} entries (the table is square), found {}",
@@ -64,7 +68,7 @@ pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, Theor
                 .and_then(|x| usize::try_from(x).ok())
                 .filter(|&x| x <= n)
                 .ok_or_else(|| {
-                    TheoryError::at(
+                    syntax(
                         location,
                         format!("row {i}, column {j}: expected an arrow index 0..={n}, found {x}"),
                     )
