@@ -430,40 +430,28 @@ fn mob_writes_the_theory_file_contract() {
     }
 }
 
+/// Runs `catcheck ARGS`; expects exit status 3 and `needle` in standard error.
+fn run_undecided(args: &[&str], needle: &str) {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .expect("run catcheck");
+    assert_eq!(out.status.code(), Some(3), "{args:?}");
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains(needle), "{e}");
+}
+
 #[test]
 fn mob_refuses_above_the_state_cap_with_status_3() {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args([
-            "gripper",
-            "mob",
-            "--n",
-            "16",
-            "--smin",
-            "1",
-            "--max-states",
-            "100",
-        ])
-        .output()
-        .expect("run catcheck");
-    assert_eq!(out.status.code(), Some(3));
-    let e = String::from_utf8_lossy(&out.stderr);
-    assert!(e.contains("more than --max-states 100 states"), "{e}");
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args([
-            "gripper",
-            "mob",
-            "--n",
-            "16",
-            "--smin",
-            "1",
-            "--horizon",
-            "5",
-        ])
-        .output()
-        .expect("run catcheck");
-    assert_eq!(out.status.code(), Some(3));
-    let e = String::from_utf8_lossy(&out.stderr);
-    assert!(e.contains("not closed within --horizon 5"), "{e}");
+    let mob = ["gripper", "mob", "--n", "16", "--smin", "1"];
+    run_undecided(
+        &[&mob[..], &["--max-states", "100"]].concat(),
+        "more than --max-states 100 states",
+    );
+    run_undecided(
+        &[&mob[..], &["--horizon", "5"]].concat(),
+        "not closed within --horizon 5",
+    );
 }
 
 #[test]

@@ -10,6 +10,12 @@ fn err(text: &str) -> String {
     }
 }
 
+/// The text is rejected with a message containing `needle`.
+fn rejects(text: &str, needle: &str) {
+    let e = err(text);
+    assert!(e.contains(needle), "{e}");
+}
+
 fn cat(body: &str) -> String {
     format!(r#"{{"entries": [{{"kind": "category", "name": "C", {body}}}]}}"#)
 }
@@ -30,8 +36,10 @@ fn root_must_be_an_object_with_entries() {
 
 #[test]
 fn unknown_top_level_key() {
-    let e = err(r#"{"entries": [], "entires": []}"#);
-    assert!(e.contains("entires: unknown key \"entires\""), "{e}");
+    rejects(
+        r#"{"entries": [], "entires": []}"#,
+        "entires: unknown key \"entires\"",
+    );
 }
 
 #[test]
@@ -42,10 +50,9 @@ fn wrong_version() {
 
 #[test]
 fn unknown_kind() {
-    let e = err(r#"{"entries": [{"kind": "categroy", "name": "C"}]}"#);
-    assert!(
-        e.contains("entries[0].kind: unknown kind \"categroy\""),
-        "{e}"
+    rejects(
+        r#"{"entries": [{"kind": "categroy", "name": "C"}]}"#,
+        "entries[0].kind: unknown kind \"categroy\"",
     );
 }
 
@@ -58,156 +65,133 @@ fn missing_name() {
 
 #[test]
 fn duplicate_entry_names() {
-    let e = err(r#"{"entries": [
+    rejects(
+        r#"{"entries": [
         {"kind": "thin", "name": "P", "objects": ["a"]},
-        {"kind": "thin", "name": "P", "objects": ["b"]}]}"#);
-    assert!(
-        e.contains("entries[1].name: duplicate entry name \"P\" (first at entries[0])"),
-        "{e}"
+        {"kind": "thin", "name": "P", "objects": ["b"]}]}"#,
+        "entries[1].name: duplicate entry name \"P\" (first at entries[0])",
     );
 }
 
 #[test]
 fn wrong_type_for_objects() {
-    let e = err(&cat(r#""objects": "A", "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects: expected an array, found the string \"A\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": "A", "arrows": []"#),
+        "entries[0].objects: expected an array, found the string \"A\"",
     );
-    let e = err(&cat(r#""objects": ["A", 3], "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects[1]: expected a string, found the number 3"),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A", 3], "arrows": []"#),
+        "entries[0].objects[1]: expected a string, found the number 3",
     );
 }
 
 #[test]
 fn duplicate_object_name() {
-    let e = err(&cat(r#""objects": ["A", "A"], "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects[1]: duplicate object name \"A\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A", "A"], "arrows": []"#),
+        "entries[0].objects[1]: duplicate object name \"A\"",
     );
 }
 
 #[test]
 fn duplicate_arrow_name() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"], ["f", "A", "A"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].arrows[1]: duplicate arrow name \"f\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"], ["f", "A", "A"]]"#),
+        "entries[0].arrows[1]: duplicate arrow name \"f\"",
     );
 }
 
 #[test]
 fn unknown_object_in_arrow() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "B"}]"#,
-    ));
-    assert!(
-        e.contains("entries[0].arrows[0].cod: unknown object \"B\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "B"}]"#),
+        "entries[0].arrows[0].cod: unknown object \"B\"",
     );
 }
 
 #[test]
 fn malformed_arrow() {
-    let e = err(&cat(r#""objects": ["A"], "arrows": [["f", "A"]]"#));
-    assert!(e.contains("entries[0].arrows[0]: expected an arrow"), "{e}");
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "A", "codd": 1}]"#,
-    ));
-    assert!(e.contains("entries[0].arrows[0].codd: unknown key"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A"]]"#),
+        "entries[0].arrows[0]: expected an arrow",
+    );
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "A", "codd": 1}]"#),
+        "entries[0].arrows[0].codd: unknown key",
+    );
 }
 
 #[test]
 fn unknown_arrow_in_composition() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "g", "f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[0][1]: unknown arrow \"g\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "g", "f"]]"#),
+        "entries[0].composition[0][1]: unknown arrow \"g\"",
     );
 }
 
 #[test]
 fn composite_of_non_composable_pair() {
-    let e = err(&cat(
-        r#""objects": ["A", "B"], "arrows": [["f", "A", "B"]], "composition": [["f", "f", "f"]]"#,
-    ));
-    assert!(
-        e.contains(
-            "entries[0].composition[0]: composite f∘f given, but f ends where f does not start"
+    rejects(
+        &cat(
+            r#""objects": ["A", "B"], "arrows": [["f", "A", "B"]], "composition": [["f", "f", "f"]]"#,
         ),
-        "{e}"
+        "entries[0].composition[0]: composite f∘f given, but f ends where f does not start",
     );
 }
 
 #[test]
 fn composite_given_twice_differently() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"], ["f", "f", "1_A"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[1]: composite f∘f given twice: first f, now 1_A"),
-        "{e}"
+    rejects(
+        &cat(
+            r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"], ["f", "f", "1_A"]]"#,
+        ),
+        "entries[0].composition[1]: composite f∘f given twice: first f, now 1_A",
     );
 }
 
 #[test]
 fn malformed_triple() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[0]: expected a triple [g, f, h]"),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f"]]"#),
+        "entries[0].composition[0]: expected a triple [g, f, h]",
     );
 }
 
 #[test]
 fn implicit_identity_name_taken() {
-    let e = err(&cat(r#""objects": ["A"], "arrows": [["1_A", "A", "A"]]"#));
-    assert!(e.contains("implicit name \"1_A\" is taken"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["1_A", "A", "A"]]"#),
+        "implicit name \"1_A\" is taken",
+    );
 }
 
 #[test]
 fn identity_names_unknown_object_or_arrow() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"B": "e"}"#,
-    ));
-    assert!(
-        e.contains("entries[0].identities.B: unknown object \"B\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"B": "e"}"#),
+        "entries[0].identities.B: unknown object \"B\"",
     );
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"A": "x"}"#,
-    ));
-    assert!(
-        e.contains("entries[0].identities.A: unknown arrow \"x\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"A": "x"}"#),
+        "entries[0].identities.A: unknown arrow \"x\"",
     );
 }
 
 #[test]
 fn composition_and_table_both_given() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [], "composition": [], "composition_table": []"#,
-    ));
-    assert!(e.contains("not both"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [], "composition": [], "composition_table": []"#),
+        "not both",
+    );
 }
 
 #[test]
 fn composition_table_of_wrong_size() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition_table": [["f"], ["f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition_table: expected 1 rows"),
-        "{e}"
+    rejects(
+        &cat(
+            r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition_table": [["f"], ["f"]]"#,
+        ),
+        "entries[0].composition_table: expected 1 rows",
     );
 }
 
@@ -221,10 +205,9 @@ fn too_many_composable_pairs() {
         r#""objects": ["*"], "arrows": [{}]"#,
         arrows.join(",")
     ));
-    let e = err(&text);
-    assert!(
-        e.contains("100020001 composable pairs, above the limit of 100000000"),
-        "{e}"
+    rejects(
+        &text,
+        "100020001 composable pairs, above the limit of 100000000",
     );
 }
 
@@ -269,17 +252,14 @@ fn natural_errors() {
 
 #[test]
 fn thin_errors() {
-    let e = err(
+    rejects(
         r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a", "b"]]}]}"#,
+        "entries[0].relation[0][1]: unknown object \"b\"",
     );
-    assert!(
-        e.contains("entries[0].relation[0][1]: unknown object \"b\""),
-        "{e}"
-    );
-    let e = err(
+    rejects(
         r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a"]]}]}"#,
+        "entries[0].relation[0]: expected a pair",
     );
-    assert!(e.contains("entries[0].relation[0]: expected a pair"), "{e}");
 }
 
 #[test]
@@ -348,12 +328,9 @@ fn thin_closure_beyond_the_memory_budget() {
         r#"{{"entries": [{{"kind": "thin", "name": "P", "objects": [{}]}}]}}"#,
         names.join(",")
     );
-    let e = err(&text);
-    assert!(
-        e.contains(
-            "entries[0]: the reachability closure of 100000 components needs 10000000000 bits"
-        ),
-        "{e}"
+    rejects(
+        &text,
+        "entries[0]: the reachability closure of 100000 components needs 10000000000 bits",
     );
 }
 

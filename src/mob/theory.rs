@@ -16,7 +16,7 @@ use super::composite::{Composite, PartSpec};
 use super::system::{Mob, TransitionSystem};
 use super::MobOptions;
 use crate::core::{CategoryRef, Preorder};
-use crate::theory::json::{each, require, with_key, Node};
+use crate::theory::json::{each, require, tuple, with_key, Node};
 use crate::theory::{
     Body, Entry, EntryKind, Extension, FunctorEntry, FunctorMap, Kinds, Problem, TheoryError,
 };
@@ -267,13 +267,7 @@ fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSy
     let mut steps = Vec::new();
     require(node, "steps", |list| {
         each(list, |_, e| {
-            let v = e.array()?;
-            if v.len() != 2 {
-                return Err(e.error("a pair [from, to]"));
-            }
-            let (p0, p1) = (e.index_path(0), e.index_path(1));
-            let a = state_ref(Node::with_path(&v[0], &p0), &st)?;
-            let b = state_ref(Node::with_path(&v[1], &p1), &st)?;
+            let [a, b] = tuple(e, "a pair [from, to]", |n| state_ref(n, &st))?;
             steps.push((a, b));
             Ok(())
         })

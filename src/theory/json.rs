@@ -181,3 +181,22 @@ pub fn each_key<'a>(
     }
     Ok(())
 }
+
+/// Reads the array `node` of exactly `K` elements (`expected` says what, for the error), each
+/// read by `f` with its path.
+pub fn tuple<const K: usize>(
+    node: Node<'_>,
+    expected: &str,
+    mut f: impl FnMut(Node<'_>) -> Result<usize, TheoryError>,
+) -> Result<[usize; K], TheoryError> {
+    let v = node.array()?;
+    if v.len() != K {
+        return Err(node.error(expected));
+    }
+    let mut out = [0; K];
+    for (i, (slot, x)) in out.iter_mut().zip(v).enumerate() {
+        let p = node.index_path(i);
+        *slot = f(Node::with_path(x, &p))?;
+    }
+    Ok(out)
+}

@@ -27,7 +27,7 @@ use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{AnyCategory, CategoryRef};
 use hashbrown::HashMap;
-use json::{each, each_key, require, with_key, Node};
+use json::{each, each_key, require, tuple, with_key, Node};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
@@ -467,14 +467,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     with_key(node, "composition", |comp| {
         let Some(comp) = comp else { return Ok(()) };
         each(comp, |_, t| {
-            let v = t.array()?;
-            if v.len() != 3 {
-                return Err(t.error("a triple [g, f, h] meaning g∘f = h"));
-            }
-            let p: Vec<String> = (0..3).map(|i| t.index_path(i)).collect();
-            let g = lookup(Node::with_path(&v[0], &p[0]), &aindex, "arrow")?;
-            let f = lookup(Node::with_path(&v[1], &p[1]), &aindex, "arrow")?;
-            let h = lookup(Node::with_path(&v[2], &p[2]), &aindex, "arrow")?;
+            let [g, f, h] = tuple(t, "a triple [g, f, h] meaning g∘f = h", |n| {
+                lookup(n, &aindex, "arrow")
+            })?;
             let (g, f, h) = (aid(g), aid(f), aid(h));
             set(&mut c, t, g, f, h, &anames)?;
             composite_paths.insert((g, f), t.path().to_string());
@@ -588,13 +583,9 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
     with_key(node, "relation", |rel| {
         let Some(rel) = rel else { return Ok(()) };
         each(rel, |_, e| {
-            let v = e.array()?;
-            if v.len() != 2 {
-                return Err(e.error("a pair [x, y] meaning x → y"));
-            }
-            let (p0, p1) = (e.index_path(0), e.index_path(1));
-            let a = lookup(Node::with_path(&v[0], &p0), &index, "object")?;
-            let b = lookup(Node::with_path(&v[1], &p1), &index, "object")?;
+            let [a, b] = tuple(e, "a pair [x, y] meaning x → y", |n| {
+                lookup(n, &index, "object")
+            })?;
             edges.push((a, b));
             Ok(())
         })
