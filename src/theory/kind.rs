@@ -76,9 +76,12 @@ impl Kinds {
         Kinds::default()
     }
 
-    /// These kinds and `kind` (replacing an added kind of the same name; a built-in name is
-    /// never replaced, see the module documentation).
+    /// These kinds and `kind` (replacing an added kind of the same name). A kind with a
+    /// built-in name is not added: the built-in kinds are never replaced.
     pub fn with(mut self, kind: impl EntryKind + 'static) -> Kinds {
+        if BUILT_IN.contains(&kind.name()) {
+            return self;
+        }
         self.added.retain(|k| k.name() != kind.name());
         self.added.push(Arc::new(kind));
         self
@@ -99,5 +102,97 @@ impl Kinds {
             .copied()
             .chain(self.added.iter().map(|k| k.name()))
             .collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::check::check_theory;
+    use crate::core::axioms::AssocMethod;
+
+    /// A kind of the tests: `{"kind": "note", "name": ..., "text": ...}`, denoting nothing.
+    #[derive(Debug)]
+    struct NoteKind;
+
+    #[derive(Debug)]
+    struct Note(String);
+
+    impl EntryKind for NoteKind {
+        fn name(&self) -> &'static str {
+            "note"
+        }
+        fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
+            node.only_keys(&["kind", "name", "text"])?;
+            let t = super::super::json::require(node, "text", |n| n.str().map(str::to_string))?;
+            Ok(Body::Extension(Arc::new(Note(t))))
+        }
+    }
+
+    impl Extension for Note {
+        fn kind(&self) -> &'static str {
+            "note"
+        }
+        fn view(&self) -> Option<CategoryRef<'_>> {
+            None
+        }
+        fn summary(&self) -> String {
+            format!("note: {}", self.0)
+        }
+        fn problems(&self) -> Vec<Problem> {
+            if self.0.is_empty() {
+                vec![Problem {
+                    kind: "empty_note",
+                    message: "the note is empty".into(),
+                }]
+            } else {
+                Vec::new()
+            }
+        }
+    }
+
+    const TEXT: &str = r#"{"entries": [{"kind": "note", "name": "a", "text": "hi"},
+                                       {"kind": "note", "name": "b", "text": ""}]}"#;
+
+    #[test]
+    fn an_added_kind_is_read_summarised_and_checked_by_itself() {
+        let e = super::super::parse_str(TEXT, "t.json", &Kinds::basic()).unwrap_err();
+        assert!(
+            e.to_string().contains(
+                "entries[0].kind: unknown kind \"note\" (known: category, thin, functor, natural)"
+            ),
+            "{e}"
+        );
+        let kinds = Kinds::basic().with(NoteKind);
+        assert_eq!(
+            kinds.names(),
+            vec!["category", "thin", "functor", "natural", "note"]
+        );
+        let t = super::super::parse_str(TEXT, "t.json", &kinds).unwrap();
+        assert_eq!(t.entries[0].kind(), "note");
+        assert!(!t.entries[0].is_category());
+        assert_eq!(t.entries[0].extension::<Note>().unwrap().0, "hi");
+        let v = check_theory(&t, AssocMethod::Generators, 3);
+        assert!(v[0].valid && v[0].summary == "note: hi");
+        assert!(!v[1].valid && v[1].errors[0].kind == "empty_note");
+    }
+
+    #[test]
+    fn a_built_in_kind_is_never_replaced() {
+        #[derive(Debug)]
+        struct Fake;
+        impl EntryKind for Fake {
+            fn name(&self) -> &'static str {
+                "category"
+            }
+            fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
+                Err(node.fail("fake"))
+            }
+        }
+        let kinds = Kinds::basic().with(Fake);
+        assert_eq!(kinds.names(), BUILT_IN.to_vec());
+        let text =
+            r#"{"entries": [{"kind": "category", "name": "C", "objects": ["x"], "arrows": []}]}"#;
+        assert!(super::super::parse_str(text, "t.json", &kinds).is_ok());
     }
 }
