@@ -449,8 +449,7 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
 }
 
 fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error};
-    use catcheck::gripper::svg::{Chart, Series, Style};
+    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error, write_accuracy};
     if a.runs_list.is_empty() || a.runs_list.contains(&0) || a.resamples == 0 {
         return Err(CliError(
             "--runs-list needs positive numbers of runs and --resamples at least 1".into(),
@@ -508,140 +507,13 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
         )
     })?;
     let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles, a.tracker_runs)?;
-    let mut csv = String::from(
-        "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
-    );
-    for r in &rows {
-        csv.push_str(&format!(
-            "{},{:.1},{:.2},{:.1},{:.2},{:.1},{:.2},{:.6},{:.3}\n",
-            r.runs,
-            r.crossover_mean[0],
-            r.crossover_se[0],
-            r.crossover_mean[1],
-            r.crossover_se[1],
-            r.crossover_mean[2],
-            r.crossover_se[2],
-            r.ra_se,
-            r.seconds
-        ));
-    }
-    write_file(&a.out.join("runs_vs_error.csv"), &csv)?;
-    let pts = |f: &dyn Fn(&catcheck::gripper::accuracy::AccuracyRow) -> f64| {
-        rows.iter()
-            .map(|r| (r.runs as f64, f(r)))
-            .collect::<Vec<_>>()
-    };
-    let chart = Chart {
-        title: format!(
-            "Standard error of the crossover cycles against runs ({} bootstrap resamples)",
-            a.resamples
-        ),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "standard error (cycles)".into(),
-        series: vec![
-            Series::new(
-                "5→4 (paper 375)",
-                "cyan",
-                Style::Line,
-                pts(&|r| r.crossover_se[0]),
-            ),
-            Series::new(
-                "4→3 (paper 888)",
-                "blue",
-                Style::Line,
-                pts(&|r| r.crossover_se[1]),
-            ),
-            Series::new(
-                "3→2 (paper 1398)",
-                "green",
-                Style::Line,
-                pts(&|r| r.crossover_se[2]),
-            ),
-        ],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_crossover_se.svg"), &chart.to_svg())?;
-    let chart = Chart {
-        title: format!(
-            "Standard error of R_a at cycle {} (S_min = 2) against runs",
-            a.cycles
-        ),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "standard error of R_a".into(),
-        series: vec![Series::new(
-            "S_min = 2",
-            "red",
-            Style::Line,
-            pts(&|r| r.ra_se),
-        )],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_ra_se.svg"), &chart.to_svg())?;
-    let chart = Chart {
-        title: format!("Time for the four R_a curves of Fig. 4D ({threads} threads)"),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "seconds".into(),
-        series: vec![Series::new(
-            "seconds",
-            "black",
-            Style::Line,
-            pts(&|r| r.seconds),
-        )],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_time.svg"), &chart.to_svg())?;
-    let mut csv =
-        String::from("n,smax,incremental_cycles_per_s,full_cycles_per_s,speedup,identical\n");
-    for r in &trk {
-        csv.push_str(&format!(
-            "{},{},{:.0},{:.0},{:.2},{}\n",
-            r.n,
-            r.smax,
-            r.incremental,
-            r.full,
-            r.incremental / r.full,
-            r.identical
-        ));
-    }
-    write_file(&a.out.join("incremental_vs_full.csv"), &csv)?;
-    let chart = Chart {
-        title: "Incremental update against full recomputation (1 thread, identical output)".into(),
-        xlabel: "pixels N (log scale)".into(),
-        ylabel: "cycles per second".into(),
-        series: vec![
-            Series::new(
-                "incremental",
-                "red",
-                Style::Line,
-                trk.iter().map(|r| (r.n as f64, r.incremental)).collect(),
-            ),
-            Series::new(
-                "full recomputation",
-                "blue",
-                Style::Line,
-                trk.iter().map(|r| (r.n as f64, r.full)).collect(),
-            ),
-        ],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("incremental_vs_full.svg"), &chart.to_svg())?;
+    let csv = write_accuracy(&a.out, &rows, &trk, a.resamples, a.cycles, threads)?;
     let all_identical = trk.iter().all(|r| r.identical);
     if a.json {
         let v = serde_json::json!({"runs_vs_error": rows, "incremental_vs_full": trk});
         println!("{v}");
     } else {
-        print!(
-            "{}",
-            std::fs::read_to_string(a.out.join("runs_vs_error.csv")).unwrap_or_default()
-        );
-        print!(
-            "{}",
-            std::fs::read_to_string(a.out.join("incremental_vs_full.csv")).unwrap_or_default()
-        );
+        print!("{}{}", csv.runs_vs_error, csv.incremental_vs_full);
     }
     if !all_identical {
         eprintln!("catcheck: the incremental and full trackers disagreed");

@@ -15,9 +15,11 @@ use super::params::Params;
 use super::reference::FullRecompute;
 use super::sim::{Fitness, Incremental};
 use super::stats::{simulate, Keep, Progress};
+use super::svg::{Chart, Series, Style};
 use super::target::TargetKind;
 use super::GripperError;
 use rand::{Rng, SeedableRng};
+use std::path::Path;
 
 /// One row of the runs-against-error table.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -185,4 +187,160 @@ pub fn incremental_vs_full(
         });
     }
     Ok(rows)
+}
+/// The CSV tables [`write_accuracy`] wrote (the same text as the files).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct AccuracyCsv {
+    /// `runs_vs_error.csv`.
+    pub runs_vs_error: String,
+    /// `incremental_vs_full.csv`.
+    pub incremental_vs_full: String,
+}
+
+fn write(dir: &Path, name: &str, text: &str) -> Result<(), GripperError> {
+    let p = dir.join(name);
+    std::fs::write(&p, text).map_err(|e| GripperError::Io {
+        path: p.display().to_string(),
+        why: format!("cannot write: {e}"),
+    })
+}
+
+/// Writes the tables and charts of `catcheck gripper accuracy` into `dir` (which must exist):
+/// `runs_vs_error.csv`, `runs_vs_crossover_se.svg`, `runs_vs_ra_se.svg`, `runs_vs_time.svg`,
+/// `incremental_vs_full.csv` and `incremental_vs_full.svg`.
+pub fn write_accuracy(
+    dir: &Path,
+    rows: &[AccuracyRow],
+    trk: &[TrackerRow],
+    resamples: usize,
+    cycles: usize,
+    threads: usize,
+) -> Result<AccuracyCsv, GripperError> {
+    let mut csv = String::from(
+        "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
+    );
+    for r in rows {
+        csv.push_str(&format!(
+            "{},{:.1},{:.2},{:.1},{:.2},{:.1},{:.2},{:.6},{:.3}\n",
+            r.runs,
+            r.crossover_mean[0],
+            r.crossover_se[0],
+            r.crossover_mean[1],
+            r.crossover_se[1],
+            r.crossover_mean[2],
+            r.crossover_se[2],
+            r.ra_se,
+            r.seconds
+        ));
+    }
+    write(dir, "runs_vs_error.csv", &csv)?;
+    let runs_vs_error = csv;
+    let pts = |f: &dyn Fn(&AccuracyRow) -> f64| {
+        rows.iter()
+            .map(|r| (r.runs as f64, f(r)))
+            .collect::<Vec<_>>()
+    };
+    let chart = Chart {
+        title: format!(
+            "Standard error of the crossover cycles against runs ({} bootstrap resamples)",
+            resamples
+        ),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "standard error (cycles)".into(),
+        series: vec![
+            Series::new(
+                "5→4 (paper 375)",
+                "cyan",
+                Style::Line,
+                pts(&|r| r.crossover_se[0]),
+            ),
+            Series::new(
+                "4→3 (paper 888)",
+                "blue",
+                Style::Line,
+                pts(&|r| r.crossover_se[1]),
+            ),
+            Series::new(
+                "3→2 (paper 1398)",
+                "green",
+                Style::Line,
+                pts(&|r| r.crossover_se[2]),
+            ),
+        ],
+        log_x: true,
+        ..Chart::default()
+    };
+    write(dir, "runs_vs_crossover_se.svg", &chart.to_svg())?;
+    let chart = Chart {
+        title: format!(
+            "Standard error of R_a at cycle {} (S_min = 2) against runs",
+            cycles
+        ),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "standard error of R_a".into(),
+        series: vec![Series::new(
+            "S_min = 2",
+            "red",
+            Style::Line,
+            pts(&|r| r.ra_se),
+        )],
+        log_x: true,
+        ..Chart::default()
+    };
+    write(dir, "runs_vs_ra_se.svg", &chart.to_svg())?;
+    let chart = Chart {
+        title: format!("Time for the four R_a curves of Fig. 4D ({threads} threads)"),
+        xlabel: "runs (log scale)".into(),
+        ylabel: "seconds".into(),
+        series: vec![Series::new(
+            "seconds",
+            "black",
+            Style::Line,
+            pts(&|r| r.seconds),
+        )],
+        log_x: true,
+        ..Chart::default()
+    };
+    write(dir, "runs_vs_time.svg", &chart.to_svg())?;
+    let mut csv =
+        String::from("n,smax,incremental_cycles_per_s,full_cycles_per_s,speedup,identical\n");
+    for r in trk {
+        csv.push_str(&format!(
+            "{},{},{:.0},{:.0},{:.2},{}\n",
+            r.n,
+            r.smax,
+            r.incremental,
+            r.full,
+            r.incremental / r.full,
+            r.identical
+        ));
+    }
+    write(dir, "incremental_vs_full.csv", &csv)?;
+    let incremental_vs_full = csv;
+    let chart = Chart {
+        title: "Incremental update against full recomputation (1 thread, identical output)".into(),
+        xlabel: "pixels N (log scale)".into(),
+        ylabel: "cycles per second".into(),
+        series: vec![
+            Series::new(
+                "incremental",
+                "red",
+                Style::Line,
+                trk.iter().map(|r| (r.n as f64, r.incremental)).collect(),
+            ),
+            Series::new(
+                "full recomputation",
+                "blue",
+                Style::Line,
+                trk.iter().map(|r| (r.n as f64, r.full)).collect(),
+            ),
+        ],
+        log_x: true,
+        ..Chart::default()
+    };
+    write(dir, "incremental_vs_full.svg", &chart.to_svg())?;
+    Ok(AccuracyCsv {
+        runs_vs_error,
+        incremental_vs_full,
+    })
 }
