@@ -32,7 +32,11 @@
 //!   any transition system or block model above it. The limit travels with each call (in the
 //!   kinds given to the reader), never in a global; the default is [`DEFAULT_MAX_STATES`].
 //! - Every functor this module derives (projections, coarse-graining, sections, witnesses) is
-//!   handed to the checking core before it is reported.
+//!   handed to the checking core before it is reported; a witness the core rejects is
+//!   [`MobError::WitnessRejected`], an error, never an answer.
+//! - Results are typed values whose `serde::Serialize` form is the JSON of the commands
+//!   ([`definitions::Verdict`], [`scene::RobotAnswer`], [`sizes::MobSize`]); the command line
+//!   serializes and prints them, the library builds no JSON.
 
 pub mod block;
 pub mod coarse;
