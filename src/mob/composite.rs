@@ -68,36 +68,29 @@ impl fmt::Display for CompositeError {
 
 impl std::error::Error for CompositeError {}
 
+/// A composite state and the part's state it projects onto, beside the part's initial state.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Mismatch {
+    /// The part.
+    pub part: String,
+    /// The composite state.
+    pub state: String,
+    /// The part's state it projects onto.
+    pub image: String,
+    /// The part's initial state.
+    pub initial: String,
+    /// The part's system entry.
+    pub system: String,
+}
+
 /// Why the projection onto a part with dynamics of its own is not a functor.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum ProjectionError {
     /// A reachable composite state projects onto a state the part cannot reach.
-    Unreachable {
-        /// The part.
-        part: String,
-        /// The composite state.
-        state: String,
-        /// The part's state it projects onto.
-        image: String,
-        /// The part's initial state.
-        initial: String,
-        /// The part's system entry.
-        system: String,
-    },
+    Unreachable(Mismatch),
     /// The composite's initial state does not project onto the part's.
-    Initial {
-        /// The part.
-        part: String,
-        /// The composite's initial state.
-        state: String,
-        /// Its image.
-        image: String,
-        /// The part's initial state.
-        initial: String,
-        /// The part's system entry.
-        system: String,
-    },
+    Initial(Mismatch),
     /// A composite step goes to no arrow of the part's `Mob`.
     Step {
         /// The part.
@@ -110,25 +103,15 @@ pub enum ProjectionError {
 impl fmt::Display for ProjectionError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ProjectionError::Unreachable {
-                part,
-                state,
-                image,
-                initial,
-                system,
-            } => write!(
+            ProjectionError::Unreachable(m) => write!(
                 f,
-                "composite state {state} projects onto {part} state {image}, which is not reachable from the initial state {initial} of {system:?}: no functor Mob(composite) → Mob({part})"
+                "composite state {} projects onto {} state {}, which is not reachable from the initial state {} of {:?}: no functor Mob(composite) → Mob({})",
+                m.state, m.part, m.image, m.initial, m.system, m.part
             ),
-            ProjectionError::Initial {
-                part,
-                state,
-                image,
-                initial,
-                system,
-            } => write!(
+            ProjectionError::Initial(m) => write!(
                 f,
-                "the projection onto {part} sends the initial state {state} to {image}, not to the initial state {initial} of {system:?}"
+                "the projection onto {} sends the initial state {} to {}, not to the initial state {} of {:?}",
+                m.part, m.state, m.image, m.initial, m.system
             ),
             ProjectionError::Step { part, step } => write!(
                 f,
@@ -284,7 +267,7 @@ fn own(
         match system.object_of(s) {
             Some(o) => objects.push(o),
             None => {
-                problem = Some(ProjectionError::Unreachable {
+                problem = Some(ProjectionError::Unreachable(Mismatch {
                     part: name.clone(),
                     state: c.object_name(x).into_owned(),
                     image: labels
@@ -293,7 +276,7 @@ fn own(
                         .unwrap_or_else(|| s.to_string()),
                     initial: p.object_name(initial).into_owned(),
                     system: system_name.to_string(),
-                });
+                }));
                 break;
             }
         }
@@ -304,13 +287,13 @@ fn own(
             let f = MonotoneMap { objects };
             let phi = f.objects[mob.initial.index()];
             if phi != initial {
-                Err(ProjectionError::Initial {
+                Err(ProjectionError::Initial(Mismatch {
                     part: name.clone(),
                     state: c.object_name(mob.initial).into_owned(),
                     image: p.object_name(phi).into_owned(),
                     initial: p.object_name(initial).into_owned(),
                     system: system_name.to_string(),
-                })
+                }))
             } else if let Some(v) = check_monotone(c, &p, &f, 1).first() {
                 Err(ProjectionError::Step {
                     part: name.clone(),

@@ -50,8 +50,10 @@ pub enum ErrorKind {
     Resolve,
 }
 
-/// An error reading a theory file: where and what.
+/// An error reading a theory file: where and what (made by [`TheoryError::at`] and
+/// [`TheoryError::of`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct TheoryError {
     /// What kind of error it is.
     pub kind: ErrorKind,
