@@ -344,11 +344,11 @@ fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
     p
 }
 
-#[test]
-fn bad_target_file_wrong_length() {
-    let p = temp_file("short.txt", "0.5 0.25\n1 2 3\n");
+/// The error of `catcheck gripper simulate --n 8` on a target file of `text`.
+fn bad_target_file(name: &str, text: &str) -> String {
+    let p = temp_file(name, text);
     let ps = p.to_str().expect("utf-8 path");
-    let e = run_bad(&[
+    run_bad(&[
         "gripper",
         "simulate",
         "--n",
@@ -357,7 +357,12 @@ fn bad_target_file_wrong_length() {
         "2",
         "--target-file",
         ps,
-    ]);
+    ])
+}
+
+#[test]
+fn bad_target_file_wrong_length() {
+    let e = bad_target_file("short.txt", "0.5 0.25\n1 2 3\n");
     assert!(
         e.contains("expected 8 heights") && e.contains("found 5"),
         "{e}"
@@ -366,18 +371,7 @@ fn bad_target_file_wrong_length() {
 
 #[test]
 fn bad_target_file_non_number() {
-    let p = temp_file("word.txt", "0 1 2 3\n4 five 6 7\n");
-    let ps = p.to_str().expect("utf-8 path");
-    let e = run_bad(&[
-        "gripper",
-        "simulate",
-        "--n",
-        "8",
-        "--smax",
-        "2",
-        "--target-file",
-        ps,
-    ]);
+    let e = bad_target_file("word.txt", "0 1 2 3\n4 five 6 7\n");
     assert!(e.contains("line 2, value 2") && e.contains("`five`"), "{e}");
 }
 
