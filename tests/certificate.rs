@@ -8,8 +8,8 @@ use catcheck::core::{
     AnyCategory, ArrowId, EquivalenceWitness, FiniteCategory, Functor, IsoWitness, MonotoneMap,
     NaturalTransformation, ObjId, Preorder,
 };
+use catcheck::mob::read::{load_file, parse_str};
 use catcheck::search::certificate::{certificate, verify, CertError, Claim, Witness};
-use catcheck::theory::{load_file, parse_str};
 use serde_json::{json, Value};
 use std::path::PathBuf;
 

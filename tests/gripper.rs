@@ -344,11 +344,11 @@ fn temp_file(name: &str, text: &str) -> std::path::PathBuf {
     p
 }
 
-#[test]
-fn bad_target_file_wrong_length() {
-    let p = temp_file("short.txt", "0.5 0.25\n1 2 3\n");
+/// The error of `catcheck gripper simulate --n 8` on a target file of `text`.
+fn bad_target_file(name: &str, text: &str) -> String {
+    let p = temp_file(name, text);
     let ps = p.to_str().expect("utf-8 path");
-    let e = run_bad(&[
+    run_bad(&[
         "gripper",
         "simulate",
         "--n",
@@ -357,7 +357,12 @@ fn bad_target_file_wrong_length() {
         "2",
         "--target-file",
         ps,
-    ]);
+    ])
+}
+
+#[test]
+fn bad_target_file_wrong_length() {
+    let e = bad_target_file("short.txt", "0.5 0.25\n1 2 3\n");
     assert!(
         e.contains("expected 8 heights") && e.contains("found 5"),
         "{e}"
@@ -366,18 +371,7 @@ fn bad_target_file_wrong_length() {
 
 #[test]
 fn bad_target_file_non_number() {
-    let p = temp_file("word.txt", "0 1 2 3\n4 five 6 7\n");
-    let ps = p.to_str().expect("utf-8 path");
-    let e = run_bad(&[
-        "gripper",
-        "simulate",
-        "--n",
-        "8",
-        "--smax",
-        "2",
-        "--target-file",
-        ps,
-    ]);
+    let e = bad_target_file("word.txt", "0 1 2 3\n4 five 6 7\n");
     assert!(e.contains("line 2, value 2") && e.contains("`five`"), "{e}");
 }
 
@@ -430,40 +424,28 @@ fn mob_writes_the_theory_file_contract() {
     }
 }
 
+/// Runs `catcheck ARGS`; expects exit status 3 and `needle` in standard error.
+fn run_undecided(args: &[&str], needle: &str) {
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .expect("run catcheck");
+    assert_eq!(out.status.code(), Some(3), "{args:?}");
+    let e = String::from_utf8_lossy(&out.stderr);
+    assert!(e.contains(needle), "{e}");
+}
+
 #[test]
 fn mob_refuses_above_the_state_cap_with_status_3() {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args([
-            "gripper",
-            "mob",
-            "--n",
-            "16",
-            "--smin",
-            "1",
-            "--max-states",
-            "100",
-        ])
-        .output()
-        .expect("run catcheck");
-    assert_eq!(out.status.code(), Some(3));
-    let e = String::from_utf8_lossy(&out.stderr);
-    assert!(e.contains("more than --max-states 100 states"), "{e}");
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args([
-            "gripper",
-            "mob",
-            "--n",
-            "16",
-            "--smin",
-            "1",
-            "--horizon",
-            "5",
-        ])
-        .output()
-        .expect("run catcheck");
-    assert_eq!(out.status.code(), Some(3));
-    let e = String::from_utf8_lossy(&out.stderr);
-    assert!(e.contains("not closed within --horizon 5"), "{e}");
+    let mob = ["gripper", "mob", "--n", "16", "--smin", "1"];
+    run_undecided(
+        &[&mob[..], &["--max-states", "100"]].concat(),
+        "more than --max-states 100 states",
+    );
+    run_undecided(
+        &[&mob[..], &["--horizon", "5"]].concat(),
+        "not closed within --horizon 5",
+    );
 }
 
 #[test]

@@ -442,21 +442,24 @@ fn critical_through_projection_is_the_stricter_reading() {
 
 #[test]
 fn check_problems_name_the_bad_projection() {
-    let t = catcheck::theory::load_file(std::path::Path::new(concat!(
+    let t = catcheck::mob::read::load_file(std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/tests/data/mob/not_a_functor.json"
     )))
     .unwrap();
     let e = t.get("c").unwrap();
-    let p = catcheck::mob::theory::problems(e);
+    let catcheck::theory::Body::Extension(x) = &e.body else {
+        panic!("a composite is an entry of an added kind");
+    };
+    let p = x.problems();
     assert_eq!(p.len(), 1);
+    assert_eq!(p[0].kind, "projection_not_a_functor");
     assert!(
-        p[0].contains("composite step c → o is sent to closed → open"),
+        p[0].message
+            .contains("composite step c → o is sent to closed → open"),
         "{p:?}"
     );
-    assert!(catcheck::mob::theory::summary(e)
-        .unwrap()
-        .starts_with("composite: Mob with 2 objects"));
+    assert!(x.summary().starts_with("composite: Mob with 2 objects"));
 }
 
 #[test]
@@ -524,4 +527,35 @@ fn reads_a_file_written_by_catcheck_gripper_mob() {
     assert_eq!(def(&j, 12)["critical"], 3);
     assert_eq!(holds(&j, 13), true);
     assert_eq!(holds(&j, 14), true);
+}
+
+#[test]
+fn the_state_limit_travels_with_each_call() {
+    // The same file read twice in one process, with two limits, gives both answers (and a
+    // third read with the first limit gives the first answer again): no limit is global.
+    use catcheck::mob::read::load_file_with;
+    use catcheck::mob::MobOptions;
+    let f = std::path::Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/theories/gripper_s7.json"
+    ));
+    let low = MobOptions { max_states: 6000 };
+    let high = MobOptions { max_states: 7000 };
+    let refused = |o: &MobOptions| load_file_with(f, o).map(|_| ()).unwrap_err().to_string();
+    assert!(
+        refused(&low)
+            .contains("has 6435 arrangements and 48048 moves, above the limit of 6000 states"),
+        "{}",
+        refused(&low)
+    );
+    let t = load_file_with(f, &high).expect("6435 states are within 7000");
+    assert!(t.category_names().len() >= 2);
+    assert!(refused(&low).contains("above the limit of 6000 states"));
+    // Two threads at once, each with its own limit.
+    let (a, b) = std::thread::scope(|s| {
+        let a = s.spawn(|| load_file_with(f, &low).is_err());
+        let b = s.spawn(|| load_file_with(f, &high).is_ok());
+        (a.join().unwrap(), b.join().unwrap())
+    });
+    assert!(a && b);
 }

@@ -1,12 +1,19 @@
 //! One test per rejection path of the theory-file reader: each asserts where and what.
 
-use catcheck::theory::{parse_str, spec, table};
+use catcheck::mob::read::{parse_str, resolve_theory};
+use catcheck::theory::{spec, table};
 
 fn err(text: &str) -> String {
     match parse_str(text, "t.json") {
         Ok(_) => panic!("accepted: {text}"),
         Err(e) => e.to_string(),
     }
+}
+
+/// The text is rejected with a message containing `needle`.
+fn rejects(text: &str, needle: &str) {
+    let e = err(text);
+    assert!(e.contains(needle), "{e}");
 }
 
 fn cat(body: &str) -> String {
@@ -29,8 +36,10 @@ fn root_must_be_an_object_with_entries() {
 
 #[test]
 fn unknown_top_level_key() {
-    let e = err(r#"{"entries": [], "entires": []}"#);
-    assert!(e.contains("entires: unknown key \"entires\""), "{e}");
+    rejects(
+        r#"{"entries": [], "entires": []}"#,
+        "entires: unknown key \"entires\"",
+    );
 }
 
 #[test]
@@ -41,10 +50,9 @@ fn wrong_version() {
 
 #[test]
 fn unknown_kind() {
-    let e = err(r#"{"entries": [{"kind": "categroy", "name": "C"}]}"#);
-    assert!(
-        e.contains("entries[0].kind: unknown kind \"categroy\""),
-        "{e}"
+    rejects(
+        r#"{"entries": [{"kind": "categroy", "name": "C"}]}"#,
+        "entries[0].kind: unknown kind \"categroy\"",
     );
 }
 
@@ -57,156 +65,133 @@ fn missing_name() {
 
 #[test]
 fn duplicate_entry_names() {
-    let e = err(r#"{"entries": [
+    rejects(
+        r#"{"entries": [
         {"kind": "thin", "name": "P", "objects": ["a"]},
-        {"kind": "thin", "name": "P", "objects": ["b"]}]}"#);
-    assert!(
-        e.contains("entries[1].name: duplicate entry name \"P\" (first at entries[0])"),
-        "{e}"
+        {"kind": "thin", "name": "P", "objects": ["b"]}]}"#,
+        "entries[1].name: duplicate entry name \"P\" (first at entries[0])",
     );
 }
 
 #[test]
 fn wrong_type_for_objects() {
-    let e = err(&cat(r#""objects": "A", "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects: expected an array, found the string \"A\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": "A", "arrows": []"#),
+        "entries[0].objects: expected an array, found the string \"A\"",
     );
-    let e = err(&cat(r#""objects": ["A", 3], "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects[1]: expected a string, found the number 3"),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A", 3], "arrows": []"#),
+        "entries[0].objects[1]: expected a string, found the number 3",
     );
 }
 
 #[test]
 fn duplicate_object_name() {
-    let e = err(&cat(r#""objects": ["A", "A"], "arrows": []"#));
-    assert!(
-        e.contains("entries[0].objects[1]: duplicate object name \"A\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A", "A"], "arrows": []"#),
+        "entries[0].objects[1]: duplicate object name \"A\"",
     );
 }
 
 #[test]
 fn duplicate_arrow_name() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"], ["f", "A", "A"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].arrows[1]: duplicate arrow name \"f\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"], ["f", "A", "A"]]"#),
+        "entries[0].arrows[1]: duplicate arrow name \"f\"",
     );
 }
 
 #[test]
 fn unknown_object_in_arrow() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "B"}]"#,
-    ));
-    assert!(
-        e.contains("entries[0].arrows[0].cod: unknown object \"B\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "B"}]"#),
+        "entries[0].arrows[0].cod: unknown object \"B\"",
     );
 }
 
 #[test]
 fn malformed_arrow() {
-    let e = err(&cat(r#""objects": ["A"], "arrows": [["f", "A"]]"#));
-    assert!(e.contains("entries[0].arrows[0]: expected an arrow"), "{e}");
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "A", "codd": 1}]"#,
-    ));
-    assert!(e.contains("entries[0].arrows[0].codd: unknown key"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A"]]"#),
+        "entries[0].arrows[0]: expected an arrow",
+    );
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [{"name": "f", "dom": "A", "cod": "A", "codd": 1}]"#),
+        "entries[0].arrows[0].codd: unknown key",
+    );
 }
 
 #[test]
 fn unknown_arrow_in_composition() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "g", "f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[0][1]: unknown arrow \"g\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "g", "f"]]"#),
+        "entries[0].composition[0][1]: unknown arrow \"g\"",
     );
 }
 
 #[test]
 fn composite_of_non_composable_pair() {
-    let e = err(&cat(
-        r#""objects": ["A", "B"], "arrows": [["f", "A", "B"]], "composition": [["f", "f", "f"]]"#,
-    ));
-    assert!(
-        e.contains(
-            "entries[0].composition[0]: composite f∘f given, but f ends where f does not start"
+    rejects(
+        &cat(
+            r#""objects": ["A", "B"], "arrows": [["f", "A", "B"]], "composition": [["f", "f", "f"]]"#,
         ),
-        "{e}"
+        "entries[0].composition[0]: composite f∘f given, but f ends where f does not start",
     );
 }
 
 #[test]
 fn composite_given_twice_differently() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"], ["f", "f", "1_A"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[1]: composite f∘f given twice: first f, now 1_A"),
-        "{e}"
+    rejects(
+        &cat(
+            r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f", "f"], ["f", "f", "1_A"]]"#,
+        ),
+        "entries[0].composition[1]: composite f∘f given twice: first f, now 1_A",
     );
 }
 
 #[test]
 fn malformed_triple() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition[0]: expected a triple [g, f, h]"),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition": [["f", "f"]]"#),
+        "entries[0].composition[0]: expected a triple [g, f, h]",
     );
 }
 
 #[test]
 fn implicit_identity_name_taken() {
-    let e = err(&cat(r#""objects": ["A"], "arrows": [["1_A", "A", "A"]]"#));
-    assert!(e.contains("implicit name \"1_A\" is taken"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["1_A", "A", "A"]]"#),
+        "implicit name \"1_A\" is taken",
+    );
 }
 
 #[test]
 fn identity_names_unknown_object_or_arrow() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"B": "e"}"#,
-    ));
-    assert!(
-        e.contains("entries[0].identities.B: unknown object \"B\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"B": "e"}"#),
+        "entries[0].identities.B: unknown object \"B\"",
     );
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"A": "x"}"#,
-    ));
-    assert!(
-        e.contains("entries[0].identities.A: unknown arrow \"x\""),
-        "{e}"
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [["e", "A", "A"]], "identities": {"A": "x"}"#),
+        "entries[0].identities.A: unknown arrow \"x\"",
     );
 }
 
 #[test]
 fn composition_and_table_both_given() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [], "composition": [], "composition_table": []"#,
-    ));
-    assert!(e.contains("not both"), "{e}");
+    rejects(
+        &cat(r#""objects": ["A"], "arrows": [], "composition": [], "composition_table": []"#),
+        "not both",
+    );
 }
 
 #[test]
 fn composition_table_of_wrong_size() {
-    let e = err(&cat(
-        r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition_table": [["f"], ["f"]]"#,
-    ));
-    assert!(
-        e.contains("entries[0].composition_table: expected 1 rows"),
-        "{e}"
+    rejects(
+        &cat(
+            r#""objects": ["A"], "arrows": [["f", "A", "A"]], "composition_table": [["f"], ["f"]]"#,
+        ),
+        "entries[0].composition_table: expected 1 rows",
     );
 }
 
@@ -220,10 +205,9 @@ fn too_many_composable_pairs() {
         r#""objects": ["*"], "arrows": [{}]"#,
         arrows.join(",")
     ));
-    let e = err(&text);
-    assert!(
-        e.contains("100020001 composable pairs, above the limit of 100000000"),
-        "{e}"
+    rejects(
+        &text,
+        "100020001 composable pairs, above the limit of 100000000",
     );
 }
 
@@ -268,17 +252,14 @@ fn natural_errors() {
 
 #[test]
 fn thin_errors() {
-    let e = err(
+    rejects(
         r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a", "b"]]}]}"#,
+        "entries[0].relation[0][1]: unknown object \"b\"",
     );
-    assert!(
-        e.contains("entries[0].relation[0][1]: unknown object \"b\""),
-        "{e}"
-    );
-    let e = err(
+    rejects(
         r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"], "relation": [["a"]]}]}"#,
+        "entries[0].relation[0]: expected a pair",
     );
-    assert!(e.contains("entries[0].relation[0]: expected a pair"), "{e}");
 }
 
 #[test]
@@ -320,12 +301,10 @@ fn command_line_names() {
     let two = dir.join("two.json");
     std::fs::write(&two, r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"]}, {"kind": "thin", "name": "Q", "objects": ["b"]}]}"#).unwrap();
     let f = two.display().to_string();
-    let e = spec::resolve_theory(&f).unwrap_err().to_string();
+    let e = resolve_theory(&f).unwrap_err().to_string();
     assert!(e.contains("holds 2 categories; name one as"), "{e}");
-    assert!(spec::resolve_theory(&format!("{f}#Q")).is_ok());
-    let e = spec::resolve_theory(&format!("{f}#R"))
-        .unwrap_err()
-        .to_string();
+    assert!(resolve_theory(&format!("{f}#Q")).is_ok());
+    let e = resolve_theory(&format!("{f}#R")).unwrap_err().to_string();
     assert!(e.contains("no entry named \"R\""), "{e}");
     let t = dir.join("t.txt");
     std::fs::write(&t, "[[0]]\n[[0, 2], [2, 1]]\n").unwrap();
@@ -349,10 +328,31 @@ fn thin_closure_beyond_the_memory_budget() {
         r#"{{"entries": [{{"kind": "thin", "name": "P", "objects": [{}]}}]}}"#,
         names.join(",")
     );
-    let e = err(&text);
+    rejects(
+        &text,
+        "entries[0]: the reachability closure of 100000 components needs 10000000000 bits",
+    );
+}
+
+#[test]
+fn errors_say_what_kind_they_are() {
+    use catcheck::theory::{read_text, ErrorKind, Kinds};
+    let kind = |text: &str| parse_str(text, "t.json").unwrap_err().kind;
+    assert_eq!(kind("{\"entries\": ["), ErrorKind::Syntax);
+    assert_eq!(kind(r#"{"entries": 3}"#), ErrorKind::Content);
+    let e = read_text(std::path::Path::new("no/such/file.json")).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Io);
+    assert_eq!(e.file, "no/such/file.json");
+    let e = resolve_theory("no/such/file.json#X").unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Io);
+    // The basic reader alone does not know the kinds of categories of mobility, and says which
+    // it knows.
+    let text = r#"{"entries": [{"kind": "transition_system", "name": "T"}]}"#;
+    let e = catcheck::theory::parse_str(text, "t.json", &Kinds::basic()).unwrap_err();
+    assert_eq!(e.kind, ErrorKind::Content);
     assert!(
-        e.contains(
-            "entries[0]: the reachability closure of 100000 components needs 10000000000 bits"
+        e.to_string().contains(
+            "unknown kind \"transition_system\" (known: category, thin, functor, natural)"
         ),
         "{e}"
     );

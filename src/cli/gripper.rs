@@ -7,8 +7,8 @@ use super::args::{
 };
 use super::CliError;
 use catcheck::gripper::{
-    simulate, stats::MAX_RUNS, target::parse_profile, FullRecompute, Incremental, Keep, Model,
-    Params, Progress, TargetKind,
+    simulate_with, stats::MAX_RUNS, target::parse_profile, Keep, Model, Params, Progress,
+    TargetKind, Tracker,
 };
 use std::path::Path;
 
@@ -107,26 +107,21 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
     };
     let progress = Progress::new("gripper simulate", a.run.runs as u64);
     let start = std::time::Instant::now();
+    let tracker = if a.reference {
+        Tracker::Full
+    } else {
+        Tracker::Incremental
+    };
     let stats = progress.show_while(|| {
-        if a.reference {
-            simulate::<FullRecompute>(
-                &model,
-                a.run.seed,
-                a.run.runs,
-                threads,
-                keep,
-                Some(&progress),
-            )
-        } else {
-            simulate::<Incremental>(
-                &model,
-                a.run.seed,
-                a.run.runs,
-                threads,
-                keep,
-                Some(&progress),
-            )
-        }
+        simulate_with(
+            tracker,
+            &model,
+            a.run.seed,
+            a.run.runs,
+            threads,
+            keep,
+            Some(&progress),
+        )
     });
     let secs = start.elapsed().as_secs_f64();
     let csv = stats.csv(a.scales);
@@ -140,7 +135,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
         let summary = serde_json::json!({
             "n": model.n, "target": p.target.name(), "smin": model.smin, "smax": model.smax,
             "unit": model.unit, "cycles": c, "runs": stats.runs, "seed": a.run.seed,
-            "threads": threads, "tracker": if a.reference { "full" } else { "incremental" },
+            "threads": threads, "tracker": tracker.name(),
             "ra_initial": stats.ra_mean(0), "ra_final": stats.ra_mean(c),
             "ra_final_sem": stats.ra_sem(c),
             "seconds": secs,
@@ -153,7 +148,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
 }
 
 fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::calibrate::{evaluate, PAPER_CROSSOVERS};
+    use catcheck::gripper::calibrate::{best_unit, evaluate, PAPER_CROSSOVERS};
     let threads = check_runs(&a.run)?;
     if a.units.is_empty() {
         return Err(CliError("--units: give at least one unit".into()));
@@ -175,10 +170,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             .collect::<Result<Vec<_>, _>>()
     })?;
     let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
-    let best = results
-        .iter()
-        .min_by(|x, y| x.score.total_cmp(&y.score))
-        .map(|r| r.unit);
+    let best = best_unit(&results);
     if a.json {
         let v = serde_json::json!({
             "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
@@ -273,8 +265,7 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
 }
 
 fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
-    use catcheck::chart::{Chart, Series, Style};
-    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error};
+    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error, write_accuracy};
     if a.runs_list.is_empty() || a.runs_list.contains(&0) || a.resamples == 0 {
         return Err(CliError(
             "--runs-list needs positive numbers of runs and --resamples at least 1".into(),
@@ -332,140 +323,13 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
         )
     })?;
     let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles, a.tracker_runs)?;
-    let mut csv = String::from(
-        "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
-    );
-    for r in &rows {
-        csv.push_str(&format!(
-            "{},{:.1},{:.2},{:.1},{:.2},{:.1},{:.2},{:.6},{:.3}\n",
-            r.runs,
-            r.crossover_mean[0],
-            r.crossover_se[0],
-            r.crossover_mean[1],
-            r.crossover_se[1],
-            r.crossover_mean[2],
-            r.crossover_se[2],
-            r.ra_se,
-            r.seconds
-        ));
-    }
-    write_file(&a.out.join("runs_vs_error.csv"), &csv)?;
-    let pts = |f: &dyn Fn(&catcheck::gripper::accuracy::AccuracyRow) -> f64| {
-        rows.iter()
-            .map(|r| (r.runs as f64, f(r)))
-            .collect::<Vec<_>>()
-    };
-    let chart = Chart {
-        title: format!(
-            "Standard error of the crossover cycles against runs ({} bootstrap resamples)",
-            a.resamples
-        ),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "standard error (cycles)".into(),
-        series: vec![
-            Series::new(
-                "5→4 (paper 375)",
-                "cyan",
-                Style::Line,
-                pts(&|r| r.crossover_se[0]),
-            ),
-            Series::new(
-                "4→3 (paper 888)",
-                "blue",
-                Style::Line,
-                pts(&|r| r.crossover_se[1]),
-            ),
-            Series::new(
-                "3→2 (paper 1398)",
-                "green",
-                Style::Line,
-                pts(&|r| r.crossover_se[2]),
-            ),
-        ],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_crossover_se.svg"), &chart.to_svg())?;
-    let chart = Chart {
-        title: format!(
-            "Standard error of R_a at cycle {} (S_min = 2) against runs",
-            a.cycles
-        ),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "standard error of R_a".into(),
-        series: vec![Series::new(
-            "S_min = 2",
-            "red",
-            Style::Line,
-            pts(&|r| r.ra_se),
-        )],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_ra_se.svg"), &chart.to_svg())?;
-    let chart = Chart {
-        title: format!("Time for the four R_a curves of Fig. 4D ({threads} threads)"),
-        xlabel: "runs (log scale)".into(),
-        ylabel: "seconds".into(),
-        series: vec![Series::new(
-            "seconds",
-            "black",
-            Style::Line,
-            pts(&|r| r.seconds),
-        )],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("runs_vs_time.svg"), &chart.to_svg())?;
-    let mut csv =
-        String::from("n,smax,incremental_cycles_per_s,full_cycles_per_s,speedup,identical\n");
-    for r in &trk {
-        csv.push_str(&format!(
-            "{},{},{:.0},{:.0},{:.2},{}\n",
-            r.n,
-            r.smax,
-            r.incremental,
-            r.full,
-            r.incremental / r.full,
-            r.identical
-        ));
-    }
-    write_file(&a.out.join("incremental_vs_full.csv"), &csv)?;
-    let chart = Chart {
-        title: "Incremental update against full recomputation (1 thread, identical output)".into(),
-        xlabel: "pixels N (log scale)".into(),
-        ylabel: "cycles per second".into(),
-        series: vec![
-            Series::new(
-                "incremental",
-                "red",
-                Style::Line,
-                trk.iter().map(|r| (r.n as f64, r.incremental)).collect(),
-            ),
-            Series::new(
-                "full recomputation",
-                "blue",
-                Style::Line,
-                trk.iter().map(|r| (r.n as f64, r.full)).collect(),
-            ),
-        ],
-        log_x: true,
-        ..Chart::default()
-    };
-    write_file(&a.out.join("incremental_vs_full.svg"), &chart.to_svg())?;
+    let csv = write_accuracy(&a.out, &rows, &trk, a.resamples, a.cycles, threads)?;
     let all_identical = trk.iter().all(|r| r.identical);
     if a.json {
         let v = serde_json::json!({"runs_vs_error": rows, "incremental_vs_full": trk});
         println!("{v}");
     } else {
-        print!(
-            "{}",
-            std::fs::read_to_string(a.out.join("runs_vs_error.csv")).unwrap_or_default()
-        );
-        print!(
-            "{}",
-            std::fs::read_to_string(a.out.join("incremental_vs_full.csv")).unwrap_or_default()
-        );
+        print!("{}{}", csv.runs_vs_error, csv.incremental_vs_full);
     }
     if !all_identical {
         eprintln!("catcheck: the incremental and full trackers disagreed");
@@ -475,109 +339,55 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
 }
 
 fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::mob::{check_model, explore, TargetState, MOB_MAX_N};
-    if a.n < 4 || !a.n.is_power_of_two() || a.n > MOB_MAX_N {
-        return Err(CliError(format!(
-            "--n {}: gripper mob needs a power of two between 4 and {MOB_MAX_N}",
-            a.n
-        )));
-    }
-    let log2n = a.n.trailing_zeros();
-    let p = Params {
-        n: a.n,
-        target: target_kind(a.target, &a.target_file, a.n)?,
-        waves: a.waves,
-        smin: a.smin,
-        smax: a.smax.unwrap_or(log2n - 1),
-        unit: a.unit,
-        cycles: a.horizon.max(1),
-    };
-    p.model()?; // every parameter check of the simulator
-    let profile = p.target.profile(p.n, p.waves);
-    let model = Model::new(&p, &profile, 1)?;
-    check_model(&model)?;
+    use catcheck::gripper::mob::{check_pixels, generate, GenerateError, MobRequest, TargetState};
     if a.json && a.out.is_none() {
         return Err(CliError(
             "--json needs --out FILE (without it the theory file itself goes to standard output)"
                 .into(),
         ));
     }
-    let sys = match explore(&model, a.horizon, a.max_states, a.allow_open) {
-        Ok(s) => s,
-        Err(refusal) => {
+    check_pixels(a.n)?;
+    let req = MobRequest {
+        params: Params {
+            n: a.n,
+            target: target_kind(a.target, &a.target_file, a.n)?,
+            waves: a.waves,
+            smin: a.smin,
+            smax: a.smax.unwrap_or(a.n.trailing_zeros() - 1),
+            unit: a.unit,
+            cycles: a.horizon.max(1),
+        },
+        horizon: a.horizon,
+        max_states: a.max_states,
+        allow_open: a.allow_open,
+        target_state: match a.target_state {
+            TargetStateArg::Held => TargetState::Held,
+            TargetStateArg::Constant => TargetState::Constant,
+        },
+    };
+    let mut g = match generate(&req) {
+        Ok(g) => g,
+        Err(GenerateError::Refused(refusal)) => {
             eprintln!("catcheck: gripper mob: {refusal}");
             return Ok(super::EXIT_UNDECIDED);
         }
+        Err(e) => return Err(e.into()),
     };
-    let (ts, ts_name) = match a.target_state {
-        TargetStateArg::Held => (TargetState::Held, "held"),
-        TargetStateArg::Constant => (TargetState::Constant, "constant"),
-    };
-    let tname = p.target.name();
-    let name = format!("gripper_n{}_{}_smin{}", a.n, tname.to_lowercase(), a.smin);
-    let rest = sys.rest.iter().filter(|&&r| r).count();
-    let max_depth = sys.depth.iter().copied().max().unwrap_or(0);
-    let target_units: Vec<String> = model.target.iter().map(|t| t.to_string()).collect();
-    let description = format!(
-        "All runs of the gripper of Section 3 from the flat start: N = {} pixels, TARGET {} \
-         (waves {}) quantised to whole units of {} ({}), scales {}..{}; every tie and every \
-         choice of pixels is a branch. A state is the gripper's sum over each area of scale \
-         S_min = {} (its shape at its own resolution: an exact lumping, since every R is a \
-         function of these sums); the robot projection is that shape. The target is constant \
-         in the simulator, so its state here is {}. {} states, {} transitions, {} rest states, \
-         deepest state {} cycles from the start{}.",
-        a.n,
-        tname,
-        a.waves,
-        a.unit,
-        target_units.join(","),
-        model.smin,
-        model.smax,
-        model.smin,
-        if ts == TargetState::Held {
-            "whether it is held: \"held\" when the gripper is at rest (no area has R > 0), \
-             \"free\" otherwise"
-        } else {
-            "a single constant state"
-        },
-        sys.states.len(),
-        sys.steps.len(),
-        rest,
-        max_depth,
-        if sys.open > 0 {
-            format!(
-                "; CUT by the horizon of {} cycles: {} states at the horizon are not at rest and \
-                 have no successors here",
-                a.horizon, sys.open
-            )
-        } else {
-            String::new()
-        }
-    );
-    let doc = sys.theory_json(&name, &description, ts);
-    let text = serde_json::to_string(&doc).map_err(|e| CliError(e.to_string()))? + "\n";
+    // Through a `Value`: its keys come out sorted, as they always have.
+    let text = serde_json::to_value(&g.theory)?.to_string() + "\n";
     match &a.out {
         Some(path) => write_file(path, &text)?,
         None => print!("{text}"),
     }
-    if a.json || a.out.is_some() {
-        let v = serde_json::json!({
-            "name": name, "n": a.n, "target": tname, "smin": model.smin, "smax": model.smax,
-            "unit": a.unit, "target_state": ts_name, "states": sys.states.len(),
-            "transitions": sys.steps.len(), "rest_states": rest,
-            "all_reach_rest": sys.all_reach_rest(), "max_depth": max_depth,
-            "open": sys.open, "out": a.out.as_ref().map(|p| p.display().to_string()),
-        });
-        if a.json {
-            println!("{v}");
-        } else {
-            eprintln!(
-                "{name}: {} states, {} transitions, {rest} rest states, every state reaches rest: {}",
-                sys.states.len(),
-                sys.steps.len(),
-                sys.all_reach_rest()
-            );
-        }
+    g.summary.out = a.out.as_ref().map(|p| p.display().to_string());
+    let s = &g.summary;
+    if a.json {
+        println!("{}", serde_json::to_value(s)?);
+    } else if a.out.is_some() {
+        eprintln!(
+            "{}: {} states, {} transitions, {} rest states, every state reaches rest: {}",
+            s.name, s.states, s.transitions, s.rest_states, s.all_reach_rest
+        );
     }
     Ok(super::EXIT_HOLDS)
 }

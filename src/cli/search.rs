@@ -17,6 +17,7 @@ use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
+use catcheck::mob::read::{load_file, resolve_theory};
 use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
@@ -31,10 +32,8 @@ use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion, SearchError};
-use catcheck::theory::spec::{
-    resolve_in, resolve_table, resolve_theory, split_entry, NamedCategory,
-};
-use catcheck::theory::{load_file, read_text, Body, FunctorMap, Theory};
+use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
+use catcheck::theory::{read_text, Body, FunctorMap, Theory};
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;

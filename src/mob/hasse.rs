@@ -1,56 +1,30 @@
-//! The Hasse diagram of a skeleton (the poset of strongly connected components), for Graphviz.
-//!
-//! `d` covers `c` when `c < d` and nothing lies strictly between. A cover is always an edge of
-//! the condensation (a path `c → ... → d` through another component would put it between), so
-//! the covers of `c` are its condensation successors minus everything strictly above another
-//! successor: one bitset union per condensation edge.
-//!
-//! Complexity: `O(e_c · k / 64)` for `k` components and `e_c` condensation edges.
+//! The Hasse diagram of a skeleton (the poset of strongly connected components), in DOT for
+//! Graphviz. The covering pairs come from [`crate::hasse::covers`], the one cover routine of the
+//! library; this module only draws them.
 //!
 //! Example:
 //! ```
 //! use catcheck::core::Preorder;
-//! use catcheck::mob::hasse::hasse_edges;
-//! // 0 → 1 → 2 and 0 → 2: only the covers remain.
+//! use catcheck::mob::hasse::to_dot;
+//! // 0 → 1 → 2 and 0 → 2: only the covers are drawn.
 //! let p = Preorder::from_relation(3, &[(0, 1), (1, 2), (0, 2)]).unwrap();
-//! let e = hasse_edges(&p);
-//! assert_eq!(e.len(), 2);
+//! let dot = to_dot(&p, "chain", 10).unwrap();
+//! assert_eq!(dot.matches(" -> ").count(), 2);
 //! ```
 
+use super::MobError;
 use crate::core::thin::Preorder;
-use bitvec::prelude::*;
 use std::fmt::Write;
 
 /// The default largest skeleton drawn.
 pub const DEFAULT_MAX_DOT: usize = 2_000;
 
-/// The covering pairs `(c, d)` of the component poset (`c < d`, `d` reachable from `c`).
-pub fn hasse_edges(p: &Preorder) -> Vec<(usize, usize)> {
-    let k = p.n_components();
-    let mut succ: Vec<Vec<usize>> = vec![Vec::new(); k];
-    for &(a, b) in p.generating_edges() {
-        let (ca, cb) = (p.component(a), p.component(b));
-        if ca != cb {
-            succ[ca].push(cb);
-        }
-    }
-    let mut out = Vec::new();
-    for (c, s) in succ.iter_mut().enumerate() {
-        s.sort_unstable();
-        s.dedup();
-        let mut above: BitVec = bitvec![0; k];
-        for &e in s.iter() {
-            let mut r = p.reachable_components(e).to_bitvec();
-            r.set(e, false);
-            above |= r;
-        }
-        for &d in s.iter() {
-            if !above[d] {
-                out.push((c, d));
-            }
-        }
-    }
-    out
+/// The covering pairs `(c, d)` of the component poset (`c < d`), in lexicographic order (the
+/// order the drawing lists them).
+fn sorted_covers(p: &Preorder) -> Vec<(usize, usize)> {
+    let mut e: Vec<(usize, usize)> = crate::hasse::covers(p).pairs().collect();
+    e.sort_unstable();
+    e
 }
 
 fn esc(s: &str) -> String {
@@ -58,14 +32,12 @@ fn esc(s: &str) -> String {
 }
 
 /// The Hasse diagram of the skeleton of `p` in DOT; each node is a component, labelled by a
-/// member's name and the component's size. `Err` with a message when the skeleton has more
-/// than `max` objects.
-pub fn to_dot(p: &Preorder, title: &str, max: usize) -> Result<String, String> {
+/// member's name and the component's size; refused when the skeleton has more than `max`
+/// objects.
+pub fn to_dot(p: &Preorder, title: &str, max: usize) -> Result<String, MobError> {
     let k = p.n_components();
     if k > max {
-        return Err(format!(
-            "the skeleton has {k} objects, above the --dot-max limit of {max}: a drawing that large is unreadable; raise --dot-max to draw it anyway"
-        ));
+        return Err(MobError::TooLargeToDraw { objects: k, max });
     }
     let mut s = String::new();
     let _ = writeln!(s, "digraph \"{}\" {{", esc(title));
@@ -79,7 +51,7 @@ pub fn to_dot(p: &Preorder, title: &str, max: usize) -> Result<String, String> {
         };
         let _ = writeln!(s, "  c{c} [label=\"{}\"];", esc(&label));
     }
-    for (c, d) in hasse_edges(p) {
+    for (c, d) in sorted_covers(p) {
         let _ = writeln!(s, "  c{c} -> c{d};");
     }
     s.push_str("}\n");

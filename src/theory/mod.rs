@@ -7,10 +7,18 @@
 //! file, the JSON path (`entries[2].arrows[3].dom`) or line, what was expected and what was
 //! found. A file that is well-formed but describes an invalid category is *not* a reading
 //! error: it is read, and the checks of [`crate::core`] report the violation.
+//!
+//! This reader knows the kinds `category`, `thin`, `functor` and `natural`; a layer above adds
+//! its own kinds through a [`Kinds`] value passed to [`parse_str`] and [`load_file`] (see
+//! [`kind`]; `crate::mob` adds the categories of mobility). The reader depends on the checking
+//! kernel alone.
 
 pub mod json;
+pub mod kind;
 pub mod spec;
 pub mod table;
+
+pub use kind::{EntryKind, Extension, Kinds, Problem};
 
 use crate::core::explicit::{BuildError, FiniteCategory};
 use crate::core::functor::{Functor, NaturalTransformation};
@@ -19,17 +27,36 @@ use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{AnyCategory, CategoryRef};
 use hashbrown::HashMap;
-use json::{each, each_key, require, with_key, Node};
+use json::{each, each_key, require, tuple, with_key, Node};
 use serde_json::Value;
 use std::fmt;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The largest theory file read (bytes).
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
-/// An error reading a theory file: where and what.
+/// What kind of reading error a [`TheoryError`] is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ErrorKind {
+    /// The file could not be read, is too large or is not UTF-8 text.
+    Io,
+    /// The text is not JSON (or a table line is not a list of lists).
+    Syntax,
+    /// The JSON does not describe entries of the format (wrong key, type, name, reference).
+    Content,
+    /// A name on the command line (`FILE#name`, `FILE:K`) does not resolve.
+    Resolve,
+}
+
+/// An error reading a theory file: where and what (made by [`TheoryError::at`] and
+/// [`TheoryError::of`]).
 #[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
 pub struct TheoryError {
+    /// What kind of error it is.
+    pub kind: ErrorKind,
     /// The file (empty when reading a string).
     pub file: String,
     /// The JSON path, or `line L, column C`.
@@ -39,10 +66,16 @@ pub struct TheoryError {
 }
 
 impl TheoryError {
-    /// An error at a location (the file is filled in by the reader).
+    /// An error in the content at a location (the file is filled in by the reader).
     pub fn at(location: &str, message: impl Into<String>) -> Self {
+        TheoryError::of(ErrorKind::Content, "", location, message)
+    }
+
+    /// An error of `kind` in `file` at `location`.
+    pub fn of(kind: ErrorKind, file: &str, location: &str, message: impl Into<String>) -> Self {
         TheoryError {
-            file: String::new(),
+            kind,
+            file: file.to_string(),
             location: location.to_string(),
             message: message.into(),
         }
@@ -103,12 +136,8 @@ pub enum Body {
     Functor(FunctorEntry),
     /// A natural transformation between two functors of the file (`"kind": "natural"`).
     Natural(NaturalEntry),
-    /// A transition system, denoting its `Mob` (`"kind": "transition_system"`).
-    TransitionSystem(Box<crate::mob::theory::SystemEntry>),
-    /// A composite system with parts, denoting its `Mob` (`"kind": "composite"`).
-    Composite(Box<crate::mob::theory::CompositeEntry>),
-    /// The block model, denoting its `Mob` (`"kind": "block_model"`).
-    BlockModel(Box<crate::mob::theory::BlockModelEntry>),
+    /// An entry of a kind added to the reader (see [`Kinds`]).
+    Extension(Arc<dyn Extension>),
 }
 
 /// An explicit category with the JSON paths of its given composites.
@@ -182,27 +211,26 @@ impl Theory {
 impl Entry {
     /// The entry's kind as written in the file.
     pub fn kind(&self) -> &'static str {
-        match self.body {
+        match &self.body {
             Body::Category(_) => "category",
             Body::Thin(_) => "thin",
             Body::Functor(_) => "functor",
             Body::Natural(_) => "natural",
-            Body::TransitionSystem(_) => "transition_system",
-            Body::Composite(_) => "composite",
-            Body::BlockModel(_) => "block_model",
+            Body::Extension(x) => x.kind(),
         }
     }
 
     /// Whether this entry is a category (without building a copy of it).
     pub fn is_category(&self) -> bool {
-        matches!(
-            self.body,
-            Body::Category(_)
-                | Body::Thin(_)
-                | Body::TransitionSystem(_)
-                | Body::Composite(_)
-                | Body::BlockModel(_)
-        )
+        self.view().is_some()
+    }
+
+    /// The body of an entry of an added kind, as its concrete type `T`.
+    pub fn extension<T: Extension>(&self) -> Option<&T> {
+        match &self.body {
+            Body::Extension(x) => x.downcast::<T>(),
+            _ => None,
+        }
     }
 
     /// This entry as a category, if it is one (a copy; see [`Entry::view`]).
@@ -215,52 +243,45 @@ impl Entry {
         match &self.body {
             Body::Category(c) => Some(CategoryRef::Explicit(&c.category)),
             Body::Thin(p) => Some(CategoryRef::Thin(p)),
-            Body::TransitionSystem(t) => Some(CategoryRef::Thin(&t.mob.preorder)),
-            Body::Composite(c) => Some(CategoryRef::Thin(&c.composite.mob.preorder)),
-            Body::BlockModel(b) => Some(CategoryRef::Thin(&b.mob.preorder)),
-            _ => None,
+            Body::Extension(x) => x.view(),
+            Body::Functor(_) | Body::Natural(_) => None,
         }
     }
 }
 
-/// Reads and resolves a theory file.
-pub fn load_file(path: &Path) -> Result<Theory, TheoryError> {
+/// Reads and resolves a theory file with the given kinds.
+pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let name = path.display().to_string();
     let text = read_text(path)?;
-    parse_str(&text, &name)
+    parse_str(&text, &name, kinds)
 }
 
 /// Reads a file as UTF-8 text, with a size limit.
 pub fn read_text(path: &Path) -> Result<String, TheoryError> {
     let name = path.display().to_string();
-    let meta = std::fs::metadata(path)
-        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
+    let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
+    let meta = std::fs::metadata(path).map_err(|e| io(format!("cannot read: {e}")))?;
     if meta.len() > MAX_FILE_BYTES {
-        return Err(TheoryError::at(
-            "",
-            format!(
-                "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
-                meta.len()
-            ),
-        )
-        .in_file(&name));
+        return Err(io(format!(
+            "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
+            meta.len()
+        )));
     }
-    let bytes = std::fs::read(path)
-        .map_err(|e| TheoryError::at("", format!("cannot read: {e}")).in_file(&name))?;
-    String::from_utf8(bytes)
-        .map_err(|e| TheoryError::at("", format!("not UTF-8 text: {e}")).in_file(&name))
+    let bytes = std::fs::read(path).map_err(|e| io(format!("cannot read: {e}")))?;
+    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
 }
 
-/// Parses a theory file from text (`file` names it in errors).
-pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
+/// Parses a theory file from text (`file` names it in errors) with the given kinds.
+pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let value: Value = serde_json::from_str(text).map_err(|e| {
-        TheoryError::at(
+        TheoryError::of(
+            ErrorKind::Syntax,
+            file,
             &format!("line {}, column {}", e.line(), e.column()),
             format!("malformed JSON: {e}"),
         )
-        .in_file(file)
     })?;
-    parse_value(&value)
+    parse_value(&value, kinds)
         .map(|entries| Theory {
             file: file.to_string(),
             entries,
@@ -268,7 +289,7 @@ pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
         .map_err(|e| e.in_file(file))
 }
 
-fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
+fn parse_value(value: &Value, kinds: &Kinds) -> Result<Vec<Entry>, TheoryError> {
     let root = Node::root(value);
     root.only_keys(&["catcheck", "description", "entries"])?;
     with_key(root, "catcheck", |v| match v {
@@ -296,24 +317,18 @@ fn parse_value(value: &Value) -> Result<Vec<Entry>, TheoryError> {
                 "thin" => Body::Thin(parse_thin(node)?),
                 "functor" => Body::Functor(parse_functor(node, &entries)?),
                 "natural" => Body::Natural(parse_natural(node, &entries)?),
-                "transition_system" => Body::TransitionSystem(Box::new(
-                    crate::mob::theory::parse_transition_system(node)?,
-                )),
-                "composite" => Body::Composite(Box::new(crate::mob::theory::parse_composite(
-                    node, &entries,
-                )?)),
-                "block_model" => {
-                    Body::BlockModel(Box::new(crate::mob::theory::parse_block_model(node)?))
-                }
-                "coarse_grain" => {
-                    Body::Functor(crate::mob::theory::parse_coarse_grain(node, &entries)?)
-                }
-                other => {
-                    return Err(TheoryError::at(
-                        &node.key_path("kind"),
-                        format!("unknown kind {other:?} (known: category, thin, functor, natural, transition_system, composite, block_model, coarse_grain)"),
-                    ))
-                }
+                other => match kinds.get(other) {
+                    Some(k) => k.parse(node, &entries)?,
+                    None => {
+                        return Err(TheoryError::at(
+                            &node.key_path("kind"),
+                            format!(
+                                "unknown kind {other:?} (known: {})",
+                                kinds.names().join(", ")
+                            ),
+                        ))
+                    }
+                },
             };
             seen.insert(name.clone(), node.path().to_string());
             entries.push(Entry {
@@ -416,14 +431,8 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
     with_key(node, "identities", |ids| {
         let Some(ids) = ids else { return Ok(()) };
-        each_key(ids, |k, vn| {
-            let x = *oindex
-                .get(k)
-                .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
-            let a = lookup(vn, &aindex, "arrow")?;
-            identity[x] = Some(a);
-            Ok(())
-        })
+        let unknown = |k: &str| format!("unknown object {k:?}");
+        read_map(ids, &oindex, unknown, &aindex, "arrow", &mut identity)
     })?;
     for (x, slot) in identity.iter_mut().enumerate() {
         if slot.is_none() {
@@ -460,14 +469,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     with_key(node, "composition", |comp| {
         let Some(comp) = comp else { return Ok(()) };
         each(comp, |_, t| {
-            let v = t.array()?;
-            if v.len() != 3 {
-                return Err(t.error("a triple [g, f, h] meaning g∘f = h"));
-            }
-            let p: Vec<String> = (0..3).map(|i| t.index_path(i)).collect();
-            let g = lookup(Node::with_path(&v[0], &p[0]), &aindex, "arrow")?;
-            let f = lookup(Node::with_path(&v[1], &p[1]), &aindex, "arrow")?;
-            let h = lookup(Node::with_path(&v[2], &p[2]), &aindex, "arrow")?;
+            let [g, f, h] = tuple(t, "a triple [g, f, h] meaning g∘f = h", |n| {
+                lookup(n, &aindex, "arrow")
+            })?;
             let (g, f, h) = (aid(g), aid(f), aid(h));
             set(&mut c, t, g, f, h, &anames)?;
             composite_paths.insert((g, f), t.path().to_string());
@@ -513,6 +517,40 @@ fn aid(i: usize) -> ArrowId {
     ArrowId::new(i).expect("arrow index fits")
 }
 
+fn oid(i: usize) -> ObjId {
+    ObjId::new(i).expect("object index fits")
+}
+
+/// Reads an object `{key: value}` whose keys are names of `keys` and whose values are names of
+/// `values` (`what` they are, in errors): `slots[key] = value`.
+fn read_map(
+    m: Node<'_>,
+    keys: &HashMap<String, usize>,
+    unknown_key: impl Fn(&str) -> String,
+    values: &HashMap<String, usize>,
+    what: &str,
+    slots: &mut [Option<usize>],
+) -> Result<(), TheoryError> {
+    each_key(m, |k, vn| {
+        let x = *keys.get(k).ok_or_else(|| vn.fail(unknown_key(k)))?;
+        slots[x] = Some(lookup(vn, values, what)?);
+        Ok(())
+    })
+}
+
+/// The slots, all filled; or an error at `node` naming the first empty one.
+fn filled(
+    node: Node<'_>,
+    slots: &[Option<usize>],
+    missing: impl Fn(usize) -> String,
+) -> Result<Vec<usize>, TheoryError> {
+    slots
+        .iter()
+        .enumerate()
+        .map(|(i, s)| s.ok_or_else(|| node.fail(missing(i))))
+        .collect()
+}
+
 fn set(
     c: &mut FiniteCategory,
     at: Node<'_>,
@@ -547,13 +585,9 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
     with_key(node, "relation", |rel| {
         let Some(rel) = rel else { return Ok(()) };
         each(rel, |_, e| {
-            let v = e.array()?;
-            if v.len() != 2 {
-                return Err(e.error("a pair [x, y] meaning x → y"));
-            }
-            let (p0, p1) = (e.index_path(0), e.index_path(1));
-            let a = lookup(Node::with_path(&v[0], &p0), &index, "object")?;
-            let b = lookup(Node::with_path(&v[1], &p1), &index, "object")?;
+            let [a, b] = tuple(e, "a pair [x, y] meaning x → y", |n| {
+                lookup(n, &index, "object")
+            })?;
             edges.push((a, b));
             Ok(())
         })
@@ -609,30 +643,21 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     let (sname, src) = category_ref(node, "source", entries)?;
     let (tname, dst) = category_ref(node, "target", entries)?;
     let (si, ti) = (object_index(src), object_index(dst));
-    let mut objects: Vec<Option<ObjId>> = vec![None; src.n_objects()];
+    let mut objects: Vec<Option<usize>> = vec![None; src.n_objects()];
     require(node, "objects", |m| {
-        each_key(m, |k, vn| {
-            let x = *si
-                .get(k)
-                .ok_or_else(|| vn.fail(format!("unknown object {k:?} of {sname:?}")))?;
-            let y = lookup(vn, &ti, &format!("object of {tname:?}"))?;
-            objects[x] = Some(ObjId::new(y).expect("fits"));
-            Ok(())
-        })
+        let unknown = |k: &str| format!("unknown object {k:?} of {sname:?}");
+        let what = format!("object of {tname:?}");
+        read_map(m, &si, unknown, &ti, &what, &mut objects)
     })?;
-    let names_of = |i: usize| src.object_name(ObjId::new(i).expect("fits"));
-    let objects: Vec<ObjId> = objects
-        .iter()
-        .enumerate()
-        .map(|(i, o)| {
-            o.ok_or_else(|| {
-                node.fail(format!(
-                    "object {:?} has no image under \"objects\"",
-                    names_of(i)
-                ))
-            })
-        })
-        .collect::<Result<_, _>>()?;
+    let objects: Vec<ObjId> = filled(node, &objects, |i| {
+        format!(
+            "object {:?} has no image under \"objects\"",
+            src.object_name(oid(i))
+        )
+    })?
+    .into_iter()
+    .map(oid)
+    .collect();
     let map = match (src, dst) {
         (CategoryRef::Thin(_), CategoryRef::Thin(_)) => {
             if node.object()?.contains_key("arrows") {
@@ -644,37 +669,29 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
         }
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
             let (sa, ta) = (arrow_index(s), arrow_index(t));
-            let mut arrows: Vec<Option<ArrowId>> = vec![None; s.n_arrows()];
+            let mut arrows: Vec<Option<usize>> = vec![None; s.n_arrows()];
             with_key(node, "arrows", |m| {
                 let Some(m) = m else { return Ok(()) };
-                each_key(m, |k, vn| {
-                    let a = *sa
-                        .get(k)
-                        .ok_or_else(|| vn.fail(format!("unknown arrow {k:?} of {sname:?}")))?;
-                    let b = lookup(vn, &ta, &format!("arrow of {tname:?}"))?;
-                    arrows[a] = Some(aid(b));
-                    Ok(())
-                })
+                let unknown = |k: &str| format!("unknown arrow {k:?} of {sname:?}");
+                let what = format!("arrow of {tname:?}");
+                read_map(m, &sa, unknown, &ta, &what, &mut arrows)
             })?;
             // An identity left out goes to the identity of the image.
             for x in s.objects() {
                 let i = s.identity(x).index();
                 if arrows[i].is_none() {
-                    arrows[i] = Some(t.identity(objects[x.index()]));
+                    arrows[i] = Some(t.identity(objects[x.index()]).index());
                 }
             }
-            let arrows = arrows
-                .iter()
-                .enumerate()
-                .map(|(i, a)| {
-                    a.ok_or_else(|| {
-                        node.fail(format!(
-                            "arrow {:?} has no image under \"arrows\"",
-                            s.arrow_name(aid(i))
-                        ))
-                    })
-                })
-                .collect::<Result<_, _>>()?;
+            let arrows = filled(node, &arrows, |i| {
+                format!(
+                    "arrow {:?} has no image under \"arrows\"",
+                    s.arrow_name(aid(i))
+                )
+            })?
+            .into_iter()
+            .map(aid)
+            .collect();
             FunctorMap::Explicit(Functor { objects, arrows })
         }
         _ => {
@@ -735,28 +752,18 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
     let components = match (src, dst) {
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
             let (si, ta) = (object_index(src), arrow_index(t));
-            let mut comps: Vec<Option<ArrowId>> = vec![None; s.n_objects()];
+            let mut comps: Vec<Option<usize>> = vec![None; s.n_objects()];
             require(node, "components", |m| {
-                each_key(m, |k, vn| {
-                    let x = *si.get(k).ok_or_else(|| {
-                        vn.fail(format!("unknown object {k:?} of {:?}", f.source))
-                    })?;
-                    comps[x] = Some(aid(lookup(vn, &ta, &format!("arrow of {:?}", f.target))?));
-                    Ok(())
-                })
+                let unknown = |k: &str| format!("unknown object {k:?} of {:?}", f.source);
+                let what = format!("arrow of {:?}", f.target);
+                read_map(m, &si, unknown, &ta, &what, &mut comps)
             })?;
-            let comps = comps
-                .iter()
-                .enumerate()
-                .map(|(i, c)| {
-                    c.ok_or_else(|| {
-                        node.fail(format!(
-                            "object {:?} has no component",
-                            s.object_name(ObjId::new(i).expect("fits"))
-                        ))
-                    })
-                })
-                .collect::<Result<_, _>>()?;
+            let comps = filled(node, &comps, |i| {
+                format!("object {:?} has no component", s.object_name(oid(i)))
+            })?
+            .into_iter()
+            .map(aid)
+            .collect();
             Some(NaturalTransformation { components: comps })
         }
         _ => {

@@ -2,7 +2,7 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{load_file, read_text, table, Theory, TheoryError};
+use super::{load_file, read_text, table, ErrorKind, Kinds, Theory, TheoryError};
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -23,10 +23,11 @@ pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
     }
 }
 
-/// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`).
-pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
+/// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`), read with
+/// `kinds`.
+pub fn resolve_theory(spec: &str, kinds: &Kinds) -> Result<(NamedCategory, Theory), TheoryError> {
     let (file, name) = split_entry(spec);
-    let theory = load_file(Path::new(file))?;
+    let theory = load_file(Path::new(file), kinds)?;
     let named = resolve_in(&theory, file, name)?;
     Ok((named, theory))
 }
@@ -38,11 +39,7 @@ pub fn resolve_in(
     file: &str,
     name: Option<&str>,
 ) -> Result<NamedCategory, TheoryError> {
-    let err = |m: String| TheoryError {
-        file: file.to_string(),
-        location: String::new(),
-        message: m,
-    };
+    let err = |m: String| TheoryError::of(ErrorKind::Resolve, file, "", m);
     let name = match name {
         Some(n) => n.to_string(),
         None => {
@@ -93,11 +90,7 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         _ => (spec, None),
     };
     let text = read_text(Path::new(file))?;
-    let err = |loc: String, m: String| TheoryError {
-        file: file.to_string(),
-        location: loc,
-        message: m,
-    };
+    let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, file, &loc, m);
     let all: Vec<(usize, &str)> = table::lines(&text).collect();
     let (k, l) = match line {
         Some(k) => {
@@ -138,8 +131,14 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         e.file = file.to_string();
         e
     })?;
-    let c = table::from_matrix(&m)
-        .map_err(|e| err(loc.clone(), format!("not a category: {}", e.reason)))?;
+    let c = table::from_matrix(&m).map_err(|e| {
+        TheoryError::of(
+            ErrorKind::Content,
+            file,
+            &loc,
+            format!("not a category: {}", e.reason),
+        )
+    })?;
     Ok(NamedCategory {
         label: format!("{file}:{k}"),
         category: AnyCategory::Explicit(c),
