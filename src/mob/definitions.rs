@@ -512,7 +512,7 @@ None,
     // Definition 11. Likewise: when the projection is an equivalence it is the witness.
     let p_eq = match &p_iso {
         Ok(g) => Ok(g.clone()),
-        Err(_) => thin_functor_is_equivalence(c, r, pr),
+        Err(_) => thin_functor_is_equivalence(c, r, pr).map_err(|e| e.to_string()),
     };
     let v11 = match &p_eq {
         Ok(g) => {

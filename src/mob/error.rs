@@ -18,8 +18,8 @@ pub enum MobError {
         /// The core's counterexample.
         why: String,
     },
-    /// A search below this module failed (its own message).
-    Search(String),
+    /// A search below this module failed.
+    Search(crate::search::SearchError),
     /// A projection given as a functor is not one.
     NotAFunctor {
         /// Onto which part (`robot`, `target`).
@@ -68,7 +68,7 @@ impl fmt::Display for MobError {
                 f,
                 "internal error: {what} is rejected by the core: {why} (please report it)"
             ),
-            MobError::Search(m) => write!(f, "{m}"),
+            MobError::Search(e) => write!(f, "{e}"),
             MobError::NotAFunctor { part, why } => {
                 write!(f, "the projection onto the {part} is not a functor: {why}")
             }

@@ -20,7 +20,7 @@ pub fn thin_isomorphism(
 ) -> Result<Decision<(MonotoneMap, MonotoneMap)>, MobError> {
     crate::search::iso::thin_isomorphism(p, q, budget)
         .map(|a| a.decision)
-        .map_err(|e| MobError::Search(e.to_string()))
+        .map_err(MobError::Search)
 }
 
 /// Decides `p ≃ q` (witness re-checked by the core); `Err` only when the search fails.
@@ -31,15 +31,9 @@ pub fn thin_equivalence(
 ) -> Result<Decision<(MonotoneMap, MonotoneMap)>, MobError> {
     crate::search::equivalence::thin_equivalence(p, q, budget)
         .map(|a| a.decision)
-        .map_err(|e| MobError::Search(e.to_string()))
+        .map_err(MobError::Search)
 }
 
-/// Whether the given map is an equivalence (see [`crate::search::candidate`]): the
-/// quasi-inverse, or why not in words.
-pub fn thin_functor_is_equivalence(
-    p: &Preorder,
-    q: &Preorder,
-    f: &MonotoneMap,
-) -> Result<MonotoneMap, String> {
-    crate::search::candidate::thin_functor_is_equivalence(p, q, f).map_err(|e| e.to_string())
-}
+/// Whether the given map is an equivalence: the quasi-inverse, re-checked by the core, or why
+/// not (see [`crate::search::candidate`]).
+pub use crate::search::candidate::thin_functor_is_equivalence;
