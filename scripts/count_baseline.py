@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Baseline for `catcheck bench count`: the block model's exact counts with Python's integers.
+"""Baseline for `catcheck-bench count`: the block model's exact counts with Python's integers.
 
     count_baseline.py [--impl math|gmpy2] [--min-time SECONDS] M B
 

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """A straightforward NumPy implementation of the gripper model of Section 3 (docs/semantics.md section 5),
-batched over runs, used by `catcheck bench gripper` as the speed baseline and as an independent
+batched over runs, used by `catcheck-bench gripper` as the speed baseline and as an independent
 check of the statistics.
 
 Same model and the same exact integer arithmetic as catcheck (gripper heights in units, the target

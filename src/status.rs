@@ -42,3 +42,27 @@ pub fn clear() {
         let _ = err.flush();
     }
 }
+
+/// Makes a write to a closed standard output (`catcheck ... | head`) end the process quietly with
+/// status 141, the status of a process killed by SIGPIPE, as other Unix tools do.
+///
+/// Rust ignores SIGPIPE, so `println!` into a closed pipe panics with "failed printing to stdout:
+/// Broken pipe". That is not an error of the program's; this panic hook turns exactly that panic
+/// into exit 141 and leaves every other panic to the default hook. SIGPIPE itself stays ignored,
+/// so that writing to a child process that has died (the dreadnaut runs of the benchmarks) is an
+/// error the code handles, not a signal that kills the program.
+pub fn exit_quietly_on_closed_stdout() {
+    let default_hook = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        let payload = info.payload();
+        let msg = payload
+            .downcast_ref::<String>()
+            .map(String::as_str)
+            .or_else(|| payload.downcast_ref::<&str>().copied())
+            .unwrap_or("");
+        if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
+            std::process::exit(141);
+        }
+        default_hook(info)
+    }));
+}

@@ -9,8 +9,7 @@ use catcheck::core::{Category, FiniteCategory};
 use catcheck::enumerate::{enumerate, Options};
 use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use proptest::prelude::*;
-use rand::seq::SliceRandom;
-use rand::SeedableRng;
+use catcheck_gen::random::{random_relabel, rng};
 use std::collections::HashMap;
 use std::process::Command;
 
@@ -32,13 +31,9 @@ fn all(n: usize) -> Vec<Category> {
     v
 }
 
+/// A random relabelling of `c` (the generator crate's), seeded.
 fn shuffle(c: &Category, seed: u64) -> Category {
-    let mut rng = rand::rngs::StdRng::seed_from_u64(seed);
-    let mut op: Vec<usize> = (0..c.n_objects()).collect();
-    let mut ap: Vec<usize> = (0..c.n_arrows()).collect();
-    op.shuffle(&mut rng);
-    ap.shuffle(&mut rng);
-    relabel(c, &op, &ap).expect("relabel").0
+    random_relabel(&mut rng(seed), c).0
 }
 
 fn form(c: &Category) -> Vec<u32> {

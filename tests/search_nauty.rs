@@ -112,7 +112,7 @@ fn verdicts_agree_with_nauty_and_traces() {
     assert!(yes > 20 && yes < ps.len() - 20, "{yes} of {}", ps.len());
 }
 
-/// Large posets (1000 and 2000 elements, the sizes of `catcheck bench iso`), where catcheck
+/// Large posets (1000 and 2000 elements, the sizes of `catcheck-bench iso`), where catcheck
 /// refines on the Hasse diagram: relabelled copies given by other generating relations, and
 /// copies with one generating edge moved (mostly not isomorphic). The verdicts must be
 /// Traces' (and nauty's, up to 1000 elements); every "yes" is re-checked by the core inside `thin_isomorphism`.

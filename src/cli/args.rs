@@ -421,7 +421,7 @@ pub struct GripperModelArgs {
     #[arg(long, default_value_t = 7)]
     pub smax: u32,
     /// Height unit (one particle's height, in the target's units). The default reproduces the
-    /// paper's crossovers (`catcheck gripper calibrate`, the README).
+    /// paper's crossovers (`catcheck gripper calibrate`, GUIDE.md).
     #[arg(long, default_value_t = catcheck::gripper::DEFAULT_UNIT)]
     pub unit: f64,
     /// Cycles per run.

@@ -53,7 +53,7 @@
 //!
 //! | method | module | result | cost at `M = B = 2^20` |
 //! |---|---|---|---|
-//! | exact (default) | [`exact`] | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (the README) |
+//! | exact (default) | [`exact`] | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (BENCHMARKS.md) |
 //! | `f64` | [`float`] | a floating-point product with a proven error bound; refuses with [`CountError::Overflow`] outside the `f64` range | overflows: transitions from `M = B = 512`, states from 1024 |
 //! | `lgamma` | [`lgamma`] | `exp` of a log-gamma sum; never overflows, error grows with the size | 58 ns, relative error 1.3e-9 |
 //!

@@ -129,7 +129,7 @@ impl Stats {
 ///
 /// Returns the counts per object number. Panics if `opts.arrows > MAX_ARROWS` (callers check).
 ///
-/// Complexity: exponential in `n`; n = 7 takes seconds, see the README for the figures.
+/// Complexity: exponential in `n`; n = 7 takes seconds, see BENCHMARKS.md for the figures.
 pub fn enumerate(opts: &Options, visit: &mut dyn FnMut(&Found)) -> Stats {
     enumerate_with_progress(opts, visit, &mut |_, _, _| {})
 }

@@ -27,7 +27,7 @@ pub const MAX_N: usize = 1 << 16;
 pub const MAX_CYCLES: usize = 1_000_000;
 
 /// The default height unit, `1/64` of the sines' amplitude: found by `catcheck gripper calibrate`
-/// (the README), it reproduces the paper's crossovers 375, 888, 1398.
+/// (GUIDE.md), it reproduces the paper's crossovers 375, 888, 1398.
 pub const DEFAULT_UNIT: f64 = 0.015625;
 
 /// The parameters of one simulated configuration.

@@ -25,7 +25,7 @@
 //! **Memory.** Building the `Mob` holds the moves as a `(usize, usize)` list (16 bytes a move),
 //! the preorder's sorted copy (8 bytes) and adjacency (4 bytes), and per arrangement the
 //! component bookkeeping; measured, about 28 bytes a move plus 46 bytes an arrangement at the
-//! peak, so about 480 bytes an arrangement at `B = M = 16` (the README has the figures: the
+//! peak, so about 480 bytes an arrangement at `B = M = 16` (BENCHMARKS.md has the figures: the
 //! largest built on a 24 GiB machine has 17,383,860 arrangements, 6.7 GiB, 29 s).
 //!
 //! Example:
@@ -116,7 +116,7 @@ impl fmt::Display for BlockError {
                 }
                 write!(
                     f,
-                    ", above the limit of {limit} states for building its Mob; count it without building it with `{count_command}`, or raise the limit with --max-states (about {} bytes a state; see the README)",
+                    ", above the limit of {limit} states for building its Mob; count it without building it with `{count_command}`, or raise the limit with --max-states (about {} bytes a state; see BENCHMARKS.md)",
                     BYTES_PER_STATE_HINT
                 )
             }
@@ -132,7 +132,7 @@ impl fmt::Display for BlockError {
 impl std::error::Error for BlockError {}
 
 /// The peak bytes per arrangement when building at `B = M = 16`, from the measured 28 bytes a
-/// move and 46 bytes an arrangement (the README).
+/// move and 46 bytes an arrangement (BENCHMARKS.md).
 pub const BYTES_PER_STATE_HINT: usize = 480;
 
 /// The block model: `N` pixels, scale `S`, `M = N / 2^S` areas, `B` blocks.
@@ -584,7 +584,7 @@ impl<'a> RankIter<'a> {
     }
 }
 
-/// The straightforward construction the ranking replaces, for tests and `catcheck bench mob`:
+/// The straightforward construction the ranking replaces, for tests and `catcheck-bench mob`:
 /// every arrangement enumerated and numbered in a hash map, every move's target looked up. The
 /// numbering is the ranker's (arrangements are enumerated in rank order), so the two
 /// constructions give the same sorted move list.

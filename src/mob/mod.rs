@@ -61,7 +61,7 @@ pub use system::{Mob, SystemError, TransitionSystem};
 pub use theory::kinds;
 
 /// The default limit on the number of states of a transition system or block model that is
-/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see the README).
+/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see BENCHMARKS.md).
 pub const DEFAULT_MAX_STATES: usize = 1_000_000;
 
 /// The limits of reading and building categories of mobility, given per call.

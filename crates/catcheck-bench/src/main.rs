@@ -31,6 +31,8 @@ use clap::Parser;
 use error::BenchError;
 
 fn main() {
+    // `catcheck-bench ... | head`: a closed stdout ends it quietly with status 141.
+    catcheck::status::exit_quietly_on_closed_stdout();
     let cli = match Cli::try_parse() {
         Ok(c) => c,
         Err(e) => {
