@@ -3,13 +3,13 @@
 
 use catcheck::canon::canonical_form;
 use catcheck::construct::{
-    cyclic_group, disjoint_union, opposite, product, product_group, relabel, transformation_monoid,
+    cyclic_group, disjoint_union, opposite, product, product_group, transformation_monoid,
 };
 use catcheck::core::{Category, FiniteCategory};
 use catcheck::enumerate::{enumerate, Options};
 use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
-use proptest::prelude::*;
 use catcheck_gen::random::{random_relabel, rng};
+use proptest::prelude::*;
 use std::collections::HashMap;
 use std::process::Command;
 
