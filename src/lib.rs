@@ -21,6 +21,21 @@
 //! t.fill_identity_composites();
 //! let e = Category::new(t).unwrap_err();
 //! assert_eq!(e.report.violations[0].kind(), "missing_composite");
+//!
+//! // Two isomorphic objects a ≅ b (a thin category, as an explicit table) are equivalent to one
+//! // object, though not isomorphic to it; the witness passes the kernel's equivalence check.
+//! use catcheck::construct::from_preorder;
+//! use catcheck::core::{check_equivalence, Preorder};
+//! use catcheck::search::equivalence::equivalence;
+//! use catcheck::search::iso::Decision;
+//! let two = from_preorder(&Preorder::from_relation(2, &[(0, 1), (1, 0)]).unwrap()).unwrap();
+//! let one = from_preorder(&Preorder::from_relation(1, &[]).unwrap()).unwrap();
+//! match equivalence(&two, &one, &Budget::unlimited()).unwrap().decision {
+//!     Decision::Yes(w) => assert!(check_equivalence(&two, &one, &w).is_ok()),
+//!     other => panic!("expected an equivalence, got {other:?}"),
+//! }
+//! let iso = isomorphism(&two, &one, &Budget::unlimited()).unwrap();
+//! assert_eq!(iso.decision.as_bool(), Some(false));
 //! ```
 //!
 //! | module | what |

@@ -7,6 +7,18 @@
 //! | [`random`] | seeded random generators: posets, preorders, transformation monoids, small categories of several shapes, relabellings, one-entry mutations |
 //! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, grids, the block model's category of mobility, isomorphic copies of an object |
 //!
+//! ```
+//! use catcheck_gen::random::{random_category, random_relabel, rng};
+//! use catcheck::search::{iso::isomorphism, Budget};
+//! // A seeded random category and a random relabelling of it: isomorphic, and the same seed
+//! // gives the same category.
+//! let c = random_category(&mut rng(7), 12);
+//! let (d, _iso) = random_relabel(&mut rng(8), &c);
+//! let ans = isomorphism(&c, &d, &Budget::unlimited()).unwrap();
+//! assert_eq!(ans.decision.as_bool(), Some(true));
+//! assert_eq!(random_category(&mut rng(7), 12).n_arrows(), c.n_arrows());
+//! ```
+//!
 //! Design decisions:
 //! - Everything is deterministic given its input: the random generators take a seeded
 //!   [`rand::rngs::StdRng`] (from [`random::rng`]) and draw from it in a fixed order, so a seed
