@@ -634,10 +634,21 @@ pub struct CanonArgs {
 
 /// `catcheck enumerate`.
 #[derive(Debug, Args)]
+#[command(subcommand_negates_reqs = true, args_conflicts_with_subcommands = true)]
 pub struct EnumerateArgs {
+    /// `merge FILES...`: sum the parts of a split run.
+    #[command(subcommand)]
+    pub command: Option<EnumerateCommand>,
     /// The number of arrows (identities included).
+    #[arg(long, required = true)]
+    pub arrows: Option<usize>,
+    /// Worker threads (default: all cores); the output is the same for every number.
     #[arg(long)]
-    pub arrows: usize,
+    pub threads: Option<usize>,
+    /// Run only part RES of MOD (0 <= RES < MOD; nauty geng's convention): the parts of a cell
+    /// are disjoint, their union is the cell, and `enumerate merge` sums their `--json` files.
+    #[arg(long, value_name = "RES/MOD")]
+    pub part: Option<catcheck::enumerate::split::Part>,
     /// Only categories with this many objects.
     #[arg(long)]
     pub objects: Option<usize>,
@@ -651,6 +662,25 @@ pub struct EnumerateArgs {
     /// equal, and that the skeleton of each is among the skeletal categories generated.
     #[arg(long)]
     pub verify: bool,
+    /// Machine output: the last line is one JSON object.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The subcommands of `catcheck enumerate`.
+#[derive(Debug, Subcommand)]
+pub enum EnumerateCommand {
+    /// Sum the `--json` outputs of the parts `0/MOD .. MOD-1/MOD` of one cell into the counts of
+    /// the whole cell; refuses (exit 2) a missing, duplicated or mismatched part.
+    Merge(MergeArgs),
+}
+
+/// `catcheck enumerate merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The `--json` outputs of the parts, one file each.
+    #[arg(required = true)]
+    pub files: Vec<PathBuf>,
     /// Machine output: the last line is one JSON object.
     #[arg(long)]
     pub json: bool,

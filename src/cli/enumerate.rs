@@ -4,25 +4,38 @@
 //! skeleton of each is among the skeletal categories with at most n arrows
 //! ([`catcheck::enumerate::census`]).
 
-use super::args::EnumerateArgs;
+use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
 use super::CliError;
-use catcheck::enumerate::{census, Census, Options, MAX_ARROWS};
-use std::collections::BTreeMap;
+use catcheck::enumerate::split::{census_split, merge, Part, PartSummary};
+use catcheck::enumerate::{Census, Options, MAX_ARROWS};
 use std::io::{IsTerminal, Write};
 
 /// Runs `catcheck enumerate`.
 pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
-    if a.arrows > MAX_ARROWS {
+    if let Some(EnumerateCommand::Merge(m)) = a.command {
+        return run_merge(m);
+    }
+    let arrows = a.arrows.expect("clap requires --arrows without a subcommand");
+    let part = a.part.unwrap_or(Part::WHOLE);
+    if a.verify && part.modulus() > 1 {
+        return Err(CliError(
+            "--verify checks a whole cell; it cannot be combined with --part".to_string(),
+        ));
+    }
+    let threads = match a.threads {
+        Some(0) => return Err(CliError("--threads 0: at least one thread".to_string())),
+        Some(t) => t,
+        None => std::thread::available_parallelism().map_or(1, |t| t.get()),
+    };
+    if arrows > MAX_ARROWS {
         return Err(CliError(format!(
-            "--arrows {}: at most {MAX_ARROWS} arrows are supported (the counts grow too fast beyond)",
-            a.arrows
+            "--arrows {arrows}: at most {MAX_ARROWS} arrows are supported (the counts grow too fast beyond)"
         )));
     }
     if let Some(k) = a.objects {
-        if k > a.arrows {
+        if k > arrows {
             return Err(CliError(format!(
-                "--objects {k}: a category with {} arrows has at most {} objects",
-                a.arrows, a.arrows
+                "--objects {k}: a category with {arrows} arrows has at most {arrows} objects"
             )));
         }
     }
@@ -37,30 +50,34 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         )?)),
         None => None,
     };
+    let options = Options {
+        arrows,
+        objects: a.objects,
+        skeletal: a.skeletal,
+    };
     let run = Census {
-        options: Options {
-            arrows: a.arrows,
-            objects: a.objects,
-            skeletal: a.skeletal,
-        },
+        options: options.clone(),
         verify: a.verify,
     };
     let tty = std::io::stderr().is_terminal();
-    let report = census(
-        &run,
-        &mut |c| match emit.as_mut() {
-            Some(w) => writeln!(w, "{}", catcheck::theory::table::to_line(c)),
-            None => Ok(()),
-        },
-        &mut |k, i, total| {
-            if tty {
-                eprint!("\r{k} objects: shape {i}/{total}   ");
-                if i == total {
-                    eprintln!();
-                }
+    let mut write = |c: &catcheck::core::Category| match emit.as_mut() {
+        Some(w) => writeln!(w, "{}", catcheck::theory::table::to_line(c)),
+        None => Ok(()),
+    };
+    let visit: Option<&mut dyn FnMut(&catcheck::core::Category) -> std::io::Result<()>> =
+        if a.emit.is_some() {
+            Some(&mut write)
+        } else {
+            None
+        };
+    let report = census_split(&run, part, threads, visit, &mut |k, i, total| {
+        if tty {
+            eprint!("\r{k} objects: shape {i}/{total}   ");
+            if i == total {
+                eprintln!();
             }
-        },
-    )
+        }
+    })
     .map_err(|e| {
         if e.is_internal() {
             CliError(e.to_string())
@@ -72,36 +89,82 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         w.flush()
             .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
     }
-    let stats = &report.stats;
-    let seconds = report.enumeration.as_secs_f64();
-    let what = if a.skeletal {
+    let summary = PartSummary::of(&options, &report);
+    let verified = report.report.verified.map(|v| {
+        format!(
+            "; verified: {} distinct canonical forms, the {} distinct skeletons are all among the skeletal categories with <= {} arrows",
+            v.distinct_forms, v.distinct_skeletons, arrows
+        )
+    });
+    let mut tail = Vec::new();
+    if part.modulus() > 1 {
+        tail.push(format!(
+            "part {part}: {} of the {} units (split depth {}); shape-list digest {}",
+            report.units_in_part,
+            report.split.units,
+            report.split.depth,
+            report.split.digest_hex()
+        ));
+    }
+    if let Some(p) = &a.emit {
+        tail.push(format!("written to {}", p.display()));
+    }
+    print_summary(&summary, &verified.unwrap_or_default(), &tail, a.json, a.verify);
+    Ok(super::EXIT_HOLDS)
+}
+
+/// Runs `catcheck enumerate merge`.
+fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
+    let mut parts = Vec::new();
+    for f in &m.files {
+        let name = f.display().to_string();
+        let text = std::fs::read_to_string(f)
+            .map_err(|e| CliError(format!("merge: {name}: cannot read: {e}")))?;
+        // The whole file is one JSON document, or its last line is.
+        let v: serde_json::Value = serde_json::from_str(&text)
+            .or_else(|_| serde_json::from_str(text.lines().last().unwrap_or("")))
+            .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
+        let p = PartSummary::from_json(&v).map_err(|e| CliError(format!("merge: {name}: {e}")))?;
+        parts.push((name, p));
+    }
+    let whole = merge(&parts)?;
+    let tail = vec![format!(
+        "merged {} parts; shape-list digest {}",
+        parts.len(),
+        whole.split.digest_hex()
+    )];
+    print_summary(&whole, "", &tail, m.json, false);
+    Ok(super::EXIT_HOLDS)
+}
+
+/// Prints the table of counts, then `tail`, then (with `json`) the JSON line.
+fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, verify: bool) {
+    let o = &s.options;
+    let stats = &s.stats;
+    let what = if o.skeletal {
         "skeletal categories"
     } else {
         "categories"
     };
-    let obj = a
+    let obj = o
         .objects
         .map(|k| format!(" and {k} objects"))
         .unwrap_or_default();
-    println!("{what} with {} arrows{obj}, up to isomorphism", a.arrows);
-    if a.skeletal {
+    println!("{what} with {} arrows{obj}, up to isomorphism", o.arrows);
+    if o.skeletal {
         println!("{:>8}  {:>12}", "objects", "skeletal");
     } else {
         println!("{:>8}  {:>12}  {:>12}", "objects", "categories", "skeletal");
     }
-    let mut by = BTreeMap::new();
-    let mut sk = BTreeMap::new();
     for (&k, &cnt) in &stats.by_objects {
-        let s = stats.skeletal_by_objects[&k];
-        if a.skeletal {
-            println!("{k:>8}  {s:>12}");
+        let sk = stats.skeletal_by_objects.get(&k).copied().unwrap_or(0);
+        if o.skeletal {
+            println!("{k:>8}  {sk:>12}");
         } else {
-            println!("{k:>8}  {cnt:>12}  {s:>12}");
+            println!("{k:>8}  {cnt:>12}  {sk:>12}");
         }
-        by.insert(k.to_string(), cnt.to_string());
-        sk.insert(k.to_string(), s.to_string());
     }
-    if a.skeletal {
+    if o.skeletal {
         println!("{:>8}  {:>12}", "total", stats.skeletal_total());
     } else {
         println!(
@@ -112,35 +175,15 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         );
     }
     println!(
-        "{} shapes, {} search nodes, {seconds:.2} s; every category re-checked by the core{}",
-        stats.shapes,
-        stats.nodes,
-        match report.verified {
-            Some(v) => format!(
-                "; verified: {} distinct canonical forms, the {} distinct skeletons are all among the skeletal categories with <= {} arrows",
-                v.distinct_forms,
-                v.distinct_skeletons,
-                a.arrows
-            ),
-            None => String::new(),
-        }
+        "{} shapes, {} search nodes, {:.2} s; every category re-checked by the core{verified}",
+        stats.shapes, stats.nodes, s.seconds
     );
-    if let Some(p) = &a.emit {
-        println!("written to {}", p.display());
+    for t in tail {
+        println!("{t}");
     }
-    if a.json {
-        let j = serde_json::json!({
-            "arrows": a.arrows,
-            "objects": a.objects,
-            "skeletal_only": a.skeletal,
-            "skeletal_count": stats.skeletal_total().to_string(),
-            "skeletal_by_objects": sk,
-            "verified": a.verify,
-            "seconds": seconds,
-            "count": stats.total().to_string(),
-            "by_objects": by,
-        });
-        println!("{j}");
+    if json {
+        let mut j = s.to_json();
+        j.insert("verified".to_string(), serde_json::Value::Bool(verify));
+        println!("{}", serde_json::Value::Object(j));
     }
-    Ok(super::EXIT_HOLDS)
 }

@@ -142,6 +142,80 @@ impl<'a> Filler<'a> {
         self.rec(0, visit);
     }
 
+    /// The work units at depth `depth` (capped at the number of cells): calls `unit` with the
+    /// path of each accepted prefix (the candidate index chosen at each cell), in the order in
+    /// which [`Filler::run`] visits them. Returns the number of search nodes above that depth
+    /// (the nodes [`Filler::run`] visits that are in no unit's subtree); none when some cell has
+    /// no candidate (then there is no unit either).
+    pub fn units(&mut self, depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+        if self.cand.iter().any(|c| c.is_empty()) {
+            return 0;
+        }
+        let cut = depth.min(self.cells.len());
+        let mut path = Vec::with_capacity(cut);
+        let mut top = 0;
+        self.rec_units(0, cut, &mut path, &mut top, unit);
+        top
+    }
+
+    fn rec_units(
+        &mut self,
+        ci: usize,
+        cut: usize,
+        path: &mut Vec<u8>,
+        top: &mut u64,
+        unit: &mut dyn FnMut(&[u8]),
+    ) {
+        if ci == cut {
+            unit(path);
+            return;
+        }
+        *top += 1;
+        let (g, f) = self.cells[ci];
+        let slot = self.cell_slot[ci];
+        let src = std::mem::take(&mut self.levels[ci]);
+        let mut dst = std::mem::take(&mut self.levels[ci + 1]);
+        for vi in 0..self.cand[ci].len() {
+            let v = self.cand[ci][vi];
+            self.tab[slot] = v;
+            if self.assoc_ok(g as usize, f as usize, v as usize)
+                && self.lex_filter(ci, &src, &mut dst)
+            {
+                self.levels[ci + 1] = dst;
+                path.push(vi as u8);
+                self.rec_units(ci + 1, cut, path, top, unit);
+                path.pop();
+                dst = std::mem::take(&mut self.levels[ci + 1]);
+            }
+        }
+        self.levels[ci] = src;
+        self.levels[ci + 1] = dst;
+        self.tab[slot] = NONE;
+    }
+
+    /// Runs the search below one work unit (a path from [`Filler::units`]), calling `visit` with
+    /// each accepted full table, exactly as [`Filler::run`] does in that subtree. The nodes
+    /// counted are those of the subtree (its root included). Panics if `path` is not a path
+    /// that [`Filler::units`] produced for this layout.
+    pub fn run_unit(&mut self, path: &[u8], visit: &mut dyn FnMut(&[u8])) {
+        for (ci, &vi) in path.iter().enumerate() {
+            let (g, f) = self.cells[ci];
+            let v = self.cand[ci][vi as usize];
+            self.tab[self.cell_slot[ci]] = v;
+            let src = std::mem::take(&mut self.levels[ci]);
+            let mut dst = std::mem::take(&mut self.levels[ci + 1]);
+            let ok = self.assoc_ok(g as usize, f as usize, v as usize)
+                && self.lex_filter(ci, &src, &mut dst);
+            self.levels[ci] = src;
+            self.levels[ci + 1] = dst;
+            assert!(ok, "not a work unit of this layout");
+        }
+        self.rec(path.len(), visit);
+        for ci in 0..path.len() {
+            self.tab[self.cell_slot[ci]] = NONE;
+        }
+    }
+
     fn rec(&mut self, ci: usize, visit: &mut dyn FnMut(&[u8])) {
         self.nodes += 1;
         if ci == self.cells.len() {

@@ -42,6 +42,7 @@
 
 pub mod fill;
 pub mod shape;
+pub mod split;
 
 pub use fill::is_skeletal;
 pub use shape::{shapes, Layout, Shape};
@@ -49,7 +50,6 @@ pub use shape::{shapes, Layout, Shape};
 use crate::canon::{canonical_form, CanonError};
 use crate::core::explicit::FiniteCategory;
 use crate::core::{Category, InvalidCategory};
-use crate::search::skeleton::skeleton;
 use crate::search::SearchError;
 use hashbrown::HashSet;
 use std::collections::BTreeMap;
@@ -59,7 +59,7 @@ use std::fmt;
 pub const MAX_ARROWS: usize = 12;
 
 /// What to enumerate.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Options {
     /// The number of arrows (identities included).
     pub arrows: usize,
@@ -100,7 +100,7 @@ fn to_table(lay: &Layout, table: &[u8]) -> FiniteCategory {
 }
 
 /// Counts of one run.
-#[derive(Debug, Clone, Default)]
+#[derive(Debug, Clone, Default, PartialEq, Eq)]
 pub struct Stats {
     /// Categories generated (after the `skeletal` filter), per number of objects.
     pub by_objects: BTreeMap<usize, u64>,
@@ -275,7 +275,8 @@ fn form(c: &Category) -> Result<Vec<u8>, EnumerateError> {
 
 /// Runs the enumerator for `catcheck enumerate`: calls `visit` on every category (checked by
 /// the kernel), `progress` as [`enumerate_with_progress`] does, and with `census.verify` checks
-/// the results with canonical forms (see [`Census::verify`]).
+/// the results with canonical forms (see [`Census::verify`]). One thread, the whole cell: see
+/// [`split::census_split`] for threads and parts (this is its part `0/1` on one thread).
 ///
 /// Panics if `census.options.arrows > MAX_ARROWS` (callers check).
 pub fn census(
@@ -283,48 +284,14 @@ pub fn census(
     visit: &mut dyn FnMut(&Category) -> std::io::Result<()>,
     progress: &mut dyn FnMut(usize, usize, usize),
 ) -> Result<CensusReport, EnumerateError> {
-    let mut error: Option<EnumerateError> = None;
-    let mut forms: HashSet<Vec<u8>> = HashSet::new();
-    let mut skeleton_forms: HashSet<Vec<u8>> = HashSet::new();
-    let mut each = |found: &Found| -> Result<(), EnumerateError> {
-        let c = found.category().map_err(EnumerateError::NotACategory)?;
-        if census.verify {
-            if !forms.insert(form(&c)?) {
-                return Err(EnumerateError::DuplicateForm(
-                    crate::theory::table::to_line(&c),
-                ));
-            }
-            let s = skeleton(&c).map_err(EnumerateError::Skeleton)?;
-            skeleton_forms.insert(form(&s.category)?);
-        }
-        visit(&c).map_err(EnumerateError::Visit)
-    };
-    let start = std::time::Instant::now();
-    let stats = enumerate_with_progress(
-        &census.options,
-        &mut |found| {
-            if error.is_none() {
-                if let Err(e) = each(found) {
-                    error = Some(e);
-                }
-            }
-        },
-        progress,
-    );
-    let enumeration = start.elapsed();
-    if let Some(e) = error {
-        return Err(e);
-    }
-    if !census.verify {
-        return Ok(CensusReport {
-            stats,
-            verified: None,
-            enumeration,
-        });
-    }
-    // Every skeleton must be among the skeletal categories with at most n arrows.
+    split::census_split(census, split::Part::WHOLE, 1, Some(visit), progress).map(|r| r.report)
+}
+
+/// The canonical forms of the skeletal categories with at most `n` arrows.
+fn skeletal_forms(n: usize) -> Result<HashSet<Vec<u8>>, EnumerateError> {
+    let mut error = None;
     let mut skeletal: HashSet<Vec<u8>> = HashSet::new();
-    for m in 0..=census.options.arrows {
+    for m in 0..=n {
         let o = Options {
             arrows: m,
             objects: None,
@@ -349,22 +316,8 @@ pub fn census(
             &mut |_, _, _| {},
         );
     }
-    if let Some(e) = error {
-        return Err(e);
+    match error {
+        Some(e) => Err(e),
+        None => Ok(skeletal),
     }
-    let missing = skeleton_forms
-        .iter()
-        .filter(|k| !skeletal.contains(*k))
-        .count();
-    if missing > 0 {
-        return Err(EnumerateError::SkeletonsMissing(missing));
-    }
-    Ok(CensusReport {
-        stats,
-        verified: Some(Verified {
-            distinct_forms: forms.len(),
-            distinct_skeletons: skeleton_forms.len(),
-        }),
-        enumeration,
-    })
 }

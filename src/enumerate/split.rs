@@ -1,0 +1,753 @@
+//! Splitting a census into deterministic work units: threads inside one run, and parts across
+//! runs (nauty `geng`'s `RES/MOD` convention), with a digest that keeps parts of different cells
+//! or versions from being merged.
+//!
+//! # Work units
+//!
+//! The shapes of the cell ([`super::shapes`], for each object number in increasing order) are
+//! numbered `0, 1, ...` in the enumerator's order. Below each shape, the search of [`super::fill`]
+//! is cut at one depth `d` (the same for every shape, capped at the shape's number of cells): a
+//! *unit* is an accepted prefix of `d` cells (for `d = 1`, a first-level branch of the filling;
+//! for `d = 0`, the whole shape). Units are numbered `0, 1, ...` in the order of the sequential
+//! search, so that visiting the units in order visits the categories in exactly the order of
+//! the sequential search. `d` is the smallest depth at which the cell has at least
+//! [`target_units`]`(MOD)` units, or at which the search nodes above the cut (which every part
+//! visits) reach 16 times that number, or the largest number of cells of a shape: a function of
+//! the cell, `MOD` and the code, never of the machine, the threads or the time.
+//!
+//! # Parts
+//!
+//! Part `RES/MOD` (`0 <= RES < MOD`) owns the units `u` with `u mod MOD = RES`, and the shapes
+//! `s` with `s mod MOD = RES` for the bookkeeping of a shape (the shape count and the search
+//! nodes above depth `d`, which every part visits to number the units). So the parts are
+//! disjoint, their union is the whole cell, and the sums of their counts (categories, skeletal
+//! categories, shapes, search nodes) are those of the whole run.
+//!
+//! # Threads
+//!
+//! The units of a part go through a work queue to `threads` workers (`std::thread::scope`);
+//! the results are handed to the visitor in unit order on the calling thread, so the output is
+//! the same for every number of threads.
+//!
+//! # The digest
+//!
+//! [`Split::digest`] is FNV-1a (64 bits, offset basis `0xcbf29ce484222325`, prime
+//! `0x100000001b3`) over the bytes of: the tag `catcheck-enumerate-shapes-v1`, the number of
+//! arrows, the object number (`0xff` for all), the skeletal flag (0 or 1), then for each shape
+//! in order its object number followed by its `k×k` row-major counts (one byte each). It is
+//! printed as 16 lower-case hex digits. The split itself (depth, number of units) is recorded
+//! next to it and must agree too when parts are merged.
+
+use super::fill::Filler;
+use super::shape::{shapes, Layout, Shape};
+use super::{
+    form, skeletal_forms, Census, CensusReport, EnumerateError, Options, Stats, Verified,
+    MAX_ARROWS,
+};
+use crate::core::Category;
+use hashbrown::HashSet;
+use std::collections::BTreeMap;
+use std::fmt;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Part `res` of `modulus` (`0 <= res < modulus`); `0/1` is the whole cell.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct Part {
+    res: u64,
+    modulus: u64,
+}
+
+/// A part that is not `RES/MOD` with `0 <= RES < MOD`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct InvalidPart {
+    /// The text given.
+    pub given: String,
+}
+
+impl fmt::Display for InvalidPart {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "part {:?}: expected RES/MOD with 0 <= RES < MOD (e.g. 3/64)",
+            self.given
+        )
+    }
+}
+
+impl std::error::Error for InvalidPart {}
+
+impl Part {
+    /// The whole cell, `0/1`.
+    pub const WHOLE: Part = Part { res: 0, modulus: 1 };
+
+    /// Part `res` of `modulus`, or `Err` unless `res < modulus`.
+    pub fn new(res: u64, modulus: u64) -> Result<Part, InvalidPart> {
+        if res < modulus {
+            Ok(Part { res, modulus })
+        } else {
+            Err(InvalidPart {
+                given: format!("{res}/{modulus}"),
+            })
+        }
+    }
+
+    /// The residue.
+    pub fn res(&self) -> u64 {
+        self.res
+    }
+
+    /// The modulus.
+    pub fn modulus(&self) -> u64 {
+        self.modulus
+    }
+
+    fn owns(&self, i: u64) -> bool {
+        i % self.modulus == self.res
+    }
+}
+
+impl std::str::FromStr for Part {
+    type Err = InvalidPart;
+    fn from_str(s: &str) -> Result<Part, InvalidPart> {
+        let bad = || InvalidPart {
+            given: s.to_string(),
+        };
+        let (r, m) = s.split_once('/').ok_or_else(bad)?;
+        let r: u64 = r.trim().parse().map_err(|_| bad())?;
+        let m: u64 = m.trim().parse().map_err(|_| bad())?;
+        Part::new(r, m).map_err(|_| bad())
+    }
+}
+
+impl fmt::Display for Part {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}/{}", self.res, self.modulus)
+    }
+}
+
+/// The number of units the split aims at for `modulus` parts: at least 1,024 (enough for the
+/// threads of one machine), and 32 per part.
+pub fn target_units(modulus: u64) -> u64 {
+    1024u64.max(modulus.saturating_mul(32))
+}
+
+/// How a cell was cut into units.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Split {
+    /// The digest of the cell and its shape list (see the module docs).
+    pub digest: u64,
+    /// The depth of the cut.
+    pub depth: usize,
+    /// The number of units of the whole cell.
+    pub units: u64,
+}
+
+impl Split {
+    /// The digest as printed: 16 hex digits.
+    pub fn digest_hex(&self) -> String {
+        format!("{:016x}", self.digest)
+    }
+}
+
+/// FNV-1a, 64 bits.
+fn fnv1a(bytes: impl IntoIterator<Item = u8>) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in bytes {
+        h ^= b as u64;
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}
+
+/// The digest of a cell and its shape list (see the module docs).
+pub fn shape_digest(opts: &Options, shapes: &[Shape]) -> u64 {
+    let mut bytes: Vec<u8> = b"catcheck-enumerate-shapes-v1".to_vec();
+    bytes.push(opts.arrows as u8);
+    bytes.push(opts.objects.map_or(0xff, |k| k as u8));
+    bytes.push(opts.skeletal as u8);
+    for sh in shapes {
+        bytes.push(sh.k as u8);
+        bytes.extend_from_slice(&sh.counts);
+    }
+    fnv1a(bytes)
+}
+
+/// The result of [`census_split`].
+#[derive(Debug, Clone)]
+pub struct SplitReport {
+    /// The counts of the part, its verification, its wall-clock time.
+    pub report: CensusReport,
+    /// The part run.
+    pub part: Part,
+    /// How the cell was cut.
+    pub split: Split,
+    /// The number of units of this part.
+    pub units_in_part: u64,
+}
+
+/// A unit of this part: the global shape index and the path of the prefix.
+struct Unit {
+    shape: usize,
+    path: Vec<u8>,
+}
+
+/// What a worker hands back for one unit.
+#[derive(Default)]
+struct UnitResult {
+    count: u64,
+    skel: u64,
+    nodes: u64,
+    cats: Vec<Category>,
+    forms: Vec<(Vec<u8>, Vec<u8>, String)>,
+    error: Option<EnumerateError>,
+}
+
+/// The shapes of the cell, in order, with their object numbers.
+fn cell_shapes(opts: &Options) -> Vec<Shape> {
+    let n = opts.arrows;
+    let ks: Vec<usize> = match opts.objects {
+        Some(k) => vec![k],
+        None => (0..=n).collect(),
+    };
+    ks.into_iter().flat_map(|k| shapes(n, k)).collect()
+}
+
+/// Runs part `part` of the census `census` on `threads` workers (at least one): calls `visit`
+/// (when given) on every category of the part, in the order of the sequential search, and
+/// `progress(k, shapes done, shapes of k)` after each shape of the part, as
+/// [`super::census`] does. With `census.verify` the checks run on the categories of the part.
+///
+/// Panics if `census.options.arrows > MAX_ARROWS` (callers check).
+pub fn census_split(
+    census: &Census,
+    part: Part,
+    threads: usize,
+    mut visit: Option<&mut dyn FnMut(&Category) -> std::io::Result<()>>,
+    progress: &mut dyn FnMut(usize, usize, usize),
+) -> Result<SplitReport, EnumerateError> {
+    let opts = &census.options;
+    assert!(opts.arrows <= MAX_ARROWS, "at most {MAX_ARROWS} arrows");
+    let start = std::time::Instant::now();
+    let shs = cell_shapes(opts);
+    let digest = shape_digest(opts, &shs);
+    let layouts: Vec<Layout> = shs.iter().map(Layout::new).collect();
+    let mut stats = Stats::default();
+    for sh in &shs {
+        stats.by_objects.insert(sh.k, 0);
+        stats.skeletal_by_objects.insert(sh.k, 0);
+    }
+    // The cut: the smallest depth with enough units.
+    let target = target_units(part.modulus);
+    let max_cells = {
+        let mut m = 0;
+        for lay in &layouts {
+            m = m.max(Filler::new(lay).n_cells());
+        }
+        m
+    };
+    let mut depth = 0;
+    let (units, total_units, top) = loop {
+        let mut mine = Vec::new();
+        let mut u = 0u64;
+        let mut top = vec![0u64; shs.len()];
+        for (s, lay) in layouts.iter().enumerate() {
+            let mut filler = Filler::new(lay);
+            top[s] = filler.units(depth, &mut |path| {
+                if part.owns(u) {
+                    mine.push(Unit {
+                        shape: s,
+                        path: path.to_vec(),
+                    });
+                }
+                u += 1;
+            });
+        }
+        // Stop at enough units, or before every part spends too long numbering them.
+        if u >= target || depth >= max_cells || top.iter().sum::<u64>() >= 16 * target {
+            break (mine, u, top);
+        }
+        depth += 1;
+    };
+    for (s, &t) in top.iter().enumerate() {
+        if part.owns(s as u64) {
+            stats.shapes += 1;
+            stats.nodes += t;
+        }
+    }
+    // The last unit of each shape in this part, for the progress calls.
+    let mut per_k: BTreeMap<usize, (usize, usize)> = BTreeMap::new();
+    for (s, sh) in shs.iter().enumerate() {
+        if part.owns(s as u64) {
+            per_k.entry(sh.k).or_default().1 += 1;
+        }
+    }
+    let threads = threads.max(1);
+    let collect = visit.is_some();
+    let next = AtomicUsize::new(0);
+    let mut error: Option<EnumerateError> = None;
+    let mut forms: HashSet<Vec<u8>> = HashSet::new();
+    let mut skeleton_forms: HashSet<Vec<u8>> = HashSet::new();
+    let mut shape_done = vec![false; shs.len()];
+    // Shapes of this part with no unit of this part are done from the start, in order.
+    let mut remaining = vec![0usize; shs.len()];
+    for u in &units {
+        remaining[u.shape] += 1;
+    }
+    let mut report_shape = |s: usize, per_k: &mut BTreeMap<usize, (usize, usize)>| {
+        if part.owns(s as u64) && !shape_done[s] {
+            shape_done[s] = true;
+            let e = per_k.get_mut(&shs[s].k).expect("counted above");
+            e.0 += 1;
+            progress(shs[s].k, e.0, e.1);
+        }
+    };
+    std::thread::scope(|scope| {
+        let (tx, rx) = std::sync::mpsc::channel::<(usize, UnitResult)>();
+        for _ in 0..threads.min(units.len().max(1)) {
+            let tx = tx.clone();
+            let (units, layouts, next) = (&units, &layouts, &next);
+            scope.spawn(move || {
+                let mut cache: Option<(usize, Filler)> = None;
+                loop {
+                    let i = next.fetch_add(1, Ordering::Relaxed);
+                    let Some(unit) = units.get(i) else { break };
+                    if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
+                        cache = Some((unit.shape, Filler::new(&layouts[unit.shape])));
+                    }
+                    let (_, filler) = cache.as_mut().expect("just set");
+                    let lay = &layouts[unit.shape];
+                    let mut r = UnitResult::default();
+                    let before = filler.nodes;
+                    filler.run_unit(&unit.path, &mut |tab| {
+                        let s = super::is_skeletal(lay, tab);
+                        if s {
+                            r.skel += 1;
+                        }
+                        if census.options.skeletal && !s {
+                            return;
+                        }
+                        r.count += 1;
+                        if r.error.is_some() {
+                            return;
+                        }
+                        let found = super::Found {
+                            layout: lay,
+                            table: tab,
+                            skeletal: s,
+                        };
+                        let c = match found.category() {
+                            Ok(c) => c,
+                            Err(e) => {
+                                r.error = Some(EnumerateError::NotACategory(e));
+                                return;
+                            }
+                        };
+                        if census.verify {
+                            let f = form(&c).and_then(|f| {
+                                let sk = crate::search::skeleton::skeleton(&c)
+                                    .map_err(EnumerateError::Skeleton)?;
+                                Ok((f, form(&sk.category)?))
+                            });
+                            match f {
+                                Ok((f, sk)) => {
+                                    r.forms.push((f, sk, crate::theory::table::to_line(&c)))
+                                }
+                                Err(e) => {
+                                    r.error = Some(e);
+                                    return;
+                                }
+                            }
+                        }
+                        if collect {
+                            r.cats.push(c);
+                        }
+                    });
+                    r.nodes = filler.nodes - before;
+                    if tx.send((i, r)).is_err() {
+                        break;
+                    }
+                }
+            });
+        }
+        drop(tx);
+        let mut pending: BTreeMap<usize, UnitResult> = BTreeMap::new();
+        let mut flushed = 0usize;
+        let mut s_next = 0usize;
+        let mut emit_error: Option<EnumerateError> = None;
+        let mut flush = |i: usize,
+                         r: UnitResult,
+                         s_next: &mut usize,
+                         per_k: &mut BTreeMap<usize, (usize, usize)>| {
+            let sh = units[i].shape;
+            // Shapes before this unit's shape are finished.
+            while *s_next < sh {
+                report_shape(*s_next, per_k);
+                *s_next += 1;
+            }
+            let k = shs[sh].k;
+            *stats.by_objects.get_mut(&k).expect("inserted") += r.count;
+            *stats.skeletal_by_objects.get_mut(&k).expect("inserted") += r.skel;
+            stats.nodes += r.nodes;
+            if error.is_some() || emit_error.is_some() {
+                return;
+            }
+            if let Some(e) = r.error {
+                error = Some(e);
+                return;
+            }
+            for (f, sk, line) in r.forms {
+                if !forms.insert(f) {
+                    error = Some(EnumerateError::DuplicateForm(line));
+                    return;
+                }
+                skeleton_forms.insert(sk);
+            }
+            if let Some(v) = visit.as_mut() {
+                for c in &r.cats {
+                    if let Err(e) = v(c) {
+                        emit_error = Some(EnumerateError::Visit(e));
+                        return;
+                    }
+                }
+            }
+            remaining[sh] -= 1;
+            if remaining[sh] == 0 {
+                report_shape(sh, per_k);
+                *s_next = sh + 1;
+            }
+        };
+        for (i, r) in rx {
+            pending.insert(i, r);
+            while let Some(r) = pending.remove(&flushed) {
+                flush(flushed, r, &mut s_next, &mut per_k);
+                flushed += 1;
+            }
+        }
+        while s_next < shs.len() {
+            report_shape(s_next, &mut per_k);
+            s_next += 1;
+        }
+        if error.is_none() {
+            error = emit_error;
+        }
+    });
+    let enumeration = start.elapsed();
+    if let Some(e) = error {
+        return Err(e);
+    }
+    let verified = if census.verify {
+        let skeletal = skeletal_forms(opts.arrows)?;
+        let missing = skeleton_forms
+            .iter()
+            .filter(|k| !skeletal.contains(*k))
+            .count();
+        if missing > 0 {
+            return Err(EnumerateError::SkeletonsMissing(missing));
+        }
+        Some(Verified {
+            distinct_forms: forms.len(),
+            distinct_skeletons: skeleton_forms.len(),
+        })
+    } else {
+        None
+    };
+    Ok(SplitReport {
+        report: CensusReport {
+            stats,
+            verified,
+            enumeration,
+        },
+        part,
+        split: Split {
+            digest,
+            depth,
+            units: total_units,
+        },
+        units_in_part: units.len() as u64,
+    })
+}
+
+/// The counts of one part (or of a merged cell), as `catcheck enumerate --json` prints them and
+/// `catcheck enumerate merge` reads them back.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PartSummary {
+    /// The cell.
+    pub options: Options,
+    /// The part.
+    pub part: Part,
+    /// How the cell was cut.
+    pub split: Split,
+    /// The counts (shapes and search nodes as attributed in the module docs).
+    pub stats: Stats,
+    /// Seconds of the enumeration (for a merge, the sum over the parts).
+    pub seconds: f64,
+}
+
+impl PartSummary {
+    /// The summary of a run of [`census_split`].
+    pub fn of(options: &Options, r: &SplitReport) -> PartSummary {
+        PartSummary {
+            options: options.clone(),
+            part: r.part,
+            split: r.split,
+            stats: r.report.stats.clone(),
+            seconds: r.report.enumeration.as_secs_f64(),
+        }
+    }
+
+    /// The JSON keys of the part (counts as decimal strings, as elsewhere in catcheck):
+    /// `arrows`, `objects`, `skeletal_only`, `monoids`, `count`, `by_objects`,
+    /// `skeletal_count`, `skeletal_by_objects`, `shapes`, `nodes`, `seconds`,
+    /// `part` (`{"res", "mod"}`), `digest`, `split` (`{"depth", "units"}`).
+    pub fn to_json(&self) -> serde_json::Map<String, serde_json::Value> {
+        use serde_json::json;
+        let s = &self.stats;
+        let strs = |m: &BTreeMap<usize, u64>| -> serde_json::Value {
+            m.iter()
+                .map(|(k, v)| (k.to_string(), json!(v.to_string())))
+                .collect::<serde_json::Map<_, _>>()
+                .into()
+        };
+        let v = json!({
+            "arrows": self.options.arrows,
+            "objects": self.options.objects,
+            "skeletal_only": self.options.skeletal,
+            "monoids": self.options.objects == Some(1),
+            "count": s.total().to_string(),
+            "by_objects": strs(&s.by_objects),
+            "skeletal_count": s.skeletal_total().to_string(),
+            "skeletal_by_objects": strs(&s.skeletal_by_objects),
+            "shapes": s.shapes,
+            "nodes": s.nodes.to_string(),
+            "seconds": self.seconds,
+            "part": {"res": self.part.res, "mod": self.part.modulus},
+            "digest": self.split.digest_hex(),
+            "split": {"depth": self.split.depth, "units": self.split.units},
+        });
+        match v {
+            serde_json::Value::Object(m) => m,
+            _ => unreachable!("an object literal"),
+        }
+    }
+
+    /// Reads the keys of [`PartSummary::to_json`] back.
+    pub fn from_json(v: &serde_json::Value) -> Result<PartSummary, BadSummary> {
+        let bad = |key: &str| BadSummary {
+            key: key.to_string(),
+        };
+        let uint = |v: &serde_json::Value, key: &str| -> Result<u64, BadSummary> {
+            match v {
+                serde_json::Value::Number(x) => x.as_u64().ok_or_else(|| bad(key)),
+                serde_json::Value::String(x) => x.parse().map_err(|_| bad(key)),
+                _ => Err(bad(key)),
+            }
+        };
+        let get = |key: &str| v.get(key).ok_or_else(|| bad(key));
+        let map = |key: &str| -> Result<BTreeMap<usize, u64>, BadSummary> {
+            let o = get(key)?.as_object().ok_or_else(|| bad(key))?;
+            o.iter()
+                .map(|(k, x)| Ok((k.parse().map_err(|_| bad(key))?, uint(x, key)?)))
+                .collect()
+        };
+        let arrows = uint(get("arrows")?, "arrows")? as usize;
+        let objects = match get("objects")? {
+            serde_json::Value::Null => None,
+            x => Some(uint(x, "objects")? as usize),
+        };
+        let skeletal = get("skeletal_only")?
+            .as_bool()
+            .ok_or_else(|| bad("skeletal_only"))?;
+        let p = get("part")?;
+        let res = uint(p.get("res").ok_or_else(|| bad("part.res"))?, "part.res")?;
+        let modulus = uint(p.get("mod").ok_or_else(|| bad("part.mod"))?, "part.mod")?;
+        let part = Part::new(res, modulus).map_err(|_| bad("part"))?;
+        let digest = get("digest")?
+            .as_str()
+            .and_then(|d| u64::from_str_radix(d, 16).ok())
+            .ok_or_else(|| bad("digest"))?;
+        let sp = get("split")?;
+        let depth = uint(sp.get("depth").ok_or_else(|| bad("split.depth"))?, "split.depth")?;
+        let units = uint(sp.get("units").ok_or_else(|| bad("split.units"))?, "split.units")?;
+        Ok(PartSummary {
+            options: Options {
+                arrows,
+                objects,
+                skeletal,
+            },
+            part,
+            split: Split {
+                digest,
+                depth: depth as usize,
+                units,
+            },
+            stats: Stats {
+                by_objects: map("by_objects")?,
+                skeletal_by_objects: map("skeletal_by_objects")?,
+                shapes: uint(get("shapes")?, "shapes")?,
+                nodes: uint(get("nodes")?, "nodes")?,
+            },
+            seconds: get("seconds")?.as_f64().ok_or_else(|| bad("seconds"))?,
+        })
+    }
+}
+
+/// A part summary with a key missing or of the wrong type.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct BadSummary {
+    /// The key.
+    pub key: String,
+}
+
+impl fmt::Display for BadSummary {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(
+            f,
+            "not the JSON of a part of `catcheck enumerate` (key {:?} missing or malformed)",
+            self.key
+        )
+    }
+}
+
+impl std::error::Error for BadSummary {}
+
+/// Why [`merge`] refused its parts. Each names the file and the part.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum MergeError {
+    /// No part given.
+    Empty,
+    /// A part is missing.
+    Missing {
+        /// The part.
+        part: Part,
+    },
+    /// A part was given twice.
+    Duplicate {
+        /// The part.
+        part: Part,
+        /// The first file with it.
+        first: String,
+        /// The second file with it.
+        file: String,
+    },
+    /// A part of another cell, modulus, shape list or split than the first file.
+    Mismatch {
+        /// The file.
+        file: String,
+        /// Its part.
+        part: Part,
+        /// What differs (`cell`, `MOD`, `digest`, `split`), with both values.
+        what: String,
+        /// The first file, the reference.
+        first: String,
+    },
+}
+
+impl fmt::Display for MergeError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            MergeError::Empty => write!(f, "merge: no part given"),
+            MergeError::Missing { part } => write!(f, "merge: part {part} is missing"),
+            MergeError::Duplicate { part, first, file } => {
+                write!(f, "merge: {file}: part {part} is duplicated (also in {first})")
+            }
+            MergeError::Mismatch {
+                file,
+                part,
+                what,
+                first,
+            } => write!(
+                f,
+                "merge: {file}: part {part} does not match {first}: different {what}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for MergeError {}
+
+fn cell_name(o: &Options) -> String {
+    format!(
+        "cell (arrows {}, objects {}, skeletal {})",
+        o.arrows,
+        o.objects.map_or("all".to_string(), |k| k.to_string()),
+        o.skeletal
+    )
+}
+
+/// Sums the parts `0/MOD .. MOD-1/MOD` of one cell (each with the name of its file) into the
+/// summary of the whole cell (part `0/1`; `seconds` is the sum over the parts). Refuses a
+/// missing or duplicated part, and a part of another cell, modulus, digest or split.
+pub fn merge(parts: &[(String, PartSummary)]) -> Result<PartSummary, MergeError> {
+    let (first, p0) = parts.first().ok_or(MergeError::Empty)?;
+    let mut seen: BTreeMap<u64, &str> = BTreeMap::new();
+    let mut stats = Stats::default();
+    let mut seconds = 0.0;
+    for (file, p) in parts {
+        let mismatch = |what: String| MergeError::Mismatch {
+            file: file.clone(),
+            part: p.part,
+            what,
+            first: first.clone(),
+        };
+        if p.options.arrows != p0.options.arrows
+            || p.options.objects != p0.options.objects
+            || p.options.skeletal != p0.options.skeletal
+        {
+            return Err(mismatch(format!(
+                "cell: {} vs {}",
+                cell_name(&p.options),
+                cell_name(&p0.options)
+            )));
+        }
+        if p.part.modulus != p0.part.modulus {
+            return Err(mismatch(format!(
+                "MOD: {} vs {}",
+                p.part.modulus, p0.part.modulus
+            )));
+        }
+        if p.split.digest != p0.split.digest {
+            return Err(mismatch(format!(
+                "digest: {} vs {}",
+                p.split.digest_hex(),
+                p0.split.digest_hex()
+            )));
+        }
+        if p.split != p0.split {
+            return Err(mismatch(format!(
+                "split: depth {} with {} units vs depth {} with {} units",
+                p.split.depth, p.split.units, p0.split.depth, p0.split.units
+            )));
+        }
+        if let Some(f) = seen.insert(p.part.res, file) {
+            return Err(MergeError::Duplicate {
+                part: p.part,
+                first: f.to_string(),
+                file: file.clone(),
+            });
+        }
+        for (&k, &c) in &p.stats.by_objects {
+            *stats.by_objects.entry(k).or_default() += c;
+        }
+        for (&k, &c) in &p.stats.skeletal_by_objects {
+            *stats.skeletal_by_objects.entry(k).or_default() += c;
+        }
+        stats.shapes += p.stats.shapes;
+        stats.nodes += p.stats.nodes;
+        seconds += p.seconds;
+    }
+    if let Some(res) = (0..p0.part.modulus).find(|r| !seen.contains_key(r)) {
+        return Err(MergeError::Missing {
+            part: Part::new(res, p0.part.modulus).expect("res < mod"),
+        });
+    }
+    Ok(PartSummary {
+        options: p0.options.clone(),
+        part: Part::WHOLE,
+        split: p0.split,
+        stats,
+        seconds,
+    })
+}
