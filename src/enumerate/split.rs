@@ -127,9 +127,9 @@ impl fmt::Display for Part {
 }
 
 /// The number of units the split aims at for `modulus` parts: at least 1,024 (enough for the
-/// threads of one machine), and 32 per part.
+/// threads of one machine), and 256 per part.
 pub fn target_units(modulus: u64) -> u64 {
-    1024u64.max(modulus.saturating_mul(32))
+    1024u64.max(modulus.saturating_mul(256))
 }
 
 /// How a cell was cut into units.
