@@ -15,7 +15,9 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     if let Some(EnumerateCommand::Merge(m)) = a.command {
         return run_merge(m);
     }
-    let arrows = a.arrows.expect("clap requires --arrows without a subcommand");
+    let arrows = a
+        .arrows
+        .expect("clap requires --arrows without a subcommand");
     let part = a.part.unwrap_or(Part::WHOLE);
     if a.verify && part.modulus() > 1 {
         return Err(CliError(
@@ -109,7 +111,13 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     if let Some(p) = &a.emit {
         tail.push(format!("written to {}", p.display()));
     }
-    print_summary(&summary, &verified.unwrap_or_default(), &tail, a.json, a.verify);
+    print_summary(
+        &summary,
+        &verified.unwrap_or_default(),
+        &tail,
+        a.json,
+        a.verify,
+    );
     Ok(super::EXIT_HOLDS)
 }
 

@@ -567,8 +567,14 @@ impl PartSummary {
             .and_then(|d| u64::from_str_radix(d, 16).ok())
             .ok_or_else(|| bad("digest"))?;
         let sp = get("split")?;
-        let depth = uint(sp.get("depth").ok_or_else(|| bad("split.depth"))?, "split.depth")?;
-        let units = uint(sp.get("units").ok_or_else(|| bad("split.units"))?, "split.units")?;
+        let depth = uint(
+            sp.get("depth").ok_or_else(|| bad("split.depth"))?,
+            "split.depth",
+        )?;
+        let units = uint(
+            sp.get("units").ok_or_else(|| bad("split.units"))?,
+            "split.units",
+        )?;
         Ok(PartSummary {
             options: Options {
                 arrows,
@@ -651,7 +657,10 @@ impl fmt::Display for MergeError {
             MergeError::Empty => write!(f, "merge: no part given"),
             MergeError::Missing { part } => write!(f, "merge: part {part} is missing"),
             MergeError::Duplicate { part, first, file } => {
-                write!(f, "merge: {file}: part {part} is duplicated (also in {first})")
+                write!(
+                    f,
+                    "merge: {file}: part {part} is duplicated (also in {first})"
+                )
             }
             MergeError::Mismatch {
                 file,
