@@ -66,12 +66,11 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         Some(w) => writeln!(w, "{}", catcheck::theory::table::to_line(c)),
         None => Ok(()),
     };
-    let visit: Option<&mut dyn FnMut(&catcheck::core::Category) -> std::io::Result<()>> =
-        if a.emit.is_some() {
-            Some(&mut write)
-        } else {
-            None
-        };
+    let visit: Option<catcheck::enumerate::split::Visit<'_>> = if a.emit.is_some() {
+        Some(&mut write)
+    } else {
+        None
+    };
     let report = census_split(&run, part, threads, visit, &mut |k, i, total| {
         if tty {
             eprint!("\r{k} objects: shape {i}/{total}   ");

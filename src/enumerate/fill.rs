@@ -143,11 +143,12 @@ impl<'a> Filler<'a> {
     }
 
     /// The work units at depth `depth` (capped at the number of cells): calls `unit` with the
-    /// path of each accepted prefix (the candidate index chosen at each cell), in the order in
+    /// path of each accepted prefix (the candidate index chosen at each cell) and the number of
+    /// layout permutations still undecided by the lex-leader test there, in the order in
     /// which [`Filler::run`] visits them. Returns the number of search nodes above that depth
     /// (the nodes [`Filler::run`] visits that are in no unit's subtree); none when some cell has
     /// no candidate (then there is no unit either).
-    pub fn units(&mut self, depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+    pub fn units(&mut self, depth: usize, unit: &mut dyn FnMut(&[u8], usize)) -> u64 {
         if self.cand.iter().any(|c| c.is_empty()) {
             return 0;
         }
@@ -164,10 +165,10 @@ impl<'a> Filler<'a> {
         cut: usize,
         path: &mut Vec<u8>,
         top: &mut u64,
-        unit: &mut dyn FnMut(&[u8]),
+        unit: &mut dyn FnMut(&[u8], usize),
     ) {
         if ci == cut {
-            unit(path);
+            unit(path, self.levels[ci].len());
             return;
         }
         *top += 1;

@@ -173,6 +173,9 @@ pub fn shape_digest(opts: &Options, shapes: &[Shape]) -> u64 {
     fnv1a(bytes)
 }
 
+/// The visitor of [`census_split`]: called on each category of the part, in order.
+pub type Visit<'a> = &'a mut dyn FnMut(&Category) -> std::io::Result<()>;
+
 /// The result of [`census_split`].
 #[derive(Debug, Clone)]
 pub struct SplitReport {
@@ -223,7 +226,7 @@ pub fn census_split(
     census: &Census,
     part: Part,
     threads: usize,
-    mut visit: Option<&mut dyn FnMut(&Category) -> std::io::Result<()>>,
+    mut visit: Option<Visit<'_>>,
     progress: &mut dyn FnMut(usize, usize, usize),
 ) -> Result<SplitReport, EnumerateError> {
     let opts = &census.options;
@@ -253,7 +256,7 @@ pub fn census_split(
         let mut top = vec![0u64; shs.len()];
         for (s, lay) in layouts.iter().enumerate() {
             let mut filler = Filler::new(lay);
-            top[s] = filler.units(depth, &mut |path| {
+            top[s] = filler.units(depth, &mut |path, _| {
                 if part.owns(u) {
                     mine.push(Unit {
                         shape: s,
