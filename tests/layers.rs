@@ -82,8 +82,7 @@ fn uses(path: &Path) -> Vec<(String, usize)> {
             // `$crate::` in a macro, or an identifier ending in `crate` (`catcheck_crate::`),
             // is not a reference to this crate's modules
             let before = rest[..k].chars().last();
-            let own =
-                !matches!(before, Some(c) if c == '$' || c.is_ascii_alphanumeric() || c == '_');
+            let own = !matches!(before, Some(c) if c == '$' || c.is_ascii_alphanumeric() || c == '_');
             if own && !name.is_empty() && seen.insert(name.clone()) {
                 out.push((name, i + 1));
             }
@@ -139,7 +138,8 @@ fn every_library_module_is_in_the_layer_table() {
 
 #[test]
 fn the_kernel_depends_on_no_other_part_of_catcheck() {
-    let toml = std::fs::read_to_string(root().join("crates/catcheck-core/Cargo.toml")).unwrap();
+    let toml =
+        std::fs::read_to_string(root().join("crates/catcheck-core/Cargo.toml")).unwrap();
     let deps = toml
         .split("[dependencies]")
         .nth(1)
