@@ -662,9 +662,14 @@ pub struct EnumerateArgs {
     /// equal, and that the skeleton of each is among the skeletal categories generated.
     #[arg(long)]
     pub verify: bool,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: exactly one JSON object on standard output (no table).
     #[arg(long)]
     pub json: bool,
+    /// Instead of listing the classes, check the labelled count (a plain backtracking over
+    /// composition tables on the arrows 0..n-1) against the sum of n!/|Aut(C)| over the classes
+    /// generated, per object number; exit status 0 when they agree, 1 when not.
+    #[arg(long, conflicts_with_all = ["skeletal", "emit", "verify"])]
+    pub labelled_check: bool,
 }
 
 /// The subcommands of `catcheck enumerate`.

@@ -7,8 +7,8 @@
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
 use super::CliError;
 use catcheck::enumerate::split::{census_split, merge, Part, PartSummary};
-use catcheck::enumerate::{Census, Options, MAX_ARROWS};
-use std::io::{IsTerminal, Write};
+use catcheck::enumerate::{labelled, Census, Options, MAX_ARROWS};
+use std::io::Write;
 
 /// Runs `catcheck enumerate`.
 pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
@@ -41,6 +41,9 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
             )));
         }
     }
+    if a.labelled_check {
+        return labelled_check(&a, arrows);
+    }
     let mut emit = match &a.emit {
         Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(
             |e| {
@@ -61,7 +64,6 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         options: options.clone(),
         verify: a.verify,
     };
-    let tty = std::io::stderr().is_terminal();
     let mut write = |c: &catcheck::core::Category| match emit.as_mut() {
         Some(w) => writeln!(w, "{}", catcheck::theory::table::to_line(c)),
         None => Ok(()),
@@ -72,12 +74,10 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         None
     };
     let report = census_split(&run, part, threads, visit, &mut |k, i, total| {
-        if tty {
-            eprint!("\r{k} objects: shape {i}/{total}   ");
-            if i == total {
-                eprintln!();
-            }
-        }
+        catcheck::status::line(
+            "catcheck: enumerate",
+            &format!("{k} objects: shape {i}/{total}"),
+        );
     })
     .map_err(|e| {
         if e.is_internal() {
@@ -90,6 +90,7 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         w.flush()
             .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
     }
+    catcheck::status::clear();
     let summary = PartSummary::of(&options, &report);
     let verified = report.report.verified.map(|v| {
         format!(
@@ -144,8 +145,15 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
     Ok(super::EXIT_HOLDS)
 }
 
-/// Prints the table of counts, then `tail`, then (with `json`) the JSON line.
+/// Prints the table of counts, then `tail`; with `json`, only the JSON document.
 fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, verify: bool) {
+    if json {
+        // Exactly one JSON document on standard output: no table before it.
+        let mut j = s.to_json();
+        j.insert("verified".to_string(), serde_json::Value::Bool(verify));
+        println!("{}", serde_json::Value::Object(j));
+        return;
+    }
     let o = &s.options;
     let stats = &s.stats;
     let what = if o.skeletal {
@@ -188,9 +196,83 @@ fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, v
     for t in tail {
         println!("{t}");
     }
-    if json {
-        let mut j = s.to_json();
-        j.insert("verified".to_string(), serde_json::Value::Bool(verify));
-        println!("{}", serde_json::Value::Object(j));
+}
+
+/// `--labelled-check`: the labelled count against the orbit sum, per object number
+/// ([`catcheck::enumerate::labelled::check`]).
+fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
+    let start = std::time::Instant::now();
+    let r = labelled::check(arrows, a.objects, &mut |k, stage| {
+        catcheck::status::line("catcheck: enumerate", &format!("{k} objects: {stage}"));
+    })
+    .map_err(|e| CliError(e.to_string()))?;
+    catcheck::status::clear();
+    let seconds = start.elapsed().as_secs_f64();
+    let code = if r.holds() {
+        super::EXIT_HOLDS
+    } else {
+        super::EXIT_FAILS
+    };
+    if a.json {
+        let cells: Vec<serde_json::Value> = r
+            .cells
+            .iter()
+            .map(|c| {
+                serde_json::json!({
+                    "objects": c.objects,
+                    "classes": c.classes.to_string(),
+                    "labelled": c.labelled.to_string(),
+                    "orbit_sum": c.orbit_sum.to_string(),
+                    "holds": c.holds(),
+                })
+            })
+            .collect();
+        let j = serde_json::json!({
+            "arrows": arrows,
+            "objects": a.objects,
+            "labelled": r.labelled().to_string(),
+            "orbit_sum": r.orbit_sum().to_string(),
+            "holds": r.holds(),
+            "cells": cells,
+            "seconds": seconds,
+        });
+        println!("{j}");
+        return Ok(code);
     }
+    println!(
+        "labelled categories with {} arrows (arrow set 0..{}) against the sum of {}!/|Aut(C)| over the classes generated",
+        arrows,
+        arrows.saturating_sub(1),
+        arrows
+    );
+    println!(
+        "{:>8}  {:>10}  {:>16}  {:>16}",
+        "objects", "classes", "labelled", "orbit sum"
+    );
+    for c in &r.cells {
+        println!(
+            "{:>8}  {:>10}  {:>16}  {:>16}{}",
+            c.objects,
+            c.classes,
+            c.labelled,
+            c.orbit_sum,
+            if c.holds() { "" } else { "  MISMATCH" }
+        );
+    }
+    println!(
+        "{:>8}  {:>10}  {:>16}  {:>16}",
+        "total",
+        r.cells.iter().map(|c| c.classes).sum::<u64>(),
+        r.labelled(),
+        r.orbit_sum()
+    );
+    println!(
+        "{}, {seconds:.2} s",
+        if r.holds() {
+            "holds: every cell agrees"
+        } else {
+            "FAILS: a cell disagrees"
+        }
+    );
+    Ok(code)
 }

@@ -41,6 +41,7 @@
 //! ```
 
 pub mod fill;
+pub mod labelled;
 pub mod shape;
 pub mod split;
 
