@@ -42,11 +42,14 @@ fn classes(n: usize, k: usize) -> Vec<Category> {
 }
 
 /// The data file: `(n, k) -> count`, the cells n <= 7 and the heavy cells.
-fn table() -> (
+/// The cells `n <= 7`, the heavy cells, the totals.
+type Table = (
     BTreeMap<(usize, usize), u64>,
     Vec<(usize, usize, u64)>,
     BTreeMap<usize, u64>,
-) {
+);
+
+fn table() -> Table {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/census/cells.json");
     let j: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();

@@ -390,7 +390,7 @@ pub fn orbit_sum_of<'a>(
     let mut sum = 0u128;
     for c in cats {
         let aut = automorphisms(c)?;
-        if aut == 0 || nf % aut as u128 != 0 {
+        if aut == 0 || !nf.is_multiple_of(aut as u128) {
             return Err(LabelledError::NotADivisor {
                 automorphisms: aut,
                 arrows,
@@ -472,7 +472,7 @@ pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledE
                 .map_err(|e| LabelledError::NotACategory(e.to_string()))
                 .and_then(|c| automorphisms(&c));
             match r {
-                Ok(aut) if aut > 0 && nf % aut as u128 == 0 => {
+                Ok(aut) if aut > 0 && nf.is_multiple_of(aut as u128) => {
                     classes += 1;
                     sum += nf / aut as u128;
                 }
