@@ -90,7 +90,16 @@ fn merged_parts_equal_the_whole_run() {
             assert_eq!(merged[k], whole[k], "{cell:?} MOD {m}: key {k}");
         }
         assert_eq!(merged["part"]["mod"], 1);
-        assert!(out.contains(&format!("merged {m} parts")), "{out}");
+        // --json prints the one JSON document alone; the human form names the parts merged
+        assert!(
+            serde_json::from_str::<serde_json::Value>(&out).is_ok(),
+            "{out}"
+        );
+        let mut hargs = vec!["enumerate", "merge"];
+        hargs.extend(files.iter().map(String::as_str));
+        let (code, human, err) = run(&hargs);
+        assert_eq!(code, 0, "{err}");
+        assert!(human.contains(&format!("merged {m} parts")), "{human}");
     }
 }
 
