@@ -11,7 +11,6 @@ use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut
 use catcheck_gen::random::{random_relabel, rng};
 use proptest::prelude::*;
 use std::collections::HashMap;
-use std::process::Command;
 
 fn all(n: usize) -> Vec<Category> {
     let mut v = Vec::new();
@@ -162,15 +161,7 @@ fn agrees_with_nauty_and_traces() {
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
 #[test]

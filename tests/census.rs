@@ -10,22 +10,13 @@ use catcheck::core::Category;
 use catcheck::enumerate::labelled::{automorphisms, check, count, orbit_sum_of, Counting};
 use catcheck::enumerate::{enumerate, Options};
 use std::collections::BTreeMap;
-use std::process::Command;
 
 fn heavy() -> bool {
     std::env::var("CATCHECK_HEAVY").is_ok_and(|v| v == "1")
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
 fn classes(n: usize, k: usize) -> Vec<Category> {

@@ -11,7 +11,6 @@ use catcheck::enumerate::{enumerate, is_skeletal, Options};
 use catcheck::search::skeleton::skeleton;
 use catcheck::theory::table;
 use std::collections::{BTreeMap, HashSet};
-use std::process::Command;
 
 /// OEIS A125696: categories with n arrows up to isomorphism, n = 0..7.
 const TOTALS: [u64; 8] = [1, 1, 3, 11, 55, 329, 2858, 36440];
@@ -41,20 +40,10 @@ fn all(n: usize) -> Vec<Category> {
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-fn last_json(s: &str) -> serde_json::Value {
-    serde_json::from_str(s.lines().last().expect("a line")).expect("JSON last line")
-}
+use catcheck_gen::cli::last_json;
 
 #[test]
 fn totals_up_to_5() {

@@ -9,20 +9,10 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .output()
-        .expect("runs");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-fn last_json(s: &str) -> serde_json::Value {
-    serde_json::from_str(s.lines().last().expect("a line")).expect("JSON last line")
-}
+use catcheck_gen::cli::last_json;
 
 fn dir(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("catcheck-split-{name}-{}", std::process::id()));

@@ -4,21 +4,10 @@
 use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .current_dir(env!("CARGO_MANIFEST_DIR"))
-        .output()
-        .expect("run catcheck");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-fn last_json(stdout: &str) -> serde_json::Value {
-    serde_json::from_str(stdout.lines().last().expect("a line")).expect("JSON")
-}
+use catcheck_gen::cli::last_json;
 
 fn holds(j: &serde_json::Value, def: u64) -> serde_json::Value {
     j["definitions"]

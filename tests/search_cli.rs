@@ -3,7 +3,6 @@
 
 use serde_json::Value;
 use std::path::PathBuf;
-use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_catcheck");
 
@@ -22,17 +21,10 @@ fn tmp(name: &str) -> PathBuf {
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
-    let o = Command::new(BIN).args(args).output().unwrap();
-    (
-        o.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&o.stdout).into_owned(),
-        String::from_utf8_lossy(&o.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(BIN, args)
 }
 
-fn last_json(out: &str) -> Value {
-    serde_json::from_str(out.lines().last().expect("output")).expect("the last line is JSON")
-}
+use catcheck_gen::cli::last_json;
 
 #[test]
 fn functors_count_is_a_string_of_digits() {

@@ -2,18 +2,8 @@
 //! status 0, or the documented refusal when its baseline is not installed), and reports. Timings
 //! are never looked at.
 
-use std::process::Command;
-
 fn bench(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck-bench"))
-        .args(args)
-        .output()
-        .expect("run catcheck-bench");
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
+    catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck-bench"), args)
 }
 
 fn dreadnaut_installed() -> bool {

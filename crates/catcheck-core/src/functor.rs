@@ -671,22 +671,29 @@ fn identity_ok(which: &'static str, c: &FiniteCategory, f: &Functor) -> Result<(
     Ok(())
 }
 
+/// Checks that `forward: C → D` and `backward: D → C` are functors, and returns the two round
+/// trips `G∘F: C → C` and `F∘G: D → D` (what the isomorphism and equivalence checks compare with
+/// the identities).
+fn round_trips(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    forward: &Functor,
+    backward: &Functor,
+) -> Result<(Functor, Functor), WitnessError> {
+    functor_ok("forward", c, d, forward)?;
+    functor_ok("backward", d, c, backward)?;
+    let gf = forward.then(backward).expect("checked functors compose");
+    let fg = backward.then(forward).expect("checked functors compose");
+    Ok((gf, fg))
+}
+
 /// Checks an isomorphism witness `C ≅ D`.
 pub fn check_isomorphism(
     c: &FiniteCategory,
     d: &FiniteCategory,
     w: &IsoWitness,
 ) -> Result<(), WitnessError> {
-    functor_ok("forward", c, d, &w.forward)?;
-    functor_ok("backward", d, c, &w.backward)?;
-    let gf = w
-        .forward
-        .then(&w.backward)
-        .expect("checked functors compose");
-    let fg = w
-        .backward
-        .then(&w.forward)
-        .expect("checked functors compose");
+    let (gf, fg) = round_trips(c, d, &w.forward, &w.backward)?;
     identity_ok("G∘F", c, &gf)?;
     identity_ok("F∘G", d, &fg)
 }
@@ -697,16 +704,7 @@ pub fn check_equivalence(
     d: &FiniteCategory,
     w: &EquivalenceWitness,
 ) -> Result<(), WitnessError> {
-    functor_ok("forward", c, d, &w.forward)?;
-    functor_ok("backward", d, c, &w.backward)?;
-    let gf = w
-        .forward
-        .then(&w.backward)
-        .expect("checked functors compose");
-    let fg = w
-        .backward
-        .then(&w.forward)
-        .expect("checked functors compose");
+    let (gf, fg) = round_trips(c, d, &w.forward, &w.backward)?;
     let idc = Functor::identity(c);
     let idd = Functor::identity(d);
     if let Some(v) = check_natural(c, c, &idc, &gf, &w.unit, true, 1)

@@ -5,6 +5,7 @@
 //! |---|---|
 //! | [`strategies`] | proptest strategies of categories valid by construction (posets, groups, free categories, monoids, products, opposites, disjoint unions) and relabellings |
 //! | [`random`] | seeded random generators: posets, preorders, transformation monoids, small categories of several shapes, relabellings, one-entry mutations |
+//! | [`cli`] | running a program of the workspace from a test: exit status, stdout, stderr, the JSON document |
 //! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, grids, the block model's category of mobility, isomorphic copies of an object |
 //!
 //! ```
@@ -33,6 +34,7 @@
 
 #![deny(missing_docs)]
 
+pub mod cli;
 pub mod families;
 pub mod random;
 pub mod strategies;
