@@ -159,6 +159,23 @@ impl<'a> Filler<'a> {
         top
     }
 
+    /// Puts candidate `vi` into cell `ci` and tests it: associativity with what is filled, and
+    /// the lex-leader filter from the layout permutations `src` still undecided (the survivors
+    /// go to `dst`). The one step of [`Filler::rec`], [`Filler::units`] and [`Filler::run_unit`].
+    #[inline]
+    fn try_cell(
+        &mut self,
+        ci: usize,
+        vi: usize,
+        src: &[(u16, u16)],
+        dst: &mut Vec<(u16, u16)>,
+    ) -> bool {
+        let (g, f) = self.cells[ci];
+        let v = self.cand[ci][vi];
+        self.tab[self.cell_slot[ci]] = v;
+        self.assoc_ok(g as usize, f as usize, v as usize) && self.lex_filter(ci, src, dst)
+    }
+
     fn rec_units(
         &mut self,
         ci: usize,
@@ -172,16 +189,11 @@ impl<'a> Filler<'a> {
             return;
         }
         *top += 1;
-        let (g, f) = self.cells[ci];
         let slot = self.cell_slot[ci];
         let src = std::mem::take(&mut self.levels[ci]);
         let mut dst = std::mem::take(&mut self.levels[ci + 1]);
         for vi in 0..self.cand[ci].len() {
-            let v = self.cand[ci][vi];
-            self.tab[slot] = v;
-            if self.assoc_ok(g as usize, f as usize, v as usize)
-                && self.lex_filter(ci, &src, &mut dst)
-            {
+            if self.try_cell(ci, vi, &src, &mut dst) {
                 self.levels[ci + 1] = dst;
                 path.push(vi as u8);
                 self.rec_units(ci + 1, cut, path, top, unit);
@@ -200,13 +212,9 @@ impl<'a> Filler<'a> {
     /// that [`Filler::units`] produced for this layout.
     pub fn run_unit(&mut self, path: &[u8], visit: &mut dyn FnMut(&[u8])) {
         for (ci, &vi) in path.iter().enumerate() {
-            let (g, f) = self.cells[ci];
-            let v = self.cand[ci][vi as usize];
-            self.tab[self.cell_slot[ci]] = v;
             let src = std::mem::take(&mut self.levels[ci]);
             let mut dst = std::mem::take(&mut self.levels[ci + 1]);
-            let ok = self.assoc_ok(g as usize, f as usize, v as usize)
-                && self.lex_filter(ci, &src, &mut dst);
+            let ok = self.try_cell(ci, vi as usize, &src, &mut dst);
             self.levels[ci] = src;
             self.levels[ci + 1] = dst;
             assert!(ok, "not a work unit of this layout");
@@ -223,16 +231,11 @@ impl<'a> Filler<'a> {
             visit(&self.tab);
             return;
         }
-        let (g, f) = self.cells[ci];
         let slot = self.cell_slot[ci];
         let src = std::mem::take(&mut self.levels[ci]);
         let mut dst = std::mem::take(&mut self.levels[ci + 1]);
         for vi in 0..self.cand[ci].len() {
-            let v = self.cand[ci][vi];
-            self.tab[slot] = v;
-            if self.assoc_ok(g as usize, f as usize, v as usize)
-                && self.lex_filter(ci, &src, &mut dst)
-            {
+            if self.try_cell(ci, vi, &src, &mut dst) {
                 self.levels[ci + 1] = dst;
                 self.rec(ci + 1, visit);
                 dst = std::mem::take(&mut self.levels[ci + 1]);
