@@ -40,30 +40,35 @@ type Table = (
     BTreeMap<usize, u64>,
 );
 
-fn table() -> Table {
+fn data() -> serde_json::Value {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/data/census/cells.json");
-    let j: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let cell = |v: &serde_json::Value| {
-        let a = v.as_array().unwrap();
-        (
-            a[0].as_u64().unwrap() as usize,
-            a[1].as_u64().unwrap() as usize,
-            a[2].as_u64().unwrap(),
-        )
-    };
-    let cells = j["cells"]
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// `[n, k, count]` rows as a map.
+fn rows(v: &serde_json::Value) -> BTreeMap<(usize, usize), u64> {
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|r| {
+            let a = r.as_array().unwrap();
+            let u = |i: usize| a[i].as_u64().unwrap();
+            ((u(0) as usize, u(1) as usize), u(2))
+        })
+        .collect()
+}
+
+fn table() -> Table {
+    let j = data();
+    let cells = rows(&j["cells"]);
+    let heavy = j["census"]
         .as_array()
         .unwrap()
         .iter()
-        .map(cell)
-        .map(|(n, k, c)| ((n, k), c))
-        .collect();
-    let heavy = j["heavy_cells"]
-        .as_array()
-        .unwrap()
-        .iter()
-        .map(cell)
+        .map(|e| {
+            let u = |key: &str| e[key].as_u64().unwrap();
+            (u("n") as usize, u("k") as usize, u("count"))
+        })
         .collect();
     let totals = j["totals"]
         .as_object()
@@ -144,8 +149,50 @@ fn the_check_catches_a_missing_and_a_duplicated_class() {
 }
 
 #[test]
+fn census_table_marks_agree_with_the_public_table() {
+    // The marks of the census table (BENCHMARKS.md) against the copy of the public table:
+    // "matches" and "settles" cells have the public value, "new" cells are blank there, and a
+    // value from the later version of the database is the same as catcheck's.
+    let j = data();
+    let public = rows(&j["public_table"]);
+    let census = j["census"].as_array().unwrap();
+    assert!(
+        census.len() >= 40,
+        "every cell 8 <= n <= 12 with n - k <= 7"
+    );
+    let mut marks = BTreeMap::new();
+    for e in census {
+        let (n, k) = (
+            e["n"].as_u64().unwrap() as usize,
+            e["k"].as_u64().unwrap() as usize,
+        );
+        let count = e["count"].as_u64().unwrap();
+        let mark = e["mark"].as_str().unwrap();
+        *marks.entry(mark.to_string()).or_insert(0) += 1;
+        match mark {
+            "matches" | "settles" => assert_eq!(public.get(&(n, k)), Some(&count), "({n}, {k})"),
+            "new" => assert_eq!(public.get(&(n, k)), None, "({n}, {k})"),
+            other => panic!("({n}, {k}): unknown mark {other}"),
+        }
+        assert_eq!(mark == "settles", [(9, 3), (10, 4)].contains(&(n, k)));
+        if let Some(later) = e.get("later_database") {
+            assert_eq!(later.as_u64(), Some(count), "({n}, {k})");
+        }
+    }
+    assert_eq!(marks["settles"], 2);
+    assert!(marks["new"] >= 9, "{marks:?}");
+    // The public table's cells up to n = 7 are complete: every object number is there.
+    for n in 1..=7 {
+        for k in 1..=n {
+            assert!(public.contains_key(&(n, k)), "public ({n}, {k})");
+        }
+    }
+}
+
+#[test]
 fn cells_up_to_7_match_the_table() {
     let (cells, _, totals) = table();
+    let public = rows(&data()["public_table"]);
     for n in 0..=7 {
         let s = enumerate(
             &Options {
@@ -159,6 +206,9 @@ fn cells_up_to_7_match_the_table() {
             let got = s.by_objects.get(&k).copied().unwrap_or(0);
             let want = cells.get(&(n, k)).copied().unwrap_or(0);
             assert_eq!(got, want, "cell (n, k) = ({n}, {k})");
+            if n > 0 && k > 0 {
+                assert_eq!(public.get(&(n, k)), Some(&got), "public table ({n}, {k})");
+            }
         }
         assert_eq!(s.total(), totals[&n], "total n = {n}");
         let sum: u64 = (0..=n).filter_map(|k| cells.get(&(n, k))).sum();
@@ -247,9 +297,9 @@ fn heavy_labelled_check_7() {
 }
 
 #[test]
-fn heavy_cells_of_the_public_table() {
+fn heavy_census_cells_8_to_12() {
     if !heavy() {
-        eprintln!("skipped: set CATCHECK_HEAVY=1 for the n >= 8 cells");
+        eprintln!("skipped: set CATCHECK_HEAVY=1 for the census cells 8 <= n <= 12");
         return;
     }
     let (_, cells, _) = table();
@@ -268,4 +318,21 @@ fn heavy_cells_of_the_public_table() {
         eprintln!("({n}, {k}) = {} in {:.1?}", j["count"], t.elapsed());
         assert_eq!(j["count"], want.to_string(), "cell ({n}, {k})");
     }
+}
+
+#[test]
+fn a_cell_beyond_the_filler_is_undecided() {
+    // The monoids of order 12 have a layout group of 11! - 1 permutations: too large for the
+    // filler's tables, so the answer is "undecided" (exit 3) at once, not an attempt.
+    let (code, out, _) = run(&["enumerate", "--arrows", "12", "--objects", "1", "--json"]);
+    assert_eq!(code, 3, "{out}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["undecided"], true);
+    assert!(v["reason"].as_str().unwrap().contains("39916799"), "{v}");
+    let (code, out, _) = run(&["enumerate", "--arrows", "12", "--objects", "1"]);
+    assert_eq!(code, 3);
+    assert!(
+        out.starts_with("undecided: a shape with 1 object has"),
+        "{out}"
+    );
 }

@@ -366,7 +366,7 @@ fn census_hands_out_checked_categories() {
             n += 1;
             Ok(())
         },
-        &mut |_, _, _| {},
+        &mut |_| {},
     )
     .unwrap();
     assert_eq!(n, 11);

@@ -192,7 +192,7 @@ fn parts_and_threads_in_the_library() {
                 v.push(catcheck::theory::table::to_line(c));
                 Ok(())
             }),
-            &mut |_, _, _| {},
+            &mut |_| {},
         )
         .unwrap();
         (v, r)
@@ -268,4 +268,57 @@ fn census_parallel_script_merges_to_the_whole_run() {
         assert_eq!(merged[k], whole[k], "key {k}");
     }
     assert_eq!(merged["count"], "2858");
+}
+
+#[test]
+fn progress_moves_inside_one_shape() {
+    // The monoids of order 6 are one shape: progress comes after every work unit, not only at
+    // the end of the shape, with the units done increasing to the units of the run.
+    let census = Census {
+        options: Options {
+            arrows: 6,
+            objects: Some(1),
+            skeletal: false,
+        },
+        verify: false,
+    };
+    let mut seen = Vec::new();
+    let r = census_split(&census, Part::WHOLE, 2, None, &mut |p| seen.push(*p)).unwrap();
+    assert_eq!(r.report.stats.total(), 2237);
+    let units = r.units_in_part;
+    assert!(units > 100, "{units} units");
+    // One call per unit; the last one also ends the shape.
+    assert_eq!(seen.len() as u64, units);
+    for (i, p) in seen.iter().enumerate() {
+        assert_eq!(p.units_done, i as u64 + 1);
+        assert_eq!(p.units, units);
+        let shapes_done = usize::from(i as u64 + 1 == units);
+        assert_eq!((p.objects, p.shapes_done, p.shapes), (1, shapes_done, 1));
+    }
+    assert_eq!(seen.last().unwrap().found, 2237);
+    assert!(seen.windows(2).all(|w| w[0].found <= w[1].found));
+}
+
+#[test]
+fn parts_balance_in_search_nodes_where_one_prefix_used_to_dominate() {
+    // The monoids of order 7: a uniform cut left one prefix (every composite the same arrow)
+    // with a quarter of the search, so 8 parts ranged from 48,447 to 156,915 nodes. With the
+    // heavy prefixes cut deeper, the largest part has at most twice the nodes of the smallest,
+    // and the parts still add up to the whole run.
+    let census = Census {
+        options: Options {
+            arrows: 7,
+            objects: Some(1),
+            skeletal: false,
+        },
+        verify: false,
+    };
+    let run = |part| census_split(&census, part, 1, None, &mut |_| {}).unwrap();
+    let whole = run(Part::WHOLE);
+    let nodes: Vec<u64> = (0..8)
+        .map(|r| run(Part::new(r, 8).unwrap()).report.stats.nodes)
+        .collect();
+    assert_eq!(nodes.iter().sum::<u64>(), whole.report.stats.nodes);
+    let (min, max) = (nodes.iter().min().unwrap(), nodes.iter().max().unwrap());
+    assert!(*max <= 2 * *min, "part nodes {nodes:?}");
 }

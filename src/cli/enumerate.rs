@@ -7,7 +7,7 @@
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
 use super::CliError;
 use catcheck::enumerate::split::{census_split, merge, Part, PartSummary};
-use catcheck::enumerate::{labelled, Census, Options, MAX_ARROWS};
+use catcheck::enumerate::{labelled, Census, EnumerateError, Options, MAX_ARROWS};
 use std::io::Write;
 
 /// Runs `catcheck enumerate`.
@@ -73,19 +73,31 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     } else {
         None
     };
-    let report = census_split(&run, part, threads, visit, &mut |k, i, total| {
-        catcheck::status::line(
-            "catcheck: enumerate",
-            &format!("{k} objects: shape {i}/{total}"),
+    let mut meter = catcheck::status::Meter::new("catcheck: enumerate");
+    let report = census_split(&run, part, threads, visit, &mut |p| {
+        meter.show(
+            &format!(
+                "{} object{}, shape {}/{}, {} categories",
+                p.objects,
+                if p.objects == 1 { "" } else { "s" },
+                p.shapes_done,
+                p.shapes,
+                p.found
+            ),
+            p.units_done,
+            p.units,
+            "units",
         );
-    })
-    .map_err(|e| {
-        if e.is_internal() {
-            CliError(e.to_string())
-        } else {
-            CliError(format!("--emit: cannot write: {e}"))
+    });
+    let report = match report {
+        Ok(r) => r,
+        Err(e @ EnumerateError::GroupTooLarge { .. }) => {
+            catcheck::status::clear();
+            return undecided(&options, part, &e.to_string(), a.json);
         }
-    })?;
+        Err(e) if e.is_internal() => return Err(CliError(e.to_string())),
+        Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
+    };
     if let Some(mut w) = emit {
         w.flush()
             .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
@@ -275,4 +287,24 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
         }
     );
     Ok(code)
+}
+
+/// Reports a cell that is too large to enumerate within the limits: "undecided", exit 3.
+fn undecided(options: &Options, part: Part, reason: &str, json: bool) -> Result<i32, CliError> {
+    if json {
+        println!(
+            "{}",
+            serde_json::json!({
+                "arrows": options.arrows,
+                "objects": options.objects,
+                "skeletal_only": options.skeletal,
+                "part": {"res": part.res(), "mod": part.modulus()},
+                "undecided": true,
+                "reason": reason,
+            })
+        );
+    } else {
+        println!("undecided: {reason}");
+    }
+    Ok(super::EXIT_UNDECIDED)
 }

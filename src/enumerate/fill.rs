@@ -24,9 +24,16 @@
 //! known is checked, so each triple is checked when its last cell is set. Identities are filled
 //! in beforehand, so the unit laws hold by construction.
 //!
+//! The lex-leader test is incremental: a permutation whose comparison stopped at a position
+//! waits in the bucket of the cell that position needs, and setting a cell resumes only the
+//! permutations in its bucket (with an undo log for the backtracking). Before this, every node
+//! resumed every undecided permutation, most of which stopped again at once; the search nodes
+//! are the same, and the monoids of order 8 went from 92.6 s to 43.4 s of CPU (BENCHMARKS.md).
+//!
 //! Complexity: exponential in the number of cells, as any exhaustive enumeration; each node
-//! costs `O(n²)` for associativity and `O(|G| · cells)` in the worst case for the lex-leader
-//! test (usually a few cells per permutation).
+//! costs `O(n²)` for associativity and, for the lex-leader test, the permutations it wakes
+//! (`O(|G| · cells)` in the worst case). The group tables take `|G| · (n + 2 · cells)` bytes,
+//! hence [`MAX_GROUP`].
 
 use super::shape::Layout;
 
@@ -49,20 +56,33 @@ pub struct Filler<'a> {
     cells: Vec<(u8, u8)>,
     /// For each cell, the candidates (the arrows `dom f → cod g`).
     cand: Vec<Vec<u8>>,
-    /// The group: arrow permutations, and for each the inverse cell map `cell -> π⁻¹(cell)`.
-    perms: Vec<Vec<u8>>,
-    inv_cell: Vec<Vec<u16>>,
+    /// The number of non-trivial layout permutations.
+    n_perms: usize,
+    /// The permutations, flat: `perm[pi * n + a]` is the image of arrow `a` under `pi`.
+    perm: Vec<u8>,
+    /// The inverse cell maps, flat: `inv[pi * cells + p]` is the cell `π⁻¹(p)`.
+    inv: Vec<u16>,
     /// For each cell index, the index in `tab`.
     cell_slot: Vec<usize>,
-    /// Per depth, the permutations whose lex-leader comparison is still undecided, with the
-    /// position where it resumes (see [`Filler::lex_filter`]).
-    levels: Vec<Vec<(u16, u16)>>,
+    /// The value of each cell, in cell order (a copy of `tab` that the lex-leader test reads).
+    vals: Vec<u8>,
+    /// The permutations whose lex-leader comparison is undecided, by the cell that wakes them:
+    /// `wait[w]` holds `(pi, p)` when every position before `p` compared equal and position `p`
+    /// needs cells `p` and `π⁻¹(p)`, the later of which is `w` (see [`Filler::lex_wake`]).
+    wait: Vec<Vec<(u32, u16)>>,
+    /// The buckets pushed to, in order, so that a backtrack can pop them (a stack).
+    log: Vec<u16>,
     /// Search nodes visited.
     pub nodes: u64,
 }
 
+/// The largest layout group the filler accepts (permutation indices are `u32`, and the tables
+/// of the group take `perms × (arrows + 2 × cells)` bytes).
+pub const MAX_GROUP: usize = 1 << 22;
+
 impl<'a> Filler<'a> {
-    /// Prepares the search for a layout.
+    /// Prepares the search for a layout. Panics if the layout group has more than
+    /// [`MAX_GROUP`] elements (callers check with [`Layout::group_order`]).
     pub fn new(lay: &'a Layout) -> Filler<'a> {
         let n = lay.n;
         let k = lay.shape.k;
@@ -81,6 +101,7 @@ impl<'a> Filler<'a> {
             }
         }
         cells.sort_by_key(|&(g, f)| cell_order_key(g, f));
+        let nc = cells.len();
         let mut cand = Vec::new();
         let mut cell_index = vec![u16::MAX; n * n];
         for (i, &(g, f)) in cells.iter().enumerate() {
@@ -89,37 +110,44 @@ impl<'a> Filler<'a> {
             cand.push(lay.hom[x * k + y].clone());
         }
         let perms = lay.group();
-        let mut inv_cell = Vec::with_capacity(perms.len());
+        assert!(perms.len() <= MAX_GROUP, "layout group too large");
+        let mut perm = Vec::with_capacity(perms.len() * n);
+        let mut inv = Vec::with_capacity(perms.len() * nc);
         for p in &perms {
-            let mut inv = vec![0u8; n];
+            perm.extend_from_slice(p);
+            let mut pinv = vec![0u8; n];
             for (a, &b) in p.iter().enumerate() {
-                inv[b as usize] = a as u8;
+                pinv[b as usize] = a as u8;
             }
-            let m: Vec<u16> = cells
-                .iter()
-                .map(|&(g, f)| {
-                    let (g2, f2) = (inv[g as usize] as usize, inv[f as usize] as usize);
-                    cell_index[g2 * n + f2]
-                })
-                .collect();
-            inv_cell.push(m);
+            inv.extend(cells.iter().map(|&(g, f)| {
+                let (g2, f2) = (pinv[g as usize] as usize, pinv[f as usize] as usize);
+                cell_index[g2 * n + f2]
+            }));
         }
         let cell_slot = cells
             .iter()
             .map(|&(g, f)| g as usize * n + f as usize)
             .collect();
-        let mut levels = vec![Vec::new(); cells.len() + 1];
-        levels[0] = (0..perms.len() as u16).map(|i| (i, 0)).collect();
+        let mut wait = vec![Vec::new(); nc];
+        if nc > 0 {
+            for pi in 0..perms.len() {
+                let q = inv[pi * nc] as usize;
+                wait[q].push((pi as u32, 0));
+            }
+        }
         Filler {
             lay,
             n,
             tab,
             cells,
             cand,
-            perms,
-            inv_cell,
+            n_perms: perms.len(),
+            perm,
+            inv,
             cell_slot,
-            levels,
+            vals: vec![NONE; nc],
+            wait,
+            log: Vec::new(),
             nodes: 0,
         }
     }
@@ -131,7 +159,7 @@ impl<'a> Filler<'a> {
 
     /// The number of layout permutations tested.
     pub fn group_size(&self) -> usize {
-        self.perms.len()
+        self.n_perms
     }
 
     /// Runs the search, calling `visit` with each accepted full table (`tab[g*n + f]`).
@@ -143,37 +171,123 @@ impl<'a> Filler<'a> {
     }
 
     /// The work units at depth `depth` (capped at the number of cells): calls `unit` with the
-    /// path of each accepted prefix (the candidate index chosen at each cell) and the number of
-    /// layout permutations still undecided by the lex-leader test there, in the order in
+    /// path of each accepted prefix (the candidate index chosen at each cell), in the order in
     /// which [`Filler::run`] visits them. Returns the number of search nodes above that depth
     /// (the nodes [`Filler::run`] visits that are in no unit's subtree); none when some cell has
     /// no candidate (then there is no unit either).
-    pub fn units(&mut self, depth: usize, unit: &mut dyn FnMut(&[u8], usize)) -> u64 {
+    pub fn units(&mut self, depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+        self.units_under(&[], depth, unit)
+    }
+
+    /// The units at depth `depth` below the prefix `path` (a path that [`Filler::units`] or this
+    /// function produced): calls `unit` with the path of each accepted prefix of `depth` cells
+    /// (capped at the number of cells, and at least `path.len()`) that extends `path`, in search
+    /// order, and returns the number of search nodes above them in the subtree of `path` (its
+    /// root included), as [`Filler::units`] does for the root. Panics if `path` is not such a
+    /// path.
+    pub fn units_under(&mut self, path: &[u8], depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+        if self.cand.iter().any(|c| c.is_empty()) {
+            return 0;
+        }
+        let mark = self.replay(path);
+        let cut = depth.min(self.cells.len()).max(path.len());
+        let mut p = path.to_vec();
+        let mut top = 0;
+        self.rec_units(path.len(), cut, &mut p, &mut top, unit);
+        self.unreplay(path, mark);
+        top
+    }
+
+    /// Work units cut deeper where the search is heavy: the prefixes at depth `depth` (capped
+    /// at the number of cells), where a prefix whose filled cells hold at most `max_distinct`
+    /// distinct non-identity composites is replaced by its children, recursively, down to
+    /// `extra` cells below `depth` (and never below the last cell). Calls `unit` with the path
+    /// of each unit in the order of [`Filler::run`] and returns the search nodes above the units
+    /// (as [`Filler::units`]); none when some cell has no candidate.
+    pub fn heavy_split_units(
+        &mut self,
+        depth: usize,
+        extra: usize,
+        max_distinct: u32,
+        unit: &mut dyn FnMut(&[u8]),
+    ) -> u64 {
         if self.cand.iter().any(|c| c.is_empty()) {
             return 0;
         }
         let cut = depth.min(self.cells.len());
-        let mut path = Vec::with_capacity(cut);
+        let mut path = Vec::new();
         let mut top = 0;
-        self.rec_units(0, cut, &mut path, &mut top, unit);
+        self.rec_heavy(0, cut, extra, max_distinct, &mut path, &mut top, unit);
         top
     }
 
-    /// Puts candidate `vi` into cell `ci` and tests it: associativity with what is filled, and
-    /// the lex-leader filter from the layout permutations `src` still undecided (the survivors
-    /// go to `dst`). The one step of [`Filler::rec`], [`Filler::units`] and [`Filler::run_unit`].
-    #[inline]
-    fn try_cell(
+    #[allow(clippy::too_many_arguments)]
+    fn rec_heavy(
         &mut self,
         ci: usize,
-        vi: usize,
-        src: &[(u16, u16)],
-        dst: &mut Vec<(u16, u16)>,
-    ) -> bool {
+        cut: usize,
+        extra: usize,
+        max_distinct: u32,
+        path: &mut Vec<u8>,
+        top: &mut u64,
+        unit: &mut dyn FnMut(&[u8]),
+    ) {
+        if ci >= cut {
+            if ci == self.cells.len() {
+                unit(path);
+                return;
+            }
+            // Few distinct composites so far: a heavy subtree (see the docs of `split`).
+            let k = self.lay.shape.k;
+            let mask = self.vals[..ci]
+                .iter()
+                .filter(|&&v| v as usize >= k)
+                .fold(0u32, |m, &v| m | 1 << v);
+            if ci >= cut + extra || mask.count_ones() > max_distinct {
+                unit(path);
+                return;
+            }
+        }
+        *top += 1;
+        for vi in 0..self.cand[ci].len() {
+            let mark = self.log.len();
+            if self.try_cell(ci, vi) {
+                path.push(vi as u8);
+                self.rec_heavy(ci + 1, cut, extra, max_distinct, path, top, unit);
+                path.pop();
+            }
+            self.undo(mark);
+        }
+        self.clear(ci);
+    }
+
+    /// Puts candidate `vi` into cell `ci` and tests it: associativity with what is filled, and
+    /// the lex-leader test of the permutations that this cell wakes. The one step of
+    /// [`Filler::rec`], [`Filler::units`] and [`Filler::run_unit`]; the caller undoes the
+    /// pushes with [`Filler::undo`] whether it succeeds or not.
+    #[inline]
+    fn try_cell(&mut self, ci: usize, vi: usize) -> bool {
         let (g, f) = self.cells[ci];
         let v = self.cand[ci][vi];
         self.tab[self.cell_slot[ci]] = v;
-        self.assoc_ok(g as usize, f as usize, v as usize) && self.lex_filter(ci, src, dst)
+        self.vals[ci] = v;
+        self.assoc_ok(g as usize, f as usize, v as usize) && self.lex_wake(ci)
+    }
+
+    /// Pops the wake-up buckets pushed since `mark` (a length of the log).
+    #[inline]
+    fn undo(&mut self, mark: usize) {
+        while self.log.len() > mark {
+            let w = self.log.pop().expect("longer than mark") as usize;
+            self.wait[w].pop();
+        }
+    }
+
+    /// Clears cell `ci`.
+    #[inline]
+    fn clear(&mut self, ci: usize) {
+        self.tab[self.cell_slot[ci]] = NONE;
+        self.vals[ci] = NONE;
     }
 
     fn rec_units(
@@ -182,28 +296,42 @@ impl<'a> Filler<'a> {
         cut: usize,
         path: &mut Vec<u8>,
         top: &mut u64,
-        unit: &mut dyn FnMut(&[u8], usize),
+        unit: &mut dyn FnMut(&[u8]),
     ) {
         if ci == cut {
-            unit(path, self.levels[ci].len());
+            unit(path);
             return;
         }
         *top += 1;
-        let slot = self.cell_slot[ci];
-        let src = std::mem::take(&mut self.levels[ci]);
-        let mut dst = std::mem::take(&mut self.levels[ci + 1]);
         for vi in 0..self.cand[ci].len() {
-            if self.try_cell(ci, vi, &src, &mut dst) {
-                self.levels[ci + 1] = dst;
+            let mark = self.log.len();
+            if self.try_cell(ci, vi) {
                 path.push(vi as u8);
                 self.rec_units(ci + 1, cut, path, top, unit);
                 path.pop();
-                dst = std::mem::take(&mut self.levels[ci + 1]);
             }
+            self.undo(mark);
         }
-        self.levels[ci] = src;
-        self.levels[ci + 1] = dst;
-        self.tab[slot] = NONE;
+        self.clear(ci);
+    }
+
+    /// Sets the cells of a prefix path (with their lex-leader state), asserting each is accepted;
+    /// returns the log mark to hand to [`Filler::unreplay`].
+    fn replay(&mut self, path: &[u8]) -> usize {
+        let mark = self.log.len();
+        for (ci, &vi) in path.iter().enumerate() {
+            let ok = self.try_cell(ci, vi as usize);
+            assert!(ok, "not a work unit of this layout");
+        }
+        mark
+    }
+
+    /// Clears the cells that [`Filler::replay`] set and undoes its pushes.
+    fn unreplay(&mut self, path: &[u8], mark: usize) {
+        self.undo(mark);
+        for ci in 0..path.len() {
+            self.clear(ci);
+        }
     }
 
     /// Runs the search below one work unit (a path from [`Filler::units`]), calling `visit` with
@@ -211,18 +339,9 @@ impl<'a> Filler<'a> {
     /// counted are those of the subtree (its root included). Panics if `path` is not a path
     /// that [`Filler::units`] produced for this layout.
     pub fn run_unit(&mut self, path: &[u8], visit: &mut dyn FnMut(&[u8])) {
-        for (ci, &vi) in path.iter().enumerate() {
-            let src = std::mem::take(&mut self.levels[ci]);
-            let mut dst = std::mem::take(&mut self.levels[ci + 1]);
-            let ok = self.try_cell(ci, vi as usize, &src, &mut dst);
-            self.levels[ci] = src;
-            self.levels[ci + 1] = dst;
-            assert!(ok, "not a work unit of this layout");
-        }
+        let mark = self.replay(path);
         self.rec(path.len(), visit);
-        for ci in 0..path.len() {
-            self.tab[self.cell_slot[ci]] = NONE;
-        }
+        self.unreplay(path, mark);
     }
 
     fn rec(&mut self, ci: usize, visit: &mut dyn FnMut(&[u8])) {
@@ -231,19 +350,14 @@ impl<'a> Filler<'a> {
             visit(&self.tab);
             return;
         }
-        let slot = self.cell_slot[ci];
-        let src = std::mem::take(&mut self.levels[ci]);
-        let mut dst = std::mem::take(&mut self.levels[ci + 1]);
         for vi in 0..self.cand[ci].len() {
-            if self.try_cell(ci, vi, &src, &mut dst) {
-                self.levels[ci + 1] = dst;
+            let mark = self.log.len();
+            if self.try_cell(ci, vi) {
                 self.rec(ci + 1, visit);
-                dst = std::mem::take(&mut self.levels[ci + 1]);
             }
+            self.undo(mark);
         }
-        self.levels[ci] = src;
-        self.levels[ci + 1] = dst;
-        self.tab[slot] = NONE;
+        self.clear(ci);
     }
 
     #[inline]
@@ -314,39 +428,48 @@ impl<'a> Filler<'a> {
         true
     }
 
-    /// The lex-leader test on the prefix `0..=ci`, incrementally: `src` holds the permutations
-    /// still undecided on the prefix `0..ci` with the position where each comparison stopped
-    /// (every earlier position compared equal, and stays equal in the subtree). Each is resumed;
-    /// one found smaller rejects the prefix (`false`), one found greater is dropped for the
-    /// whole subtree, and the rest go to `dst` with their new position.
-    fn lex_filter(&self, ci: usize, src: &[(u16, u16)], dst: &mut Vec<(u16, u16)>) -> bool {
-        dst.clear();
-        for &(pi, pos) in src {
-            let perm = &self.perms[pi as usize];
-            let inv = &self.inv_cell[pi as usize];
+    /// The lex-leader test on the prefix `0..=ci`, incrementally. A permutation `π` is compared
+    /// position by position (`π·T` against `T`); position `p` needs cells `p` and `π⁻¹(p)`, so
+    /// a comparison that stopped at `p` waits in the bucket of the later of the two, and only
+    /// the permutations in the bucket of the cell just set (`ci`) are resumed here: each goes on
+    /// while both cells are known and equal; one found smaller rejects the prefix (`false`), one
+    /// found greater is dropped for the whole subtree, one that reaches an unknown cell waits
+    /// in that cell's bucket (the push is logged for [`Filler::undo`]), and one equal on every
+    /// cell (an automorphism of the full table) is dropped. Every position before a waiting
+    /// permutation's position compared equal and stays equal in the subtree, so this is the
+    /// same test as comparing from the start at every node.
+    fn lex_wake(&mut self, ci: usize) -> bool {
+        let nc = self.cells.len();
+        let n = self.n;
+        let bucket = std::mem::take(&mut self.wait[ci]);
+        let mut ok = true;
+        'perms: for &(pi, pos) in &bucket {
+            let pi = pi as usize;
+            let perm = &self.perm[pi * n..(pi + 1) * n];
+            let inv = &self.inv[pi * nc..(pi + 1) * nc];
             let mut p = pos as usize;
-            let mut keep = true;
-            while p <= ci {
+            while p < nc {
                 let q = inv[p] as usize;
-                if q > ci {
-                    break;
+                let w = p.max(q);
+                if w > ci {
+                    self.wait[w].push((pi as u32, p as u16));
+                    self.log.push(w as u16);
+                    continue 'perms;
                 }
-                let vp = self.tab[self.cell_slot[p]];
-                let vq = perm[self.tab[self.cell_slot[q]] as usize];
+                let vp = self.vals[p];
+                let vq = perm[self.vals[q] as usize];
                 if vq < vp {
-                    return false;
+                    ok = false;
+                    break 'perms;
                 }
                 if vq > vp {
-                    keep = false;
-                    break;
+                    continue 'perms;
                 }
                 p += 1;
             }
-            if keep {
-                dst.push((pi, p as u16));
-            }
         }
-        true
+        self.wait[ci] = bucket;
+        ok
     }
 }
 

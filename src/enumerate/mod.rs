@@ -189,7 +189,9 @@ pub struct Census {
     /// What to enumerate.
     pub options: Options,
     /// Also check with canonical forms that the categories are pairwise non-isomorphic and that
-    /// every skeleton is among the skeletal categories with at most `options.arrows` arrows.
+    /// the skeleton of each is among the skeletal categories that the enumerator generates with
+    /// as many arrows and objects as the skeleton has (those of this run for a skeletal
+    /// category, a separate run of that cell otherwise).
     pub verify: bool,
 }
 
@@ -231,12 +233,24 @@ pub enum EnumerateError {
     Skeleton(SearchError),
     /// The visitor failed (e.g. writing the tables to a file).
     Visit(std::io::Error),
+    /// A shape of the cell has a layout group too large for the filler's tables (more than
+    /// [`fill::MAX_GROUP`] permutations): the cell is not enumerated (undecided, not refused
+    /// as wrong input).
+    GroupTooLarge {
+        /// The number of objects of the shape.
+        objects: usize,
+        /// The order of its layout group (saturated at `u128::MAX`).
+        order: u128,
+    },
 }
 
 impl EnumerateError {
     /// Whether this is an internal error (a failed check of the enumerator's output).
     pub fn is_internal(&self) -> bool {
-        !matches!(self, EnumerateError::Visit(_))
+        !matches!(
+            self,
+            EnumerateError::Visit(_) | EnumerateError::GroupTooLarge { .. }
+        )
     }
 }
 
@@ -247,6 +261,12 @@ impl fmt::Display for EnumerateError {
                 f,
                 "internal error: the enumerator produced a table that is not a category ({e}): {}",
                 crate::theory::table::to_line(&e.table)
+            ),
+            EnumerateError::GroupTooLarge { objects, order } => write!(
+                f,
+                "a shape with {objects} object{} has a layout group of {order} permutations, more than the {} the filler's tables allow",
+                if *objects == 1 { "" } else { "s" },
+                fill::MAX_GROUP
             ),
             EnumerateError::DuplicateForm(t) => write!(
                 f,
@@ -275,7 +295,7 @@ fn form(c: &Category) -> Result<Vec<u8>, EnumerateError> {
 }
 
 /// Runs the enumerator for `catcheck enumerate`: calls `visit` on every category (checked by
-/// the kernel), `progress` as [`enumerate_with_progress`] does, and with `census.verify` checks
+/// the kernel), `progress` after each work unit and shape, and with `census.verify` checks
 /// the results with canonical forms (see [`Census::verify`]). One thread, the whole cell: see
 /// [`split::census_split`] for threads and parts (this is its part `0/1` on one thread).
 ///
@@ -283,40 +303,38 @@ fn form(c: &Category) -> Result<Vec<u8>, EnumerateError> {
 pub fn census(
     census: &Census,
     visit: &mut dyn FnMut(&Category) -> std::io::Result<()>,
-    progress: &mut dyn FnMut(usize, usize, usize),
+    progress: &mut dyn FnMut(&split::Progress),
 ) -> Result<CensusReport, EnumerateError> {
     split::census_split(census, split::Part::WHOLE, 1, Some(visit), progress).map(|r| r.report)
 }
 
-/// The canonical forms of the skeletal categories with at most `n` arrows.
-fn skeletal_forms(n: usize) -> Result<HashSet<Vec<u8>>, EnumerateError> {
+/// The canonical forms of the skeletal categories with `m` arrows and `k` objects.
+fn skeletal_forms(m: usize, k: usize) -> Result<HashSet<Vec<u8>>, EnumerateError> {
     let mut error = None;
     let mut skeletal: HashSet<Vec<u8>> = HashSet::new();
-    for m in 0..=n {
-        let o = Options {
-            arrows: m,
-            objects: None,
-            skeletal: true,
-        };
-        enumerate_with_progress(
-            &o,
-            &mut |f| {
-                if error.is_none() {
-                    match f
-                        .category()
-                        .map_err(EnumerateError::NotACategory)
-                        .and_then(|c| form(&c))
-                    {
-                        Ok(k) => {
-                            skeletal.insert(k);
-                        }
-                        Err(e) => error = Some(e),
+    let o = Options {
+        arrows: m,
+        objects: Some(k),
+        skeletal: true,
+    };
+    enumerate_with_progress(
+        &o,
+        &mut |f| {
+            if error.is_none() {
+                match f
+                    .category()
+                    .map_err(EnumerateError::NotACategory)
+                    .and_then(|c| form(&c))
+                {
+                    Ok(k) => {
+                        skeletal.insert(k);
                     }
+                    Err(e) => error = Some(e),
                 }
-            },
-            &mut |_, _, _| {},
-        );
-    }
+            }
+        },
+        &mut |_, _, _| {},
+    );
     match error {
         Some(e) => Err(e),
         None => Ok(skeletal),

@@ -49,6 +49,66 @@ pub fn permutations(k: usize) -> Vec<Vec<u8>> {
     out
 }
 
+/// Calls `f` with one permutation `p` of the objects for each conjugate `c[p[x]][p[y]]` of the
+/// shape up to the objects without non-identity arrows ("isolated"): every entry involving an
+/// isolated object is 0 whichever isolated object it is, so permutations that differ only in
+/// where the isolated objects go give the same conjugate, and only one of them (the isolated
+/// objects in increasing order) is generated: `k!/i!` permutations for `i` isolated objects,
+/// one for the discrete shape. Stops when `f` returns `false`; returns whether it ran to the
+/// end.
+fn for_conjugates(sh: &Shape, f: &mut dyn FnMut(&[u8]) -> bool) -> bool {
+    let k = sh.k;
+    let isolated: Vec<bool> = (0..k)
+        .map(|x| (0..k).all(|y| sh.counts[x * k + y] == 0 && sh.counts[y * k + x] == 0))
+        .collect();
+    let iso: Vec<u8> = (0..k as u8).filter(|&x| isolated[x as usize]).collect();
+    #[allow(clippy::too_many_arguments)]
+    fn rec(
+        k: usize,
+        isolated: &[bool],
+        iso: &[u8],
+        next_iso: usize,
+        used: &mut [bool],
+        cur: &mut Vec<u8>,
+        f: &mut dyn FnMut(&[u8]) -> bool,
+    ) -> bool {
+        if cur.len() == k {
+            return f(cur);
+        }
+        // The next isolated object (all isolated objects are alike), or a non-isolated one.
+        if next_iso < iso.len() {
+            cur.push(iso[next_iso]);
+            let go = rec(k, isolated, iso, next_iso + 1, used, cur, f);
+            cur.pop();
+            if !go {
+                return false;
+            }
+        }
+        for x in 0..k {
+            if !isolated[x] && !used[x] {
+                used[x] = true;
+                cur.push(x as u8);
+                let go = rec(k, isolated, iso, next_iso, used, cur, f);
+                cur.pop();
+                used[x] = false;
+                if !go {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+    rec(
+        k,
+        &isolated,
+        &iso,
+        0,
+        &mut vec![false; k],
+        &mut Vec::with_capacity(k),
+        f,
+    )
+}
+
 /// An object structure: `counts[x*k + y]` non-identity arrows `x → y`.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct Shape {
@@ -104,18 +164,10 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
         return Vec::new();
     }
     let s = n - k;
-    let perms = permutations(k);
     let mut out = Vec::new();
     let mut counts = vec![0u8; k * k];
     // All compositions of s into k*k parts, in lexicographic order.
-    fn rec(
-        i: usize,
-        left: usize,
-        counts: &mut Vec<u8>,
-        k: usize,
-        perms: &[Vec<u8>],
-        out: &mut Vec<Shape>,
-    ) {
+    fn rec(i: usize, left: usize, counts: &mut Vec<u8>, k: usize, out: &mut Vec<Shape>) {
         if i == counts.len() {
             if left == 0 {
                 let sh = Shape {
@@ -123,9 +175,9 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
                     counts: counts.clone(),
                 };
                 if sh.can_compose()
-                    && perms
-                        .iter()
-                        .all(|p| sh.conjugate_cmp(p) != std::cmp::Ordering::Less)
+                    && for_conjugates(&sh, &mut |p| {
+                        sh.conjugate_cmp(p) != std::cmp::Ordering::Less
+                    })
                 {
                     out.push(sh);
                 }
@@ -134,13 +186,13 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
         }
         if i + 1 == counts.len() {
             counts[i] = left as u8;
-            rec(i + 1, 0, counts, k, perms, out);
+            rec(i + 1, 0, counts, k, out);
             counts[i] = 0;
             return;
         }
         for v in 0..=left {
             counts[i] = v as u8;
-            rec(i + 1, left - v, counts, k, perms, out);
+            rec(i + 1, left - v, counts, k, out);
         }
         counts[i] = 0;
     }
@@ -150,7 +202,7 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
             counts: Vec::new(),
         }];
     }
-    rec(0, s, &mut counts, k, &perms, &mut out);
+    rec(0, s, &mut counts, k, &mut out);
     out
 }
 
@@ -203,6 +255,33 @@ impl Layout {
         a < self.shape.k
     }
 
+    /// The number of elements of [`Layout::group`], without listing them: the object
+    /// permutations that preserve the shape (up to those of the objects without non-identity
+    /// arrows, which act trivially), times the bijections of each hom-set, minus the trivial
+    /// one (saturating).
+    pub fn group_order(&self) -> u128 {
+        let k = self.shape.k;
+        if self.n == k {
+            return 0;
+        }
+        let fact = |m: u8| -> u128 { (1..=m as u128).product() };
+        let homs: u128 = self
+            .shape
+            .counts
+            .iter()
+            .fold(1u128, |acc, &c| acc.saturating_mul(fact(c)));
+        // Object permutations that differ only on the objects without non-identity arrows act
+        // alike on the non-identity arrows: one of each is counted.
+        let mut autos: u128 = 0;
+        for_conjugates(&self.shape, &mut |p| {
+            if self.shape.conjugate_cmp(p) == std::cmp::Ordering::Equal {
+                autos += 1;
+            }
+            true
+        });
+        autos.saturating_mul(homs) - 1
+    }
+
     /// The layout permutations other than those acting trivially on non-identity arrows, each
     /// as an arrow permutation `perm[a]` (see the module doc). Deduplicated by their action on
     /// the non-identity arrows.
@@ -216,10 +295,14 @@ impl Layout {
         let mut out = Vec::new();
         let trivial: Vec<u8> = (k as u8..n as u8).collect();
         seen.insert(trivial);
-        for sigma in permutations(k) {
-            if self.shape.conjugate_cmp(&sigma) != std::cmp::Ordering::Equal {
-                continue;
+        let mut sigmas = Vec::new();
+        for_conjugates(&self.shape, &mut |p| {
+            if self.shape.conjugate_cmp(p) == std::cmp::Ordering::Equal {
+                sigmas.push(p.to_vec());
             }
+            true
+        });
+        for sigma in sigmas {
             // sigma maps x to sigma[x] with c[sigma x][sigma y] = c[x][y].
             let homs: Vec<(usize, usize)> = (0..k * k)
                 .filter(|&i| self.shape.counts[i] > 0)
@@ -284,10 +367,20 @@ mod tests {
             counts: vec![3],
         };
         assert_eq!(Layout::new(&sh).group().len(), 5); // 3! - 1
+        assert_eq!(Layout::new(&sh).group_order(), 5);
         let sh = Shape {
             k: 2,
             counts: vec![1, 0, 0, 1],
         };
         assert_eq!(Layout::new(&sh).group().len(), 1); // the swap
+        assert_eq!(Layout::new(&sh).group_order(), 1);
+        for n in 1..=7 {
+            for k in 0..=n {
+                for sh in shapes(n, k) {
+                    let lay = Layout::new(&sh);
+                    assert_eq!(lay.group_order(), lay.group().len() as u128, "{sh:?}");
+                }
+            }
+        }
     }
 }

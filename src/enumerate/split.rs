@@ -6,20 +6,34 @@
 //!
 //! The shapes of the cell ([`super::shapes`], for each object number in increasing order) are
 //! numbered `0, 1, ...` in the enumerator's order. Below each shape, the search of [`super::fill`]
-//! is cut at one depth `d` (the same for every shape, capped at the shape's number of cells): a
-//! *unit* is an accepted prefix of `d` cells (for `d = 1`, a first-level branch of the filling;
-//! for `d = 0`, the whole shape). Units are numbered `0, 1, ...` in the order of the sequential
-//! search, so that visiting the units in order visits the categories in exactly the order of
-//! the sequential search. `d` is the smallest depth at which the cell has at least
-//! [`target_units`]`(MOD)` units, or at which the search nodes above the cut (which every part
-//! visits) reach 16 times that number, or the largest number of cells of a shape: a function of
-//! the cell, `MOD` and the code, never of the machine, the threads or the time.
+//! is cut into *units*: accepted prefixes of the filling (the empty prefix being the whole
+//! shape). Units are numbered `0, 1, ...` in the order of the sequential search, so that
+//! visiting the units in order visits the categories in exactly the order of the sequential
+//! search. The cut is made in two steps:
+//!
+//! 1. *Uniform*: the prefixes of `d` cells, where `d` is the smallest depth at which the cell
+//!    has at least [`target_units`]`(MOD)` units, or at which the search nodes above the cut
+//!    (which every part visits) reach 16 times that number, or the largest number of cells of
+//!    a shape.
+//! 2. *Heavy prefixes deeper*: a prefix of the uniform cut whose cells hold at most
+//!    [`HEAVY_DISTINCT`] distinct non-identity composites is replaced by its children,
+//!    recursively, down to [`HEAVY_EXTRA_DEPTH`] cells below `d`. Tables with few distinct
+//!    composites (nearly nilpotent ones) are most of every cell, so their prefixes carry most
+//!    of the search: for the monoids of order 7 cut at 9 cells, the 170 of the 1,301 prefixes
+//!    with at most 3 distinct composites hold 96% of the search nodes, and the heaviest
+//!    prefix alone (every composite the same arrow) holds 25%. Without this step one prefix
+//!    of the monoids of order 8 held half of the search, and part times for 64 parts ranged
+//!    from 1.25 s to 83.9 s; BENCHMARKS.md gives the spread with it.
+//!
+//! Both steps depend on the cell, `MOD` and the code only, never on the machine, the threads
+//! or the time. Which prefixes are heavy is a heuristic about where the work is; whichever
+//! prefixes it picks, the units partition the search tree, so the counts do not depend on it.
 //!
 //! # Parts
 //!
 //! Part `RES/MOD` (`0 <= RES < MOD`) owns the units `u` with `u mod MOD = RES`, and the shapes
 //! `s` with `s mod MOD = RES` for the bookkeeping of a shape (the shape count and the search
-//! nodes above depth `d`, which every part visits to number the units). So the parts are
+//! nodes above the units, which every part visits to number the units). So the parts are
 //! disjoint, their union is the whole cell, and the sums of their counts (categories, skeletal
 //! categories, shapes, search nodes) are those of the whole run.
 //!
@@ -126,10 +140,10 @@ impl fmt::Display for Part {
     }
 }
 
-/// The number of units the split aims at for `modulus` parts: at least 1,024 (enough for the
-/// threads of one machine), and 256 per part.
+/// The number of units the uniform cut aims at for `modulus` parts: at least 1,024 (enough for
+/// the threads of one machine), and 16 per part (before the heavy units are split further).
 pub fn target_units(modulus: u64) -> u64 {
-    1024u64.max(modulus.saturating_mul(256))
+    1024u64.max(modulus.saturating_mul(16))
 }
 
 /// How a cell was cut into units.
@@ -137,7 +151,7 @@ pub fn target_units(modulus: u64) -> u64 {
 pub struct Split {
     /// The digest of the cell and its shape list (see the module docs).
     pub digest: u64,
-    /// The depth of the cut.
+    /// The depth of the uniform cut.
     pub depth: usize,
     /// The number of units of the whole cell.
     pub units: u64,
@@ -202,8 +216,21 @@ struct UnitResult {
     skel: u64,
     nodes: u64,
     cats: Vec<Category>,
-    forms: Vec<(Vec<u8>, Vec<u8>, String)>,
+    /// With verification, for each category.
+    forms: Vec<UnitForm>,
     error: Option<EnumerateError>,
+}
+
+/// What `--verify` keeps of a category.
+struct UnitForm {
+    /// Its canonical form.
+    form: Vec<u8>,
+    /// The canonical form of its skeleton.
+    skeleton: Vec<u8>,
+    /// The skeleton's numbers of arrows and objects.
+    size: (usize, usize),
+    /// Its table line, for a message.
+    line: String,
 }
 
 /// The shapes of the cell, in order, with their object numbers.
@@ -216,10 +243,79 @@ fn cell_shapes(opts: &Options) -> Vec<Shape> {
     ks.into_iter().flat_map(|k| shapes(n, k)).collect()
 }
 
+/// Where a run of [`census_split`] is, for a progress display.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub struct Progress {
+    /// The number of objects of the shape of the last unit or shape finished.
+    pub objects: usize,
+    /// The shapes with that many objects finished, of those of this part.
+    pub shapes_done: usize,
+    /// The shapes with that many objects of this part.
+    pub shapes: usize,
+    /// The units of this part finished.
+    pub units_done: u64,
+    /// The units of this part.
+    pub units: u64,
+    /// The categories counted so far.
+    pub found: u64,
+}
+
+/// The units of a cell: see the module docs.
+struct Plan {
+    /// Every unit of the cell, in search order.
+    units: Vec<Unit>,
+    /// Per shape, the search nodes above its units.
+    top: Vec<u64>,
+    /// The depth of the uniform cut.
+    depth: usize,
+}
+
+/// A unit of the uniform cut whose filled cells hold at most this many distinct non-identity
+/// composites is split further (see the module docs).
+pub const HEAVY_DISTINCT: u32 = 3;
+/// ... down to at most this many cells below the uniform cut.
+pub const HEAVY_EXTRA_DEPTH: usize = 20;
+
+/// Cuts a cell into units (see the module docs). A function of the cell, `modulus` and the code
+/// only.
+fn plan(layouts: &[Layout], modulus: u64) -> Plan {
+    let target = target_units(modulus);
+    let mut fillers: Vec<Filler> = layouts.iter().map(Filler::new).collect();
+    let max_cells = fillers.iter().map(|f| f.n_cells()).max().unwrap_or(0);
+    let mut depth = 0;
+    let (mut units, mut top) = loop {
+        let mut units = Vec::new();
+        let mut top = vec![0u64; layouts.len()];
+        for (s, filler) in fillers.iter_mut().enumerate() {
+            top[s] = filler.units(depth, &mut |path| {
+                units.push(Unit {
+                    shape: s,
+                    path: path.to_vec(),
+                })
+            });
+        }
+        let n_units = units.len() as u64;
+        if n_units >= target || depth >= max_cells || top.iter().sum::<u64>() >= 16 * target {
+            break (units, top);
+        }
+        depth += 1;
+    };
+    units.clear();
+    for (s, filler) in fillers.iter_mut().enumerate() {
+        top[s] = filler.heavy_split_units(depth, HEAVY_EXTRA_DEPTH, HEAVY_DISTINCT, &mut |path| {
+            units.push(Unit {
+                shape: s,
+                path: path.to_vec(),
+            })
+        });
+    }
+    Plan { units, top, depth }
+}
+
 /// Runs part `part` of the census `census` on `threads` workers (at least one): calls `visit`
 /// (when given) on every category of the part, in the order of the sequential search, and
-/// `progress(k, shapes done, shapes of k)` after each shape of the part, as
-/// [`super::census`] does. With `census.verify` the checks run on the categories of the part.
+/// `progress` after each unit and each shape of the part. With `census.verify` the checks run on the categories of the part.
 ///
 /// Panics if `census.options.arrows > MAX_ARROWS` (callers check).
 pub fn census_split(
@@ -227,7 +323,7 @@ pub fn census_split(
     part: Part,
     threads: usize,
     mut visit: Option<Visit<'_>>,
-    progress: &mut dyn FnMut(usize, usize, usize),
+    progress: &mut dyn FnMut(&Progress),
 ) -> Result<SplitReport, EnumerateError> {
     let opts = &census.options;
     assert!(opts.arrows <= MAX_ARROWS, "at most {MAX_ARROWS} arrows");
@@ -240,38 +336,26 @@ pub fn census_split(
         stats.by_objects.insert(sh.k, 0);
         stats.skeletal_by_objects.insert(sh.k, 0);
     }
-    // The cut: the smallest depth with enough units.
-    let target = target_units(part.modulus);
-    let max_cells = {
-        let mut m = 0;
-        for lay in &layouts {
-            m = m.max(Filler::new(lay).n_cells());
-        }
-        m
-    };
-    let mut depth = 0;
-    let (units, total_units, top) = loop {
-        let mut mine = Vec::new();
-        let mut u = 0u64;
-        let mut top = vec![0u64; shs.len()];
-        for (s, lay) in layouts.iter().enumerate() {
-            let mut filler = Filler::new(lay);
-            top[s] = filler.units(depth, &mut |path, _| {
-                if part.owns(u) {
-                    mine.push(Unit {
-                        shape: s,
-                        path: path.to_vec(),
-                    });
-                }
-                u += 1;
+    for (s, lay) in layouts.iter().enumerate() {
+        let order = lay.group_order();
+        if order > super::fill::MAX_GROUP as u128 {
+            return Err(EnumerateError::GroupTooLarge {
+                objects: shs[s].k,
+                order,
             });
         }
-        // Stop at enough units, or before every part spends too long numbering them.
-        if u >= target || depth >= max_cells || top.iter().sum::<u64>() >= 16 * target {
-            break (mine, u, top);
-        }
-        depth += 1;
-    };
+    }
+    let plan = plan(&layouts, part.modulus);
+    let total_units = plan.units.len() as u64;
+    let top = plan.top;
+    let depth = plan.depth;
+    let units: Vec<Unit> = plan
+        .units
+        .into_iter()
+        .enumerate()
+        .filter(|(u, _)| part.owns(*u as u64))
+        .map(|(_, u)| u)
+        .collect();
     for (s, &t) in top.iter().enumerate() {
         if part.owns(s as u64) {
             stats.shapes += 1;
@@ -290,20 +374,36 @@ pub fn census_split(
     let next = AtomicUsize::new(0);
     let mut error: Option<EnumerateError> = None;
     let mut forms: HashSet<Vec<u8>> = HashSet::new();
-    let mut skeleton_forms: HashSet<Vec<u8>> = HashSet::new();
+    let mut skeleton_forms: BTreeMap<(usize, usize), HashSet<Vec<u8>>> = BTreeMap::new();
     let mut shape_done = vec![false; shs.len()];
     // Shapes of this part with no unit of this part are done from the start, in order.
     let mut remaining = vec![0usize; shs.len()];
     for u in &units {
         remaining[u.shape] += 1;
     }
-    let mut report_shape = |s: usize, per_k: &mut BTreeMap<usize, (usize, usize)>| {
-        if part.owns(s as u64) && !shape_done[s] {
+    let part_units = units.len() as u64;
+    // Reports the end of shape `s` (`shape_end`), or a unit of shape `s` done.
+    let mut report = |s: usize,
+                      shape_end: bool,
+                      units_done: u64,
+                      found: u64,
+                      per_k: &mut BTreeMap<usize, (usize, usize)>| {
+        if shape_end {
+            if !part.owns(s as u64) || shape_done[s] {
+                return;
+            }
             shape_done[s] = true;
-            let e = per_k.get_mut(&shs[s].k).expect("counted above");
-            e.0 += 1;
-            progress(shs[s].k, e.0, e.1);
+            per_k.get_mut(&shs[s].k).expect("counted above").0 += 1;
         }
+        let (shapes_done, shapes) = per_k.get(&shs[s].k).copied().unwrap_or_default();
+        progress(&Progress {
+            objects: shs[s].k,
+            shapes_done,
+            shapes,
+            units_done,
+            units: part_units,
+            found,
+        });
     };
     std::thread::scope(|scope| {
         let (tx, rx) = std::sync::mpsc::channel::<(usize, UnitResult)>();
@@ -350,12 +450,16 @@ pub fn census_split(
                             let f = form(&c).and_then(|f| {
                                 let sk = crate::search::skeleton::skeleton(&c)
                                     .map_err(EnumerateError::Skeleton)?;
-                                Ok((f, form(&sk.category)?))
+                                let size = (sk.category.n_arrows(), sk.category.n_objects());
+                                Ok((f, form(&sk.category)?, size))
                             });
                             match f {
-                                Ok((f, sk)) => {
-                                    r.forms.push((f, sk, crate::theory::table::to_line(&c)))
-                                }
+                                Ok((form, skeleton, size)) => r.forms.push(UnitForm {
+                                    form,
+                                    skeleton,
+                                    size,
+                                    line: crate::theory::table::to_line(&c),
+                                }),
                                 Err(e) => {
                                     r.error = Some(e);
                                     return;
@@ -378,6 +482,8 @@ pub fn census_split(
         let mut flushed = 0usize;
         let mut s_next = 0usize;
         let mut emit_error: Option<EnumerateError> = None;
+        let mut units_done = 0u64;
+        let mut found = 0u64;
         let mut flush = |i: usize,
                          r: UnitResult,
                          s_next: &mut usize,
@@ -385,7 +491,7 @@ pub fn census_split(
             let sh = units[i].shape;
             // Shapes before this unit's shape are finished.
             while *s_next < sh {
-                report_shape(*s_next, per_k);
+                report(*s_next, true, units_done, found, per_k);
                 *s_next += 1;
             }
             let k = shs[sh].k;
@@ -399,12 +505,18 @@ pub fn census_split(
                 error = Some(e);
                 return;
             }
-            for (f, sk, line) in r.forms {
+            for UnitForm {
+                form: f,
+                skeleton: sk,
+                size,
+                line,
+            } in r.forms
+            {
                 if !forms.insert(f) {
                     error = Some(EnumerateError::DuplicateForm(line));
                     return;
                 }
-                skeleton_forms.insert(sk);
+                skeleton_forms.entry(size).or_default().insert(sk);
             }
             if let Some(v) = visit.as_mut() {
                 for c in &r.cats {
@@ -415,9 +527,13 @@ pub fn census_split(
                 }
             }
             remaining[sh] -= 1;
+            units_done += 1;
+            found += r.count;
             if remaining[sh] == 0 {
-                report_shape(sh, per_k);
+                report(sh, true, units_done, found, per_k);
                 *s_next = sh + 1;
+            } else {
+                report(sh, false, units_done, found, per_k);
             }
         };
         for (i, r) in rx {
@@ -428,7 +544,7 @@ pub fn census_split(
             }
         }
         while s_next < shs.len() {
-            report_shape(s_next, &mut per_k);
+            report(s_next, true, units_done, found, &mut per_k);
             s_next += 1;
         }
         if error.is_none() {
@@ -440,17 +556,22 @@ pub fn census_split(
         return Err(e);
     }
     let verified = if census.verify {
-        let skeletal = skeletal_forms(opts.arrows)?;
-        let missing = skeleton_forms
-            .iter()
-            .filter(|k| !skeletal.contains(*k))
-            .count();
+        let mut missing = 0;
+        for (&(m, k), sks) in &skeleton_forms {
+            missing += if m == opts.arrows {
+                // A skeleton with as many arrows is the category itself, of this run.
+                sks.iter().filter(|f| !forms.contains(*f)).count()
+            } else {
+                let skeletal = skeletal_forms(m, k)?;
+                sks.iter().filter(|f| !skeletal.contains(*f)).count()
+            };
+        }
         if missing > 0 {
             return Err(EnumerateError::SkeletonsMissing(missing));
         }
         Some(Verified {
             distinct_forms: forms.len(),
-            distinct_skeletons: skeleton_forms.len(),
+            distinct_skeletons: skeleton_forms.values().map(HashSet::len).sum(),
         })
     } else {
         None
