@@ -336,3 +336,25 @@ fn a_cell_beyond_the_filler_is_undecided() {
         "{out}"
     );
 }
+
+#[test]
+fn census_cells_with_at_most_three_non_identity_arrows() {
+    // The cheap cells of the census table (n - k <= 3, up to n = 12), in CI. The cells with
+    // 11 and 12 objects need the shapes up to the objects without non-identity arrows: 12!
+    // object permutations would not fit in memory.
+    let (_, census, _) = table();
+    let mut checked = 0;
+    for (n, k, want) in census.into_iter().filter(|&(n, k, _)| n - k <= 3) {
+        let s = enumerate(
+            &Options {
+                arrows: n,
+                objects: Some(k),
+                skeletal: false,
+            },
+            &mut |_| {},
+        );
+        assert_eq!(s.total(), want, "cell ({n}, {k})");
+        checked += 1;
+    }
+    assert_eq!(checked, 20);
+}

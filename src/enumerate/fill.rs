@@ -201,13 +201,13 @@ impl<'a> Filler<'a> {
     /// Work units cut deeper where the search is heavy: the prefixes at depth `depth` (capped
     /// at the number of cells), where a prefix whose filled cells hold at most `max_distinct`
     /// distinct non-identity composites is replaced by its children, recursively, down to
-    /// `extra` cells below `depth` (and never below the last cell). Calls `unit` with the path
+    /// depth `limit` (and never below the last cell). Calls `unit` with the path
     /// of each unit in the order of [`Filler::run`] and returns the search nodes above the units
     /// (as [`Filler::units`]); none when some cell has no candidate.
     pub fn heavy_split_units(
         &mut self,
         depth: usize,
-        extra: usize,
+        limit: usize,
         max_distinct: u32,
         unit: &mut dyn FnMut(&[u8]),
     ) -> u64 {
@@ -217,7 +217,7 @@ impl<'a> Filler<'a> {
         let cut = depth.min(self.cells.len());
         let mut path = Vec::new();
         let mut top = 0;
-        self.rec_heavy(0, cut, extra, max_distinct, &mut path, &mut top, unit);
+        self.rec_heavy(0, cut, limit, max_distinct, &mut path, &mut top, unit);
         top
     }
 
@@ -226,7 +226,7 @@ impl<'a> Filler<'a> {
         &mut self,
         ci: usize,
         cut: usize,
-        extra: usize,
+        limit: usize,
         max_distinct: u32,
         path: &mut Vec<u8>,
         top: &mut u64,
@@ -243,7 +243,7 @@ impl<'a> Filler<'a> {
                 .iter()
                 .filter(|&&v| v as usize >= k)
                 .fold(0u32, |m, &v| m | 1 << v);
-            if ci >= cut + extra || mask.count_ones() > max_distinct {
+            if ci >= limit || mask.count_ones() > max_distinct {
                 unit(path);
                 return;
             }
@@ -253,7 +253,7 @@ impl<'a> Filler<'a> {
             let mark = self.log.len();
             if self.try_cell(ci, vi) {
                 path.push(vi as u8);
-                self.rec_heavy(ci + 1, cut, extra, max_distinct, path, top, unit);
+                self.rec_heavy(ci + 1, cut, limit, max_distinct, path, top, unit);
                 path.pop();
             }
             self.undo(mark);

@@ -17,7 +17,8 @@
 //!    a shape.
 //! 2. *Heavy prefixes deeper*: a prefix of the uniform cut whose cells hold at most
 //!    [`HEAVY_DISTINCT`] distinct non-identity composites is replaced by its children,
-//!    recursively, down to [`HEAVY_EXTRA_DEPTH`] cells below `d`. Tables with few distinct
+//!    recursively, down to [`HEAVY_EXTRA_DEPTH`] cells below `d` or to [`HEAVY_MIN_DEPTH`] cells,
+//!    whichever is deeper. Tables with few distinct
 //!    composites (nearly nilpotent ones) are most of every cell, so their prefixes carry most
 //!    of the search: for the monoids of order 7 cut at 9 cells, the 170 of the 1,301 prefixes
 //!    with at most 3 distinct composites hold 96% of the search nodes, and the heaviest
@@ -274,8 +275,11 @@ struct Plan {
 /// A unit of the uniform cut whose filled cells hold at most this many distinct non-identity
 /// composites is split further (see the module docs).
 pub const HEAVY_DISTINCT: u32 = 3;
-/// ... down to at most this many cells below the uniform cut.
+/// ... down to this many cells below the uniform cut, or to [`HEAVY_MIN_DEPTH`] cells if that is
+/// deeper.
 pub const HEAVY_EXTRA_DEPTH: usize = 20;
+/// See [`HEAVY_EXTRA_DEPTH`].
+pub const HEAVY_MIN_DEPTH: usize = 30;
 
 /// Cuts a cell into units (see the module docs). A function of the cell, `modulus` and the code
 /// only.
@@ -303,12 +307,17 @@ fn plan(layouts: &[Layout], modulus: u64) -> Plan {
     };
     units.clear();
     for (s, filler) in fillers.iter_mut().enumerate() {
-        top[s] = filler.heavy_split_units(depth, HEAVY_EXTRA_DEPTH, HEAVY_DISTINCT, &mut |path| {
-            units.push(Unit {
-                shape: s,
-                path: path.to_vec(),
-            })
-        });
+        top[s] = filler.heavy_split_units(
+            depth,
+            (depth + HEAVY_EXTRA_DEPTH).max(HEAVY_MIN_DEPTH),
+            HEAVY_DISTINCT,
+            &mut |path| {
+                units.push(Unit {
+                    shape: s,
+                    path: path.to_vec(),
+                })
+            },
+        );
     }
     Plan { units, top, depth }
 }
