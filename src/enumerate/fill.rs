@@ -193,7 +193,8 @@ impl<'a> Filler<'a> {
         let cut = depth.min(self.cells.len()).max(path.len());
         let mut p = path.to_vec();
         let mut top = 0;
-        self.rec_units(path.len(), cut, &mut p, &mut top, unit);
+        // The uniform cut: no prefix is heavy below `cut`.
+        self.rec_heavy(path.len(), cut, cut, 0, &mut p, &mut top, unit);
         self.unreplay(path, mark);
         top
     }
@@ -233,7 +234,7 @@ impl<'a> Filler<'a> {
         unit: &mut dyn FnMut(&[u8]),
     ) {
         if ci >= cut {
-            if ci == self.cells.len() {
+            if ci == self.cells.len() || ci >= limit {
                 unit(path);
                 return;
             }
@@ -243,7 +244,7 @@ impl<'a> Filler<'a> {
                 .iter()
                 .filter(|&&v| v as usize >= k)
                 .fold(0u32, |m, &v| m | 1 << v);
-            if ci >= limit || mask.count_ones() > max_distinct {
+            if mask.count_ones() > max_distinct {
                 unit(path);
                 return;
             }
@@ -288,31 +289,6 @@ impl<'a> Filler<'a> {
     fn clear(&mut self, ci: usize) {
         self.tab[self.cell_slot[ci]] = NONE;
         self.vals[ci] = NONE;
-    }
-
-    fn rec_units(
-        &mut self,
-        ci: usize,
-        cut: usize,
-        path: &mut Vec<u8>,
-        top: &mut u64,
-        unit: &mut dyn FnMut(&[u8]),
-    ) {
-        if ci == cut {
-            unit(path);
-            return;
-        }
-        *top += 1;
-        for vi in 0..self.cand[ci].len() {
-            let mark = self.log.len();
-            if self.try_cell(ci, vi) {
-                path.push(vi as u8);
-                self.rec_units(ci + 1, cut, path, top, unit);
-                path.pop();
-            }
-            self.undo(mark);
-        }
-        self.clear(ci);
     }
 
     /// Sets the cells of a prefix path (with their lex-leader state), asserting each is accepted;
