@@ -1,7 +1,7 @@
 //! `catcheck enumerate`: every category with n arrows, once up to isomorphism, with counts per
 //! object number. The library hands out every generated category checked by the kernel's axiom
 //! check; `--verify` also checks with canonical forms that no two are isomorphic and that the
-//! skeleton of each is among the skeletal categories with at most n arrows
+//! skeleton of each is among the skeletal categories of its own size
 //! ([`catcheck::enumerate::census`]).
 
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};

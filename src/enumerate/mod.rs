@@ -26,7 +26,7 @@
 //! on the table. [`census`] runs the enumerator for `catcheck enumerate`: every category it hands
 //! out is a checked [`Category`] (the kernel's check, Light's test), and with `verify` it also
 //! checks with canonical forms that no two are isomorphic and that the skeleton of each
-//! ([`crate::search::skeleton`]) is among the skeletal categories with at most `n` arrows.
+//! ([`crate::search::skeleton`]) is among the skeletal categories of its own size.
 //!
 //! The inner loop (the filler) works on raw byte tables of its own layout; only the categories
 //! it emits are built as tables and checked, so the checks cost a small fraction of the run.

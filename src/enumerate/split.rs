@@ -324,7 +324,9 @@ fn plan(layouts: &[Layout], modulus: u64) -> Plan {
 
 /// Runs part `part` of the census `census` on `threads` workers (at least one): calls `visit`
 /// (when given) on every category of the part, in the order of the sequential search, and
-/// `progress` after each unit and each shape of the part. With `census.verify` the checks run on the categories of the part.
+/// `progress` after each unit and each shape of the part. With `census.verify` the checks run
+/// on the categories of the part. Fails with [`EnumerateError::GroupTooLarge`] before any work
+/// when a shape's layout group is beyond the filler.
 ///
 /// Panics if `census.options.arrows > MAX_ARROWS` (callers check).
 pub fn census_split(
