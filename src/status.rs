@@ -35,7 +35,7 @@ pub fn line(who: &str, msg: &str) {
 }
 
 /// A progress line with a count, a rate and an estimated time to go, redrawn at most five
-/// times a second (and only on a terminal, as [`line`]).
+/// times a second (and only on a terminal, as [`line()`]).
 #[derive(Debug)]
 pub struct Meter {
     who: &'static str,
