@@ -39,12 +39,14 @@
 //! a.verify(&z4).unwrap();
 //! ```
 
+pub mod lexmin;
 pub mod refine;
 pub mod search;
 
 use crate::core::functor::{check_isomorphism, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
+pub use lexmin::{lexmin_form, lexmin_form_with_budget};
 pub use search::SearchStats;
 use std::fmt;
 

@@ -630,6 +630,11 @@ pub struct CanonArgs {
     /// Machine output: one JSON object per category (JSON Lines).
     #[arg(long)]
     pub json: bool,
+    /// Print the SmallCategories database's form instead: the lexicographically least table of
+    /// the class with the identities first (arrows `0..k`), a line of its file
+    /// `database/cats<n>-<k>.txt`.
+    #[arg(long)]
+    pub lexmin: bool,
 }
 
 /// `catcheck enumerate`.

@@ -4,7 +4,7 @@
 
 use super::args::{CanonArgs, Format};
 use super::CliError;
-use catcheck::canon::{canonical_form, CanonError};
+use catcheck::canon::{canonical_form, lexmin_form, CanonError};
 use catcheck::core::explicit::FiniteCategory;
 use catcheck::core::{AnyCategory, Category};
 use catcheck::theory::{read_text, spec, table};
@@ -19,8 +19,13 @@ enum Outcome {
     Budget(u64),
 }
 
-fn canon_of(label: &str, c: &Category) -> Result<Outcome, CliError> {
-    match canonical_form(c) {
+fn canon_of(label: &str, c: &Category, lexmin: bool) -> Result<Outcome, CliError> {
+    let form = if lexmin {
+        lexmin_form(c)
+    } else {
+        canonical_form(c)
+    };
+    match form {
         Ok(cf) => Ok(Outcome::Form(Box::new(cf))),
         Err(CanonError::OutOfBudget { nodes }) => Ok(Outcome::Budget(nodes)),
         Err(e) => Err(CliError(format!("{label}: {e}"))),
@@ -97,7 +102,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
     let mut status = super::EXIT_HOLDS;
     for (label, c) in items {
         let outcome = match &c {
-            Ok(c) => canon_of(&label, c)?,
+            Ok(c) => canon_of(&label, c, a.lexmin)?,
             Err(reason) => Outcome::Invalid(reason.clone()),
         };
         match outcome {
@@ -116,14 +121,16 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         "search": {"nodes": cf.stats.nodes, "leaves": cf.stats.leaves,
                                    "automorphisms": cf.stats.automorphisms},
                         "verified": true,
+                        "form": if a.lexmin { "lexmin" } else { "canonical" },
                     });
                     println!("{j}");
                 } else {
                     println!("{}", cf.table_line());
                     eprintln!(
-                        "{label}: {} objects, {} arrows, hash {:016x} ({} search nodes; relabelling re-checked by the core)",
+                        "{label}: {} objects, {} arrows, {}hash {:016x} ({} search nodes; relabelling re-checked by the core)",
                         c.n_objects(),
                         c.n_arrows(),
+                        if a.lexmin { "lexicographically least table, " } else { "" },
                         cf.hash(),
                         cf.stats.nodes
                     );
