@@ -255,10 +255,8 @@ pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical
         max_nodes,
     };
     s.go(0)?;
-    let (cert, arrows) = match s.best {
-        Some(b) => b,
-        None => (Vec::new(), Vec::new()), // no arrows: the empty category
-    };
+    // the search always reaches a leaf (the empty category's is the empty labelling)
+    let (cert, arrows) = s.best.unwrap_or_default();
     let mut objects = vec![0usize; k];
     for x in c.objects() {
         objects[x.index()] = arrows[c.identity(x).index()];
