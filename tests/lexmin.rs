@@ -288,6 +288,30 @@ fn cyclic_group_of_order_twelve() {
 }
 
 #[test]
+fn groups_equal_brute_force() {
+    // groups have many automorphisms (the orbit pruning's case): Z6, Z2 × Z4, S3 and Z7,
+    // relabelled, against all (n-1)! relabellings
+    use catcheck::construct::{product_group, transformation_monoid};
+    let gs = [
+        cyclic_group(6),
+        cyclic_group(7),
+        product_group(2, 4),
+        product_group(2, 2),
+        transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]),
+    ];
+    let sizes: Vec<usize> = gs.iter().map(|g| g.n_arrows()).collect();
+    assert_eq!(sizes, [6, 7, 8, 4, 6]);
+    for (i, g) in gs.iter().enumerate() {
+        for seed in 0..3 {
+            let r = random_relabel(&mut rng(seed), g).0;
+            let cf = lexmin_form(&r).unwrap();
+            let got: Vec<usize> = cf.certificate.iter().map(|&x| x as usize).collect();
+            assert_eq!(got, brute_force(&r), "group {i}, seed {seed}");
+        }
+    }
+}
+
+#[test]
 fn out_of_budget_is_an_error() {
     let z = cyclic_group(6);
     match lexmin_form_with_budget(&z, 2) {

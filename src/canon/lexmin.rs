@@ -26,6 +26,9 @@
 //! smaller or undecided goes on. Two candidates `x`, `y` for the same label are interchangeable
 //! when the transposition `(x y)` is an automorphism (it fixes every assigned arrow, so it maps
 //! the subtree of `x` onto that of `y`, with the same tables): only the first is explored.
+//! Likewise two leaves with equal tables give an automorphism `λ₁⁻¹∘λ₂`, and a candidate in the
+//! orbit of a tried one under the automorphisms found that fix every assigned arrow is skipped
+//! (nauty's orbit pruning).
 //!
 //! Every complete table the search compares is a relabelling in the group, and a subtree is cut
 //! only when all its tables are greater than one seen or are those of an explored subtree, so
@@ -34,6 +37,9 @@
 
 use super::{CanonError, Canonical, SearchStats, MAX_ARROWS};
 use crate::core::Category;
+
+/// The most automorphisms kept for pruning.
+const MAX_AUTOMORPHISMS: usize = 256;
 
 /// What the prefix of a partial relabelling says against the best table.
 enum Verdict {
@@ -56,6 +62,8 @@ struct Search {
     /// `at[p]`: the old arrow with new label `p`.
     at: Vec<usize>,
     best: Option<(Vec<usize>, Vec<usize>)>,
+    /// Automorphisms found (two leaves with equal tables), as maps of old labels.
+    automorphisms: Vec<Vec<usize>>,
     stats: SearchStats,
     max_nodes: u64,
 }
@@ -125,9 +133,55 @@ impl Search {
                 t[i * n + j] = if c == n { n } else { self.label[c] };
             }
         }
-        if self.best.as_ref().is_none_or(|(b, _)| t < *b) {
-            self.best = Some((t, self.label.clone()));
+        match &self.best {
+            Some((b, best_label)) if *b == t => {
+                // equal tables: `a ↦ λ_best⁻¹(λ(a))` is an automorphism
+                if self.automorphisms.len() < MAX_AUTOMORPHISMS {
+                    let mut best_at = vec![0usize; n];
+                    for (a, &p) in best_label.iter().enumerate() {
+                        best_at[p] = a;
+                    }
+                    let g: Vec<usize> = (0..n).map(|a| best_at[self.label[a]]).collect();
+                    self.automorphisms.push(g);
+                }
+            }
+            Some((b, _)) if *b <= t => {}
+            _ => self.best = Some((t, self.label.clone())),
         }
+    }
+
+    /// Whether `x` is the image of a tried candidate under the automorphisms found that fix
+    /// the arrows labelled `0..t`.
+    fn in_orbit(&self, t: usize, tried: &[usize], x: usize) -> bool {
+        if tried.is_empty() {
+            return false;
+        }
+        let gens: Vec<&Vec<usize>> = self
+            .automorphisms
+            .iter()
+            .filter(|g| self.at[..t].iter().all(|&a| g[a] == a))
+            .collect();
+        if gens.is_empty() {
+            return false;
+        }
+        let mut seen = vec![false; self.n];
+        let mut stack: Vec<usize> = tried.to_vec();
+        for &y in tried {
+            seen[y] = true;
+        }
+        while let Some(y) = stack.pop() {
+            for g in &gens {
+                let z = g[y];
+                if !seen[z] {
+                    if z == x {
+                        return true;
+                    }
+                    seen[z] = true;
+                    stack.push(z);
+                }
+            }
+        }
+        false
     }
 
     fn go(&mut self, t: usize) -> Result<(), CanonError> {
@@ -151,7 +205,7 @@ impl Search {
             if self.label[x] != n || self.is_id[x] != want_id {
                 continue;
             }
-            if tried.iter().any(|&y| self.twin[y * n + x]) {
+            if tried.iter().any(|&y| self.twin[y * n + x]) || self.in_orbit(t, &tried, x) {
                 self.stats.automorphisms += 1;
                 continue;
             }
@@ -199,7 +253,8 @@ fn transposition_is_automorphism(table: &[usize], n: usize, x: usize, y: usize) 
 ///
 /// # Complexity
 /// Exponential in the worst case (at most `k!·(n−k)!` leaves); each node costs `O(n³)`. The
-/// database's categories (`n ≤ 12`) take at most a few thousand nodes each (see GUIDE.md).
+/// database's categories with 11 and 12 arrows, relabelled, took at most 111,916 nodes each in
+/// the runs of GUIDE.md; groups are the hard case (every row is a permutation).
 ///
 /// # Example
 ///
@@ -251,6 +306,7 @@ pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical
         label: vec![n; n],
         at: vec![n; n],
         best: None,
+        automorphisms: Vec::new(),
         stats: SearchStats::default(),
         max_nodes,
     };
