@@ -24,6 +24,10 @@
 //! to the core's [`crate::core::check_isomorphism`] ([`Canonical::verify`]) before returning,
 //! so every form comes with a checked isomorphism from the input.
 //!
+//! [`lexmin`] computes another canonical form, the SmallCategories database's: the
+//! lexicographically least table with the identities first, by a branch and bound over the
+//! relabellings (refinement cannot be used there).
+//!
 //! [`crate::search::nauty`] encodes a category as a vertex-coloured graph for nauty and Traces
 //! (the benchmark and the cross-check tests).
 //!
@@ -39,12 +43,14 @@
 //! a.verify(&z4).unwrap();
 //! ```
 
+pub mod lexmin;
 pub mod refine;
 pub mod search;
 
 use crate::core::functor::{check_isomorphism, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
+pub use lexmin::{lexmin_form, lexmin_form_with_budget};
 pub use search::SearchStats;
 use std::fmt;
 
