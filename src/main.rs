@@ -1,7 +1,8 @@
 //! The `catcheck` command. Thin: parses flags (all defined in `cli/args.rs`), calls the library,
 //! prints, and maps outcomes to the documented exit statuses.
 //!
-//! Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided.
+//! Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided, 141
+//! standard output closed early.
 
 mod cli;
 

@@ -4,7 +4,8 @@
 //! Design decisions:
 //! - The exit statuses are one convention for every command of both programs: 0 the property
 //!   holds (or a benchmark's checks all hold), 1 it does not, 2 an input or usage error (also a
-//!   benchmark answer that failed its check), 3 undecided within the limits.
+//!   benchmark answer that failed its check), 3 undecided within the limits, 141 standard
+//!   output closed early (every write to standard output, the last flush included).
 //! - Progress goes to standard error and only when standard error is a terminal, as one line
 //!   rewritten in place; piped or redirected output stays exactly the program's answer.
 
@@ -18,6 +19,9 @@ pub const EXIT_FAILS: i32 = 1;
 pub const EXIT_USAGE: i32 = 2;
 /// Undecided within the limits.
 pub const EXIT_UNDECIDED: i32 = 3;
+/// Standard output was closed before everything was written (`catcheck ... | head`): the
+/// status of a process killed by SIGPIPE (128 + 13), as other Unix tools end.
+pub const EXIT_CLOSED_STDOUT: i32 = 141;
 
 /// Whether progress is shown: standard error is a terminal.
 pub fn shown() -> bool {
@@ -135,7 +139,7 @@ pub fn exit_quietly_on_closed_stdout() {
             .or_else(|| payload.downcast_ref::<&str>().copied())
             .unwrap_or("");
         if msg.starts_with("failed printing to stdout") && msg.contains("Broken pipe") {
-            std::process::exit(141);
+            std::process::exit(EXIT_CLOSED_STDOUT);
         }
         default_hook(info)
     }));

@@ -5,7 +5,8 @@ use std::path::PathBuf;
 
 /// catcheck: verify finite categories exactly, and apply them to soft robotics.
 ///
-/// Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided.
+/// Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided,
+/// 141 standard output closed early. A file argument `-` reads standard input.
 #[derive(Debug, Parser)]
 #[command(name = "catcheck", version, about, long_about = None)]
 pub struct Cli {
@@ -52,12 +53,29 @@ pub enum Command {
     Canon(CanonArgs),
     /// Generate every category with n arrows, once up to isomorphism, and count them.
     Enumerate(EnumerateArgs),
+    /// Print a shell completion script (bash, zsh, fish, elvish, powershell) on standard output.
+    Completions(CompletionsArgs),
+    /// Print catcheck's man page (roff) on standard output.
+    Man(ManArgs),
 }
+
+/// `catcheck completions`.
+#[derive(Debug, Args)]
+pub struct CompletionsArgs {
+    /// The shell: bash, zsh, fish, elvish or powershell.
+    #[arg(value_enum, ignore_case = true)]
+    pub shell: clap_complete::Shell,
+}
+
+/// `catcheck man`.
+#[derive(Debug, Args)]
+pub struct ManArgs {}
 
 /// `catcheck check`.
 #[derive(Debug, Args)]
 pub struct CheckArgs {
-    /// The theory file (JSON), or a composition-table file with `--format table`.
+    /// The theory file (JSON), or a composition-table file with `--format table` (`-`:
+    /// standard input).
     pub file: PathBuf,
     /// Input format.
     #[arg(long, value_enum, default_value = "theory")]
@@ -104,12 +122,15 @@ pub struct BudgetArgs {
     pub timeout: Option<f64>,
 }
 
-/// `catcheck functors`.
+/// `catcheck functors`. A category is `FILE#name`, `FILE` or `FILE:K`; `-` as FILE (`-#name`)
+/// reads standard input.
 #[derive(Debug, Args)]
 pub struct FunctorsArgs {
     /// The source category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    #[arg(allow_hyphen_values = true)]
     pub source: String,
     /// The target category.
+    #[arg(allow_hyphen_values = true)]
     pub target: String,
     /// Input format of both categories.
     #[arg(long, value_enum, default_value = "theory")]
@@ -137,7 +158,7 @@ pub struct FunctorsArgs {
     #[arg(long)]
     pub bijective_on_objects: bool,
     /// Only sections `s` of the functor entry `FILE#P` (`P: target → source`, `P ∘ s = Id`).
-    #[arg(long, value_name = "FILE#P")]
+    #[arg(long, value_name = "FILE#P", allow_hyphen_values = true)]
     pub section_of: Option<String>,
     /// Stop listing or counting after this many functors (the count is then a lower bound:
     /// undecided, exit status 3).
@@ -158,8 +179,10 @@ pub struct FunctorsArgs {
 #[derive(Debug, Args)]
 pub struct IsoArgs {
     /// The first category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    #[arg(allow_hyphen_values = true)]
     pub left: String,
     /// The second category.
+    #[arg(allow_hyphen_values = true)]
     pub right: String,
     /// Input format of both categories.
     #[arg(long, value_enum, default_value = "theory")]
@@ -179,6 +202,7 @@ pub struct IsoArgs {
 #[derive(Debug, Args)]
 pub struct SkeletonArgs {
     /// The category: `FILE#name`, `FILE`, or `FILE:K` with `--format table`.
+    #[arg(allow_hyphen_values = true)]
     pub category: String,
     /// Input format.
     #[arg(long, value_enum, default_value = "theory")]
@@ -226,8 +250,10 @@ pub struct EquivalenceArgs {
 #[derive(Debug, Args)]
 pub struct FuncatArgs {
     /// The source category A.
+    #[arg(allow_hyphen_values = true)]
     pub source: String,
     /// The target category B.
+    #[arg(allow_hyphen_values = true)]
     pub target: String,
     /// Input format of both categories.
     #[arg(long, value_enum, default_value = "theory")]
@@ -273,7 +299,7 @@ pub struct MovedBenchArgs {
 #[derive(Debug, Args)]
 pub struct MobArgs {
     /// The theory file, or FILE#name for one entry (all category entries when no name is given).
-    #[arg(required_unless_present = "block")]
+    #[arg(required_unless_present = "block", allow_hyphen_values = true)]
     pub file: Option<String>,
     /// A block model instead of a file: N,SCALE or N,SCALE,BLOCKS (blocks default N/2^SCALE).
     #[arg(long, value_name = "N,S[,B]", conflicts_with = "file")]
@@ -300,6 +326,7 @@ pub struct MobArgs {
 pub struct RobotArgs {
     /// The theory file holding one composite (FILE#name to pick one), or two categories and a
     /// functor between them (read as P_robot: composite → robot, with no target part).
+    #[arg(allow_hyphen_values = true)]
     pub file: String,
     /// Refuse to build a transition system or block model with more states than this.
     #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
@@ -404,8 +431,8 @@ pub struct GripperModelArgs {
     /// Pixels N (a power of two).
     #[arg(long, default_value_t = 1024)]
     pub n: usize,
-    /// Target profile: A = sin(2πx/N·w), B = 0.8·(sin(2πx/N·w/2) + sin(2πx/N·w)).
-    #[arg(long, value_enum, default_value = "a")]
+    /// Target profile (TARGET A or B; `a`, `A`, `b`, `B`): A = sin(2πx/N·w), B = 0.8·(sin(2πx/N·w/2) + sin(2πx/N·w)).
+    #[arg(long, value_enum, ignore_case = true, default_value = "a")]
     pub target: TargetArg,
     /// Target profile read from a file: N numbers separated by spaces, commas or newlines
     /// (`#` starts a comment). Overrides --target.
@@ -575,8 +602,8 @@ pub struct GripperMobArgs {
     /// Pixels N (a power of two, 8 to 32 is the useful range).
     #[arg(long, default_value_t = 16)]
     pub n: usize,
-    /// Target profile.
-    #[arg(long, value_enum, default_value = "a")]
+    /// Target profile (TARGET A or B; either case).
+    #[arg(long, value_enum, ignore_case = true, default_value = "a")]
     pub target: TargetArg,
     /// Target profile read from a file (N numbers). Overrides --target.
     #[arg(long, value_name = "FILE")]
@@ -623,6 +650,7 @@ pub struct GripperMobArgs {
 pub struct CanonArgs {
     /// The category: `FILE#name` (theory file), or with `--format table` a table file (`FILE:K`
     /// for line K; without `:K` every line gets its canonical table).
+    #[arg(allow_hyphen_values = true)]
     pub category: String,
     /// Input format.
     #[arg(long, value_enum, default_value = "theory")]

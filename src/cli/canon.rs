@@ -72,11 +72,12 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                 vec![(nc.label, c)]
             } else {
                 let text = read_text(Path::new(&a.category))?;
+                let shown = catcheck::theory::input_name(Path::new(&a.category));
                 let mut v = Vec::new();
                 for (k, l) in table::lines(&text) {
                     let loc = format!("line {k}");
                     let m = table::parse_matrix(l, &loc).map_err(|mut e| {
-                        e.file = a.category.clone();
+                        e.file = shown.clone();
                         e
                     })?;
                     let label = format!("{}:{k}", a.category);
@@ -88,7 +89,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     ));
                 }
                 if v.is_empty() {
-                    return Err(CliError(format!("{}: the file holds no table", a.category)));
+                    return Err(CliError(format!("{shown}: the file holds no table")));
                 }
                 v
             }

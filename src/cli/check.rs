@@ -54,7 +54,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
             Ok(exit(&verdicts))
         }
         Format::Table => {
-            let file = a.file.display().to_string();
+            let file = theory::input_name(&a.file);
             let text = theory::read_text(&a.file)?;
             let r = check_table(&text, &file, m, limit)?;
             for v in &r.verdicts {

@@ -11,7 +11,6 @@ use catcheck::count::{
     count_by, BlockModel, Count, CountError, Method, Observer, MAX_EXACT_TOP, MAX_SIZE,
 };
 use serde_json::{json, Value};
-use std::io::Write;
 use std::time::Instant;
 
 fn log10_text(c: &Count) -> String {
@@ -273,17 +272,11 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
         }
     }
     let clock = Instant::now();
-    let stdout = std::io::stdout();
-    let mut lock = stdout.lock();
-    match lock.write_all(out.as_bytes()).and_then(|_| lock.flush()) {
-        Ok(()) => {
-            if std::env::var_os("CATCHECK_PROFILE").is_some() {
-                let ms = clock.elapsed().as_secs_f64() * 1e3;
-                eprintln!("catcheck: profile: writing {} bytes: {ms:.1} ms", out.len());
-            }
-            Ok(EXIT_HOLDS)
-        }
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(EXIT_HOLDS),
-        Err(e) => Err(CliError(format!("writing the output: {e}"))),
+    // A closed standard output is exit status 141 (it was 0 here: the error was dropped).
+    let code = super::write_stdout(out.as_bytes())?;
+    if code == EXIT_HOLDS && std::env::var_os("CATCHECK_PROFILE").is_some() {
+        let ms = clock.elapsed().as_secs_f64() * 1e3;
+        eprintln!("catcheck: profile: writing {} bytes: {ms:.1} ms", out.len());
     }
+    Ok(code)
 }

@@ -137,9 +137,9 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
 fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
     let mut parts = Vec::new();
     for f in &m.files {
-        let name = f.display().to_string();
-        let text = std::fs::read_to_string(f)
-            .map_err(|e| CliError(format!("merge: {name}: cannot read: {e}")))?;
+        let name = catcheck::theory::input_name(f);
+        let text = catcheck::theory::read_text(f)
+            .map_err(|e| CliError(format!("merge: {name}: {}", e.message)))?;
         // The whole file is one JSON document, or its last line is.
         let v: serde_json::Value = serde_json::from_str(&text)
             .or_else(|_| serde_json::from_str(text.lines().last().unwrap_or("")))

@@ -30,9 +30,13 @@ pub(super) fn target_kind(
 ) -> Result<TargetKind, CliError> {
     match file {
         Some(path) => {
-            let shown = path.display().to_string();
-            let text = std::fs::read_to_string(path)
-                .map_err(|e| CliError(format!("{shown}: cannot read the target file: {e}")))?;
+            let shown = catcheck::theory::input_name(path);
+            let text = catcheck::theory::read_text(path).map_err(|e| {
+                CliError(format!(
+                    "{shown}: cannot read the target file: {}",
+                    e.message
+                ))
+            })?;
             Ok(TargetKind::Profile(parse_profile(&text, &shown, n)?))
         }
         None => Ok(match target {

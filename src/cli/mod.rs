@@ -1,10 +1,14 @@
 //! Command dispatch and the exit-status convention.
 
-use clap::Parser;
+use clap::FromArgMatches;
+use std::io::Write;
 
 pub mod args;
+pub mod help;
 
-pub use catcheck::status::{EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
+pub use catcheck::status::{
+    EXIT_CLOSED_STDOUT, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE,
+};
 
 /// An error of the command line: printed as `catcheck: <message>`, exit status 2.
 #[derive(Debug)]
@@ -33,7 +37,10 @@ fn moved_bench(rest: &[String]) -> CliError {
 
 /// Parses the command line and runs the command; returns the exit status.
 pub fn run() -> i32 {
-    let cli = match args::Cli::try_parse() {
+    let parsed = help::command()
+        .try_get_matches()
+        .and_then(|m| args::Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(c) => c,
         Err(e) => {
             let code = match e.kind() {
@@ -59,14 +66,54 @@ pub fn run() -> i32 {
         args::Command::Bench(a) => Err(moved_bench(&a.rest)),
         args::Command::Canon(a) => canon::run(a),
         args::Command::Enumerate(a) => enumerate::run(a),
+        args::Command::Completions(a) => completions(a),
+        args::Command::Man(_) => man(),
     };
-    match result {
+    let code = match result {
         Ok(code) => code,
         Err(CliError(msg)) => {
             eprintln!("catcheck: {msg}");
             EXIT_USAGE
         }
+    };
+    // What is still buffered goes out now, so that a closed pipe is seen here (exit 141), not
+    // ignored by the flush at exit.
+    match std::io::stdout().flush() {
+        Ok(()) => code,
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_CLOSED_STDOUT,
+        Err(e) => {
+            eprintln!("catcheck: writing standard output: {e}");
+            EXIT_USAGE
+        }
     }
+}
+
+/// Writes `bytes` to standard output and flushes: `Ok(0)`, or exit status 141 when standard
+/// output is closed (`catcheck ... | head`), or an error naming what failed.
+pub fn write_stdout(bytes: &[u8]) -> Result<i32, CliError> {
+    let stdout = std::io::stdout();
+    let mut lock = stdout.lock();
+    match lock.write_all(bytes).and_then(|_| lock.flush()) {
+        Ok(()) => Ok(EXIT_HOLDS),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(EXIT_CLOSED_STDOUT),
+        Err(e) => Err(CliError(format!("writing standard output: {e}"))),
+    }
+}
+
+/// Runs `catcheck completions SHELL`.
+fn completions(a: args::CompletionsArgs) -> Result<i32, CliError> {
+    let mut buf = Vec::new();
+    clap_complete::generate(a.shell, &mut help::command(), "catcheck", &mut buf);
+    write_stdout(&buf)
+}
+
+/// Runs `catcheck man`.
+fn man() -> Result<i32, CliError> {
+    let mut buf = Vec::new();
+    clap_mangen::Man::new(help::command())
+        .render(&mut buf)
+        .map_err(|e| CliError(format!("man: {e}")))?;
+    write_stdout(&buf)
 }
 
 mod canon;

@@ -249,15 +249,41 @@ impl Entry {
     }
 }
 
-/// Reads and resolves a theory file with the given kinds.
+/// Reads and resolves a theory file with the given kinds (`-`: standard input, see
+/// [`read_text`]).
 pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    let name = path.display().to_string();
+    let name = input_name(path);
     let text = read_text(path)?;
     parse_str(&text, &name, kinds)
 }
 
-/// Reads a file as UTF-8 text, with a size limit.
+/// The path that names standard input on the command line.
+pub const STDIN_PATH: &str = "-";
+
+/// How errors name standard input (the path `-`).
+pub const STDIN_NAME: &str = "standard input";
+
+/// Whether `path` is `-`, standard input.
+pub fn is_stdin(path: &Path) -> bool {
+    path.as_os_str() == STDIN_PATH
+}
+
+/// How errors name the input `path`: its display form, or "standard input" for `-`.
+pub fn input_name(path: &Path) -> String {
+    if is_stdin(path) {
+        STDIN_NAME.to_string()
+    } else {
+        path.display().to_string()
+    }
+}
+
+/// Reads a file as UTF-8 text, with a size limit ([`MAX_FILE_BYTES`]). The path `-` reads
+/// standard input instead, named "standard input" in errors; standard input is read once, so
+/// naming `-` twice (`iso - -`) reads the same text twice.
 pub fn read_text(path: &Path) -> Result<String, TheoryError> {
+    if is_stdin(path) {
+        return read_stdin();
+    }
     let name = path.display().to_string();
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
     let meta = std::fs::metadata(path).map_err(|e| io(format!("cannot read: {e}")))?;
@@ -269,6 +295,26 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
     }
     let bytes = std::fs::read(path).map_err(|e| io(format!("cannot read: {e}")))?;
     String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+}
+
+/// Standard input as UTF-8 text, read once per process (with the size limit of a file).
+fn read_stdin() -> Result<String, TheoryError> {
+    use std::io::Read;
+    static TEXT: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
+    let text = TEXT.get_or_init(|| {
+        let mut bytes = Vec::new();
+        std::io::stdin()
+            .lock()
+            .take(MAX_FILE_BYTES + 1)
+            .read_to_end(&mut bytes)
+            .map_err(|e| format!("cannot read: {e}"))?;
+        if bytes.len() as u64 > MAX_FILE_BYTES {
+            return Err(format!("more than the limit of {MAX_FILE_BYTES} bytes"));
+        }
+        String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
+    });
+    text.clone()
+        .map_err(|m| TheoryError::of(ErrorKind::Io, STDIN_NAME, "", m))
 }
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.

@@ -2,7 +2,7 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{load_file, read_text, table, ErrorKind, Kinds, Theory, TheoryError};
+use super::{input_name, load_file, read_text, table, ErrorKind, Kinds, Theory, TheoryError};
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -39,7 +39,8 @@ pub fn resolve_in(
     file: &str,
     name: Option<&str>,
 ) -> Result<NamedCategory, TheoryError> {
-    let err = |m: String| TheoryError::of(ErrorKind::Resolve, file, "", m);
+    let shown = input_name(Path::new(file));
+    let err = |m: String| TheoryError::of(ErrorKind::Resolve, &shown, "", m);
     let name = match name {
         Some(n) => n.to_string(),
         None => {
@@ -90,7 +91,8 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         _ => (spec, None),
     };
     let text = read_text(Path::new(file))?;
-    let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, file, &loc, m);
+    let shown = input_name(Path::new(file));
+    let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, &shown, &loc, m);
     let all: Vec<(usize, &str)> = table::lines(&text).collect();
     let (k, l) = match line {
         Some(k) => {
@@ -128,13 +130,13 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
     };
     let loc = format!("line {k}");
     let m = table::parse_matrix(l, &loc).map_err(|mut e| {
-        e.file = file.to_string();
+        e.file = shown.clone();
         e
     })?;
     let c = table::from_matrix(&m).map_err(|e| {
         TheoryError::of(
             ErrorKind::Content,
-            file,
+            &shown,
             &loc,
             format!("not a category: {}", e.reason),
         )
