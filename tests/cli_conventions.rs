@@ -138,6 +138,35 @@ fn other_commands_read_standard_input() {
     let (_, fout, _) = run(EXE, &["canon", "theories/search.json#Z6"]);
     assert_eq!(code, 0, "{err}");
     assert_eq!(out.lines().last(), fout.lines().last());
+    // verify of a certificate on standard input.
+    let dir = std::env::temp_dir().join(format!("catcheck-stdin-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let cert = dir.join("iso.json");
+    let (code, _, err) = run(
+        EXE,
+        &[
+            "iso",
+            "theories/search.json#Z6",
+            "theories/search.json#Z2xZ3",
+            "--certificate",
+            cert.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(code, 0, "{err}");
+    let (code, out, err) = run_stdin(&["verify", "-"], &std::fs::read(&cert).unwrap());
+    assert_eq!(code, 0, "{err}");
+    assert!(out.contains("standard input"), "{out}");
+    let _ = std::fs::remove_dir_all(&dir);
+    // A target profile on standard input: the same system as from a file.
+    let profile: String = (0..8)
+        .map(|i| format!("{} ", (i % 3) as f64 * 0.5))
+        .collect();
+    let (code, out, err) = run_stdin(
+        &["gripper", "mob", "--n", "8", "--target-file", "-"],
+        profile.as_bytes(),
+    );
+    assert_eq!(code, 0, "{err}");
+    assert!(out.starts_with("{"), "{out}");
 }
 
 #[test]

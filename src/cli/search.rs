@@ -1084,7 +1084,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 /// Runs `catcheck verify`.
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     let text = read_text(&a.certificate)?;
-    let file = a.certificate.display().to_string();
+    let file = catcheck::theory::input_name(&a.certificate);
     let (code, out) = match verify_cert(&text) {
         Ok(v) => (
             EXIT_HOLDS,
