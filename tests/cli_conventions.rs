@@ -259,6 +259,23 @@ fn a_closed_pipe_ends_with_status_141() {
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert_eq!(code, Some(141), "{args:?}: {err}");
     }
+    // A file argument that is the closed pipe: `enumerate --emit /dev/stdout` (36,452 lines,
+    // 5.9 MB, far beyond a pipe buffer).
+    #[cfg(target_os = "linux")]
+    {
+        let args = [
+            "enumerate",
+            "--arrows",
+            "7",
+            "--emit",
+            "/dev/stdout",
+            "--threads",
+            "1",
+        ];
+        let (code, err) = status_after_closed_pipe(&args, 10);
+        assert!(!err.contains("panicked"), "{err}");
+        assert_eq!(code, Some(141), "{err}");
+    }
 }
 
 #[test]

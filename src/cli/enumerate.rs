@@ -96,11 +96,22 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
             return undecided(&options, part, &e.to_string(), a.json);
         }
         Err(e) if e.is_internal() => return Err(CliError(e.to_string())),
+        // `--emit /dev/stdout | head`: a closed pipe, exit status 141 as for standard output.
+        Err(EnumerateError::Visit(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            catcheck::status::clear();
+            return Ok(super::EXIT_CLOSED_STDOUT);
+        }
         Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
     };
     if let Some(mut w) = emit {
-        w.flush()
-            .map_err(|e| CliError(format!("--emit: cannot write: {e}")))?;
+        match w.flush() {
+            Ok(()) => {}
+            Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+                catcheck::status::clear();
+                return Ok(super::EXIT_CLOSED_STDOUT);
+            }
+            Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
+        }
     }
     catcheck::status::clear();
     let summary = PartSummary::of(&options, &report);
