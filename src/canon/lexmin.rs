@@ -317,15 +317,6 @@ pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical
     for x in c.objects() {
         objects[x.index()] = arrows[c.identity(x).index()];
     }
-    let (category, _) = crate::construct::relabel(c, &objects, &arrows)
-        .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
-    let cf = Canonical {
-        arrows,
-        objects,
-        category,
-        certificate: cert.iter().map(|&x| x as u32).collect(),
-        stats: s.stats,
-    };
-    cf.verify(c)?;
-    Ok(cf)
+    let certificate = cert.iter().map(|&x| x as u32).collect();
+    super::relabelled(c, arrows, objects, certificate, s.stats)
 }

@@ -214,13 +214,26 @@ pub fn canonical_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canoni
     for (i, x) in xs.iter().enumerate() {
         objects[x.index()] = i;
     }
+    relabelled(c, arrows, objects, cert, stats)
+}
+
+/// The canonical form of `c` under the relabelling `arrows`, `objects` (new labels), with its
+/// certificate: the relabelled category, re-checked by the kernel as isomorphic to `c`
+/// ([`Canonical::verify`]). The last step of every form in this module.
+fn relabelled(
+    c: &Category,
+    arrows: Vec<usize>,
+    objects: Vec<usize>,
+    certificate: Vec<u32>,
+    stats: SearchStats,
+) -> Result<Canonical, CanonError> {
     let (category, _) = crate::construct::relabel(c, &objects, &arrows)
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
     let cf = Canonical {
         arrows,
         objects,
         category,
-        certificate: cert,
+        certificate,
         stats,
     };
     cf.verify(c)?;
