@@ -52,6 +52,7 @@
 //! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 //! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
+//! | [`output`] | output files that are whole or absent (a temporary renamed on commit) |
 //! | [`status`] | exit statuses and the progress line of the command-line programs |
 
 #![deny(missing_docs)]
@@ -69,6 +70,7 @@ pub mod enumerate;
 pub mod gripper;
 pub mod hasse;
 pub mod mob;
+pub mod output;
 pub mod search;
 pub mod status;
 pub mod theory;

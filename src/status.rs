@@ -5,7 +5,8 @@
 //! - The exit statuses are one convention for every command of both programs: 0 the property
 //!   holds (or a benchmark's checks all hold), 1 it does not, 2 an input or usage error (also a
 //!   benchmark answer that failed its check), 3 undecided within the limits, 141 standard
-//!   output closed early (every write to standard output, the last flush included).
+//!   output closed early (every write to standard output, the last flush included), 130
+//!   interrupted by Ctrl-C (SIGINT), with no output file left partial.
 //! - Progress goes to standard error and only when standard error is a terminal, as one line
 //!   rewritten in place; piped or redirected output stays exactly the program's answer.
 
@@ -22,6 +23,9 @@ pub const EXIT_UNDECIDED: i32 = 3;
 /// Standard output was closed before everything was written (`catcheck ... | head`): the
 /// status of a process killed by SIGPIPE (128 + 13), as other Unix tools end.
 pub const EXIT_CLOSED_STDOUT: i32 = 141;
+/// Interrupted by Ctrl-C (SIGINT): the status of a process killed by SIGINT (128 + 2). No output
+/// file is left partial: the handler removes the temporaries of [`crate::output`] first.
+pub const EXIT_INTERRUPTED: i32 = 130;
 
 /// Whether progress is shown: standard error is a terminal.
 pub fn shown() -> bool {

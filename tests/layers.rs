@@ -18,6 +18,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("hasse", &["core"]),
     ("chart", &[]),
     ("status", &[]),
+    ("output", &[]),
     ("count", &[]),
     ("search", &["core", "construct", "hasse"]),
     ("canon", &["core", "construct", "search", "theory"]),
@@ -29,7 +30,7 @@ const LAYERS: &[(&str, &[&str])] = &[
         "mob",
         &["core", "construct", "theory", "check", "hasse", "search"],
     ),
-    ("gripper", &["count", "chart"]),
+    ("gripper", &["count", "chart", "output"]),
 ];
 
 fn root() -> PathBuf {

@@ -45,14 +45,14 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         return labelled_check(&a, arrows);
     }
     let mut emit = match &a.emit {
-        Some(p) => Some(std::io::BufWriter::new(std::fs::File::create(p).map_err(
-            |e| {
-                CliError(format!(
-                    "--emit {}: cannot create the file: {e}",
-                    p.display()
-                ))
-            },
-        )?)),
+        // Whole or absent: a temporary renamed over the file at the end (written directly
+        // when the file is a device or FIFO, `--emit /dev/stdout`).
+        Some(p) => Some(catcheck::output::AtomicFile::create(p).map_err(|e| {
+            CliError(format!(
+                "--emit {}: cannot create the file: {e}",
+                p.display()
+            ))
+        })?),
         None => None,
     };
     let options = Options {
@@ -103,8 +103,8 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         }
         Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
     };
-    if let Some(mut w) = emit {
-        match w.flush() {
+    if let Some(w) = emit {
+        match w.commit() {
             Ok(()) => {}
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
                 catcheck::status::clear();

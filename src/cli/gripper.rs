@@ -97,7 +97,7 @@ pub(super) fn threads(t: usize) -> usize {
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    std::fs::write(path, text)
+    catcheck::output::write_whole(path, text.as_bytes())
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 

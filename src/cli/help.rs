@@ -11,6 +11,7 @@ pub const EXIT_STATUSES: &str = "Exit statuses:
   1    the property does not hold
   2    input or usage error
   3    undecided within the limits (--max-nodes, --timeout, --limit)
+  130  interrupted (Ctrl-C): no output file is left partial
   141  standard output was closed early (e.g. `catcheck ... | head`)";
 
 /// The examples of the command at `path` (subcommand names joined by spaces; "" is

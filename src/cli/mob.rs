@@ -91,7 +91,7 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
             print!("{dot}");
             return Ok(0);
         }
-        std::fs::write(out, dot)
+        catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
             .map_err(|e| CliError(format!("--dot {out}: cannot write: {e}")))?;
     }
     if a.json {

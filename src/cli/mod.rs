@@ -35,6 +35,23 @@ fn moved_bench(rest: &[String]) -> CliError {
     ))
 }
 
+/// Installs the Ctrl-C (SIGINT) handler: it removes every temporary output file (the files
+/// being written are whole or absent, see `catcheck::output`), says `catcheck: interrupted`
+/// and ends the process with status 130. The command itself needs no check of its own.
+pub fn exit_cleanly_on_interrupt() {
+    let installed = ctrlc::set_handler(|| {
+        catcheck::output::remove_temporaries();
+        catcheck::status::clear();
+        eprintln!("catcheck: interrupted");
+        std::process::exit(catcheck::status::EXIT_INTERRUPTED);
+    });
+    if let Err(e) = installed {
+        // Without the handler Ctrl-C still ends the process (the default action); only a
+        // temporary file may be left.
+        eprintln!("catcheck: cannot catch Ctrl-C: {e}");
+    }
+}
+
 /// Parses the command line and runs the command; returns the exit status.
 pub fn run() -> i32 {
     let parsed = help::command()

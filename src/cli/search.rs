@@ -100,7 +100,7 @@ fn internal(e: impl std::fmt::Display) -> CliError {
 
 fn write_json(path: &Path, v: &impl Serialize) -> Result<(), CliError> {
     let text = serde_json::to_string(v).map_err(internal)?;
-    std::fs::write(path, text + "\n")
+    catcheck::output::write_whole(path, (text + "\n").as_bytes())
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 

@@ -199,7 +199,7 @@ pub struct AccuracyCsv {
 
 fn write(dir: &Path, name: &str, text: &str) -> Result<(), GripperError> {
     let p = dir.join(name);
-    std::fs::write(&p, text).map_err(|e| GripperError::Io {
+    crate::output::write_whole(&p, text.as_bytes()).map_err(|e| GripperError::Io {
         path: p.display().to_string(),
         why: format!("cannot write: {e}"),
     })
