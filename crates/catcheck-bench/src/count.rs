@@ -286,9 +286,9 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
         .map_err(|e| BenchError::Usage(format!("--out {}: cannot create: {e}", a.out.display())))?;
     let csv = a.out.join("bench-count.csv");
     let svg = a.out.join("bench-count.svg");
-    std::fs::write(&csv, csv_text(&rows))
+    catcheck::output::write_whole(&csv, csv_text(&rows).as_bytes())
         .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", csv.display())))?;
-    std::fs::write(&svg, svg_text(&rows))
+    catcheck::output::write_whole(&svg, svg_text(&rows).as_bytes())
         .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", svg.display())))?;
     println!("wrote {} and {}", csv.display(), svg.display());
     if failures.is_empty() {
