@@ -49,7 +49,7 @@ fn wait_until(child: &mut Child, what: &str, ready: impl Fn() -> bool) {
 }
 
 /// Sends SIGINT to `child` and returns its exit code and standard error.
-fn interrupt(mut child: Child) -> (Option<i32>, String) {
+fn interrupt(child: Child) -> (Option<i32>, String) {
     let st = Command::new("kill")
         .args(["-INT", &child.id().to_string()])
         .status()
