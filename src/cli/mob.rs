@@ -1,12 +1,15 @@
 //! `catcheck mob`: the size of a category of mobility, and the Hasse diagram of its skeleton
-//! (the work is in `catcheck::mob::sizes` and `catcheck::mob::hasse`).
+//! (the work is in `catcheck::mob::sizes` and `catcheck::mob::hasse`), or the generating arrows
+//! of an explicit category (`catcheck::mob::generators`).
 
 use super::args::MobArgs;
 use super::CliError;
+use catcheck::core::Category;
 use catcheck::mob::read::load_file_with;
 use catcheck::mob::sizes::{mob_sizes, MobItem, MobSize};
-use catcheck::mob::{self, hasse, BlockModel, MobOptions};
+use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
 use catcheck::theory::spec::split_entry;
+use catcheck::theory::{Body, Entry, Theory};
 use serde::Serialize;
 use std::io::IsTerminal;
 use std::path::Path;
@@ -35,6 +38,89 @@ fn parse_block(s: &str) -> Result<BlockModel, CliError> {
     let sc = num(v[1], "SCALE")?;
     let b = v.get(2).map(|x| num(x, "BLOCKS")).transpose()?;
     BlockModel::new(n, sc, b).map_err(|e| CliError(format!("--block: {e}")))
+}
+
+/// The explicit category `--dot` draws: the entry named, if it is a `"kind": "category"`
+/// entry; without a name, the file's only category entry when the file has no category of
+/// mobility.
+fn explicit_entry<'a>(
+    t: &'a Theory,
+    file: &str,
+    name: Option<&str>,
+) -> Result<Option<&'a Entry>, CliError> {
+    let is_cat = |e: &&Entry| matches!(e.body, Body::Category(_));
+    match name {
+        Some(n) => Ok(t.get(n).filter(is_cat)),
+        None => {
+            if t.entries.iter().any(|e| mob::scene::mob_of(e).is_some()) {
+                return Ok(None);
+            }
+            let cats: Vec<&Entry> = t.entries.iter().filter(is_cat).collect();
+            match cats.as_slice() {
+                [] => Ok(None),
+                [one] => Ok(Some(one)),
+                _ => Err(CliError(format!(
+                    "{file}: --dot draws one category; the file holds {} category entries: name one as FILE#NAME",
+                    cats.len()
+                ))),
+            }
+        }
+    }
+}
+
+/// `catcheck mob FILE#NAME --dot OUT` on an explicit category: its generating arrows
+/// (`catcheck::mob::generators`).
+fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, CliError> {
+    let Body::Category(ce) = &e.body else {
+        return Err(CliError(format!("{file}#{}: not a category entry", e.name)));
+    };
+    if out == "-" && a.json {
+        return Err(CliError(
+            "--dot - writes the drawing to standard output; with --json give --dot FILE".into(),
+        ));
+    }
+    let c = Category::new(ce.category.clone()).map_err(|err| {
+        CliError(format!(
+            "{file}#{}: {err}; only a category can be drawn (catcheck check {file} says more)",
+            e.name
+        ))
+    })?;
+    let dot = generators::to_dot(&c, &e.name, a.dot_max)
+        .map_err(|err| CliError(format!("--dot: {err}")))?;
+    if out == "-" {
+        print!("{dot}");
+        return Ok(0);
+    }
+    std::fs::write(out, &dot)
+        .map_err(|err| CliError(format!("--dot {out}: cannot write: {err}")))?;
+    let g = generators::generators(&c);
+    let non_identity = c.n_arrows() - c.n_objects();
+    if a.json {
+        let j = serde_json::json!({
+            "entries": [{
+                "name": e.name,
+                "what": "explicit category",
+                "objects": c.n_objects(),
+                "arrows": c.n_arrows().to_string(),
+                "irreducible_arrows": g.irreducible.len(),
+                "extra_drawn_arrows": g.extra.len(),
+                "composites_listed": g.composites.len(),
+            }]
+        });
+        println!("{j}");
+    } else {
+        println!("{}: explicit category", e.name);
+        println!("  objects: {}", c.n_objects());
+        println!("  arrows: {} ({non_identity} not identities)", c.n_arrows());
+        println!("  irreducible arrows: {}", g.irreducible.len());
+        println!(
+            "  composites drawn so that the drawn arrows generate: {}",
+            g.extra.len()
+        );
+        println!("  composites listed: {}", g.composites.len());
+        println!("Generating arrows written to {out}");
+    }
+    Ok(0)
 }
 
 /// Runs `catcheck mob`.
@@ -71,6 +157,11 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
             max_states: a.max_states,
         };
         theory = load_file_with(Path::new(file), &opts)?;
+        if let Some(out) = &a.dot {
+            if let Some(e) = explicit_entry(&theory, file, name)? {
+                return draw_explicit(&a, out, file, e);
+            }
+        }
         mob_sizes(&theory, file, name)?
     };
     if let Some(out) = &a.dot {

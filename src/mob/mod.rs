@@ -13,6 +13,7 @@
 //! | [`definitions`] | Definitions 9-14 together, as `catcheck robot` reports them |
 //! | [`error`] | the typed errors of these checks |
 //! | [`hasse`] | the Hasse diagram of a skeleton, for Graphviz |
+//! | [`generators`] | the drawing of an explicit category: its generating arrows, the composites listed |
 //! | [`theory`] | the theory-file kinds `transition_system`, `composite`, `block_model`, `coarse_grain` |
 //! | [`scene`] | what `catcheck robot` checks: the scene of a theory file, and the answer |
 //! | [`sizes`] | the sizes `catcheck mob` reports |
@@ -44,6 +45,7 @@ pub mod composite;
 pub mod critical;
 pub mod definitions;
 pub mod error;
+pub mod generators;
 pub mod hasse;
 pub mod read;
 pub mod scene;
