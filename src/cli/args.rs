@@ -307,10 +307,11 @@ pub struct MobArgs {
     /// Refuse to build a transition system or block model with more states than this.
     #[arg(long, default_value_t = catcheck::mob::DEFAULT_MAX_STATES)]
     pub max_states: usize,
-    /// Write the Hasse diagram of the skeleton in Graphviz DOT to this file (`-`: stdout).
+    /// Write the Hasse diagram of the skeleton (of an explicit category: its generating arrows)
+    /// in Graphviz DOT to this file (`-`: stdout).
     #[arg(long, value_name = "FILE")]
     pub dot: Option<String>,
-    /// The largest skeleton drawn by --dot.
+    /// The largest skeleton (objects), or explicit category (arrows), drawn by --dot.
     #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
     pub dot_max: usize,
     /// Machine output: the last line is one JSON object.
