@@ -85,7 +85,6 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
             "catcheck mob theories/poset_divisors12.json",
             "catcheck mob --block 16,2 --json",
             "catcheck mob theories/poset_divisors12.json --dot -",
-            "catcheck mob theories/group_z3.json --dot -",
         ],
         "robot" => &[
             "catcheck robot theories/jamming_gripper.json",
