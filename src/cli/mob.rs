@@ -91,7 +91,7 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
         print!("{dot}");
         return Ok(0);
     }
-    std::fs::write(out, &dot)
+    catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
         .map_err(|err| CliError(format!("--dot {out}: cannot write: {err}")))?;
     let g = generators::generators(&c);
     let non_identity = c.n_arrows() - c.n_objects();
