@@ -470,7 +470,8 @@ fn composite_and_part_with_named_systems() {
 }
 
 #[test]
-fn graphviz_reads_the_hasse_diagram() {
+fn graphviz_reads_the_drawings() {
+    // Hasse diagrams of thin categories, and the generators of explicit ones.
     use std::io::Write;
     let have_dot = Command::new("dot").arg("-V").output().is_ok();
     if !have_dot {
@@ -480,6 +481,8 @@ fn graphviz_reads_the_hasse_diagram() {
     for f in [
         "theories/clumsy_gripper.json",
         "tests/data/mob/critical_undecided.json",
+        "theories/group_z3.json",
+        "theories/free_square.json#commuting_square",
     ] {
         let (code, dot, _) = run(&["mob", f, "--dot", "-"]);
         assert_eq!(code, 0);

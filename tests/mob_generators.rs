@@ -9,7 +9,6 @@ use catcheck::theory::Body;
 use catcheck_gen::families::{abelian_group, dihedral_group};
 use catcheck_gen::strategies::*;
 use proptest::prelude::*;
-use std::process::Command;
 
 fn run(args: &[&str]) -> (i32, String, String) {
     catcheck_gen::cli::run(env!("CARGO_BIN_EXE_catcheck"), args)
@@ -177,40 +176,4 @@ fn mob_dot_draws_an_explicit_category() {
     let (code, _, err) = run(&["mob", "theories/group_z3.json"]);
     assert_eq!(code, 2);
     assert!(err.contains("no category of mobility"), "{err}");
-}
-
-#[test]
-fn graphviz_reads_the_drawing_of_an_explicit_category() {
-    use std::io::Write;
-    if Command::new("dot").arg("-V").output().is_err() {
-        eprintln!("skipped: Graphviz `dot` is not installed (apt-get install graphviz)");
-        return;
-    }
-    for f in [
-        "theories/group_z3.json",
-        "theories/free_square.json#commuting_square",
-    ] {
-        let (code, dot, _) = run(&["mob", f, "--dot", "-"]);
-        assert_eq!(code, 0);
-        let mut child = Command::new("dot")
-            .arg("-Tsvg")
-            .stdin(std::process::Stdio::piped())
-            .stdout(std::process::Stdio::piped())
-            .stderr(std::process::Stdio::piped())
-            .spawn()
-            .unwrap();
-        child
-            .stdin
-            .take()
-            .unwrap()
-            .write_all(dot.as_bytes())
-            .unwrap();
-        let out = child.wait_with_output().unwrap();
-        assert!(
-            out.status.success(),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        assert!(String::from_utf8_lossy(&out.stdout).contains("<svg"));
-    }
 }
