@@ -74,3 +74,7 @@ pub mod output;
 pub mod search;
 pub mod status;
 pub mod theory;
+
+/// The version of the `catcheck` package (`CARGO_PKG_VERSION`): the `catcheck_version` key of
+/// every `--json` document of `catcheck` and `catcheck-bench` (GUIDE.md, "JSON output").
+pub const VERSION: &str = env!("CARGO_PKG_VERSION");

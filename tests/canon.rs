@@ -179,7 +179,8 @@ fn cli_theory_entries() {
     assert_eq!(code, 0);
     let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
     assert_eq!(j["verified"], true);
-    assert_eq!(j["arrows"], 3);
+    // A decimal string, as in every document (GUIDE.md, "JSON output").
+    assert_eq!(j["arrows"], "3");
     // A thin category gets the form of the same category built explicitly.
     let (code, out, err) = run(&["canon", &format!("{f}#chain3"), "--json"]);
     assert_eq!(code, 0, "{err}");

@@ -194,7 +194,7 @@ fn cli_json_carries_the_database_line() {
         assert_eq!(d["canonical"], want);
         assert_eq!(d["form"], "lexmin");
         assert_eq!(d["objects"], 2);
-        assert_eq!(d["arrows"], 4);
+        assert_eq!(d["arrows"], "4"); // a decimal string, as in every document
         assert_eq!(d["verified"], true);
     }
     // without --lexmin the form is the other canonical form

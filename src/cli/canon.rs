@@ -113,7 +113,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     let j = serde_json::json!({
                         "label": label,
                         "objects": c.n_objects(),
-                        "arrows": c.n_arrows(),
+                        "arrows": c.n_arrows().to_string(),
                         "canonical": serde_json::from_str::<serde_json::Value>(&cf.table_line())
                             .expect("a table line is JSON"),
                         "hash": format!("{:016x}", cf.hash()),
@@ -124,7 +124,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         "verified": true,
                         "form": if a.lexmin { "lexmin" } else { "canonical" },
                     });
-                    println!("{j}");
+                    super::print_json("canon", &j)?;
                 } else {
                     println!("{}", cf.table_line());
                     eprintln!(
@@ -140,10 +140,10 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             Outcome::Invalid(reason) => {
                 status = status.max(super::EXIT_FAILS);
                 if a.json {
-                    println!(
-                        "{}",
-                        serde_json::json!({"label": label, "error": format!("not a category: {reason}")})
-                    );
+                    super::print_json(
+                        "canon",
+                        &serde_json::json!({"label": label, "error": format!("not a category: {reason}")}),
+                    )?;
                 } else {
                     println!("# {label}: not a category: {reason}");
                 }
@@ -154,7 +154,10 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
                 );
                 if a.json {
-                    println!("{}", serde_json::json!({"label": label, "undecided": msg}));
+                    super::print_json(
+                        "canon",
+                        &serde_json::json!({"label": label, "undecided": true, "reason": msg}),
+                    )?;
                 } else {
                     println!("# {label}: {msg}");
                 }

@@ -16,8 +16,8 @@ fn method(a: AssocArg) -> AssocMethod {
 
 fn print(v: &Verdict, json_out: bool) -> Result<(), CliError> {
     if json_out {
-        // Through a `Value`: its keys come out sorted, as they always have.
-        println!("{}", serde_json::to_value(v)?);
+        // One JSON Lines record per entry (or table line); keys sorted, as they always have been.
+        super::print_json("check", v)?;
     } else {
         let status = if v.valid { "valid" } else { "INVALID" };
         println!("{}: {}: {status}", v.name, v.summary);

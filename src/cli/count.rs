@@ -164,7 +164,8 @@ fn json_row(model: &BlockModel, method: Method, s: &Count, t: &Count) -> String 
             .map(|(w, _)| w)
             .collect(),
     };
-    serde_json::to_string(&row).unwrap_or_default()
+    // One JSON Lines record per scale (`--all-scales`), or the one document; keys sorted.
+    super::json_text("count", &row).unwrap_or_default()
 }
 
 fn method_note(method: Method, c: &Count) -> String {

@@ -138,9 +138,9 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         &summary,
         &verified.unwrap_or_default(),
         &tail,
-        a.json,
+        a.json.then_some("enumerate"),
         a.verify,
-    );
+    )?;
     Ok(super::EXIT_HOLDS)
 }
 
@@ -164,18 +164,34 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         parts.len(),
         whole.split.digest_hex()
     )];
-    print_summary(&whole, "", &tail, m.json, false);
+    print_summary(
+        &whole,
+        "",
+        &tail,
+        m.json.then_some("enumerate merge"),
+        false,
+    )?;
     Ok(super::EXIT_HOLDS)
 }
 
-/// Prints the table of counts, then `tail`; with `json`, only the JSON document.
-fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, verify: bool) {
-    if json {
+/// Prints the table of counts, then `tail`; with `json` (the command's name), only the JSON
+/// document.
+fn print_summary(
+    s: &PartSummary,
+    verified: &str,
+    tail: &[String],
+    json: Option<&str>,
+    verify: bool,
+) -> Result<(), CliError> {
+    if let Some(command) = json {
         // Exactly one JSON document on standard output: no table before it.
         let mut j = s.to_json();
         j.insert("verified".to_string(), serde_json::Value::Bool(verify));
-        println!("{}", serde_json::Value::Object(j));
-        return;
+        // The JSON contract (GUIDE.md, "JSON output"): `arrows` is a decimal string and `nodes`
+        // an integer in every document (`merge` reads either form of a part).
+        j.insert("arrows".to_string(), s.options.arrows.to_string().into());
+        j.insert("nodes".to_string(), s.stats.nodes.into());
+        return super::print_json(command, &j);
     }
     let o = &s.options;
     let stats = &s.stats;
@@ -219,6 +235,7 @@ fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, v
     for t in tail {
         println!("{t}");
     }
+    Ok(())
 }
 
 /// `--labelled-check`: the labelled count against the orbit sum, per object number
@@ -251,7 +268,7 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
             })
             .collect();
         let j = serde_json::json!({
-            "arrows": arrows,
+            "arrows": arrows.to_string(),
             "objects": a.objects,
             "labelled": r.labelled().to_string(),
             "orbit_sum": r.orbit_sum().to_string(),
@@ -259,7 +276,7 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
             "cells": cells,
             "seconds": seconds,
         });
-        println!("{j}");
+        super::print_json("enumerate", &j)?;
         return Ok(code);
     }
     println!(
@@ -303,17 +320,17 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
 /// Reports a cell that is too large to enumerate within the limits: "undecided", exit 3.
 fn undecided(options: &Options, part: Part, reason: &str, json: bool) -> Result<i32, CliError> {
     if json {
-        println!(
-            "{}",
-            serde_json::json!({
-                "arrows": options.arrows,
+        super::print_json(
+            "enumerate",
+            &serde_json::json!({
+                "arrows": options.arrows.to_string(),
                 "objects": options.objects,
                 "skeletal_only": options.skeletal,
                 "part": {"res": part.res(), "mod": part.modulus()},
                 "undecided": true,
                 "reason": reason,
-            })
-        );
+            }),
+        )?;
     } else {
         println!("undecided: {reason}");
     }

@@ -146,7 +146,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
             "cycles_per_second": (stats.runs * c) as f64 / secs,
             "csv": a.out.as_ref().map(|p| p.display().to_string()),
         });
-        println!("{summary}");
+        super::print_json("gripper simulate", &summary)?;
     }
     Ok(super::EXIT_HOLDS)
 }
@@ -180,7 +180,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
             "seed": a.run.seed, "results": results, "best_unit": best,
         });
-        println!("{v}");
+        super::print_json("gripper calibrate", &v)?;
         return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
@@ -231,10 +231,7 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
     let progress = Progress::new("gripper fig4 (D, F)", (8 * a.run.runs) as u64);
     let s = progress.show_while(|| write_fig4(&a.out, &cfg, Some(&progress)))?;
     if a.json {
-        println!(
-            "{}",
-            serde_json::to_string(&s).map_err(|e| CliError(e.to_string()))?
-        );
+        super::print_json("gripper fig4", &s)?;
         return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("none".to_string(), |c| c.to_string());
@@ -331,7 +328,7 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
     let all_identical = trk.iter().all(|r| r.identical);
     if a.json {
         let v = serde_json::json!({"runs_vs_error": rows, "incremental_vs_full": trk});
-        println!("{v}");
+        super::print_json("gripper accuracy", &v)?;
     } else {
         print!("{}{}", csv.runs_vs_error, csv.incremental_vs_full);
     }
@@ -386,7 +383,11 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     g.summary.out = a.out.as_ref().map(|p| p.display().to_string());
     let s = &g.summary;
     if a.json {
-        println!("{}", serde_json::to_value(s)?);
+        // `states` and `transitions` are decimal strings in every document (the JSON contract).
+        let mut v = serde_json::to_value(s)?;
+        v["states"] = s.states.to_string().into();
+        v["transitions"] = s.transitions.to_string().into();
+        super::print_json("gripper mob", &v)?;
     } else if a.out.is_some() {
         eprintln!(
             "{}: {} states, {} transitions, {} rest states, every state reaches rest: {}",

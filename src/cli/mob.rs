@@ -107,7 +107,7 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
                 "composites_listed": g.composites.len(),
             }]
         });
-        println!("{j}");
+        super::print_json("mob", &j)?;
     } else {
         println!("{}: explicit category", e.name);
         println!("  objects: {}", c.n_objects());
@@ -190,7 +190,7 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
             entries: items.iter().map(|it| &it.size).collect(),
         };
         // Through a `Value`: its keys come out sorted, as they always have.
-        println!("{}", serde_json::to_value(&r)?);
+        super::print_json("mob", &r)?;
     } else {
         for it in &items {
             print!("{}", it.size.text());

@@ -117,6 +117,31 @@ pub fn write_stdout(bytes: &[u8]) -> Result<i32, CliError> {
     }
 }
 
+/// The `--json` document (or JSON Lines record) of `command` as one line of text: the keys of
+/// `body` and the two keys that every document has, `command` (the subcommand path, words
+/// joined by one space: `"check"`, `"gripper simulate"`, `"enumerate merge"`) and
+/// `catcheck_version` ([`catcheck::VERSION`]). Keys are sorted (a `serde_json` map). A body that
+/// is not an object is the value of the key `value`. GUIDE.md, "JSON output", is the contract.
+pub fn json_text<T: serde::Serialize>(command: &str, body: &T) -> Result<String, CliError> {
+    let mut map = match serde_json::to_value(body)? {
+        serde_json::Value::Object(m) => m,
+        other => {
+            let mut m = serde_json::Map::new();
+            m.insert("value".to_string(), other);
+            m
+        }
+    };
+    map.insert("command".to_string(), command.into());
+    map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
+    Ok(serde_json::Value::Object(map).to_string())
+}
+
+/// Prints [`json_text`] of `body` as one line on standard output.
+pub fn print_json<T: serde::Serialize>(command: &str, body: &T) -> Result<(), CliError> {
+    println!("{}", json_text(command, body)?);
+    Ok(())
+}
+
 /// Runs `catcheck completions SHELL`.
 fn completions(a: args::CompletionsArgs) -> Result<i32, CliError> {
     let mut buf = Vec::new();

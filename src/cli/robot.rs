@@ -43,7 +43,7 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     let ans = check_robot(&theory, file, name, &opts)?;
     if a.json {
         // Through a `Value`: its keys come out sorted, as they always have.
-        println!("{}", serde_json::to_value(&ans)?);
+        super::print_json("robot", &ans)?;
     } else {
         println!("{}", ans.summary);
         for v in &ans.definitions {

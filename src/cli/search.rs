@@ -350,7 +350,12 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         }
         if mode == Mode::All {
             if json_out {
-                println!("{}", json!({"index": found - 1, "functor": v}));
+                // One JSON Lines record per functor; the summary document comes last.
+                println!(
+                    "{}",
+                    super::json_text("functors", &json!({"index": found - 1, "functor": v}))
+                        .unwrap_or_default()
+                );
             } else {
                 println!("functor {}:", found - 1);
                 show_functor(&v);
@@ -477,7 +482,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         }
     }
     if a.json {
-        println!("{out}");
+        super::print_json("functors", &out)?;
     } else {
         match mode {
             Mode::Count | Mode::All => {
@@ -582,7 +587,7 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
         }
     }
     if a.json {
-        println!("{out}");
+        super::print_json("iso", &out)?;
     } else {
         match &ans.decision {
             Decision::Yes(_) => {
@@ -762,7 +767,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         }
     }
     if a.json {
-        println!("{full}");
+        super::print_json("skeleton", &full)?;
     } else {
         println!(
             "{}: {} objects in {} isomorphism classes; skeleton with {} objects and {} arrows (equivalence re-checked by the core)",
@@ -936,7 +941,7 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         out["isomorphism"] = iso_witness_json(&l.category, &r.category, w);
     }
     if a.json {
-        println!("{out}");
+        super::print_json("equivalence", &out)?;
     } else {
         let word = |d: Option<bool>| match d {
             Some(true) => "yes",
@@ -1013,10 +1018,10 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
                 "undecided: the search budget ran out while counting the {what} of Fun(A, B) ({so_far} found so far)"
             );
             if a.json {
-                println!(
-                    "{}",
-                    json!({"command": "funcat", "built": Value::Null, "reason": msg})
-                );
+                super::print_json(
+                    "funcat",
+                    &json!({"command": "funcat", "built": Value::Null, "reason": msg}),
+                )?;
             } else {
                 println!("{msg}");
             }
@@ -1058,7 +1063,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
         "functors": functors,
     });
     if a.json {
-        println!("{out}");
+        super::print_json("funcat", &out)?;
     } else {
         println!(
             "Fun({}, {}): {} objects (functors), {} arrows (natural transformations), {} composable pairs",
@@ -1102,7 +1107,7 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
         ),
     };
     if a.json {
-        println!("{out}");
+        super::print_json("verify", &out)?;
     } else if code == EXIT_HOLDS {
         println!(
             "verified: {file}: {} ({}), re-checked by the core",

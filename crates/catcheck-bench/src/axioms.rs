@@ -82,11 +82,13 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
         }
         let ratio = reference.map(|(tr, _)| tr / tl);
         if a.json {
-            println!(
-                "{}",
-                json!({"category": name, "arrows": c.n_arrows(), "pairs": c.n_composable_pairs(),
+            // One JSON Lines record per case; `arrows` is a decimal string, as everywhere.
+            crate::print_json(
+                "bench axioms",
+                json!({"category": name, "arrows": c.n_arrows().to_string(),
+                       "pairs": c.n_composable_pairs(),
                        "triples": t.to_string(), "reference_seconds": reference.map(|r| r.0),
-                       "light_seconds": tl, "ratio": ratio, "accepted": true})
+                       "light_seconds": tl, "ratio": ratio, "accepted": true}),
             );
         } else {
             let rs = reference

@@ -86,8 +86,19 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             inputs.push((i, random_relabel(&mut rng, c).0));
         }
     }
+    // With --json the human lines go to standard error: standard output is the one document.
+    let json = a.json;
+    macro_rules! say {
+        ($($t:tt)*) => {
+            if json {
+                eprintln!($($t)*)
+            } else {
+                println!($($t)*)
+            }
+        };
+    }
     let n_inputs = inputs.len();
-    println!(
+    say!(
         "bench canon: {} categories ({} sources with {} arrows{}, {} relabelled copies each)",
         n_inputs,
         sources.len(),
@@ -141,11 +152,14 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     }
     let n_classes = ours_classes.iter().max().map(|&m| m + 1).unwrap_or(0);
     let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / n_inputs.max(1) as f64;
-    println!(
+    say!(
         "{:<28} {:>10} {:>14} {:>9}",
-        "tool", "total s", "µs/category", "vs catcheck"
+        "tool",
+        "total s",
+        "µs/category",
+        "vs catcheck"
     );
-    println!(
+    say!(
         "{:<28} {:>10.4} {:>14.2} {:>9}",
         "catcheck canon (in memory)",
         ours_time.as_secs_f64(),
@@ -160,7 +174,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     let mut skipped = None;
     match dreadnaut_available(&a.dreadnaut) {
         Err(why) => {
-            println!("nauty and Traces skipped: {why}");
+            say!("nauty and Traces skipped: {why}");
             skipped = Some(why.to_string());
         }
         Ok(()) => {
@@ -186,7 +200,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                     )));
                 }
                 let net = d.saturating_sub(reading);
-                println!(
+                say!(
                     "{:<28} {:>10.4} {:>14.2} {:>9.2}",
                     format!("{name} (dreadnaut, net)"),
                     net.as_secs_f64(),
@@ -199,7 +213,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                         "us_per_category": per(net)}),
                 );
             }
-            println!(
+            say!(
                 "(graphs: {} vertices in all, encoded in {:.4} s, not counted; net = dreadnaut's wall time minus a run that only reads the same graphs, {:.4} s)",
                 vertices,
                 enc.as_secs_f64(),
@@ -207,16 +221,17 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             );
         }
     }
-    println!(
+    say!(
         "answers checked: {n_classes} classes; catcheck{} agree{}, and every relabelling is re-checked by the core",
         if skipped.is_none() { ", nauty and Traces" } else { "" },
         if skipped.is_none() { "" } else { "s with the sources" }
     );
     if a.json {
-        println!(
-            "{}",
-            serde_json::json!({"inputs": n_inputs, "classes": n_classes, "tools": json_tools,
-                "skipped": skipped, "agree": true})
+        // `class_count` (was `classes`, which is the list of classes in `catcheck skeleton`).
+        crate::print_json(
+            "bench canon",
+            serde_json::json!({"inputs": n_inputs, "class_count": n_classes, "tools": json_tools,
+                "skipped": skipped, "agree": true}),
         );
     }
     Ok(EXIT_HOLDS)

@@ -128,7 +128,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
         }
     }
     if a.json {
-        println!("{out}");
+        crate::print_json("bench gripper", out);
         return Ok(code);
     }
     println!(

@@ -263,12 +263,13 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
             all_faster = false;
         }
         if a.json {
-            println!(
-                "{}",
+            // One JSON Lines record per row; the summary record comes last.
+            crate::print_json(
+                "bench iso",
                 json!({"family": row.family, "size": row.size, "pairs": row.pairs,
                        "catcheck_ms": row.ours * 1e3,
                        "nauty_ms": row.nauty.map(|s| s * 1e3), "traces_ms": row.traces.map(|s| s * 1e3),
-                       "ratio": ratio, "ratio_is_upper_bound": bound})
+                       "ratio": ratio, "ratio_is_upper_bound": bound}),
             );
         } else {
             println!(
@@ -287,10 +288,11 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
             );
         }
     }
-    let summary = json!({"command": "bench iso", "rows": rows, "answers_checked": true,
+    // `row_count` (was `rows`, which is the array of rows in `bench mob`).
+    let summary = json!({"row_count": rows, "answers_checked": true,
                          "faster_than_the_better_engine_on_every_row": all_faster, "seed": a.seed});
     if a.json {
-        println!("{summary}");
+        crate::print_json("bench iso", summary);
     } else {
         println!(
             "all answers checked; catcheck faster than the better of nauty and Traces on every row: {all_faster}"

@@ -30,6 +30,24 @@ use catcheck::status::{EXIT_HOLDS, EXIT_USAGE};
 use clap::Parser;
 use error::BenchError;
 
+/// Prints one `--json` document (or JSON Lines record) of `catcheck-bench SUB` on standard
+/// output: the keys of `body` and the two keys every document has, `command` (`"bench SUB"`, as
+/// `catcheck bench SUB` was; it tells these documents from `catcheck`'s) and `catcheck_version`
+/// ([`catcheck::VERSION`]). Keys are sorted. GUIDE.md, "JSON output", is the contract.
+pub(crate) fn print_json(command: &str, body: serde_json::Value) {
+    let mut map = match body {
+        serde_json::Value::Object(m) => m,
+        other => {
+            let mut m = serde_json::Map::new();
+            m.insert("value".to_string(), other);
+            m
+        }
+    };
+    map.insert("command".to_string(), command.into());
+    map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
+    println!("{}", serde_json::Value::Object(map));
+}
+
 fn main() {
     // `catcheck-bench ... | head`: a closed stdout ends it quietly with status 141.
     catcheck::status::exit_quietly_on_closed_stdout();

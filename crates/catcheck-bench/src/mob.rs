@@ -85,7 +85,7 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
         );
     }
     if a.json {
-        println!("{}", json!({"bench": "mob", "rows": rows}));
+        crate::print_json("bench mob", json!({"bench": "mob", "rows": rows}));
     }
     Ok(EXIT_HOLDS)
 }

@@ -121,11 +121,14 @@ fn canon_checks_classes() {
     let v: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
     assert_eq!(v["agree"], true);
     // the categories with 3 arrows, up to isomorphism, each with one relabelled copy
-    let classes = v["classes"].as_u64().unwrap();
+    // `class_count` (it was `classes`, the list of classes in `catcheck skeleton`).
+    let classes = v["class_count"].as_u64().unwrap();
     assert!(classes > 0);
     assert_eq!(v["inputs"].as_u64().unwrap(), 2 * classes);
     if !dreadnaut_installed() {
-        assert!(out.contains("nauty and Traces skipped"), "{out}");
+        // With --json the human lines go to standard error, and the document says why.
+        assert!(err.contains("nauty and Traces skipped"), "{err}");
+        assert!(v["skipped"].is_string(), "{v}");
     }
     let (code, _, err) = bench(&["canon", "--arrows", "9"]);
     assert_eq!(code, 2);
@@ -182,7 +185,8 @@ fn iso_checks_answers_or_names_the_missing_baseline() {
         assert_eq!(code, 0, "{out}\n{err}");
         let v: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
         assert_eq!(v["answers_checked"], true);
-        assert_eq!(v["rows"], 3);
+        // `row_count` (it was `rows`, the array of rows in `bench mob`).
+        assert_eq!(v["row_count"], 3);
     } else {
         assert_eq!(code, 2, "{out}\n{err}");
         assert!(err.contains("dreadnaut (nauty) is not installed"), "{err}");

@@ -6,6 +6,7 @@
 //! | [`strategies`] | proptest strategies of categories valid by construction (posets, groups, free categories, monoids, products, opposites, disjoint unions) and relabellings |
 //! | [`random`] | seeded random generators: posets, preorders, transformation monoids, small categories of several shapes, relabellings, one-entry mutations |
 //! | [`cli`] | running a program of the workspace from a test: exit status, stdout, stderr, the JSON document |
+//! | [`json_contract`] | the `--json` contract of both programs: GUIDE.md's key-type table and the check of a document against it |
 //! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, grids, the block model's category of mobility, isomorphic copies of an object |
 //!
 //! ```
@@ -36,5 +37,6 @@
 
 pub mod cli;
 pub mod families;
+pub mod json_contract;
 pub mod random;
 pub mod strategies;
