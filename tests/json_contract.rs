@@ -428,10 +428,7 @@ fn run_case(c: &Case, d: &str, t: &KeyTypes) -> (i32, String) {
     let args: Vec<String> = c.args.iter().map(|a| a.replace("{d}", d)).collect();
     let argv: Vec<&str> = args.iter().map(String::as_str).collect();
     let (code, out, err) = run(EXE, &argv);
-    assert!(
-        matches!(code, 0 | 1 | 2 | 3),
-        "{argv:?}: exit {code}: {err}"
-    );
+    assert!(matches!(code, 0..=3), "{argv:?}: exit {code}: {err}");
     let docs = documents(&out, c.shape).unwrap_or_else(|e| panic!("{argv:?}: {e}\n{err}"));
     for doc in &docs {
         let problems = t.check(doc, c.command, VERSION);

@@ -314,7 +314,7 @@ pub struct MobArgs {
     /// The largest skeleton (objects), or explicit category (arrows), drawn by --dot.
     #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
     pub dot_max: usize,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
 }
@@ -349,7 +349,7 @@ pub struct RobotArgs {
     /// P_target(c)) or `through-projection` (P_target itself restricts to an isomorphism).
     #[arg(long, value_enum, default_value = "isomorphic")]
     pub critical: CriticalArg,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
 }
@@ -720,7 +720,7 @@ pub struct MergeArgs {
     /// The `--json` outputs of the parts, one file each.
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
 }

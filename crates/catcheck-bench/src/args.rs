@@ -104,7 +104,7 @@ pub struct MobArgs {
     /// Small sizes only (a quick run).
     #[arg(long)]
     pub quick: bool,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
 }
@@ -153,7 +153,7 @@ pub struct CanonArgs {
     /// The dreadnaut executable.
     #[arg(long, default_value = "dreadnaut")]
     pub dreadnaut: String,
-    /// Machine output: the last line is one JSON object.
+    /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
 }
