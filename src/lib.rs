@@ -53,7 +53,8 @@
 //! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
 //! | [`output`] | output files that are whole or absent (a temporary renamed on commit) |
-//! | [`status`] | exit statuses and the progress line of the command-line programs |
+//! | [`status`] | exit statuses of the command-line programs |
+//! | `progress` | the progress bar of the long commands (feature `progress`, on with `cli`) |
 
 #![deny(missing_docs)]
 // The reference checks are written as the plain index loops of the definitions, on purpose.
@@ -71,6 +72,8 @@ pub mod gripper;
 pub mod hasse;
 pub mod mob;
 pub mod output;
+#[cfg(feature = "progress")]
+pub mod progress;
 pub mod search;
 pub mod status;
 pub mod theory;

@@ -74,27 +74,40 @@ fn describe(e: &CountError, a: &CountArgs) -> CliError {
     })
 }
 
-/// Progress on a terminal (the shared progress line of `catcheck::status`); timings with
-/// `CATCHECK_PROFILE` set.
+/// Progress on a terminal (a spinner of `catcheck::progress`, started at the first stage the
+/// library reports, so that a quick count draws nothing); timings with `CATCHECK_PROFILE` set.
 struct Watch {
     profile: bool,
     clock: Instant,
     scale: u32,
+    json: bool,
+    bar: Option<catcheck::progress::Bar>,
 }
 
 impl Watch {
-    fn new(model: &BlockModel) -> Self {
+    fn new(model: &BlockModel, json: bool) -> Self {
         Watch {
             profile: std::env::var_os("CATCHECK_PROFILE").is_some(),
             clock: Instant::now(),
             scale: model.scale(),
+            json,
+            bar: None,
         }
     }
 }
 
 impl Observer for Watch {
     fn progress(&mut self, what: &str) {
-        catcheck::status::line("catcheck: count", what);
+        match &self.bar {
+            Some(b) => b.set_message(what.to_string()),
+            None => {
+                self.bar = Some(catcheck::progress::Bar::spinner(
+                    "catcheck count",
+                    what,
+                    self.json,
+                ))
+            }
+        }
     }
     fn lap(&mut self, what: &str) {
         if self.profile {
@@ -107,15 +120,15 @@ impl Observer for Watch {
         self.clock = Instant::now();
     }
     fn done(&mut self) {
-        catcheck::status::clear();
+        self.bar = None;
     }
     fn time_the_sieve(&self) -> bool {
         self.profile
     }
 }
 
-fn compute(model: &BlockModel, method: Method) -> Result<(Count, Count), CountError> {
-    count_by(model, method, &mut Watch::new(model))
+fn compute(model: &BlockModel, method: Method, json: bool) -> Result<(Count, Count), CountError> {
+    count_by(model, method, &mut Watch::new(model, json))
 }
 
 /// One line of `--json` output (fields in this order).
@@ -205,7 +218,7 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
         }
         for scale in 0..=max {
             let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, &a))?;
-            let (s, t) = compute(&model, method).map_err(|e| describe(&e, &a))?;
+            let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, &a))?;
             if a.json {
                 out.push_str(&json_row(&model, method, &s, &t));
                 out.push('\n');
@@ -225,7 +238,7 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
     } else {
         let scale = a.scale.unwrap_or(0); // clap requires --scale or --all-scales
         let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, &a))?;
-        let (s, t) = compute(&model, method).map_err(|e| describe(&e, &a))?;
+        let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, &a))?;
         for c in [&s, &t] {
             if let Count::Overflow(l) = c {
                 let what = if std::ptr::eq(c, &s) {

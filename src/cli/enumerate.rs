@@ -73,32 +73,34 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     } else {
         None
     };
-    let mut meter = catcheck::status::Meter::new("catcheck: enumerate");
+    let bar = catcheck::progress::Bar::spinner("catcheck enumerate", "planning", a.json);
+    let mut counting = false;
     let report = census_split(&run, part, threads, visit, &mut |p| {
-        meter.show(
-            &format!(
-                "{} object{}, shape {}/{}, {} categories",
-                p.objects,
-                if p.objects == 1 { "" } else { "s" },
-                p.shapes_done,
-                p.shapes,
-                p.found
-            ),
-            p.units_done,
-            p.units,
-            "units",
-        );
+        if !counting {
+            // The plan is made: from a spinner to a bar over the units of the part.
+            bar.stage("", p.units, "units");
+            counting = true;
+        }
+        bar.set_total(p.units);
+        bar.set_position(p.units_done);
+        bar.set_message(format!(
+            "{} object{}, shape {}/{}, {} categories",
+            p.objects,
+            if p.objects == 1 { "" } else { "s" },
+            p.shapes_done,
+            p.shapes,
+            p.found
+        ));
     });
+    drop(bar);
     let report = match report {
         Ok(r) => r,
         Err(e @ EnumerateError::GroupTooLarge { .. }) => {
-            catcheck::status::clear();
             return undecided(&options, part, &e.to_string(), a.json);
         }
         Err(e) if e.is_internal() => return Err(CliError(e.to_string())),
         // `--emit /dev/stdout | head`: a closed pipe, exit status 141 as for standard output.
         Err(EnumerateError::Visit(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
-            catcheck::status::clear();
             return Ok(super::EXIT_CLOSED_STDOUT);
         }
         Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
@@ -107,13 +109,11 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         match w.commit() {
             Ok(()) => {}
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
-                catcheck::status::clear();
                 return Ok(super::EXIT_CLOSED_STDOUT);
             }
             Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
         }
     }
-    catcheck::status::clear();
     let summary = PartSummary::of(&options, &report);
     let verified = report.report.verified.map(|v| {
         format!(
@@ -225,11 +225,12 @@ fn print_summary(s: &PartSummary, verified: &str, tail: &[String], json: bool, v
 /// ([`catcheck::enumerate::labelled::check`]).
 fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
     let start = std::time::Instant::now();
+    let bar = catcheck::progress::Bar::spinner("catcheck enumerate", "labelled check", a.json);
     let r = labelled::check(arrows, a.objects, &mut |k, stage| {
-        catcheck::status::line("catcheck: enumerate", &format!("{k} objects: {stage}"));
+        bar.set_message(format!("labelled check, {k} objects: {stage}"));
     })
     .map_err(|e| CliError(e.to_string()))?;
-    catcheck::status::clear();
+    drop(bar);
     let seconds = start.elapsed().as_secs_f64();
     let code = if r.holds() {
         super::EXIT_HOLDS

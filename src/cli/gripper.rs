@@ -10,7 +10,22 @@ use catcheck::gripper::{
     simulate_with, stats::MAX_RUNS, target::parse_profile, Keep, Model, Params, Progress,
     TargetKind, Tracker,
 };
+use catcheck::progress::Bar;
 use std::path::Path;
+
+/// A progress bar of `catcheck gripper CMD` counting runs, and the library's run count that
+/// moves it (hidden with `--json` or when standard error is not a terminal).
+fn runs_bar(cmd: &str, stage: &str, total: u64, json: bool) -> (Bar, Progress) {
+    let bar = Bar::new(
+        &format!("catcheck gripper {cmd}"),
+        stage,
+        total,
+        "runs",
+        json,
+    );
+    let count = Progress::reporting(stage, total, bar.position_setter());
+    (bar, count)
+}
 
 /// Runs `catcheck gripper`.
 pub fn run(a: GripperArgs) -> Result<i32, CliError> {
@@ -109,24 +124,23 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
         scales: a.scales,
         per_run: false,
     };
-    let progress = Progress::new("gripper simulate", a.run.runs as u64);
+    let (bar, progress) = runs_bar("simulate", "simulating", a.run.runs as u64, a.json);
     let start = std::time::Instant::now();
     let tracker = if a.reference {
         Tracker::Full
     } else {
         Tracker::Incremental
     };
-    let stats = progress.show_while(|| {
-        simulate_with(
-            tracker,
-            &model,
-            a.run.seed,
-            a.run.runs,
-            threads,
-            keep,
-            Some(&progress),
-        )
-    });
+    let stats = simulate_with(
+        tracker,
+        &model,
+        a.run.seed,
+        a.run.runs,
+        threads,
+        keep,
+        Some(&progress),
+    );
+    bar.finish();
     let secs = start.elapsed().as_secs_f64();
     let csv = stats.csv(a.scales);
     match &a.out {
@@ -157,22 +171,27 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     if a.units.is_empty() {
         return Err(CliError("--units: give at least one unit".into()));
     }
-    let progress = Progress::new("gripper calibrate", (a.units.len() * 4 * a.run.runs) as u64);
-    let results = progress.show_while(|| {
-        a.units
-            .iter()
-            .map(|&u| {
-                evaluate(
-                    u,
-                    a.cycles,
-                    a.run.runs,
-                    a.run.seed,
-                    threads,
-                    Some(&progress),
-                )
-            })
-            .collect::<Result<Vec<_>, _>>()
-    })?;
+    let (bar, progress) = runs_bar(
+        "calibrate",
+        &format!("{} units x 4 curves", a.units.len()),
+        (a.units.len() * 4 * a.run.runs) as u64,
+        a.json,
+    );
+    let results = a
+        .units
+        .iter()
+        .map(|&u| {
+            evaluate(
+                u,
+                a.cycles,
+                a.run.runs,
+                a.run.seed,
+                threads,
+                Some(&progress),
+            )
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    bar.finish();
     let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
     let best = best_unit(&results);
     if a.json {
@@ -228,8 +247,9 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
         seed: a.run.seed,
         threads,
     };
-    let progress = Progress::new("gripper fig4 (D, F)", (8 * a.run.runs) as u64);
-    let s = progress.show_while(|| write_fig4(&a.out, &cfg, Some(&progress)))?;
+    let (bar, progress) = runs_bar("fig4", "panels D and F", (8 * a.run.runs) as u64, a.json);
+    let s = write_fig4(&a.out, &cfg, Some(&progress))?;
+    bar.finish();
     if a.json {
         println!(
             "{}",
@@ -269,7 +289,9 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
 }
 
 fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::accuracy::{incremental_vs_full, runs_vs_error, write_accuracy};
+    use catcheck::gripper::accuracy::{
+        incremental_vs_full_with, runs_vs_error, tracker_runs_total, write_accuracy,
+    };
     if a.runs_list.is_empty() || a.runs_list.contains(&0) || a.resamples == 0 {
         return Err(CliError(
             "--runs-list needs positive numbers of runs and --resamples at least 1".into(),
@@ -314,19 +336,28 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
     })?;
     let pool = a.runs_list.iter().copied().max().unwrap_or(0);
     let total: usize = 4 * (pool + a.runs_list.iter().sum::<usize>());
-    let progress = Progress::new("gripper accuracy", total as u64);
-    let rows = progress.show_while(|| {
-        runs_vs_error(
-            a.unit,
-            a.cycles,
-            &a.runs_list,
-            a.resamples,
-            a.seed,
-            threads,
-            Some(&progress),
-        )
-    })?;
-    let trk = incremental_vs_full(&a.tracker_n, a.unit, a.cycles, a.tracker_runs)?;
+    let (bar, progress) = runs_bar("accuracy", "1/2 runs against error", total as u64, a.json);
+    let rows = runs_vs_error(
+        a.unit,
+        a.cycles,
+        &a.runs_list,
+        a.resamples,
+        a.seed,
+        threads,
+        Some(&progress),
+    )?;
+    // The tracker timings (one thread) are a stage of their own, with their own estimate.
+    let trackers = tracker_runs_total(&a.tracker_n, a.tracker_runs);
+    bar.stage("2/2 incremental against full, 1 thread", trackers, "runs");
+    let progress = Progress::reporting("trackers", trackers, bar.position_setter());
+    let trk = incremental_vs_full_with(
+        &a.tracker_n,
+        a.unit,
+        a.cycles,
+        a.tracker_runs,
+        Some(&progress),
+    )?;
+    bar.finish();
     let csv = write_accuracy(&a.out, &rows, &trk, a.resamples, a.cycles, threads)?;
     let all_identical = trk.iter().all(|r| r.identical);
     if a.json {
@@ -369,7 +400,14 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
             TargetStateArg::Constant => TargetState::Constant,
         },
     };
-    let mut g = match generate(&req) {
+    let bar = Bar::spinner(
+        "catcheck gripper mob",
+        "generating the transition system",
+        a.json,
+    );
+    let generated = generate(&req);
+    drop(bar);
+    let mut g = match generated {
         Ok(g) => g,
         Err(GenerateError::Refused(refusal)) => {
             eprintln!("catcheck: gripper mob: {refusal}");

@@ -11,7 +11,6 @@ use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
 use catcheck::theory::spec::split_entry;
 use catcheck::theory::{Body, Entry, Theory};
 use serde::Serialize;
-use std::io::IsTerminal;
 use std::path::Path;
 
 /// The JSON of `catcheck mob --json`.
@@ -129,22 +128,23 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     let theory;
     let items: Vec<MobItem<'_>> = if let Some(b) = &a.block {
         let m = parse_block(b)?;
-        let noisy = std::io::stderr().is_terminal() && m.n_states_at_most(100_000).is_none();
-        let t0 = std::time::Instant::now();
-        if noisy {
-            eprintln!(
-                "building the Mob of the {} ({} arrangements, {} moves)...",
-                m.describe(),
-                mob::block::short_decimal(&m.n_states()),
-                mob::block::short_decimal(&m.n_moves())
-            );
-        }
+        // A large Mob takes seconds to build: a spinner (on a terminal, without --json).
+        let bar = (m.n_states_at_most(100_000).is_none()).then(|| {
+            catcheck::progress::Bar::spinner(
+                "catcheck mob",
+                &format!(
+                    "building the Mob of the {} ({} arrangements, {} moves)",
+                    m.describe(),
+                    mob::block::short_decimal(&m.n_states()),
+                    mob::block::short_decimal(&m.n_moves())
+                ),
+                a.json,
+            )
+        });
         owned_block = m
             .build(a.max_states)
             .map_err(|e| CliError(format!("--block {b}: {e}")))?;
-        if noisy {
-            eprintln!("built in {:.2} s", t0.elapsed().as_secs_f64());
-        }
+        drop(bar);
         let p = &owned_block.preorder;
         vec![MobItem {
             size: MobSize::of(format!("block {b}"), m.describe(), p, vec![]),

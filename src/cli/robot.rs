@@ -40,7 +40,10 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         examples: a.examples,
         critical_through_projection: a.critical == CriticalArg::ThroughProjection,
     };
-    let ans = check_robot(&theory, file, name, &opts)?;
+    let bar = catcheck::progress::Bar::spinner("catcheck robot", "Definitions 9-14", a.json);
+    let ans = check_robot(&theory, file, name, &opts);
+    drop(bar);
+    let ans = ans?;
     if a.json {
         // Through a `Value`: its keys come out sorted, as they always have.
         println!("{}", serde_json::to_value(&ans)?);

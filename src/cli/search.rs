@@ -18,6 +18,7 @@ use catcheck::core::{
     NaturalTransformation, ObjId, Preorder,
 };
 use catcheck::mob::read::{load_file, resolve_theory};
+use catcheck::progress::Bar;
 use catcheck::search::certificate::{
     certificate, verify as verify_cert, CertError, Claim, Witness,
 };
@@ -339,9 +340,16 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let mut first: Option<FoundMap> = None;
     let mut hit_limit = false;
     let json_out = a.json;
+    // A counter while the search runs (not with --all, which prints each functor as found).
+    let bar = match mode {
+        Mode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
+        Mode::First => Bar::spinner("catcheck functors", "searching", a.json),
+        Mode::All => Bar::spinner("catcheck functors", "", true),
+    };
     // Called with each functor the library found and re-checked; returns whether to go on.
     let mut each = |v: Value, cert: &dyn Fn() -> Value| -> bool {
         found += 1;
+        bar.set_position(found);
         if first.is_none() {
             first = Some(FoundMap {
                 json: v.clone(),
@@ -433,6 +441,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
             .map_err(section_error)?
         }
     };
+    drop(bar);
     if let (Some(path), Some(f)) = (&a.certificate, &first) {
         write_json(path, &f.cert)?;
     }
@@ -1006,7 +1015,10 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
         expand(&s.category, &s.label)?,
         expand(&t.category, &t.label)?,
     );
-    let fc = match functor_category(&c, &d, a.max_objects, a.max_arrows, &bud) {
+    let bar = Bar::spinner("catcheck funcat", "building Fun(A, B)", a.json);
+    let fc = functor_category(&c, &d, a.max_objects, a.max_arrows, &bud);
+    drop(bar);
+    let fc = match fc {
         Ok(fc) => fc,
         Err(FuncatError::Undecided { what, so_far }) => {
             let msg = format!(

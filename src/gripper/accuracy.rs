@@ -145,13 +145,17 @@ pub struct TrackerRow {
 
 /// The statistics and the best of three timings (cycles per second, one thread): the machine
 /// may be shared, and the fastest repetition is the least disturbed.
-fn timed<F: Fitness>(m: &super::Model, runs: usize) -> (super::Stats, f64) {
+fn timed<F: Fitness>(
+    m: &super::Model,
+    runs: usize,
+    progress: Option<&Progress>,
+) -> (super::Stats, f64) {
     let start = std::time::Instant::now();
-    let st = simulate::<F>(m, 1, runs, 1, Keep::default(), None);
+    let st = simulate::<F>(m, 1, runs, 1, Keep::default(), progress);
     let mut best = start.elapsed().as_secs_f64();
     for _ in 0..2 {
         let start = std::time::Instant::now();
-        let again = simulate::<F>(m, 1, runs, 1, Keep::default(), None);
+        let again = simulate::<F>(m, 1, runs, 1, Keep::default(), progress);
         best = best.min(start.elapsed().as_secs_f64());
         debug_assert_eq!(again, st);
     }
@@ -165,6 +169,24 @@ pub fn incremental_vs_full(
     cycles: usize,
     runs: usize,
 ) -> Result<Vec<TrackerRow>, GripperError> {
+    incremental_vs_full_with(ns, unit, cycles, runs, None)
+}
+
+/// The runs [`incremental_vs_full_with`] reports to its progress count: three timings of each
+/// tracker for each pixel count.
+pub fn tracker_runs_total(ns: &[usize], runs: usize) -> u64 {
+    (ns.len() * 2 * 3 * runs) as u64
+}
+
+/// [`incremental_vs_full`], counting every simulated run in `progress` (in all
+/// [`tracker_runs_total`]).
+pub fn incremental_vs_full_with(
+    ns: &[usize],
+    unit: f64,
+    cycles: usize,
+    runs: usize,
+    progress: Option<&Progress>,
+) -> Result<Vec<TrackerRow>, GripperError> {
     let mut rows = Vec::new();
     for &n in ns {
         let smax = n.trailing_zeros().saturating_sub(3).max(2);
@@ -176,8 +198,8 @@ pub fn incremental_vs_full(
             ..Params::paper(TargetKind::A, 2)
         }
         .model()?;
-        let (a, inc) = timed::<Incremental>(&m, runs);
-        let (b, full) = timed::<FullRecompute>(&m, runs);
+        let (a, inc) = timed::<Incremental>(&m, runs, progress);
+        let (b, full) = timed::<FullRecompute>(&m, runs, progress);
         rows.push(TrackerRow {
             n,
             smax,

@@ -9,9 +9,7 @@
 
 use super::params::Model;
 use super::sim::{Fitness, Sim};
-use std::io::IsTerminal;
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
-use std::time::{Duration, Instant};
+use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
 
 /// The largest number of runs accepted in one configuration (keeps the exact sums of squares
 /// inside `u128`).
@@ -161,60 +159,74 @@ impl Stats {
     }
 }
 
-/// Progress over a batch of runs, printed to standard error only when it is a terminal.
-#[derive(Debug)]
+/// Progress over a batch of runs: a count of the runs done that the simulation raises from its
+/// worker threads, and an optional report called with the new count after each run (the
+/// command-line programs forward it to their progress bar; the library prints nothing).
 pub struct Progress {
     done: AtomicU64,
     total: u64,
     label: String,
-    finished: AtomicBool,
-    start: Instant,
+    report: Option<Box<Report>>,
+}
+
+/// What [`Progress`] calls after each run, with the runs done so far.
+type Report = dyn Fn(u64) + Send + Sync;
+
+impl std::fmt::Debug for Progress {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Progress")
+            .field("done", &self.done())
+            .field("total", &self.total)
+            .field("label", &self.label)
+            .field("reporting", &self.report.is_some())
+            .finish()
+    }
 }
 
 impl Progress {
-    /// A progress counter for `total` runs.
+    /// A progress count for `total` runs, without a report.
     pub fn new(label: &str, total: u64) -> Progress {
         Progress {
             done: AtomicU64::new(0),
             total,
             label: label.to_string(),
-            finished: AtomicBool::new(false),
-            start: Instant::now(),
+            report: None,
         }
     }
 
+    /// A progress count for `total` runs that calls `report(runs done)` after each run (from
+    /// the thread that did it; the calls of several threads may come in any order).
+    pub fn reporting(
+        label: &str,
+        total: u64,
+        report: impl Fn(u64) + Send + Sync + 'static,
+    ) -> Progress {
+        Progress {
+            report: Some(Box::new(report)),
+            ..Progress::new(label, total)
+        }
+    }
+
+    /// The runs done so far.
+    pub fn done(&self) -> u64 {
+        self.done.load(Ordering::Relaxed)
+    }
+
+    /// The runs expected in all.
+    pub fn total(&self) -> u64 {
+        self.total
+    }
+
+    /// The label given at creation.
+    pub fn label(&self) -> &str {
+        &self.label
+    }
+
     fn tick(&self) {
-        self.done.fetch_add(1, Ordering::Relaxed);
-    }
-
-    /// Runs `f` while a thread prints the progress (if standard error is a terminal).
-    pub fn show_while<T>(&self, f: impl FnOnce() -> T) -> T {
-        let tty = std::io::stderr().is_terminal();
-        std::thread::scope(|sc| {
-            if tty {
-                sc.spawn(|| {
-                    while !self.finished.load(Ordering::Relaxed) {
-                        self.print();
-                        std::thread::sleep(Duration::from_millis(200));
-                    }
-                    self.print();
-                    eprintln!();
-                });
-            }
-            let r = f();
-            self.finished.store(true, Ordering::Relaxed);
-            r
-        })
-    }
-
-    fn print(&self) {
-        let d = self.done.load(Ordering::Relaxed);
-        eprint!(
-            "\r{}: {d}/{} runs, {:.1} s",
-            self.label,
-            self.total,
-            self.start.elapsed().as_secs_f64()
-        );
+        let done = self.done.fetch_add(1, Ordering::Relaxed) + 1;
+        if let Some(r) = &self.report {
+            r(done);
+        }
     }
 }
 

@@ -6,6 +6,7 @@ use crate::error::BenchError;
 use catcheck::construct;
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::core::explicit::FiniteCategory;
+use catcheck::progress::Bar;
 use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::families::grid;
 use serde_json::json;
@@ -70,7 +71,15 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
             "category", "arrows", "pairs", "triples", "reference s", "light s", "ratio"
         );
     }
+    let bar = Bar::new(
+        "catcheck-bench axioms",
+        "",
+        cases.len() as u64,
+        "categories",
+        a.json,
+    );
     for (name, c) in cases {
+        bar.set_message(format!("{name}, {} arrows", c.n_arrows()));
         let t = triples(&c);
         let (tl, okl) = time(&c, AssocMethod::Generators);
         let reference =
@@ -95,18 +104,22 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
             let ra = ratio
                 .map(|r| format!("{r:.1}x"))
                 .unwrap_or_else(|| "-".into());
-            println!(
-                "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12.4} {:>8}",
-                name,
-                c.n_arrows(),
-                c.n_composable_pairs(),
-                t,
-                rs,
-                tl,
-                ra
-            );
+            bar.suspend(|| {
+                println!(
+                    "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12.4} {:>8}",
+                    name,
+                    c.n_arrows(),
+                    c.n_composable_pairs(),
+                    t,
+                    rs,
+                    tl,
+                    ra
+                );
+            });
         }
+        bar.inc(1);
     }
+    bar.finish();
     if !a.json {
         println!("both methods accepted every category; \"skipped\": more triples than --max-reference-triples");
     }

@@ -17,7 +17,8 @@ use catcheck::chart::{panels, Panel, Series, Style};
 use catcheck::count::{
     exact_counts, f64_states, f64_transitions, lgamma_counts, BlockModel, Estimate, ExactCounts,
 };
-use catcheck::status::{self, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
+use catcheck::progress::Bar;
+use catcheck::status::{EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
 use std::fmt::Write as _;
 use std::process::Command;
 use std::time::{Duration, Instant};
@@ -90,10 +91,6 @@ struct Row {
     lgamma: Approx,
     python: Baseline,
     gmp: Baseline,
-}
-
-fn progress(msg: &str) {
-    status::line("catcheck-bench: count", msg);
 }
 
 /// Worst measured error and worst bound over both counts; whether each is within its bound.
@@ -196,9 +193,16 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
     }
     let mut rows = Vec::new();
     let mut failures = Vec::new();
+    let bar = Bar::new(
+        "catcheck-bench count",
+        "",
+        (a.min_log2_n..=a.max_log2_n).count() as u64,
+        "sizes",
+        false,
+    );
     for e in a.min_log2_n..=a.max_log2_n {
         let model = BlockModel::new(1 << e, 0, None).map_err(library)?;
-        progress(&format!("N = 2^{e}: exact"));
+        bar.set_message(format!("N = 2^{e}: exact"));
         let (first, exact_s, exact_reps) = measure(min_time, || {
             exact_counts(&model).map(|c| {
                 let d = c.to_decimal();
@@ -206,7 +210,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
             })
         });
         let (exact, digits) = first.map_err(library)?;
-        progress(&format!("N = 2^{e}: f64"));
+        bar.set_message(format!("N = 2^{e}: f64"));
         let (fs, f64_s, f64_reps) =
             measure(min_time, || (f64_states(&model), f64_transitions(&model)));
         let f64m = match fs {
@@ -231,7 +235,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
                 what: "transitions",
             },
         };
-        progress(&format!("N = 2^{e}: lgamma"));
+        bar.set_message(format!("N = 2^{e}: lgamma"));
         let (lg, lg_s, lg_reps) = measure(min_time, || lgamma_counts(&model));
         let (error, bound, ok) = errors([lg.states, lg.transitions], &exact);
         if !ok {
@@ -250,7 +254,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
             if e > limit {
                 return Baseline::Skipped(format!("N above 2^{limit} (--python-max-log2-n)"));
             }
-            progress(&format!("N = 2^{e}: {imp}"));
+            bar.set_message(format!("N = 2^{e}: {imp}"));
             match run_baseline(imp, &model, min_time) {
                 Ok((seconds, reps, s, t)) => {
                     let matches = s == digits.0 && t == digits.1;
@@ -268,7 +272,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
         };
         let python = baseline("math", &python_off, a.python_max_log2_n);
         let gmp = baseline("gmpy2", &gmp_off, u32::MAX);
-        status::clear();
+        bar.inc(1);
         rows.push(Row {
             log2: e,
             n: 1 << e,
@@ -281,6 +285,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
             gmp,
         });
     }
+    bar.finish();
     print_table(&rows);
     std::fs::create_dir_all(&a.out)
         .map_err(|e| BenchError::Usage(format!("--out {}: cannot create: {e}", a.out.display())))?;

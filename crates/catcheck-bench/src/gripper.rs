@@ -7,7 +7,8 @@
 
 use crate::args::GripperArgs;
 use crate::error::{library, BenchError};
-use catcheck::gripper::{simulate, Incremental, Keep, Params, TargetKind};
+use catcheck::gripper::{simulate, Incremental, Keep, Params, Progress, TargetKind};
+use catcheck::progress::Bar;
 use catcheck::status::{EXIT_FAILS, EXIT_HOLDS};
 use std::path::Path;
 
@@ -27,10 +28,17 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
     };
     let model = p.model().map_err(library)?;
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let bar = Bar::new("catcheck-bench gripper", "", a.runs as u64, "runs", a.json);
     let time = |t: usize| {
+        bar.stage(
+            &format!("catcheck, {t} thread{}", if t == 1 { "" } else { "s" }),
+            a.runs as u64,
+            "runs",
+        );
+        let progress = Progress::reporting("runs", a.runs as u64, bar.position_setter());
         let cpu0 = cpu_seconds();
         let start = std::time::Instant::now();
-        let st = simulate::<Incremental>(&model, 1, a.runs, t, Keep::default(), None);
+        let st = simulate::<Incremental>(&model, 1, a.runs, t, Keep::default(), Some(&progress));
         let wall = start.elapsed().as_secs_f64();
         (
             st,
@@ -41,6 +49,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
     let (st1, s1, cpu1) = time(1);
     let (stn, sn, _) = time(all);
     if st1 != stn {
+        bar.finish();
         eprintln!("catcheck-bench: gripper: 1 thread and {all} threads gave different statistics");
         return Ok(EXIT_FAILS);
     }
@@ -64,6 +73,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
             .join("../..")
             .join(&a.script)
     };
+    bar.spin(&format!("NumPy reference, {} runs", a.numpy_runs));
     let np = std::process::Command::new(&a.python)
         .arg(&script)
         .args([
@@ -79,6 +89,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
             &model.unit.to_string(),
         ])
         .output();
+    bar.finish();
     let mut code = EXIT_HOLDS;
     let numpy: Result<serde_json::Value, String> = match np {
         Err(e) => Err(format!("cannot run {}: {e}", a.python)),

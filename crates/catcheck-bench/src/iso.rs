@@ -15,13 +15,14 @@
 use crate::args::IsoArgs;
 use crate::error::{library, BenchError};
 use catcheck::core::{Category, Preorder};
+use catcheck::progress::Bar;
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
 use catcheck::search::nauty::{
     category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
     NautyError,
 };
 use catcheck::search::Budget;
-use catcheck::status::{self, EXIT_HOLDS};
+use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::families::{abelian_group, block_model_mob, dihedral_group};
 use catcheck_gen::random::{
     random_monoid_sized, random_poset_with_degree, random_relabel, relabelled_preorder, rng,
@@ -136,7 +137,6 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
                 .into(),
         ));
     }
-    let progress = status::shown();
     let mut r = rng(a.seed);
     let orders: &[usize] = if a.quick {
         &[16, 32, 64]
@@ -221,10 +221,9 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
         );
     }
     let mut rows = 0usize;
+    let bar = Bar::new("catcheck-bench iso", "", cases.len() as u64, "rows", a.json);
     for (family, size, pairs) in &cases {
-        if progress {
-            eprintln!("catcheck-bench: iso: {family} {size} ...");
-        }
+        bar.set_message(format!("{family} {size}"));
         let mut row = Row {
             family,
             size: size.clone(),
@@ -249,6 +248,7 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
         row.nauty = row.nauty.map(|s| s / k);
         row.traces = row.traces.map(|s| s / k);
         rows += 1;
+        bar.inc(1);
         let base = match (row.nauty, row.traces) {
             (Some(x), Some(y)) => Some(x.min(y)),
             (Some(x), None) | (None, Some(x)) => Some(x),
@@ -271,22 +271,25 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
                        "ratio": ratio, "ratio_is_upper_bound": bound})
             );
         } else {
-            println!(
-                "{:<24} {:>22} {:>5} {:>12.3} {:>12} {:>12} {:>9}",
-                row.family,
-                row.size,
-                row.pairs,
-                row.ours * 1e3,
-                fmt(row.nauty),
-                fmt(row.traces),
-                if bound {
-                    format!("< {ratio:.1e}")
-                } else {
-                    format!("{ratio:.3}")
-                }
-            );
+            bar.suspend(|| {
+                println!(
+                    "{:<24} {:>22} {:>5} {:>12.3} {:>12} {:>12} {:>9}",
+                    row.family,
+                    row.size,
+                    row.pairs,
+                    row.ours * 1e3,
+                    fmt(row.nauty),
+                    fmt(row.traces),
+                    if bound {
+                        format!("< {ratio:.1e}")
+                    } else {
+                        format!("{ratio:.3}")
+                    }
+                );
+            });
         }
     }
+    bar.finish();
     let summary = json!({"command": "bench iso", "rows": rows, "answers_checked": true,
                          "faster_than_the_better_engine_on_every_row": all_faster, "seed": a.seed});
     if a.json {
