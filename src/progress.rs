@@ -298,6 +298,8 @@ impl Bar {
         self.pb.set_length(total);
         self.pb.reset();
         self.pb.set_message(msg.to_string());
+        // A new stage shows at once, however recent the last redraw.
+        self.pb.force_draw();
     }
 
     /// Starts a stage without a known total: a spinner showing `msg`.
@@ -305,6 +307,7 @@ impl Bar {
         self.pb.set_style(spinner_style());
         self.pb.reset();
         self.pb.set_message(msg.to_string());
+        self.pb.force_draw();
         if !self.pb.is_hidden() {
             self.pb
                 .enable_steady_tick(Duration::from_millis(1000 / REDRAW_HZ as u64));
