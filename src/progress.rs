@@ -235,6 +235,11 @@ impl Bar {
             .with_style(bar_style(unit))
             .with_prefix(who.to_string())
             .with_message(msg.to_string());
+        // Redrawn on its own too, so that the rate and the estimate move while one long unit
+        // of work runs.
+        if !pb.is_hidden() {
+            pb.enable_steady_tick(Duration::from_millis(500));
+        }
         Bar::register(pb)
     }
 
@@ -293,13 +298,15 @@ impl Bar {
     /// Starts a new stage: `msg`, `total` units named `unit`, from 0, with a fresh rate and
     /// estimate (a spinner becomes a bar).
     pub fn stage(&self, msg: &str, total: u64, unit: &str) {
-        self.pb.disable_steady_tick();
         self.pb.set_style(bar_style(unit));
         self.pb.set_length(total);
         self.pb.reset();
         self.pb.set_message(msg.to_string());
         // A new stage shows at once, however recent the last redraw.
         self.pb.force_draw();
+        if !self.pb.is_hidden() {
+            self.pb.enable_steady_tick(Duration::from_millis(500));
+        }
     }
 
     /// Starts a stage without a known total: a spinner showing `msg`.
