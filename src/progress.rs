@@ -311,9 +311,9 @@ impl Bar {
 
     /// Starts a stage without a known total: a spinner showing `msg`.
     pub fn spin(&self, msg: &str) {
+        self.pb.set_message(msg.to_string());
         self.pb.set_style(spinner_style());
         self.pb.reset();
-        self.pb.set_message(msg.to_string());
         self.pb.force_draw();
         if !self.pb.is_hidden() {
             self.pb

@@ -28,7 +28,13 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
     };
     let model = p.model().map_err(library)?;
     let all = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let bar = Bar::new("catcheck-bench gripper", "", a.runs as u64, "runs", a.json);
+    let bar = Bar::new(
+        "catcheck-bench gripper",
+        "catcheck",
+        a.runs as u64,
+        "runs",
+        a.json,
+    );
     let time = |t: usize| {
         bar.stage(
             &format!("catcheck, {t} thread{}", if t == 1 { "" } else { "s" }),
