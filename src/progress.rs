@@ -5,6 +5,9 @@
 //! [`crate::count::Observer`]) that the commands forward to a [`Bar`].
 //!
 //! Design decisions:
+//! - indicatif rather than the six hand-written progress lines this replaces: a well-kept crate
+//!   that already handles the redraw rate, the terminal width, the rate and the estimate, and
+//!   redrawing around lines printed to standard output ([`Bar::suspend`]).
 //! - One bar at a time, on standard error, and only when standard error is a terminal and the
 //!   command was not given `--json`: piped or redirected output stays exactly the program's
 //!   answer, and a JSON document is never interleaved with anything. The environment variable
