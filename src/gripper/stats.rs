@@ -168,6 +168,7 @@ pub struct Progress {
     total: u64,
     label: String,
     finished: AtomicBool,
+    stop: AtomicBool,
     start: Instant,
 }
 
@@ -179,8 +180,26 @@ impl Progress {
             total,
             label: label.to_string(),
             finished: AtomicBool::new(false),
+            stop: AtomicBool::new(false),
             start: Instant::now(),
         }
+    }
+
+    /// Asks the simulation reporting to this counter to stop: no run starts after this (the
+    /// runs under way finish), and [`simulate`] returns the statistics of the runs done so far,
+    /// which the caller must treat as incomplete. The Python bindings call this on Ctrl-C.
+    pub fn stop(&self) {
+        self.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`Progress::stop`] was called.
+    pub fn stopped(&self) -> bool {
+        self.stop.load(Ordering::Relaxed)
+    }
+
+    /// Runs done so far.
+    pub fn done(&self) -> u64 {
+        self.done.load(Ordering::Relaxed)
     }
 
     fn tick(&self) {
@@ -261,7 +280,9 @@ pub fn simulate_with(
     }
 }
 
-/// Runs `runs` runs of `model` from the flat start over `threads` threads.
+/// Runs `runs` runs of `model` from the flat start over `threads` threads. When `progress` is
+/// stopped ([`Progress::stop`]) no further run starts, and the statistics cover the runs done
+/// ([`Stats::runs`] is then below `runs`).
 pub fn simulate<F: Fitness>(
     model: &Model,
     seed: u64,
@@ -279,6 +300,9 @@ pub fn simulate<F: Fitness>(
                     let mut st = Stats::empty(model, keep);
                     let mut kept = Vec::new();
                     loop {
+                        if progress.is_some_and(Progress::stopped) {
+                            break;
+                        }
                         let r = next.fetch_add(1, Ordering::Relaxed);
                         if r >= runs {
                             break;

@@ -3,7 +3,41 @@
 //! A search that runs out of budget stops and reports how far it got; callers turn that into the
 //! answer "undecided" (exit status 3), never into a negative answer.
 
+use std::cell::RefCell;
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
 use std::time::{Duration, Instant};
+
+thread_local! {
+    /// The stop flag of [`with_stop_flag`] on this thread, if one is installed.
+    static STOP: RefCell<Option<Arc<AtomicBool>>> = const { RefCell::new(None) };
+}
+
+/// Runs `f` with `stop` as this thread's stop flag: once another thread sets it, every search
+/// of this module that `f` runs on this thread ends as out of budget, as at a deadline (the
+/// flag is read with the clock, every 1024 nodes). The caller knows it set the flag and says
+/// "interrupted" instead of "undecided". The Python bindings use this to let Ctrl-C stop a
+/// search; the previous flag (if any) is restored afterwards, also when `f` panics.
+pub fn with_stop_flag<T>(stop: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
+    struct Restore(Option<Arc<AtomicBool>>);
+    impl Drop for Restore {
+        fn drop(&mut self) {
+            let prev = self.0.take();
+            STOP.with(|s| *s.borrow_mut() = prev);
+        }
+    }
+    let _restore = Restore(STOP.with(|s| s.borrow_mut().replace(stop)));
+    f()
+}
+
+/// Whether this thread's stop flag ([`with_stop_flag`]) is set.
+fn stop_requested() -> bool {
+    STOP.with(|s| {
+        s.borrow()
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
+    })
+}
 
 /// Limits on a search.
 #[derive(Debug, Clone, Copy, Default)]
@@ -28,8 +62,8 @@ impl Budget {
         }
     }
 
-    /// Whether a search that has visited `nodes` nodes must stop. The clock is read every
-    /// 1024 nodes only.
+    /// Whether a search that has visited `nodes` nodes must stop. The clock (and the stop flag
+    /// of [`with_stop_flag`]) is read every 1024 nodes only.
     #[inline]
     pub fn exhausted(&self, nodes: u64) -> bool {
         if let Some(m) = self.max_nodes {
@@ -38,6 +72,9 @@ impl Budget {
             }
         }
         if nodes.is_multiple_of(1024) {
+            if stop_requested() {
+                return true;
+            }
             if let Some(d) = self.deadline {
                 return Instant::now() >= d;
             }
@@ -64,4 +101,24 @@ pub struct SearchStats {
     pub found: u64,
     /// How it ended.
     pub completion: Completion,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_stop_flag_ends_a_search_on_its_thread_only_while_installed() {
+        let flag = Arc::new(AtomicBool::new(false));
+        let b = Budget::unlimited();
+        with_stop_flag(flag.clone(), || {
+            assert!(!b.exhausted(1024));
+            flag.store(true, Ordering::Relaxed);
+            assert!(b.exhausted(1024));
+            assert!(!b.exhausted(1025), "read every 1024 nodes only");
+            // Another thread has no flag.
+            std::thread::scope(|s| s.spawn(|| assert!(!b.exhausted(1024))).join().unwrap());
+        });
+        assert!(!b.exhausted(1024), "removed after the call");
+    }
 }

@@ -70,5 +70,5 @@ pub mod props;
 pub mod skeleton;
 pub mod thin;
 
-pub use budget::{Budget, Completion, SearchStats};
+pub use budget::{with_stop_flag, Budget, Completion, SearchStats};
 pub use error::SearchError;
