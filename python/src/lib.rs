@@ -38,14 +38,14 @@ use std::sync::{mpsc, Arc};
 use std::time::Duration;
 
 create_exception!(
-    _catcheck,
+    catcheck,
     CatcheckError,
     PyValueError,
     "An error of catcheck: the message `catcheck` prints for the same input (without its \
      `catcheck: ` prefix)."
 );
 create_exception!(
-    _catcheck,
+    catcheck,
     InvalidCategory,
     CatcheckError,
     "A table or entry that is not a category. `violations` lists the counterexamples as \
