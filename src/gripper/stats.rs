@@ -372,3 +372,42 @@ fn run_into<F: Fitness>(
     st.runs += 1;
     traj
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gripper::{Params, TargetKind};
+
+    #[test]
+    fn a_stopped_progress_starts_no_further_run() {
+        let model = Params {
+            cycles: 5,
+            ..Params::paper(TargetKind::A, 2)
+        }
+        .model()
+        .unwrap();
+        let p = Progress::new("test", 8);
+        let all = simulate_with(
+            Tracker::Incremental,
+            &model,
+            1,
+            8,
+            2,
+            Keep::default(),
+            Some(&p),
+        );
+        assert_eq!((all.runs, p.done(), p.stopped()), (8, 8, false));
+        let q = Progress::new("test", 8);
+        q.stop();
+        let none = simulate_with(
+            Tracker::Incremental,
+            &model,
+            1,
+            8,
+            2,
+            Keep::default(),
+            Some(&q),
+        );
+        assert_eq!((none.runs, q.done()), (0, 0));
+    }
+}
