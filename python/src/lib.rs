@@ -17,7 +17,9 @@ use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     Category, Checked, EquivalenceWitness, FiniteCategory, Functor, NaturalTransformation, Preorder,
 };
-use catcheck::count::{count_by, BlockModel, Count, Method, Quiet};
+use catcheck::count::{
+    count_by, BlockModel, Count, CountError, Method, Quiet, MAX_EXACT_TOP, MAX_SIZE,
+};
 use catcheck::gripper::{simulate_with, stats::MAX_RUNS, Keep, Params, Progress, Tracker};
 use catcheck::mob::definitions::Options;
 use catcheck::search::emit::{functor_map, names, thin_names};
@@ -775,6 +777,28 @@ fn big_int<'py>(py: Python<'py>, c: &Count) -> PyResult<Bound<'py, PyAny>> {
     }
 }
 
+/// The message of `catcheck count` for a refusal of the library (it names the flag).
+fn count_error(e: &CountError, n: u64) -> PyErr {
+    error(match e {
+        CountError::ZeroPixels => "--n 0: must be a positive power of two".to_string(),
+        CountError::NotPowerOfTwo { n } => format!("--n {n}: not a power of two"),
+        CountError::TooManyPixels { n } => {
+            format!("--n {n}: too large (at most 2^40 = {MAX_SIZE})")
+        }
+        CountError::ScaleOutOfRange { scale, max } => {
+            format!("--scale {scale}: out of range for --n {n} (0 ..= log2 N = {max})")
+        }
+        CountError::TooManyBlocks { blocks } => {
+            format!("--blocks {blocks}: too large (at most 2^40 = {MAX_SIZE})")
+        }
+        CountError::TooLargeForExact { top } => format!(
+            "--method exact: B + M - 1 = {top} is too large to count exactly (at most 2^27 = \
+             {MAX_EXACT_TOP}); use --method lgamma"
+        ),
+        other => other.to_string(),
+    })
+}
+
 /// count(n, scale, blocks=None) -> dict
 ///
 /// The exact numbers of states and transitions of the block model of Fig. 4E with `n` pixels
@@ -790,9 +814,9 @@ fn count<'py>(
     scale: u32,
     blocks: Option<u64>,
 ) -> PyResult<Bound<'py, PyDict>> {
-    let model = BlockModel::new(n, scale, blocks).map_err(error)?;
-    let (s, t) =
-        interruptible(py, |_| count_by(&model, Method::Exact, &mut Quiet))?.map_err(error)?;
+    let model = BlockModel::new(n, scale, blocks).map_err(|e| count_error(&e, n))?;
+    let (s, t) = interruptible(py, |_| count_by(&model, Method::Exact, &mut Quiet))?
+        .map_err(|e| count_error(&e, n))?;
     let d = PyDict::new(py);
     d.set_item("n", model.n())?;
     d.set_item("scale", model.scale())?;

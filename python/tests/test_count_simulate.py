@@ -35,14 +35,21 @@ def test_count_is_the_cli_count(cli, n, scale, blocks):
         assert got[k] == want[k], k
 
 
-@pytest.mark.parametrize("n, scale, flag", [(3, 1, "--n 3"), (1024, 11, "--scale 11"),
-                                            (0, 0, "--n 0")])
-def test_count_errors_name_the_problem(cli, n, scale, flag):
-    cli.error("count", "--n", n, "--scale", scale)  # the CLI refuses it too
-    with pytest.raises(catcheck.CatcheckError):
-        catcheck.count(n, scale)
-    with pytest.raises((OverflowError, TypeError)):
+@pytest.mark.parametrize("n, scale, blocks", [(3, 1, None), (1024, 11, None), (0, 0, None),
+                                               (2 ** 41, 1, None), (1024, 2, 2 ** 41),
+                                               (2 ** 30, 3, None)])
+def test_count_errors_are_the_cli_messages(cli, n, scale, blocks):
+    extra = ["--blocks", blocks] if blocks else []
+    msg = cli.error("count", "--n", n, "--scale", scale, *extra)
+    with pytest.raises(catcheck.CatcheckError) as e:
+        catcheck.count(n, scale, blocks)
+    assert str(e.value) == msg
+
+def test_count_refuses_wrong_types():
+    with pytest.raises(OverflowError):
         catcheck.count(-1, 2)
+    with pytest.raises(TypeError):
+        catcheck.count("1024", 2)
 
 
 def cli_csv(cli, *args):
