@@ -9,7 +9,7 @@
 
 use super::params::Model;
 use super::sim::{Fitness, Sim};
-use std::sync::atomic::{AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// The largest number of runs accepted in one configuration (keeps the exact sums of squares
 /// inside `u128`).
@@ -167,6 +167,7 @@ pub struct Progress {
     total: u64,
     label: String,
     report: Option<Box<Report>>,
+    stop: AtomicBool,
 }
 
 /// What [`Progress`] calls after each run, with the runs done so far.
@@ -191,6 +192,7 @@ impl Progress {
             total,
             label: label.to_string(),
             report: None,
+            stop: AtomicBool::new(false),
         }
     }
 
@@ -205,6 +207,18 @@ impl Progress {
             report: Some(Box::new(report)),
             ..Progress::new(label, total)
         }
+    }
+
+    /// Asks the simulation reporting to this counter to stop: no run starts after this (the
+    /// runs under way finish), and [`simulate`] returns the statistics of the runs done so far,
+    /// which the caller must treat as incomplete. The Python bindings call this on Ctrl-C.
+    pub fn stop(&self) {
+        self.stop.store(true, Ordering::Relaxed);
+    }
+
+    /// Whether [`Progress::stop`] was called.
+    pub fn stopped(&self) -> bool {
+        self.stop.load(Ordering::Relaxed)
     }
 
     /// The runs done so far.
@@ -273,7 +287,9 @@ pub fn simulate_with(
     }
 }
 
-/// Runs `runs` runs of `model` from the flat start over `threads` threads.
+/// Runs `runs` runs of `model` from the flat start over `threads` threads. When `progress` is
+/// stopped ([`Progress::stop`]) no further run starts, and the statistics cover the runs done
+/// ([`Stats::runs`] is then below `runs`).
 pub fn simulate<F: Fitness>(
     model: &Model,
     seed: u64,
@@ -291,6 +307,9 @@ pub fn simulate<F: Fitness>(
                     let mut st = Stats::empty(model, keep);
                     let mut kept = Vec::new();
                     loop {
+                        if progress.is_some_and(Progress::stopped) {
+                            break;
+                        }
                         let r = next.fetch_add(1, Ordering::Relaxed);
                         if r >= runs {
                             break;
@@ -359,4 +378,43 @@ fn run_into<F: Fitness>(
     }
     st.runs += 1;
     traj
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::gripper::{Params, TargetKind};
+
+    #[test]
+    fn a_stopped_progress_starts_no_further_run() {
+        let model = Params {
+            cycles: 5,
+            ..Params::paper(TargetKind::A, 2)
+        }
+        .model()
+        .unwrap();
+        let p = Progress::new("test", 8);
+        let all = simulate_with(
+            Tracker::Incremental,
+            &model,
+            1,
+            8,
+            2,
+            Keep::default(),
+            Some(&p),
+        );
+        assert_eq!((all.runs, p.done(), p.stopped()), (8, 8, false));
+        let q = Progress::new("test", 8);
+        q.stop();
+        let none = simulate_with(
+            Tracker::Incremental,
+            &model,
+            1,
+            8,
+            2,
+            Keep::default(),
+            Some(&q),
+        );
+        assert_eq!((none.runs, q.done()), (0, 0));
+    }
 }
