@@ -5,7 +5,9 @@
 //! 5 times each power of ten on a logarithmic one; the y range is padded by 5% so that no line
 //! runs along the frame.
 
-use super::{drawable, escape, Series, Style};
+#[cfg(test)]
+use super::Style;
+use super::{drawable, escape, legend_sample, marker_svg, stroke, Series};
 use std::fmt::Write;
 
 /// A chart: title, axis labels, series, optional vertical markers.
@@ -23,6 +25,10 @@ pub struct Chart {
     pub markers: Vec<(f64, String)>,
     /// Logarithmic x axis (base 10; non-positive x skipped).
     pub log_x: bool,
+    /// Text labels `(x, y, text)` in data coordinates, left of the point in the right half of
+    /// the plot and right of it in the left half (labels at points that cannot be drawn are
+    /// skipped).
+    pub labels: Vec<(f64, f64, String)>,
 }
 
 fn nice_step(span: f64, target: f64) -> f64 {
@@ -55,10 +61,45 @@ fn fmt_tick(v: f64) -> String {
     }
 }
 
+/// Width of one chart.
+const W: f64 = 720.0;
+/// Height of one chart.
+const H: f64 = 440.0;
+/// Stroke width of the series' lines (and of their legend samples).
+const LINE_WIDTH: f64 = 1.5;
+
+/// One SVG document with `charts` side by side, each `720 × 440` in its own group (the panels
+/// of one figure, such as the two of Fig. 4E).
+pub fn side_by_side(charts: &[Chart]) -> String {
+    let (w, h) = (W * charts.len().max(1) as f64, H);
+    let mut o = String::new();
+    let _ = writeln!(
+        o,
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
+    );
+    let _ = writeln!(o, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
+    for (i, c) in charts.iter().enumerate() {
+        let _ = writeln!(
+            o,
+            r#"<g class="chart" transform="translate({},0)">"#,
+            W * i as f64
+        );
+        c.draw(&mut o);
+        o.push_str("</g>\n");
+    }
+    o.push_str("</svg>\n");
+    o
+}
+
 impl Chart {
     /// The SVG document.
     pub fn to_svg(&self) -> String {
-        let (w, h) = (720.0, 440.0);
+        side_by_side(std::slice::from_ref(self))
+    }
+
+    /// The chart's elements, in coordinates `0..720 × 0..440`.
+    fn draw(&self, o: &mut String) {
+        let (w, h) = (W, H);
         let (l, r, t, b) = (80.0, 170.0, 40.0, 55.0);
         let tx = |x: f64| if self.log_x { x.log10() } else { x };
         let pts = || {
@@ -90,12 +131,6 @@ impl Chart {
         let sx = |x: f64| l + (tx(x) - x0) / (x1 - x0) * pw;
         let sxt = |xt: f64| l + (xt - x0) / (x1 - x0) * pw;
         let sy = |y: f64| t + (y1 - y) / (y1 - y0) * ph;
-        let mut o = String::new();
-        let _ = writeln!(
-            o,
-            r#"<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" viewBox="0 0 {w} {h}" font-family="sans-serif" font-size="12">"#
-        );
-        let _ = writeln!(o, r#"<rect width="{w}" height="{h}" fill="white"/>"#);
         let _ = writeln!(
             o,
             r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
@@ -143,7 +178,11 @@ impl Chart {
                 e += 1.0;
             }
         } else {
-            let xs = nice_step(x1 - x0, 8.0);
+            let mut xs = nice_step(x1 - x0, 8.0);
+            // whole steps when every x is a whole number (scales, sizes)
+            if xs < 1.0 && pts().all(|(x, _)| x.fract() == 0.0) {
+                xs = 1.0;
+            }
             let mut v = (x0 / xs).ceil() * xs;
             while v <= x1 + 1e-12 {
                 let x = sxt(v);
@@ -184,79 +223,65 @@ impl Chart {
                 escape(label)
             );
         }
+        for (x, y, text) in &self.labels {
+            if !drawable(*x, *y, self.log_x, false) {
+                continue;
+            }
+            let (px, py) = (sx(*x), sy(*y));
+            let (anchor, dx) = if px > l + pw / 2.0 {
+                ("end", -6.0)
+            } else {
+                ("start", 6.0)
+            };
+            let _ = writeln!(
+                o,
+                r##"<text class="label" x="{:.2}" y="{:.2}" text-anchor="{anchor}" font-size="11" fill="#333">{}</text>"##,
+                px + dx,
+                py,
+                escape(text)
+            );
+        }
         for (i, s) in self.series.iter().enumerate() {
             let good = s.drawable(self.log_x, false);
-            match s.style {
-                Style::Line | Style::Dashed | Style::LinePoints => {
-                    let mut d = String::new();
-                    for (k, (x, y)) in good.iter().enumerate() {
-                        let _ = write!(
-                            d,
-                            "{}{:.2},{:.2}",
-                            if k == 0 { "M" } else { " L" },
-                            sx(*x),
-                            sy(*y)
-                        );
-                    }
-                    let dash = if s.style == Style::Dashed {
-                        r#" stroke-dasharray="6,4""#
-                    } else {
-                        ""
-                    };
-                    let _ = writeln!(
-                        o,
-                        r#"<path d="{d}" fill="none" stroke="{}" stroke-width="1.5"{dash}/>"#,
-                        s.color
+            let _ = writeln!(o, r#"<g class="series" data-series="{i}">"#);
+            if s.style.has_line() {
+                let mut d = String::new();
+                for (k, (x, y)) in good.iter().enumerate() {
+                    let _ = write!(
+                        d,
+                        "{}{:.2},{:.2}",
+                        if k == 0 { "M" } else { " L" },
+                        sx(*x),
+                        sy(*y)
                     );
-                    if s.style == Style::LinePoints {
-                        for (x, y) in &good {
-                            let _ = writeln!(
-                                o,
-                                r#"<circle cx="{:.2}" cy="{:.2}" r="3" fill="{}"/>"#,
-                                sx(*x),
-                                sy(*y),
-                                s.color
-                            );
-                        }
-                    }
                 }
-                Style::Circles => {
-                    for (x, y) in &good {
-                        let _ = writeln!(
-                            o,
-                            r#"<circle cx="{:.2}" cy="{:.2}" r="4" fill="none" stroke="{}" stroke-width="1.5"/>"#,
-                            sx(*x),
-                            sy(*y),
-                            s.color
-                        );
-                    }
-                }
-                Style::Squares => {
-                    for (x, y) in &good {
-                        let _ = writeln!(
-                            o,
-                            r#"<rect x="{:.2}" y="{:.2}" width="8" height="8" fill="none" stroke="{}" stroke-width="1.5"/>"#,
-                            sx(*x) - 4.0,
-                            sy(*y) - 4.0,
-                            s.color
-                        );
-                    }
+                let _ = writeln!(
+                    o,
+                    r#"<path d="{d}" fill="none" {}/>"#,
+                    stroke(s.style, &s.color, LINE_WIDTH)
+                );
+            }
+            if let Some(m) = s.style.marker() {
+                for (x, y) in &good {
+                    let _ = writeln!(o, "{}", marker_svg(m, sx(*x), sy(*y), &s.color, 2));
                 }
             }
+            o.push_str("</g>\n");
+        }
+        o.push_str("<g class=\"legend\">\n");
+        for (i, s) in self.series.iter().enumerate() {
             let ly = t + 10.0 + 18.0 * i as f64;
             let lx = l + pw + 12.0;
             let _ = writeln!(
                 o,
-                r#"<line x1="{lx}" y1="{ly}" x2="{}" y2="{ly}" stroke="{}" stroke-width="2"/><text x="{}" y="{}">{}</text>"#,
-                lx + 18.0,
-                s.color,
-                lx + 24.0,
+                r#"<g class="legend-entry" data-series="{i}">{}<text x="{}" y="{}">{}</text></g>"#,
+                legend_sample(s.style, &s.color, LINE_WIDTH, lx, ly, 24.0),
+                lx + 30.0,
                 ly + 4.0,
                 escape(&s.name)
             );
         }
-        o.push_str("</svg>\n");
-        o
+        o.push_str("</g>\n");
     }
 }
 

@@ -6,7 +6,9 @@
 //! of ten) with at most about eight labelled decades each; points at a non-positive coordinate
 //! cannot be drawn on a logarithmic axis and are skipped.
 
-use super::{escape, Series, Style};
+#[cfg(test)]
+use super::Style;
+use super::{escape, legend_sample, marker_svg, stroke, Series};
 use std::fmt::Write;
 
 /// One log-log panel.
@@ -30,6 +32,8 @@ const ML: f64 = 70.0;
 const MR: f64 = 20.0;
 const MT: f64 = 50.0;
 const MB: f64 = 90.0;
+/// Stroke width of the series' lines (and of their legend samples).
+const LINE_WIDTH: f64 = 2.0;
 
 fn decades(vals: impl Iterator<Item = f64>) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -109,60 +113,40 @@ fn panel_svg(p: &Panel, ox: f64, out: &mut String) {
         escape(&p.ylabel)
     );
     for (i, (s, good)) in p.series.iter().zip(&good).enumerate() {
-        if matches!(s.style, Style::Line | Style::Dashed | Style::LinePoints) {
+        let _ = writeln!(out, r#"<g class="series" data-series="{i}">"#);
+        if s.style.has_line() && good.len() > 1 {
             let path: Vec<String> = good
                 .iter()
                 .map(|&(x, y)| format!("{:.1},{:.1}", px(x), py(y)))
                 .collect();
-            if path.len() > 1 {
-                let dash = if s.style == Style::Dashed {
-                    r#" stroke-dasharray="6,4""#
-                } else {
-                    ""
-                };
-                let _ = writeln!(
-                    out,
-                    r#"<polyline points="{}" fill="none" stroke="{}" stroke-width="2"{dash}/>"#,
-                    path.join(" "),
-                    s.color
-                );
+            let _ = writeln!(
+                out,
+                r#"<polyline points="{}" fill="none" {}/>"#,
+                path.join(" "),
+                stroke(s.style, &s.color, LINE_WIDTH)
+            );
+        }
+        if let Some(m) = s.style.marker() {
+            for &(x, y) in good {
+                let _ = writeln!(out, "{}", marker_svg(m, px(x), py(y), &s.color, 1));
             }
         }
-        for &(x, y) in good {
-            let (cx, cy) = (px(x), py(y));
-            let _ = match s.style {
-                Style::Line | Style::Dashed => Ok(()),
-                Style::LinePoints => writeln!(
-                    out,
-                    r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="3" fill="{}"/>"#,
-                    s.color
-                ),
-                Style::Circles => writeln!(
-                    out,
-                    r#"<circle cx="{cx:.1}" cy="{cy:.1}" r="4" fill="none" stroke="{}" stroke-width="1.5"/>"#,
-                    s.color
-                ),
-                Style::Squares => writeln!(
-                    out,
-                    r#"<rect x="{:.1}" y="{:.1}" width="8" height="8" fill="none" stroke="{}" stroke-width="1.5"/>"#,
-                    cx - 4.0,
-                    cy - 4.0,
-                    s.color
-                ),
-            };
-        }
+        out.push_str("</g>\n");
+    }
+    out.push_str("<g class=\"legend\">\n");
+    for (i, s) in p.series.iter().enumerate() {
         let lx = ox + ML + 8.0 + (i % 3) as f64 * 130.0;
         let ly = MT + ph + 52.0 + (i / 3) as f64 * 16.0;
         let _ = writeln!(
             out,
-            r#"<rect x="{lx:.1}" y="{:.1}" width="12" height="4" fill="{}"/><text x="{:.1}" y="{:.1}" font-size="11">{}</text>"#,
-            ly - 4.0,
-            s.color,
-            lx + 16.0,
+            r#"<g class="legend-entry" data-series="{i}">{}<text x="{:.1}" y="{:.1}" font-size="11">{}</text></g>"#,
+            legend_sample(s.style, &s.color, LINE_WIDTH, lx, ly - 4.0, 20.0),
+            lx + 24.0,
             ly,
             escape(&s.name)
         );
     }
+    out.push_str("</g>\n");
     let _ = writeln!(
         out,
         r##"<text x="{:.1}" y="{:.1}" font-size="10" fill="#555">{}</text>"##,

@@ -20,10 +20,12 @@
 pub mod linear;
 pub mod loglog;
 
-pub use linear::Chart;
+pub use linear::{side_by_side, Chart};
 pub use loglog::{panels, Panel};
 
-/// How a series is drawn.
+/// How a series is drawn: a line (solid or dashed) and/or a marker at each point. The legend
+/// entry of a series is drawn in the same style ([`legend_sample`]): the same colour, stroke
+/// width and dash pattern, and the marker in the middle of the sample line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Style {
     /// A polyline.
@@ -36,6 +38,98 @@ pub enum Style {
     Squares,
     /// A polyline with a filled dot at each point.
     LinePoints,
+    /// A polyline with an open circle at each point.
+    LineCircles,
+    /// A dashed polyline with an open square at each point.
+    DashedSquares,
+}
+
+/// The mark drawn at each point of a series (and once in its legend sample).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Marker {
+    /// A filled dot of radius 3.
+    Dot,
+    /// An open circle of radius 4.
+    Circle,
+    /// An open square of side 8.
+    Square,
+}
+
+/// The dash pattern of dashed lines (`stroke-dasharray`).
+pub const DASH: &str = "6,4";
+
+impl Style {
+    /// Whether the points are joined by a line.
+    pub fn has_line(self) -> bool {
+        matches!(
+            self,
+            Style::Line
+                | Style::Dashed
+                | Style::LinePoints
+                | Style::LineCircles
+                | Style::DashedSquares
+        )
+    }
+
+    /// The dash pattern of the line, if it is dashed.
+    pub fn dash(self) -> Option<&'static str> {
+        matches!(self, Style::Dashed | Style::DashedSquares).then_some(DASH)
+    }
+
+    /// The marker drawn at each point, if any.
+    pub fn marker(self) -> Option<Marker> {
+        match self {
+            Style::Line | Style::Dashed => None,
+            Style::LinePoints => Some(Marker::Dot),
+            Style::Circles | Style::LineCircles => Some(Marker::Circle),
+            Style::Squares | Style::DashedSquares => Some(Marker::Square),
+        }
+    }
+}
+
+/// The stroke attributes of a line of `style` in `color`: colour, width, and the dash pattern
+/// if dashed (series and legend samples use this one function, so that they cannot differ).
+fn stroke(style: Style, color: &str, width: f64) -> String {
+    let mut a = format!(r#"stroke="{color}" stroke-width="{width}""#);
+    if let Some(d) = style.dash() {
+        a.push_str(&format!(r#" stroke-dasharray="{d}""#));
+    }
+    a
+}
+
+/// The SVG element of `marker` centred at `(cx, cy)`, coordinates with `prec` decimals.
+fn marker_svg(marker: Marker, cx: f64, cy: f64, color: &str, prec: usize) -> String {
+    match marker {
+        Marker::Dot => {
+            format!(r#"<circle cx="{cx:.prec$}" cy="{cy:.prec$}" r="3" fill="{color}"/>"#)
+        }
+        Marker::Circle => format!(
+            r#"<circle cx="{cx:.prec$}" cy="{cy:.prec$}" r="4" fill="none" stroke="{color}" stroke-width="1.5"/>"#
+        ),
+        Marker::Square => format!(
+            r#"<rect x="{:.prec$}" y="{:.prec$}" width="8" height="8" fill="none" stroke="{color}" stroke-width="1.5"/>"#,
+            cx - 4.0,
+            cy - 4.0
+        ),
+    }
+}
+
+/// The legend sample of a series drawn in `style` and `color` with lines of `width`: a line
+/// of length `len` from `(x, y)` in the series' stroke (colour, width, dash pattern), if the
+/// series has a line, and the series' marker, if it has one, in the sample's middle.
+pub fn legend_sample(style: Style, color: &str, width: f64, x: f64, y: f64, len: f64) -> String {
+    let mut o = String::new();
+    if style.has_line() {
+        o.push_str(&format!(
+            r#"<line x1="{x:.1}" y1="{y:.1}" x2="{:.1}" y2="{y:.1}" {}/>"#,
+            x + len,
+            stroke(style, color, width)
+        ));
+    }
+    if let Some(m) = style.marker() {
+        o.push_str(&marker_svg(m, x + len / 2.0, y, color, 1));
+    }
+    o
 }
 
 /// One series of a chart.

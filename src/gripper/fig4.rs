@@ -22,7 +22,7 @@ use super::sim::{Incremental, Sim};
 use super::stats::{simulate, Keep, Progress, Stats};
 use super::target::TargetKind;
 use super::GripperError;
-use crate::chart::{Chart, Series, Style};
+use crate::chart::{side_by_side, Chart, Series, Style};
 use crate::count::closed;
 use crate::count::exact::log10_natural;
 use std::path::Path;
@@ -123,6 +123,78 @@ fn window10(st: &[f64]) -> Vec<f64> {
         .collect()
 }
 
+/// The scales of Fig. 4E's chart: those the paper's runs use (`S_min = 2` to `S_max = 7`),
+/// which include the two it quotes (`S = 3` and `S = 7`). The CSV has every scale `0..=9`.
+pub const PANEL_E_SCALES: std::ops::RangeInclusive<u32> = 2..=7;
+
+/// The chart of Fig. 4E from its rows `(scale, areas, log10 states, log10 transitions)`: two
+/// panels side by side. Left, `log10` of the states (red, solid line, circles) and of the
+/// transitions (blue, dashed line, squares) at the scales [`PANEL_E_SCALES`]; right, how far
+/// apart the two are, `log10(transitions / states)`, against `log10 M` (grey, dashed): about one
+/// more decade of transitions per decade of areas, the gap the left panel can only hint at on an
+/// axis of 150 decades.
+pub fn panel_e_svg(rows: &[(u32, usize, f64, f64)]) -> String {
+    let shown: Vec<_> = rows
+        .iter()
+        .filter(|r| PANEL_E_SCALES.contains(&r.0))
+        .collect();
+    let pts = |f: &dyn Fn(&(u32, usize, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+        shown.iter().map(|r| (r.0 as f64, f(r))).collect()
+    };
+    let counts = Chart {
+        title: "Fig. 4E: block model, N = 1024, B = M blocks (exact)".into(),
+        xlabel: "scale S (areas M = 1024 / 2^S)".into(),
+        ylabel: "log10 count".into(),
+        series: vec![
+            Series::new("states", "#d62728", Style::LineCircles, pts(&|r| r.2)),
+            Series::new(
+                "transitions",
+                "#1f5fb4",
+                Style::DashedSquares,
+                pts(&|r| r.3),
+            ),
+        ],
+        // the two scales the paper quotes (about 10^75 / 10^77 at S = 3, 10^3 / 10^4 at S = 7)
+        labels: shown
+            .iter()
+            .filter(|r| r.0 == 3 || r.0 == 7)
+            .map(|r| {
+                let y = if r.0 == 3 { r.3 + 8.0 } else { r.3 + 45.0 };
+                (
+                    r.0 as f64,
+                    y,
+                    format!(
+                        "S = {}: 10^{:.2} states, 10^{:.2} transitions",
+                        r.0, r.2, r.3
+                    ),
+                )
+            })
+            .collect(),
+        ..Chart::default()
+    };
+    let gap = Chart {
+        title: "Fig. 4E: transitions per state".into(),
+        xlabel: "scale S".into(),
+        ylabel: "log10 (transitions / states)".into(),
+        series: vec![
+            Series::new(
+                "transitions / states",
+                "#1f5fb4",
+                Style::LinePoints,
+                pts(&|r| r.3 - r.2),
+            ),
+            Series::new(
+                "areas M",
+                "#777",
+                Style::Dashed,
+                pts(&|r| (r.1 as f64).log10()),
+            ),
+        ],
+        ..Chart::default()
+    };
+    side_by_side(&[counts, gap])
+}
+
 /// Writes every panel into `dir` (which must exist).
 pub fn write_fig4(
     dir: &Path,
@@ -210,7 +282,7 @@ pub fn write_fig4(
                 .zip(labels)
                 .filter_map(|(c, l)| c.map(|c| (c as f64, format!("{l} at {c}"))))
                 .collect(),
-            log_x: false,
+            ..Chart::default()
         };
         write(dir, &format!("{name}.svg"), &chart.to_svg(), &mut files)?;
     }
@@ -355,8 +427,7 @@ pub fn write_fig4(
 
     // Panel E.
     let mut csv = String::from("scale,areas,states,transitions,log10_states,log10_transitions\n");
-    let mut st_pts = Vec::new();
-    let mut tr_pts = Vec::new();
+    let mut rows = Vec::new();
     for s in 0..=9u32 {
         let m = 1024usize >> s;
         let (st, tr) = (
@@ -365,21 +436,10 @@ pub fn write_fig4(
         );
         let (ls, lt) = (log10_natural(&st), log10_natural(&tr));
         csv.push_str(&format!("{s},{m},{st},{tr},{ls:.3},{lt:.3}\n"));
-        st_pts.push((s as f64, ls));
-        tr_pts.push((s as f64, lt));
+        rows.push((s, m, ls, lt));
     }
     write(dir, "fig4e.csv", &csv, &mut files)?;
-    let chart = Chart {
-        title: "Fig. 4E: block model, N = 1024, B = M blocks (exact counts)".into(),
-        xlabel: "scale S".into(),
-        ylabel: "log10 count".into(),
-        series: vec![
-            Series::new("states", "red", Style::Circles, st_pts),
-            Series::new("transitions", "blue", Style::Squares, tr_pts),
-        ],
-        ..Chart::default()
-    };
-    write(dir, "fig4e.svg", &chart.to_svg(), &mut files)?;
+    write(dir, "fig4e.svg", &panel_e_svg(&rows), &mut files)?;
 
     Ok(Fig4Summary {
         files,
