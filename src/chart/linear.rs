@@ -287,6 +287,7 @@ impl Chart {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::split_legend;
     use super::*;
 
     #[test]
@@ -306,6 +307,7 @@ mod tests {
             ],
             markers: vec![(0.5, "m".into())],
             log_x: false,
+            labels: vec![],
         };
         let s = c.to_svg();
         assert!(s.starts_with("<svg") && s.ends_with("</svg>\n"));
@@ -351,12 +353,18 @@ mod tests {
             ],
             markers: vec![(1.5, "cross <here>".into())],
             log_x: false,
+            labels: vec![],
         };
         let s = c.to_svg();
-        assert_eq!(s.matches("<path ").count(), 3, "{s}");
-        assert_eq!(s.matches(r#"stroke-dasharray="6,4""#).count(), 1);
-        assert_eq!(s.matches(r#"width="8" height="8""#).count(), 2);
-        assert_eq!(s.matches(r#"r="3" fill="black""#).count(), 2);
+        // the marks of the series, outside the legend (whose samples repeat each style once)
+        let (plot, legend) = split_legend(&s);
+        assert_eq!(plot.matches("<path ").count(), 3, "{s}");
+        assert_eq!(plot.matches(r#"stroke-dasharray="6,4""#).count(), 1);
+        assert_eq!(plot.matches(r#"width="8" height="8""#).count(), 2);
+        assert_eq!(plot.matches(r#"r="3" fill="black""#).count(), 2);
+        assert_eq!(legend.matches(r#"stroke-dasharray="6,4""#).count(), 1);
+        assert_eq!(legend.matches(r#"width="8" height="8""#).count(), 1);
+        assert_eq!(legend.matches(r#"r="3" fill="black""#).count(), 1);
         for name in ["lines &amp; co", "dashed", "squares", "dots"] {
             assert_eq!(s.matches(&format!(">{name}</text>")).count(), 1, "{name}");
         }
@@ -381,6 +389,8 @@ mod tests {
         for tick in [">10<", ">20<", ">50<", ">100<", ">200<", ">500<", ">1000<"] {
             assert!(s.contains(tick), "{tick}: {s}");
         }
-        assert_eq!(s.matches("<circle ").count(), 2);
+        let (plot, legend) = split_legend(&s);
+        assert_eq!(plot.matches("<circle ").count(), 2);
+        assert_eq!(legend.matches("<circle ").count(), 1);
     }
 }

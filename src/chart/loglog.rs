@@ -174,6 +174,7 @@ pub fn panels(panels: &[Panel]) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::super::tests::split_legend;
     use super::*;
 
     fn panel() -> Panel {
@@ -205,9 +206,21 @@ mod tests {
     fn series_and_legend() {
         let s = panels(&[panel()]);
         assert!(s.starts_with("<svg") && s.ends_with("</svg>\n"));
-        assert_eq!(s.matches("<polyline ").count(), 2, "{s}");
-        assert_eq!(s.matches(r##"r="3" fill="#1f77b4""##).count(), 2, "{s}");
-        assert_eq!(s.matches(r##"r="3" fill="#d62728""##).count(), 0, "{s}");
+        // the marks of the series, outside the legend (whose samples repeat each style once)
+        let (plot, legend) = split_legend(&s);
+        assert_eq!(plot.matches("<polyline ").count(), 2, "{s}");
+        assert_eq!(plot.matches(r##"r="3" fill="#1f77b4""##).count(), 2, "{s}");
+        assert_eq!(plot.matches(r##"r="3" fill="#d62728""##).count(), 0, "{s}");
+        assert_eq!(
+            legend.matches(r##"r="3" fill="#1f77b4""##).count(),
+            1,
+            "{s}"
+        );
+        assert_eq!(
+            legend.matches(r##"r="3" fill="#d62728""##).count(),
+            0,
+            "{s}"
+        );
         assert!(s.contains(">exact &amp; more</text>") && s.contains(">f64</text>"));
         assert!(s.contains(">time &lt;s&gt;</text>") && s.contains(">a note</text>"));
         assert!(!s.contains("NaN") && !s.contains("inf"));

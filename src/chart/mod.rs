@@ -4,8 +4,8 @@
 //!
 //! | file | what |
 //! |---|---|
-//! | this file | [`Series`] and [`Style`], shared by both layouts; escaping of text |
-//! | [`linear`] | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers |
+//! | this file | [`Series`], [`Style`] and [`Marker`], shared by both layouts; the stroke, markers and [`legend_sample`] of a style; escaping of text |
+//! | [`linear`] | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers, labels; [`side_by_side`] charts in one document |
 //! | [`loglog`] | [`Panel`] and [`panels`]: log-log panels side by side, with a note under each |
 //!
 //! Design decisions:
@@ -14,6 +14,11 @@
 //! - Points that cannot be drawn (non-finite coordinates, or non-positive ones on a logarithmic
 //!   axis) are skipped, never drawn at a made-up place; a chart without any drawable point is
 //!   still a well-formed SVG document.
+//! - A legend entry is drawn by the same functions as its series (one for the stroke, one for
+//!   the marker), so a dashed, thick or marked series has a dashed, thick or marked legend
+//!   sample. Each series is one `<g class="series" data-series="i">` and each legend entry one
+//!   `<g class="legend-entry" data-series="i">` (inside `<g class="legend">`), so that tests can
+//!   compare the two.
 //! - Every piece of text (titles, labels, legend, notes, markers) goes through one escaping
 //!   function, so a name such as `a < b & c` cannot break the document.
 
@@ -179,8 +184,55 @@ pub fn escape(s: &str) -> String {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
+
+    /// `svg` split into everything but its legend groups, and the legend groups.
+    pub(crate) fn split_legend(svg: &str) -> (String, String) {
+        let (mut plot, mut legend) = (String::new(), String::new());
+        let mut rest = svg;
+        while let Some(a) = rest.find("<g class=\"legend\">") {
+            let b = a + rest[a..].find("\n</g>\n").expect("legend group closed") + 6;
+            plot.push_str(&rest[..a]);
+            legend.push_str(&rest[a..b]);
+            rest = &rest[b..];
+        }
+        plot.push_str(rest);
+        (plot, legend)
+    }
+
+    /// Every style's legend sample has the series' stroke (colour, width, dash pattern) when
+    /// the series has a line, and its marker when it has one.
+    #[test]
+    fn legend_samples_follow_the_style() {
+        let all = [
+            Style::Line,
+            Style::Dashed,
+            Style::Circles,
+            Style::Squares,
+            Style::LinePoints,
+            Style::LineCircles,
+            Style::DashedSquares,
+        ];
+        for style in all {
+            let s = legend_sample(style, "#123", 1.5, 10.0, 20.0, 24.0);
+            assert_eq!(s.contains("<line "), style.has_line(), "{style:?}: {s}");
+            if style.has_line() {
+                assert!(s.contains(&stroke(style, "#123", 1.5)), "{style:?}: {s}");
+            }
+            assert_eq!(
+                s.contains(r#"stroke-dasharray="6,4""#),
+                matches!(style, Style::Dashed | Style::DashedSquares),
+                "{style:?}: {s}"
+            );
+            match style.marker() {
+                None => assert!(!s.contains("<circle") && !s.contains("<rect"), "{s}"),
+                Some(m) => assert!(s.contains(&marker_svg(m, 22.0, 20.0, "#123", 1)), "{s}"),
+            }
+        }
+        assert!(legend_sample(Style::Squares, "red", 2.0, 0.0, 0.0, 20.0)
+            .contains(r#"<rect x="6.0" y="-4.0" width="8" height="8""#));
+    }
 
     #[test]
     fn escaping_covers_the_special_characters() {

@@ -7,7 +7,7 @@
 //! | C | `fig4c` | gripper snapshots, TARGET B, one run, `S = 2..7` | the gripper approaches TARGET B |
 //! | D | `fig4d` | mean `R_a`, TARGET A, `S_min = 2, 3, 4, 5` (red, green, blue, cyan) | crossovers 375, 888, 1398; identical until ~200 |
 //! | D (B) | `fig4d_b` | the same for TARGET B | (not in the paper) |
-//! | E | `fig4e` | states and transitions of the block model per scale (exact, log10) | ~10^75 / 10^77 at S = 3, ~10^3 / 10^4 at S = 7 |
+//! | E | `fig4e` | states and transitions of the block model per scale (exact, log10; the CSV has `S = 0..9`, the chart the paper's `S = 2..7` and a second panel with their ratio) | ~10^75 / 10^77 at S = 3, ~10^3 / 10^4 at S = 7 |
 //! | F | `fig4f` | mean `R_a`, TARGET A (red) and B (blue), `S_min = 2` | A decreases faster |
 //! | G | `fig4g` | particles moved, averaged over cycles `t−9..t`, A and B, mean over runs and run 0 | 64 until ~100, drop near 200, oscillation for B |
 //!
