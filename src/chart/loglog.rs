@@ -140,8 +140,8 @@ fn panel_svg(p: &Panel, ox: f64, out: &mut String) {
         let _ = writeln!(
             out,
             r#"<g class="legend-entry" data-series="{i}">{}<text x="{:.1}" y="{:.1}" font-size="11">{}</text></g>"#,
-            legend_sample(s.style, &s.color, LINE_WIDTH, lx, ly - 4.0, 20.0),
-            lx + 24.0,
+            legend_sample(s.style, &s.color, LINE_WIDTH, lx, ly - 4.0, 14.0),
+            lx + 18.0,
             ly,
             escape(&s.name)
         );

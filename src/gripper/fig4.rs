@@ -127,18 +127,21 @@ fn window10(st: &[f64]) -> Vec<f64> {
 /// which include the two it quotes (`S = 3` and `S = 7`). The CSV has every scale `0..=9`.
 pub const PANEL_E_SCALES: std::ops::RangeInclusive<u32> = 2..=7;
 
-/// The chart of Fig. 4E from its rows `(scale, areas, log10 states, log10 transitions)`: two
+/// A row of Fig. 4E: `(scale, areas, log10 states, log10 transitions)`.
+pub type PanelERow = (u32, usize, f64, f64);
+
+/// The chart of Fig. 4E from its rows ([`PanelERow`]): two
 /// panels side by side. Left, `log10` of the states (red, solid line, circles) and of the
 /// transitions (blue, dashed line, squares) at the scales [`PANEL_E_SCALES`]; right, how far
 /// apart the two are, `log10(transitions / states)`, against `log10 M` (grey, dashed): about one
 /// more decade of transitions per decade of areas, the gap the left panel can only hint at on an
 /// axis of 150 decades.
-pub fn panel_e_svg(rows: &[(u32, usize, f64, f64)]) -> String {
+pub fn panel_e_svg(rows: &[PanelERow]) -> String {
     let shown: Vec<_> = rows
         .iter()
         .filter(|r| PANEL_E_SCALES.contains(&r.0))
         .collect();
-    let pts = |f: &dyn Fn(&(u32, usize, f64, f64)) -> f64| -> Vec<(f64, f64)> {
+    let pts = |f: &dyn Fn(&PanelERow) -> f64| -> Vec<(f64, f64)> {
         shown.iter().map(|r| (r.0 as f64, f(r))).collect()
     };
     let counts = Chart {
