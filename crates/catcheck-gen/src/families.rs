@@ -1,6 +1,7 @@
 //! Fixed families of categories: abelian and dihedral groups, two non-isomorphic groups of
-//! order 16 with the same element orders, grids, the block model's category of mobility, and a
-//! category with an isomorphic copy of one object added.
+//! order 16 with the same element orders, semidirect products of cyclic groups, grids, the
+//! block model's category of mobility, and a category with an isomorphic copy of one object
+//! added.
 
 use crate::random::aid;
 use catcheck::construct::from_fn;
@@ -50,6 +51,53 @@ pub fn z4_semidirect_z4() -> Category {
     let ends = vec![(0, 0); 16];
     // arrow g∘f = f then g: in a group, g·f
     from_fn(1, &ends, &[0], mul).expect("Z4 ⋊ Z4 is a group")
+}
+
+/// The semidirect product `Z_m ⋊_a Z_n` as a one-object category: elements `(i, j)` with
+/// `i ∈ Z_m`, `j ∈ Z_n` (arrow `j·m + i`, arrow 0 the identity) and
+/// `(i, j)·(k, l) = (i + a^j·k, j + l)`. `None` unless `k ↦ a·k` is an automorphism of `Z_m`
+/// (`gcd(a, m) = 1`) whose order divides `n` (`a^n ≡ 1 mod m`), which is exactly when the
+/// formula is a group. `a = 1` gives `Z_m × Z_n`. Examples: `Z32 ⋊_17 Z32` and `Z64 ⋊_33 Z16`
+/// have the element orders of `Z32 × Z32` and `Z64 × Z16` but are not commutative.
+pub fn semidirect_cyclic(m: usize, n: usize, a: usize) -> Option<Category> {
+    if m == 0 || n == 0 || gcd(a % m, m) != 1 || pow_mod(a, n, m) != 1 % m {
+        return None;
+    }
+    let powers: Vec<usize> = (0..n).map(|j| pow_mod(a, j, m)).collect();
+    let ends = vec![(0, 0); m * n];
+    Some(
+        from_fn(1, &ends, &[0], |g, f| {
+            let (i, j) = (g % m, g / m);
+            let (k, l) = (f % m, f / m);
+            ((j + l) % n) * m + (i + powers[j] * k) % m
+        })
+        .expect("a semidirect product of cyclic groups is a group"),
+    )
+}
+
+/// `Z_m × Z_n` in the encoding of [`semidirect_cyclic`] (arrow `j·m + i` is `(i, j)`).
+pub fn cyclic_product(m: usize, n: usize) -> Category {
+    semidirect_cyclic(m, n, 1).expect("the trivial action is an automorphism")
+}
+
+fn gcd(a: usize, b: usize) -> usize {
+    if b == 0 {
+        a
+    } else {
+        gcd(b, a % b)
+    }
+}
+
+fn pow_mod(a: usize, e: usize, m: usize) -> usize {
+    let (mut r, mut b, mut e) = (1 % m, a % m, e);
+    while e > 0 {
+        if e & 1 == 1 {
+            r = r * b % m;
+        }
+        b = b * b % m;
+        e >>= 1;
+    }
+    r
 }
 
 /// `Z2 × Q8`: element `(s, q)` is arrow `8s + q`, `q` indexing `±1, ±i, ±j, ±k`.

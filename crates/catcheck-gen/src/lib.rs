@@ -7,7 +7,7 @@
 //! | [`random`] | seeded random generators: posets, preorders, transformation monoids, small categories of several shapes, relabellings, one-entry mutations |
 //! | [`cli`] | running a program of the workspace from a test: exit status, stdout, stderr, the JSON document |
 //! | [`json_contract`] | the `--json` contract of both programs: GUIDE.md's key-type table and the check of a document against it |
-//! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, grids, the block model's category of mobility, isomorphic copies of an object |
+//! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, semidirect products `Z_m ⋊ Z_n`, grids, the block model's category of mobility, isomorphic copies of an object |
 //!
 //! ```
 //! use catcheck_gen::random::{random_category, random_relabel, rng};
