@@ -77,7 +77,7 @@ fn by_generators(a: &Category, b: &Category) -> Option<(bool, bool)> {
 fn groups_of_order(n: usize) -> Vec<(String, Category)> {
     let mut out = Vec::new();
     for m in 1..=n {
-        if n % m != 0 {
+        if !n.is_multiple_of(m) {
             continue;
         }
         let k = n / m;
@@ -87,7 +87,7 @@ fn groups_of_order(n: usize) -> Vec<(String, Category)> {
             }
         }
     }
-    if n % 2 == 0 && n >= 4 {
+    if n.is_multiple_of(2) && n >= 4 {
         out.push((format!("D{}", n / 2), dihedral_group(n / 2)));
     }
     if n == 16 {
@@ -332,39 +332,44 @@ fn table_file(c: &Category, name: &str) -> PathBuf {
 
 #[test]
 fn the_cli_decides_a_big_pair_and_rejects_a_corrupted_witness() {
-    let (m, n) = if heavy() { (32, 32) } else { (16, 8) };
-    let a = table_file(&cyclic_product(m, n), "prod.txt");
-    let b = table_file(&semidirect_cyclic(m, n, 1 + m / 2).unwrap(), "semi.txt");
-    let (rb, _) = random_relabel(&mut rng(3), &semidirect_cyclic(m, n, 1 + m / 2).unwrap());
-    let rb = table_file(&rb, "semi_relabelled.txt");
     let s = |p: &PathBuf| p.to_str().unwrap().to_string();
-    let (code, out, err) = run(&[
-        "iso",
-        "--format",
-        "table",
-        &s(&a),
-        &s(&b),
-        "--json",
-        "--timeout",
-        "300",
-    ]);
+    let iso = |a: &PathBuf, b: &PathBuf, extra: &[&str]| {
+        let (a, b) = (s(a), s(b));
+        let mut args = vec![
+            "iso",
+            "--format",
+            "table",
+            &a,
+            &b,
+            "--json",
+            "--timeout",
+            "300",
+        ];
+        args.extend_from_slice(extra);
+        run(&args)
+    };
+    // The pair of the issue (order 1024 in heavy runs, 128 otherwise), from table files.
+    let (m, n) = if heavy() { (32, 32) } else { (16, 8) };
+    let semi = semidirect_cyclic(m, n, 1 + m / 2).unwrap();
+    let a = table_file(&cyclic_product(m, n), "prod.txt");
+    let b = table_file(&semi, "semi.txt");
+    let rb = table_file(&random_relabel(&mut rng(3), &semi).0, "semi_relabelled.txt");
+    let (code, out, err) = iso(&a, &b, &[]);
     assert_eq!(code, 1, "{out}{err}");
     assert_eq!(last_json(&out)["isomorphic"], false);
-    let cert = tmp("cert.json");
-    let (code, out, err) = run(&[
-        "iso",
-        "--format",
-        "table",
-        &s(&b),
-        &s(&rb),
-        "--json",
-        "--timeout",
-        "300",
-        "--certificate",
-        &s(&cert),
-    ]);
+    let (code, out, err) = iso(&b, &rb, &[]);
     assert_eq!(code, 0, "{out}{err}");
     assert_eq!(last_json(&out)["isomorphic"], true);
+    // A certificate (order 128: the file lists every composite) verifies; corrupted, it does not.
+    let semi = semidirect_cyclic(16, 8, 9).unwrap();
+    let b = table_file(&semi, "small.txt");
+    let rb = table_file(
+        &random_relabel(&mut rng(4), &semi).0,
+        "small_relabelled.txt",
+    );
+    let cert = tmp("cert.json");
+    let (code, out, err) = iso(&b, &rb, &["--certificate", &s(&cert)]);
+    assert_eq!(code, 0, "{out}{err}");
     let (code, out, err) = run(&["verify", &s(&cert)]);
     assert_eq!(code, 0, "{out}{err}");
     // Swap the images of two arrows: not a functor any more, and the kernel says so.
