@@ -2,6 +2,31 @@
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
+use std::time::Duration;
+
+/// The largest `--timeout` any command accepts, in seconds (about 31.7 years).
+pub const MAX_TIMEOUT_SECONDS: f64 = 1e9;
+
+/// The one check of a `--timeout` value: a number of seconds from 0 to 1e9 (inclusive); the
+/// message states that range (without the flag's name, which the caller or clap adds).
+pub fn timeout_duration(t: f64) -> Result<Duration, String> {
+    if t.is_finite() && (0.0..=MAX_TIMEOUT_SECONDS).contains(&t) {
+        Ok(Duration::from_secs_f64(t.abs()))
+    } else {
+        Err(format!(
+            "expected a number of seconds from 0 to 1e9, found {t}"
+        ))
+    }
+}
+
+/// The parser of every `--timeout` flag (clap's `value_parser`): [`timeout_duration`]'s range.
+pub fn parse_timeout(s: &str) -> Result<f64, String> {
+    let t: f64 = s
+        .trim()
+        .parse()
+        .map_err(|_| format!("expected a number of seconds from 0 to 1e9, found {s:?}"))?;
+    timeout_duration(t).map(|_| t)
+}
 
 /// catcheck: verify finite categories exactly, and apply them to soft robotics.
 ///
@@ -118,7 +143,7 @@ pub struct BudgetArgs {
     #[arg(long)]
     pub max_nodes: Option<u64>,
     /// Stop after this many seconds of wall-clock time (undecided, exit status 3).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_timeout)]
     pub timeout: Option<f64>,
 }
 
@@ -340,7 +365,7 @@ pub struct RobotArgs {
     pub max_nodes: u64,
     /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
     /// (undecided beyond).
-    #[arg(long)]
+    #[arg(long, value_parser = parse_timeout)]
     pub timeout: Option<f64>,
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]

@@ -154,7 +154,8 @@ struct JsonRow {
 
 fn json_row(model: &BlockModel, method: Method, s: &Count, t: &Count) -> String {
     let bound = |c: &Count| match c {
-        Count::Approx(e) => Some(e.rel_bound()),
+        // The bound of the printed digits (`states`, `transitions`), not only of the estimate.
+        Count::Approx(e) => Some(e.printed_rel_bound()),
         _ => None,
     };
     let row = JsonRow {
@@ -186,9 +187,9 @@ fn method_note(method: Method, c: &Count) -> String {
         (Method::Exact, _) => String::new(),
         (_, Count::Approx(e)) if e.is_exact() => "; exact".to_string(),
         (Method::F64, Count::Approx(e)) => {
-            format!("; f64 product, relative error ≤ {:.1e}", e.rel_bound())
+            format!("; f64 product, relative error ≤ {}", e.bound_text())
         }
-        (_, Count::Approx(e)) => format!("; log-gamma, relative error ≤ {:.1e}", e.rel_bound()),
+        (_, Count::Approx(e)) => format!("; log-gamma, relative error ≤ {}", e.bound_text()),
         _ => String::new(),
     }
 }

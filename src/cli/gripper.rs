@@ -166,10 +166,26 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
 }
 
 fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::calibrate::{best_unit, evaluate, PAPER_CROSSOVERS};
+    use catcheck::gripper::calibrate::{decide, evaluate, Decision, PAPER_CROSSOVERS};
     let threads = check_runs(&a.run)?;
     if a.units.is_empty() {
         return Err(CliError("--units: give at least one unit".into()));
+    }
+    // Each candidate is checked as `--unit` would be, but named as what was given: `--units`.
+    let as_units = |u: f64, e: catcheck::gripper::GripperError| match e {
+        catcheck::gripper::GripperError::BadParameter {
+            name: "--unit",
+            why,
+        } => CliError(format!("--units: the candidate {u}: {why}")),
+        e => e.into(),
+    };
+    for &u in &a.units {
+        let p = Params {
+            unit: u,
+            cycles: a.cycles,
+            ..Params::paper(catcheck::gripper::target::TargetKind::A, 2)
+        };
+        p.model().map_err(|e| as_units(u, e))?;
     }
     let (bar, progress) = runs_bar(
         "calibrate",
@@ -193,14 +209,23 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
         .collect::<Result<Vec<_>, _>>()?;
     bar.finish();
     let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
-    let best = best_unit(&results);
+    // A best unit only when the scores tell one (never from no crossover, or a tie).
+    let decision = decide(&results, a.run.runs, a.cycles);
+    let (best, reason, code) = match &decision {
+        Decision::Best(u) => (Some(*u), None, super::EXIT_HOLDS),
+        Decision::Undecided(why) => (None, Some(why.clone()), super::EXIT_UNDECIDED),
+    };
     if a.json {
-        let v = serde_json::json!({
+        let mut v = serde_json::json!({
             "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
             "seed": a.run.seed, "results": results, "best_unit": best,
+            "undecided": reason.is_some(),
         });
+        if let Some(r) = &reason {
+            v["reason"] = serde_json::Value::String(r.clone());
+        }
         super::print_json("gripper calibrate", &v)?;
-        return Ok(super::EXIT_HOLDS);
+        return Ok(code);
     }
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
     println!(
@@ -208,10 +233,10 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
         a.run.runs, a.cycles, a.run.seed
     );
     println!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first");
-    println!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore");
+    println!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore\tscore_error");
     for r in &results {
         println!(
-            "{}\t{}\t{}\t{}\t{}\t{:.1}\t{:.4},{:.4},{:.4},{:.4}\t{:.4}",
+            "{}\t{}\t{}\t{}\t{}\t{:.1}\t{:.4},{:.4},{:.4},{:.4}\t{:.4}\t{:.4}",
             r.unit,
             show(r.crossovers[0]),
             show(r.crossovers[1]),
@@ -222,13 +247,16 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             r.ra_final[1],
             r.ra_final[2],
             r.ra_final[3],
-            r.score
+            r.score,
+            r.score_error
         );
     }
-    if let Some(b) = best {
-        println!("best unit: {b}");
+    match (best, reason) {
+        (Some(b), _) => println!("best unit: {b}"),
+        (None, Some(why)) => println!("undecided: {why}"),
+        (None, None) => {}
     }
-    Ok(super::EXIT_HOLDS)
+    Ok(code)
 }
 
 fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
@@ -379,6 +407,13 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         ));
     }
     check_pixels(a.n)?;
+    if a.horizon > catcheck::gripper::params::MAX_CYCLES {
+        return Err(CliError(format!(
+            "--horizon: between 0 and {} cycles, got {}",
+            catcheck::gripper::params::MAX_CYCLES,
+            a.horizon
+        )));
+    }
     let req = MobRequest {
         params: Params {
             n: a.n,

@@ -10,17 +10,14 @@ use catcheck::mob::thin_iso::Budget;
 use catcheck::mob::MobOptions;
 use catcheck::theory::spec::split_entry;
 use std::path::Path;
-use std::time::{Duration, Instant};
+use std::time::Instant;
 
 fn deadline(timeout: Option<f64>) -> Result<Option<Instant>, CliError> {
     match timeout {
         None => Ok(None),
-        Some(t) if t.is_finite() && (0.0..1e9).contains(&t) => {
-            Ok(Some(Instant::now() + Duration::from_secs_f64(t)))
-        }
-        Some(t) => Err(CliError(format!(
-            "--timeout: expected a number of seconds between 0 and 1e9, found {t}"
-        ))),
+        Some(t) => super::args::timeout_duration(t)
+            .map(|d| Some(Instant::now() + d))
+            .map_err(|e| CliError(format!("--timeout: {e}"))),
     }
 }
 

@@ -39,7 +39,6 @@ use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
 use std::path::Path;
-use std::time::Duration;
 
 /// Human output shows at most this many entries of a map.
 const SHOW: usize = 6;
@@ -47,12 +46,9 @@ const SHOW: usize = 6;
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     let timeout = match b.timeout {
         None => None,
-        Some(t) if (0.0..1e9).contains(&t) => Some(Duration::from_secs_f64(t)),
-        Some(t) => {
-            return Err(CliError(format!(
-                "--timeout: expected a non-negative number of seconds, found {t}"
-            )))
-        }
+        Some(t) => Some(
+            super::args::timeout_duration(t).map_err(|e| CliError(format!("--timeout: {e}")))?,
+        ),
     };
     Ok(Budget::new(b.max_nodes, timeout))
 }
@@ -196,14 +192,18 @@ enum Side {
 
 const MAX_EXPAND_ARROWS: u64 = 1_000_000;
 
-fn expand(c: &Checked, label: &str) -> Result<Category, CliError> {
+/// Why a thin category is expanded into a table, for the refusal message.
+const WHY_MIXED: &str = "functors between a thin and an explicit category expand the thin one";
+const WHY_FUNCAT: &str = "funcat builds Fun(A, B) from tables and expands a thin category";
+
+fn expand(c: &Checked, label: &str, why: &str) -> Result<Category, CliError> {
     match c {
         Checked::Explicit(c) => Ok(c.clone()),
         Checked::Thin(p) => {
             let m = p.n_arrows();
             if m > num_bigint::BigUint::from(MAX_EXPAND_ARROWS) {
                 return Err(CliError(format!(
-                    "{label} is thin with {m} arrows; functors between a thin and an explicit category expand the thin one into a table, which is limited to {MAX_EXPAND_ARROWS} arrows"
+                    "{label} is thin with {m} arrows; {why} into a table, which is limited to {MAX_EXPAND_ARROWS} arrows"
                 )));
             }
             from_preorder(p).map_err(|e| CliError(format!("{label}: {e}")))
@@ -324,8 +324,8 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let side = match (&src.category, &dst.category) {
         (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
         _ => Side::Explicit(
-            expand(&src.category, &src.label)?,
-            expand(&dst.category, &dst.label)?,
+            expand(&src.category, &src.label, WHY_MIXED)?,
+            expand(&dst.category, &dst.label, WHY_MIXED)?,
         ),
     };
     let mode = if a.count {
@@ -1017,8 +1017,8 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let s = load(&a.source, a.format)?;
     let t = load(&a.target, a.format)?;
     let (c, d) = (
-        expand(&s.category, &s.label)?,
-        expand(&t.category, &t.label)?,
+        expand(&s.category, &s.label, WHY_FUNCAT)?,
+        expand(&t.category, &t.label, WHY_FUNCAT)?,
     );
     let bar = Bar::spinner("catcheck funcat", "building Fun(A, B)", a.json);
     let fc = functor_category(&c, &d, a.max_objects, a.max_arrows, &bud);

@@ -50,10 +50,15 @@ pub fn legendre(n: u64, p: u64) -> u64 {
     e
 }
 
+/// Up to this `min(k, n - k)` a binomial of a large `n` is the plain product formula.
+const SMALL_K: u64 = 4096;
+
 /// `C(n, k)`, exactly (0 when `k > n`).
 ///
 /// Memory and time grow with `n` (about `n / 16` bytes of sieve, `n` bits of result): callers
-/// bound `n` (the block model by [`MAX_EXACT_TOP`]).
+/// bound `n` (the block model by [`MAX_EXACT_TOP`]). With `min(k, n - k) ≤ 4096` and
+/// `n > 4096²` it is `(n-k+1)···n / k!` instead, `O(k)` words of work whatever `n` (any
+/// `n < 2^64`).
 pub fn binomial(n: u64, k: u64) -> Natural {
     if k > n {
         return Natural::from(0u64);
@@ -61,6 +66,13 @@ pub fn binomial(n: u64, k: u64) -> Natural {
     let k = k.min(n - k);
     if k == 0 {
         return Natural::from(1u64);
+    }
+    if k <= SMALL_K && n > SMALL_K * SMALL_K {
+        // Few factors: (n-k+1)···n / k!, two product trees and one exact division, without a
+        // sieve up to n (which would be n / 16 bytes: 128 GiB at n = 2^41).
+        let top: Vec<u64> = (n - k + 1..=n).collect();
+        let bottom: Vec<u64> = (1..=k).collect();
+        return product_tree(&top).div_exact(product_tree(&bottom));
     }
     let primes = primes_up_to(n);
     let powers = primes.iter().filter_map(|&p| {
@@ -191,6 +203,12 @@ mod tests {
             (100_000, 3),
             (100_000, 49_999),
             (65_535, 32_767),
+            // The product formula of a small k and a large n.
+            (16_777_217, 3),
+            (16_777_217, 4096),
+            (16_777_217, 16_777_217 - 100),
+            ((1 << 41) + 5, 7),
+            (u64::MAX, 2),
         ] {
             let want = Natural::binomial_coefficient(Natural::from(n), Natural::from(k));
             assert_eq!(binomial(n, k), want, "C({n}, {k})");

@@ -1,18 +1,47 @@
-//! The log-gamma method: `ln C(n, k) = ln Γ(n+1) - ln Γ(k+1) - ln Γ(n-k+1)`.
+//! The log-gamma method: `ln C(n, k)` from Stirling's series, in a form where nothing cancels.
 //!
-//! `ln Γ` is Stirling's series
-//! `(x - ½) ln x - x + ½ ln 2π + 1/(12x) - 1/(360x³) + 1/(1260x⁵) - 1/(1680x⁷) + 1/(1188x⁹)`,
-//! truncated where its next term is below `2e-16` for `x ≥ 15`;
-//! smaller `x` is first raised above 15 with `Γ(x + 1) = x Γ(x)`, and a smaller integer `x`
-//! is `ln (x-1)!` of the exact factorial. (Rust's `f64::ln_gamma` is
-//! not stable, and a dozen lines avoid a dependency.)
+//! With `k ≤ m = n - k` (`C(n, k) = C(n, m)`) and `ln N! = N ln N - N + ½ ln 2πN + s(N)`,
+//! `s(N) = 1/(12N) - 1/(360N³) + 1/(1260N⁵) - 1/(1680N⁷) + 1/(1188N⁹) + R(N)`:
 //!
-//! The result never overflows: it is a logarithm. Its error grows with the size, because
-//! the three terms, each about `n ln n`, cancel to `ln C(n, k) ≈ n ln 2`: each term carries a
-//! few units in the last place of its own size. The stated bound on the absolute error of
-//! `ln C` is `10 u (|ln Γ(n+1)| + |ln Γ(k+1)| + |ln Γ(n-k+1)|) + 1e-14` with `u = 2^-53`, and
-//! the relative error of the value is at most `expm1` of that; tests check the measured error
-//! against this bound at every scale.
+//! ```text
+//! k < 15:  ln C(n, k) = Σ_{i=1..k} ln((m + i) / i)                   (k terms, each ≥ ln 2)
+//! k ≥ 15:  ln C(n, k) = k ln(n/k) - m ln1p(-k/n) - ½ ln(2π k m / n) + s(n) - s(k) - s(m)
+//! ```
+//!
+//! The first two terms of the second form are positive and make up the count (`n H(k/n)`, the
+//! entropy form), the third is at most `½ ln 2πn`, the series below `0.006`. The textbook
+//! `ln Γ(n+1) - ln Γ(k+1) - ln Γ(n-k+1)` instead subtracts three terms of size `n ln n` to get
+//! `n ln 2`, and its rounding errors (a few units in the last place of `n ln n`) swamp small
+//! counts: `C(2^40 + 1, 1)` came out 9% off with a stated bound of 6.7e-2 that was not a proof.
+//!
+//! # Error bound (proof)
+//!
+//! `u = 2^-53`. Assumed: IEEE double arithmetic rounding to nearest (each operation has relative
+//! error at most `u`), and `ln`, `ln_1p` of the platform's libm within 2 ulp (glibc: under 1 ulp),
+//! i.e. relative error at most `4u`. All integers here are below `2^42`, exact in `f64`.
+//!
+//! * `k < 15`: `(m+i)/i ≥ 2` (as `m ≥ k ≥ i`); the quotient's rounding moves the logarithm by at
+//!   most `u`, the logarithm adds `4u·t` for a term `t ≥ ln 2`: at most `(1/ln 2 + 4) u t ≤ 5.5 u t`.
+//!   Summing 14 terms adds `γ₁₃ Σ|t| ≤ 13.1 u Σ|t|`. Total `≤ 18.6 u Σ|t|`.
+//! * `k ≥ 15` (so `m ≥ 15`, `n ≥ 30`): `k ln(n/k)`: `n/k ≥ 2`, so as above `5.5 u`, and the product
+//!   `u`: `6.5 u |t|`. `m ln1p(-k/n)`: `x = -k/n`, `|x| ≤ ½`, its rounding moves `ln1p` by
+//!   `u |x/(1+x)| ≤ 2u |x| ≤ 2u |ln1p x|`; with `ln1p`'s `4u` and the product: `7.1 u |t|`.
+//!   `½ ln w`, `w = 2π k m / n ≥ 2π·15/2 > 47` computed with 4 roundings: `4.1u + 4u ln w ≤ 5.1 u
+//!   ln w`. Each series term is below `1/180` and its Horner evaluation within `20u` of itself,
+//!   at most `1.3e-17`; the truncation `|R(N)|` is below the first omitted term,
+//!   `691 / (360360 N¹¹) ≤ 2.3e-16` at `N ≥ 15`. Summing six terms adds `γ₅ Σ|t| ≤ 5.1 u Σ|t|`.
+//!   Total `≤ 12.2 u Σ|t| + 3·2.3e-16 + 3·1.3e-17`.
+//!
+//! The stated bound is `24 u Σ|t| + 3·2.3e-16 + 1e-16` (twice the proven constant, which also
+//! covers the rounding of `Σ|t|` itself), where `Σ|t|` is computed from the terms; since the
+//! terms hardly cancel, `Σ|t|` is within `½ ln 2πn + 0.02` of `ln C` and the bound is about
+//! `24 u ln C`: relative error `≤ 3e-15` for `C(2^40 + 1, 1)`, `≤ 4.0e-3` at the very largest
+//! model (`C(2^41 - 1, 2^40 - 1)`, whose logarithm `1.5e12` has an ulp of `2.4e-4` already).
+//! Transitions add `ln(2(M - 1))` (within `4u` of itself) and one rounding of the sum.
+//!
+//! An [`Estimate`] keeps this absolute bound on the logarithm; the digits printed and their
+//! bound (which covers the rounding of the printed mantissa) are [`Estimate::to_scientific`]
+//! and [`Estimate::printed_rel_bound`].
 //!
 //! # Arguments
 //! [`lgamma_counts`]`(model)`; [`ln_gamma`]`(x)` for `x ≥ 1`; [`ln_binomial`]`(n, k)`.
@@ -64,7 +93,31 @@ pub fn ln_gamma(x: f64) -> f64 {
     (y - 0.5) * y.ln() - y + HALF_LN_2PI + series - shift.ln()
 }
 
-/// `ln C(n, k)` and the stated bound on its absolute error; `(-inf, 0)` when `k > n`.
+/// Below this `k` the sum of `k` logarithms; from it on Stirling's series.
+const SMALL_K: u64 = 15;
+/// `2π`.
+const TWO_PI: f64 = std::f64::consts::TAU;
+/// The stated error per unit of `Σ|t|` (twice the proven `12.2 u`, see the module doc).
+const ERR_PER_MAGNITUDE: f64 = 24.0 * U;
+/// The truncation of Stirling's series at `N ≥ 15` (`691 / (360360 · 15¹¹) = 2.22e-16`).
+const STIRLING_TRUNCATION: f64 = 2.3e-16;
+/// The evaluation error of three series terms (each at most `1.3e-17`).
+const SERIES_SLACK: f64 = 1e-16;
+
+/// `s(N) = ln N! - (N ln N - N + ½ ln 2πN)`, Stirling's series to the `N⁻⁹` term (`N ≥ 15`).
+fn stirling_series(x: f64) -> f64 {
+    let inv = 1.0 / x;
+    let inv2 = inv * inv;
+    inv * (1.0 / 12.0
+        - inv2 * (1.0 / 360.0 - inv2 * (1.0 / 1260.0 - inv2 * (1.0 / 1680.0 - inv2 / 1188.0))))
+}
+
+/// `ln C(n, k)` and a proven bound on its absolute error; `(-inf, 0)` when `k > n`.
+///
+/// With `k ≤ m = n - k`, every term below is non-negative but the small `½ ln(2π k m / n)`, so
+/// nothing cancels (the error analysis is in the [module doc](self)):
+/// `k < 15`: `Σ_{i=1..k} ln((m + i) / i)`; otherwise
+/// `k ln(n/k) - m ln1p(-k/n) - ½ ln(2π k m / n) + s(n) - s(k) - s(m)`.
 pub fn ln_binomial_with_bound(n: u64, k: u64) -> (f64, f64) {
     if k > n {
         return (f64::NEG_INFINITY, 0.0);
@@ -73,12 +126,30 @@ pub fn ln_binomial_with_bound(n: u64, k: u64) -> (f64, f64) {
     if k == 0 {
         return (0.0, 0.0);
     }
-    let l1 = ln_gamma(n as f64 + 1.0);
-    let l2 = ln_gamma(k as f64 + 1.0);
-    let l3 = ln_gamma((n - k) as f64 + 1.0);
+    let m = n - k;
+    let (sum, magnitude, truncation) = if k < SMALL_K {
+        let mut sum = 0.0f64;
+        for i in 1..=k {
+            sum += ((m + i) as f64 / i as f64).ln();
+        }
+        (sum, sum, 0.0)
+    } else {
+        let (nf, kf, mf) = (n as f64, k as f64, m as f64);
+        let terms = [
+            kf * (nf / kf).ln(),
+            -mf * (-kf / nf).ln_1p(),
+            -0.5 * (TWO_PI * kf * mf / nf).ln(),
+            stirling_series(nf),
+            -stirling_series(kf),
+            -stirling_series(mf),
+        ];
+        let sum = terms.iter().sum::<f64>();
+        let magnitude = terms.iter().map(|t| t.abs()).sum::<f64>();
+        (sum, magnitude, 3.0 * STIRLING_TRUNCATION)
+    };
     (
-        l1 - l2 - l3,
-        10.0 * U * (l1.abs() + l2.abs() + l3.abs()) + 1e-14,
+        sum,
+        ERR_PER_MAGNITUDE * magnitude + truncation + SERIES_SLACK,
     )
 }
 
@@ -94,7 +165,7 @@ pub fn lgamma_counts(model: &BlockModel) -> ApproxCounts {
     let states = if ls == 0.0 && bs == 0.0 {
         Estimate::from_value(1.0, 0.0) // C(a, 0) = 1, exactly
     } else {
-        Estimate::from_ln(ls, bs.exp_m1())
+        Estimate::from_ln(ls, bs)
     };
     let (f, a2, k2) = model.transitions_binomial();
     let transitions = if f == 0 || k2 > a2 {
@@ -103,7 +174,8 @@ pub fn lgamma_counts(model: &BlockModel) -> ApproxCounts {
         let (lc, bc) = ln_binomial_with_bound(a2, k2);
         let lf = (f as f64).ln();
         let lt = lf + lc;
-        Estimate::from_ln(lt, (bc + 2.0 * U * (lf + lt.abs())).exp_m1())
+        // ln f within 4u of itself (f ≥ 2), one rounding of the sum; both doubled.
+        Estimate::from_ln(lt, bc + 8.0 * U * lf + 2.0 * U * lt.abs())
     };
     ApproxCounts {
         states,

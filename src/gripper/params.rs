@@ -188,6 +188,22 @@ impl Model {
             }
             target.push(v as i64);
         }
+        // A unit so coarse that every height rounds to 0 leaves nothing to fit (R_a would be 0
+        // from the start): refuse it, stating the range that keeps the target.
+        let treal = profile.iter().fold(0.0f64, |a, t| a.max(t.abs()));
+        if treal > 0.0 && target.iter().all(|&t| t == 0) {
+            return Err(GripperError::BadParameter {
+                name: "--unit",
+                why: format!(
+                    "{:?} quantises the whole target to 0 (its largest height is {treal}); the \
+                     height unit must be from {:e} to {:e} (at most 2·{q}·{treal}, at least \
+                     {q}·{treal} / 2^40)",
+                    p.unit,
+                    q as f64 * treal / limit,
+                    2.0 * q as f64 * treal
+                ),
+            });
+        }
         // Bound every integer the simulator forms: |H_x| <= Q·cycles + max|T|; keys are at most
         // 4·2^S·max|H|·2^(smax-S) = 2^(smax+2)·max|H|; the R_a integer at most 2·N²·max|H|.
         let tmax = target
