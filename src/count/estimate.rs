@@ -42,7 +42,7 @@ const U: f64 = 1.0 / 9_007_199_254_740_992.0; // 2^-53
 
 /// `ln 10` as a sum of two `f64`s (hi + lo), to reduce huge logarithms to a mantissa.
 const LN10_HI: f64 = std::f64::consts::LN_10;
-const LN10_LO: f64 = -2.170_756_223_382_249_2e-16;
+const LN10_LO: f64 = -2.170_756_223_382_249_4e-16;
 
 /// `ln 2` as a sum of two `f64`s (hi + lo), for the error measurement of huge numbers.
 const LN2_HI: f64 = std::f64::consts::LN_2;

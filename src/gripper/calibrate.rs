@@ -95,7 +95,8 @@ pub fn decide(results: &[UnitResult], runs: usize, cycles: usize) -> Decision {
     }
     let gap = second.score - best.score;
     let err = best.score_error + second.score_error;
-    if !(gap > err) {
+    // A NaN error (an overflowed standard error) ties too.
+    if gap.partial_cmp(&err) != Some(std::cmp::Ordering::Greater) {
         return Decision::Undecided(format!(
             "the two lowest scores tie within their statistical error: unit {} scores {:.4} ± \
              {:.4}, unit {} {:.4} ± {:.4}; use more --runs or --cycles",
@@ -112,7 +113,7 @@ fn crossover_error(coarse: &super::Stats, fine: &super::Stats, c: usize) -> f64 
         let d = (fine.ra_mean(t) - coarse.ra_mean(t)).abs();
         let sem = fine.ra_sem(t).hypot(coarse.ra_sem(t));
         // An unknown (NaN) error counts as close: the crossover is then as uncertain as can be.
-        !(d > 2.0 * sem)
+        d.partial_cmp(&(2.0 * sem)) != Some(std::cmp::Ordering::Greater)
     };
     let mut lo = c.min(len.saturating_sub(1));
     while lo > 0 && close(lo - 1) {
