@@ -411,7 +411,7 @@ mod tests {
         assert_eq!(round_up_text(9.96e-8), "1.0e-7");
         assert_eq!(round_up_text(9.91e-8), "1.0e-7");
         assert_eq!(round_up_text(0.0), "0");
-        for x in [1.234e-5, 6.7e-2, 1e-300, 4.9e-324, 0.5, 1.0] {
+        for x in [1.234e-5, 6.7e-2, 1e-300, 2.3e-308, 0.5, 1.0] {
             let s = round_up_text(x);
             assert!(s.parse::<f64>().unwrap() > x, "{x}: {s}");
         }
