@@ -1,7 +1,9 @@
-//! Arbitrary bytes into the theory-file and table readers and the checker: must never panic.
+//! Theory files (`catcheck check FILE`): the body is `checks::theory` (fuzz/checks.rs).
+//! `tests/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 
-fuzz_target!(|data: &[u8]| {
-    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&Default::default()));
-});
+#[path = "../checks.rs"]
+mod checks;
+
+fuzz_target!(|data: &[u8]| checks::theory(data));

@@ -63,7 +63,9 @@ impl TargetKind {
 
 /// Parses a target file: `n` finite numbers separated by whitespace or commas, `#` comments.
 pub fn parse_profile(text: &str, path: &str, n: usize) -> Result<Vec<f64>, GripperError> {
-    let mut v = Vec::with_capacity(n);
+    // Each height takes at least one character and a separator: room for more than that is
+    // never needed, however large `n` is (the count is checked after the text is read).
+    let mut v = Vec::with_capacity(n.min(text.len() / 2 + 1));
     for (li, line) in text.lines().enumerate() {
         let line = line.split('#').next().unwrap_or("");
         for (fi, tok) in line

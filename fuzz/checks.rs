@@ -1,0 +1,201 @@
+//! The bodies of the fuzz targets, one function per target, shared by the targets under
+//! `fuzz/fuzz_targets/` and by the replay test `tests/fuzz_replay.rs` (both include this file
+//! with `#[path]`), so that `cargo test` runs exactly what the fuzzer runs.
+//!
+//! Each function feeds arbitrary bytes to one reader of untrusted input and asserts that it
+//! never panics and returns a value or a typed error; where it is cheap, it also checks a
+//! round trip. Work is capped (small sizes only) so that every input runs in milliseconds.
+//!
+//! The `args` target's body is in `args_check.rs`: it needs the command's flag definitions.
+
+// Each fuzz target uses one of these functions; the others are unused there.
+#![allow(dead_code)]
+
+use catcheck::core::axioms::AssocMethod;
+use catcheck::core::Category;
+
+/// The names of the targets whose bodies are here, with the body.
+pub const TARGETS: [(&str, fn(&[u8])); 5] = [
+    ("theory", theory),
+    ("table", table),
+    ("certificate", certificate),
+    ("target", target_file),
+    ("count", count),
+];
+
+/// The largest table (in arrows) whose canonical form is computed.
+const CANON_ARROWS: usize = 12;
+
+/// Search nodes of one canonical form.
+const CANON_NODES: u64 = 20_000;
+
+/// Theory files (`catcheck check FILE`): the theory-file reader with every kind the command
+/// line reads, both associativity checks, and the table reader on the same bytes.
+pub fn theory(data: &[u8]) {
+    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&Default::default()));
+}
+
+/// Table files (`catcheck check --format table`, `catcheck canon --format table`): the whole
+/// file through `check_table`; every line through the matrix reader, the structure inference
+/// and the kernel, with the round trip `parse_matrix(to_line(c)) == m`; and the canonical form
+/// of each small table (the form's own table has the same form).
+pub fn table(data: &[u8]) {
+    use catcheck::theory::table;
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    // `check --format table`: a value (the verdicts) or a typed error.
+    let _ = catcheck::check::check_table(text, "fuzz", AssocMethod::Generators, 3);
+    for (k, line) in table::lines(text) {
+        let loc = format!("line {k}");
+        let Ok(m) = table::parse_matrix(line, &loc) else {
+            continue;
+        };
+        let Ok(c) = table::from_matrix(&m) else {
+            continue;
+        };
+        let again = table::to_line(&c);
+        let back = table::parse_matrix(&again, &loc).expect("to_line writes a readable line");
+        assert_eq!(back, m, "table round trip: {line} -> {again}");
+        if m.len() > CANON_ARROWS {
+            continue;
+        }
+        // `canon --format table`: the kernel first, then the canonical form.
+        let Ok(checked) = Category::new(c) else {
+            continue;
+        };
+        let Ok(form) = catcheck::canon::canonical_form_with_budget(&checked, CANON_NODES) else {
+            continue;
+        };
+        form.verify(&checked)
+            .expect("a canonical form verifies against its source");
+        let line2 = form.table_line();
+        let m2 = table::parse_matrix(&line2, "canonical").expect("a canonical line is readable");
+        let c2 = table::from_matrix(&m2).expect("a canonical table is a category");
+        let c2 = Category::new(c2).expect("a canonical table passes the kernel");
+        if let Ok(form2) = catcheck::canon::canonical_form_with_budget(&c2, CANON_NODES) {
+            assert_eq!(
+                form2.table_line(),
+                line2,
+                "canonical form of a canonical form"
+            );
+        }
+    }
+}
+
+/// Certificates (`catcheck verify`): the kernel's verifier accepts (a claim and a kind) or
+/// refuses with a typed error; an accepted certificate is accepted again after a round trip
+/// through `serde_json` (pretty-printed), with the same claim.
+pub fn certificate(data: &[u8]) {
+    use catcheck::core::certificate::{verify, CertError};
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    match verify(text) {
+        Ok(v) => {
+            assert!(v.kind == "explicit" || v.kind == "thin", "kind {}", v.kind);
+            let value: serde_json::Value =
+                serde_json::from_str(text).expect("an accepted certificate is JSON");
+            let pretty = serde_json::to_string_pretty(&value).expect("a Value prints");
+            assert_eq!(verify(&pretty), Ok(v), "verify after a JSON round trip");
+        }
+        Err(CertError::Malformed(m)) => assert!(!m.at.is_empty(), "a malformed error says where"),
+        Err(e) => {
+            let _ = e.to_string();
+        }
+    }
+}
+
+/// Target files (`catcheck gripper ... --target-file`): the profile reader with a pixel count
+/// taken from the first bytes (mostly a valid power of two, sometimes any number), then the
+/// model built from the profile. An accepted profile has exactly `n` finite heights.
+pub fn target_file(data: &[u8]) {
+    use catcheck::gripper::{target::parse_profile, Params, TargetKind};
+    let Some((&first, rest)) = data.split_first() else {
+        return;
+    };
+    // The first byte: below 192, a pixel count 4 << (byte % 9) (4 ..= 1024, the sizes the
+    // simulator uses) and the text follows; otherwise any count, as the next 8 bytes (little
+    // endian), then the text: the reader itself must refuse it without allocating for it.
+    let (n, text) = if first < 192 {
+        (4usize << (first % 9), rest)
+    } else {
+        let at = rest.len().min(8);
+        (word(rest, 0) as usize, &rest[at..])
+    };
+    let Ok(text) = std::str::from_utf8(text) else {
+        return;
+    };
+    let Ok(profile) = parse_profile(text, "fuzz", n) else {
+        return;
+    };
+    assert_eq!(profile.len(), n);
+    assert!(profile.iter().all(|x| x.is_finite()));
+    let params = Params {
+        n,
+        target: TargetKind::Profile(profile),
+        waves: 8,
+        smin: 1,
+        smax: n.trailing_zeros().saturating_sub(1).max(1),
+        unit: catcheck::gripper::DEFAULT_UNIT,
+        cycles: 1,
+    };
+    let _ = params.model();
+}
+
+/// The arguments of `catcheck count` (N, S, B): the library refuses or counts, never panics,
+/// never gives a non-finite estimate, and the exact method agrees with the plain closed forms
+/// wherever it is cheap.
+pub fn count(data: &[u8]) {
+    use catcheck::count::{
+        closed, exact_counts, f64_counts, lgamma_counts, BlockModel, CountError,
+    };
+    let flags = data.first().copied().unwrap_or(0);
+    // Half the time a power of two, so that most inputs reach the counting code.
+    let n = if flags & 1 == 0 {
+        1u64 << (word(data, 1) % 64)
+    } else {
+        word(data, 1)
+    };
+    let scale = if flags & 2 == 0 {
+        (word(data, 9) % 48) as u32
+    } else {
+        word(data, 9) as u32
+    };
+    let blocks = match flags >> 2 & 3 {
+        0 => None,
+        1 => Some(word(data, 17) % 4096),
+        _ => Some(word(data, 17)),
+    };
+    let Ok(model) = BlockModel::new(n, scale, blocks) else {
+        return;
+    };
+    let lg = lgamma_counts(&model);
+    for e in [lg.states, lg.transitions] {
+        assert!(e.is_zero() || e.ln().is_finite());
+        assert!(!e.to_scientific().contains("inf") && !e.to_scientific().contains("NaN"));
+    }
+    match f64_counts(&model) {
+        Ok(c) => assert!(c.states.value().is_some_and(f64::is_finite)),
+        Err(CountError::Overflow { .. }) => {}
+        Err(e) => panic!("unexpected {e}"),
+    }
+    let (top, _) = model.states_binomial();
+    if top <= 1 << 12 {
+        let c = exact_counts(&model).expect("small enough");
+        assert_eq!(c.states, closed::states(model.areas(), model.blocks()));
+        assert_eq!(
+            c.transitions,
+            closed::transitions(model.areas(), model.blocks())
+        );
+    }
+}
+
+/// The little-endian 64-bit word at `at` (zeros past the end).
+fn word(data: &[u8], at: usize) -> u64 {
+    let mut b = [0u8; 8];
+    for (i, x) in b.iter_mut().enumerate() {
+        *x = data.get(at + i).copied().unwrap_or(0);
+    }
+    u64::from_le_bytes(b)
+}

@@ -1,0 +1,9 @@
+//! Table files (`check --format table`, `canon --format table`): the body is `checks::table` (fuzz/checks.rs).
+//! `tests/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
+#![no_main]
+use libfuzzer_sys::fuzz_target;
+
+#[path = "../checks.rs"]
+mod checks;
+
+fuzz_target!(|data: &[u8]| checks::table(data));
