@@ -38,7 +38,11 @@ pub fn argv(data: &[u8]) -> Vec<String> {
 /// The `args` target.
 pub fn args(data: &[u8]) {
     let argv = argv(data);
-    let parsed = crate::cli::help::command()
+    // The command tree is built once (building it costs more than parsing a line).
+    static COMMAND: std::sync::OnceLock<clap::Command> = std::sync::OnceLock::new();
+    let parsed = COMMAND
+        .get_or_init(crate::cli::help::command)
+        .clone()
         .try_get_matches_from(&argv)
         .and_then(|m| Cli::from_arg_matches(&m));
     let cli = match parsed {

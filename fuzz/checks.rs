@@ -14,8 +14,11 @@
 use catcheck::core::axioms::AssocMethod;
 use catcheck::core::Category;
 
+/// A fuzz target's body: arbitrary bytes in, a panic is a failure.
+pub type Body = fn(&[u8]);
+
 /// The names of the targets whose bodies are here, with the body.
-pub const TARGETS: [(&str, fn(&[u8])); 5] = [
+pub const TARGETS: [(&str, Body); 5] = [
     ("theory", theory),
     ("table", table),
     ("certificate", certificate),

@@ -31,7 +31,7 @@ mod cli {
 mod args_check;
 
 /// Every target: its name and its body.
-fn targets() -> Vec<(&'static str, fn(&[u8]))> {
+fn targets() -> Vec<(&'static str, checks::Body)> {
     let mut v = checks::TARGETS.to_vec();
     v.push(("args", args_check::args));
     v
@@ -94,7 +94,7 @@ fn read(p: &Path) -> Vec<u8> {
 }
 
 /// Runs `body` on `bytes`, naming the file when it panics.
-fn replay(target: &str, body: fn(&[u8]), p: &Path) {
+fn replay(target: &str, body: checks::Body, p: &Path) {
     let bytes = read(p);
     let r = std::panic::catch_unwind(|| body(&bytes));
     assert!(r.is_ok(), "fuzz target {target} panics on {}", p.display());
