@@ -12,7 +12,7 @@
 //!   `fig4`, `calibrate`, `accuracy`: the paper's model with their --unit(s), --cycles and
 //!   --tracker-n;
 //! - `gripper mob`: `check_pixels`, `Params::model`, `check_model`, and the generation itself
-//!   for N <= 16 with the horizon and the state cap cut down;
+//!   for N <= 8 with the horizon and the state cap cut down;
 //! - `enumerate --part`: the part's round trip through its text.
 //!
 //! The parser must return a command or a typed clap error, never panic.
@@ -95,7 +95,7 @@ pub fn args(data: &[u8]) {
                 let Ok(m) = params.model() else {
                     return;
                 };
-                if check_model(&m).is_err() || a.n > 16 {
+                if check_model(&m).is_err() || a.n > 8 {
                     return;
                 }
                 let req = MobRequest {

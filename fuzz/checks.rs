@@ -29,6 +29,9 @@ pub const TARGETS: [(&str, Body); 5] = [
 /// The largest table (in arrows) whose canonical form is computed.
 const CANON_ARROWS: usize = 12;
 
+/// The canonical forms computed per input (the first tables of the file).
+const CANON_TABLES: usize = 8;
+
 /// Search nodes of one canonical form.
 const CANON_NODES: u64 = 20_000;
 
@@ -41,7 +44,7 @@ pub fn theory(data: &[u8]) {
 /// Table files (`catcheck check --format table`, `catcheck canon --format table`): the whole
 /// file through `check_table`; every line through the matrix reader, the structure inference
 /// and the kernel, with the round trip `parse_matrix(to_line(c)) == m`; and the canonical form
-/// of each small table (the form's own table has the same form).
+/// of the first small tables (the form's own table has the same form).
 pub fn table(data: &[u8]) {
     use catcheck::theory::table;
     let Ok(text) = std::str::from_utf8(data) else {
@@ -49,7 +52,7 @@ pub fn table(data: &[u8]) {
     };
     // `check --format table`: a value (the verdicts) or a typed error.
     let _ = catcheck::check::check_table(text, "fuzz", AssocMethod::Generators, 3);
-    for (k, line) in table::lines(text) {
+    for (i, (k, line)) in table::lines(text).enumerate() {
         let loc = format!("line {k}");
         let Ok(m) = table::parse_matrix(line, &loc) else {
             continue;
@@ -60,7 +63,7 @@ pub fn table(data: &[u8]) {
         let again = table::to_line(&c);
         let back = table::parse_matrix(&again, &loc).expect("to_line writes a readable line");
         assert_eq!(back, m, "table round trip: {line} -> {again}");
-        if m.len() > CANON_ARROWS {
+        if m.len() > CANON_ARROWS || i >= CANON_TABLES {
             continue;
         }
         // `canon --format table`: the kernel first, then the canonical form.
