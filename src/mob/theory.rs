@@ -17,11 +17,11 @@ use super::system::{Mob, TransitionSystem};
 use super::MobOptions;
 use crate::core::{CategoryRef, Preorder};
 use crate::theory::json::{each, require, tuple, with_key, Node};
+use crate::theory::tape::JsonRef;
 use crate::theory::{
     Body, Entry, EntryKind, Extension, FunctorEntry, FunctorMap, Kinds, Problem, TheoryError,
 };
 use hashbrown::HashMap;
-use serde_json::Value;
 use std::sync::Arc;
 
 /// The basic kinds and the four kinds of this module, reading with `opts`.
@@ -236,17 +236,17 @@ fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError
 }
 
 fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
-    match n.value {
-        Value::String(s) if st.named => st
+    match n.value.view() {
+        JsonRef::String(s) if st.named => st
             .index
-            .get(s.as_str())
+            .get(s)
             .copied()
             .ok_or_else(|| n.fail(format!("unknown state {s:?}"))),
-        Value::String(s) => Err(n.fail(format!(
+        JsonRef::String(s) => Err(n.fail(format!(
             "unknown state {s:?}: the states are given by \"n_states\", so name them by index 0..{}",
             st.n.saturating_sub(1)
         ))),
-        Value::Number(_) => {
+        JsonRef::Number(_) => {
             let i = n.usize()?;
             if i >= st.n {
                 Err(n.fail(format!(
@@ -295,12 +295,31 @@ pub fn parse_transition_system(
     Ok(SystemEntry { system, mob })
 }
 
-fn label(n: Node<'_>) -> Result<String, TheoryError> {
-    match n.value {
-        Value::String(s) => Ok(s.clone()),
-        Value::Number(_) => n.usize().map(|i| i.to_string()),
-        _ => Err(n.error("a label (a string or a non-negative integer)")),
+/// A projection label: a string, or a non-negative integer written as its decimal digits.
+/// All the labels of one projection are of one form (`first`: the form of the first label,
+/// `true` for a string), so that `1` and `"1"` never name the same state unnoticed.
+fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
+    let (s, is_string) = match n.value.view() {
+        JsonRef::String(s) => (s.to_string(), true),
+        JsonRef::Number(_) => (n.usize()?.to_string(), false),
+        _ => return Err(n.error("a label (a string or a non-negative integer)")),
+    };
+    match *first {
+        None => *first = Some(is_string),
+        Some(f) if f != is_string => {
+            let shown = if is_string { format!("{s:?}") } else { s.clone() };
+            let (this, that) = if is_string {
+                ("a string", "integers")
+            } else {
+                ("an integer", "strings")
+            };
+            return Err(n.fail(format!(
+                "label {shown} is {this}, but the labels before it are {that}: write all the labels of a projection as strings or all as integers (1 and \"1\" would name the same state)"
+            )));
+        }
+        Some(_) => {}
     }
+    Ok(s)
 }
 
 /// Reads a `composite` entry.
@@ -342,7 +361,7 @@ pub fn parse_composite(
         if m.is_empty() {
             return Err(parts.fail("a composite needs at least one part (robot, target, ...)"));
         }
-        for (pname, pv) in m {
+        for (pname, pv) in m.iter() {
             let pp = parts.key_path(pname);
             let part = Node::with_path(pv, &pp);
             part.only_keys(&["projection", "system"])?;
@@ -355,8 +374,9 @@ pub fn parse_composite(
                     )));
                 }
                 let mut out = Vec::with_capacity(n);
+                let mut first = None;
                 each(proj, |_, l| {
-                    out.push(label(l)?);
+                    out.push(label(l, &mut first)?);
                     Ok(())
                 })?;
                 Ok(out)
@@ -382,7 +402,7 @@ pub fn parse_composite(
                     Ok(out)
                 })?;
                 specs.push(PartSpec::Own {
-                    name: pname.clone(),
+                    name: pname.to_string(),
                     states,
                     labels,
                     system: Box::new(e.mob.clone()),
@@ -390,7 +410,7 @@ pub fn parse_composite(
                 });
             } else {
                 specs.push(PartSpec::Derived {
-                    name: pname.clone(),
+                    name: pname.to_string(),
                     labels,
                 });
             }

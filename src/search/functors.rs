@@ -550,7 +550,7 @@ pub fn search(
     if let Some(p) = &cons.section_of {
         if let Some(v) = check_functor(dst, src, p, 1).into_iter().next() {
             return Err(SearchError::SectionNotAFunctor {
-                reason: v.kind().to_string(),
+                reason: v.describe(dst, src, p),
             });
         }
     }

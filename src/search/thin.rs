@@ -628,7 +628,7 @@ pub fn monotone_maps(
     if let Some(s) = &cons.section_of {
         if let Some(v) = check_monotone(q, p, s, 1).into_iter().next() {
             return Err(SearchError::SectionNotAFunctor {
-                reason: v.kind().to_string(),
+                reason: v.describe(q, p, s),
             });
         }
     }

@@ -3,14 +3,14 @@
 //! A [`Node`] is a JSON value together with its path (`entries[2].arrows[3].dom`). Every
 //! accessor returns a [`TheoryError`] naming the path, what was expected and what was found.
 
+use super::tape::{Array, Json, JsonRef, Object};
 use super::TheoryError;
-use serde_json::Value;
 
 /// A JSON value and where it sits in the file.
 #[derive(Clone, Copy)]
 pub struct Node<'a> {
     /// The value.
-    pub value: &'a Value,
+    pub value: Json<'a>,
     path: &'a str,
 }
 
@@ -18,28 +18,28 @@ pub struct Node<'a> {
 pub struct PathBuf(pub String);
 
 /// What a JSON value is, in words ("a string", "the number 3", ...).
-pub fn describe(v: &Value) -> String {
-    match v {
-        Value::Null => "null".into(),
-        Value::Bool(b) => format!("the boolean {b}"),
-        Value::Number(n) => format!("the number {n}"),
-        Value::String(s) => {
+pub fn describe(v: Json<'_>) -> String {
+    match v.view() {
+        JsonRef::Null => "null".into(),
+        JsonRef::Bool(b) => format!("the boolean {b}"),
+        JsonRef::Number(n) => format!("the number {n}"),
+        JsonRef::String(s) => {
             let s: String = s.chars().take(40).collect();
             format!("the string {s:?}")
         }
-        Value::Array(a) => format!("an array of {} elements", a.len()),
-        Value::Object(o) => format!("an object with {} keys", o.len()),
+        JsonRef::Array(a) => format!("an array of {} elements", a.len()),
+        JsonRef::Object(o) => format!("an object with {} keys", o.len()),
     }
 }
 
 impl<'a> Node<'a> {
     /// The root node of a document.
-    pub fn root(value: &'a Value) -> Self {
+    pub fn root(value: Json<'a>) -> Self {
         Node { value, path: "" }
     }
 
     /// A node with an explicit path.
-    pub fn with_path(value: &'a Value, path: &'a str) -> Self {
+    pub fn with_path(value: Json<'a>, path: &'a str) -> Self {
         Node { value, path }
     }
 
@@ -84,18 +84,15 @@ impl<'a> Node<'a> {
     }
 
     /// This node as an object.
-    pub fn object(&self) -> Result<&'a serde_json::Map<String, Value>, TheoryError> {
+    pub fn object(&self) -> Result<Object<'a>, TheoryError> {
         self.value
             .as_object()
             .ok_or_else(|| self.error("an object"))
     }
 
     /// This node as an array.
-    pub fn array(&self) -> Result<&'a [Value], TheoryError> {
-        self.value
-            .as_array()
-            .map(|v| v.as_slice())
-            .ok_or_else(|| self.error("an array"))
+    pub fn array(&self) -> Result<Array<'a>, TheoryError> {
+        self.value.as_array().ok_or_else(|| self.error("an array"))
     }
 
     /// This node as a string.
@@ -119,7 +116,7 @@ impl<'a> Node<'a> {
     /// Rejects keys other than `allowed` (a misspelt key is an error, not silently ignored).
     pub fn only_keys(&self, allowed: &[&str]) -> Result<(), TheoryError> {
         for k in self.object()?.keys() {
-            if !allowed.contains(&k.as_str()) {
+            if !allowed.contains(&k) {
                 return Err(TheoryError::at(
                     &self.key_path(k),
                     format!("unknown key {k:?} (allowed here: {})", allowed.join(", ")),
@@ -175,7 +172,7 @@ pub fn each_key<'a>(
     node: Node<'a>,
     mut f: impl FnMut(&str, Node<'_>) -> Result<(), TheoryError>,
 ) -> Result<(), TheoryError> {
-    for (k, v) in node.object()? {
+    for (k, v) in node.object()?.iter() {
         let p = node.key_path(k);
         f(k, Node::with_path(v, &p))?;
     }
@@ -194,7 +191,7 @@ pub fn tuple<const K: usize>(
         return Err(node.error(expected));
     }
     let mut out = [0; K];
-    for (i, (slot, x)) in out.iter_mut().zip(v).enumerate() {
+    for (i, (slot, x)) in out.iter_mut().zip(v.iter()).enumerate() {
         let p = node.index_path(i);
         *slot = f(Node::with_path(x, &p))?;
     }

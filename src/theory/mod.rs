@@ -17,6 +17,7 @@ pub mod json;
 pub mod kind;
 pub mod spec;
 pub mod table;
+pub mod tape;
 
 pub use kind::{EntryKind, Extension, Kinds, Problem};
 
@@ -28,8 +29,8 @@ use crate::core::thin_functor::MonotoneMap;
 use crate::core::{AnyCategory, CategoryRef};
 use hashbrown::HashMap;
 use json::{each, each_key, require, tuple, with_key, Node};
-use serde_json::Value;
 use std::fmt;
+use tape::{Doc, JsonRef};
 use std::path::Path;
 use std::sync::Arc;
 
@@ -253,8 +254,13 @@ impl Entry {
 /// [`read_text`]).
 pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let name = input_name(path);
-    let text = read_text(path)?;
-    parse_str(&text, &name, kinds)
+    // The text is dropped once its compact tree is built (the tree takes at most about twice
+    // the text's size; see [`tape`]).
+    let doc = {
+        let text = read_text(path)?;
+        Doc::parse(&text, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+    };
+    parse_doc(&doc, &name, kinds)
 }
 
 /// The path that names standard input on the command line.
@@ -286,15 +292,40 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
     }
     let name = path.display().to_string();
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
-    let meta = std::fs::metadata(path).map_err(|e| io(format!("cannot read: {e}")))?;
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(io(format!(
-            "file of {} bytes, above the limit of {MAX_FILE_BYTES}",
-            meta.len()
-        )));
-    }
-    let bytes = std::fs::read(path).map_err(|e| io(format!("cannot read: {e}")))?;
+    let bytes = read_limited(path, MAX_FILE_BYTES).map_err(io)?;
     String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+}
+
+/// Reads at most `limit` bytes of the file at `path`: a regular file larger than `limit` is
+/// refused before anything is read, and any other file (a device such as `/dev/zero`, a pipe)
+/// is read through `take(limit + 1)` and refused as soon as it passes the limit, so that
+/// reading never holds more than `limit + 1` bytes. The error is a message in words.
+pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
+    use std::io::Read;
+    let file = std::fs::File::open(path).map_err(|e| format!("cannot read: {e}"))?;
+    let meta = file.metadata().map_err(|e| format!("cannot read: {e}"))?;
+    if meta.is_file() && meta.len() > limit {
+        return Err(format!(
+            "file of {} bytes, above the limit of {limit}",
+            meta.len()
+        ));
+    }
+    let mut bytes = Vec::new();
+    if meta.is_file() {
+        // The size is known: one allocation (the file may still grow; `take` bounds it).
+        bytes
+            .try_reserve_exact(meta.len() as usize + 1)
+            .map_err(|_| format!("cannot hold a file of {} bytes in memory", meta.len()))?;
+    }
+    file.take(limit + 1)
+        .read_to_end(&mut bytes)
+        .map_err(|e| format!("cannot read: {e}"))?;
+    if bytes.len() as u64 > limit {
+        return Err(format!(
+            "more than the limit of {limit} bytes (not a regular file, or it grew while read)"
+        ));
+    }
+    Ok(bytes)
 }
 
 /// Standard input as UTF-8 text, read once per process (with the size limit of a file).
@@ -319,15 +350,16 @@ fn read_stdin() -> Result<String, TheoryError> {
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
 pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    let value: Value = serde_json::from_str(text).map_err(|e| {
-        TheoryError::of(
-            ErrorKind::Syntax,
-            file,
-            &format!("line {}, column {}", e.line(), e.column()),
-            format!("malformed JSON: {e}"),
-        )
-    })?;
-    parse_value(&value, kinds)
+    let doc = Doc::parse(text, Some(ROOT_KEYS)).map_err(|e| e.in_file(file))?;
+    parse_doc(&doc, file, kinds)
+}
+
+/// The keys of a theory file's root object.
+const ROOT_KEYS: &[&str] = &["catcheck", "description", "entries"];
+
+/// Resolves a document read by [`Doc::parse`].
+fn parse_doc(doc: &Doc, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
+    parse_value(doc, kinds)
         .map(|entries| Theory {
             file: file.to_string(),
             entries,
@@ -335,9 +367,9 @@ pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, Theory
         .map_err(|e| e.in_file(file))
 }
 
-fn parse_value(value: &Value, kinds: &Kinds) -> Result<Vec<Entry>, TheoryError> {
-    let root = Node::root(value);
-    root.only_keys(&["catcheck", "description", "entries"])?;
+fn parse_value(doc: &Doc, kinds: &Kinds) -> Result<Vec<Entry>, TheoryError> {
+    let root = Node::root(doc.root());
+    root.only_keys(ROOT_KEYS)?;
     with_key(root, "catcheck", |v| match v {
         None => Ok(()),
         Some(v) if v.value.as_u64() == Some(1) => Ok(()),
@@ -442,15 +474,17 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     let mut cod = Vec::new();
     require(node, "arrows", |list| {
         each(list, |i, a| {
-            let (name, d, c) = match a.value {
-                Value::Array(v) if v.len() == 3 => {
+            let (name, d, c) = match a.value.view() {
+                JsonRef::Array(v) if v.len() == 3 => {
                     let p = [a.index_path(0), a.index_path(1), a.index_path(2)];
-                    let name = Node::with_path(&v[0], &p[0]).str()?.to_string();
-                    let d = lookup(Node::with_path(&v[1], &p[1]), &oindex, "object")?;
-                    let c = lookup(Node::with_path(&v[2], &p[2]), &oindex, "object")?;
+                    let mut v = v.iter();
+                    let mut next = |i: usize| Node::with_path(v.next().expect("3 elements"), &p[i]);
+                    let name = next(0).str()?.to_string();
+                    let d = lookup(next(1), &oindex, "object")?;
+                    let c = lookup(next(2), &oindex, "object")?;
                     (name, d, c)
                 }
-                Value::Object(_) => {
+                JsonRef::Object(_) => {
                     a.only_keys(&["name", "dom", "cod"])?;
                     let name = require(a, "name", |n| n.str().map(str::to_string))?;
                     let d = require(a, "dom", |n| lookup(n, &oindex, "object"))?;

@@ -72,6 +72,7 @@ use crate::thin_functor::{
 };
 use crate::AnyCategory;
 use json::{describe, Node};
+pub use json::MAX_CERTIFICATE_BYTES;
 use serde_json::Value;
 use std::fmt;
 
@@ -247,12 +248,7 @@ const TOP_KEYS: &[&str] = &["catcheck_certificate", "claim", "left", "right", "w
 
 /// Re-checks a certificate with this crate only. See the module documentation.
 pub fn verify(text: &str) -> Result<Verified, CertError> {
-    let value: Value = serde_json::from_str(text).map_err(|e| {
-        CertError::Malformed(Malformed {
-            at: format!("line {}, column {}", e.line(), e.column()),
-            message: format!("malformed JSON: {e}"),
-        })
-    })?;
+    let value: Value = json::parse_strict(text)?;
     let root = Node::root(&value);
     root.only_keys(TOP_KEYS)?;
     let version = root.require("catcheck_certificate")?;

@@ -175,3 +175,147 @@ impl<'v, 'p> Node<'v, 'p> {
             .map(move |(k, value)| (k.as_str(), self.key(value, k))))
     }
 }
+
+/// One step of the path of the value being read by [`parse_strict`].
+enum Seg {
+    Key(String),
+    Index(usize),
+}
+
+/// What [`parse_strict`] keeps while it reads: the path of the current value and the first
+/// duplicate key met.
+#[derive(Default)]
+struct Ctx {
+    path: Vec<Seg>,
+    duplicate: Option<Malformed>,
+}
+
+impl Ctx {
+    fn here(&self) -> String {
+        let mut s = String::new();
+        for seg in &self.path {
+            match seg {
+                Seg::Key(k) => {
+                    if !s.is_empty() {
+                        s.push('.');
+                    }
+                    s.push_str(k);
+                }
+                Seg::Index(i) => s.push_str(&format!("[{i}]")),
+            }
+        }
+        if s.is_empty() {
+            s.push_str("(root)");
+        }
+        s
+    }
+}
+
+/// Reads one JSON value into a [`Value`], refusing a key given twice in one object (the
+/// generic reader keeps the last silently, so `{"a":0,"a":1}` would be read as `{"a":1}`).
+struct Strict<'c>(&'c mut Ctx);
+
+impl<'de> serde::de::DeserializeSeed<'de> for Strict<'_> {
+    type Value = Value;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for Strict<'_> {
+    type Value = Value;
+    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str("a JSON value")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
+        Ok(Value::Bool(v))
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
+        Ok(Value::from(v))
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
+        Ok(serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
+        Ok(Value::String(v.to_string()))
+    }
+    fn visit_string<E>(self, v: String) -> Result<Value, E> {
+        Ok(Value::String(v))
+    }
+    fn visit_unit<E>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+    fn visit_none<E>(self) -> Result<Value, E> {
+        Ok(Value::Null)
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+        let mut out = Vec::new();
+        self.0.path.push(Seg::Index(0));
+        loop {
+            if let Some(Seg::Index(i)) = self.0.path.last_mut() {
+                *i = out.len();
+            }
+            match seq.next_element_seed(Strict(&mut *self.0))? {
+                Some(v) => out.push(v),
+                None => break,
+            }
+        }
+        self.0.path.pop();
+        Ok(Value::Array(out))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
+        let mut out = Map::new();
+        while let Some(k) = map.next_key::<String>()? {
+            self.0.path.push(Seg::Key(k));
+            if let Some(Seg::Key(k)) = self.0.path.last() {
+                if out.contains_key(k) {
+                    let message = format!("duplicate key {k:?} (a key may appear once in an object)");
+                    self.0.duplicate = Some(Malformed {
+                        at: self.0.here(),
+                        message,
+                    });
+                    return Err(serde::de::Error::custom("duplicate key"));
+                }
+            }
+            let v = map.next_value_seed(Strict(&mut *self.0))?;
+            let Some(Seg::Key(k)) = self.0.path.pop() else {
+                unreachable!("pushed above")
+            };
+            out.insert(k, v);
+        }
+        Ok(Value::Object(out))
+    }
+}
+
+/// The largest certificate the verifier reads (bytes of text).
+pub const MAX_CERTIFICATE_BYTES: usize = 1 << 30;
+
+/// Parses the text of a certificate: JSON, at most [`MAX_CERTIFICATE_BYTES`] long, with no key
+/// given twice in one object (the error names the key and its path).
+pub(crate) fn parse_strict(text: &str) -> Result<Value, CertError> {
+    if text.len() > MAX_CERTIFICATE_BYTES {
+        return Err(CertError::Malformed(Malformed {
+            at: "(root)".into(),
+            message: format!(
+                "{} bytes of text, above the limit of {MAX_CERTIFICATE_BYTES}",
+                text.len()
+            ),
+        }));
+    }
+    let mut ctx = Ctx::default();
+    let mut de = serde_json::Deserializer::from_str(text);
+    let r = serde::de::DeserializeSeed::deserialize(Strict(&mut ctx), &mut de).and_then(|v| {
+        de.end()?;
+        Ok(v)
+    });
+    r.map_err(|e| match ctx.duplicate.take() {
+        Some(m) => CertError::Malformed(m),
+        None => CertError::Malformed(Malformed {
+            at: format!("line {}, column {}", e.line(), e.column()),
+            message: format!("malformed JSON: {e}"),
+        }),
+    })
+}
