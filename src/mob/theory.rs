@@ -307,7 +307,11 @@ fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
     match *first {
         None => *first = Some(is_string),
         Some(f) if f != is_string => {
-            let shown = if is_string { format!("{s:?}") } else { s.clone() };
+            let shown = if is_string {
+                format!("{s:?}")
+            } else {
+                s.clone()
+            };
             let (this, that) = if is_string {
                 ("a string", "integers")
             } else {

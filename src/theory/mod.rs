@@ -30,9 +30,9 @@ use crate::core::{AnyCategory, CategoryRef};
 use hashbrown::HashMap;
 use json::{each, each_key, require, tuple, with_key, Node};
 use std::fmt;
-use tape::{Doc, JsonRef};
 use std::path::Path;
 use std::sync::Arc;
+use tape::{Doc, JsonRef};
 
 /// The largest theory file read (bytes).
 pub const MAX_FILE_BYTES: u64 = 1 << 30;

@@ -13,7 +13,6 @@
 use super::{ErrorKind, TheoryError};
 use crate::core::explicit::{FiniteCategory, DEFAULT_MAX_PAIRS};
 use crate::core::ids::{ArrowId, ObjId};
-use serde_json::Value;
 
 /// The largest table read (arrows per line).
 pub const MAX_TABLE_ARROWS: usize = 10_000;
@@ -29,55 +28,271 @@ fn syntax(location: &str, message: impl Into<String>) -> TheoryError {
     TheoryError::of(ErrorKind::Syntax, "", location, message)
 }
 
+/// One row as read: its cells (an out-of-range or non-integer cell is kept as `usize::MAX`
+/// and described in `bad`), or a value that is not a list.
+enum Row {
+    List(Vec<usize>, Option<(usize, String)>),
+    NotList,
+}
+
+/// Why reading stopped early (a limit, or a line that is not a list).
+enum Stop {
+    NotAList,
+    TooManyRows,
+    RowTooLong(usize),
+}
+
 /// Parses one line into a raw `n×n` matrix with entries in `0..=n`.
+///
+/// The line is read by a typed streaming reader: rows go straight into integer vectors (no
+/// generic JSON tree), and reading stops as soon as the table has more than
+/// [`MAX_TABLE_ARROWS`] rows or a row more than [`MAX_TABLE_ARROWS`] entries, so memory stays
+/// within about 8 bytes per cell of a table within the limit.
 pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, TheoryError> {
-    let v: Value = serde_json::from_str(line).map_err(|e| {
-        syntax(
-            location,
-            format!("malformed table (expected a list of lists of integers): {e}"),
-        )
-    })?;
-    let rows = v
-        .as_array()
-        .ok_or_else(|| syntax(location, "expected a list of rows, found something else"))?;
+    let mut stop = None;
+    let mut de = serde_json::Deserializer::from_str(line);
+    let read = serde::de::DeserializeSeed::deserialize(Rows(&mut stop), &mut de)
+        .and_then(|rows| de.end().map(|()| rows));
+    let rows = match (read, stop) {
+        (_, Some(Stop::NotAList)) => {
+            return Err(syntax(
+                location,
+                "expected a list of rows, found something else",
+            ))
+        }
+        (_, Some(Stop::TooManyRows)) => {
+            return Err(syntax(
+                location,
+                format!(
+                    "more than {MAX_TABLE_ARROWS} arrows, above the limit of {MAX_TABLE_ARROWS}"
+                ),
+            ))
+        }
+        (_, Some(Stop::RowTooLong(i))) => {
+            return Err(syntax(
+                location,
+                format!(
+                    "row {i}: more than {MAX_TABLE_ARROWS} entries (the limit is {MAX_TABLE_ARROWS} arrows)"
+                ),
+            ))
+        }
+        (Err(e), None) => {
+            return Err(syntax(
+                location,
+                format!("malformed table (expected a list of lists of integers): {e}"),
+            ))
+        }
+        (Ok(rows), None) => rows,
+    };
     let n = rows.len();
-    if n > MAX_TABLE_ARROWS {
-        return Err(syntax(
-            location,
-            format!("{n} arrows, above the limit of {MAX_TABLE_ARROWS}"),
-        ));
-    }
     let mut m = Vec::with_capacity(n);
-    for (i, r) in rows.iter().enumerate() {
-        let r = r
-            .as_array()
-            .ok_or_else(|| syntax(location, format!("row {i}: expected a list of integers")))?;
-        if r.len() != n {
+    for (i, r) in rows.into_iter().enumerate() {
+        let Row::List(row, bad) = r else {
+            return Err(syntax(
+                location,
+                format!("row {i}: expected a list of integers"),
+            ));
+        };
+        if row.len() != n {
             return Err(syntax(
                 location,
                 format!(
                     "row {i}: expected {n} entries (the table is square), found {}",
-                    r.len()
+                    row.len()
                 ),
             ));
         }
-        let mut row = Vec::with_capacity(n);
-        for (j, x) in r.iter().enumerate() {
-            let x = x
-                .as_u64()
-                .and_then(|x| usize::try_from(x).ok())
-                .filter(|&x| x <= n)
-                .ok_or_else(|| {
-                    syntax(
-                        location,
-                        format!("row {i}, column {j}: expected an arrow index 0..={n}, found {x}"),
-                    )
-                })?;
-            row.push(x);
+        let out_of_range = |j: usize, x: String| {
+            syntax(
+                location,
+                format!("row {i}, column {j}: expected an arrow index 0..={n}, found {x}"),
+            )
+        };
+        if let Some((j, x)) = bad {
+            if let Some(k) = row[..j].iter().position(|&x| x > n) {
+                return Err(out_of_range(k, row[k].to_string()));
+            }
+            return Err(out_of_range(j, x));
+        }
+        if let Some(j) = row.iter().position(|&x| x > n) {
+            return Err(out_of_range(j, row[j].to_string()));
         }
         m.push(row);
     }
     Ok(m)
+}
+
+/// The typed reader of a table line: a list of [`Row`]s.
+struct Rows<'s>(&'s mut Option<Stop>);
+
+impl<'de> serde::de::DeserializeSeed<'de> for Rows<'_> {
+    type Value = Vec<Row>;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Vec<Row>, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+fn refuse<E: serde::de::Error>(stop: &mut Option<Stop>, why: Stop) -> E {
+    *stop = Some(why);
+    E::custom("refused")
+}
+
+impl<'de> serde::de::Visitor<'de> for Rows<'_> {
+    type Value = Vec<Row>;
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a list of lists of integers")
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Vec<Row>, A::Error> {
+        let mut rows = Vec::new();
+        loop {
+            if rows.len() > MAX_TABLE_ARROWS {
+                return Err(refuse(self.0, Stop::TooManyRows));
+            }
+            match seq.next_element_seed(RowSeed(rows.len(), &mut *self.0))? {
+                Some(r) => rows.push(r),
+                None => return Ok(rows),
+            }
+        }
+    }
+    fn visit_bool<E: serde::de::Error>(self, _: bool) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_i64<E: serde::de::Error>(self, _: i64) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_u64<E: serde::de::Error>(self, _: u64) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_f64<E: serde::de::Error>(self, _: f64) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_str<E: serde::de::Error>(self, _: &str) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_unit<E: serde::de::Error>(self) -> Result<Vec<Row>, E> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, _: A) -> Result<Vec<Row>, A::Error> {
+        Err(refuse(self.0, Stop::NotAList))
+    }
+}
+
+/// The typed reader of row `.0`.
+struct RowSeed<'s>(usize, &'s mut Option<Stop>);
+
+impl<'de> serde::de::DeserializeSeed<'de> for RowSeed<'_> {
+    type Value = Row;
+    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Row, D::Error> {
+        d.deserialize_any(self)
+    }
+}
+
+impl<'de> serde::de::Visitor<'de> for RowSeed<'_> {
+    type Value = Row;
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("a list of integers")
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Row, A::Error> {
+        let mut row = Vec::new();
+        let mut bad = None;
+        loop {
+            if row.len() > MAX_TABLE_ARROWS {
+                return Err(refuse(self.1, Stop::RowTooLong(self.0)));
+            }
+            match seq.next_element::<Cell>()? {
+                Some(Cell::Index(x)) => row.push(x),
+                Some(Cell::Other(text)) => {
+                    if bad.is_none() {
+                        bad = Some((row.len(), text));
+                    }
+                    row.push(usize::MAX);
+                }
+                None => {
+                    row.shrink_to_fit();
+                    return Ok(Row::List(row, bad));
+                }
+            }
+        }
+    }
+    fn visit_bool<E>(self, _: bool) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_i64<E>(self, _: i64) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_u64<E>(self, _: u64) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_f64<E>(self, _: f64) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_str<E>(self, _: &str) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_unit<E>(self) -> Result<Row, E> {
+        Ok(Row::NotList)
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Row, A::Error> {
+        use serde::de::IgnoredAny;
+        while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+        Ok(Row::NotList)
+    }
+}
+
+/// A cell: an index (a non-negative integer that fits `usize`), or the JSON of anything else.
+enum Cell {
+    Index(usize),
+    Other(String),
+}
+
+impl<'de> serde::Deserialize<'de> for Cell {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Cell, D::Error> {
+        d.deserialize_any(CellVisitor)
+    }
+}
+
+struct CellVisitor;
+
+impl<'de> serde::de::Visitor<'de> for CellVisitor {
+    type Value = Cell;
+    fn expecting(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("an arrow index")
+    }
+    fn visit_bool<E>(self, v: bool) -> Result<Cell, E> {
+        Ok(Cell::Other(v.to_string()))
+    }
+    fn visit_i64<E>(self, v: i64) -> Result<Cell, E> {
+        Ok(match usize::try_from(v) {
+            Ok(x) => Cell::Index(x),
+            Err(_) => Cell::Other(v.to_string()),
+        })
+    }
+    fn visit_u64<E>(self, v: u64) -> Result<Cell, E> {
+        Ok(match usize::try_from(v) {
+            Ok(x) => Cell::Index(x),
+            Err(_) => Cell::Other(v.to_string()),
+        })
+    }
+    fn visit_f64<E>(self, v: f64) -> Result<Cell, E> {
+        Ok(Cell::Other(
+            serde_json::Number::from_f64(v).map_or_else(|| v.to_string(), |n| n.to_string()),
+        ))
+    }
+    fn visit_str<E>(self, v: &str) -> Result<Cell, E> {
+        Ok(Cell::Other(format!("{v:?}")))
+    }
+    fn visit_unit<E>(self) -> Result<Cell, E> {
+        Ok(Cell::Other("null".into()))
+    }
+    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Cell, A::Error> {
+        while seq.next_element::<serde::de::IgnoredAny>()?.is_some() {}
+        Ok(Cell::Other("a list".into()))
+    }
+    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Cell, A::Error> {
+        use serde::de::IgnoredAny;
+        while map.next_entry::<IgnoredAny, IgnoredAny>()?.is_some() {}
+        Ok(Cell::Other("an object".into()))
+    }
 }
 
 /// Infers the category structure of a matrix. Arrow `i` of the result is arrow `i` of the

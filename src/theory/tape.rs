@@ -589,7 +589,18 @@ mod tests {
             .collect();
         assert_eq!(
             v,
-            ["1", "-2", "3.5", "1e30", "600000000", "x\"y", "null", "true", "false", "{1}"]
+            [
+                "1",
+                "-2",
+                "3.5",
+                "1e30",
+                "600000000",
+                "x\"y",
+                "null",
+                "true",
+                "false",
+                "{1}"
+            ]
         );
         assert_eq!(a.get(4).unwrap().as_u64(), Some(600_000_000));
         assert!(o.get("c").unwrap().as_object().unwrap().is_empty());
@@ -598,7 +609,10 @@ mod tests {
     #[test]
     fn duplicate_keys_are_refused_with_their_path() {
         let e = Doc::parse(r#"{"x": [{"A": 1, "A": 2}]}"#, None).unwrap_err();
-        assert_eq!((e.location.as_str(), e.kind), ("x[0].A", ErrorKind::Content));
+        assert_eq!(
+            (e.location.as_str(), e.kind),
+            ("x[0].A", ErrorKind::Content)
+        );
         assert!(e.message.contains("duplicate key \"A\""), "{e}");
         // a large object: found after the object is read, still the first repeated key
         let mut text = String::from("{");

@@ -71,8 +71,8 @@ use crate::thin_functor::{
     check_monotone, check_thin_equivalence, check_thin_isomorphism, MonotoneMap, ThinViolation,
 };
 use crate::AnyCategory;
-use json::{describe, Node};
 pub use json::MAX_CERTIFICATE_BYTES;
+use json::{describe, Node};
 use serde_json::Value;
 use std::fmt;
 

@@ -272,7 +272,8 @@ impl<'de> serde::de::Visitor<'de> for Strict<'_> {
             self.0.path.push(Seg::Key(k));
             if let Some(Seg::Key(k)) = self.0.path.last() {
                 if out.contains_key(k) {
-                    let message = format!("duplicate key {k:?} (a key may appear once in an object)");
+                    let message =
+                        format!("duplicate key {k:?} (a key may appear once in an object)");
                     self.0.duplicate = Some(Malformed {
                         at: self.0.here(),
                         message,
