@@ -303,3 +303,42 @@ fn projection_labels_are_all_strings_or_all_integers() {
         assert!(code == 0 || code == 1, "{p}: {out}{err}");
     }
 }
+
+#[test]
+fn a_section_of_the_wrong_length_is_explained_in_words() {
+    use catcheck::construct::cyclic_group;
+    use catcheck::core::thin_functor::MonotoneMap;
+    use catcheck::core::{Functor, ObjId, Preorder};
+    use catcheck::search::functors::{search, Constraints};
+    use catcheck::search::thin::{monotone_maps, ThinConstraints};
+    use catcheck::search::Budget;
+    let b = Budget::unlimited();
+    let (z4, z6) = (cyclic_group(4), cyclic_group(6));
+    // no object images at all: the kernel's "wrong_length"
+    let cons = Constraints {
+        section_of: Some(Functor {
+            objects: vec![],
+            arrows: vec![],
+        }),
+        ..Constraints::default()
+    };
+    let e = search(&z4, &z6, &cons, &b, |_| true)
+        .unwrap_err()
+        .to_string();
+    assert!(!e.contains("wrong_length"), "{e}");
+    assert!(
+        e.contains("the objects map has 0 entries, expected 1"),
+        "{e}"
+    );
+    let p = Preorder::from_relation(3, &[(0, 1), (1, 2)]).unwrap();
+    let cons = ThinConstraints {
+        section_of: Some(MonotoneMap {
+            objects: vec![ObjId::from_u32(0)],
+        }),
+        ..ThinConstraints::default()
+    };
+    let e = monotone_maps(&p, &p, &cons, &b, |_| true)
+        .unwrap_err()
+        .to_string();
+    assert!(!e.contains("wrong_length"), "{e}");
+}
