@@ -126,15 +126,15 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     });
                     super::print_json("canon", &j)?;
                 } else {
-                    println!("{}", cf.table_line());
-                    eprintln!(
+                    outln!("{}", cf.table_line())?;
+                    errln!(
                         "{label}: {} objects, {} arrows, {}hash {:016x} ({} search nodes; relabelling re-checked by the core)",
                         c.n_objects(),
                         c.n_arrows(),
                         if a.lexmin { "lexicographically least table, " } else { "" },
                         cf.hash(),
                         cf.stats.nodes
-                    );
+                    )?;
                 }
             }
             Outcome::Invalid(reason) => {
@@ -145,7 +145,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         &serde_json::json!({"label": label, "error": format!("not a category: {reason}")}),
                     )?;
                 } else {
-                    println!("# {label}: not a category: {reason}");
+                    outln!("# {label}: not a category: {reason}")?;
                 }
             }
             Outcome::Budget(nodes) => {
@@ -159,7 +159,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                         &serde_json::json!({"label": label, "undecided": true, "reason": msg}),
                     )?;
                 } else {
-                    println!("# {label}: {msg}");
+                    outln!("# {label}: {msg}")?;
                 }
             }
         }

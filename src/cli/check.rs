@@ -20,10 +20,10 @@ fn print(v: &Verdict, json_out: bool) -> Result<(), CliError> {
         super::print_json("check", v)?;
     } else {
         let status = if v.valid { "valid" } else { "INVALID" };
-        println!("{}: {}: {status}", v.name, v.summary);
+        outln!("{}: {}: {status}", v.name, v.summary)?;
         for e in &v.errors {
             let at = e.at.as_ref().map(|a| format!(" [{a}]")).unwrap_or_default();
-            println!("  - {}{at}", e.message);
+            outln!("  - {}{at}", e.message)?;
         }
     }
     Ok(())
@@ -49,7 +49,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 print(v, a.json)?;
             }
             if t.entries.is_empty() && !a.json {
-                println!("{}: no entries", t.file);
+                outln!("{}: no entries", t.file)?;
             }
             Ok(exit(&verdicts))
         }

@@ -110,12 +110,17 @@ impl Observer for Watch {
         }
     }
     fn lap(&mut self, what: &str) {
-        if self.profile {
-            eprintln!(
+        // A failed write stops the timings; the last one (after the output) fails the same
+        // way and ends the command with status 2.
+        if self.profile
+            && errln!(
                 "catcheck: profile: S = {}: {what}: {:.1} ms",
                 self.scale,
                 self.clock.elapsed().as_secs_f64() * 1e3
-            );
+            )
+            .is_err()
+        {
+            self.profile = false;
         }
         self.clock = Instant::now();
     }
@@ -290,7 +295,7 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
     let code = super::write_stdout(out.as_bytes())?;
     if code == EXIT_HOLDS && std::env::var_os("CATCHECK_PROFILE").is_some() {
         let ms = clock.elapsed().as_secs_f64() * 1e3;
-        eprintln!("catcheck: profile: writing {} bytes: {ms:.1} ms", out.len());
+        errln!("catcheck: profile: writing {} bytes: {ms:.1} ms", out.len())?;
     }
     Ok(code)
 }

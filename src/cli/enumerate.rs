@@ -204,36 +204,36 @@ fn print_summary(
         .objects
         .map(|k| format!(" and {k} objects"))
         .unwrap_or_default();
-    println!("{what} with {} arrows{obj}, up to isomorphism", o.arrows);
+    outln!("{what} with {} arrows{obj}, up to isomorphism", o.arrows)?;
     if o.skeletal {
-        println!("{:>8}  {:>12}", "objects", "skeletal");
+        outln!("{:>8}  {:>12}", "objects", "skeletal")?;
     } else {
-        println!("{:>8}  {:>12}  {:>12}", "objects", "categories", "skeletal");
+        outln!("{:>8}  {:>12}  {:>12}", "objects", "categories", "skeletal")?;
     }
     for (&k, &cnt) in &stats.by_objects {
         let sk = stats.skeletal_by_objects.get(&k).copied().unwrap_or(0);
         if o.skeletal {
-            println!("{k:>8}  {sk:>12}");
+            outln!("{k:>8}  {sk:>12}")?;
         } else {
-            println!("{k:>8}  {cnt:>12}  {sk:>12}");
+            outln!("{k:>8}  {cnt:>12}  {sk:>12}")?;
         }
     }
     if o.skeletal {
-        println!("{:>8}  {:>12}", "total", stats.skeletal_total());
+        outln!("{:>8}  {:>12}", "total", stats.skeletal_total())?;
     } else {
-        println!(
+        outln!(
             "{:>8}  {:>12}  {:>12}",
             "total",
             stats.total(),
             stats.skeletal_total()
-        );
+        )?;
     }
-    println!(
+    outln!(
         "{} shapes, {} search nodes, {:.2} s; every category re-checked by the core{verified}",
         stats.shapes, stats.nodes, s.seconds
-    );
+    )?;
     for t in tail {
-        println!("{t}");
+        outln!("{t}")?;
     }
     Ok(())
 }
@@ -280,41 +280,41 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
         super::print_json("enumerate", &j)?;
         return Ok(code);
     }
-    println!(
+    outln!(
         "labelled categories with {} arrows (arrow set 0..{}) against the sum of {}!/|Aut(C)| over the classes generated",
         arrows,
         arrows.saturating_sub(1),
         arrows
-    );
-    println!(
+    )?;
+    outln!(
         "{:>8}  {:>10}  {:>16}  {:>16}",
         "objects", "classes", "labelled", "orbit sum"
-    );
+    )?;
     for c in &r.cells {
-        println!(
+        outln!(
             "{:>8}  {:>10}  {:>16}  {:>16}{}",
             c.objects,
             c.classes,
             c.labelled,
             c.orbit_sum,
             if c.holds() { "" } else { "  MISMATCH" }
-        );
+        )?;
     }
-    println!(
+    outln!(
         "{:>8}  {:>10}  {:>16}  {:>16}",
         "total",
         r.cells.iter().map(|c| c.classes).sum::<u64>(),
         r.labelled(),
         r.orbit_sum()
-    );
-    println!(
+    )?;
+    outln!(
         "{}, {seconds:.2} s",
         if r.holds() {
             "holds: every cell agrees"
         } else {
             "FAILS: a cell disagrees"
         }
-    );
+    )?;
     Ok(code)
 }
 
@@ -333,7 +333,7 @@ fn undecided(options: &Options, part: Part, reason: &str, json: bool) -> Result<
             }),
         )?;
     } else {
-        println!("undecided: {reason}");
+        outln!("undecided: {reason}")?;
     }
     Ok(super::EXIT_UNDECIDED)
 }

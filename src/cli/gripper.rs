@@ -145,7 +145,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
     let csv = stats.csv(a.scales);
     match &a.out {
         Some(path) => write_file(path, &csv)?,
-        None if !a.json => print!("{csv}"),
+        None if !a.json => out!("{csv}")?,
         None => {}
     }
     if a.json {
@@ -203,14 +203,14 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
         return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
-    println!(
+    outln!(
         "# TARGET A, S_min = 2..5, S_max = 7, N = 1024, {} runs, {} cycles, seed {}",
         a.run.runs, a.cycles, a.run.seed
-    );
-    println!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first");
-    println!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore");
+    )?;
+    outln!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first")?;
+    outln!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore")?;
     for r in &results {
-        println!(
+        outln!(
             "{}\t{}\t{}\t{}\t{}\t{:.1}\t{:.4},{:.4},{:.4},{:.4}\t{:.4}",
             r.unit,
             show(r.crossovers[0]),
@@ -223,10 +223,10 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
             r.ra_final[2],
             r.ra_final[3],
             r.score
-        );
+        )?;
     }
     if let Some(b) = best {
-        println!("best unit: {b}");
+        outln!("best unit: {b}")?;
     }
     Ok(super::EXIT_HOLDS)
 }
@@ -255,33 +255,33 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
         return Ok(super::EXIT_HOLDS);
     }
     let show = |c: Option<usize>| c.map_or("none".to_string(), |c| c.to_string());
-    println!("wrote {} files to {}", s.files.len(), a.out.display());
-    println!(
+    outln!("wrote {} files to {}", s.files.len(), a.out.display())?;
+    outln!(
         "TARGET A crossovers 5->4, 4->3, 3->2: {}, {}, {} (paper: 375, 888, 1398)",
         show(s.crossovers_a[0]),
         show(s.crossovers_a[1]),
         show(s.crossovers_a[2])
-    );
-    println!(
+    )?;
+    outln!(
         "TARGET B crossovers 5->4, 4->3, 3->2: {}, {}, {}",
         show(s.crossovers_b[0]),
         show(s.crossovers_b[1]),
         show(s.crossovers_b[2])
-    );
-    println!(
+    )?;
+    outln!(
         "TARGET A curves identical until cycle {} (paper: about 200)",
         show(s.identical_until_a)
-    );
-    println!(
+    )?;
+    outln!(
         "R_a (S_min = 2) at the start and at cycle {}: A {:.4} -> {:.4}, B {:.4} -> {:.4}",
         a.cycles, s.ra_a.0, s.ra_a.1, s.ra_b.0, s.ra_b.1
-    );
-    println!(
+    )?;
+    outln!(
         "panels D and F: {} cycles in {:.2} s ({:.2e} cycles/s, {threads} threads)",
         s.cycles_simulated,
         s.seconds,
         s.cycles_simulated as f64 / s.seconds
-    );
+    )?;
     Ok(super::EXIT_HOLDS)
 }
 
@@ -361,10 +361,10 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
         let v = serde_json::json!({"runs_vs_error": rows, "incremental_vs_full": trk});
         super::print_json("gripper accuracy", &v)?;
     } else {
-        print!("{}{}", csv.runs_vs_error, csv.incremental_vs_full);
+        out!("{}{}", csv.runs_vs_error, csv.incremental_vs_full)?;
     }
     if !all_identical {
-        eprintln!("catcheck: the incremental and full trackers disagreed");
+        errln!("catcheck: the incremental and full trackers disagreed")?;
         return Ok(super::EXIT_FAILS);
     }
     Ok(super::EXIT_HOLDS)
@@ -407,7 +407,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     let mut g = match generated {
         Ok(g) => g,
         Err(GenerateError::Refused(refusal)) => {
-            eprintln!("catcheck: gripper mob: {refusal}");
+            errln!("catcheck: gripper mob: {refusal}")?;
             return Ok(super::EXIT_UNDECIDED);
         }
         Err(e) => return Err(e.into()),
@@ -416,7 +416,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     let text = serde_json::to_value(&g.theory)?.to_string() + "\n";
     match &a.out {
         Some(path) => write_file(path, &text)?,
-        None => print!("{text}"),
+        None => out!("{text}")?,
     }
     g.summary.out = a.out.as_ref().map(|p| p.display().to_string());
     let s = &g.summary;
@@ -427,10 +427,10 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         v["transitions"] = s.transitions.to_string().into();
         super::print_json("gripper mob", &v)?;
     } else if a.out.is_some() {
-        eprintln!(
+        errln!(
             "{}: {} states, {} transitions, {} rest states, every state reaches rest: {}",
             s.name, s.states, s.transitions, s.rest_states, s.all_reach_rest
-        );
+        )?;
     }
     Ok(super::EXIT_HOLDS)
 }

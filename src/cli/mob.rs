@@ -87,7 +87,7 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
     let dot = generators::to_dot(&c, &e.name, a.dot_max)
         .map_err(|err| CliError(format!("--dot: {err}")))?;
     if out == "-" {
-        print!("{dot}");
+        out!("{dot}")?;
         return Ok(0);
     }
     catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
@@ -108,16 +108,16 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
         });
         super::print_json("mob", &j)?;
     } else {
-        println!("{}: explicit category", e.name);
-        println!("  objects: {}", c.n_objects());
-        println!("  arrows: {} ({non_identity} not identities)", c.n_arrows());
-        println!("  irreducible arrows: {}", g.irreducible.len());
-        println!(
+        outln!("{}: explicit category", e.name)?;
+        outln!("  objects: {}", c.n_objects())?;
+        outln!("  arrows: {} ({non_identity} not identities)", c.n_arrows())?;
+        outln!("  irreducible arrows: {}", g.irreducible.len())?;
+        outln!(
             "  composites drawn so that the drawn arrows generate: {}",
             g.extra.len()
-        );
-        println!("  composites listed: {}", g.composites.len());
-        println!("Generating arrows written to {out}");
+        )?;
+        outln!("  composites listed: {}", g.composites.len())?;
+        outln!("Generating arrows written to {out}")?;
     }
     Ok(0)
 }
@@ -179,7 +179,7 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         let dot = hasse::to_dot(one.mob, &one.size.name, a.dot_max)
             .map_err(|e| CliError(format!("--dot: {e}")))?;
         if out == "-" {
-            print!("{dot}");
+            out!("{dot}")?;
             return Ok(0);
         }
         catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
@@ -193,10 +193,10 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         super::print_json("mob", &r)?;
     } else {
         for it in &items {
-            print!("{}", it.size.text());
+            out!("{}", it.size.text())?;
         }
         if let Some(out) = &a.dot {
-            println!("Hasse diagram of the skeleton written to {out}");
+            outln!("Hasse diagram of the skeleton written to {out}")?;
         }
     }
     Ok(0)

@@ -3,8 +3,46 @@
 use clap::FromArgMatches;
 use std::io::Write;
 
+/// `println!` to standard output, returning `Result<(), CliError>` instead of panicking: a
+/// failed write (a full disk, a closed pipe) is the command's error (exit 2, or 141 for a closed
+/// pipe, see `catcheck::status::write_stdout`). Use as `outln!(...)?`.
+macro_rules! outln {
+    () => {
+        $crate::cli::out(format_args!("\n"))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
+/// `print!` to standard output, returning `Result<(), CliError>` (see [`outln!`]).
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!($($arg)*))
+    };
+}
+
+/// `eprintln!` to standard error, returning `Result<(), CliError>`: a failed write is exit 2
+/// (with no message, there being nowhere to write it).
+macro_rules! errln {
+    ($($arg:tt)*) => {
+        $crate::cli::err(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
 pub mod args;
 pub mod help;
+
+/// Writes `args` to standard output; the error of a failed write (the macros [`outln!`] and
+/// [`out!`]).
+pub fn out(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    catcheck::status::write_stdout(args).map_err(CliError::from)
+}
+
+/// Writes `args` to standard error; the error of a failed write (the macro [`errln!`]).
+pub fn err(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    catcheck::status::write_stderr(args).map_err(CliError::from)
+}
 
 pub use catcheck::status::{
     EXIT_CLOSED_STDOUT, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE,
@@ -42,13 +80,13 @@ pub fn exit_cleanly_on_interrupt() {
     let installed = ctrlc::set_handler(|| {
         catcheck::output::remove_temporaries();
         catcheck::status::clear();
-        eprintln!("catcheck: interrupted");
+        let _ = catcheck::status::write_stderr(format_args!("catcheck: interrupted\n"));
         std::process::exit(catcheck::status::EXIT_INTERRUPTED);
     });
     if let Err(e) = installed {
         // Without the handler Ctrl-C still ends the process (the default action); only a
         // temporary file may be left.
-        eprintln!("catcheck: cannot catch Ctrl-C: {e}");
+        let _ = catcheck::status::write_stderr(format_args!("catcheck: cannot catch Ctrl-C: {e}\n"));
     }
 }
 
@@ -64,7 +102,14 @@ pub fn run() -> i32 {
                 clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion => 0,
                 _ => EXIT_USAGE,
             };
-            let _ = e.print();
+            // `--help >/dev/full`: the help is output like any other.
+            if e.print().is_err() || catcheck::status::flush_stdout().is_err() {
+                return if catcheck::status::stdout_closed() {
+                    EXIT_CLOSED_STDOUT
+                } else {
+                    EXIT_USAGE
+                };
+            }
             return code;
         }
     };
@@ -88,21 +133,11 @@ pub fn run() -> i32 {
     };
     let code = match result {
         Ok(code) => code,
-        Err(CliError(msg)) => {
-            eprintln!("catcheck: {msg}");
-            EXIT_USAGE
-        }
+        Err(CliError(msg)) => catcheck::status::report_error("catcheck", &format_args!("{msg}")),
     };
     // What is still buffered goes out now, so that a closed pipe is seen here (exit 141), not
     // ignored by the flush at exit.
-    match std::io::stdout().flush() {
-        Ok(()) => code,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_CLOSED_STDOUT,
-        Err(e) => {
-            eprintln!("catcheck: writing standard output: {e}");
-            EXIT_USAGE
-        }
-    }
+    catcheck::status::finish("catcheck", code)
 }
 
 /// Writes `bytes` to standard output and flushes: `Ok(0)`, or exit status 141 when standard
@@ -112,7 +147,10 @@ pub fn write_stdout(bytes: &[u8]) -> Result<i32, CliError> {
     let mut lock = stdout.lock();
     match lock.write_all(bytes).and_then(|_| lock.flush()) {
         Ok(()) => Ok(EXIT_HOLDS),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(EXIT_CLOSED_STDOUT),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            catcheck::status::note_stdout_error(&e);
+            Ok(EXIT_CLOSED_STDOUT)
+        }
         Err(e) => Err(CliError(format!("writing standard output: {e}"))),
     }
 }
@@ -138,8 +176,7 @@ pub fn json_text<T: serde::Serialize>(command: &str, body: &T) -> Result<String,
 
 /// Prints [`json_text`] of `body` as one line on standard output.
 pub fn print_json<T: serde::Serialize>(command: &str, body: &T) -> Result<(), CliError> {
-    println!("{}", json_text(command, body)?);
-    Ok(())
+    outln!("{}", json_text(command, body)?)
 }
 
 /// Runs `catcheck completions SHELL`.

@@ -48,9 +48,9 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         // Through a `Value`: its keys come out sorted, as they always have.
         super::print_json("robot", &ans)?;
     } else {
-        println!("{}", ans.summary);
+        outln!("{}", ans.summary)?;
         for v in &ans.definitions {
-            println!("Def. {:<2} {}: {}", v.def, v.name, v.detail);
+            outln!("Def. {:<2} {}: {}", v.def, v.name, v.detail)?;
         }
     }
     Ok(match ans.holds {

@@ -157,7 +157,7 @@ fn to_value(v: impl Serialize) -> Value {
     serde_json::to_value(v).unwrap_or(Value::Null)
 }
 
-fn show_map(label: &str, v: &Value) {
+fn show_map(label: &str, v: &Value) -> Result<(), CliError> {
     if let Some(m) = v.as_object() {
         // A short map is shown whole; a long one by its first SHOW pairs and a count.
         let shown = if m.len() <= 2 * SHOW { m.len() } else { SHOW };
@@ -174,16 +174,18 @@ fn show_map(label: &str, v: &Value) {
         } else {
             String::new()
         };
-        println!("  {label}: {}{more}", items.join(", "));
+        outln!("  {label}: {}{more}", items.join(", "))?;
     }
+    Ok(())
 }
 
-fn show_functor(v: &Value) {
+fn show_functor(v: &Value) -> Result<(), CliError> {
     for k in ["objects", "arrows"] {
         if let Some(m) = v.get(k) {
-            show_map(k, m);
+            show_map(k, m)?;
         }
     }
+    Ok(())
 }
 
 // ---------------------------------------------------------------- functors
@@ -347,6 +349,8 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         Mode::All => Bar::spinner("catcheck functors", "", true),
     };
     // Called with each functor the library found and re-checked; returns whether to go on.
+    // A failed write of --all's output stops the search; the error is the command's.
+    let mut write_failed: Option<CliError> = None;
     let mut each = |v: Value, cert: &dyn Fn() -> Value| -> bool {
         found += 1;
         bar.set_position(found);
@@ -357,16 +361,19 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
             });
         }
         if mode == Mode::All {
-            if json_out {
+            let wrote = if json_out {
                 // One JSON Lines record per functor; the summary document comes last.
-                println!(
+                outln!(
                     "{}",
                     super::json_text("functors", &json!({"index": found - 1, "functor": v}))
                         .unwrap_or_default()
-                );
+                )
             } else {
-                println!("functor {}:", found - 1);
-                show_functor(&v);
+                outln!("functor {}:", found - 1).and_then(|()| show_functor(&v))
+            };
+            if let Err(e) = wrote {
+                write_failed = Some(e);
+                return false;
             }
         }
         if found >= limit {
@@ -447,6 +454,9 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         }
     };
     drop(bar);
+    if let Some(e) = write_failed {
+        return Err(e);
+    }
     if let (Some(path), Some(f)) = (&a.certificate, &first) {
         write_json(path, &f.cert)?;
     }
@@ -496,24 +506,24 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         match mode {
             Mode::Count | Mode::All => {
                 if complete {
-                    println!("{found} functors {what}");
+                    outln!("{found} functors {what}")?;
                 } else {
-                    println!(
+                    outln!(
                         "undecided: at least {found} functors {what} ({})",
                         out["reason"].as_str().unwrap_or("")
-                    );
+                    )?;
                 }
             }
             Mode::First => match &first {
                 Some(f) => {
-                    println!("a functor {what} (re-checked by the core):");
-                    show_functor(&f.json);
+                    outln!("a functor {what} (re-checked by the core):")?;
+                    show_functor(&f.json)?;
                 }
-                None => println!(
+                None => outln!(
                     "{}: {}",
                     if complete { "no functor" } else { "undecided" },
                     out["reason"].as_str().unwrap_or("")
-                ),
+                )?,
             },
         }
     }
@@ -600,16 +610,16 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     } else {
         match &ans.decision {
             Decision::Yes(_) => {
-                println!(
+                outln!(
                     "isomorphic: {} ≅ {} (witness re-checked by the core)",
                     l.label, r.label
-                );
+                )?;
                 if let Some(f) = out["witness"].get("forward") {
-                    show_functor(f);
+                    show_functor(f)?;
                 }
             }
-            Decision::No(why) => println!("not isomorphic: {why}"),
-            Decision::Undecided(why) => println!("undecided: {why}"),
+            Decision::No(why) => outln!("not isomorphic: {why}")?,
+            Decision::Undecided(why) => outln!("undecided: {why}")?,
         }
     }
     Ok(exit_of(&ans.decision))
@@ -778,26 +788,26 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     if a.json {
         super::print_json("skeleton", &full)?;
     } else {
-        println!(
+        outln!(
             "{}: {} objects in {} isomorphism classes; skeleton with {} objects and {} arrows (equivalence re-checked by the core)",
             c.label,
             c.category.n_objects(),
             classes.len(),
             full["skeleton"]["objects"],
             full["skeleton"]["arrows"].as_str().unwrap_or("?")
-        );
+        )?;
         for (k, class) in class_names.iter().take(SHOW).enumerate() {
-            println!(
+            outln!(
                 "  class {k}: representative {}: {{{}}}",
                 class[0],
                 class.join(", ")
-            );
+            )?;
         }
         if class_names.len() > SHOW {
-            println!(
+            outln!(
                 "  ... ({} more classes; --json gives all)",
                 class_names.len() - SHOW
-            );
+            )?;
         }
     }
     Ok(EXIT_HOLDS)
@@ -957,15 +967,15 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
             Some(false) => "no",
             None => "undecided",
         };
-        println!(
+        outln!(
             "equivalent: {} ({})",
             word(eq.decision.as_bool()),
             eq.decision.reason()
-        );
-        println!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason());
+        )?;
+        outln!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason())?;
         if let Some(c) = out.get("candidate") {
             let yes = c["equivalence"].as_bool() == Some(true);
-            println!(
+            outln!(
                 "candidate {}: {} ({})",
                 c["functor"].as_str().unwrap_or(""),
                 if yes {
@@ -974,18 +984,18 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
                     "not an equivalence"
                 },
                 c["reason"].as_str().unwrap_or("")
-            );
+            )?;
         }
         if let Some(f) = out["witness"].get("forward") {
-            println!("F: {} → {}", l.label, r.label);
-            show_functor(f);
+            outln!("F: {} → {}", l.label, r.label)?;
+            show_functor(f)?;
         }
         if let Some(g) = out["witness"].get("backward") {
-            println!("G: {} → {}", r.label, l.label);
-            show_functor(g);
+            outln!("G: {} → {}", r.label, l.label)?;
+            show_functor(g)?;
         }
         if let Some(Decision::Yes(AnyEquivalence::Thin(..))) = Some(&eq.decision) {
-            println!("η: Id ⇒ G∘F and ε: F∘G ⇒ Id: each component is a reachability fact x ≅ G(F x), F(G y) ≅ y, checked by the core");
+            outln!("η: Id ⇒ G∘F and ε: F∘G ⇒ Id: each component is a reachability fact x ≅ G(F x), F(G y) ≅ y, checked by the core")?;
         }
     }
     Ok(exit_of(&eq.decision))
@@ -1035,7 +1045,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
                     &json!({"command": "funcat", "built": Value::Null, "reason": msg}),
                 )?;
             } else {
-                println!("{msg}");
+                outln!("{msg}")?;
             }
             return Ok(EXIT_UNDECIDED);
         }
@@ -1077,20 +1087,20 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     if a.json {
         super::print_json("funcat", &out)?;
     } else {
-        println!(
+        outln!(
             "Fun({}, {}): {} objects (functors), {} arrows (natural transformations), {} composable pairs",
             s.label,
             t.label,
             cat.n_objects(),
             cat.n_arrows(),
             cat.n_composable_pairs()
-        );
+        )?;
         for (i, f) in functors.iter().enumerate().take(SHOW) {
-            println!("F{i}:");
-            show_functor(f);
+            outln!("F{i}:")?;
+            show_functor(f)?;
         }
         if let Some(p) = &a.emit {
-            println!("written to {}", p.display());
+            outln!("written to {}", p.display())?;
         }
     }
     Ok(EXIT_HOLDS)
@@ -1121,15 +1131,15 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     if a.json {
         super::print_json("verify", &out)?;
     } else if code == EXIT_HOLDS {
-        println!(
+        outln!(
             "verified: {file}: {} ({}), re-checked by the core",
             out["claim"].as_str().unwrap_or("?"),
             out["kind"].as_str().unwrap_or("?")
-        );
+        )?;
     } else if code == EXIT_USAGE {
-        eprintln!("catcheck: {file}: {}", out["reason"].as_str().unwrap_or(""));
+        errln!("catcheck: {file}: {}", out["reason"].as_str().unwrap_or(""))?;
     } else {
-        println!("{file}: {}", out["reason"].as_str().unwrap_or(""));
+        outln!("{file}: {}", out["reason"].as_str().unwrap_or(""))?;
     }
     Ok(code)
 }

@@ -66,10 +66,10 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
         }
     }
     if !a.json {
-        println!(
+        outln!(
             "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12} {:>8}",
             "category", "arrows", "pairs", "triples", "reference s", "light s", "ratio"
-        );
+        )?;
     }
     let bar = Bar::new(
         "catcheck-bench axioms",
@@ -98,7 +98,7 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
                        "pairs": c.n_composable_pairs(),
                        "triples": t.to_string(), "reference_seconds": reference.map(|r| r.0),
                        "light_seconds": tl, "ratio": ratio, "accepted": true}),
-            );
+            )?;
         } else {
             let rs = reference
                 .map(|r| format!("{:.3}", r.0))
@@ -107,7 +107,7 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
                 .map(|r| format!("{r:.1}x"))
                 .unwrap_or_else(|| "-".into());
             bar.suspend(|| {
-                println!(
+                outln!(
                     "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12.4} {:>8}",
                     name,
                     c.n_arrows(),
@@ -116,14 +116,14 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
                     rs,
                     tl,
                     ra
-                );
-            });
+                )
+            })?;
         }
         bar.inc(1);
     }
     bar.finish();
     if !a.json {
-        println!("both methods accepted every category; \"skipped\": more triples than --max-reference-triples");
+        outln!("both methods accepted every category; \"skipped\": more triples than --max-reference-triples")?;
     }
     Ok(EXIT_HOLDS)
 }

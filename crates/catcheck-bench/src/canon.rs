@@ -91,9 +91,9 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     macro_rules! say {
         ($($t:tt)*) => {
             if json {
-                eprintln!($($t)*)
+                errln!($($t)*)
             } else {
-                println!($($t)*)
+                outln!($($t)*)
             }
         };
     }
@@ -109,7 +109,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             String::new()
         },
         a.copies
-    );
+    )?;
     // catcheck.
     let t = Instant::now();
     let mut ours = Vec::with_capacity(n_inputs);
@@ -158,14 +158,14 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
         "total s",
         "µs/category",
         "vs catcheck"
-    );
+    )?;
     say!(
         "{:<28} {:>10.4} {:>14.2} {:>9}",
         "catcheck canon (in memory)",
         ours_time.as_secs_f64(),
         per(ours_time),
         "1.00"
-    );
+    )?;
     let mut json_tools = serde_json::Map::new();
     json_tools.insert(
         "catcheck".into(),
@@ -174,7 +174,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     let mut skipped = None;
     match dreadnaut_available(&a.dreadnaut) {
         Err(why) => {
-            say!("nauty and Traces skipped: {why}");
+            say!("nauty and Traces skipped: {why}")?;
             skipped = Some(why.to_string());
         }
         Ok(()) => {
@@ -206,7 +206,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                     net.as_secs_f64(),
                     per(net),
                     net.as_secs_f64() / ours_time.as_secs_f64().max(1e-9)
-                );
+                )?;
                 json_tools.insert(
                     name.to_lowercase(),
                     serde_json::json!({"seconds": net.as_secs_f64(), "gross_seconds": d.as_secs_f64(), "reading_seconds": reading.as_secs_f64(),
@@ -218,21 +218,21 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                 vertices,
                 enc.as_secs_f64(),
                 reading.as_secs_f64()
-            );
+            )?;
         }
     }
     say!(
         "answers checked: {n_classes} classes; catcheck{} agree{}, and every relabelling is re-checked by the core",
         if skipped.is_none() { ", nauty and Traces" } else { "" },
         if skipped.is_none() { "" } else { "s with the sources" }
-    );
+    )?;
     if a.json {
         // `class_count` (was `classes`, which is the list of classes in `catcheck skeleton`).
         crate::print_json(
             "bench canon",
             serde_json::json!({"inputs": n_inputs, "class_count": n_classes, "tools": json_tools,
                 "skipped": skipped, "agree": true}),
-        );
+        )?;
     }
     Ok(EXIT_HOLDS)
 }

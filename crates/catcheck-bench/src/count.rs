@@ -172,10 +172,10 @@ fn fmt_s(s: f64) -> String {
 /// Runs `catcheck-bench count`.
 pub fn run(a: CountArgs) -> Result<i32, BenchError> {
     if a.min_log2_n > a.max_log2_n {
-        eprintln!(
+        errln!(
             "catcheck-bench: --min-log2-n {} is above --max-log2-n {}",
             a.min_log2_n, a.max_log2_n
-        );
+        )?;
         return Ok(EXIT_USAGE);
     }
     let min_time = Duration::from_millis(a.min_time_ms);
@@ -186,10 +186,10 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
     };
     let gmp_off = python_off.clone().or_else(|| unavailable("gmpy2"));
     if let Some(r) = &python_off {
-        println!("skipping the Python baseline: {r}");
+        outln!("skipping the Python baseline: {r}")?;
     }
     if let Some(r) = &gmp_off {
-        println!("skipping the GMP baseline: {r}");
+        outln!("skipping the GMP baseline: {r}")?;
     }
     let mut rows = Vec::new();
     let mut failures = Vec::new();
@@ -286,7 +286,7 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
         });
     }
     bar.finish();
-    print_table(&rows);
+    print_table(&rows)?;
     std::fs::create_dir_all(&a.out)
         .map_err(|e| BenchError::Usage(format!("--out {}: cannot create: {e}", a.out.display())))?;
     let csv = a.out.join("bench-count.csv");
@@ -295,13 +295,13 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
         .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", csv.display())))?;
     catcheck::output::write_whole(&svg, svg_text(&rows).as_bytes())
         .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", svg.display())))?;
-    println!("wrote {} and {}", csv.display(), svg.display());
+    outln!("wrote {} and {}", csv.display(), svg.display())?;
     if failures.is_empty() {
-        println!("checks: all hold (exact digits equal the baselines'; errors within bounds)");
+        outln!("checks: all hold (exact digits equal the baselines'; errors within bounds)")?;
         Ok(EXIT_HOLDS)
     } else {
         for f in &failures {
-            println!("CHECK FAILED: {f}");
+            outln!("CHECK FAILED: {f}")?;
         }
         Ok(EXIT_FAILS)
     }
@@ -331,11 +331,11 @@ fn check_cell(r: &Row) -> &'static str {
     }
 }
 
-fn print_table(rows: &[Row]) {
-    println!(
+fn print_table(rows: &[Row]) -> Result<(), BenchError> {
+    outln!(
         "scale 0 (M = B = N); seconds are the best of repeated runs; ratio = baseline time / exact time"
-    );
-    println!(
+    )?;
+    outln!(
         "{:>5} {:>8} {:>9} {:>10} {:>10} {:>21} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
         "log2N",
         "N",
@@ -350,13 +350,13 @@ fn print_table(rows: &[Row]) {
         "gmpy2_s",
         "gmp/ex",
         "check"
-    );
+    )?;
     for r in rows {
         let (fs, fe) = approx_cells(&r.f64m);
         let (ls, le) = approx_cells(&r.lgamma);
         let (ps, pr) = baseline_cells(&r.python, r.exact_s);
         let (gs, gr) = baseline_cells(&r.gmp, r.exact_s);
-        println!(
+        outln!(
             "{:>5} {:>8} {:>9} {:>10} {:>10} {:>21} {:>10} {:>10} {:>10} {:>8} {:>10} {:>8} {:>6}",
             r.log2,
             r.n,
@@ -371,7 +371,7 @@ fn print_table(rows: &[Row]) {
             gs,
             gr,
             check_cell(r)
-        );
+        )?;
     }
     let mut reasons: Vec<String> = Vec::new();
     for r in rows {
@@ -385,8 +385,9 @@ fn print_table(rows: &[Row]) {
         }
     }
     for line in reasons {
-        println!("{line}");
+        outln!("{line}")?;
     }
+    Ok(())
 }
 
 fn csv_text(rows: &[Row]) -> String {

@@ -19,6 +19,15 @@ pub enum BenchError {
     Library(String),
     /// A baseline could not be run (not installed, failed, unreadable output).
     Baseline(String),
+    /// Standard output or standard error could not be written (a full disk; a closed pipe is
+    /// exit status 141 and no message, see `catcheck::status::write_stdout`).
+    Output(catcheck::status::OutputError),
+}
+
+impl From<catcheck::status::OutputError> for BenchError {
+    fn from(e: catcheck::status::OutputError) -> Self {
+        BenchError::Output(e)
+    }
 }
 
 impl fmt::Display for BenchError {
@@ -28,6 +37,7 @@ impl fmt::Display for BenchError {
                 f.write_str(m)
             }
             BenchError::WrongAnswer(m) => write!(f, "wrong answer: {m}"),
+            BenchError::Output(e) => write!(f, "{e}"),
         }
     }
 }

@@ -56,7 +56,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
     let (stn, sn, _) = time(all);
     if st1 != stn {
         bar.finish();
-        eprintln!("catcheck-bench: gripper: 1 thread and {all} threads gave different statistics");
+        errln!("catcheck-bench: gripper: 1 thread and {all} threads gave different statistics")?;
         return Ok(EXIT_FAILS);
     }
     let cycles = (a.runs * a.cycles) as f64;
@@ -145,46 +145,46 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
         }
     }
     if a.json {
-        crate::print_json("bench gripper", out);
+        crate::print_json("bench gripper", out)?;
         return Ok(code);
     }
-    println!(
+    outln!(
         "gripper, N = 1024, TARGET A, S = {}..7, unit {}, {} cycles per run",
         a.smin, model.unit, a.cycles
-    );
-    println!(
+    )?;
+    outln!(
         "catcheck, 1 thread:   {:>12.0} cycles/s ({} runs in {:.2} s)",
         cps1, a.runs, s1
-    );
-    println!(
+    )?;
+    outln!(
         "catcheck, {all} threads:  {:>12.0} cycles/s ({} runs in {:.2} s; statistics identical to 1 thread)",
         cpsn, a.runs, sn
-    );
+    )?;
     match out["numpy"].get("skipped") {
-        Some(r) => println!("NumPy reference: skipped: {}", r.as_str().unwrap_or("")),
+        Some(r) => outln!("NumPy reference: skipped: {}", r.as_str().unwrap_or(""))?,
         None => {
             let n = &out["numpy"];
-            println!(
+            outln!(
                 "NumPy reference:      {:>12.0} cycles/s ({} runs batched, {:.2} s)",
                 n["cycles_per_second"].as_f64().unwrap_or(f64::NAN),
                 a.numpy_runs,
                 n["seconds"].as_f64().unwrap_or(f64::NAN)
-            );
-            println!(
+            )?;
+            outln!(
                 "ratio (wall clock): {:.1}x on 1 thread, {:.1}x on {all} threads",
                 n["ratio_1_thread"].as_f64().unwrap_or(f64::NAN),
                 n["ratio_all_threads"].as_f64().unwrap_or(f64::NAN)
-            );
+            )?;
             if let Some(r) = n["cpu_ratio_1_thread"].as_f64() {
-                println!(
+                outln!(
                     "ratio (CPU time, 1 thread; robust to a shared machine): {r:.1}x \
                      ({:.0} against {:.0} cycles per CPU second)",
                     cpu_cps1.unwrap_or(f64::NAN),
                     n["cycles_per_cpu_second"].as_f64().unwrap_or(f64::NAN)
-                );
+                )?;
             }
             for c in n["ra_checks"].as_array().into_iter().flatten() {
-                println!(
+                outln!(
                     "  R_a at cycle {:>5}: catcheck {:.5} ± {:.5}, NumPy {:.5} ± {:.5}: {}",
                     c["cycle"],
                     c["catcheck"].as_f64().unwrap_or(f64::NAN),
@@ -196,7 +196,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
                     } else {
                         "DISAGREE"
                     }
-                );
+                )?;
             }
         }
     }

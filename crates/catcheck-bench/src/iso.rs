@@ -215,10 +215,10 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
     };
     let mut all_faster = true;
     if !a.json {
-        println!(
+        outln!(
             "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
             "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
-        );
+        )?;
     }
     let mut rows = 0usize;
     let bar = Bar::new("catcheck-bench iso", "", cases.len() as u64, "rows", a.json);
@@ -270,10 +270,10 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
                        "catcheck_ms": row.ours * 1e3,
                        "nauty_ms": row.nauty.map(|s| s * 1e3), "traces_ms": row.traces.map(|s| s * 1e3),
                        "ratio": ratio, "ratio_is_upper_bound": bound}),
-            );
+            )?;
         } else {
             bar.suspend(|| {
-                println!(
+                outln!(
                     "{:<24} {:>22} {:>5} {:>12.3} {:>12} {:>12} {:>9}",
                     row.family,
                     row.size,
@@ -286,8 +286,8 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
                     } else {
                         format!("{ratio:.3}")
                     }
-                );
-            });
+                )
+            })?;
         }
     }
     bar.finish();
@@ -295,11 +295,11 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
     let summary = json!({"row_count": rows, "answers_checked": true,
                          "faster_than_the_better_engine_on_every_row": all_faster, "seed": a.seed});
     if a.json {
-        crate::print_json("bench iso", summary);
+        crate::print_json("bench iso", summary)?;
     } else {
-        println!(
+        outln!(
             "all answers checked; catcheck faster than the better of nauty and Traces on every row: {all_faster}"
-        );
+        )?;
     }
     Ok(EXIT_HOLDS)
 }

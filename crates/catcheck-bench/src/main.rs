@@ -16,6 +16,26 @@
 //! fails, 2 a usage error, a wrong answer or a baseline that could not be run. Timings never
 //! decide the exit status.
 
+/// `println!` to standard output, returning `Result<(), BenchError>` instead of panicking: a
+/// failed write is the benchmark's error (exit 2, or 141 for a closed pipe). Use as `outln!(...)?`.
+macro_rules! outln {
+    () => {
+        catcheck::status::write_stdout(format_args!("\n")).map_err($crate::error::BenchError::from)
+    };
+    ($($arg:tt)*) => {
+        catcheck::status::write_stdout(format_args!("{}\n", format_args!($($arg)*)))
+            .map_err($crate::error::BenchError::from)
+    };
+}
+
+/// `eprintln!` to standard error, returning `Result<(), BenchError>` (see [`outln!`]).
+macro_rules! errln {
+    ($($arg:tt)*) => {
+        catcheck::status::write_stderr(format_args!("{}\n", format_args!($($arg)*)))
+            .map_err($crate::error::BenchError::from)
+    };
+}
+
 mod args;
 mod axioms;
 mod canon;
@@ -34,7 +54,7 @@ use error::BenchError;
 /// output: the keys of `body` and the two keys every document has, `command` (`"bench SUB"`, as
 /// `catcheck bench SUB` was; it tells these documents from `catcheck`'s) and `catcheck_version`
 /// ([`catcheck::VERSION`]). Keys are sorted. GUIDE.md, "JSON output", is the contract.
-pub(crate) fn print_json(command: &str, body: serde_json::Value) {
+pub(crate) fn print_json(command: &str, body: serde_json::Value) -> Result<(), BenchError> {
     let mut map = match body {
         serde_json::Value::Object(m) => m,
         other => {
@@ -45,7 +65,7 @@ pub(crate) fn print_json(command: &str, body: serde_json::Value) {
     };
     map.insert("command".to_string(), command.into());
     map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
-    println!("{}", serde_json::Value::Object(map));
+    outln!("{}", serde_json::Value::Object(map))
 }
 
 fn main() {
@@ -60,7 +80,14 @@ fn main() {
                 }
                 _ => EXIT_USAGE,
             };
-            let _ = e.print();
+            // `--help >/dev/full`: the help is output like any other.
+            if e.print().is_err() || catcheck::status::flush_stdout().is_err() {
+                std::process::exit(if catcheck::status::stdout_closed() {
+                    catcheck::status::EXIT_CLOSED_STDOUT
+                } else {
+                    EXIT_USAGE
+                });
+            }
             std::process::exit(code);
         }
     };
@@ -74,10 +101,8 @@ fn main() {
     };
     let code = match result {
         Ok(code) => code,
-        Err(e) => {
-            eprintln!("catcheck-bench: {e}");
-            EXIT_USAGE
-        }
+        Err(e) => catcheck::status::report_error("catcheck-bench", &format_args!("{e}")),
     };
+    let code = catcheck::status::finish("catcheck-bench", code);
     std::process::exit(code);
 }

@@ -36,10 +36,10 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
     }
     let mut rows = Vec::new();
     if !a.json {
-        println!(
+        outln!(
             "{:<12} {:>12} {:>12} {:>12} {:>12} {:>8} {:>12}",
             "N,S,B", "arrangements", "moves", "ranked ms", "hashed ms", "ratio", "Mob ms"
-        );
+        )?;
     }
     for (n, s, b) in models {
         let m = BlockModel::new(n, s, Some(b)).map_err(library)?;
@@ -68,7 +68,7 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
         }
         let label = format!("{n},{s},{b}");
         if !a.json {
-            println!(
+            outln!(
                 "{:<12} {:>12} {:>12} {:>12.3} {:>12.3} {:>8.1} {:>12.3}",
                 label,
                 rk.total(),
@@ -77,7 +77,7 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
                 t_hash * 1e3,
                 t_hash / t_rank,
                 t_mob * 1e3
-            );
+            )?;
         }
         rows.push(
             json!({"model": label, "arrangements": rk.total(), "moves": ranked.len(),
@@ -85,7 +85,7 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
         );
     }
     if a.json {
-        crate::print_json("bench mob", json!({"bench": "mob", "rows": rows}));
+        crate::print_json("bench mob", json!({"bench": "mob", "rows": rows}))?;
     }
     Ok(EXIT_HOLDS)
 }
