@@ -38,6 +38,9 @@ pub const EXIT_INTERRUPTED: i32 = 130;
 /// Set once a write to standard output found the pipe closed (`EPIPE`).
 static STDOUT_CLOSED: AtomicBool = AtomicBool::new(false);
 
+/// Set once any write to standard output failed (its error is the command's, reported once).
+static STDOUT_FAILED: AtomicBool = AtomicBool::new(false);
+
 /// A failed write to standard output or standard error: `writing standard output: <error>`.
 #[derive(Debug)]
 pub struct OutputError {
@@ -67,6 +70,7 @@ pub fn stdout_closed() -> bool {
 
 /// Records `e`, an error of writing standard output, as a closed pipe if it is one.
 pub fn note_stdout_error(e: &std::io::Error) {
+    STDOUT_FAILED.store(true, Ordering::Relaxed);
     if e.kind() == std::io::ErrorKind::BrokenPipe {
         STDOUT_CLOSED.store(true, Ordering::Relaxed);
     }
@@ -123,6 +127,29 @@ pub fn report_error(program: &str, message: &std::fmt::Arguments<'_>) -> i32 {
 pub fn finish(program: &str, code: i32) -> i32 {
     match flush_stdout() {
         Ok(()) if stdout_closed() => EXIT_CLOSED_STDOUT,
+        Ok(()) => code,
+        Err(_) if stdout_closed() => EXIT_CLOSED_STDOUT,
+        // The buffered rest of a line whose write failed: that error was already the
+        // command's (and reported), the status is already 2.
+        Err(_) if code == EXIT_USAGE && STDOUT_FAILED.load(Ordering::Relaxed) => EXIT_USAGE,
+        Err(e) => report_error(program, &format_args!("{e}")),
+    }
+}
+
+/// The exit status after printing a help page, version or usage error (`clap`'s `print`, whose
+/// result is `printed`): `code`, or [`EXIT_CLOSED_STDOUT`], or [`EXIT_USAGE`] with
+/// `PROGRAM: writing standard output: ...` (`--help >/dev/full`).
+pub fn printed(program: &str, printed: std::io::Result<()>, code: i32) -> i32 {
+    let done = printed
+        .map_err(|error| {
+            note_stdout_error(&error);
+            OutputError {
+                stream: "standard output",
+                error,
+            }
+        })
+        .and_then(|()| flush_stdout());
+    match done {
         Ok(()) => code,
         Err(_) if stdout_closed() => EXIT_CLOSED_STDOUT,
         Err(e) => report_error(program, &format_args!("{e}")),

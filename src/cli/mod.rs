@@ -103,14 +103,7 @@ pub fn run() -> i32 {
                 _ => EXIT_USAGE,
             };
             // `--help >/dev/full`: the help is output like any other.
-            if e.print().is_err() || catcheck::status::flush_stdout().is_err() {
-                return if catcheck::status::stdout_closed() {
-                    EXIT_CLOSED_STDOUT
-                } else {
-                    EXIT_USAGE
-                };
-            }
-            return code;
+            return catcheck::status::printed("catcheck", e.print(), code);
         }
     };
     let result: Result<i32, CliError> = match cli.command {

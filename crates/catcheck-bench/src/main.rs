@@ -81,14 +81,7 @@ fn main() {
                 _ => EXIT_USAGE,
             };
             // `--help >/dev/full`: the help is output like any other.
-            if e.print().is_err() || catcheck::status::flush_stdout().is_err() {
-                std::process::exit(if catcheck::status::stdout_closed() {
-                    catcheck::status::EXIT_CLOSED_STDOUT
-                } else {
-                    EXIT_USAGE
-                });
-            }
-            std::process::exit(code);
+            std::process::exit(catcheck::status::printed("catcheck-bench", e.print(), code));
         }
     };
     let result: Result<i32, BenchError> = match cli.command {
