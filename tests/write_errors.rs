@@ -53,7 +53,11 @@ fn a_full_standard_output_is_exit_2_with_a_message() {
         );
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         // Said once, not again by the last flush.
-        assert_eq!(err.matches("writing standard output").count(), 1, "{args:?}: {err}");
+        assert_eq!(
+            err.matches("writing standard output").count(),
+            1,
+            "{args:?}: {err}"
+        );
     }
 }
 
@@ -77,7 +81,11 @@ fn a_full_standard_error_is_exit_2_not_a_panic() {
                 cmd.stdout(Stdio::piped());
             }
             let out = cmd.output().unwrap();
-            assert_eq!(out.status.code(), Some(2), "{args:?} (stdout full: {stdout_too})");
+            assert_eq!(
+                out.status.code(),
+                Some(2),
+                "{args:?} (stdout full: {stdout_too})"
+            );
         }
     }
 }

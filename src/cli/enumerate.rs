@@ -230,7 +230,9 @@ fn print_summary(
     }
     outln!(
         "{} shapes, {} search nodes, {:.2} s; every category re-checked by the core{verified}",
-        stats.shapes, stats.nodes, s.seconds
+        stats.shapes,
+        stats.nodes,
+        s.seconds
     )?;
     for t in tail {
         outln!("{t}")?;
@@ -288,7 +290,10 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
     )?;
     outln!(
         "{:>8}  {:>10}  {:>16}  {:>16}",
-        "objects", "classes", "labelled", "orbit sum"
+        "objects",
+        "classes",
+        "labelled",
+        "orbit sum"
     )?;
     for c in &r.cells {
         outln!(

@@ -205,7 +205,9 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
     outln!(
         "# TARGET A, S_min = 2..5, S_max = 7, N = 1024, {} runs, {} cycles, seed {}",
-        a.run.runs, a.cycles, a.run.seed
+        a.run.runs,
+        a.cycles,
+        a.run.seed
     )?;
     outln!("# paper: crossovers 5->4 375, 4->3 888, 3->2 1398; identical until ~200; 64 particles at first")?;
     outln!("unit\t5->4\t4->3\t3->2\tidentical_until\tparticles_1_50\tra_final(2,3,4,5)\tscore")?;
@@ -274,7 +276,11 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
     )?;
     outln!(
         "R_a (S_min = 2) at the start and at cycle {}: A {:.4} -> {:.4}, B {:.4} -> {:.4}",
-        a.cycles, s.ra_a.0, s.ra_a.1, s.ra_b.0, s.ra_b.1
+        a.cycles,
+        s.ra_a.0,
+        s.ra_a.1,
+        s.ra_b.0,
+        s.ra_b.1
     )?;
     outln!(
         "panels D and F: {} cycles in {:.2} s ({:.2e} cycles/s, {threads} threads)",
@@ -429,7 +435,11 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     } else if a.out.is_some() {
         errln!(
             "{}: {} states, {} transitions, {} rest states, every state reaches rest: {}",
-            s.name, s.states, s.transitions, s.rest_states, s.all_reach_rest
+            s.name,
+            s.states,
+            s.transitions,
+            s.rest_states,
+            s.all_reach_rest
         )?;
     }
     Ok(super::EXIT_HOLDS)

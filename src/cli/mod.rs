@@ -86,7 +86,8 @@ pub fn exit_cleanly_on_interrupt() {
     if let Err(e) = installed {
         // Without the handler Ctrl-C still ends the process (the default action); only a
         // temporary file may be left.
-        let _ = catcheck::status::write_stderr(format_args!("catcheck: cannot catch Ctrl-C: {e}\n"));
+        let _ =
+            catcheck::status::write_stderr(format_args!("catcheck: cannot catch Ctrl-C: {e}\n"));
     }
 }
 
@@ -106,6 +107,9 @@ pub fn run() -> i32 {
             return catcheck::status::printed("catcheck", e.print(), code);
         }
     };
+    if let Err(CliError(msg)) = refuse_to_overwrite_an_input(std::env::args_os().skip(1)) {
+        return catcheck::status::report_error("catcheck", &format_args!("{msg}"));
+    }
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
         args::Command::Count(a) => count::run(a),
@@ -131,6 +135,76 @@ pub fn run() -> i32 {
     // What is still buffered goes out now, so that a closed pipe is seen here (exit 141), not
     // ignored by the flush at exit.
     catcheck::status::finish("catcheck", code)
+}
+
+/// The flags whose value is a file the command writes (`-` being standard output).
+const OUTPUT_FLAGS: [&str; 4] = ["--emit", "--certificate", "--out", "--dot"];
+
+/// Refuses (exit 2, naming both) an output flag whose file is one of the command's input files
+/// (`funcat in.json#Z6 in.json#Z6 --emit in.json` replaced its input): the same file by
+/// (device, inode), so that another spelling, `./in.json` or a link, is caught too. Inputs are
+/// every other argument, positional or a flag's value, that names an existing file (`FILE#name`
+/// by its FILE). `verify CERT` reads its certificate: there `--certificate` is not an output.
+fn refuse_to_overwrite_an_input(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> Result<(), CliError> {
+    use std::os::unix::fs::MetadataExt;
+    let args: Vec<String> = args.map(|a| a.to_string_lossy().into_owned()).collect();
+    let verify = args.first().is_some_and(|a| a == "verify");
+    // (how it was given, path)
+    let mut outputs: Vec<(String, String)> = Vec::new();
+    let mut inputs: Vec<(String, String)> = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        let a = &args[i];
+        let (flag, value) = match a.split_once('=') {
+            Some((f, v)) if f.starts_with("--") => (Some(f.to_string()), Some(v.to_string())),
+            _ if a.starts_with("--") => {
+                let v = args.get(i + 1).filter(|v| !v.starts_with("--")).cloned();
+                if v.is_some() {
+                    i += 1;
+                }
+                (Some(a.clone()), v)
+            }
+            _ => (None, Some(a.clone())),
+        };
+        i += 1;
+        let Some(value) = value else { continue };
+        match flag {
+            Some(f) if OUTPUT_FLAGS.contains(&f.as_str()) && !(verify && f == "--certificate") => {
+                if value != "-" {
+                    outputs.push((format!("{f} {value}"), value));
+                }
+            }
+            Some(f) => inputs.push((format!("{f} {value}"), value)),
+            None => inputs.push((format!("the input {value}"), value)),
+        }
+    }
+    let id = |p: &str| {
+        let file = p.split_once('#').map_or(p, |(f, _)| f);
+        std::fs::metadata(file)
+            .or_else(|_| std::fs::metadata(p))
+            .ok()
+            .filter(|m| m.is_file())
+            .map(|m| (m.dev(), m.ino()))
+    };
+    for (said, out) in &outputs {
+        // An output is a whole path (`FILE#name` is an input's spelling only).
+        let Some(o) = std::fs::metadata(out)
+            .ok()
+            .filter(|m| m.is_file())
+            .map(|m| (m.dev(), m.ino()))
+        else {
+            continue;
+        };
+        if let Some((input, _)) = inputs.iter().find(|(_, p)| id(p) == Some(o)) {
+            return Err(CliError(format!(
+                "{said}: refusing to overwrite {input}, the same file; write the output to \
+                 another file"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Writes `bytes` to standard output and flushes: `Ok(0)`, or exit status 141 when standard

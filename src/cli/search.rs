@@ -612,7 +612,8 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
             Decision::Yes(_) => {
                 outln!(
                     "isomorphic: {} ≅ {} (witness re-checked by the core)",
-                    l.label, r.label
+                    l.label,
+                    r.label
                 )?;
                 if let Some(f) = out["witness"].get("forward") {
                     show_functor(f)?;

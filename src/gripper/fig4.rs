@@ -63,11 +63,19 @@ pub struct Fig4Summary {
     pub cycles_simulated: u64,
 }
 
+/// Writes one file of the figure. When a write fails (a full disk) the files this run already
+/// wrote are removed too: the figure's files are all there or none (each file is whole or absent
+/// by itself, `crate::output`).
 fn write(dir: &Path, name: &str, text: &str, files: &mut Vec<String>) -> Result<(), GripperError> {
     let p = dir.join(name);
-    crate::output::write_whole(&p, text.as_bytes()).map_err(|e| GripperError::Io {
-        path: p.display().to_string(),
-        why: format!("cannot write: {e}"),
+    crate::output::write_whole(&p, text.as_bytes()).map_err(|e| {
+        for f in files.iter() {
+            let _ = std::fs::remove_file(dir.join(f));
+        }
+        GripperError::Io {
+            path: p.display().to_string(),
+            why: format!("cannot write: {e} (the files written before it were removed)"),
+        }
     })?;
     files.push(name.to_string());
     Ok(())

@@ -68,7 +68,13 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
     if !a.json {
         outln!(
             "{:<16} {:>8} {:>14} {:>14} {:>12} {:>12} {:>8}",
-            "category", "arrows", "pairs", "triples", "reference s", "light s", "ratio"
+            "category",
+            "arrows",
+            "pairs",
+            "triples",
+            "reference s",
+            "light s",
+            "ratio"
         )?;
     }
     let bar = Bar::new(

@@ -174,7 +174,8 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
     if a.min_log2_n > a.max_log2_n {
         errln!(
             "catcheck-bench: --min-log2-n {} is above --max-log2-n {}",
-            a.min_log2_n, a.max_log2_n
+            a.min_log2_n,
+            a.max_log2_n
         )?;
         return Ok(EXIT_USAGE);
     }

@@ -150,11 +150,15 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
     }
     outln!(
         "gripper, N = 1024, TARGET A, S = {}..7, unit {}, {} cycles per run",
-        a.smin, model.unit, a.cycles
+        a.smin,
+        model.unit,
+        a.cycles
     )?;
     outln!(
         "catcheck, 1 thread:   {:>12.0} cycles/s ({} runs in {:.2} s)",
-        cps1, a.runs, s1
+        cps1,
+        a.runs,
+        s1
     )?;
     outln!(
         "catcheck, {all} threads:  {:>12.0} cycles/s ({} runs in {:.2} s; statistics identical to 1 thread)",

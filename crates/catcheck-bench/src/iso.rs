@@ -217,7 +217,13 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
     if !a.json {
         outln!(
             "{:<24} {:>22} {:>5} {:>12} {:>12} {:>12} {:>9}",
-            "family", "size", "pairs", "catcheck ms", "nauty ms", "Traces ms", "ratio"
+            "family",
+            "size",
+            "pairs",
+            "catcheck ms",
+            "nauty ms",
+            "Traces ms",
+            "ratio"
         )?;
     }
     let mut rows = 0usize;

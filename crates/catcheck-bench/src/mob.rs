@@ -38,7 +38,13 @@ pub fn run(a: MobArgs) -> Result<i32, BenchError> {
     if !a.json {
         outln!(
             "{:<12} {:>12} {:>12} {:>12} {:>12} {:>8} {:>12}",
-            "N,S,B", "arrangements", "moves", "ranked ms", "hashed ms", "ratio", "Mob ms"
+            "N,S,B",
+            "arrangements",
+            "moves",
+            "ranked ms",
+            "hashed ms",
+            "ratio",
+            "Mob ms"
         )?;
     }
     for (n, s, b) in models {

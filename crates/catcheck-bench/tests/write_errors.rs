@@ -12,7 +12,11 @@ fn full() -> File {
 
 #[test]
 fn a_full_standard_output_is_exit_2_with_a_message() {
-    let cases: &[&[&str]] = &[&["mob", "--quick"], &["mob", "--quick", "--json"], &["--help"]];
+    let cases: &[&[&str]] = &[
+        &["mob", "--quick"],
+        &["mob", "--quick", "--json"],
+        &["--help"],
+    ];
     for args in cases {
         let out = Command::new(EXE)
             .args(*args)
@@ -26,7 +30,11 @@ fn a_full_standard_output_is_exit_2_with_a_message() {
             err.contains("catcheck-bench: writing standard output: No space left on device"),
             "{args:?}: {err}"
         );
-        assert_eq!(err.matches("writing standard output").count(), 1, "{args:?}: {err}");
+        assert_eq!(
+            err.matches("writing standard output").count(),
+            1,
+            "{args:?}: {err}"
+        );
     }
 }
 
