@@ -70,6 +70,7 @@ pub mod count;
 pub mod enumerate;
 pub mod gripper;
 pub mod hasse;
+pub mod memory;
 pub mod mob;
 pub mod output;
 #[cfg(feature = "progress")]

@@ -6,7 +6,16 @@
 
 mod cli;
 
+/// The memory budget (`CATCHECK_MAX_MEMORY`, default half the physical memory): passing it is
+/// exit status 3 with a message, not an abort (`catcheck::memory`).
+#[global_allocator]
+static ALLOC: catcheck::memory::Budget = catcheck::memory::Budget::new("catcheck");
+
 fn main() {
+    if let Err(msg) = catcheck::memory::init() {
+        let _ = catcheck::status::write_stderr(format_args!("catcheck: {msg}\n"));
+        std::process::exit(catcheck::status::EXIT_USAGE);
+    }
     // `catcheck ... | head`: a closed stdout ends catcheck quietly with status 141.
     catcheck::status::exit_quietly_on_closed_stdout();
     // Ctrl-C: no partial output file, no temporary left, exit status 130.

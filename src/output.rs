@@ -150,6 +150,23 @@ pub fn remove_temporaries() -> usize {
     n
 }
 
+/// [`remove_temporaries`] for the out-of-memory handler ([`crate::memory`]): the same, unless
+/// the registry is locked (perhaps by the very thread that ran out of memory while it held the
+/// lock): then nothing is removed rather than waiting forever.
+pub fn remove_temporaries_if_free() -> usize {
+    let Ok(reg) = LIVE.try_lock() else {
+        return 0;
+    };
+    let mut n = 0;
+    for p in reg.iter() {
+        if std::fs::remove_file(p).is_ok() {
+            n += 1;
+        }
+    }
+    std::mem::forget(reg);
+    n
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

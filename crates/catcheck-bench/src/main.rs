@@ -68,7 +68,16 @@ pub(crate) fn print_json(command: &str, body: serde_json::Value) -> Result<(), B
     outln!("{}", serde_json::Value::Object(map))
 }
 
+/// The memory budget (`CATCHECK_MAX_MEMORY`, default half the physical memory): passing it is
+/// exit status 3 with a message, not an abort (`catcheck::memory`).
+#[global_allocator]
+static ALLOC: catcheck::memory::Budget = catcheck::memory::Budget::new("catcheck-bench");
+
 fn main() {
+    if let Err(msg) = catcheck::memory::init() {
+        let _ = catcheck::status::write_stderr(format_args!("catcheck-bench: {msg}\n"));
+        std::process::exit(EXIT_USAGE);
+    }
     // `catcheck-bench ... | head`: a closed stdout ends it quietly with status 141.
     catcheck::status::exit_quietly_on_closed_stdout();
     let cli = match Cli::try_parse() {

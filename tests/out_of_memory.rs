@@ -1,0 +1,63 @@
+//! Issue 13: an allocation failure is exit status 3 with a message, never an abort (exit 134):
+//! past `CATCHECK_MAX_MEMORY`, and when the system refuses (`ulimit -v`).
+
+use std::process::Command;
+
+const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
+
+/// An explicit discrete category of `n` objects, as a theory file.
+fn discrete(path: &std::path::Path, n: usize) {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let text = format!(
+        "{{\"catcheck\":1,\"entries\":[{{\"kind\":\"category\",\"name\":\"D\",\"objects\":[{}],\"arrows\":[]}}]}}",
+        objs.join(",")
+    );
+    std::fs::write(path, text).unwrap();
+}
+
+fn check(out: std::process::Output) {
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(3), "{err}");
+    assert!(
+        err.contains("catcheck: out of memory: allocating "),
+        "{err}"
+    );
+    assert!(err.contains("limit "), "{err}");
+}
+
+#[test]
+fn past_the_budget_is_exit_3_with_a_message() {
+    let p = std::env::temp_dir().join(format!("catcheck-oom-{}.json", std::process::id()));
+    discrete(&p, 30_000);
+    let out = Command::new(EXE)
+        .args(["iso"])
+        .arg(&p)
+        .arg(&p)
+        .env("CATCHECK_MAX_MEMORY", "200M")
+        .output()
+        .unwrap();
+    check(out);
+    // Under `ulimit -v` the system's refusal is the same exit 3.
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v 400000 && exec '{EXE}' iso '{0}' '{0}'",
+            p.display()
+        ))
+        .output()
+        .unwrap();
+    check(out);
+    let _ = std::fs::remove_file(&p);
+}
+
+#[test]
+fn an_unreadable_budget_is_a_usage_error() {
+    let out = Command::new(EXE)
+        .args(["check", "missing.json"])
+        .env("CATCHECK_MAX_MEMORY", "lots")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("CATCHECK_MAX_MEMORY=lots"), "{err}");
+}
