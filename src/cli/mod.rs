@@ -3,8 +3,46 @@
 use clap::FromArgMatches;
 use std::io::Write;
 
+/// `println!` to standard output, returning `Result<(), CliError>` instead of panicking: a
+/// failed write (a full disk, a closed pipe) is the command's error (exit 2, or 141 for a closed
+/// pipe, see `catcheck::status::write_stdout`). Use as `outln!(...)?`.
+macro_rules! outln {
+    () => {
+        $crate::cli::out(format_args!("\n"))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
+/// `print!` to standard output, returning `Result<(), CliError>` (see [`outln!`]).
+macro_rules! out {
+    ($($arg:tt)*) => {
+        $crate::cli::out(format_args!($($arg)*))
+    };
+}
+
+/// `eprintln!` to standard error, returning `Result<(), CliError>`: a failed write is exit 2
+/// (with no message, there being nowhere to write it).
+macro_rules! errln {
+    ($($arg:tt)*) => {
+        $crate::cli::err(format_args!("{}\n", format_args!($($arg)*)))
+    };
+}
+
 pub mod args;
 pub mod help;
+
+/// Writes `args` to standard output; the error of a failed write (the macros [`outln!`] and
+/// [`out!`]).
+pub fn out(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    catcheck::status::write_stdout(args).map_err(CliError::from)
+}
+
+/// Writes `args` to standard error; the error of a failed write (the macro [`errln!`]).
+pub fn err(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    catcheck::status::write_stderr(args).map_err(CliError::from)
+}
 
 pub use catcheck::status::{
     EXIT_CLOSED_STDOUT, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE,
@@ -42,13 +80,14 @@ pub fn exit_cleanly_on_interrupt() {
     let installed = ctrlc::set_handler(|| {
         catcheck::output::remove_temporaries();
         catcheck::status::clear();
-        eprintln!("catcheck: interrupted");
+        let _ = catcheck::status::write_stderr(format_args!("catcheck: interrupted\n"));
         std::process::exit(catcheck::status::EXIT_INTERRUPTED);
     });
     if let Err(e) = installed {
         // Without the handler Ctrl-C still ends the process (the default action); only a
         // temporary file may be left.
-        eprintln!("catcheck: cannot catch Ctrl-C: {e}");
+        let _ =
+            catcheck::status::write_stderr(format_args!("catcheck: cannot catch Ctrl-C: {e}\n"));
     }
 }
 
@@ -64,10 +103,13 @@ pub fn run() -> i32 {
                 clap::error::ErrorKind::DisplayHelp | clap::error::ErrorKind::DisplayVersion => 0,
                 _ => EXIT_USAGE,
             };
-            let _ = e.print();
-            return code;
+            // `--help >/dev/full`: the help is output like any other.
+            return catcheck::status::printed("catcheck", e.print(), code);
         }
     };
+    if let Err(CliError(msg)) = refuse_to_overwrite_an_input(std::env::args_os().skip(1)) {
+        return catcheck::status::report_error("catcheck", &format_args!("{msg}"));
+    }
     let result: Result<i32, CliError> = match cli.command {
         args::Command::Check(a) => check::run(a),
         args::Command::Count(a) => count::run(a),
@@ -88,21 +130,81 @@ pub fn run() -> i32 {
     };
     let code = match result {
         Ok(code) => code,
-        Err(CliError(msg)) => {
-            eprintln!("catcheck: {msg}");
-            EXIT_USAGE
-        }
+        Err(CliError(msg)) => catcheck::status::report_error("catcheck", &format_args!("{msg}")),
     };
     // What is still buffered goes out now, so that a closed pipe is seen here (exit 141), not
     // ignored by the flush at exit.
-    match std::io::stdout().flush() {
-        Ok(()) => code,
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => EXIT_CLOSED_STDOUT,
-        Err(e) => {
-            eprintln!("catcheck: writing standard output: {e}");
-            EXIT_USAGE
+    catcheck::status::finish("catcheck", code)
+}
+
+/// The flags whose value is a file the command writes (`-` being standard output).
+const OUTPUT_FLAGS: [&str; 4] = ["--emit", "--certificate", "--out", "--dot"];
+
+/// Refuses (exit 2, naming both) an output flag whose file is one of the command's input files
+/// (`funcat in.json#Z6 in.json#Z6 --emit in.json` replaced its input): the same file by
+/// (device, inode), so that another spelling, `./in.json` or a link, is caught too. Inputs are
+/// every other argument, positional or a flag's value, that names an existing file (`FILE#name`
+/// by its FILE). `verify CERT` reads its certificate: there `--certificate` is not an output.
+fn refuse_to_overwrite_an_input(
+    args: impl Iterator<Item = std::ffi::OsString>,
+) -> Result<(), CliError> {
+    use std::os::unix::fs::MetadataExt;
+    let args: Vec<String> = args.map(|a| a.to_string_lossy().into_owned()).collect();
+    let verify = args.first().is_some_and(|a| a == "verify");
+    // (how it was given, path)
+    let mut outputs: Vec<(String, String)> = Vec::new();
+    let mut inputs: Vec<(String, String)> = Vec::new();
+    let mut i = 0;
+    while i < args.len() {
+        let a = &args[i];
+        let (flag, value) = match a.split_once('=') {
+            Some((f, v)) if f.starts_with("--") => (Some(f.to_string()), Some(v.to_string())),
+            _ if a.starts_with("--") => {
+                let v = args.get(i + 1).filter(|v| !v.starts_with("--")).cloned();
+                if v.is_some() {
+                    i += 1;
+                }
+                (Some(a.clone()), v)
+            }
+            _ => (None, Some(a.clone())),
+        };
+        i += 1;
+        let Some(value) = value else { continue };
+        match flag {
+            Some(f) if OUTPUT_FLAGS.contains(&f.as_str()) && !(verify && f == "--certificate") => {
+                if value != "-" {
+                    outputs.push((format!("{f} {value}"), value));
+                }
+            }
+            Some(f) => inputs.push((format!("{f} {value}"), value)),
+            None => inputs.push((format!("the input {value}"), value)),
         }
     }
+    let id = |p: &str| {
+        let file = p.split_once('#').map_or(p, |(f, _)| f);
+        std::fs::metadata(file)
+            .or_else(|_| std::fs::metadata(p))
+            .ok()
+            .filter(|m| m.is_file())
+            .map(|m| (m.dev(), m.ino()))
+    };
+    for (said, out) in &outputs {
+        // An output is a whole path (`FILE#name` is an input's spelling only).
+        let Some(o) = std::fs::metadata(out)
+            .ok()
+            .filter(|m| m.is_file())
+            .map(|m| (m.dev(), m.ino()))
+        else {
+            continue;
+        };
+        if let Some((input, _)) = inputs.iter().find(|(_, p)| id(p) == Some(o)) {
+            return Err(CliError(format!(
+                "{said}: refusing to overwrite {input}, the same file; write the output to \
+                 another file"
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// Writes `bytes` to standard output and flushes: `Ok(0)`, or exit status 141 when standard
@@ -112,7 +214,10 @@ pub fn write_stdout(bytes: &[u8]) -> Result<i32, CliError> {
     let mut lock = stdout.lock();
     match lock.write_all(bytes).and_then(|_| lock.flush()) {
         Ok(()) => Ok(EXIT_HOLDS),
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(EXIT_CLOSED_STDOUT),
+        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            catcheck::status::note_stdout_error(&e);
+            Ok(EXIT_CLOSED_STDOUT)
+        }
         Err(e) => Err(CliError(format!("writing standard output: {e}"))),
     }
 }
@@ -138,8 +243,7 @@ pub fn json_text<T: serde::Serialize>(command: &str, body: &T) -> Result<String,
 
 /// Prints [`json_text`] of `body` as one line on standard output.
 pub fn print_json<T: serde::Serialize>(command: &str, body: &T) -> Result<(), CliError> {
-    println!("{}", json_text(command, body)?);
-    Ok(())
+    outln!("{}", json_text(command, body)?)
 }
 
 /// Runs `catcheck completions SHELL`.

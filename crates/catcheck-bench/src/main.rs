@@ -16,6 +16,26 @@
 //! fails, 2 a usage error, a wrong answer or a baseline that could not be run. Timings never
 //! decide the exit status.
 
+/// `println!` to standard output, returning `Result<(), BenchError>` instead of panicking: a
+/// failed write is the benchmark's error (exit 2, or 141 for a closed pipe). Use as `outln!(...)?`.
+macro_rules! outln {
+    () => {
+        catcheck::status::write_stdout(format_args!("\n")).map_err($crate::error::BenchError::from)
+    };
+    ($($arg:tt)*) => {
+        catcheck::status::write_stdout(format_args!("{}\n", format_args!($($arg)*)))
+            .map_err($crate::error::BenchError::from)
+    };
+}
+
+/// `eprintln!` to standard error, returning `Result<(), BenchError>` (see [`outln!`]).
+macro_rules! errln {
+    ($($arg:tt)*) => {
+        catcheck::status::write_stderr(format_args!("{}\n", format_args!($($arg)*)))
+            .map_err($crate::error::BenchError::from)
+    };
+}
+
 mod args;
 mod axioms;
 mod canon;
@@ -34,7 +54,7 @@ use error::BenchError;
 /// output: the keys of `body` and the two keys every document has, `command` (`"bench SUB"`, as
 /// `catcheck bench SUB` was; it tells these documents from `catcheck`'s) and `catcheck_version`
 /// ([`catcheck::VERSION`]). Keys are sorted. GUIDE.md, "JSON output", is the contract.
-pub(crate) fn print_json(command: &str, body: serde_json::Value) {
+pub(crate) fn print_json(command: &str, body: serde_json::Value) -> Result<(), BenchError> {
     let mut map = match body {
         serde_json::Value::Object(m) => m,
         other => {
@@ -45,10 +65,19 @@ pub(crate) fn print_json(command: &str, body: serde_json::Value) {
     };
     map.insert("command".to_string(), command.into());
     map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
-    println!("{}", serde_json::Value::Object(map));
+    outln!("{}", serde_json::Value::Object(map))
 }
 
+/// The memory budget (`CATCHECK_MAX_MEMORY`, default half the physical memory): passing it is
+/// exit status 3 with a message, not an abort (`catcheck::memory`).
+#[global_allocator]
+static ALLOC: catcheck::memory::Budget = catcheck::memory::Budget::new("catcheck-bench");
+
 fn main() {
+    if let Err(msg) = catcheck::memory::init() {
+        let _ = catcheck::status::write_stderr(format_args!("catcheck-bench: {msg}\n"));
+        std::process::exit(EXIT_USAGE);
+    }
     // `catcheck-bench ... | head`: a closed stdout ends it quietly with status 141.
     catcheck::status::exit_quietly_on_closed_stdout();
     let cli = match Cli::try_parse() {
@@ -60,8 +89,8 @@ fn main() {
                 }
                 _ => EXIT_USAGE,
             };
-            let _ = e.print();
-            std::process::exit(code);
+            // `--help >/dev/full`: the help is output like any other.
+            std::process::exit(catcheck::status::printed("catcheck-bench", e.print(), code));
         }
     };
     let result: Result<i32, BenchError> = match cli.command {
@@ -74,10 +103,8 @@ fn main() {
     };
     let code = match result {
         Ok(code) => code,
-        Err(e) => {
-            eprintln!("catcheck-bench: {e}");
-            EXIT_USAGE
-        }
+        Err(e) => catcheck::status::report_error("catcheck-bench", &format_args!("{e}")),
     };
+    let code = catcheck::status::finish("catcheck-bench", code);
     std::process::exit(code);
 }
