@@ -15,7 +15,8 @@ thread_local! {
 
 /// Runs `f` with `stop` as this thread's stop flag: once another thread sets it, every search
 /// of this module that `f` runs on this thread ends as out of budget, as at a deadline (the
-/// flag is read with the clock, every 1024 nodes). The caller knows it set the flag and says
+/// flag is read with the clock, every [`CLOCK_EVERY`] nodes and at every phase check
+/// [`Budget::expired`]). The caller knows it set the flag and says
 /// "interrupted" instead of "undecided". The Python bindings use this to let Ctrl-C stop a
 /// search; the previous flag (if any) is restored afterwards, also when `f` panics.
 pub fn with_stop_flag<T>(stop: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
@@ -63,7 +64,8 @@ impl Budget {
     }
 
     /// Whether a search that has visited `nodes` nodes must stop. The clock (and the stop flag
-    /// of [`with_stop_flag`]) is read every 1024 nodes only.
+    /// of [`with_stop_flag`]) is read every [`CLOCK_EVERY`] nodes only (reading it costs about
+    /// 25 ns, so this is cheap; a node costs at least its propagation).
     #[inline]
     pub fn exhausted(&self, nodes: u64) -> bool {
         if let Some(m) = self.max_nodes {
@@ -71,17 +73,45 @@ impl Budget {
                 return true;
             }
         }
-        if nodes.is_multiple_of(1024) {
-            if stop_requested() {
-                return true;
-            }
-            if let Some(d) = self.deadline {
-                return Instant::now() >= d;
-            }
+        nodes.is_multiple_of(CLOCK_EVERY) && self.expired()
+    }
+
+    /// Whether the deadline has passed or the stop flag of [`with_stop_flag`] is set, reading
+    /// the clock now. The phases that are not node loops (invariants, colour refinement,
+    /// closures, table checks, candidate scans) call this every few thousand elementary steps
+    /// (see [`Budget::tick`]), so that every phase stops close to the deadline.
+    pub fn expired(&self) -> bool {
+        if stop_requested() {
+            return true;
         }
-        false
+        self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Whether a phase loop at iteration `i` must stop: [`Budget::expired`], read every
+    /// [`TICK_EVERY`] iterations only. For loops whose iterations cost a few nanoseconds.
+    #[inline]
+    pub fn tick(&self, i: u64) -> bool {
+        i.is_multiple_of(TICK_EVERY) && self.expired()
+    }
+
+    /// Whether this budget can ever run out (a node limit, a deadline, or a stop flag
+    /// installed on this thread).
+    pub fn is_limited(&self) -> bool {
+        self.max_nodes.is_some()
+            || self.deadline.is_some()
+            || STOP.with(|s| s.borrow().is_some())
     }
 }
+
+/// [`Budget::exhausted`] reads the clock every this many search nodes.
+pub const CLOCK_EVERY: u64 = 64;
+
+/// [`Budget::tick`] reads the clock every this many loop iterations.
+pub const TICK_EVERY: u64 = 4096;
+
+/// The default wall-clock budget of every command that can run long, in seconds
+/// (`--timeout` overrides it; `--timeout 0` is no limit). GUIDE.md "Limits".
+pub const DEFAULT_TIMEOUT_SECS: f64 = 600.0;
 
 /// How a search ended.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -115,10 +145,21 @@ mod tests {
             assert!(!b.exhausted(1024));
             flag.store(true, Ordering::Relaxed);
             assert!(b.exhausted(1024));
-            assert!(!b.exhausted(1025), "read every 1024 nodes only");
+            assert!(!b.exhausted(1025), "read every CLOCK_EVERY nodes only");
+            assert!(b.expired(), "a phase check reads it at once");
+            assert!(b.tick(0) && !b.tick(1));
             // Another thread has no flag.
             std::thread::scope(|s| s.spawn(|| assert!(!b.exhausted(1024))).join().unwrap());
         });
         assert!(!b.exhausted(1024), "removed after the call");
+    }
+
+    #[test]
+    fn a_deadline_is_seen_within_clock_every_nodes() {
+        let b = Budget::new(None, Some(Duration::ZERO));
+        assert!(b.expired());
+        assert!(b.exhausted(CLOCK_EVERY));
+        assert!(!b.exhausted(CLOCK_EVERY + 1));
+        assert!(!Budget::unlimited().expired());
     }
 }

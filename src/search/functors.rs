@@ -50,8 +50,6 @@ use crate::core::{check_functor, ArrowId, Category, FiniteCategory, Functor, Obj
 
 const NONE: u32 = u32::MAX;
 
-/// Above this many objects the hom-size matrices are not built (the hom-size pruning is off).
-const MAX_HOM_MATRIX: usize = 4096;
 
 /// Colour classes that images must respect (an isomorphism-invariant colouring of both
 /// categories, computed by [`super::invariants::refine`]).
@@ -95,11 +93,54 @@ enum Step {
     Arr(u32),
 }
 
+/// The candidates of a frame: a list (arrow steps, fixed objects), or a lazy scan of the target
+/// objects of the step's colour class (object steps), so that a frame costs `O(1)` memory and
+/// the search structures stay `O(objects + arrows)`.
+enum Cands {
+    List(Vec<u32>, usize),
+    /// A scan of `classes[class]` from position `pos` (not bijective on objects).
+    Scan { class: u32, pos: usize },
+    /// A walk of the free objects of a class (bijective on objects): the last object tried, or
+    /// the class's head sentinel.
+    Free { cur: u32 },
+}
+
 struct Frame {
     step: usize,
-    cands: Vec<u32>,
-    next: usize,
+    cands: Cands,
     mark: usize,
+}
+
+/// Hom-set sizes, stored only where non-empty: `O(objects + arrows)`.
+struct HomSizes {
+    /// `(x, y) -> |C(x, y)|` for the non-empty hom-sets.
+    size: hashbrown::HashMap<(u32, u32), u32>,
+    /// For each object, the other objects it has arrows to.
+    out: Vec<Vec<u32>>,
+    /// For each object, the other objects it has arrows from.
+    inc: Vec<Vec<u32>>,
+}
+
+impl HomSizes {
+    fn new(c: &FiniteCategory) -> Self {
+        let mut size = hashbrown::HashMap::new();
+        for a in c.arrows() {
+            *size.entry((c.dom(a).raw(), c.cod(a).raw())).or_insert(0u32) += 1;
+        }
+        let mut out = vec![Vec::new(); c.n_objects()];
+        let mut inc = vec![Vec::new(); c.n_objects()];
+        for &(x, y) in size.keys() {
+            if x != y {
+                out[x as usize].push(y);
+                inc[y as usize].push(x);
+            }
+        }
+        HomSizes { size, out, inc }
+    }
+
+    fn get(&self, x: u32, y: u32) -> u32 {
+        self.size.get(&(x, y)).copied().unwrap_or(0)
+    }
 }
 
 #[derive(Clone, Copy)]
@@ -114,8 +155,19 @@ struct State<'a> {
     cons: &'a Constraints,
     sprops: Vec<ArrowProps>,
     dprops: Vec<ArrowProps>,
-    shom: Option<Vec<u32>>,
-    dhom: Option<Vec<u32>>,
+    shom: Option<HomSizes>,
+    dhom: Option<HomSizes>,
+    /// Target objects by colour class (one class of all objects without a colouring).
+    classes: Vec<Vec<u32>>,
+    /// The class of the candidates of each source object (`NONE`: no target object has its
+    /// colour).
+    src_class: Vec<u32>,
+    /// Bijective on objects: a doubly linked list of the free target objects of each class
+    /// (nodes `0..n` are the objects, `n + k` the head of class `k`), unlinked while owned.
+    next_free: Vec<u32>,
+    prev_free: Vec<u32>,
+    /// The class of each target object.
+    dst_class: Vec<u32>,
     obj: Vec<u32>,
     arr: Vec<u32>,
     owner_obj: Vec<u32>,
@@ -127,29 +179,63 @@ struct State<'a> {
     req_arr: Vec<u32>,
 }
 
-fn hom_matrix(c: &FiniteCategory) -> Option<Vec<u32>> {
-    let n = c.n_objects();
-    if n > MAX_HOM_MATRIX {
-        return None;
-    }
-    let mut m = vec![0u32; n * n];
-    for a in c.arrows() {
-        m[c.dom(a).index() * n + c.cod(a).index()] += 1;
-    }
-    Some(m)
-}
-
 impl<'a> State<'a> {
     fn new(src: &'a FiniteCategory, dst: &'a FiniteCategory, cons: &'a Constraints) -> Self {
         let need_hom = cons.full || cons.faithful || cons.isomorphism;
+        let (mut classes, mut src_class, mut dst_class) = (Vec::new(), Vec::new(), Vec::new());
+        match &cons.colours {
+            Some(col) => {
+                let mut index = hashbrown::HashMap::new();
+                for (y, &c) in col.dst_objects.iter().enumerate() {
+                    let k = *index.entry(c).or_insert_with(|| {
+                        classes.push(Vec::new());
+                        classes.len() as u32 - 1
+                    });
+                    classes[k as usize].push(y as u32);
+                    dst_class.push(k);
+                }
+                src_class = col
+                    .src_objects
+                    .iter()
+                    .map(|c| index.get(c).copied().unwrap_or(NONE))
+                    .collect();
+            }
+            None => {
+                classes.push((0..dst.n_objects() as u32).collect());
+                src_class.resize(src.n_objects(), 0);
+                dst_class.resize(dst.n_objects(), 0);
+            }
+        }
+        let (mut next_free, mut prev_free) = (Vec::new(), Vec::new());
+        if cons.bijective_on_objects || cons.isomorphism {
+            let n = dst.n_objects();
+            next_free = vec![NONE; n + classes.len()];
+            prev_free = vec![NONE; n + classes.len()];
+            for (k, members) in classes.iter().enumerate() {
+                let head = (n + k) as u32;
+                let mut last = head;
+                for &y in members {
+                    next_free[last as usize] = y;
+                    prev_free[y as usize] = last;
+                    last = y;
+                }
+                next_free[last as usize] = head;
+                prev_free[head as usize] = last;
+            }
+        }
         State {
             src,
             dst,
             cons,
             sprops: arrow_props(src),
             dprops: arrow_props(dst),
-            shom: if need_hom { hom_matrix(src) } else { None },
-            dhom: if need_hom { hom_matrix(dst) } else { None },
+            shom: need_hom.then(|| HomSizes::new(src)),
+            dhom: need_hom.then(|| HomSizes::new(dst)),
+            classes,
+            src_class,
+            next_free,
+            prev_free,
+            dst_class,
             obj: vec![NONE; src.n_objects()],
             arr: vec![NONE; src.n_arrows()],
             owner_obj: vec![NONE; dst.n_objects()],
@@ -169,6 +255,7 @@ impl<'a> State<'a> {
                     let y = self.obj[x as usize];
                     if self.owner_obj[y as usize] == x {
                         self.owner_obj[y as usize] = NONE;
+                        self.relink(y);
                     }
                     self.obj[x as usize] = NONE;
                     self.placed.pop();
@@ -183,6 +270,99 @@ impl<'a> State<'a> {
             }
         }
         self.work.clear();
+    }
+
+    /// Removes `y` from the free list of its class (bijective on objects only).
+    fn unlink(&mut self, y: u32) {
+        if self.next_free.is_empty() {
+            return;
+        }
+        let (p, n) = (self.prev_free[y as usize], self.next_free[y as usize]);
+        self.next_free[p as usize] = n;
+        self.prev_free[n as usize] = p;
+    }
+
+    /// Puts `y` back where [`State::unlink`] took it from (undone in reverse order).
+    fn relink(&mut self, y: u32) {
+        if self.next_free.is_empty() {
+            return;
+        }
+        let (p, n) = (self.prev_free[y as usize], self.next_free[y as usize]);
+        self.next_free[p as usize] = y;
+        self.prev_free[n as usize] = y;
+    }
+
+    /// The candidates of an object step, before any is tried.
+    fn object_cands(&self, x: u32) -> Cands {
+        if self.req_obj[x as usize] != NONE {
+            return Cands::List(vec![self.req_obj[x as usize]], 0);
+        }
+        let k = self.src_class[x as usize];
+        if k == NONE {
+            return Cands::List(Vec::new(), 0);
+        }
+        if self.next_free.is_empty() {
+            Cands::Scan { class: k, pos: 0 }
+        } else {
+            Cands::Free {
+                cur: (self.dst.n_objects() + k as usize) as u32,
+            }
+        }
+    }
+
+    /// The next candidate of a frame, in the current state (`None`: no more, or the budget
+    /// ran out while scanning, then `*stop` is set).
+    fn next_cand(
+        &self,
+        step: Step,
+        cands: &mut Cands,
+        budget: &Budget,
+        scanned: &mut u64,
+        stop: &mut bool,
+    ) -> Option<u32> {
+        match cands {
+            Cands::List(v, next) => {
+                let c = v.get(*next).copied();
+                *next += 1;
+                c
+            }
+            Cands::Scan { class, pos } => {
+                let Step::Obj(x) = step else { return None };
+                let members = &self.classes[*class as usize];
+                while *pos < members.len() {
+                    let y = members[*pos];
+                    *pos += 1;
+                    *scanned += 1;
+                    if budget.tick(*scanned) {
+                        *stop = true;
+                        return None;
+                    }
+                    if self.obj_ok(x, y) {
+                        return Some(y);
+                    }
+                }
+                None
+            }
+            Cands::Free { cur } => {
+                let Step::Obj(x) = step else { return None };
+                let n = self.dst.n_objects() as u32;
+                loop {
+                    let y = self.next_free[*cur as usize];
+                    if y >= n {
+                        return None;
+                    }
+                    *cur = y;
+                    *scanned += 1;
+                    if budget.tick(*scanned) {
+                        *stop = true;
+                        return None;
+                    }
+                    if self.obj_ok(x, y) {
+                        return Some(y);
+                    }
+                }
+            }
+        }
     }
 
     fn obj_ok(&self, x: u32, y: u32) -> bool {
@@ -203,8 +383,12 @@ impl<'a> State<'a> {
         if (c.bijective_on_objects || c.isomorphism) && self.owner_obj[y as usize] != NONE {
             return false;
         }
+        if self.src_class[x as usize] == NONE
+            || self.dst_class[y as usize] != self.src_class[x as usize]
+        {
+            return false;
+        }
         if let (Some(sh), Some(dh)) = (&self.shom, &self.dhom) {
-            let (sn, dn) = (self.src.n_objects(), self.dst.n_objects());
             let cmp = |s: u32, d: u32| -> bool {
                 if c.isomorphism {
                     s == d
@@ -212,17 +396,52 @@ impl<'a> State<'a> {
                     (!c.faithful || s <= d) && (!c.full || s >= d)
                 }
             };
-            let (xi, yi) = (x as usize, y as usize);
-            if !cmp(sh[xi * sn + xi], dh[yi * dn + yi]) {
+            if !cmp(sh.get(x, x), dh.get(y, y)) {
                 return false;
             }
-            for &x2 in &self.placed {
-                let y2 = self.obj[x2 as usize] as usize;
-                let x2 = x2 as usize;
-                if !cmp(sh[xi * sn + x2], dh[yi * dn + y2])
-                    || !cmp(sh[x2 * sn + xi], dh[y2 * dn + yi])
-                {
-                    return false;
+            if c.full && !c.isomorphism {
+                // s >= d must hold where d > 0 too: compare with every placed object.
+                for &x2 in &self.placed {
+                    let y2 = self.obj[x2 as usize];
+                    if !cmp(sh.get(x, x2), dh.get(y, y2)) || !cmp(sh.get(x2, x), dh.get(y2, y)) {
+                        return false;
+                    }
+                }
+                return true;
+            }
+            // Isomorphism or faithful: only the non-empty source hom-sets can fail, plus (for
+            // an isomorphism, injective on placed objects) an owned neighbour of y whose
+            // preimage is no neighbour of x, caught by counting.
+            for (nbrs, out) in [(&sh.out[x as usize], true), (&sh.inc[x as usize], false)] {
+                let mut placed_nbrs = 0usize;
+                for &x2 in nbrs {
+                    let y2 = self.obj[x2 as usize];
+                    if y2 == NONE {
+                        continue;
+                    }
+                    placed_nbrs += 1;
+                    let (s, d) = if out {
+                        (sh.get(x, x2), dh.get(y, y2))
+                    } else {
+                        (sh.get(x2, x), dh.get(y2, y))
+                    };
+                    if !cmp(s, d) {
+                        return false;
+                    }
+                }
+                if c.isomorphism {
+                    let dn = if out {
+                        &dh.out[y as usize]
+                    } else {
+                        &dh.inc[y as usize]
+                    };
+                    let owned = dn
+                        .iter()
+                        .filter(|&&y2| self.owner_obj[y2 as usize] != NONE)
+                        .count();
+                    if owned != placed_nbrs {
+                        return false;
+                    }
                 }
             }
         }
@@ -241,6 +460,7 @@ impl<'a> State<'a> {
         self.obj[x as usize] = y;
         if self.owner_obj[y as usize] == NONE {
             self.owner_obj[y as usize] = x;
+            self.unlink(y);
         }
         self.placed.push(x);
         self.trail.push(Trail::Obj(x));
@@ -340,25 +560,20 @@ impl<'a> State<'a> {
         true
     }
 
-    fn candidates(&self, step: Step) -> Vec<u32> {
+    fn candidates(&self, step: Step) -> Cands {
         match step {
-            Step::Obj(x) => {
-                if self.req_obj[x as usize] != NONE {
-                    return vec![self.req_obj[x as usize]];
-                }
-                (0..self.dst.n_objects() as u32)
-                    .filter(|&y| self.obj_ok(x, y))
-                    .collect()
-            }
+            Step::Obj(x) => self.object_cands(x),
             Step::Arr(a) => {
                 let aa = ArrowId::from_u32(a);
                 let fx = ObjId::from_u32(self.obj[self.src.dom(aa).index()]);
                 let fy = ObjId::from_u32(self.obj[self.src.cod(aa).index()]);
-                self.dst
+                let v = self
+                    .dst
                     .hom(fx, fy)
                     .map(|b| b.raw())
                     .filter(|&b| self.arr_ok(a, b))
-                    .collect()
+                    .collect();
+                Cands::List(v, 0)
             }
         }
     }
@@ -671,6 +886,7 @@ pub(crate) fn search_unchecked(
     let plan = steps(src, cons);
     let mut frames: Vec<Frame> = Vec::new();
     let mut descend = true;
+    let mut scanned = 0u64;
     loop {
         if descend {
             let i = frames.len();
@@ -689,8 +905,7 @@ pub(crate) fn search_unchecked(
             if st.assigned(step) {
                 frames.push(Frame {
                     step: i,
-                    cands: Vec::new(),
-                    next: 0,
+                    cands: Cands::List(Vec::new(), 0),
                     mark,
                 });
                 continue;
@@ -699,7 +914,6 @@ pub(crate) fn search_unchecked(
             frames.push(Frame {
                 step: i,
                 cands,
-                next: 0,
                 mark,
             });
             descend = false;
@@ -708,19 +922,18 @@ pub(crate) fn search_unchecked(
         let Some(top) = frames.last_mut() else {
             return stats;
         };
-        let mark = top.mark;
-        let (step, next, cand) = if top.next < top.cands.len() {
-            let c = top.cands[top.next];
-            top.next += 1;
-            (top.step, true, c)
-        } else {
-            (top.step, false, 0)
-        };
-        st.undo(mark);
-        if !next {
+        st.undo(top.mark);
+        let mut stop = false;
+        let step = top.step;
+        let cand = st.next_cand(plan[step], &mut top.cands, budget, &mut scanned, &mut stop);
+        if stop {
+            stats.completion = Completion::OutOfBudget;
+            return stats;
+        }
+        let Some(cand) = cand else {
             frames.pop();
             continue;
-        }
+        };
         stats.nodes += 1;
         if budget.exhausted(stats.nodes) {
             stats.completion = Completion::OutOfBudget;
