@@ -322,7 +322,7 @@ fn command_line_names() {
 
 #[test]
 fn thin_closure_beyond_the_memory_budget() {
-    // 100,000 unrelated objects: 100,000 components, 10^10 bits of closure, above 2^33.
+    // 100,000 unrelated objects: 100,000 components, 10^10 bits of closure, above 2^30.
     let names: Vec<String> = (0..100_000).map(|i| format!("\"x{i}\"")).collect();
     let text = format!(
         r#"{{"entries": [{{"kind": "thin", "name": "P", "objects": [{}]}}]}}"#,

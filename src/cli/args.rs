@@ -117,9 +117,10 @@ pub struct BudgetArgs {
     /// Stop after this many search nodes (the answer is then "undecided", exit status 3).
     #[arg(long)]
     pub max_nodes: Option<u64>,
-    /// Stop after this many seconds of wall-clock time (undecided, exit status 3).
-    #[arg(long)]
-    pub timeout: Option<f64>,
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how
+    /// far it got); every phase reads the clock. Default 600 (GUIDE.md "Limits"); at most 1e9.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS)]
+    pub timeout: f64,
 }
 
 /// `catcheck functors`. A category is `FILE#name`, `FILE` or `FILE:K`; `-` as FILE (`-#name`)
@@ -339,9 +340,9 @@ pub struct RobotArgs {
     #[arg(long, default_value_t = 10_000_000)]
     pub max_nodes: u64,
     /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
-    /// (undecided beyond).
-    #[arg(long)]
-    pub timeout: Option<f64>,
+    /// (undecided beyond). Default 600 (GUIDE.md "Limits").
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS)]
+    pub timeout: f64,
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]
     pub examples: usize,

@@ -35,7 +35,7 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         max_section_nodes: a.max_section_nodes,
         budget: Budget {
             max_nodes: Some(a.max_nodes),
-            deadline: deadline(a.timeout)?,
+            deadline: deadline(Some(a.timeout))?,
         },
         examples: a.examples,
         critical_through_projection: a.critical == CriticalArg::ThroughProjection,

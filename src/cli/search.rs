@@ -45,9 +45,9 @@ use std::time::Duration;
 const SHOW: usize = 6;
 
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    let timeout = match b.timeout {
+    let timeout = match Some(b.timeout) {
         None => None,
-        Some(t) if (0.0..1e9).contains(&t) => Some(Duration::from_secs_f64(t)),
+        Some(t) if (0.0..=1e9).contains(&t) => Some(Duration::from_secs_f64(t)),
         Some(t) => {
             return Err(CliError(format!(
                 "--timeout: expected a non-negative number of seconds, found {t}"

@@ -11,9 +11,14 @@
 //! re-checked by the core ([`crate::core::check_functor`], [`crate::core::check_natural`]), and
 //! the table built is checked as a category ([`Category::new`]) before it is returned.
 //!
-//! Sizes are counted exactly before anything is built: more functors than `max_objects`, or
-//! more transformations than `max_arrows`, is refused with the exact number (when the count
-//! itself finishes within the budget).
+//! Sizes are counted exactly before anything is built, and before any functor of `A` as a
+//! whole is enumerated: `Fun(A₁ ⊔ A₂, B) ≅ Fun(A₁, B) × Fun(A₂, B)`, so the numbers of objects
+//! and of arrows are the products over the connected components of `A` of those of each
+//! component's functor category ([`size_estimate`]; a component of one object with only its
+//! identity contributes `|Ob B|` and `|Ar B|` at once). More functors than `max_objects`, or
+//! more transformations than `max_arrows`, is refused with that number (saturated at
+//! `u64::MAX`, then said as "at least"), when the per-component counts finish within the
+//! budget.
 //!
 //! # Complexity
 //!
@@ -92,7 +97,9 @@ impl std::fmt::Display for FuncatError {
         match self {
             FuncatError::TooLarge { what, count, limit } => write!(
                 f,
-                "Fun(A, B) would have {count} {what}, above the limit of {limit}"
+                "Fun(A, B) would have {}{count} {what}, above the limit of {limit}{}",
+                if *count == u64::MAX { "at least " } else { "" },
+                if *count == u64::MAX { " (the count saturated at 2^64 - 1)" } else { "" }
             ),
             FuncatError::Undecided { what, so_far } => write!(
                 f,
@@ -168,6 +175,133 @@ fn transformations(
     (stats.found, stats.completion)
 }
 
+/// The connected components of `a`: the objects of each, in increasing order.
+fn components(a: &FiniteCategory) -> Vec<Vec<ObjId>> {
+    let n = a.n_objects();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(p: &mut [usize], mut x: usize) -> usize {
+        while p[x] != x {
+            p[x] = p[p[x]];
+            x = p[x];
+        }
+        x
+    }
+    for f in a.arrows() {
+        let (x, y) = (find(&mut parent, a.dom(f).index()), find(&mut parent, a.cod(f).index()));
+        if x != y {
+            parent[x.max(y)] = x.min(y);
+        }
+    }
+    let mut index = vec![usize::MAX; n];
+    let mut out: Vec<Vec<ObjId>> = Vec::new();
+    for x in 0..n {
+        let r = find(&mut parent, x);
+        if index[r] == usize::MAX {
+            index[r] = out.len();
+            out.push(Vec::new());
+        }
+        out[index[r]].push(ObjId::from_u32(x as u32));
+    }
+    out
+}
+
+/// The full subcategory of `a` on `objs` (a connected component: every arrow between them).
+fn subcategory(a: &FiniteCategory, objs: &[ObjId]) -> Result<FiniteCategory, BuildError> {
+    let mut local = HashMap::new();
+    for (i, &x) in objs.iter().enumerate() {
+        local.insert(x, ObjId::from_u32(i as u32));
+    }
+    let arrows: Vec<ArrowId> = objs
+        .iter()
+        .flat_map(|&x| a.outgoing(x).iter().copied())
+        .collect();
+    let aidx: HashMap<ArrowId, ArrowId> = arrows
+        .iter()
+        .enumerate()
+        .map(|(i, &f)| (f, ArrowId::from_u32(i as u32)))
+        .collect();
+    let dom = arrows.iter().map(|&f| local[&a.dom(f)]).collect();
+    let cod = arrows.iter().map(|&f| local[&a.cod(f)]).collect();
+    let identity = objs.iter().map(|&x| aidx[&a.identity(x)]).collect();
+    let mut c = FiniteCategory::new(objs.len(), dom, cod, identity)?;
+    for &f in &arrows {
+        for &g in a.outgoing(a.cod(f)) {
+            if let Some(h) = a.compose(g, f) {
+                c.set_composite(aidx[&g], aidx[&f], aidx[&h])?;
+            }
+        }
+    }
+    Ok(c)
+}
+
+/// The numbers of objects and of arrows of `Fun(a, b)`, saturated at `u64::MAX`, computed per
+/// connected component of `a` (see the module documentation) without enumerating the functors
+/// of `a` as a whole. `Err(Undecided)` when the budget runs out first.
+///
+/// Complexity: `O(|Ob a| + |Ar a|)` plus, per component with more than its identity, the
+/// functor category search of that component alone.
+pub fn size_estimate(
+    a: &FiniteCategory,
+    b: &FiniteCategory,
+    budget: &Budget,
+) -> Result<(u64, u64), FuncatError> {
+    let (mut objects, mut arrows) = (1u64, 1u64);
+    let trivial = (b.n_objects() as u64, b.n_arrows() as u64);
+    for (i, comp) in components(a).iter().enumerate() {
+        if budget.tick(i as u64) {
+            return Err(FuncatError::Undecided {
+                what: "objects (functors)",
+                so_far: 0,
+            });
+        }
+        let (o, r) = if comp.len() == 1 && a.outgoing(comp[0]).len() == 1 {
+            trivial
+        } else {
+            let c = subcategory(a, comp).map_err(FuncatError::Build)?;
+            component_size(&c, b, budget)?
+        };
+        objects = objects.saturating_mul(o);
+        arrows = arrows.saturating_mul(r);
+        if objects == 0 {
+            return Ok((0, 0));
+        }
+    }
+    Ok((objects, arrows))
+}
+
+/// The numbers of objects and arrows of `Fun(c, b)` for a connected `c`, by enumeration.
+fn component_size(
+    c: &FiniteCategory,
+    b: &FiniteCategory,
+    budget: &Budget,
+) -> Result<(u64, u64), FuncatError> {
+    let mut functors: Vec<Functor> = Vec::new();
+    let stats = search_unchecked(c, b, &Constraints::default(), budget, |f| {
+        functors.push(f.clone());
+        true
+    });
+    if stats.completion != Completion::Complete {
+        return Err(FuncatError::Undecided {
+            what: "objects (functors)",
+            so_far: stats.found,
+        });
+    }
+    let mut total = 0u64;
+    for f in &functors {
+        for g in &functors {
+            let (n, done) = transformations(c, b, f, g, budget, |_| true);
+            total = total.saturating_add(n);
+            if done != Completion::Complete {
+                return Err(FuncatError::Undecided {
+                    what: "arrows (natural transformations)",
+                    so_far: total,
+                });
+            }
+        }
+    }
+    Ok((functors.len() as u64, total))
+}
+
 /// Builds `Fun(a, b)`, refusing with the exact size beyond the limits. Every functor and
 /// natural transformation is re-checked by the kernel, and so is the category built.
 pub fn functor_category(
@@ -177,6 +311,22 @@ pub fn functor_category(
     max_arrows: u64,
     budget: &Budget,
 ) -> Result<FunctorCategory, FuncatError> {
+    // Refuse before enumerating anything of `a` as a whole.
+    let (n_objects, n_arrows) = size_estimate(a, b, budget)?;
+    if n_objects > max_objects {
+        return Err(FuncatError::TooLarge {
+            what: "objects (functors)",
+            count: n_objects,
+            limit: max_objects,
+        });
+    }
+    if n_arrows > max_arrows {
+        return Err(FuncatError::TooLarge {
+            what: "arrows (natural transformations)",
+            count: n_arrows,
+            limit: max_arrows,
+        });
+    }
     let mut functors: Vec<Functor> = Vec::new();
     let stats = search_unchecked(a, b, &Constraints::default(), budget, |f| {
         if (functors.len() as u64) < max_objects {

@@ -21,8 +21,9 @@ use num_bigint::BigUint;
 use std::borrow::Cow;
 use std::fmt;
 
-/// The default limit on `k²` bits of the closure (`k` = number of components): 2^33 bits = 1 GiB.
-pub const DEFAULT_MAX_CLOSURE_BITS: u128 = 1 << 33;
+/// The default limit on `k²` bits of the closure (`k` = number of components): 2^30 bits = 128 MiB,
+/// so at most 32,768 components (GUIDE.md "Limits"); refused before anything that size is allocated.
+pub const DEFAULT_MAX_CLOSURE_BITS: u128 = 1 << 30;
 
 /// Why a preorder could not be built.
 #[derive(Debug, Clone, PartialEq, Eq)]
