@@ -347,9 +347,16 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         Mode::All => Bar::spinner("catcheck functors", "", true),
     };
     // Called with each functor the library found and re-checked; returns whether to go on.
-    let mut each = |v: Value, cert: &dyn Fn() -> Value| -> bool {
+    // The functor's JSON is built only when it is shown (the first, or every one with --all):
+    // counting costs O(source) per functor, not O(target) for the names.
+    let mut each = |v: &dyn Fn() -> Value, cert: &dyn Fn() -> Value| -> bool {
         found += 1;
         bar.set_position(found);
+        let v = if first.is_none() || mode == Mode::All {
+            v()
+        } else {
+            Value::Null
+        };
         if first.is_none() {
             first = Some(FoundMap {
                 json: v.clone(),
@@ -407,7 +414,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 AnyCategory::Explicit(d.table().clone()),
             );
             functor_search(c, d, &cons, &bud, |f| {
-                each(to_value(functor_json(c, d, f)), &|| {
+                each(&|| to_value(functor_json(c, d, f)), &|| {
                     certificate(&ca, &da, &Witness::Functor(f))
                 })
             })
@@ -439,7 +446,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
             };
             let (pa, qa) = (AnyCategory::Thin(p.clone()), AnyCategory::Thin(q.clone()));
             monotone_maps(p, q, &cons, &bud, |f| {
-                each(to_value(monotone_json(p, q, f)), &|| {
+                each(&|| to_value(monotone_json(p, q, f)), &|| {
                     certificate(&pa, &qa, &Witness::Monotone(f))
                 })
             })

@@ -258,8 +258,14 @@ impl Preorder {
     pub fn n_arrows(&self) -> BigUint {
         let mut total = BigUint::from(0u32);
         let sizes: Vec<u64> = self.members.iter().map(|m| m.len() as u64).collect();
+        // A poset (every component one object): a popcount per row, not a walk over its ones.
+        let poset = sizes.iter().all(|&s| s == 1);
         for (c, row) in self.reach.iter().enumerate() {
-            let below: u128 = row.iter_ones().map(|d| sizes[d] as u128).sum();
+            let below: u128 = if poset {
+                row.count_ones() as u128
+            } else {
+                row.iter_ones().map(|d| sizes[d] as u128).sum()
+            };
             total += BigUint::from(sizes[c] as u128 * below);
         }
         total
