@@ -1,0 +1,103 @@
+//! Issue 13 items 3-5 (budgets): sizes are estimated before enumerating, `--timeout` is kept
+//! to within the issue's bound, and every search command has a documented default budget.
+//! Inputs are generated here. The one timing bound is the issue's "stops within 10% or 0.2 s
+//! of the limit", measured on the wall clock with a generous slack for a loaded 2-core machine
+//! (startup and reading the input included).
+
+use std::path::PathBuf;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("catcheck-bud-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn discrete(d: &std::path::Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}}]}}"#,
+        objs.join(",")
+    );
+    let p = d.join(format!("discrete_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+fn run(args: &[&str]) -> (i32, String, String, Duration) {
+    let t = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+        t.elapsed(),
+    )
+}
+
+const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
+
+/// The issue's bound (10% or 0.2 s, whichever is larger) plus 1.5 s of slack for startup and
+/// a loaded machine.
+fn bound(limit: f64) -> Duration {
+    Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
+}
+
+#[test]
+fn funcat_refuses_at_once_with_the_exact_size() {
+    // 40 objects into Z3: 3^40 natural transformations. The old code enumerated the 3^40
+    // (undecided at the time limit); the estimate is a product over components.
+    let d = dir("funcat");
+    let p = discrete(&d, 40);
+    let (code, out, err, _) = run(&["funcat", p.to_str().unwrap(), Z3, "--timeout", "20"]);
+    assert_eq!(code, 2, "{out}{err}");
+    assert!(
+        err.contains("would have 12157665459056928801 arrows"),
+        "{err}"
+    );
+    // Within the limits it is built as before (3 objects: 27 transformations).
+    let p = discrete(&d, 3);
+    let (code, out, err, _) = run(&["funcat", p.to_str().unwrap(), Z3]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("1 objects (functors), 27 arrows"), "{out}");
+}
+
+#[test]
+fn iso_of_4000_objects_keeps_a_one_second_timeout() {
+    // The old code took 9-10 s with --timeout 1 (the candidate lists were rebuilt, O(n²) each,
+    // between two clock reads).
+    let d = dir("iso");
+    let p = discrete(&d, 4000);
+    let p = p.to_str().unwrap();
+    let (code, out, err, t) = run(&["iso", p, p, "--timeout", "1"]);
+    assert!(code == 0 || code == 3, "{out}{err}");
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn a_long_count_stops_at_its_timeout_with_how_far_it_got() {
+    // 20^20 functors between discrete categories of 20 objects.
+    let d = dir("count");
+    let p = discrete(&d, 20);
+    let p = p.to_str().unwrap();
+    let (code, out, err, t) = run(&["functors", p, p, "--count", "--timeout", "1"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(out.contains("undecided: at least"), "{out}");
+    assert!(out.contains("nodes"), "{out}");
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn the_search_commands_have_a_documented_default_time_budget() {
+    for cmd in ["functors", "iso", "equivalence", "funcat", "robot"] {
+        let (code, out, err, _) = run(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{cmd}: {err}");
+        let flat = out.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(flat.contains("--timeout"), "{cmd}: {out}");
+        assert!(flat.contains("[default: 600]"), "{cmd}: {out}");
+    }
+}

@@ -1,0 +1,112 @@
+//! Issue 13 item 2 (search memory): the search structures for n objects are O(n + arrows).
+//! The inputs are generated here (explicit discrete categories written to a temporary
+//! directory) and each run is capped with `ulimit -v`, so the old O(n²) structures (1.9 GB for
+//! an `iso` of 30,000 objects, 11.9 GB for `funcat` of 100,000) fail the test by aborting.
+#![cfg(unix)]
+
+use std::path::PathBuf;
+use std::process::Command;
+
+fn dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("catcheck-mem-{tag}-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// `{"catcheck":1,"entries":[...]}` with one explicit category of `n` objects and no other
+/// arrows.
+fn discrete(d: &std::path::Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}}]}}"#,
+        objs.join(",")
+    );
+    let p = d.join(format!("discrete_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// Runs catcheck with `args` under a virtual-memory cap of `kb` KB.
+fn run_capped(kb: u64, args: &[&str]) -> (i32, String, String) {
+    let mut cmd = format!("ulimit -v {kb}; exec \"$0\"");
+    for i in 0..args.len() {
+        cmd.push_str(&format!(" \"${}\"", i + 1));
+    }
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(cmd)
+        .arg(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
+
+#[test]
+fn iso_of_a_discrete_category_of_30000_objects_fits_in_a_small_budget() {
+    let d = dir("iso");
+    let p = discrete(&d, 30_000);
+    let p = p.to_str().unwrap();
+    let (code, out, err) = run_capped(1_000_000, &["iso", p, p, "--timeout", "120"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("isomorphic"), "{out}");
+}
+
+#[test]
+fn funcat_of_a_discrete_category_of_100000_objects_refuses_without_enumerating() {
+    let d = dir("funcat");
+    let p = discrete(&d, 100_000);
+    let (code, out, err) = run_capped(1_000_000, &["funcat", p.to_str().unwrap(), Z3]);
+    assert_eq!(code, 2, "{out}{err}");
+    assert!(
+        err.contains("at least 18446744073709551615 arrows") && err.contains("above the limit"),
+        "{err}"
+    );
+}
+
+#[test]
+fn functors_from_a_group_into_30000_objects_are_counted_by_object() {
+    let d = dir("count");
+    let p = discrete(&d, 30_000);
+    // The old code took 101 s: undecided (exit 3) at this budget.
+    let (code, out, err) = run_capped(
+        1_000_000,
+        &[
+            "functors",
+            Z3,
+            p.to_str().unwrap(),
+            "--count",
+            "--timeout",
+            "30",
+        ],
+    );
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("30000 functors"), "{out}");
+}
+
+#[test]
+fn a_thin_chain_above_the_closure_limit_is_refused_before_allocating() {
+    let d = dir("chain");
+    let n = 40_000;
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let rel: Vec<String> = (0..n - 1)
+        .map(|i| format!("[\"o{i}\",\"o{}\"]", i + 1))
+        .collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}}]}}"#,
+        objs.join(","),
+        rel.join(",")
+    );
+    let p = d.join("chain.json");
+    std::fs::write(&p, text).unwrap();
+    // 40,000² bits = 200 MB per copy: above the limit of 2^30 bits (32,768 components).
+    let (code, out, err) = run_capped(1_000_000, &["check", p.to_str().unwrap()]);
+    assert_eq!(code, 2, "{out}{err}");
+    assert!(err.contains("40000 components"), "{err}");
+}
