@@ -97,9 +97,7 @@ impl Budget {
     /// Whether this budget can ever run out (a node limit, a deadline, or a stop flag
     /// installed on this thread).
     pub fn is_limited(&self) -> bool {
-        self.max_nodes.is_some()
-            || self.deadline.is_some()
-            || STOP.with(|s| s.borrow().is_some())
+        self.max_nodes.is_some() || self.deadline.is_some() || STOP.with(|s| s.borrow().is_some())
     }
 }
 

@@ -187,7 +187,10 @@ fn components(a: &FiniteCategory) -> Vec<Vec<ObjId>> {
         x
     }
     for f in a.arrows() {
-        let (x, y) = (find(&mut parent, a.dom(f).index()), find(&mut parent, a.cod(f).index()));
+        let (x, y) = (
+            find(&mut parent, a.dom(f).index()),
+            find(&mut parent, a.cod(f).index()),
+        );
         if x != y {
             parent[x.max(y)] = x.min(y);
         }

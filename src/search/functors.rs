@@ -50,7 +50,6 @@ use crate::core::{check_functor, ArrowId, Category, FiniteCategory, Functor, Obj
 
 const NONE: u32 = u32::MAX;
 
-
 /// Colour classes that images must respect (an isomorphism-invariant colouring of both
 /// categories, computed by [`super::invariants::refine`]).
 #[derive(Debug, Clone, Default)]
@@ -99,10 +98,15 @@ enum Step {
 enum Cands {
     List(Vec<u32>, usize),
     /// A scan of `classes[class]` from position `pos` (not bijective on objects).
-    Scan { class: u32, pos: usize },
+    Scan {
+        class: u32,
+        pos: usize,
+    },
     /// A walk of the free objects of a class (bijective on objects): the last object tried, or
     /// the class's head sentinel.
-    Free { cur: u32 },
+    Free {
+        cur: u32,
+    },
 }
 
 struct Frame {
