@@ -21,8 +21,9 @@ use num_bigint::BigUint;
 use std::borrow::Cow;
 use std::fmt;
 
-/// The default limit on `k²` bits of the closure (`k` = number of components): 2^33 bits = 1 GiB.
-pub const DEFAULT_MAX_CLOSURE_BITS: u128 = 1 << 33;
+/// The default limit on `k²` bits of the closure (`k` = number of components): 2^30 bits = 128 MiB,
+/// so at most 32,768 components (GUIDE.md "Limits"); refused before anything that size is allocated.
+pub const DEFAULT_MAX_CLOSURE_BITS: u128 = 1 << 30;
 
 /// Why a preorder could not be built.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -257,8 +258,14 @@ impl Preorder {
     pub fn n_arrows(&self) -> BigUint {
         let mut total = BigUint::from(0u32);
         let sizes: Vec<u64> = self.members.iter().map(|m| m.len() as u64).collect();
+        // A poset (every component one object): a popcount per row, not a walk over its ones.
+        let poset = sizes.iter().all(|&s| s == 1);
         for (c, row) in self.reach.iter().enumerate() {
-            let below: u128 = row.iter_ones().map(|d| sizes[d] as u128).sum();
+            let below: u128 = if poset {
+                row.count_ones() as u128
+            } else {
+                row.iter_ones().map(|d| sizes[d] as u128).sum()
+            };
             total += BigUint::from(sizes[c] as u128 * below);
         }
         total
