@@ -153,13 +153,22 @@ fn certificate_seeds_are_accepted_or_rejected_as_named() {
     }
 }
 
-/// The seeds of `args` are command lines the program's parser reads (one argument per line).
+/// The seeds of `args` are command lines the program's parser reads (one argument per line):
+/// each parses, or is refused only for a value out of its range (the reproducers such as
+/// `--timeout 1e10`, which the flag's own parser refuses), never for an unknown flag or command.
 #[test]
 fn args_seeds_parse() {
     for p in seed_paths("args") {
         let argv = args_check::argv(&read(&p));
         let r = cli::help::command().try_get_matches_from(&argv);
-        assert!(r.is_ok(), "{}: {argv:?}: {:?}", p.display(), r.err());
+        if let Err(e) = &r {
+            assert_eq!(
+                e.kind(),
+                clap::error::ErrorKind::ValueValidation,
+                "{}: {argv:?}: {e}",
+                p.display()
+            );
+        }
     }
 }
 
