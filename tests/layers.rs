@@ -18,8 +18,9 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("hasse", &["core"]),
     ("chart", &[]),
     ("progress", &[]),
-    ("status", &["progress"]),
     ("output", &[]),
+    ("status", &["progress", "output"]),
+    ("memory", &["output", "status"]),
     ("count", &[]),
     ("search", &["core", "construct", "hasse"]),
     ("canon", &["core", "construct", "search", "theory"]),
@@ -159,7 +160,7 @@ fn the_kernel_depends_on_no_other_part_of_catcheck() {
     assert!(!names.is_empty());
     for n in &names {
         assert!(
-            ["num-bigint", "bitvec", "serde_json"].contains(n),
+            ["num-bigint", "bitvec", "serde_json", "serde"].contains(n),
             "the kernel depends on {n}: its README must say why, and this list must name it"
         );
     }
