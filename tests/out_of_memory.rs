@@ -33,15 +33,16 @@ fn past_the_budget_is_exit_3_with_a_message() {
         .args(["iso"])
         .arg(&p)
         .arg(&p)
-        .env("CATCHECK_MAX_MEMORY", "200M")
+        .env("CATCHECK_MAX_MEMORY", "10M")
         .output()
         .unwrap();
     check(out);
-    // Under `ulimit -v` the system's refusal is the same exit 3.
+    // Under `ulimit -v` the system's refusal is the same exit 3. (The search itself needs about
+    // 55 MB since its structures are O(n + arrows); these limits are below that.)
     let out = Command::new("sh")
         .arg("-c")
         .arg(format!(
-            "ulimit -v 400000 && exec '{EXE}' iso '{0}' '{0}'",
+            "ulimit -v 40000 && exec '{EXE}' iso '{0}' '{0}'",
             p.display()
         ))
         .output()
