@@ -4,26 +4,10 @@
 //! of the limit", measured on the wall clock with a generous slack for a loaded 2-core machine
 //! (startup and reading the input included).
 
-use std::path::PathBuf;
+use catcheck_gen::files::{discrete_theory, fresh_dir};
+
 use std::process::Command;
 use std::time::{Duration, Instant};
-
-fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-bud-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn discrete(d: &std::path::Path, n: usize) -> PathBuf {
-    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
-    let text = format!(
-        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}}]}}"#,
-        objs.join(",")
-    );
-    let p = d.join(format!("discrete_{n}.json"));
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 fn run(args: &[&str]) -> (i32, String, String, Duration) {
     let t = Instant::now();
@@ -51,8 +35,8 @@ fn bound(limit: f64) -> Duration {
 fn funcat_refuses_at_once_with_the_exact_size() {
     // 40 objects into Z3: 3^40 natural transformations. The old code enumerated the 3^40
     // (undecided at the time limit); the estimate is a product over components.
-    let d = dir("funcat");
-    let p = discrete(&d, 40);
+    let d = fresh_dir("bud-funcat");
+    let p = discrete_theory(&d, 40);
     let (code, out, err, _) = run(&["funcat", p.to_str().unwrap(), Z3, "--timeout", "20"]);
     assert_eq!(code, 2, "{out}{err}");
     assert!(
@@ -60,7 +44,7 @@ fn funcat_refuses_at_once_with_the_exact_size() {
         "{err}"
     );
     // Within the limits it is built as before (3 objects: 27 transformations).
-    let p = discrete(&d, 3);
+    let p = discrete_theory(&d, 3);
     let (code, out, err, _) = run(&["funcat", p.to_str().unwrap(), Z3]);
     assert_eq!(code, 0, "{out}{err}");
     assert!(out.contains("1 objects (functors), 27 arrows"), "{out}");
@@ -70,8 +54,8 @@ fn funcat_refuses_at_once_with_the_exact_size() {
 fn iso_of_4000_objects_keeps_a_one_second_timeout() {
     // The old code took 9-10 s with --timeout 1 (the candidate lists were rebuilt, O(n²) each,
     // between two clock reads).
-    let d = dir("iso");
-    let p = discrete(&d, 4000);
+    let d = fresh_dir("bud-iso");
+    let p = discrete_theory(&d, 4000);
     let p = p.to_str().unwrap();
     let (code, out, err, t) = run(&["iso", p, p, "--timeout", "1"]);
     assert!(code == 0 || code == 3, "{out}{err}");
@@ -81,8 +65,8 @@ fn iso_of_4000_objects_keeps_a_one_second_timeout() {
 #[test]
 fn a_long_count_stops_at_its_timeout_with_how_far_it_got() {
     // 20^20 functors between discrete categories of 20 objects.
-    let d = dir("count");
-    let p = discrete(&d, 20);
+    let d = fresh_dir("bud-count");
+    let p = discrete_theory(&d, 20);
     let p = p.to_str().unwrap();
     let (code, out, err, t) = run(&["functors", p, p, "--count", "--timeout", "1"]);
     assert_eq!(code, 3, "{out}{err}");

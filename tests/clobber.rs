@@ -2,17 +2,12 @@
 //! naming an input file (by any spelling) is refused with exit 2 naming both; `--emit` leaves
 //! an existing file alone until the work is done; a full disk leaves no part of `gripper fig4`.
 
-use std::path::{Path, PathBuf};
+use catcheck_gen::files::fresh_dir;
+
+use std::path::Path;
 use std::process::Command;
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
-
-fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-clobber-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
 
 fn run(d: &Path, args: &[&str]) -> (Option<i32>, String) {
     let out = Command::new(EXE)
@@ -28,7 +23,7 @@ fn run(d: &Path, args: &[&str]) -> (Option<i32>, String) {
 
 #[test]
 fn an_output_flag_naming_an_input_is_refused() {
-    let d = dir("input");
+    let d = fresh_dir("clobber-input");
     let z3 = Path::new(env!("CARGO_MANIFEST_DIR")).join("theories/group_z3.json");
     let original = std::fs::read(&z3).unwrap();
     std::fs::write(d.join("in.json"), &original).unwrap();
@@ -64,7 +59,7 @@ fn an_output_flag_naming_an_input_is_refused() {
 
 #[test]
 fn emit_keeps_the_old_file_until_the_work_is_done() {
-    let d = dir("emit");
+    let d = fresh_dir("clobber-emit");
     std::fs::write(d.join("keep.txt"), "old contents\n").unwrap();
     // A run that fails after parsing (a timeout of zero is undecided, or a refused size):
     // either way keep.txt must be as it was while and after the command ran.
@@ -86,7 +81,7 @@ fn emit_keeps_the_old_file_until_the_work_is_done() {
 /// A 64 KiB tmpfs: `gripper fig4` fills it, exits 2 and leaves no file behind.
 #[test]
 fn a_full_disk_leaves_no_part_of_fig4() {
-    let d = dir("fig4");
+    let d = fresh_dir("clobber-fig4");
     let ok = Command::new("mount")
         .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
         .arg(&d)

@@ -5,31 +5,17 @@
 //! The long runs are interrupted once they have started writing (their temporary, or a first
 //! panel, exists); no timing decides a pass.
 
-use std::path::{Path, PathBuf};
+use catcheck_gen::files::{file_names, fresh_dir};
+
+use std::path::Path;
 use std::process::{Child, Command, Stdio};
 
 fn bin() -> &'static str {
     env!("CARGO_BIN_EXE_catcheck")
 }
 
-fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-interrupt-{tag}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn names(d: &Path) -> Vec<String> {
-    let mut v: Vec<String> = std::fs::read_dir(d)
-        .unwrap()
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    v.sort();
-    v
-}
-
 fn temporaries(d: &Path) -> Vec<String> {
-    names(d)
+    file_names(d)
         .into_iter()
         .filter(|n| n.contains(".tmp-"))
         .collect()
@@ -73,7 +59,7 @@ fn spawn(args: &[&str]) -> Child {
 
 #[test]
 fn an_interrupted_emit_leaves_the_old_file_and_no_temporary() {
-    let d = dir("emit");
+    let d = fresh_dir("interrupt-emit");
     let out = d.join("cats.txt");
     std::fs::write(&out, "old\n").unwrap();
     let o = out.to_str().unwrap();
@@ -87,13 +73,13 @@ fn an_interrupted_emit_leaves_the_old_file_and_no_temporary() {
     assert_eq!(code, Some(130), "stderr: {err}");
     assert!(err.contains("catcheck: interrupted"), "stderr: {err}");
     assert_eq!(std::fs::read_to_string(&out).unwrap(), "old\n");
-    assert_eq!(names(&d), ["cats.txt"]);
+    assert_eq!(file_names(&d), ["cats.txt"]);
     let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]
 fn an_interrupted_emit_to_a_new_file_leaves_nothing() {
-    let d = dir("emit-new");
+    let d = fresh_dir("interrupt-emit-new");
     let out = d.join("cats.txt");
     let o = out.to_str().unwrap();
     let mut child = spawn(&["enumerate", "--arrows", "8", "--threads", "1", "--emit", o]);
@@ -103,7 +89,7 @@ fn an_interrupted_emit_to_a_new_file_leaves_nothing() {
     });
     let (code, err) = interrupt(child);
     assert_eq!(code, Some(130), "stderr: {err}");
-    assert!(names(&d).is_empty(), "{:?}", names(&d));
+    assert!(file_names(&d).is_empty(), "{:?}", file_names(&d));
     let _ = std::fs::remove_dir_all(&d);
 }
 
@@ -119,7 +105,7 @@ fn complete(p: &Path) -> bool {
 
 #[test]
 fn an_interrupted_fig4_leaves_only_whole_files() {
-    let d = dir("fig4");
+    let d = fresh_dir("interrupt-fig4");
     let out = d.join("f4");
     let o = out.to_str().unwrap();
     // the default 1000 runs of 3000 cycles for panels D and F, on one thread: many seconds;
@@ -129,8 +115,8 @@ fn an_interrupted_fig4_leaves_only_whole_files() {
     wait_until(&mut child, "panel B was written", || first.exists());
     let (code, err) = interrupt(child);
     assert_eq!(code, Some(130), "stderr: {err}");
-    assert!(temporaries(&out).is_empty(), "{:?}", names(&out));
-    let files = names(&out);
+    assert!(temporaries(&out).is_empty(), "{:?}", file_names(&out));
+    let files = file_names(&out);
     assert!(files.contains(&"fig4b.svg".to_string()), "{files:?}");
     assert!(
         !files.contains(&"fig4f.svg".to_string()),
@@ -144,7 +130,7 @@ fn an_interrupted_fig4_leaves_only_whole_files() {
 
 #[test]
 fn a_normal_run_leaves_exactly_the_complete_files() {
-    let d = dir("normal");
+    let d = fresh_dir("interrupt-normal");
     let out = d.join("cats.txt");
     std::fs::write(&out, "old\n").unwrap();
     let o = out.to_str().unwrap();
@@ -158,7 +144,7 @@ fn a_normal_run_leaves_exactly_the_complete_files() {
     let text = std::fs::read_to_string(&out).unwrap();
     assert_eq!(text.lines().count(), 55);
     assert!(text.ends_with("]]\n"));
-    assert_eq!(names(&d), ["cats.txt"]);
+    assert_eq!(file_names(&d), ["cats.txt"]);
 
     let f4 = d.join("f4");
     let r = Command::new(bin())
@@ -172,7 +158,7 @@ fn a_normal_run_leaves_exactly_the_complete_files() {
         "{}",
         String::from_utf8_lossy(&r.stderr)
     );
-    let files = names(&f4);
+    let files = file_names(&f4);
     assert!(files.contains(&"fig4f.svg".to_string()), "{files:?}");
     for f in &files {
         assert!(complete(&f4.join(f)), "{f} is not complete");

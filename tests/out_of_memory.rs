@@ -1,19 +1,10 @@
 //! Issue 13: an allocation failure is exit status 3 with a message, never an abort (exit 134):
 //! past `CATCHECK_MAX_MEMORY`, and when the system refuses (`ulimit -v`).
 
+use catcheck_gen::files::{discrete_theory, fresh_dir};
 use std::process::Command;
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
-
-/// An explicit discrete category of `n` objects, as a theory file.
-fn discrete(path: &std::path::Path, n: usize) {
-    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
-    let text = format!(
-        "{{\"catcheck\":1,\"entries\":[{{\"kind\":\"category\",\"name\":\"D\",\"objects\":[{}],\"arrows\":[]}}]}}",
-        objs.join(",")
-    );
-    std::fs::write(path, text).unwrap();
-}
 
 fn check(out: std::process::Output) {
     let err = String::from_utf8_lossy(&out.stderr);
@@ -27,8 +18,8 @@ fn check(out: std::process::Output) {
 
 #[test]
 fn past_the_budget_is_exit_3_with_a_message() {
-    let p = std::env::temp_dir().join(format!("catcheck-oom-{}.json", std::process::id()));
-    discrete(&p, 30_000);
+    let d = fresh_dir("oom");
+    let p = discrete_theory(&d, 30_000);
     let out = Command::new(EXE)
         .args(["iso"])
         .arg(&p)
@@ -48,7 +39,7 @@ fn past_the_budget_is_exit_3_with_a_message() {
         .output()
         .unwrap();
     check(out);
-    let _ = std::fs::remove_file(&p);
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 #[test]

@@ -4,27 +4,9 @@
 //! an `iso` of 30,000 objects, 11.9 GB for `funcat` of 100,000) fail the test by aborting.
 #![cfg(unix)]
 
-use std::path::PathBuf;
+use catcheck_gen::files::{discrete_theory, fresh_dir};
+
 use std::process::Command;
-
-fn dir(tag: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-mem-{tag}-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-/// `{"catcheck":1,"entries":[...]}` with one explicit category of `n` objects and no other
-/// arrows.
-fn discrete(d: &std::path::Path, n: usize) -> PathBuf {
-    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
-    let text = format!(
-        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}}]}}"#,
-        objs.join(",")
-    );
-    let p = d.join(format!("discrete_{n}.json"));
-    std::fs::write(&p, text).unwrap();
-    p
-}
 
 /// Runs catcheck with `args` under a virtual-memory cap of `kb` KB.
 fn run_capped(kb: u64, args: &[&str]) -> (i32, String, String) {
@@ -50,8 +32,8 @@ const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
 
 #[test]
 fn iso_of_a_discrete_category_of_30000_objects_fits_in_a_small_budget() {
-    let d = dir("iso");
-    let p = discrete(&d, 30_000);
+    let d = fresh_dir("mem-iso");
+    let p = discrete_theory(&d, 30_000);
     let p = p.to_str().unwrap();
     let (code, out, err) = run_capped(1_000_000, &["iso", p, p, "--timeout", "120"]);
     assert_eq!(code, 0, "{out}{err}");
@@ -60,8 +42,8 @@ fn iso_of_a_discrete_category_of_30000_objects_fits_in_a_small_budget() {
 
 #[test]
 fn funcat_of_a_discrete_category_of_100000_objects_refuses_without_enumerating() {
-    let d = dir("funcat");
-    let p = discrete(&d, 100_000);
+    let d = fresh_dir("mem-funcat");
+    let p = discrete_theory(&d, 100_000);
     let (code, out, err) = run_capped(1_000_000, &["funcat", p.to_str().unwrap(), Z3]);
     assert_eq!(code, 2, "{out}{err}");
     assert!(
@@ -72,8 +54,8 @@ fn funcat_of_a_discrete_category_of_100000_objects_refuses_without_enumerating()
 
 #[test]
 fn functors_from_a_group_into_30000_objects_are_counted_by_object() {
-    let d = dir("count");
-    let p = discrete(&d, 30_000);
+    let d = fresh_dir("mem-count");
+    let p = discrete_theory(&d, 30_000);
     // The old code took 101 s: undecided (exit 3) at this budget.
     let (code, out, err) = run_capped(
         1_000_000,
@@ -92,7 +74,7 @@ fn functors_from_a_group_into_30000_objects_are_counted_by_object() {
 
 #[test]
 fn a_thin_chain_above_the_closure_limit_is_refused_before_allocating() {
-    let d = dir("chain");
+    let d = fresh_dir("mem-chain");
     let n = 40_000;
     let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
     let rel: Vec<String> = (0..n - 1)

@@ -37,6 +37,7 @@
 
 pub mod cli;
 pub mod families;
+pub mod files;
 pub mod json_contract;
 pub mod random;
 pub mod strategies;

@@ -1,0 +1,36 @@
+//! Files for the command-line tests: fresh temporary folders, their listings, and generated
+//! theory files too large to ship (issue 13's reproducers).
+
+use std::path::{Path, PathBuf};
+
+/// An empty folder `catcheck-{tag}-{pid}` under the system's temporary folder (emptied if a
+/// previous run left it). Panics if it cannot be made: a test with no folder cannot run.
+pub fn fresh_dir(tag: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("catcheck-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// The names of the entries of folder `d`, sorted.
+pub fn file_names(d: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(d)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+        .collect();
+    v.sort();
+    v
+}
+
+/// Writes `{"catcheck":1,"entries":[...]}` with one explicit category `D` of `n` objects
+/// `o0 .. o{n-1}` and no other arrows to `d/discrete_{n}.json`, and returns that path.
+pub fn discrete_theory(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}}]}}"#,
+        objs.join(",")
+    );
+    let p = d.join(format!("discrete_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
