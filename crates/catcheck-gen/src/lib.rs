@@ -8,6 +8,7 @@
 //! | [`cli`] | running a program of the workspace from a test: exit status, stdout, stderr, the JSON document |
 //! | [`json_contract`] | the `--json` contract of both programs: GUIDE.md's key-type table and the check of a document against it |
 //! | [`families`] | fixed families: abelian and dihedral groups, two groups of order 16, semidirect products `Z_m ⋊ Z_n`, grids, the block model's category of mobility, isomorphic copies of an object |
+//! | [`files`] | for the command-line tests: fresh temporary folders, their listings, generated theory files too large to ship (a discrete category of n objects) |
 //!
 //! ```
 //! use catcheck_gen::random::{random_category, random_relabel, rng};
