@@ -32,6 +32,21 @@ pub fn describe(v: Json<'_>) -> String {
     }
 }
 
+/// Appends one key to a path: `.key` after something (`key` first) for a key of letters,
+/// digits and `_`; otherwise `["key"]` quoted, so that an empty key, or one with a dot or a
+/// space, still names one place (`[""]`, `entries[0].objects["a.b"]`).
+pub(crate) fn push_key(s: &mut String, key: &str) {
+    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if plain {
+        if !s.is_empty() {
+            s.push('.');
+        }
+        s.push_str(key);
+    } else {
+        s.push_str(&format!("[{key:?}]"));
+    }
+}
+
 impl<'a> Node<'a> {
     /// The root node of a document.
     pub fn root(value: Json<'a>) -> Self {
@@ -54,11 +69,9 @@ impl<'a> Node<'a> {
 
     /// The path of a key below this node.
     pub fn key_path(&self, key: &str) -> String {
-        if self.path.is_empty() {
-            key.to_string()
-        } else {
-            format!("{}.{key}", self.path)
-        }
+        let mut s = self.path.to_string();
+        push_key(&mut s, key);
+        s
     }
 
     /// The path of an index below this node.

@@ -358,12 +358,7 @@ impl Builder<'_> {
         let mut s = String::new();
         for seg in &self.path {
             match seg {
-                Seg::Key(k) => {
-                    if !s.is_empty() {
-                        s.push('.');
-                    }
-                    s.push_str(self.doc.str_at(*k));
-                }
+                Seg::Key(k) => super::json::push_key(&mut s, self.doc.str_at(*k)),
                 Seg::Index(i) => s.push_str(&format!("[{i}]")),
             }
         }

@@ -762,3 +762,25 @@ fn every_one_value_replacement_is_answered_without_a_panic() {
     // All three outcomes occur, so the loop exercised the checks, not only the reader.
     assert!(answered.iter().all(|&n| n > 0), "{answered:?}");
 }
+
+#[test]
+fn a_path_through_an_empty_or_dotted_key_still_names_a_place() {
+    // Found by the `certificate` fuzz target: an unknown empty key gave an empty path.
+    let mut c = z3_iso();
+    c[""] = json!([1]);
+    let (at, message) = malformed(&c);
+    assert_eq!(at, "[\"\"]");
+    assert!(message.starts_with("unknown key \"\""), "{message}");
+    let mut c = z3_iso();
+    c["a.b"] = json!(1);
+    assert_eq!(malformed(&c).0, "[\"a.b\"]");
+    let mut c = z3_iso();
+    c["witness"]["forward"][""] = json!(1);
+    assert_eq!(malformed(&c).0, "witness.forward[\"\"]");
+    // A duplicate empty key, refused while reading.
+    let text = r#"{"": 1, "": 2}"#;
+    match verify(text) {
+        Err(CertError::Malformed(m)) => assert_eq!(m.at, "[\"\"]"),
+        other => panic!("expected a malformed certificate, got {other:?}"),
+    }
+}

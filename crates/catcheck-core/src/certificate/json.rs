@@ -26,10 +26,9 @@ impl Path<'_> {
         match self {
             Path::Root => Ok(false),
             Path::Key(parent, key) => {
-                if parent.write(f)? {
-                    f.write_str(".")?;
-                }
-                f.write_str(key)?;
+                let mut s = String::new();
+                push_key(&mut s, parent.write(f)?, key);
+                f.write_str(&s)?;
                 Ok(true)
             }
             Path::Index(parent, i) => {
@@ -38,6 +37,21 @@ impl Path<'_> {
                 Ok(true)
             }
         }
+    }
+}
+
+/// Appends one key to a path being written: `.key` after something (`key` first) for a key of
+/// letters, digits and `_`; otherwise `["key"]` quoted, so that an empty key or one with a dot
+/// still names a place (`[""]`, `left["a.b"]`).
+fn push_key(s: &mut String, after: bool, key: &str) {
+    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
+    if plain {
+        if after {
+            s.push('.');
+        }
+        s.push_str(key);
+    } else {
+        s.push_str(&format!("[{key:?}]"));
     }
 }
 
@@ -196,10 +210,8 @@ impl Ctx {
         for seg in &self.path {
             match seg {
                 Seg::Key(k) => {
-                    if !s.is_empty() {
-                        s.push('.');
-                    }
-                    s.push_str(k);
+                    let after = !s.is_empty();
+                    push_key(&mut s, after, k);
                 }
                 Seg::Index(i) => s.push_str(&format!("[{i}]")),
             }
