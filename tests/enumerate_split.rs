@@ -15,10 +15,7 @@ fn run(args: &[&str]) -> (i32, String, String) {
 use catcheck_gen::cli::last_json;
 
 fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-split-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+    catcheck_gen::files::fresh_dir(&format!("split-{name}"))
 }
 
 /// The keys that must agree between a whole run and its merged parts.
@@ -134,6 +131,14 @@ fn merge_refuses_missing_duplicated_and_mismatched_parts() {
     refuse(
         &[&six[0], &six[1], &forged, &six[3]],
         &[&forged, "part 2/4", "different digest"],
+    );
+    // A key given twice (the first `count` would have been overridden by the last).
+    let twice = d.join("twice.json");
+    std::fs::write(&twice, text.replacen('{', "{\"count\": \"1\", ", 1)).unwrap();
+    let twice = twice.display().to_string();
+    refuse(
+        &[&six[0], &six[1], &twice, &six[3]],
+        &[&twice, "duplicate key \"count\""],
     );
     // Not a part at all.
     let junk = d.join("junk.json");

@@ -152,9 +152,16 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         let text = catcheck::theory::read_text(f)
             .map_err(|e| CliError(format!("merge: {name}: {}", e.message)))?;
         // The whole file is one JSON document, or its last line is.
-        let v: serde_json::Value = serde_json::from_str(&text)
-            .or_else(|_| serde_json::from_str(text.lines().last().unwrap_or("")))
+        let doc = if serde_json::from_str::<serde_json::Value>(&text).is_ok() {
+            text.as_str()
+        } else {
+            text.lines().last().unwrap_or("")
+        };
+        let v: serde_json::Value = serde_json::from_str(doc)
             .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
+        // A key given twice is refused (as in theory files), not read as its last value.
+        catcheck::theory::tape::Doc::parse(doc, None)
+            .map_err(|e| CliError(format!("merge: {name}: {e}")))?;
         let p = PartSummary::from_json(&v).map_err(|e| CliError(format!("merge: {name}: {e}")))?;
         parts.push((name, p));
     }
