@@ -169,17 +169,24 @@ pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> Category {
     checked(t, "a transformation monoid")
 }
 
-/// A preorder as an explicit category: one arrow `x → y` per pair `x ≤ y`, named `x<=y`.
+/// A preorder as an explicit category: one arrow `x → y` per pair `x ≤ y`, named `x<=y`, in
+/// the order of `x`, then `y`. Time O(objects + arrows · log) (the pairs are read from the
+/// components' reachability bitsets, not from all `n²` pairs); use [`expand`] for a size check
+/// first.
 pub fn from_preorder(p: &Preorder) -> Result<Category, ConstructError> {
     let n = p.n_objects();
     let mut ends = Vec::new();
     let mut index = HashMap::new();
+    let mut ys: Vec<usize> = Vec::new();
     for x in p.objects() {
-        for y in p.objects() {
-            if p.le(x, y) {
-                index.insert((x.index(), y.index()), ends.len());
-                ends.push((x.index(), y.index()));
-            }
+        ys.clear();
+        for d in p.reachable_components(p.component(x)).iter_ones() {
+            ys.extend(p.members(d).iter().map(|y| y.index()));
+        }
+        ys.sort_unstable();
+        for &y in &ys {
+            index.insert((x.index(), y), ends.len());
+            ends.push((x.index(), y));
         }
     }
     let ids: Vec<usize> = (0..n).map(|x| index[&(x, x)]).collect();
@@ -192,6 +199,52 @@ pub fn from_preorder(p: &Preorder) -> Result<Category, ConstructError> {
         .collect();
     c.set_names(Some(onames), Some(anames))?;
     Ok(Category::new(c)?)
+}
+
+/// The largest thin category [`expand`] turns into a table, in arrows.
+pub const MAX_EXPAND_ARROWS: u64 = 1_000_000;
+
+/// Why [`expand`] refused.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum ExpandError {
+    /// The thin category has more than [`MAX_EXPAND_ARROWS`] arrows.
+    TooLarge {
+        /// Its number of arrows.
+        arrows: num_bigint::BigUint,
+    },
+    /// The table could not be built.
+    Construct(ConstructError),
+}
+
+impl fmt::Display for ExpandError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            ExpandError::TooLarge { arrows } => write!(
+                f,
+                "thin with {arrows} arrows, above the limit of {MAX_EXPAND_ARROWS} arrows for a table"
+            ),
+            ExpandError::Construct(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for ExpandError {}
+
+/// A checked category as an explicit one: an explicit category as it is, a thin one through
+/// [`from_preorder`] when it has at most [`MAX_EXPAND_ARROWS`] arrows (checked before anything
+/// is built).
+pub fn expand(c: &crate::core::Checked) -> Result<Category, ExpandError> {
+    match c {
+        crate::core::Checked::Explicit(c) => Ok(c.clone()),
+        crate::core::Checked::Thin(p) => {
+            let arrows = p.n_arrows();
+            if arrows > num_bigint::BigUint::from(MAX_EXPAND_ARROWS) {
+                return Err(ExpandError::TooLarge { arrows });
+            }
+            from_preorder(p).map_err(ExpandError::Construct)
+        }
+    }
 }
 
 /// The free category on a directed acyclic graph: arrows are the paths (identities included).

@@ -454,3 +454,43 @@ fn comparison_with_a_candidate_functor() {
         .reason()
         .starts_with("not equivalent, so not isomorphic"));
 }
+
+#[test]
+fn a_thin_category_is_expanded_in_the_order_of_its_pairs_and_refused_above_the_limit() {
+    use catcheck::construct::{expand, ExpandError, MAX_EXPAND_ARROWS};
+    // A diamond with an isomorphic pair: 0 <= 1 ~ 2 <= 3, objects given out of order.
+    let p = Preorder::from_relation(4, &[(0, 2), (2, 1), (1, 2), (1, 3)]).unwrap();
+    let c = expand(&Checked::Thin(p.clone())).unwrap();
+    let mut pairs = Vec::new();
+    for x in p.objects() {
+        for y in p.objects() {
+            if p.le(x, y) {
+                pairs.push((x.index(), y.index()));
+            }
+        }
+    }
+    let ends: Vec<(usize, usize)> = c
+        .arrows()
+        .map(|a| (c.dom(a).index(), c.cod(a).index()))
+        .collect();
+    assert_eq!(
+        ends, pairs,
+        "one arrow per pair x <= y, in the order of x then y"
+    );
+    // A discrete preorder of 30,000 objects: 30,000 arrows, built from the bitsets (not from
+    // all 9·10^8 pairs).
+    let big = Preorder::from_relation(30_000, &[]).unwrap();
+    let c = expand(&Checked::Thin(big)).unwrap();
+    assert_eq!(c.n_arrows(), 30_000);
+    // Above the limit: refused before anything is built.
+    let n = 1_500;
+    let edges: Vec<(usize, usize)> = (1..n).map(|i| (i - 1, i)).collect();
+    let chain = Preorder::from_relation(n, &edges).unwrap();
+    match expand(&Checked::Thin(chain)) {
+        Err(ExpandError::TooLarge { arrows }) => {
+            assert_eq!(arrows.to_string(), "1125750");
+            assert!(1_125_750 > MAX_EXPAND_ARROWS);
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -11,7 +11,6 @@
 #![deny(missing_docs)]
 
 use catcheck::check::{check_entry, check_table, Verdict};
-use catcheck::construct::from_preorder;
 use catcheck::core::axioms::AssocMethod;
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
@@ -54,10 +53,6 @@ create_exception!(
      `catcheck check` prints them; `counterexamples` gives them as dicts (`kind`, `message`, \
      `at`)."
 );
-
-/// The largest thin category expanded into a table (functors between a thin and an explicit
-/// category, canonical forms): the limit of `catcheck functors`.
-const MAX_EXPAND_ARROWS: u64 = 1_000_000;
 
 /// How many counterexamples an invalid category reports by default (`catcheck check`'s
 /// `--max-errors`).
@@ -283,20 +278,10 @@ fn rows_to_line(rows: &Bound<'_, PyAny>) -> PyResult<String> {
     Ok(Value::Array(out).to_string())
 }
 
+/// The category as a table; a thin one is expanded (the library's limit,
+/// `catcheck::construct::MAX_EXPAND_ARROWS`, checked before anything is built).
 fn expand(c: &PyCategory) -> PyResult<Category> {
-    match &c.inner {
-        Checked::Explicit(c) => Ok(c.clone()),
-        Checked::Thin(p) => {
-            let m = p.n_arrows();
-            if m > num_bigint::BigUint::from(MAX_EXPAND_ARROWS) {
-                return Err(error(format!(
-                    "{} is thin with {m} arrows; functors between a thin and an explicit category expand the thin one into a table, which is limited to {MAX_EXPAND_ARROWS} arrows",
-                    c.label
-                )));
-            }
-            from_preorder(p).map_err(|e| error(format!("{}: {e}", c.label)))
-        }
-    }
+    catcheck::construct::expand(&c.inner).map_err(|e| error(format!("{}: {e}", c.label)))
 }
 
 fn table_rows(c: &FiniteCategory) -> Vec<Vec<usize>> {

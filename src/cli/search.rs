@@ -11,7 +11,6 @@ use super::args::{
     VerifyArgs,
 };
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
-use catcheck::construct::from_preorder;
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
@@ -190,25 +189,18 @@ enum Side {
     Thin(Preorder, Preorder),
 }
 
-const MAX_EXPAND_ARROWS: u64 = 1_000_000;
-
 /// Why a thin category is expanded into a table, for the refusal message.
 const WHY_MIXED: &str = "functors between a thin and an explicit category expand the thin one";
 const WHY_FUNCAT: &str = "funcat builds Fun(A, B) from tables and expands a thin category";
 
 fn expand(c: &Checked, label: &str, why: &str) -> Result<Category, CliError> {
-    match c {
-        Checked::Explicit(c) => Ok(c.clone()),
-        Checked::Thin(p) => {
-            let m = p.n_arrows();
-            if m > num_bigint::BigUint::from(MAX_EXPAND_ARROWS) {
-                return Err(CliError(format!(
-                    "{label} is thin with {m} arrows; {why} into a table, which is limited to {MAX_EXPAND_ARROWS} arrows"
-                )));
-            }
-            from_preorder(p).map_err(|e| CliError(format!("{label}: {e}")))
-        }
-    }
+    use catcheck::construct::{ExpandError, MAX_EXPAND_ARROWS};
+    catcheck::construct::expand(c).map_err(|e| match e {
+        ExpandError::TooLarge { arrows } => CliError(format!(
+            "{label} is thin with {arrows} arrows; {why} into a table, which is limited to {MAX_EXPAND_ARROWS} arrows"
+        )),
+        e => CliError(format!("{label}: {e}")),
+    })
 }
 
 fn parse_fix(fix: &str, src: &Checked, dst: &Checked) -> Result<(bool, usize, usize), CliError> {
