@@ -134,6 +134,47 @@ pub fn write_whole(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
     f.commit()
 }
 
+/// A set of files written into one folder that are all there or none: each file is whole or
+/// absent by itself ([`write_whole`]), and when one write fails the files this set already
+/// wrote are removed too (a figure, or a table and its charts, is never left in part).
+#[derive(Debug)]
+pub struct FileSet {
+    dir: PathBuf,
+    written: Vec<PathBuf>,
+}
+
+impl FileSet {
+    /// A set of files in `dir` (which must exist).
+    pub fn new(dir: &Path) -> FileSet {
+        FileSet {
+            dir: dir.to_path_buf(),
+            written: Vec::new(),
+        }
+    }
+
+    /// Writes `dir/name` whole. On an error, every file this set wrote before is removed and
+    /// the error is returned with the path that failed.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<(), (PathBuf, std::io::Error)> {
+        let p = self.dir.join(name);
+        if let Err(e) = write_whole(&p, bytes) {
+            for f in self.written.drain(..) {
+                let _ = std::fs::remove_file(f);
+            }
+            return Err((p, e));
+        }
+        self.written.push(p);
+        Ok(())
+    }
+
+    /// The names written so far, in order.
+    pub fn names(&self) -> Vec<String> {
+        self.written
+            .iter()
+            .filter_map(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+            .collect()
+    }
+}
+
 /// Removes every live temporary file and keeps the registry locked for the rest of the
 /// process, so that no temporary is created or renamed afterwards: for a handler that ends the
 /// process next (Ctrl-C). Returns how many it removed.

@@ -109,3 +109,51 @@ fn a_full_disk_leaves_no_part_of_fig4() {
     assert!(err.contains("No space left on device"), "{err}");
     assert!(left.is_empty(), "{left:?}");
 }
+
+/// An 8 KiB tmpfs: `gripper accuracy` writes two of its six files, fails on the third, exits 2
+/// and removes the two (its tables and charts are all there or none).
+#[test]
+fn a_full_disk_leaves_no_part_of_accuracy() {
+    let d = fresh_dir("clobber-accuracy");
+    let ok = Command::new("mount")
+        .args(["-t", "tmpfs", "-o", "size=8k", "tmpfs"])
+        .arg(&d)
+        .status()
+        .is_ok_and(|s| s.success());
+    if !ok {
+        eprintln!("skipped: cannot mount a small tmpfs (not root?)");
+        return;
+    }
+    let o = Command::new(EXE)
+        .args([
+            "gripper",
+            "accuracy",
+            "--runs-list",
+            "2,4",
+            "--resamples",
+            "5",
+            "--cycles",
+            "100",
+            "--tracker-n",
+            "128",
+            "--tracker-runs",
+            "1",
+            "--out",
+        ])
+        .arg(&d)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr).into_owned();
+    let left: Vec<_> = std::fs::read_dir(&d)
+        .map(|r| r.map(|e| e.unwrap().file_name()).collect())
+        .unwrap_or_default();
+    let _ = Command::new("umount").arg(&d).status();
+    let _ = std::fs::remove_dir_all(&d);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("No space left on device"), "{err}");
+    assert!(
+        err.contains("the files written before it were removed"),
+        "{err}"
+    );
+    assert!(left.is_empty(), "{left:?}");
+}

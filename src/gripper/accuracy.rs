@@ -18,6 +18,7 @@ use super::stats::{simulate, Keep, Progress};
 use super::target::TargetKind;
 use super::GripperError;
 use crate::chart::{Chart, Series, Style};
+use crate::output::FileSet;
 use rand::{Rng, SeedableRng};
 use std::path::Path;
 
@@ -219,12 +220,15 @@ pub struct AccuracyCsv {
     pub incremental_vs_full: String,
 }
 
-fn write(dir: &Path, name: &str, text: &str) -> Result<(), GripperError> {
-    let p = dir.join(name);
-    crate::output::write_whole(&p, text.as_bytes()).map_err(|e| GripperError::Io {
-        path: p.display().to_string(),
-        why: format!("cannot write: {e}"),
-    })
+/// Writes one file through `files`: when a write fails the files already written are removed
+/// too, so the tables and charts are all there or none ([`crate::output::FileSet`]).
+fn write(files: &mut FileSet, name: &str, text: &str) -> Result<(), GripperError> {
+    files
+        .write(name, text.as_bytes())
+        .map_err(|(p, e)| GripperError::Io {
+            path: p.display().to_string(),
+            why: format!("cannot write: {e} (the files written before it were removed)"),
+        })
 }
 
 /// Writes the tables and charts of `catcheck gripper accuracy` into `dir` (which must exist):
@@ -238,6 +242,7 @@ pub fn write_accuracy(
     cycles: usize,
     threads: usize,
 ) -> Result<AccuracyCsv, GripperError> {
+    let mut files = FileSet::new(dir);
     let mut csv = String::from(
         "runs,cross54_mean,cross54_se,cross43_mean,cross43_se,cross32_mean,cross32_se,ra_final_se,seconds\n",
     );
@@ -255,7 +260,7 @@ pub fn write_accuracy(
             r.seconds
         ));
     }
-    write(dir, "runs_vs_error.csv", &csv)?;
+    write(&mut files, "runs_vs_error.csv", &csv)?;
     let runs_vs_error = csv;
     let pts = |f: &dyn Fn(&AccuracyRow) -> f64| {
         rows.iter()
@@ -292,7 +297,7 @@ pub fn write_accuracy(
         log_x: true,
         ..Chart::default()
     };
-    write(dir, "runs_vs_crossover_se.svg", &chart.to_svg())?;
+    write(&mut files, "runs_vs_crossover_se.svg", &chart.to_svg())?;
     let chart = Chart {
         title: format!(
             "Standard error of R_a at cycle {} (S_min = 2) against runs",
@@ -309,7 +314,7 @@ pub fn write_accuracy(
         log_x: true,
         ..Chart::default()
     };
-    write(dir, "runs_vs_ra_se.svg", &chart.to_svg())?;
+    write(&mut files, "runs_vs_ra_se.svg", &chart.to_svg())?;
     let chart = Chart {
         title: format!("Time for the four R_a curves of Fig. 4D ({threads} threads)"),
         xlabel: "runs (log scale)".into(),
@@ -323,7 +328,7 @@ pub fn write_accuracy(
         log_x: true,
         ..Chart::default()
     };
-    write(dir, "runs_vs_time.svg", &chart.to_svg())?;
+    write(&mut files, "runs_vs_time.svg", &chart.to_svg())?;
     let mut csv =
         String::from("n,smax,incremental_cycles_per_s,full_cycles_per_s,speedup,identical\n");
     for r in trk {
@@ -337,7 +342,7 @@ pub fn write_accuracy(
             r.identical
         ));
     }
-    write(dir, "incremental_vs_full.csv", &csv)?;
+    write(&mut files, "incremental_vs_full.csv", &csv)?;
     let incremental_vs_full = csv;
     let chart = Chart {
         title: "Incremental update against full recomputation (1 thread, identical output)".into(),
@@ -360,7 +365,7 @@ pub fn write_accuracy(
         log_x: true,
         ..Chart::default()
     };
-    write(dir, "incremental_vs_full.svg", &chart.to_svg())?;
+    write(&mut files, "incremental_vs_full.svg", &chart.to_svg())?;
     Ok(AccuracyCsv {
         runs_vs_error,
         incremental_vs_full,

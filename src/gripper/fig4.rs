@@ -25,6 +25,7 @@ use super::GripperError;
 use crate::chart::{side_by_side, Chart, Series, Style};
 use crate::count::closed;
 use crate::count::exact::log10_natural;
+use crate::output::FileSet;
 use std::path::Path;
 
 /// The configuration of `catcheck gripper fig4`.
@@ -63,37 +64,30 @@ pub struct Fig4Summary {
     pub cycles_simulated: u64,
 }
 
-/// Writes one file of the figure. When a write fails (a full disk) the files this run already
-/// wrote are removed too: the figure's files are all there or none (each file is whole or absent
-/// by itself, `crate::output`).
-fn write(dir: &Path, name: &str, text: &str, files: &mut Vec<String>) -> Result<(), GripperError> {
-    let p = dir.join(name);
-    crate::output::write_whole(&p, text.as_bytes()).map_err(|e| {
-        for f in files.iter() {
-            let _ = std::fs::remove_file(dir.join(f));
-        }
-        GripperError::Io {
+/// Writes one file of the figure through `files`: when a write fails (a full disk) the files
+/// this run already wrote are removed too, so the figure's files are all there or none
+/// ([`crate::output::FileSet`]).
+fn write(files: &mut FileSet, name: &str, text: &str) -> Result<(), GripperError> {
+    files
+        .write(name, text.as_bytes())
+        .map_err(|(p, e)| GripperError::Io {
             path: p.display().to_string(),
             why: format!("cannot write: {e} (the files written before it were removed)"),
-        }
-    })?;
-    files.push(name.to_string());
-    Ok(())
+        })
 }
 
 fn profile_panel(
-    dir: &Path,
     name: &str,
     title: &str,
     target: &TargetKind,
-    files: &mut Vec<String>,
+    files: &mut FileSet,
 ) -> Result<(), GripperError> {
     let v = target.profile(1024, 8);
     let mut csv = String::from("x,target\n");
     for (x, t) in v.iter().enumerate() {
         csv.push_str(&format!("{x},{t:.8}\n"));
     }
-    write(dir, &format!("{name}.csv"), &csv, files)?;
+    write(files, &format!("{name}.csv"), &csv)?;
     let chart = Chart {
         title: title.into(),
         xlabel: "pixel x".into(),
@@ -106,7 +100,7 @@ fn profile_panel(
         )],
         ..Chart::default()
     };
-    write(dir, &format!("{name}.svg"), &chart.to_svg(), files)
+    write(files, &format!("{name}.svg"), &chart.to_svg())
 }
 
 fn ra_series(st: &Stats, name: &str, color: &str) -> Series {
@@ -212,16 +206,14 @@ pub fn write_fig4(
     cfg: &Fig4Config,
     progress: Option<&Progress>,
 ) -> Result<Fig4Summary, GripperError> {
-    let mut files = Vec::new();
+    let mut files = FileSet::new(dir);
     profile_panel(
-        dir,
         "fig4a",
         "Fig. 4A: TARGET A = sin(2πx/N·8)",
         &TargetKind::A,
         &mut files,
     )?;
     profile_panel(
-        dir,
         "fig4b",
         "Fig. 4B: TARGET B = 0.8·(sin(2πx/N·4) + sin(2πx/N·8))",
         &TargetKind::B,
@@ -275,7 +267,7 @@ pub fn write_fig4(
             csv.push('\n');
         }
         let name = if ti == 0 { "fig4d" } else { "fig4d_b" };
-        write(dir, &format!("{name}.csv"), &csv, &mut files)?;
+        write(&mut files, &format!("{name}.csv"), &csv)?;
         let labels = ["5→4", "4→3", "3→2"];
         let chart = Chart {
             title: format!(
@@ -295,7 +287,7 @@ pub fn write_fig4(
                 .collect(),
             ..Chart::default()
         };
-        write(dir, &format!("{name}.svg"), &chart.to_svg(), &mut files)?;
+        write(&mut files, &format!("{name}.svg"), &chart.to_svg())?;
     }
     let identical_until_a = (0..=cfg.cycles)
         .find(|&t| (1..4).any(|k| curves[0][k].ra_sum[t] != curves[0][0].ra_sum[t]));
@@ -312,7 +304,7 @@ pub fn write_fig4(
             b2.ra_sem(t)
         ));
     }
-    write(dir, "fig4f.csv", &csv, &mut files)?;
+    write(&mut files, "fig4f.csv", &csv)?;
     let chart = Chart {
         title: format!("Fig. 4F: R_a, TARGET A and B, S_min = 2, {} runs", cfg.runs),
         xlabel: "cycle".into(),
@@ -323,7 +315,7 @@ pub fn write_fig4(
         ],
         ..Chart::default()
     };
-    write(dir, "fig4f.svg", &chart.to_svg(), &mut files)?;
+    write(&mut files, "fig4f.svg", &chart.to_svg())?;
 
     // Panel G: particles, window t-9..t; mean over runs and run 0.
     let run0 = |target: TargetKind| -> Result<Vec<f64>, GripperError> {
@@ -353,7 +345,7 @@ pub fn write_fig4(
             mean_a[t], mean_b[t], r0a[t], r0b[t]
         ));
     }
-    write(dir, "fig4g.csv", &csv, &mut files)?;
+    write(&mut files, "fig4g.csv", &csv)?;
     let pts = |v: &[f64]| {
         v.iter()
             .enumerate()
@@ -373,7 +365,7 @@ pub fn write_fig4(
         ],
         ..Chart::default()
     };
-    write(dir, "fig4g.svg", &chart.to_svg(), &mut files)?;
+    write(&mut files, "fig4g.svg", &chart.to_svg())?;
 
     // Panel C: snapshots of one run, TARGET B.
     let m = params(TargetKind::B, 2).model()?;
@@ -403,7 +395,7 @@ pub fn write_fig4(
         }
         csv.push('\n');
     }
-    write(dir, "fig4c.csv", &csv, &mut files)?;
+    write(&mut files, "fig4c.csv", &csv)?;
     let palette = ["#999", "#c8a", "#a6c", "#46c", "#2a8", "#c60", "#d00"];
     let mut series = vec![Series::new(
         "TARGET B",
@@ -434,7 +426,7 @@ pub fn write_fig4(
         series,
         ..Chart::default()
     };
-    write(dir, "fig4c.svg", &chart.to_svg(), &mut files)?;
+    write(&mut files, "fig4c.svg", &chart.to_svg())?;
 
     // Panel E.
     let mut csv = String::from("scale,areas,states,transitions,log10_states,log10_transitions\n");
@@ -449,11 +441,11 @@ pub fn write_fig4(
         csv.push_str(&format!("{s},{m},{st},{tr},{ls:.3},{lt:.3}\n"));
         rows.push((s, m, ls, lt));
     }
-    write(dir, "fig4e.csv", &csv, &mut files)?;
-    write(dir, "fig4e.svg", &panel_e_svg(&rows), &mut files)?;
+    write(&mut files, "fig4e.csv", &csv)?;
+    write(&mut files, "fig4e.svg", &panel_e_svg(&rows))?;
 
     Ok(Fig4Summary {
-        files,
+        files: files.names(),
         crossovers_a: cross[0],
         crossovers_b: cross[1],
         identical_until_a,
