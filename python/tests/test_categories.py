@@ -168,3 +168,20 @@ def test_thin_categories(cli, root):
     assert catcheck.is_isomorphic(d, d)
     assert catcheck.skeleton(d).n_objects == 6
     assert len(catcheck.canon(d).table()) == d.n_arrows
+
+
+def test_a_thin_category_too_large_for_a_table_is_refused_with_its_size(tmp_path):
+    # A chain of 1,500 objects: 1,125,750 arrows, above the 1,000,000 arrows of a table. The
+    # message is the library's (not the one `functors` gives for a thin and an explicit category).
+    n = 1500
+    objects = [f"o{i}" for i in range(n)]
+    entry = {"kind": "thin", "name": "C", "objects": objects,
+             "relation": [[objects[i - 1], objects[i]] for i in range(1, n)]}
+    p = tmp_path / "chain.json"
+    p.write_text(json.dumps({"catcheck": 1, "entries": [entry]}))
+    c = Category.from_file(p)
+    assert c.n_arrows == 1125750
+    with pytest.raises(catcheck.CatcheckError) as e:
+        c.table()
+    assert "thin with 1125750 arrows, above the limit of 1000000 arrows for a table" in str(e.value)
+    assert "functors between" not in str(e.value)
