@@ -194,3 +194,24 @@ pub fn exit_quietly_on_closed_stdout() {
         default_hook(info)
     }));
 }
+
+/// The one JSON document of a command's `--json` output (GUIDE.md "JSON output"): `body`'s keys
+/// (a body that is not an object goes under `value`) with `command` (the subcommand path, for
+/// example `"gripper simulate"`) and `catcheck_version` (the package version, as
+/// `catcheck::VERSION`). Both programs print through this.
+pub fn json_document(command: &str, body: serde_json::Value) -> serde_json::Value {
+    let mut map = match body {
+        serde_json::Value::Object(m) => m,
+        other => {
+            let mut m = serde_json::Map::new();
+            m.insert("value".to_string(), other);
+            m
+        }
+    };
+    map.insert("command".to_string(), command.into());
+    map.insert(
+        "catcheck_version".to_string(),
+        env!("CARGO_PKG_VERSION").into(),
+    );
+    serde_json::Value::Object(map)
+}

@@ -228,17 +228,8 @@ pub fn write_stdout(bytes: &[u8]) -> Result<i32, CliError> {
 /// `catcheck_version` ([`catcheck::VERSION`]). Keys are sorted (a `serde_json` map). A body that
 /// is not an object is the value of the key `value`. GUIDE.md, "JSON output", is the contract.
 pub fn json_text<T: serde::Serialize>(command: &str, body: &T) -> Result<String, CliError> {
-    let mut map = match serde_json::to_value(body)? {
-        serde_json::Value::Object(m) => m,
-        other => {
-            let mut m = serde_json::Map::new();
-            m.insert("value".to_string(), other);
-            m
-        }
-    };
-    map.insert("command".to_string(), command.into());
-    map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
-    Ok(serde_json::Value::Object(map).to_string())
+    let body = serde_json::to_value(body)?;
+    Ok(catcheck::status::json_document(command, body).to_string())
 }
 
 /// Prints [`json_text`] of `body` as one line on standard output.

@@ -55,17 +55,7 @@ use error::BenchError;
 /// `catcheck bench SUB` was; it tells these documents from `catcheck`'s) and `catcheck_version`
 /// ([`catcheck::VERSION`]). Keys are sorted. GUIDE.md, "JSON output", is the contract.
 pub(crate) fn print_json(command: &str, body: serde_json::Value) -> Result<(), BenchError> {
-    let mut map = match body {
-        serde_json::Value::Object(m) => m,
-        other => {
-            let mut m = serde_json::Map::new();
-            m.insert("value".to_string(), other);
-            m
-        }
-    };
-    map.insert("command".to_string(), command.into());
-    map.insert("catcheck_version".to_string(), catcheck::VERSION.into());
-    outln!("{}", serde_json::Value::Object(map))
+    outln!("{}", catcheck::status::json_document(command, body))
 }
 
 /// The memory budget (`CATCHECK_MAX_MEMORY`, default half the physical memory): passing it is
