@@ -12,7 +12,9 @@
 //! The verdicts are typed values; their `serde::Serialize` form is the JSON of `catcheck check
 //! --json` (the caller serializes them).
 
-use crate::core::axioms::{check_category, AssocMethod, Violation};
+use crate::core::axioms::{
+    check_category, check_category_until, AssocMethod, Report, Stopped, Violation,
+};
 use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_functor, check_natural};
 use crate::core::thin_functor::{check_monotone, check_thin_natural};
@@ -124,7 +126,7 @@ fn violation_path(e: &CategoryEntry, v: &Violation) -> Option<String> {
         Violation::RightUnit { f, identity, .. } => (f, identity),
         _ => return None,
     };
-    e.composite_paths.get(&key).cloned()
+    e.composite_path(key.0, key.1)
 }
 
 /// Checks one entry of a theory, keeping at most `limit` counterexamples. `invalid` names the
@@ -138,11 +140,28 @@ pub fn check_entry(
     limit: usize,
     invalid: &HashSet<String>,
 ) -> Verdict {
+    match check_entry_until(t, e, m, limit, invalid, &|| false) {
+        Ok(v) => v,
+        // A predicate that never says stop never stops the check.
+        Err(_) => Verdict::new(e.name.clone(), e.kind()),
+    }
+}
+
+/// [`check_entry`] whose axiom check asks `stop` as it goes
+/// ([`crate::core::axioms::check_category_until`]): `Err` with how far it got when it said stop.
+pub fn check_entry_until(
+    t: &Theory,
+    e: &Entry,
+    m: AssocMethod,
+    limit: usize,
+    invalid: &HashSet<String>,
+    stop: &dyn Fn() -> bool,
+) -> Result<Verdict, Stopped> {
     let mut v = Verdict::new(e.name.clone(), e.kind());
     match &e.body {
         Body::Category(ce) => {
             let c = &ce.category;
-            let r = check_category(c, m, limit);
+            let r: Report = check_category_until(c, m, limit, stop)?;
             v.valid = r.is_valid();
             for x in &r.violations {
                 v.errors.push(Counterexample::new(
@@ -176,14 +195,14 @@ pub fn check_entry(
         Body::Functor(fe) => {
             let (Some(src), Some(dst)) = (t.category_view(&fe.source), t.category_view(&fe.target))
             else {
-                return v.fail("unresolved", "source or target missing".into());
+                return Ok(v.fail("unresolved", "source or target missing".into()));
             };
             v.summary = format!("functor {} → {}", fe.source, fe.target);
             if let Some(bad) = invalid_category(&[&fe.source, &fe.target], invalid) {
-                return v.fail(
+                return Ok(v.fail(
                     "invalid_category",
                     format!("cannot check: {bad} is not a valid category"),
-                );
+                ));
             }
             match (&fe.map, src, dst) {
                 (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
@@ -209,7 +228,7 @@ pub fn check_entry(
                 _ => None,
             };
             let (Some(f), Some(g)) = (fun(&ne.source), fun(&ne.target)) else {
-                return v.fail("unresolved", "source or target functor missing".into());
+                return Ok(v.fail("unresolved", "source or target functor missing".into()));
             };
             v.summary = format!(
                 "natural {} {} ⇒ {} ({} → {})",
@@ -224,14 +243,14 @@ pub fn check_entry(
                 f.target
             );
             if let Some(bad) = invalid_category(&[&f.source, &f.target], invalid) {
-                return v.fail(
+                return Ok(v.fail(
                     "invalid_category",
                     format!("cannot check: {bad} is not a valid category"),
-                );
+                ));
             }
             let (Some(src), Some(dst)) = (t.category_view(&f.source), t.category_view(&f.target))
             else {
-                return v.fail("unresolved", "source or target missing".into());
+                return Ok(v.fail("unresolved", "source or target missing".into()));
             };
             match (&f.map, &g.map, src, dst, &ne.components) {
                 (
@@ -272,7 +291,7 @@ pub fn check_entry(
             v.valid = v.errors.is_empty();
         }
     }
-    v
+    Ok(v)
 }
 
 /// The first of `names` that is an invalid explicit category.
@@ -285,16 +304,84 @@ fn invalid_category(names: &[&str], invalid: &HashSet<String>) -> Option<String>
 
 /// Checks every entry of a theory, in file order; each category's axioms are checked once.
 pub fn check_theory(t: &Theory, m: AssocMethod, limit: usize) -> Vec<Verdict> {
+    check_theory_until(t, m, limit, &|| false).verdicts
+}
+
+/// Where a check of a theory or table file stopped because its stop predicate said so (the
+/// time limit): which entry or table line, and how far its axiom check got. Its `Serialize`
+/// form is the fields of the undecided record of `catcheck check --json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct CheckStopped {
+    /// The entry's name (or `file:K` for a table line).
+    pub name: String,
+    /// The entry's position in the file, from 1 (or the table line's number, `K`).
+    pub position: usize,
+    /// How many entries (or table lines) the file has.
+    pub of: usize,
+    /// The phase of the axiom check (`typing`, `units`, `generating_set`, `associativity`).
+    pub phase: &'static str,
+    /// The steps of that phase done.
+    pub done: u64,
+    /// The steps of that phase in all.
+    pub total: u64,
+    /// The same in words: `checked associativity for 1,234 of 8,000,000,000 triples`.
+    pub progress: String,
+}
+
+impl CheckStopped {
+    fn new(name: String, position: usize, of: usize, s: Stopped) -> Self {
+        CheckStopped {
+            name,
+            position,
+            of,
+            phase: s.phase.name(),
+            done: s.done,
+            total: s.total,
+            progress: s.to_string(),
+        }
+    }
+}
+
+/// The verdicts of the entries of a theory checked so far, and where the check stopped if
+/// its predicate said so.
+#[derive(Debug, Clone)]
+pub struct TheoryCheck {
+    /// One verdict per entry checked, in file order.
+    pub verdicts: Vec<Verdict>,
+    /// Where the check stopped (`None`: every entry was checked).
+    pub stopped: Option<CheckStopped>,
+}
+
+/// [`check_theory`] that asks `stop` between entries and inside each axiom check: the entries
+/// checked before it said stop, and where it stopped.
+pub fn check_theory_until(
+    t: &Theory,
+    m: AssocMethod,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> TheoryCheck {
     let mut invalid = HashSet::new();
     let mut out = Vec::with_capacity(t.entries.len());
-    for e in &t.entries {
-        let v = check_entry(t, e, m, limit, &invalid);
+    let n = t.entries.len();
+    for (i, e) in t.entries.iter().enumerate() {
+        let v = match check_entry_until(t, e, m, limit, &invalid, stop) {
+            Ok(v) => v,
+            Err(s) => {
+                return TheoryCheck {
+                    verdicts: out,
+                    stopped: Some(CheckStopped::new(e.name.clone(), i + 1, n, s)),
+                }
+            }
+        };
         if matches!(e.body, Body::Category(_)) && !v.valid {
             invalid.insert(e.name.clone());
         }
         out.push(v);
     }
-    out
+    TheoryCheck {
+        verdicts: out,
+        stopped: None,
+    }
 }
 
 /// The verdicts on the lines of a table file (`file` labels them `file:K`).
@@ -305,6 +392,8 @@ pub struct TableCheck {
     /// Whether some line could not be read as a table (an input error, not an invalid
     /// category).
     pub unreadable: bool,
+    /// Where the check stopped ([`check_table_until`]; `None`: every line was checked).
+    pub stopped: Option<CheckStopped>,
 }
 
 /// Why a table file could not be checked.
@@ -335,16 +424,59 @@ pub fn check_table(
     m: AssocMethod,
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
+    check_table_until(text, file, m, limit, &|| false, &mut |_| Ok(()))
+}
+
+/// [`check_table`] that asks `stop` between lines and inside each axiom check, and hands each
+/// verdict to `each` as soon as it is known (so that a caller can print them as they come; an
+/// error of `each`, a failed write, ends the check with that error). The verdicts are also
+/// returned, with where the check stopped. A line that `stop` interrupts while it is being read
+/// ([`crate::theory::set_read_deadline`]) stops the check there too, with the phase `reading`.
+pub fn check_table_until<E: From<CheckError>>(
+    text: &str,
+    file: &str,
+    m: AssocMethod,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+    each: &mut dyn FnMut(&Verdict) -> Result<(), E>,
+) -> Result<TableCheck, E> {
     let mut out = TableCheck {
         verdicts: Vec::new(),
         unreadable: false,
+        stopped: None,
     };
+    let n_lines = table::lines(text).count();
     for (k, line) in table::lines(text) {
         let loc = format!("line {k}");
         let mut v = Verdict::new(format!("{file}:{k}"), "table");
         v.valid = false;
         v.sizes.line = Some(k);
+        let stopped_at = |s: Stopped| CheckStopped::new(format!("{file}:{k}"), k, n_lines, s);
+        if stop() {
+            out.stopped = Some(CheckStopped {
+                phase: "reading",
+                progress: format!("table line {k} not started"),
+                ..stopped_at(Stopped {
+                    phase: crate::core::axioms::Phase::Typing,
+                    done: 0,
+                    total: 0,
+                })
+            });
+            return Ok(out);
+        }
         match table::parse_matrix(line, &loc) {
+            Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
+                out.stopped = Some(CheckStopped {
+                    phase: "reading",
+                    progress: format!("reading the table: {}", e.message),
+                    ..stopped_at(Stopped {
+                        phase: crate::core::axioms::Phase::Typing,
+                        done: 0,
+                        total: 0,
+                    })
+                });
+                return Ok(out);
+            }
             Err(e) => {
                 out.unreadable = true;
                 v.summary = "unreadable".into();
@@ -358,7 +490,13 @@ pub fn check_table(
                         .push(Counterexample::new("structure", nc.reason, Some(&loc)));
                 }
                 Ok(c) => {
-                    let r = check_category(&c, m, limit);
+                    let r = match check_category_until(&c, m, limit, stop) {
+                        Ok(r) => r,
+                        Err(s) => {
+                            out.stopped = Some(stopped_at(s));
+                            return Ok(out);
+                        }
+                    };
                     v.valid = r.is_valid();
                     v.summary = category_summary(&c);
                     v.sizes.objects = Some(c.n_objects());
@@ -370,12 +508,14 @@ pub fn check_table(
                 }
             },
         }
+        each(&v)?;
         out.verdicts.push(v);
     }
     if out.verdicts.is_empty() {
         return Err(CheckError::NoTables {
             file: file.to_string(),
-        });
+        }
+        .into());
     }
     Ok(out)
 }

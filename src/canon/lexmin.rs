@@ -36,7 +36,9 @@
 //! ([`Canonical::verify`]) before it is returned.
 
 use super::{CanonError, Canonical, SearchStats, MAX_ARROWS};
+use crate::core::axioms::grouped;
 use crate::core::Category;
+use crate::search::budget::Budget;
 
 /// The most automorphisms kept for pruning.
 const MAX_AUTOMORPHISMS: usize = 256;
@@ -66,6 +68,7 @@ struct Search {
     automorphisms: Vec<Vec<usize>>,
     stats: SearchStats,
     max_nodes: u64,
+    budget: Budget,
 }
 
 impl Search {
@@ -191,6 +194,18 @@ impl Search {
                 nodes: self.stats.nodes,
             });
         }
+        if self.budget.expired() {
+            return Err(CanonError::OutOfTime {
+                phase: "least-table search",
+                progress: format!(
+                    "{} tree nodes, {} leaves, at label {t} of {}",
+                    grouped(self.stats.nodes),
+                    grouped(self.stats.leaves),
+                    self.n
+                ),
+                nodes: self.stats.nodes,
+            });
+        }
         if t == self.n {
             self.leaf();
             return Ok(());
@@ -271,6 +286,17 @@ pub fn lexmin_form(c: &Category) -> Result<Canonical, CanonError> {
 
 /// As [`lexmin_form`] with a budget on search-tree nodes.
 pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical, CanonError> {
+    lexmin_form_within(c, max_nodes, &Budget::unlimited())
+}
+
+/// As [`lexmin_form_with_budget`], also stopping when `budget`'s deadline passes
+/// ([`CanonError::OutOfTime`]): the clock is read while the automorphism test of the
+/// transpositions runs and at every search node.
+pub fn lexmin_form_within(
+    c: &Category,
+    max_nodes: u64,
+    budget: &Budget,
+) -> Result<Canonical, CanonError> {
     let n = c.n_arrows();
     if n > MAX_ARROWS {
         return Err(CanonError::TooLarge { arrows: n });
@@ -290,6 +316,13 @@ pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical
     }
     let mut twin = vec![false; n * n];
     for x in 0..n {
+        if budget.expired() {
+            return Err(CanonError::OutOfTime {
+                phase: "transposition test",
+                progress: format!("{x} of {n} arrows"),
+                nodes: 0,
+            });
+        }
         for y in x + 1..n {
             if is_id[x] == is_id[y] && transposition_is_automorphism(&table, n, x, y) {
                 twin[x * n + y] = true;
@@ -309,6 +342,7 @@ pub fn lexmin_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical
         automorphisms: Vec::new(),
         stats: SearchStats::default(),
         max_nodes,
+        budget: *budget,
     };
     s.go(0)?;
     // the search always reaches a leaf (the empty category's is the empty labelling)

@@ -50,7 +50,8 @@ pub mod search;
 use crate::core::functor::{check_isomorphism, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
-pub use lexmin::{lexmin_form, lexmin_form_with_budget};
+use crate::search::budget::Budget;
+pub use lexmin::{lexmin_form, lexmin_form_with_budget, lexmin_form_within};
 pub use search::SearchStats;
 use std::fmt;
 
@@ -78,6 +79,16 @@ pub enum CanonError {
     /// The relabelling found is not an isomorphism onto the canonical category (an internal
     /// error: the kernel's reason).
     WitnessRejected(String),
+    /// The deadline of the budget passed first (the answer is "undecided").
+    OutOfTime {
+        /// The phase: `initial colouring`, `colour refinement`, `canonical search`,
+        /// `certificate of a leaf`.
+        phase: &'static str,
+        /// How far it got, in words (counters of the search included).
+        progress: String,
+        /// Tree nodes visited.
+        nodes: u64,
+    },
 }
 
 impl CanonError {
@@ -98,6 +109,9 @@ impl fmt::Display for CanonError {
                 f,
                 "the canonical search stopped after {nodes} tree nodes (the budget) without finishing"
             ),
+            CanonError::OutOfTime {
+                phase, progress, ..
+            } => write!(f, "the time limit passed in the {phase}: {progress}"),
             CanonError::WitnessRejected(s) => write!(
                 f,
                 "internal error: the canonical relabelling fails the kernel's isomorphism check: {s}"
@@ -199,14 +213,37 @@ pub fn canonical_form(c: &Category) -> Result<Canonical, CanonError> {
 
 /// As [`canonical_form`] with a budget on search-tree nodes.
 pub fn canonical_form_with_budget(c: &Category, max_nodes: u64) -> Result<Canonical, CanonError> {
+    canonical_form_within(c, max_nodes, &Budget::unlimited())
+}
+
+/// As [`canonical_form_with_budget`], also stopping when `budget`'s deadline passes
+/// ([`CanonError::OutOfTime`], with the phase and how far it got): the clock is read in the
+/// initial colouring, in every refinement, at every search node and in every leaf's
+/// certificate. (`budget.max_nodes` is not used: `max_nodes` is the node budget.)
+pub fn canonical_form_within(
+    c: &Category,
+    max_nodes: u64,
+    budget: &Budget,
+) -> Result<Canonical, CanonError> {
     if c.n_arrows() > MAX_ARROWS {
         return Err(CanonError::TooLarge {
             arrows: c.n_arrows(),
         });
     }
-    let col = refine::initial(c);
-    let (lab, cert, stats) = search::canonical_labelling(c, col, max_nodes)
-        .map_err(|e| CanonError::OutOfBudget { nodes: e.nodes })?;
+    let col = refine::initial_within(c, budget).map_err(|e| CanonError::OutOfTime {
+        phase: e.phase,
+        progress: e.progress,
+        nodes: 0,
+    })?;
+    let (lab, cert, stats) = search::canonical_labelling_within(c, col, max_nodes, budget)
+        .map_err(|e| match e.time {
+            None => CanonError::OutOfBudget { nodes: e.nodes },
+            Some((phase, progress)) => CanonError::OutOfTime {
+                phase,
+                progress,
+                nodes: e.nodes,
+            },
+        })?;
     let arrows: Vec<usize> = lab.iter().map(|&p| p as usize).collect();
     let mut xs: Vec<ObjId> = c.objects().collect();
     xs.sort_by_key(|&x| arrows[c.identity(x).index()]);

@@ -23,27 +23,63 @@
 use crate::core::explicit::FiniteCategory;
 use crate::core::ids::ArrowId;
 use crate::core::Category;
+use crate::search::budget::Budget;
+use crate::search::meter::Meter;
+
+/// Where a refinement phase stopped at the deadline: the phase and how far it got, in words.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Stopped {
+    /// `initial colouring`, `colour refinement`, ...
+    pub phase: &'static str,
+    /// How far it got: `round 2, 1,024 of 4,096 arrows`.
+    pub progress: String,
+}
 
 /// The initial colouring: by (is an identity, is an endo-arrow, |hom(dom, cod)|,
 /// |hom(cod, dom)|, and for an endo-arrow the index and period of its powers `a, a², a³, …`,
 /// e.g. the order of a group element), ranked.
 pub fn initial(c: &Category) -> Vec<u32> {
+    initial_within(c, &Budget::unlimited()).unwrap_or_default()
+}
+
+/// [`initial`] that reads the clock of `budget` as it goes (each arrow's powers and hom-set
+/// sizes cost up to `O(m)`): `Err` with how far it got when the deadline passed.
+pub fn initial_within(c: &Category, budget: &Budget) -> Result<Vec<u32>, Stopped> {
+    let mut meter = Meter::new(budget);
+    let m = c.n_arrows() as u64;
+    let mut done = 0u64;
+    let mut stopped = false;
     let keys: Vec<[u32; 6]> = c
         .arrows()
-        .map(|a| {
+        .map_while(|a| {
+            if meter.spend(m.max(1)) {
+                stopped = true;
+                return None;
+            }
+            done += 1;
             let (x, y) = (c.dom(a), c.cod(a));
             let (index, period) = if x == y { powers(c, a) } else { (0, 0) };
-            [
+            Some([
                 u32::from(c.identity(x) != a),
                 u32::from(x != y),
                 c.hom(x, y).count() as u32,
                 c.hom(y, x).count() as u32,
                 index,
                 period,
-            ]
+            ])
         })
         .collect();
-    rank(&keys)
+    if stopped {
+        return Err(Stopped {
+            phase: "initial colouring",
+            progress: format!(
+                "{} of {} arrows",
+                crate::core::axioms::grouped(done),
+                crate::core::axioms::grouped(m)
+            ),
+        });
+    }
+    Ok(rank(&keys))
 }
 
 /// The index and period of the monogenic semigroup of an endo-arrow: the powers `a^1, a^2, ...`
@@ -89,19 +125,49 @@ pub fn refine(c: &Category, col: &mut Vec<u32>) {
 
 /// [`refine`] on the table (the search's nodes hold the table of a checked category).
 pub(crate) fn refine_table(c: &FiniteCategory, col: &mut Vec<u32>) {
+    let budget = Budget::unlimited();
+    let _ = refine_metered(c, col, &mut Meter::new(&budget));
+}
+
+/// [`refine_table`] that counts its work on `meter` (each arrow's signature costs its row and
+/// column) and stops when the deadline passes: `Err` with the round and the arrows done. The
+/// colouring is then left as it was before the round.
+pub(crate) fn refine_metered(
+    c: &FiniteCategory,
+    col: &mut Vec<u32>,
+    meter: &mut Meter<'_>,
+) -> Result<(), Stopped> {
     let mut k = n_colours(col);
-    if k == c.n_arrows() {
-        return;
+    let m = c.n_arrows();
+    if k == m {
+        return Ok(());
     }
+    let mut round = 1u64;
     loop {
-        let sigs: Vec<Vec<u32>> = c.arrows().map(|a| signature(c, col, a)).collect();
+        let mut sigs: Vec<Vec<u32>> = Vec::with_capacity(m);
+        for a in c.arrows() {
+            let w = c.incoming(c.dom(a)).len() + c.outgoing(c.cod(a)).len() + 1;
+            if meter.spend(w as u64) {
+                return Err(Stopped {
+                    phase: "colour refinement",
+                    progress: format!(
+                        "round {round}, {} of {} arrows, {} colours",
+                        crate::core::axioms::grouped(sigs.len() as u64),
+                        crate::core::axioms::grouped(m as u64),
+                        crate::core::axioms::grouped(k as u64)
+                    ),
+                });
+            }
+            sigs.push(signature(c, col, a));
+        }
         let new = rank(&sigs);
         let k2 = n_colours(&new);
         *col = new;
-        if k2 == k || k2 == c.n_arrows() {
-            return;
+        if k2 == k || k2 == m {
+            return Ok(());
         }
         k = k2;
+        round += 1;
     }
 }
 

@@ -34,10 +34,13 @@
 //! visited are about the number of orbits along the first path times the tree depth for the
 //! categories met in practice. Each leaf costs `O(m²)` for its certificate.
 
-use super::refine::{n_colours, refine, refine_table};
+use super::refine::{n_colours, refine_metered};
+use crate::core::axioms::grouped;
 use crate::core::explicit::FiniteCategory;
 use crate::core::ids::ArrowId;
 use crate::core::Category;
+use crate::search::budget::Budget;
+use crate::search::meter::Meter;
 
 /// Counters of one search.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -56,11 +59,14 @@ struct Leaf {
     path: Vec<u32>,
 }
 
-/// The search ran out of its node budget.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// The search ran out of its node budget, or of its time.
+#[derive(Debug, Clone, PartialEq, Eq)]
 pub struct OutOfBudget {
     /// Nodes visited.
     pub nodes: u64,
+    /// `None`: the node budget; else the deadline passed, in this phase (`colour refinement`,
+    /// `canonical search`, `certificate of a leaf`), with how far it got in words.
+    pub time: Option<(&'static str, String)>,
 }
 
 struct Search<'a> {
@@ -72,6 +78,7 @@ struct Search<'a> {
     path: Vec<u32>,
     stats: SearchStats,
     max_nodes: u64,
+    meter: Meter<'a>,
 }
 
 /// Finds the canonical labelling `lab[a]` (the position of arrow `a`) of a category,
@@ -83,6 +90,17 @@ pub fn canonical_labelling(
     col: Vec<u32>,
     max_nodes: u64,
 ) -> Result<(Vec<u32>, Vec<u32>, SearchStats), OutOfBudget> {
+    canonical_labelling_within(c, col, max_nodes, &Budget::unlimited())
+}
+
+/// [`canonical_labelling`] that also stops when `budget`'s deadline passes: the clock is read
+/// at every tree node and, through a [`Meter`], inside every refinement and certificate.
+pub fn canonical_labelling_within(
+    c: &Category,
+    col: Vec<u32>,
+    max_nodes: u64,
+    budget: &Budget,
+) -> Result<(Vec<u32>, Vec<u32>, SearchStats), OutOfBudget> {
     let mut s = Search {
         c: c.table(),
         m: c.n_arrows(),
@@ -92,15 +110,20 @@ pub fn canonical_labelling(
         path: Vec::new(),
         stats: SearchStats::default(),
         max_nodes,
+        meter: Meter::new(budget),
     };
     let mut col = col;
-    refine(c, &mut col);
+    if let Err(e) = refine_metered(s.c, &mut col, &mut s.meter) {
+        return Err(s.out_of_time(e.phase, e.progress));
+    }
     s.rec(col)?;
     let best = s.best.expect("the tree has a leaf");
     Ok((best.lab, best.cert, s.stats))
 }
 
-fn certificate(c: &FiniteCategory, lab: &[u32]) -> Vec<u32> {
+/// The certificate of a leaf, `None` when the meter says the deadline passed (it is told `m`
+/// steps per row).
+fn certificate(c: &FiniteCategory, lab: &[u32], meter: &mut Meter<'_>) -> Option<Vec<u32>> {
     let m = c.n_arrows();
     let mut at = vec![0u32; m];
     for (a, &p) in lab.iter().enumerate() {
@@ -108,6 +131,9 @@ fn certificate(c: &FiniteCategory, lab: &[u32]) -> Vec<u32> {
     }
     let mut cert = Vec::with_capacity(m * m);
     for &gp in &at {
+        if meter.spend(m as u64) {
+            return None;
+        }
         let g = ArrowId::from_u32(gp);
         for &fq in &at {
             let f = ArrowId::from_u32(fq);
@@ -117,7 +143,7 @@ fn certificate(c: &FiniteCategory, lab: &[u32]) -> Vec<u32> {
             });
         }
     }
-    cert
+    Some(cert)
 }
 
 fn find(uf: &mut [u32], mut x: u32) -> u32 {
@@ -130,18 +156,44 @@ fn find(uf: &mut [u32], mut x: u32) -> u32 {
 }
 
 impl Search<'_> {
+    /// The error of a search stopped by the deadline in `phase`, with `detail` and the
+    /// counters in words.
+    fn out_of_time(&self, phase: &'static str, detail: String) -> OutOfBudget {
+        let sep = if detail.is_empty() { "" } else { "; " };
+        OutOfBudget {
+            nodes: self.stats.nodes,
+            time: Some((
+                phase,
+                format!(
+                    "{detail}{sep}{} tree nodes, {} leaves, {} automorphisms, at depth {}",
+                    grouped(self.stats.nodes),
+                    grouped(self.stats.leaves),
+                    grouped(self.stats.automorphisms),
+                    self.path.len()
+                ),
+            )),
+        }
+    }
+
     /// Returns `Ok(Some(d))` to jump back to the node at depth `d`.
     fn rec(&mut self, col: Vec<u32>) -> Result<Option<usize>, OutOfBudget> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.max_nodes {
             return Err(OutOfBudget {
                 nodes: self.stats.nodes,
+                time: None,
             });
+        }
+        if self.meter.budget().expired() {
+            return Err(self.out_of_time("canonical search", String::new()));
         }
         let depth = self.path.len();
         let k = n_colours(&col);
         if k == self.m {
-            return Ok(self.leaf(col));
+            return match self.leaf(col) {
+                Some(r) => Ok(r),
+                None => Err(self.out_of_time("certificate of a leaf", String::new())),
+            };
         }
         // Target cell: the first of the largest cells (individualising in a large cell tends to
         // refine most: a generator of a cyclic group makes everything discrete).
@@ -188,7 +240,9 @@ impl Search<'_> {
                 }
             }
             child[a as usize] = t;
-            refine_table(self.c, &mut child);
+            if let Err(e) = refine_metered(self.c, &mut child, &mut self.meter) {
+                return Err(self.out_of_time(e.phase, e.progress));
+            }
             self.path.push(a);
             let r = self.rec(child);
             self.path.pop();
@@ -200,9 +254,11 @@ impl Search<'_> {
         Ok(None)
     }
 
-    fn leaf(&mut self, lab: Vec<u32>) -> Option<usize> {
+    /// `None` when the deadline passed while the certificate was computed; else `Some` of
+    /// where to jump back to.
+    fn leaf(&mut self, lab: Vec<u32>) -> Option<Option<usize>> {
         self.stats.leaves += 1;
-        let cert = certificate(self.c, &lab);
+        let cert = certificate(self.c, &lab, &mut self.meter)?;
         let leaf = Leaf {
             lab,
             cert,
@@ -215,7 +271,7 @@ impl Search<'_> {
                 path: leaf.path.clone(),
             });
             self.best = Some(leaf);
-            return None;
+            return Some(None);
         }
         for which in [0, 1] {
             let other = if which == 0 {
@@ -239,12 +295,12 @@ impl Search<'_> {
                     .count();
                 self.autos.push(g);
                 self.stats.automorphisms += 1;
-                return Some(common);
+                return Some(Some(common));
             }
         }
         if leaf.cert < self.best.as_ref().expect("set").cert {
             self.best = Some(leaf);
         }
-        None
+        Some(None)
     }
 }

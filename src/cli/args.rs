@@ -111,9 +111,27 @@ pub struct CheckArgs {
     /// How many counterexamples to report per entry.
     #[arg(long, default_value_t = 3)]
     pub max_errors: usize,
+    /// Time and step limits (reading the file included).
+    #[command(flatten)]
+    pub budget: StepBudgetArgs,
     /// Machine output: one JSON object per entry (JSON Lines).
     #[arg(long)]
     pub json: bool,
+}
+
+/// The limits of the commands that check or build rather than search (`check`, `skeleton`):
+/// a time limit and a limit on elementary steps (composites looked up).
+#[derive(Debug, Args, Clone)]
+pub struct StepBudgetArgs {
+    /// Stop after about this many elementary steps (composites looked up, counted in blocks of
+    /// 65,536): undecided, exit status 3, saying how far it got. No default limit.
+    #[arg(long)]
+    pub max_steps: Option<u64>,
+    /// Stop after this many seconds of wall-clock time, reading the input included (undecided,
+    /// exit status 3, saying how far it got); every phase reads the clock. Default 600
+    /// (GUIDE.md "Limits"); at most 1e9; 0 is no limit.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
 }
 
 /// Input format of a category file.
@@ -240,6 +258,9 @@ pub struct SkeletonArgs {
     /// Write the equivalence of the category with its skeleton as a certificate.
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
+    /// Time and step limits (reading the file included).
+    #[command(flatten)]
+    pub budget: StepBudgetArgs,
     /// Machine output.
     #[arg(long)]
     pub json: bool,
@@ -690,6 +711,10 @@ pub struct CanonArgs {
     /// `database/cats<n>-<k>.txt`.
     #[arg(long)]
     pub lexmin: bool,
+    /// Search limits (`--max-nodes`: tree nodes of the canonical search, default 10,000,000;
+    /// `--timeout` counts from before the input is read).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
 }
 
 /// `catcheck enumerate`.

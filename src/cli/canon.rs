@@ -4,10 +4,11 @@
 
 use super::args::{CanonArgs, Format};
 use super::CliError;
-use catcheck::canon::{canonical_form, lexmin_form, CanonError};
+use catcheck::canon::{canonical_form_within, lexmin_form_within, CanonError};
 use catcheck::core::explicit::FiniteCategory;
-use catcheck::core::{AnyCategory, Category};
-use catcheck::theory::{read_text, spec, table};
+use catcheck::core::{AnyCategory, AssocMethod, Category};
+use catcheck::search::Budget;
+use catcheck::theory::{read_text, spec, table, TheoryError};
 use std::path::Path;
 
 /// The largest thin category converted to an explicit one for its canonical form.
@@ -16,36 +17,71 @@ const MAX_THIN_ARROWS: u64 = catcheck::canon::MAX_ARROWS as u64;
 enum Outcome {
     Form(Box<catcheck::canon::Canonical>),
     Invalid(String),
+    /// The node budget ran out (the nodes visited).
     Budget(u64),
+    /// The time (or the reading) ran out: the reason in words, the phase, the nodes visited.
+    Stopped(String, &'static str, u64),
 }
 
-fn canon_of(label: &str, c: &Category, lexmin: bool) -> Result<Outcome, CliError> {
+fn canon_of(label: &str, c: &Category, lexmin: bool, b: &Budget) -> Result<Outcome, CliError> {
+    let max = b.max_nodes.unwrap_or(catcheck::canon::DEFAULT_MAX_NODES);
+    let time = Budget {
+        max_nodes: None,
+        ..*b
+    };
     let form = if lexmin {
-        lexmin_form(c)
+        lexmin_form_within(c, max, &time)
     } else {
-        canonical_form(c)
+        canonical_form_within(c, max, &time)
     };
     match form {
         Ok(cf) => Ok(Outcome::Form(Box::new(cf))),
         Err(CanonError::OutOfBudget { nodes }) => Ok(Outcome::Budget(nodes)),
+        Err(CanonError::OutOfTime {
+            phase,
+            progress,
+            nodes,
+        }) => Ok(Outcome::Stopped(
+            format!("stopped in the {phase}: {progress}"),
+            phase,
+            nodes,
+        )),
         Err(e) => Err(CliError(format!("{label}: {e}"))),
     }
 }
 
-/// The kernel's check: the category, or the first violation in words.
-fn checked(t: FiniteCategory) -> Result<Category, String> {
-    Category::new(t).map_err(|e| {
-        e.report
-            .violations
-            .first()
-            .map(|v| v.describe(&e.table))
-            .unwrap_or_default()
-    })
+/// The kernel's check, with the budget's clock: the category, or why not (the first violation
+/// in words, or how far the check got).
+fn checked(t: FiniteCategory, b: &Budget) -> Outcome2 {
+    // The node budget is the search's; the kernel's check has the clock only.
+    let time = Budget {
+        max_nodes: None,
+        ..*b
+    };
+    let stop = super::check::kernel_stop(&time);
+    match Category::check_until(t, AssocMethod::Generators, 1, &stop) {
+        Err(s) => Outcome2::Stopped(format!("stopped in the kernel's check of the input: {s}")),
+        Ok(Ok(c)) => Outcome2::Cat(Box::new(c)),
+        Ok(Err(e)) => Outcome2::Invalid(
+            e.report
+                .violations
+                .first()
+                .map(|v| v.describe(&e.table))
+                .unwrap_or_default(),
+        ),
+    }
 }
 
-fn explicit(label: &str, c: AnyCategory) -> Result<Result<Category, String>, CliError> {
+/// An input after the kernel's check.
+enum Outcome2 {
+    Cat(Box<Category>),
+    Invalid(String),
+    Stopped(String),
+}
+
+fn explicit(label: &str, c: AnyCategory, b: &Budget) -> Result<Outcome2, CliError> {
     match c {
-        AnyCategory::Explicit(c) => Ok(checked(c)),
+        AnyCategory::Explicit(c) => Ok(checked(c, b)),
         AnyCategory::Thin(p) => {
             let n = p.n_arrows();
             if n > num_bigint::BigUint::from(MAX_THIN_ARROWS) {
@@ -54,115 +90,201 @@ fn explicit(label: &str, c: AnyCategory) -> Result<Result<Category, String>, Cli
                 )));
             }
             catcheck::construct::from_preorder(&p)
-                .map(Ok)
+                .map(|c| Outcome2::Cat(Box::new(c)))
                 .map_err(|e| CliError(format!("{label}: {e}")))
         }
     }
 }
 
-/// Runs `catcheck canon`.
+/// A reading error: `Ok(reason)` when the deadline stopped it.
+fn read_or_stop(e: TheoryError, file: &str) -> Result<String, CliError> {
+    match super::check::reading_stopped(&e, file) {
+        Some(r) => Ok(r),
+        None => Err(e.into()),
+    }
+}
+
+/// Runs `catcheck canon`. The budget's clock starts before the input is read. With
+/// `--format table` and no `:K`, each line is read, checked and given its form in turn, and its
+/// record printed at once; when the budget runs out, the line being done gets an undecided
+/// record and the later lines none (exit status 3).
 pub fn run(a: CanonArgs) -> Result<i32, CliError> {
-    let items: Vec<(String, Result<Category, String>)> = match a.format {
-        Format::Theory => {
-            let (nc, _) = catcheck::mob::read::resolve_theory(&a.category)?;
-            let c = explicit(&nc.label, nc.category)?;
-            vec![(nc.label, c)]
-        }
-        Format::Table => {
-            let is_line = matches!(a.category.rsplit_once(':'),
-                Some((_, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()));
-            if is_line {
-                let nc = spec::resolve_table(&a.category)?;
-                let c = explicit(&nc.label, nc.category)?;
-                vec![(nc.label, c)]
-            } else {
-                let text = read_text(Path::new(&a.category))?;
-                let shown = catcheck::theory::input_name(Path::new(&a.category));
-                let mut v = Vec::new();
-                for (k, l) in table::lines(&text) {
-                    let loc = format!("line {k}");
-                    let m = table::parse_matrix(l, &loc).map_err(|mut e| {
-                        e.file = shown.clone();
-                        e
-                    })?;
-                    let label = format!("{}:{k}", a.category);
-                    v.push((
-                        label,
-                        table::from_matrix(&m)
-                            .map_err(|e| e.reason)
-                            .and_then(checked),
-                    ));
-                }
-                if v.is_empty() {
-                    return Err(CliError(format!("{shown}: the file holds no table")));
-                }
-                v
-            }
-        }
+    let budget = super::check::start_budget(a.budget.timeout, None)?;
+    let budget = Budget {
+        max_nodes: a.budget.max_nodes,
+        ..budget
     };
     let mut status = super::EXIT_HOLDS;
-    for (label, c) in items {
-        let outcome = match &c {
-            Ok(c) => canon_of(&label, c, a.lexmin)?,
-            Err(reason) => Outcome::Invalid(reason.clone()),
-        };
-        match outcome {
-            Outcome::Form(cf) => {
-                let c = c.as_ref().expect("a category");
-                if a.json {
-                    let j = serde_json::json!({
-                        "label": label,
-                        "objects": c.n_objects(),
-                        "arrows": c.n_arrows().to_string(),
-                        "canonical": serde_json::from_str::<serde_json::Value>(&cf.table_line())
-                            .expect("a table line is JSON"),
-                        "hash": format!("{:016x}", cf.hash()),
-                        "arrow_map": cf.arrows,
-                        "object_map": cf.objects,
-                        "search": {"nodes": cf.stats.nodes, "leaves": cf.stats.leaves,
-                                   "automorphisms": cf.stats.automorphisms},
-                        "verified": true,
-                        "form": if a.lexmin { "lexmin" } else { "canonical" },
-                    });
-                    super::print_json("canon", &j)?;
-                } else {
-                    outln!("{}", cf.table_line())?;
-                    errln!(
-                        "{label}: {} objects, {} arrows, {}hash {:016x} ({} search nodes; relabelling re-checked by the core)",
-                        c.n_objects(),
-                        c.n_arrows(),
-                        if a.lexmin { "lexicographically least table, " } else { "" },
-                        cf.hash(),
-                        cf.stats.nodes
-                    )?;
+    let spec_file = a
+        .category
+        .split_once('#')
+        .map_or(a.category.as_str(), |(f, _)| f);
+    let is_line = matches!(a.category.rsplit_once(':'),
+        Some((_, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()));
+    match a.format {
+        Format::Theory => {
+            let item = match catcheck::mob::read::resolve_theory(&a.category) {
+                Ok((nc, _)) => (nc.label.clone(), explicit(&nc.label, nc.category, &budget)?),
+                Err(e) => {
+                    let file = catcheck::theory::input_name(Path::new(spec_file));
+                    let r = read_or_stop(e, &file)?;
+                    (a.category.clone(), Outcome2::Stopped(r))
                 }
-            }
-            Outcome::Invalid(reason) => {
-                status = status.max(super::EXIT_FAILS);
-                if a.json {
-                    super::print_json(
-                        "canon",
-                        &serde_json::json!({"label": label, "error": format!("not a category: {reason}")}),
-                    )?;
-                } else {
-                    outln!("# {label}: not a category: {reason}")?;
+            };
+            one(&a, &budget, item.0, item.1, &mut status)?;
+        }
+        Format::Table if is_line => {
+            let item = match spec::resolve_table(&a.category) {
+                Ok(nc) => (nc.label.clone(), explicit(&nc.label, nc.category, &budget)?),
+                Err(e) => {
+                    let file = a.category.rsplit_once(':').map_or("", |(f, _)| f);
+                    let file = catcheck::theory::input_name(Path::new(file));
+                    let r = read_or_stop(e, &file)?;
+                    (a.category.clone(), Outcome2::Stopped(r))
                 }
-            }
-            Outcome::Budget(nodes) => {
-                status = status.max(super::EXIT_UNDECIDED);
-                let msg = format!(
-                    "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
-                );
-                if a.json {
-                    super::print_json(
-                        "canon",
-                        &serde_json::json!({"label": label, "undecided": true, "reason": msg}),
+            };
+            one(&a, &budget, item.0, item.1, &mut status)?;
+        }
+        Format::Table => {
+            let shown = catcheck::theory::input_name(Path::new(&a.category));
+            let text = match read_text(Path::new(&a.category)) {
+                Ok(t) => t,
+                Err(e) => {
+                    let r = read_or_stop(e, &shown)?;
+                    one(
+                        &a,
+                        &budget,
+                        a.category.clone(),
+                        Outcome2::Stopped(r),
+                        &mut status,
                     )?;
-                } else {
-                    outln!("# {label}: {msg}")?;
+                    return Ok(status);
+                }
+            };
+            let n_lines = table::lines(&text).count();
+            if n_lines == 0 {
+                return Err(CliError(format!("{shown}: the file holds no table")));
+            }
+            for (i, (k, l)) in table::lines(&text).enumerate() {
+                let loc = format!("line {k}");
+                let label = format!("{}:{k}", a.category);
+                let item = match table::parse_matrix(l, &loc) {
+                    Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {
+                        Outcome2::Stopped(format!("reading {shown}: {loc}: {}", e.message))
+                    }
+                    Err(mut e) => {
+                        e.file = shown.clone();
+                        return Err(e.into());
+                    }
+                    Ok(m) => match table::from_matrix(&m) {
+                        Err(e) => Outcome2::Invalid(e.reason),
+                        Ok(t) => checked(t, &budget),
+                    },
+                };
+                let stopped = matches!(item, Outcome2::Stopped(_));
+                let stopped = one(&a, &budget, label, item, &mut status)? || stopped;
+                if stopped {
+                    if !a.json {
+                        errln!(
+                            "{shown}: stopped at table line {} of {n_lines} (line {k} of the file)",
+                            i + 1
+                        )?;
+                    }
+                    break;
                 }
             }
         }
     }
     Ok(status)
+}
+
+/// Computes and prints the form of one input (or its refusal, or where the budget stopped);
+/// `true` when the budget stopped it.
+fn one(
+    a: &CanonArgs,
+    budget: &Budget,
+    label: String,
+    item: Outcome2,
+    status: &mut i32,
+) -> Result<bool, CliError> {
+    let (outcome, c) = match item {
+        Outcome2::Cat(c) => (canon_of(&label, &c, a.lexmin, budget)?, Some(c)),
+        Outcome2::Invalid(r) => (Outcome::Invalid(r), None),
+        Outcome2::Stopped(r) => (Outcome::Stopped(r, "reading", 0), None),
+    };
+    let mut stopped = false;
+    match outcome {
+        Outcome::Form(cf) => {
+            let c = c.as_ref().expect("a category");
+            if a.json {
+                let j = serde_json::json!({
+                    "label": label,
+                    "objects": c.n_objects(),
+                    "arrows": c.n_arrows().to_string(),
+                    "canonical": serde_json::from_str::<serde_json::Value>(&cf.table_line())
+                        .expect("a table line is JSON"),
+                    "hash": format!("{:016x}", cf.hash()),
+                    "arrow_map": cf.arrows,
+                    "object_map": cf.objects,
+                    "search": {"nodes": cf.stats.nodes, "leaves": cf.stats.leaves,
+                               "automorphisms": cf.stats.automorphisms},
+                    "verified": true,
+                    "form": if a.lexmin { "lexmin" } else { "canonical" },
+                });
+                super::print_json("canon", &j)?;
+            } else {
+                outln!("{}", cf.table_line())?;
+                errln!(
+                    "{label}: {} objects, {} arrows, {}hash {:016x} ({} search nodes; relabelling re-checked by the core)",
+                    c.n_objects(),
+                    c.n_arrows(),
+                    if a.lexmin { "lexicographically least table, " } else { "" },
+                    cf.hash(),
+                    cf.stats.nodes
+                )?;
+            }
+        }
+        Outcome::Invalid(reason) => {
+            *status = (*status).max(super::EXIT_FAILS);
+            if a.json {
+                super::print_json(
+                    "canon",
+                    &serde_json::json!({"label": label, "error": format!("not a category: {reason}")}),
+                )?;
+            } else {
+                outln!("# {label}: not a category: {reason}")?;
+            }
+        }
+        Outcome::Budget(nodes) => {
+            *status = (*status).max(super::EXIT_UNDECIDED);
+            let msg = format!(
+                "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
+            );
+            if a.json {
+                super::print_json(
+                    "canon",
+                    &serde_json::json!({"label": label, "undecided": true, "reason": msg, "phase": "canonical search", "nodes": nodes}),
+                )?;
+            } else {
+                outln!("# {label}: {msg}")?;
+            }
+        }
+        Outcome::Stopped(why, phase, nodes) => {
+            *status = (*status).max(super::EXIT_UNDECIDED);
+            stopped = true;
+            let reason = format!(
+                "{why}; stopped by {}",
+                super::check::ran_out(budget, a.budget.timeout)
+            );
+            let fields = serde_json::json!({"label": label, "phase": phase, "nodes": nodes});
+            super::check::print_undecided(
+                "canon",
+                a.json,
+                &format!("# {label}: "),
+                &reason,
+                fields,
+            )?;
+        }
+    }
+    Ok(stopped)
 }

@@ -1,16 +1,97 @@
 //! `catcheck check`: validate every entry of a theory file, or every line of a table file.
+//!
+//! The budget (`--timeout`, `--max-steps`) starts before the file is read: the reader, and the
+//! kernel's axiom check of every entry or table line, look at it as they go. When it runs out,
+//! the verdicts already known are printed as usual, then one line (one JSON Lines record with
+//! `--json`) saying "undecided", where (which entry or table line, which phase) and how far it
+//! got; the exit status is then 3 (2 if a table line was unreadable).
 
-use super::args::{AssocArg, CheckArgs, Format};
-use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
-use catcheck::check::{check_table, check_theory, Verdict};
-use catcheck::core::axioms::AssocMethod;
+use super::args::{AssocArg, CheckArgs, Format, StepBudgetArgs};
+use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
+use catcheck::check::{check_table_until, check_theory_until, CheckError, CheckStopped, Verdict};
+use catcheck::core::axioms::{AssocMethod, STOP_EVERY};
 use catcheck::mob::{self, MobOptions};
-use catcheck::theory;
+use catcheck::search::Budget;
+use catcheck::theory::{self, ErrorKind, TheoryError};
+use std::cell::Cell;
 
 fn method(a: AssocArg) -> AssocMethod {
     match a {
         AssocArg::Generators => AssocMethod::Generators,
         AssocArg::Reference => AssocMethod::Reference,
+    }
+}
+
+/// The budget of `--timeout` (0: none) and `--max-steps`, its clock started now; the reading
+/// deadline of this thread is set to its deadline.
+pub(super) fn start_budget(timeout: f64, max_steps: Option<u64>) -> Result<Budget, CliError> {
+    let t =
+        super::args::timeout_duration(timeout).map_err(|e| CliError(format!("--timeout: {e}")))?;
+    let b = Budget::new(max_steps, (timeout > 0.0).then_some(t));
+    theory::set_read_deadline(b.deadline);
+    Ok(b)
+}
+
+/// What ran out, in words: `the time limit (--timeout 5 s)` or `the step budget (--max-steps N)`.
+pub(super) fn ran_out(budget: &Budget, timeout: f64) -> String {
+    if budget.expired() {
+        format!("the time limit (--timeout {timeout} s)")
+    } else {
+        match budget.max_nodes {
+            Some(n) => format!("the step budget (--max-steps {n})"),
+            None => "the budget".to_string(),
+        }
+    }
+}
+
+/// A step-counting stop predicate for the kernel's checks: each call stands for
+/// [`STOP_EVERY`] steps; it says stop when the steps pass `budget.max_nodes` or the deadline
+/// has passed.
+pub(super) fn kernel_stop(budget: &Budget) -> impl Fn() -> bool + '_ {
+    let calls = Cell::new(0u64);
+    move || {
+        calls.set(calls.get() + 1);
+        budget
+            .max_nodes
+            .is_some_and(|m| calls.get().saturating_mul(STOP_EVERY) >= m)
+            || budget.expired()
+    }
+}
+
+/// The words of a read stopped by the deadline (`reading FILE: 1,048,576 of 9,999 bytes
+/// read`), or `None` for any other reading error.
+pub(super) fn reading_stopped(e: &TheoryError, file: &str) -> Option<String> {
+    if e.kind != ErrorKind::OutOfTime {
+        return None;
+    }
+    let f = if e.file.is_empty() { file } else { &e.file };
+    let at = if e.location.is_empty() {
+        String::new()
+    } else {
+        format!(" at {}", e.location)
+    };
+    Some(format!("reading {f}: {}{at}", e.message))
+}
+
+/// Prints the undecided record of `command`: `undecided: REASON` (prefixed by `prefix`) or,
+/// with `--json`, one JSON object with `undecided: true`, `reason` and the keys of `fields`.
+pub(super) fn print_undecided(
+    command: &str,
+    json: bool,
+    prefix: &str,
+    reason: &str,
+    fields: serde_json::Value,
+) -> Result<(), CliError> {
+    if json {
+        let mut m = match fields {
+            serde_json::Value::Object(m) => m,
+            _ => serde_json::Map::new(),
+        };
+        m.insert("undecided".into(), true.into());
+        m.insert("reason".into(), reason.into());
+        super::print_json(command, &serde_json::Value::Object(m))
+    } else {
+        outln!("{prefix}undecided: {reason}")
     }
 }
 
@@ -37,28 +118,90 @@ fn exit(verdicts: &[Verdict]) -> i32 {
     }
 }
 
+/// Prints where the check stopped (`what`: `entry` or `table line`).
+fn print_stopped(
+    s: &CheckStopped,
+    what: &str,
+    b: &StepBudgetArgs,
+    budget: &Budget,
+    json: bool,
+) -> Result<(), CliError> {
+    let reason = format!(
+        "{} ({what} {} of {}): {}; stopped by {}",
+        s.name,
+        s.position,
+        s.of,
+        s.progress,
+        ran_out(budget, b.timeout)
+    );
+    let fields = serde_json::to_value(s).map_err(|e| CliError(e.to_string()))?;
+    print_undecided("check", json, "", &reason, fields)
+}
+
+/// A reading error: the undecided record (exit 3) when the deadline stopped it, else the error.
+fn read_failed(
+    e: TheoryError,
+    file: &str,
+    b: &StepBudgetArgs,
+    budget: &Budget,
+    json: bool,
+) -> Result<i32, CliError> {
+    match reading_stopped(&e, file) {
+        Some(r) => {
+            let reason = format!("{r}; stopped by {}", ran_out(budget, b.timeout));
+            let fields = serde_json::json!({"name": file, "phase": "reading", "progress": r});
+            print_undecided("check", json, "", &reason, fields)?;
+            Ok(EXIT_UNDECIDED)
+        }
+        None => Err(e.into()),
+    }
+}
+
 /// Runs `catcheck check`.
 pub fn run(a: CheckArgs) -> Result<i32, CliError> {
+    let budget = start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let stop = kernel_stop(&budget);
     let m = method(a.assoc);
     let limit = a.max_errors.max(1);
+    let file = theory::input_name(&a.file);
     match a.format {
         Format::Theory => {
-            let t = theory::load_file(&a.file, &mob::kinds(&MobOptions::default()))?;
-            let verdicts = check_theory(&t, m, limit);
-            for v in &verdicts {
+            let t = match theory::load_file(&a.file, &mob::kinds(&MobOptions::default())) {
+                Ok(t) => t,
+                Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
+            };
+            let r = check_theory_until(&t, m, limit, &stop);
+            for v in &r.verdicts {
                 print(v, a.json)?;
+            }
+            if let Some(s) = &r.stopped {
+                print_stopped(s, "entry", &a.budget, &budget, a.json)?;
+                return Ok(EXIT_UNDECIDED);
             }
             if t.entries.is_empty() && !a.json {
                 outln!("{}: no entries", t.file)?;
             }
-            Ok(exit(&verdicts))
+            Ok(exit(&r.verdicts))
         }
         Format::Table => {
-            let file = theory::input_name(&a.file);
-            let text = theory::read_text(&a.file)?;
-            let r = check_table(&text, &file, m, limit)?;
-            for v in &r.verdicts {
-                print(v, a.json)?;
+            let text = match theory::read_text(&a.file) {
+                Ok(t) => t,
+                Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
+            };
+            // Each line's verdict is printed as soon as it is known (JSON Lines stream).
+            let mut each = |v: &Verdict| print(v, a.json).map_err(TableFail::Cli);
+            let r = check_table_until::<TableFail>(&text, &file, m, limit, &stop, &mut each)
+                .map_err(|e| match e {
+                    TableFail::Cli(c) => c,
+                    TableFail::Check(c) => CliError(c.to_string()),
+                })?;
+            if let Some(s) = &r.stopped {
+                print_stopped(s, "table line", &a.budget, &budget, a.json)?;
+                return Ok(if r.unreadable {
+                    EXIT_USAGE
+                } else {
+                    EXIT_UNDECIDED
+                });
             }
             Ok(if r.unreadable {
                 EXIT_USAGE
@@ -66,5 +209,23 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 exit(&r.verdicts)
             })
         }
+    }
+}
+
+/// An error of the table check: a failed write, or the file holds no table.
+enum TableFail {
+    Cli(CliError),
+    Check(CheckError),
+}
+
+impl From<CheckError> for TableFail {
+    fn from(e: CheckError) -> Self {
+        TableFail::Check(e)
+    }
+}
+
+impl From<CliError> for TableFail {
+    fn from(e: CliError) -> Self {
+        TableFail::Cli(e)
     }
 }

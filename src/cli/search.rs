@@ -30,7 +30,6 @@ use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap};
 use catcheck::search::funcat::{functor_category, FuncatError};
 use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
-use catcheck::search::skeleton::skeleton as explicit_skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion, SearchError};
 use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
@@ -683,7 +682,65 @@ struct ThinSkeletonWitnessJson {
 
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
-    let c = load(&a.category, a.format)?;
+    let budget = super::check::start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let undecided = |reason: String, phase: &str| -> Result<i32, CliError> {
+        let reason = format!(
+            "{reason}; stopped by {}",
+            super::check::ran_out(&budget, a.budget.timeout)
+        );
+        let fields = json!({"category": a.category, "phase": phase});
+        super::check::print_undecided("skeleton", a.json, "", &reason, fields)?;
+        Ok(super::EXIT_UNDECIDED)
+    };
+    let named = match a.format {
+        Format::Theory => resolve_theory(&a.category).map(|(n, _)| n),
+        Format::Table => resolve_table(&a.category),
+    };
+    let named = match named {
+        Ok(n) => n,
+        Err(e) => {
+            let file = a
+                .category
+                .split_once('#')
+                .map_or(a.category.as_str(), |(f, _)| f);
+            let file = match a.format {
+                Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
+                Format::Theory => file,
+            };
+            let file = catcheck::theory::input_name(Path::new(file));
+            return match super::check::reading_stopped(&e, &file) {
+                Some(r) => undecided(r, "reading"),
+                None => Err(e.into()),
+            };
+        }
+    };
+    let stop = super::check::kernel_stop(&budget);
+    let c = match named.category.check_until(&stop) {
+        Err(s) => {
+            return undecided(
+                format!(
+                    "{}: stopped in the kernel's check of the input: {s}",
+                    named.label
+                ),
+                "kernel check",
+            )
+        }
+        Ok(Ok(category)) => Loaded {
+            label: named.label,
+            category,
+        },
+        Ok(Err(e)) => {
+            return Err(CliError(format!(
+                "{} is not a category ({}); `catcheck check` reports why",
+                named.label,
+                e.report
+                    .violations
+                    .first()
+                    .map(|v| v.describe(&e.table))
+                    .unwrap_or_default()
+            )))
+        }
+    };
     let onames = obj_names(&c.category);
     let (classes, reps, out, emitted, cert): (
         Vec<Vec<usize>>,
@@ -693,7 +750,10 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         Value,
     ) = match &c.category {
         Checked::Explicit(cat) => {
-            let s = explicit_skeleton(cat).map_err(internal)?;
+            let s = match catcheck::search::skeleton::skeleton_within(cat, &budget) {
+                Err(s) => return undecided(format!("{}: stopped in the {s}", c.label), s.phase),
+                Ok(r) => r.map_err(internal)?,
+            };
             let classes: Vec<Vec<usize>> = s
                 .classes
                 .iter()

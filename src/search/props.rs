@@ -56,10 +56,24 @@ impl ArrowProps {
 ///
 /// Complexity: `O(Σ_a |hom(cod a, dom a)| + Σ_endo |End|)`.
 pub(crate) fn arrow_props(c: &FiniteCategory) -> Vec<ArrowProps> {
+    let budget = super::budget::Budget::unlimited();
+    arrow_props_metered(c, &mut super::meter::Meter::new(&budget)).unwrap_or_default()
+}
+
+/// [`arrow_props`] counting its work on `meter` (an arrow costs its hom-set back and its
+/// powers): `Err(k)` when the deadline passed after `k` arrows.
+pub(crate) fn arrow_props_metered(
+    c: &FiniteCategory,
+    meter: &mut super::meter::Meter<'_>,
+) -> Result<Vec<ArrowProps>, usize> {
     let mut out = Vec::with_capacity(c.n_arrows());
     let mut seen: HashMap<ArrowId, u32> = HashMap::new();
     for a in c.arrows() {
         let (x, y) = (c.dom(a), c.cod(a));
+        let w = c.outgoing(y).len() + if x == y { c.outgoing(x).len() } else { 0 } + 1;
+        if meter.spend(w as u64) {
+            return Err(out.len());
+        }
         let endo = x == y;
         let mut p = ArrowProps {
             identity: c.identity(x) == a,
@@ -90,5 +104,5 @@ pub(crate) fn arrow_props(c: &FiniteCategory) -> Vec<ArrowProps> {
         }
         out.push(p);
     }
-    out
+    Ok(out)
 }

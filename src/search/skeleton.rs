@@ -33,10 +33,14 @@
 //! assert_eq!(s.category.n_objects(), 1);
 //! ```
 
+use super::budget::Budget;
 use super::error::SearchError;
-use super::props::arrow_props;
+use super::meter::Meter;
+use super::props::arrow_props_metered;
 use crate::construct::table_from_fn;
+use crate::core::axioms::grouped;
 use crate::core::functor::inverse;
+use crate::core::AssocMethod;
 use crate::core::{
     check_equivalence, ArrowId, Category, EquivalenceWitness, Functor, NaturalTransformation, ObjId,
 };
@@ -68,8 +72,67 @@ fn find(parent: &mut [usize], mut x: usize) -> usize {
 /// the kernel rejects what was built ([`SearchError::WitnessRejected`], an internal error): a
 /// full subcategory is never larger than the category.
 pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
+    match skeleton_within(c, &Budget::unlimited()) {
+        Ok(r) => r,
+        // An unlimited budget never expires.
+        Err(s) => Err(SearchError::rejected("the skeleton", s)),
+    }
+}
+
+/// Where [`skeleton_within`] stopped at the deadline: the phase and how far it got.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct SkeletonStopped {
+    /// `invertible arrows`, `skeleton table`, `axioms of the skeleton`, `retraction`.
+    pub phase: &'static str,
+    /// How far it got, in words.
+    pub progress: String,
+}
+
+impl std::fmt::Display for SkeletonStopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.phase, self.progress)
+    }
+}
+
+/// [`skeleton`] that reads `budget`'s clock in every phase: finding the invertible arrows,
+/// building the skeleton's table, the kernel's check of its axioms, and the retraction (the
+/// final kernel check of the equivalence, `O(composable pairs)`, is not interrupted). The
+/// outer `Err` says where the deadline stopped it.
+pub fn skeleton_within(
+    c: &Category,
+    budget: &Budget,
+) -> Result<Result<Skeleton, SearchError>, SkeletonStopped> {
+    let mut meter = Meter::new(budget);
+    let m = c.n_arrows() as u64;
+    let of = |phase, k: u64, total: u64, unit: &str| SkeletonStopped {
+        phase,
+        progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
+    };
+    let props = arrow_props_metered(c, &mut meter)
+        .map_err(|k| of("invertible arrows", k as u64, m, "arrows"))?;
+    skeleton_from(c, &props, &mut meter)
+}
+
+/// The rest of [`skeleton_within`], with the arrows' properties.
+fn skeleton_from(
+    c: &Category,
+    props: &[super::props::ArrowProps],
+    meter: &mut Meter<'_>,
+) -> Result<Result<Skeleton, SearchError>, SkeletonStopped> {
+    let m = c.n_arrows() as u64;
+    let of = |phase, k: u64, total: u64, unit: &str| SkeletonStopped {
+        phase,
+        progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
+    };
+    macro_rules! tri {
+        ($e:expr) => {
+            match $e {
+                Ok(v) => v,
+                Err(e) => return Ok(Err(e)),
+            }
+        };
+    }
     let n = c.n_objects();
-    let props = arrow_props(c);
     let mut parent: Vec<usize> = (0..n).collect();
     for a in c.arrows() {
         if props[a.index()].iso {
@@ -104,7 +167,15 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
         let i = if r == x {
             c.identity(x)
         } else {
-            c.hom(x, r).find(|a| props[a.index()].iso).ok_or_else(|| {
+            if meter.spend(c.outgoing(x).len() as u64) {
+                return Err(of(
+                    "isomorphisms to the representatives",
+                    x.index() as u64,
+                    n as u64,
+                    "objects",
+                ));
+            }
+            tri!(c.hom(x, r).find(|a| props[a.index()].iso).ok_or_else(|| {
                 SearchError::rejected(
                     "the skeleton's classes",
                     format!(
@@ -112,11 +183,11 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
                         x.index()
                     ),
                 )
-            })?
+            }))
         };
-        let inv = inverse(c, i).ok_or_else(|| {
+        let inv = tri!(inverse(c, i).ok_or_else(|| {
             SearchError::rejected("the skeleton's classes", "an isomorphism has no inverse")
-        })?;
+        }));
         iso_to_rep.push(i);
         iso_from_rep.push(inv);
     }
@@ -144,7 +215,13 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
         .map(|&r| skel_index[c.identity(r).index()] as usize)
         .collect();
     let mut fail = None;
-    let mut sk = table_from_fn(reps.len(), &ends, &ids, |g, f| {
+    let (mut pairs, mut late) = (0u64, false);
+    let built = table_from_fn(reps.len(), &ends, &ids, |g, f| {
+        pairs += 1;
+        if late || meter.spend(1) {
+            late = true;
+            return 0;
+        }
         match c.compose(arrow_in_source[g], arrow_in_source[f]) {
             Some(h) => skel_index[h.index()] as usize,
             None => {
@@ -152,13 +229,23 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
                 0
             }
         }
-    })
-    .map_err(SearchError::TooLarge)?;
+    });
+    if late {
+        return Err(SkeletonStopped {
+            phase: "skeleton table",
+            progress: format!(
+                "{} composites of {} arrows looked up",
+                grouped(pairs),
+                grouped(arrow_in_source.len() as u64)
+            ),
+        });
+    }
+    let mut sk = tri!(built.map_err(SearchError::TooLarge));
     if fail.is_some() {
-        return Err(SearchError::rejected(
+        return Ok(Err(SearchError::rejected(
             "the skeleton",
             "a composite of the category is undefined",
-        ));
+        )));
     }
     let onames: Vec<String> = reps
         .iter()
@@ -168,19 +255,32 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
         .iter()
         .map(|&a| c.arrow_name(a).into_owned())
         .collect();
-    sk.set_names(Some(onames), Some(anames))
-        .map_err(|e| SearchError::rejected("the skeleton's names", e))?;
-    let sk = Category::new(sk).map_err(|e| SearchError::rejected("the skeleton", e))?;
+    tri!(sk
+        .set_names(Some(onames), Some(anames))
+        .map_err(|e| SearchError::rejected("the skeleton's names", e)));
+    let budget = meter.budget();
+    let sk = match Category::check_until(sk, AssocMethod::Generators, 1, &|| budget.expired()) {
+        Err(s) => {
+            return Err(SkeletonStopped {
+                phase: "axioms of the skeleton",
+                progress: s.to_string(),
+            })
+        }
+        Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton", e))),
+    };
     // Retraction R and inclusion I.
     let mut r_arrows = Vec::with_capacity(c.n_arrows());
     for f in c.arrows() {
+        if meter.spend(1) {
+            return Err(of("retraction", f.index() as u64, m, "arrows"));
+        }
         let (x, y) = (c.dom(f), c.cod(f));
-        let g = c
+        let g = tri!(c
             .compose(f, iso_from_rep[x.index()])
             .and_then(|g| c.compose(iso_to_rep[y.index()], g))
             .ok_or_else(|| {
                 SearchError::rejected("the retraction", "a composite of the category is undefined")
-            })?;
+            }));
         r_arrows.push(ArrowId::from_u32(skel_index[g.index()]));
     }
     let retraction = Functor {
@@ -204,13 +304,19 @@ pub fn skeleton(c: &Category) -> Result<Skeleton, SearchError> {
             components: sk.objects().map(|k| sk.identity(k)).collect(),
         },
     };
-    check_equivalence(c, &sk, &witness)
-        .map_err(|e| SearchError::rejected("the skeleton's equivalence", e))?;
-    Ok(Skeleton {
+    if meter.budget().expired() {
+        return Err(SkeletonStopped {
+            phase: "kernel check of the equivalence",
+            progress: "not started (the skeleton and its retraction were built)".into(),
+        });
+    }
+    tri!(check_equivalence(c, &sk, &witness)
+        .map_err(|e| SearchError::rejected("the skeleton's equivalence", e)));
+    Ok(Ok(Skeleton {
         classes,
         representatives: reps,
         category: sk,
         witness,
         arrow_in_source,
-    })
+    }))
 }

@@ -175,6 +175,14 @@ pub fn each<'a>(
 ) -> Result<(), TheoryError> {
     for (i, v) in node.array()?.iter().enumerate() {
         let p = node.index_path(i);
+        if super::read_tick() {
+            return Err(TheoryError::of(
+                super::ErrorKind::OutOfTime,
+                "",
+                &p,
+                "stopped here while building the entries (the file was read and parsed)",
+            ));
+        }
         f(i, Node::with_path(v, &p))?;
     }
     Ok(())
@@ -187,6 +195,14 @@ pub fn each_key<'a>(
 ) -> Result<(), TheoryError> {
     for (k, v) in node.object()?.iter() {
         let p = node.key_path(k);
+        if super::read_tick() {
+            return Err(TheoryError::of(
+                super::ErrorKind::OutOfTime,
+                "",
+                &p,
+                "stopped here while building the entries (the file was read and parsed)",
+            ));
+        }
         f(k, Node::with_path(v, &p))?;
     }
     Ok(())

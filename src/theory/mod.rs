@@ -49,6 +49,52 @@ pub enum ErrorKind {
     Content,
     /// A name on the command line (`FILE#name`, `FILE:K`) does not resolve.
     Resolve,
+    /// The reading deadline ([`set_read_deadline`]) passed first: not an input error but an
+    /// unfinished read (the command's answer is "undecided", exit status 3). The message says
+    /// how far it got (`12,345 of 129,752,109 bytes read`).
+    OutOfTime,
+}
+
+thread_local! {
+    /// The deadline of the reading on this thread ([`set_read_deadline`]).
+    static READ_DEADLINE: std::cell::Cell<Option<std::time::Instant>> =
+        const { std::cell::Cell::new(None) };
+}
+
+/// Sets the deadline of every read on this thread (`None`: none), returning the previous one.
+/// The readers ([`read_text`], [`tape::Doc::parse`], the entries' arrays, [`table::parse_matrix`])
+/// look at the clock as they go and stop with an [`ErrorKind::OutOfTime`] error saying how far
+/// they got. A command's `--timeout` sets it before the input is read.
+pub fn set_read_deadline(deadline: Option<std::time::Instant>) -> Option<std::time::Instant> {
+    READ_DEADLINE.with(|d| d.replace(deadline))
+}
+
+/// Whether the reading deadline of this thread has passed.
+pub fn read_expired() -> bool {
+    READ_DEADLINE
+        .with(|d| d.get())
+        .is_some_and(|d| std::time::Instant::now() >= d)
+}
+
+thread_local! {
+    /// Steps counted by [`read_tick`].
+    static READ_STEPS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
+}
+
+/// One step of a reading loop: [`read_expired`], looked at every 1024 steps only.
+#[inline]
+pub fn read_tick() -> bool {
+    let n = READ_STEPS.with(|c| {
+        let n = c.get().wrapping_add(1);
+        c.set(n);
+        n
+    });
+    n.is_multiple_of(1024) && read_expired()
+}
+
+/// `1234000` as `1,234,000`.
+pub fn grouped(n: u64) -> String {
+    crate::core::axioms::grouped(n)
 }
 
 /// An error reading a theory file: where and what (made by [`TheoryError::at`] and
@@ -146,8 +192,26 @@ pub enum Body {
 pub struct CategoryEntry {
     /// The category (possibly invalid: the checks say).
     pub category: FiniteCategory,
-    /// For each composite given in the file, `(g, f)` → its JSON path.
+    /// For each composite given in the file as a triple of `composition`, `(g, f)` → its JSON
+    /// path (see [`CategoryEntry::composite_path`] for those of a `composition_table`).
     pub composite_paths: HashMap<(ArrowId, ArrowId), String>,
+    /// The JSON path of the `composition_table`, if the composites were given as one, and the
+    /// number of arrows it lists. Its cells' paths are not stored one by one (a table of
+    /// 4,096 arrows has 16 million of them): [`CategoryEntry::composite_path`] makes them.
+    pub table: Option<(String, usize)>,
+}
+
+impl CategoryEntry {
+    /// The JSON path where the composite `g∘f` was given in the file, if it was given there:
+    /// a triple of `composition`, or the cell `composition_table[g][f]` of a listed pair.
+    pub fn composite_path(&self, g: ArrowId, f: ArrowId) -> Option<String> {
+        if let Some(p) = self.composite_paths.get(&(g, f)) {
+            return Some(p.clone());
+        }
+        let (path, listed) = self.table.as_ref()?;
+        (g.index() < *listed && f.index() < *listed)
+            .then(|| format!("{path}[{}][{}]", g.index(), f.index()))
+    }
 }
 
 /// The map of a functor entry.
@@ -291,9 +355,9 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
         return read_stdin();
     }
     let name = path.display().to_string();
-    let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
-    let bytes = read_limited(path, MAX_FILE_BYTES).map_err(io)?;
-    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+    let bytes = read_limited(path, MAX_FILE_BYTES).map_err(|m| read_error(&name, m))?;
+    String::from_utf8(bytes)
+        .map_err(|e| TheoryError::of(ErrorKind::Io, &name, "", format!("not UTF-8 text: {e}")))
 }
 
 /// Reads at most `limit` bytes of the file at `path`: a regular file larger than `limit` is
@@ -317,9 +381,8 @@ pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
             .try_reserve_exact(meta.len() as usize + 1)
             .map_err(|_| format!("cannot hold a file of {} bytes in memory", meta.len()))?;
     }
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("cannot read: {e}"))?;
+    let known = meta.is_file().then_some(meta.len());
+    read_chunks(&mut file.take(limit + 1), &mut bytes, known)?;
     if bytes.len() as u64 > limit {
         return Err(format!(
             "more than the limit of {limit} bytes (not a regular file, or it grew while read)"
@@ -328,24 +391,67 @@ pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
     Ok(bytes)
 }
 
+/// The error message of a read stopped by the deadline ([`set_read_deadline`]): it starts
+/// with this (the rest says how far it got), so that [`read_limited`]'s callers can tell it
+/// from an input error.
+pub const OUT_OF_TIME: &str = "stopped at the time limit: ";
+
+/// Reads `r` to its end into `bytes`, 1 MiB at a time, looking at the reading deadline between
+/// chunks: `Err` with [`OUT_OF_TIME`] and how many bytes were read (of `known`, when the size is
+/// known).
+fn read_chunks(
+    r: &mut impl std::io::Read,
+    bytes: &mut Vec<u8>,
+    known: Option<u64>,
+) -> Result<(), String> {
+    use std::io::Read;
+    loop {
+        if read_expired() {
+            let of = known
+                .map(|n| format!(" of {}", grouped(n)))
+                .unwrap_or_default();
+            return Err(format!(
+                "{OUT_OF_TIME}{}{of} bytes read",
+                grouped(bytes.len() as u64)
+            ));
+        }
+        let n = r
+            .by_ref()
+            .take(1 << 20)
+            .read_to_end(bytes)
+            .map_err(|e| format!("cannot read: {e}"))?;
+        if n == 0 {
+            return Ok(());
+        }
+    }
+}
+
+/// The [`TheoryError`] of a message of [`read_limited`]: [`ErrorKind::OutOfTime`] when the
+/// deadline stopped it, else [`ErrorKind::Io`].
+fn read_error(name: &str, m: String) -> TheoryError {
+    match m.strip_prefix(OUT_OF_TIME) {
+        Some(rest) => TheoryError::of(ErrorKind::OutOfTime, name, "", rest.to_string()),
+        None => TheoryError::of(ErrorKind::Io, name, "", m),
+    }
+}
+
 /// Standard input as UTF-8 text, read once per process (with the size limit of a file).
 fn read_stdin() -> Result<String, TheoryError> {
     use std::io::Read;
     static TEXT: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
     let text = TEXT.get_or_init(|| {
         let mut bytes = Vec::new();
-        std::io::stdin()
-            .lock()
-            .take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| format!("cannot read: {e}"))?;
+        read_chunks(
+            &mut std::io::stdin().lock().take(MAX_FILE_BYTES + 1),
+            &mut bytes,
+            None,
+        )?;
         if bytes.len() as u64 > MAX_FILE_BYTES {
             return Err(format!("more than the limit of {MAX_FILE_BYTES} bytes"));
         }
         String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
     });
-    text.clone()
-        .map_err(|m| TheoryError::of(ErrorKind::Io, STDIN_NAME, "", m))
+    text.clone().map_err(|m| read_error(STDIN_NAME, m))
 }
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
@@ -558,9 +664,11 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             Ok(())
         })
     })?;
+    let mut table = None;
     with_key(node, "composition_table", |tab| {
         let Some(tab) = tab else { return Ok(()) };
         let given = n_listed;
+        table = Some((tab.path().to_string(), given));
         let rows = tab.array()?;
         if rows.len() != given {
             return Err(tab.fail(format!(
@@ -579,7 +687,6 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                 }
                 let h = lookup(cell, &aindex, "arrow")?;
                 set(&mut c, cell, aid(gi), aid(fi), aid(h), &anames)?;
-                composite_paths.insert((aid(gi), aid(fi)), cell.path().to_string());
                 Ok(())
             })
         })
@@ -590,6 +697,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     Ok(CategoryEntry {
         category: c,
         composite_paths,
+        table,
     })
 }
 

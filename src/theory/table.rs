@@ -37,6 +37,7 @@ enum Row {
 
 /// Why reading stopped early (a limit, or a line that is not a list).
 enum Stop {
+    OutOfTime(usize),
     NotAList,
     TooManyRows,
     RowTooLong(usize),
@@ -54,6 +55,14 @@ pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, Theor
     let read = serde::de::DeserializeSeed::deserialize(Rows(&mut stop), &mut de)
         .and_then(|rows| de.end().map(|()| rows));
     let rows = match (read, stop) {
+        (_, Some(Stop::OutOfTime(i))) => {
+            return Err(TheoryError::of(
+                ErrorKind::OutOfTime,
+                "",
+                location,
+                format!("stopped at row {i} of the table"),
+            ))
+        }
         (_, Some(Stop::NotAList)) => {
             return Err(syntax(
                 location,
@@ -147,6 +156,9 @@ impl<'de> serde::de::Visitor<'de> for Rows<'_> {
         loop {
             if rows.len() > MAX_TABLE_ARROWS {
                 return Err(refuse(self.0, Stop::TooManyRows));
+            }
+            if super::read_expired() {
+                return Err(refuse(self.0, Stop::OutOfTime(rows.len())));
             }
             match seq.next_element_seed(RowSeed(rows.len(), &mut *self.0))? {
                 Some(r) => rows.push(r),

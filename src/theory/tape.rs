@@ -105,6 +105,8 @@ impl Doc {
             path: Vec::new(),
             err: None,
             root_keys,
+            text: (text.as_ptr() as usize, text.len()),
+            at: 0,
         };
         // Most files are mostly small values: reserve for about one word per three bytes.
         let _ = b.doc.tape.try_reserve(text.len() / 3);
@@ -351,6 +353,10 @@ struct Builder<'r> {
     path: Vec<Seg>,
     err: Option<TheoryError>,
     root_keys: Option<&'r [&'r str]>,
+    /// The text's address and length, and the offset of the last string seen in it: how far
+    /// parsing got, for a read stopped by the deadline ([`super::set_read_deadline`]).
+    text: (usize, usize),
+    at: usize,
 }
 
 impl Builder<'_> {
@@ -379,9 +385,26 @@ impl Builder<'_> {
         )
     }
 
+    /// Notes where in the text a borrowed string lies (how far parsing got).
+    fn seen(&mut self, s: &str) {
+        let p = s.as_ptr() as usize;
+        if p >= self.text.0 && p <= self.text.0 + self.text.1 {
+            self.at = p - self.text.0;
+        }
+    }
+
     fn push<E: serde::de::Error>(&mut self, tag: u32, payload: usize) -> Result<(), E> {
         if payload >= PAYLOAD_LIMIT || self.doc.tape.len() >= u32::MAX as usize - 2 {
             return Err(self.too_large());
+        }
+        if super::read_tick() {
+            let m = format!(
+                "parsed about {} of {} bytes",
+                super::grouped(self.at as u64),
+                super::grouped(self.text.1 as u64)
+            );
+            self.err = Some(TheoryError::of(ErrorKind::OutOfTime, "", "", m));
+            return Err(E::custom("refused"));
         }
         self.doc.tape.push(tag | ((payload as u32) << 3));
         Ok(())
@@ -445,6 +468,10 @@ impl<'de> Visitor<'de> for KeySeed<'_, '_> {
     fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<usize, E> {
         self.0.string(v)
     }
+    fn visit_borrowed_str<E: serde::de::Error>(self, v: &'de str) -> Result<usize, E> {
+        self.0.seen(v);
+        self.0.string(v)
+    }
 }
 
 impl<'de> Visitor<'de> for Seed<'_, '_> {
@@ -476,6 +503,10 @@ impl<'de> Visitor<'de> for Seed<'_, '_> {
     fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<(), E> {
         let i = self.0.string(v)?;
         self.0.push(STR, i)
+    }
+    fn visit_borrowed_str<E: serde::de::Error>(self, v: &'de str) -> Result<(), E> {
+        self.0.seen(v);
+        self.visit_str(v)
     }
     fn visit_unit<E: serde::de::Error>(self) -> Result<(), E> {
         self.0.push(NULL, 0)

@@ -34,6 +34,11 @@
 //! with arbitrary binary products (not words read left to right), exactly as the argument needs.
 //! Identities are always put in `G`, so the result does not depend on the unit laws either.
 //!
+//! [`check_category_until`] is the same check with a stop predicate (the caller's clock): it
+//! asks it every [`STOP_EVERY`] composites looked up and, when it says stop, ends with
+//! [`Stopped`], the phase and how many of its pairs, arrows or triples were done. The kernel
+//! knows no clock and no budget; the predicate is a plain `&dyn Fn() -> bool`.
+//!
 //! Cost: the reference visits every composable triple (`m³` for a monoid of `m` elements); the
 //! generator test visits `|G|·m²` for a monoid, and building `G` visits each composable pair
 //! once (`m²`).
@@ -267,26 +272,153 @@ impl Collector {
 /// composites are not all defined); a table that fails those checks is reported with those
 /// failures and the unit-law failures.
 pub fn check_category(c: &FiniteCategory, method: AssocMethod, limit: usize) -> Report {
+    // A predicate that never says stop never stops the check.
+    check_category_until(c, method, limit, &|| false).unwrap_or_default()
+}
+
+/// A phase of [`check_category_until`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Phase {
+    /// The composites exist and lie in the right hom-sets (counted in composable pairs).
+    Typing,
+    /// The identities are two-sided units (counted in arrows).
+    Units,
+    /// Light's generating set (counted in arrows reached by its closure).
+    GeneratingSet,
+    /// Associativity (counted in composable triples).
+    Associativity,
+}
+
+impl Phase {
+    /// The phase and its unit in words: `("associativity", "triples")`.
+    pub fn words(self) -> (&'static str, &'static str) {
+        match self {
+            Phase::Typing => ("the composition table", "composable pairs"),
+            Phase::Units => ("the unit laws", "arrows"),
+            Phase::GeneratingSet => ("the generating set", "arrows reached"),
+            Phase::Associativity => ("associativity", "triples"),
+        }
+    }
+
+    /// A stable machine name: `typing`, `units`, `generating_set`, `associativity`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Phase::Typing => "typing",
+            Phase::Units => "units",
+            Phase::GeneratingSet => "generating_set",
+            Phase::Associativity => "associativity",
+        }
+    }
+}
+
+/// Where [`check_category_until`] stopped because its predicate said so: the phase, and how
+/// much of it was done out of its total (in the phase's unit, [`Phase::words`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Stopped {
+    /// The phase that was running.
+    pub phase: Phase,
+    /// How many of its steps were done.
+    pub done: u64,
+    /// How many it has in all.
+    pub total: u64,
+}
+
+/// `checked associativity for 1,234,000 of 8,000,000,000 triples`.
+impl fmt::Display for Stopped {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let (what, unit) = self.phase.words();
+        write!(
+            f,
+            "checked {what} for {} of {} {unit}",
+            grouped(self.done),
+            grouped(self.total)
+        )
+    }
+}
+
+/// `1234000` as `1,234,000`.
+pub fn grouped(n: u64) -> String {
+    let s = n.to_string();
+    let mut out = String::with_capacity(s.len() + s.len() / 3);
+    for (i, ch) in s.chars().enumerate() {
+        if i > 0 && (s.len() - i).is_multiple_of(3) {
+            out.push(',');
+        }
+        out.push(ch);
+    }
+    out
+}
+
+/// How often [`check_category_until`] asks its predicate: every this many elementary steps
+/// (composites looked up), about a millisecond of work.
+pub const STOP_EVERY: u64 = 1 << 16;
+
+/// Counts the work done and asks the stop predicate every [`STOP_EVERY`] steps.
+struct Poll<'a> {
+    stop: &'a dyn Fn() -> bool,
+    work: u64,
+    next: u64,
+}
+
+impl Poll<'_> {
+    /// Adds `w` steps; whether the predicate (asked only every [`STOP_EVERY`] steps) says stop.
+    #[inline]
+    fn spend(&mut self, w: u64) -> bool {
+        self.work = self.work.saturating_add(w);
+        if self.work >= self.next {
+            self.next = self.work.saturating_add(STOP_EVERY);
+            (self.stop)()
+        } else {
+            false
+        }
+    }
+}
+
+/// [`check_category`] that asks `stop` every [`STOP_EVERY`] steps (and once at the start of
+/// each phase) and ends with [`Stopped`] (the phase, and how far it got) when it says so. The
+/// predicate is the caller's clock: a deadline, a Ctrl-C flag. A check that is not stopped
+/// returns what [`check_category`] returns.
+pub fn check_category_until(
+    c: &FiniteCategory,
+    method: AssocMethod,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Report, Stopped> {
+    let mut poll = Poll {
+        stop,
+        work: 0,
+        next: 0,
+    };
     let mut col = Collector::new(limit);
-    let typed = check_typing(c, &mut col);
+    let typed = check_typing_until(c, &mut col, &mut poll)?;
     if col.full() {
-        return col.report;
+        return Ok(col.report);
+    }
+    if stop() {
+        return Err(Stopped {
+            phase: Phase::Units,
+            done: 0,
+            total: c.n_arrows() as u64,
+        });
     }
     check_units(c, &mut col);
     if col.full() || !typed {
-        return col.report;
+        return Ok(col.report);
     }
     let v = match method {
-        AssocMethod::Reference => assoc_reference(c, limit),
+        AssocMethod::Reference => {
+            let all: Vec<ArrowId> = c.arrows().collect();
+            assoc_first_until(c, &all, limit, &mut poll, false)?
+        }
         AssocMethod::Generators => {
             // With the unit laws established, identities are in P (the module doc's set):
             // (h∘g)∘1 = h∘g = h∘(g∘1). They need not be tested.
             let units_ok = col.report.violations.is_empty();
-            let gens: Vec<ArrowId> = generating_set(c)
+            let gens: Vec<ArrowId> = generating_set_until(c, &mut poll)?
                 .into_iter()
                 .filter(|&a| !(units_ok && c.identity(c.dom(a)) == a))
                 .collect();
-            assoc_on(c, &gens, limit)
+            assoc_first_until(c, &gens, limit, &mut poll, true)?
         }
     };
     for x in v {
@@ -294,7 +426,131 @@ pub fn check_category(c: &FiniteCategory, method: AssocMethod, limit: usize) -> 
             break;
         }
     }
-    col.report
+    Ok(col.report)
+}
+
+/// [`check_typing`], asking `poll` once per row.
+fn check_typing_until(
+    c: &FiniteCategory,
+    col: &mut Collector,
+    poll: &mut Poll<'_>,
+) -> Result<bool, Stopped> {
+    let total: u64 = c.objects().map(|x| pairs_at(c, x)).sum();
+    let mut done = 0u64;
+    let mut ok = true;
+    for g in c.arrows() {
+        let w = c.incoming(c.dom(g)).len() as u64;
+        if poll.spend(w) {
+            return Err(Stopped {
+                phase: Phase::Typing,
+                done,
+                total,
+            });
+        }
+        done += w;
+        for (f, h) in c.row(g) {
+            match h {
+                None => {
+                    ok = false;
+                    if col.push(Violation::MissingComposite { g, f }) {
+                        return Ok(false);
+                    }
+                }
+                Some(h) => {
+                    if c.dom(h) != c.dom(f) || c.cod(h) != c.cod(g) {
+                        ok = false;
+                        if col.push(Violation::WrongHomSet { g, f, h }) {
+                            return Ok(false);
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Ok(ok)
+}
+
+/// The composable pairs `(g, f)` with `g` out of `x`: `|out(x)|·|in(x)|`.
+fn pairs_at(c: &FiniteCategory, x: ObjId) -> u64 {
+    (c.outgoing(x).len() as u64).saturating_mul(c.incoming(x).len() as u64)
+}
+
+/// The composable triples `(h, g, f)` for a fixed `f` with `cod f = x`:
+/// `Σ_{g: x → y} |out(y)|`.
+fn triples_after(c: &FiniteCategory, x: ObjId) -> u64 {
+    c.outgoing(x)
+        .iter()
+        .map(|&g| c.outgoing(c.cod(g)).len() as u64)
+        .fold(0u64, u64::saturating_add)
+}
+
+/// Associativity on the triples whose first arrow is in `first`, asking `poll` as it goes:
+/// the reference loop ([`assoc_at`]) or, with `cached`, the loop of [`assoc_at_cached`]. The
+/// triples are counted for [`Stopped`].
+fn assoc_first_until(
+    c: &FiniteCategory,
+    first: &[ArrowId],
+    limit: usize,
+    poll: &mut Poll<'_>,
+    cached: bool,
+) -> Result<Vec<Violation>, Stopped> {
+    let after: Vec<u64> = c.objects().map(|x| triples_after(c, x)).collect();
+    let total = first
+        .iter()
+        .map(|&f| after[c.cod(f).index()])
+        .fold(0u64, u64::saturating_add);
+    let mut done = 0u64;
+    let mut out = Vec::new();
+    let mut column = vec![super::explicit::NO_ARROW; if cached { c.n_arrows() } else { 0 }];
+    for &f in first {
+        // A fixed f has Σ_g |out(cod g)| triples; ask every few g (a g has |out(cod g)|).
+        let stopped = |done| Stopped {
+            phase: Phase::Associativity,
+            done,
+            total,
+        };
+        if poll.spend(0) {
+            return Err(stopped(done));
+        }
+        if cached {
+            let mut done_f = 0u64;
+            let mut check = |w: u64| {
+                let s = poll.spend(w);
+                if !s {
+                    done_f = done_f.saturating_add(w);
+                }
+                s
+            };
+            let r = assoc_at_cached(c, f, &mut column, limit, &mut out, &mut check);
+            match r {
+                Some(true) => break,
+                Some(false) => done = done.saturating_add(after[c.cod(f).index()]),
+                None => return Err(stopped(done.saturating_add(done_f))),
+            }
+        } else {
+            let mut full = false;
+            'g: for &g in c.outgoing(c.cod(f)) {
+                let hs = c.outgoing(c.cod(g));
+                if poll.spend(hs.len() as u64) {
+                    return Err(stopped(done));
+                }
+                done = done.saturating_add(hs.len() as u64);
+                for &h in hs {
+                    if let Some(v) = triple(c, h, g, f) {
+                        out.push(v);
+                        if out.len() >= limit {
+                            full = true;
+                            break 'g;
+                        }
+                    }
+                }
+            }
+            if full {
+                break;
+            }
+        }
+    }
+    Ok(out)
 }
 
 /// Whether every composable pair has a composite in the right hom-set.
@@ -421,7 +677,23 @@ fn assoc_at(c: &FiniteCategory, f: ArrowId, limit: usize, out: &mut Vec<Violatio
 /// in id order (see the module doc). Requires a total, well-typed table for the closure to be
 /// meaningful; on other tables it still returns a set whose closure is every arrow.
 pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
+    let mut never = Poll {
+        stop: &|| false,
+        work: 0,
+        next: u64::MAX,
+    };
+    generating_set_until(c, &mut never).unwrap_or_default()
+}
+
+/// [`generating_set`], asking `poll` as the closure grows.
+fn generating_set_until(c: &FiniteCategory, poll: &mut Poll<'_>) -> Result<Vec<ArrowId>, Stopped> {
     let m = c.n_arrows();
+    let mut reached = 0u64;
+    let stopped = |done| Stopped {
+        phase: Phase::GeneratingSet,
+        done,
+        total: m as u64,
+    };
     let mut inset = bitvec![0; m];
     let mut gens = Vec::new();
     let mut work: Vec<ArrowId> = Vec::new();
@@ -440,6 +712,9 @@ pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
     }
     let mut decomposable = bitvec![0; m];
     for g in c.arrows().filter(|g| !is_identity[g.index()]) {
+        if poll.spend(c.incoming(c.dom(g)).len() as u64) {
+            return Err(stopped(0));
+        }
         for (f, h) in c.row(g) {
             if let Some(h) = h {
                 if !is_identity[f.index()] {
@@ -460,6 +735,11 @@ pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
         gens.push(a);
         add(a, &mut inset, &mut work);
         while let Some(e) = work.pop() {
+            reached += 1;
+            let w = c.incoming(c.dom(e)).len() + c.outgoing(c.cod(e)).len();
+            if poll.spend(w as u64) {
+                return Err(stopped(reached));
+            }
             // e ∘ x for x already in the set with cod x = dom e; x ∘ e for cod e = dom x.
             let incoming: Vec<ArrowId> = c
                 .incoming(c.dom(e))
@@ -485,7 +765,7 @@ pub fn generating_set(c: &FiniteCategory) -> Vec<ArrowId> {
             }
         }
     }
-    gens
+    Ok(gens)
 }
 
 /// Light's test: associativity checked on the triples whose first arrow is a generator. Falls
@@ -505,7 +785,7 @@ fn assoc_on(c: &FiniteCategory, first: &[ArrowId], limit: usize) -> Vec<Violatio
     let mut out = Vec::new();
     let mut column = vec![super::explicit::NO_ARROW; c.n_arrows()];
     for &a in first {
-        if assoc_at_cached(c, a, &mut column, limit, &mut out) {
+        if assoc_at_cached(c, a, &mut column, limit, &mut out, &mut |_| false) == Some(true) {
             break;
         }
     }
@@ -516,14 +796,16 @@ fn assoc_on(c: &FiniteCategory, first: &[ArrowId], limit: usize) -> Vec<Violatio
 /// copied into `column` (indexed by arrow id) first, and for each `h` the arrows `g` are visited
 /// together, so that both remaining lookups (`h∘g` and `h∘(g∘f)`) fall in the row of `h`.
 /// `column` must hold [`NO_ARROW`](super::explicit::NO_ARROW) everywhere on entry, and does
-/// again on return.
+/// again on return. `stop` is told the triples of each `h` before they are tested; `None`
+/// when it said stop, else whether `limit` was reached.
 fn assoc_at_cached(
     c: &FiniteCategory,
     f: ArrowId,
     column: &mut [u32],
     limit: usize,
     out: &mut Vec<Violation>,
-) -> bool {
+    stop: &mut dyn FnMut(u64) -> bool,
+) -> Option<bool> {
     let outs = c.outgoing(c.cod(f));
     for &x in outs {
         column[x.index()] = c
@@ -534,9 +816,13 @@ fn assoc_at_cached(
     // The arrows g out of cod f, grouped by their codomain.
     let mut gs: Vec<ArrowId> = outs.to_vec();
     gs.sort_by_key(|g| c.cod(*g));
-    let mut done = false;
+    let mut done = Some(false);
     'groups: for group in gs.chunk_by(|a, b| c.cod(*a) == c.cod(*b)) {
         for &h in c.outgoing(c.cod(group[0])) {
+            if stop(group.len() as u64) {
+                done = None;
+                break 'groups;
+            }
             for &g in group {
                 let gf = column[g.index()];
                 let Some(hg) = c.compose(h, g) else { continue };
@@ -564,7 +850,7 @@ fn assoc_at_cached(
                         right,
                     });
                     if out.len() >= limit {
-                        done = true;
+                        done = Some(true);
                         break 'groups;
                     }
                 }

@@ -36,7 +36,7 @@
 //! assert_eq!(c.n_arrows(), 2);
 //! ```
 
-use crate::axioms::{check_category, AssocMethod, Report};
+use crate::axioms::{check_category, check_category_until, AssocMethod, Report, Stopped};
 use crate::explicit::FiniteCategory;
 use crate::thin::Preorder;
 use std::fmt;
@@ -92,6 +92,22 @@ impl Category {
         } else {
             Err(Box::new(InvalidCategory { table, report }))
         }
+    }
+
+    /// [`Category::check_with`] that asks `stop` as it goes ([`check_category_until`]):
+    /// `Err` with how far the check got when it said stop, before any verdict.
+    pub fn check_until(
+        table: FiniteCategory,
+        method: AssocMethod,
+        limit: usize,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Result<Category, Box<InvalidCategory>>, Stopped> {
+        let report = check_category_until(&table, method, limit, stop)?;
+        Ok(if report.is_valid() {
+            Ok(Category { table })
+        } else {
+            Err(Box::new(InvalidCategory { table, report }))
+        })
     }
 
     /// The checked table.
@@ -162,5 +178,19 @@ impl crate::AnyCategory {
             crate::AnyCategory::Explicit(t) => Category::new(t).map(Checked::Explicit),
             crate::AnyCategory::Thin(p) => Ok(Checked::Thin(p)),
         }
+    }
+
+    /// [`AnyCategory::check`](crate::AnyCategory::check) with [`Category::check_until`]'s
+    /// stop predicate.
+    pub fn check_until(
+        self,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Result<Checked, Box<InvalidCategory>>, Stopped> {
+        Ok(match self {
+            crate::AnyCategory::Explicit(t) => {
+                Category::check_until(t, AssocMethod::Generators, 1, stop)?.map(Checked::Explicit)
+            }
+            crate::AnyCategory::Thin(p) => Ok(Checked::Thin(p)),
+        })
     }
 }

@@ -70,7 +70,7 @@ pub mod ids;
 pub mod thin;
 pub mod thin_functor;
 
-pub use axioms::{check_category, AssocMethod, Report, Violation};
+pub use axioms::{check_category, check_category_until, AssocMethod, Report, Stopped, Violation};
 pub use category::{Category, Checked, InvalidCategory};
 pub use explicit::{BuildError, FiniteCategory};
 pub use functor::{

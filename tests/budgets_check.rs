@@ -1,0 +1,249 @@
+//! Issue 13, "Budgets everywhere", for `check`, `canon`, `skeleton` and reading: each takes
+//! `--timeout` with the documented default of 600 s, and with `--timeout 1` stops within the
+//! issue's bound (10% or 0.2 s, with the slack of tests/budgets.rs for startup and a loaded
+//! machine), exit status 3, saying "undecided" and how far it got. The clock starts before the
+//! input is read, and the readers look at it. Inputs are generated here.
+
+use catcheck::core::axioms::{check_category, check_category_until, AssocMethod, Phase};
+use catcheck_gen::families::abelian_group;
+use catcheck_gen::files::{discrete_theory, fresh_dir};
+
+use std::cell::Cell;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn run(args: &[&str]) -> (i32, String, String, Duration) {
+    let t = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+        t.elapsed(),
+    )
+}
+
+/// The issue's bound (10% or 0.2 s, whichever is larger) plus 1.5 s of slack for startup and
+/// a loaded machine (as in tests/budgets.rs).
+fn bound(limit: f64) -> Duration {
+    Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
+}
+
+/// A composition-table line of the group `Z_n` (`i∘j = i + j mod n`).
+fn cyclic_line(n: usize) -> String {
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| ((i + j) % n).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
+
+/// A composition-table line of `Z2^k` (`i∘j = i xor j`).
+fn z2k_line(k: u32) -> String {
+    let n = 1usize << k;
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| (i ^ j).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
+
+/// A theory file with the group `Z_n` as an explicit category given by its composition table.
+fn cyclic_theory(d: &Path, n: usize) -> PathBuf {
+    let arrows: Vec<String> = (0..n).map(|i| format!("[\"a{i}\",\"*\",\"*\"]")).collect();
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| format!("\"a{}\"", (i + j) % n)).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"Z","objects":["*"],"arrows":[{}],"identities":{{"*":"a0"}},"composition_table":[{}]}}]}}"#,
+        arrows.join(","),
+        rows.join(",")
+    );
+    let p = d.join(format!("z{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// The one-line form of a help page.
+fn flat(s: &str) -> String {
+    s.split_whitespace().collect::<Vec<_>>().join(" ")
+}
+
+#[test]
+fn check_canon_and_skeleton_have_a_documented_default_time_budget() {
+    for cmd in ["check", "canon", "skeleton"] {
+        let (code, out, err, _) = run(&[cmd, "--help"]);
+        assert_eq!(code, 0, "{cmd}: {err}");
+        let f = flat(&out);
+        assert!(f.contains("--timeout"), "{cmd}: {out}");
+        assert!(f.contains("[default: 600]"), "{cmd}: {out}");
+    }
+    for cmd in ["check", "skeleton"] {
+        let (_, out, _, _) = run(&[cmd, "--help"]);
+        assert!(flat(&out).contains("--max-steps"), "{cmd}: {out}");
+    }
+    let (_, out, _, _) = run(&["canon", "--help"]);
+    assert!(flat(&out).contains("--max-nodes"), "{out}");
+}
+
+#[test]
+fn check_of_a_big_table_with_the_reference_loop_stops_at_its_timeout() {
+    // Z_1000 by every triple: 10^9 triples (about 20 s or more); reading it takes well under 1 s.
+    let d = fresh_dir("budc-table");
+    let p = d.join("z1000.txt");
+    std::fs::write(&p, cyclic_line(1000)).unwrap();
+    let p = p.to_str().unwrap();
+    let args = ["check", "--format", "table", "--assoc", "reference", p];
+    let (code, out, err, t) = run(&[&args[..], &["--timeout", "1"]].concat());
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(out.contains("undecided: "), "{out}");
+    assert!(out.contains("(table line 1 of 1)"), "{out}");
+    assert!(
+        out.contains("checked associativity for ") && out.contains(" of 1,000,000,000 triples"),
+        "{out}"
+    );
+    assert!(out.contains("--timeout 1 s"), "{out}");
+    assert!(t < bound(1.0), "{t:?}");
+    // The JSON Lines stream ends with the undecided record, with the same facts.
+    let (code, out, err, t) = run(&[&args[..], &["--timeout", "1", "--json"]].concat());
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(t < bound(1.0), "{t:?}");
+    let last: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    assert_eq!(last["undecided"], true, "{out}");
+    assert_eq!(last["phase"], "associativity", "{out}");
+    assert_eq!(last["total"], 1_000_000_000u64, "{out}");
+    assert_eq!(last["position"], 1, "{out}");
+    assert_eq!(last["of"], 1, "{out}");
+    assert!(last["done"].as_u64().unwrap() < 1_000_000_000, "{out}");
+    // A step budget stops it too, and says so.
+    let (code, out, err, _) = run(&[&args[..], &["--max-steps", "1000000"]].concat());
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("the step budget (--max-steps 1000000)"),
+        "{out}"
+    );
+}
+
+#[test]
+fn check_of_a_theory_entry_stops_at_its_timeout_and_names_the_entry() {
+    // Z_700 by every triple: 3.4·10^8 triples.
+    let d = fresh_dir("budc-theory");
+    let p = cyclic_theory(&d, 700);
+    let p = p.to_str().unwrap();
+    let (code, out, err, t) = run(&["check", "--assoc", "reference", p, "--timeout", "1"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(out.contains("undecided: "), "{out}");
+    // How far: the triples checked, or (on a slow machine) the cell of the table reached.
+    assert!(
+        out.contains("Z (entry 1 of 1): checked ")
+            || out.contains(&format!("reading {p}: parsed about "))
+            || out.contains("at entries[0].composition_table["),
+        "{out}"
+    );
+    assert!(t < bound(1.0), "{t:?}");
+    // Without a deadline in reach the same file is valid.
+    let (code, out, err, _) = run(&["check", p]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(
+        out.contains("Z: category, 1 object, 700 arrows: valid"),
+        "{out}"
+    );
+}
+
+#[test]
+fn canon_of_z2_to_the_10_stops_at_its_timeout_with_the_search_counters() {
+    // Z2^10: 1,024 arrows and a huge automorphism group; its canonical form takes minutes.
+    let d = fresh_dir("budc-canon");
+    let p = d.join("z2_10.txt");
+    std::fs::write(&p, z2k_line(10)).unwrap();
+    let line = format!("{}:1", p.display());
+    let (code, out, err, t) = run(&["canon", "--format", "table", &line, "--timeout", "1"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(out.contains("undecided: stopped in the "), "{out}");
+    assert!(out.contains(" of "), "{out}");
+    assert!(t < bound(1.0), "{t:?}");
+    // The JSON Lines stream of a whole table file: the line being done gets the undecided
+    // record, with the phase and the nodes.
+    let file = p.to_str().unwrap();
+    let (code, out, err, t) = run(&[
+        "canon",
+        "--format",
+        "table",
+        file,
+        "--timeout",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(t < bound(1.0), "{t:?}");
+    let last: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    assert_eq!(last["undecided"], true, "{out}");
+    assert!(last["phase"].is_string(), "{out}");
+    assert!(last["nodes"].is_u64(), "{out}");
+}
+
+#[test]
+fn skeleton_and_reading_stop_at_their_timeout_with_how_many_bytes_were_read() {
+    // A discrete category of 3,000,000 objects (32 MB): reading and building its names takes
+    // several seconds.
+    let d = fresh_dir("budc-read");
+    let p = discrete_theory(&d, 3_000_000);
+    let p = p.to_str().unwrap();
+    for cmd in ["check", "skeleton", "canon"] {
+        let spec = if cmd == "canon" {
+            format!("{p}#D")
+        } else {
+            p.to_string()
+        };
+        let (code, out, err, t) = run(&[cmd, &spec, "--timeout", "1"]);
+        assert_eq!(code, 3, "{cmd}: {out}{err}");
+        assert!(
+            out.contains(&format!("undecided: reading {p}: ")),
+            "{cmd}: {out}"
+        );
+        // "parsed about X of N bytes", "X of N bytes read" or the path reached.
+        assert!(
+            out.contains(" bytes") || out.contains("entries[0].objects["),
+            "{cmd}: {out}"
+        );
+        assert!(t < bound(1.0), "{cmd}: {t:?}");
+    }
+    let (code, out, err, t) = run(&["skeleton", p, "--timeout", "1", "--json"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(t < bound(1.0), "{t:?}");
+    let doc: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(doc["undecided"], true, "{out}");
+    assert_eq!(doc["phase"], "reading", "{out}");
+}
+
+#[test]
+fn the_kernels_stoppable_check_says_how_far_it_got_and_agrees_when_not_stopped() {
+    let g = abelian_group(&[2, 2, 2, 2, 2, 2]);
+    for m in [AssocMethod::Reference, AssocMethod::Generators] {
+        let full = check_category(&g, m, 3);
+        assert_eq!(check_category_until(&g, m, 3, &|| false), Ok(full));
+        // Stop at the third question: associativity (64 arrows: 262,144 triples).
+        let asked = Cell::new(0);
+        let stop = || {
+            asked.set(asked.get() + 1);
+            asked.get() > 2
+        };
+        let s = check_category_until(&g, AssocMethod::Reference, 3, &stop).unwrap_err();
+        assert!(s.done <= s.total, "{s:?}");
+        assert!(s.to_string().starts_with("checked "), "{s}");
+        if s.phase == Phase::Associativity {
+            assert_eq!(s.total, 64 * 64 * 64);
+        }
+    }
+}
