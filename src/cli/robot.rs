@@ -15,6 +15,8 @@ use std::time::Instant;
 fn deadline(timeout: Option<f64>) -> Result<Option<Instant>, CliError> {
     match timeout {
         None => Ok(None),
+        // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
+        Some(t) if t == 0.0 => Ok(None),
         Some(t) => super::args::timeout_duration(t)
             .map(|d| Some(Instant::now() + d))
             .map_err(|e| CliError(format!("--timeout: {e}"))),

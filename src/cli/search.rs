@@ -42,11 +42,10 @@ use std::path::Path;
 const SHOW: usize = 6;
 
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    let timeout = Some(
-        super::args::timeout_duration(b.timeout)
-            .map_err(|e| CliError(format!("--timeout: {e}")))?,
-    );
-    Ok(Budget::new(b.max_nodes, timeout))
+    let timeout = super::args::timeout_duration(b.timeout)
+        .map_err(|e| CliError(format!("--timeout: {e}")))?;
+    // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
+    Ok(Budget::new(b.max_nodes, (b.timeout > 0.0).then_some(timeout)))
 }
 
 /// A category named on the command line, checked by the kernel.
