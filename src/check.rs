@@ -17,7 +17,7 @@ use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_functor, check_natural};
 use crate::core::thin_functor::{check_monotone, check_thin_natural};
 use crate::core::CategoryRef;
-use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory};
+use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory, TheoryError};
 use hashbrown::HashSet;
 use serde::Serialize;
 use std::fmt;
@@ -316,12 +316,15 @@ pub enum CheckError {
         /// The file.
         file: String,
     },
+    /// The file could not be read (its bytes are not text, it passes the size limit, ...).
+    Read(TheoryError),
 }
 
 impl fmt::Display for CheckError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CheckError::NoTables { file } => write!(f, "{file}: no tables in the file"),
+            CheckError::Read(e) => write!(f, "{e}"),
         }
     }
 }
@@ -335,11 +338,25 @@ pub fn check_table(
     m: AssocMethod,
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
+    let lines = table::lines(text).map(|(k, l)| Ok((k, l.to_string())));
+    check_table_lines(lines, file, m, limit)
+}
+
+/// [`check_table`] of lines read one at a time (`table::file_lines`), so that only one table
+/// is in memory at once: a line that cannot be read ends the check with [`CheckError::Read`].
+pub fn check_table_lines(
+    lines: impl Iterator<Item = Result<(usize, String), TheoryError>>,
+    file: &str,
+    m: AssocMethod,
+    limit: usize,
+) -> Result<TableCheck, CheckError> {
     let mut out = TableCheck {
         verdicts: Vec::new(),
         unreadable: false,
     };
-    for (k, line) in table::lines(text) {
+    for item in lines {
+        let (k, line) = item.map_err(CheckError::Read)?;
+        let line = line.as_str();
         let loc = format!("line {k}");
         let mut v = Verdict::new(format!("{file}:{k}"), "table");
         v.valid = false;

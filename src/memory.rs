@@ -4,8 +4,9 @@
 //! instead of Rust's abort (exit 134).
 //!
 //! Design decisions:
-//! - The budget is `CATCHECK_MAX_MEMORY` (bytes, or with a suffix K, M, G: powers of 1024) when
-//!   set, else half the physical memory (`MemTotal` of `/proc/meminfo`, or the cgroup's
+//! - The budget is the flag `--max-memory SIZE` of `catcheck` when given ([`set_limit`], after
+//!   the command line is parsed), else `CATCHECK_MAX_MEMORY` (bytes, or with a suffix K, M, G:
+//!   powers of 1024) when set, else half the physical memory (`MemTotal` of `/proc/meminfo`, or the cgroup's
 //!   `memory.max` when smaller). Until [`init`] runs there is no budget.
 //! - It counts the heap bytes requested, not the resident set: the allocator's own overhead,
 //!   stacks and the binary are outside it, so the peak RSS is a little above the budget.
@@ -50,7 +51,7 @@ impl Budget {
             Part::N(used),
             Part::S(" in use (limit "),
             Part::N(limit),
-            Part::S(" bytes; set CATCHECK_MAX_MEMORY to change it)\n"),
+            Part::S(" bytes; set --max-memory or CATCHECK_MAX_MEMORY to change it)\n"),
         ] {
             n = part.put(&mut buf, n);
         }
@@ -190,6 +191,19 @@ pub fn init() -> Result<usize, String> {
     };
     LIMIT.store(limit, Ordering::Relaxed);
     Ok(limit)
+}
+
+/// Sets the budget to `bytes` (the `--max-memory` flag, which wins over `CATCHECK_MAX_MEMORY`).
+/// The bytes already in use count against it; the next allocation past it ends the program.
+pub fn set_limit(bytes: usize) {
+    LIMIT.store(bytes, Ordering::Relaxed);
+}
+
+/// The parser of a `--max-memory` value: [`parse_size`], above 0; the message states the syntax.
+pub fn parse_limit(s: &str) -> Result<usize, String> {
+    parse_size(s)
+        .filter(|&n| n > 0)
+        .ok_or_else(|| format!("expected a size: bytes, or a number with K, M, G or T (powers of 1024), above 0, found {s:?}"))
 }
 
 #[cfg(test)]

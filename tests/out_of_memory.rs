@@ -53,3 +53,50 @@ fn an_unreadable_budget_is_a_usage_error() {
     assert_eq!(out.status.code(), Some(2), "{err}");
     assert!(err.contains("CATCHECK_MAX_MEMORY=lots"), "{err}");
 }
+
+#[test]
+fn the_max_memory_flag_wins_over_the_variable() {
+    let d = fresh_dir("oom-flag");
+    let p = discrete_theory(&d, 30_000);
+    // The flag's 10M is below what `iso` of 30,000 objects needs (about 55 MB), the
+    // variable's 1G above it: the flag decides.
+    let out = Command::new(EXE)
+        .args(["--max-memory", "10M", "iso"])
+        .arg(&p)
+        .arg(&p)
+        .env("CATCHECK_MAX_MEMORY", "1G")
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr).into_owned();
+    check(out);
+    assert!(
+        err.contains("limit 10485760 bytes; set --max-memory"),
+        "{err}"
+    );
+    // ... and the other way round; the flag may follow the command too.
+    let out = Command::new(EXE)
+        .arg("iso")
+        .arg(&p)
+        .arg(&p)
+        .args(["--max-memory", "1G"])
+        .env("CATCHECK_MAX_MEMORY", "10M")
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    for bad in ["lots", "0", "1X", "4Q"] {
+        let out = Command::new(EXE)
+            .args(["--max-memory", bad, "check", "missing.json"])
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{bad}: {err}");
+        assert!(err.contains("--max-memory"), "{bad}: {err}");
+        assert!(err.contains("expected a size"), "{bad}: {err}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

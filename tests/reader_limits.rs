@@ -171,27 +171,159 @@ fn a_square_table_is_read_within_a_small_multiple_of_its_size() {
 }
 
 #[test]
-fn devices_are_read_up_to_the_file_limit_and_refused() {
+fn devices_that_are_not_text_are_refused_at_their_first_bad_byte() {
     if !Path::new("/dev/zero").exists() {
         eprintln!("skipped: no /dev/zero");
         return;
     }
+    // A budget of 20 MB: reading up to the 1 GiB file limit first (as before) is exit 3.
     for args in [
-        &["check", "/dev/zero"][..],
-        &["verify", "/dev/zero"][..],
-        &["canon", "--format", "table", "/dev/zero"][..],
+        &["--max-memory", "20M", "check", "/dev/zero"][..],
+        &["--max-memory", "20M", "verify", "/dev/zero"][..],
+        &[
+            "--max-memory",
+            "20M",
+            "canon",
+            "--format",
+            "table",
+            "/dev/zero",
+        ][..],
+        &[
+            "--max-memory",
+            "20M",
+            "check",
+            "--format",
+            "table",
+            "/dev/zero",
+        ][..],
+        &["--max-memory", "20M", "check", "/dev/urandom"][..],
+        &[
+            "--max-memory",
+            "20M",
+            "check",
+            "--format",
+            "table",
+            "/dev/urandom",
+        ][..],
     ] {
-        // Capped at 3 GB: without the limit the reader fails only when memory runs out.
-        let Some((code, err, rss)) = run_measured(args, 3_000_000) else {
-            return;
-        };
+        let (code, _, err) = catcheck(args);
         assert_eq!(code, 2, "{args:?}: {err}");
         assert!(
-            err.contains("/dev/zero: more than the limit of 1073741824 bytes"),
+            err.contains("not text: byte 0x") || err.contains("not UTF-8 text: byte 0x"),
             "{args:?}: {err}"
         );
-        assert!(rss < 1_300_000, "{args:?}: peak {rss} KB");
+        assert!(err.contains(" at offset "), "{args:?}: {err}");
     }
+    let (_, _, err) = catcheck(&["check", "/dev/zero"]);
+    assert!(
+        err.contains("/dev/zero: not text: byte 0x00 at offset 0"),
+        "{err}"
+    );
+    // The offset is that of the first bad byte, across lines and chunks.
+    let d = scratch("bad-bytes");
+    let p = d.join("t.txt");
+    let mut text = "[[0]]\n".repeat(20_000).into_bytes();
+    let at = text.len();
+    text.extend_from_slice(b"[[0]]\x01\n");
+    std::fs::write(&p, &text).unwrap();
+    for format in ["table", "theory"] {
+        let (code, _, err) = catcheck(&["check", "--format", format, p.to_str().unwrap()]);
+        assert_eq!(code, 2, "{err}");
+        assert!(
+            err.contains(&format!("not text: byte 0x01 at offset {}", at + 5)),
+            "{format}: {err}"
+        );
+    }
+    std::fs::write(&p, b"[[0]]\n[[0]\xc3]\n").unwrap();
+    let (code, _, err) = catcheck(&["check", "--format", "table", p.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(
+        err.contains("not UTF-8 text: byte 0xc3 at offset 10"),
+        "{err}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn an_endless_stream_of_text_stops_at_the_file_limit() {
+    if std::env::var_os("CATCHECK_HEAVY").is_none() {
+        eprintln!("skipped: set CATCHECK_HEAVY=1 (reads 1 GiB from a pipe)");
+        return;
+    }
+    let out = Command::new("sh")
+        .arg("-c")
+        .arg(format!("yes '[[0]]' | '{}' check --format table -", bin()))
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("standard input: more than the limit of 1073741824 bytes"),
+        "{err}"
+    );
+}
+
+#[test]
+fn a_table_file_is_read_one_line_at_a_time() {
+    // 400 lines of a 100-arrow group table: about 12 MB of file, 30 KB a line. Under a budget
+    // of 8 MB the file cannot be held whole (exit 3 when it was); one line at a time it can.
+    let d = scratch("table-lines");
+    let p = d.join("z100.txt");
+    let row = |i: usize| {
+        let cells: Vec<String> = (0..100).map(|j| ((i + j) % 100).to_string()).collect();
+        format!("[{}]", cells.join(","))
+    };
+    let rows: Vec<String> = (0..100).map(row).collect();
+    let line = format!("[{}]\n", rows.join(","));
+    let mut f = std::io::BufWriter::new(std::fs::File::create(&p).unwrap());
+    for _ in 0..400 {
+        f.write_all(line.as_bytes()).unwrap();
+    }
+    f.flush().unwrap();
+    drop(f);
+    let size = std::fs::metadata(&p).unwrap().len();
+    assert!(size > 10_000_000, "{size}");
+    // (`canon --format table` reads the same way but keeps every line's category until it
+    // prints, so its memory follows the number of lines too: not bounded here.)
+    for args in [&["--max-memory", "8M", "check", "--format", "table"][..]] {
+        let mut args = args.to_vec();
+        args.push(p.to_str().unwrap());
+        let (code, out, err) = catcheck(&args);
+        assert_eq!(code, 0, "{args:?}: {err}");
+        if args[2] == "check" {
+            assert_eq!(
+                out.lines().filter(|l| l.ends_with(": valid")).count(),
+                400,
+                "{out}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn a_certificate_is_verified_within_four_times_its_size() {
+    // The certificate of D ≅ D for a discrete D of 50,000 objects (about 7 MB, names in every
+    // arrow). A generic JSON tree took 12 to 13 times the text; the kernel's compact reader
+    // and the compact category take about 3 times.
+    let d = scratch("cert-size");
+    let theory = catcheck_gen::files::discrete_theory(&d, 50_000);
+    let cert = d.join("c.json");
+    let (code, _, err) = catcheck(&[
+        "iso",
+        theory.to_str().unwrap(),
+        theory.to_str().unwrap(),
+        "--certificate",
+        cert.to_str().unwrap(),
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let size = std::fs::metadata(&cert).unwrap().len();
+    assert!(size > 5_000_000, "{size}");
+    let budget = format!("{}", 4 * size);
+    let (code, out, err) = catcheck(&["--max-memory", &budget, "verify", cert.to_str().unwrap()]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.starts_with("verified: "), "{out}");
+    let _ = std::fs::remove_dir_all(&d);
 }
 
 fn catcheck(args: &[&str]) -> (i32, String, String) {

@@ -35,6 +35,11 @@ pub fn parse_timeout(s: &str) -> Result<f64, String> {
 #[derive(Debug, Parser)]
 #[command(name = "catcheck", version, about, long_about = None)]
 pub struct Cli {
+    /// The memory budget: bytes, or a number with K, M, G or T (powers of 1024), e.g. 512M, 4G.
+    /// Wins over CATCHECK_MAX_MEMORY; default half the physical memory. Passing it is exit
+    /// status 3 with "out of memory".
+    #[arg(long, global = true, value_name = "SIZE", value_parser = catcheck::memory::parse_limit)]
+    pub max_memory: Option<usize>,
     /// The command.
     #[command(subcommand)]
     pub command: Command,

@@ -7,7 +7,7 @@ use super::CliError;
 use catcheck::canon::{canonical_form, lexmin_form, CanonError};
 use catcheck::core::explicit::FiniteCategory;
 use catcheck::core::{AnyCategory, Category};
-use catcheck::theory::{read_text, spec, table};
+use catcheck::theory::{spec, table};
 use std::path::Path;
 
 /// The largest thin category converted to an explicit one for its canonical form.
@@ -76,12 +76,13 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                 let c = explicit(&nc.label, nc.category)?;
                 vec![(nc.label, c)]
             } else {
-                let text = read_text(Path::new(&a.category))?;
                 let shown = catcheck::theory::input_name(Path::new(&a.category));
                 let mut v = Vec::new();
-                for (k, l) in table::lines(&text) {
+                // One line at a time: memory follows the largest table, not the file.
+                for item in table::file_lines(Path::new(&a.category))? {
+                    let (k, l) = item?;
                     let loc = format!("line {k}");
-                    let m = table::parse_matrix(l, &loc).map_err(|mut e| {
+                    let m = table::parse_matrix(&l, &loc).map_err(|mut e| {
                         e.file = shown.clone();
                         e
                     })?;

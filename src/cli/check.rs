@@ -2,7 +2,7 @@
 
 use super::args::{AssocArg, CheckArgs, Format};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_USAGE};
-use catcheck::check::{check_table, check_theory, Verdict};
+use catcheck::check::{check_table_lines, check_theory, Verdict};
 use catcheck::core::axioms::AssocMethod;
 use catcheck::mob::{self, MobOptions};
 use catcheck::theory;
@@ -55,8 +55,9 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
         }
         Format::Table => {
             let file = theory::input_name(&a.file);
-            let text = theory::read_text(&a.file)?;
-            let r = check_table(&text, &file, m, limit)?;
+            // One line at a time: memory follows the largest table, not the file.
+            let lines = theory::table::file_lines(&a.file)?;
+            let r = check_table_lines(lines, &file, m, limit)?;
             for v in &r.verdicts {
                 print(v, a.json)?;
             }

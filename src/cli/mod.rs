@@ -107,6 +107,9 @@ pub fn run() -> i32 {
             return catcheck::status::printed("catcheck", e.print(), code);
         }
     };
+    if let Some(bytes) = cli.max_memory {
+        catcheck::memory::set_limit(bytes);
+    }
     if let Err(CliError(msg)) = refuse_to_overwrite_an_input(std::env::args_os().skip(1)) {
         return catcheck::status::report_error("catcheck", &format_args!("{msg}"));
     }

@@ -20,7 +20,7 @@ use catcheck::core::{
 use catcheck::mob::read::{load_file, resolve_theory};
 use catcheck::progress::Bar;
 use catcheck::search::certificate::{
-    certificate, verify as verify_cert, CertError, Claim, Witness,
+    certificate, verify_owned as verify_cert, CertError, Claim, Witness,
 };
 use catcheck::search::emit::{
     functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, NamedFunctor as NamedMap,
@@ -1118,7 +1118,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     let text = read_text(&a.certificate)?;
     let file = catcheck::theory::input_name(&a.certificate);
-    let (code, out) = match verify_cert(&text) {
+    let (code, out) = match verify_cert(text) {
         Ok(v) => (
             EXIT_HOLDS,
             json!({"command": "verify", "file": file, "verified": true, "claim": v.claim.name(), "kind": v.kind,

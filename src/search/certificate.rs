@@ -14,7 +14,7 @@ use crate::core::{AnyCategory, EquivalenceWitness, Functor, IsoWitness, NaturalT
 use serde_json::{json, Value};
 
 pub use catcheck_core::certificate::{
-    verify, CertError, Claim, Malformed, Rejection, Side, Verified,
+    verify, verify_owned, CertError, Claim, Malformed, Rejection, Side, Verified,
 };
 
 /// A witness to be written.

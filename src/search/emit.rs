@@ -32,11 +32,15 @@ fn unique(names: Option<&[String]>, n: usize, prefix: &str) -> Vec<String> {
     (0..n).map(|i| format!("{prefix}{i}")).collect()
 }
 
+fn owned(n: Option<&crate::core::explicit::Names>) -> Option<Vec<String>> {
+    n.map(|n| n.iter().map(String::from).collect())
+}
+
 /// The object and arrow names used when `c` is emitted.
 pub fn names(c: &FiniteCategory) -> (Vec<String>, Vec<String>) {
     (
-        unique(c.object_names(), c.n_objects(), "o"),
-        unique(c.arrow_names(), c.n_arrows(), "a"),
+        unique(owned(c.object_names()).as_deref(), c.n_objects(), "o"),
+        unique(owned(c.arrow_names()).as_deref(), c.n_arrows(), "a"),
     )
 }
 

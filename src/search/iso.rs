@@ -294,7 +294,7 @@ pub fn as_preorder(c: &Category) -> Result<Preorder, NotThin> {
         .collect();
     let mut p = Preorder::from_relation(c.n_objects(), &edges).map_err(NotThin::TooLarge)?;
     if let Some(names) = c.object_names() {
-        let _ = p.set_names(Some(names.to_vec()));
+        let _ = p.set_names(Some(names.iter().map(String::from).collect()));
     }
     Ok(p)
 }

@@ -21,7 +21,7 @@ pub mod tape;
 
 pub use kind::{EntryKind, Extension, Kinds, Problem};
 
-use crate::core::explicit::{BuildError, FiniteCategory};
+use crate::core::explicit::{BuildError, FiniteCategory, Names};
 use crate::core::functor::{Functor, NaturalTransformation};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::thin::Preorder;
@@ -283,25 +283,36 @@ pub fn input_name(path: &Path) -> String {
     }
 }
 
-/// Reads a file as UTF-8 text, with a size limit ([`MAX_FILE_BYTES`]). The path `-` reads
-/// standard input instead, named "standard input" in errors; standard input is read once, so
-/// naming `-` twice (`iso - -`) reads the same text twice.
+/// Reads a file as UTF-8 text, with a size limit ([`MAX_FILE_BYTES`]), checked as it is read
+/// ([`read_checked`]). The path `-` reads standard input instead, named "standard input" in
+/// errors; standard input is read once, so naming `-` twice (`iso - -`) reads the same text
+/// twice.
 pub fn read_text(path: &Path) -> Result<String, TheoryError> {
     if is_stdin(path) {
         return read_stdin();
     }
     let name = path.display().to_string();
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
-    let bytes = read_limited(path, MAX_FILE_BYTES).map_err(io)?;
-    String::from_utf8(bytes).map_err(|e| io(format!("not UTF-8 text: {e}")))
+    read_limited_text(path, MAX_FILE_BYTES).map_err(io)
 }
 
 /// Reads at most `limit` bytes of the file at `path`: a regular file larger than `limit` is
 /// refused before anything is read, and any other file (a device such as `/dev/zero`, a pipe)
-/// is read through `take(limit + 1)` and refused as soon as it passes the limit, so that
-/// reading never holds more than `limit + 1` bytes. The error is a message in words.
+/// is refused as soon as it passes the limit, so that reading never holds more than `limit`
+/// bytes (plus one chunk). The error is a message in words.
 pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
-    use std::io::Read;
+    let (file, hint) = open_limited(path, limit)?;
+    read_chunks(file, limit, hint, false)
+}
+
+/// [`read_limited`], and the bytes must be text ([`read_checked`]).
+pub fn read_limited_text(path: &Path, limit: u64) -> Result<String, String> {
+    let (file, hint) = open_limited(path, limit)?;
+    read_chunks(file, limit, hint, true).and_then(into_text)
+}
+
+/// Opens `path`, refusing a regular file above `limit`; its size when it is a regular file.
+fn open_limited(path: &Path, limit: u64) -> Result<(std::fs::File, Option<u64>), String> {
     let file = std::fs::File::open(path).map_err(|e| format!("cannot read: {e}"))?;
     let meta = file.metadata().map_err(|e| format!("cannot read: {e}"))?;
     if meta.is_file() && meta.len() > limit {
@@ -310,40 +321,117 @@ pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
             meta.len()
         ));
     }
-    let mut bytes = Vec::new();
-    if meta.is_file() {
-        // The size is known: one allocation (the file may still grow; `take` bounds it).
+    Ok((file, meta.is_file().then(|| meta.len())))
+}
+
+/// The size of one read of [`read_checked`] (bytes).
+pub const READ_CHUNK: usize = 1 << 16;
+
+/// Reads at most `limit` bytes from `r` as text, checking each chunk of [`READ_CHUNK`] bytes as
+/// it arrives, so that a stream that is not text is refused at its first bad chunk rather than
+/// after `limit` bytes (`/dev/zero`, `/dev/urandom`, a binary file): the bytes must be UTF-8,
+/// and contain no control character other than tab, line feed and carriage return (JSON allows
+/// no other anywhere, not even inside a string, and a table line is JSON). The error names the
+/// byte offset of the first bad byte. A stream of valid-looking text still stops at `limit`.
+pub fn read_checked(r: impl std::io::Read, limit: u64) -> Result<String, String> {
+    read_chunks(r, limit, None, true).and_then(into_text)
+}
+
+/// The bytes of `r`, at most `limit` (`size`: the expected length, to allocate once); with
+/// `text`, each chunk is checked as [`read_checked`] says.
+fn read_chunks(
+    mut r: impl std::io::Read,
+    limit: u64,
+    size: Option<u64>,
+    text: bool,
+) -> Result<Vec<u8>, String> {
+    let mut bytes: Vec<u8> = Vec::new();
+    if let Some(n) = size {
+        // The size is known: one allocation (the file may still grow; the limit bounds it).
         bytes
-            .try_reserve_exact(meta.len() as usize + 1)
-            .map_err(|_| format!("cannot hold a file of {} bytes in memory", meta.len()))?;
+            .try_reserve_exact(n as usize + 1)
+            .map_err(|_| format!("cannot hold a file of {n} bytes in memory"))?;
     }
-    file.take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(|e| format!("cannot read: {e}"))?;
-    if bytes.len() as u64 > limit {
-        return Err(format!(
-            "more than the limit of {limit} bytes (not a regular file, or it grew while read)"
-        ));
+    let mut chunk = vec![0u8; READ_CHUNK];
+    // Bytes before `valid` are known to be UTF-8 (a sequence may straddle two chunks).
+    let mut valid = 0;
+    loop {
+        let n = match r.read(&mut chunk) {
+            Ok(0) => break,
+            Ok(n) => n,
+            Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+            Err(e) => return Err(format!("cannot read: {e}")),
+        };
+        let at = bytes.len();
+        if (at + n) as u64 > limit {
+            return Err(format!(
+                "more than the limit of {limit} bytes (not a regular file, or it grew while read)"
+            ));
+        }
+        bytes
+            .try_reserve(n)
+            .map_err(|_| format!("cannot hold more than {at} bytes in memory"))?;
+        bytes.extend_from_slice(&chunk[..n]);
+        if text {
+            // The first bad byte of the chunk: a control character, or one that is not UTF-8.
+            let control = chunk[..n]
+                .iter()
+                .position(|&b| is_control(b))
+                .map(|k| at + k);
+            let utf8 = match std::str::from_utf8(&bytes[valid..]) {
+                Ok(_) => {
+                    valid = bytes.len();
+                    None
+                }
+                Err(e) if e.error_len().is_none() => {
+                    valid += e.valid_up_to();
+                    None
+                }
+                Err(e) => Some(valid + e.valid_up_to()),
+            };
+            match (control, utf8) {
+                (Some(c), u) if u.is_none_or(|u| c < u) => return Err(control_byte(bytes[c], c)),
+                (_, Some(u)) => return Err(not_utf8(&bytes, u)),
+                _ => {}
+            }
+        }
+    }
+    if text && valid < bytes.len() {
+        return Err(not_utf8(&bytes, valid));
     }
     Ok(bytes)
 }
 
-/// Standard input as UTF-8 text, read once per process (with the size limit of a file).
+/// Whether `b` is a control character that JSON never allows (all but tab, line feed and
+/// carriage return; these are invalid even inside a JSON string) and a table line neither.
+pub(crate) fn is_control(b: u8) -> bool {
+    b < 0x20 && !matches!(b, b'\t' | b'\n' | b'\r')
+}
+
+/// The error of a control byte `b` at offset `at`.
+pub(crate) fn control_byte(b: u8, at: impl std::fmt::Display) -> String {
+    format!(
+        "not text: byte 0x{b:02x} at offset {at} (a control character, which JSON and table lines never contain)"
+    )
+}
+
+fn not_utf8(bytes: &[u8], at: usize) -> String {
+    format!(
+        "not UTF-8 text: byte 0x{:02x} at offset {at} is not part of a valid character",
+        bytes[at]
+    )
+}
+
+/// Bytes checked by [`read_chunks`] as text, as a `String`.
+fn into_text(bytes: Vec<u8>) -> Result<String, String> {
+    String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
+}
+
+/// Standard input as UTF-8 text, read once per process (with the size limit of a file, checked
+/// as it is read: [`read_checked`]).
 fn read_stdin() -> Result<String, TheoryError> {
-    use std::io::Read;
     static TEXT: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
-    let text = TEXT.get_or_init(|| {
-        let mut bytes = Vec::new();
-        std::io::stdin()
-            .lock()
-            .take(MAX_FILE_BYTES + 1)
-            .read_to_end(&mut bytes)
-            .map_err(|e| format!("cannot read: {e}"))?;
-        if bytes.len() as u64 > MAX_FILE_BYTES {
-            return Err(format!("more than the limit of {MAX_FILE_BYTES} bytes"));
-        }
-        String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
-    });
+    let text = TEXT.get_or_init(|| read_checked(std::io::stdin().lock(), MAX_FILE_BYTES));
     text.clone()
         .map_err(|m| TheoryError::of(ErrorKind::Io, STDIN_NAME, "", m))
 }
@@ -468,7 +556,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
         "composition_table",
     ])?;
     let (onames, oindex) = require(node, "objects", |n| parse_names(n, "object"))?;
-    let mut anames: Vec<String> = Vec::new();
+    // Names in one buffer each (a `String` per name cost about 40 bytes more).
+    let onames: Names = onames.iter().collect();
+    let mut anames = Names::new();
     let mut aindex: HashMap<String, usize> = HashMap::new();
     let mut dom = Vec::new();
     let mut cod = Vec::new();
@@ -500,7 +590,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             if aindex.insert(name.clone(), i).is_some() {
                 return Err(a.fail(format!("duplicate arrow name {name:?}")));
             }
-            anames.push(name);
+            if !anames.push(&name) {
+                return Err(a.fail("more than 4 GiB of arrow names"));
+            }
             dom.push(ObjId::new(d).expect("object index fits"));
             cod.push(ObjId::new(c).expect("object index fits"));
             Ok(())
@@ -516,19 +608,21 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     })?;
     for (x, slot) in identity.iter_mut().enumerate() {
         if slot.is_none() {
-            let name = format!("1_{}", onames[x]);
+            let name = format!("1_{}", &onames[x]);
             if aindex.contains_key(&name) {
                 return Err(TheoryError::at(
                     node.path(),
                     format!(
                         "object {:?} has no identity given, and the implicit name {name:?} is taken by an arrow; list it under \"identities\"",
-                        onames[x]
+                        &onames[x]
                     ),
                 ));
             }
             let i = anames.len();
-            aindex.insert(name.clone(), i);
-            anames.push(name);
+            if !anames.push(&name) {
+                return Err(node.fail("more than 4 GiB of arrow names"));
+            }
+            aindex.insert(name, i);
             dom.push(ObjId::new(x).expect("fits"));
             cod.push(ObjId::new(x).expect("fits"));
             *slot = Some(i);
@@ -585,7 +679,8 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
         })
     })?;
     c.fill_identity_composites();
-    c.set_names(Some(onames), Some(anames))
+    drop((oindex, aindex));
+    c.set_compact_names(Some(onames), Some(anames))
         .map_err(|e| build_error(node, e))?;
     Ok(CategoryEntry {
         category: c,
@@ -637,22 +732,22 @@ fn set(
     g: ArrowId,
     f: ArrowId,
     h: ArrowId,
-    names: &[String],
+    names: &Names,
 ) -> Result<(), TheoryError> {
     c.set_composite(g, f, h).map_err(|e| match e {
         BuildError::NotComposable { .. } => at.fail(format!(
             "composite {}∘{} given, but {} ends where {} does not start",
-            names[g.index()],
-            names[f.index()],
-            names[f.index()],
-            names[g.index()]
+            &names[g.index()],
+            &names[f.index()],
+            &names[f.index()],
+            &names[g.index()]
         )),
         BuildError::Conflict { old, new, .. } => at.fail(format!(
             "composite {}∘{} given twice: first {}, now {}",
-            names[g.index()],
-            names[f.index()],
-            names[old.index()],
-            names[new.index()]
+            &names[g.index()],
+            &names[f.index()],
+            &names[old.index()],
+            &names[new.index()]
         )),
         other => at.fail(other.to_string()),
     })

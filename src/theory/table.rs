@@ -405,3 +405,166 @@ pub fn lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
         .map(|(i, l)| (i + 1, l.trim()))
         .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'))
 }
+
+/// The lines of a table file read one at a time from `r` (blank lines and `#` comments
+/// skipped, like [`lines`]), so that memory follows the longest line, not the file. Each piece
+/// is checked as it is read, as [`super::read_checked`] checks a whole file: a byte that can never
+/// be in a table line (a control character other than tab and line ends) or that is not UTF-8
+/// ends the reading at once with an error naming its byte offset, and so does passing `limit`
+/// bytes in all ([`super::MAX_FILE_BYTES`] for a file).
+pub struct LineReader<R> {
+    r: R,
+    file: String,
+    limit: u64,
+    offset: u64,
+    line: usize,
+    done: bool,
+}
+
+impl<R: std::io::BufRead> LineReader<R> {
+    /// Lines of `r`; `file` names it in errors.
+    pub fn new(r: R, file: &str, limit: u64) -> Self {
+        LineReader {
+            r,
+            file: file.to_string(),
+            limit,
+            offset: 0,
+            line: 0,
+            done: false,
+        }
+    }
+
+    fn fail(&mut self, message: String) -> Option<Result<(usize, String), TheoryError>> {
+        self.done = true;
+        Some(Err(TheoryError::of(ErrorKind::Io, &self.file, "", message)))
+    }
+
+    /// Reads one line (without its `\n`); `None` at the end of the input.
+    fn read_line(&mut self) -> Result<Option<String>, String> {
+        let mut buf: Vec<u8> = Vec::new();
+        let start = self.offset;
+        // Bytes of `buf` before `valid` are known to be UTF-8.
+        let mut valid = 0;
+        let mut any = false;
+        loop {
+            let avail = match self.r.fill_buf() {
+                Ok(b) => b,
+                Err(e) if e.kind() == std::io::ErrorKind::Interrupted => continue,
+                Err(e) => return Err(format!("cannot read: {e}")),
+            };
+            if avail.is_empty() {
+                self.done = true;
+                break;
+            }
+            any = true;
+            let (take, eol) = match avail.iter().position(|&b| b == b'\n') {
+                Some(i) => (i + 1, true),
+                None => (avail.len(), false),
+            };
+            let piece = &avail[..take];
+            if self.offset + take as u64 > self.limit {
+                return Err(format!("more than the limit of {} bytes", self.limit));
+            }
+            let control = piece.iter().position(|&b| super::is_control(b));
+            let at = buf.len();
+            buf.try_reserve(take)
+                .map_err(|_| format!("cannot hold a line of more than {at} bytes"))?;
+            buf.extend_from_slice(&piece[..take - usize::from(eol)]);
+            self.r.consume(take);
+            let base = self.offset;
+            self.offset += take as u64;
+            // The first bad byte of the piece: a control character, or one that is not UTF-8.
+            let utf8 = match std::str::from_utf8(&buf[valid..]) {
+                Ok(_) => {
+                    valid = buf.len();
+                    None
+                }
+                Err(e) if e.error_len().is_none() && !eol => {
+                    valid += e.valid_up_to();
+                    None
+                }
+                Err(e) => Some(valid + e.valid_up_to()),
+            };
+            match (control, utf8) {
+                (Some(c), u) if u.is_none_or(|u| at + c < u) => {
+                    return Err(super::control_byte(buf[at + c], base + c as u64))
+                }
+                (_, Some(u)) => {
+                    return Err(format!(
+                    "not UTF-8 text: byte 0x{:02x} at offset {} is not part of a valid character",
+                    buf[u],
+                    start + u as u64
+                ))
+                }
+                _ => {}
+            }
+            if eol {
+                break;
+            }
+        }
+        if !any {
+            return Ok(None);
+        }
+        if valid < buf.len() {
+            return Err(format!(
+                "not UTF-8 text: the input ends inside a character at offset {}",
+                start + valid as u64
+            ));
+        }
+        String::from_utf8(buf)
+            .map(Some)
+            .map_err(|e| format!("not UTF-8 text: {e}"))
+    }
+}
+
+impl<R: std::io::BufRead> Iterator for LineReader<R> {
+    type Item = Result<(usize, String), TheoryError>;
+    fn next(&mut self) -> Option<Self::Item> {
+        loop {
+            if self.done {
+                return None;
+            }
+            let line = match self.read_line() {
+                Ok(Some(l)) => l,
+                Ok(None) => return None,
+                Err(m) => return self.fail(m),
+            };
+            self.line += 1;
+            let t = line.trim();
+            if !t.is_empty() && !t.starts_with('#') {
+                return Some(Ok((self.line, t.to_string())));
+            }
+        }
+    }
+}
+
+/// The lines of the table file at `path` (`-`: standard input, read whole once, see
+/// [`super::read_text`]), read one at a time ([`LineReader`]) with the file limit
+/// [`super::MAX_FILE_BYTES`].
+pub fn file_lines(
+    path: &std::path::Path,
+) -> Result<Box<dyn Iterator<Item = Result<(usize, String), TheoryError>>>, TheoryError> {
+    if super::is_stdin(path) {
+        let text = super::read_text(path)?;
+        let v: Vec<_> = lines(&text).map(|(k, l)| Ok((k, l.to_string()))).collect();
+        return Ok(Box::new(v.into_iter()));
+    }
+    let name = path.display().to_string();
+    let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
+    let file = std::fs::File::open(path).map_err(|e| io(format!("cannot read: {e}")))?;
+    let meta = file
+        .metadata()
+        .map_err(|e| io(format!("cannot read: {e}")))?;
+    if meta.is_file() && meta.len() > super::MAX_FILE_BYTES {
+        return Err(io(format!(
+            "file of {} bytes, above the limit of {}",
+            meta.len(),
+            super::MAX_FILE_BYTES
+        )));
+    }
+    Ok(Box::new(LineReader::new(
+        std::io::BufReader::with_capacity(super::READ_CHUNK, file),
+        &name,
+        super::MAX_FILE_BYTES,
+    )))
+}

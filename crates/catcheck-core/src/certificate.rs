@@ -60,6 +60,7 @@
 
 mod entry;
 mod json;
+mod tape;
 
 use crate::category::{Checked, InvalidCategory};
 use crate::functor::{
@@ -248,8 +249,19 @@ const TOP_KEYS: &[&str] = &["catcheck_certificate", "claim", "left", "right", "w
 
 /// Re-checks a certificate with this crate only. See the module documentation.
 pub fn verify(text: &str) -> Result<Verified, CertError> {
-    let value: Value = json::parse_strict(text)?;
-    let root = Node::root(&value);
+    verify_doc(&json::parse_strict(text)?)
+}
+
+/// [`verify`] of a text the caller gives up: it is dropped as soon as it is parsed, so that a
+/// large certificate is not held twice (as text and as its compact tree) while it is checked.
+pub fn verify_owned(text: String) -> Result<Verified, CertError> {
+    let doc = json::parse_strict(&text)?;
+    drop(text);
+    verify_doc(&doc)
+}
+
+fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
+    let root = Node::root(doc.root());
     root.only_keys(TOP_KEYS)?;
     let version = root.require("catcheck_certificate")?;
     if version.value.as_u64() != Some(1) {
@@ -367,7 +379,8 @@ pub fn verify(text: &str) -> Result<Verified, CertError> {
 /// category, not yet checked (pass it to [`AnyCategory::check`]). The paths in errors are
 /// relative to the entry (`arrows[3]`). The verifier reads `left` and `right` with this.
 pub fn read_entry(entry: &Value) -> Result<(String, AnyCategory), CertError> {
-    entry::read_entry(Node::root(entry))
+    let doc = json::parse_strict(&entry.to_string())?;
+    entry::read_entry(Node::root(doc.root()))
 }
 
 /// An array of indices (`u32` ids no larger than [`MAX_ID`]).

@@ -3,7 +3,7 @@
 //! # Layout of the composition table
 //!
 //! Composition is stored only for composable pairs, so that memory is the number of composable
-//! pairs, not `m²`. For each object `X` the arrows with codomain `X` are listed in `incoming[X]`,
+//! pairs, not `m²`. For each object `X` the arrows with codomain `X` are listed in `incoming(X)`,
 //! and each arrow `f` knows its position `pos_in[f]` in the list of its codomain. The row of an
 //! arrow `g` has one slot per arrow `f` with `cod f = dom g`, starting at `row_start[g]`; the
 //! composite `g∘f` is `table[row_start[g] + pos_in[f]]`. Lookup is therefore O(1), and the table
@@ -136,13 +136,97 @@ pub struct FiniteCategory {
     dom: Vec<ObjId>,
     cod: Vec<ObjId>,
     identity: Vec<ArrowId>,
-    incoming: Vec<Vec<ArrowId>>,
-    outgoing: Vec<Vec<ArrowId>>,
+    /// The arrows with codomain `x` are `in_list[in_start[x]..in_start[x + 1]]`, in id order
+    /// (one flat list rather than a vector per object: a category of many objects with few
+    /// arrows each pays 8 bytes per object, not two heap blocks).
+    in_start: Vec<u32>,
+    in_list: Vec<ArrowId>,
+    /// The same for the arrows with domain `x`.
+    out_start: Vec<u32>,
+    out_list: Vec<ArrowId>,
     pos_in: Vec<u32>,
     row_start: Vec<usize>,
     table: Vec<u32>,
-    object_names: Option<Vec<String>>,
-    arrow_names: Option<Vec<String>>,
+    object_names: Option<Names>,
+    arrow_names: Option<Names>,
+}
+
+/// A list of names kept in one string buffer (`ends[i]` is where name `i` ends), rather than a
+/// heap block per name: about the names' own bytes plus 4 bytes each.
+#[derive(Clone, Default, PartialEq, Eq)]
+pub struct Names {
+    buf: String,
+    ends: Vec<u32>,
+}
+
+impl fmt::Debug for Names {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.debug_list().entries(self.iter()).finish()
+    }
+}
+
+impl Names {
+    /// No names.
+    pub fn new() -> Names {
+        Names::default()
+    }
+
+    /// Appends a name; `false` (and nothing appended) when the buffer would pass 4 GiB.
+    pub fn push(&mut self, name: &str) -> bool {
+        match u32::try_from(self.buf.len() + name.len()) {
+            Ok(end) => {
+                self.buf.push_str(name);
+                self.ends.push(end);
+                true
+            }
+            Err(_) => false,
+        }
+    }
+
+    /// The number of names.
+    pub fn len(&self) -> usize {
+        self.ends.len()
+    }
+
+    /// Whether there is none.
+    pub fn is_empty(&self) -> bool {
+        self.ends.is_empty()
+    }
+
+    /// Name `i`, if there is one.
+    pub fn get(&self, i: usize) -> Option<&str> {
+        let end = *self.ends.get(i)? as usize;
+        let start = if i == 0 { 0 } else { self.ends[i - 1] as usize };
+        self.buf.get(start..end)
+    }
+
+    /// The names in order.
+    pub fn iter(&self) -> impl Iterator<Item = &str> + '_ {
+        (0..self.len()).map(move |i| self.get(i).unwrap_or_default())
+    }
+
+    /// Releases spare capacity.
+    pub fn shrink_to_fit(&mut self) {
+        self.buf.shrink_to_fit();
+        self.ends.shrink_to_fit();
+    }
+}
+
+impl std::ops::Index<usize> for Names {
+    type Output = str;
+    fn index(&self, i: usize) -> &str {
+        self.get(i).expect("name index in range")
+    }
+}
+
+impl<S: AsRef<str>> FromIterator<S> for Names {
+    fn from_iter<I: IntoIterator<Item = S>>(it: I) -> Names {
+        let mut n = Names::new();
+        for s in it {
+            n.push(s.as_ref());
+        }
+        n
+    }
 }
 
 impl fmt::Debug for FiniteCategory {
@@ -247,21 +331,38 @@ impl FiniteCategory {
                 limit: max_pairs,
             });
         }
-        let mut incoming = vec![Vec::new(); n_objects];
-        let mut outgoing = vec![Vec::new(); n_objects];
+        // Counting sort of the arrows by codomain and by domain (ids stay in order in each).
+        let mut in_start = vec![0u32; n_objects + 1];
+        let mut out_start = vec![0u32; n_objects + 1];
+        for a in 0..m {
+            in_start[cod[a].index() + 1] += 1;
+            out_start[dom[a].index() + 1] += 1;
+        }
+        for x in 0..n_objects {
+            in_start[x + 1] += in_start[x];
+            out_start[x + 1] += out_start[x];
+        }
+        let mut in_list = vec![ArrowId::default(); m];
+        let mut out_list = vec![ArrowId::default(); m];
+        let mut in_fill: Vec<u32> = in_start[..n_objects].to_vec();
+        let mut out_fill: Vec<u32> = out_start[..n_objects].to_vec();
         let mut pos_in = vec![0u32; m];
         for a in 0..m {
             let id = ArrowId::from_u32(a as u32);
-            let c = cod[a].index();
-            pos_in[a] = incoming[c].len() as u32;
-            incoming[c].push(id);
-            outgoing[dom[a].index()].push(id);
+            let (c, d) = (cod[a].index(), dom[a].index());
+            pos_in[a] = in_fill[c] - in_start[c];
+            in_list[in_fill[c] as usize] = id;
+            in_fill[c] += 1;
+            out_list[out_fill[d] as usize] = id;
+            out_fill[d] += 1;
         }
+        drop((in_fill, out_fill));
         let mut row_start = Vec::with_capacity(m + 1);
         let mut total = 0usize;
         for a in 0..m {
             row_start.push(total);
-            total += incoming[dom[a].index()].len();
+            let d = dom[a].index();
+            total += (in_start[d + 1] - in_start[d]) as usize;
         }
         row_start.push(total);
         Ok(FiniteCategory {
@@ -269,8 +370,10 @@ impl FiniteCategory {
             dom,
             cod,
             identity,
-            incoming,
-            outgoing,
+            in_start,
+            in_list,
+            out_start,
+            out_list,
             pos_in,
             row_start,
             table: vec![NO_ARROW; total],
@@ -389,17 +492,19 @@ impl FiniteCategory {
 
     /// The arrows with codomain `x`.
     pub fn incoming(&self, x: ObjId) -> &[ArrowId] {
-        &self.incoming[x.index()]
+        let x = x.index();
+        &self.in_list[self.in_start[x] as usize..self.in_start[x + 1] as usize]
     }
 
     /// The arrows with domain `x`.
     pub fn outgoing(&self, x: ObjId) -> &[ArrowId] {
-        &self.outgoing[x.index()]
+        let x = x.index();
+        &self.out_list[self.out_start[x] as usize..self.out_start[x + 1] as usize]
     }
 
     /// The arrows `x → y`, in id order.
     pub fn hom(&self, x: ObjId, y: ObjId) -> impl Iterator<Item = ArrowId> + '_ {
-        self.outgoing[x.index()]
+        self.outgoing(x)
             .iter()
             .copied()
             .filter(move |&a| self.cod[a.index()] == y)
@@ -439,6 +544,32 @@ impl FiniteCategory {
                 });
             }
         }
+        self.set_compact_names(
+            objects.map(|v| v.iter().collect()),
+            arrows.map(|v| v.iter().collect()),
+        )
+    }
+
+    /// [`set_names`](Self::set_names) with names already in one buffer each ([`Names`]).
+    pub fn set_compact_names(
+        &mut self,
+        objects: Option<Names>,
+        arrows: Option<Names>,
+    ) -> Result<(), BuildError> {
+        for (what, names, items) in [
+            ("objects", &objects, self.n_objects),
+            ("arrows", &arrows, self.dom.len()),
+        ] {
+            if let Some(n) = names {
+                if n.len() != items {
+                    return Err(BuildError::NameCount {
+                        what,
+                        names: n.len(),
+                        items,
+                    });
+                }
+            }
+        }
         self.object_names = objects;
         self.arrow_names = arrows;
         Ok(())
@@ -466,20 +597,20 @@ impl FiniteCategory {
     }
 
     /// The object names, if any were attached.
-    pub fn object_names(&self) -> Option<&[String]> {
-        self.object_names.as_deref()
+    pub fn object_names(&self) -> Option<&Names> {
+        self.object_names.as_ref()
     }
 
     /// The arrow names, if any were attached.
-    pub fn arrow_names(&self) -> Option<&[String]> {
-        self.arrow_names.as_deref()
+    pub fn arrow_names(&self) -> Option<&Names> {
+        self.arrow_names.as_ref()
     }
 
     /// The raw composition entries of the row of `g`, paired with the arrows `f` they compose
     /// with (`g∘f`), `None` for an empty slot.
     pub fn row(&self, g: ArrowId) -> impl Iterator<Item = (ArrowId, Option<ArrowId>)> + '_ {
         let start = self.row_start[g.index()];
-        self.incoming[self.dom[g.index()].index()]
+        self.incoming(self.dom[g.index()])
             .iter()
             .enumerate()
             .map(move |(i, &f)| {

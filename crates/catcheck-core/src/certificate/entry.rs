@@ -24,12 +24,12 @@
 //! are those the data structures need (names resolve, ids in range, a composite is given once).
 
 use super::json::Node;
+use super::tape::View;
 use super::CertError;
-use crate::explicit::{BuildError, FiniteCategory};
+use crate::explicit::{BuildError, FiniteCategory, Names};
 use crate::ids::{ArrowId, ObjId};
 use crate::thin::Preorder;
 use crate::AnyCategory;
-use serde_json::Value;
 use std::borrow::Cow;
 use std::collections::HashMap;
 
@@ -70,17 +70,26 @@ pub(super) fn read_entry(node: Node<'_, '_>) -> Result<(String, AnyCategory), Ce
 }
 
 /// Reads a list of unique names.
-fn names<'v>(node: Node<'v, '_>, what: &str) -> Result<(Vec<String>, Index<'v>), CertError> {
-    let mut names = Vec::new();
-    let mut index = Index::new();
+fn names<'v>(node: Node<'v, '_>, what: &str) -> Result<(Names, Index<'v>), CertError> {
+    let mut names = Names::new();
+    let mut index = Index::with_capacity(node.array()?.len());
     for (i, item) in node.items()?.enumerate() {
         let s = item.str()?;
         if index.insert(Cow::Borrowed(s), i).is_some() {
             return Err(item.fail(format!("duplicate {what} name {s:?}")));
         }
-        names.push(s.to_string());
+        push_name(&mut names, item, s)?;
     }
     Ok((names, index))
+}
+
+/// Appends a name, refusing names of more than 4 GiB in all.
+fn push_name(names: &mut Names, at: Node<'_, '_>, s: &str) -> Result<(), CertError> {
+    if names.push(s) {
+        Ok(())
+    } else {
+        Err(at.fail("more than 4 GiB of names"))
+    }
 }
 
 /// Resolves a name.
@@ -104,22 +113,23 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
     node.only_keys(CATEGORY_KEYS)?;
     let objects = node.require("objects")?;
     let (onames, oindex) = names(objects, "object")?;
-    let mut anames: Vec<String> = Vec::new();
+    let mut anames = Names::new();
     let mut aindex = Index::new();
     let mut dom = Vec::new();
     let mut cod = Vec::new();
     let arrows = node.require("arrows")?;
     for a in arrows.items()? {
-        let (name, d, c) = match a.value {
-            Value::Array(v) if v.len() == 3 => {
-                let part = |i: usize| a.index(&v[i], i);
+        let (name, d, c) = match a.value.view() {
+            View::Array(v) if v.len() == 3 => {
+                let v: Vec<_> = v.iter().collect();
+                let part = |i: usize| a.index(v[i], i);
                 (
                     part(0).str()?,
                     lookup(part(1), &oindex, "object")?,
                     lookup(part(2), &oindex, "object")?,
                 )
             }
-            Value::Object(_) => {
+            View::Object(_) => {
                 a.only_keys(&["name", "dom", "cod"])?;
                 (
                     a.require("name")?.str()?,
@@ -134,7 +144,7 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
         if aindex.insert(Cow::Borrowed(name), anames.len()).is_some() {
             return Err(a.fail(format!("duplicate arrow name {name:?}")));
         }
-        anames.push(name.to_string());
+        push_name(&mut anames, a, name)?;
         dom.push(obj(a, d)?);
         cod.push(obj(a, c)?);
     }
@@ -154,16 +164,16 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
         let i = match slot {
             Some(i) => *i,
             None => {
-                let name = format!("1_{}", onames[x]);
+                let name = format!("1_{}", &onames[x]);
                 if aindex.contains_key(name.as_str()) {
                     return Err(node.fail(format!(
                         "object {:?} has no identity given, and the implicit name {name:?} is taken by an arrow; list it under \"identities\"",
-                        onames[x]
+                        &onames[x]
                     )));
                 }
                 let i = anames.len();
-                aindex.insert(Cow::Owned(name.clone()), i);
-                anames.push(name);
+                push_name(&mut anames, node, &name)?;
+                aindex.insert(Cow::Owned(name), i);
                 dom.push(obj(node, x)?);
                 cod.push(obj(node, x)?);
                 i
@@ -180,13 +190,13 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
     }
     if let Some(triples) = triples {
         for t in triples.items()? {
-            let v = match t.value {
-                Value::Array(v) if v.len() == 3 => v,
+            let v: Vec<_> = match t.value.view() {
+                View::Array(v) if v.len() == 3 => v.iter().collect(),
                 _ => return Err(t.expected("a triple [g, f, h] meaning g∘f = h")),
             };
             let mut ids = [ArrowId::default(); 3];
             for (i, id) in ids.iter_mut().enumerate() {
-                let part = t.index(&v[i], i);
+                let part = t.index(v[i], i);
                 *id = arrow(part, lookup(part, &aindex, "arrow")?)?;
             }
             set(&mut c, t, ids, &anames)?;
@@ -223,7 +233,8 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
         }
     }
     c.fill_identity_composites();
-    c.set_names(Some(onames), Some(anames))
+    drop((oindex, aindex));
+    c.set_compact_names(Some(onames), Some(anames))
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(c)
 }
@@ -233,9 +244,9 @@ fn set(
     c: &mut FiniteCategory,
     at: Node<'_, '_>,
     [g, f, h]: [ArrowId; 3],
-    names: &[String],
+    names: &Names,
 ) -> Result<(), CertError> {
-    let name = |a: ArrowId| names[a.index()].as_str();
+    let name = |a: ArrowId| &names[a.index()];
     c.set_composite(g, f, h).map_err(|e| match e {
         BuildError::NotComposable { .. } => at.fail(format!(
             "composite {}∘{} given, but {} ends where {} does not start",
@@ -261,11 +272,11 @@ fn read_thin(node: Node<'_, '_>) -> Result<Preorder, CertError> {
     let mut edges = Vec::new();
     if let Some(relation) = node.get("relation")? {
         for e in relation.items()? {
-            let v = match e.value {
-                Value::Array(v) if v.len() == 2 => v,
+            let v: Vec<_> = match e.value.view() {
+                View::Array(v) if v.len() == 2 => v.iter().collect(),
                 _ => return Err(e.expected("a pair [x, y] meaning x → y")),
             };
-            let part = |i: usize| e.index(&v[i], i);
+            let part = |i: usize| e.index(v[i], i);
             edges.push((
                 lookup(part(0), &index, "object")?,
                 lookup(part(1), &index, "object")?,
@@ -274,7 +285,7 @@ fn read_thin(node: Node<'_, '_>) -> Result<Preorder, CertError> {
     }
     let mut p =
         Preorder::from_relation(names.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
-    p.set_names(Some(names))
+    p.set_names(Some(names.iter().map(String::from).collect()))
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(p)
 }

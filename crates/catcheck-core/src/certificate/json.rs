@@ -5,8 +5,8 @@
 //! certificate allocates nothing for paths. Every accessor fails with a
 //! [`Malformed`](super::Malformed) naming the path, what was expected and what was found.
 
+use super::tape::{Array, Doc, Json, Object, View};
 use super::{CertError, Malformed};
-use serde_json::{Map, Value};
 use std::fmt;
 
 /// Where a value sits in the document: a chain of keys and indices from the root.
@@ -43,7 +43,7 @@ impl Path<'_> {
 /// Appends one key to a path being written: `.key` after something (`key` first) for a key of
 /// letters, digits and `_`; otherwise `["key"]` quoted, so that an empty key or one with a dot
 /// still names a place (`[""]`, `left["a.b"]`).
-fn push_key(s: &mut String, after: bool, key: &str) {
+pub(crate) fn push_key(s: &mut String, after: bool, key: &str) {
     let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
     if plain {
         if after {
@@ -65,17 +65,17 @@ impl fmt::Display for Path<'_> {
 }
 
 /// What a JSON value is, in words ("the string \"a\"", "the number -1", ...).
-pub(crate) fn describe(v: &Value) -> String {
-    match v {
-        Value::Null => "null".into(),
-        Value::Bool(b) => format!("the boolean {b}"),
-        Value::Number(n) => format!("the number {n}"),
-        Value::String(s) => {
+pub(crate) fn describe(v: Json<'_>) -> String {
+    match v.view() {
+        View::Null => "null".into(),
+        View::Bool(b) => format!("the boolean {b}"),
+        View::Number(n) => format!("the number {n}"),
+        View::String(s) => {
             let s: String = s.chars().take(40).collect();
             format!("the string {s:?}")
         }
-        Value::Array(a) => format!("an array of {} elements", a.len()),
-        Value::Object(o) => format!("an object with {} keys", o.len()),
+        View::Array(a) => format!("an array of {} elements", a.len()),
+        View::Object(o) => format!("an object with {} keys", o.len()),
     }
 }
 
@@ -83,14 +83,14 @@ pub(crate) fn describe(v: &Value) -> String {
 #[derive(Clone, Copy)]
 pub(crate) struct Node<'v, 'p> {
     /// The value.
-    pub value: &'v Value,
+    pub value: Json<'v>,
     /// Where it is.
     pub path: Path<'p>,
 }
 
 impl<'v, 'p> Node<'v, 'p> {
     /// The document.
-    pub fn root(value: &'v Value) -> Self {
+    pub fn root(value: Json<'v>) -> Self {
         Node {
             value,
             path: Path::Root,
@@ -98,7 +98,7 @@ impl<'v, 'p> Node<'v, 'p> {
     }
 
     /// A child of this node: `value`, found at `key` of this object.
-    pub fn key<'s>(&'s self, value: &'v Value, key: &'s str) -> Node<'v, 's> {
+    pub fn key<'s>(&'s self, value: Json<'v>, key: &'s str) -> Node<'v, 's> {
         Node {
             value,
             path: Path::Key(&self.path, key),
@@ -106,7 +106,7 @@ impl<'v, 'p> Node<'v, 'p> {
     }
 
     /// A child of this node: `value`, found at `index` of this array.
-    pub fn index<'s>(&'s self, value: &'v Value, index: usize) -> Node<'v, 's> {
+    pub fn index<'s>(&'s self, value: Json<'v>, index: usize) -> Node<'v, 's> {
         Node {
             value,
             path: Path::Index(&self.path, index),
@@ -127,17 +127,16 @@ impl<'v, 'p> Node<'v, 'p> {
     }
 
     /// This value as an object.
-    pub fn object(&self) -> Result<&'v Map<String, Value>, CertError> {
+    pub fn object(&self) -> Result<Object<'v>, CertError> {
         self.value
             .as_object()
             .ok_or_else(|| self.expected("an object"))
     }
 
     /// This value as an array.
-    pub fn array(&self) -> Result<&'v [Value], CertError> {
+    pub fn array(&self) -> Result<Array<'v>, CertError> {
         self.value
             .as_array()
-            .map(Vec::as_slice)
             .ok_or_else(|| self.expected("an array"))
     }
 
@@ -148,8 +147,8 @@ impl<'v, 'p> Node<'v, 'p> {
 
     /// Rejects every key of this object outside `allowed` (a misspelt key is never ignored).
     pub fn only_keys(&self, allowed: &[&str]) -> Result<(), CertError> {
-        for (k, v) in self.object()? {
-            if !allowed.contains(&k.as_str()) {
+        for (k, v) in self.object()?.entries() {
+            if !allowed.contains(&k) {
                 return Err(self.key(v, k).fail(format!(
                     "unknown key {k:?} (allowed here: {})",
                     allowed.join(", ")
@@ -185,121 +184,8 @@ impl<'v, 'p> Node<'v, 'p> {
     ) -> Result<impl Iterator<Item = (&'v str, Node<'v, 's>)> + 's, CertError> {
         Ok(self
             .object()?
-            .iter()
-            .map(move |(k, value)| (k.as_str(), self.key(value, k))))
-    }
-}
-
-/// One step of the path of the value being read by [`parse_strict`].
-enum Seg {
-    Key(String),
-    Index(usize),
-}
-
-/// What [`parse_strict`] keeps while it reads: the path of the current value and the first
-/// duplicate key met.
-#[derive(Default)]
-struct Ctx {
-    path: Vec<Seg>,
-    duplicate: Option<Malformed>,
-}
-
-impl Ctx {
-    fn here(&self) -> String {
-        let mut s = String::new();
-        for seg in &self.path {
-            match seg {
-                Seg::Key(k) => {
-                    let after = !s.is_empty();
-                    push_key(&mut s, after, k);
-                }
-                Seg::Index(i) => s.push_str(&format!("[{i}]")),
-            }
-        }
-        if s.is_empty() {
-            s.push_str("(root)");
-        }
-        s
-    }
-}
-
-/// Reads one JSON value into a [`Value`], refusing a key given twice in one object (the
-/// generic reader keeps the last silently, so `{"a":0,"a":1}` would be read as `{"a":1}`).
-struct Strict<'c>(&'c mut Ctx);
-
-impl<'de> serde::de::DeserializeSeed<'de> for Strict<'_> {
-    type Value = Value;
-    fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<Value, D::Error> {
-        d.deserialize_any(self)
-    }
-}
-
-impl<'de> serde::de::Visitor<'de> for Strict<'_> {
-    type Value = Value;
-    fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        f.write_str("a JSON value")
-    }
-    fn visit_bool<E>(self, v: bool) -> Result<Value, E> {
-        Ok(Value::Bool(v))
-    }
-    fn visit_i64<E>(self, v: i64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_u64<E>(self, v: u64) -> Result<Value, E> {
-        Ok(Value::from(v))
-    }
-    fn visit_f64<E>(self, v: f64) -> Result<Value, E> {
-        Ok(serde_json::Number::from_f64(v).map_or(Value::Null, Value::Number))
-    }
-    fn visit_str<E>(self, v: &str) -> Result<Value, E> {
-        Ok(Value::String(v.to_string()))
-    }
-    fn visit_string<E>(self, v: String) -> Result<Value, E> {
-        Ok(Value::String(v))
-    }
-    fn visit_unit<E>(self) -> Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_none<E>(self) -> Result<Value, E> {
-        Ok(Value::Null)
-    }
-    fn visit_seq<A: serde::de::SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
-        let mut out = Vec::new();
-        self.0.path.push(Seg::Index(0));
-        loop {
-            if let Some(Seg::Index(i)) = self.0.path.last_mut() {
-                *i = out.len();
-            }
-            match seq.next_element_seed(Strict(&mut *self.0))? {
-                Some(v) => out.push(v),
-                None => break,
-            }
-        }
-        self.0.path.pop();
-        Ok(Value::Array(out))
-    }
-    fn visit_map<A: serde::de::MapAccess<'de>>(self, mut map: A) -> Result<Value, A::Error> {
-        let mut out = Map::new();
-        while let Some(k) = map.next_key::<String>()? {
-            self.0.path.push(Seg::Key(k));
-            if let Some(Seg::Key(k)) = self.0.path.last() {
-                if out.contains_key(k) {
-                    let message =
-                        format!("duplicate key {k:?} (a key may appear once in an object)");
-                    self.0.duplicate = Some(Malformed {
-                        at: self.0.here(),
-                        message,
-                    });
-                    return Err(serde::de::Error::custom("duplicate key"));
-                }
-            }
-            let v = map.next_value_seed(Strict(&mut *self.0))?;
-            let Some(Seg::Key(k)) = self.0.path.pop() else {
-                unreachable!("pushed above")
-            };
-            out.insert(k, v);
-        }
-        Ok(Value::Object(out))
+            .entries()
+            .map(move |(k, value)| (k, self.key(value, k))))
     }
 }
 
@@ -307,8 +193,9 @@ impl<'de> serde::de::Visitor<'de> for Strict<'_> {
 pub const MAX_CERTIFICATE_BYTES: usize = 1 << 30;
 
 /// Parses the text of a certificate: JSON, at most [`MAX_CERTIFICATE_BYTES`] long, with no key
-/// given twice in one object (the error names the key and its path).
-pub(crate) fn parse_strict(text: &str) -> Result<Value, CertError> {
+/// given twice in one object (the error names the key and its path), into a compact
+/// [`Doc`] (about the text's size in memory, see [`super::tape`]).
+pub(crate) fn parse_strict(text: &str) -> Result<Doc, CertError> {
     if text.len() > MAX_CERTIFICATE_BYTES {
         return Err(CertError::Malformed(Malformed {
             at: "(root)".into(),
@@ -318,17 +205,5 @@ pub(crate) fn parse_strict(text: &str) -> Result<Value, CertError> {
             ),
         }));
     }
-    let mut ctx = Ctx::default();
-    let mut de = serde_json::Deserializer::from_str(text);
-    let r = serde::de::DeserializeSeed::deserialize(Strict(&mut ctx), &mut de).and_then(|v| {
-        de.end()?;
-        Ok(v)
-    });
-    r.map_err(|e| match ctx.duplicate.take() {
-        Some(m) => CertError::Malformed(m),
-        None => CertError::Malformed(Malformed {
-            at: format!("line {}, column {}", e.line(), e.column()),
-            message: format!("malformed JSON: {e}"),
-        }),
-    })
+    Doc::parse(text).map_err(CertError::Malformed)
 }
