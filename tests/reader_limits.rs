@@ -285,19 +285,21 @@ fn a_table_file_is_read_one_line_at_a_time() {
     assert!(size > 10_000_000, "{size}");
     // (`canon --format table` reads the same way but keeps every line's category until it
     // prints, so its memory follows the number of lines too: not bounded here.)
-    for args in [&["--max-memory", "8M", "check", "--format", "table"][..]] {
-        let mut args = args.to_vec();
-        args.push(p.to_str().unwrap());
-        let (code, out, err) = catcheck(&args);
-        assert_eq!(code, 0, "{args:?}: {err}");
-        if args[2] == "check" {
-            assert_eq!(
-                out.lines().filter(|l| l.ends_with(": valid")).count(),
-                400,
-                "{out}"
-            );
-        }
-    }
+    let args = [
+        "--max-memory",
+        "8M",
+        "check",
+        "--format",
+        "table",
+        p.to_str().unwrap(),
+    ];
+    let (code, out, err) = catcheck(&args);
+    assert_eq!(code, 0, "{args:?}: {err}");
+    assert_eq!(
+        out.lines().filter(|l| l.ends_with(": valid")).count(),
+        400,
+        "{out}"
+    );
     let _ = std::fs::remove_dir_all(&d);
 }
 

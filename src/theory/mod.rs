@@ -321,7 +321,7 @@ fn open_limited(path: &Path, limit: u64) -> Result<(std::fs::File, Option<u64>),
             meta.len()
         ));
     }
-    Ok((file, meta.is_file().then(|| meta.len())))
+    Ok((file, meta.is_file().then_some(meta.len())))
 }
 
 /// The size of one read of [`read_checked`] (bytes).

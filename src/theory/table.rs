@@ -538,12 +538,13 @@ impl<R: std::io::BufRead> Iterator for LineReader<R> {
     }
 }
 
+/// The numbered lines of a table file, each read or an error ([`file_lines`]).
+pub type Lines = Box<dyn Iterator<Item = Result<(usize, String), TheoryError>>>;
+
 /// The lines of the table file at `path` (`-`: standard input, read whole once, see
 /// [`super::read_text`]), read one at a time ([`LineReader`]) with the file limit
 /// [`super::MAX_FILE_BYTES`].
-pub fn file_lines(
-    path: &std::path::Path,
-) -> Result<Box<dyn Iterator<Item = Result<(usize, String), TheoryError>>>, TheoryError> {
+pub fn file_lines(path: &std::path::Path) -> Result<Lines, TheoryError> {
     if super::is_stdin(path) {
         let text = super::read_text(path)?;
         let v: Vec<_> = lines(&text).map(|(k, l)| Ok((k, l.to_string()))).collect();

@@ -147,8 +147,8 @@ pub struct FiniteCategory {
     pos_in: Vec<u32>,
     row_start: Vec<usize>,
     table: Vec<u32>,
-    object_names: Option<Names>,
-    arrow_names: Option<Names>,
+    object_names: Option<Box<Names>>,
+    arrow_names: Option<Box<Names>>,
 }
 
 /// A list of names kept in one string buffer (`ends[i]` is where name `i` ends), rather than a
@@ -570,8 +570,8 @@ impl FiniteCategory {
                 }
             }
         }
-        self.object_names = objects;
-        self.arrow_names = arrows;
+        self.object_names = objects.map(Box::new);
+        self.arrow_names = arrows.map(Box::new);
         Ok(())
     }
 
@@ -598,12 +598,12 @@ impl FiniteCategory {
 
     /// The object names, if any were attached.
     pub fn object_names(&self) -> Option<&Names> {
-        self.object_names.as_ref()
+        self.object_names.as_deref()
     }
 
     /// The arrow names, if any were attached.
     pub fn arrow_names(&self) -> Option<&Names> {
-        self.arrow_names.as_ref()
+        self.arrow_names.as_deref()
     }
 
     /// The raw composition entries of the row of `g`, paired with the arrows `f` they compose
