@@ -19,7 +19,7 @@ use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_functor, check_natural};
 use crate::core::thin_functor::{check_monotone, check_thin_natural};
 use crate::core::CategoryRef;
-use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory};
+use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory, TheoryError};
 use hashbrown::HashSet;
 use serde::Serialize;
 use std::fmt;
@@ -316,8 +316,10 @@ pub struct CheckStopped {
     pub name: String,
     /// The entry's position in the file, from 1 (or the table line's number, `K`).
     pub position: usize,
-    /// How many entries (or table lines) the file has.
-    pub of: usize,
+    /// How many entries (or table lines) the file has (`None`: not known, for a table file
+    /// read line by line; the JSON record then has no `of`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub of: Option<usize>,
     /// The phase of the axiom check (`typing`, `units`, `generating_set`, `associativity`).
     pub phase: &'static str,
     /// The steps of that phase done.
@@ -329,7 +331,7 @@ pub struct CheckStopped {
 }
 
 impl CheckStopped {
-    fn new(name: String, position: usize, of: usize, s: Stopped) -> Self {
+    fn new(name: String, position: usize, of: Option<usize>, s: Stopped) -> Self {
         CheckStopped {
             name,
             position,
@@ -369,7 +371,7 @@ pub fn check_theory_until(
             Err(s) => {
                 return TheoryCheck {
                     verdicts: out,
-                    stopped: Some(CheckStopped::new(e.name.clone(), i + 1, n, s)),
+                    stopped: Some(CheckStopped::new(e.name.clone(), i + 1, Some(n), s)),
                 }
             }
         };
@@ -405,12 +407,15 @@ pub enum CheckError {
         /// The file.
         file: String,
     },
+    /// The file could not be read (its bytes are not text, it passes the size limit, ...).
+    Read(TheoryError),
 }
 
 impl fmt::Display for CheckError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             CheckError::NoTables { file } => write!(f, "{file}: no tables in the file"),
+            CheckError::Read(e) => write!(f, "{e}"),
         }
     }
 }
@@ -440,41 +445,79 @@ pub fn check_table_until<E: From<CheckError>>(
     stop: &dyn Fn() -> bool,
     each: &mut dyn FnMut(&Verdict) -> Result<(), E>,
 ) -> Result<TableCheck, E> {
+    let n_lines = table::lines(text).count();
+    let lines = table::lines(text).map(|(k, l)| Ok((k, l.to_string())));
+    check_table_lines_until(lines, Some(n_lines), file, m, limit, stop, each)
+}
+
+/// [`check_table`] of lines read one at a time (`table::file_lines`), so that only one table
+/// is in memory at once: a line that cannot be read ends the check with [`CheckError::Read`].
+pub fn check_table_lines(
+    lines: impl Iterator<Item = Result<(usize, String), TheoryError>>,
+    file: &str,
+    m: AssocMethod,
+    limit: usize,
+) -> Result<TableCheck, CheckError> {
+    check_table_lines_until(lines, None, file, m, limit, &|| false, &mut |_| Ok(()))
+}
+
+/// [`check_table_until`] of lines read one at a time ([`check_table_lines`]); `n_lines` is
+/// their number when it is known (a file read line by line does not know it: its undecided
+/// record then has no `of`). A line whose reading the deadline stopped
+/// ([`crate::theory::ErrorKind::OutOfTime`]) stops the check with the phase `reading`; any
+/// other reading error ends it with [`CheckError::Read`].
+pub fn check_table_lines_until<E: From<CheckError>>(
+    lines: impl Iterator<Item = Result<(usize, String), TheoryError>>,
+    n_lines: Option<usize>,
+    file: &str,
+    m: AssocMethod,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+    each: &mut dyn FnMut(&Verdict) -> Result<(), E>,
+) -> Result<TableCheck, E> {
     let mut out = TableCheck {
         verdicts: Vec::new(),
         unreadable: false,
         stopped: None,
     };
-    let n_lines = table::lines(text).count();
-    for (k, line) in table::lines(text) {
+    let reading = |k: usize, progress: String| CheckStopped {
+        phase: "reading",
+        progress,
+        ..CheckStopped::new(
+            format!("{file}:{k}"),
+            k,
+            n_lines,
+            Stopped {
+                phase: crate::core::axioms::Phase::Typing,
+                done: 0,
+                total: 0,
+            },
+        )
+    };
+    let mut last = 0;
+    for item in lines {
+        let (k, line) = match item {
+            Ok(x) => x,
+            Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
+                out.stopped = Some(reading(last + 1, format!("reading the table: {}", e.message)));
+                return Ok(out);
+            }
+            Err(e) => return Err(CheckError::Read(e).into()),
+        };
+        last = k;
+        let line = line.as_str();
         let loc = format!("line {k}");
         let mut v = Verdict::new(format!("{file}:{k}"), "table");
         v.valid = false;
         v.sizes.line = Some(k);
         let stopped_at = |s: Stopped| CheckStopped::new(format!("{file}:{k}"), k, n_lines, s);
         if stop() {
-            out.stopped = Some(CheckStopped {
-                phase: "reading",
-                progress: format!("table line {k} not started"),
-                ..stopped_at(Stopped {
-                    phase: crate::core::axioms::Phase::Typing,
-                    done: 0,
-                    total: 0,
-                })
-            });
+            out.stopped = Some(reading(k, format!("table line {k} not started")));
             return Ok(out);
         }
         match table::parse_matrix(line, &loc) {
             Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
-                out.stopped = Some(CheckStopped {
-                    phase: "reading",
-                    progress: format!("reading the table: {}", e.message),
-                    ..stopped_at(Stopped {
-                        phase: crate::core::axioms::Phase::Typing,
-                        done: 0,
-                        total: 0,
-                    })
-                });
+                out.stopped = Some(reading(k, format!("reading the table: {}", e.message)));
                 return Ok(out);
             }
             Err(e) => {

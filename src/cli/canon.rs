@@ -8,7 +8,7 @@ use catcheck::canon::{canonical_form_within, lexmin_form_within, CanonError};
 use catcheck::core::explicit::FiniteCategory;
 use catcheck::core::{AnyCategory, AssocMethod, Category};
 use catcheck::search::Budget;
-use catcheck::theory::{read_text, spec, table, TheoryError};
+use catcheck::theory::{spec, table, TheoryError};
 use std::path::Path;
 
 /// The largest thin category converted to an explicit one for its canonical form.
@@ -147,8 +147,9 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
         }
         Format::Table => {
             let shown = catcheck::theory::input_name(Path::new(&a.category));
-            let text = match read_text(Path::new(&a.category)) {
-                Ok(t) => t,
+            // One line at a time: memory follows the largest table, not the file.
+            let lines = match table::file_lines(Path::new(&a.category)) {
+                Ok(l) => l,
                 Err(e) => {
                     let r = read_or_stop(e, &shown)?;
                     one(
@@ -161,14 +162,21 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     return Ok(status);
                 }
             };
-            let n_lines = table::lines(&text).count();
-            if n_lines == 0 {
-                return Err(CliError(format!("{shown}: the file holds no table")));
-            }
-            for (i, (k, l)) in table::lines(&text).enumerate() {
+            let mut seen = 0;
+            for (i, item) in lines.enumerate() {
+                seen += 1;
+                let (k, l) = match item {
+                    Ok(x) => x,
+                    Err(e) => {
+                        let r = read_or_stop(e, &shown)?;
+                        let label = format!("{}:{}", a.category, i + 1);
+                        one(&a, &budget, label, Outcome2::Stopped(r), &mut status)?;
+                        break;
+                    }
+                };
                 let loc = format!("line {k}");
                 let label = format!("{}:{k}", a.category);
-                let item = match table::parse_matrix(l, &loc) {
+                let item = match table::parse_matrix(&l, &loc) {
                     Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {
                         Outcome2::Stopped(format!("reading {shown}: {loc}: {}", e.message))
                     }
@@ -186,12 +194,15 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                 if stopped {
                     if !a.json {
                         errln!(
-                            "{shown}: stopped at table line {} of {n_lines} (line {k} of the file)",
+                            "{shown}: stopped at table line {} (line {k} of the file)",
                             i + 1
                         )?;
                     }
                     break;
                 }
+            }
+            if seen == 0 {
+                return Err(CliError(format!("{shown}: the file holds no table")));
             }
         }
     }

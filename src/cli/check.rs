@@ -8,7 +8,9 @@
 
 use super::args::{AssocArg, CheckArgs, Format, StepBudgetArgs};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
-use catcheck::check::{check_table_until, check_theory_until, CheckError, CheckStopped, Verdict};
+use catcheck::check::{
+    check_table_lines_until, check_theory_until, CheckError, CheckStopped, Verdict,
+};
 use catcheck::core::axioms::{AssocMethod, STOP_EVERY};
 use catcheck::mob::{self, MobOptions};
 use catcheck::search::Budget;
@@ -126,11 +128,11 @@ fn print_stopped(
     budget: &Budget,
     json: bool,
 ) -> Result<(), CliError> {
+    let of = s.of.map(|n| format!(" of {n}")).unwrap_or_default();
     let reason = format!(
-        "{} ({what} {} of {}): {}; stopped by {}",
+        "{} ({what} {}{of}): {}; stopped by {}",
         s.name,
         s.position,
-        s.of,
         s.progress,
         ran_out(budget, b.timeout)
     );
@@ -184,17 +186,20 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
             Ok(exit(&r.verdicts))
         }
         Format::Table => {
-            let text = match theory::read_text(&a.file) {
-                Ok(t) => t,
+            // One line at a time: memory follows the largest table, not the file.
+            let lines = match theory::table::file_lines(&a.file) {
+                Ok(l) => l,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };
             // Each line's verdict is printed as soon as it is known (JSON Lines stream).
             let mut each = |v: &Verdict| print(v, a.json).map_err(TableFail::Cli);
-            let r = check_table_until::<TableFail>(&text, &file, m, limit, &stop, &mut each)
-                .map_err(|e| match e {
-                    TableFail::Cli(c) => c,
-                    TableFail::Check(c) => CliError(c.to_string()),
-                })?;
+            let r = check_table_lines_until::<TableFail>(
+                lines, None, &file, m, limit, &stop, &mut each,
+            )
+            .map_err(|e| match e {
+                TableFail::Cli(c) => c,
+                TableFail::Check(c) => CliError(c.to_string()),
+            })?;
             if let Some(s) = &r.stopped {
                 print_stopped(s, "table line", &a.budget, &budget, a.json)?;
                 return Ok(if r.unreadable {
