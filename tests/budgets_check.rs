@@ -108,7 +108,8 @@ fn check_of_a_big_table_with_the_reference_loop_stops_at_its_timeout() {
     let (code, out, err, t) = run(&[&args[..], &["--timeout", "1"]].concat());
     assert_eq!(code, 3, "{out}{err}");
     assert!(out.contains("undecided: "), "{out}");
-    assert!(out.contains("(table line 1 of 1)"), "{out}");
+    // A table file is read line by line: the number of lines is not known ahead.
+    assert!(out.contains("(table line 1)"), "{out}");
     assert!(
         out.contains("checked associativity for ") && out.contains(" of 1,000,000,000 triples"),
         "{out}"
@@ -124,7 +125,7 @@ fn check_of_a_big_table_with_the_reference_loop_stops_at_its_timeout() {
     assert_eq!(last["phase"], "associativity", "{out}");
     assert_eq!(last["total"], 1_000_000_000u64, "{out}");
     assert_eq!(last["position"], 1, "{out}");
-    assert_eq!(last["of"], 1, "{out}");
+    assert!(last.get("of").is_none(), "a streamed table file has no count of lines: {out}");
     assert!(last["done"].as_u64().unwrap() < 1_000_000_000, "{out}");
     // A step budget stops it too, and says so.
     let (code, out, err, _) = run(&[&args[..], &["--max-steps", "1000000"]].concat());
