@@ -340,6 +340,10 @@ pub struct MobArgs {
     /// The largest skeleton (objects), or explicit category (arrows), drawn by --dot.
     #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
     pub dot_max: usize,
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying which
+    /// phase and how far it got). Default 600 (GUIDE.md "Limits"); at most 1e9.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
     /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
@@ -653,6 +657,10 @@ pub struct GripperMobArgs {
     /// Refuse (exit 3) above this many states.
     #[arg(long, default_value_t = 200_000)]
     pub max_states: usize,
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how
+    /// far the exploration got). Default 600 (GUIDE.md "Limits"); at most 1e9.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
     /// The target part's state: `held` ("held" when the gripper is at rest, "free" otherwise)
     /// or `constant` (one state).
     #[arg(long, value_enum, default_value = "held")]
@@ -725,6 +733,9 @@ pub struct EnumerateArgs {
     /// Machine output: exactly one JSON object on standard output (no table).
     #[arg(long)]
     pub json: bool,
+    /// Time and node limits (undecided beyond, exit status 3, saying how far it got).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
     /// Instead of listing the classes, check the labelled count (a plain backtracking over
     /// composition tables on the arrows 0..n-1) against the sum of n!/|Aut(C)| over the classes
     /// generated, per object number; exit status 0 when they agree, 1 when not.

@@ -6,8 +6,9 @@
 
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
 use super::CliError;
-use catcheck::enumerate::split::{census_split, merge, Part, PartSummary};
+use catcheck::enumerate::split::{census_split_within, merge, Part, PartSummary};
 use catcheck::enumerate::{labelled, Census, EnumerateError, Options, MAX_ARROWS};
+use catcheck::search::Budget;
 use std::io::Write;
 
 /// Runs `catcheck enumerate`.
@@ -18,6 +19,10 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     let arrows = a
         .arrows
         .expect("clap requires --arrows without a subcommand");
+    // The clock starts here: the shapes, the plan, the search and the verification all count.
+    let timeout = super::args::timeout_duration(a.budget.timeout)
+        .map_err(|e| CliError(format!("--timeout: {e}")))?;
+    let budget = Budget::new(a.budget.max_nodes, Some(timeout));
     let part = a.part.unwrap_or(Part::WHOLE);
     if a.verify && part.modulus() > 1 {
         return Err(CliError(
@@ -75,28 +80,51 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
     };
     let bar = catcheck::progress::Bar::spinner("catcheck enumerate", "planning", a.json);
     let mut counting = false;
-    let report = census_split(&run, part, threads, visit, &mut |p| {
-        if !counting {
-            // The plan is made: from a spinner to a bar over the units of the part.
-            bar.stage("", p.units, "units");
-            counting = true;
-        }
-        bar.set_total(p.units);
-        bar.set_position(p.units_done);
-        bar.set_message(format!(
-            "{} object{}, shape {}/{}, {} categories",
-            p.objects,
-            if p.objects == 1 { "" } else { "s" },
-            p.shapes_done,
-            p.shapes,
-            p.found
-        ));
-    });
+    let report = census_split_within(
+        &run,
+        part,
+        threads,
+        visit,
+        &mut |p| {
+            if !counting {
+                // The plan is made: from a spinner to a bar over the units of the part.
+                bar.stage("", p.units, "units");
+                counting = true;
+            }
+            bar.set_total(p.units);
+            bar.set_position(p.units_done);
+            bar.set_message(format!(
+                "{} object{}, shape {}/{}, {} categories",
+                p.objects,
+                if p.objects == 1 { "" } else { "s" },
+                p.shapes_done,
+                p.shapes,
+                p.found
+            ));
+        },
+        &budget,
+    );
     drop(bar);
     let report = match report {
         Ok(r) => r,
-        Err(e @ EnumerateError::GroupTooLarge { .. }) => {
-            return undecided(&options, part, &e.to_string(), a.json);
+        Err(e @ (EnumerateError::GroupTooLarge { .. } | EnumerateError::TablesTooLarge { .. })) => {
+            return undecided(&options, part, &e.to_string(), None, a.json);
+        }
+        Err(EnumerateError::OutOfBudget {
+            phase,
+            nodes,
+            units_done,
+            units,
+            found,
+        }) => {
+            let why = format!("{} ran out while {phase}", limit_words(&a, &budget));
+            let far = Far {
+                nodes,
+                units_done,
+                units,
+                found,
+            };
+            return undecided(&options, part, &why, Some(far), a.json);
         }
         Err(e) if e.is_internal() => return Err(CliError(e.to_string())),
         // `--emit /dev/stdout | head`: a closed pipe, exit status 141 as for standard output.
@@ -323,22 +351,61 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
     Ok(code)
 }
 
+/// How far a census got when its budget ran out.
+struct Far {
+    nodes: u64,
+    units_done: u64,
+    units: u64,
+    found: u64,
+}
+
+/// Which limit ran out, in words: the time limit once its deadline has passed, else the node
+/// limit.
+fn limit_words(a: &EnumerateArgs, budget: &Budget) -> String {
+    let timed_out = budget
+        .deadline
+        .is_none_or(|d| std::time::Instant::now() >= d);
+    match a.budget.max_nodes {
+        Some(m) if !timed_out => format!("the node limit (--max-nodes {m})"),
+        _ => format!("the time limit (--timeout {} s)", a.budget.timeout),
+    }
+}
+
 /// Reports a cell that is too large to enumerate within the limits: "undecided", exit 3.
-fn undecided(options: &Options, part: Part, reason: &str, json: bool) -> Result<i32, CliError> {
+fn undecided(
+    options: &Options,
+    part: Part,
+    reason: &str,
+    far: Option<Far>,
+    json: bool,
+) -> Result<i32, CliError> {
     if json {
-        super::print_json(
-            "enumerate",
-            &serde_json::json!({
-                "arrows": options.arrows.to_string(),
-                "objects": options.objects,
-                "skeletal_only": options.skeletal,
-                "part": {"res": part.res(), "mod": part.modulus()},
-                "undecided": true,
-                "reason": reason,
-            }),
-        )?;
+        let mut j = serde_json::json!({
+            "arrows": options.arrows.to_string(),
+            "objects": options.objects,
+            "skeletal_only": options.skeletal,
+            "part": {"res": part.res(), "mod": part.modulus()},
+            "undecided": true,
+            "reason": reason,
+        });
+        if let Some(f) = &far {
+            j["nodes"] = f.nodes.into();
+            j["units_done"] = f.units_done.into();
+            j["units"] = f.units.into();
+            j["categories_counted"] = f.found.into();
+        }
+        super::print_json("enumerate", &j)?;
     } else {
         outln!("undecided: {reason}")?;
+        if let Some(f) = &far {
+            outln!(
+                "  so far: {} of {} work units, {} categories counted, {} search nodes",
+                f.units_done,
+                f.units,
+                f.found,
+                f.nodes
+            )?;
+        }
     }
     Ok(super::EXIT_UNDECIDED)
 }

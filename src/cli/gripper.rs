@@ -405,7 +405,13 @@ fn run_accuracy(a: GripperAccuracyArgs) -> Result<i32, CliError> {
 }
 
 fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::mob::{check_pixels, generate, GenerateError, MobRequest, TargetState};
+    use catcheck::gripper::mob::{
+        check_pixels, generate_within, GenerateError, MobRequest, TargetState,
+    };
+    // The clock starts before the parameters are checked and the target is read.
+    let timeout = super::args::timeout_duration(a.timeout)
+        .map_err(|e| CliError(format!("--timeout: {e}")))?;
+    let budget = catcheck::search::Budget::new(None, Some(timeout));
     if a.json && a.out.is_none() {
         return Err(CliError(
             "--json needs --out FILE (without it the theory file itself goes to standard output)"
@@ -443,7 +449,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         "generating the transition system",
         a.json,
     );
-    let generated = generate(&req);
+    let generated = generate_within(&req, &budget);
     drop(bar);
     let mut g = match generated {
         Ok(g) => g,

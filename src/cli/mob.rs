@@ -122,8 +122,27 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
     Ok(0)
 }
 
+/// "undecided: the time limit ran out ...", exit status 3 (`--json`: the same words under
+/// `reason`, with `undecided: true`).
+fn undecided(a: &MobArgs, why: &str) -> Result<i32, CliError> {
+    if a.json {
+        super::print_json(
+            "mob",
+            &serde_json::json!({"undecided": true, "reason": why, "entries": []}),
+        )?;
+    } else {
+        outln!("undecided: {why}")?;
+    }
+    Ok(super::EXIT_UNDECIDED)
+}
+
 /// Runs `catcheck mob`.
 pub fn run(a: MobArgs) -> Result<i32, CliError> {
+    // The clock starts here: reading, building, sizing and drawing all count.
+    let timeout = super::args::timeout_duration(a.timeout)
+        .map_err(|e| CliError(format!("--timeout: {e}")))?;
+    let budget = catcheck::search::Budget::new(None, Some(timeout));
+    let late = |phase: &str| format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
     let owned_block;
     let theory;
     let items: Vec<MobItem<'_>> = if let Some(b) = &a.block {
@@ -141,10 +160,18 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
                 a.json,
             )
         });
-        owned_block = m
-            .build(a.max_states)
-            .map_err(|e| CliError(format!("--block {b}: {e}")))?;
+        let built = m.build_within(a.max_states, None, &budget);
         drop(bar);
+        owned_block = match built {
+            Ok(mob) => mob,
+            Err(mob::block::BlockError::OutOfBudget { model, phase }) => {
+                return undecided(
+                    &a,
+                    &late(&format!("building the Mob of the {model}, while {phase}")),
+                );
+            }
+            Err(e) => return Err(CliError(format!("--block {b}: {e}"))),
+        };
         let p = &owned_block.preorder;
         vec![MobItem {
             size: MobSize::of(format!("block {b}"), m.describe(), p, vec![]),
@@ -157,6 +184,14 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
             max_states: a.max_states,
         };
         theory = load_file_with(Path::new(file), &opts)?;
+        if budget.expired() {
+            return undecided(
+                &a,
+                &late(&format!(
+                    "reading {file} (building its transition systems), before the sizes"
+                )),
+            );
+        }
         if let Some(out) = &a.dot {
             if let Some(e) = explicit_entry(&theory, file, name)? {
                 return draw_explicit(&a, out, file, e);
@@ -164,6 +199,16 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         }
         mob_sizes(&theory, file, name)?
     };
+    if budget.expired() {
+        return undecided(
+            &a,
+            &late(&format!(
+                "computing the sizes of {} categor{}, before printing them",
+                items.len(),
+                if items.len() == 1 { "y" } else { "ies" }
+            )),
+        );
+    }
     if let Some(out) = &a.dot {
         if out == "-" && a.json {
             return Err(CliError(
@@ -178,6 +223,9 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         };
         let dot = hasse::to_dot(one.mob, &one.size.name, a.dot_max)
             .map_err(|e| CliError(format!("--dot: {e}")))?;
+        if budget.expired() {
+            return undecided(&a, &late("drawing the Hasse diagram, before writing it"));
+        }
         if out == "-" {
             out!("{dot}")?;
             return Ok(0);

@@ -1043,7 +1043,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
         Ok(fc) => fc,
         Err(FuncatError::Undecided { what, so_far }) => {
             let msg = format!(
-                "undecided: the search budget ran out while counting the {what} of Fun(A, B) ({so_far} found so far)"
+                "undecided: the search budget ran out while {what} of Fun(A, B) ({so_far} so far)"
             );
             if a.json {
                 super::print_json(

@@ -36,6 +36,7 @@
 //! hence [`MAX_GROUP`].
 
 use super::shape::Layout;
+use crate::search::budget::{Budget, CLOCK_EVERY};
 
 /// The value of an unknown or undefined cell.
 pub const NONE: u8 = u8::MAX;
@@ -74,16 +75,52 @@ pub struct Filler<'a> {
     log: Vec<u16>,
     /// Search nodes visited.
     pub nodes: u64,
+    /// The limits of the search ([`Filler::set_budget`]; none by default).
+    budget: Budget,
+    /// Whether the budget ran out: the search stopped early, and what it visited is a part of
+    /// the tree only.
+    pub stopped: bool,
 }
 
 /// The largest layout group the filler accepts (permutation indices are `u32`, and the tables
 /// of the group take `perms × (arrows + 2 × cells)` bytes).
 pub const MAX_GROUP: usize = 1 << 22;
 
+/// The most bytes the filler's group tables may take ([`table_bytes`]), for one shape and for
+/// all the shapes of a cell together (the plan of a census holds them all): 512 MiB. The
+/// monoids of order 11 (a group of 10! − 1 permutations over 100 cells, 766 MB) are beyond.
+pub const MAX_GROUP_BYTES: u128 = 1 << 29;
+
+/// The bytes of the group tables of the filler of `lay`, without building anything: the
+/// permutations (`arrows` bytes each), their inverse cell maps (2 bytes a cell) and a wake-up
+/// entry (8 bytes), plus the list the group is built in (`arrows` bytes and 24 of a vector
+/// header each).
+pub fn table_bytes(lay: &Layout) -> u128 {
+    let k = lay.shape.k;
+    let c = &lay.shape.counts;
+    // cells: composable pairs (g, f) of non-identity arrows, f: x → y, g: y → z
+    let mut cells: u128 = 0;
+    for y in 0..k {
+        let into: u128 = (0..k).map(|x| c[x * k + y] as u128).sum();
+        let out: u128 = (0..k).map(|z| c[y * k + z] as u128).sum();
+        cells += into * out;
+    }
+    let n = lay.n as u128;
+    lay.group_order()
+        .saturating_mul(n + 2 * cells + 8 + n.next_multiple_of(8) + 24)
+}
+
 impl<'a> Filler<'a> {
     /// Prepares the search for a layout. Panics if the layout group has more than
     /// [`MAX_GROUP`] elements (callers check with [`Layout::group_order`]).
     pub fn new(lay: &'a Layout) -> Filler<'a> {
+        Filler::with_budget(lay, Budget::unlimited()).expect("no budget to run out")
+    }
+
+    /// As [`Filler::new`], with `budget` for the search (see [`Filler::set_budget`]) and for
+    /// building the group, which reads the clock every [`crate::search::budget::TICK_EVERY`]
+    /// permutations: `None` when it runs out first.
+    pub fn with_budget(lay: &'a Layout, budget: Budget) -> Option<Filler<'a>> {
         let n = lay.n;
         let k = lay.shape.k;
         let mut tab = vec![NONE; n * n];
@@ -109,7 +146,7 @@ impl<'a> Filler<'a> {
             let (x, y) = (lay.dom[f as usize] as usize, lay.cod[g as usize] as usize);
             cand.push(lay.hom[x * k + y].clone());
         }
-        let perms = lay.group();
+        let perms = lay.group_with(&mut |i| budget.tick(i))?;
         assert!(perms.len() <= MAX_GROUP, "layout group too large");
         let mut perm = Vec::with_capacity(perms.len() * n);
         let mut inv = Vec::with_capacity(perms.len() * nc);
@@ -135,7 +172,7 @@ impl<'a> Filler<'a> {
                 wait[q].push((pi as u32, 0));
             }
         }
-        Filler {
+        Some(Filler {
             lay,
             n,
             tab,
@@ -149,7 +186,17 @@ impl<'a> Filler<'a> {
             wait,
             log: Vec::new(),
             nodes: 0,
-        }
+            budget,
+            stopped: false,
+        })
+    }
+
+    /// Sets the limits of the search: [`Filler::run`], [`Filler::run_unit`] and the unit
+    /// listings stop when `budget` runs out (its node limit counts this filler's
+    /// [`Filler::nodes`]; the clock is read every [`CLOCK_EVERY`] nodes), and set
+    /// [`Filler::stopped`]. A stopped filler is not reused.
+    pub fn set_budget(&mut self, budget: Budget) {
+        self.budget = budget;
     }
 
     /// The number of cells to fill.
@@ -250,6 +297,10 @@ impl<'a> Filler<'a> {
             }
         }
         *top += 1;
+        if self.stopped || ((*top).is_multiple_of(CLOCK_EVERY) && self.budget.expired()) {
+            self.stopped = true;
+            return;
+        }
         for vi in 0..self.cand[ci].len() {
             let mark = self.log.len();
             if self.try_cell(ci, vi) {
@@ -258,6 +309,9 @@ impl<'a> Filler<'a> {
                 path.pop();
             }
             self.undo(mark);
+            if self.stopped {
+                break;
+            }
         }
         self.clear(ci);
     }
@@ -322,6 +376,10 @@ impl<'a> Filler<'a> {
 
     fn rec(&mut self, ci: usize, visit: &mut dyn FnMut(&[u8])) {
         self.nodes += 1;
+        if self.budget.exhausted(self.nodes) {
+            self.stopped = true;
+            return;
+        }
         if ci == self.cells.len() {
             visit(&self.tab);
             return;
@@ -332,6 +390,9 @@ impl<'a> Filler<'a> {
                 self.rec(ci + 1, visit);
             }
             self.undo(mark);
+            if self.stopped {
+                break;
+            }
         }
         self.clear(ci);
     }

@@ -141,6 +141,18 @@ pub fn enumerate_with_progress(
     visit: &mut dyn FnMut(&Found),
     progress: &mut dyn FnMut(usize, usize, usize),
 ) -> Stats {
+    enumerate_budgeted(opts, visit, progress, &crate::search::Budget::unlimited())
+        .expect("an unlimited budget does not run out")
+}
+
+/// As [`enumerate_with_progress`] within `budget`: `None` when it runs out (the clock is read
+/// while building each shape's group and every few search nodes).
+fn enumerate_budgeted(
+    opts: &Options,
+    visit: &mut dyn FnMut(&Found),
+    progress: &mut dyn FnMut(usize, usize, usize),
+    budget: &crate::search::Budget,
+) -> Option<Stats> {
     assert!(opts.arrows <= MAX_ARROWS, "at most {MAX_ARROWS} arrows");
     let n = opts.arrows;
     let mut stats = Stats::default();
@@ -157,7 +169,7 @@ pub fn enumerate_with_progress(
         let mut skel = 0u64;
         for (i, sh) in shs.iter().enumerate() {
             let lay = Layout::new(sh);
-            let mut filler = fill::Filler::new(&lay);
+            let mut filler = fill::Filler::with_budget(&lay, *budget)?;
             filler.run(&mut |tab| {
                 let s = is_skeletal(&lay, tab);
                 if s {
@@ -173,6 +185,9 @@ pub fn enumerate_with_progress(
                     skeletal: s,
                 });
             });
+            if filler.stopped {
+                return None;
+            }
             stats.nodes += filler.nodes;
             stats.shapes += 1;
             progress(k, i + 1, shs.len());
@@ -180,7 +195,7 @@ pub fn enumerate_with_progress(
         stats.by_objects.insert(k, count);
         stats.skeletal_by_objects.insert(k, skel);
     }
-    stats
+    Some(stats)
 }
 
 /// What [`census`] runs.
@@ -242,6 +257,31 @@ pub enum EnumerateError {
         /// The order of its layout group (saturated at `u128::MAX`).
         order: u128,
     },
+    /// The filler's group tables would take more than [`fill::MAX_GROUP_BYTES`] bytes (the
+    /// shape with the most, or all the shapes of the cell together, which the plan holds at
+    /// once): estimated before anything is built; undecided, not wrong input.
+    TablesTooLarge {
+        /// The number of objects of the shape with the largest tables.
+        objects: usize,
+        /// The bytes of that shape's tables ([`fill::table_bytes`]).
+        bytes: u128,
+        /// The bytes of the tables of every shape of the cell.
+        total: u128,
+    },
+    /// The time limit or the node limit ran out (`catcheck enumerate --timeout`,
+    /// `--max-nodes`): undecided, with how far the census got.
+    OutOfBudget {
+        /// The phase, in words, with how far it got in it.
+        phase: String,
+        /// The search nodes visited (the plan's and the units' finished in order).
+        nodes: u64,
+        /// The work units finished, in order (none before the plan is made).
+        units_done: u64,
+        /// The work units of the part (0 before the plan is made).
+        units: u64,
+        /// The categories counted in the units finished.
+        found: u64,
+    },
 }
 
 impl EnumerateError {
@@ -249,7 +289,10 @@ impl EnumerateError {
     pub fn is_internal(&self) -> bool {
         !matches!(
             self,
-            EnumerateError::Visit(_) | EnumerateError::GroupTooLarge { .. }
+            EnumerateError::Visit(_)
+                | EnumerateError::GroupTooLarge { .. }
+                | EnumerateError::TablesTooLarge { .. }
+                | EnumerateError::OutOfBudget { .. }
         )
     }
 }
@@ -268,6 +311,17 @@ impl fmt::Display for EnumerateError {
                 if *objects == 1 { "" } else { "s" },
                 fill::MAX_GROUP
             ),
+            EnumerateError::TablesTooLarge {
+                objects,
+                bytes,
+                total,
+            } => write!(
+                f,
+                "the filler's group tables would take {bytes} bytes for a shape with {objects} object{} ({total} for every shape of the cell), more than the {} allowed",
+                if *objects == 1 { "" } else { "s" },
+                fill::MAX_GROUP_BYTES
+            ),
+            EnumerateError::OutOfBudget { phase, .. } => write!(f, "{phase}"),
             EnumerateError::DuplicateForm(t) => write!(
                 f,
                 "internal error: two generated categories have the same canonical form: {t}"
@@ -308,8 +362,13 @@ pub fn census(
     split::census_split(census, split::Part::WHOLE, 1, Some(visit), progress).map(|r| r.report)
 }
 
-/// The canonical forms of the skeletal categories with `m` arrows and `k` objects.
-fn skeletal_forms(m: usize, k: usize) -> Result<HashSet<Vec<u8>>, EnumerateError> {
+/// The canonical forms of the skeletal categories with `m` arrows and `k` objects (`None` when
+/// `budget` runs out).
+fn skeletal_forms(
+    m: usize,
+    k: usize,
+    budget: &crate::search::Budget,
+) -> Result<Option<HashSet<Vec<u8>>>, EnumerateError> {
     let mut error = None;
     let mut skeletal: HashSet<Vec<u8>> = HashSet::new();
     let o = Options {
@@ -317,7 +376,7 @@ fn skeletal_forms(m: usize, k: usize) -> Result<HashSet<Vec<u8>>, EnumerateError
         objects: Some(k),
         skeletal: true,
     };
-    enumerate_with_progress(
+    let done = enumerate_budgeted(
         &o,
         &mut |f| {
             if error.is_none() {
@@ -334,9 +393,10 @@ fn skeletal_forms(m: usize, k: usize) -> Result<HashSet<Vec<u8>>, EnumerateError
             }
         },
         &mut |_, _, _| {},
+        budget,
     );
     match error {
         Some(e) => Err(e),
-        None => Ok(skeletal),
+        None => Ok(done.map(|_| skeletal)),
     }
 }

@@ -286,22 +286,41 @@ impl Layout {
     /// as an arrow permutation `perm[a]` (see the module doc). Deduplicated by their action on
     /// the non-identity arrows.
     pub fn group(&self) -> Vec<Vec<u8>> {
+        self.group_with(&mut |_| false)
+            .expect("a stop predicate that never stops")
+    }
+
+    /// As [`Layout::group`], calling `stop(i)` at the `i`-th permutation listed: `None` when it
+    /// returns `true`.
+    ///
+    /// Deduplication without a set: two object permutations give the same arrow permutations
+    /// exactly when they agree on the objects with non-identity arrows (an arrow `x → y` goes
+    /// into the hom-set `σx → σy`, and a different `σx` is a different hom-set), so one
+    /// permutation is kept per restriction to those objects, and each then gives distinct
+    /// arrow permutations (the bijections inside the hom-sets); the trivial one is left out.
+    pub fn group_with(&self, stop: &mut dyn FnMut(u64) -> bool) -> Option<Vec<Vec<u8>>> {
         let k = self.shape.k;
         let n = self.n;
         if n == k {
-            return Vec::new();
+            return Some(Vec::new());
         }
-        let mut seen: HashSet<Vec<u8>> = HashSet::new();
+        let active: Vec<usize> = (0..k)
+            .filter(|&x| {
+                (0..k).any(|y| self.shape.counts[x * k + y] + self.shape.counts[y * k + x] > 0)
+            })
+            .collect();
+        let mut restrictions: HashSet<Vec<u8>> = HashSet::new();
         let mut out = Vec::new();
-        let trivial: Vec<u8> = (k as u8..n as u8).collect();
-        seen.insert(trivial);
         let mut sigmas = Vec::new();
         for_conjugates(&self.shape, &mut |p| {
-            if self.shape.conjugate_cmp(p) == std::cmp::Ordering::Equal {
+            if self.shape.conjugate_cmp(p) == std::cmp::Ordering::Equal
+                && restrictions.insert(active.iter().map(|&x| p[x]).collect())
+            {
                 sigmas.push(p.to_vec());
             }
             true
         });
+        let mut listed = 0u64;
         for sigma in sigmas {
             // sigma maps x to sigma[x] with c[sigma x][sigma y] = c[x][y].
             let homs: Vec<(usize, usize)> = (0..k * k)
@@ -310,27 +329,41 @@ impl Layout {
                 .collect();
             let mut perm: Vec<u8> = vec![0; n];
             perm[..k].copy_from_slice(&sigma[..k]);
-            self.extend(&homs, 0, &sigma, &mut perm, &mut seen, &mut out);
+            if !self.extend(&homs, 0, &sigma, &mut perm, &mut out, &mut listed, stop) {
+                return None;
+            }
         }
-        out
+        Some(out)
     }
 
+    /// Lists the arrow permutations over `sigma` from hom-set `i` on; `false` when `stop` said
+    /// so.
+    #[allow(clippy::too_many_arguments)]
     fn extend(
         &self,
         homs: &[(usize, usize)],
         i: usize,
         sigma: &[u8],
         perm: &mut Vec<u8>,
-        seen: &mut HashSet<Vec<u8>>,
         out: &mut Vec<Vec<u8>>,
-    ) {
+        listed: &mut u64,
+        stop: &mut dyn FnMut(u64) -> bool,
+    ) -> bool {
         let k = self.shape.k;
         if i == homs.len() {
-            let key = perm[k..].to_vec();
-            if seen.insert(key) {
-                out.push(perm.clone());
+            if perm[k..]
+                .iter()
+                .enumerate()
+                .all(|(j, &a)| a as usize == k + j)
+            {
+                return true; // the trivial permutation
             }
-            return;
+            *listed += 1;
+            if stop(*listed) {
+                return false;
+            }
+            out.push(perm.clone());
+            return true;
         }
         let (x, y) = homs[i];
         let skip = usize::from(x == y); // the identity is not permuted
@@ -341,8 +374,11 @@ impl Layout {
             for (j, &a) in src.iter().enumerate() {
                 perm[a as usize] = dst[p[j] as usize];
             }
-            self.extend(homs, i + 1, sigma, perm, seen, out);
+            if !self.extend(homs, i + 1, sigma, perm, out, listed, stop) {
+                return false;
+            }
         }
+        true
     }
 }
 

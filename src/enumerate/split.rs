@@ -60,10 +60,11 @@ use super::{
     MAX_ARROWS,
 };
 use crate::core::Category;
+use crate::search::budget::Budget;
 use hashbrown::HashSet;
 use std::collections::BTreeMap;
 use std::fmt;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// Part `res` of `modulus` (`0 <= res < modulus`); `0/1` is the whole cell.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -216,6 +217,8 @@ struct UnitResult {
     count: u64,
     skel: u64,
     nodes: u64,
+    /// The budget ran out in this unit (its counts are partial and not used).
+    stopped: bool,
     cats: Vec<Category>,
     /// With verification, for each category.
     forms: Vec<UnitForm>,
@@ -283,9 +286,31 @@ pub const HEAVY_MIN_DEPTH: usize = 30;
 
 /// Cuts a cell into units (see the module docs). A function of the cell, `modulus` and the code
 /// only.
-fn plan(layouts: &[Layout], modulus: u64) -> Plan {
+fn plan(layouts: &[Layout], modulus: u64, budget: &Budget) -> Result<Plan, String> {
     let target = target_units(modulus);
-    let mut fillers: Vec<Filler> = layouts.iter().map(Filler::new).collect();
+    let mut fillers: Vec<Filler> = Vec::with_capacity(layouts.len());
+    for (s, lay) in layouts.iter().enumerate() {
+        match Filler::with_budget(lay, *budget) {
+            Some(f) => fillers.push(f),
+            None => {
+                return Err(format!(
+                    "planning: building the layout group of shape {} of {} ({} objects, {} permutations)",
+                    s + 1,
+                    layouts.len(),
+                    lay.shape.k,
+                    lay.group_order()
+                ))
+            }
+        }
+    }
+    let stopped = |fillers: &[Filler], depth: usize| {
+        fillers.iter().any(|f| f.stopped).then(|| {
+            format!(
+                "planning: cutting the {} shapes into work units at depth {depth}",
+                layouts.len()
+            )
+        })
+    };
     let max_cells = fillers.iter().map(|f| f.n_cells()).max().unwrap_or(0);
     let mut depth = 0;
     let (mut units, mut top) = loop {
@@ -298,6 +323,9 @@ fn plan(layouts: &[Layout], modulus: u64) -> Plan {
                     path: path.to_vec(),
                 })
             });
+        }
+        if let Some(why) = stopped(&fillers, depth) {
+            return Err(why);
         }
         let n_units = units.len() as u64;
         if n_units >= target || depth >= max_cells || top.iter().sum::<u64>() >= 16 * target {
@@ -319,7 +347,10 @@ fn plan(layouts: &[Layout], modulus: u64) -> Plan {
             },
         );
     }
-    Plan { units, top, depth }
+    if let Some(why) = stopped(&fillers, depth) {
+        return Err(why);
+    }
+    Ok(Plan { units, top, depth })
 }
 
 /// Runs part `part` of the census `census` on `threads` workers (at least one): calls `visit`
@@ -333,13 +364,43 @@ pub fn census_split(
     census: &Census,
     part: Part,
     threads: usize,
-    mut visit: Option<Visit<'_>>,
+    visit: Option<Visit<'_>>,
     progress: &mut dyn FnMut(&Progress),
 ) -> Result<SplitReport, EnumerateError> {
+    census_split_within(census, part, threads, visit, progress, &Budget::unlimited())
+}
+
+/// As [`census_split`] within `budget` (`catcheck enumerate --timeout`, `--max-nodes`): every
+/// phase reads the clock (the shape list, each layout group, the plan, each worker every
+/// [`crate::search::budget::CLOCK_EVERY`] search nodes, the verification), and the node limit
+/// counts the search nodes of all the workers. Fails with [`EnumerateError::OutOfBudget`],
+/// saying how far it got, when the budget runs out; with
+/// [`EnumerateError::TablesTooLarge`] before any work when the group tables would be too big.
+pub fn census_split_within(
+    census: &Census,
+    part: Part,
+    threads: usize,
+    mut visit: Option<Visit<'_>>,
+    progress: &mut dyn FnMut(&Progress),
+    budget: &Budget,
+) -> Result<SplitReport, EnumerateError> {
     let opts = &census.options;
+    let out_of_budget = |phase: String| EnumerateError::OutOfBudget {
+        phase,
+        nodes: 0,
+        units_done: 0,
+        units: 0,
+        found: 0,
+    };
     assert!(opts.arrows <= MAX_ARROWS, "at most {MAX_ARROWS} arrows");
     let start = std::time::Instant::now();
     let shs = cell_shapes(opts);
+    if budget.expired() {
+        return Err(out_of_budget(format!(
+            "listing the object shapes ({} found)",
+            shs.len()
+        )));
+    }
     let digest = shape_digest(opts, &shs);
     let layouts: Vec<Layout> = shs.iter().map(Layout::new).collect();
     let mut stats = Stats::default();
@@ -356,7 +417,24 @@ pub fn census_split(
             });
         }
     }
-    let plan = plan(&layouts, part.modulus);
+    // The size of the group tables, from the shapes alone, before any is built.
+    let mut total: u128 = 0;
+    let mut largest = (0usize, 0u128);
+    for (s, lay) in layouts.iter().enumerate() {
+        let b = super::fill::table_bytes(lay);
+        total = total.saturating_add(b);
+        if b > largest.1 {
+            largest = (shs[s].k, b);
+        }
+    }
+    if largest.1 > super::fill::MAX_GROUP_BYTES || total > super::fill::MAX_GROUP_BYTES {
+        return Err(EnumerateError::TablesTooLarge {
+            objects: largest.0,
+            bytes: largest.1,
+            total,
+        });
+    }
+    let plan = plan(&layouts, part.modulus, budget).map_err(out_of_budget)?;
     let total_units = plan.units.len() as u64;
     let top = plan.top;
     let depth = plan.depth;
@@ -383,6 +461,11 @@ pub fn census_split(
     let threads = threads.max(1);
     let collect = visit.is_some();
     let next = AtomicUsize::new(0);
+    // Set by the worker that sees the budget run out: the others stop at their next unit.
+    let halt = AtomicBool::new(false);
+    // The search nodes of the units started so far (for the node limit across workers).
+    let unit_nodes = AtomicU64::new(0);
+    let plan_nodes = stats.nodes;
     let mut error: Option<EnumerateError> = None;
     let mut forms: HashSet<Vec<u8>> = HashSet::new();
     let mut skeleton_forms: BTreeMap<(usize, usize), HashSet<Vec<u8>>> = BTreeMap::new();
@@ -421,15 +504,45 @@ pub fn census_split(
         for _ in 0..threads.min(units.len().max(1)) {
             let tx = tx.clone();
             let (units, layouts, next) = (&units, &layouts, &next);
+            let (halt, unit_nodes) = (&halt, &unit_nodes);
             scope.spawn(move || {
                 let mut cache: Option<(usize, Filler)> = None;
                 loop {
+                    if halt.load(Ordering::Relaxed) {
+                        break;
+                    }
                     let i = next.fetch_add(1, Ordering::Relaxed);
                     let Some(unit) = units.get(i) else { break };
+                    let stop = |i: usize, tx: &std::sync::mpsc::Sender<(usize, UnitResult)>| {
+                        halt.store(true, Ordering::Relaxed);
+                        let r = UnitResult {
+                            stopped: true,
+                            ..UnitResult::default()
+                        };
+                        let _ = tx.send((i, r));
+                    };
                     if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
-                        cache = Some((unit.shape, Filler::new(&layouts[unit.shape])));
+                        cache = None; // the old tables go before the new are built
+                        match Filler::with_budget(&layouts[unit.shape], *budget) {
+                            Some(f) => cache = Some((unit.shape, f)),
+                            None => {
+                                stop(i, &tx);
+                                break;
+                            }
+                        }
                     }
                     let (_, filler) = cache.as_mut().expect("just set");
+                    // The node limit: what the units started so far have not used.
+                    let used = plan_nodes + unit_nodes.load(Ordering::Relaxed);
+                    let mut b = *budget;
+                    if let Some(m) = budget.max_nodes {
+                        if used >= m {
+                            stop(i, &tx);
+                            break;
+                        }
+                        b.max_nodes = Some(filler.nodes + (m - used));
+                    }
+                    filler.set_budget(b);
                     let lay = &layouts[unit.shape];
                     let mut r = UnitResult::default();
                     let before = filler.nodes;
@@ -482,6 +595,13 @@ pub fn census_split(
                         }
                     });
                     r.nodes = filler.nodes - before;
+                    unit_nodes.fetch_add(r.nodes, Ordering::Relaxed);
+                    if filler.stopped {
+                        r.stopped = true;
+                        halt.store(true, Ordering::Relaxed);
+                        let _ = tx.send((i, r));
+                        break;
+                    }
                     if tx.send((i, r)).is_err() {
                         break;
                     }
@@ -495,10 +615,16 @@ pub fn census_split(
         let mut emit_error: Option<EnumerateError> = None;
         let mut units_done = 0u64;
         let mut found = 0u64;
+        let mut stopped_at: Option<usize> = None;
         let mut flush = |i: usize,
                          r: UnitResult,
                          s_next: &mut usize,
                          per_k: &mut BTreeMap<usize, (usize, usize)>| {
+            if r.stopped || stopped_at.is_some() {
+                // The budget ran out in this unit: it and the units after it are not counted.
+                stopped_at.get_or_insert(i);
+                return;
+            }
             let sh = units[i].shape;
             // Shapes before this unit's shape are finished.
             while *s_next < sh {
@@ -547,16 +673,34 @@ pub fn census_split(
                 report(sh, false, units_done, found, per_k);
             }
         };
+        let mut any_stopped = false;
         for (i, r) in rx {
+            any_stopped |= r.stopped;
             pending.insert(i, r);
             while let Some(r) = pending.remove(&flushed) {
                 flush(flushed, r, &mut s_next, &mut per_k);
                 flushed += 1;
             }
         }
-        while s_next < shs.len() {
-            report(s_next, true, units_done, found, &mut per_k);
-            s_next += 1;
+        drop(flush);
+        if any_stopped || halt.load(Ordering::Relaxed) {
+            // Units after a stopped one may have finished: only those in order before it count.
+            if error.is_none() && emit_error.is_none() {
+                error = Some(EnumerateError::OutOfBudget {
+                    phase: format!(
+                        "enumerating: {units_done} of {part_units} work units finished in order, {found} categories counted in them"
+                    ),
+                    nodes: stats.nodes,
+                    units_done,
+                    units: part_units,
+                    found,
+                });
+            }
+        } else {
+            while s_next < shs.len() {
+                report(s_next, true, units_done, found, &mut per_k);
+                s_next += 1;
+            }
         }
         if error.is_none() {
             error = emit_error;
@@ -573,7 +717,17 @@ pub fn census_split(
                 // A skeleton with as many arrows is the category itself, of this run.
                 sks.iter().filter(|f| !forms.contains(*f)).count()
             } else {
-                let skeletal = skeletal_forms(m, k)?;
+                let Some(skeletal) = skeletal_forms(m, k, budget)? else {
+                    return Err(EnumerateError::OutOfBudget {
+                        phase: format!(
+                            "verifying: enumerating the skeletal categories with {m} arrows and {k} objects, to find the skeletons among them"
+                        ),
+                        nodes: stats.nodes,
+                        units_done: units.len() as u64,
+                        units: units.len() as u64,
+                        found: stats.by_objects.values().sum(),
+                    });
+                };
                 sks.iter().filter(|f| !skeletal.contains(*f)).count()
             };
         }

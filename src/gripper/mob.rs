@@ -102,6 +102,17 @@ pub enum MobRefusal {
         /// The horizon.
         horizon: usize,
     },
+    /// The time limit ran out (`--timeout`): undecided, with how far the exploration got.
+    OutOfTime {
+        /// The phase, in words.
+        phase: &'static str,
+        /// The states found so far.
+        states: usize,
+        /// The states whose successors were listed.
+        explored: usize,
+        /// The transitions found so far.
+        transitions: usize,
+    },
 }
 
 impl std::fmt::Display for MobRefusal {
@@ -117,6 +128,16 @@ impl std::fmt::Display for MobRefusal {
                 "the system is not closed within --horizon {horizon}: {open} states at the \
                  horizon are not at rest; raise --horizon, or pass --allow-open to write the cut \
                  system"
+            ),
+            MobRefusal::OutOfTime {
+                phase,
+                states,
+                explored,
+                transitions,
+            } => write!(
+                f,
+                "undecided: the time limit (--timeout) ran out while {phase}: {states} states found, \
+                 {explored} of them explored, {transitions} transitions"
             ),
         }
     }
@@ -212,8 +233,39 @@ fn spreads(r: usize, cap: i64, total: i64) -> Vec<Vec<i64>> {
     out
 }
 
+/// The number of [`spreads`] `(r, cap, total)`, without listing them (saturating).
+fn count_spreads(r: usize, cap: i64, total: i64) -> u128 {
+    if total < 0 {
+        return 0;
+    }
+    let t = total as usize;
+    // ways[j]: placements of j particles over the sub-areas so far
+    let mut ways = vec![0u128; t + 1];
+    ways[0] = 1;
+    for _ in 0..r {
+        let mut next = vec![0u128; t + 1];
+        for (j, &w) in ways.iter().enumerate() {
+            if w == 0 {
+                continue;
+            }
+            for c in 0..=(cap.max(0) as usize).min(t - j) {
+                next[j + c] = next[j + c].saturating_add(w);
+            }
+        }
+        ways = next;
+    }
+    ways[t]
+}
+
 /// Every successor of a state (empty at rest).
 pub fn successors(model: &Model, shape: &[i64]) -> Vec<Vec<i64>> {
+    successors_at_most(model, shape, u128::MAX).expect("no limit")
+}
+
+/// As [`successors`], or `None` without listing them when one maximizer alone gives more than
+/// `limit` distinct successors (the pairs of spreads on its two sides, counted first): the
+/// system then has more than `limit` states.
+fn successors_at_most(model: &Model, shape: &[i64], limit: u128) -> Option<Vec<Vec<i64>>> {
     let mut out = Vec::new();
     let cap = 1i64 << model.smin;
     for (s, p, d) in maximizers(model, shape) {
@@ -234,6 +286,10 @@ pub fn successors(model: &Model, shape: &[i64]) -> Vec<Vec<i64>> {
             continue;
         }
         let half = (1i64 << s) / 2;
+        let n = count_spreads(r, cap, half);
+        if n.saturating_mul(n) > limit {
+            return None;
+        }
         let ways = spreads(r, cap, half);
         for wl in &ways {
             for wr in &ways {
@@ -246,7 +302,7 @@ pub fn successors(model: &Model, shape: &[i64]) -> Vec<Vec<i64>> {
             }
         }
     }
-    out
+    Some(out)
 }
 
 /// Explores the system from the flat start.
@@ -256,6 +312,26 @@ pub fn explore(
     max_states: usize,
     allow_open: bool,
 ) -> Result<MobSystem, MobRefusal> {
+    explore_within(
+        model,
+        horizon,
+        max_states,
+        allow_open,
+        &crate::search::Budget::unlimited(),
+    )
+}
+
+/// As [`explore`] within `budget`'s time limit: the clock is read every
+/// [`crate::search::budget::TICK_EVERY`] states explored and before the sort of the
+/// transitions ([`MobRefusal::OutOfTime`]).
+pub fn explore_within(
+    model: &Model,
+    horizon: usize,
+    max_states: usize,
+    allow_open: bool,
+    budget: &crate::search::Budget,
+) -> Result<MobSystem, MobRefusal> {
+    let mut explored = 0u64;
     let mut index: HashMap<Vec<i64>, u32> = HashMap::new();
     let mut states = vec![vec![0i64; model.n >> model.smin]];
     let mut depth = vec![0usize];
@@ -265,8 +341,30 @@ pub fn explore(
     let mut queue = VecDeque::from([0u32]);
     let mut open = 0;
     while let Some(i) = queue.pop_front() {
+        if budget.tick(explored) {
+            return Err(MobRefusal::OutOfTime {
+                phase: "exploring the runs from the flat start",
+                states: states.len(),
+                explored: explored as usize,
+                transitions: steps.len(),
+            });
+        }
+        explored += 1;
         let d = depth[i as usize];
-        let succ = successors(model, &states[i as usize]);
+        let Some(succ) = successors_at_most(model, &states[i as usize], max_states as u128) else {
+            // More successors than the cap: not at rest; beyond the horizon it is only open.
+            if rest.len() <= i as usize {
+                rest.resize(i as usize + 1, false);
+            }
+            if d >= horizon {
+                open += 1;
+                continue;
+            }
+            return Err(MobRefusal::TooManyStates {
+                cap: max_states,
+                depth: d + 1,
+            });
+        };
         if rest.len() <= i as usize {
             rest.resize(i as usize + 1, false);
         }
@@ -302,6 +400,14 @@ pub fn explore(
         return Err(MobRefusal::Open { open, horizon });
     }
     rest.resize(states.len(), false);
+    if budget.expired() {
+        return Err(MobRefusal::OutOfTime {
+            phase: "sorting the transitions",
+            states: states.len(),
+            explored: explored as usize,
+            transitions: steps.len(),
+        });
+    }
     steps.sort_unstable();
     steps.dedup();
     Ok(MobSystem {
@@ -505,13 +611,22 @@ impl From<GripperError> for GenerateError {
 /// `catcheck gripper mob`: checks the parameters, explores every run from the flat start and
 /// returns the theory file with its summary.
 pub fn generate(req: &MobRequest) -> Result<Generated, GenerateError> {
+    generate_within(req, &crate::search::Budget::unlimited())
+}
+
+/// As [`generate`] within `budget`'s time limit (`catcheck gripper mob --timeout`): the
+/// exploration reads the clock ([`explore_within`]).
+pub fn generate_within(
+    req: &MobRequest,
+    budget: &crate::search::Budget,
+) -> Result<Generated, GenerateError> {
     let p = &req.params;
     check_pixels(p.n)?;
     p.model()?; // every parameter check of the simulator
     let profile = p.target.profile(p.n, p.waves);
     let model = Model::new(p, &profile, 1)?;
     check_model(&model)?;
-    let sys = explore(&model, req.horizon, req.max_states, req.allow_open)
+    let sys = explore_within(&model, req.horizon, req.max_states, req.allow_open, budget)
         .map_err(GenerateError::Refused)?;
     let ts = req.target_state;
     let tname = p.target.name();

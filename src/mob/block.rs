@@ -84,6 +84,13 @@ pub enum BlockError {
     TooManyAreas(u64),
     /// An initial arrangement of the wrong shape.
     BadInitial(String),
+    /// The time limit ran out while building the Mob ([`BlockModel::build_within`]).
+    OutOfBudget {
+        /// The model, described.
+        model: String,
+        /// The phase, with how far it got.
+        phase: String,
+    },
 }
 
 impl fmt::Display for BlockError {
@@ -125,6 +132,10 @@ impl fmt::Display for BlockError {
                 "{m} areas with this many blocks are too many to build: the ranking table needs areas × (blocks + 2) entries, at most 2^30"
             ),
             BlockError::BadInitial(m) => write!(f, "{m}"),
+            BlockError::OutOfBudget { model, phase } => write!(
+                f,
+                "the time limit ran out building the Mob of the {model}, while {phase}"
+            ),
         }
     }
 }
@@ -295,6 +306,22 @@ impl BlockModel {
 
     /// As [`BlockModel::build`] from the given initial arrangement.
     pub fn build_from(&self, limit: usize, initial: Option<&[u64]>) -> Result<Mob, BlockError> {
+        self.build_within(limit, initial, &crate::search::Budget::unlimited())
+    }
+
+    /// As [`BlockModel::build_from`] within `budget`'s time limit: the moves, the preorder
+    /// (its sort, components and closure) and the names each read the clock every few
+    /// thousand states; [`BlockError::OutOfBudget`] says which phase and how far.
+    pub fn build_within(
+        &self,
+        limit: usize,
+        initial: Option<&[u64]>,
+        budget: &crate::search::Budget,
+    ) -> Result<Mob, BlockError> {
+        let out = |phase: String| BlockError::OutOfBudget {
+            model: self.describe(),
+            phase,
+        };
         let r = self.ranker(limit)?;
         let init: Vec<u64> = match initial {
             Some(c) => {
@@ -304,14 +331,35 @@ impl BlockModel {
             None => self.default_initial(),
         };
         let init32: Vec<u32> = init.iter().map(|&c| c as u32).collect();
-        let edges = r.all_moves();
-        let mut p = Preorder::from_relation_with_budget(r.total(), &edges, u128::MAX)
-            .expect("moves are between ranks in range");
+        let total = r.total();
+        let edges = r.moves_within(&mut |i| budget.tick(i)).map_err(|done| {
+            out(format!(
+                "listing the moves: {done} of {total} arrangements done"
+            ))
+        })?;
+        let mut p = match Preorder::from_relation_with_stop(total, &edges, u128::MAX, &mut || {
+            budget.expired()
+        }) {
+            Ok(p) => p,
+            Err(crate::core::thin::ThinError::Stopped { rows, components }) => {
+                return Err(out(format!(
+                    "building the preorder of the {total} arrangements ({} moves): {rows} of {components} closure rows",
+                    edges.len()
+                )))
+            }
+            Err(e) => panic!("moves are between ranks in range: {e}"),
+        };
         drop(edges);
-        if r.total() <= MAX_NAMED {
-            let mut names = Vec::with_capacity(r.total());
+        if total <= MAX_NAMED {
+            let mut names = Vec::with_capacity(total);
             let mut it = r.iter();
             while let Some(c) = it.next_counts() {
+                if budget.tick(names.len() as u64) {
+                    return Err(out(format!(
+                        "naming the arrangements: {} of {total}",
+                        names.len()
+                    )));
+                }
                 names.push(arrangement_name(c));
             }
             p.set_names(Some(names)).expect("one name per arrangement");
@@ -441,6 +489,16 @@ impl Ranker {
 
     /// Every move as `(rank, rank)`, sorted.
     pub fn all_moves(&self) -> Vec<(usize, usize)> {
+        self.moves_within(&mut |_| false)
+            .expect("a stop predicate that never stops")
+    }
+
+    /// As [`Ranker::all_moves`], calling `stop(r)` before the moves of the arrangement of rank
+    /// `r`: `Err(r)` (the arrangements done) when it returns `true`.
+    pub fn moves_within(
+        &self,
+        stop: &mut dyn FnMut(u64) -> bool,
+    ) -> Result<Vec<(usize, usize)>, u64> {
         let per = if self.b == 0 {
             0
         } else {
@@ -452,13 +510,16 @@ impl Ranker {
         let mut buf: Vec<u64> = Vec::with_capacity(2 * self.m);
         // Sorted by source, then target: the preorder's sort then finds the list in order.
         while it.advance() {
+            if stop(r) {
+                return Err(r);
+            }
             buf.clear();
             it.moves(r, |t| buf.push(t));
             buf.sort_unstable();
             out.extend(buf.iter().map(|&t| (r as usize, t as usize)));
             r += 1;
         }
-        out
+        Ok(out)
     }
 
     /// The moves from the arrangement `counts` of rank `r`, as target ranks.

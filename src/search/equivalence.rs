@@ -125,6 +125,9 @@ pub fn thin_equivalence(
             "search budget exhausted after {} nodes comparing the skeletons",
             s.nodes
         )),
+        Matching::Expired(phase) => Decision::Undecided(format!(
+            "the time limit ran out comparing the skeletons, {phase}"
+        )),
     };
     Ok(Answer {
         decision,

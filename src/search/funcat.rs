@@ -62,7 +62,8 @@ pub enum FuncatError {
     },
     /// The budget ran out while counting.
     Undecided {
-        /// What was being counted.
+        /// What was being done ("counting the objects (functors)", "composing the composable
+        /// pairs of arrows").
         what: &'static str,
         /// How many were found so far.
         so_far: u64,
@@ -99,11 +100,15 @@ impl std::fmt::Display for FuncatError {
                 f,
                 "Fun(A, B) would have {}{count} {what}, above the limit of {limit}{}",
                 if *count == u64::MAX { "at least " } else { "" },
-                if *count == u64::MAX { " (the count saturated at 2^64 - 1)" } else { "" }
+                if *count == u64::MAX {
+                    " (the count saturated at 2^64 - 1)"
+                } else {
+                    ""
+                }
             ),
             FuncatError::Undecided { what, so_far } => write!(
                 f,
-                "the search budget ran out while counting the {what} of Fun(A, B) ({so_far} found so far)"
+                "the search budget ran out while {what} of Fun(A, B) ({so_far} so far)"
             ),
             FuncatError::Build(e) => write!(f, "Fun(A, B) cannot be built: {e}"),
             FuncatError::WitnessRejected { what, reason } => write!(
@@ -253,8 +258,8 @@ pub fn size_estimate(
     for (i, comp) in components(a).iter().enumerate() {
         if budget.tick(i as u64) {
             return Err(FuncatError::Undecided {
-                what: "objects (functors)",
-                so_far: 0,
+                what: "estimating the size, per connected component of A,",
+                so_far: i as u64,
             });
         }
         let (o, r) = if comp.len() == 1 && a.outgoing(comp[0]).len() == 1 {
@@ -285,7 +290,7 @@ fn component_size(
     });
     if stats.completion != Completion::Complete {
         return Err(FuncatError::Undecided {
-            what: "objects (functors)",
+            what: "counting the objects (functors)",
             so_far: stats.found,
         });
     }
@@ -296,7 +301,7 @@ fn component_size(
             total = total.saturating_add(n);
             if done != Completion::Complete {
                 return Err(FuncatError::Undecided {
-                    what: "arrows (natural transformations)",
+                    what: "counting the arrows (natural transformations)",
                     so_far: total,
                 });
             }
@@ -339,7 +344,7 @@ pub fn functor_category(
     });
     if stats.completion != Completion::Complete {
         return Err(FuncatError::Undecided {
-            what: "objects (functors)",
+            what: "counting the objects (functors)",
             so_far: stats.found,
         });
     }
@@ -350,7 +355,15 @@ pub fn functor_category(
             limit: max_objects,
         });
     }
-    for f in &functors {
+    // Every phase below reads the clock: the checks and the table every few thousand steps.
+    let late = |what: &'static str, so_far: u64| FuncatError::Undecided { what, so_far };
+    for (i, f) in functors.iter().enumerate() {
+        if budget.tick(i as u64) {
+            return Err(late(
+                "re-checking by the kernel the objects (functors)",
+                i as u64,
+            ));
+        }
         if let Some(v) = check_functor(a, b, f, 1).into_iter().next() {
             return Err(rejected("a functor found", v.describe(a, b, f)));
         }
@@ -376,7 +389,7 @@ pub fn functor_category(
             let _ = n;
             if done != Completion::Complete {
                 return Err(FuncatError::Undecided {
-                    what: "arrows (natural transformations)",
+                    what: "counting the arrows (natural transformations)",
                     so_far: total,
                 });
             }
@@ -389,7 +402,13 @@ pub fn functor_category(
             limit: max_arrows,
         });
     }
-    for (i, j, t) in &trans {
+    for (n, (i, j, t)) in trans.iter().enumerate() {
+        if budget.tick(n as u64) {
+            return Err(late(
+                "re-checking by the kernel the arrows (natural transformations)",
+                n as u64,
+            ));
+        }
         if let Some(v) = check_natural(a, b, &functors[*i], &functors[*j], t, false, 1)
             .into_iter()
             .next()
@@ -420,8 +439,21 @@ pub fn functor_category(
         })?;
         ids.push(id);
     }
+    if budget.expired() {
+        return Err(late(
+            "indexing the arrows (natural transformations)",
+            trans.len() as u64,
+        ));
+    }
     let mut missing = false;
-    let mut cat = table_from_fn(k, &ends, &ids, |s, t| {
+    let mut stopped = false;
+    let mut pairs = 0u64;
+    let built = table_from_fn(k, &ends, &ids, |s, t| {
+        pairs += 1;
+        if stopped || budget.tick(pairs) {
+            stopped = true;
+            return 0;
+        }
         // s ∘ t: first t: F ⇒ G, then s: G ⇒ H
         let (fi, _, tt) = &trans[t];
         let (_, hi, ss) = &trans[s];
@@ -438,8 +470,14 @@ pub fn functor_category(
                 0
             }
         }
-    })
-    .map_err(FuncatError::Build)?;
+    });
+    if stopped || budget.expired() {
+        return Err(late(
+            "composing the composable pairs of arrows",
+            pairs.saturating_sub(1),
+        ));
+    }
+    let mut cat = built.map_err(FuncatError::Build)?;
     if missing {
         return Err(rejected(
             "the list of transformations",

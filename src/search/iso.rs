@@ -233,6 +233,7 @@ pub fn thin_isomorphism(
         }
         Matching::None(r) => Decision::No(r),
         Matching::Undecided(s) => Decision::Undecided(out_of_budget(&s, "an isomorphism")),
+        Matching::Expired(phase) => Decision::Undecided(format!("the time limit ran out {phase}")),
     };
     Ok(Answer {
         decision,

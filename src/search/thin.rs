@@ -91,31 +91,47 @@ fn size_colour(p: &Preorder, c: usize, weighted: bool) -> u64 {
     }
 }
 
-fn initial_colours(p: &Preorder, weighted: bool) -> Vec<u64> {
+/// Rows of the reachability relation between two reads of the clock in the `O(reachable
+/// pairs)` passes (a row is up to `k` bits: 64 rows of 32,768 components are 2^21 bits).
+const ROWS_EVERY: usize = 64;
+
+/// Whether the pass over row `c` must stop ([`ROWS_EVERY`]).
+fn row_expired(budget: &Budget, c: usize) -> bool {
+    c.is_multiple_of(ROWS_EVERY) && budget.expired()
+}
+
+fn initial_colours(p: &Preorder, weighted: bool, budget: &Budget) -> Option<Vec<u64>> {
     let k = p.n_components();
     let mut down = vec![0u64; k];
     for c in 0..k {
+        if row_expired(budget, c) {
+            return None;
+        }
         for_each_one(p.reachable_components(c), |d| down[d] += 1);
     }
-    (0..k)
+    let v = (0..k)
         .map(|c| {
             let size = size_colour(p, c, weighted);
             mix(mix(size)
                 ^ (p.reachable_components(c).count_ones() as u64).rotate_left(21)
                 ^ down[c].rotate_left(42))
         })
-        .collect()
+        .collect();
+    Some(v)
 }
 
 /// One round: each component's colour with the multisets of colours of its strict up-set and
 /// strict down-set (the down-sets are accumulated while the up-sets are read, so no transposed
 /// closure is needed). `O(reachable pairs)`.
-fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
+fn refine_round(p: &Preorder, col: &[u64], budget: &Budget) -> Option<Vec<u64>> {
     let k = p.n_components();
     let mut up = vec![0u64; k];
     let mut down = vec![0u64; k];
     let mixed: Vec<u64> = col.iter().map(|&x| mix(x)).collect();
     for c in 0..k {
+        if row_expired(budget, c) {
+            return None;
+        }
         let mc = mix(col[c] ^ 1);
         let mut u = 0u64;
         for_each_one(p.reachable_components(c), |d| {
@@ -126,9 +142,10 @@ fn refine_round(p: &Preorder, col: &[u64]) -> Vec<u64> {
         up[c] = u.wrapping_sub(mixed[c]);
         down[c] = down[c].wrapping_sub(mc);
     }
-    (0..k)
+    let v = (0..k)
         .map(|c| mix(col[c] ^ mix(up[c]).rotate_left(13) ^ mix(down[c]).rotate_left(29)))
-        .collect()
+        .collect();
+    Some(v)
 }
 
 /// Round 0 on the Hasse diagram: the size (when weighted), the size of the up-set (`up`, a
@@ -229,8 +246,11 @@ pub enum Matching {
     Found(Vec<usize>),
     /// No matching exists; the reason in words.
     None(String),
-    /// The budget ran out.
+    /// The budget ran out in the search.
     Undecided(SearchStats),
+    /// The time limit ran out before the search (or the stop flag was set): the phase and how
+    /// far it got, in words ("colour refinement, round 3 of at most 64000").
+    Expired(String),
 }
 
 /// Finds a bijection between the components of `p` and `q` preserving reachability both ways
@@ -274,6 +294,19 @@ pub fn component_isomorphism(
             );
         }
     }
+    // Every phase below reads the clock: the popcounts and the Hasse diagram once each, a
+    // refinement round on the Hasse diagram once (`O(covers)`), the passes over the
+    // reachability relation every [`ROWS_EVERY`] rows.
+    let expired = |phase: String| {
+        let stats = SearchStats {
+            completion: super::budget::Completion::OutOfBudget,
+            ..empty
+        };
+        (Matching::Expired(phase), stats)
+    };
+    if budget.expired() {
+        return expired(format!("before comparing the {k} components"));
+    }
     // the size of each component's up-set, one popcount of its row
     let ups = |r: &Preorder| -> Vec<u32> {
         (0..r.n_components())
@@ -299,7 +332,23 @@ pub fn component_isomorphism(
     // reachability refinement alone would. The class count of `p` decides when to stop; the
     // colour histograms of `p` and `q` are compared when the phase changes and at the end (a
     // difference at any round would persist: each colour hashes the previous one).
-    let (hp_graph, hq_graph) = (covers(p), covers(q));
+    if budget.expired() {
+        return expired(format!(
+            "after the up-set sizes of the {k} components, before their Hasse diagrams"
+        ));
+    }
+    let hp_graph = covers(p);
+    if budget.expired() {
+        return expired(format!(
+            "in the Hasse diagrams of the {k} components (the first of two built)"
+        ));
+    }
+    let hq_graph = covers(q);
+    if budget.expired() {
+        return expired(format!(
+            "after the Hasse diagrams of the {k} components, before colour refinement"
+        ));
+    }
     let mut rounds = 0;
     let mut cp = hasse_initial_colours(p, &hp_graph, &up_p, weighted);
     let mut cq = hasse_initial_colours(q, &hq_graph, &up_q, weighted);
@@ -320,10 +369,25 @@ pub fn component_isomorphism(
             )
         })
     };
+    let refining = |rounds: usize, classes: usize, on_reachability: bool| {
+        format!(
+            "in colour refinement of the {k} components {}, round {} of at most {} ({classes} colour classes so far)",
+            if on_reachability {
+                "on the reachability relation"
+            } else {
+                "on the Hasse diagram"
+            },
+            rounds + 1,
+            2 * k
+        )
+    };
     loop {
         let classes = class_count(&cp);
         if classes == k {
             break;
+        }
+        if budget.expired() {
+            return expired(refining(rounds, classes, on_reachability));
         }
         let stable = rounds > 0 && classes == prev;
         // nearly discrete: the search settles the rest cheaply
@@ -339,8 +403,12 @@ pub fn component_isomorphism(
             // the Hasse diagram is exhausted: bring in the reachability relation, starting
             // from its round 0 (up- and down-set sizes) combined with the colours so far
             on_reachability = true;
-            let ip = initial_colours(p, weighted);
-            let iq = initial_colours(q, weighted);
+            let (Some(ip), Some(iq)) = (
+                initial_colours(p, weighted, budget),
+                initial_colours(q, weighted, budget),
+            ) else {
+                return expired(refining(rounds, classes, on_reachability));
+            };
             for (x, y) in cp.iter_mut().zip(ip) {
                 *x = mix(*x ^ y.rotate_left(7));
             }
@@ -350,8 +418,12 @@ pub fn component_isomorphism(
         }
         prev = classes;
         if on_reachability {
-            cp = hasse_round(&hp_graph, &refine_round(p, &cp));
-            cq = hasse_round(&hq_graph, &refine_round(q, &cq));
+            let (Some(rp), Some(rq)) = (refine_round(p, &cp, budget), refine_round(q, &cq, budget))
+            else {
+                return expired(refining(rounds, classes, on_reachability));
+            };
+            cp = hasse_round(&hp_graph, &rp);
+            cq = hasse_round(&hq_graph, &rq);
         } else {
             cp = hasse_round(&hp_graph, &cp);
             cq = hasse_round(&hq_graph, &cq);

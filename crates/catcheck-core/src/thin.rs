@@ -47,6 +47,14 @@ pub enum ThinError {
         /// The limit on `components²` bits.
         limit_bits: u128,
     },
+    /// The caller's stop predicate ended the closure
+    /// ([`Preorder::from_relation_with_stop`]).
+    Stopped {
+        /// The rows of the closure computed.
+        rows: usize,
+        /// The number of strongly connected components (rows of the whole closure).
+        components: usize,
+    },
 }
 
 impl fmt::Display for ThinError {
@@ -61,6 +69,10 @@ impl fmt::Display for ThinError {
                 f,
                 "the reachability closure of {components} components needs {} bits, above the limit of {limit_bits}",
                 *components as u128 * *components as u128
+            ),
+            ThinError::Stopped { rows, components } => write!(
+                f,
+                "stopped computing the reachability closure after {rows} of {components} rows"
             ),
         }
     }
@@ -106,6 +118,18 @@ impl Preorder {
         edges: &[(usize, usize)],
         max_bits: u128,
     ) -> Result<Self, ThinError> {
+        Self::from_relation_with_stop(n, edges, max_bits, &mut || false)
+    }
+
+    /// As [`Preorder::from_relation_with_budget`], calling `stop` every few thousand rows of
+    /// the closure (and once before it): when it returns `true` the construction ends with
+    /// [`ThinError::Stopped`] (the caller's deadline; the kernel knows no clock).
+    pub fn from_relation_with_stop(
+        n: usize,
+        edges: &[(usize, usize)],
+        max_bits: u128,
+        stop: &mut dyn FnMut() -> bool,
+    ) -> Result<Self, ThinError> {
         if n > super::ids::MAX_ID as usize + 1 {
             return Err(ThinError::TooManyObjects(n));
         }
@@ -135,6 +159,12 @@ impl Preorder {
             start[i + 1] += start[i];
         }
         let adj: Vec<u32> = es.iter().map(|&(_, b)| b.raw()).collect();
+        if stop() {
+            return Err(ThinError::Stopped {
+                rows: 0,
+                components: 0,
+            });
+        }
         let (scc_of, k) = tarjan(n, &start, &adj);
         if (k as u128) * (k as u128) > max_bits {
             return Err(ThinError::TooLarge {
@@ -156,15 +186,39 @@ impl Preorder {
                 succ[ca as usize].push(cb);
             }
         }
+        // Work between two calls of `stop`: about 2^24 words of unions.
+        let words = k.div_ceil(usize::BITS as usize).max(1);
+        let every = ((1usize << 24) / words).max(1);
+        let mut since = 0usize;
+        if stop() {
+            return Err(ThinError::Stopped {
+                rows: 0,
+                components: k,
+            });
+        }
         for (c, s) in succ.iter_mut().enumerate() {
             s.sort_unstable();
             s.dedup();
+            since += s.len() + 1;
+            if since >= every {
+                since = 0;
+                if stop() {
+                    return Err(ThinError::Stopped {
+                        rows: c,
+                        components: k,
+                    });
+                }
+            }
             let mut row = bitvec![0; k];
             row.set(c, true);
             for &d in s.iter() {
                 debug_assert!((d as usize) < c);
-                let (done, _) = reach.split_at(c);
-                row |= &done[d as usize];
+                // Whole words at a time (the rows have the same length and no tail padding
+                // that matters: bits past `k` are zero in every row).
+                let src = reach[d as usize].as_raw_slice();
+                for (w, &x) in row.as_raw_mut_slice().iter_mut().zip(src) {
+                    *w |= x;
+                }
             }
             reach.push(row);
         }

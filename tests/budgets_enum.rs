@@ -1,0 +1,231 @@
+//! Issue 13 (budgets, the rest): `enumerate`, `mob` and `gripper mob` take `--timeout`, and the
+//! phases that did not read the clock (the thin closure and isomorphism, funcat's natural
+//! transformations and its table, the Mob of a block model, the gripper's exploration) stop
+//! within the issue's bound: "within 10% or 0.2 s of the limit", measured on the wall clock with
+//! the slack of tests/budgets.rs (startup and reading the input included). Inputs are generated
+//! here.
+
+use catcheck_gen::files::{discrete_theory, fresh_dir};
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+fn run(args: &[&str]) -> (i32, String, String, Duration) {
+    let t = Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+        t.elapsed(),
+    )
+}
+
+const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
+
+/// The issue's bound (10% or 0.2 s, whichever is larger) plus 1.5 s of slack for startup and
+/// a loaded machine (as tests/budgets.rs).
+fn bound(limit: f64) -> Duration {
+    Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
+}
+
+/// A thin chain `o0 -> o1 -> ... -> o{n-1}`.
+fn chain(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let rel: Vec<String> = (0..n - 1)
+        .map(|i| format!("[\"o{i}\",\"o{}\"]", i + 1))
+        .collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}}]}}"#,
+        objs.join(","),
+        rel.join(",")
+    );
+    let p = d.join(format!("chain_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn enumerate_stops_at_its_timeout_with_how_far_it_got() {
+    // The monoids of order 10: hours of search (and 9! - 1 layout permutations to build).
+    let (code, out, err, t) = run(&[
+        "enumerate",
+        "--arrows",
+        "10",
+        "--objects",
+        "1",
+        "--threads",
+        "2",
+        "--timeout",
+        "1",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the time limit (--timeout 1 s)"),
+        "{out}"
+    );
+    assert!(out.contains("so far:") || out.contains("planning"), "{out}");
+    assert!(t < bound(1.0), "{t:?}");
+    // The same facts in JSON.
+    let (code, out, err, t) = run(&[
+        "enumerate",
+        "--arrows",
+        "10",
+        "--objects",
+        "1",
+        "--timeout",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["undecided"], true, "{out}");
+    assert!(
+        v["reason"].as_str().unwrap().contains("time limit"),
+        "{out}"
+    );
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn enumerate_keeps_a_node_limit() {
+    let (code, out, err, _) = run(&[
+        "enumerate",
+        "--arrows",
+        "7",
+        "--objects",
+        "1",
+        "--max-nodes",
+        "1000",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the node limit (--max-nodes 1000)"),
+        "{out}"
+    );
+    // Within the limit the counts are as before: 4 arrows, 50 categories up to isomorphism
+    // (OEIS A125696).
+    let (code, out, err, _) = run(&["enumerate", "--arrows", "4", "--max-nodes", "1000000"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert!(out.contains("total") && out.contains(" 50 "), "{out}");
+}
+
+#[test]
+fn enumerate_refuses_group_tables_beyond_the_limit_before_building_them() {
+    // The monoids of order 11: a layout group of 10! - 1 permutations over 100 cells, about
+    // 1 GB of tables; refused from the shapes alone.
+    let (code, out, err, t) = run(&["enumerate", "--arrows", "11", "--objects", "1"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the filler's group tables would take"),
+        "{out}"
+    );
+    assert!(t < Duration::from_secs(5), "{t:?}");
+}
+
+#[test]
+fn mob_of_a_block_model_stops_at_its_timeout() {
+    // 1,307,504 arrangements: about 12 s to build on the old code, with no clock read.
+    let (code, out, err, t) = run(&[
+        "mob",
+        "--block",
+        "16,0,9",
+        "--max-states",
+        "5000000",
+        "--timeout",
+        "1",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the time limit (--timeout 1 s) ran out building the Mob"),
+        "{out}"
+    );
+    assert!(out.contains(" of "), "how far: {out}");
+    assert!(t < bound(1.0), "{t:?}");
+    let (code, out, err, _) = run(&[
+        "mob",
+        "--block",
+        "16,0,9",
+        "--max-states",
+        "5000000",
+        "--timeout",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
+    assert_eq!(v["undecided"], true, "{out}");
+}
+
+#[test]
+fn gripper_mob_stops_at_its_timeout() {
+    let (code, out, err, t) = run(&[
+        "gripper",
+        "mob",
+        "--n",
+        "32",
+        "--unit",
+        "0.05",
+        "--max-states",
+        "100000000",
+        "--horizon",
+        "100000",
+        "--timeout",
+        "1",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        err.contains("undecided: the time limit (--timeout) ran out"),
+        "{err}"
+    );
+    assert!(err.contains("states found"), "{err}");
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn iso_of_two_thin_chains_keeps_a_one_second_timeout() {
+    // The closure of a 20,000-chain (50 MB of bits) took seconds per file on the old code
+    // (bit by bit), and no phase of the thin isomorphism read the clock.
+    let d = fresh_dir("bud-thin-iso");
+    let p = chain(&d, 20_000);
+    let p = p.to_str().unwrap();
+    let (code, out, err, t) = run(&["iso", p, p, "--timeout", "1"]);
+    assert!(code == 0 || code == 3, "{out}{err}");
+    if code == 3 {
+        assert!(out.contains("undecided"), "{out}");
+    }
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn funcat_with_a_big_list_of_transformations_stops_at_its_timeout() {
+    // 8 objects into Z3: 6,561 natural transformations and 43,046,721 composable pairs, within
+    // the limits; the old code composed them all (about a minute) with no clock read.
+    let d = fresh_dir("bud-funcat-list");
+    let p = discrete_theory(&d, 8);
+    let (code, out, err, t) = run(&["funcat", p.to_str().unwrap(), Z3, "--timeout", "1"]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the search budget ran out while"),
+        "{out}"
+    );
+    assert!(out.contains("so far"), "{out}");
+    assert!(t < bound(1.0), "{t:?}");
+}
+
+#[test]
+fn enumerate_mob_and_gripper_mob_have_a_documented_default_time_budget() {
+    for cmd in [&["enumerate"][..], &["mob"], &["gripper", "mob"]] {
+        let mut args = cmd.to_vec();
+        args.push("--help");
+        let (code, out, err, _) = run(&args);
+        assert_eq!(code, 0, "{cmd:?}: {err}");
+        let flat = out.split_whitespace().collect::<Vec<_>>().join(" ");
+        assert!(flat.contains("--timeout"), "{cmd:?}: {out}");
+        assert!(flat.contains("[default: 600]"), "{cmd:?}: {out}");
+    }
+}
