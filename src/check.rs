@@ -499,7 +499,10 @@ pub fn check_table_lines_until<E: From<CheckError>>(
         let (k, line) = match item {
             Ok(x) => x,
             Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
-                out.stopped = Some(reading(last + 1, format!("reading the table: {}", e.message)));
+                out.stopped = Some(reading(
+                    last + 1,
+                    format!("reading the table: {}", e.message),
+                ));
                 return Ok(out);
             }
             Err(e) => return Err(CheckError::Read(e).into()),

@@ -81,6 +81,18 @@ pub(crate) fn table_from_fn(
     identities: &[usize],
     mut compose: impl FnMut(usize, usize) -> usize,
 ) -> Result<FiniteCategory, BuildError> {
+    let built = try_table_from_fn(n_objects, ends, identities, |g, f| Some(compose(g, f)))?;
+    Ok(built.expect("never stopped"))
+}
+
+/// [`table_from_fn`] whose `compose` may stop the building by returning `None` (a deadline):
+/// `Ok(None)` then, at once.
+pub(crate) fn try_table_from_fn(
+    n_objects: usize,
+    ends: &[(usize, usize)],
+    identities: &[usize],
+    mut compose: impl FnMut(usize, usize) -> Option<usize>,
+) -> Result<Option<FiniteCategory>, BuildError> {
     let dom = ends.iter().map(|&(d, _)| oid(d)).collect();
     let cod = ends.iter().map(|&(_, c)| oid(c)).collect();
     let ids = identities.iter().map(|&i| aid(i)).collect();
@@ -89,11 +101,13 @@ pub(crate) fn table_from_fn(
         let d = ends[g].0;
         let fs: Vec<ArrowId> = c.incoming(oid(d)).to_vec();
         for f in fs {
-            let h = compose(g, f.index());
+            let Some(h) = compose(g, f.index()) else {
+                return Ok(None);
+            };
             c.set_composite(aid(g), f, aid(h))?;
         }
     }
-    Ok(c)
+    Ok(Some(c))
 }
 
 /// A table the construction knows to be a category, checked by the kernel.

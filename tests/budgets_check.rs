@@ -125,7 +125,10 @@ fn check_of_a_big_table_with_the_reference_loop_stops_at_its_timeout() {
     assert_eq!(last["phase"], "associativity", "{out}");
     assert_eq!(last["total"], 1_000_000_000u64, "{out}");
     assert_eq!(last["position"], 1, "{out}");
-    assert!(last.get("of").is_none(), "a streamed table file has no count of lines: {out}");
+    assert!(
+        last.get("of").is_none(),
+        "a streamed table file has no count of lines: {out}"
+    );
     assert!(last["done"].as_u64().unwrap() < 1_000_000_000, "{out}");
     // A step budget stops it too, and says so.
     let (code, out, err, _) = run(&[&args[..], &["--max-steps", "1000000"]].concat());

@@ -107,11 +107,11 @@ fn enumerate_keeps_a_node_limit() {
         out.contains("undecided: the node limit (--max-nodes 1000)"),
         "{out}"
     );
-    // Within the limit the counts are as before: 4 arrows, 50 categories up to isomorphism
+    // Within the limit the counts are as before: 4 arrows, 55 categories up to isomorphism
     // (OEIS A125696).
     let (code, out, err, _) = run(&["enumerate", "--arrows", "4", "--max-nodes", "1000000"]);
     assert_eq!(code, 0, "{out}{err}");
-    assert!(out.contains("total") && out.contains(" 50 "), "{out}");
+    assert!(out.contains("total") && out.contains(" 55 "), "{out}");
 }
 
 #[test]

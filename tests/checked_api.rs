@@ -489,7 +489,7 @@ fn a_thin_category_is_expanded_in_the_order_of_its_pairs_and_refused_above_the_l
     match expand(&Checked::Thin(chain)) {
         Err(ExpandError::TooLarge { arrows }) => {
             assert_eq!(arrows.to_string(), "1125750");
-            assert!(1_125_750 > MAX_EXPAND_ARROWS);
+            assert!(arrows > num_bigint::BigUint::from(MAX_EXPAND_ARROWS));
         }
         other => panic!("{other:?}"),
     }

@@ -16,7 +16,7 @@ fn deadline(timeout: Option<f64>) -> Result<Option<Instant>, CliError> {
     match timeout {
         None => Ok(None),
         // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
-        Some(t) if t == 0.0 => Ok(None),
+        Some(0.0) => Ok(None),
         Some(t) => super::args::timeout_duration(t)
             .map(|d| Some(Instant::now() + d))
             .map_err(|e| CliError(format!("--timeout: {e}"))),

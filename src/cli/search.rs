@@ -45,7 +45,10 @@ fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     let timeout = super::args::timeout_duration(b.timeout)
         .map_err(|e| CliError(format!("--timeout: {e}")))?;
     // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
-    Ok(Budget::new(b.max_nodes, (b.timeout > 0.0).then_some(timeout)))
+    Ok(Budget::new(
+        b.max_nodes,
+        (b.timeout > 0.0).then_some(timeout),
+    ))
 }
 
 /// A category named on the command line, checked by the kernel.

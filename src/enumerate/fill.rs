@@ -297,7 +297,10 @@ impl<'a> Filler<'a> {
             }
         }
         *top += 1;
-        if self.stopped || ((*top).is_multiple_of(CLOCK_EVERY) && self.budget.expired()) {
+        // A node of a big layout group can wake hundreds of thousands of permutations: then
+        // the clock is read at every node (it costs about 25 ns).
+        let every = if self.n_perms > 1024 { 1 } else { CLOCK_EVERY };
+        if self.stopped || ((*top).is_multiple_of(every) && self.budget.expired()) {
             self.stopped = true;
             return;
         }
@@ -376,7 +379,8 @@ impl<'a> Filler<'a> {
 
     fn rec(&mut self, ci: usize, visit: &mut dyn FnMut(&[u8])) {
         self.nodes += 1;
-        if self.budget.exhausted(self.nodes) {
+        // As in `rec_heavy`: with a big layout group, the clock at every node.
+        if self.budget.exhausted(self.nodes) || (self.n_perms > 1024 && self.budget.expired()) {
             self.stopped = true;
             return;
         }

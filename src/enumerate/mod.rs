@@ -161,7 +161,7 @@ fn enumerate_budgeted(
         None => (0..=n).collect(),
     };
     for k in ks {
-        let shs = shapes(n, k);
+        let shs = shape::shapes_until(n, k, &|| budget.expired())?;
         if shs.is_empty() {
             continue;
         }

@@ -160,16 +160,39 @@ impl Shape {
 /// The shapes with `n` arrows on `k` objects, one per conjugacy class, that can carry a
 /// category, in lexicographic order of their matrices.
 pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
+    shapes_until(n, k, &|| false).expect("never stopped")
+}
+
+/// [`shapes`], asking `stop` at every candidate shape (each costs up to `k!` conjugates):
+/// `None` when it said stop.
+pub fn shapes_until(n: usize, k: usize, stop: &dyn Fn() -> bool) -> Option<Vec<Shape>> {
     if k > n || (k == 0 && n > 0) {
-        return Vec::new();
+        return Some(Vec::new());
     }
     let s = n - k;
     let mut out = Vec::new();
     let mut counts = vec![0u8; k * k];
+    let mut stopped = false;
     // All compositions of s into k*k parts, in lexicographic order.
-    fn rec(i: usize, left: usize, counts: &mut Vec<u8>, k: usize, out: &mut Vec<Shape>) {
+    #[allow(clippy::too_many_arguments)]
+    fn rec(
+        i: usize,
+        left: usize,
+        counts: &mut Vec<u8>,
+        k: usize,
+        out: &mut Vec<Shape>,
+        stop: &dyn Fn() -> bool,
+        stopped: &mut bool,
+    ) {
+        if *stopped {
+            return;
+        }
         if i == counts.len() {
             if left == 0 {
+                if stop() {
+                    *stopped = true;
+                    return;
+                }
                 let sh = Shape {
                     k,
                     counts: counts.clone(),
@@ -186,24 +209,24 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
         }
         if i + 1 == counts.len() {
             counts[i] = left as u8;
-            rec(i + 1, 0, counts, k, out);
+            rec(i + 1, 0, counts, k, out, stop, stopped);
             counts[i] = 0;
             return;
         }
         for v in 0..=left {
             counts[i] = v as u8;
-            rec(i + 1, left - v, counts, k, out);
+            rec(i + 1, left - v, counts, k, out, stop, stopped);
         }
         counts[i] = 0;
     }
     if k == 0 {
-        return vec![Shape {
+        return Some(vec![Shape {
             k: 0,
             counts: Vec::new(),
-        }];
+        }]);
     }
-    rec(0, s, &mut counts, k, &mut out);
-    out
+    rec(0, s, &mut counts, k, &mut out, stop, &mut stopped);
+    (!stopped).then_some(out)
 }
 
 /// The arrow layout of a shape: identities first, then the hom-sets in row-major order.

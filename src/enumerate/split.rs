@@ -54,7 +54,7 @@
 //! next to it and must agree too when parts are merged.
 
 use super::fill::Filler;
-use super::shape::{shapes, Layout, Shape};
+use super::shape::{Layout, Shape};
 use super::{
     form, skeletal_forms, Census, CensusReport, EnumerateError, Options, Stats, Verified,
     MAX_ARROWS,
@@ -237,14 +237,20 @@ struct UnitForm {
     line: String,
 }
 
-/// The shapes of the cell, in order, with their object numbers.
-fn cell_shapes(opts: &Options) -> Vec<Shape> {
+/// The shapes of the cell, in order, with their object numbers, reading `budget`'s clock at
+/// every candidate shape: `None` when it ran out.
+fn cell_shapes_until(opts: &Options, budget: &Budget) -> Option<Vec<Shape>> {
     let n = opts.arrows;
     let ks: Vec<usize> = match opts.objects {
         Some(k) => vec![k],
         None => (0..=n).collect(),
     };
-    ks.into_iter().flat_map(|k| shapes(n, k)).collect()
+    let stop = || budget.expired();
+    let mut out = Vec::new();
+    for k in ks {
+        out.extend(super::shape::shapes_until(n, k, &stop)?);
+    }
+    Some(out)
 }
 
 /// Where a run of [`census_split`] is, for a progress display.
@@ -394,13 +400,10 @@ pub fn census_split_within(
     };
     assert!(opts.arrows <= MAX_ARROWS, "at most {MAX_ARROWS} arrows");
     let start = std::time::Instant::now();
-    let shs = cell_shapes(opts);
-    if budget.expired() {
-        return Err(out_of_budget(format!(
-            "listing the object shapes ({} found)",
-            shs.len()
-        )));
-    }
+    let shs = match cell_shapes_until(opts, budget) {
+        Some(shs) if !budget.expired() => shs,
+        _ => return Err(out_of_budget("listing the object shapes".to_string())),
+    };
     let digest = shape_digest(opts, &shs);
     let layouts: Vec<Layout> = shs.iter().map(Layout::new).collect();
     let mut stats = Stats::default();
@@ -522,7 +525,7 @@ pub fn census_split_within(
                         let _ = tx.send((i, r));
                     };
                     if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
-                        cache = None; // the old tables go before the new are built
+                        drop(cache.take()); // the old tables go before the new are built
                         match Filler::with_budget(&layouts[unit.shape], *budget) {
                             Some(f) => cache = Some((unit.shape, f)),
                             None => {
@@ -682,7 +685,6 @@ pub fn census_split_within(
                 flushed += 1;
             }
         }
-        drop(flush);
         if any_stopped || halt.load(Ordering::Relaxed) {
             // Units after a stopped one may have finished: only those in order before it count.
             if error.is_none() && emit_error.is_none() {

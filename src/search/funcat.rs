@@ -28,7 +28,7 @@
 use super::backtrack::{backtrack, UNSET};
 use super::budget::{Budget, Completion};
 use super::functors::{search_unchecked, Constraints};
-use crate::construct::table_from_fn;
+use crate::construct::try_table_from_fn;
 use crate::core::{
     check_functor, check_natural, ArrowId, BuildError, Category, FiniteCategory, Functor,
     NaturalTransformation, ObjId,
@@ -448,11 +448,11 @@ pub fn functor_category(
     let mut missing = false;
     let mut stopped = false;
     let mut pairs = 0u64;
-    let built = table_from_fn(k, &ends, &ids, |s, t| {
+    let built = try_table_from_fn(k, &ends, &ids, |s, t| {
         pairs += 1;
-        if stopped || budget.tick(pairs) {
+        if budget.tick(pairs) {
             stopped = true;
-            return 0;
+            return None;
         }
         // s ∘ t: first t: F ⇒ G, then s: G ⇒ H
         let (fi, _, tt) = &trans[t];
@@ -464,10 +464,10 @@ pub fn functor_category(
             .map(|(&x, &y)| b.compose(y, x))
             .collect();
         match comps.and_then(|c| index.get(&(*fi, *hi, c)).copied()) {
-            Some(h) => h,
+            Some(h) => Some(h),
             None => {
                 missing = true;
-                0
+                Some(0)
             }
         }
     });
@@ -477,7 +477,12 @@ pub fn functor_category(
             pairs.saturating_sub(1),
         ));
     }
-    let mut cat = built.map_err(FuncatError::Build)?;
+    let Some(mut cat) = built.map_err(FuncatError::Build)? else {
+        return Err(late(
+            "composing the composable pairs of arrows",
+            pairs.saturating_sub(1),
+        ));
+    };
     if missing {
         return Err(rejected(
             "the list of transformations",

@@ -174,6 +174,7 @@ pub struct Entry {
 /// The kinds of entries.
 #[derive(Debug, Clone)]
 #[non_exhaustive]
+#[allow(clippy::large_enum_variant)] // a few entries per file; boxing would change the API
 pub enum Body {
     /// An explicit category (`"kind": "category"`).
     Category(CategoryEntry),
@@ -422,7 +423,9 @@ fn read_chunks(
     for k in 0u64.. {
         // The reading deadline ([`set_read_deadline`]), looked at every 1 MiB.
         if k % 16 == 0 && read_expired() {
-            let of = size.map(|n| format!(" of {}", grouped(n))).unwrap_or_default();
+            let of = size
+                .map(|n| format!(" of {}", grouped(n)))
+                .unwrap_or_default();
             return Err(format!(
                 "{OUT_OF_TIME}{}{of} bytes read",
                 grouped(bytes.len() as u64)
