@@ -49,6 +49,7 @@
 //! | [`count`] | exact and approximate counts of states and transitions of the block model (Fig. 4E) |
 //! | [`gripper`] | the gripper simulator of Section 3: Fig. 4, calibration, generated transition systems |
 //! | [`mob`] | categories of mobility, the block model, composites, Definitions 9-14 |
+//! | [`budget`] | limits on long work: a node or step limit, a wall-clock deadline, a stop flag |
 //! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 //! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
@@ -60,6 +61,7 @@
 // The reference checks are written as the plain index loops of the definitions, on purpose.
 #![allow(clippy::needless_range_loop)]
 
+pub mod budget;
 pub mod canon;
 pub mod chart;
 pub mod check;

@@ -18,11 +18,12 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("hasse", &["core"]),
     ("chart", &[]),
     ("progress", &[]),
+    ("budget", &[]),
     ("output", &[]),
     ("status", &["progress", "output"]),
     ("memory", &["output", "status"]),
     ("count", &[]),
-    ("search", &["core", "construct", "hasse"]),
+    ("search", &["core", "construct", "hasse", "budget"]),
     ("canon", &["core", "construct", "search", "theory"]),
     (
         "enumerate",
@@ -32,7 +33,7 @@ const LAYERS: &[(&str, &[&str])] = &[
         "mob",
         &["core", "construct", "theory", "check", "hasse", "search"],
     ),
-    ("gripper", &["count", "chart", "output"]),
+    ("gripper", &["count", "chart", "output", "budget"]),
 ];
 
 fn root() -> PathBuf {

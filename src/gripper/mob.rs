@@ -317,19 +317,19 @@ pub fn explore(
         horizon,
         max_states,
         allow_open,
-        &crate::search::Budget::unlimited(),
+        &crate::budget::Budget::unlimited(),
     )
 }
 
 /// As [`explore`] within `budget`'s time limit: the clock is read every
-/// [`crate::search::budget::TICK_EVERY`] states explored and before the sort of the
+/// [`crate::budget::TICK_EVERY`] states explored and before the sort of the
 /// transitions ([`MobRefusal::OutOfTime`]).
 pub fn explore_within(
     model: &Model,
     horizon: usize,
     max_states: usize,
     allow_open: bool,
-    budget: &crate::search::Budget,
+    budget: &crate::budget::Budget,
 ) -> Result<MobSystem, MobRefusal> {
     let mut explored = 0u64;
     let mut index: HashMap<Vec<i64>, u32> = HashMap::new();
@@ -611,14 +611,14 @@ impl From<GripperError> for GenerateError {
 /// `catcheck gripper mob`: checks the parameters, explores every run from the flat start and
 /// returns the theory file with its summary.
 pub fn generate(req: &MobRequest) -> Result<Generated, GenerateError> {
-    generate_within(req, &crate::search::Budget::unlimited())
+    generate_within(req, &crate::budget::Budget::unlimited())
 }
 
 /// As [`generate`] within `budget`'s time limit (`catcheck gripper mob --timeout`): the
 /// exploration reads the clock ([`explore_within`]).
 pub fn generate_within(
     req: &MobRequest,
-    budget: &crate::search::Budget,
+    budget: &crate::budget::Budget,
 ) -> Result<Generated, GenerateError> {
     let p = &req.params;
     check_pixels(p.n)?;

@@ -57,7 +57,7 @@
 //! | [`nauty`] | categories as coloured graphs, and running nauty and Traces (`dreadnaut`) on them |
 
 pub mod backtrack;
-pub mod budget;
+pub use crate::budget;
 pub mod candidate;
 pub mod certificate;
 pub mod emit;

@@ -629,7 +629,8 @@ fn check_units(c: &FiniteCategory, col: &mut Collector) {
 
 /// Checks one triple; returns the violation if `(h∘g)∘f != h∘(g∘f)`. Triples with an undefined
 /// composite are skipped (the typing check reports those).
-#[inline]
+// Always inlined: the reference loop calls it for every triple (a call costs about a third).
+#[inline(always)]
 fn triple(c: &FiniteCategory, h: ArrowId, g: ArrowId, f: ArrowId) -> Option<Violation> {
     let hg = c.compose(h, g)?;
     let gf = c.compose(g, f)?;

@@ -432,7 +432,9 @@ impl FiniteCategory {
         }
     }
 
-    #[inline]
+    // Always inlined, as `compose`: the axiom checks' inner loops call them four times a
+    // triple, and a call each costs about 40% of the reference check.
+    #[inline(always)]
     fn slot(&self, g: ArrowId, f: ArrowId) -> Option<usize> {
         if self.cod[f.index()] != self.dom[g.index()] {
             return None;
@@ -442,7 +444,7 @@ impl FiniteCategory {
 
     /// The composite `g∘f` ("`f` then `g`"), or `None` when the pair is not composable or the
     /// table has no entry.
-    #[inline]
+    #[inline(always)]
     pub fn compose(&self, g: ArrowId, f: ArrowId) -> Option<ArrowId> {
         let s = self.slot(g, f)?;
         let v = self.table[s];

@@ -1,4 +1,7 @@
-//! Search budgets: a node limit and a wall-clock deadline, shared by every search of this module.
+//! Budgets: a node (or step) limit and a wall-clock deadline, shared by every long computation
+//! of the library (the searches, canonical forms, enumeration, the categories of mobility and
+//! the gripper's exploration); `catcheck::search::budget` is the same module. A layer of its own
+//! below all of them (it uses nothing of the crate).
 //!
 //! A search that runs out of budget stops and reports how far it got; callers turn that into the
 //! answer "undecided" (exit status 3), never into a negative answer.
