@@ -8,29 +8,17 @@
 use catcheck_gen::files::{discrete_theory, fresh_dir};
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
 
 fn run(args: &[&str]) -> (i32, String, String, Duration) {
-    let t = Instant::now();
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-        t.elapsed(),
-    )
+    catcheck_gen::cli::run_timed(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
 const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
 
-/// The bound (10% or 0.2 s, whichever is larger) plus 1.5 s of slack for startup and
-/// a loaded machine (as tests/budgets.rs).
+/// The bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
-    Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
+    catcheck_gen::cli::timeout_bound(limit)
 }
 
 /// A thin chain `o0 -> o1 -> ... -> o{n-1}`.

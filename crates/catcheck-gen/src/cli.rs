@@ -27,3 +27,17 @@ pub fn last_json(stdout: &str) -> serde_json::Value {
     let line = stdout.lines().last().unwrap_or("");
     serde_json::from_str(line).unwrap_or_else(|e| panic!("not JSON ({e}): {stdout}"))
 }
+
+/// [`run`], and how long the program took on the wall clock (start-up included): for the tests
+/// of `--timeout` (tests/budgets*.rs), which compare it with [`timeout_bound`].
+pub fn run_timed(exe: &str, args: &[&str]) -> (i32, String, String, std::time::Duration) {
+    let t = std::time::Instant::now();
+    let (code, out, err) = run(exe, args);
+    (code, out, err, t.elapsed())
+}
+
+/// How long a command given `--timeout limit` may take: the bound (10% of the limit or
+/// 0.2 s, whichever is larger) plus 1.5 s of slack for start-up and a loaded 2-core machine.
+pub fn timeout_bound(limit: f64) -> std::time::Duration {
+    std::time::Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
+}
