@@ -21,20 +21,9 @@ fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }
 
-/// A thin chain `o0 -> o1 -> ... -> o{n-1}`.
+/// A thin chain `o0 -> o1 -> ... -> o{n-1}` ([`catcheck_gen::files::chain_theory`]).
 fn chain(d: &Path, n: usize) -> PathBuf {
-    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
-    let rel: Vec<String> = (0..n - 1)
-        .map(|i| format!("[\"o{i}\",\"o{}\"]", i + 1))
-        .collect();
-    let text = format!(
-        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}}]}}"#,
-        objs.join(","),
-        rel.join(",")
-    );
-    let p = d.join(format!("chain_{n}.json"));
-    std::fs::write(&p, text).unwrap();
-    p
+    catcheck_gen::files::chain_theory(d, n)
 }
 
 #[test]

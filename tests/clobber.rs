@@ -78,17 +78,25 @@ fn emit_keeps_the_old_file_until_the_work_is_done() {
     let _ = std::fs::remove_dir_all(&d);
 }
 
-/// A 64 KiB tmpfs: `gripper fig4` fills it, exits 2 and leaves no file behind.
-#[test]
-fn a_full_disk_leaves_no_part_of_fig4() {
-    let d = fresh_dir("clobber-fig4");
+/// Mounts a tmpfs of `size` (`64k`) on `d`; `false`, with the reason printed, when it cannot
+/// (not root): the test is then skipped.
+fn mount_tmpfs(d: &std::path::Path, size: &str) -> bool {
     let ok = Command::new("mount")
-        .args(["-t", "tmpfs", "-o", "size=64k", "tmpfs"])
-        .arg(&d)
+        .args(["-t", "tmpfs", "-o", &format!("size={size}"), "tmpfs"])
+        .arg(d)
         .status()
         .is_ok_and(|s| s.success());
     if !ok {
         eprintln!("skipped: cannot mount a small tmpfs (not root?)");
+    }
+    ok
+}
+
+/// A 64 KiB tmpfs: `gripper fig4` fills it, exits 2 and leaves no file behind.
+#[test]
+fn a_full_disk_leaves_no_part_of_fig4() {
+    let d = fresh_dir("clobber-fig4");
+    if !mount_tmpfs(&d, "64k") {
         return;
     }
     let out = d.join("f");
@@ -115,13 +123,7 @@ fn a_full_disk_leaves_no_part_of_fig4() {
 #[test]
 fn a_full_disk_leaves_no_part_of_accuracy() {
     let d = fresh_dir("clobber-accuracy");
-    let ok = Command::new("mount")
-        .args(["-t", "tmpfs", "-o", "size=8k", "tmpfs"])
-        .arg(&d)
-        .status()
-        .is_ok_and(|s| s.success());
-    if !ok {
-        eprintln!("skipped: cannot mount a small tmpfs (not root?)");
+    if !mount_tmpfs(&d, "8k") {
         return;
     }
     let o = Command::new(EXE)

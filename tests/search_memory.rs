@@ -76,17 +76,7 @@ fn functors_from_a_group_into_30000_objects_are_counted_by_object() {
 fn a_thin_chain_above_the_closure_limit_is_refused_before_allocating() {
     let d = fresh_dir("mem-chain");
     let n = 40_000;
-    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
-    let rel: Vec<String> = (0..n - 1)
-        .map(|i| format!("[\"o{i}\",\"o{}\"]", i + 1))
-        .collect();
-    let text = format!(
-        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}}]}}"#,
-        objs.join(","),
-        rel.join(",")
-    );
-    let p = d.join("chain.json");
-    std::fs::write(&p, text).unwrap();
+    let p = catcheck_gen::files::chain_theory(&d, n);
     // 40,000² bits = 200 MB per copy: above the limit of 2^30 bits (32,768 components).
     let (code, out, err) = run_capped(1_000_000, &["check", p.to_str().unwrap()]);
     assert_eq!(code, 2, "{out}{err}");

@@ -34,3 +34,20 @@ pub fn discrete_theory(d: &Path, n: usize) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// Writes a theory file with one thin category `C`, the chain `o0 -> o1 -> ... -> o{n-1}`
+/// (`n >= 1`), to `d/chain_{n}.json`, and returns that path.
+pub fn chain_theory(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let rel: Vec<String> = (1..n)
+        .map(|i| format!("[\"o{}\",\"o{i}\"]", i - 1))
+        .collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}}]}}"#,
+        objs.join(","),
+        rel.join(",")
+    );
+    let p = d.join(format!("chain_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
