@@ -332,6 +332,11 @@ pub struct FuncatArgs {
 pub struct VerifyArgs {
     /// The certificate.
     pub certificate: PathBuf,
+    /// Stop after this many seconds of wall-clock time, reading included (undecided, exit
+    /// status 3, saying how far it got). Default 600 (GUIDE.md "Limits"); at most 1e9; 0 is no
+    /// limit.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
     /// Machine output.
     #[arg(long)]
     pub json: bool,

@@ -142,6 +142,8 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     let timeout = super::args::timeout_duration(a.timeout)
         .map_err(|e| CliError(format!("--timeout: {e}")))?;
     let budget = catcheck::search::Budget::new(None, Some(timeout));
+    // Reading the theory file (and building its closures) looks at the same clock.
+    catcheck::theory::set_read_deadline(budget.deadline);
     let late = |phase: &str| format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
     let owned_block;
     let theory;
@@ -183,7 +185,16 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         let opts = MobOptions {
             max_states: a.max_states,
         };
-        theory = load_file_with(Path::new(file), &opts)?;
+        theory = match load_file_with(Path::new(file), &opts) {
+            Ok(t) => t,
+            Err(e) => {
+                let shown = catcheck::theory::input_name(Path::new(file));
+                return match super::check::reading_stopped(&e, &shown) {
+                    Some(r) => undecided(&a, &late(&format!("while {r}"))),
+                    None => Err(e.into()),
+                };
+            }
+        };
         if budget.expired() {
             return undecided(
                 &a,

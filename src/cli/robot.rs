@@ -29,12 +29,30 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     let mob_opts = MobOptions {
         max_states: a.max_states,
     };
-    let theory = load_file_with(Path::new(file), &mob_opts)?;
+    // The clock starts before the file is read: the reading looks at it too.
+    let deadline = deadline(Some(a.timeout))?;
+    catcheck::theory::set_read_deadline(deadline);
+    let theory = match load_file_with(Path::new(file), &mob_opts) {
+        Ok(t) => t,
+        Err(e) => {
+            let shown = catcheck::theory::input_name(Path::new(file));
+            return match super::check::reading_stopped(&e, &shown) {
+                Some(r) => {
+                    let reason =
+                        format!("{r}; stopped by the time limit (--timeout {} s)", a.timeout);
+                    let fields = serde_json::json!({"phase": "reading"});
+                    super::check::print_undecided("robot", a.json, "", &reason, fields)?;
+                    Ok(EXIT_UNDECIDED)
+                }
+                None => Err(e.into()),
+            };
+        }
+    };
     let opts = Options {
         max_section_nodes: a.max_section_nodes,
         budget: Budget {
             max_nodes: Some(a.max_nodes),
-            deadline: deadline(Some(a.timeout))?,
+            deadline,
         },
         examples: a.examples,
         critical_through_projection: a.critical == CriticalArg::ThroughProjection,

@@ -16,7 +16,7 @@ use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
-use catcheck::mob::read::{load_file, resolve_theory};
+use catcheck::mob::read::load_file;
 use catcheck::progress::Bar;
 use catcheck::search::certificate::{
     certificate, verify_owned as verify_cert, CertError, Claim, Witness,
@@ -41,14 +41,82 @@ use std::path::Path;
 /// Human output shows at most this many entries of a map.
 const SHOW: usize = 6;
 
+/// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
+/// input is read: the reading deadline of this thread is its deadline
+/// ([`super::check::start_budget`]).
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    let timeout = super::args::timeout_duration(b.timeout)
-        .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
-    Ok(Budget::new(
-        b.max_nodes,
-        (b.timeout > 0.0).then_some(timeout),
-    ))
+    super::check::start_budget(b.timeout, b.max_nodes)
+}
+
+/// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node
+/// budget counts search nodes, not the kernel's steps).
+fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
+    || budget.expired()
+}
+
+/// Why a command's input is not there: the clock ran out while it was read or checked by the
+/// kernel (the words of where and how far; the answer is undecided, exit status 3), or an
+/// error (exit status 2).
+enum LoadFail {
+    /// Where the clock stopped it, and the phase (`reading`, `kernel check`).
+    Stopped(String, &'static str),
+    /// Any other error.
+    Error(CliError),
+}
+
+impl From<CliError> for LoadFail {
+    fn from(e: CliError) -> Self {
+        LoadFail::Error(e)
+    }
+}
+
+/// The file of a category spec (`FILE#NAME`, `FILE:K`), as messages name it.
+fn spec_file(spec: &str, format: Format) -> String {
+    let file = spec.split_once('#').map_or(spec, |(f, _)| f);
+    let file = match format {
+        Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
+        Format::Theory => file,
+    };
+    catcheck::theory::input_name(Path::new(file))
+}
+
+/// A reading error of `file`: [`LoadFail::Stopped`] when the reading deadline stopped it.
+fn read_fail(e: catcheck::theory::TheoryError, file: &str) -> LoadFail {
+    match super::check::reading_stopped(&e, file) {
+        Some(r) => LoadFail::Stopped(r, "reading"),
+        None => LoadFail::Error(e.into()),
+    }
+}
+
+/// The undecided answer of `command` when its input was not loaded in time (exit status 3),
+/// or the error: `undecided: reading FILE: ...; stopped by the time limit (--timeout T s)`,
+/// with `--json` one document `{"undecided": true, "reason", "phase"}`.
+fn load_failed(command: &str, json: bool, timeout: f64, e: LoadFail) -> Result<i32, CliError> {
+    match e {
+        LoadFail::Stopped(r, phase) => {
+            let reason = format!("{r}; stopped by the time limit (--timeout {timeout} s)");
+            let fields = json!({ "phase": phase });
+            super::check::print_undecided(command, json, "", &reason, fields)?;
+            Ok(EXIT_UNDECIDED)
+        }
+        LoadFail::Error(e) => Err(e),
+    }
+}
+
+/// Reads a theory file (its reading deadline set by [`budget`]).
+fn load_theory(file: &str) -> Result<Theory, LoadFail> {
+    load_file(Path::new(file))
+        .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
+}
+
+/// The value of a [`LoadFail`] result, or the command's answer: `load_or!(cmd, args, expr)`.
+macro_rules! load_or {
+    ($cmd:expr, $a:expr, $e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) => return load_failed($cmd, $a.json, $a.budget.timeout, e),
+        }
+    };
 }
 
 /// A category named on the command line, checked by the kernel.
@@ -59,32 +127,43 @@ struct Loaded {
     category: Checked,
 }
 
-fn load(spec: &str, format: Format) -> Result<Loaded, CliError> {
+/// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
+/// set ([`budget`]) and the kernel's check asks it.
+fn load(spec: &str, format: Format, budget: &Budget) -> Result<Loaded, LoadFail> {
     let named = match format {
-        Format::Theory => resolve_theory(spec).map(|(n, _)| n)?,
-        Format::Table => resolve_table(spec)?,
+        Format::Theory => catcheck::mob::read::resolve_theory_owned(spec),
+        Format::Table => resolve_table(spec),
     };
-    checked(named)
+    let named = named.map_err(|e| read_fail(e, &spec_file(spec, format)))?;
+    checked(named, budget)
 }
 
 /// A category of an already loaded theory, checked as [`load`] checks it.
-fn load_in(t: &Theory, file: &str, name: &str) -> Result<Loaded, CliError> {
-    checked(resolve_in(t, file, Some(name))?)
+fn load_in(t: &Theory, file: &str, name: &str, budget: &Budget) -> Result<Loaded, LoadFail> {
+    checked(
+        resolve_in(t, file, Some(name)).map_err(CliError::from)?,
+        budget,
+    )
 }
 
-/// The kernel's check: an explicit category that fails the axioms is refused.
-fn checked(named: NamedCategory) -> Result<Loaded, CliError> {
+/// The kernel's check, on the clock of `budget`: an explicit category that fails the axioms is
+/// refused.
+fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, LoadFail> {
     let NamedCategory { label, category } = named;
-    match category.check() {
-        Ok(category) => Ok(Loaded { label, category }),
-        Err(e) => Err(CliError(format!(
+    match category.check_until(&clock(budget)) {
+        Err(s) => Err(LoadFail::Stopped(
+            format!("{label}: stopped in the kernel's check of the input: {s}"),
+            "kernel check",
+        )),
+        Ok(Ok(category)) => Ok(Loaded { label, category }),
+        Ok(Err(e)) => Err(LoadFail::Error(CliError(format!(
             "{label} is not a category ({}); `catcheck check` reports why",
             e.report
                 .violations
                 .first()
                 .map(|v| v.describe(&e.table))
                 .unwrap_or_default()
-        ))),
+        )))),
     }
 }
 
@@ -277,14 +356,14 @@ struct FoundMap {
 }
 
 /// A `--section-of` functor, read from its theory file.
-fn section_of(spec: &str) -> Result<FunctorMap, CliError> {
+fn section_of(spec: &str) -> Result<FunctorMap, LoadFail> {
     let (file, name) = split_entry(spec);
     let name = name.ok_or_else(|| {
         CliError(format!(
             "--section-of {spec:?}: expected FILE#NAME of a functor entry"
         ))
     })?;
-    let t = load_file(Path::new(file))?;
+    let t = load_theory(file)?;
     let e = t
         .get(name)
         .ok_or_else(|| CliError(format!("--section-of: {file} has no entry named {name:?}")))?;
@@ -292,7 +371,8 @@ fn section_of(spec: &str) -> Result<FunctorMap, CliError> {
         return Err(CliError(format!(
             "--section-of: entry {name:?} is a {}, not a functor",
             e.kind()
-        )));
+        ))
+        .into());
     };
     Ok(fe.map.clone())
 }
@@ -307,13 +387,17 @@ fn section_error(e: SearchError) -> CliError {
 /// Runs `catcheck functors`.
 pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
-    let src = load(&a.source, a.format)?;
-    let dst = load(&a.target, a.format)?;
+    let src = load_or!("functors", a, load(&a.source, a.format, &bud));
+    let dst = load_or!("functors", a, load(&a.target, a.format, &bud));
     let mut fixes = Vec::new();
     for f in &a.fix {
         fixes.push(parse_fix(f, &src.category, &dst.category)?);
     }
-    let section = a.section_of.as_deref().map(section_of).transpose()?;
+    let section = load_or!(
+        "functors",
+        a,
+        a.section_of.as_deref().map(section_of).transpose()
+    );
     let side = match (&src.category, &dst.category) {
         (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
         _ => Side::Explicit(
@@ -586,8 +670,8 @@ fn exit_of<W>(d: &Decision<W>) -> i32 {
 /// Runs `catcheck iso`.
 pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
-    let l = load(&a.left, a.format)?;
-    let r = load(&a.right, a.format)?;
+    let l = load_or!("iso", a, load(&a.left, a.format, &bud));
+    let r = load_or!("iso", a, load(&a.right, a.format, &bud));
     let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
     let mut out = json!({
         "command": "iso",
@@ -687,21 +771,13 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         Ok(super::EXIT_UNDECIDED)
     };
     let named = match a.format {
-        Format::Theory => resolve_theory(&a.category).map(|(n, _)| n),
+        Format::Theory => catcheck::mob::read::resolve_theory_owned(&a.category),
         Format::Table => resolve_table(&a.category),
     };
     let named = match named {
         Ok(n) => n,
         Err(e) => {
-            let file = a
-                .category
-                .split_once('#')
-                .map_or(a.category.as_str(), |(f, _)| f);
-            let file = match a.format {
-                Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
-                Format::Theory => file,
-            };
-            let file = catcheck::theory::input_name(Path::new(file));
+            let file = spec_file(&a.category, a.format);
             return match super::check::reading_stopped(&e, &file) {
                 Some(r) => undecided(r, "reading"),
                 None => Err(e.into()),
@@ -877,32 +953,40 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 
 /// The two categories of `catcheck equivalence`, and the theory file they both come from (for
 /// its candidate functor), loaded once.
-fn two_categories(a: &EquivalenceArgs) -> Result<(Loaded, Loaded, Option<Theory>), CliError> {
+fn two_categories(
+    a: &EquivalenceArgs,
+    bud: &Budget,
+) -> Result<(Loaded, Loaded, Option<Theory>), LoadFail> {
     match a.files.as_slice() {
         [l, r] => {
             if a.left.is_some() || a.right.is_some() {
                 return Err(CliError(
                     "--left/--right name entries of one file; with two specs, name them as FILE#NAME".into(),
-                ));
+                )
+                .into());
             }
             if a.format == Format::Theory {
                 // Two entries of one file: read it once.
                 if let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(l), split_entry(r)) {
                     if lf == rf {
-                        let t = load_file(Path::new(lf))?;
-                        return Ok((load_in(&t, lf, ln)?, load_in(&t, rf, rn)?, Some(t)));
+                        let t = load_theory(lf)?;
+                        return Ok((
+                            load_in(&t, lf, ln, bud)?,
+                            load_in(&t, rf, rn, bud)?,
+                            Some(t),
+                        ));
                     }
                 }
             }
-            Ok((load(l, a.format)?, load(r, a.format)?, None))
+            Ok((load(l, a.format, bud)?, load(r, a.format, bud)?, None))
         }
         [file] => {
             if a.format == Format::Table {
-                return Err(CliError(
-                    "with --format table, give two specs FILE:K FILE:L".into(),
-                ));
+                return Err(
+                    CliError("with --format table, give two specs FILE:K FILE:L".into()).into(),
+                );
             }
-            let t = load_file(Path::new(file))?;
+            let t = load_theory(file)?;
             let (l, r) = match (&a.left, &a.right) {
                 (Some(l), Some(r)) => (l.clone(), r.clone()),
                 (None, None) => {
@@ -912,15 +996,20 @@ fn two_categories(a: &EquivalenceArgs) -> Result<(Loaded, Loaded, Option<Theory>
                             "{file} holds {} categories ({}); name the two with --left and --right",
                             cats.len(),
                             cats.join(", ")
-                        )));
+                        ))
+                        .into());
                     }
                     (cats[0].to_string(), cats[1].to_string())
                 }
-                _ => return Err(CliError("give both --left and --right".into())),
+                _ => return Err(CliError("give both --left and --right".into()).into()),
             };
-            Ok((load_in(&t, file, &l)?, load_in(&t, file, &r)?, Some(t)))
+            Ok((
+                load_in(&t, file, &l, bud)?,
+                load_in(&t, file, &r, bud)?,
+                Some(t),
+            ))
         }
-        _ => Err(CliError("expected one file or two category specs".into())),
+        _ => Err(CliError("expected one file or two category specs".into()).into()),
     }
 }
 
@@ -957,7 +1046,7 @@ fn candidate<'t>(
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
-    let (l, r, theory) = two_categories(&a)?;
+    let (l, r, theory) = load_or!("equivalence", a, two_categories(&a, &bud));
     let cand = candidate(&l, &r, theory.as_ref());
     let cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
     let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
@@ -1084,8 +1173,8 @@ fn equivalence_json(c: &FiniteCategory, d: &FiniteCategory, w: &EquivalenceWitne
 /// Runs `catcheck funcat`.
 pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
-    let s = load(&a.source, a.format)?;
-    let t = load(&a.target, a.format)?;
+    let s = load_or!("funcat", a, load(&a.source, a.format, &bud));
+    let t = load_or!("funcat", a, load(&a.target, a.format, &bud));
     let (c, d) = (
         expand(&s.category, &s.label, WHY_FUNCAT)?,
         expand(&t.category, &t.label, WHY_FUNCAT)?,
@@ -1170,8 +1259,13 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 
 /// Runs `catcheck verify`.
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
-    let text = read_text(&a.certificate)?;
+    // The clock starts before the certificate is read: the reading looks at it.
+    let _clock = super::check::start_budget(a.timeout, None)?;
     let file = catcheck::theory::input_name(&a.certificate);
+    let text = match read_text(&a.certificate) {
+        Ok(t) => t,
+        Err(e) => return load_failed("verify", a.json, a.timeout, read_fail(e, &file)),
+    };
     let (code, out) = match verify_cert(text) {
         Ok(v) => (
             EXIT_HOLDS,

@@ -347,6 +347,12 @@ impl BlockModel {
                     edges.len()
                 )))
             }
+            Err(crate::core::thin::ThinError::StoppedInComponents { visited, objects }) => {
+                return Err(out(format!(
+                    "building the preorder of the {total} arrangements ({} moves): its strongly connected components, {visited} of {objects} arrangements visited",
+                    edges.len()
+                )))
+            }
             Err(e) => panic!("moves are between ranks in range: {e}"),
         };
         drop(edges);

@@ -22,6 +22,12 @@ pub fn load_file_with(path: &Path, opts: &MobOptions) -> Result<Theory, TheoryEr
     crate::theory::load_file(path, &kinds(opts))
 }
 
+/// [`crate::theory::spec::resolve_theory_owned`] with the basic and mob kinds, default options:
+/// the category alone, moved out of the theory read.
+pub fn resolve_theory_owned(spec: &str) -> Result<NamedCategory, TheoryError> {
+    crate::theory::spec::resolve_theory_owned(spec, &kinds(&MobOptions::default()))
+}
+
 /// [`crate::theory::spec::resolve_theory`] with the basic and mob kinds, default options.
 pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
     crate::theory::spec::resolve_theory(spec, &kinds(&MobOptions::default()))

@@ -493,7 +493,13 @@ pub fn functor_category(
     let anames: Vec<String> = (0..trans.len()).map(|j| format!("t{j}")).collect();
     cat.set_names(Some(onames), Some(anames))
         .map_err(|e| rejected("the names of Fun(A, B)", e))?;
-    let cat = Category::new(cat).map_err(|e| rejected("Fun(A, B)", e))?;
+    // The kernel's check of the table built, on the clock too.
+    let cat = match Category::check_until(cat, crate::core::AssocMethod::Generators, 1, &|| {
+        budget.expired()
+    }) {
+        Err(s) => return Err(late("checking the axioms (in the kernel)", s.done)),
+        Ok(r) => r.map_err(|e| rejected("Fun(A, B)", e))?,
+    };
     Ok(FunctorCategory {
         category: cat,
         functors,

@@ -857,8 +857,23 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
             Ok(())
         })
     })?;
-    let mut p =
-        Preorder::from_relation(names.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
+    // The closure looks at the reading deadline ([`set_read_deadline`]) as it goes.
+    let mut p = Preorder::from_relation_with_stop(
+        names.len(),
+        &edges,
+        crate::core::thin::DEFAULT_MAX_CLOSURE_BITS,
+        &mut read_expired,
+    )
+    .map_err(|e| match e {
+        crate::core::ThinError::Stopped { .. }
+        | crate::core::ThinError::StoppedInComponents { .. } => TheoryError::of(
+            ErrorKind::OutOfTime,
+            "",
+            node.path(),
+            format!("building the thin category: {e}"),
+        ),
+        e => node.fail(e.to_string()),
+    })?;
     p.set_names(Some(names))
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(p)

@@ -32,6 +32,43 @@ pub fn resolve_theory(spec: &str, kinds: &Kinds) -> Result<(NamedCategory, Theor
     Ok((named, theory))
 }
 
+/// [`resolve_theory`] that moves the category out of the theory it reads instead of copying it
+/// (the rest of the theory is dropped): for a large thin category the copy of its closure is
+/// most of the time spent after reading.
+pub fn resolve_theory_owned(spec: &str, kinds: &Kinds) -> Result<NamedCategory, TheoryError> {
+    let (file, name) = split_entry(spec);
+    let mut theory = load_file(Path::new(file), kinds)?;
+    // Resolved first (the messages and checks of `resolve_in`), on a view of the entry.
+    let name = match name {
+        Some(n) => n.to_string(),
+        None => match theory.category_names().as_slice() {
+            [one] => one.to_string(),
+            _ => return resolve_in(&theory, file, None),
+        },
+    };
+    let i = match theory.entries.iter().position(|e| e.name == name) {
+        Some(i)
+            if matches!(
+                theory.entries[i].body,
+                super::Body::Category(_) | super::Body::Thin(_)
+            ) =>
+        {
+            i
+        }
+        // No such entry, not a category, or a category of another kind (copied): `resolve_in`.
+        _ => return resolve_in(&theory, file, Some(&name)),
+    };
+    let category = match theory.entries.swap_remove(i).body {
+        super::Body::Category(c) => AnyCategory::Explicit(c.category),
+        super::Body::Thin(p) => AnyCategory::Thin(p),
+        _ => return resolve_in(&theory, file, Some(&name)),
+    };
+    Ok(NamedCategory {
+        label: format!("{file}#{name}"),
+        category,
+    })
+}
+
 /// The category of the entry `name` of an already loaded theory (`None`: its only category);
 /// `file` names it in labels and errors.
 pub fn resolve_in(

@@ -55,6 +55,14 @@ pub enum ThinError {
         /// The number of strongly connected components (rows of the whole closure).
         components: usize,
     },
+    /// The caller's stop predicate ended the search for the strongly connected components
+    /// (Tarjan's algorithm, before the closure).
+    StoppedInComponents {
+        /// The objects visited.
+        visited: usize,
+        /// The number of objects.
+        objects: usize,
+    },
 }
 
 impl fmt::Display for ThinError {
@@ -73,6 +81,10 @@ impl fmt::Display for ThinError {
             ThinError::Stopped { rows, components } => write!(
                 f,
                 "stopped computing the reachability closure after {rows} of {components} rows"
+            ),
+            ThinError::StoppedInComponents { visited, objects } => write!(
+                f,
+                "stopped finding the strongly connected components after visiting {visited} of {objects} objects"
             ),
         }
     }
@@ -122,8 +134,10 @@ impl Preorder {
     }
 
     /// As [`Preorder::from_relation_with_budget`], calling `stop` every few thousand rows of
-    /// the closure (and once before it): when it returns `true` the construction ends with
-    /// [`ThinError::Stopped`] (the caller's deadline; the kernel knows no clock).
+    /// the closure (and once before it), and every 65,536 steps of the search for the strongly
+    /// connected components: when it returns `true` the construction ends with
+    /// [`ThinError::Stopped`] or [`ThinError::StoppedInComponents`] (the caller's deadline; the
+    /// kernel knows no clock).
     pub fn from_relation_with_stop(
         n: usize,
         edges: &[(usize, usize)],
@@ -165,7 +179,7 @@ impl Preorder {
                 components: 0,
             });
         }
-        let (scc_of, k) = tarjan(n, &start, &adj);
+        let (scc_of, k) = tarjan(n, &start, &adj, stop)?;
         if (k as u128) * (k as u128) > max_bits {
             return Err(ThinError::TooLarge {
                 components: k,
@@ -351,7 +365,15 @@ impl Preorder {
 
 /// Iterative Tarjan. Returns the component of each vertex and the number of components;
 /// components are numbered in emission order (reverse topological).
-fn tarjan(n: usize, start: &[usize], adj: &[u32]) -> (Vec<u32>, usize) {
+/// Tarjan's strongly connected components of the CSR graph, calling `stop` every 65,536 steps
+/// (an edge looked at or a vertex finished).
+fn tarjan(
+    n: usize,
+    start: &[usize],
+    adj: &[u32],
+    stop: &mut dyn FnMut() -> bool,
+) -> Result<(Vec<u32>, usize), ThinError> {
+    const STOP_EVERY: u32 = 1 << 16;
     const UNSEEN: u32 = u32::MAX;
     let mut index = vec![UNSEEN; n];
     let mut low = vec![0u32; n];
@@ -361,6 +383,7 @@ fn tarjan(n: usize, start: &[usize], adj: &[u32]) -> (Vec<u32>, usize) {
     let mut call: Vec<(u32, usize)> = Vec::new();
     let mut next = 0u32;
     let mut k = 0u32;
+    let mut steps = 0u32;
     for root in 0..n {
         if index[root] != UNSEEN {
             continue;
@@ -372,6 +395,16 @@ fn tarjan(n: usize, start: &[usize], adj: &[u32]) -> (Vec<u32>, usize) {
         stack.push(root as u32);
         on_stack.set(root, true);
         while let Some(&mut (v, ref mut pos)) = call.last_mut() {
+            steps += 1;
+            if steps == STOP_EVERY {
+                steps = 0;
+                if stop() {
+                    return Err(ThinError::StoppedInComponents {
+                        visited: next as usize,
+                        objects: n,
+                    });
+                }
+            }
             let v = v as usize;
             if *pos < start[v + 1] {
                 let w = adj[*pos] as usize;
@@ -406,5 +439,5 @@ fn tarjan(n: usize, start: &[usize], adj: &[u32]) -> (Vec<u32>, usize) {
             }
         }
     }
-    (comp, k as usize)
+    Ok((comp, k as usize))
 }
