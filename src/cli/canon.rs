@@ -209,6 +209,14 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
     Ok(status)
 }
 
+/// Raises the exit status by an input's outcome: 1 (a line is not a category, so the claim
+/// that every line is one does not hold) wins over 3 (undecided), which wins over 0.
+fn raise(status: &mut i32, s: i32) {
+    if *status != super::EXIT_FAILS && (s == super::EXIT_FAILS || s > *status) {
+        *status = s;
+    }
+}
+
 /// Computes and prints the form of one input (or its refusal, or where the budget stopped);
 /// `true` when the budget stopped it.
 fn one(
@@ -256,7 +264,7 @@ fn one(
             }
         }
         Outcome::Invalid(reason) => {
-            *status = (*status).max(super::EXIT_FAILS);
+            raise(status, super::EXIT_FAILS);
             if a.json {
                 super::print_json(
                     "canon",
@@ -267,7 +275,7 @@ fn one(
             }
         }
         Outcome::Budget(nodes) => {
-            *status = (*status).max(super::EXIT_UNDECIDED);
+            raise(status, super::EXIT_UNDECIDED);
             let msg = format!(
                 "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
             );
@@ -281,7 +289,7 @@ fn one(
             }
         }
         Outcome::Stopped(why, phase, nodes) => {
-            *status = (*status).max(super::EXIT_UNDECIDED);
+            raise(status, super::EXIT_UNDECIDED);
             stopped = true;
             let reason = format!(
                 "{why}; stopped by {}",

@@ -120,6 +120,16 @@ fn exit(verdicts: &[Verdict]) -> i32 {
     }
 }
 
+/// The exit status when the budget ran out: 1 if an entry checked so far is INVALID (the
+/// claim "every entry is a category" is then known not to hold), else 3 (undecided).
+fn stopped_exit(verdicts: &[Verdict]) -> i32 {
+    if verdicts.iter().all(|v| v.valid) {
+        EXIT_UNDECIDED
+    } else {
+        EXIT_FAILS
+    }
+}
+
 /// Prints where the check stopped (`what`: `entry` or `table line`).
 fn print_stopped(
     s: &CheckStopped,
@@ -173,15 +183,18 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };
             let r = check_theory_until(&t, m, limit, &stop);
+            if t.entries.is_empty() && !a.json && r.stopped.is_none() {
+                outln!("{}: no entries", t.file)?;
+            }
+            // The process ends once this is printed: the theory is not freed (freeing the
+            // names of 3,000,000 objects took seconds after the verdict).
+            super::leak(t);
             for v in &r.verdicts {
                 print(v, a.json)?;
             }
             if let Some(s) = &r.stopped {
                 print_stopped(s, "entry", &a.budget, &budget, a.json)?;
-                return Ok(EXIT_UNDECIDED);
-            }
-            if t.entries.is_empty() && !a.json {
-                outln!("{}: no entries", t.file)?;
+                return Ok(stopped_exit(&r.verdicts));
             }
             Ok(exit(&r.verdicts))
         }
@@ -205,7 +218,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 return Ok(if r.unreadable {
                     EXIT_USAGE
                 } else {
-                    EXIT_UNDECIDED
+                    stopped_exit(&r.verdicts)
                 });
             }
             Ok(if r.unreadable {

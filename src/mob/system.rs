@@ -358,7 +358,10 @@ pub fn from_object(p: &Preorder, x: ObjId) -> (Preorder, Vec<ObjId>) {
     let mut q = Preorder::from_relation_with_budget(members.len(), &edges, u128::MAX)
         .expect("a sub-preorder of a valid preorder is valid");
     if let Some(names) = p.names() {
-        let n: Vec<String> = members.iter().map(|m| names[m.index()].clone()).collect();
+        let n: Vec<String> = members
+            .iter()
+            .map(|m| names[m.index()].to_string())
+            .collect();
         q.set_names(Some(n)).expect("one name per member");
     }
     (q, members)

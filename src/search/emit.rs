@@ -46,7 +46,7 @@ pub fn names(c: &FiniteCategory) -> (Vec<String>, Vec<String>) {
 
 /// The object names used when `p` is emitted.
 pub fn thin_names(p: &Preorder) -> Vec<String> {
-    unique(p.names(), p.n_objects(), "o")
+    unique(owned(p.names()).as_deref(), p.n_objects(), "o")
 }
 
 /// A `"kind": "category"` entry.

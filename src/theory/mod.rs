@@ -15,11 +15,13 @@
 
 pub mod json;
 pub mod kind;
+pub mod names;
 pub mod spec;
 pub mod table;
 pub mod tape;
 
 pub use kind::{EntryKind, Extension, Kinds, Problem};
+pub use names::{NameIndex, NameLookup};
 
 use crate::core::explicit::{BuildError, FiniteCategory, Names};
 use crate::core::functor::{Functor, NaturalTransformation};
@@ -321,7 +323,10 @@ pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
     let name = input_name(path);
     // The text is dropped once its compact tree is built (the tree takes at most about twice
     // the text's size; see [`tape`]).
-    let doc = {
+    // Standard input is parsed where it is kept ([`stdin_text`]), not from a copy.
+    let doc = if is_stdin(path) {
+        Doc::parse(stdin_text()?, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+    } else {
         let text = read_text(path)?;
         Doc::parse(&text, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
     };
@@ -519,9 +524,31 @@ fn read_error(name: &str, m: String) -> TheoryError {
 /// Standard input as UTF-8 text, read once per process (with the size limit of a file, checked
 /// as it is read: [`read_checked`]).
 fn read_stdin() -> Result<String, TheoryError> {
-    static TEXT: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
-    let text = TEXT.get_or_init(|| read_checked(std::io::stdin().lock(), MAX_FILE_BYTES));
-    text.clone().map_err(|m| read_error(STDIN_NAME, m))
+    stdin_text().map(str::to_string)
+}
+
+/// The text of standard input, read once per process and kept ([`read_checked`], with the
+/// limit of a file); an error if it was streamed instead ([`take_stdin_stream`]).
+pub(crate) fn stdin_text() -> Result<&'static str, TheoryError> {
+    match STDIN_TEXT.get_or_init(|| read_checked(std::io::stdin().lock(), MAX_FILE_BYTES)) {
+        Ok(t) => Ok(t),
+        Err(m) => Err(read_error(STDIN_NAME, m.clone())),
+    }
+}
+
+/// Standard input, read whole once ([`stdin_text`]) or streamed once ([`take_stdin_stream`]).
+static STDIN_TEXT: std::sync::OnceLock<Result<String, String>> = std::sync::OnceLock::new();
+
+/// Standard input to be read as a stream, one line at a time, if it has not been read yet
+/// (`None`: it was, and [`stdin_text`] holds it). Once streamed it cannot be read again: a later
+/// [`stdin_text`] is an error saying so.
+pub(crate) fn take_stdin_stream() -> Option<std::io::StdinLock<'static>> {
+    let mut fresh = false;
+    STDIN_TEXT.get_or_init(|| {
+        fresh = true;
+        Err("standard input was already read as a stream of table lines; it is read once".into())
+    });
+    fresh.then(|| std::io::stdin().lock())
 }
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
@@ -615,16 +642,47 @@ pub fn parse_names(
     Ok((names, index))
 }
 
+/// Reads a list of unique names into a [`NameIndex`] (the names once, in one buffer).
+pub fn parse_name_index(node: Node<'_>, what: &str) -> Result<NameIndex, TheoryError> {
+    let mut index = NameIndex::new();
+    index.reserve_exact(node.array()?.len(), name_bytes(node));
+    each(node, |_, n| {
+        let s = n.str()?;
+        index.insert(s).map_err(|e| match e {
+            names::InsertError::Duplicate(_) => n.fail(format!("duplicate {what} name {s:?}")),
+            names::InsertError::Full => n.fail(format!("more than 4 GiB of {what} names")),
+        })?;
+        Ok(())
+    })?;
+    Ok(index)
+}
+
+/// The bytes of the strings of a list (of names, or of arrows whose first element or `name`
+/// is one): to allocate their buffer once.
+fn name_bytes(list: Node<'_>) -> usize {
+    let Ok(items) = list.array() else { return 0 };
+    items
+        .iter()
+        .map(|v| match v.view() {
+            JsonRef::String(s) => s.len(),
+            JsonRef::Array(a) => match a.iter().next().map(|n| n.view()) {
+                Some(JsonRef::String(s)) => s.len(),
+                _ => 0,
+            },
+            JsonRef::Object(o) => match o.get("name").map(|n| n.view()) {
+                Some(JsonRef::String(s)) => s.len(),
+                _ => 0,
+            },
+            _ => 0,
+        })
+        .sum()
+}
+
 /// Looks a name up, with an error naming the kind of thing and the path.
-pub fn lookup(
-    node: Node<'_>,
-    index: &HashMap<String, usize>,
-    what: &str,
-) -> Result<usize, TheoryError> {
+pub fn lookup(node: Node<'_>, index: &impl NameLookup, what: &str) -> Result<usize, TheoryError> {
     let s = node.str()?;
     index
-        .get(s)
-        .copied()
+        .index_of(s)
         .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")))
 }
 
@@ -643,31 +701,45 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
         "composition",
         "composition_table",
     ])?;
-    let (onames, oindex) = require(node, "objects", |n| parse_names(n, "object"))?;
-    // Names in one buffer each (a `String` per name cost about 40 bytes more).
-    let onames: Names = onames.iter().collect();
-    let mut anames = Names::new();
-    let mut aindex: HashMap<String, usize> = HashMap::new();
+    // Names in one buffer each, indexed by 32-bit slots (a `String` per name in a list and
+    // again in a map cost about 150 bytes a name).
+    let oindex = require(node, "objects", |n| parse_name_index(n, "object"))?;
+    let mut aindex = NameIndex::new();
     let mut dom = Vec::new();
     let mut cod = Vec::new();
     require(node, "arrows", |list| {
+        let n = list.array()?.len();
+        aindex.reserve_exact(n, name_bytes(list));
+        dom.reserve_exact(n);
+        cod.reserve_exact(n);
         each(list, |i, a| {
-            let (name, d, c) = match a.value.view() {
+            // The name goes into the index where it is read (its `&str` lives no longer).
+            let mut add = |name: &str| match aindex.insert(name) {
+                Ok(k) => {
+                    debug_assert_eq!(k, i);
+                    Ok(())
+                }
+                Err(names::InsertError::Duplicate(_)) => {
+                    Err(a.fail(format!("duplicate arrow name {name:?}")))
+                }
+                Err(names::InsertError::Full) => Err(a.fail("more than 4 GiB of arrow names")),
+            };
+            let (d, c) = match a.value.view() {
                 JsonRef::Array(v) if v.len() == 3 => {
                     let p = [a.index_path(0), a.index_path(1), a.index_path(2)];
                     let mut v = v.iter();
                     let mut next = |i: usize| Node::with_path(v.next().expect("3 elements"), &p[i]);
-                    let name = next(0).str()?.to_string();
+                    add(next(0).str()?)?;
                     let d = lookup(next(1), &oindex, "object")?;
                     let c = lookup(next(2), &oindex, "object")?;
-                    (name, d, c)
+                    (d, c)
                 }
                 JsonRef::Object(_) => {
                     a.only_keys(&["name", "dom", "cod"])?;
-                    let name = require(a, "name", |n| n.str().map(str::to_string))?;
+                    require(a, "name", |n| add(n.str()?))?;
                     let d = require(a, "dom", |n| lookup(n, &oindex, "object"))?;
                     let c = require(a, "cod", |n| lookup(n, &oindex, "object"))?;
-                    (name, d, c)
+                    (d, c)
                 }
                 _ => {
                     return Err(
@@ -675,29 +747,49 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     )
                 }
             };
-            if aindex.insert(name.clone(), i).is_some() {
-                return Err(a.fail(format!("duplicate arrow name {name:?}")));
-            }
-            if !anames.push(&name) {
-                return Err(a.fail("more than 4 GiB of arrow names"));
-            }
             dom.push(ObjId::new(d).expect("object index fits"));
             cod.push(ObjId::new(c).expect("object index fits"));
             Ok(())
         })
     })?;
-    let n_listed = anames.len();
-    // Identities: given, or implicit arrows named 1_X.
-    let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
+    let n_listed = aindex.len();
+    let onames = oindex.names();
+    // Identities: given, or implicit arrows named 1_X (4 bytes an object, `NONE` until known).
+    const NONE: u32 = u32::MAX;
+    let mut identity: Vec<u32> = vec![NONE; onames.len()];
     with_key(node, "identities", |ids| {
         let Some(ids) = ids else { return Ok(()) };
-        let unknown = |k: &str| format!("unknown object {k:?}");
-        read_map(ids, &oindex, unknown, &aindex, "arrow", &mut identity)
+        each_key(ids, |k, vn| {
+            let x = oindex
+                .get(k)
+                .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
+            identity[x] = lookup(vn, &aindex, "arrow")? as u32;
+            Ok(())
+        })
     })?;
+    let has_triples = node.object()?.contains_key("composition");
+    let has_table = node.object()?.contains_key("composition_table");
+    // The implicit identities, allocated once; entered in the name table only when composites
+    // are given (nothing else looks an arrow up by name).
+    let missing = identity.iter().filter(|&&i| i == NONE).count();
+    let missing_bytes: usize = (0..onames.len())
+        .filter(|&x| identity[x] == NONE)
+        .map(|x| 2 + onames[x].len())
+        .sum();
+    if has_triples || has_table {
+        aindex.reserve_exact(missing, missing_bytes);
+    } else {
+        aindex.reserve_names_exact(missing, missing_bytes);
+    }
+    dom.reserve_exact(missing);
+    cod.reserve_exact(missing);
+    let mut name = String::new();
     for (x, slot) in identity.iter_mut().enumerate() {
-        if slot.is_none() {
-            let name = format!("1_{}", &onames[x]);
-            if aindex.contains_key(&name) {
+        if *slot == NONE {
+            name.clear();
+            name.push_str("1_");
+            name.push_str(&onames[x]);
+            if aindex.contains(&name) {
                 return Err(TheoryError::at(
                     node.path(),
                     format!(
@@ -706,25 +798,30 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     ),
                 ));
             }
-            let i = anames.len();
-            if !anames.push(&name) {
+            let i = aindex.len();
+            let added = if has_triples || has_table {
+                aindex.insert(&name).is_ok()
+            } else {
+                aindex.push_unlooked(&name)
+            };
+            if !added {
                 return Err(node.fail("more than 4 GiB of arrow names"));
             }
-            aindex.insert(name, i);
             dom.push(ObjId::new(x).expect("fits"));
             cod.push(ObjId::new(x).expect("fits"));
-            *slot = Some(i);
+            *slot = u32::try_from(i).map_err(|_| node.fail("more than 2^32 arrows"))?;
         }
     }
     let ids: Vec<ArrowId> = identity
         .iter()
-        .map(|i| ArrowId::new(i.expect("filled")).expect("fits"))
+        .map(|&i| ArrowId::new(i as usize).expect("fits"))
         .collect();
+    drop(identity);
+    // Nothing looks an object up by name any more: its table goes before the category is built.
+    let onames = oindex.into_names();
     let mut c =
         FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| build_error(node, e))?;
     let mut composite_paths = HashMap::new();
-    let has_triples = node.object()?.contains_key("composition");
-    let has_table = node.object()?.contains_key("composition_table");
     if has_triples && has_table {
         return Err(node.fail("give \"composition\" or \"composition_table\", not both"));
     }
@@ -735,7 +832,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                 lookup(n, &aindex, "arrow")
             })?;
             let (g, f, h) = (aid(g), aid(f), aid(h));
-            set(&mut c, t, g, f, h, &anames)?;
+            set(&mut c, t, g, f, h, aindex.names())?;
             composite_paths.insert((g, f), t.path().to_string());
             Ok(())
         })
@@ -762,14 +859,13 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     return Ok(());
                 }
                 let h = lookup(cell, &aindex, "arrow")?;
-                set(&mut c, cell, aid(gi), aid(fi), aid(h), &anames)?;
+                set(&mut c, cell, aid(gi), aid(fi), aid(h), aindex.names())?;
                 Ok(())
             })
         })
     })?;
     c.fill_identity_composites();
-    drop((oindex, aindex));
-    c.set_compact_names(Some(onames), Some(anames))
+    c.set_compact_names(Some(onames), Some(aindex.into_names()))
         .map_err(|e| build_error(node, e))?;
     Ok(CategoryEntry {
         category: c,
@@ -790,14 +886,14 @@ fn oid(i: usize) -> ObjId {
 /// `values` (`what` they are, in errors): `slots[key] = value`.
 fn read_map(
     m: Node<'_>,
-    keys: &HashMap<String, usize>,
+    keys: &impl NameLookup,
     unknown_key: impl Fn(&str) -> String,
-    values: &HashMap<String, usize>,
+    values: &impl NameLookup,
     what: &str,
     slots: &mut [Option<usize>],
 ) -> Result<(), TheoryError> {
     each_key(m, |k, vn| {
-        let x = *keys.get(k).ok_or_else(|| vn.fail(unknown_key(k)))?;
+        let x = keys.index_of(k).ok_or_else(|| vn.fail(unknown_key(k)))?;
         slots[x] = Some(lookup(vn, values, what)?);
         Ok(())
     })
@@ -845,7 +941,7 @@ fn set(
 
 fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
     node.only_keys(&["kind", "name", "description", "objects", "relation"])?;
-    let (names, index) = require(node, "objects", |n| parse_names(n, "object"))?;
+    let index = require(node, "objects", |n| parse_name_index(n, "object"))?;
     let mut edges = Vec::new();
     with_key(node, "relation", |rel| {
         let Some(rel) = rel else { return Ok(()) };
@@ -858,8 +954,8 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
         })
     })?;
     let mut p =
-        Preorder::from_relation(names.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
-    p.set_names(Some(names))
+        Preorder::from_relation(index.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
+    p.set_compact_names(Some(index.into_names()))
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(p)
 }
@@ -883,16 +979,22 @@ fn category_ref<'e>(
     })
 }
 
-fn object_index(c: CategoryRef<'_>) -> HashMap<String, usize> {
-    (0..c.n_objects())
-        .map(|i| (c.object_name(ObjId::new(i).expect("fits")), i))
-        .collect()
+/// The index of a category's object names (a repeated name resolves to its first).
+fn object_index(c: CategoryRef<'_>) -> NameIndex {
+    let mut ix = NameIndex::with_capacity(c.n_objects());
+    for i in 0..c.n_objects() {
+        ix.push(&c.object_name(oid(i)));
+    }
+    ix
 }
 
-fn arrow_index(c: &FiniteCategory) -> HashMap<String, usize> {
-    c.arrows()
-        .map(|a| (c.arrow_name(a).into_owned(), a.index()))
-        .collect()
+/// The index of a category's arrow names (a repeated name resolves to its first).
+fn arrow_index(c: &FiniteCategory) -> NameIndex {
+    let mut ix = NameIndex::with_capacity(c.n_arrows());
+    for a in c.arrows() {
+        ix.push(&c.arrow_name(a));
+    }
+    ix
 }
 
 fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, TheoryError> {

@@ -2,7 +2,7 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{input_name, load_file, read_text, table, ErrorKind, Kinds, Theory, TheoryError};
+use super::{input_name, load_file, table, ErrorKind, Kinds, Theory, TheoryError};
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -90,46 +90,79 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         Some((f, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()) => (f, Some(k)),
         _ => (spec, None),
     };
-    let text = read_text(Path::new(file))?;
     let shown = input_name(Path::new(file));
     let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, &shown, &loc, m);
-    let all: Vec<(usize, &str)> = table::lines(&text).collect();
+    // Line by line (at most one line held): a file up to line K, or to its second table.
+    // Standard input is read whole once instead, so that `-:1` and `-:2` can both be named.
+    let mut reader = if super::is_stdin(Path::new(file)) {
+        let text = super::stdin_text()?;
+        table::LineReader::new(
+            Box::new(text.as_bytes()) as Box<dyn std::io::BufRead>,
+            &shown,
+            super::MAX_FILE_BYTES,
+        )
+    } else {
+        table::line_reader(Path::new(file))?
+    };
     let (k, l) = match line {
         Some(k) => {
             let k: usize = k
                 .parse()
                 .map_err(|_| err(String::new(), format!("line number {k:?} out of range")))?;
-            let l = text
-                .lines()
-                .nth(k.wrapping_sub(1))
-                .filter(|l| !l.trim().is_empty())
-                .ok_or_else(|| {
-                    err(
+            let mut found = None;
+            let mut past = false;
+            for item in reader.by_ref() {
+                let (n, l) = item?;
+                if n >= k {
+                    past = n > k;
+                    found = (n == k).then_some((n, l));
+                    break;
+                }
+            }
+            match found {
+                Some(f) => f,
+                None if past || k == 0 => {
+                    let why = if k == 0 {
+                        "lines are numbered from 1".to_string()
+                    } else {
+                        "it is blank or a comment".to_string()
+                    };
+                    return Err(err(String::new(), format!("no table on line {k} ({why})")));
+                }
+                None => {
+                    // The end came first: the reader counted every line.
+                    let n = reader.lines_read();
+                    return Err(err(
                         String::new(),
-                        format!(
-                            "no table on line {k} (the file has {} lines)",
-                            text.lines().count()
-                        ),
-                    )
-                })?;
-            (k, l)
+                        format!("no table on line {k} (the file has {n} lines)"),
+                    ));
+                }
+            }
         }
-        None => match all.as_slice() {
-            [(k, l)] => (*k, *l),
-            [] => return Err(err(String::new(), "the file holds no table".into())),
-            many => {
+        None => {
+            let first = reader.next().transpose()?;
+            let Some(first) = first else {
+                return Err(err(String::new(), "the file holds no table".into()));
+            };
+            let mut more = 0usize;
+            for item in reader.by_ref() {
+                item?;
+                more += 1;
+            }
+            if more > 0 {
                 return Err(err(
                     String::new(),
                     format!(
                         "the file holds {} tables; pick one as {file}:LINE",
-                        many.len()
+                        more + 1
                     ),
-                ))
+                ));
             }
-        },
+            first
+        }
     };
     let loc = format!("line {k}");
-    let m = table::parse_matrix(l, &loc).map_err(|mut e| {
+    let m = table::parse_matrix(&l, &loc).map_err(|mut e| {
         e.file = shown.clone();
         e
     })?;

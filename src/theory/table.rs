@@ -446,6 +446,11 @@ impl<R: std::io::BufRead> LineReader<R> {
         }
     }
 
+    /// The number of lines read so far (the line number of the last one).
+    pub fn lines_read(&self) -> usize {
+        self.line
+    }
+
     fn fail(&mut self, message: String) -> Option<Result<(usize, String), TheoryError>> {
         self.done = true;
         Some(Err(TheoryError::of(ErrorKind::Io, &self.file, "", message)))
@@ -553,14 +558,23 @@ impl<R: std::io::BufRead> Iterator for LineReader<R> {
 /// The numbered lines of a table file, each read or an error ([`file_lines`]).
 pub type Lines = Box<dyn Iterator<Item = Result<(usize, String), TheoryError>>>;
 
-/// The lines of the table file at `path` (`-`: standard input, read whole once, see
-/// [`super::read_text`]), read one at a time ([`LineReader`]) with the file limit
-/// [`super::MAX_FILE_BYTES`].
+/// The lines of the table file at `path`, read one at a time ([`LineReader`]) with the file
+/// limit [`super::MAX_FILE_BYTES`]. `-` streams standard input the same way (it can then not
+/// be read again), unless it was read whole already ([`super::read_text`]).
 pub fn file_lines(path: &std::path::Path) -> Result<Lines, TheoryError> {
+    Ok(Box::new(line_reader(path)?))
+}
+
+/// A line iterator of the table file at `path` (see [`file_lines`]).
+pub fn line_reader(
+    path: &std::path::Path,
+) -> Result<LineReader<Box<dyn std::io::BufRead>>, TheoryError> {
     if super::is_stdin(path) {
-        let text = super::read_text(path)?;
-        let v: Vec<_> = lines(&text).map(|(k, l)| Ok((k, l.to_string()))).collect();
-        return Ok(Box::new(v.into_iter()));
+        let r: Box<dyn std::io::BufRead> = match super::take_stdin_stream() {
+            Some(lock) => Box::new(lock),
+            None => Box::new(super::stdin_text()?.as_bytes()),
+        };
+        return Ok(LineReader::new(r, super::STDIN_NAME, super::MAX_FILE_BYTES));
     }
     let name = path.display().to_string();
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
@@ -575,9 +589,9 @@ pub fn file_lines(path: &std::path::Path) -> Result<Lines, TheoryError> {
             super::MAX_FILE_BYTES
         )));
     }
-    Ok(Box::new(LineReader::new(
-        std::io::BufReader::with_capacity(super::READ_CHUNK, file),
+    Ok(LineReader::new(
+        Box::new(std::io::BufReader::with_capacity(super::READ_CHUNK, file)),
         &name,
         super::MAX_FILE_BYTES,
-    )))
+    ))
 }

@@ -205,6 +205,17 @@ impl Names {
         (0..self.len()).map(move |i| self.get(i).unwrap_or_default())
     }
 
+    /// Room for `names` more names of `bytes` bytes in all, allocated once.
+    pub fn reserve_exact(&mut self, names: usize, bytes: usize) {
+        self.buf.reserve_exact(bytes);
+        self.ends.reserve_exact(names);
+    }
+
+    /// The bytes of all the names.
+    pub fn total_bytes(&self) -> usize {
+        self.buf.len()
+    }
+
     /// Releases spare capacity.
     pub fn shrink_to_fit(&mut self) {
         self.buf.shrink_to_fit();
@@ -242,15 +253,27 @@ impl fmt::Debug for FiniteCategory {
 
 /// The number of composable pairs of a category with these domains and codomains.
 pub fn composable_pairs(n_objects: usize, dom: &[ObjId], cod: &[ObjId]) -> u128 {
-    let mut inc = vec![0u64; n_objects];
-    let mut out = vec![0u64; n_objects];
+    // Counts fit in 32 bits when there are fewer than 2^32 arrows (4 bytes an object, not 8).
+    if u32::try_from(dom.len()).is_ok() {
+        pairs_with::<u32>(n_objects, dom, cod)
+    } else {
+        pairs_with::<u64>(n_objects, dom, cod)
+    }
+}
+
+fn pairs_with<T>(n_objects: usize, dom: &[ObjId], cod: &[ObjId]) -> u128
+where
+    T: Copy + Default + std::ops::AddAssign + From<u8> + Into<u128>,
+{
+    let mut inc = vec![T::default(); n_objects];
+    let mut out = vec![T::default(); n_objects];
     for (&d, &c) in dom.iter().zip(cod) {
-        out[d.index()] += 1;
-        inc[c.index()] += 1;
+        out[d.index()] += T::from(1);
+        inc[c.index()] += T::from(1);
     }
     inc.iter()
         .zip(&out)
-        .map(|(&i, &o)| i as u128 * o as u128)
+        .map(|(&i, &o)| i.into() * o.into())
         .sum()
 }
 

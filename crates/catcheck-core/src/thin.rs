@@ -15,6 +15,7 @@
 //! transitivity, and associativity and the unit laws are automatic because hom-sets have at most
 //! one element.
 
+use super::explicit::Names;
 use super::ids::ObjId;
 use bitvec::prelude::*;
 use num_bigint::BigUint;
@@ -92,7 +93,8 @@ pub struct Preorder {
     members: Vec<Vec<ObjId>>,
     /// `reach[c][d]` when component `d` is reachable from `c` (reflexive).
     reach: Vec<BitVec>,
-    names: Option<Vec<String>>,
+    /// The object names, in one buffer.
+    names: Option<Box<Names>>,
 }
 
 impl fmt::Debug for Preorder {
@@ -234,12 +236,17 @@ impl Preorder {
 
     /// Attaches object names (used in messages and output).
     pub fn set_names(&mut self, names: Option<Vec<String>>) -> Result<(), ThinError> {
+        self.set_compact_names(names.map(|v| v.iter().collect()))
+    }
+
+    /// [`set_names`](Self::set_names) with the names already in one buffer ([`Names`]).
+    pub fn set_compact_names(&mut self, names: Option<Names>) -> Result<(), ThinError> {
         if let Some(v) = &names {
             if v.len() != self.n {
                 return Err(ThinError::TooManyObjects(v.len()));
             }
         }
-        self.names = names;
+        self.names = names.map(Box::new);
         Ok(())
     }
 
@@ -252,7 +259,7 @@ impl Preorder {
     }
 
     /// The object names, if given.
-    pub fn names(&self) -> Option<&[String]> {
+    pub fn names(&self) -> Option<&Names> {
         self.names.as_deref()
     }
 
@@ -338,12 +345,8 @@ impl Preorder {
         let mut p = Preorder::from_relation_with_budget(k, &edges, u128::MAX)
             .expect("the condensation of a preorder is a valid relation on its components");
         if let Some(names) = &self.names {
-            let n: Vec<String> = self
-                .members
-                .iter()
-                .map(|m| names[m[0].index()].clone())
-                .collect();
-            p.names = Some(n);
+            let n: Names = self.members.iter().map(|m| &names[m[0].index()]).collect();
+            p.names = Some(Box::new(n));
         }
         p
     }
