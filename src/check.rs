@@ -386,16 +386,38 @@ pub fn check_theory_until(
     }
 }
 
-/// The verdicts on the lines of a table file (`file` labels them `file:K`).
+/// The verdicts on the lines of a table file (`file` labels them `file:K`), or only their
+/// summary: [`check_table`] and [`check_table_lines`] keep every verdict, the streaming
+/// [`check_table_until`] and [`check_table_lines_until`] hand each one to their callback and
+/// keep only the counts (a file of a million lines would otherwise keep a million verdicts).
 #[derive(Debug, Clone)]
 pub struct TableCheck {
-    /// One verdict per table line, in file order.
+    /// One verdict per table line checked, in file order ([`check_table`],
+    /// [`check_table_lines`]); empty from the streaming variants, whose callback had them.
     pub verdicts: Vec<Verdict>,
+    /// How many table lines were checked (each had a verdict).
+    pub lines: usize,
+    /// How many of them are not categories (INVALID, unreadable lines included).
+    pub invalid: usize,
+    /// The line number (`K` of `file:K`) of the first of them, if any.
+    pub first_invalid: Option<usize>,
     /// Whether some line could not be read as a table (an input error, not an invalid
     /// category).
     pub unreadable: bool,
     /// Where the check stopped ([`check_table_until`]; `None`: every line was checked).
     pub stopped: Option<CheckStopped>,
+}
+
+impl TableCheck {
+    /// Whether every line checked is a category (no INVALID or unreadable line).
+    pub fn all_valid(&self) -> bool {
+        self.invalid == 0
+    }
+
+    /// How many of the lines checked are categories.
+    pub fn valid(&self) -> usize {
+        self.lines - self.invalid
+    }
 }
 
 /// Why a table file could not be checked.
@@ -429,13 +451,20 @@ pub fn check_table(
     m: AssocMethod,
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
-    check_table_until(text, file, m, limit, &|| false, &mut |_| Ok(()))
+    let mut kept = Vec::new();
+    let mut r = check_table_until(text, file, m, limit, &|| false, &mut |v: &Verdict| {
+        kept.push(v.clone());
+        Ok::<(), CheckError>(())
+    })?;
+    r.verdicts = kept;
+    Ok(r)
 }
 
 /// [`check_table`] that asks `stop` between lines and inside each axiom check, and hands each
 /// verdict to `each` as soon as it is known (so that a caller can print them as they come; an
-/// error of `each`, a failed write, ends the check with that error). The verdicts are also
-/// returned, with where the check stopped. A line that `stop` interrupts while it is being read
+/// error of `each`, a failed write, ends the check with that error). Only their summary is
+/// returned ([`TableCheck::verdicts`] is empty: memory does not grow with the number of lines),
+/// with where the check stopped. A line that `stop` interrupts while it is being read
 /// ([`crate::theory::set_read_deadline`]) stops the check there too, with the phase `reading`.
 pub fn check_table_until<E: From<CheckError>>(
     text: &str,
@@ -458,7 +487,13 @@ pub fn check_table_lines(
     m: AssocMethod,
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
-    check_table_lines_until(lines, None, file, m, limit, &|| false, &mut |_| Ok(()))
+    let mut kept = Vec::new();
+    let mut r = check_table_lines_until(lines, None, file, m, limit, &|| false, &mut |v| {
+        kept.push(v.clone());
+        Ok::<(), CheckError>(())
+    })?;
+    r.verdicts = kept;
+    Ok(r)
 }
 
 /// [`check_table_until`] of lines read one at a time ([`check_table_lines`]); `n_lines` is
@@ -477,6 +512,9 @@ pub fn check_table_lines_until<E: From<CheckError>>(
 ) -> Result<TableCheck, E> {
     let mut out = TableCheck {
         verdicts: Vec::new(),
+        lines: 0,
+        invalid: 0,
+        first_invalid: None,
         unreadable: false,
         stopped: None,
     };
@@ -555,9 +593,13 @@ pub fn check_table_lines_until<E: From<CheckError>>(
             },
         }
         each(&v)?;
-        out.verdicts.push(v);
+        out.lines += 1;
+        if !v.valid {
+            out.invalid += 1;
+            out.first_invalid.get_or_insert(k);
+        }
     }
-    if out.verdicts.is_empty() {
+    if out.lines == 0 {
         return Err(CheckError::NoTables {
             file: file.to_string(),
         }

@@ -223,3 +223,38 @@ fn an_invalid_entry_wins_over_a_budget_that_runs_out_later() {
     );
     let _ = std::fs::remove_dir_all(&d);
 }
+
+#[test]
+fn a_table_file_of_a_million_lines_is_checked_without_keeping_its_verdicts() {
+    // 1,000,000 lines `[[0]]` (6 MB): `check --format table` printed each verdict as it came
+    // but also kept all of them (a `Verdict` a line), 302 MB at its peak; now it keeps their
+    // count (5 MB), and the heap budget of 2 MiB is a third of the file.
+    let d = fresh_dir("rmem-verdicts");
+    let p = many_tables(&d, 1_000_000);
+    let ps = p.to_str().unwrap();
+    let args = ["--max-memory", "2M", "check", "--format", "table", ps];
+    let (code, out, err) = run(bin(), &args);
+    assert_eq!(code, 0, "{}{err}", &out[out.len().saturating_sub(2000)..]);
+    assert_eq!(out.lines().count(), 1_000_000, "{err}");
+    assert!(
+        out.ends_with(":1000000: category, 1 object, 1 arrow: valid\n"),
+        "{err}"
+    );
+    // The same from standard input, and one INVALID line among them: exit 1.
+    let (code, out, err) = run_stdin(
+        &args[..5].iter().copied().chain(["-"]).collect::<Vec<_>>(),
+        &p,
+    );
+    assert_eq!(code, 0, "{err}");
+    assert_eq!(out.lines().count(), 1_000_000, "{err}");
+    let mut text = std::fs::read_to_string(&p).unwrap();
+    let at = 6 * 700_000;
+    text.replace_range(at..at + 6, "[[1]]\n");
+    std::fs::write(&p, text).unwrap();
+    let (code, out, err) = run(bin(), &args);
+    assert_eq!(code, 1, "{err}");
+    let bad: Vec<&str> = out.lines().filter(|l| l.contains("INVALID")).collect();
+    assert_eq!(bad.len(), 1, "{err}");
+    assert!(bad[0].contains(":700001: "), "{}", bad[0]);
+    let _ = std::fs::remove_dir_all(&d);
+}

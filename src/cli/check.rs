@@ -112,8 +112,8 @@ fn print(v: &Verdict, json_out: bool) -> Result<(), CliError> {
     Ok(())
 }
 
-fn exit(verdicts: &[Verdict]) -> i32 {
-    if verdicts.iter().all(|v| v.valid) {
+fn exit(all_valid: bool) -> i32 {
+    if all_valid {
         EXIT_HOLDS
     } else {
         EXIT_FAILS
@@ -122,8 +122,8 @@ fn exit(verdicts: &[Verdict]) -> i32 {
 
 /// The exit status when the budget ran out: 1 if an entry checked so far is INVALID (the
 /// claim "every entry is a category" is then known not to hold), else 3 (undecided).
-fn stopped_exit(verdicts: &[Verdict]) -> i32 {
-    if verdicts.iter().all(|v| v.valid) {
+fn stopped_exit(all_valid: bool) -> i32 {
+    if all_valid {
         EXIT_UNDECIDED
     } else {
         EXIT_FAILS
@@ -192,11 +192,12 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
             for v in &r.verdicts {
                 print(v, a.json)?;
             }
+            let all_valid = r.verdicts.iter().all(|v| v.valid);
             if let Some(s) = &r.stopped {
                 print_stopped(s, "entry", &a.budget, &budget, a.json)?;
-                return Ok(stopped_exit(&r.verdicts));
+                return Ok(stopped_exit(all_valid));
             }
-            Ok(exit(&r.verdicts))
+            Ok(exit(all_valid))
         }
         Format::Table => {
             // One line at a time: memory follows the largest table, not the file.
@@ -218,13 +219,13 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 return Ok(if r.unreadable {
                     EXIT_USAGE
                 } else {
-                    stopped_exit(&r.verdicts)
+                    stopped_exit(r.all_valid())
                 });
             }
             Ok(if r.unreadable {
                 EXIT_USAGE
             } else {
-                exit(&r.verdicts)
+                exit(r.all_valid())
             })
         }
     }

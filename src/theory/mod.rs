@@ -949,12 +949,21 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
             let [a, b] = tuple(e, "a pair [x, y] meaning x → y", |n| {
                 lookup(n, &index, "object")
             })?;
-            edges.push((a, b));
+            // Object indices are 32-bit (the name index): 8 bytes an edge, not 16.
+            let small = |i: usize| {
+                u32::try_from(i).map_err(|_| e.fail(format!("object index {i} above 2^32")))
+            };
+            edges.push((small(a)?, small(b)?));
             Ok(())
         })
     })?;
-    let mut p =
-        Preorder::from_relation(index.len(), &edges).map_err(|e| node.fail(e.to_string()))?;
+    let mut p = Preorder::from_relation_u32_with_stop(
+        index.len(),
+        &edges,
+        crate::core::thin::DEFAULT_MAX_CLOSURE_BITS,
+        &mut || false,
+    )
+    .map_err(|e| node.fail(e.to_string()))?;
     p.set_compact_names(Some(index.into_names()))
         .map_err(|e| node.fail(e.to_string()))?;
     Ok(p)

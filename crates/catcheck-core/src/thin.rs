@@ -132,11 +132,34 @@ impl Preorder {
         max_bits: u128,
         stop: &mut dyn FnMut() -> bool,
     ) -> Result<Self, ThinError> {
+        Self::build(n, edges.len(), &|i| edges[i], max_bits, stop)
+    }
+
+    /// As [`Preorder::from_relation_with_stop`] of 32-bit pairs (8 bytes an edge, not 16: a
+    /// reader of a large relation keeps it in this form).
+    pub fn from_relation_u32_with_stop(
+        n: usize,
+        edges: &[(u32, u32)],
+        max_bits: u128,
+        stop: &mut dyn FnMut() -> bool,
+    ) -> Result<Self, ThinError> {
+        let at = |i: usize| (edges[i].0 as usize, edges[i].1 as usize);
+        Self::build(n, edges.len(), &at, max_bits, stop)
+    }
+
+    /// The construction of both: `edge(i)` for `i < len` is the relation.
+    fn build(
+        n: usize,
+        len: usize,
+        edge: &dyn Fn(usize) -> (usize, usize),
+        max_bits: u128,
+        stop: &mut dyn FnMut() -> bool,
+    ) -> Result<Self, ThinError> {
         if n > super::ids::MAX_ID as usize + 1 {
             return Err(ThinError::TooManyObjects(n));
         }
-        let mut es = Vec::with_capacity(edges.len());
-        for (i, &(a, b)) in edges.iter().enumerate() {
+        let mut es = Vec::with_capacity(len);
+        for (i, (a, b)) in (0..len).map(edge).enumerate() {
             for v in [a, b] {
                 if v >= n {
                     return Err(ThinError::ObjectOutOfRange {
