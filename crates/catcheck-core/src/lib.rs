@@ -54,6 +54,7 @@
 //! | [`thin`] | `Preorder`: thin categories as reachability bitsets |
 //! | [`functor`] | functors, natural transformations, isomorphism and equivalence witnesses |
 //! | [`thin_functor`] | the same between thin categories (monotone maps) |
+//! | [`universal`] | cones, limits and colimits; greatest lower bounds; Galois connections |
 //! | [`certificate`] | `verify`: re-checking a certificate file with this crate alone |
 
 #![forbid(unsafe_code)]
@@ -69,6 +70,7 @@ pub mod functor;
 pub mod ids;
 pub mod thin;
 pub mod thin_functor;
+pub mod universal;
 
 pub use axioms::{check_category, check_category_until, AssocMethod, Report, Stopped, Violation};
 pub use category::{Category, Checked, InvalidCategory};
@@ -83,6 +85,10 @@ pub use thin::{Preorder, ThinError};
 pub use thin_functor::{
     check_monotone, check_thin_equivalence, check_thin_isomorphism, check_thin_natural,
     MonotoneMap, ThinViolation,
+};
+pub use universal::{
+    check_cone, check_galois, check_limit, check_thin_limit, Cone, ConeViolation,
+    GaloisViolation, Side, ThinLimitViolation,
 };
 
 /// A finite category in either representation.
