@@ -53,6 +53,7 @@
 //! | [`search`] | functor search, isomorphism, skeletons, equivalence, functor categories, certificates |
 //! | [`canon`] | canonical forms of explicit categories (equal exactly for isomorphic ones) |
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
+//! | [`universal`] | limits and colimits of diagrams, adjoints of monotone maps, re-checked by the kernel |
 //! | [`output`] | output files that are whole or absent (a temporary renamed on commit) |
 //! | [`status`] | exit statuses of the command-line programs |
 //! | `progress` | the progress bar of the long commands (feature `progress`, on with `cli`) |
@@ -80,6 +81,7 @@ pub mod progress;
 pub mod search;
 pub mod status;
 pub mod theory;
+pub mod universal;
 
 /// The version of the `catcheck` package (`CARGO_PKG_VERSION`): the `catcheck_version` key of
 /// every `--json` document of `catcheck` and `catcheck-bench` (GUIDE.md, "JSON output").

@@ -34,6 +34,7 @@ const LAYERS: &[(&str, &[&str])] = &[
         &["core", "construct", "theory", "check", "hasse", "search"],
     ),
     ("gripper", &["count", "chart", "output", "budget"]),
+    ("universal", &["core", "budget"]),
 ];
 
 fn root() -> PathBuf {

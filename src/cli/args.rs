@@ -87,6 +87,28 @@ pub enum Command {
     Completions(CompletionsArgs),
     /// Print catcheck's man page (roff) on standard output.
     Man(ManArgs),
+    /// The limit of a diagram (a functor entry D: J -> C), re-checked by the core.
+    Limit(super::universal::LimitArgs),
+    /// The colimit of a diagram (a functor entry D: J -> C), re-checked by the core.
+    Colimit(super::universal::LimitArgs),
+    /// The product of two objects of a category.
+    Product(super::universal::TwoArgs),
+    /// The coproduct of two objects of a category.
+    Coproduct(super::universal::TwoArgs),
+    /// The equalizer of two parallel arrows of a category.
+    Equalizer(super::universal::TwoArgs),
+    /// The coequalizer of two parallel arrows of a category.
+    Coequalizer(super::universal::TwoArgs),
+    /// The pullback of two arrows f: a -> c, g: b -> c of a category.
+    Pullback(super::universal::TwoArgs),
+    /// The pushout of two arrows f: c -> a, g: c -> b of a category.
+    Pushout(super::universal::TwoArgs),
+    /// The terminal object of a category.
+    Terminal(super::universal::OneArgs),
+    /// The initial object of a category.
+    Initial(super::universal::OneArgs),
+    /// Whether a functor between thin categories (a monotone map) has a right or left adjoint.
+    Adjoint(super::universal::AdjointArgs),
 }
 
 /// `catcheck completions`.

@@ -110,6 +110,50 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
             "catcheck completions fish > catcheck.fish",
         ],
         "man" => &["catcheck man > catcheck.1"],
+        "limit" => &[
+            "catcheck limit theories/universal.json#product_AB",
+            "catcheck limit theories/universal.json#meet_ab --json",
+        ],
+        "colimit" => &[
+            "catcheck colimit theories/universal.json#join_ab",
+            "catcheck colimit theories/universal.json#pair_AB --json",
+        ],
+        "product" => &[
+            "catcheck product theories/universal.json#Span A B",
+            "catcheck product theories/universal.json#Diamond a b --json",
+        ],
+        "coproduct" => &[
+            "catcheck coproduct theories/universal.json#Diamond a b",
+            "catcheck coproduct theories/universal.json#TwoBottoms a b --json",
+        ],
+        "equalizer" => &[
+            "catcheck equalizer theories/universal.json#Fork f g",
+            "catcheck equalizer theories/universal.json#Fork f g --json",
+        ],
+        "coequalizer" => &[
+            "catcheck coequalizer theories/universal.json#Fork f g",
+            "catcheck coequalizer theories/universal.json#Fork f g --json",
+        ],
+        "pullback" => &[
+            "catcheck pullback theories/universal.json#Square f g",
+            "catcheck pullback theories/universal.json#Square f g --json",
+        ],
+        "pushout" => &[
+            "catcheck pushout theories/universal.json#Square h k",
+            "catcheck pushout theories/universal.json#Square h k --json",
+        ],
+        "terminal" => &[
+            "catcheck terminal theories/universal.json#Diamond",
+            "catcheck terminal theories/universal.json#Span --json",
+        ],
+        "initial" => &[
+            "catcheck initial theories/universal.json#Diamond",
+            "catcheck initial theories/universal.json#TwoBottoms --json",
+        ],
+        "adjoint" => &[
+            "catcheck adjoint theories/universal.json#collapse --right",
+            "catcheck adjoint theories/universal.json#collapse --left --json",
+        ],
         _ => return None,
     })
 }

@@ -130,6 +130,17 @@ pub fn run() -> i32 {
         args::Command::Enumerate(a) => enumerate::run(a),
         args::Command::Completions(a) => completions(a),
         args::Command::Man(_) => man(),
+        args::Command::Limit(a) => universal::limit(a, catcheck::universal::Side::Limit),
+        args::Command::Colimit(a) => universal::limit(a, catcheck::universal::Side::Colimit),
+        args::Command::Product(a) => universal::named_two(a, universal::Named::Product),
+        args::Command::Coproduct(a) => universal::named_two(a, universal::Named::Coproduct),
+        args::Command::Equalizer(a) => universal::named_two(a, universal::Named::Equalizer),
+        args::Command::Coequalizer(a) => universal::named_two(a, universal::Named::Coequalizer),
+        args::Command::Pullback(a) => universal::named_two(a, universal::Named::Pullback),
+        args::Command::Pushout(a) => universal::named_two(a, universal::Named::Pushout),
+        args::Command::Terminal(a) => universal::named_one(a, universal::Named::Terminal),
+        args::Command::Initial(a) => universal::named_one(a, universal::Named::Initial),
+        args::Command::Adjoint(a) => universal::adjoint(a),
     };
     let code = match result {
         Ok(code) => code,
@@ -264,3 +275,4 @@ mod gripper;
 mod mob;
 mod robot;
 mod search;
+pub mod universal;

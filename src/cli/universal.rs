@@ -1,0 +1,526 @@
+//! `catcheck limit`, `colimit`, the named limits (`product`, `coproduct`, `equalizer`,
+//! `coequalizer`, `pullback`, `pushout`, `terminal`, `initial`) and `adjoint`. The work is in
+//! `catcheck::universal`; every answer printed was re-checked by the kernel there.
+//!
+//! Argument syntax, the same for every command: a diagram is `FILE#D`, a functor entry
+//! `D: J → C` of a theory file; the named limits take the category `FILE#C` (or `FILE` when it
+//! holds one category) and then objects (`product`, `coproduct`) or arrows (`equalizer`,
+//! `coequalizer`, `pullback`, `pushout`) of `C` by name; `terminal` and `initial` take the
+//! category alone. Exit statuses: 0 it exists, 1 it does not (with the reason), 2 input error,
+//! 3 undecided (the budget ran out).
+
+use super::args::BudgetArgs;
+use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
+use catcheck::core::functor::Functor;
+use catcheck::core::thin::Preorder;
+use catcheck::core::thin_functor::check_monotone;
+use catcheck::core::{ArrowId, Category, Checked, FiniteCategory, ObjId};
+use catcheck::mob::read::load_file;
+use catcheck::search::Budget;
+use catcheck::theory::spec::{resolve_in, split_entry};
+use catcheck::theory::{Body, FunctorMap, Theory};
+use catcheck::universal::adjoint::{thin_adjoint, AdjointAnswer, Which};
+use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
+use catcheck::universal::thin::{thin_limit, ThinLimit};
+use catcheck::universal::{shapes, Side};
+use clap::Args;
+use serde_json::{json, Map, Value};
+use std::path::Path;
+
+/// `catcheck limit` and `catcheck colimit`.
+#[derive(Debug, Args)]
+pub struct LimitArgs {
+    /// The diagram: `FILE#D`, a functor entry `D: J → C` of a theory file.
+    #[arg(allow_hyphen_values = true)]
+    pub diagram: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck product`, `coproduct`, `equalizer`, `coequalizer`, `pullback`, `pushout`.
+#[derive(Debug, Args)]
+pub struct TwoArgs {
+    /// The category: `FILE#C`, or `FILE` when the file holds one category.
+    #[arg(allow_hyphen_values = true)]
+    pub category: String,
+    /// The first object (product, coproduct) or arrow (equalizer, coequalizer, pullback,
+    /// pushout) of the category, by name.
+    pub first: String,
+    /// The second.
+    pub second: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck terminal` and `catcheck initial`.
+#[derive(Debug, Args)]
+pub struct OneArgs {
+    /// The category: `FILE#C`, or `FILE` when the file holds one category.
+    #[arg(allow_hyphen_values = true)]
+    pub category: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck adjoint`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("side").required(true).args(["right", "left"])))]
+pub struct AdjointArgs {
+    /// The functor: `FILE#F`, a functor entry between thin categories (a monotone map).
+    #[arg(allow_hyphen_values = true)]
+    pub functor: String,
+    /// Decide whether it has a right adjoint `G` (`F p ≤ q ⟺ p ≤ G q`).
+    #[arg(long)]
+    pub right: bool,
+    /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`).
+    #[arg(long)]
+    pub left: bool,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// Human output lists at most this many legs or object images.
+const SHOW: usize = 20;
+
+/// The named constructions of `C`.
+#[derive(Debug, Clone, Copy)]
+pub enum Named {
+    /// `product C a b`.
+    Product,
+    /// `coproduct C a b`.
+    Coproduct,
+    /// `equalizer C f g`.
+    Equalizer,
+    /// `coequalizer C f g`.
+    Coequalizer,
+    /// `pullback C f g`.
+    Pullback,
+    /// `pushout C f g`.
+    Pushout,
+    /// `terminal C`.
+    Terminal,
+    /// `initial C`.
+    Initial,
+}
+
+impl Named {
+    fn command(self) -> &'static str {
+        match self {
+            Named::Product => "product",
+            Named::Coproduct => "coproduct",
+            Named::Equalizer => "equalizer",
+            Named::Coequalizer => "coequalizer",
+            Named::Pullback => "pullback",
+            Named::Pushout => "pushout",
+            Named::Terminal => "terminal",
+            Named::Initial => "initial",
+        }
+    }
+
+    fn side(self) -> Side {
+        match self {
+            Named::Product | Named::Equalizer | Named::Pullback | Named::Terminal => Side::Limit,
+            _ => Side::Colimit,
+        }
+    }
+}
+
+fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
+    let t = super::args::timeout_duration(b.timeout)
+        .map_err(|e| CliError(format!("--timeout: {e}")))?;
+    let budget = Budget::new(b.max_nodes, (b.timeout > 0.0).then_some(t));
+    catcheck::theory::set_read_deadline(budget.deadline);
+    Ok(budget)
+}
+
+fn load(file: &str) -> Result<Theory, CliError> {
+    Ok(load_file(Path::new(file))?)
+}
+
+/// The category `name` of `t`, checked by the kernel.
+fn category(t: &Theory, file: &str, name: Option<&str>) -> Result<(String, Checked), CliError> {
+    let named = resolve_in(t, file, name)?;
+    let label = named.label.clone();
+    let checked = named.category.check().map_err(|e| {
+        CliError(format!(
+            "{label} is not a category ({}); `catcheck check` reports why",
+            e.report
+                .violations
+                .first()
+                .map(|v| v.describe(&e.table))
+                .unwrap_or_default()
+        ))
+    })?;
+    Ok((label, checked))
+}
+
+/// A diagram, ready for the library.
+enum Diagram {
+    Explicit {
+        j: Category,
+        c: Category,
+        d: Functor,
+    },
+    Thin {
+        c: Preorder,
+        objects: Vec<ObjId>,
+    },
+}
+
+/// The functor entry of `spec` (`FILE#F`): the theory, the file, the entry's name and its maps.
+fn functor_entry(spec: &str) -> Result<(Theory, String, String), CliError> {
+    let (file, name) = split_entry(spec);
+    let Some(name) = name else {
+        return Err(CliError(format!(
+            "{spec}: name the functor entry as FILE#NAME"
+        )));
+    };
+    let t = load(file)?;
+    let e = t.get(name).ok_or_else(|| {
+        CliError(format!("{file}: no entry named {name:?}"))
+    })?;
+    if !matches!(e.body, Body::Functor(_)) {
+        return Err(CliError(format!(
+            "{file}#{name}: the entry is a {}, not a functor",
+            e.kind()
+        )));
+    }
+    Ok((t, file.to_string(), name.to_string()))
+}
+
+fn diagram_of(spec: &str) -> Result<Diagram, CliError> {
+    let (t, file, name) = functor_entry(spec)?;
+    let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
+        unreachable!("functor_entry returns functor entries")
+    };
+    let (_, j) = category(&t, &file, Some(&fe.source))?;
+    let (_, c) = category(&t, &file, Some(&fe.target))?;
+    match (j, c, &fe.map) {
+        (Checked::Explicit(j), Checked::Explicit(c), FunctorMap::Explicit(d)) => {
+            Ok(Diagram::Explicit { j, c, d: d.clone() })
+        }
+        (Checked::Thin(j), Checked::Thin(c), FunctorMap::Thin(m)) => {
+            if let Some(v) = check_monotone(&j, &c, m, 1).into_iter().next() {
+                return Err(CliError(format!(
+                    "{spec}: the diagram is not a functor: {}",
+                    v.describe(&j, &c, m)
+                )));
+            }
+            Ok(Diagram::Thin {
+                c,
+                objects: m.objects.clone(),
+            })
+        }
+        _ => Err(CliError(format!(
+            "{spec}: a functor entry between categories of different kinds"
+        ))),
+    }
+}
+
+fn object_by_name(c: &Checked, label: &str, name: &str) -> Result<ObjId, CliError> {
+    let n = c.n_objects();
+    let found = (0..n)
+        .map(|i| ObjId::from_u32(i as u32))
+        .find(|&x| c.view().object_name(x) == name);
+    found.ok_or_else(|| CliError(format!("{label}: no object named {name:?}")))
+}
+
+fn arrow_by_name(c: &FiniteCategory, label: &str, name: &str) -> Result<ArrowId, CliError> {
+    c.arrows()
+        .find(|&a| c.arrow_name(a) == name)
+        .ok_or_else(|| CliError(format!("{label}: no arrow named {name:?}")))
+}
+
+/// Runs `catcheck limit` (`side` Limit) or `catcheck colimit`.
+pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
+    let b = budget(&a.budget)?;
+    let d = diagram_of(&a.diagram)?;
+    let title = format!("{} of {}", side.word(), a.diagram);
+    answer(side.word(), &a.diagram, &title, d, side, &b, &a.budget, a.json)
+}
+
+/// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
+pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
+    let b = budget(&a.budget)?;
+    let (file, name) = split_entry(&a.category);
+    let t = load(file)?;
+    let (label, c) = category(&t, file, name)?;
+    let side = which.side();
+    let shown = format!("{} {label} {} {}", which.command(), a.first, a.second);
+    let title = format!("{} of {} and {} in {label}", which.command(), a.first, a.second);
+    let d = match (&c, which) {
+        (_, Named::Product | Named::Coproduct) => {
+            let x = object_by_name(&c, &label, &a.first)?;
+            let y = object_by_name(&c, &label, &a.second)?;
+            match c {
+                Checked::Thin(p) => Diagram::Thin {
+                    c: p,
+                    objects: vec![x, y],
+                },
+                Checked::Explicit(c) => {
+                    let (j, d) = shapes::pair(&c, x, y)?;
+                    Diagram::Explicit { j, c, d }
+                }
+            }
+        }
+        (Checked::Thin(_), _) => {
+            return Err(CliError(format!(
+                "{label} is thin: its arrows have no names; in a thin category an equalizer or \
+                 coequalizer of two parallel arrows is their source (target), a pullback of \
+                 a → c ← b is the product of a and b and a pushout the coproduct: use \
+                 `catcheck product` or `coproduct`"
+            )))
+        }
+        (Checked::Explicit(cc), _) => {
+            let f = arrow_by_name(cc, &label, &a.first)?;
+            let g = arrow_by_name(cc, &label, &a.second)?;
+            let (j, d) = match which {
+                Named::Equalizer | Named::Coequalizer => shapes::parallel(cc, f, g),
+                Named::Pullback => shapes::cospan(cc, f, g),
+                _ => shapes::span(cc, f, g),
+            }
+            .map_err(|e| CliError(format!("{label}: {e}")))?;
+            let Checked::Explicit(c) = c else {
+                unreachable!("matched as explicit")
+            };
+            Diagram::Explicit { j, c, d }
+        }
+    };
+    answer(which.command(), &shown, &title, d, side, &b, &a.budget, a.json)
+}
+
+/// Runs `catcheck terminal` or `catcheck initial`.
+pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
+    let b = budget(&a.budget)?;
+    let (file, name) = split_entry(&a.category);
+    let t = load(file)?;
+    let (label, c) = category(&t, file, name)?;
+    let shown = format!("{} {label}", which.command());
+    let title = format!("{} object of {label}", which.command());
+    let d = match c {
+        Checked::Thin(p) => Diagram::Thin {
+            c: p,
+            objects: Vec::new(),
+        },
+        Checked::Explicit(c) => {
+            let (j, d) = shapes::empty(&c)?;
+            Diagram::Explicit { j, c, d }
+        }
+    };
+    answer(which.command(), &shown, &title, d, which.side(), &b, &a.budget, a.json)
+}
+
+fn ran_out(budget: &Budget, args: &BudgetArgs) -> String {
+    if budget.expired() {
+        format!("the time limit (--timeout {} s)", args.timeout)
+    } else {
+        match budget.max_nodes {
+            Some(n) => format!("the node budget (--max-nodes {n})"),
+            None => "the budget".to_string(),
+        }
+    }
+}
+
+/// Prints the answer for `d`: `shown` is the `diagram` key, `title` what the human output
+/// calls it ("product of A and B in FILE#C").
+#[allow(clippy::too_many_arguments)]
+fn answer(
+    command: &str,
+    shown: &str,
+    title: &str,
+    d: Diagram,
+    side: Side,
+    budget: &Budget,
+    args: &BudgetArgs,
+    json_out: bool,
+) -> Result<i32, CliError> {
+    let mut doc = Map::new();
+    doc.insert("diagram".into(), shown.into());
+    let code = match d {
+        Diagram::Thin { c, objects } => {
+            doc.insert("kind".into(), "thin".into());
+            match thin_limit(&c, &objects, side)? {
+                ThinLimit::Exists(apex) => {
+                    let name = c.object_name(apex).into_owned();
+                    doc.insert("exists".into(), true.into());
+                    doc.insert("apex".into(), name.clone().into());
+                    doc.insert("legs".into(), Value::Null);
+                    if !json_out {
+                        let what = match side {
+                            Side::Limit => "greatest lower bound",
+                            Side::Colimit => "least upper bound",
+                        };
+                        outln!(
+                            "{title}: {name}, the {what} (re-checked by the core; every object isomorphic to it is one too)"
+                        )?;
+                    }
+                    EXIT_HOLDS
+                }
+                ThinLimit::NoLimit(why) => {
+                    let reason = why.describe(&c, side);
+                    doc.insert("exists".into(), false.into());
+                    doc.insert("reason".into(), reason.clone().into());
+                    if !json_out {
+                        outln!("no {title}: {reason}")?;
+                    }
+                    EXIT_FAILS
+                }
+            }
+        }
+        Diagram::Explicit { j, c, d } => {
+            doc.insert("kind".into(), "explicit".into());
+            match explicit_limit(&j, &c, &d, side, budget)? {
+                LimitAnswer::Exists(cone) => {
+                    let apex = c.object_name(cone.apex).into_owned();
+                    let legs: Map<String, Value> = cone
+                        .legs
+                        .iter()
+                        .enumerate()
+                        .map(|(x, &l)| {
+                            (
+                                j.object_name(ObjId::from_u32(x as u32)).into_owned(),
+                                Value::from(c.arrow_name(l).into_owned()),
+                            )
+                        })
+                        .collect();
+                    if !json_out {
+                        outln!("{title}: {apex} (re-checked by the core: every {} factors through it by exactly one arrow)", side.cone_word())?;
+                        for (k, v) in legs.iter().take(SHOW) {
+                            outln!("  leg at {k}: {}", v.as_str().unwrap_or_default())?;
+                        }
+                        if legs.len() > SHOW {
+                            outln!("  ... ({} legs)", legs.len())?;
+                        }
+                    }
+                    doc.insert("exists".into(), true.into());
+                    doc.insert("apex".into(), apex.into());
+                    doc.insert("legs".into(), Value::Object(legs));
+                    EXIT_HOLDS
+                }
+                LimitAnswer::NoLimit(why) => {
+                    let reason = why.describe(&j, &c, side, 3);
+                    doc.insert("exists".into(), false.into());
+                    doc.insert("reason".into(), reason.clone().into());
+                    if !json_out {
+                        outln!("no {title}: {reason}")?;
+                    }
+                    EXIT_FAILS
+                }
+                LimitAnswer::Undecided {
+                    cones,
+                    refuted,
+                    steps,
+                } => {
+                    let reason = format!(
+                        "ran out of {} after {steps} steps: {cones} {}s listed, {refuted} refuted",
+                        ran_out(budget, args),
+                        side.cone_word()
+                    );
+                    if json_out {
+                        doc.insert("undecided".into(), true.into());
+                        doc.insert("reason".into(), reason.into());
+                        doc.insert("cones".into(), cones.into());
+                        doc.insert("refuted".into(), refuted.into());
+                        doc.insert("steps".into(), steps.into());
+                    } else {
+                        outln!("undecided: {title}: {reason}")?;
+                    }
+                    EXIT_UNDECIDED
+                }
+            }
+        }
+    };
+    if json_out {
+        super::print_json(command, &Value::Object(doc))?;
+    }
+    Ok(code)
+}
+
+/// Runs `catcheck adjoint`.
+pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
+    let which = if a.right { Which::Right } else { Which::Left };
+    let (t, file, name) = functor_entry(&a.functor)?;
+    let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
+        unreachable!("functor_entry returns functor entries")
+    };
+    let (_, p) = category(&t, &file, Some(&fe.source))?;
+    let (_, q) = category(&t, &file, Some(&fe.target))?;
+    let (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) = (p, q, &fe.map) else {
+        return Err(CliError(format!(
+            "{}: adjoints are computed for functors between thin categories (monotone maps) \
+             only so far; {name} is a functor between explicit categories",
+            a.functor
+        )));
+    };
+    let word = which.word();
+    let mut doc = Map::new();
+    doc.insert("kind".into(), "thin".into());
+    let code = match thin_adjoint(&p, &q, f, which)? {
+        AdjointAnswer::Exists(g) => {
+            let gname = format!("{name}_{word}_adjoint");
+            let objects: Map<String, Value> = q
+                .objects()
+                .map(|y| {
+                    (
+                        q.object_name(y).into_owned(),
+                        Value::from(p.object_name(g.objects[y.index()]).into_owned()),
+                    )
+                })
+                .collect();
+            if !a.json {
+                let law = match which {
+                    Which::Right => "F p ≤ q ⟺ p ≤ G q",
+                    Which::Left => "G q ≤ p ⟺ q ≤ F p",
+                };
+                outln!(
+                    "{name}: {} → {} has a {word} adjoint {gname}: {} → {} (re-checked by the core: {law})",
+                    fe.source, fe.target, fe.target, fe.source
+                )?;
+                for (k, v) in objects.iter().take(SHOW) {
+                    outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
+                }
+                if objects.len() > SHOW {
+                    outln!("  ... ({} objects)", objects.len())?;
+                }
+            }
+            doc.insert("exists".into(), true.into());
+            doc.insert(
+                "adjoint".into(),
+                json!({
+                    "kind": "functor",
+                    "name": gname,
+                    "source": fe.target,
+                    "target": fe.source,
+                    "objects": Value::Object(objects),
+                }),
+            );
+            EXIT_HOLDS
+        }
+        AdjointAnswer::NoAdjoint(why) => {
+            let reason = why.describe(&p, &q, which);
+            if !a.json {
+                outln!("{name} has no {word} adjoint: {reason}")?;
+            }
+            doc.insert("exists".into(), false.into());
+            doc.insert("reason".into(), reason.into());
+            EXIT_FAILS
+        }
+    };
+    if a.json {
+        super::print_json("adjoint", &Value::Object(doc))?;
+    }
+    Ok(code)
+}
