@@ -49,6 +49,89 @@ const fn case(command: &'static str, shape: Shape, args: &'static [&'static str]
 /// differs (JSON Lines variants, refusals, undecided, failing checks).
 const CASES: &[Case] = &[
     case(
+        "limit",
+        Shape::One,
+        &["limit", "--json", "theories/universal.json#product_AB"],
+    ),
+    case(
+        "limit",
+        Shape::One,
+        &["limit", "--json", "theories/universal.json#meet_ab_bad"],
+    ),
+    case(
+        "colimit",
+        Shape::One,
+        &["colimit", "--json", "theories/universal.json#join_ab"],
+    ),
+    case(
+        "colimit",
+        Shape::One,
+        &["colimit", "--json", "theories/universal.json#pair_AB"],
+    ),
+    case(
+        "product",
+        Shape::One,
+        &["product", "--json", "theories/universal.json#TwoCones", "A", "B"],
+    ),
+    case(
+        "product",
+        Shape::One,
+        &[
+            "product",
+            "--json",
+            "--max-nodes",
+            "1",
+            "theories/universal.json#Span",
+            "A",
+            "B",
+        ],
+    ),
+    case(
+        "coproduct",
+        Shape::One,
+        &["coproduct", "--json", "theories/universal.json#Diamond", "a", "b"],
+    ),
+    case(
+        "equalizer",
+        Shape::One,
+        &["equalizer", "--json", "theories/universal.json#Fork", "f", "g"],
+    ),
+    case(
+        "coequalizer",
+        Shape::One,
+        &["coequalizer", "--json", "theories/universal.json#Fork", "f", "g"],
+    ),
+    case(
+        "pullback",
+        Shape::One,
+        &["pullback", "--json", "theories/universal.json#Square", "f", "g"],
+    ),
+    case(
+        "pushout",
+        Shape::One,
+        &["pushout", "--json", "theories/universal.json#Square", "h", "k"],
+    ),
+    case(
+        "terminal",
+        Shape::One,
+        &["terminal", "--json", "theories/universal.json#Span"],
+    ),
+    case(
+        "initial",
+        Shape::One,
+        &["initial", "--json", "theories/universal.json#TwoBottoms"],
+    ),
+    case(
+        "adjoint",
+        Shape::One,
+        &["adjoint", "--json", "--right", "theories/universal.json#collapse"],
+    ),
+    case(
+        "adjoint",
+        Shape::One,
+        &["adjoint", "--json", "--left", "theories/universal.json#collapse"],
+    ),
+    case(
         "check",
         Shape::Lines,
         &["check", "--json", "theories/search.json"],
@@ -496,7 +579,7 @@ fn every_command_writes_the_documented_json() {
     );
     let expected: BTreeSet<String> = NO_JSON.iter().map(|s| s.to_string()).collect();
     assert_eq!(without, expected, "commands without --json");
-    assert_eq!(covered.len(), 18, "{covered:?}");
+    assert_eq!(covered.len(), 29, "{covered:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

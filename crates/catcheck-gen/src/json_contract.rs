@@ -21,6 +21,8 @@ pub const OPAQUE: &[&str] = &[
     "canonical",
     "arrow_map",
     "object_map",
+    "legs",
+    "adjoint",
 ];
 
 /// A JSON type of the table.
