@@ -178,8 +178,9 @@ fn a_30000_object_chain_has_meets_and_joins() {
     assert_eq!(last_json(&out)["apex"], "o29999");
 }
 
-/// The monoid of all maps of a 4-element set (256 arrows, one object): its product with itself
-/// has 65,536 cones, and the search through them runs out of any small budget.
+/// The monoid of all maps of a 4-element set (256 arrows, one object) `T4`, and the diagram
+/// `XXX` of three copies of its object: 16,777,216 cones, each candidate tested against a
+/// listing of them, beyond any small budget.
 fn transformation_monoid_file() -> String {
     let d = fresh_dir("universal-monoid");
     let maps: Vec<[usize; 4]> = (0..256)
@@ -204,7 +205,7 @@ fn transformation_monoid_file() -> String {
     std::fs::write(
         &p,
         format!(
-            r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"T4","objects":["X"],"arrows":[{}],"composition":[{}]}}]}}"#,
+            r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"T4","objects":["X"],"arrows":[{}],"composition":[{}]}},{{"kind":"category","name":"Three","objects":["a","b","c"],"arrows":[]}},{{"kind":"functor","name":"XXX","source":"Three","target":"T4","objects":{{"a":"X","b":"X","c":"X"}}}}]}}"#,
             arrows.join(","),
             comp.join(",")
         ),
@@ -216,12 +217,12 @@ fn transformation_monoid_file() -> String {
 #[test]
 fn an_exhausted_budget_is_undecided_within_the_timeout_bound() {
     let f = transformation_monoid_file();
-    let (c, out, err) = cat(&["product", &f, "X", "X", "--max-nodes", "1000", "--json"]);
+    let (c, out, err) = cat(&["product", &format!("{f}#T4"), "X", "X", "--max-nodes", "1000", "--json"]);
     assert_eq!(c, 3, "{out}{err}");
     let v = last_json(&out);
     assert_eq!(v["undecided"], true);
     assert!(v["reason"].as_str().unwrap().contains("--max-nodes 1000"), "{v}");
-    let (c, out, err, took) = run_timed(EXE, &["product", &f, "X", "X", "--timeout", "1"]);
+    let (c, out, err, took) = run_timed(EXE, &["limit", &format!("{f}#XXX"), "--timeout", "1"]);
     assert_eq!(c, 3, "{out}{err}");
     assert!(out.contains("undecided") && out.contains("--timeout 1"), "{out}");
     assert!(took <= timeout_bound(1.0), "{took:?}");

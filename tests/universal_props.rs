@@ -101,9 +101,10 @@ fn compare(j: &Category, c: &Category, d: &Functor, side: Side) -> Result<(), Te
             prop_assert!(universal_cones.contains(&cone), "{cone:?} is not universal");
         }
         LimitAnswer::NoLimit(NoLimit::NoCone) => prop_assert!(cones.is_empty()),
-        LimitAnswer::NoLimit(NoLimit::NotUniversal { refutations }) => {
+        LimitAnswer::NoLimit(NoLimit::NotUniversal { cones: n, refutations }) => {
             prop_assert!(universal_cones.is_empty());
-            prop_assert_eq!(refutations.len(), cones.len());
+            prop_assert_eq!(*n as usize, cones.len());
+            prop_assert_eq!(refutations.len(), cones.len().min(3));
             for (cand, other, n) in refutations {
                 prop_assert_eq!(factor_count(c, side, cand, other), *n);
                 prop_assert!(*n != 1);

@@ -359,9 +359,11 @@ fn answer(
                     doc.insert("apex".into(), name.clone().into());
                     doc.insert("legs".into(), Value::Null);
                     if !json_out {
-                        let what = match side {
-                            Side::Limit => "greatest lower bound",
-                            Side::Colimit => "least upper bound",
+                        let what = match (side, objects.is_empty()) {
+                            (Side::Limit, false) => "greatest lower bound",
+                            (Side::Colimit, false) => "least upper bound",
+                            (Side::Limit, true) => "greatest object",
+                            (Side::Colimit, true) => "least object",
                         };
                         outln!(
                             "{title}: {name}, the {what} (re-checked by the core; every object isomorphic to it is one too)"
@@ -411,7 +413,7 @@ fn answer(
                     EXIT_HOLDS
                 }
                 LimitAnswer::NoLimit(why) => {
-                    let reason = why.describe(&j, &c, side, 3);
+                    let reason = why.describe(&j, &c, side);
                     doc.insert("exists".into(), false.into());
                     doc.insert("reason".into(), reason.clone().into());
                     if !json_out {

@@ -1,10 +1,12 @@
 //! Limits and colimits in explicit categories, decided by the kernel.
 //!
-//! The search lists every cone (cocone) over the diagram with the kernel's own listing
-//! (`catcheck_core::universal::for_each_cone`, for every object of `C` as apex), then takes the
-//! cones one at a time as candidates: a candidate is refuted by the first listed cone that does
-//! not factor through it by exactly one arrow (the kernel's `factorizations`), and the first
-//! candidate no cone refutes is re-checked by the kernel's `check_limit` before it is returned.
+//! The search takes every cone (cocone) over the diagram in turn as a candidate, listed by the
+//! kernel (`catcheck_core::universal::for_each_cone`, for every object of `C` as apex): a
+//! candidate is refuted by the first cone of a second listing that does not factor through it
+//! by exactly one arrow (the kernel's `factorizations`), and the first candidate no cone
+//! refutes is re-checked by the kernel's `check_limit` before it is returned. Both listings are
+//! lazy, so memory is a few cones however many there are (the first refutations are kept for
+//! the reason, and the count of all).
 //! A limit is unique up to unique isomorphism, so the first one found is as good as any.
 //!
 //! Work: `N` cones, `N²` factorization counts of at most `|hom|` arrows each, in the worst
@@ -18,6 +20,9 @@ use crate::core::{Category, FiniteCategory};
 
 use super::Rejected;
 
+/// How many refutations [`NoLimit::NotUniversal`] keeps (the count covers them all).
+pub const KEPT_REFUTATIONS: usize = 3;
+
 /// Why a diagram has no limit (colimit) in an explicit category.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum NoLimit {
@@ -26,22 +31,24 @@ pub enum NoLimit {
     /// Every cone is refuted: for each, a cone that factors through it by 0 or 2 and more
     /// arrows.
     NotUniversal {
-        /// `(candidate, refuting cone, number of factorizations)`, one per cone, in listing
-        /// order.
+        /// The number of cones (each refuted).
+        cones: u64,
+        /// `(candidate, refuting cone, number of factorizations)` for the first
+        /// [`KEPT_REFUTATIONS`] cones, in listing order (memory stays bounded however many
+        /// cones there are).
         refutations: Vec<(Cone, Cone, usize)>,
     },
 }
 
 impl NoLimit {
-    /// The reason in words, with at most `show` refutations spelled out.
-    pub fn describe(&self, j: &FiniteCategory, c: &FiniteCategory, side: Side, show: usize) -> String {
+    /// The reason in words, with the refutations kept spelled out.
+    pub fn describe(&self, j: &FiniteCategory, c: &FiniteCategory, side: Side) -> String {
         let word = side.cone_word();
         match self {
             NoLimit::NoCone => format!("no {word} at all: no object of the category has {word} legs that commute with the diagram"),
-            NoLimit::NotUniversal { refutations } => {
+            NoLimit::NotUniversal { cones, refutations } => {
                 let mut parts: Vec<String> = refutations
                     .iter()
-                    .take(show)
                     .map(|(cand, other, n)| {
                         format!(
                             "{} factors through {} by {n} arrows",
@@ -50,14 +57,10 @@ impl NoLimit {
                         )
                     })
                     .collect();
-                if refutations.len() > show {
-                    parts.push(format!("... ({} more)", refutations.len() - show));
+                if *cones > refutations.len() as u64 {
+                    parts.push(format!("... ({} more)", cones - refutations.len() as u64));
                 }
-                format!(
-                    "none of the {} {word}s is universal: {}",
-                    refutations.len(),
-                    parts.join("; ")
-                )
+                format!("none of the {cones} {word}s is universal: {}", parts.join("; "))
             }
         }
     }
@@ -72,7 +75,7 @@ pub enum LimitAnswer {
     NoLimit(NoLimit),
     /// The budget ran out first.
     Undecided {
-        /// The cones listed so far.
+        /// The candidate cones taken so far.
         cones: u64,
         /// The candidates refuted so far.
         refuted: u64,
@@ -98,69 +101,89 @@ pub fn explicit_limit(
         )));
     }
     let mut steps = 0u64;
-    let mut cones: Vec<Cone> = Vec::new();
+    let mut cones = 0u64;
+    let mut refutations = Vec::new();
+    let mut refuted_n = 0u64;
     let mut out_of_budget = false;
+    let mut found: Option<Cone> = None;
+    // Candidates and the cones that test them are both listed by the kernel, lazily: memory
+    // is a few cones, however many there are.
     for x in ct.objects() {
-        let done = for_each_cone(jt, ct, d, side, x, &mut |cone| {
+        let done = for_each_cone(jt, ct, d, side, x, &mut |cand| {
             steps += 1;
             if budget.exhausted(steps) {
                 out_of_budget = true;
                 return false;
             }
-            cones.push(cone.clone());
-            true
+            cones += 1;
+            let mut refuted: Option<(Cone, usize)> = None;
+            for y in ct.objects() {
+                let all = for_each_cone(jt, ct, d, side, y, &mut |other| {
+                    steps += 1;
+                    if budget.exhausted(steps) {
+                        out_of_budget = true;
+                        return false;
+                    }
+                    let n = factorizations(ct, side, cand, other);
+                    if n != 1 {
+                        refuted = Some((other.clone(), n));
+                        return false;
+                    }
+                    true
+                });
+                if !all {
+                    break;
+                }
+            }
+            if out_of_budget {
+                return false;
+            }
+            match refuted {
+                Some((other, n)) => {
+                    refuted_n += 1;
+                    if refutations.len() < KEPT_REFUTATIONS {
+                        refutations.push((cand.clone(), other, n));
+                    }
+                    true
+                }
+                None => {
+                    found = Some(cand.clone());
+                    false
+                }
+            }
         });
         if !done {
             break;
         }
     }
-    let undecided = |cones: usize, refuted: usize, steps: u64| LimitAnswer::Undecided {
-        cones: cones as u64,
-        refuted: refuted as u64,
+    let undecided = |steps: u64| LimitAnswer::Undecided {
+        cones,
+        refuted: refuted_n,
         steps,
     };
     if out_of_budget {
-        return Ok(undecided(cones.len(), 0, steps));
+        return Ok(undecided(steps));
     }
-    if cones.is_empty() {
-        return Ok(LimitAnswer::NoLimit(NoLimit::NoCone));
+    let Some(cand) = found else {
+        return Ok(LimitAnswer::NoLimit(if cones == 0 {
+            NoLimit::NoCone
+        } else {
+            NoLimit::NotUniversal { cones, refutations }
+        }));
+    };
+    // The kernel decides: its brute force lists the cones again itself.
+    let mut kernel_steps = 0u64;
+    let verdict = check_limit(jt, ct, d, side, &cand, &mut || {
+        kernel_steps += 1;
+        budget.exhausted(steps + kernel_steps)
+    });
+    match verdict {
+        Ok(()) => Ok(LimitAnswer::Exists(cand)),
+        Err(crate::core::ConeViolation::Stopped { .. }) => Ok(undecided(steps + kernel_steps)),
+        Err(v) => Err(Rejected(format!(
+            "internal error: the kernel rejects the {} found: {}",
+            side.word(),
+            v.describe(jt, ct, d, side, &cand)
+        ))),
     }
-    let mut refutations = Vec::new();
-    for cand in &cones {
-        let mut refuted = None;
-        for other in &cones {
-            steps += 1;
-            if budget.exhausted(steps) {
-                return Ok(undecided(cones.len(), refutations.len(), steps));
-            }
-            let n = factorizations(ct, side, cand, other);
-            if n != 1 {
-                refuted = Some((other.clone(), n));
-                break;
-            }
-        }
-        match refuted {
-            Some((other, n)) => refutations.push((cand.clone(), other, n)),
-            None => {
-                // The kernel decides: its brute force lists the cones again itself.
-                let mut kernel_steps = 0u64;
-                let verdict = check_limit(jt, ct, d, side, cand, &mut || {
-                    kernel_steps += 1;
-                    budget.exhausted(steps + kernel_steps)
-                });
-                return match verdict {
-                    Ok(()) => Ok(LimitAnswer::Exists(cand.clone())),
-                    Err(crate::core::ConeViolation::Stopped { .. }) => {
-                        Ok(undecided(cones.len(), refutations.len(), steps + kernel_steps))
-                    }
-                    Err(v) => Err(Rejected(format!(
-                        "internal error: the kernel rejects the {} found: {}",
-                        side.word(),
-                        v.describe(jt, ct, d, side, cand)
-                    ))),
-                };
-            }
-        }
-    }
-    Ok(LimitAnswer::NoLimit(NoLimit::NotUniversal { refutations }))
 }
