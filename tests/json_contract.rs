@@ -71,7 +71,13 @@ const CASES: &[Case] = &[
     case(
         "product",
         Shape::One,
-        &["product", "--json", "theories/universal.json#TwoCones", "A", "B"],
+        &[
+            "product",
+            "--json",
+            "theories/universal.json#TwoCones",
+            "A",
+            "B",
+        ],
     ),
     case(
         "product",
@@ -89,27 +95,57 @@ const CASES: &[Case] = &[
     case(
         "coproduct",
         Shape::One,
-        &["coproduct", "--json", "theories/universal.json#Diamond", "a", "b"],
+        &[
+            "coproduct",
+            "--json",
+            "theories/universal.json#Diamond",
+            "a",
+            "b",
+        ],
     ),
     case(
         "equalizer",
         Shape::One,
-        &["equalizer", "--json", "theories/universal.json#Fork", "f", "g"],
+        &[
+            "equalizer",
+            "--json",
+            "theories/universal.json#Fork",
+            "f",
+            "g",
+        ],
     ),
     case(
         "coequalizer",
         Shape::One,
-        &["coequalizer", "--json", "theories/universal.json#Fork", "f", "g"],
+        &[
+            "coequalizer",
+            "--json",
+            "theories/universal.json#Fork",
+            "f",
+            "g",
+        ],
     ),
     case(
         "pullback",
         Shape::One,
-        &["pullback", "--json", "theories/universal.json#Square", "f", "g"],
+        &[
+            "pullback",
+            "--json",
+            "theories/universal.json#Square",
+            "f",
+            "g",
+        ],
     ),
     case(
         "pushout",
         Shape::One,
-        &["pushout", "--json", "theories/universal.json#Square", "h", "k"],
+        &[
+            "pushout",
+            "--json",
+            "theories/universal.json#Square",
+            "h",
+            "k",
+        ],
     ),
     case(
         "terminal",
@@ -124,12 +160,22 @@ const CASES: &[Case] = &[
     case(
         "adjoint",
         Shape::One,
-        &["adjoint", "--json", "--right", "theories/universal.json#collapse"],
+        &[
+            "adjoint",
+            "--json",
+            "--right",
+            "theories/universal.json#collapse",
+        ],
     ),
     case(
         "adjoint",
         Shape::One,
-        &["adjoint", "--json", "--left", "theories/universal.json#collapse"],
+        &[
+            "adjoint",
+            "--json",
+            "--left",
+            "theories/universal.json#collapse",
+        ],
     ),
     case(
         "check",

@@ -22,33 +22,69 @@ fn spec(entry: &str) -> String {
 fn every_command_exits_as_documented() {
     let cases: &[(&[&str], i32, &str)] = &[
         (&["limit", "#product_AB"], 0, "P (re-checked by the core"),
-        (&["limit", "#pair_AB"], 1, "none of the 2 cones is universal"),
+        (
+            &["limit", "#pair_AB"],
+            1,
+            "none of the 2 cones is universal",
+        ),
         (&["colimit", "#pair_AB"], 1, "no cocone at all"),
         (&["product", "#Span", "A", "B"], 0, "leg at left: p"),
-        (&["product", "#TwoCones", "A", "B"], 1, "factors through X (left: xa, right: xb) by 0 arrows"),
+        (
+            &["product", "#TwoCones", "A", "B"],
+            1,
+            "factors through X (left: xa, right: xb) by 0 arrows",
+        ),
         (&["coproduct", "#Span", "A", "B"], 1, "no cocone at all"),
         (&["equalizer", "#Fork", "f", "g"], 0, "leg at source: e"),
         (&["coequalizer", "#Fork", "f", "g"], 1, "no cocone at all"),
         (&["pullback", "#Square", "f", "g"], 0, "leg at left: h"),
         (&["pushout", "#Square", "h", "k"], 0, "leg at base: d"),
-        (&["terminal", "#Span"], 1, "none of the 4 cones is universal"),
+        (
+            &["terminal", "#Span"],
+            1,
+            "none of the 4 cones is universal",
+        ),
         (&["initial", "#Span"], 0, "Z (re-checked"),
         (&["limit", "#meet_ab"], 0, "bot, the greatest lower bound"),
         (&["colimit", "#join_ab"], 0, "top, the least upper bound"),
-        (&["limit", "#meet_ab_bad"], 1, "x and y are lower bounds and no lower bound is above both"),
+        (
+            &["limit", "#meet_ab_bad"],
+            1,
+            "x and y are lower bounds and no lower bound is above both",
+        ),
         (&["product", "#Diamond", "a", "b"], 0, "bot"),
-        (&["coproduct", "#TwoBottoms", "a", "b"], 1, "no upper bound at all"),
+        (
+            &["coproduct", "#TwoBottoms", "a", "b"],
+            1,
+            "no upper bound at all",
+        ),
         (&["terminal", "#Diamond"], 0, "top"),
-        (&["initial", "#TwoBottoms"], 1, "no upper bound is below both"),
+        (
+            &["initial", "#TwoBottoms"],
+            1,
+            "no upper bound is below both",
+        ),
         (&["adjoint", "#collapse", "--right"], 0, "1 ↦ top"),
-        (&["adjoint", "#collapse", "--left"], 1, "at 1: the set {p : 1 ≤ f p} has no least element"),
-        (&["adjoint", "#to_top", "--right"], 1, "at 0: the set {p : f p ≤ 0} is empty"),
+        (
+            &["adjoint", "#collapse", "--left"],
+            1,
+            "at 1: the set {p : 1 ≤ f p} has no least element",
+        ),
+        (
+            &["adjoint", "#to_top", "--right"],
+            1,
+            "at 0: the set {p : f p ≤ 0} is empty",
+        ),
         (&["adjoint", "#to_top", "--left"], 0, "1 ↦ bot"),
         // Input errors.
         (&["limit", "#Span"], 2, "not a functor"),
         (&["product", "#Span", "A", "Q"], 2, "no object named \"Q\""),
         (&["equalizer", "#Square", "f", "g"], 2, "not parallel"),
-        (&["pullback", "#Square", "h", "k"], 2, "two arrows into one object"),
+        (
+            &["pullback", "#Square", "h", "k"],
+            2,
+            "two arrows into one object",
+        ),
         (&["pullback", "#Diamond", "a", "b"], 2, "is thin"),
         (&["adjoint", "#product_AB", "--right"], 2, "thin categories"),
         (&["adjoint", "#collapse"], 2, "--right"),
@@ -60,7 +96,10 @@ fn every_command_exits_as_documented() {
         let a: Vec<&str> = a.iter().map(String::as_str).collect();
         let (c, out, err) = cat(&a);
         assert_eq!(c, *code, "{a:?}: {out}{err}");
-        assert!(out.contains(text) || err.contains(text), "{a:?}: {text:?} not in {out}{err}");
+        assert!(
+            out.contains(text) || err.contains(text),
+            "{a:?}: {text:?} not in {out}{err}"
+        );
         if *code == 2 {
             // catcheck's own errors, or clap's for a flag left out
             let said = err.starts_with("catcheck: ") || err.starts_with("error: ");
@@ -82,24 +121,42 @@ fn json_documents_name_the_apex_the_legs_and_the_reason() {
     assert_eq!(c, 0);
     let v = last_json(&out);
     assert_eq!(v["command"], "pullback");
-    assert_eq!(v["legs"], serde_json::json!({"left": "h", "right": "k", "base": "d"}));
+    assert_eq!(
+        v["legs"],
+        serde_json::json!({"left": "h", "right": "k", "base": "d"})
+    );
     let (c, out, _) = cat(&["product", &spec("TwoCones"), "A", "B", "--json"]);
     assert_eq!(c, 1);
     let v = last_json(&out);
     assert_eq!(v["exists"], false);
-    assert!(v["reason"].as_str().unwrap().contains("none of the 2 cones"), "{v}");
+    assert!(
+        v["reason"]
+            .as_str()
+            .unwrap()
+            .contains("none of the 2 cones"),
+        "{v}"
+    );
     assert!(v.get("apex").is_none());
     let (c, out, _) = cat(&["colimit", &spec("join_ab"), "--json"]);
     assert_eq!(c, 0);
     let v = last_json(&out);
-    assert_eq!((v["apex"].as_str(), v["kind"].as_str()), (Some("top"), Some("thin")));
+    assert_eq!(
+        (v["apex"].as_str(), v["kind"].as_str()),
+        (Some("top"), Some("thin"))
+    );
     assert!(v["legs"].is_null());
     let (c, out, _) = cat(&["adjoint", &spec("collapse"), "--right", "--json"]);
     assert_eq!(c, 0);
     let v = last_json(&out);
-    assert_eq!(v["adjoint"]["objects"], serde_json::json!({"0": "bot", "1": "top"}));
     assert_eq!(
-        (v["adjoint"]["source"].as_str(), v["adjoint"]["target"].as_str()),
+        v["adjoint"]["objects"],
+        serde_json::json!({"0": "bot", "1": "top"})
+    );
+    assert_eq!(
+        (
+            v["adjoint"]["source"].as_str(),
+            v["adjoint"]["target"].as_str()
+        ),
         (Some("Chain2"), Some("Diamond"))
     );
     let (c, out, _) = cat(&["adjoint", &spec("collapse"), "--left", "--json"]);
@@ -120,7 +177,10 @@ fn the_adjoint_is_a_functor_entry_of_the_file() {
     std::fs::write(&p, file.to_string()).unwrap();
     let (c, out, err) = cat(&["check", p.to_str().unwrap()]);
     assert_eq!(c, 0, "{out}{err}");
-    assert!(out.contains("collapse_right_adjoint: functor Chain2 → Diamond: valid"), "{out}");
+    assert!(
+        out.contains("collapse_right_adjoint: functor Chain2 → Diamond: valid"),
+        "{out}"
+    );
 }
 
 /// A thin category of 100,000 objects (10,000 cycles of 10, chained): meets and joins on the
@@ -134,7 +194,11 @@ fn a_100000_object_thin_category_is_answered_on_its_bitsets() {
     for i in 0..n {
         let _ = write!(objs, "{}\"o{i}\"", if i == 0 { "" } else { "," });
         let next = if i % 10 == 9 { i - 9 } else { i + 1 };
-        let _ = write!(rel, "{}[\"o{i}\",\"o{next}\"]", if i == 0 { "" } else { "," });
+        let _ = write!(
+            rel,
+            "{}[\"o{i}\",\"o{next}\"]",
+            if i == 0 { "" } else { "," }
+        );
         if i % 10 == 0 && i + 10 < n {
             let _ = write!(rel, ",[\"o{i}\",\"o{}\"]", i + 10);
         }
@@ -197,7 +261,11 @@ fn transformation_monoid_file() -> String {
     for g in maps.iter().filter(|m| **m != id) {
         for f in maps.iter().filter(|m| **m != id) {
             let gf = [g[f[0]], g[f[1]], g[f[2]], g[f[3]]];
-            let gf = if gf == id { "1_X".to_string() } else { name(&gf) };
+            let gf = if gf == id {
+                "1_X".to_string()
+            } else {
+                name(&gf)
+            };
             comp.push(format!("[\"{}\",\"{}\",\"{gf}\"]", name(g), name(f)));
         }
     }
@@ -217,13 +285,27 @@ fn transformation_monoid_file() -> String {
 #[test]
 fn an_exhausted_budget_is_undecided_within_the_timeout_bound() {
     let f = transformation_monoid_file();
-    let (c, out, err) = cat(&["product", &format!("{f}#T4"), "X", "X", "--max-nodes", "1000", "--json"]);
+    let (c, out, err) = cat(&[
+        "product",
+        &format!("{f}#T4"),
+        "X",
+        "X",
+        "--max-nodes",
+        "1000",
+        "--json",
+    ]);
     assert_eq!(c, 3, "{out}{err}");
     let v = last_json(&out);
     assert_eq!(v["undecided"], true);
-    assert!(v["reason"].as_str().unwrap().contains("--max-nodes 1000"), "{v}");
+    assert!(
+        v["reason"].as_str().unwrap().contains("--max-nodes 1000"),
+        "{v}"
+    );
     let (c, out, err, took) = run_timed(EXE, &["limit", &format!("{f}#XXX"), "--timeout", "1"]);
     assert_eq!(c, 3, "{out}{err}");
-    assert!(out.contains("undecided") && out.contains("--timeout 1"), "{out}");
+    assert!(
+        out.contains("undecided") && out.contains("--timeout 1"),
+        "{out}"
+    );
     assert!(took <= timeout_bound(1.0), "{took:?}");
 }

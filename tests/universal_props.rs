@@ -94,14 +94,20 @@ fn universal(c: &FiniteCategory, side: Side, cones: &[Cone], cand: &Cone) -> boo
 /// the brute force's verdict on it (so every wrong apex or leg is rejected).
 fn compare(j: &Category, c: &Category, d: &Functor, side: Side) -> Result<(), TestCaseError> {
     let cones = all_cones(j, c, d, side);
-    let universal_cones: Vec<&Cone> = cones.iter().filter(|k| universal(c, side, &cones, k)).collect();
+    let universal_cones: Vec<&Cone> = cones
+        .iter()
+        .filter(|k| universal(c, side, &cones, k))
+        .collect();
     let ans = explicit_limit(j, c, d, side, &Budget::unlimited()).unwrap();
     match &ans {
         LimitAnswer::Exists(cone) => {
             prop_assert!(universal_cones.contains(&cone), "{cone:?} is not universal");
         }
         LimitAnswer::NoLimit(NoLimit::NoCone) => prop_assert!(cones.is_empty()),
-        LimitAnswer::NoLimit(NoLimit::NotUniversal { cones: n, refutations }) => {
+        LimitAnswer::NoLimit(NoLimit::NotUniversal {
+            cones: n,
+            refutations,
+        }) => {
             prop_assert!(universal_cones.is_empty());
             prop_assert_eq!(*n as usize, cones.len());
             prop_assert_eq!(refutations.len(), cones.len().min(3));
@@ -351,13 +357,18 @@ fn meets_in_a_lattice_and_a_non_lattice() {
     let mut rel = Vec::new();
     for (i, &a) in divs.iter().enumerate() {
         for (j, &b) in divs.iter().enumerate() {
-            if b % a == 0 {
+            if b.is_multiple_of(a) {
                 rel.push((i, j));
             }
         }
     }
     let p = Preorder::from_relation(divs.len(), &rel).unwrap();
-    let gcd = |a: usize, b: usize| (1..=a.min(b)).rev().find(|k| a % k == 0 && b % k == 0).unwrap();
+    let gcd = |a: usize, b: usize| {
+        (1..=a.min(b))
+            .rev()
+            .find(|&k| a.is_multiple_of(k) && b.is_multiple_of(k))
+            .unwrap()
+    };
     for (i, &a) in divs.iter().enumerate() {
         for (j, &b) in divs.iter().enumerate() {
             let ThinLimit::Exists(m) = thin_limit(&p, &[o(i), o(j)], Side::Limit).unwrap() else {
@@ -372,9 +383,18 @@ fn meets_in_a_lattice_and_a_non_lattice() {
     }
     // x, y ≤ a, b: a ∧ b and x ∨ y do not exist; a ∧ a = a.
     let q = Preorder::from_relation(4, &[(0, 2), (0, 3), (1, 2), (1, 3)]).unwrap();
-    assert!(matches!(thin_limit(&q, &[o(2), o(3)], Side::Limit).unwrap(), ThinLimit::NoLimit(_)));
-    assert!(matches!(thin_limit(&q, &[o(0), o(1)], Side::Colimit).unwrap(), ThinLimit::NoLimit(_)));
-    assert_eq!(thin_limit(&q, &[o(2), o(2)], Side::Limit).unwrap(), ThinLimit::Exists(o(2)));
+    assert!(matches!(
+        thin_limit(&q, &[o(2), o(3)], Side::Limit).unwrap(),
+        ThinLimit::NoLimit(_)
+    ));
+    assert!(matches!(
+        thin_limit(&q, &[o(0), o(1)], Side::Colimit).unwrap(),
+        ThinLimit::NoLimit(_)
+    ));
+    assert_eq!(
+        thin_limit(&q, &[o(2), o(2)], Side::Limit).unwrap(),
+        ThinLimit::Exists(o(2))
+    );
 }
 
 /// A budget that runs out is "undecided", never "no".

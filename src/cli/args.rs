@@ -88,27 +88,27 @@ pub enum Command {
     /// Print catcheck's man page (roff) on standard output.
     Man(ManArgs),
     /// The limit of a diagram (a functor entry D: J -> C), re-checked by the core.
-    Limit(super::universal::LimitArgs),
+    Limit(LimitArgs),
     /// The colimit of a diagram (a functor entry D: J -> C), re-checked by the core.
-    Colimit(super::universal::LimitArgs),
+    Colimit(LimitArgs),
     /// The product of two objects of a category.
-    Product(super::universal::TwoArgs),
+    Product(TwoArgs),
     /// The coproduct of two objects of a category.
-    Coproduct(super::universal::TwoArgs),
+    Coproduct(TwoArgs),
     /// The equalizer of two parallel arrows of a category.
-    Equalizer(super::universal::TwoArgs),
+    Equalizer(TwoArgs),
     /// The coequalizer of two parallel arrows of a category.
-    Coequalizer(super::universal::TwoArgs),
+    Coequalizer(TwoArgs),
     /// The pullback of two arrows f: a -> c, g: b -> c of a category.
-    Pullback(super::universal::TwoArgs),
+    Pullback(TwoArgs),
     /// The pushout of two arrows f: c -> a, g: c -> b of a category.
-    Pushout(super::universal::TwoArgs),
+    Pushout(TwoArgs),
     /// The terminal object of a category.
-    Terminal(super::universal::OneArgs),
+    Terminal(OneArgs),
     /// The initial object of a category.
-    Initial(super::universal::OneArgs),
+    Initial(OneArgs),
     /// Whether a functor between thin categories (a monotone map) has a right or left adjoint.
-    Adjoint(super::universal::AdjointArgs),
+    Adjoint(AdjointArgs),
 }
 
 /// `catcheck completions`.
@@ -810,6 +810,71 @@ pub struct MergeArgs {
     #[arg(required = true)]
     pub files: Vec<PathBuf>,
     /// Machine output: one JSON document on standard output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck limit` and `catcheck colimit`.
+#[derive(Debug, Args)]
+pub struct LimitArgs {
+    /// The diagram: `FILE#D`, a functor entry `D: J → C` of a theory file.
+    #[arg(allow_hyphen_values = true)]
+    pub diagram: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck product`, `coproduct`, `equalizer`, `coequalizer`, `pullback`, `pushout`.
+#[derive(Debug, Args)]
+pub struct TwoArgs {
+    /// The category: `FILE#C`, or `FILE` when the file holds one category.
+    #[arg(allow_hyphen_values = true)]
+    pub category: String,
+    /// The first object (product, coproduct) or arrow (equalizer, coequalizer, pullback,
+    /// pushout) of the category, by name.
+    pub first: String,
+    /// The second.
+    pub second: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck terminal` and `catcheck initial`.
+#[derive(Debug, Args)]
+pub struct OneArgs {
+    /// The category: `FILE#C`, or `FILE` when the file holds one category.
+    #[arg(allow_hyphen_values = true)]
+    pub category: String,
+    /// Search limits (explicit categories; a thin one is answered on its bitsets).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck adjoint`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("side").required(true).args(["right", "left"])))]
+pub struct AdjointArgs {
+    /// The functor: `FILE#F`, a functor entry between thin categories (a monotone map).
+    #[arg(allow_hyphen_values = true)]
+    pub functor: String,
+    /// Decide whether it has a right adjoint `G` (`F p ≤ q ⟺ p ≤ G q`).
+    #[arg(long)]
+    pub right: bool,
+    /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`).
+    #[arg(long)]
+    pub left: bool,
+    /// Machine output.
     #[arg(long)]
     pub json: bool,
 }

@@ -9,7 +9,7 @@
 //! category alone. Exit statuses: 0 it exists, 1 it does not (with the reason), 2 input error,
 //! 3 undecided (the budget ran out).
 
-use super::args::BudgetArgs;
+use super::args::{AdjointArgs, BudgetArgs, LimitArgs, OneArgs, TwoArgs};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
 use catcheck::core::thin::Preorder;
@@ -23,74 +23,8 @@ use catcheck::universal::adjoint::{thin_adjoint, AdjointAnswer, Which};
 use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
 use catcheck::universal::thin::{thin_limit, ThinLimit};
 use catcheck::universal::{shapes, Side};
-use clap::Args;
 use serde_json::{json, Map, Value};
 use std::path::Path;
-
-/// `catcheck limit` and `catcheck colimit`.
-#[derive(Debug, Args)]
-pub struct LimitArgs {
-    /// The diagram: `FILE#D`, a functor entry `D: J → C` of a theory file.
-    #[arg(allow_hyphen_values = true)]
-    pub diagram: String,
-    /// Search limits (explicit categories; a thin one is answered on its bitsets).
-    #[command(flatten)]
-    pub budget: BudgetArgs,
-    /// Machine output.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// `catcheck product`, `coproduct`, `equalizer`, `coequalizer`, `pullback`, `pushout`.
-#[derive(Debug, Args)]
-pub struct TwoArgs {
-    /// The category: `FILE#C`, or `FILE` when the file holds one category.
-    #[arg(allow_hyphen_values = true)]
-    pub category: String,
-    /// The first object (product, coproduct) or arrow (equalizer, coequalizer, pullback,
-    /// pushout) of the category, by name.
-    pub first: String,
-    /// The second.
-    pub second: String,
-    /// Search limits (explicit categories; a thin one is answered on its bitsets).
-    #[command(flatten)]
-    pub budget: BudgetArgs,
-    /// Machine output.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// `catcheck terminal` and `catcheck initial`.
-#[derive(Debug, Args)]
-pub struct OneArgs {
-    /// The category: `FILE#C`, or `FILE` when the file holds one category.
-    #[arg(allow_hyphen_values = true)]
-    pub category: String,
-    /// Search limits (explicit categories; a thin one is answered on its bitsets).
-    #[command(flatten)]
-    pub budget: BudgetArgs,
-    /// Machine output.
-    #[arg(long)]
-    pub json: bool,
-}
-
-/// `catcheck adjoint`.
-#[derive(Debug, Args)]
-#[command(group(clap::ArgGroup::new("side").required(true).args(["right", "left"])))]
-pub struct AdjointArgs {
-    /// The functor: `FILE#F`, a functor entry between thin categories (a monotone map).
-    #[arg(allow_hyphen_values = true)]
-    pub functor: String,
-    /// Decide whether it has a right adjoint `G` (`F p ≤ q ⟺ p ≤ G q`).
-    #[arg(long)]
-    pub right: bool,
-    /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`).
-    #[arg(long)]
-    pub left: bool,
-    /// Machine output.
-    #[arg(long)]
-    pub json: bool,
-}
 
 /// Human output lists at most this many legs or object images.
 const SHOW: usize = 20;
@@ -167,7 +101,8 @@ fn category(t: &Theory, file: &str, name: Option<&str>) -> Result<(String, Check
     Ok((label, checked))
 }
 
-/// A diagram, ready for the library.
+/// A diagram, ready for the library (one per run: its size does not matter).
+#[allow(clippy::large_enum_variant)]
 enum Diagram {
     Explicit {
         j: Category,
@@ -189,9 +124,9 @@ fn functor_entry(spec: &str) -> Result<(Theory, String, String), CliError> {
         )));
     };
     let t = load(file)?;
-    let e = t.get(name).ok_or_else(|| {
-        CliError(format!("{file}: no entry named {name:?}"))
-    })?;
+    let e = t
+        .get(name)
+        .ok_or_else(|| CliError(format!("{file}: no entry named {name:?}")))?;
     if !matches!(e.body, Body::Functor(_)) {
         return Err(CliError(format!(
             "{file}#{name}: the entry is a {}, not a functor",
@@ -249,7 +184,16 @@ pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
     let b = budget(&a.budget)?;
     let d = diagram_of(&a.diagram)?;
     let title = format!("{} of {}", side.word(), a.diagram);
-    answer(side.word(), &a.diagram, &title, d, side, &b, &a.budget, a.json)
+    answer(
+        side.word(),
+        &a.diagram,
+        &title,
+        d,
+        side,
+        &b,
+        &a.budget,
+        a.json,
+    )
 }
 
 /// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
@@ -260,7 +204,12 @@ pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
     let (label, c) = category(&t, file, name)?;
     let side = which.side();
     let shown = format!("{} {label} {} {}", which.command(), a.first, a.second);
-    let title = format!("{} of {} and {} in {label}", which.command(), a.first, a.second);
+    let title = format!(
+        "{} of {} and {} in {label}",
+        which.command(),
+        a.first,
+        a.second
+    );
     let d = match (&c, which) {
         (_, Named::Product | Named::Coproduct) => {
             let x = object_by_name(&c, &label, &a.first)?;
@@ -299,7 +248,16 @@ pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
             Diagram::Explicit { j, c, d }
         }
     };
-    answer(which.command(), &shown, &title, d, side, &b, &a.budget, a.json)
+    answer(
+        which.command(),
+        &shown,
+        &title,
+        d,
+        side,
+        &b,
+        &a.budget,
+        a.json,
+    )
 }
 
 /// Runs `catcheck terminal` or `catcheck initial`.
@@ -320,7 +278,16 @@ pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
             Diagram::Explicit { j, c, d }
         }
     };
-    answer(which.command(), &shown, &title, d, which.side(), &b, &a.budget, a.json)
+    answer(
+        which.command(),
+        &shown,
+        &title,
+        d,
+        which.side(),
+        &b,
+        &a.budget,
+        a.json,
+    )
 }
 
 fn ran_out(budget: &Budget, args: &BudgetArgs) -> String {
@@ -427,7 +394,7 @@ fn answer(
                     steps,
                 } => {
                     let reason = format!(
-                        "ran out of {} after {steps} steps: {cones} {}s listed, {refuted} refuted",
+                        "ran out of {} after {steps} steps: {cones} {}s tried as candidates, {refuted} refuted",
                         ran_out(budget, args),
                         side.cone_word()
                     );

@@ -29,8 +29,11 @@ fn shape(objects: &[&str], arrows: &[(&str, usize, usize)]) -> Result<Category, 
     let err = |e: String| Rejected(format!("internal error: a diagram shape: {e}"));
     let mut t = FiniteCategory::new(n, dom, cod, ids).map_err(|e| err(e.to_string()))?;
     t.fill_identity_composites();
-    t.set_names(Some(objects.iter().map(|s| s.to_string()).collect()), Some(names))
-        .map_err(|e| err(e.to_string()))?;
+    t.set_names(
+        Some(objects.iter().map(|s| s.to_string()).collect()),
+        Some(names),
+    )
+    .map_err(|e| err(e.to_string()))?;
     Category::new(t).map_err(|e| err(e.to_string()))
 }
 
@@ -72,7 +75,11 @@ fn ends(c: &FiniteCategory, f: ArrowId) -> String {
 
 /// Two parallel arrows `f, g: a → b` (an equalizer, or a coequalizer); the shape's objects are
 /// `source` and `target`, its arrows `first` and `second`.
-pub fn parallel(c: &FiniteCategory, f: ArrowId, g: ArrowId) -> Result<(Category, Functor), Rejected> {
+pub fn parallel(
+    c: &FiniteCategory,
+    f: ArrowId,
+    g: ArrowId,
+) -> Result<(Category, Functor), Rejected> {
     if c.dom(f) != c.dom(g) || c.cod(f) != c.cod(g) {
         return Err(Rejected(format!(
             "the arrows are not parallel: {} and {}",
@@ -80,10 +87,7 @@ pub fn parallel(c: &FiniteCategory, f: ArrowId, g: ArrowId) -> Result<(Category,
             ends(c, g)
         )));
     }
-    let j = shape(
-        &["source", "target"],
-        &[("first", 0, 1), ("second", 0, 1)],
-    )?;
+    let j = shape(&["source", "target"], &[("first", 0, 1), ("second", 0, 1)])?;
     let d = diagram(&j, c, &[c.dom(f), c.cod(f)], &[f, g]);
     Ok((j, d))
 }

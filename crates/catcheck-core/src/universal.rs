@@ -113,11 +113,7 @@ impl View<'_> {
     }
 }
 
-fn views<'a>(
-    j: &'a FiniteCategory,
-    c: &'a FiniteCategory,
-    side: Side,
-) -> (View<'a>, View<'a>) {
+fn views<'a>(j: &'a FiniteCategory, c: &'a FiniteCategory, side: Side) -> (View<'a>, View<'a>) {
     let op = side == Side::Colimit;
     (View { c: j, op }, View { c, op })
 }
@@ -207,7 +203,9 @@ impl ConeViolation {
                 .unwrap_or_else(|| "?".into())
         };
         match self {
-            ConeViolation::Diagram(v) => format!("the diagram is not a functor: {}", v.describe(j, c, d)),
+            ConeViolation::Diagram(v) => {
+                format!("the diagram is not a functor: {}", v.describe(j, c, d))
+            }
             ConeViolation::ApexOutOfRange { apex } => format!(
                 "the apex {apex} is not an object of the category ({} objects)",
                 c.n_objects()
@@ -393,32 +391,39 @@ pub fn for_each_cone(
         apex: x,
         legs: vec![ArrowId::default(); n],
     };
-    fn go(
-        k: usize,
-        choices: &[Vec<ArrowId>],
-        due: &[Vec<ArrowId>],
-        vj: View<'_>,
-        vc: View<'_>,
-        d: &Functor,
-        cone: &mut Cone,
-        each: &mut dyn FnMut(&Cone) -> bool,
-    ) -> bool {
-        if k == choices.len() {
+    /// What the backtracking reads: the leg choices, the arrows due at each object, the views.
+    struct Listing<'a> {
+        choices: Vec<Vec<ArrowId>>,
+        due: Vec<Vec<ArrowId>>,
+        vj: View<'a>,
+        vc: View<'a>,
+        d: &'a Functor,
+    }
+    fn go(k: usize, l: &Listing<'_>, cone: &mut Cone, each: &mut dyn FnMut(&Cone) -> bool) -> bool {
+        if k == l.choices.len() {
             return each(cone);
         }
-        for &a in &choices[k] {
+        for &a in &l.choices[k] {
             cone.legs[k] = a;
-            let fits = due[k].iter().all(|&u| {
-                let (s, t) = (vj.dom(u), vj.cod(u));
-                vc.compose(d.arrows[u.index()], cone.legs[s.index()]) == Some(cone.legs[t.index()])
+            let fits = l.due[k].iter().all(|&u| {
+                let (s, t) = (l.vj.dom(u), l.vj.cod(u));
+                l.vc.compose(l.d.arrows[u.index()], cone.legs[s.index()])
+                    == Some(cone.legs[t.index()])
             });
-            if fits && !go(k + 1, choices, due, vj, vc, d, cone, each) {
+            if fits && !go(k + 1, l, cone, each) {
                 return false;
             }
         }
         true
     }
-    go(0, &choices, &due, vj, vc, d, &mut cone, each)
+    let listing = Listing {
+        choices,
+        due,
+        vj,
+        vc,
+        d,
+    };
+    go(0, &listing, &mut cone, each)
 }
 
 /// Checks that `cone` is a limit (for [`Side::Colimit`], a colimit) of `d: j → c`: a cone, and
@@ -501,10 +506,9 @@ impl ThinLimitViolation {
             Side::Colimit => ("≥", "upper"),
         };
         match self {
-            ThinLimitViolation::OutOfRange { object } => format!(
-                "object {object} out of range ({} objects)",
-                p.n_objects()
-            ),
+            ThinLimitViolation::OutOfRange { object } => {
+                format!("object {object} out of range ({} objects)", p.n_objects())
+            }
             ThinLimitViolation::NotABound { object } => {
                 format!("{} {rel} {} does not hold", name(apex), name(*object))
             }
@@ -748,7 +752,10 @@ mod tests {
             apex: o(2),
             legs: vec![a(4), a(5)],
         };
-        assert_eq!(check_limit(&j, &c, &d, Side::Limit, &p, &mut || false), Ok(()));
+        assert_eq!(
+            check_limit(&j, &c, &d, Side::Limit, &p, &mut || false),
+            Ok(())
+        );
         // Z is a cone, but P factors through it by no arrow.
         let z = Cone {
             apex: o(3),
@@ -757,7 +764,11 @@ mod tests {
         assert_eq!(check_cone(&j, &c, &d, Side::Limit, &z), Ok(()));
         let e = check_limit(&j, &c, &d, Side::Limit, &z, &mut || false).unwrap_err();
         assert_eq!(e.kind(), "not_universal");
-        assert!(e.describe(&j, &c, &d, Side::Limit, &z).contains("by 0 arrows"), "{e:?}");
+        assert!(
+            e.describe(&j, &c, &d, Side::Limit, &z)
+                .contains("by 0 arrows"),
+            "{e:?}"
+        );
         // A wrong leg: q where p belongs.
         let bad = Cone {
             apex: o(2),
@@ -772,7 +783,12 @@ mod tests {
             apex: o(3),
             legs: vec![a(4), a(5)],
         };
-        assert_eq!(check_cone(&j, &c, &d, Side::Limit, &bad).unwrap_err().kind(), "leg_type");
+        assert_eq!(
+            check_cone(&j, &c, &d, Side::Limit, &bad)
+                .unwrap_err()
+                .kind(),
+            "leg_type"
+        );
         // It stops when told.
         assert_eq!(
             check_limit(&j, &c, &d, Side::Limit, &p, &mut || true),
@@ -821,7 +837,11 @@ mod tests {
         assert!(none);
         // An equalizer shape, coequalized: A ⇉ B with f, g, and k: B → Q with k∘f = k∘g = h.
         // Objects A=0, B=1, Q=2; arrows ids 0..3, f=3, g=4, k=5, h=6.
-        let c = cat(3, &[(0, 1), (0, 1), (1, 2), (0, 2)], &[(5, 3, 6), (5, 4, 6)]);
+        let c = cat(
+            3,
+            &[(0, 1), (0, 1), (1, 2), (0, 2)],
+            &[(5, 3, 6), (5, 4, 6)],
+        );
         let j = cat(2, &[(0, 1), (0, 1)], &[]);
         let d = Functor {
             objects: vec![o(0), o(1)],
@@ -831,7 +851,10 @@ mod tests {
             apex: o(2),
             legs: vec![a(6), a(5)],
         };
-        assert_eq!(check_limit(&j, &c, &d, Side::Colimit, &q, &mut || false), Ok(()));
+        assert_eq!(
+            check_limit(&j, &c, &d, Side::Colimit, &q, &mut || false),
+            Ok(())
+        );
         // A leg that breaks the triangle of f: 1_A... the leg at A must be h, not f.
         let bad = Cone {
             apex: o(1),
@@ -839,7 +862,9 @@ mod tests {
         };
         let e = check_cone(&j, &c, &d, Side::Colimit, &bad).unwrap_err();
         assert_eq!(e.kind(), "not_commuting");
-        assert!(e.describe(&j, &c, &d, Side::Colimit, &bad).contains("does not commute"));
+        assert!(e
+            .describe(&j, &c, &d, Side::Colimit, &bad)
+            .contains("does not commute"));
     }
 
     fn diamond() -> Preorder {
@@ -850,8 +875,14 @@ mod tests {
     #[test]
     fn meets_and_joins_on_the_bitsets() {
         let p = diamond();
-        assert_eq!(check_thin_limit(&p, &[o(1), o(2)], o(0), Side::Limit), Ok(()));
-        assert_eq!(check_thin_limit(&p, &[o(1), o(2)], o(3), Side::Colimit), Ok(()));
+        assert_eq!(
+            check_thin_limit(&p, &[o(1), o(2)], o(0), Side::Limit),
+            Ok(())
+        );
+        assert_eq!(
+            check_thin_limit(&p, &[o(1), o(2)], o(3), Side::Colimit),
+            Ok(())
+        );
         assert_eq!(
             check_thin_limit(&p, &[o(1), o(2)], o(1), Side::Limit),
             Err(ThinLimitViolation::NotABound { object: o(2) })
@@ -896,6 +927,9 @@ mod tests {
         let wrong = MonotoneMap {
             objects: vec![o(3), o(0)],
         };
-        assert_eq!(check_galois(&p, &q, &f, &wrong).unwrap_err().kind(), "not_monotone");
+        assert_eq!(
+            check_galois(&p, &q, &f, &wrong).unwrap_err().kind(),
+            "not_monotone"
+        );
     }
 }
