@@ -406,3 +406,46 @@ fn an_exhausted_budget_is_undecided() {
     let ans = explicit_limit(&j, &c, &d, Side::Limit, &b).unwrap();
     assert!(matches!(ans, LimitAnswer::Undecided { .. }), "{ans:?}");
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(64)))]
+
+    /// Every equivalence has adjoints on both sides: a preorder relabelled by a permutation and
+    /// then skeleton-collapsed (each object sent to the first member of its component) is an
+    /// equivalence onto the relabelled copy's image; its right and left adjoints exist and are
+    /// quasi-inverses (`g(f p) ≅ p`).
+    #[test]
+    fn an_equivalence_has_adjoints_on_both_sides(p in preorder(6), seed in 0usize..720) {
+        let n = p.n_objects();
+        // A permutation of 0..n from the seed (Lehmer code).
+        let mut rest: Vec<usize> = (0..n).collect();
+        let mut perm = Vec::with_capacity(n);
+        let mut s = seed;
+        for k in (1..=n).rev() {
+            perm.push(rest.remove(s % k));
+            s /= k;
+        }
+        let edges: Vec<(usize, usize)> = p
+            .generating_edges()
+            .iter()
+            .map(|&(a, b)| (perm[a.index()], perm[b.index()]))
+            .collect();
+        let q = Preorder::from_relation(n, &edges).unwrap();
+        // f sends x to the first member of the component of perm(x): an equivalence.
+        let f = MonotoneMap {
+            objects: p
+                .objects()
+                .map(|x| q.members(q.component(o(perm[x.index()])))[0])
+                .collect(),
+        };
+        prop_assert!(check_monotone(&p, &q, &f, 1).is_empty());
+        for which in [Which::Right, Which::Left] {
+            let AdjointAnswer::Exists(g) = thin_adjoint(&p, &q, &f, which).unwrap() else {
+                return Err(TestCaseError::fail(format!("no {} adjoint", which.word())));
+            };
+            for x in p.objects() {
+                prop_assert!(p.iso(g.objects[f.objects[x.index()].index()], x));
+            }
+        }
+    }
+}
