@@ -8,7 +8,7 @@
 //! below it) before it is returned; a "no limit" names what a person can check (no cone at
 //! all, or for each cone another cone that does not factor through it exactly once; on a
 //! preorder no bound at all, or two bounds with no bound above both). A search that runs out of
-//! its budget says so ([`LimitAnswer::Undecided`]), never "no".
+//! its budget says so ([`explicit::LimitAnswer::Undecided`]), never "no".
 //!
 //! | module | what |
 //! |---|---|
