@@ -87,8 +87,8 @@ pub use thin_functor::{
     MonotoneMap, ThinViolation,
 };
 pub use universal::{
-    check_cone, check_galois, check_limit, check_thin_limit, Cone, ConeViolation, GaloisViolation,
-    Side, ThinLimitViolation,
+    check_adjunction, check_cone, check_galois, check_limit, check_thin_limit, Cone, ConeViolation,
+    GaloisViolation, Side, ThinLimitViolation,
 };
 
 /// A finite category in either representation.

@@ -20,7 +20,9 @@
 //! On a thin category (a preorder) every diagram commutes and a cone is a lower bound of the
 //! image objects; a limit is a greatest lower bound. [`check_thin_limit`] decides that on the
 //! component bitsets ([`Preorder::reachable_components`]), never building a table of arrows.
-//! [`check_galois`] checks a Galois connection `f ⊣ g` between preorders.
+//! [`check_galois`] checks a Galois connection `f ⊣ g` between preorders, and
+//! [`check_adjunction`] an adjunction between explicit categories given with its unit and counit
+//! (naturality by the kernel's `check_natural`, then the two triangle identities).
 
 use super::explicit::FiniteCategory;
 use super::functor::{check_functor, Functor, FunctorViolation};
@@ -692,6 +694,122 @@ pub fn check_galois(
     Ok(())
 }
 
+/// One way a quadruple `(F, G, η, ε)` is not an adjunction `F ⊣ G` between explicit categories.
+#[derive(Debug, Clone, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum AdjunctionViolation {
+    /// `F: C → D` or `G: D → C` is not a functor.
+    Functor {
+        /// "F" or "G".
+        which: &'static str,
+        /// What is wrong with it.
+        violation: FunctorViolation,
+    },
+    /// The unit `η: Id_C ⇒ G∘F` or the counit `ε: F∘G ⇒ Id_D` is not natural (or malformed).
+    Natural {
+        /// "unit" or "counit".
+        which: &'static str,
+        /// What is wrong with it.
+        violation: super::functor::NaturalityViolation,
+    },
+    /// `ε_{F x} ∘ F(η_x) != 1_{F x}` at the object `x` of `C`.
+    LeftTriangle {
+        /// The object of `C`.
+        object: ObjId,
+    },
+    /// `G(ε_y) ∘ η_{G y} != 1_{G y}` at the object `y` of `D`.
+    RightTriangle {
+        /// The object of `D`.
+        object: ObjId,
+    },
+}
+
+impl AdjunctionViolation {
+    /// A short machine name.
+    pub fn kind(&self) -> &'static str {
+        match self {
+            AdjunctionViolation::Functor { .. } => "functor",
+            AdjunctionViolation::Natural { .. } => "not_natural",
+            AdjunctionViolation::LeftTriangle { .. } => "left_triangle",
+            AdjunctionViolation::RightTriangle { .. } => "right_triangle",
+        }
+    }
+
+    /// The violation in words (`c` and `d` name the objects).
+    pub fn describe(&self, c: &FiniteCategory, d: &FiniteCategory) -> String {
+        match self {
+            AdjunctionViolation::Functor { which, violation } => {
+                format!("{which} is not a functor: {violation}")
+            }
+            AdjunctionViolation::Natural { which, violation } => {
+                format!("the {which} is not a natural transformation: {violation}")
+            }
+            AdjunctionViolation::LeftTriangle { object } => format!(
+                "ε_F({x}) ∘ F(η_{x}) is not the identity of F({x})",
+                x = c.object_name(*object)
+            ),
+            AdjunctionViolation::RightTriangle { object } => format!(
+                "G(ε_{y}) ∘ η_G({y}) is not the identity of G({y})",
+                y = d.object_name(*object)
+            ),
+        }
+    }
+}
+
+/// Checks that `f: c → d` is left adjoint to `g: d → c` with unit `unit: Id_c ⇒ g∘f` (components
+/// in `c`) and counit `counit: f∘g ⇒ Id_d` (components in `d`): both functors, both
+/// transformations natural (the kernel's `check_natural`), and the two triangle identities
+/// `ε_{F x} ∘ F(η_x) = 1_{F x}` and `G(ε_y) ∘ η_{G y} = 1_{G y}`, arrow by arrow.
+pub fn check_adjunction(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    f: &Functor,
+    g: &Functor,
+    unit: &super::functor::NaturalTransformation,
+    counit: &super::functor::NaturalTransformation,
+) -> Result<(), AdjunctionViolation> {
+    use super::functor::check_natural;
+    for (which, src, dst, fun) in [("F", c, d, f), ("G", d, c, g)] {
+        if let Some(v) = check_functor(src, dst, fun, 1).into_iter().next() {
+            return Err(AdjunctionViolation::Functor {
+                which,
+                violation: v,
+            });
+        }
+    }
+    let gf = f.then(g).expect("checked functors compose");
+    let fg = g.then(f).expect("checked functors compose");
+    let unit_v = check_natural(c, c, &Functor::identity(c), &gf, unit, false, 1);
+    if let Some(v) = unit_v.into_iter().next() {
+        return Err(AdjunctionViolation::Natural {
+            which: "unit",
+            violation: v,
+        });
+    }
+    let counit_v = check_natural(d, d, &fg, &Functor::identity(d), counit, false, 1);
+    if let Some(v) = counit_v.into_iter().next() {
+        return Err(AdjunctionViolation::Natural {
+            which: "counit",
+            violation: v,
+        });
+    }
+    for x in c.objects() {
+        let fx = f.objects[x.index()];
+        let f_eta = f.arrows[unit.components[x.index()].index()];
+        if d.compose(counit.components[fx.index()], f_eta) != Some(d.identity(fx)) {
+            return Err(AdjunctionViolation::LeftTriangle { object: x });
+        }
+    }
+    for y in d.objects() {
+        let gy = g.objects[y.index()];
+        let g_eps = g.arrows[counit.components[y.index()].index()];
+        if c.compose(g_eps, unit.components[gy.index()]) != Some(c.identity(gy)) {
+            return Err(AdjunctionViolation::RightTriangle { object: y });
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -931,5 +1049,52 @@ mod tests {
             check_galois(&p, &q, &f, &wrong).unwrap_err().kind(),
             "not_monotone"
         );
+    }
+
+    #[test]
+    fn adjunctions_by_their_triangles() {
+        use crate::functor::NaturalTransformation;
+        // Z/2: one object, identity 0 and the involution s = 1.
+        let z2 = cat(1, &[(0, 0)], &[(1, 1, 0)]);
+        let id = Functor::identity(&z2);
+        let t = |c: u32| NaturalTransformation {
+            components: vec![a(c)],
+        };
+        assert_eq!(check_adjunction(&z2, &z2, &id, &id, &t(0), &t(0)), Ok(()));
+        // s is natural (Z/2 is commutative) and s∘s = 1: (s, s) is a unit and counit too.
+        assert_eq!(check_adjunction(&z2, &z2, &id, &id, &t(1), &t(1)), Ok(()));
+        // A corrupted counit: the triangles fail.
+        assert_eq!(
+            check_adjunction(&z2, &z2, &id, &id, &t(1), &t(0)),
+            Err(AdjunctionViolation::LeftTriangle { object: o(0) })
+        );
+        // A component of the wrong length is a naturality violation, not a panic.
+        let bad = NaturalTransformation { components: vec![] };
+        let e = check_adjunction(&z2, &z2, &id, &id, &bad, &t(0)).unwrap_err();
+        assert_eq!(e.kind(), "not_natural");
+        // The walking arrow X → Y, terminal object 1: the functor to 1 has a right adjoint
+        // picking Y (the terminal object) and no adjunction picks X.
+        let arrow = cat(2, &[(0, 1)], &[]);
+        let one = cat(1, &[], &[]);
+        let to_one = Functor {
+            objects: vec![o(0), o(0)],
+            arrows: vec![a(0), a(0), a(0)],
+        };
+        let pick = |y: u32| Functor {
+            objects: vec![o(y)],
+            arrows: vec![a(y)],
+        };
+        // unit: x → G(F x) = Y: 1_X... X → Y is arrow 2, Y → Y is 1_Y.
+        let unit = NaturalTransformation {
+            components: vec![a(2), a(1)],
+        };
+        assert_eq!(
+            check_adjunction(&arrow, &one, &to_one, &pick(1), &unit, &t(0)),
+            Ok(())
+        );
+        let unit_x = NaturalTransformation {
+            components: vec![a(0), a(2)],
+        };
+        assert!(check_adjunction(&arrow, &one, &to_one, &pick(0), &unit_x, &t(0)).is_err());
     }
 }
