@@ -80,12 +80,51 @@ fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     Ok(budget)
 }
 
-fn load(file: &str) -> Result<Theory, CliError> {
-    Ok(load_file(Path::new(file))?)
+/// How a command ends early: an error (exit status 2), or the reading deadline of `--timeout`
+/// passed while the input was read (undecided, exit status 3, saying how far it got).
+enum Stop {
+    Error(CliError),
+    Undecided(String),
+}
+
+impl<T: std::fmt::Display> From<T> for Stop {
+    fn from(e: T) -> Self {
+        Stop::Error(CliError(e.to_string()))
+    }
+}
+
+impl From<CliError> for Stop {
+    fn from(e: CliError) -> Self {
+        Stop::Error(e)
+    }
+}
+
+/// The exit status of `run`, printing the undecided record of a read that ran out of time.
+fn finish(command: &str, json: bool, run: Result<i32, Stop>) -> Result<i32, CliError> {
+    match run {
+        Ok(code) => Ok(code),
+        Err(Stop::Error(e)) => Err(e),
+        Err(Stop::Undecided(reason)) => {
+            super::check::print_undecided(command, json, "", &reason, json!({}))?;
+            Ok(EXIT_UNDECIDED)
+        }
+    }
+}
+
+/// An input error of a [`Stop`] function.
+fn stop(message: String) -> Stop {
+    Stop::Error(CliError(message))
+}
+
+fn load(file: &str) -> Result<Theory, Stop> {
+    load_file(Path::new(file)).map_err(|e| match super::check::reading_stopped(&e, file) {
+        Some(reason) => Stop::Undecided(reason),
+        None => Stop::Error(CliError(e.to_string())),
+    })
 }
 
 /// The category `name` of `t`, checked by the kernel.
-fn category(t: &Theory, file: &str, name: Option<&str>) -> Result<(String, Checked), CliError> {
+fn category(t: &Theory, file: &str, name: Option<&str>) -> Result<(String, Checked), Stop> {
     let named = resolve_in(t, file, name)?;
     let label = named.label.clone();
     let checked = named.category.check().map_err(|e| {
@@ -116,19 +155,17 @@ enum Diagram {
 }
 
 /// The functor entry of `spec` (`FILE#F`): the theory, the file, the entry's name and its maps.
-fn functor_entry(spec: &str) -> Result<(Theory, String, String), CliError> {
+fn functor_entry(spec: &str) -> Result<(Theory, String, String), Stop> {
     let (file, name) = split_entry(spec);
     let Some(name) = name else {
-        return Err(CliError(format!(
-            "{spec}: name the functor entry as FILE#NAME"
-        )));
+        return Err(stop(format!("{spec}: name the functor entry as FILE#NAME")));
     };
     let t = load(file)?;
     let e = t
         .get(name)
         .ok_or_else(|| CliError(format!("{file}: no entry named {name:?}")))?;
     if !matches!(e.body, Body::Functor(_)) {
-        return Err(CliError(format!(
+        return Err(stop(format!(
             "{file}#{name}: the entry is a {}, not a functor",
             e.kind()
         )));
@@ -136,7 +173,7 @@ fn functor_entry(spec: &str) -> Result<(Theory, String, String), CliError> {
     Ok((t, file.to_string(), name.to_string()))
 }
 
-fn diagram_of(spec: &str) -> Result<Diagram, CliError> {
+fn diagram_of(spec: &str) -> Result<Diagram, Stop> {
     let (t, file, name) = functor_entry(spec)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
@@ -149,7 +186,7 @@ fn diagram_of(spec: &str) -> Result<Diagram, CliError> {
         }
         (Checked::Thin(j), Checked::Thin(c), FunctorMap::Thin(m)) => {
             if let Some(v) = check_monotone(&j, &c, m, 1).into_iter().next() {
-                return Err(CliError(format!(
+                return Err(stop(format!(
                     "{spec}: the diagram is not a functor: {}",
                     v.describe(&j, &c, m)
                 )));
@@ -159,7 +196,7 @@ fn diagram_of(spec: &str) -> Result<Diagram, CliError> {
                 objects: m.objects.clone(),
             })
         }
-        _ => Err(CliError(format!(
+        _ => Err(stop(format!(
             "{spec}: a functor entry between categories of different kinds"
         ))),
     }
@@ -181,6 +218,11 @@ fn arrow_by_name(c: &FiniteCategory, label: &str, name: &str) -> Result<ArrowId,
 
 /// Runs `catcheck limit` (`side` Limit) or `catcheck colimit`.
 pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
+    let json = a.json;
+    finish(side.word(), json, limit_run(a, side))
+}
+
+fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let d = diagram_of(&a.diagram)?;
     let title = format!("{} of {}", side.word(), a.diagram);
@@ -198,6 +240,11 @@ pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
 
 /// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
 pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
+    let json = a.json;
+    finish(which.command(), json, named_two_run(a, which))
+}
+
+fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
     let t = load(file)?;
@@ -226,7 +273,7 @@ pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
             }
         }
         (Checked::Thin(_), _) => {
-            return Err(CliError(format!(
+            return Err(stop(format!(
                 "{label} is thin: its arrows have no names; in a thin category an equalizer or \
                  coequalizer of two parallel arrows is their source (target), a pullback of \
                  a → c ← b is the product of a and b and a pushout the coproduct: use \
@@ -262,6 +309,11 @@ pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
 
 /// Runs `catcheck terminal` or `catcheck initial`.
 pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
+    let json = a.json;
+    finish(which.command(), json, named_one_run(a, which))
+}
+
+fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
     let t = load(file)?;
@@ -313,7 +365,7 @@ fn answer(
     budget: &Budget,
     args: &BudgetArgs,
     json_out: bool,
-) -> Result<i32, CliError> {
+) -> Result<i32, Stop> {
     let mut doc = Map::new();
     doc.insert("diagram".into(), shown.into());
     let code = match d {
@@ -420,6 +472,11 @@ fn answer(
 
 /// Runs `catcheck adjoint`.
 pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
+    let json = a.json;
+    finish("adjoint", json, adjoint_run(a))
+}
+
+fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let which = if a.right { Which::Right } else { Which::Left };
     let (t, file, name) = functor_entry(&a.functor)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
@@ -428,7 +485,7 @@ pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
     let (_, p) = category(&t, &file, Some(&fe.source))?;
     let (_, q) = category(&t, &file, Some(&fe.target))?;
     let (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) = (p, q, &fe.map) else {
-        return Err(CliError(format!(
+        return Err(stop(format!(
             "{}: adjoints are computed for functors between thin categories (monotone maps) \
              only so far; {name} is a functor between explicit categories",
             a.functor
