@@ -309,3 +309,32 @@ fn an_exhausted_budget_is_undecided_within_the_timeout_bound() {
     );
     assert!(took <= timeout_bound(1.0), "{took:?}");
 }
+
+/// `adjoint` has the budget of the other searches: `--timeout` (0 is no limit) is accepted, and
+/// a clock that has run out before the file is read is "undecided" in the phase `reading`,
+/// exit status 3 (the flag was refused, exit status 2, before).
+#[test]
+fn adjoint_takes_a_time_budget() {
+    let f = spec("collapse");
+    let (c, out, err) = cat(&["adjoint", &f, "--right", "--timeout", "0", "--json"]);
+    assert_eq!(c, 0, "{out}{err}");
+    assert_eq!(last_json(&out)["exists"], true, "{out}");
+    let d = fresh_dir("universal-adjoint-budget");
+    let p = chain_theory(&d, 30_000);
+    let mut text = std::fs::read_to_string(&p).unwrap();
+    let map: Vec<String> = (0..30_000).map(|i| format!("\"o{i}\":\"o{i}\"")).collect();
+    text.truncate(text.len() - 2);
+    write!(
+        text,
+        r#",{{"kind":"functor","name":"F","source":"C","target":"C","objects":{{{}}}}}]}}"#,
+        map.join(",")
+    )
+    .unwrap();
+    std::fs::write(&p, text).unwrap();
+    let f = format!("{}#F", p.display());
+    let (c, out, err) = cat(&["adjoint", &f, "--right", "--timeout", "0.001", "--json"]);
+    assert_eq!(c, 3, "{out}{err}");
+    let v = last_json(&out);
+    assert_eq!(v["undecided"], true, "{out}");
+    assert!(v["phase"].is_string(), "{out}");
+}

@@ -879,6 +879,9 @@ pub struct AdjointArgs {
     /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`).
     #[arg(long)]
     pub left: bool,
+    /// The budget (the clock starts before the file is read).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
     /// Machine output.
     #[arg(long)]
     pub json: bool,

@@ -44,7 +44,7 @@ const SHOW: usize = 6;
 /// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
 /// input is read: the reading deadline of this thread is its deadline
 /// ([`super::check::start_budget`]).
-fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
+pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     super::check::start_budget(b.timeout, b.max_nodes)
 }
 
@@ -57,7 +57,7 @@ fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
 /// Why a command's input is not there: the clock ran out while it was read or checked by the
 /// kernel (the words of where and how far; the answer is undecided, exit status 3), or an
 /// error (exit status 2).
-enum LoadFail {
+pub(super) enum LoadFail {
     /// Where the clock stopped it, and the phase (`reading`, `kernel check`).
     Stopped(String, &'static str),
     /// Any other error.
@@ -104,7 +104,7 @@ fn load_failed(command: &str, json: bool, timeout: f64, e: LoadFail) -> Result<i
 }
 
 /// Reads a theory file (its reading deadline set by [`budget`]).
-fn load_theory(file: &str) -> Result<Theory, LoadFail> {
+pub(super) fn load_theory(file: &str) -> Result<Theory, LoadFail> {
     load_file(Path::new(file))
         .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
 }
@@ -120,11 +120,11 @@ macro_rules! load_or {
 }
 
 /// A category named on the command line, checked by the kernel.
-struct Loaded {
+pub(super) struct Loaded {
     /// How it was named (`file#name`, `file:3`).
-    label: String,
+    pub(super) label: String,
     /// The category.
-    category: Checked,
+    pub(super) category: Checked,
 }
 
 /// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
@@ -148,7 +148,7 @@ fn load_in(t: &Theory, file: &str, name: &str, budget: &Budget) -> Result<Loaded
 
 /// The kernel's check, on the clock of `budget`: an explicit category that fails the axioms is
 /// refused.
-fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, LoadFail> {
+pub(super) fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, LoadFail> {
     let NamedCategory { label, category } = named;
     match category.check_until(&clock(budget)) {
         Err(s) => Err(LoadFail::Stopped(

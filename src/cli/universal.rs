@@ -10,21 +10,20 @@
 //! 3 undecided (the budget ran out).
 
 use super::args::{AdjointArgs, BudgetArgs, LimitArgs, OneArgs, TwoArgs};
+use super::search::{LoadFail, Loaded};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
 use catcheck::core::thin::Preorder;
 use catcheck::core::thin_functor::check_monotone;
 use catcheck::core::{ArrowId, Category, Checked, FiniteCategory, ObjId};
-use catcheck::mob::read::load_file;
 use catcheck::search::Budget;
 use catcheck::theory::spec::{resolve_in, split_entry};
 use catcheck::theory::{Body, FunctorMap, Theory};
-use catcheck::universal::adjoint::{thin_adjoint, AdjointAnswer, Which};
+use catcheck::universal::adjoint::{thin_adjoint_until, AdjointAnswer, Which};
 use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
 use catcheck::universal::thin::{thin_limit, ThinLimit};
 use catcheck::universal::{shapes, Side};
 use serde_json::{json, Map, Value};
-use std::path::Path;
 
 /// Human output lists at most this many legs or object images.
 const SHOW: usize = 20;
@@ -72,19 +71,26 @@ impl Named {
     }
 }
 
+/// The budget, its clock started before anything is read (as for the other searches).
 fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    let t = super::args::timeout_duration(b.timeout)
-        .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let budget = Budget::new(b.max_nodes, (b.timeout > 0.0).then_some(t));
-    catcheck::theory::set_read_deadline(budget.deadline);
-    Ok(budget)
+    super::search::budget(b)
 }
 
 /// How a command ends early: an error (exit status 2), or the reading deadline of `--timeout`
 /// passed while the input was read (undecided, exit status 3, saying how far it got).
 enum Stop {
     Error(CliError),
-    Undecided(String),
+    /// Where the clock stopped it, and the phase (`reading`, `kernel check`, `search`).
+    Undecided(String, &'static str),
+}
+
+impl From<LoadFail> for Stop {
+    fn from(e: LoadFail) -> Self {
+        match e {
+            LoadFail::Stopped(reason, phase) => Stop::Undecided(reason, phase),
+            LoadFail::Error(e) => Stop::Error(e),
+        }
+    }
 }
 
 impl<T: std::fmt::Display> From<T> for Stop {
@@ -104,8 +110,8 @@ fn finish(command: &str, json: bool, run: Result<i32, Stop>) -> Result<i32, CliE
     match run {
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
-        Err(Stop::Undecided(reason)) => {
-            super::check::print_undecided(command, json, "", &reason, json!({}))?;
+        Err(Stop::Undecided(reason, phase)) => {
+            super::check::print_undecided(command, json, "", &reason, json!({ "phase": phase }))?;
             Ok(EXIT_UNDECIDED)
         }
     }
@@ -116,28 +122,21 @@ fn stop(message: String) -> Stop {
     Stop::Error(CliError(message))
 }
 
+/// Reads a theory file, on the clock of [`budget`].
 fn load(file: &str) -> Result<Theory, Stop> {
-    load_file(Path::new(file)).map_err(|e| match super::check::reading_stopped(&e, file) {
-        Some(reason) => Stop::Undecided(reason),
-        None => Stop::Error(CliError(e.to_string())),
-    })
+    Ok(super::search::load_theory(file)?)
 }
 
-/// The category `name` of `t`, checked by the kernel.
-fn category(t: &Theory, file: &str, name: Option<&str>) -> Result<(String, Checked), Stop> {
+/// The category `name` of `t`, checked by the kernel on the clock of `budget`.
+fn category(
+    t: &Theory,
+    file: &str,
+    name: Option<&str>,
+    budget: &Budget,
+) -> Result<(String, Checked), Stop> {
     let named = resolve_in(t, file, name)?;
-    let label = named.label.clone();
-    let checked = named.category.check().map_err(|e| {
-        CliError(format!(
-            "{label} is not a category ({}); `catcheck check` reports why",
-            e.report
-                .violations
-                .first()
-                .map(|v| v.describe(&e.table))
-                .unwrap_or_default()
-        ))
-    })?;
-    Ok((label, checked))
+    let Loaded { label, category } = super::search::checked(named, budget)?;
+    Ok((label, category))
 }
 
 /// A diagram, ready for the library (one per run: its size does not matter).
@@ -173,13 +172,13 @@ fn functor_entry(spec: &str) -> Result<(Theory, String, String), Stop> {
     Ok((t, file.to_string(), name.to_string()))
 }
 
-fn diagram_of(spec: &str) -> Result<Diagram, Stop> {
+fn diagram_of(spec: &str, budget: &Budget) -> Result<Diagram, Stop> {
     let (t, file, name) = functor_entry(spec)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };
-    let (_, j) = category(&t, &file, Some(&fe.source))?;
-    let (_, c) = category(&t, &file, Some(&fe.target))?;
+    let (_, j) = category(&t, &file, Some(&fe.source), budget)?;
+    let (_, c) = category(&t, &file, Some(&fe.target), budget)?;
     match (j, c, &fe.map) {
         (Checked::Explicit(j), Checked::Explicit(c), FunctorMap::Explicit(d)) => {
             Ok(Diagram::Explicit { j, c, d: d.clone() })
@@ -224,7 +223,7 @@ pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
 
 fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
-    let d = diagram_of(&a.diagram)?;
+    let d = diagram_of(&a.diagram, &b)?;
     let title = format!("{} of {}", side.word(), a.diagram);
     answer(
         side.word(),
@@ -248,7 +247,7 @@ fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
     let t = load(file)?;
-    let (label, c) = category(&t, file, name)?;
+    let (label, c) = category(&t, file, name, &b)?;
     let side = which.side();
     let shown = format!("{} {label} {} {}", which.command(), a.first, a.second);
     let title = format!(
@@ -317,7 +316,7 @@ fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
     let t = load(file)?;
-    let (label, c) = category(&t, file, name)?;
+    let (label, c) = category(&t, file, name, &b)?;
     let shown = format!("{} {label}", which.command());
     let title = format!("{} object of {label}", which.command());
     let d = match c {
@@ -478,12 +477,13 @@ pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
 
 fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let which = if a.right { Which::Right } else { Which::Left };
+    let b = budget(&a.budget)?;
     let (t, file, name) = functor_entry(&a.functor)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };
-    let (_, p) = category(&t, &file, Some(&fe.source))?;
-    let (_, q) = category(&t, &file, Some(&fe.target))?;
+    let (_, p) = category(&t, &file, Some(&fe.source), &b)?;
+    let (_, q) = category(&t, &file, Some(&fe.target), &b)?;
     let (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) = (p, q, &fe.map) else {
         return Err(stop(format!(
             "{}: adjoints are computed for functors between thin categories (monotone maps) \
@@ -494,7 +494,19 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let word = which.word();
     let mut doc = Map::new();
     doc.insert("kind".into(), "thin".into());
-    let code = match thin_adjoint(&p, &q, f, which)? {
+    let answer = match thin_adjoint_until(&p, &q, f, which, &|| b.expired())? {
+        Ok(answer) => answer,
+        Err(s) => {
+            return Err(Stop::Undecided(
+                format!(
+                    "{}: stopped after {s}; stopped by the time limit (--timeout {} s)",
+                    a.functor, a.budget.timeout
+                ),
+                "search",
+            ))
+        }
+    };
+    let code = match answer {
         AdjointAnswer::Exists(g) => {
             let gname = format!("{name}_{word}_adjoint");
             let objects: Map<String, Value> = q

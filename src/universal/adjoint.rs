@@ -83,6 +83,44 @@ pub fn thin_adjoint(
     f: &MonotoneMap,
     which: Which,
 ) -> Result<AdjointAnswer, Rejected> {
+    match thin_adjoint_until(p, q, f, which, &|| false)? {
+        Ok(answer) => Ok(answer),
+        Err(s) => Err(Rejected(format!(
+            "internal error: stopped without a stop: {s}"
+        ))),
+    }
+}
+
+/// Where [`thin_adjoint_until`] stopped: the components of the target whose best element was
+/// found, of all of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct AdjointStopped {
+    /// Components of the target done.
+    pub done: usize,
+    /// Components of the target.
+    pub of: usize,
+}
+
+impl std::fmt::Display for AdjointStopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the adjoint's images for {} of {} components of the target",
+            self.done, self.of
+        )
+    }
+}
+
+/// [`thin_adjoint`], asking `stop` before each component of the target (it takes time
+/// proportional to the product of the numbers of components): `Ok(Err(..))` says how far it got
+/// when `stop` said so.
+pub fn thin_adjoint_until(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    which: Which,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<AdjointAnswer, AdjointStopped>, Rejected> {
     if let Some(v) = check_monotone(p, q, f, 1).into_iter().next() {
         return Err(Rejected(format!(
             "the map is not monotone: {}",
@@ -99,13 +137,19 @@ pub fn thin_adjoint(
     };
     let mut image: Vec<ObjId> = Vec::with_capacity(q.n_components());
     for e in 0..q.n_components() {
+        if stop() {
+            return Ok(Err(AdjointStopped {
+                done: e,
+                of: q.n_components(),
+            }));
+        }
         let at = q.members(e)[0];
         let candidate = match which {
             Which::Right => (0..kp).find(|&c| in_set(c, e)),
             Which::Left => (0..kp).rev().find(|&c| in_set(c, e)),
         };
         let Some(g) = candidate else {
-            return Ok(AdjointAnswer::NoAdjoint(NoAdjoint { at, pair: None }));
+            return Ok(Ok(AdjointAnswer::NoAdjoint(NoAdjoint { at, pair: None })));
         };
         for c in (0..kp).filter(|&c| in_set(c, e)) {
             let ok = match which {
@@ -113,10 +157,10 @@ pub fn thin_adjoint(
                 Which::Left => p.component_le(g, c),
             };
             if !ok {
-                return Ok(AdjointAnswer::NoAdjoint(NoAdjoint {
+                return Ok(Ok(AdjointAnswer::NoAdjoint(NoAdjoint {
                     at,
                     pair: Some((p.members(g)[0], p.members(c)[0])),
-                }));
+                })));
             }
         }
         image.push(p.members(g)[0]);
@@ -134,5 +178,5 @@ pub fn thin_adjoint(
             which.word()
         ))
     })?;
-    Ok(AdjointAnswer::Exists(g))
+    Ok(Ok(AdjointAnswer::Exists(g)))
 }
