@@ -8,6 +8,7 @@
 //! pair of functors with natural isomorphisms `Id ⇒ G∘F` and `F∘G ⇒ Id`. Anything malformed in a
 //! witness (a wrong length, an id out of range) is a violation, never skipped.
 
+use super::axioms::{grouped, STOP_EVERY};
 use super::explicit::FiniteCategory;
 use super::ids::{ArrowId, ObjId};
 
@@ -225,6 +226,106 @@ pub fn check_functor(
     fun: &Functor,
     limit: usize,
 ) -> Vec<FunctorViolation> {
+    // A predicate that never says stop never stops the check.
+    check_functor_until(src, dst, fun, limit, &|| false).unwrap_or_default()
+}
+
+/// Where a kernel check of a functor, a natural transformation or a witness stopped because
+/// its predicate said so: the part being checked and how much of it was done.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CheckStopped {
+    /// The part of a witness being checked (`the forward functor`, `G∘F`, `the unit, the target
+    /// functor`), or empty for a lone functor or transformation.
+    pub which: String,
+    /// What `done` and `total` count: `arrows`, `objects`, `composable pairs`.
+    pub unit: &'static str,
+    /// How many were checked.
+    pub done: u64,
+    /// How many there are in this step.
+    pub total: u64,
+}
+
+impl CheckStopped {
+    /// The same, inside the part `which` of a larger check.
+    pub(crate) fn within(mut self, which: &str) -> Self {
+        self.which = if self.which.is_empty() {
+            which.to_string()
+        } else {
+            format!("{which}, {}", self.which)
+        };
+        self
+    }
+}
+
+/// `the forward functor: 123,456 of 1,000,000 composable pairs`.
+impl std::fmt::Display for CheckStopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if !self.which.is_empty() {
+            write!(f, "{}: ", self.which)?;
+        }
+        write!(
+            f,
+            "{} of {} {}",
+            grouped(self.done),
+            grouped(self.total),
+            self.unit
+        )
+    }
+}
+
+/// Counts the steps of a kernel check and asks the stop predicate every [`STOP_EVERY`] of them
+/// (and at the first).
+pub(crate) struct Ticker<'a> {
+    stop: &'a dyn Fn() -> bool,
+    work: u64,
+    next: u64,
+}
+
+impl<'a> Ticker<'a> {
+    pub(crate) fn new(stop: &'a dyn Fn() -> bool) -> Self {
+        Ticker {
+            stop,
+            work: 0,
+            next: 0,
+        }
+    }
+
+    /// One more step of `total` (`done` of them were done before it) counted in `unit`; stopped
+    /// when the predicate, asked every [`STOP_EVERY`] steps, says so.
+    #[inline]
+    pub(crate) fn step(
+        &mut self,
+        unit: &'static str,
+        done: usize,
+        total: usize,
+    ) -> Result<(), CheckStopped> {
+        self.work += 1;
+        if self.work > self.next {
+            self.next = self.work.saturating_add(STOP_EVERY - 1);
+            if (self.stop)() {
+                return Err(CheckStopped {
+                    which: String::new(),
+                    unit,
+                    done: done as u64,
+                    total: total as u64,
+                });
+            }
+        }
+        Ok(())
+    }
+}
+
+/// [`check_functor`] that asks `stop` every [`STOP_EVERY`] arrows, objects or composable pairs
+/// looked at (and at the first) and ends with [`CheckStopped`] when it says so; a check that is
+/// not stopped returns what [`check_functor`] returns.
+pub fn check_functor_until(
+    src: &FiniteCategory,
+    dst: &FiniteCategory,
+    fun: &Functor,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Vec<FunctorViolation>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
     let mut out = Vec::new();
     let limit = limit.max(1);
     if fun.objects.len() != src.n_objects() {
@@ -242,9 +343,11 @@ pub fn check_functor(
         });
     }
     if !out.is_empty() {
-        return out;
+        return Ok(out);
     }
+    let (n_obj, n_arr) = (src.n_objects(), src.n_arrows());
     for x in src.objects() {
+        tick.step("objects", x.index(), n_obj)?;
         let i = fun.objects[x.index()].index();
         if i >= dst.n_objects() {
             out.push(FunctorViolation::ObjectOutOfRange {
@@ -254,6 +357,7 @@ pub fn check_functor(
         }
     }
     for a in src.arrows() {
+        tick.step("arrows", a.index(), n_arr)?;
         let i = fun.arrows[a.index()].index();
         if i >= dst.n_arrows() {
             out.push(FunctorViolation::ArrowOutOfRange { arrow: a, image: i });
@@ -261,44 +365,50 @@ pub fn check_functor(
     }
     if !out.is_empty() {
         out.truncate(limit);
-        return out;
+        return Ok(out);
     }
     let fo = |x: ObjId| fun.objects[x.index()];
     let fa = |a: ArrowId| fun.arrows[a.index()];
     let mut typed = true;
     for f in src.arrows() {
+        tick.step("arrows", f.index(), n_arr)?;
         let img = fa(f);
         if dst.dom(img) != fo(src.dom(f)) || dst.cod(img) != fo(src.cod(f)) {
             typed = false;
             out.push(FunctorViolation::DomCod { f });
             if out.len() >= limit {
-                return out;
+                return Ok(out);
             }
         }
     }
     for x in src.objects() {
+        tick.step("objects", x.index(), n_obj)?;
         if fa(src.identity(x)) != dst.identity(fo(x)) {
             out.push(FunctorViolation::Identity { object: x });
             if out.len() >= limit {
-                return out;
+                return Ok(out);
             }
         }
     }
     if !typed {
-        return out;
+        return Ok(out);
     }
+    let pairs = src.n_composable_pairs();
+    let mut done = 0usize;
     for g in src.arrows() {
         for (f, gf) in src.row(g) {
+            tick.step("composable pairs", done, pairs)?;
+            done += 1;
             let Some(gf) = gf else { continue };
             if dst.compose(fa(g), fa(f)) != Some(fa(gf)) {
                 out.push(FunctorViolation::Composition { g, f, gf });
                 if out.len() >= limit {
-                    return out;
+                    return Ok(out);
                 }
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// A natural transformation, given by its components (one arrow of the target per object of
@@ -493,23 +603,49 @@ pub fn check_natural(
     require_iso: bool,
     limit: usize,
 ) -> Vec<NaturalityViolation> {
+    // A predicate that never says stop never stops the check.
+    check_natural_until(src, dst, f, g, t, require_iso, limit, &|| false).unwrap_or_default()
+}
+
+/// [`check_natural`] that asks `stop` every [`STOP_EVERY`] steps (objects, arrows, composable
+/// pairs of the two functors' checks, `which` `the source functor` or `the target functor`) and
+/// ends with [`CheckStopped`] when it says so; a check that is not stopped returns what
+/// [`check_natural`] returns.
+#[allow(clippy::too_many_arguments)]
+pub fn check_natural_until(
+    src: &FiniteCategory,
+    dst: &FiniteCategory,
+    f: &Functor,
+    g: &Functor,
+    t: &NaturalTransformation,
+    require_iso: bool,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Vec<NaturalityViolation>, CheckStopped> {
     let limit = limit.max(1);
-    for (which, fun) in [("source", f), ("target", g)] {
-        if let Some(v) = check_functor(src, dst, fun, 1).into_iter().next() {
-            return vec![NaturalityViolation::Functor {
+    for (which, words, fun) in [
+        ("source", "the source functor", f),
+        ("target", "the target functor", g),
+    ] {
+        let v = check_functor_until(src, dst, fun, 1, stop).map_err(|s| s.within(words))?;
+        if let Some(v) = v.into_iter().next() {
+            return Ok(vec![NaturalityViolation::Functor {
                 which,
                 violation: v,
-            }];
+            }]);
         }
     }
     if t.components.len() != src.n_objects() {
-        return vec![NaturalityViolation::WrongLength {
+        return Ok(vec![NaturalityViolation::WrongLength {
             expected: src.n_objects(),
             found: t.components.len(),
-        }];
+        }]);
     }
+    let mut tick = Ticker::new(stop);
+    let (n_obj, n_arr) = (src.n_objects(), src.n_arrows());
     let mut out = Vec::new();
     for x in src.objects() {
+        tick.step("objects", x.index(), n_obj)?;
         let c = t.components[x.index()];
         if c.index() >= dst.n_arrows() {
             out.push(NaturalityViolation::ArrowOutOfRange {
@@ -522,30 +658,32 @@ pub fn check_natural(
     }
     if !out.is_empty() {
         out.truncate(limit);
-        return out;
+        return Ok(out);
     }
     for a in src.arrows() {
+        tick.step("arrows", a.index(), n_arr)?;
         let (x, y) = (src.dom(a), src.cod(a));
         let left = dst.compose(t.components[y.index()], f.arrows[a.index()]);
         let right = dst.compose(g.arrows[a.index()], t.components[x.index()]);
         if left.is_none() || left != right {
             out.push(NaturalityViolation::NotNatural { f: a });
             if out.len() >= limit {
-                return out;
+                return Ok(out);
             }
         }
     }
     if require_iso {
         for x in src.objects() {
+            tick.step("objects", x.index(), n_obj)?;
             if inverse(dst, t.components[x.index()]).is_none() {
                 out.push(NaturalityViolation::NotInvertible { object: x });
                 if out.len() >= limit {
-                    return out;
+                    return Ok(out);
                 }
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// A witness that two categories are isomorphic: functors composing to identities.
@@ -629,46 +767,60 @@ impl std::error::Error for WitnessError {
 
 fn functor_ok(
     which: &'static str,
+    words: &'static str,
     src: &FiniteCategory,
     dst: &FiniteCategory,
     f: &Functor,
-) -> Result<(), WitnessError> {
-    match check_functor(src, dst, f, 1).into_iter().next() {
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), WitnessError>, CheckStopped> {
+    let v = check_functor_until(src, dst, f, 1, stop).map_err(|s| s.within(words))?;
+    Ok(match v.into_iter().next() {
         Some(violation) => Err(WitnessError::Functor {
             which,
             description: violation.describe(src, dst, f),
             violation,
         }),
         None => Ok(()),
-    }
+    })
 }
 
-fn identity_ok(which: &'static str, c: &FiniteCategory, f: &Functor) -> Result<(), WitnessError> {
+fn identity_ok(
+    which: &'static str,
+    c: &FiniteCategory,
+    f: &Functor,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), WitnessError>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
+    let (n_obj, n_arr) = (c.n_objects(), c.n_arrows());
     for x in c.objects() {
+        tick.step("objects", x.index(), n_obj)
+            .map_err(|s| s.within(which))?;
         if f.objects[x.index()] != x {
-            return Err(WitnessError::NotIdentity {
+            return Ok(Err(WitnessError::NotIdentity {
                 which,
                 at: format!(
                     "object {} goes to {}",
                     c.object_name(x),
                     c.object_name(f.objects[x.index()])
                 ),
-            });
+            }));
         }
     }
     for a in c.arrows() {
+        tick.step("arrows", a.index(), n_arr)
+            .map_err(|s| s.within(which))?;
         if f.arrows[a.index()] != a {
-            return Err(WitnessError::NotIdentity {
+            return Ok(Err(WitnessError::NotIdentity {
                 which,
                 at: format!(
                     "arrow {} goes to {}",
                     c.arrow_name(a),
                     c.arrow_name(f.arrows[a.index()])
                 ),
-            });
+            }));
         }
     }
-    Ok(())
+    Ok(Ok(()))
 }
 
 /// Checks that `forward: C → D` and `backward: D → C` are functors, and returns the two round
@@ -679,12 +831,17 @@ fn round_trips(
     d: &FiniteCategory,
     forward: &Functor,
     backward: &Functor,
-) -> Result<(Functor, Functor), WitnessError> {
-    functor_ok("forward", c, d, forward)?;
-    functor_ok("backward", d, c, backward)?;
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(Functor, Functor), WitnessError>, CheckStopped> {
+    if let Err(e) = functor_ok("forward", "the forward functor", c, d, forward, stop)? {
+        return Ok(Err(e));
+    }
+    if let Err(e) = functor_ok("backward", "the backward functor", d, c, backward, stop)? {
+        return Ok(Err(e));
+    }
     let gf = forward.then(backward).expect("checked functors compose");
     let fg = backward.then(forward).expect("checked functors compose");
-    Ok((gf, fg))
+    Ok(Ok((gf, fg)))
 }
 
 /// Checks an isomorphism witness `C ≅ D`.
@@ -693,9 +850,27 @@ pub fn check_isomorphism(
     d: &FiniteCategory,
     w: &IsoWitness,
 ) -> Result<(), WitnessError> {
-    let (gf, fg) = round_trips(c, d, &w.forward, &w.backward)?;
-    identity_ok("G∘F", c, &gf)?;
-    identity_ok("F∘G", d, &fg)
+    // A predicate that never says stop never stops the check.
+    check_isomorphism_until(c, d, w, &|| false).unwrap_or(Ok(()))
+}
+
+/// [`check_isomorphism`] that asks `stop` every [`STOP_EVERY`] steps (and at the start of each
+/// part: the two functors, `G∘F`, `F∘G`) and ends with [`CheckStopped`] (the part and how far)
+/// when it says so; a check that is not stopped returns what [`check_isomorphism`] returns.
+pub fn check_isomorphism_until(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    w: &IsoWitness,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), WitnessError>, CheckStopped> {
+    let (gf, fg) = match round_trips(c, d, &w.forward, &w.backward, stop)? {
+        Ok(t) => t,
+        Err(e) => return Ok(Err(e)),
+    };
+    if let Err(e) = identity_ok("G∘F", c, &gf, stop)? {
+        return Ok(Err(e));
+    }
+    identity_ok("F∘G", d, &fg, stop)
 }
 
 /// Checks an equivalence witness `C ≃ D`.
@@ -704,28 +879,43 @@ pub fn check_equivalence(
     d: &FiniteCategory,
     w: &EquivalenceWitness,
 ) -> Result<(), WitnessError> {
-    let (gf, fg) = round_trips(c, d, &w.forward, &w.backward)?;
+    // A predicate that never says stop never stops the check.
+    check_equivalence_until(c, d, w, &|| false).unwrap_or(Ok(()))
+}
+
+/// [`check_equivalence`] that asks `stop` every [`STOP_EVERY`] steps (and at the start of each
+/// part: the two functors, the unit, the counit) and ends with [`CheckStopped`] (the part and
+/// how far) when it says so; a check that is not stopped returns what [`check_equivalence`]
+/// returns.
+pub fn check_equivalence_until(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    w: &EquivalenceWitness,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), WitnessError>, CheckStopped> {
+    let (gf, fg) = match round_trips(c, d, &w.forward, &w.backward, stop)? {
+        Ok(t) => t,
+        Err(e) => return Ok(Err(e)),
+    };
     let idc = Functor::identity(c);
     let idd = Functor::identity(d);
-    if let Some(v) = check_natural(c, c, &idc, &gf, &w.unit, true, 1)
-        .into_iter()
-        .next()
-    {
-        return Err(WitnessError::Natural {
+    let unit = check_natural_until(c, c, &idc, &gf, &w.unit, true, 1, stop)
+        .map_err(|s| s.within("the unit"))?;
+    if let Some(v) = unit.into_iter().next() {
+        return Ok(Err(WitnessError::Natural {
             which: "unit",
             description: v.describe(c, c, &idc, &gf, &w.unit),
             violation: v,
-        });
+        }));
     }
-    if let Some(v) = check_natural(d, d, &fg, &idd, &w.counit, true, 1)
-        .into_iter()
-        .next()
-    {
-        return Err(WitnessError::Natural {
+    let counit = check_natural_until(d, d, &fg, &idd, &w.counit, true, 1, stop)
+        .map_err(|s| s.within("the counit"))?;
+    if let Some(v) = counit.into_iter().next() {
+        return Ok(Err(WitnessError::Natural {
             which: "counit",
             description: v.describe(d, d, &fg, &idd, &w.counit),
             violation: v,
-        });
+        }));
     }
-    Ok(())
+    Ok(Ok(()))
 }

@@ -76,15 +76,17 @@ pub use axioms::{check_category, check_category_until, AssocMethod, Report, Stop
 pub use category::{Category, Checked, InvalidCategory};
 pub use explicit::{BuildError, FiniteCategory};
 pub use functor::{
-    check_equivalence, check_functor, check_isomorphism, check_natural, EquivalenceWitness,
-    Functor, FunctorViolation, IsoWitness, NaturalTransformation, NaturalityViolation,
-    WitnessError,
+    check_equivalence, check_equivalence_until, check_functor, check_functor_until,
+    check_isomorphism, check_isomorphism_until, check_natural, check_natural_until, CheckStopped,
+    EquivalenceWitness, Functor, FunctorViolation, IsoWitness, NaturalTransformation,
+    NaturalityViolation, WitnessError,
 };
 pub use ids::{ArrowId, ObjId};
 pub use thin::{Preorder, ThinError};
 pub use thin_functor::{
-    check_monotone, check_thin_equivalence, check_thin_isomorphism, check_thin_natural,
-    MonotoneMap, ThinViolation,
+    check_monotone, check_monotone_until, check_thin_equivalence, check_thin_equivalence_until,
+    check_thin_isomorphism, check_thin_isomorphism_until, check_thin_natural,
+    check_thin_natural_until, MonotoneMap, ThinViolation,
 };
 pub use universal::{
     check_adjunction, check_cone, check_galois, check_limit, check_thin_limit, Cone, ConeViolation,

@@ -11,6 +11,7 @@
 //! transitive, so `F` is monotone exactly when `F a ≤ F b` for each generating edge `a → b`.
 //! [`check_monotone_reference`] checks every pair `x ≤ y` instead, for tests.
 
+use super::functor::{CheckStopped, Ticker};
 use super::ids::ObjId;
 use super::thin::Preorder;
 
@@ -173,20 +174,30 @@ impl std::fmt::Display for ThinViolation {
 
 impl std::error::Error for ThinViolation {}
 
-fn check_shape(src: &Preorder, dst: &Preorder, f: &MonotoneMap) -> Vec<ThinViolation> {
+fn check_shape(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    tick: &mut Ticker<'_>,
+) -> Result<Vec<ThinViolation>, CheckStopped> {
     if f.objects.len() != src.n_objects() {
-        return vec![ThinViolation::WrongLength {
+        return Ok(vec![ThinViolation::WrongLength {
             expected: src.n_objects(),
             found: f.objects.len(),
-        }];
+        }]);
     }
-    src.objects()
-        .filter(|x| f.objects[x.index()].index() >= dst.n_objects())
-        .map(|x| ThinViolation::OutOfRange {
-            object: x,
-            image: f.objects[x.index()].index(),
-        })
-        .collect()
+    let n = src.n_objects();
+    let mut out = Vec::new();
+    for x in src.objects() {
+        tick.step("objects", x.index(), n)?;
+        if f.objects[x.index()].index() >= dst.n_objects() {
+            out.push(ThinViolation::OutOfRange {
+                object: x,
+                image: f.objects[x.index()].index(),
+            });
+        }
+    }
+    Ok(out)
 }
 
 /// Checks that `f` is a functor `src → dst` (monotone), on the generating edges.
@@ -196,12 +207,39 @@ pub fn check_monotone(
     f: &MonotoneMap,
     limit: usize,
 ) -> Vec<ThinViolation> {
-    let mut out = check_shape(src, dst, f);
+    // A predicate that never says stop never stops the check.
+    check_monotone_until(src, dst, f, limit, &|| false).unwrap_or_default()
+}
+
+/// [`check_monotone`] that asks `stop` every [`STOP_EVERY`](crate::axioms::STOP_EVERY) objects or generating edges looked
+/// at (and at the first) and ends with [`CheckStopped`] when it says so; a check that is not
+/// stopped returns what [`check_monotone`] returns.
+pub fn check_monotone_until(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Vec<ThinViolation>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
+    monotone(src, dst, f, limit, &mut tick)
+}
+
+fn monotone(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    limit: usize,
+    tick: &mut Ticker<'_>,
+) -> Result<Vec<ThinViolation>, CheckStopped> {
+    let mut out = check_shape(src, dst, f, tick)?;
     if !out.is_empty() {
         out.truncate(limit.max(1));
-        return out;
+        return Ok(out);
     }
-    for &(x, y) in src.generating_edges() {
+    let edges = src.generating_edges();
+    for (i, &(x, y)) in edges.iter().enumerate() {
+        tick.step("generating arrows", i, edges.len())?;
         if !dst.le(f.objects[x.index()], f.objects[y.index()]) {
             out.push(ThinViolation::NotMonotone { x, y });
             if out.len() >= limit.max(1) {
@@ -209,7 +247,7 @@ pub fn check_monotone(
             }
         }
     }
-    out
+    Ok(out)
 }
 
 /// Checks monotonicity on every pair `x ≤ y` (quadratic; the reference for tests).
@@ -219,7 +257,8 @@ pub fn check_monotone_reference(
     f: &MonotoneMap,
     limit: usize,
 ) -> Vec<ThinViolation> {
-    let mut out = check_shape(src, dst, f);
+    let never = || false;
+    let mut out = check_shape(src, dst, f, &mut Ticker::new(&never)).unwrap_or_default();
     if !out.is_empty() {
         out.truncate(limit.max(1));
         return out;
@@ -247,14 +286,33 @@ pub fn check_thin_natural(
     require_iso: bool,
     limit: usize,
 ) -> Vec<ThinViolation> {
-    for m in [f, g] {
-        let v = check_monotone(src, dst, m, limit);
+    // A predicate that never says stop never stops the check.
+    check_thin_natural_until(src, dst, f, g, require_iso, limit, &|| false).unwrap_or_default()
+}
+
+/// [`check_thin_natural`] that asks `stop` every [`STOP_EVERY`](crate::axioms::STOP_EVERY) steps and ends with
+/// [`CheckStopped`] when it says so; a check that is not stopped returns what
+/// [`check_thin_natural`] returns.
+pub fn check_thin_natural_until(
+    src: &Preorder,
+    dst: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+    require_iso: bool,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Vec<ThinViolation>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
+    for (words, m) in [("the source functor", f), ("the target functor", g)] {
+        let v = monotone(src, dst, m, limit, &mut tick).map_err(|s| s.within(words))?;
         if !v.is_empty() {
-            return v;
+            return Ok(v);
         }
     }
+    let n = src.n_objects();
     let mut out = Vec::new();
     for x in src.objects() {
+        tick.step("objects", x.index(), n)?;
         let (fx, gx) = (f.objects[x.index()], g.objects[x.index()]);
         if !dst.le(fx, gx) {
             out.push(ThinViolation::NoComponent { object: x });
@@ -265,7 +323,7 @@ pub fn check_thin_natural(
             break;
         }
     }
-    out
+    Ok(out)
 }
 
 /// Checks an isomorphism of thin categories: monotone `f`, `g` with `g∘f = Id`, `f∘g = Id`.
@@ -275,25 +333,54 @@ pub fn check_thin_isomorphism(
     f: &MonotoneMap,
     g: &MonotoneMap,
 ) -> Result<(), ThinViolation> {
-    first(check_monotone(p, q, f, 1))?;
-    first(check_monotone(q, p, g, 1))?;
+    // A predicate that never says stop never stops the check.
+    check_thin_isomorphism_until(p, q, f, g, &|| false).unwrap_or(Ok(()))
+}
+
+/// [`check_thin_isomorphism`] that asks `stop` every [`STOP_EVERY`](crate::axioms::STOP_EVERY) steps and ends with
+/// [`CheckStopped`] (the part and how far) when it says so; a check that is not stopped returns
+/// what [`check_thin_isomorphism`] returns.
+pub fn check_thin_isomorphism_until(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), ThinViolation>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
+    if let Err(e) =
+        first(monotone(p, q, f, 1, &mut tick).map_err(|s| s.within("the forward functor"))?)
+    {
+        return Ok(Err(e));
+    }
+    if let Err(e) =
+        first(monotone(q, p, g, 1, &mut tick).map_err(|s| s.within("the backward functor"))?)
+    {
+        return Ok(Err(e));
+    }
+    let n = p.n_objects();
     for x in p.objects() {
+        tick.step("objects", x.index(), n)
+            .map_err(|s| s.within("G∘F"))?;
         if g.objects[f.objects[x.index()].index()] != x {
-            return Err(ThinViolation::NotIdentity {
+            return Ok(Err(ThinViolation::NotIdentity {
                 which: "G∘F",
                 object: x,
-            });
+            }));
         }
     }
+    let n = q.n_objects();
     for y in q.objects() {
+        tick.step("objects", y.index(), n)
+            .map_err(|s| s.within("F∘G"))?;
         if f.objects[g.objects[y.index()].index()] != y {
-            return Err(ThinViolation::NotIdentity {
+            return Ok(Err(ThinViolation::NotIdentity {
                 which: "F∘G",
                 object: y,
-            });
+            }));
         }
     }
-    Ok(())
+    Ok(Ok(()))
 }
 
 /// Checks an equivalence of thin categories: monotone `f`, `g` with `x ≅ g(f x)` for every
@@ -304,26 +391,41 @@ pub fn check_thin_equivalence(
     f: &MonotoneMap,
     g: &MonotoneMap,
 ) -> Result<(), ThinViolation> {
-    first(check_monotone(p, q, f, 1))?;
-    first(check_monotone(q, p, g, 1))?;
+    // A predicate that never says stop never stops the check.
+    check_thin_equivalence_until(p, q, f, g, &|| false).unwrap_or(Ok(()))
+}
+
+/// [`check_thin_equivalence`] that asks `stop` every [`STOP_EVERY`](crate::axioms::STOP_EVERY) steps and ends with
+/// [`CheckStopped`] (the part and how far) when it says so; a check that is not stopped returns
+/// what [`check_thin_equivalence`] returns.
+pub fn check_thin_equivalence_until(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), ThinViolation>, CheckStopped> {
+    let mut tick = Ticker::new(stop);
+    if let Err(e) =
+        first(monotone(p, q, f, 1, &mut tick).map_err(|s| s.within("the forward functor"))?)
+    {
+        return Ok(Err(e));
+    }
+    if let Err(e) =
+        first(monotone(q, p, g, 1, &mut tick).map_err(|s| s.within("the backward functor"))?)
+    {
+        return Ok(Err(e));
+    }
     let gf = f.then(g).expect("checked maps compose");
     let fg = g.then(f).expect("checked maps compose");
-    first(check_thin_natural(
-        p,
-        p,
-        &MonotoneMap::identity(p),
-        &gf,
-        true,
-        1,
-    ))?;
-    first(check_thin_natural(
-        q,
-        q,
-        &fg,
-        &MonotoneMap::identity(q),
-        true,
-        1,
-    ))
+    let unit = check_thin_natural_until(p, p, &MonotoneMap::identity(p), &gf, true, 1, stop)
+        .map_err(|s| s.within("the unit"))?;
+    if let Err(e) = first(unit) {
+        return Ok(Err(e));
+    }
+    let counit = check_thin_natural_until(q, q, &fg, &MonotoneMap::identity(q), true, 1, stop)
+        .map_err(|s| s.within("the counit"))?;
+    Ok(first(counit))
 }
 
 fn first(v: Vec<ThinViolation>) -> Result<(), ThinViolation> {
