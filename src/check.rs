@@ -16,8 +16,8 @@ use crate::core::axioms::{
     check_category, check_category_until, AssocMethod, Report, Stopped, Violation,
 };
 use crate::core::explicit::FiniteCategory;
-use crate::core::functor::{check_functor, check_natural};
-use crate::core::thin_functor::{check_monotone, check_thin_natural};
+use crate::core::functor::{check_functor_until, check_natural_until};
+use crate::core::thin_functor::{check_monotone_until, check_thin_natural_until};
 use crate::core::CategoryRef;
 use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory, TheoryError};
 use hashbrown::HashSet;
@@ -147,8 +147,49 @@ pub fn check_entry(
     }
 }
 
+/// How far the check of one entry got when its stop predicate said stop: the phase (of the
+/// axiom check, `typing`, `units`, `generating_set`, `associativity`; or `functor`, `natural`
+/// for the kernel's check of a functor or natural transformation entry), its steps done of
+/// its total, and the same in words.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct EntryStopped {
+    /// The phase.
+    pub phase: &'static str,
+    /// Its steps done.
+    pub done: u64,
+    /// Its steps in all.
+    pub total: u64,
+    /// In words: `checked associativity for 1,234 of 8,000,000,000 triples`, `the kernel's
+    /// check of the functor: 65,536 of 1,000,000 composable pairs`.
+    pub progress: String,
+}
+
+impl From<Stopped> for EntryStopped {
+    fn from(s: Stopped) -> Self {
+        EntryStopped {
+            phase: s.phase.name(),
+            done: s.done,
+            total: s.total,
+            progress: s.to_string(),
+        }
+    }
+}
+
+impl EntryStopped {
+    fn kernel(phase: &'static str, what: &str, s: crate::core::CheckStopped) -> Self {
+        EntryStopped {
+            phase,
+            done: s.done,
+            total: s.total,
+            progress: format!("the kernel's check of the {what}: {s}"),
+        }
+    }
+}
+
 /// [`check_entry`] whose axiom check asks `stop` as it goes
-/// ([`crate::core::axioms::check_category_until`]): `Err` with how far it got when it said stop.
+/// ([`crate::core::axioms::check_category_until`]), and so do the kernel's checks of a functor
+/// or natural transformation ([`crate::core::check_functor_until`] and the like): `Err` with
+/// how far it got when it said stop.
 pub fn check_entry_until(
     t: &Theory,
     e: &Entry,
@@ -156,12 +197,12 @@ pub fn check_entry_until(
     limit: usize,
     invalid: &HashSet<String>,
     stop: &dyn Fn() -> bool,
-) -> Result<Verdict, Stopped> {
+) -> Result<Verdict, EntryStopped> {
     let mut v = Verdict::new(e.name.clone(), e.kind());
     match &e.body {
         Body::Category(ce) => {
             let c = &ce.category;
-            let r: Report = check_category_until(c, m, limit, stop)?;
+            let r: Report = check_category_until(c, m, limit, stop).map_err(EntryStopped::from)?;
             v.valid = r.is_valid();
             for x in &r.violations {
                 v.errors.push(Counterexample::new(
@@ -206,12 +247,16 @@ pub fn check_entry_until(
             }
             match (&fe.map, src, dst) {
                 (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
-                    for x in check_functor(s, d, f, limit) {
+                    let vs = check_functor_until(s, d, f, limit, stop)
+                        .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
+                    for x in vs {
                         v.push(x.kind(), x.describe(s, d, f));
                     }
                 }
                 (FunctorMap::Thin(f), CategoryRef::Thin(s), CategoryRef::Thin(d)) => {
-                    for x in check_monotone(s, d, f, limit) {
+                    let vs = check_monotone_until(s, d, f, limit, stop)
+                        .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
+                    for x in vs {
                         v.push(x.kind(), x.describe(s, d, f));
                     }
                 }
@@ -260,7 +305,10 @@ pub fn check_entry_until(
                     CategoryRef::Explicit(d),
                     Some(tt),
                 ) => {
-                    for x in check_natural(s, d, ff, gg, tt, ne.iso, limit) {
+                    let vs = check_natural_until(s, d, ff, gg, tt, ne.iso, limit, stop).map_err(
+                        |x| EntryStopped::kernel("natural", "natural transformation", x),
+                    )?;
+                    for x in vs {
                         v.push(x.kind(), x.describe(s, d, ff, gg, tt));
                     }
                 }
@@ -271,7 +319,10 @@ pub fn check_entry_until(
                     CategoryRef::Thin(d),
                     None,
                 ) => {
-                    for x in check_thin_natural(s, d, ff, gg, ne.iso, limit) {
+                    let vs = check_thin_natural_until(s, d, ff, gg, ne.iso, limit, stop).map_err(
+                        |x| EntryStopped::kernel("natural", "natural transformation", x),
+                    )?;
+                    for x in vs {
                         v.push(x.kind(), x.describe(s, d, ff));
                     }
                 }
@@ -320,7 +371,9 @@ pub struct CheckStopped {
     /// read line by line; the JSON record then has no `of`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub of: Option<usize>,
-    /// The phase of the axiom check (`typing`, `units`, `generating_set`, `associativity`).
+    /// The phase of the axiom check (`typing`, `units`, `generating_set`, `associativity`), of
+    /// the kernel's check of a functor or natural transformation entry (`functor`, `natural`),
+    /// or `reading`.
     pub phase: &'static str,
     /// The steps of that phase done.
     pub done: u64,
@@ -331,15 +384,15 @@ pub struct CheckStopped {
 }
 
 impl CheckStopped {
-    fn new(name: String, position: usize, of: Option<usize>, s: Stopped) -> Self {
+    fn new(name: String, position: usize, of: Option<usize>, s: EntryStopped) -> Self {
         CheckStopped {
             name,
             position,
             of,
-            phase: s.phase.name(),
+            phase: s.phase,
             done: s.done,
             total: s.total,
-            progress: s.to_string(),
+            progress: s.progress,
         }
     }
 }
@@ -525,10 +578,11 @@ pub fn check_table_lines_until<E: From<CheckError>>(
             format!("{file}:{k}"),
             k,
             n_lines,
-            Stopped {
-                phase: crate::core::axioms::Phase::Typing,
+            EntryStopped {
+                phase: "reading",
                 done: 0,
                 total: 0,
+                progress: String::new(),
             },
         )
     };
@@ -551,7 +605,8 @@ pub fn check_table_lines_until<E: From<CheckError>>(
         let mut v = Verdict::new(format!("{file}:{k}"), "table");
         v.valid = false;
         v.sizes.line = Some(k);
-        let stopped_at = |s: Stopped| CheckStopped::new(format!("{file}:{k}"), k, n_lines, s);
+        let stopped_at =
+            |s: Stopped| CheckStopped::new(format!("{file}:{k}"), k, n_lines, s.into());
         if stop() {
             out.stopped = Some(reading(k, format!("table line {k} not started")));
             return Ok(out);

@@ -352,5 +352,5 @@ pub fn lexmin_form_within(
         objects[x.index()] = arrows[c.identity(x).index()];
     }
     let certificate = cert.iter().map(|&x| x as u32).collect();
-    super::relabelled(c, arrows, objects, certificate, s.stats)
+    super::relabelled(c, arrows, objects, certificate, s.stats, budget)
 }

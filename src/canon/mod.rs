@@ -47,7 +47,7 @@ pub mod lexmin;
 pub mod refine;
 pub mod search;
 
-use crate::core::functor::{check_isomorphism, Functor, IsoWitness};
+use crate::core::functor::{check_isomorphism_until, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
 use crate::search::budget::Budget;
@@ -82,7 +82,7 @@ pub enum CanonError {
     /// The deadline of the budget passed first (the answer is "undecided").
     OutOfTime {
         /// The phase: `initial colouring`, `colour refinement`, `canonical search`,
-        /// `certificate of a leaf`.
+        /// `certificate of a leaf`, `kernel check of the relabelling`.
         phase: &'static str,
         /// How far it got, in words (counters of the search included).
         progress: String,
@@ -159,6 +159,18 @@ impl Canonical {
     /// Re-checks with the core that the relabelling is an isomorphism from `source` onto the
     /// canonical category ([`canonical_form`] has done so before returning).
     pub fn verify(&self, source: &Category) -> Result<(), CanonError> {
+        // A predicate that never says stop never stops the check.
+        self.verify_until(source, &|| false)
+    }
+
+    /// [`Canonical::verify`] that asks `stop` as the kernel's check goes
+    /// ([`crate::core::check_isomorphism_until`]); [`CanonError::OutOfTime`] (phase `kernel
+    /// check of the relabelling`) when it says stop.
+    pub fn verify_until(
+        &self,
+        source: &Category,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<(), CanonError> {
         let inv = |p: &[usize]| {
             let mut v = vec![0usize; p.len()];
             for (i, &x) in p.iter().enumerate() {
@@ -175,14 +187,20 @@ impl Canonical {
             objects: io.iter().map(|&x| oid(x)).collect(),
             arrows: ia.iter().map(|&a| aid(a)).collect(),
         };
-        check_isomorphism(
+        check_isomorphism_until(
             source,
             &self.category,
             &IsoWitness {
                 forward: fwd,
                 backward: bwd,
             },
+            stop,
         )
+        .map_err(|s| CanonError::OutOfTime {
+            phase: "kernel check of the relabelling",
+            progress: s.to_string(),
+            nodes: self.stats.nodes,
+        })?
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))
     }
 }
@@ -251,7 +269,7 @@ pub fn canonical_form_within(
     for (i, x) in xs.iter().enumerate() {
         objects[x.index()] = i;
     }
-    relabelled(c, arrows, objects, cert, stats)
+    relabelled(c, arrows, objects, cert, stats, budget)
 }
 
 /// The canonical form of `c` under the relabelling `arrows`, `objects` (new labels), with its
@@ -263,6 +281,7 @@ fn relabelled(
     objects: Vec<usize>,
     certificate: Vec<u32>,
     stats: SearchStats,
+    budget: &Budget,
 ) -> Result<Canonical, CanonError> {
     let (category, _) = crate::construct::relabel(c, &objects, &arrows)
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
@@ -273,6 +292,6 @@ fn relabelled(
         certificate,
         stats,
     };
-    cf.verify(c)?;
+    cf.verify_until(c, &|| budget.expired())?;
     Ok(cf)
 }

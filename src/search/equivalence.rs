@@ -18,12 +18,12 @@ use super::candidate::{
 };
 use super::error::SearchError;
 use super::iso::{any_isomorphism, as_preorder, isomorphism, Answer, AnyIso, Decision, NotThin};
-use super::skeleton::skeleton;
+use super::skeleton::skeleton_within;
 use super::thin::{component_isomorphism, equivalence_from_matching, Matching};
 use crate::core::functor::inverse;
-use crate::core::thin_functor::{check_thin_equivalence, MonotoneMap};
+use crate::core::thin_functor::{check_thin_equivalence_until, MonotoneMap};
 use crate::core::{
-    check_equivalence, Category, Checked, EquivalenceWitness, Functor, NaturalTransformation,
+    check_equivalence_until, Category, Checked, EquivalenceWitness, Functor, NaturalTransformation,
     Preorder,
 };
 
@@ -44,7 +44,23 @@ pub fn equivalence(
     d: &Category,
     budget: &Budget,
 ) -> Result<Answer<EquivalenceWitness>, SearchError> {
-    let (sc, sd) = (skeleton(c)?, skeleton(d)?);
+    let skel = |x: &Category, which: &str| match skeleton_within(x, budget) {
+        Ok(r) => r.map(Ok),
+        Err(s) => Ok(Err(Answer {
+            decision: Decision::Undecided(format!(
+                "the time limit ran out in the skeleton of the {which} category: {s}"
+            )),
+            nodes: 0,
+        })),
+    };
+    let sc = match skel(c, "first")? {
+        Ok(s) => s,
+        Err(a) => return Ok(a),
+    };
+    let sd = match skel(d, "second")? {
+        Ok(s) => s,
+        Err(a) => return Ok(a),
+    };
     if sc.category.n_objects() != sd.category.n_objects() {
         return Ok(Answer {
             decision: Decision::No(format!(
@@ -98,9 +114,15 @@ pub fn equivalence(
         unit,
         counit,
     };
-    check_equivalence(c, d, &w).map_err(|e| SearchError::rejected("the equivalence found", e))?;
+    let decision = match check_equivalence_until(c, d, &w, &|| budget.expired()) {
+        Err(s) => Decision::Undecided(super::iso::kernel_stopped(&s)),
+        Ok(v) => {
+            v.map_err(|e| SearchError::rejected("the equivalence found", e))?;
+            Decision::Yes(w)
+        }
+    };
     Ok(Answer {
-        decision: Decision::Yes(w),
+        decision,
         nodes: r.nodes,
     })
 }
@@ -116,9 +138,13 @@ pub fn thin_equivalence(
     let decision = match m {
         Matching::Found(m) => {
             let (f, g) = equivalence_from_matching(p, q, &m);
-            check_thin_equivalence(p, q, &f, &g)
-                .map_err(|e| SearchError::rejected("the equivalence found", e.kind()))?;
-            Decision::Yes((f, g))
+            match check_thin_equivalence_until(p, q, &f, &g, &|| budget.expired()) {
+                Err(s) => Decision::Undecided(super::iso::kernel_stopped(&s)),
+                Ok(r) => {
+                    r.map_err(|e| SearchError::rejected("the equivalence found", e.kind()))?;
+                    Decision::Yes((f, g))
+                }
+            }
         }
         Matching::None(r) => Decision::No(format!("the skeletons are not isomorphic: {r}")),
         Matching::Undecided(s) => Decision::Undecided(format!(

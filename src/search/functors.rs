@@ -46,7 +46,9 @@
 use super::budget::{Budget, Completion, SearchStats};
 use super::error::SearchError;
 use super::props::{arrow_props, ArrowProps};
-use crate::core::{check_functor, ArrowId, Category, FiniteCategory, Functor, ObjId};
+use crate::core::{
+    check_functor, check_functor_until, ArrowId, Category, FiniteCategory, Functor, ObjId,
+};
 
 const NONE: u32 = u32::MAX;
 
@@ -774,8 +776,17 @@ pub fn search(
         }
     }
     let mut rejected = None;
-    let stats = search_unchecked(src, dst, cons, budget, |f| {
-        if let Some(v) = check_functor(src, dst, f, 1).into_iter().next() {
+    let mut stopped = false;
+    let mut stats = search_unchecked(src, dst, cons, budget, |f| {
+        let vs = match check_functor_until(src, dst, f, 1, &|| budget.expired()) {
+            Ok(vs) => vs,
+            Err(_) => {
+                // The clock ran out in the re-check: this functor is not counted.
+                stopped = true;
+                return false;
+            }
+        };
+        if let Some(v) = vs.into_iter().next() {
             rejected = Some(SearchError::rejected(
                 "a functor found",
                 v.describe(src, dst, f),
@@ -784,6 +795,10 @@ pub fn search(
         }
         visit(f)
     });
+    if stopped {
+        stats.found = stats.found.saturating_sub(1);
+        stats.completion = Completion::OutOfBudget;
+    }
     match rejected {
         Some(e) => Err(e),
         None => Ok(stats),

@@ -79,7 +79,7 @@ use super::invariants::{first_difference, refine, Colours, Refined};
 use super::iso::{inverse_functor, Answer, Decision};
 use super::props::arrow_props;
 use crate::core::{
-    check_isomorphism, ArrowId, Category, FiniteCategory, Functor, IsoWitness, ObjId,
+    check_isomorphism_until, ArrowId, Category, FiniteCategory, Functor, IsoWitness, ObjId,
 };
 use hashbrown::HashMap;
 
@@ -654,9 +654,13 @@ pub(crate) fn after_refinement(
                 backward: inverse_functor(c, d, &forward),
                 forward,
             };
-            check_isomorphism(c, d, &w)
-                .map_err(|e| SearchError::rejected("the isomorphism found", e))?;
-            Decision::Yes(w)
+            match check_isomorphism_until(c, d, &w, &|| budget.expired()) {
+                Err(st) => Decision::Undecided(super::iso::kernel_stopped(&st)),
+                Ok(r) => {
+                    r.map_err(|e| SearchError::rejected("the isomorphism found", e))?;
+                    Decision::Yes(w)
+                }
+            }
         }
         Outcome::Exhausted => Decision::No(format!(
             "exhausted search over the images of a generating set of {k} arrow{} ({}): no choice consistent with the invariants extends by composition to an isomorphism ({} nodes)",

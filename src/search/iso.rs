@@ -37,8 +37,10 @@ use super::error::SearchError;
 use super::functors::{first_unchecked, Colouring, Constraints};
 use super::invariants::{first_difference, refine, Refined};
 use super::thin::{component_isomorphism, iso_from_matching, Matching};
-use crate::core::thin_functor::{check_thin_isomorphism, MonotoneMap};
-use crate::core::{check_isomorphism, ArrowId, Category, Checked, FiniteCategory, Functor, ObjId};
+use crate::core::thin_functor::{check_thin_isomorphism_until, MonotoneMap};
+use crate::core::{
+    check_isomorphism_until, ArrowId, Category, Checked, FiniteCategory, Functor, ObjId,
+};
 use crate::core::{IsoWitness, Preorder, ThinError};
 use std::fmt;
 
@@ -122,6 +124,13 @@ pub(crate) fn inverse_functor(c: &FiniteCategory, d: &FiniteCategory, f: &Functo
     Functor { objects, arrows }
 }
 
+/// The undecided reason of a witness whose kernel re-check the clock stopped: `the time limit
+/// ran out in the kernel's check of the witness: the forward functor: 65,536 of 1,000,000
+/// composable pairs`.
+pub(crate) fn kernel_stopped(s: &crate::core::CheckStopped) -> String {
+    format!("the time limit ran out in the kernel's check of the witness: {s}")
+}
+
 fn out_of_budget(stats: &SearchStats, what: &str) -> String {
     format!(
         "search budget exhausted after {} nodes without finding {what} or ruling it out",
@@ -190,9 +199,13 @@ pub fn isomorphism(
                 backward: inverse_functor(c, d, &f),
                 forward: f,
             };
-            check_isomorphism(c, d, &w)
-                .map_err(|e| SearchError::rejected("the isomorphism found", e))?;
-            Decision::Yes(w)
+            match check_isomorphism_until(c, d, &w, &|| budget.expired()) {
+                Err(s) => Decision::Undecided(kernel_stopped(&s)),
+                Ok(r) => {
+                    r.map_err(|e| SearchError::rejected("the isomorphism found", e))?;
+                    Decision::Yes(w)
+                }
+            }
         }
         None if stats.completion == Completion::Complete => Decision::No(format!(
             "exhausted search: the invariants agree, but no colour-preserving bijection is a functor ({} nodes)",
@@ -227,9 +240,13 @@ pub fn thin_isomorphism(
     let decision = match m {
         Matching::Found(m) => {
             let (f, g) = iso_from_matching(p, q, &m);
-            check_thin_isomorphism(p, q, &f, &g)
-                .map_err(|e| SearchError::rejected("the isomorphism found", e.kind()))?;
-            Decision::Yes((f, g))
+            match check_thin_isomorphism_until(p, q, &f, &g, &|| budget.expired()) {
+                Err(s) => Decision::Undecided(kernel_stopped(&s)),
+                Ok(r) => {
+                    r.map_err(|e| SearchError::rejected("the isomorphism found", e.kind()))?;
+                    Decision::Yes((f, g))
+                }
+            }
         }
         Matching::None(r) => Decision::No(r),
         Matching::Undecided(s) => Decision::Undecided(out_of_budget(&s, "an isomorphism")),

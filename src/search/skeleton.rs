@@ -42,7 +42,8 @@ use crate::core::axioms::grouped;
 use crate::core::functor::inverse;
 use crate::core::AssocMethod;
 use crate::core::{
-    check_equivalence, ArrowId, Category, EquivalenceWitness, Functor, NaturalTransformation, ObjId,
+    check_equivalence_until, ArrowId, Category, EquivalenceWitness, Functor, NaturalTransformation,
+    ObjId,
 };
 
 /// The skeleton of an explicit category with the equivalence witnessing it.
@@ -95,9 +96,8 @@ impl std::fmt::Display for SkeletonStopped {
 }
 
 /// [`skeleton`] that reads `budget`'s clock in every phase: finding the invertible arrows,
-/// building the skeleton's table, the kernel's check of its axioms, and the retraction (the
-/// final kernel check of the equivalence, `O(composable pairs)`, is not interrupted). The
-/// outer `Err` says where the deadline stopped it.
+/// building the skeleton's table, the kernel's check of its axioms, the retraction and the
+/// final kernel check of the equivalence. The outer `Err` says where the deadline stopped it.
 pub fn skeleton_within(
     c: &Category,
     budget: &Budget,
@@ -310,8 +310,15 @@ fn skeleton_from(
             progress: "not started (the skeleton and its retraction were built)".into(),
         });
     }
-    tri!(check_equivalence(c, &sk, &witness)
-        .map_err(|e| SearchError::rejected("the skeleton's equivalence", e)));
+    match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
+        Err(s) => {
+            return Err(SkeletonStopped {
+                phase: "kernel check of the equivalence",
+                progress: s.to_string(),
+            })
+        }
+        Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton's equivalence", e))),
+    }
     Ok(Ok(Skeleton {
         classes,
         representatives: reps,

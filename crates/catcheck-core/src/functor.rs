@@ -237,7 +237,10 @@ pub struct CheckStopped {
     /// The part of a witness being checked (`the forward functor`, `G∘F`, `the unit, the target
     /// functor`), or empty for a lone functor or transformation.
     pub which: String,
-    /// What `done` and `total` count: `arrows`, `objects`, `composable pairs`.
+    /// What `done` and `total` count: `objects mapped`, `arrows mapped`, `arrows typed`,
+    /// `identities`, `composable pairs` (a functor); `components typed`, `naturality squares`,
+    /// `components inverted` (a natural transformation); `objects` (a round trip against the
+    /// identity); `generating arrows`, `components` (thin categories).
     pub unit: &'static str,
     /// How many were checked.
     pub done: u64,
@@ -347,7 +350,7 @@ pub fn check_functor_until(
     }
     let (n_obj, n_arr) = (src.n_objects(), src.n_arrows());
     for x in src.objects() {
-        tick.step("objects", x.index(), n_obj)?;
+        tick.step("objects mapped", x.index(), n_obj)?;
         let i = fun.objects[x.index()].index();
         if i >= dst.n_objects() {
             out.push(FunctorViolation::ObjectOutOfRange {
@@ -357,7 +360,7 @@ pub fn check_functor_until(
         }
     }
     for a in src.arrows() {
-        tick.step("arrows", a.index(), n_arr)?;
+        tick.step("arrows mapped", a.index(), n_arr)?;
         let i = fun.arrows[a.index()].index();
         if i >= dst.n_arrows() {
             out.push(FunctorViolation::ArrowOutOfRange { arrow: a, image: i });
@@ -371,7 +374,7 @@ pub fn check_functor_until(
     let fa = |a: ArrowId| fun.arrows[a.index()];
     let mut typed = true;
     for f in src.arrows() {
-        tick.step("arrows", f.index(), n_arr)?;
+        tick.step("arrows typed", f.index(), n_arr)?;
         let img = fa(f);
         if dst.dom(img) != fo(src.dom(f)) || dst.cod(img) != fo(src.cod(f)) {
             typed = false;
@@ -382,7 +385,7 @@ pub fn check_functor_until(
         }
     }
     for x in src.objects() {
-        tick.step("objects", x.index(), n_obj)?;
+        tick.step("identities", x.index(), n_obj)?;
         if fa(src.identity(x)) != dst.identity(fo(x)) {
             out.push(FunctorViolation::Identity { object: x });
             if out.len() >= limit {
@@ -645,7 +648,7 @@ pub fn check_natural_until(
     let (n_obj, n_arr) = (src.n_objects(), src.n_arrows());
     let mut out = Vec::new();
     for x in src.objects() {
-        tick.step("objects", x.index(), n_obj)?;
+        tick.step("components typed", x.index(), n_obj)?;
         let c = t.components[x.index()];
         if c.index() >= dst.n_arrows() {
             out.push(NaturalityViolation::ArrowOutOfRange {
@@ -661,7 +664,7 @@ pub fn check_natural_until(
         return Ok(out);
     }
     for a in src.arrows() {
-        tick.step("arrows", a.index(), n_arr)?;
+        tick.step("naturality squares", a.index(), n_arr)?;
         let (x, y) = (src.dom(a), src.cod(a));
         let left = dst.compose(t.components[y.index()], f.arrows[a.index()]);
         let right = dst.compose(g.arrows[a.index()], t.components[x.index()]);
@@ -674,7 +677,7 @@ pub fn check_natural_until(
     }
     if require_iso {
         for x in src.objects() {
-            tick.step("objects", x.index(), n_obj)?;
+            tick.step("components inverted", x.index(), n_obj)?;
             if inverse(dst, t.components[x.index()]).is_none() {
                 out.push(NaturalityViolation::NotInvertible { object: x });
                 if out.len() >= limit {

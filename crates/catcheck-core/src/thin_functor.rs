@@ -189,7 +189,7 @@ fn check_shape(
     let n = src.n_objects();
     let mut out = Vec::new();
     for x in src.objects() {
-        tick.step("objects", x.index(), n)?;
+        tick.step("objects mapped", x.index(), n)?;
         if f.objects[x.index()].index() >= dst.n_objects() {
             out.push(ThinViolation::OutOfRange {
                 object: x,
@@ -312,7 +312,7 @@ pub fn check_thin_natural_until(
     let n = src.n_objects();
     let mut out = Vec::new();
     for x in src.objects() {
-        tick.step("objects", x.index(), n)?;
+        tick.step("components", x.index(), n)?;
         let (fx, gx) = (f.objects[x.index()], g.objects[x.index()]);
         if !dst.le(fx, gx) {
             out.push(ThinViolation::NoComponent { object: x });

@@ -46,8 +46,11 @@ fn explicit_checks_stop_at_once_and_give_the_verdict_without_stopping() {
         components: c.arrows().collect(),
     };
     let s = check_functor_until(&c, &c, &id, 1, &yes).unwrap_err();
-    assert_eq!((s.done, s.total, s.unit), (0, u64::from(N), "objects"));
-    assert_eq!(s.to_string(), "0 of 200,000 objects");
+    assert_eq!(
+        (s.done, s.total, s.unit),
+        (0, u64::from(N), "objects mapped")
+    );
+    assert_eq!(s.to_string(), "0 of 200,000 objects mapped");
     assert_eq!(
         check_functor_until(&c, &c, &id, 1, &no).unwrap(),
         check_functor(&c, &c, &id, 1)
@@ -126,7 +129,10 @@ fn thin_checks_stop_at_once_and_give_the_verdict_without_stopping() {
     let p = chain(M as usize);
     let id = MonotoneMap::identity(&p);
     let s = check_monotone_until(&p, &p, &id, 1, &yes).unwrap_err();
-    assert_eq!((s.done, s.total, s.unit), (0, u64::from(M), "objects"));
+    assert_eq!(
+        (s.done, s.total, s.unit),
+        (0, u64::from(M), "objects mapped")
+    );
     assert!(check_monotone_until(&p, &p, &id, 1, &no)
         .unwrap()
         .is_empty());
