@@ -19,7 +19,7 @@ use catcheck::core::{
 use catcheck::mob::read::load_file;
 use catcheck::progress::Bar;
 use catcheck::search::certificate::{
-    certificate, verify_owned as verify_cert, CertError, Claim, Witness,
+    certificate, verify_owned_until as verify_cert, CertError, Claim, Witness,
 };
 use catcheck::search::emit::{
     functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, NamedFunctor as NamedMap,
@@ -1260,13 +1260,20 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 /// Runs `catcheck verify`.
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     // The clock starts before the certificate is read: the reading looks at it.
-    let _clock = super::check::start_budget(a.timeout, None)?;
+    let budget = super::check::start_budget(a.timeout, None)?;
     let file = catcheck::theory::input_name(&a.certificate);
     let text = match read_text(&a.certificate) {
         Ok(t) => t,
         Err(e) => return load_failed("verify", a.json, a.timeout, read_fail(e, &file)),
     };
-    let (code, out) = match verify_cert(text) {
+    let verdict = match verify_cert(text, &|| budget.expired()) {
+        Ok(r) => r,
+        Err(s) => {
+            let stopped = LoadFail::Stopped(format!("{file}: stopped in {s}"), "kernel check");
+            return load_failed("verify", a.json, a.timeout, stopped);
+        }
+    };
+    let (code, out) = match verdict {
         Ok(v) => (
             EXIT_HOLDS,
             json!({"command": "verify", "file": file, "verified": true, "claim": v.claim.name(), "kind": v.kind,

@@ -14,7 +14,8 @@ use crate::core::{AnyCategory, EquivalenceWitness, Functor, IsoWitness, NaturalT
 use serde_json::{json, Value};
 
 pub use catcheck_core::certificate::{
-    verify, verify_owned, CertError, Claim, Malformed, Rejection, Side, Verified,
+    verify, verify_owned, verify_owned_until, CertError, Claim, Malformed, Rejection, Side,
+    Verified, VerifyStopped,
 };
 
 /// A witness to be written.

@@ -64,12 +64,13 @@ mod tape;
 
 use crate::category::{Checked, InvalidCategory};
 use crate::functor::{
-    check_equivalence, check_functor, check_isomorphism, EquivalenceWitness, Functor,
-    FunctorViolation, IsoWitness, NaturalTransformation, WitnessError,
+    check_equivalence_until, check_functor_until, check_isomorphism_until, EquivalenceWitness,
+    Functor, FunctorViolation, IsoWitness, NaturalTransformation, WitnessError,
 };
 use crate::ids::{ArrowId, ObjId, MAX_ID};
 use crate::thin_functor::{
-    check_monotone, check_thin_equivalence, check_thin_isomorphism, MonotoneMap, ThinViolation,
+    check_monotone_until, check_thin_equivalence_until, check_thin_isomorphism_until, MonotoneMap,
+    ThinViolation,
 };
 use crate::AnyCategory;
 pub use json::MAX_CERTIFICATE_BYTES;
@@ -249,26 +250,98 @@ const TOP_KEYS: &[&str] = &["catcheck_certificate", "claim", "left", "right", "w
 
 /// Re-checks a certificate with this crate only. See the module documentation.
 pub fn verify(text: &str) -> Result<Verified, CertError> {
-    verify_doc(&json::parse_strict(text)?)
+    // A predicate that never says stop never stops the check.
+    match verify_doc(&json::parse_strict(text)?, &|| false) {
+        Ok(v) => Ok(v),
+        Err(Fail::Cert(e)) => Err(e),
+        Err(Fail::Stopped(s)) => Err(CertError::Malformed(Malformed {
+            at: "(root)".to_string(),
+            message: format!("internal error: stopped without a stop predicate: {s}"),
+        })),
+    }
 }
 
 /// [`verify`] of a text the caller gives up: it is dropped as soon as it is parsed, so that a
 /// large certificate is not held twice (as text and as its compact tree) while it is checked.
 pub fn verify_owned(text: String) -> Result<Verified, CertError> {
-    let doc = json::parse_strict(&text)?;
-    drop(text);
-    verify_doc(&doc)
+    // A predicate that never says stop never stops the check.
+    match verify_owned_until(text, &|| false) {
+        Ok(r) => r,
+        Err(s) => Err(CertError::Malformed(Malformed {
+            at: "(root)".to_string(),
+            message: format!("internal error: stopped without a stop predicate: {s}"),
+        })),
+    }
 }
 
-fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
+/// Where [`verify_owned_until`] stopped because its predicate said so: the phase (`the
+/// kernel's check of the left category`, `... of the right category`, `... of the witness`)
+/// and how far it got, in words.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct VerifyStopped {
+    /// The phase.
+    pub phase: &'static str,
+    /// How far it got.
+    pub progress: String,
+}
+
+/// `the kernel's check of the witness: the forward functor: 65,536 of 1,000,000 composable
+/// pairs`.
+impl fmt::Display for VerifyStopped {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.phase, self.progress)
+    }
+}
+
+/// [`verify_owned`] whose checks, once the text is parsed, ask `stop` as they go (the axiom
+/// checks of the two categories, [`crate::check_category_until`], and the witness's,
+/// [`crate::check_isomorphism_until`] and the like): the outer `Err` says where it stopped.
+pub fn verify_owned_until(
+    text: String,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<Verified, CertError>, VerifyStopped> {
+    let doc = match json::parse_strict(&text) {
+        Ok(d) => d,
+        Err(e) => return Ok(Err(e)),
+    };
+    drop(text);
+    match verify_doc(&doc, stop) {
+        Ok(v) => Ok(Ok(v)),
+        Err(Fail::Cert(e)) => Ok(Err(e)),
+        Err(Fail::Stopped(s)) => Err(s),
+    }
+}
+
+/// Why [`verify_doc`] did not verify: the certificate's error, or the stop predicate.
+enum Fail {
+    Cert(CertError),
+    Stopped(VerifyStopped),
+}
+
+impl From<CertError> for Fail {
+    fn from(e: CertError) -> Self {
+        Fail::Cert(e)
+    }
+}
+
+fn witness_stopped(s: crate::functor::CheckStopped) -> Fail {
+    Fail::Stopped(VerifyStopped {
+        phase: "the kernel's check of the witness",
+        progress: s.to_string(),
+    })
+}
+
+fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail> {
     let root = Node::root(doc.root());
     root.only_keys(TOP_KEYS)?;
     let version = root.require("catcheck_certificate")?;
     if version.value.as_u64() != Some(1) {
-        return Err(version.fail(format!(
-            "expected version 1, found {}",
-            describe(version.value)
-        )));
+        return Err(version
+            .fail(format!(
+                "expected version 1, found {}",
+                describe(version.value)
+            ))
+            .into());
     }
     let claim_node = root.require("claim")?;
     let claim = claim_node
@@ -282,20 +355,35 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
     let right_node = root.require("right")?;
     let (right_name, right) = entry::read_entry(right_node)?;
     if left_name == right_name {
-        return Err(right_node.require("name")?.fail(format!(
-            "duplicate entry name {right_name:?} (left has it too)"
-        )));
+        return Err(right_node
+            .require("name")?
+            .fail(format!(
+                "duplicate entry name {right_name:?} (left has it too)"
+            ))
+            .into());
     }
     if left.kind() != right.kind() {
-        return Err(root.fail(format!(
-            "left and right must both be explicit (\"category\") or both thin, found {} and {}",
-            left.kind(),
-            right.kind()
-        )));
+        return Err(root
+            .fail(format!(
+                "left and right must both be explicit (\"category\") or both thin, found {} and {}",
+                left.kind(),
+                right.kind()
+            ))
+            .into());
     }
-    let check = |side: Side, c: AnyCategory| {
-        c.check()
-            .map_err(|error| CertError::Rejected(Rejection::NotACategory { side, error }))
+    let check = |side: Side, c: AnyCategory| -> Result<Checked, Fail> {
+        match c.check_until(stop) {
+            Err(s) => Err(Fail::Stopped(VerifyStopped {
+                phase: match side {
+                    Side::Left => "the kernel's check of the left category",
+                    Side::Right => "the kernel's check of the right category",
+                },
+                progress: s.to_string(),
+            })),
+            Ok(r) => Ok(
+                r.map_err(|error| CertError::Rejected(Rejection::NotACategory { side, error }))?
+            ),
+        }
     };
     let left = check(Side::Left, left)?;
     let right = check(Side::Right, right)?;
@@ -313,12 +401,15 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
             let forward = functor_of(witness.require("forward")?)?;
             match claim {
                 Claim::Functor => {
-                    if let Some(v) = check_functor(c, d, &forward, 1).into_iter().next() {
+                    let vs =
+                        check_functor_until(c, d, &forward, 1, stop).map_err(witness_stopped)?;
+                    if let Some(v) = vs.into_iter().next() {
                         let description = v.describe(c, d, &forward);
                         return Err(rejected(Rejection::NotAFunctor {
                             violation: v,
                             description,
-                        }));
+                        })
+                        .into());
                     }
                 }
                 Claim::Isomorphism => {
@@ -326,7 +417,9 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
                         forward,
                         backward: functor_of(witness.require("backward")?)?,
                     };
-                    check_isomorphism(c, d, &w).map_err(|e| rejected(Rejection::Witness(e)))?;
+                    check_isomorphism_until(c, d, &w, stop)
+                        .map_err(witness_stopped)?
+                        .map_err(|e| rejected(Rejection::Witness(e)))?;
                 }
                 Claim::Equivalence => {
                     let w = EquivalenceWitness {
@@ -335,7 +428,9 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
                         unit: transformation_of(witness.require("unit")?)?,
                         counit: transformation_of(witness.require("counit")?)?,
                     };
-                    check_equivalence(c, d, &w).map_err(|e| rejected(Rejection::Witness(e)))?;
+                    check_equivalence_until(c, d, &w, stop)
+                        .map_err(witness_stopped)?
+                        .map_err(|e| rejected(Rejection::Witness(e)))?;
                 }
             }
             Ok(Verified {
@@ -347,22 +442,26 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
             let forward = monotone_of(witness.require("forward")?)?;
             match claim {
                 Claim::Functor => {
-                    if let Some(v) = check_monotone(p, q, &forward, 1).into_iter().next() {
+                    let vs =
+                        check_monotone_until(p, q, &forward, 1, stop).map_err(witness_stopped)?;
+                    if let Some(v) = vs.into_iter().next() {
                         let description = v.describe(p, q, &forward);
                         return Err(rejected(Rejection::NotMonotone {
                             violation: v,
                             description,
-                        }));
+                        })
+                        .into());
                     }
                 }
                 Claim::Isomorphism | Claim::Equivalence => {
                     let backward = monotone_of(witness.require("backward")?)?;
                     let r = if claim == Claim::Isomorphism {
-                        check_thin_isomorphism(p, q, &forward, &backward)
+                        check_thin_isomorphism_until(p, q, &forward, &backward, stop)
                     } else {
-                        check_thin_equivalence(p, q, &forward, &backward)
+                        check_thin_equivalence_until(p, q, &forward, &backward, stop)
                     };
-                    r.map_err(|v| rejected(Rejection::ThinWitness(v)))?;
+                    r.map_err(witness_stopped)?
+                        .map_err(|v| rejected(Rejection::ThinWitness(v)))?;
                 }
             }
             Ok(Verified {
@@ -371,7 +470,9 @@ fn verify_doc(doc: &tape::Doc) -> Result<Verified, CertError> {
             })
         }
         // Unreachable after the kind comparison above; refused rather than assumed.
-        _ => Err(root.fail("left and right must both be explicit (\"category\") or both thin")),
+        _ => Err(root
+            .fail("left and right must both be explicit (\"category\") or both thin")
+            .into()),
     }
 }
 
