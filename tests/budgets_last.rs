@@ -1,0 +1,145 @@
+//! Issue 13, "Budgets everywhere", for the last steps that were not interrupted: the kernel's
+//! checks of a functor or natural transformation entry of `check`, and the re-checks of the
+//! witnesses (skeleton, iso, equivalence, canon, verify) once the search is done. The step
+//! budget of `check` (`--max-steps`, counted by the kernel in blocks of 65,536) stops them at
+//! a known place, so the phase is checked exactly; `--timeout 1` on inputs whose loading and
+//! checking take longer stops within the issue's bound (10% or 0.2 s, with the slack of
+//! tests/budgets.rs). Inputs are generated here.
+
+use catcheck_gen::cli::last_json;
+use catcheck_gen::files::{discrete_theory, fresh_dir};
+use std::path::{Path, PathBuf};
+use std::time::Duration;
+
+fn run(args: &[&str]) -> (i32, String, String, Duration) {
+    catcheck_gen::cli::run_timed(env!("CARGO_BIN_EXE_catcheck"), args)
+}
+
+/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+fn bound(limit: f64) -> Duration {
+    catcheck_gen::cli::timeout_bound(limit)
+}
+
+/// A theory file with the explicit discrete category `D` of `n` objects and the identity
+/// functor entry `F: D → D`.
+fn discrete_with_functor(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let map: Vec<String> = (0..n).map(|i| format!("\"o{i}\":\"o{i}\"")).collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"D","objects":[{}],"arrows":[]}},{{"kind":"functor","name":"F","source":"D","target":"D","objects":{{{}}},"arrows":{{}}}}]}}"#,
+        objs.join(","),
+        map.join(",")
+    );
+    let p = d.join(format!("discrete_functor_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+/// A theory file with the thin chain `C` of `n` objects, the identity functor `F: C → C` and
+/// the identity natural isomorphism `t: F ⇒ F`.
+fn chain_with_functor(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let rel: Vec<String> = (1..n)
+        .map(|i| format!("[\"o{}\",\"o{i}\"]", i - 1))
+        .collect();
+    let map: Vec<String> = (0..n).map(|i| format!("\"o{i}\":\"o{i}\"")).collect();
+    let text = format!(
+        r#"{{"catcheck":1,"entries":[{{"kind":"thin","name":"C","objects":[{}],"relation":[{}]}},{{"kind":"functor","name":"F","source":"C","target":"C","objects":{{{}}}}},{{"kind":"natural","name":"t","source":"F","target":"F","iso":true}}]}}"#,
+        objs.join(","),
+        rel.join(","),
+        map.join(",")
+    );
+    let p = d.join(format!("chain_functor_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn the_functor_entry_of_check_is_stopped_in_the_kernel_check_of_the_functor() {
+    let d = fresh_dir("last-check-functor");
+    let p = discrete_with_functor(&d, 300_000);
+    let s = p.to_string_lossy().into_owned();
+    // Without a budget both entries are valid.
+    let (code, out, err, _) = run(&["check", &s]);
+    assert_eq!(code, 0, "{out} {err}");
+    assert!(out.contains("F: functor D → D: valid"), "{out}");
+    // The axioms of D take fewer than 1,000,000 steps, the functor's check 1,500,000 more
+    // (five passes of 300,000 objects, arrows or composable pairs): 1,500,000 stops inside it.
+    let (code, out, err, _) = run(&["check", &s, "--max-steps", "1500000", "--json"]);
+    assert_eq!(code, 3, "{out} {err}");
+    let j = last_json(&out);
+    assert_eq!(j["undecided"], true, "{out}");
+    assert_eq!(j["name"], "F", "{out}");
+    assert_eq!(j["phase"], "functor", "{out}");
+    assert_eq!(j["position"], 2, "{out}");
+    let progress = j["progress"].as_str().unwrap_or("");
+    assert!(
+        progress.starts_with("the kernel's check of the functor: "),
+        "{out}"
+    );
+    assert!(j["done"].as_u64() < j["total"].as_u64(), "{out}");
+    // D's verdict came first.
+    assert!(out.contains(r#""name":"D""#), "{out}");
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn thin_functor_and_natural_entries_are_stopped_in_their_kernel_checks() {
+    let d = fresh_dir("last-check-thin");
+    let p = chain_with_functor(&d, 20_000);
+    let s = p.to_string_lossy().into_owned();
+    let (code, out, err, _) = run(&["check", &s]);
+    assert_eq!(code, 0, "{out} {err}");
+    // A thin category has no axiom check: the first block of the step budget is the functor's.
+    let (code, out, err, _) = run(&["check", &s, "--max-steps", "1"]);
+    assert_eq!(code, 3, "{out} {err}");
+    assert!(
+        out.contains("F (entry 2 of 3): the kernel's check of the functor: 0 of 20,000 objects mapped; stopped by the step budget (--max-steps 1)"),
+        "{out}"
+    );
+    let (code, out, err, _) = run(&["check", &s, "--max-steps", "65537", "--json"]);
+    assert_eq!(code, 3, "{out} {err}");
+    let j = last_json(&out);
+    assert_eq!(j["name"], "t", "{out}");
+    assert_eq!(j["phase"], "natural", "{out}");
+    assert!(
+        j["progress"]
+            .as_str()
+            .unwrap_or("")
+            .starts_with("the kernel's check of the natural transformation: the source functor: "),
+        "{out}"
+    );
+    let _ = std::fs::remove_dir_all(d);
+}
+
+/// Runs `args` (with `--timeout 1`) and checks the bound, exit status 3 and "undecided".
+fn stops_in_time(args: &[&str]) -> String {
+    let (code, out, err, took) = run(args);
+    assert!(
+        took <= bound(1.0),
+        "{args:?}: took {took:?} with --timeout 1 (bound {:?}); {out} {err}",
+        bound(1.0)
+    );
+    assert_eq!(code, 3, "{args:?}: {out} {err}");
+    assert!(out.contains("undecided"), "{args:?}: {out} {err}");
+    assert!(out.contains("--timeout 1 s"), "{args:?}: {out}");
+    out
+}
+
+#[test]
+fn check_of_a_big_functor_entry_stops_in_time() {
+    let d = fresh_dir("last-check-timeout");
+    let p = discrete_with_functor(&d, 600_000);
+    stops_in_time(&["check", &p.to_string_lossy(), "--timeout", "1"]);
+    let _ = std::fs::remove_dir_all(d);
+}
+
+#[test]
+fn skeleton_and_equivalence_of_a_big_input_stop_in_time() {
+    let d = fresh_dir("last-skeleton");
+    let p = discrete_theory(&d, 600_000);
+    let s = p.to_string_lossy().into_owned();
+    stops_in_time(&["skeleton", &s, "--timeout", "1"]);
+    stops_in_time(&["equivalence", &s, &s, "--timeout", "1"]);
+    let _ = std::fs::remove_dir_all(d);
+}
