@@ -143,3 +143,37 @@ fn skeleton_and_equivalence_of_a_big_input_stop_in_time() {
     stops_in_time(&["equivalence", &s, &s, "--timeout", "1"]);
     let _ = std::fs::remove_dir_all(d);
 }
+
+/// A certificate of the identity isomorphism of the discrete category of `n` objects (the
+/// identities are implicit: arrow `i` is `1_oi`).
+fn discrete_certificate(d: &Path, n: usize) -> PathBuf {
+    let objs: Vec<String> = (0..n).map(|i| format!("\"o{i}\"")).collect();
+    let objs = objs.join(",");
+    let ids: Vec<String> = (0..n).map(|i| i.to_string()).collect();
+    let ids = ids.join(",");
+    let map = format!(r#"{{"objects":[{ids}],"arrows":[{ids}]}}"#);
+    let text = format!(
+        r#"{{"catcheck_certificate":1,"claim":"isomorphism","left":{{"kind":"category","name":"L","objects":[{objs}],"arrows":[]}},"right":{{"kind":"category","name":"R","objects":[{objs}],"arrows":[]}},"witness":{{"forward":{map},"backward":{map}}}}}"#
+    );
+    let p = d.join(format!("certificate_{n}.json"));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn verify_of_a_big_certificate_stops_in_time_in_every_phase() {
+    let d = fresh_dir("last-verify");
+    let p = discrete_certificate(&d, 600_000);
+    let s = p.to_string_lossy().into_owned();
+    // The parsing, the reading of the categories and the kernel's checks all read the clock.
+    let out = stops_in_time(&["verify", &s, "--timeout", "1"]);
+    assert!(out.contains(": stopped in "), "{out}");
+    let out = stops_in_time(&["verify", &s, "--timeout", "1", "--json"]);
+    let j = last_json(&out);
+    assert_eq!(j["undecided"], true, "{out}");
+    assert!(
+        j["phase"] == "reading" || j["phase"] == "kernel check",
+        "{out}"
+    );
+    let _ = std::fs::remove_dir_all(d);
+}

@@ -1269,7 +1269,12 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     let verdict = match verify_cert(text, &|| budget.expired()) {
         Ok(r) => r,
         Err(s) => {
-            let stopped = LoadFail::Stopped(format!("{file}: stopped in {s}"), "kernel check");
+            let phase = if s.phase.starts_with("the kernel's check") {
+                "kernel check"
+            } else {
+                "reading"
+            };
+            let stopped = LoadFail::Stopped(format!("{file}: stopped in {s}"), phase);
             return load_failed("verify", a.json, a.timeout, stopped);
         }
     };

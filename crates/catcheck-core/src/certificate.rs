@@ -274,9 +274,9 @@ pub fn verify_owned(text: String) -> Result<Verified, CertError> {
     }
 }
 
-/// Where [`verify_owned_until`] stopped because its predicate said so: the phase (`the
-/// kernel's check of the left category`, `... of the right category`, `... of the witness`)
-/// and how far it got, in words.
+/// Where [`verify_owned_until`] stopped because its predicate said so: the phase (`parsing the
+/// certificate`, `reading the certificate's categories`, `the kernel's check of the left category`, `... of the right category`, `...
+/// of the witness`) and how far it got, in words.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct VerifyStopped {
     /// The phase.
@@ -293,16 +293,27 @@ impl fmt::Display for VerifyStopped {
     }
 }
 
-/// [`verify_owned`] whose checks, once the text is parsed, ask `stop` as they go (the axiom
-/// checks of the two categories, [`crate::check_category_until`], and the witness's,
-/// [`crate::check_isomorphism_until`] and the like): the outer `Err` says where it stopped.
+/// [`verify_owned`] that asks `stop` as it goes: every 65,536 values while the text is parsed,
+/// then in the axiom checks of the two categories ([`crate::check_category_until`]) and the
+/// witness's ([`crate::check_isomorphism_until`] and the like). The outer `Err` says where it
+/// stopped.
 pub fn verify_owned_until(
     text: String,
     stop: &dyn Fn() -> bool,
 ) -> Result<Result<Verified, CertError>, VerifyStopped> {
-    let doc = match json::parse_strict(&text) {
-        Ok(d) => d,
-        Err(e) => return Ok(Err(e)),
+    let doc = match json::parse_strict_until(&text, stop) {
+        Ok(Ok(d)) => d,
+        Ok(Err(e)) => return Ok(Err(e)),
+        Err(values) => {
+            return Err(VerifyStopped {
+                phase: "parsing the certificate",
+                progress: format!(
+                    "{} values read, of {} bytes of text",
+                    crate::axioms::grouped(values),
+                    crate::axioms::grouped(text.len() as u64)
+                ),
+            })
+        }
     };
     drop(text);
     match verify_doc(&doc, stop) {
@@ -351,9 +362,19 @@ fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail
         .ok_or_else(|| {
             claim_node.expected("the claim \"isomorphism\", \"equivalence\" or \"functor\"")
         })?;
-    let (left_name, left) = entry::read_entry(root.require("left")?)?;
+    let clock = entry::Clock::new(stop);
+    let read = |node: Node<'_, '_>| -> Result<(String, AnyCategory), Fail> {
+        entry::read_entry_until(node, &clock).map_err(|e| match e {
+            CertError::Malformed(m) if clock.stopped() => Fail::Stopped(VerifyStopped {
+                phase: "reading the certificate's categories",
+                progress: format!("at {}", m.at),
+            }),
+            e => Fail::Cert(e),
+        })
+    };
+    let (left_name, left) = read(root.require("left")?)?;
     let right_node = root.require("right")?;
-    let (right_name, right) = entry::read_entry(right_node)?;
+    let (right_name, right) = read(right_node)?;
     if left_name == right_name {
         return Err(right_node
             .require("name")?

@@ -31,6 +31,7 @@ use crate::ids::{ArrowId, ObjId};
 use crate::thin::Preorder;
 use crate::AnyCategory;
 use std::borrow::Cow;
+use std::cell::Cell;
 use std::collections::HashMap;
 
 const CATEGORY_KEYS: &[&str] = &[
@@ -49,8 +50,49 @@ const THIN_KEYS: &[&str] = &["kind", "name", "description", "objects", "relation
 /// Names to indices; implicit identity names (`1_X`) are the only owned ones.
 type Index<'a> = HashMap<Cow<'a, str>, usize>;
 
+/// The caller's stop predicate, asked every 4,096 names, arrows, identities, composites or
+/// pairs read; `stopped` once it said stop (the error returned then only says where).
+pub(super) struct Clock<'a> {
+    stop: &'a dyn Fn() -> bool,
+    n: Cell<u64>,
+    stopped: Cell<bool>,
+}
+
+impl<'a> Clock<'a> {
+    pub(super) fn new(stop: &'a dyn Fn() -> bool) -> Self {
+        Clock {
+            stop,
+            n: Cell::new(0),
+            stopped: Cell::new(false),
+        }
+    }
+
+    /// Whether the predicate said stop.
+    pub(super) fn stopped(&self) -> bool {
+        self.stopped.get()
+    }
+
+    fn tick(&self, at: Node<'_, '_>) -> Result<(), CertError> {
+        let n = self.n.get() + 1;
+        self.n.set(n);
+        if n % 4096 == 0 && (self.stop)() {
+            self.stopped.set(true);
+            return Err(at.fail("stopped"));
+        }
+        Ok(())
+    }
+}
+
 /// Reads one entry: its name and its (unchecked) category.
 pub(super) fn read_entry(node: Node<'_, '_>) -> Result<(String, AnyCategory), CertError> {
+    read_entry_until(node, &Clock::new(&|| false))
+}
+
+/// [`read_entry`] on the caller's clock.
+pub(super) fn read_entry_until(
+    node: Node<'_, '_>,
+    clock: &Clock<'_>,
+) -> Result<(String, AnyCategory), CertError> {
     node.object()?;
     let name = node.require("name")?.str()?.to_string();
     let kind = node.require("kind")?;
@@ -58,8 +100,8 @@ pub(super) fn read_entry(node: Node<'_, '_>) -> Result<(String, AnyCategory), Ce
         d.str()?;
     }
     let category = match kind.str()? {
-        "category" => AnyCategory::Explicit(read_category(node)?),
-        "thin" => AnyCategory::Thin(read_thin(node)?),
+        "category" => AnyCategory::Explicit(read_category(node, clock)?),
+        "thin" => AnyCategory::Thin(read_thin(node, clock)?),
         other => {
             return Err(kind.fail(format!(
                 "a certificate holds only \"category\" and \"thin\" entries, found {other:?}"
@@ -70,10 +112,15 @@ pub(super) fn read_entry(node: Node<'_, '_>) -> Result<(String, AnyCategory), Ce
 }
 
 /// Reads a list of unique names.
-fn names<'v>(node: Node<'v, '_>, what: &str) -> Result<(Names, Index<'v>), CertError> {
+fn names<'v>(
+    node: Node<'v, '_>,
+    what: &str,
+    clock: &Clock<'_>,
+) -> Result<(Names, Index<'v>), CertError> {
     let mut names = Names::new();
     let mut index = Index::with_capacity(node.array()?.len());
     for (i, item) in node.items()?.enumerate() {
+        clock.tick(item)?;
         let s = item.str()?;
         if index.insert(Cow::Borrowed(s), i).is_some() {
             return Err(item.fail(format!("duplicate {what} name {s:?}")));
@@ -109,16 +156,17 @@ fn arrow(node: Node<'_, '_>, i: usize) -> Result<ArrowId, CertError> {
     ArrowId::new(i).ok_or_else(|| node.fail(format!("arrow index {i} is too large")))
 }
 
-fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
+fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory, CertError> {
     node.only_keys(CATEGORY_KEYS)?;
     let objects = node.require("objects")?;
-    let (onames, oindex) = names(objects, "object")?;
+    let (onames, oindex) = names(objects, "object", clock)?;
     let mut anames = Names::new();
     let mut aindex = Index::new();
     let mut dom = Vec::new();
     let mut cod = Vec::new();
     let arrows = node.require("arrows")?;
     for a in arrows.items()? {
+        clock.tick(a)?;
         let (name, d, c) = match a.value.view() {
             View::Array(v) if v.len() == 3 => {
                 let v: Vec<_> = v.iter().collect();
@@ -153,6 +201,7 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
     let mut identity: Vec<Option<usize>> = vec![None; onames.len()];
     if let Some(ids) = node.get("identities")? {
         for (k, v) in ids.entries()? {
+            clock.tick(v)?;
             let x = *oindex
                 .get(k)
                 .ok_or_else(|| v.fail(format!("unknown object {k:?}")))?;
@@ -161,6 +210,7 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
     }
     let mut ids = Vec::with_capacity(onames.len());
     for (x, slot) in identity.iter().enumerate() {
+        clock.tick(node)?;
         let i = match slot {
             Some(i) => *i,
             None => {
@@ -190,6 +240,7 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
     }
     if let Some(triples) = triples {
         for t in triples.items()? {
+            clock.tick(t)?;
             let v: Vec<_> = match t.value.view() {
                 View::Array(v) if v.len() == 3 => v.iter().collect(),
                 _ => return Err(t.expected("a triple [g, f, h] meaning g∘f = h")),
@@ -219,6 +270,7 @@ fn read_category(node: Node<'_, '_>) -> Result<FiniteCategory, CertError> {
                 )));
             }
             for (fi, cell) in row.items()?.enumerate() {
+                clock.tick(cell)?;
                 if cell.value.is_null() {
                     continue;
                 }
@@ -266,12 +318,13 @@ fn set(
     })
 }
 
-fn read_thin(node: Node<'_, '_>) -> Result<Preorder, CertError> {
+fn read_thin(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<Preorder, CertError> {
     node.only_keys(THIN_KEYS)?;
-    let (names, index) = names(node.require("objects")?, "object")?;
+    let (names, index) = names(node.require("objects")?, "object", clock)?;
     let mut edges = Vec::new();
     if let Some(relation) = node.get("relation")? {
         for e in relation.items()? {
+            clock.tick(e)?;
             let v: Vec<_> = match e.value.view() {
                 View::Array(v) if v.len() == 2 => v.iter().collect(),
                 _ => return Err(e.expected("a pair [x, y] meaning x → y")),

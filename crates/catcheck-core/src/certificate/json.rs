@@ -207,3 +207,15 @@ pub(crate) fn parse_strict(text: &str) -> Result<Doc, CertError> {
     }
     Doc::parse(text).map_err(CertError::Malformed)
 }
+
+/// [`parse_strict`] that asks `stop` every 65,536 values read; `Err` with the number of values
+/// read when it says stop.
+pub(crate) fn parse_strict_until(
+    text: &str,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<Doc, CertError>, u64> {
+    if text.len() > MAX_CERTIFICATE_BYTES {
+        return Ok(parse_strict(text));
+    }
+    Ok(Doc::parse_until(text, stop)?.map_err(CertError::Malformed))
+}

@@ -85,26 +85,43 @@ impl Doc {
     /// Reads `text`. Errors: malformed JSON (at `line L, column C`), a duplicate key (at its
     /// path), a document too large for the layout (at the path being read).
     pub fn parse(text: &str) -> Result<Doc, Malformed> {
+        // A predicate that never says stop never stops the reading.
+        Doc::parse_until(text, &|| false).unwrap_or_else(|_| {
+            Err(Malformed {
+                at: "(root)".into(),
+                message: "internal error: stopped without a stop predicate".into(),
+            })
+        })
+    }
+
+    /// [`Doc::parse`] that asks `stop` every 65,536 values read; `Err` with the number of
+    /// values read when it says stop.
+    pub fn parse_until(text: &str, stop: &dyn Fn() -> bool) -> Result<Result<Doc, Malformed>, u64> {
         let mut b = Builder {
             doc: Doc::default(),
             path: Vec::new(),
             err: None,
             hasher: RandomState::new(),
+            stop,
+            stopped: false,
         };
         // Most certificates are mostly small values: about one word per four bytes.
         let _ = b.doc.tape.try_reserve(text.len() / 4);
         let mut de = serde_json::Deserializer::from_str(text);
         let r = Seed(&mut b).deserialize(&mut de).and_then(|()| de.end());
         if let Err(e) = r {
-            return Err(b.err.take().unwrap_or_else(|| Malformed {
+            if b.stopped {
+                return Err(b.doc.tape.len() as u64);
+            }
+            return Ok(Err(b.err.take().unwrap_or_else(|| Malformed {
                 at: format!("line {}, column {}", e.line(), e.column()),
                 message: format!("malformed JSON: {e}"),
-            }));
+            })));
         }
         b.doc.tape.shrink_to_fit();
         b.doc.strs.shrink_to_fit();
         b.doc.ends.shrink_to_fit();
-        Ok(b.doc)
+        Ok(Ok(b.doc))
     }
 }
 
@@ -244,14 +261,17 @@ enum Seg {
     Index(usize),
 }
 
-struct Builder {
+struct Builder<'s> {
     doc: Doc,
     path: Vec<Seg>,
     err: Option<Malformed>,
     hasher: RandomState,
+    /// Asked every 65,536 words of the tape; `stopped` once it said stop.
+    stop: &'s dyn Fn() -> bool,
+    stopped: bool,
 }
 
-impl Builder {
+impl Builder<'_> {
     fn here(&self) -> String {
         let mut s = String::new();
         for seg in &self.path {
@@ -288,6 +308,10 @@ impl Builder {
             return Err(self.too_large());
         }
         self.doc.tape.push(tag | ((payload as u32) << 3));
+        if self.doc.tape.len() % (1 << 16) == 0 && (self.stop)() {
+            self.stopped = true;
+            return Err(E::custom("stopped"));
+        }
         Ok(())
     }
 
@@ -362,9 +386,9 @@ impl Builder {
     }
 }
 
-struct Seed<'b>(&'b mut Builder);
+struct Seed<'b, 's>(&'b mut Builder<'s>);
 
-impl<'de> DeserializeSeed<'de> for Seed<'_> {
+impl<'de> DeserializeSeed<'de> for Seed<'_, '_> {
     type Value = ();
     fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<(), D::Error> {
         d.deserialize_any(self)
@@ -372,16 +396,16 @@ impl<'de> DeserializeSeed<'de> for Seed<'_> {
 }
 
 /// Reads an object key into the string buffer; its value is the key's string index.
-struct KeySeed<'b>(&'b mut Builder);
+struct KeySeed<'b, 's>(&'b mut Builder<'s>);
 
-impl<'de> DeserializeSeed<'de> for KeySeed<'_> {
+impl<'de> DeserializeSeed<'de> for KeySeed<'_, '_> {
     type Value = usize;
     fn deserialize<D: serde::Deserializer<'de>>(self, d: D) -> Result<usize, D::Error> {
         d.deserialize_str(self)
     }
 }
 
-impl<'de> Visitor<'de> for KeySeed<'_> {
+impl<'de> Visitor<'de> for KeySeed<'_, '_> {
     type Value = usize;
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str("a key")
@@ -391,7 +415,7 @@ impl<'de> Visitor<'de> for KeySeed<'_> {
     }
 }
 
-impl<'de> Visitor<'de> for Seed<'_> {
+impl<'de> Visitor<'de> for Seed<'_, '_> {
     type Value = ();
     fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str("a JSON value")
