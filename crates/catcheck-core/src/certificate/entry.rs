@@ -75,7 +75,7 @@ impl<'a> Clock<'a> {
     fn tick(&self, at: Node<'_, '_>) -> Result<(), CertError> {
         let n = self.n.get() + 1;
         self.n.set(n);
-        if n % 4096 == 0 && (self.stop)() {
+        if n.is_multiple_of(4096) && (self.stop)() {
             self.stopped.set(true);
             return Err(at.fail("stopped"));
         }

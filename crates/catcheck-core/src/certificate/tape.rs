@@ -308,7 +308,7 @@ impl Builder<'_> {
             return Err(self.too_large());
         }
         self.doc.tape.push(tag | ((payload as u32) << 3));
-        if self.doc.tape.len() % (1 << 16) == 0 && (self.stop)() {
+        if self.doc.tape.len().is_multiple_of(1 << 16) && (self.stop)() {
             self.stopped = true;
             return Err(E::custom("stopped"));
         }
