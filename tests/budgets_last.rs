@@ -177,3 +177,92 @@ fn verify_of_a_big_certificate_stops_in_time_in_every_phase() {
     );
     let _ = std::fs::remove_dir_all(d);
 }
+
+/// `enumerate --labelled-check` reads the budget in both of its stages: the node limit stops
+/// the plain count at once, and `--timeout 1` stops the cell of 7 arrows (about a minute of
+/// work) within the bound.
+#[test]
+fn the_labelled_check_takes_a_budget() {
+    let (code, out, err, _) = run(&[
+        "enumerate",
+        "--arrows",
+        "6",
+        "--labelled-check",
+        "--max-nodes",
+        "100",
+        "--json",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    let v = last_json(&out);
+    assert_eq!(v["undecided"], true, "{v}");
+    assert_eq!(v["phase"], "the labelled count", "{v}");
+    assert!(v["nodes"].as_u64().unwrap() >= 100, "{v}");
+    assert!(
+        v["reason"].as_str().unwrap().contains("--max-nodes 100"),
+        "{v}"
+    );
+    let (code, out, err, took) = run(&[
+        "enumerate",
+        "--arrows",
+        "7",
+        "--labelled-check",
+        "--timeout",
+        "1",
+    ]);
+    assert_eq!(code, 3, "{out}{err}");
+    assert!(
+        out.contains("undecided: the time limit (--timeout 1 s)"),
+        "{out}"
+    );
+    assert!(took <= bound(1.0), "took {took:?}");
+    // Within the budget the answer is the same as without one.
+    let (code, out, err, _) = run(&["enumerate", "--arrows", "4", "--labelled-check", "--json"]);
+    assert_eq!(code, 0, "{out}{err}");
+    assert_eq!(last_json(&out)["holds"], true);
+}
+
+/// `enumerate merge --timeout`: the reading of a part that never ends (`yes` on standard
+/// input) stops at the deadline, undecided with phase `reading`, not at the 1 GiB reading limit.
+#[test]
+fn enumerate_merge_takes_a_time_limit() {
+    use std::process::{Command, Stdio};
+    let mut yes = Command::new("yes").stdout(Stdio::piped()).spawn().unwrap();
+    let start = std::time::Instant::now();
+    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args(["enumerate", "merge", "-", "--timeout", "0.05", "--json"])
+        .stdin(yes.stdout.take().unwrap())
+        .output()
+        .unwrap();
+    let took = start.elapsed();
+    let _ = yes.kill();
+    let _ = yes.wait();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert_eq!(out.status.code(), Some(3), "{text}");
+    let v = last_json(&text);
+    assert_eq!(v["phase"], "reading", "{v}");
+    assert!(
+        v["reason"].as_str().unwrap().contains("standard input"),
+        "{v}"
+    );
+    assert!(took <= bound(0.05), "took {took:?}");
+}
+
+/// `equivalence` with a candidate functor between explicit categories decides the candidate
+/// in time linear in the arrows, not in the square of the objects: the identity of a discrete
+/// category of 100,000 objects is an equivalence. (The old pairwise fullness test visited 10^10
+/// pairs of objects, off the clock: 609 s, after which the isomorphism search found its budget
+/// spent and said undecided.)
+#[test]
+fn the_candidate_test_is_linear_in_the_arrows() {
+    let d = fresh_dir("candidate-linear");
+    let f = discrete_with_functor(&d, 100_000);
+    let spec = format!("{}#D", f.display());
+    let (code, out, err, _) = run(&["equivalence", &spec, &spec, "--timeout", "60", "--json"]);
+    assert_eq!(code, 0, "{out}{err}");
+    let v = last_json(&out);
+    assert_eq!(v["candidate"]["functor"], "F", "{v}");
+    assert_eq!(v["candidate"]["equivalence"], true, "{v}");
+    assert_eq!(v["equivalent"], true, "{v}");
+    assert_eq!(v["isomorphic"], true, "{v}");
+    let _ = std::fs::remove_dir_all(&d);
+}

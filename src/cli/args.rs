@@ -817,6 +817,10 @@ pub struct MergeArgs {
     /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
+    /// Wall-clock limit in seconds for reading the parts (undecided beyond, exit status 3; 0 is
+    /// no limit).
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
 }
 
 /// `catcheck limit` and `catcheck colimit`.

@@ -47,7 +47,7 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         }
     }
     if a.labelled_check {
-        return labelled_check(&a, arrows);
+        return labelled_check(&a, arrows, &budget);
     }
     let mut emit = match &a.emit {
         // Whole or absent: a temporary renamed over the file at the end (written directly
@@ -174,11 +174,45 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
 
 /// Runs `catcheck enumerate merge`.
 fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
+    // The clock starts before the first part is read; the readers look at it.
+    let deadline = if m.timeout == 0.0 {
+        None
+    } else {
+        let d = super::args::timeout_duration(m.timeout)
+            .map_err(|e| CliError(format!("--timeout: {e}")))?;
+        Some(std::time::Instant::now() + d)
+    };
+    catcheck::theory::set_read_deadline(deadline);
     let mut parts = Vec::new();
-    for f in &m.files {
+    for (i, f) in m.files.iter().enumerate() {
         let name = catcheck::theory::input_name(f);
-        let text = catcheck::theory::read_text(f)
-            .map_err(|e| CliError(format!("merge: {name}: {}", e.message)))?;
+        // Any failure after the deadline may be the deadline's doing: undecided, not an error.
+        let stopped = |parts: usize| -> Result<i32, CliError> {
+            let reason = format!(
+                "the time limit (--timeout {} s) ran out while reading {name}, after {parts} of {} parts",
+                m.timeout,
+                m.files.len()
+            );
+            if m.json {
+                let j = serde_json::json!({
+                    "undecided": true,
+                    "reason": reason,
+                    "phase": "reading",
+                });
+                super::print_json("enumerate merge", &j)?;
+            } else {
+                outln!("undecided: {reason}")?;
+            }
+            Ok(super::EXIT_UNDECIDED)
+        };
+        if catcheck::theory::read_expired() {
+            return stopped(i);
+        }
+        let text = match catcheck::theory::read_text(f) {
+            Ok(t) => t,
+            Err(_) if catcheck::theory::read_expired() => return stopped(i),
+            Err(e) => return Err(CliError(format!("merge: {name}: {}", e.message))),
+        };
         // The whole file is one JSON document, or its last line is.
         let doc = if serde_json::from_str::<serde_json::Value>(&text).is_ok() {
             text.as_str()
@@ -188,8 +222,12 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         let v: serde_json::Value = serde_json::from_str(doc)
             .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
         // A key given twice is refused (as in theory files), not read as its last value.
-        catcheck::theory::tape::Doc::parse(doc, None)
-            .map_err(|e| CliError(format!("merge: {name}: {e}")))?;
+        if let Err(e) = catcheck::theory::tape::Doc::parse(doc, None) {
+            if catcheck::theory::read_expired() {
+                return stopped(i);
+            }
+            return Err(CliError(format!("merge: {name}: {e}")));
+        }
         let p = PartSummary::from_json(&v).map_err(|e| CliError(format!("merge: {name}: {e}")))?;
         parts.push((name, p));
     }
@@ -277,14 +315,52 @@ fn print_summary(
 
 /// `--labelled-check`: the labelled count against the orbit sum, per object number
 /// ([`catcheck::enumerate::labelled::check`]).
-fn labelled_check(a: &EnumerateArgs, arrows: usize) -> Result<i32, CliError> {
+fn labelled_check(a: &EnumerateArgs, arrows: usize, budget: &Budget) -> Result<i32, CliError> {
     let start = std::time::Instant::now();
     let bar = catcheck::progress::Bar::spinner("catcheck enumerate", "labelled check", a.json);
-    let r = labelled::check(arrows, a.objects, &mut |k, stage| {
-        bar.set_message(format!("labelled check, {k} objects: {stage}"));
-    })
-    .map_err(|e| CliError(e.to_string()))?;
+    let r = labelled::check_within(
+        arrows,
+        a.objects,
+        &mut |k, stage| {
+            bar.set_message(format!("labelled check, {k} objects: {stage}"));
+        },
+        budget,
+    );
     drop(bar);
+    let r = match r {
+        Ok(r) => r,
+        Err(labelled::LabelledError::OutOfBudget {
+            objects,
+            stage,
+            cells_done,
+            nodes,
+        }) => {
+            let stage = match stage {
+                "labelled" => "the labelled count",
+                _ => "the orbit sum",
+            };
+            let reason = format!(
+                "{} ran out in {stage} of the cell of {objects} objects, after {cells_done} whole cell{}",
+                limit_words(a, budget),
+                if cells_done == 1 { "" } else { "s" }
+            );
+            if a.json {
+                let j = serde_json::json!({
+                    "arrows": arrows.to_string(),
+                    "objects": a.objects,
+                    "undecided": true,
+                    "reason": reason,
+                    "phase": stage,
+                    "nodes": nodes,
+                });
+                super::print_json("enumerate", &j)?;
+            } else {
+                outln!("undecided: {reason}")?;
+            }
+            return Ok(super::EXIT_UNDECIDED);
+        }
+        Err(e) => return Err(CliError(e.to_string())),
+    };
     let seconds = start.elapsed().as_secs_f64();
     let code = if r.holds() {
         super::EXIT_HOLDS

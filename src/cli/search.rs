@@ -18,6 +18,7 @@ use catcheck::core::{
 };
 use catcheck::mob::read::load_file;
 use catcheck::progress::Bar;
+use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
     certificate, verify_owned_until as verify_cert, CertError, Claim, Witness,
 };
@@ -1061,9 +1062,11 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         "nodes": eq.nodes,
     });
     if let (Some((name, _)), Some(verdict)) = (&cand, &cmp.candidate) {
+        let stopped = matches!(verdict, Err(CandidateError::Stopped(_)));
         out["candidate"] = json!({
             "functor": name,
-            "equivalence": verdict.is_ok(),
+            // Unknown (null) when the budget ran out before the candidate was decided.
+            "equivalence": if stopped { Value::Null } else { json!(verdict.is_ok()) },
             "reason": match verdict {
                 Ok(_) => "full, faithful and essentially surjective; witness re-checked by the core".to_string(),
                 Err(why) => why.to_string(),
@@ -1123,14 +1126,13 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         )?;
         outln!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason())?;
         if let Some(c) = out.get("candidate") {
-            let yes = c["equivalence"].as_bool() == Some(true);
             outln!(
                 "candidate {}: {} ({})",
                 c["functor"].as_str().unwrap_or(""),
-                if yes {
-                    "an equivalence"
-                } else {
-                    "not an equivalence"
+                match c["equivalence"].as_bool() {
+                    Some(true) => "an equivalence",
+                    Some(false) => "not an equivalence",
+                    None => "undecided",
                 },
                 c["reason"].as_str().unwrap_or("")
             )?;

@@ -65,7 +65,7 @@
 //! assert_eq!(c.cells[1].labelled, c.cells[1].orbit_sum); // one object: the monoids of order 4
 //! ```
 
-use super::{enumerate, Options, MAX_ARROWS};
+use super::{enumerate_budgeted, Options, MAX_ARROWS};
 use crate::construct::{from_fn, ConstructError};
 use crate::core::Category;
 use crate::search::functors::{search, Constraints};
@@ -98,6 +98,19 @@ pub enum LabelledError {
     NotACategory(String),
     /// The automorphism search failed (an internal error: an automorphism the kernel rejects).
     Automorphisms(SearchError),
+    /// The budget of [`check_within`] ran out: in the cell of `objects` objects, in `stage`
+    /// (`"labelled"`: the plain count, `"orbits"`: the classes and their automorphisms), after
+    /// `cells_done` whole cells and `nodes` search nodes of the stage.
+    OutOfBudget {
+        /// The object number of the cell.
+        objects: usize,
+        /// `"labelled"` or `"orbits"`.
+        stage: &'static str,
+        /// The cells finished before.
+        cells_done: usize,
+        /// Search nodes of the stopped stage (the counter's; 0 for the orbit stage).
+        nodes: u64,
+    },
     /// The automorphism count does not divide `n!` (an internal error: the automorphisms are a
     /// subgroup of the permutations of the arrows).
     NotADivisor {
@@ -114,6 +127,15 @@ impl fmt::Display for LabelledError {
             LabelledError::TooLarge { arrows } => write!(
                 f,
                 "{arrows} arrows: at most {MAX_ARROWS} arrows are supported"
+            ),
+            LabelledError::OutOfBudget {
+                objects,
+                stage,
+                cells_done,
+                nodes,
+            } => write!(
+                f,
+                "the budget ran out in the cell of {objects} objects ({stage} stage, {nodes} search nodes) after {cells_done} whole cells"
             ),
             LabelledError::Rejected(e) => write!(
                 f,
@@ -160,28 +182,45 @@ fn binomial(n: usize, k: usize) -> u128 {
 /// Errors: [`LabelledError::TooLarge`] above [`MAX_ARROWS`] arrows; with
 /// [`Counting::kernel_check`], [`LabelledError::Rejected`] if a counted table is not a category.
 pub fn count(arrows: usize, objects: usize, how: &Counting) -> Result<u128, LabelledError> {
+    count_within(arrows, objects, how, &Budget::unlimited()).map(|(c, _)| c)
+}
+
+/// [`count`] within `budget` (read every [`crate::search::CLOCK_EVERY`] nodes of the
+/// backtracking): the count and the search nodes, or [`LabelledError::OutOfBudget`] (with
+/// `objects` and `nodes` filled in; the caller sets `cells_done`).
+pub fn count_within(
+    arrows: usize,
+    objects: usize,
+    how: &Counting,
+    budget: &Budget,
+) -> Result<(u128, u64), LabelledError> {
     if arrows > MAX_ARROWS {
         return Err(LabelledError::TooLarge { arrows });
     }
     if objects > arrows || (objects == 0) != (arrows == 0) {
-        return Ok(0);
+        return Ok((0, 0));
     }
     if arrows == 0 {
-        return Ok(1); // the empty category
+        return Ok((1, 0)); // the empty category
     }
+    let mut nodes = 0u64;
     if how.every_identity_set {
         let mut total = 0u128;
         for mask in 0u32..(1 << arrows) {
             if mask.count_ones() as usize == objects {
                 let ids: Vec<usize> = (0..arrows).filter(|&a| mask >> a & 1 == 1).collect();
-                total += Counter::new(arrows, ids, how.kernel_check).run()? as u128;
+                let (found, n) =
+                    Counter::new(arrows, ids, how.kernel_check, *budget, nodes).run(objects)?;
+                nodes = n;
+                total += found as u128;
             }
         }
-        Ok(total)
+        Ok((total, nodes))
     } else {
         let ids: Vec<usize> = (0..objects).collect();
-        let fixed = Counter::new(arrows, ids, how.kernel_check).run()? as u128;
-        Ok(binomial(arrows, objects) * fixed)
+        let (fixed, nodes) =
+            Counter::new(arrows, ids, how.kernel_check, *budget, nodes).run(objects)?;
+        Ok((binomial(arrows, objects) * fixed as u128, nodes))
     }
 }
 
@@ -205,10 +244,14 @@ struct Counter {
     kernel: bool,
     found: u64,
     error: Option<LabelledError>,
+    budget: Budget,
+    /// Search nodes (ends chosen and cells set), for the budget.
+    nodes: u64,
+    stopped: bool,
 }
 
 impl Counter {
-    fn new(n: usize, ids: Vec<usize>, kernel: bool) -> Counter {
+    fn new(n: usize, ids: Vec<usize>, kernel: bool, budget: Budget, nodes: u64) -> Counter {
         let mut dom = vec![usize::MAX; n];
         let mut cod = vec![usize::MAX; n];
         for (x, &e) in ids.iter().enumerate() {
@@ -228,20 +271,43 @@ impl Counter {
             kernel,
             found: 0,
             error: None,
+            budget,
+            nodes,
+            stopped: false,
         }
     }
 
-    fn run(mut self) -> Result<u64, LabelledError> {
+    /// The count and the node counter, or why not (`objects` names the cell when the budget
+    /// runs out).
+    fn run(mut self, objects: usize) -> Result<(u64, u64), LabelledError> {
         self.ends(0);
+        if self.stopped {
+            return Err(LabelledError::OutOfBudget {
+                objects,
+                stage: "labelled",
+                cells_done: 0,
+                nodes: self.nodes,
+            });
+        }
         match self.error {
             Some(e) => Err(e),
-            None => Ok(self.found),
+            None => Ok((self.found, self.nodes)),
         }
+    }
+
+    /// One more search node; whether the budget says stop (then remembered).
+    #[inline]
+    fn step(&mut self) -> bool {
+        self.nodes += 1;
+        if !self.stopped && self.budget.exhausted(self.nodes) {
+            self.stopped = true;
+        }
+        self.stopped
     }
 
     /// Every choice of ends for the non-identity arrows from the `i`-th on.
     fn ends(&mut self, i: usize) {
-        if self.error.is_some() {
+        if self.error.is_some() || self.step() {
             return;
         }
         let k = self.ids.len();
@@ -291,7 +357,7 @@ impl Counter {
     }
 
     fn fill(&mut self, i: usize) {
-        if self.error.is_some() {
+        if self.error.is_some() || self.step() {
             return;
         }
         if i == self.cells.len() {
@@ -369,14 +435,21 @@ impl Counter {
 /// `|Aut(C)|`: the number of functors `C → C` bijective on objects and arrows, found by the
 /// functor search of [`crate::search::functors`] (each re-checked by the kernel), with no budget.
 pub fn automorphisms(c: &Category) -> Result<u64, LabelledError> {
+    automorphisms_within(c, &Budget::unlimited())?
+        .ok_or_else(|| LabelledError::NotACategory("an unlimited budget ran out".to_string()))
+}
+
+/// [`automorphisms`] within `budget`: `None` when it runs out.
+fn automorphisms_within(c: &Category, budget: &Budget) -> Result<Option<u64>, LabelledError> {
     let cons = Constraints {
         isomorphism: true,
         ..Constraints::default()
     };
-    let stats = search(c, c, &cons, &Budget::unlimited(), |_| true)
-        .map_err(LabelledError::Automorphisms)?;
-    debug_assert_eq!(stats.completion, Completion::Complete);
-    Ok(stats.found)
+    let stats = search(c, c, &cons, budget, |_| true).map_err(LabelledError::Automorphisms)?;
+    Ok(match stats.completion {
+        Completion::Complete => Some(stats.found),
+        Completion::OutOfBudget => None,
+    })
 }
 
 /// `Σ n!/|Aut(C)|` over the given categories, each with `arrows` arrows (the orbit sizes under
@@ -450,6 +523,16 @@ impl LabelledCheck {
 /// The orbit sum over the classes the enumerator generates with `arrows` arrows and `objects`
 /// objects, and the number of classes.
 pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledError> {
+    orbit_sum_within(arrows, objects, &Budget::unlimited())
+}
+
+/// [`orbit_sum`] within `budget` (the enumeration and each automorphism search read it), or
+/// [`LabelledError::OutOfBudget`] with stage `"orbits"`.
+pub fn orbit_sum_within(
+    arrows: usize,
+    objects: usize,
+    budget: &Budget,
+) -> Result<(u64, u128), LabelledError> {
     if arrows > MAX_ARROWS {
         return Err(LabelledError::TooLarge { arrows });
     }
@@ -457,7 +540,13 @@ pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledE
     let mut classes = 0u64;
     let mut sum = 0u128;
     let mut error = None;
-    enumerate(
+    let out = LabelledError::OutOfBudget {
+        objects,
+        stage: "orbits",
+        cells_done: 0,
+        nodes: 0,
+    };
+    let done = enumerate_budgeted(
         &Options {
             arrows,
             objects: Some(objects),
@@ -470,13 +559,14 @@ pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledE
             let r = found
                 .category()
                 .map_err(|e| LabelledError::NotACategory(e.to_string()))
-                .and_then(|c| automorphisms(&c));
+                .and_then(|c| automorphisms_within(&c, budget));
             match r {
-                Ok(aut) if aut > 0 && nf.is_multiple_of(aut as u128) => {
+                Ok(None) => error = Some(out.clone()),
+                Ok(Some(aut)) if aut > 0 && nf.is_multiple_of(aut as u128) => {
                     classes += 1;
                     sum += nf / aut as u128;
                 }
-                Ok(aut) => {
+                Ok(Some(aut)) => {
                     error = Some(LabelledError::NotADivisor {
                         automorphisms: aut,
                         arrows,
@@ -485,10 +575,13 @@ pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledE
                 Err(e) => error = Some(e),
             }
         },
+        &mut |_, _, _| {},
+        budget,
     );
-    match error {
-        Some(e) => Err(e),
-        None => Ok((classes, sum)),
+    match (error, done) {
+        (Some(e), _) => Err(e),
+        (None, None) => Err(out),
+        (None, Some(_)) => Ok((classes, sum)),
     }
 }
 
@@ -500,6 +593,17 @@ pub fn check(
     objects: Option<usize>,
     progress: &mut dyn FnMut(usize, &'static str),
 ) -> Result<LabelledCheck, LabelledError> {
+    check_within(arrows, objects, progress, &Budget::unlimited())
+}
+
+/// [`check`] within `budget`: both stages of every cell read it, and
+/// [`LabelledError::OutOfBudget`] says in which cell and stage it ran out.
+pub fn check_within(
+    arrows: usize,
+    objects: Option<usize>,
+    progress: &mut dyn FnMut(usize, &'static str),
+    budget: &Budget,
+) -> Result<LabelledCheck, LabelledError> {
     if arrows > MAX_ARROWS {
         return Err(LabelledError::TooLarge { arrows });
     }
@@ -509,10 +613,25 @@ pub fn check(
     };
     let mut cells = Vec::new();
     for k in ks {
+        let done = cells.len();
+        let at = |e: LabelledError| match e {
+            LabelledError::OutOfBudget {
+                objects,
+                stage,
+                nodes,
+                ..
+            } => LabelledError::OutOfBudget {
+                objects,
+                stage,
+                cells_done: done,
+                nodes,
+            },
+            e => e,
+        };
         progress(k, "labelled");
-        let labelled = count(arrows, k, &Counting::default())?;
+        let (labelled, _) = count_within(arrows, k, &Counting::default(), budget).map_err(at)?;
         progress(k, "orbits");
-        let (classes, orbit_sum) = orbit_sum(arrows, k)?;
+        let (classes, orbit_sum) = orbit_sum_within(arrows, k, budget).map_err(at)?;
         cells.push(CellCheck {
             objects: k,
             classes,

@@ -147,7 +147,7 @@ pub fn enumerate_with_progress(
 
 /// As [`enumerate_with_progress`] within `budget`: `None` when it runs out (the clock is read
 /// while building each shape's group and every few search nodes).
-fn enumerate_budgeted(
+pub(crate) fn enumerate_budgeted(
     opts: &Options,
     visit: &mut dyn FnMut(&Found),
     progress: &mut dyn FnMut(usize, usize, usize),

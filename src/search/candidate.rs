@@ -10,19 +10,25 @@
 //! for each object `d` of `D` an object `G d` of `C` and an isomorphism `u_d: F G d → d` (the
 //! identity when `d` is itself an image). Then `G g = F⁻¹(u_{d'}⁻¹ ∘ g ∘ u_d)` for `g: d → d'`
 //! (unique by full faithfulness), `ε_d = u_d`, and `η_X = F⁻¹(u_{F X}⁻¹)`: `X → G F X`. All of it is
-//! re-checked by [`check_equivalence`].
+//! re-checked by the kernel's [`check_equivalence`](crate::core::functor::check_equivalence).
 //!
-//! The functor given is checked by the kernel first ([`check_functor`], [`check_monotone`]);
+//! The functor given is checked by the kernel first
+//! ([`check_functor`](crate::core::functor::check_functor),
+//! [`check_monotone`](crate::core::thin_functor::check_monotone));
 //! a map that is not a functor is [`CandidateError::NotAFunctor`].
 
 use crate::core::functor::{
-    check_equivalence, check_functor, inverse, EquivalenceWitness, Functor, NaturalTransformation,
+    check_equivalence_until, check_functor_until, inverse, EquivalenceWitness, Functor,
+    NaturalTransformation,
 };
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::thin::Preorder;
-use crate::core::thin_functor::{check_monotone, check_thin_equivalence, MonotoneMap};
+use crate::core::thin_functor::{check_monotone_until, check_thin_equivalence_until, MonotoneMap};
 use crate::core::Category;
 use hashbrown::HashMap;
+
+/// The candidate checks ask their stop predicate every this many steps.
+const STOP_EVERY: u64 = 4096;
 use std::fmt;
 
 /// Why a given functor is not an equivalence (each with the objects and arrows concerned, in
@@ -40,6 +46,8 @@ pub enum CandidateError {
     NotEssentiallySurjective(String),
     /// The quasi-inverse built was rejected by the kernel (an internal error).
     WitnessRejected(String),
+    /// The stop predicate said stop before the answer (how far it got, in words): undecided.
+    Stopped(String),
 }
 
 impl CandidateError {
@@ -58,6 +66,7 @@ impl fmt::Display for CandidateError {
             CandidateError::NotEssentiallySurjective(s) => {
                 write!(f, "not essentially surjective: {s}")
             }
+            CandidateError::Stopped(s) => write!(f, "undecided: stopped {s}"),
             CandidateError::WitnessRejected(s) => write!(
                 f,
                 "internal error: the witness built from the candidate fails the kernel's check: {s}"
@@ -76,33 +85,75 @@ fn rejected(what: &str) -> CandidateError {
 /// witness re-checked by the core, or why not (not a functor, not faithful, not full, not
 /// essentially surjective), naming the objects and arrows concerned.
 ///
-/// Complexity: `O(Σ_{X,Y} |C(X, Y)| + |D₀|·|C₀|·h)` with `h` the largest hom-set.
+/// Complexity: `O(|C₁| + |D₁| · i)` hash look-ups, `i` the largest number of isomorphisms
+/// out of an object of `D` (a fullness failure is found after at most `|C₁| + 1` look-ups of
+/// the pairs of preimages of an arrow of `D`), plus the kernel's checks.
 pub fn explicit_functor_is_equivalence(
     c: &Category,
     d: &Category,
     f: &Functor,
 ) -> Result<EquivalenceWitness, CandidateError> {
-    if let Some(v) = check_functor(c, d, f, 1).into_iter().next() {
-        return Err(CandidateError::NotAFunctor(v.describe(c, d, f)));
-    }
-    // Faithful and full: F restricted to each hom-set is a bijection onto the image hom-set.
-    for x in c.objects() {
-        for y in c.objects() {
-            let (fx, fy) = (f.objects[x.index()], f.objects[y.index()]);
-            let mut seen: HashMap<ArrowId, ArrowId> = HashMap::new();
-            for a in c.hom(x, y) {
-                let img = f.arrows[a.index()];
-                if let Some(b) = seen.insert(img, a) {
-                    return Err(CandidateError::NotFaithful(format!(
-                        "{} and {} both go to {}",
-                        c.arrow_name(b),
-                        c.arrow_name(a),
-                        d.arrow_name(img)
-                    )));
-                }
+    explicit_functor_is_equivalence_until(c, d, f, &|| false)
+}
+
+/// [`explicit_functor_is_equivalence`], asking `stop` every few thousand steps (and in the
+/// kernel's checks): [`CandidateError::Stopped`] when it says so.
+pub fn explicit_functor_is_equivalence_until(
+    c: &Category,
+    d: &Category,
+    f: &Functor,
+    stop: &dyn Fn() -> bool,
+) -> Result<EquivalenceWitness, CandidateError> {
+    let stopped = |what: &str| CandidateError::Stopped(what.to_string());
+    match check_functor_until(c, d, f, 1, stop) {
+        Err(s) => {
+            return Err(stopped(&format!(
+                "in the kernel's check of the candidate: {s}"
+            )))
+        }
+        Ok(v) => {
+            if let Some(v) = v.into_iter().next() {
+                return Err(CandidateError::NotAFunctor(v.describe(c, d, f)));
             }
-            for g in d.hom(fx, fy) {
-                if !seen.contains_key(&g) {
+        }
+    }
+    let mut steps = 0u64;
+    let mut tick = |what: &str| -> Result<(), CandidateError> {
+        steps += 1;
+        if steps.is_multiple_of(STOP_EVERY) && stop() {
+            return Err(stopped(what));
+        }
+        Ok(())
+    };
+    // Faithful: no two arrows X → Y with one image. `by_image[(X, Y, F a)] = a`.
+    let mut by_image: HashMap<(ObjId, ObjId, ArrowId), ArrowId> =
+        HashMap::with_capacity(c.n_arrows());
+    for a in c.arrows() {
+        tick("while checking that the candidate is faithful")?;
+        let (x, y) = (c.dom(a), c.cod(a));
+        let img = f.arrows[a.index()];
+        if let Some(b) = by_image.insert((x, y, img), a) {
+            return Err(CandidateError::NotFaithful(format!(
+                "{} and {} both go to {}",
+                c.arrow_name(b),
+                c.arrow_name(a),
+                d.arrow_name(img)
+            )));
+        }
+    }
+    // Full: every arrow g: F X → F Y is the image of an arrow X → Y, for every pair of
+    // preimages X of dom g and Y of cod g. Each look-up that succeeds is an arrow of C, so a
+    // failure is found after at most |C₁| + 1 of them.
+    let mut preimages: Vec<Vec<ObjId>> = vec![Vec::new(); d.n_objects()];
+    for x in c.objects() {
+        preimages[f.objects[x.index()].index()].push(x);
+    }
+    for g in d.arrows() {
+        let (s, t) = (d.dom(g), d.cod(g));
+        for &x in &preimages[s.index()] {
+            for &y in &preimages[t.index()] {
+                tick("while checking that the candidate is full")?;
+                if !by_image.contains_key(&(x, y, g)) {
                     return Err(CandidateError::NotFull(format!(
                         "{}: F{} → F{} is the image of no arrow {} → {}",
                         d.arrow_name(g),
@@ -115,31 +166,30 @@ pub fn explicit_functor_is_equivalence(
             }
         }
     }
-    // Essentially surjective: each d gets an object G d and an iso u_d: F G d → d.
-    let mut image_of: Vec<Option<ObjId>> = vec![None; d.n_objects()];
-    for x in c.objects() {
-        image_of[f.objects[x.index()].index()].get_or_insert(x);
-    }
-    let mut g_obj = Vec::with_capacity(d.n_objects());
-    let mut u = Vec::with_capacity(d.n_objects());
-    for y in d.objects() {
-        if let Some(x) = image_of[y.index()] {
-            g_obj.push(x);
-            u.push(d.identity(y));
-            continue;
+    // Essentially surjective: each d gets an object G d and an iso u_d: F G d → d, the
+    // identity when d is an image, else an isomorphism into d from an image.
+    let mut g_obj: Vec<Option<ObjId>> = preimages.iter().map(|p| p.first().copied()).collect();
+    let mut u: Vec<Option<ArrowId>> = d
+        .objects()
+        .map(|y| g_obj[y.index()].map(|_| d.identity(y)))
+        .collect();
+    for a in d.arrows() {
+        tick("while checking that the candidate is essentially surjective")?;
+        let (s, t) = (d.dom(a), d.cod(a));
+        if u[t.index()].is_none() && !preimages[s.index()].is_empty() && inverse(d, a).is_some() {
+            g_obj[t.index()] = Some(preimages[s.index()][0]);
+            u[t.index()] = Some(a);
         }
-        let found = c.objects().find_map(|x| {
-            let fx = f.objects[x.index()];
-            d.hom(fx, y)
-                .find(|&a| inverse(d, a).is_some())
-                .map(|a| (x, a))
-        });
-        match found {
-            Some((x, a)) => {
-                g_obj.push(x);
-                u.push(a);
+    }
+    let mut g_objects = Vec::with_capacity(d.n_objects());
+    let mut u_all = Vec::with_capacity(d.n_objects());
+    for y in d.objects() {
+        match (g_obj[y.index()], u[y.index()]) {
+            (Some(x), Some(a)) => {
+                g_objects.push(x);
+                u_all.push(a);
             }
-            None => {
+            _ => {
                 return Err(CandidateError::NotEssentiallySurjective(format!(
                     "{} is isomorphic to no image",
                     d.object_name(y)
@@ -147,12 +197,13 @@ pub fn explicit_functor_is_equivalence(
             }
         }
     }
-    // Preimage of an arrow F X → F Y, looked up among the arrows X → Y.
-    let pre = |x: ObjId, y: ObjId, g: ArrowId| -> Option<ArrowId> {
-        c.hom(x, y).find(|&a| f.arrows[a.index()] == g)
-    };
+    let (g_obj, u) = (g_objects, u_all);
+    // Preimage of an arrow F X → F Y among the arrows X → Y (unique: faithful).
+    let pre =
+        |x: ObjId, y: ObjId, g: ArrowId| -> Option<ArrowId> { by_image.get(&(x, y, g)).copied() };
     let mut g_arr = Vec::with_capacity(d.n_arrows());
     for g in d.arrows() {
+        tick("while building the quasi-inverse")?;
         let (s, t) = (d.dom(g), d.cod(g));
         let us = u[s.index()];
         let ut_inv = inverse(d, u[t.index()])
@@ -171,6 +222,7 @@ pub fn explicit_functor_is_equivalence(
     };
     let mut eta = Vec::with_capacity(c.n_objects());
     for x in c.objects() {
+        tick("while building the unit")?;
         let fx = f.objects[x.index()];
         let inv = inverse(d, u[fx.index()])
             .ok_or_else(|| rejected("a chosen isomorphism has no inverse"))?;
@@ -183,8 +235,13 @@ pub fn explicit_functor_is_equivalence(
         unit: NaturalTransformation { components: eta },
         counit: NaturalTransformation { components: u },
     };
-    check_equivalence(c, d, &w).map_err(|e| CandidateError::WitnessRejected(e.to_string()))?;
-    Ok(w)
+    match check_equivalence_until(c, d, &w, stop) {
+        Err(s) => Err(stopped(&format!(
+            "in the kernel's check of the witness: {s}"
+        ))),
+        Ok(Err(e)) => Err(CandidateError::WitnessRejected(e.to_string())),
+        Ok(Ok(())) => Ok(w),
+    }
 }
 
 /// Whether the map `f: p → q` is an equivalence: `Ok(G)` with a quasi-inverse re-checked by the
@@ -203,9 +260,30 @@ pub fn thin_functor_is_equivalence(
     q: &Preorder,
     f: &MonotoneMap,
 ) -> Result<MonotoneMap, CandidateError> {
+    thin_functor_is_equivalence_until(p, q, f, &|| false)
+}
+
+/// [`thin_functor_is_equivalence`], asking `stop` in the kernel's checks and once per
+/// component of `p` in the fullness test: [`CandidateError::Stopped`] when it says so.
+pub fn thin_functor_is_equivalence_until(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    stop: &dyn Fn() -> bool,
+) -> Result<MonotoneMap, CandidateError> {
     use bitvec::prelude::*;
-    if let Some(v) = check_monotone(p, q, f, 1).into_iter().next() {
-        return Err(CandidateError::NotAFunctor(v.describe(p, q, f)));
+    let stopped = |what: String| CandidateError::Stopped(what);
+    match check_monotone_until(p, q, f, 1, stop) {
+        Err(s) => {
+            return Err(stopped(format!(
+                "in the kernel's check of the candidate: {s}"
+            )))
+        }
+        Ok(v) => {
+            if let Some(v) = v.into_iter().next() {
+                return Err(CandidateError::NotAFunctor(v.describe(p, q, f)));
+            }
+        }
     }
     let (kp, kq) = (p.n_components(), q.n_components());
     let rep = |c: usize| p.members(c)[0];
@@ -235,6 +313,11 @@ pub fn thin_functor_is_equivalence(
         image.set(e, true);
     }
     for (c, &e) in pi.iter().enumerate() {
+        if stop() {
+            return Err(stopped(format!(
+                "while checking that the candidate is full, after {c} of {kp} components"
+            )));
+        }
         let mut up = q.reachable_components(e).to_bitvec();
         up &= &image;
         if up.count_ones() != p.reachable_components(c).count_ones() {
@@ -270,7 +353,11 @@ pub fn thin_functor_is_equivalence(
         }
     }
     let g = MonotoneMap { objects: g };
-    check_thin_equivalence(p, q, f, &g)
-        .map(|()| g.clone())
-        .map_err(|e| CandidateError::WitnessRejected(e.describe(p, q, f)))
+    match check_thin_equivalence_until(p, q, f, &g, stop) {
+        Err(s) => Err(stopped(format!(
+            "in the kernel's check of the witness: {s}"
+        ))),
+        Ok(Err(e)) => Err(CandidateError::WitnessRejected(e.describe(p, q, f))),
+        Ok(Ok(())) => Ok(g),
+    }
 }

@@ -14,7 +14,7 @@
 
 use super::budget::Budget;
 use super::candidate::{
-    explicit_functor_is_equivalence, thin_functor_is_equivalence, CandidateError,
+    explicit_functor_is_equivalence_until, thin_functor_is_equivalence_until, CandidateError,
 };
 use super::error::SearchError;
 use super::iso::{any_isomorphism, as_preorder, isomorphism, Answer, AnyIso, Decision, NotThin};
@@ -233,12 +233,14 @@ pub fn compare(
     candidate: Option<CandidateMap<'_>>,
     budget: &Budget,
 ) -> Result<Comparison, SearchError> {
+    let stop = || budget.expired();
     let verdict = candidate.map(|m| match (m, a, b) {
         (CandidateMap::Thin(f), Checked::Thin(p), Checked::Thin(q)) => {
-            thin_functor_is_equivalence(p, q, f).map(|g| AnyEquivalence::Thin(f.clone(), g))
+            thin_functor_is_equivalence_until(p, q, f, &stop)
+                .map(|g| AnyEquivalence::Thin(f.clone(), g))
         }
         (CandidateMap::Explicit(f), Checked::Explicit(c), Checked::Explicit(d)) => {
-            explicit_functor_is_equivalence(c, d, f).map(AnyEquivalence::Explicit)
+            explicit_functor_is_equivalence_until(c, d, f, &stop).map(AnyEquivalence::Explicit)
         }
         _ => Err(CandidateError::NotAFunctor(
             "a functor between categories of the other kind (explicit, thin)".into(),
