@@ -178,6 +178,38 @@ const CASES: &[Case] = &[
         ],
     ),
     case(
+        "adjoint",
+        Shape::One,
+        &[
+            "adjoint",
+            "--json",
+            "--right",
+            "theories/adjoints.json#diagonal",
+        ],
+    ),
+    case(
+        "adjoint",
+        Shape::One,
+        &[
+            "adjoint",
+            "--json",
+            "--left",
+            "theories/adjoints.json#twocones_to_point",
+        ],
+    ),
+    case(
+        "adjoint",
+        Shape::One,
+        &[
+            "adjoint",
+            "--json",
+            "--right",
+            "--max-nodes",
+            "1",
+            "theories/adjoints.json#diagonal",
+        ],
+    ),
+    case(
         "check",
         Shape::Lines,
         &["check", "--json", "theories/search.json"],

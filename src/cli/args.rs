@@ -107,7 +107,8 @@ pub enum Command {
     Terminal(OneArgs),
     /// The initial object of a category.
     Initial(OneArgs),
-    /// Whether a functor between thin categories (a monotone map) has a right or left adjoint.
+    /// Whether a functor (a monotone map, or between explicit categories) has a right or left
+    /// adjoint.
     Adjoint(AdjointArgs),
 }
 
@@ -870,13 +871,16 @@ pub struct OneArgs {
 #[derive(Debug, Args)]
 #[command(group(clap::ArgGroup::new("side").required(true).args(["right", "left"])))]
 pub struct AdjointArgs {
-    /// The functor: `FILE#F`, a functor entry between thin categories (a monotone map).
+    /// The functor: `FILE#F`, a functor entry between thin categories (a monotone map) or
+    /// between explicit categories.
     #[arg(allow_hyphen_values = true)]
     pub functor: String,
-    /// Decide whether it has a right adjoint `G` (`F p ≤ q ⟺ p ≤ G q`).
+    /// Decide whether it has a right adjoint `G` (`F p ≤ q ⟺ p ≤ G q`; explicit: a universal
+    /// arrow `ε_d: F G d → d` at every `d`).
     #[arg(long)]
     pub right: bool,
-    /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`).
+    /// Decide whether it has a left adjoint `G` (`G q ≤ p ⟺ q ≤ F p`; explicit: a universal
+    /// arrow `η_d: d → F G d` at every `d`).
     #[arg(long)]
     pub left: bool,
     /// The budget (the clock starts before the file is read).

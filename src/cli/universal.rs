@@ -18,9 +18,10 @@ use catcheck::core::thin_functor::check_monotone;
 use catcheck::core::{ArrowId, Category, Checked, FiniteCategory, ObjId};
 use catcheck::search::Budget;
 use catcheck::theory::spec::{resolve_in, split_entry};
-use catcheck::theory::{Body, FunctorMap, Theory};
+use catcheck::theory::{Body, FunctorEntry, FunctorMap, Theory};
 use catcheck::universal::adjoint::{thin_adjoint_until, AdjointAnswer, Which};
 use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
+use catcheck::universal::explicit_adjoint::{explicit_adjoint, ExplicitAdjointAnswer};
 use catcheck::universal::thin::{thin_limit, ThinLimit};
 use catcheck::universal::{shapes, Side};
 use serde_json::{json, Map, Value};
@@ -484,12 +485,17 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     };
     let (_, p) = category(&t, &file, Some(&fe.source), &b)?;
     let (_, q) = category(&t, &file, Some(&fe.target), &b)?;
-    let (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) = (p, q, &fe.map) else {
-        return Err(stop(format!(
-            "{}: adjoints are computed for functors between thin categories (monotone maps) \
-             only so far; {name} is a functor between explicit categories",
-            a.functor
-        )));
+    let (p, q, f) = match (p, q, &fe.map) {
+        (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) => (p, q, f),
+        (Checked::Explicit(c), Checked::Explicit(d), FunctorMap::Explicit(f)) => {
+            return explicit_adjoint_run(&a, &name, fe, &c, &d, f, which, &b);
+        }
+        _ => {
+            return Err(stop(format!(
+                "{}: a functor entry between categories of different kinds",
+                a.functor
+            )))
+        }
     };
     let word = which.word();
     let mut doc = Map::new();
@@ -555,6 +561,138 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
             doc.insert("exists".into(), false.into());
             doc.insert("reason".into(), reason.into());
             EXIT_FAILS
+        }
+    };
+    if a.json {
+        super::print_json("adjoint", &Value::Object(doc))?;
+    }
+    Ok(code)
+}
+
+/// `catcheck adjoint` of a functor `F: C → D` between explicit categories: universal arrows at
+/// every object of `D` (`catcheck::universal::explicit_adjoint`), the adjoint, unit and counit
+/// re-checked by the kernel's triangle identities before they are printed.
+#[allow(clippy::too_many_arguments)]
+fn explicit_adjoint_run(
+    a: &AdjointArgs,
+    name: &str,
+    fe: &FunctorEntry,
+    c: &Category,
+    d: &Category,
+    f: &Functor,
+    which: Which,
+    b: &Budget,
+) -> Result<i32, Stop> {
+    let word = which.word();
+    let mut doc = Map::new();
+    doc.insert("kind".into(), "explicit".into());
+    let code = match explicit_adjoint(c, d, f, which, b)? {
+        ExplicitAdjointAnswer::Exists(adj) => {
+            let gname = format!("{name}_{word}_adjoint");
+            let g = &adj.functor;
+            let objects: Map<String, Value> = d
+                .objects()
+                .map(|y| {
+                    let image = c.object_name(g.objects[y.index()]).into_owned();
+                    (d.object_name(y).into_owned(), Value::from(image))
+                })
+                .collect();
+            let arrows: Map<String, Value> = d
+                .arrows()
+                .map(|k| {
+                    let image = c.arrow_name(g.arrows[k.index()]).into_owned();
+                    (d.arrow_name(k).into_owned(), Value::from(image))
+                })
+                .collect();
+            // Right: unit on C (in C), counit on D (in D); left: unit on D, counit on C.
+            let components = |on: &Category, t: &[ArrowId]| -> Map<String, Value> {
+                on.objects()
+                    .map(|x| {
+                        let arrow = on.arrow_name(t[x.index()]).into_owned();
+                        (on.object_name(x).into_owned(), Value::from(arrow))
+                    })
+                    .collect()
+            };
+            let (unit, counit) = match which {
+                Which::Right => (
+                    components(c, &adj.unit.components),
+                    components(d, &adj.counit.components),
+                ),
+                Which::Left => (
+                    components(d, &adj.unit.components),
+                    components(c, &adj.counit.components),
+                ),
+            };
+            if !a.json {
+                let (law, eta, eps) = match which {
+                    Which::Right => (
+                        "ε_F ∘ F η = 1_F and G ε ∘ η_G = 1_G",
+                        "η_c: c → G F c",
+                        "ε_d: F G d → d",
+                    ),
+                    Which::Left => (
+                        "ε_G ∘ G η = 1_G and F ε ∘ η_F = 1_F",
+                        "η_d: d → F G d",
+                        "ε_c: G F c → c",
+                    ),
+                };
+                outln!(
+                    "{name}: {} → {} has a {word} adjoint {gname}: {} → {} (re-checked by the core: the triangle identities {law})",
+                    fe.source, fe.target, fe.target, fe.source
+                )?;
+                for (title, m) in [
+                    ("objects", &objects),
+                    ("arrows", &arrows),
+                    (eta, &unit),
+                    (eps, &counit),
+                ] {
+                    outln!("  {title}:")?;
+                    for (k, v) in m.iter().take(SHOW) {
+                        outln!("    {k} ↦ {}", v.as_str().unwrap_or_default())?;
+                    }
+                    if m.len() > SHOW {
+                        outln!("    ... ({} in all)", m.len())?;
+                    }
+                }
+            }
+            doc.insert("exists".into(), true.into());
+            doc.insert(
+                "adjoint".into(),
+                json!({
+                    "kind": "functor",
+                    "name": gname,
+                    "source": fe.target,
+                    "target": fe.source,
+                    "objects": Value::Object(objects),
+                    "arrows": Value::Object(arrows),
+                }),
+            );
+            doc.insert("unit_components".into(), Value::Object(unit));
+            doc.insert("counit_components".into(), Value::Object(counit));
+            EXIT_HOLDS
+        }
+        ExplicitAdjointAnswer::NoAdjoint(why) => {
+            let reason = why.describe(c, d, which);
+            if !a.json {
+                outln!("{name} has no {word} adjoint: {reason}")?;
+            }
+            doc.insert("exists".into(), false.into());
+            doc.insert("reason".into(), reason.into());
+            EXIT_FAILS
+        }
+        ExplicitAdjointAnswer::Undecided(progress) => {
+            let phase = match progress.phase {
+                "functor check" | "kernel check" => "kernel check",
+                _ => "search",
+            };
+            return Err(Stop::Undecided(
+                format!(
+                    "{}: ran out of {} {progress}",
+                    a.functor,
+                    ran_out(b, &a.budget)
+                ),
+                phase,
+            ));
         }
     };
     if a.json {

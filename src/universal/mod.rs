@@ -1,5 +1,6 @@
 //! Universal constructions with witnesses: limits and colimits of finite diagrams on explicit
-//! and thin categories, and adjoints of monotone maps (Galois connections). docs/semantics.md
+//! and thin categories, adjoints of monotone maps (Galois connections) and of functors between
+//! explicit categories (by universal arrows). docs/semantics.md
 //! section 2, "Limits, colimits and adjoints"; the commands are `catcheck limit`, `colimit`,
 //! `product`, ..., `adjoint` (GUIDE.md "Limits, colimits and adjoints").
 //!
@@ -15,15 +16,16 @@
 //! | [`explicit`] | limits and colimits in explicit categories: candidate cones decided by the kernel |
 //! | [`thin`] | greatest lower and least upper bounds on the components' bitsets |
 //! | [`adjoint`] | right and left adjoints of monotone maps, re-checked as Galois connections |
+//! | [`explicit_adjoint`] | right and left adjoints of functors between explicit categories, by universal arrows, re-checked by the kernel's triangle identities |
 //! | [`shapes`] | the diagram shapes of the named limits (products, equalizers, pullbacks, ...) |
 //!
-//! Design, left open for what comes later (Kan extensions, comma categories, explicit
-//! adjoints): a limit is asked for by a diagram `D: J → C` given as a kernel `Functor` and a
-//! [`Side`]; the pointwise Kan extension will ask for the colimits of comma diagrams through
+//! Design, left open for what comes later (Kan extensions, comma categories): a limit is asked
+//! for by a diagram `D: J → C` given as a kernel `Functor` and a [`Side`]; the pointwise Kan extension will ask for the colimits of comma diagrams through
 //! the same functions.
 
 pub mod adjoint;
 pub mod explicit;
+pub mod explicit_adjoint;
 pub mod shapes;
 pub mod thin;
 

@@ -23,6 +23,8 @@ pub const OPAQUE: &[&str] = &[
     "object_map",
     "legs",
     "adjoint",
+    "unit_components",
+    "counit_components",
 ];
 
 /// A JSON type of the table.
