@@ -86,7 +86,12 @@ fn every_command_exits_as_documented() {
             "two arrows into one object",
         ),
         (&["pullback", "#Diamond", "a", "b"], 2, "is thin"),
-        (&["adjoint", "#product_AB", "--right"], 2, "thin categories"),
+        // Between explicit categories (tests/adjoint_explicit.rs): A and B have no arrow to P.
+        (
+            &["adjoint", "#product_AB", "--right"],
+            1,
+            "at P: no universal arrow: there is no arrow F c → P",
+        ),
         (&["adjoint", "#collapse"], 2, "--right"),
         (&["limit", "#no_such"], 2, "no entry named"),
     ];

@@ -154,7 +154,6 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
             "catcheck adjoint theories/universal.json#collapse --right",
             "catcheck adjoint theories/universal.json#collapse --left --json",
             "catcheck adjoint theories/adjoints.json#diagonal --right",
-            "catcheck adjoint theories/adjoints.json#twocones_to_point --left --json",
         ],
         _ => return None,
     })
