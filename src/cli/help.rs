@@ -153,6 +153,7 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
         "adjoint" => &[
             "catcheck adjoint theories/universal.json#collapse --right",
             "catcheck adjoint theories/universal.json#collapse --left --json",
+            "catcheck adjoint theories/adjoints.json#diagonal --right",
         ],
         _ => return None,
     })
