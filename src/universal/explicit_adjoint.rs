@@ -25,7 +25,7 @@
 
 use crate::budget::Budget;
 use crate::core::functor::{check_functor_until, Functor, NaturalTransformation};
-use crate::core::universal::check_adjunction;
+use crate::core::universal::check_adjunction_until;
 use crate::core::{ArrowId, Category, FiniteCategory, ObjId};
 
 pub use super::adjoint::Which;
@@ -289,13 +289,15 @@ pub fn explicit_adjoint(
             }
             let eps = NaturalTransformation { components: eps };
             let eta = NaturalTransformation { components: eta };
+            let stop = || budget.expired();
             let verdict = match which {
-                Which::Right => {
-                    check_adjunction(ct, dt, f, &g, &eta, &eps).map_err(|v| v.describe(ct, dt))
-                }
-                Which::Left => {
-                    check_adjunction(dt, ct, &g, f, &eps, &eta).map_err(|v| v.describe(dt, ct))
-                }
+                Which::Right => check_adjunction_until(ct, dt, f, &g, &eta, &eps, &stop)
+                    .map(|r| r.map_err(|v| v.describe(ct, dt))),
+                Which::Left => check_adjunction_until(dt, ct, &g, f, &eps, &eta, &stop)
+                    .map(|r| r.map_err(|v| v.describe(dt, ct))),
+            };
+            let Ok(verdict) = verdict else {
+                return Ok(stopped);
             };
             verdict.map_err(|v| {
                 Rejected(format!(

@@ -89,8 +89,8 @@ pub use thin_functor::{
     check_thin_natural_until, MonotoneMap, ThinViolation,
 };
 pub use universal::{
-    check_adjunction, check_cone, check_galois, check_limit, check_thin_limit, Cone, ConeViolation,
-    GaloisViolation, Side, ThinLimitViolation,
+    check_adjunction, check_adjunction_until, check_cone, check_galois, check_limit,
+    check_thin_limit, Cone, ConeViolation, GaloisViolation, Side, ThinLimitViolation,
 };
 
 /// A finite category in either representation.

@@ -768,46 +768,82 @@ pub fn check_adjunction(
     unit: &super::functor::NaturalTransformation,
     counit: &super::functor::NaturalTransformation,
 ) -> Result<(), AdjunctionViolation> {
-    use super::functor::check_natural;
+    match check_adjunction_until(c, d, f, g, unit, counit, &|| false) {
+        Ok(r) => r,
+        // A predicate that never says stop never stops the check.
+        Err(_) => Ok(()),
+    }
+}
+
+/// [`check_adjunction`], asking `stop` as the kernel's functor and naturality checks do
+/// (`check_functor_until`, `check_natural_until`) and every 65,536 objects of the triangle
+/// identities: `Err` says where it stopped.
+pub fn check_adjunction_until(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    f: &Functor,
+    g: &Functor,
+    unit: &super::functor::NaturalTransformation,
+    counit: &super::functor::NaturalTransformation,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<(), AdjunctionViolation>, super::functor::CheckStopped> {
+    use super::functor::{check_functor_until, check_natural_until, CheckStopped};
     for (which, src, dst, fun) in [("F", c, d, f), ("G", d, c, g)] {
-        if let Some(v) = check_functor(src, dst, fun, 1).into_iter().next() {
-            return Err(AdjunctionViolation::Functor {
+        let found = check_functor_until(src, dst, fun, 1, stop)
+            .map_err(|s| s.within(&format!("the functor {which}")))?;
+        if let Some(v) = found.into_iter().next() {
+            return Ok(Err(AdjunctionViolation::Functor {
                 which,
                 violation: v,
-            });
+            }));
         }
     }
     let gf = f.then(g).expect("checked functors compose");
     let fg = g.then(f).expect("checked functors compose");
-    let unit_v = check_natural(c, c, &Functor::identity(c), &gf, unit, false, 1);
+    let unit_v = check_natural_until(c, c, &Functor::identity(c), &gf, unit, false, 1, stop)
+        .map_err(|s| s.within("the unit"))?;
     if let Some(v) = unit_v.into_iter().next() {
-        return Err(AdjunctionViolation::Natural {
+        return Ok(Err(AdjunctionViolation::Natural {
             which: "unit",
             violation: v,
-        });
+        }));
     }
-    let counit_v = check_natural(d, d, &fg, &Functor::identity(d), counit, false, 1);
+    let counit_v = check_natural_until(d, d, &fg, &Functor::identity(d), counit, false, 1, stop)
+        .map_err(|s| s.within("the counit"))?;
     if let Some(v) = counit_v.into_iter().next() {
-        return Err(AdjunctionViolation::Natural {
+        return Ok(Err(AdjunctionViolation::Natural {
             which: "counit",
             violation: v,
-        });
+        }));
     }
+    let every = |i: usize, total: usize, unit: &'static str| -> Result<(), CheckStopped> {
+        if i % 65_536 == 0 && stop() {
+            return Err(CheckStopped {
+                which: "the triangle identities".to_string(),
+                unit,
+                done: i as u64,
+                total: total as u64,
+            });
+        }
+        Ok(())
+    };
     for x in c.objects() {
+        every(x.index(), c.n_objects(), "objects of the left triangle")?;
         let fx = f.objects[x.index()];
         let f_eta = f.arrows[unit.components[x.index()].index()];
         if d.compose(counit.components[fx.index()], f_eta) != Some(d.identity(fx)) {
-            return Err(AdjunctionViolation::LeftTriangle { object: x });
+            return Ok(Err(AdjunctionViolation::LeftTriangle { object: x }));
         }
     }
     for y in d.objects() {
+        every(y.index(), d.n_objects(), "objects of the right triangle")?;
         let gy = g.objects[y.index()];
         let g_eps = g.arrows[counit.components[y.index()].index()];
         if c.compose(g_eps, unit.components[gy.index()]) != Some(c.identity(gy)) {
-            return Err(AdjunctionViolation::RightTriangle { object: y });
+            return Ok(Err(AdjunctionViolation::RightTriangle { object: y }));
         }
     }
-    Ok(())
+    Ok(Ok(()))
 }
 
 #[cfg(test)]

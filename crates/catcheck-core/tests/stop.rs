@@ -165,3 +165,58 @@ fn thin_checks_stop_at_once_and_give_the_verdict_without_stopping() {
     );
     assert!(!check_monotone(&p, &p, &rev, 1).is_empty());
 }
+
+/// The identity adjunction of a discrete category: stopped at once in the functor `F`, the
+/// plain verdict without stopping, and after a while part way (a later part of the check);
+/// a broken triangle is found without a stop.
+#[test]
+fn the_adjunction_check_stops() {
+    use catcheck_core::{check_adjunction, check_adjunction_until};
+    let c = discrete(N);
+    let id = Functor::identity(&c);
+    let t = NaturalTransformation {
+        components: c.arrows().collect(),
+    };
+    let s = check_adjunction_until(&c, &c, &id, &id, &t, &t, &yes).unwrap_err();
+    assert_eq!(s.which, "the functor F");
+    assert_eq!(s.done, 0);
+    assert_eq!(
+        check_adjunction_until(&c, &c, &id, &id, &t, &t, &no).unwrap(),
+        Ok(())
+    );
+    assert_eq!(check_adjunction(&c, &c, &id, &id, &t, &t), Ok(()));
+    // Count the questions of a whole check, then say stop at the last one: the check stops in
+    // its last part, the right triangle.
+    let asked = Cell::new(0u32);
+    let count = || {
+        asked.set(asked.get() + 1);
+        false
+    };
+    assert_eq!(
+        check_adjunction_until(&c, &c, &id, &id, &t, &t, &count).unwrap(),
+        Ok(())
+    );
+    let total = asked.get();
+    asked.set(0);
+    let last = || {
+        asked.set(asked.get() + 1);
+        asked.get() >= total
+    };
+    let s = check_adjunction_until(&c, &c, &id, &id, &t, &t, &last).unwrap_err();
+    assert_eq!(s.which, "the triangle identities", "{s:?}");
+    assert_eq!(s.unit, "objects of the right triangle", "{s:?}");
+    // A small category whose identity "adjunction" has a wrong unit component.
+    let small = discrete(2);
+    let sid = Functor::identity(&small);
+    let good = NaturalTransformation {
+        components: small.arrows().collect(),
+    };
+    let bad = NaturalTransformation {
+        components: vec![ArrowId::from_u32(1), ArrowId::from_u32(1)],
+    };
+    assert!(
+        check_adjunction_until(&small, &small, &sid, &sid, &bad, &good, &no)
+            .unwrap()
+            .is_err()
+    );
+}
