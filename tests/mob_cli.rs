@@ -551,3 +551,107 @@ fn the_state_limit_travels_with_each_call() {
     });
     assert!(a && b);
 }
+
+/// The best section by brute force: for each robot state `ρ`, the set of composite states
+/// `{x : P_robot x ≤ ρ}` (right) or `{x : ρ ≤ P_robot x}` (left) and its greatest (least)
+/// element, looked for among all pairs. `None` when some set has none; otherwise the images and
+/// whether `P_robot(G ρ) ≅ ρ` for every `ρ`.
+fn brute_adjoint(
+    c: &catcheck::core::Preorder,
+    r: &catcheck::core::Preorder,
+    pr: &catcheck::core::thin_functor::MonotoneMap,
+    right: bool,
+) -> Option<(Vec<catcheck::core::ObjId>, bool)> {
+    let mut images = Vec::new();
+    for y in r.objects() {
+        let set: Vec<_> = c
+            .objects()
+            .filter(|&x| {
+                let px = pr.objects[x.index()];
+                if right {
+                    r.le(px, y)
+                } else {
+                    r.le(y, px)
+                }
+            })
+            .collect();
+        let best = set.iter().copied().find(|&m| {
+            set.iter()
+                .all(|&x| if right { c.le(x, m) } else { c.le(m, x) })
+        })?;
+        images.push(best);
+    }
+    let section = r
+        .objects()
+        .all(|y| r.iso(pr.objects[images[y.index()].index()], y));
+    Some((images, section))
+}
+
+/// `catcheck robot` reports, beside Definition 9, whether `P_robot` has a left and a right
+/// adjoint and whether each is a section. On the small shipped scenes both are compared with a
+/// brute force over all pairs of states (and every image printed must be the greatest (least)
+/// element of its set); `gripper_s7` and its composite are equivalences (Definition 11), whose
+/// adjoints exist on both sides and are quasi-inverses, so sections.
+#[test]
+fn robot_reports_the_adjoints_of_the_projection() {
+    use catcheck::mob::{read::load_file_with, scene::pick, MobOptions};
+    let small = [
+        "theories/clumsy_gripper.json",
+        "theories/jamming_gripper.json",
+        "theories/rigid_gripper.json",
+        "theories/too_soft_gripper.json",
+    ];
+    let mut seen_none = false;
+    for file in small {
+        let (code, out, err) = run(&["robot", file, "--json"]);
+        assert!(code == 0 || code == 1, "{file}: {err}");
+        let j = last_json(&out);
+        let t = load_file_with(std::path::Path::new(file), &MobOptions::default()).unwrap();
+        let s = pick(file, None, &t).unwrap();
+        for (side, right) in [("left", false), ("right", true)] {
+            let got = &j["adjoints"][side];
+            let want = brute_adjoint(s.c, s.r, s.pr, right);
+            assert_eq!(got["exists"], want.is_some(), "{file} {side}: {got}");
+            match want {
+                None => {
+                    seen_none = true;
+                    assert!(got["section"].is_null(), "{file} {side}: {got}");
+                    assert!(got["detail"].as_str().unwrap().contains("no"), "{got}");
+                }
+                Some((images, section)) => {
+                    assert_eq!(got["section"], section, "{file} {side}: {got}");
+                    let by_name = |n: &str| s.c.objects().find(|&x| s.c.object_name(x) == n);
+                    let pairs = got["adjoint"].as_array().unwrap();
+                    assert_eq!(pairs.len(), s.r.n_objects());
+                    for (y, pair) in s.r.objects().zip(pairs) {
+                        assert_eq!(pair[0], s.r.object_name(y).as_ref());
+                        let x = by_name(pair[1].as_str().unwrap()).unwrap();
+                        assert!(s.c.iso(x, images[y.index()]), "{file} {side}: {pair}");
+                    }
+                }
+            }
+        }
+        let text = run(&["robot", file]).1;
+        assert!(
+            text.contains("Adj. left ") && text.contains("Adj. right "),
+            "{text}"
+        );
+    }
+    assert!(
+        seen_none,
+        "some small scene has no adjoint (clumsy_gripper)"
+    );
+    for file in [
+        "theories/gripper_s7.json",
+        "theories/gripper_s7_composite.json",
+    ] {
+        let (code, out, err) = run(&["robot", file, "--json"]);
+        assert_eq!(code, 0, "{file}: {err}");
+        let j = last_json(&out);
+        assert_eq!(holds(&j, 11), true, "{file}");
+        for side in ["left", "right"] {
+            assert_eq!(j["adjoints"][side]["exists"], true, "{file} {side}");
+            assert_eq!(j["adjoints"][side]["section"], true, "{file} {side}");
+        }
+    }
+}

@@ -338,3 +338,146 @@ fn adjoint_takes_a_time_budget() {
     assert_eq!(v["undecided"], true, "{out}");
     assert!(v["phase"].is_string(), "{out}");
 }
+
+/// The chain `C` of `n` objects (catcheck_gen's `chain_theory`) and the functor entry `F: C → C`
+/// sending `o_i` to `o_{map(i)}`, in one file; returns `FILE#F`.
+fn chain_with_functor(tag: &str, n: usize, map: impl Fn(usize) -> usize) -> String {
+    let d = fresh_dir(tag);
+    let p = chain_theory(&d, n);
+    let mut text = std::fs::read_to_string(&p).unwrap();
+    let pairs: Vec<String> = (0..n)
+        .map(|i| format!("\"o{i}\":\"o{}\"", map(i)))
+        .collect();
+    text.truncate(text.len() - 2);
+    write!(
+        text,
+        r#",{{"kind":"functor","name":"F","source":"C","target":"C","objects":{{{}}}}}]}}"#,
+        pairs.join(",")
+    )
+    .unwrap();
+    std::fs::write(&p, text).unwrap();
+    format!("{}#F", p.display())
+}
+
+/// Issue 14: Galois connections in time near-linear in the preorders' size. On a chain of
+/// 30,000 objects (just under the closure's limit of 32,768 components), the identity has both
+/// adjoints (itself), and `i ↦ ⌊i/2⌋` has the right adjoint `q ↦ min(2q + 1, 29999)` (the
+/// greatest `p` with `⌊p/2⌋ ≤ q`) and no left adjoint (`{p : q ≤ ⌊p/2⌋}` is empty from
+/// `q = 15000` up). The search before took `k_P · k_Q` bit look-ups (6 minutes here).
+#[test]
+fn a_30000_object_chain_has_its_galois_connections() {
+    let n = 30_000;
+    let f = chain_with_functor("universal-galois-id", n, |i| i);
+    for side in ["--right", "--left"] {
+        let (c, out, err) = cat(&["adjoint", &f, side, "--json"]);
+        assert_eq!(c, 0, "{side}: {err}");
+        let v = last_json(&out);
+        let objects = v["adjoint"]["objects"].as_object().unwrap();
+        assert_eq!(objects.len(), n);
+        assert!(objects.iter().all(|(k, v)| v == k), "{side}");
+    }
+    let f = chain_with_functor("universal-galois-half", n, |i| i / 2);
+    let (c, out, err) = cat(&["adjoint", &f, "--right", "--json"]);
+    assert_eq!(c, 0, "{err}");
+    let v = last_json(&out);
+    for q in [0, 1, 7_000, 14_999, 15_000, 29_999] {
+        let want = format!("o{}", (2 * q + 1).min(n - 1));
+        assert_eq!(
+            v["adjoint"]["objects"][format!("o{q}")],
+            want.as_str(),
+            "q = {q}"
+        );
+    }
+    let (c, out, err) = cat(&["adjoint", &f, "--left", "--json"]);
+    assert_eq!(c, 1, "{out}{err}");
+    let v = last_json(&out);
+    assert_eq!(v["exists"], false);
+    let reason = v["reason"].as_str().unwrap();
+    let at: usize = reason
+        .strip_prefix("at o")
+        .and_then(|r| r.split(':').next())
+        .and_then(|k| k.parse().ok())
+        .unwrap_or_else(|| panic!("{reason}"));
+    assert!(at >= 15_000 && reason.contains("is empty"), "{reason}");
+}
+
+/// `theories/gripper_s7.json`'s `P` is a `coarse_grain` entry, an equivalence: it has adjoints
+/// on both sides, each a functor entry `S8 → S7` naming all 165 states of `S8`.
+#[test]
+fn the_coarse_graining_of_gripper_s7_has_adjoints_on_both_sides() {
+    for side in ["--right", "--left"] {
+        let (c, out, err) = cat(&["adjoint", "theories/gripper_s7.json#P", side, "--json"]);
+        assert_eq!(c, 0, "{side}: {out}{err}");
+        let v = last_json(&out);
+        assert_eq!(v["exists"], true);
+        assert_eq!(v["adjoint"]["source"], "S8");
+        assert_eq!(v["adjoint"]["target"], "S7");
+        assert_eq!(v["adjoint"]["objects"].as_object().unwrap().len(), 165);
+    }
+}
+
+/// A thin category of `n` objects in cycles of `m`, the cycles chained, and the identity
+/// functor entry on it, written to `d`; returns `FILE#F`.
+fn cycles_with_identity(d: &std::path::Path, n: usize, m: usize) -> String {
+    let mut text = String::with_capacity(60 * n);
+    text.push_str(r#"{"catcheck":1,"entries":[{"kind":"thin","name":"C","objects":["#);
+    for i in 0..n {
+        let _ = write!(text, "{}\"o{i}\"", if i == 0 { "" } else { "," });
+    }
+    text.push_str(r#"],"relation":["#);
+    for i in 0..n {
+        let next = if i % m == m - 1 { i + 1 - m } else { i + 1 };
+        let _ = write!(
+            text,
+            "{}[\"o{i}\",\"o{next}\"]",
+            if i == 0 { "" } else { "," }
+        );
+        if i % m == 0 && i + m < n {
+            let _ = write!(text, ",[\"o{i}\",\"o{}\"]", i + m);
+        }
+    }
+    text.push_str(r#"]},{"kind":"functor","name":"F","source":"C","target":"C","objects":{"#);
+    for i in 0..n {
+        let _ = write!(text, "{}\"o{i}\":\"o{i}\"", if i == 0 { "" } else { "," });
+    }
+    text.push_str("}}]}");
+    let p = d.join(format!("cycles_{n}_{m}.json"));
+    std::fs::write(&p, text).unwrap();
+    format!("{}#F", p.display())
+}
+
+/// `adjoint --timeout` keeps to the issue's bound on an input of 1,000,000 objects (31,250
+/// cycles of 32, 52 MB), whose whole run takes several seconds: the indexing of the functor
+/// entry's names (once for an endofunctor) is on the clock, and the categories are not copied
+/// out of the file's entries (that took about 1.3 s off the clock for a 30,000-object chain).
+/// With `CATCHECK_HEAVY=1`, 2,000,000 objects (cycles of 64) and the limits 1 to 4 s (the deadline then falls
+/// in other phases of the run, each of which must stop in time).
+#[test]
+fn adjoint_keeps_to_the_timeout_bound_on_a_large_input() {
+    let heavy = std::env::var("CATCHECK_HEAVY").is_ok_and(|v| v == "1");
+    let d = fresh_dir("universal-adjoint-clock");
+    // 31,250 components either way (the closure's limit is 32,768).
+    let (n, m, limits): (usize, usize, &[f64]) = if heavy {
+        (2_000_000, 64, &[1.0, 2.0, 3.0, 4.0])
+    } else {
+        (1_000_000, 32, &[1.0])
+    };
+    let f = cycles_with_identity(&d, n, m);
+    for &t in limits {
+        let ts = t.to_string();
+        let (c, out, err, took) = run_timed(EXE, &["adjoint", &f, "--right", "--timeout", &ts]);
+        assert!(
+            took <= timeout_bound(t),
+            "--timeout {t}: {took:?}: {out}{err}"
+        );
+        if t == 1.0 {
+            assert_eq!(c, 3, "{out}{err}");
+            assert!(
+                out.contains("undecided") && out.contains("--timeout 1"),
+                "{out}"
+            );
+        } else {
+            assert!(c == 0 || c == 3, "--timeout {t}: {c}: {out}{err}");
+        }
+    }
+}

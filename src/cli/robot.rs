@@ -69,6 +69,10 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
         for v in &ans.definitions {
             outln!("Def. {:<2} {}: {}", v.def, v.name, v.detail)?;
         }
+        // Beside Definition 9: the best sections, if P_robot has adjoints.
+        for (word, a) in [("left", &ans.adjoints.left), ("right", &ans.adjoints.right)] {
+            outln!("Adj. {word:<5} {}", a.detail)?;
+        }
     }
     Ok(match ans.holds {
         Some(true) => EXIT_HOLDS,

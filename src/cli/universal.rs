@@ -15,7 +15,7 @@ use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
 use catcheck::core::thin::Preorder;
 use catcheck::core::thin_functor::check_monotone;
-use catcheck::core::{ArrowId, Category, Checked, FiniteCategory, ObjId};
+use catcheck::core::{ArrowId, Category, CategoryRef, Checked, FiniteCategory, ObjId};
 use catcheck::search::Budget;
 use catcheck::theory::spec::{resolve_in, split_entry};
 use catcheck::theory::{Body, FunctorMap, Theory};
@@ -105,12 +105,21 @@ impl From<CliError> for Stop {
     }
 }
 
-/// The exit status of `run`, printing the undecided record of a read that ran out of time.
-fn finish(command: &str, json: bool, run: Result<i32, Stop>) -> Result<i32, CliError> {
+/// The exit status of `run`, printing the undecided record of a read that ran out of time
+/// (naming the limit, `--timeout T s`, as the other commands do).
+fn finish(
+    command: &str,
+    json: bool,
+    timeout: f64,
+    run: Result<i32, Stop>,
+) -> Result<i32, CliError> {
     match run {
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
-        Err(Stop::Undecided(reason, phase)) => {
+        Err(Stop::Undecided(mut reason, phase)) => {
+            if !reason.contains("(--timeout ") {
+                reason = format!("{reason}; stopped by the time limit (--timeout {timeout} s)");
+            }
             super::check::print_undecided(command, json, "", &reason, json!({ "phase": phase }))?;
             Ok(EXIT_UNDECIDED)
         }
@@ -218,7 +227,8 @@ fn arrow_by_name(c: &FiniteCategory, label: &str, name: &str) -> Result<ArrowId,
 /// Runs `catcheck limit` (`side` Limit) or `catcheck colimit`.
 pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
     let json = a.json;
-    finish(side.word(), json, limit_run(a, side))
+    let timeout = a.budget.timeout;
+    finish(side.word(), json, timeout, limit_run(a, side))
 }
 
 fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
@@ -240,7 +250,8 @@ fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
 /// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
 pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
-    finish(which.command(), json, named_two_run(a, which))
+    let timeout = a.budget.timeout;
+    finish(which.command(), json, timeout, named_two_run(a, which))
 }
 
 fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
@@ -309,7 +320,8 @@ fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
 /// Runs `catcheck terminal` or `catcheck initial`.
 pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
-    finish(which.command(), json, named_one_run(a, which))
+    let timeout = a.budget.timeout;
+    finish(which.command(), json, timeout, named_one_run(a, which))
 }
 
 fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
@@ -472,7 +484,8 @@ fn answer(
 /// Runs `catcheck adjoint`.
 pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
     let json = a.json;
-    finish("adjoint", json, adjoint_run(a))
+    let timeout = a.budget.timeout;
+    finish("adjoint", json, timeout, adjoint_run(a))
 }
 
 fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
@@ -482,19 +495,37 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };
-    let (_, p) = category(&t, &file, Some(&fe.source), &b)?;
-    let (_, q) = category(&t, &file, Some(&fe.target), &b)?;
-    let (Checked::Thin(p), Checked::Thin(q), FunctorMap::Thin(f)) = (p, q, &fe.map) else {
+    // Thin categories are borrowed from the file as read (a thin category needs no check of
+    // the axioms, and a copy of its closure is as large as the closure: 112 MB for 30,000
+    // components); any other pair of categories is checked as the other commands check it,
+    // so that a bad table is reported as such, and then refused.
+    let thin = |n: &str| match t.get(n).and_then(|e| e.view()) {
+        Some(CategoryRef::Thin(p)) => Some(p),
+        _ => None,
+    };
+    let (Some(p), Some(q), FunctorMap::Thin(f)) = (thin(&fe.source), thin(&fe.target), &fe.map)
+    else {
+        category(&t, &file, Some(&fe.source), &b)?;
+        category(&t, &file, Some(&fe.target), &b)?;
         return Err(stop(format!(
             "{}: adjoints are computed for functors between thin categories (monotone maps) \
              only so far; {name} is a functor between explicit categories",
             a.functor
         )));
     };
+    if b.expired() {
+        return Err(Stop::Undecided(
+            format!(
+                "{}: stopped after reading the file; stopped by the time limit (--timeout {} s)",
+                a.functor, a.budget.timeout
+            ),
+            "reading",
+        ));
+    }
     let word = which.word();
     let mut doc = Map::new();
     doc.insert("kind".into(), "thin".into());
-    let answer = match thin_adjoint_until(&p, &q, f, which, &|| b.expired())? {
+    let answer = match thin_adjoint_until(p, q, f, which, &|| b.expired())? {
         Ok(answer) => answer,
         Err(s) => {
             return Err(Stop::Undecided(
@@ -509,8 +540,11 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let code = match answer {
         AdjointAnswer::Exists(g) => {
             let gname = format!("{name}_{word}_adjoint");
+            // The human output shows SHOW images: only --json names them all.
+            let shown = if a.json { q.n_objects() } else { SHOW };
             let objects: Map<String, Value> = q
                 .objects()
+                .take(shown)
                 .map(|y| {
                     (
                         q.object_name(y).into_owned(),
@@ -530,8 +564,8 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
                 for (k, v) in objects.iter().take(SHOW) {
                     outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
                 }
-                if objects.len() > SHOW {
-                    outln!("  ... ({} objects)", objects.len())?;
+                if q.n_objects() > SHOW {
+                    outln!("  ... ({} objects)", q.n_objects())?;
                 }
             }
             doc.insert("exists".into(), true.into());
@@ -548,7 +582,7 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
             EXIT_HOLDS
         }
         AdjointAnswer::NoAdjoint(why) => {
-            let reason = why.describe(&p, &q, which);
+            let reason = why.describe(p, q, which);
             if !a.json {
                 outln!("{name} has no {word} adjoint: {reason}")?;
             }

@@ -12,6 +12,8 @@ use super::MobError;
 use crate::check::plural;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
+use crate::core::universal::check_galois;
+use crate::core::ObjId;
 use crate::theory::{Body, Entry, FunctorMap, Theory};
 use serde::Serialize;
 
@@ -45,6 +47,164 @@ pub struct RobotAnswer {
     pub verdict_def: u8,
     /// That verdict.
     pub holds: Option<bool>,
+    /// Whether `P_robot` has a left and a right adjoint, and whether each is a section (beside
+    /// Definition 9; not part of the verdict).
+    pub adjoints: Adjoints,
+}
+
+/// The left and right adjoints of `P_robot` ([`best_sections`]).
+#[derive(Debug, Clone, Serialize)]
+pub struct Adjoints {
+    /// `H ⊣ P_robot`: `H ρ` is the least composite state `x` with `ρ ≤ P_robot x`.
+    pub left: AdjointReport,
+    /// `P_robot ⊣ G`: `G ρ` is the greatest composite state `x` with `P_robot x ≤ ρ`.
+    pub right: AdjointReport,
+}
+
+/// One adjoint of `P_robot`: whether it exists, and whether it is a section
+/// (`P_robot ∘ G ≅ Id`: `P_robot(G ρ)` in the component of `ρ` for every robot state `ρ`).
+#[derive(Debug, Clone, Serialize)]
+pub struct AdjointReport {
+    /// Whether it exists (`None`: the time limit stopped the search).
+    pub exists: Option<bool>,
+    /// Whether it is a section (`None` when there is no adjoint or it was not decided).
+    pub section: Option<bool>,
+    /// The answer in words: the first images, or where there is none, or where it stopped.
+    pub detail: String,
+    /// The adjoint as pairs `[ρ, G ρ]` (the first 1000 robot states), when it exists.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adjoint: Option<super::definitions::MapPairs>,
+}
+
+/// The left and right adjoints of `P_robot: c → r` (Galois connections, re-checked by the
+/// core), each checked for being a section, asking `deadline` as the search goes; `ex` images
+/// are named in the words.
+pub fn best_sections(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    deadline: Option<std::time::Instant>,
+    ex: usize,
+) -> Result<Adjoints, MobError> {
+    use crate::universal::adjoint::{thin_adjoint_until, AdjointAnswer, Which};
+    let stop = || deadline.is_some_and(|d| std::time::Instant::now() >= d);
+    // The adjoint's image of ρ is a component of the composite; of its members, one over ρ
+    // itself is taken when there is one, so that a section is one exactly where it can be
+    // (`P_robot(G ρ) = ρ`, not only isomorphic). `over[(ρ, K)]`: the first composite state of
+    // the component K over ρ.
+    let mut over: hashbrown::HashMap<(u32, u32), ObjId> = hashbrown::HashMap::new();
+    for x in c.objects() {
+        over.entry((pr.objects[x.index()].raw(), c.component(x) as u32))
+            .or_insert(x);
+    }
+    let one = |which: Which| -> Result<AdjointReport, MobError> {
+        let (word, name, law) = match which {
+            Which::Left => ("left", "H", "H ρ ≤ x ⟺ ρ ≤ P_robot x"),
+            Which::Right => ("right", "G", "x ≤ G ρ ⟺ P_robot x ≤ ρ"),
+        };
+        let found = thin_adjoint_until(c, r, pr, which, &stop)
+            .map_err(|e| MobError::rejected(format!("the {word} adjoint of P_robot"), e.0))?;
+        Ok(match found {
+            Err(at) => AdjointReport {
+                exists: None,
+                section: None,
+                detail: format!("undecided: stopped by the time limit after {at}"),
+                adjoint: None,
+            },
+            Ok(AdjointAnswer::NoAdjoint(why)) => AdjointReport {
+                exists: Some(false),
+                section: None,
+                detail: format!(
+                    "P_robot has no {word} adjoint: {}",
+                    why.describe(c, r, which)
+                        .replace("f p", "P_robot x")
+                        .replace("{p :", "{x :")
+                ),
+                adjoint: None,
+            },
+            Ok(AdjointAnswer::Exists(g)) => {
+                let g = MonotoneMap {
+                    objects: r
+                        .objects()
+                        .map(|y| {
+                            let x = g.objects[y.index()];
+                            over.get(&(y.raw(), c.component(x) as u32))
+                                .copied()
+                                .unwrap_or(x)
+                        })
+                        .collect(),
+                };
+                // The members chosen are isomorphic to those found: the kernel checks again.
+                let again = match which {
+                    Which::Right => {
+                        check_galois(c, r, pr, &g).map_err(|v| v.describe(c, r, pr, &g))
+                    }
+                    Which::Left => check_galois(r, c, &g, pr).map_err(|v| v.describe(r, c, &g, pr)),
+                };
+                again
+                    .map_err(|v| MobError::rejected(format!("the {word} adjoint of P_robot"), v))?;
+                let exact = r
+                    .objects()
+                    .all(|y| pr.objects[g.objects[y.index()].index()] == y);
+                let off = r
+                    .objects()
+                    .find(|&y| !r.iso(pr.objects[g.objects[y.index()].index()], y));
+                let images: Vec<String> = r
+                    .objects()
+                    .take(ex)
+                    .map(|y| {
+                        format!(
+                            "{} ↦ {}",
+                            r.object_name(y),
+                            c.object_name(g.objects[y.index()])
+                        )
+                    })
+                    .collect();
+                let more = if r.n_objects() > ex {
+                    format!(", ... ({} more)", r.n_objects() - ex)
+                } else {
+                    String::new()
+                };
+                let section = match off {
+                    None if exact => format!("a section (P_robot∘{name} = Id)"),
+                    None => format!("a section up to isomorphism (P_robot∘{name} ≅ Id)"),
+                    Some(y) => {
+                        let x = g.objects[y.index()];
+                        format!(
+                            "not a section: P_robot({name}({})) = P_robot({}) = {} is not isomorphic to {}",
+                            r.object_name(y),
+                            c.object_name(x),
+                            r.object_name(pr.objects[x.index()]),
+                            r.object_name(y)
+                        )
+                    }
+                };
+                AdjointReport {
+                    exists: Some(true),
+                    section: Some(off.is_none()),
+                    detail: format!(
+                        "P_robot has a {word} adjoint {name} (re-checked by the core: {law}), {section}; {}{more}",
+                        images.join(", ")
+                    ),
+                    adjoint: Some(
+                        r.objects()
+                            .take(1000)
+                            .map(|y| {
+                                (
+                                    r.object_name(y).into_owned(),
+                                    c.object_name(g.objects[y.index()]).into_owned(),
+                                )
+                            })
+                            .collect(),
+                    ),
+                }
+            }
+        })
+    };
+    Ok(Adjoints {
+        left: one(Which::Left)?,
+        right: one(Which::Right)?,
+    })
 }
 
 /// The thin category an entry denotes, if it is a category of mobility (a thin category, a
@@ -234,11 +394,19 @@ pub fn check_robot(
         })?;
     let verdict_def = if rep.has_target { 14 } else { 11 };
     let holds = rep.get(verdict_def).and_then(|v| v.holds);
+    let adjoints = best_sections(
+        scene.c,
+        scene.r,
+        scene.pr,
+        opts.budget.deadline,
+        opts.examples,
+    )?;
     Ok(RobotAnswer {
         scene: scene.label,
         summary: scene.summary,
         definitions: rep.verdicts,
         verdict_def,
         holds,
+        adjoints,
     })
 }

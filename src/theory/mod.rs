@@ -998,22 +998,47 @@ fn category_ref<'e>(
     })
 }
 
-/// The index of a category's object names (a repeated name resolves to its first).
-fn object_index(c: CategoryRef<'_>) -> NameIndex {
-    let mut ix = NameIndex::with_capacity(c.n_objects());
-    for i in 0..c.n_objects() {
-        ix.push(&c.object_name(oid(i)));
-    }
-    ix
+/// The reading deadline passed while the names of a category were indexed for the entry at
+/// `node` (`done` of `of` names).
+fn indexing_stopped(node: Node<'_>, what: &str, done: usize, of: usize) -> TheoryError {
+    TheoryError::of(
+        ErrorKind::OutOfTime,
+        "",
+        node.path(),
+        format!(
+            "stopped here while indexing the names of the {what} it refers to ({} of {}; the file was read and parsed)",
+            grouped(done as u64),
+            grouped(of as u64)
+        ),
+    )
 }
 
-/// The index of a category's arrow names (a repeated name resolves to its first).
-fn arrow_index(c: &FiniteCategory) -> NameIndex {
-    let mut ix = NameIndex::with_capacity(c.n_arrows());
-    for a in c.arrows() {
+/// The index of a category's object names (a repeated name resolves to its first), for the
+/// entry at `node`, on the reading clock ([`read_tick`]).
+fn object_index(node: Node<'_>, c: CategoryRef<'_>) -> Result<NameIndex, TheoryError> {
+    let n = c.n_objects();
+    let mut ix = NameIndex::with_capacity(n);
+    for i in 0..n {
+        if read_tick() {
+            return Err(indexing_stopped(node, "objects", i, n));
+        }
+        ix.push(&c.object_name(oid(i)));
+    }
+    Ok(ix)
+}
+
+/// The index of a category's arrow names (a repeated name resolves to its first), as
+/// [`object_index`].
+fn arrow_index(node: Node<'_>, c: &FiniteCategory) -> Result<NameIndex, TheoryError> {
+    let n = c.n_arrows();
+    let mut ix = NameIndex::with_capacity(n);
+    for (i, a) in c.arrows().enumerate() {
+        if read_tick() {
+            return Err(indexing_stopped(node, "arrows", i, n));
+        }
         ix.push(&c.arrow_name(a));
     }
-    ix
+    Ok(ix)
 }
 
 fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, TheoryError> {
@@ -1028,12 +1053,20 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     ])?;
     let (sname, src) = category_ref(node, "source", entries)?;
     let (tname, dst) = category_ref(node, "target", entries)?;
-    let (si, ti) = (object_index(src), object_index(dst));
+    // An endofunctor's source and target share one index (names are unique among entries).
+    let si = object_index(node, src)?;
+    let ti_own;
+    let ti = if tname == sname {
+        &si
+    } else {
+        ti_own = object_index(node, dst)?;
+        &ti_own
+    };
     let mut objects: Vec<Option<usize>> = vec![None; src.n_objects()];
     require(node, "objects", |m| {
         let unknown = |k: &str| format!("unknown object {k:?} of {sname:?}");
         let what = format!("object of {tname:?}");
-        read_map(m, &si, unknown, &ti, &what, &mut objects)
+        read_map(m, &si, unknown, ti, &what, &mut objects)
     })?;
     let objects: Vec<ObjId> = filled(node, &objects, |i| {
         format!(
@@ -1054,13 +1087,20 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             FunctorMap::Thin(MonotoneMap { objects })
         }
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
-            let (sa, ta) = (arrow_index(s), arrow_index(t));
+            let sa = arrow_index(node, s)?;
+            let ta_own;
+            let ta = if tname == sname {
+                &sa
+            } else {
+                ta_own = arrow_index(node, t)?;
+                &ta_own
+            };
             let mut arrows: Vec<Option<usize>> = vec![None; s.n_arrows()];
             with_key(node, "arrows", |m| {
                 let Some(m) = m else { return Ok(()) };
                 let unknown = |k: &str| format!("unknown arrow {k:?} of {sname:?}");
                 let what = format!("arrow of {tname:?}");
-                read_map(m, &sa, unknown, &ta, &what, &mut arrows)
+                read_map(m, &sa, unknown, ta, &what, &mut arrows)
             })?;
             // An identity left out goes to the identity of the image.
             for x in s.objects() {
@@ -1137,7 +1177,7 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
         .expect("checked");
     let components = match (src, dst) {
         (CategoryRef::Explicit(s), CategoryRef::Explicit(t)) => {
-            let (si, ta) = (object_index(src), arrow_index(t));
+            let (si, ta) = (object_index(node, src)?, arrow_index(node, t)?);
             let mut comps: Vec<Option<usize>> = vec![None; s.n_objects()];
             require(node, "components", |m| {
                 let unknown = |k: &str| format!("unknown object {k:?} of {:?}", f.source);

@@ -5,10 +5,11 @@
 //! member of its component). Dually `f` has a left adjoint `h` (`h q ≤ p ⟺ q ≤ f p`) exactly
 //! when every `{p : q ≤ f p}` has a least element. The sets are unions of components of `P`
 //! (`f` is monotone, so isomorphic objects have isomorphic images) and depend on `q` only
-//! through its component, so the work is over components: `k_P · k_Q` bit look-ups to form the
-//! sets and find each one's greatest (least) element, as in [`super::thin`] (the candidate is the
-//! smallest (largest) component number of the set). The map found is re-checked by the kernel
-//! (`check_galois`: monotone both ways, unit and counit) before it is returned.
+//! through its component, so the work is over components, in one pass over the target's
+//! components and generating edges (each set is built from its neighbours' answers, see
+//! [`thin_adjoint_until`]): linear, with no bitset walked. The map found is re-checked by the
+//! kernel (`check_galois`: monotone both ways, unit and counit, linear too) before it is
+//! returned.
 
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::{check_monotone, MonotoneMap};
@@ -111,9 +112,23 @@ impl std::fmt::Display for AdjointStopped {
     }
 }
 
-/// [`thin_adjoint`], asking `stop` before each component of the target (it takes time
-/// proportional to the product of the numbers of components): `Ok(Err(..))` says how far it got
-/// when `stop` said so.
+/// [`thin_adjoint`], asking `stop` every [`STOP_EVERY`] components of the target (and before
+/// the first): `Ok(Err(..))` says how far it got when `stop` said so.
+///
+/// The search is linear in the components and the generating edges of the target (one pass),
+/// plus the kernel's checks (linear in the objects and generating edges of both). For a right
+/// adjoint, `S_q = {p : f p ≤ q}` is the union of `f`'s preimage of the component of `q` and
+/// of the sets `S_{q'}` of the components `q'` with a generating edge `q' → q` (every `q'' ≤ q`
+/// in another component lies below some such `q'`). When each `S_{q'}` has a greatest element
+/// `g q'`, `S_q` has one exactly when the finite set `L_q` = the preimage and the `g q'` has
+/// one, and it is the same element: an upper bound of `L_q` in `S_q` bounds every `S_{q'}`,
+/// and the greatest element of `S_q`, lying below some member of `L_q`, is that member. So the
+/// components of the target are taken in an order in which every `q'` comes before `q` (the
+/// component numbering of [`Preorder`] is one, read backwards), and at each one the candidate
+/// is the member of `L_q` with the smallest component number (a greatest element has the
+/// smallest number of its set), checked against every member of `L_q` by one look-up each.
+/// A left adjoint is the dual: `{p : q ≤ f p}` from the edges `q → q'`, the candidate the
+/// largest number, the order forwards.
 pub fn thin_adjoint_until(
     p: &Preorder,
     q: &Preorder,
@@ -127,46 +142,99 @@ pub fn thin_adjoint_until(
             v.describe(p, q, f)
         )));
     }
-    let kp = p.n_components();
+    let (kp, kq) = (p.n_components(), q.n_components());
+    // The components of P over each component of Q (CSR), in increasing number.
+    let mut own_start = vec![0usize; kq + 1];
     let fc: Vec<usize> = (0..kp)
         .map(|c| q.component(f.objects[p.members(c)[0].index()]))
         .collect();
-    let in_set = |c: usize, e: usize| match which {
-        Which::Right => q.component_le(fc[c], e),
-        Which::Left => q.component_le(e, fc[c]),
+    for &e in &fc {
+        own_start[e + 1] += 1;
+    }
+    for e in 0..kq {
+        own_start[e + 1] += own_start[e];
+    }
+    let mut own = vec![0u32; kp];
+    let mut fill = own_start.clone();
+    for (c, &e) in fc.iter().enumerate() {
+        own[fill[e]] = c as u32;
+        fill[e] += 1;
+    }
+    // The components joined to each component of Q by a generating edge: for a right adjoint
+    // those below it (`q' → q`), for a left adjoint those above it (`q → q'`).
+    let mut near_start = vec![0usize; kq + 1];
+    let pairs: Vec<(u32, u32)> = q
+        .generating_edges()
+        .iter()
+        .filter_map(|&(x, y)| {
+            let (cx, cy) = (q.component(x), q.component(y));
+            match (cx == cy, which) {
+                (true, _) => None,
+                (false, Which::Right) => Some((cy as u32, cx as u32)),
+                (false, Which::Left) => Some((cx as u32, cy as u32)),
+            }
+        })
+        .collect();
+    for &(e, _) in &pairs {
+        near_start[e as usize + 1] += 1;
+    }
+    for e in 0..kq {
+        near_start[e + 1] += near_start[e];
+    }
+    let mut near = vec![0u32; pairs.len()];
+    let mut fill = near_start.clone();
+    for &(e, d) in &pairs {
+        near[fill[e as usize]] = d;
+        fill[e as usize] += 1;
+    }
+    drop(pairs);
+    // `best[e]`: the component of P that is the greatest (least) element of the set at e.
+    const NONE: u32 = u32::MAX;
+    let mut best = vec![NONE; kq];
+    let order: Box<dyn Iterator<Item = usize>> = match which {
+        Which::Right => Box::new((0..kq).rev()),
+        Which::Left => Box::new(0..kq),
     };
-    let mut image: Vec<ObjId> = Vec::with_capacity(q.n_components());
-    for e in 0..q.n_components() {
-        if stop() {
-            return Ok(Err(AdjointStopped {
-                done: e,
-                of: q.n_components(),
-            }));
+    for (done, e) in order.enumerate() {
+        if done % STOP_EVERY == 0 && stop() {
+            return Ok(Err(AdjointStopped { done, of: kq }));
         }
         let at = q.members(e)[0];
+        let from_near = near[near_start[e]..near_start[e + 1]].iter().map(|&d| {
+            let b = best[d as usize];
+            debug_assert!(b != NONE, "the order takes every neighbour first");
+            b
+        });
+        let set = || {
+            own[own_start[e]..own_start[e + 1]]
+                .iter()
+                .copied()
+                .chain(from_near.clone())
+        };
         let candidate = match which {
-            Which::Right => (0..kp).find(|&c| in_set(c, e)),
-            Which::Left => (0..kp).rev().find(|&c| in_set(c, e)),
+            Which::Right => set().min(),
+            Which::Left => set().max(),
         };
         let Some(g) = candidate else {
             return Ok(Ok(AdjointAnswer::NoAdjoint(NoAdjoint { at, pair: None })));
         };
-        for c in (0..kp).filter(|&c| in_set(c, e)) {
-            let ok = match which {
-                Which::Right => p.component_le(c, g),
-                Which::Left => p.component_le(g, c),
-            };
-            if !ok {
-                return Ok(Ok(AdjointAnswer::NoAdjoint(NoAdjoint {
-                    at,
-                    pair: Some((p.members(g)[0], p.members(c)[0])),
-                })));
-            }
+        let bad = set().find(|&c| match which {
+            Which::Right => !p.component_le(c as usize, g as usize),
+            Which::Left => !p.component_le(g as usize, c as usize),
+        });
+        if let Some(c) = bad {
+            return Ok(Ok(AdjointAnswer::NoAdjoint(NoAdjoint {
+                at,
+                pair: Some((p.members(g as usize)[0], p.members(c as usize)[0])),
+            })));
         }
-        image.push(p.members(g)[0]);
+        best[e] = g;
     }
     let g = MonotoneMap {
-        objects: q.objects().map(|y| image[q.component(y)]).collect(),
+        objects: q
+            .objects()
+            .map(|y| p.members(best[q.component(y)] as usize)[0])
+            .collect(),
     };
     let verdict = match which {
         Which::Right => check_galois(p, q, f, &g).map_err(|v| v.describe(p, q, f, &g)),
@@ -180,3 +248,6 @@ pub fn thin_adjoint_until(
     })?;
     Ok(Ok(AdjointAnswer::Exists(g)))
 }
+
+/// How many components of the target [`thin_adjoint_until`] takes between two calls of `stop`.
+pub const STOP_EVERY: usize = 1024;
