@@ -481,3 +481,40 @@ fn adjoint_keeps_to_the_timeout_bound_on_a_large_input() {
         }
     }
 }
+
+/// A small file with a large coarse-graining: the block model of 8 blocks over 16 areas
+/// (490,314 arrangements, 5,116,320 moves) onto 8 areas, about 3 s to build on a loaded
+/// machine. Its building was off the reading clock (`--timeout 0.5` answered after 3.6 s): the
+/// block models are now built within the reading deadline, and the coarse map and its check
+/// look at it before they start.
+#[test]
+fn adjoint_of_a_large_coarse_graining_keeps_to_the_timeout_bound() {
+    let d = fresh_dir("universal-adjoint-coarse");
+    let p = d.join("s6_s7.json");
+    std::fs::write(
+        &p,
+        r#"{"catcheck":1,"entries":[
+{"kind":"block_model","name":"S6","n":1024,"scale":6,"blocks":8},
+{"kind":"block_model","name":"S7","n":1024,"scale":7,"blocks":8},
+{"kind":"coarse_grain","name":"P","source":"S6","target":"S7"}]}"#,
+    )
+    .unwrap();
+    let f = format!("{}#P", p.display());
+    for t in ["0.5", "1"] {
+        let (c, out, err, took) = run_timed(EXE, &["adjoint", &f, "--left", "--timeout", t]);
+        let limit: f64 = t.parse().unwrap();
+        assert!(
+            took <= timeout_bound(limit),
+            "--timeout {t}: {took:?}: {out}{err}"
+        );
+        if t == "0.5" {
+            assert_eq!(c, 3, "{out}{err}");
+            assert!(
+                out.contains("undecided") && out.contains("--timeout 0.5"),
+                "{out}"
+            );
+        } else {
+            assert!(c == 0 || c == 3, "--timeout {t}: {c}: {out}{err}");
+        }
+    }
+}

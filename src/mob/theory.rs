@@ -506,14 +506,33 @@ pub fn parse_block_model(
             .map_err(|e| v.fail(e.to_string()))?;
         Ok(Some(out))
     })?;
+    // On the reading clock: a block model of a million arrangements takes seconds to build.
+    let budget = crate::search::Budget {
+        max_nodes: None,
+        deadline: crate::theory::read_deadline(),
+    };
     let mob = model
-        .build_from(opts.max_states, initial.as_deref())
-        .map_err(|e| node.fail(e.to_string()))?;
+        .build_within(opts.max_states, initial.as_deref(), &budget)
+        .map_err(|e| match e {
+            super::block::BlockError::OutOfBudget { .. } => out_of_time(node, e.to_string()),
+            e => node.fail(e.to_string()),
+        })?;
     Ok(BlockModelEntry {
         model,
         initial: initial.unwrap_or_else(|| model.default_initial()),
         mob,
     })
+}
+
+/// The reading deadline passed while the entry at `node` was built: an unfinished read, not an
+/// input error (the command is undecided).
+fn out_of_time(node: Node<'_>, message: String) -> TheoryError {
+    TheoryError::of(
+        crate::theory::ErrorKind::OutOfTime,
+        "",
+        node.path(),
+        message,
+    )
 }
 
 /// Reads a `coarse_grain` entry: a functor entry between two block models.
@@ -531,8 +550,20 @@ pub fn parse_coarse_grain(
     let (sname, fine) = block("source")?;
     let (tname, coarse) = block("target")?;
     check_pair(&fine.model, &coarse.model).map_err(|e| node.fail(e.to_string()))?;
+    let stopped = |what: &str| {
+        out_of_time(
+            node,
+            format!("stopped here before {what} (the file was read and parsed)"),
+        )
+    };
+    if crate::theory::read_expired() {
+        return Err(stopped("building the coarse-graining map"));
+    }
     let f = coarse_map(&fine.model, &coarse.model, opts.max_states)
         .map_err(|e| node.fail(e.to_string()))?;
+    if crate::theory::read_expired() {
+        return Err(stopped("the check that the coarse-graining is monotone"));
+    }
     check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e| node.fail(e.to_string()))?;
     Ok(FunctorEntry {
         source: sname,

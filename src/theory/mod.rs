@@ -71,6 +71,12 @@ pub fn set_read_deadline(deadline: Option<std::time::Instant>) -> Option<std::ti
     READ_DEADLINE.with(|d| d.replace(deadline))
 }
 
+/// The reading deadline of this thread ([`set_read_deadline`]), for readers that build with a
+/// budget of their own (the block models of `crate::mob`).
+pub fn read_deadline() -> Option<std::time::Instant> {
+    READ_DEADLINE.with(|d| d.get())
+}
+
 /// Whether the reading deadline of this thread has passed.
 pub fn read_expired() -> bool {
     READ_DEADLINE
