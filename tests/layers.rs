@@ -31,7 +31,15 @@ const LAYERS: &[(&str, &[&str])] = &[
     ),
     (
         "mob",
-        &["core", "construct", "theory", "check", "hasse", "search"],
+        &[
+            "core",
+            "construct",
+            "theory",
+            "check",
+            "hasse",
+            "search",
+            "universal",
+        ],
     ),
     ("gripper", &["count", "chart", "output", "budget"]),
     ("universal", &["core", "budget"]),

@@ -363,7 +363,7 @@ fn chain_with_functor(tag: &str, n: usize, map: impl Fn(usize) -> usize) -> Stri
 /// 30,000 objects (just under the closure's limit of 32,768 components), the identity has both
 /// adjoints (itself), and `i ↦ ⌊i/2⌋` has the right adjoint `q ↦ min(2q + 1, 29999)` (the
 /// greatest `p` with `⌊p/2⌋ ≤ q`) and no left adjoint (`{p : q ≤ ⌊p/2⌋}` is empty from
-/// `q = 15000` up). The search before took `k_P · k_Q` bit look-ups (6 minutes here).
+/// `q = 15000` up). The search before took `k_P · k_Q` bit look-ups (3.5 minutes on a loaded machine).
 #[test]
 fn a_30000_object_chain_has_its_galois_connections() {
     let n = 30_000;
