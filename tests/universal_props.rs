@@ -284,6 +284,15 @@ proptest! {
                     let y = why.at;
                     let set: Vec<ObjId> = p.objects().filter(|&x| in_set(x, y)).collect();
                     prop_assert!(!set.iter().any(|&g| set.iter().all(|&x| above(x, g))));
+                    // The reason is checkable: an empty set, or two members with no member
+                    // above (below) both.
+                    match why.pair {
+                        None => prop_assert!(set.is_empty()),
+                        Some((a, b)) => {
+                            prop_assert!(set.contains(&a) && set.contains(&b));
+                            prop_assert!(!set.iter().any(|&m| above(a, m) && above(b, m)));
+                        }
+                    }
                 }
             }
         }
