@@ -178,6 +178,52 @@ const CASES: &[Case] = &[
         ],
     ),
     case(
+        "kan",
+        Shape::One,
+        &[
+            "kan",
+            "--json",
+            "--left",
+            "theories/kan.json#K",
+            "theories/kan.json#F",
+        ],
+    ),
+    case(
+        "kan",
+        Shape::One,
+        &[
+            "kan",
+            "--json",
+            "--right",
+            "theories/kan.json#K",
+            "theories/kan.json#F_bad",
+        ],
+    ),
+    case(
+        "kan",
+        Shape::One,
+        &[
+            "kan",
+            "--json",
+            "--left",
+            "theories/kan.json#incl",
+            "theories/kan.json#pick",
+        ],
+    ),
+    case(
+        "kan",
+        Shape::One,
+        &[
+            "kan",
+            "--json",
+            "--left",
+            "--max-nodes",
+            "2",
+            "theories/kan.json#K",
+            "theories/kan.json#F",
+        ],
+    ),
+    case(
         "check",
         Shape::Lines,
         &["check", "--json", "theories/search.json"],
@@ -625,7 +671,7 @@ fn every_command_writes_the_documented_json() {
     );
     let expected: BTreeSet<String> = NO_JSON.iter().map(|s| s.to_string()).collect();
     assert_eq!(without, expected, "commands without --json");
-    assert_eq!(covered.len(), 29, "{covered:?}");
+    assert_eq!(covered.len(), 30, "{covered:?}");
     let _ = std::fs::remove_dir_all(&dir);
 }
 

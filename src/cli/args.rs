@@ -109,6 +109,9 @@ pub enum Command {
     Initial(OneArgs),
     /// Whether a functor between thin categories (a monotone map) has a right or left adjoint.
     Adjoint(AdjointArgs),
+    /// The pointwise left or right Kan extension of F: A -> C along K: A -> B, re-checked by
+    /// the core.
+    Kan(KanArgs),
 }
 
 /// `catcheck completions`.
@@ -880,6 +883,32 @@ pub struct AdjointArgs {
     #[arg(long)]
     pub left: bool,
     /// The budget (the clock starts before the file is read).
+    #[command(flatten)]
+    pub budget: BudgetArgs,
+    /// Machine output.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `catcheck kan`.
+#[derive(Debug, Args)]
+#[command(group(clap::ArgGroup::new("side").required(true).args(["right", "left"])))]
+pub struct KanArgs {
+    /// The functor to extend along: `FILE#K`, a functor entry `K: A → B`.
+    #[arg(allow_hyphen_values = true)]
+    pub along: String,
+    /// The functor to extend: `FILE#F`, a functor entry `F: A → C` (the same `A`: the same
+    /// entry of the same file).
+    #[arg(allow_hyphen_values = true)]
+    pub functor: String,
+    /// The left Kan extension `Lan_K F` (pointwise colimits over `(K ↓ b)`).
+    #[arg(long)]
+    pub left: bool,
+    /// The right Kan extension `Ran_K F` (pointwise limits over `(b ↓ K)`).
+    #[arg(long)]
+    pub right: bool,
+    /// The budget of the comma categories and the pointwise searches together (the clock
+    /// starts before the files are read).
     #[command(flatten)]
     pub budget: BudgetArgs,
     /// Machine output.

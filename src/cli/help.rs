@@ -154,6 +154,11 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
             "catcheck adjoint theories/universal.json#collapse --right",
             "catcheck adjoint theories/universal.json#collapse --left --json",
         ],
+        "kan" => &[
+            "catcheck kan theories/kan.json#K theories/kan.json#F --left",
+            "catcheck kan theories/kan.json#K theories/kan.json#F --right --json",
+            "catcheck kan theories/kan.json#to_point theories/kan.json#F --left",
+        ],
         _ => return None,
     })
 }

@@ -149,6 +149,7 @@ pub fn run() -> i32 {
         args::Command::Terminal(a) => universal::named_one(a, universal::Named::Terminal),
         args::Command::Initial(a) => universal::named_one(a, universal::Named::Initial),
         args::Command::Adjoint(a) => universal::adjoint(a),
+        args::Command::Kan(a) => universal::kan(a),
     };
     let code = match result {
         Ok(code) => code,

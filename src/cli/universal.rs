@@ -1,5 +1,5 @@
 //! `catcheck limit`, `colimit`, the named limits (`product`, `coproduct`, `equalizer`,
-//! `coequalizer`, `pullback`, `pushout`, `terminal`, `initial`) and `adjoint`. The work is in
+//! `coequalizer`, `pullback`, `pushout`, `terminal`, `initial`), `adjoint` and `kan`. The work is in
 //! `catcheck::universal`; every answer printed was re-checked by the kernel there.
 //!
 //! Argument syntax, the same for every command: a diagram is `FILE#D`, a functor entry
@@ -9,7 +9,7 @@
 //! category alone. Exit statuses: 0 it exists, 1 it does not (with the reason), 2 input error,
 //! 3 undecided (the budget ran out).
 
-use super::args::{AdjointArgs, BudgetArgs, LimitArgs, OneArgs, TwoArgs};
+use super::args::{AdjointArgs, BudgetArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
 use super::search::{LoadFail, Loaded};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
@@ -20,7 +20,11 @@ use catcheck::search::Budget;
 use catcheck::theory::spec::{resolve_in, split_entry};
 use catcheck::theory::{Body, FunctorMap, Theory};
 use catcheck::universal::adjoint::{thin_adjoint_until, AdjointAnswer, Which};
+use catcheck::universal::comma::MAX_ARROWS;
 use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
+use catcheck::universal::kan::{
+    extension_word, kan_extension, thin_kan_extension, KanAnswer, ThinKanAnswer,
+};
 use catcheck::universal::thin::{thin_limit, ThinLimit};
 use catcheck::universal::{shapes, Side};
 use serde_json::{json, Map, Value};
@@ -559,6 +563,258 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     };
     if a.json {
         super::print_json("adjoint", &Value::Object(doc))?;
+    }
+    Ok(code)
+}
+
+/// Runs `catcheck kan`.
+pub fn kan(a: KanArgs) -> Result<i32, CliError> {
+    let json = a.json;
+    finish("kan", json, kan_run(a))
+}
+
+fn kan_run(a: KanArgs) -> Result<i32, Stop> {
+    let side = if a.right { Side::Limit } else { Side::Colimit };
+    let word = extension_word(side);
+    let b = budget(&a.budget)?;
+    let (tk, kfile, kname) = functor_entry(&a.along)?;
+    let (tf, ffile, fname) = functor_entry(&a.functor)?;
+    let Some(Body::Functor(ke)) = tk.get(&kname).map(|e| &e.body) else {
+        unreachable!("functor_entry returns functor entries")
+    };
+    let Some(Body::Functor(fe)) = tf.get(&fname).map(|e| &e.body) else {
+        unreachable!("functor_entry returns functor entries")
+    };
+    if kfile != ffile || ke.source != fe.source {
+        return Err(stop(format!(
+            "K and F must have the same domain: {} is {}: {} → {} (in {kfile}), {} is {}: {} → {} (in {ffile}); give two functor entries of one file with the same source",
+            a.along, kname, ke.source, ke.target, a.functor, fname, fe.source, fe.target
+        )));
+    }
+    let (_, ca) = category(&tk, &kfile, Some(&ke.source), &b)?;
+    let (_, cb) = category(&tk, &kfile, Some(&ke.target), &b)?;
+    let (_, cc) = category(&tk, &kfile, Some(&fe.target), &b)?;
+    let lname = match side {
+        Side::Colimit => format!("Lan_{kname}_{fname}"),
+        Side::Limit => format!("Ran_{kname}_{fname}"),
+    };
+    let tname = match side {
+        Side::Colimit => "η",
+        Side::Limit => "ε",
+    };
+    let mut doc = Map::new();
+    doc.insert("side".into(), word.into());
+    doc.insert("along".into(), a.along.clone().into());
+    doc.insert("extended".into(), a.functor.clone().into());
+    let entry = |objects: Map<String, Value>, arrows: Option<Map<String, Value>>| {
+        let mut e = json!({
+            "kind": "functor",
+            "name": lname,
+            "source": ke.target,
+            "target": fe.target,
+            "objects": Value::Object(objects),
+        });
+        if let Some(arrows) = arrows {
+            e["arrows"] = Value::Object(arrows);
+        }
+        e
+    };
+    let undecided =
+        |doc: &mut Map<String, Value>, at: String, reason: String| -> Result<i32, Stop> {
+            if a.json {
+                doc.insert("undecided".into(), true.into());
+                doc.insert("at".into(), at.into());
+                doc.insert("reason".into(), reason.into());
+            } else {
+                outln!(
+                "undecided: the {word} Kan extension of {fname} along {kname}: at {at}: {reason}"
+            )?;
+            }
+            Ok(EXIT_UNDECIDED)
+        };
+    let code = match (ca, cb, cc, &ke.map, &fe.map) {
+        (
+            Checked::Explicit(ca),
+            Checked::Explicit(cb),
+            Checked::Explicit(cc),
+            FunctorMap::Explicit(k),
+            FunctorMap::Explicit(f),
+        ) => {
+            doc.insert("kind".into(), "explicit".into());
+            match kan_extension(&ca, &cb, &cc, k, f, side, MAX_ARROWS, &b)? {
+                KanAnswer::Exists(ext) => {
+                    let objects: Map<String, Value> = cb
+                        .objects()
+                        .map(|y| {
+                            (
+                                cb.object_name(y).into_owned(),
+                                Value::from(
+                                    cc.object_name(ext.functor.objects[y.index()]).into_owned(),
+                                ),
+                            )
+                        })
+                        .collect();
+                    let arrows: Map<String, Value> = cb
+                        .arrows()
+                        .map(|g| {
+                            (
+                                cb.arrow_name(g).into_owned(),
+                                Value::from(
+                                    cc.arrow_name(ext.functor.arrows[g.index()]).into_owned(),
+                                ),
+                            )
+                        })
+                        .collect();
+                    let comps: Map<String, Value> = ca
+                        .objects()
+                        .map(|x| {
+                            (
+                                ca.object_name(x).into_owned(),
+                                Value::from(
+                                    cc.arrow_name(ext.transformation.components[x.index()])
+                                        .into_owned(),
+                                ),
+                            )
+                        })
+                        .collect();
+                    if !a.json {
+                        let (what, law) = match side {
+                            Side::Colimit => (
+                                "colimit over (K ↓ b)",
+                                format!("{tname}: {fname} ⇒ {lname} ∘ {kname}"),
+                            ),
+                            Side::Limit => (
+                                "limit over (b ↓ K)",
+                                format!("{tname}: {lname} ∘ {kname} ⇒ {fname}"),
+                            ),
+                        };
+                        outln!(
+                            "the {word} Kan extension of {fname} along {kname}: {lname}: {} → {} (re-checked by the core: a functor, each value the {what}, {law} natural)",
+                            ke.target, fe.target
+                        )?;
+                        for (k, v) in objects.iter().take(SHOW) {
+                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
+                        }
+                        if objects.len() > SHOW {
+                            outln!("  ... ({} objects)", objects.len())?;
+                        }
+                        for (k, v) in arrows.iter().take(SHOW) {
+                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
+                        }
+                        if arrows.len() > SHOW {
+                            outln!("  ... ({} arrows)", arrows.len())?;
+                        }
+                        for (k, v) in comps.iter().take(SHOW) {
+                            outln!("  {tname} at {k}: {}", v.as_str().unwrap_or_default())?;
+                        }
+                        if comps.len() > SHOW {
+                            outln!("  ... ({} components)", comps.len())?;
+                        }
+                    }
+                    doc.insert("exists".into(), true.into());
+                    doc.insert("extension".into(), entry(objects, Some(arrows)));
+                    doc.insert("transformation".into(), Value::Object(comps));
+                    EXIT_HOLDS
+                }
+                KanAnswer::NoExtension { at, reason } => {
+                    let at = cb.object_name(at).into_owned();
+                    if !a.json {
+                        outln!(
+                            "{fname} has no {word} Kan extension along {kname}: at {at}: {reason}"
+                        )?;
+                    }
+                    doc.insert("exists".into(), false.into());
+                    doc.insert("at".into(), at.into());
+                    doc.insert("reason".into(), reason.into());
+                    EXIT_FAILS
+                }
+                KanAnswer::Undecided {
+                    at,
+                    done,
+                    reason,
+                    budget: stopped,
+                } => {
+                    let why = if stopped {
+                        format!(
+                            "{reason} ({} ran out; {done} objects of {} done)",
+                            ran_out(&b, &a.budget),
+                            ke.target
+                        )
+                    } else {
+                        format!("{reason} ({done} objects of {} done)", ke.target)
+                    };
+                    undecided(&mut doc, cb.object_name(at).into_owned(), why)?
+                }
+            }
+        }
+        (
+            Checked::Thin(pa),
+            Checked::Thin(pb),
+            Checked::Thin(pc),
+            FunctorMap::Thin(k),
+            FunctorMap::Thin(f),
+        ) => {
+            doc.insert("kind".into(), "thin".into());
+            match thin_kan_extension(&pa, &pb, &pc, k, f, side, &|| b.expired())? {
+                ThinKanAnswer::Exists(ext) => {
+                    let objects: Map<String, Value> = pb
+                        .objects()
+                        .map(|y| {
+                            (
+                                pb.object_name(y).into_owned(),
+                                Value::from(pc.object_name(ext.objects[y.index()]).into_owned()),
+                            )
+                        })
+                        .collect();
+                    if !a.json {
+                        let what = match side {
+                            Side::Colimit => "least upper bound of {F a : K a ≤ b}",
+                            Side::Limit => "greatest lower bound of {F a : b ≤ K a}",
+                        };
+                        outln!(
+                            "the {word} Kan extension of {fname} along {kname}: {lname}: {} → {} (re-checked by the core: monotone, each value the {what})",
+                            ke.target, fe.target
+                        )?;
+                        for (k, v) in objects.iter().take(SHOW) {
+                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
+                        }
+                        if objects.len() > SHOW {
+                            outln!("  ... ({} objects)", objects.len())?;
+                        }
+                    }
+                    doc.insert("exists".into(), true.into());
+                    doc.insert("extension".into(), entry(objects, None));
+                    doc.insert("transformation".into(), Value::Null);
+                    EXIT_HOLDS
+                }
+                ThinKanAnswer::NoExtension { at, reason } => {
+                    let at = pb.object_name(at).into_owned();
+                    if !a.json {
+                        outln!(
+                            "{fname} has no {word} Kan extension along {kname}: at {at}: {reason}"
+                        )?;
+                    }
+                    doc.insert("exists".into(), false.into());
+                    doc.insert("at".into(), at.into());
+                    doc.insert("reason".into(), reason.into());
+                    EXIT_FAILS
+                }
+                ThinKanAnswer::Undecided { at } => {
+                    let at = pb.object_name(at).into_owned();
+                    let why = format!("stopped by {}", ran_out(&b, &a.budget));
+                    undecided(&mut doc, at, why)?
+                }
+            }
+        }
+        _ => {
+            return Err(stop(format!(
+                "{} and {}: the categories A, B and C must be all explicit or all thin",
+                a.along, a.functor
+            )))
+        }
+    };
+    if a.json {
+        super::print_json("kan", &Value::Object(doc))?;
     }
     Ok(code)
 }

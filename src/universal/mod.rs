@@ -16,6 +16,8 @@
 //! | [`thin`] | greatest lower and least upper bounds on the components' bitsets |
 //! | [`adjoint`] | right and left adjoints of monotone maps, re-checked as Galois connections |
 //! | [`shapes`] | the diagram shapes of the named limits (products, equalizers, pullbacks, ...) |
+//! | [`comma`] | comma categories, slices, coslices and the categories of cones, checked by the kernel |
+//! | [`kan`] | pointwise left and right Kan extensions, re-checked (functor, naturality, each pointwise colimit) |
 //!
 //! Design, left open for what comes later (Kan extensions, comma categories, explicit
 //! adjoints): a limit is asked for by a diagram `D: J → C` given as a kernel `Functor` and a
@@ -23,7 +25,9 @@
 //! the same functions.
 
 pub mod adjoint;
+pub mod comma;
 pub mod explicit;
+pub mod kan;
 pub mod shapes;
 pub mod thin;
 

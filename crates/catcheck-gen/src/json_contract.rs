@@ -23,6 +23,8 @@ pub const OPAQUE: &[&str] = &[
     "object_map",
     "legs",
     "adjoint",
+    "extension",
+    "transformation",
 ];
 
 /// A JSON type of the table.
