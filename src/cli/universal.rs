@@ -643,7 +643,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
             doc.insert("kind".into(), "explicit".into());
             match kan_extension(&ca, &cb, &cc, k, f, side, MAX_ARROWS, &b)? {
                 KanAnswer::Exists(ext) => {
-                    let objects: Map<String, Value> = cb
+                    let objects: Vec<(String, Value)> = cb
                         .objects()
                         .map(|y| {
                             (
@@ -654,7 +654,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
                             )
                         })
                         .collect();
-                    let arrows: Map<String, Value> = cb
+                    let arrows: Vec<(String, Value)> = cb
                         .arrows()
                         .map(|g| {
                             (
@@ -665,7 +665,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
                             )
                         })
                         .collect();
-                    let comps: Map<String, Value> = ca
+                    let comps: Vec<(String, Value)> = ca
                         .objects()
                         .map(|x| {
                             (
@@ -712,8 +712,17 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
                         }
                     }
                     doc.insert("exists".into(), true.into());
-                    doc.insert("extension".into(), entry(objects, Some(arrows)));
-                    doc.insert("transformation".into(), Value::Object(comps));
+                    doc.insert(
+                        "extension".into(),
+                        entry(
+                            objects.into_iter().collect(),
+                            Some(arrows.into_iter().collect()),
+                        ),
+                    );
+                    doc.insert(
+                        "transformation".into(),
+                        Value::Object(comps.into_iter().collect()),
+                    );
                     EXIT_HOLDS
                 }
                 KanAnswer::NoExtension { at, reason } => {
@@ -757,7 +766,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
             doc.insert("kind".into(), "thin".into());
             match thin_kan_extension(&pa, &pb, &pc, k, f, side, &|| b.expired())? {
                 ThinKanAnswer::Exists(ext) => {
-                    let objects: Map<String, Value> = pb
+                    let objects: Vec<(String, Value)> = pb
                         .objects()
                         .map(|y| {
                             (
@@ -783,7 +792,10 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
                         }
                     }
                     doc.insert("exists".into(), true.into());
-                    doc.insert("extension".into(), entry(objects, None));
+                    doc.insert(
+                        "extension".into(),
+                        entry(objects.into_iter().collect(), None),
+                    );
                     doc.insert("transformation".into(), Value::Null);
                     EXIT_HOLDS
                 }

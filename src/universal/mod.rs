@@ -1,7 +1,8 @@
 //! Universal constructions with witnesses: limits and colimits of finite diagrams on explicit
-//! and thin categories, and adjoints of monotone maps (Galois connections). docs/semantics.md
+//! and thin categories, adjoints of monotone maps (Galois connections), comma categories and
+//! pointwise Kan extensions. docs/semantics.md
 //! section 2, "Limits, colimits and adjoints"; the commands are `catcheck limit`, `colimit`,
-//! `product`, ..., `adjoint` (GUIDE.md "Limits, colimits and adjoints").
+//! `product`, ..., `adjoint`, `kan` (GUIDE.md "Limits, colimits and adjoints").
 //!
 //! Every answer is the kernel's: a limit found is re-checked by `catcheck_core::universal`
 //! (every cone factors through it by exactly one arrow, or on a preorder every lower bound is
@@ -19,10 +20,10 @@
 //! | [`comma`] | comma categories, slices, coslices and the categories of cones, checked by the kernel |
 //! | [`kan`] | pointwise left and right Kan extensions, re-checked (functor, naturality, each pointwise colimit) |
 //!
-//! Design, left open for what comes later (Kan extensions, comma categories, explicit
-//! adjoints): a limit is asked for by a diagram `D: J → C` given as a kernel `Functor` and a
-//! [`Side`]; the pointwise Kan extension will ask for the colimits of comma diagrams through
-//! the same functions.
+//! Design: a limit is asked for by a diagram `D: J → C` given as a kernel `Functor` and a
+//! [`Side`]; the pointwise Kan extension ([`kan`]) asks for the colimits of the diagrams
+//! `(K ↓ b) → A → C` on the comma categories of [`comma`] through the same functions. Explicit
+//! adjoints are left for later.
 
 pub mod adjoint;
 pub mod comma;
