@@ -622,3 +622,44 @@ fn the_example_is_universal_by_brute_force() {
         assert!(universal_by_brute_force(&a, &b, &c, &k, &f, side, &moved).is_err());
     }
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(cases(48)))]
+
+    /// On preorders the bitset extension (joins of `{F a : K a ≤ b}`, meets of
+    /// `{F a : b ≤ K a}`) agrees with the explicit one on the same preorders as tables: the same
+    /// existence, isomorphic values.
+    #[test]
+    fn thin_extensions_agree_with_explicit_ones(
+        p in preorder(4), q in preorder(4), r in preorder(4), pk in 0usize..50, pf in 0usize..50, s in side()
+    ) {
+        use catcheck::core::thin_functor::MonotoneMap;
+        use catcheck::universal::kan::{thin_kan_extension, ThinKanAnswer};
+        let (a, b, c) = (
+            construct::from_preorder(&p).unwrap(),
+            construct::from_preorder(&q).unwrap(),
+            construct::from_preorder(&r).unwrap(),
+        );
+        let ks = functors(&a, &b, 50);
+        let fs = functors(&a, &c, 50);
+        prop_assume!(!ks.is_empty() && !fs.is_empty());
+        let (k, f) = (&ks[pk % ks.len()], &fs[pf % fs.len()]);
+        let (mk, mf) = (
+            MonotoneMap { objects: k.objects.clone() },
+            MonotoneMap { objects: f.objects.clone() },
+        );
+        let thin = thin_kan_extension(&p, &q, &r, &mk, &mf, s, &|| false).unwrap();
+        let explicit = kan_extension(&a, &b, &c, k, f, s, MAX_ARROWS, &Budget::unlimited()).unwrap();
+        match (thin, explicit) {
+            (ThinKanAnswer::Exists(m), KanAnswer::Exists(e)) => {
+                for y in q.objects() {
+                    prop_assert!(r.iso(m.objects[y.index()], e.functor.objects[y.index()]));
+                }
+            }
+            (ThinKanAnswer::NoExtension { at: t, .. }, KanAnswer::NoExtension { at: x, .. }) => {
+                prop_assert_eq!(t, x);
+            }
+            (t, x) => return Err(TestCaseError::fail(format!("{t:?} against {x:?}"))),
+        }
+    }
+}
