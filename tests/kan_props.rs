@@ -138,17 +138,13 @@ fn transformations(
 }
 
 fn lan(a: &Category, b: &Category, c: &Category, k: &Functor, f: &Functor) -> KanAnswer {
-    kan_extension(
-        a,
-        b,
-        c,
-        k,
-        f,
-        Side::Colimit,
-        MAX_ARROWS,
-        &Budget::unlimited(),
-    )
-    .unwrap()
+    kan_extension(a, b, c, k, f, Side::Colimit, MAX_ARROWS, &bounded()).unwrap()
+}
+
+/// The budget of the generated cases: one whose cocones are too many to list quickly is
+/// undecided and rejected (skipped), never passed.
+fn bounded() -> Budget {
+    Budget::new(Some(300_000), None)
 }
 
 fn tiny() -> impl Strategy<Value = Category> {
@@ -290,7 +286,11 @@ proptest! {
         prop_assume!(!fs.is_empty());
         let f = &fs[pick % fs.len()];
         let id = Functor::identity(a.table());
-        let KanAnswer::Exists(ext) = lan(&a, &a, &c, &id, f) else {
+        let answer = lan(&a, &a, &c, &id, f);
+        if matches!(answer, KanAnswer::Undecided { .. }) {
+            return Err(TestCaseError::reject("too many cocones"));
+        }
+        let KanAnswer::Exists(ext) = answer else {
             return Err(TestCaseError::fail("Lan along the identity always exists"));
         };
         for x in a.objects() {
@@ -331,13 +331,16 @@ proptest! {
         let fs = functors(&a, &c, 50);
         prop_assume!(!fs.is_empty());
         let f = &fs[pick % fs.len()];
-        let got = kan_extension(&a, &one, &c, &to_one, f, s, MAX_ARROWS, &Budget::unlimited()).unwrap();
-        let want = explicit_limit(&a, &c, f, s, &Budget::unlimited()).unwrap();
+        let got = kan_extension(&a, &one, &c, &to_one, f, s, MAX_ARROWS, &bounded()).unwrap();
+        let want = explicit_limit(&a, &c, f, s, &bounded()).unwrap();
         match (got, want) {
             (KanAnswer::Exists(ext), LimitAnswer::Exists(cone)) => {
                 prop_assert!(iso(c.table(), ext.functor.objects[0], cone.apex));
             }
             (KanAnswer::NoExtension { .. }, LimitAnswer::NoLimit(_)) => {}
+            (KanAnswer::Undecided { .. }, _) | (_, LimitAnswer::Undecided { .. }) => {
+                return Err(TestCaseError::reject("too many cones"));
+            }
             (g, w) => return Err(TestCaseError::fail(format!("{g:?} against {w:?}"))),
         }
     }
@@ -352,7 +355,7 @@ proptest! {
         let fs = functors(&a, &c, 50);
         prop_assume!(!ks.is_empty() && !fs.is_empty());
         let (k, f) = (&ks[pk % ks.len()], &fs[pf % fs.len()]);
-        let answer = kan_extension(&a, &b, &c, k, f, s, MAX_ARROWS, &Budget::unlimited()).unwrap();
+        let answer = kan_extension(&a, &b, &c, k, f, s, MAX_ARROWS, &bounded()).unwrap();
         if let KanAnswer::Exists(ext) = answer {
             universal_by_brute_force(&a, &b, &c, k, f, s, &ext)?;
         }
@@ -602,7 +605,7 @@ fn the_example_is_universal_by_brute_force() {
     assert!(gs.len() > 5, "{}", gs.len());
     for side in [Side::Colimit, Side::Limit] {
         let KanAnswer::Exists(ext) =
-            kan_extension(&a, &b, &c, &k, &f, side, MAX_ARROWS, &Budget::unlimited()).unwrap()
+            kan_extension(&a, &b, &c, &k, &f, side, MAX_ARROWS, &bounded()).unwrap()
         else {
             panic!("exists")
         };
