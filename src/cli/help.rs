@@ -155,6 +155,11 @@ pub fn examples(path: &str) -> Option<&'static [&'static str]> {
             "catcheck adjoint theories/universal.json#collapse --left --json",
             "catcheck adjoint theories/adjoints.json#diagonal --right",
         ],
+        "kan" => &[
+            "catcheck kan theories/kan.json#K theories/kan.json#F --left",
+            "catcheck kan theories/kan.json#K theories/kan.json#F --right --json",
+            "catcheck kan theories/kan.json#to_point theories/kan.json#F --left",
+        ],
         _ => return None,
     })
 }

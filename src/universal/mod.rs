@@ -1,8 +1,9 @@
 //! Universal constructions with witnesses: limits and colimits of finite diagrams on explicit
 //! and thin categories, adjoints of monotone maps (Galois connections) and of functors between
-//! explicit categories (by universal arrows). docs/semantics.md
+//! explicit categories (by universal arrows), comma categories and pointwise Kan extensions.
+//! docs/semantics.md
 //! section 2, "Limits, colimits and adjoints"; the commands are `catcheck limit`, `colimit`,
-//! `product`, ..., `adjoint` (GUIDE.md "Limits, colimits and adjoints").
+//! `product`, ..., `adjoint`, `kan` (GUIDE.md "Limits, colimits and adjoints").
 //!
 //! Every answer is the kernel's: a limit found is re-checked by `catcheck_core::universal`
 //! (every cone factors through it by exactly one arrow, or on a preorder every lower bound is
@@ -18,14 +19,18 @@
 //! | [`adjoint`] | right and left adjoints of monotone maps, re-checked as Galois connections |
 //! | [`explicit_adjoint`] | right and left adjoints of functors between explicit categories, by universal arrows, re-checked by the kernel's triangle identities |
 //! | [`shapes`] | the diagram shapes of the named limits (products, equalizers, pullbacks, ...) |
+//! | [`comma`] | comma categories, slices, coslices and the categories of cones, checked by the kernel |
+//! | [`kan`] | pointwise left and right Kan extensions, re-checked (functor, naturality, each pointwise colimit) |
 //!
-//! Design, left open for what comes later (Kan extensions, comma categories): a limit is asked
-//! for by a diagram `D: J → C` given as a kernel `Functor` and a [`Side`]; the pointwise Kan extension will ask for the colimits of comma diagrams through
-//! the same functions.
+//! Design: a limit is asked for by a diagram `D: J → C` given as a kernel `Functor` and a
+//! [`Side`]; the pointwise Kan extension ([`kan`]) asks for the colimits of the diagrams
+//! `(K ↓ b) → A → C` on the comma categories of [`comma`] through the same functions.
 
 pub mod adjoint;
+pub mod comma;
 pub mod explicit;
 pub mod explicit_adjoint;
+pub mod kan;
 pub mod shapes;
 pub mod thin;
 

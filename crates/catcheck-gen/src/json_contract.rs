@@ -25,6 +25,8 @@ pub const OPAQUE: &[&str] = &[
     "adjoint",
     "unit_components",
     "counit_components",
+    "extension",
+    "transformation",
 ];
 
 /// A JSON type of the table.
