@@ -817,7 +817,7 @@ pub fn check_adjunction_until(
         }));
     }
     let every = |i: usize, total: usize, unit: &'static str| -> Result<(), CheckStopped> {
-        if i % 65_536 == 0 && stop() {
+        if i.is_multiple_of(65_536) && stop() {
             return Err(CheckStopped {
                 which: "the triangle identities".to_string(),
                 unit,
