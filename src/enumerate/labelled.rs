@@ -185,7 +185,7 @@ pub fn count(arrows: usize, objects: usize, how: &Counting) -> Result<u128, Labe
     count_within(arrows, objects, how, &Budget::unlimited()).map(|(c, _)| c)
 }
 
-/// [`count`] within `budget` (read every [`crate::search::CLOCK_EVERY`] nodes of the
+/// [`count`] within `budget` (read every [`crate::search::budget::CLOCK_EVERY`] nodes of the
 /// backtracking): the count and the search nodes, or [`LabelledError::OutOfBudget`] (with
 /// `objects` and `nodes` filled in; the caller sets `cells_done`).
 pub fn count_within(

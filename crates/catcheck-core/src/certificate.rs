@@ -24,8 +24,11 @@
 //! [`verify`] rejects any unknown key, unknown claim, unknown version, a missing part, an index
 //! that is not a non-negative integer, categories of different kinds, an invalid category and
 //! any witness a check rejects. Every decision is made by this crate's checks:
-//! [`Category::new`](crate::Category::new), [`check_functor`], [`check_isomorphism`], [`check_equivalence`],
-//! [`check_monotone`], [`check_thin_isomorphism`] and [`check_thin_equivalence`]. The reader
+//! [`Category::new`](crate::Category::new), [`check_functor`](crate::check_functor),
+//! [`check_isomorphism`](crate::check_isomorphism),
+//! [`check_equivalence`](crate::check_equivalence), [`check_monotone`](crate::check_monotone),
+//! [`check_thin_isomorphism`](crate::check_thin_isomorphism) and
+//! [`check_thin_equivalence`](crate::check_thin_equivalence) (through their `_until` forms). The reader
 //! only turns JSON into tables; it never decides that something holds.
 //!
 //! # Errors
