@@ -163,7 +163,10 @@ fn canon_of_z2_to_the_10_stops_at_its_timeout_with_the_search_counters() {
     let (code, out, err, t) = run(&["canon", "--format", "table", &line, "--timeout", "1"]);
     assert_eq!(code, 3, "{out}{err}");
     assert!(out.contains("undecided: stopped in the "), "{out}");
-    assert!(out.contains(" of "), "{out}");
+    // Wherever the clock runs out (the refinement, the tree, a leaf's certificate), the
+    // message carries the search's counters.
+    assert!(out.contains(" tree nodes, "), "{out}");
+    assert!(out.contains(" automorphisms, at depth "), "{out}");
     assert!(t < bound(1.0), "{t:?}");
     // The JSON Lines stream of a whole table file: the line being done gets the undecided
     // record, with the phase and the nodes.
