@@ -447,3 +447,41 @@ proptest! {
         let _ = catcheck::mob::read::parse_str(&v.to_string(), "mutated.json");
     }
 }
+
+#[test]
+fn definition_11_reads_the_searches_clock() {
+    use catcheck::mob::definitions::Options;
+    use catcheck::mob::robot_report;
+    // Two isomorphic composite states over one robot state: P_robot is an equivalence and not
+    // an isomorphism, so Definition 11 asks whether it is an equivalence.
+    let c = Preorder::from_relation(2, &[(0, 1), (1, 0)]).unwrap();
+    let r = Preorder::from_relation(1, &[]).unwrap();
+    let pr = MonotoneMap {
+        objects: vec![ObjId::from_u32(0), ObjId::from_u32(0)],
+    };
+    let opts = Options::default();
+    let rep = robot_report(&c, &r, &pr, None, &opts).unwrap();
+    let v11 = rep.get(11).unwrap();
+    assert_eq!(v11.holds, Some(true), "{}", v11.detail);
+    assert!(
+        v11.detail.contains("P_robot is an equivalence"),
+        "{}",
+        v11.detail
+    );
+    // With the deadline past, the verdict is undecided, not a guess.
+    let past = Options {
+        budget: Budget {
+            max_nodes: None,
+            deadline: Some(std::time::Instant::now()),
+        },
+        ..Options::default()
+    };
+    let rep = robot_report(&c, &r, &pr, None, &past).unwrap();
+    let v11 = rep.get(11).unwrap();
+    assert_eq!(v11.holds, None, "{}", v11.detail);
+    assert!(
+        v11.detail.starts_with("undecided: stopped "),
+        "{}",
+        v11.detail
+    );
+}

@@ -21,7 +21,8 @@ use super::block::short_decimal;
 use super::critical::{critical_states_with, not_reaching, ComponentVerdict};
 use super::section::{check_section, sections};
 use super::thin_iso::{
-    thin_equivalence, thin_functor_is_equivalence, thin_isomorphism, Budget, Decision,
+    thin_equivalence, thin_functor_is_equivalence_until, thin_isomorphism, Budget, CandidateError,
+    Decision,
 };
 use crate::check::plural;
 use crate::core::ids::ObjId;
@@ -512,9 +513,16 @@ None,
     // Definition 11. Likewise: when the projection is an equivalence it is the witness.
     let p_eq = match &p_iso {
         Ok(g) => Ok(g.clone()),
-        Err(_) => thin_functor_is_equivalence(c, r, pr).map_err(|e| e.to_string()),
+        // On the searches' clock (the test is linear, but a big scene takes seconds).
+        Err(_) => thin_functor_is_equivalence_until(c, r, pr, &|| opts.budget.expired()),
     };
     let v11 = match &p_eq {
+        Err(CandidateError::Stopped(why)) => Pair::Soft.verdict(
+            None,
+            format!("undecided: stopped {why} (whether P_robot is an equivalence)"),
+            false,
+            None,
+        ),
         Ok(g) => {
             crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
                 MobError::rejected("the quasi-inverse found", e.describe(c, r, pr))

@@ -36,4 +36,6 @@ pub fn thin_equivalence(
 
 /// Whether the given map is an equivalence: the quasi-inverse, re-checked by the core, or why
 /// not (see [`crate::search::candidate`]).
-pub use crate::search::candidate::thin_functor_is_equivalence;
+pub use crate::search::candidate::{
+    thin_functor_is_equivalence, thin_functor_is_equivalence_until, CandidateError,
+};
