@@ -348,14 +348,7 @@ pub fn check_thin_isomorphism_until(
     stop: &dyn Fn() -> bool,
 ) -> Result<Result<(), ThinViolation>, CheckStopped> {
     let mut tick = Ticker::new(stop);
-    if let Err(e) =
-        first(monotone(p, q, f, 1, &mut tick).map_err(|s| s.within("the forward functor"))?)
-    {
-        return Ok(Err(e));
-    }
-    if let Err(e) =
-        first(monotone(q, p, g, 1, &mut tick).map_err(|s| s.within("the backward functor"))?)
-    {
+    if let Err(e) = both_monotone(p, q, f, g, &mut tick)? {
         return Ok(Err(e));
     }
     let n = p.n_objects();
@@ -406,14 +399,7 @@ pub fn check_thin_equivalence_until(
     stop: &dyn Fn() -> bool,
 ) -> Result<Result<(), ThinViolation>, CheckStopped> {
     let mut tick = Ticker::new(stop);
-    if let Err(e) =
-        first(monotone(p, q, f, 1, &mut tick).map_err(|s| s.within("the forward functor"))?)
-    {
-        return Ok(Err(e));
-    }
-    if let Err(e) =
-        first(monotone(q, p, g, 1, &mut tick).map_err(|s| s.within("the backward functor"))?)
-    {
+    if let Err(e) = both_monotone(p, q, f, g, &mut tick)? {
         return Ok(Err(e));
     }
     let gf = f.then(g).expect("checked maps compose");
@@ -426,6 +412,24 @@ pub fn check_thin_equivalence_until(
     let counit = check_thin_natural_until(q, q, &fg, &MonotoneMap::identity(q), true, 1, stop)
         .map_err(|s| s.within("the counit"))?;
     Ok(first(counit))
+}
+
+/// The first violation of `f: p → q` or of `g: q → p` being monotone (the forward functor
+/// first), on `tick`'s clock.
+fn both_monotone(
+    p: &Preorder,
+    q: &Preorder,
+    f: &MonotoneMap,
+    g: &MonotoneMap,
+    tick: &mut Ticker<'_>,
+) -> Result<Result<(), ThinViolation>, CheckStopped> {
+    if let Err(e) = first(monotone(p, q, f, 1, tick).map_err(|s| s.within("the forward functor"))?)
+    {
+        return Ok(Err(e));
+    }
+    Ok(first(
+        monotone(q, p, g, 1, tick).map_err(|s| s.within("the backward functor"))?,
+    ))
 }
 
 fn first(v: Vec<ThinViolation>) -> Result<(), ThinViolation> {
