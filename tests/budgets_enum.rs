@@ -106,33 +106,33 @@ fn enumerate_refuses_group_tables_beyond_the_limit_before_building_them() {
 
 #[test]
 fn mob_of_a_block_model_stops_at_its_timeout() {
-    // 1,307,504 arrangements: about 12 s to build on the old code, with no clock read.
-    let (code, out, err, t) = run(&[
+    // 3,268,760 arrangements of 10 blocks over 16 areas: 3.5 s of CPU to build here. (9 blocks,
+    // 1,307,504 arrangements, took about 12 s on the old code with no clock read, but 1.1 s
+    // now: a machine a little faster than this one built it within --timeout 1.) With 0.1 s
+    // the margin is 35 here, 10 on a machine 3 times faster.
+    let args = [
         "mob",
         "--block",
-        "16,0,9",
+        "16,0,10",
         "--max-states",
         "5000000",
         "--timeout",
-        "1",
-    ]);
+        "0.1",
+    ];
+    let (code, out, err, t) = run(&args);
     assert_eq!(code, 3, "{out}{err}");
     assert!(
-        out.contains("undecided: the time limit (--timeout 1 s) ran out building the Mob"),
+        out.contains("undecided: the time limit (--timeout 0.1 s) ran out building the Mob"),
         "{out}"
     );
-    assert!(out.contains(" of "), "how far: {out}");
-    assert!(t < bound(1.0), "{t:?}");
-    let (code, out, err, _) = run(&[
-        "mob",
-        "--block",
-        "16,0,9",
-        "--max-states",
-        "5000000",
-        "--timeout",
-        "1",
-        "--json",
-    ]);
+    // How far, in whichever step of the building: the moves listed, the arrangements visited
+    // or named ("X of 3268760"), or the closure rows of the preorder of "the 3268760".
+    assert!(
+        out.contains(" of 3268760") || out.contains("the 3268760 arrangements ("),
+        "how far: {out}"
+    );
+    assert!(t < bound(0.1), "{t:?}");
+    let (code, out, err, _) = run(&[&args[..], &["--json"]].concat());
     assert_eq!(code, 3, "{out}{err}");
     let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
     assert_eq!(v["undecided"], true, "{out}");

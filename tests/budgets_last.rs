@@ -112,17 +112,22 @@ fn thin_functor_and_natural_entries_are_stopped_in_their_kernel_checks() {
     let _ = std::fs::remove_dir_all(d);
 }
 
-/// Runs `args` (with `--timeout 1`) and checks the bound, exit status 3 and "undecided".
-fn stops_in_time(args: &[&str]) -> String {
-    let (code, out, err, took) = run(args);
+/// Runs `args` with `--timeout limit` and checks the bound, exit status 3 and "undecided".
+fn stops_in_time(args: &[&str], limit: &str) -> String {
+    let l: f64 = limit.parse().unwrap();
+    let args = [args, &["--timeout", limit]].concat();
+    let (code, out, err, took) = run(&args);
     assert!(
-        took <= bound(1.0),
-        "{args:?}: took {took:?} with --timeout 1 (bound {:?}); {out} {err}",
-        bound(1.0)
+        took <= bound(l),
+        "{args:?}: took {took:?} with --timeout {limit} (bound {:?}); {out} {err}",
+        bound(l)
     );
     assert_eq!(code, 3, "{args:?}: {out} {err}");
     assert!(out.contains("undecided"), "{args:?}: {out} {err}");
-    assert!(out.contains("--timeout 1 s"), "{args:?}: {out}");
+    assert!(
+        out.contains(&format!("--timeout {limit} s")),
+        "{args:?}: {out}"
+    );
     out
 }
 
@@ -130,7 +135,10 @@ fn stops_in_time(args: &[&str]) -> String {
 fn check_of_a_big_functor_entry_stops_in_time() {
     let d = fresh_dir("last-check-timeout");
     let p = discrete_with_functor(&d, 600_000);
-    stops_in_time(&["check", &p.to_string_lossy(), "--timeout", "1"]);
+    // The whole check takes 1.7 s of CPU here: with --timeout 1 a machine twice as fast
+    // answered "valid" (exit 0). 0.05 s leaves a margin of 30 here, 10 on a machine 3 times
+    // faster.
+    stops_in_time(&["check", &p.to_string_lossy()], "0.05");
     let _ = std::fs::remove_dir_all(d);
 }
 
@@ -139,8 +147,10 @@ fn skeleton_and_equivalence_of_a_big_input_stop_in_time() {
     let d = fresh_dir("last-skeleton");
     let p = discrete_theory(&d, 600_000);
     let s = p.to_string_lossy().into_owned();
-    stops_in_time(&["skeleton", &s, "--timeout", "1"]);
-    stops_in_time(&["equivalence", &s, &s, "--timeout", "1"]);
+    // 24 s and 27 s of CPU here without a limit: a margin of 8 over --timeout 1 on a machine 3
+    // times faster.
+    stops_in_time(&["skeleton", &s], "1");
+    stops_in_time(&["equivalence", &s, &s], "1");
     let _ = std::fs::remove_dir_all(d);
 }
 
@@ -166,9 +176,16 @@ fn verify_of_a_big_certificate_stops_in_time_in_every_phase() {
     let p = discrete_certificate(&d, 600_000);
     let s = p.to_string_lossy().into_owned();
     // The parsing, the reading of the categories and the kernel's checks all read the clock.
-    let out = stops_in_time(&["verify", &s, "--timeout", "1"]);
-    assert!(out.contains(": stopped in "), "{out}");
-    let out = stops_in_time(&["verify", &s, "--timeout", "1", "--json"]);
+    // The whole verification takes 3.1 s of CPU here, so --timeout 1 left a machine 3 times
+    // faster no margin; 0.1 s leaves 30 here, 10 there.
+    let out = stops_in_time(&["verify", &s], "0.1");
+    // In a phase of the verification, or (a slow machine) still reading the 28 MB of text.
+    assert!(
+        out.contains(&format!("undecided: {s}: stopped in "))
+            || (out.contains(&format!("undecided: reading {s}: ")) && out.contains(" bytes read")),
+        "{out}"
+    );
+    let out = stops_in_time(&["verify", &s, "--json"], "0.1");
     let j = last_json(&out);
     assert_eq!(j["undecided"], true, "{out}");
     assert!(

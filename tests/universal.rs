@@ -465,7 +465,9 @@ fn adjoint_keeps_to_the_timeout_bound_on_a_large_input() {
     let (n, m, limits): (usize, usize, &[f64]) = if heavy {
         (2_000_000, 64, &[1.0, 2.0, 3.0, 4.0])
     } else {
-        (1_000_000, 32, &[1.0])
+        // The whole run takes 3.7 s of CPU here: with --timeout 1 a machine 3 times faster
+        // had answered (exit 0). 0.1 s leaves a margin of 37 here, 12 there.
+        (1_000_000, 32, &[0.1])
     };
     let f = cycles_with_identity(&d, n, m);
     for &t in limits {
@@ -475,10 +477,10 @@ fn adjoint_keeps_to_the_timeout_bound_on_a_large_input() {
             took <= timeout_bound(t),
             "--timeout {t}: {took:?}: {out}{err}"
         );
-        if t == 1.0 {
+        if t == limits[0] {
             assert_eq!(c, 3, "{out}{err}");
             assert!(
-                out.contains("undecided") && out.contains("--timeout 1"),
+                out.contains("undecided") && out.contains(&format!("--timeout {ts} s")),
                 "{out}"
             );
         } else {
@@ -505,17 +507,19 @@ fn adjoint_of_a_large_coarse_graining_keeps_to_the_timeout_bound() {
     )
     .unwrap();
     let f = format!("{}#P", p.display());
-    for t in ["0.5", "1"] {
+    // The whole run takes 2 s of CPU here: with --timeout 0.5 a machine 3 times faster had
+    // nearly answered. 0.05 s leaves a margin of 40 here, 13 there.
+    for t in ["0.05", "1"] {
         let (c, out, err, took) = run_timed(EXE, &["adjoint", &f, "--left", "--timeout", t]);
         let limit: f64 = t.parse().unwrap();
         assert!(
             took <= timeout_bound(limit),
             "--timeout {t}: {took:?}: {out}{err}"
         );
-        if t == "0.5" {
+        if t == "0.05" {
             assert_eq!(c, 3, "{out}{err}");
             assert!(
-                out.contains("undecided") && out.contains("--timeout 0.5"),
+                out.contains("undecided") && out.contains("--timeout 0.05 s"),
                 "{out}"
             );
         } else {
