@@ -274,7 +274,9 @@ fn the_candidate_test_is_linear_in_the_arrows() {
     let d = fresh_dir("candidate-linear");
     let f = discrete_with_functor(&d, 100_000);
     let spec = format!("{}#D", f.display());
-    let (code, out, err, _) = run(&["equivalence", &spec, &spec, "--timeout", "60", "--json"]);
+    // 4.6 s of CPU (7.7 s at load 5) here: 300 s leaves a slow, loaded machine a wide margin,
+    // and the old code (609 s) still fails.
+    let (code, out, err, _) = run(&["equivalence", &spec, &spec, "--timeout", "300", "--json"]);
     assert_eq!(code, 0, "{out}{err}");
     let v = last_json(&out);
     assert_eq!(v["candidate"]["functor"], "F", "{v}");
