@@ -19,8 +19,9 @@ thread_local! {
 /// Runs `f` with `stop` as this thread's stop flag: once another thread sets it, every search
 /// of this module that `f` runs on this thread ends as out of budget, as at a deadline (the
 /// flag is read with the clock, every [`CLOCK_EVERY`] nodes and at every phase check
-/// [`Budget::expired`]). The caller knows it set the flag and says
-/// "interrupted" instead of "undecided". The Python bindings use this to let Ctrl-C stop a
+/// [`Budget::expired`]), and so does every read of a theory or table file on this thread (the
+/// reading clock, `crate::theory::read_expired`, reads [`stop_requested`] too). The caller
+/// knows it set the flag and says "interrupted" instead of "undecided". The Python bindings use this to let Ctrl-C stop a
 /// search; the previous flag (if any) is restored afterwards, also when `f` panics.
 pub fn with_stop_flag<T>(stop: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
     struct Restore(Option<Arc<AtomicBool>>);
@@ -34,8 +35,9 @@ pub fn with_stop_flag<T>(stop: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
     f()
 }
 
-/// Whether this thread's stop flag ([`with_stop_flag`]) is set.
-fn stop_requested() -> bool {
+/// Whether this thread's stop flag ([`with_stop_flag`]) is set (`false` when none is
+/// installed). For loops that read no [`Budget`], such as the reader's.
+pub fn stop_requested() -> bool {
     STOP.with(|s| {
         s.borrow()
             .as_ref()

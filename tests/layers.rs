@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 /// Each top-level module of the library and the modules it may use.
 const LAYERS: &[(&str, &[&str])] = &[
     ("construct", &["core"]),
-    ("theory", &["core"]),
+    ("theory", &["core", "budget"]),
     ("check", &["core", "theory"]),
     ("hasse", &["core"]),
     ("chart", &[]),

@@ -8,8 +8,9 @@ message the command-line program prints for the same input, or a ``TypeError`` f
 of the wrong type.
 
 Long calls release the GIL and can be interrupted with Ctrl-C (``KeyboardInterrupt``): the
-functor searches, ``is_isomorphic``, ``equivalence``, ``robot`` and ``simulate``. ``count``,
-``skeleton`` and ``canon`` release the GIL but run to the end.
+functor searches, ``is_isomorphic``, ``equivalence``, ``Category.from_file`` and
+``Category.from_table`` (reading and the axiom check), ``skeleton`` (of an explicit category),
+``canon``, ``count``, ``robot`` and ``simulate``.
 """
 
 import json as _json

@@ -5,19 +5,22 @@
 //! Every call validates its arguments before the library sees them (no panic crosses into
 //! Python), releases the GIL while it works, and runs the work on a worker thread while the
 //! calling thread checks for signals every 50 ms: Ctrl-C (`KeyboardInterrupt`) sets a stop
-//! flag that the searches ([`catcheck::search::with_stop_flag`]) and the simulation
-//! ([`catcheck::gripper::Progress::stop`]) read, and the call raises `KeyboardInterrupt`.
+//! flag, and the call raises `KeyboardInterrupt`. The flag is read by the searches, skeletons,
+//! canonical forms and the reader's clock ([`catcheck::search::with_stop_flag`]), the kernel's
+//! axiom checks (`check_until`), the exact counts
+//! ([`catcheck::count::exact_counts_until`]) and the simulation
+//! ([`catcheck::gripper::Progress::stop`]).
 
 #![deny(missing_docs)]
 
-use catcheck::check::{check_entry, check_table, Verdict};
+use catcheck::check::{check_entry_until, check_table_until, CheckError, Verdict};
 use catcheck::core::axioms::AssocMethod;
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     Category, Checked, EquivalenceWitness, FiniteCategory, Functor, NaturalTransformation, Preorder,
 };
 use catcheck::count::{
-    count_by, BlockModel, Count, CountError, Method, Quiet, MAX_EXACT_TOP, MAX_SIZE,
+    exact_counts_until, log10_natural, BlockModel, CountError, MAX_EXACT_TOP, MAX_SIZE,
 };
 use catcheck::gripper::{simulate_with, stats::MAX_RUNS, Keep, Params, Progress, Tracker};
 use catcheck::mob::definitions::Options;
@@ -136,6 +139,34 @@ fn interrupted() -> PyErr {
     PyKeyboardInterrupt::new_err("interrupted")
 }
 
+/// Why a worker gave up: an error (the message `catcheck` prints for the same input), or its
+/// stop flag (the call then raises the signal's exception, never this error).
+enum Fail {
+    Error(String),
+    Stopped,
+}
+
+impl Fail {
+    /// The error for `msg`, or [`Fail::Stopped`] when the stop flag is set: a reader or check
+    /// stopped by the flag ends with an "out of time" error, which is not an input error.
+    fn or_stopped(stop: &AtomicBool, msg: impl std::fmt::Display) -> Fail {
+        if stop.load(Ordering::Relaxed) {
+            Fail::Stopped
+        } else {
+            Fail::Error(msg.to_string())
+        }
+    }
+}
+
+impl From<Fail> for PyErr {
+    fn from(f: Fail) -> PyErr {
+        match f {
+            Fail::Error(m) => error(m),
+            Fail::Stopped => interrupted(),
+        }
+    }
+}
+
 // ---------------------------------------------------------------- Category
 
 /// A checked finite category: an explicit composition table that passed the kernel's axiom
@@ -188,40 +219,179 @@ fn invalid(py: Python<'_>, v: &Verdict, show_at: bool) -> PyErr {
     }
 }
 
+/// A category made by a worker: checked, or the verdict of an invalid one (its exception is
+/// made back on the calling thread, with the GIL; `bool`: whether to show the locations).
+enum Loaded {
+    Category(PyCategory),
+    Invalid(Verdict, bool),
+}
+
+/// The category of a worker's [`Loaded`], or its exception.
+fn finish(py: Python<'_>, r: Result<Loaded, Fail>) -> PyResult<PyCategory> {
+    match r? {
+        Loaded::Category(c) => Ok(c),
+        Loaded::Invalid(v, show_at) => Err(invalid(py, &v, show_at)),
+    }
+}
+
 /// One table line (JSON text) as a checked category, checked as `catcheck check --format table`
-/// checks it; `label` names it, `at` is the location of its counterexamples (`line K`).
+/// checks it; `label` names it, `at` is the location of its counterexamples (`line K`). Runs on
+/// a worker under [`with_stop_flag`]: the reading (`parse_matrix` reads the flag with its clock)
+/// and the kernel's axiom check ([`Category::check_until`]) stop when `stop` is set.
 fn category_of_line(
-    py: Python<'_>,
     line: &str,
     label: &str,
     show_at: bool,
     max_errors: usize,
-) -> PyResult<PyCategory> {
-    let r = check_table(line, label, AssocMethod::Generators, max_errors.max(1)).map_err(error)?;
-    let Some(mut v) = r.verdicts.into_iter().next() else {
-        return Err(error(format!("{label}: no table")));
+    stop: &AtomicBool,
+) -> Result<Loaded, Fail> {
+    let is_stop = || stop.load(Ordering::Relaxed);
+    // The usual case, a valid table: read and checked once.
+    if let Ok(m) = table::parse_matrix(line, "table") {
+        if let Ok(t) = table::from_matrix(&m) {
+            drop(m);
+            match Category::check_until(t, AssocMethod::Generators, 1, &is_stop) {
+                Err(_) => return Err(Fail::Stopped),
+                Ok(Ok(c)) => {
+                    return Ok(Loaded::Category(PyCategory {
+                        inner: Checked::Explicit(c),
+                        label: label.to_string(),
+                    }))
+                }
+                Ok(Err(_)) => {} // invalid: the verdict below says how
+            }
+        }
+    }
+    if is_stop() {
+        return Err(Fail::Stopped);
+    }
+    // Not a category (or not a table): the verdict of `catcheck check --format table`.
+    let mut kept: Vec<Verdict> = Vec::new();
+    let r = check_table_until(
+        line,
+        label,
+        AssocMethod::Generators,
+        max_errors.max(1),
+        &is_stop,
+        &mut |v: &Verdict| {
+            if kept.is_empty() {
+                kept.push(v.clone());
+            }
+            Ok::<(), CheckError>(())
+        },
+    )
+    .map_err(|e| Fail::or_stopped(stop, e))?;
+    if r.stopped.is_some() {
+        return Err(Fail::Stopped);
+    }
+    let Some(mut v) = kept.into_iter().next() else {
+        return Err(Fail::Error(format!("{label}: no table")));
     };
     if r.unreadable {
         let e = &v.errors[0];
-        return Err(error(format!("{label}: {}", e.message)));
+        return Err(Fail::Error(format!("{label}: {}", e.message)));
     }
-    if !v.valid {
-        if !show_at {
-            v.name = label.to_string(); // a table given in Python has no line number
-        }
-        return Err(invalid(py, &v, show_at));
+    if v.valid {
+        return Err(Fail::Error(format!(
+            "internal error: {label}: the verdict and the kernel disagree (please report it)"
+        )));
     }
-    let m = table::parse_matrix(line, "table").map_err(error)?;
-    let t = table::from_matrix(&m).map_err(|e| error(e.reason))?;
-    let c = Category::new(t).map_err(|e| error(format!("internal error: {e}")))?;
-    Ok(PyCategory {
-        inner: Checked::Explicit(c),
-        label: label.to_string(),
-    })
+    if !show_at {
+        v.name = label.to_string(); // a table given in Python has no line number
+    }
+    Ok(Loaded::Invalid(v, show_at))
 }
 
-/// The rows of a Python table as a JSON line (`None` and `"n"` stand for `n`, undefined).
+/// The category of a file, as [`PyCategory::from_file`] names it, read and checked on a worker
+/// under [`with_stop_flag`]: the reading, the building of its entries and the kernel's axiom
+/// check stop when `stop` is set.
+fn category_of_file(
+    path: &std::path::Path,
+    name: Option<&str>,
+    format: &str,
+    max_errors: usize,
+    stop: &AtomicBool,
+) -> Result<Loaded, Fail> {
+    let file = path.display().to_string();
+    let is_stop = || stop.load(Ordering::Relaxed);
+    let fail = |e: &dyn std::fmt::Display| Fail::or_stopped(stop, e);
+    if format == "theory" {
+        let t = catcheck::mob::read::load_file(path).map_err(|e| fail(&e))?;
+        let named = theory::spec::resolve_in(&t, &file, name).map_err(|e| fail(&e))?;
+        let entry_name = catcheck::theory::spec::split_entry(&named.label)
+            .1
+            .unwrap_or_default()
+            .to_string();
+        return match named.category.check_until(&is_stop) {
+            Err(_) => Err(Fail::Stopped),
+            Ok(Ok(c)) => Ok(Loaded::Category(PyCategory {
+                inner: c,
+                label: named.label,
+            })),
+            Ok(Err(_)) => {
+                let e = t
+                    .get(&entry_name)
+                    .ok_or_else(|| Fail::Error("internal error".into()))?;
+                let v = check_entry_until(
+                    &t,
+                    e,
+                    AssocMethod::Generators,
+                    max_errors.max(1),
+                    &HashSet::new(),
+                    &is_stop,
+                )
+                .map_err(|_| Fail::Stopped)?;
+                Ok(Loaded::Invalid(v, true))
+            }
+        };
+    }
+    let text = theory::read_text(path).map_err(|e| fail(&e))?;
+    let all: Vec<(usize, &str)> = table::lines(&text).collect();
+    let (k, l) = match name {
+        Some(k) => {
+            let k: usize = k
+                .parse()
+                .map_err(|_| Fail::Error(format!("{file}: expected a line number, found {k:?}")))?;
+            let l = all.iter().find(|(i, _)| *i == k).ok_or_else(|| {
+                Fail::Error(format!(
+                    "{file}: no table on line {k} (the file has {} lines)",
+                    text.lines().count()
+                ))
+            })?;
+            *l
+        }
+        None => match all.as_slice() {
+            [one] => *one,
+            [] => return Err(Fail::Error(format!("{file}: the file holds no table"))),
+            many => {
+                return Err(Fail::Error(format!(
+                    "{file}: the file holds {} tables; pick one with name=LINE",
+                    many.len()
+                )))
+            }
+        },
+    };
+    // The line keeps its number in the counterexamples, as `check` prints them.
+    let padded = format!("{}{l}", "\n".repeat(k - 1));
+    drop(all);
+    drop(text);
+    Ok(
+        match category_of_line(&padded, &file, true, max_errors, stop)? {
+            Loaded::Category(mut c) => {
+                c.label = format!("{file}:{k}");
+                Loaded::Category(c)
+            }
+            other => other,
+        },
+    )
+}
+
+/// The rows of a Python table as a JSON line (`None` and `"n"` stand for `n`, undefined),
+/// written straight into the text. It reads Python objects, so it holds the GIL; it looks for
+/// signals after every row (Ctrl-C stops the conversion of a big table too).
 fn rows_to_line(rows: &Bound<'_, PyAny>) -> PyResult<String> {
+    use std::fmt::Write;
+    let py = rows.py();
     let rows: Vec<Bound<'_, PyAny>> = rows
         .try_iter()
         .map_err(|_| PyTypeError::new_err("rows: expected a list of lists of integers"))?
@@ -233,8 +403,10 @@ fn rows_to_line(rows: &Bound<'_, PyAny>) -> PyResult<String> {
             table::MAX_TABLE_ARROWS
         )));
     }
-    let mut out: Vec<Value> = Vec::with_capacity(n);
+    let mut out = String::with_capacity(2 + n * (n * 3 + 3));
+    out.push('[');
     for (i, row) in rows.iter().enumerate() {
+        py.check_signals()?;
         if row.is_instance_of::<pyo3::types::PyString>() {
             return Err(PyTypeError::new_err(format!(
                 "rows[{i}]: expected a list of integers, found a string"
@@ -243,17 +415,20 @@ fn rows_to_line(rows: &Bound<'_, PyAny>) -> PyResult<String> {
         let it = row
             .try_iter()
             .map_err(|_| PyTypeError::new_err(format!("rows[{i}]: expected a list of integers")))?;
-        let mut r = Vec::new();
+        if i > 0 {
+            out.push(',');
+        }
+        out.push('[');
         for (j, x) in it.enumerate() {
             let x = x?;
-            if r.len() > n {
+            if j > n {
                 break; // too long: parse_matrix says so
             }
-            let v = if x.is_none() {
-                json!(n)
+            let v: i64 = if x.is_none() {
+                n as i64
             } else if let Ok(s) = x.extract::<String>() {
                 if s == "n" {
-                    json!(n)
+                    n as i64
                 } else {
                     return Err(PyTypeError::new_err(format!(
                         "rows[{i}][{j}]: expected an arrow index 0..={n}, None or \"n\", found {s:?}"
@@ -264,18 +439,22 @@ fn rows_to_line(rows: &Bound<'_, PyAny>) -> PyResult<String> {
                     "rows[{i}][{j}]: expected an arrow index 0..={n}, found a bool"
                 )));
             } else if let Ok(k) = x.extract::<i64>() {
-                json!(k)
+                k
             } else {
                 return Err(PyTypeError::new_err(format!(
                     "rows[{i}][{j}]: expected an arrow index 0..={n}, found {}",
                     x.repr().map(|r| r.to_string()).unwrap_or_default()
                 )));
             };
-            r.push(v);
+            if j > 0 {
+                out.push(',');
+            }
+            let _ = write!(out, "{v}");
         }
-        out.push(Value::Array(r));
+        out.push(']');
     }
-    Ok(Value::Array(out).to_string())
+    out.push(']');
+    Ok(out)
 }
 
 /// The category as a table; a thin one is expanded (the library's limit,
@@ -303,7 +482,9 @@ impl PyCategory {
     /// the index of `i∘j`, or `n` (the number of arrows; `None` and `"n"` are accepted too) when
     /// `i∘j` is undefined. Objects are the identities (see `catcheck check --format table`).
     /// Raises `InvalidCategory` (with `.violations`) when the table is not a category, and
-    /// `CatcheckError` when it is not a square table of indices.
+    /// `CatcheckError` when it is not a square table of indices. The reading and the kernel's
+    /// axiom check release the GIL; Ctrl-C stops them (`KeyboardInterrupt`), and the
+    /// conversion of the Python lists too.
     #[staticmethod]
     #[pyo3(signature = (rows, name=None, max_errors=DEFAULT_MAX_ERRORS))]
     fn from_table(
@@ -314,7 +495,12 @@ impl PyCategory {
     ) -> PyResult<PyCategory> {
         let line = rows_to_line(rows)?;
         let label = name.unwrap_or_else(|| "table".to_string());
-        category_of_line(py, &line, &label, false, max_errors)
+        let r = interruptible(py, |stop| {
+            with_stop_flag(stop.clone(), || {
+                category_of_line(&line, &label, false, max_errors, &stop)
+            })
+        })?;
+        finish(py, r)
     }
 
     /// Category.from_file(path, name=None, format="theory", max_errors=3)
@@ -322,7 +508,8 @@ impl PyCategory {
     /// A category of a file, as the commands name it: the entry `name` of a theory file (or its
     /// only category), or with `format="table"` the table on line `name` of a table file (or
     /// its only table). Raises `InvalidCategory` when it breaks the axioms, `CatcheckError` for
-    /// a reading error (the message `catcheck` prints).
+    /// a reading error (the message `catcheck` prints). Releases the GIL; Ctrl-C stops the
+    /// reading, the building of the entries and the kernel's axiom check (`KeyboardInterrupt`).
     #[staticmethod]
     #[pyo3(signature = (path, name=None, format="theory", max_errors=DEFAULT_MAX_ERRORS))]
     fn from_file(
@@ -332,76 +519,22 @@ impl PyCategory {
         format: &str,
         max_errors: usize,
     ) -> PyResult<PyCategory> {
-        let file = path.display().to_string();
         let name: Option<String> = match name {
             None => None,
             Some(n) if n.is_none() => None,
             Some(n) => Some(n.str()?.to_string()),
         };
-        match format {
-            "theory" => {
-                let t = catcheck::mob::read::load_file(&path).map_err(error)?;
-                let named = theory::spec::resolve_in(&t, &file, name.as_deref()).map_err(error)?;
-                let entry_name = catcheck::theory::spec::split_entry(&named.label)
-                    .1
-                    .unwrap_or_default()
-                    .to_string();
-                match named.category.check() {
-                    Ok(c) => Ok(PyCategory {
-                        inner: c,
-                        label: named.label,
-                    }),
-                    Err(_) => {
-                        let e = t.get(&entry_name).ok_or_else(|| error("internal error"))?;
-                        let v = check_entry(
-                            &t,
-                            e,
-                            AssocMethod::Generators,
-                            max_errors.max(1),
-                            &HashSet::new(),
-                        );
-                        Err(invalid(py, &v, true))
-                    }
-                }
-            }
-            "table" => {
-                let text = theory::read_text(&path).map_err(error)?;
-                let all: Vec<(usize, &str)> = table::lines(&text).collect();
-                let (k, l) = match &name {
-                    Some(k) => {
-                        let k: usize = k.parse().map_err(|_| {
-                            error(format!("{file}: expected a line number, found {k:?}"))
-                        })?;
-                        let l = all.iter().find(|(i, _)| *i == k).ok_or_else(|| {
-                            error(format!(
-                                "{file}: no table on line {k} (the file has {} lines)",
-                                text.lines().count()
-                            ))
-                        })?;
-                        *l
-                    }
-                    None => match all.as_slice() {
-                        [one] => *one,
-                        [] => return Err(error(format!("{file}: the file holds no table"))),
-                        many => {
-                            return Err(error(format!(
-                                "{file}: the file holds {} tables; pick one with name=LINE",
-                                many.len()
-                            )))
-                        }
-                    },
-                };
-                // The line keeps its number in the counterexamples, as `check` prints them.
-                let padded = format!("{}{l}", "\n".repeat(k - 1));
-                category_of_line(py, &padded, &file, true, max_errors).map(|mut c| {
-                    c.label = format!("{file}:{k}");
-                    c
-                })
-            }
-            other => Err(PyValueError::new_err(format!(
-                "format: expected \"theory\" or \"table\", found {other:?}"
-            ))),
+        if format != "theory" && format != "table" {
+            return Err(PyValueError::new_err(format!(
+                "format: expected \"theory\" or \"table\", found {format:?}"
+            )));
         }
+        let r = interruptible(py, |stop| {
+            with_stop_flag(stop.clone(), || {
+                category_of_file(&path, name.as_deref(), format, max_errors, &stop)
+            })
+        })?;
+        finish(py, r)
     }
 
     /// How the category was named (`file#entry`, `file:LINE`, or the `name` given).
@@ -701,18 +834,27 @@ fn equivalence<'py>(
 ///
 /// The skeleton of `c` (one object per isomorphism class, the representative its smallest
 /// object), as `catcheck skeleton` builds it; its equivalence with `c` was re-checked by the
-/// kernel. A thin category's skeleton is its poset of strongly connected components.
+/// kernel. A thin category's skeleton is its poset of strongly connected components. Releases
+/// the GIL; Ctrl-C stops an explicit category's (`KeyboardInterrupt`) in every phase (the
+/// invertible arrows, the skeleton's table and axioms, the retraction, the kernel's check).
 #[pyfunction]
 fn skeleton(py: Python<'_>, c: &PyCategory) -> PyResult<PyCategory> {
-    let inner = interruptible(py, |_| match &c.inner {
-        Checked::Explicit(cat) => catcheck::search::skeleton::skeleton(cat)
-            .map(|s| Checked::Explicit(s.category))
-            .map_err(|e| e.to_string()),
-        Checked::Thin(p) => catcheck::search::thin::skeleton(p)
-            .map(|(s, _, _)| Checked::Thin(s))
-            .map_err(|e| e.to_string()),
-    })?
-    .map_err(error)?;
+    let inner = interruptible(py, |stop| {
+        with_stop_flag(stop, || match &c.inner {
+            Checked::Explicit(cat) => {
+                match catcheck::search::skeleton::skeleton_within(cat, &Budget::unlimited()) {
+                    Ok(r) => r
+                        .map(|s| Checked::Explicit(s.category))
+                        .map_err(|e| Fail::Error(e.to_string())),
+                    // An unlimited budget runs out only by the stop flag.
+                    Err(_) => Err(Fail::Stopped),
+                }
+            }
+            Checked::Thin(p) => catcheck::search::thin::skeleton(p)
+                .map(|(s, _, _)| Checked::Thin(s))
+                .map_err(|e| Fail::Error(e.to_string())),
+        })
+    })??;
     Ok(PyCategory {
         inner,
         label: format!("skeleton of {}", c.label),
@@ -724,19 +866,29 @@ fn skeleton(py: Python<'_>, c: &PyCategory) -> PyResult<PyCategory> {
 /// The canonical form of `c` (`catcheck canon`): equal tables (`.table()`) exactly for
 /// isomorphic categories. With `lexmin=True`, the lexicographically least table of the class,
 /// the form of the SmallCategories database (`catcheck canon --lexmin`). A thin category is
-/// expanded into its table first.
+/// expanded into its table first. Releases the GIL; Ctrl-C stops both forms
+/// (`KeyboardInterrupt`) in every phase (colour refinement, the search, the kernel's check of
+/// the relabelling).
 #[pyfunction]
 #[pyo3(signature = (c, lexmin=false))]
 fn canon(py: Python<'_>, c: &PyCategory, lexmin: bool) -> PyResult<PyCategory> {
-    let cat = expand(c)?;
-    let form = interruptible(py, |_| {
-        if lexmin {
-            catcheck::canon::lexmin::lexmin_form(&cat)
-        } else {
-            catcheck::canon::canonical_form(&cat)
-        }
-    })?
-    .map_err(error)?;
+    let form = interruptible(py, |stop| {
+        with_stop_flag(stop, || {
+            let cat = catcheck::construct::expand(&c.inner)
+                .map_err(|e| Fail::Error(format!("{}: {e}", c.label)))?;
+            let max = catcheck::canon::DEFAULT_MAX_NODES;
+            let r = if lexmin {
+                catcheck::canon::lexmin::lexmin_form_within(&cat, max, &Budget::unlimited())
+            } else {
+                catcheck::canon::canonical_form_within(&cat, max, &Budget::unlimited())
+            };
+            r.map_err(|e| match e {
+                // An unlimited budget runs out of time only by the stop flag.
+                catcheck::canon::CanonError::OutOfTime { .. } => Fail::Stopped,
+                e => Fail::Error(e.to_string()),
+            })
+        })
+    })??;
     Ok(PyCategory {
         inner: Checked::Explicit(form.category),
         label: format!("canonical form of {}", c.label),
@@ -745,21 +897,22 @@ fn canon(py: Python<'_>, c: &PyCategory, lexmin: bool) -> PyResult<PyCategory> {
 
 // ---------------------------------------------------------------- count, simulate, robot
 
-fn big_int<'py>(py: Python<'py>, c: &Count) -> PyResult<Bound<'py, PyAny>> {
-    match c {
-        Count::Exact(d, _) => {
-            // Decimal to int without Python's limit on digits of str → int conversion.
-            let n: num_bigint::BigUint = d
-                .parse()
-                .map_err(|_| error(format!("internal error: the count {d:?} is not a number")))?;
-            let bytes = n.to_bytes_le();
-            py.get_type::<pyo3::types::PyInt>().call_method1(
-                "from_bytes",
-                (pyo3::types::PyBytes::new(py, &bytes), "little"),
-            )
-        }
-        _ => Err(error("internal error: an exact count was not exact")),
-    }
+/// A big natural number as a Python int, through its 64-bit limbs as little-endian bytes
+/// (linear time: no decimal conversion, which for the largest exact count, 40 million digits,
+/// would take far longer than the count).
+fn big_int<'py>(
+    py: Python<'py>,
+    x: &malachite_nz::natural::Natural,
+) -> PyResult<Bound<'py, PyAny>> {
+    let bytes: Vec<u8> = x
+        .to_limbs_asc()
+        .iter()
+        .flat_map(|w| w.to_le_bytes())
+        .collect();
+    py.get_type::<pyo3::types::PyInt>().call_method1(
+        "from_bytes",
+        (pyo3::types::PyBytes::new(py, &bytes), "little"),
+    )
 }
 
 /// The message of `catcheck count` for a refusal of the library (it names the flag).
@@ -790,7 +943,9 @@ fn count_error(e: &CountError, n: u64) -> PyErr {
 /// at `scale` (`blocks` defaults to the number of areas), as `catcheck count --n N --scale S
 /// --json` gives them: `states` and `transitions` are exact Python ints, beside `n`, `scale`,
 /// `areas`, `blocks`, `method` ("exact"), `log10_states` and `log10_transitions`. Releases the
-/// GIL; it is not interruptible (the largest exact count takes seconds).
+/// GIL; Ctrl-C stops it (`KeyboardInterrupt`) in the sieve, the exponents, between the
+/// products of the product tree and before the division (the largest exact count, `B + M - 1`
+/// at 2^27, takes seconds; one product, the last, takes about a second of it).
 #[pyfunction]
 #[pyo3(signature = (n, scale, blocks=None))]
 fn count<'py>(
@@ -800,8 +955,11 @@ fn count<'py>(
     blocks: Option<u64>,
 ) -> PyResult<Bound<'py, PyDict>> {
     let model = BlockModel::new(n, scale, blocks).map_err(|e| count_error(&e, n))?;
-    let (s, t) = interruptible(py, |_| count_by(&model, Method::Exact, &mut Quiet))?
-        .map_err(|e| count_error(&e, n))?;
+    let c = interruptible(py, |stop| {
+        exact_counts_until(&model, &|| stop.load(Ordering::Relaxed))
+    })?
+    .map_err(|_| interrupted())?
+    .map_err(|e| count_error(&e, n))?;
     let d = PyDict::new(py);
     d.set_item("n", model.n())?;
     d.set_item("scale", model.scale())?;
@@ -809,11 +967,11 @@ fn count<'py>(
     d.set_item("blocks", model.blocks())?;
     d.set_item("method", "exact")?;
     d.set_item("exact", true)?;
-    d.set_item("states", big_int(py, &s)?)?;
-    d.set_item("transitions", big_int(py, &t)?)?;
-    let log = |c: &Count| Some(c.log10()).filter(|l| l.is_finite());
-    d.set_item("log10_states", log(&s))?;
-    d.set_item("log10_transitions", log(&t))?;
+    d.set_item("states", big_int(py, &c.states)?)?;
+    d.set_item("transitions", big_int(py, &c.transitions)?)?;
+    let log = |x: &malachite_nz::natural::Natural| Some(log10_natural(x)).filter(|l| l.is_finite());
+    d.set_item("log10_states", log(&c.states))?;
+    d.set_item("log10_transitions", log(&c.transitions))?;
     Ok(d)
 }
 
@@ -927,11 +1085,51 @@ fn simulate_lists<'py>(
     Ok(d)
 }
 
+/// Definitions 9-14 of the scene of a theory file, read (from `path`, else from `text`) and
+/// checked on a worker under [`with_stop_flag`]: the reading, the building of the categories
+/// of mobility and the searches stop when the flag is set.
+fn robot_worker(
+    path: Option<&std::path::Path>,
+    text: Option<&str>,
+    file: &str,
+    name: Option<&str>,
+    stop: &AtomicBool,
+) -> Result<catcheck::mob::scene::RobotAnswer, Fail> {
+    let owned;
+    let text = match (path, text) {
+        (Some(p), _) => {
+            owned = theory::read_text(p).map_err(|e| Fail::or_stopped(stop, e))?;
+            owned.as_str()
+        }
+        (None, Some(t)) => t,
+        (None, None) => return Err(Fail::Error("internal error: no scene".into())),
+    };
+    let t = catcheck::mob::read::parse_str(text, file).map_err(|e| Fail::or_stopped(stop, e))?;
+    let ans = catcheck::mob::scene::check_robot(&t, file, name, &Options::default())
+        .map_err(|e| Fail::or_stopped(stop, e))?;
+    if stop.load(Ordering::Relaxed) {
+        return Err(Fail::Stopped); // an answer cut short by the flag ("undecided")
+    }
+    Ok(ans)
+}
+
+/// The document of `catcheck robot FILE --json` for an answer.
+fn robot_doc<'py>(
+    py: Python<'py>,
+    ans: &catcheck::mob::scene::RobotAnswer,
+) -> PyResult<Bound<'py, PyAny>> {
+    let mut v = serde_json::to_value(ans).map_err(error)?;
+    v["command"] = json!("robot");
+    v["catcheck_version"] = json!(crate_version());
+    to_py(py, &v)
+}
+
 /// robot_json(text, file, name=None) -> dict
 ///
 /// Definitions 9-14 for the scene of a theory file given as text (`file` names it), as
 /// `catcheck robot FILE --json` reports them, with `command` and `catcheck_version`
-/// (`catcheck.robot` wraps this). Releases the GIL; Ctrl-C stops its searches.
+/// (`catcheck.robot` wraps this). Releases the GIL; Ctrl-C stops it (`KeyboardInterrupt`):
+/// the reading, the building of the categories of mobility and the searches.
 #[pyfunction]
 #[pyo3(signature = (text, file, name=None))]
 fn robot_json<'py>(
@@ -940,17 +1138,12 @@ fn robot_json<'py>(
     file: &str,
     name: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let t = catcheck::mob::read::parse_str(text, file).map_err(error)?;
     let ans = interruptible(py, |stop| {
-        with_stop_flag(stop, || {
-            catcheck::mob::scene::check_robot(&t, file, name, &Options::default())
+        with_stop_flag(stop.clone(), || {
+            robot_worker(None, Some(text), file, name, &stop)
         })
-    })?
-    .map_err(error)?;
-    let mut v = serde_json::to_value(&ans).map_err(error)?;
-    v["command"] = json!("robot");
-    v["catcheck_version"] = json!(crate_version());
-    to_py(py, &v)
+    })??;
+    robot_doc(py, &ans)
 }
 
 /// robot_file(path, name=None) -> dict
@@ -964,8 +1157,12 @@ fn robot_file<'py>(
     name: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let file = theory::input_name(&path);
-    let text = theory::read_text(&path).map_err(error)?;
-    robot_json(py, &text, &file, name)
+    let ans = interruptible(py, |stop| {
+        with_stop_flag(stop.clone(), || {
+            robot_worker(Some(&path), None, &file, name, &stop)
+        })
+    })??;
+    robot_doc(py, &ans)
 }
 
 /// The native module: see the package `catcheck`.

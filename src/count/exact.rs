@@ -33,8 +33,8 @@
 //! ```
 
 use super::model::{BlockModel, CountError, MAX_EXACT_TOP};
-use super::primes::primes_up_to;
-use super::product::{pack_words, product_tree};
+use super::primes::{primes_up_to, primes_up_to_until};
+use super::product::{pack_words, product_tree, product_tree_until};
 use malachite_base::num::arithmetic::traits::DivExact;
 use malachite_base::num::logic::traits::SignificantBits;
 use malachite_nz::natural::Natural;
@@ -82,6 +82,66 @@ pub fn binomial(n: u64, k: u64) -> Natural {
     product_tree(&pack_words(powers))
 }
 
+/// An exact count stopped by its stop predicate ([`binomial_until`], [`exact_counts_until`]):
+/// no count, never a wrong one. `phase` says where: `sieve`, `exponents`, `product tree`,
+/// `division`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct CountStopped {
+    /// Where it stopped.
+    pub phase: &'static str,
+}
+
+impl std::fmt::Display for CountStopped {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the exact count stopped in its {}", self.phase)
+    }
+}
+
+/// [`binomial`] that asks `stop` as it goes: in the sieve (before each prime's multiples,
+/// [`primes_up_to_until`]), every 65,536 primes of the exponents, before each multiplication of
+/// the product tree ([`product_tree_until`]) and before the exact division. `Err` when it says
+/// stop. Between two questions there is at most one multiplication of big numbers (the longest,
+/// the last one of the tree, about a second at `n = 2^27`).
+pub fn binomial_until(n: u64, k: u64, stop: &dyn Fn() -> bool) -> Result<Natural, CountStopped> {
+    let at = |phase| CountStopped { phase };
+    if k > n {
+        return Ok(Natural::from(0u64));
+    }
+    let k = k.min(n - k);
+    if k == 0 {
+        return Ok(Natural::from(1u64));
+    }
+    if k <= SMALL_K && n > SMALL_K * SMALL_K {
+        let top: Vec<u64> = (n - k + 1..=n).collect();
+        let bottom: Vec<u64> = (1..=k).collect();
+        let t = product_tree_until(&top, stop).map_err(|_| at("product tree"))?;
+        let b = product_tree_until(&bottom, stop).map_err(|_| at("product tree"))?;
+        if stop() {
+            return Err(at("division"));
+        }
+        return Ok(t.div_exact(b));
+    }
+    let primes = primes_up_to_until(n, stop).ok_or(at("sieve"))?;
+    let mut stopped = false;
+    let powers = primes
+        .iter()
+        .enumerate()
+        .map_while(|(i, &p)| {
+            if i % 65_536 == 0 && stop() {
+                stopped = true;
+                return None;
+            }
+            Some((p, legendre(n, p) - legendre(k, p) - legendre(n - k, p)))
+        })
+        .filter(|&(_, e)| e > 0);
+    let words = pack_words(powers);
+    if stopped {
+        return Err(at("exponents"));
+    }
+    drop(primes);
+    product_tree_until(&words, stop).map_err(|_| at("product tree"))
+}
+
 /// The two counts of a block model, exactly.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct ExactCounts {
@@ -124,6 +184,28 @@ pub fn exact_counts(model: &BlockModel) -> Result<ExactCounts, CountError> {
         states,
         transitions,
     })
+}
+
+/// [`exact_counts`] that asks `stop` as it goes ([`binomial_until`], and before the division
+/// that gives the transitions): the outer `Err` when it said stop, the inner one the refusal of
+/// [`exact_counts`]. The Python bindings stop the largest exact counts on Ctrl-C with it.
+pub fn exact_counts_until(
+    model: &BlockModel,
+    stop: &dyn Fn() -> bool,
+) -> Result<Result<ExactCounts, CountError>, CountStopped> {
+    let (a, k) = model.states_binomial();
+    if a > MAX_EXACT_TOP {
+        return Ok(Err(CountError::TooLargeForExact { top: a }));
+    }
+    let states = binomial_until(a, k, stop)?;
+    if stop() {
+        return Err(CountStopped { phase: "division" });
+    }
+    let transitions = transitions_from_states(model, &states);
+    Ok(Ok(ExactCounts {
+        states,
+        transitions,
+    }))
 }
 
 /// `transitions = states · 2 (M - 1) B / (B + M - 1)`, one exact division by a word (see the
@@ -213,6 +295,67 @@ mod tests {
             let want = Natural::binomial_coefficient(Natural::from(n), Natural::from(k));
             assert_eq!(binomial(n, k), want, "C({n}, {k})");
         }
+    }
+
+    #[test]
+    fn a_stopped_count_gives_no_count() {
+        use std::cell::Cell;
+        // Never stopped: the same numbers, on both paths (the sieve; few factors of a big n).
+        for (n, k) in [(0, 0), (5, 7), (300, 150), (100_000, 31_415), (1 << 30, 3)] {
+            assert_eq!(
+                binomial_until(n, k, &|| false),
+                Ok(binomial(n, k)),
+                "C({n}, {k})"
+            );
+        }
+        assert_eq!(
+            binomial_until(100_000, 50_000, &|| true),
+            Err(CountStopped { phase: "sieve" })
+        );
+        assert_eq!(
+            binomial_until(1 << 30, 3, &|| true),
+            Err(CountStopped { phase: "division" }),
+            "three factors: no product of subtrees to stop"
+        );
+        // Stopped at any question: in the sieve, the exponents or the product tree; never a
+        // number. `asked`: how many questions the unstopped count asks.
+        let asked = Cell::new(0u32);
+        let want = binomial_until(2_000_000, 1_000_000, &|| {
+            asked.set(asked.get() + 1);
+            false
+        });
+        assert_eq!(want, Ok(binomial(2_000_000, 1_000_000)));
+        let total = asked.get();
+        assert!(total > 1000, "{total} questions");
+        let after = |yes_from: u32| {
+            let asked = Cell::new(0u32);
+            binomial_until(2_000_000, 1_000_000, &move || {
+                asked.set(asked.get() + 1);
+                asked.get() >= yes_from
+            })
+        };
+        let mut phases = std::collections::BTreeSet::new();
+        // Every question of the sieve and the exponents (the first few hundred), then a sample.
+        for yes_from in (1..400).chain((400..=total).step_by(97)).chain([total]) {
+            match after(yes_from) {
+                Err(s) => {
+                    phases.insert(s.phase);
+                }
+                Ok(_) => panic!("stopped at question {yes_from} of {total} but gave a count"),
+            }
+        }
+        assert_eq!(
+            phases.into_iter().collect::<Vec<_>>(),
+            ["exponents", "product tree", "sieve"]
+        );
+        let m = BlockModel::new(1024, 3, None).unwrap();
+        assert_eq!(exact_counts_until(&m, &|| false), Ok(exact_counts(&m)));
+        assert!(exact_counts_until(&m, &|| true).is_err());
+        let huge = BlockModel::new(1 << 40, 0, None).unwrap();
+        assert!(matches!(
+            exact_counts_until(&huge, &|| true),
+            Ok(Err(CountError::TooLargeForExact { .. }))
+        ));
     }
 
     #[test]

@@ -85,7 +85,10 @@ pub mod product;
 
 pub use by_method::{count_by, Count, Observer, Quiet};
 pub use estimate::Estimate;
-pub use exact::{binomial, exact_counts, log10_natural, transitions_from_states, ExactCounts};
+pub use exact::{
+    binomial, binomial_until, exact_counts, exact_counts_until, log10_natural,
+    transitions_from_states, CountStopped, ExactCounts,
+};
 pub use float::{f64_counts, f64_states, f64_transitions};
 pub use lgamma::lgamma_counts;
 pub use model::{BlockModel, CountError, Method, MAX_EXACT_TOP, MAX_SIZE};

@@ -16,9 +16,16 @@
 
 /// The primes `p ≤ n`, ascending.
 pub fn primes_up_to(n: u64) -> Vec<u64> {
+    primes_up_to_until(n, &|| false).unwrap_or_default()
+}
+
+/// [`primes_up_to`] that asks `stop` before crossing out the multiples of each prime and every
+/// 65,536 words of the sieve while collecting: `None` when it says stop (a predicate that
+/// never says stop never gives `None`).
+pub fn primes_up_to_until(n: u64, stop: &dyn Fn() -> bool) -> Option<Vec<u64>> {
     let mut out = Vec::new();
     if n < 2 {
-        return out;
+        return Some(out);
     }
     out.push(2);
     // Bit i stands for the odd number 2i + 1; set means composite.
@@ -31,6 +38,9 @@ pub fn primes_up_to(n: u64) -> Vec<u64> {
             break;
         }
         if composite[i / 64] >> (i % 64) & 1 == 0 {
+            if stop() {
+                return None;
+            }
             // Cross out p², p² + 2p, ...: index (p² - 1) / 2, step p.
             let mut j = ((p * p - 1) / 2) as usize;
             while j < len {
@@ -41,6 +51,9 @@ pub fn primes_up_to(n: u64) -> Vec<u64> {
         i += 1;
     }
     for (w, &word) in composite.iter().enumerate() {
+        if w % 65_536 == 0 && stop() {
+            return None;
+        }
         let mut free = !word;
         while free != 0 {
             let b = free.trailing_zeros() as usize;
@@ -52,7 +65,7 @@ pub fn primes_up_to(n: u64) -> Vec<u64> {
             out.push(2 * idx as u64 + 1);
         }
     }
-    out
+    Some(out)
 }
 
 #[cfg(test)]
@@ -64,6 +77,16 @@ mod tests {
             && (2..n)
                 .take_while(|d| d * d <= n)
                 .all(|d| !n.is_multiple_of(d))
+    }
+
+    #[test]
+    fn a_stopped_sieve_gives_no_primes() {
+        assert_eq!(super::primes_up_to_until(1000, &|| true), None);
+        assert_eq!(super::primes_up_to_until(1, &|| true), Some(vec![]));
+        assert_eq!(
+            super::primes_up_to_until(100_000, &|| false),
+            Some(primes_up_to(100_000))
+        );
     }
 
     #[test]

@@ -29,15 +29,45 @@ const LEAF: usize = 16;
 
 /// The product of `words` by a balanced product tree.
 pub fn product_tree(words: &[u64]) -> Natural {
+    match tree(words, &mut || Ok::<(), std::convert::Infallible>(())) {
+        Ok(p) => p,
+        Err(never) => match never {},
+    }
+}
+
+/// A product tree stopped by its stop predicate ([`product_tree_until`]): no product, never a
+/// wrong one.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TreeStopped;
+
+/// [`product_tree`] that asks `stop` before each multiplication of two subtrees (every node
+/// above the leaves of 16 words): `Err` when it says stop. Between two questions there is at
+/// most one multiplication, the last one (of two halves of the result) the longest: about a
+/// second for a result of 2^27 bits.
+pub fn product_tree_until(words: &[u64], stop: &dyn Fn() -> bool) -> Result<Natural, TreeStopped> {
+    tree(words, &mut || {
+        if stop() {
+            Err(TreeStopped)
+        } else {
+            Ok(())
+        }
+    })
+}
+
+fn tree<E>(words: &[u64], go_on: &mut dyn FnMut() -> Result<(), E>) -> Result<Natural, E> {
     if words.len() <= LEAF {
         let mut acc = Natural::from(1u64);
         for &w in words {
             acc *= Natural::from(w);
         }
-        return acc;
+        return Ok(acc);
     }
     let (lo, hi) = words.split_at(words.len() / 2);
-    product_tree(lo) * product_tree(hi)
+    go_on()?;
+    let lo = tree(lo, go_on)?;
+    let hi = tree(hi, go_on)?;
+    go_on()?;
+    Ok(lo * hi)
 }
 
 /// Packs prime powers `(p, e)` (meaning `p^e`) into as few `u64` words as a greedy left-to-right
@@ -78,6 +108,30 @@ mod tests {
             }
             assert_eq!(product_tree(&words[..len]), want, "len = {len}");
         }
+    }
+
+    #[test]
+    fn a_stopped_tree_gives_no_product() {
+        use std::cell::Cell;
+        let words: Vec<u64> = (1..5000u64).map(|i| i | 1).collect();
+        assert_eq!(
+            product_tree_until(&words, &|| false),
+            Ok(product_tree(&words))
+        );
+        assert_eq!(product_tree_until(&words, &|| true), Err(TreeStopped));
+        // Stopped after some products: still no product.
+        let asked = Cell::new(0u32);
+        let late = || {
+            asked.set(asked.get() + 1);
+            asked.get() > 100
+        };
+        assert_eq!(product_tree_until(&words, &late), Err(TreeStopped));
+        assert_eq!(asked.get(), 101, "stops at the first yes");
+        // Few words: no multiplication of subtrees, nothing to ask.
+        assert_eq!(
+            product_tree_until(&words[..16], &|| true),
+            Ok(product_tree(&words[..16]))
+        );
     }
 
     #[test]

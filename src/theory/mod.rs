@@ -77,11 +77,14 @@ pub fn read_deadline() -> Option<std::time::Instant> {
     READ_DEADLINE.with(|d| d.get())
 }
 
-/// Whether the reading deadline of this thread has passed.
+/// Whether the reading deadline of this thread has passed, or this thread's stop flag
+/// ([`crate::budget::with_stop_flag`], how the Python bindings stop a call on Ctrl-C) is set:
+/// either stops the read with an [`ErrorKind::OutOfTime`] error.
 pub fn read_expired() -> bool {
-    READ_DEADLINE
-        .with(|d| d.get())
-        .is_some_and(|d| std::time::Instant::now() >= d)
+    crate::budget::stop_requested()
+        || READ_DEADLINE
+            .with(|d| d.get())
+            .is_some_and(|d| std::time::Instant::now() >= d)
 }
 
 thread_local! {

@@ -595,3 +595,30 @@ pub fn line_reader(
         super::MAX_FILE_BYTES,
     ))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::sync::atomic::{AtomicBool, Ordering};
+    use std::sync::Arc;
+
+    #[test]
+    fn the_stop_flag_of_the_thread_stops_the_reading() {
+        let line = "[[0, 1], [1, 0]]";
+        let flag = Arc::new(AtomicBool::new(false));
+        crate::budget::with_stop_flag(flag.clone(), || {
+            assert!(!crate::theory::read_expired());
+            assert_eq!(
+                parse_matrix(line, "t").unwrap(),
+                vec![vec![0, 1], vec![1, 0]]
+            );
+            flag.store(true, Ordering::Relaxed);
+            assert!(crate::theory::read_expired());
+            let e = parse_matrix(line, "t").unwrap_err();
+            assert_eq!(e.kind, crate::theory::ErrorKind::OutOfTime, "{e}");
+        });
+        // Removed after the call: the reading goes on as before.
+        assert!(!crate::theory::read_expired());
+        assert!(parse_matrix(line, "t").is_ok());
+    }
+}
