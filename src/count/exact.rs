@@ -100,8 +100,8 @@ impl std::fmt::Display for CountStopped {
 /// [`binomial`] that asks `stop` as it goes: in the sieve (before each prime's multiples,
 /// [`primes_up_to_until`]), every 65,536 primes of the exponents, before each multiplication of
 /// the product tree ([`product_tree_until`]) and before the exact division. `Err` when it says
-/// stop. Between two questions there is at most one multiplication of big numbers (the longest,
-/// the last one of the tree, about a second at `n = 2^27`).
+/// stop. Between two questions there is at most one multiplication of big numbers (the longest
+/// is the last one of the tree).
 pub fn binomial_until(n: u64, k: u64, stop: &dyn Fn() -> bool) -> Result<Natural, CountStopped> {
     let at = |phase| CountStopped { phase };
     if k > n {

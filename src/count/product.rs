@@ -42,8 +42,7 @@ pub struct TreeStopped;
 
 /// [`product_tree`] that asks `stop` before each multiplication of two subtrees (every node
 /// above the leaves of 16 words): `Err` when it says stop. Between two questions there is at
-/// most one multiplication, the last one (of two halves of the result) the longest: about a
-/// second for a result of 2^27 bits.
+/// most one multiplication, the last one (of two halves of the result) the longest.
 pub fn product_tree_until(words: &[u64], stop: &dyn Fn() -> bool) -> Result<Natural, TreeStopped> {
     tree(words, &mut || {
         if stop() {
