@@ -82,3 +82,42 @@ fn a_thin_chain_above_the_closure_limit_is_refused_before_allocating() {
     assert_eq!(code, 2, "{out}{err}");
     assert!(err.contains("40000 components"), "{err}");
 }
+
+#[test]
+fn counting_functors_builds_no_witness_it_does_not_show() {
+    // --count shows no functor and writes no certificate: the first functor found must not be
+    // turned into JSON. Between two discrete categories of 300,000 objects the old code built
+    // both (810 MB, 9 s; 40 s and 4 GB at 1,500,000 objects) and ran out of this memory limit.
+    let d = fresh_dir("mem-count-first");
+    let p = discrete_theory(&d, 300_000);
+    let spec = format!("{}#D", p.display());
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_catcheck"))
+        .args([
+            "functors",
+            &spec,
+            &spec,
+            "--count",
+            "--max-nodes",
+            "300010",
+            "--timeout",
+            "0",
+            "--max-memory",
+            "400M",
+        ])
+        .output()
+        .unwrap();
+    let (so, se) = (
+        String::from_utf8_lossy(&out.stdout),
+        String::from_utf8_lossy(&out.stderr),
+    );
+    // The node budget ends the count after the first functors: undecided, with the count.
+    assert_eq!(out.status.code(), Some(3), "{so}{se}");
+    assert!(
+        so.starts_with("undecided: at least 10 functors"),
+        "{so}{se}"
+    );
+    assert!(
+        so.contains("search budget exhausted after 300010 nodes"),
+        "{so}"
+    );
+}

@@ -418,6 +418,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let mut first: Option<FoundMap> = None;
     let mut hit_limit = false;
     let json_out = a.json;
+    let want_cert = a.certificate.is_some();
     // A counter while the search runs (not with --all, which prints each functor as found).
     let bar = match mode {
         Mode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
@@ -432,7 +433,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let mut each = |v: &dyn Fn() -> Value, cert: &dyn Fn() -> Value| -> bool {
         found += 1;
         bar.set_position(found);
-        let v = if first.is_none() || mode == Mode::All {
+        // Built only where shown or written: the first functor's JSON is shown by the
+        // first-functor mode only, its certificate written only with --certificate (for a
+        // 1,500,000-object category they took 40 s and 4 GB when built in --count mode).
+        let v = if (first.is_none() && mode == Mode::First) || mode == Mode::All {
             v()
         } else {
             Value::Null
@@ -440,7 +444,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
         if first.is_none() {
             first = Some(FoundMap {
                 json: v.clone(),
-                cert: cert(),
+                cert: if want_cert { cert() } else { Value::Null },
             });
         }
         if mode == Mode::All {
@@ -492,12 +496,12 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                         .push((ArrowId::from_u32(x as u32), ArrowId::from_u32(y as u32)));
                 }
             }
-            let (ca, da) = (
-                AnyCategory::Explicit(c.table().clone()),
-                AnyCategory::Explicit(d.table().clone()),
-            );
             functor_search(c, d, &cons, &bud, |f| {
                 each(&|| to_value(functor_json(c, d, f)), &|| {
+                    let (ca, da) = (
+                        AnyCategory::Explicit(c.table().clone()),
+                        AnyCategory::Explicit(d.table().clone()),
+                    );
                     certificate(&ca, &da, &Witness::Functor(f))
                 })
             })
@@ -527,9 +531,9 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 bijective_on_objects: a.bijective_on_objects,
                 section_of,
             };
-            let (pa, qa) = (AnyCategory::Thin(p.clone()), AnyCategory::Thin(q.clone()));
             monotone_maps(p, q, &cons, &bud, |f| {
                 each(&|| to_value(monotone_json(p, q, f)), &|| {
+                    let (pa, qa) = (AnyCategory::Thin(p.clone()), AnyCategory::Thin(q.clone()));
                     certificate(&pa, &qa, &Witness::Monotone(f))
                 })
             })
