@@ -7,6 +7,7 @@
 //! answer "undecided" (exit status 3), never into a negative answer.
 
 use std::cell::RefCell;
+use std::rc::Rc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
@@ -43,6 +44,45 @@ fn stop_requested() -> bool {
     })
 }
 
+/// What a long computation tells the observer of its thread ([`set_observer`]) as it runs:
+/// the command line turns it into its progress line; the library itself draws nothing.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum Report<'a> {
+    /// A phase begins (`colour refinement`, `search`, `re-check`).
+    Phase(&'a str),
+    /// The search nodes visited so far by the current search (reported when the clock is
+    /// read: every [`CLOCK_EVERY`] nodes of [`Budget::exhausted`]).
+    Nodes(u64),
+}
+
+/// The observer of [`set_observer`].
+pub type Observer = Rc<dyn Fn(Report<'_>)>;
+
+thread_local! {
+    /// The observer of [`set_observer`] on this thread, if one is installed.
+    static OBSERVER: RefCell<Option<Observer>> = const { RefCell::new(None) };
+}
+
+/// Installs `observer` (`None`: none) as the observer of the computations run on this thread,
+/// returning the previous one. It is called with every [`report`]: phases as they begin, the
+/// node count of a search when its clock is read, so that its cost is that of reading the
+/// clock. Computations on other threads report nothing.
+pub fn set_observer(observer: Option<Observer>) -> Option<Observer> {
+    OBSERVER.with(|o| o.replace(observer))
+}
+
+/// Tells `r` to the observer of this thread ([`set_observer`]), if any.
+#[cold]
+#[inline(never)]
+pub fn report(r: Report<'_>) {
+    // A clone, so that the observer may install another one.
+    let f = OBSERVER.with(|o| o.borrow().clone());
+    if let Some(f) = f {
+        f(r);
+    }
+}
+
 /// Limits on a search.
 #[derive(Debug, Clone, Copy, Default)]
 pub struct Budget {
@@ -76,7 +116,10 @@ impl Budget {
                 return true;
             }
         }
-        nodes.is_multiple_of(CLOCK_EVERY) && self.expired()
+        nodes.is_multiple_of(CLOCK_EVERY) && {
+            report(Report::Nodes(nodes));
+            self.expired()
+        }
     }
 
     /// Whether the deadline has passed or the stop flag of [`with_stop_flag`] is set, reading

@@ -154,10 +154,14 @@ pub fn counter_template(unit: &str) -> String {
 }
 
 /// A rate as the bar shows it: three significant figures or more (`1234/s`, `56.7/s`,
-/// `0.89/s`).
+/// `0.89/s`), in millions or billions from ten million on (`146M/s`, `23.1G/s`).
 pub fn rate_text(per_sec: f64) -> String {
     if !per_sec.is_finite() || per_sec <= 0.0 {
         "-/s".to_string()
+    } else if per_sec >= 1e10 {
+        format!("{:.1}G/s", per_sec / 1e9)
+    } else if per_sec >= 1e7 {
+        format!("{:.0}M/s", per_sec / 1e6)
     } else if per_sec >= 100.0 {
         format!("{per_sec:.0}/s")
     } else if per_sec >= 10.0 {
@@ -314,9 +318,23 @@ impl Bar {
 
     /// Starts a stage without a known total: a spinner showing `msg`.
     pub fn spin(&self, msg: &str) {
-        self.pb.set_message(msg.to_string());
+        // The style first: the new text is never drawn in the old template.
         self.pb.set_style(spinner_style());
+        self.pb.set_message(msg.to_string());
         self.pb.reset();
+        self.pb.force_draw();
+        if !self.pb.is_hidden() {
+            self.pb
+                .enable_steady_tick(Duration::from_millis(1000 / REDRAW_HZ as u64));
+        }
+    }
+
+    /// Starts a stage without a known total that counts `unit`: a counter showing `msg`, the
+    /// count (from 0, set with [`set_position`](Bar::set_position)) and a fresh rate.
+    pub fn count(&self, msg: &str, unit: &str) {
+        self.pb.set_style(counter_style(unit));
+        self.pb.reset();
+        self.pb.set_message(msg.to_string());
         self.pb.force_draw();
         if !self.pb.is_hidden() {
             self.pb
@@ -417,6 +435,9 @@ mod tests {
     #[test]
     fn rate_and_estimate_texts() {
         assert_eq!(rate_text(1234.5), "1234/s");
+        assert_eq!(rate_text(9_999_999.0), "9999999/s");
+        assert_eq!(rate_text(146_005_047.0), "146M/s");
+        assert_eq!(rate_text(2.314e10), "23.1G/s");
         assert_eq!(rate_text(56.74), "56.7/s");
         assert_eq!(rate_text(0.891), "0.89/s");
         assert_eq!(rate_text(0.0), "-/s");

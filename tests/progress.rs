@@ -131,3 +131,210 @@ fn accuracy_gives_the_tracker_timings_their_own_stage() {
     );
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// A composition-table line of the group `Z_n` (`i∘j = i + j mod n`).
+fn cyclic_line(n: usize) -> String {
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| ((i + j) % n).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
+
+/// A composition-table line of `Z2^k` (`i∘j = i xor j`).
+fn z2k_line(k: u32) -> String {
+    let n = 1usize << k;
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| (i ^ j).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
+
+/// `args` run three times: without `CATCHECK_PROGRESS` (standard error is a pipe: nothing
+/// drawn), with `always` (the bar `catcheck CMD: ` drawn, cleared at the end, standard output
+/// the same byte for byte), and with `always` and `--json` (nothing on standard error). With
+/// `never` too when `never` is set. The stage texts drawn are returned.
+fn drawn_once(args: &[&str], never: bool) -> Vec<String> {
+    let who = format!("catcheck {}: ", args[0]);
+    // Nothing drawn: no bar text, no carriage return (canon's human output has a line of its
+    // own on standard error).
+    let quiet = |err: &str| !err.contains(&who) && !err.contains('\r');
+    let (code, plain, err) = catcheck(args, None);
+    assert!(quiet(&err), "{args:?}: nothing drawn on a pipe: {err:?}");
+    let (code2, out, err) = catcheck(args, Some("always"));
+    assert_eq!(code2, code, "{args:?}: {err:?}");
+    assert_eq!(out, plain, "{args:?}: standard output unchanged by the bar");
+    let lines = drawn(&err);
+    assert!(
+        lines.iter().any(|l| l.starts_with(&who)),
+        "{args:?}: a bar {who:?}: {lines:?}"
+    );
+    assert!(
+        err.ends_with("\r\x1b[K"),
+        "{args:?}: cleared at the end: {err:?}"
+    );
+    let mut json = args.to_vec();
+    json.push("--json");
+    let (_, out, err) = catcheck(&json, Some("always"));
+    assert!(quiet(&err), "{args:?} --json: nothing drawn: {err:?}");
+    assert!(!out.is_empty(), "{args:?} --json");
+    if never {
+        let (_, out, err) = catcheck(args, Some("never"));
+        assert!(quiet(&err), "{args:?}: CATCHECK_PROGRESS=never: {err:?}");
+        assert_eq!(out, plain, "{args:?}");
+    }
+    lines
+}
+
+/// Whether a drawn line of `lines` starts with `prefix` and contains every one of `parts`.
+fn has(lines: &[String], prefix: &str, parts: &[&str]) -> bool {
+    lines
+        .iter()
+        .any(|l| l.starts_with(prefix) && parts.iter().all(|p| l.contains(p)))
+}
+
+#[test]
+fn check_shows_reading_the_kernel_steps_and_a_bar_over_a_table_files_lines() {
+    let d = catcheck_gen::files::fresh_dir("progress-check");
+    // Z_300 by every triple (27,000,000 of them): about a second.
+    let table = d.join("z300.txt");
+    std::fs::write(&table, cyclic_line(300)).unwrap();
+    let table = table.to_str().unwrap();
+    let lines = drawn_once(
+        &["check", "--format", "table", "--assoc", "reference", table],
+        true,
+    );
+    assert!(
+        has(
+            &lines,
+            "catcheck check: kernel check of line 1",
+            &[" steps [", " bytes ("]
+        ),
+        "a bar over the file's bytes, the kernel's steps of the line: {lines:?}"
+    );
+    // A theory file of 1,000,000 objects: reading (a bar over bytes), parsing, building.
+    let theory = catcheck_gen::files::discrete_theory(&d, 1_000_000);
+    let theory = theory.to_str().unwrap();
+    let lines = drawn_once(&["check", theory], false);
+    let file = "reading discrete_1000000.json [";
+    assert!(
+        has(&lines, "catcheck check: ", &[file, " bytes (", "/s, ETA "]),
+        "{lines:?}"
+    );
+    assert!(
+        has(
+            &lines,
+            "catcheck check: ",
+            &["parsing discrete_1000000.json ["]
+        ),
+        "{lines:?}"
+    );
+    assert!(
+        has(&lines, "catcheck check: ", &["kernel check of 1 entry"]),
+        "{lines:?}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn canon_shows_the_phases_and_the_search_nodes() {
+    let d = catcheck_gen::files::fresh_dir("progress-canon");
+    // Z2^8: 256 arrows, a canonical search of 128 nodes, about 2 s.
+    let p = d.join("z2_8.txt");
+    std::fs::write(&p, z2k_line(8)).unwrap();
+    let line = format!("{}:1", p.display());
+    let lines = drawn_once(&["canon", "--format", "table", &line], false);
+    for phase in [
+        "kernel check",
+        "colour refinement",
+        "canonical search",
+        "re-check",
+    ] {
+        assert!(
+            has(&lines, "catcheck canon: ", &[phase]),
+            "{phase}: {lines:?}"
+        );
+    }
+    assert!(
+        has(
+            &lines,
+            "catcheck canon: ",
+            &["canonical search: ", " nodes, "]
+        ),
+        "a counter of the nodes: {lines:?}"
+    );
+    // The whole file: a bar over its lines.
+    let lines = drawn_once(&["canon", "--format", "table", p.to_str().unwrap()], false);
+    assert!(
+        has(&lines, "catcheck canon: line 1: ", &[" bytes ("]),
+        "{lines:?}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn iso_skeleton_equivalence_and_verify_show_their_phases() {
+    let d = catcheck_gen::files::fresh_dir("progress-search");
+    // The discrete category of 40,000 objects: each command takes a second or more.
+    let p = catcheck_gen::files::discrete_theory(&d, 40_000);
+    let p = p.to_str().unwrap();
+    let spec = format!("{p}#D");
+    let lines = drawn_once(&["iso", &spec, &spec], false);
+    for phase in [
+        "reading ",
+        "kernel check of ",
+        "invariants",
+        "colour refinement",
+        "search",
+    ] {
+        assert!(
+            has(&lines, "catcheck iso: ", &[phase]),
+            "{phase}: {lines:?}"
+        );
+    }
+    let lines = drawn_once(&["skeleton", p], false);
+    for phase in ["invertible arrows", "kernel check of the equivalence"] {
+        assert!(
+            has(&lines, "catcheck skeleton: ", &[phase]),
+            "{phase}: {lines:?}"
+        );
+    }
+    let lines = drawn_once(&["equivalence", &spec, &spec], false);
+    assert!(
+        has(&lines, "catcheck equivalence: ", &["search"]),
+        "{lines:?}"
+    );
+    let cert = d.join("cert.json");
+    let cert = cert.to_str().unwrap();
+    let (code, _, err) = catcheck(&["iso", &spec, &spec, "--certificate", cert], None);
+    assert_eq!(code, 0, "{err}");
+    let lines = drawn_once(&["verify", cert], false);
+    assert!(
+        has(&lines, "catcheck verify: ", &["checking the certificate"]),
+        "{lines:?}"
+    );
+    let _ = std::fs::remove_dir_all(&d);
+}
+
+#[test]
+fn the_universal_commands_show_reading_and_their_construction() {
+    let d = catcheck_gen::files::fresh_dir("progress-universal");
+    // Reading 500,000 objects takes about a second.
+    let p = catcheck_gen::files::discrete_theory(&d, 500_000);
+    let spec = format!("{}#D", p.display());
+    for args in [
+        vec!["terminal", spec.as_str()],
+        vec!["product", spec.as_str(), "o5", "o7"],
+    ] {
+        let who = format!("catcheck {}: ", args[0]);
+        let lines = drawn_once(&args, false);
+        assert!(has(&lines, &who, &["reading "]), "{lines:?}");
+        assert!(has(&lines, &who, &["computing the "]), "{lines:?}");
+    }
+    let _ = std::fs::remove_dir_all(&d);
+}

@@ -59,6 +59,7 @@ fn checked(t: FiniteCategory, b: &Budget) -> Outcome2 {
         ..*b
     };
     let stop = super::check::kernel_stop(&time);
+    super::watch::stage("kernel check");
     match Category::check_until(t, AssocMethod::Generators, 1, &stop) {
         Err(s) => Outcome2::Stopped(format!("stopped in the kernel's check of the input: {s}")),
         Ok(Ok(c)) => Outcome2::Cat(Box::new(c)),
@@ -114,6 +115,9 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
         max_nodes: a.budget.max_nodes,
         ..budget
     };
+    // Reading, the kernel's check, then the library's phases (colour refinement, canonical
+    // search, re-check); with a table file, a bar over its bytes, line by line.
+    let _watch = super::watch::Watch::start("catcheck canon", a.json);
     let mut status = super::EXIT_HOLDS;
     let spec_file = a
         .category
@@ -162,6 +166,11 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     return Ok(status);
                 }
             };
+            let size = (!catcheck::theory::is_stdin(Path::new(&a.category)))
+                .then(|| std::fs::metadata(&a.category).ok().map(|m| m.len()))
+                .flatten();
+            super::watch::bar_over(&format!("canonical forms of {shown}"), size, "bytes");
+            let mut done = 0u64;
             let mut seen = 0;
             for (i, item) in lines.enumerate() {
                 seen += 1;
@@ -175,6 +184,9 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                     }
                 };
                 let loc = format!("line {k}");
+                // The bytes of the lines before this one.
+                super::watch::advance(done, Some(loc.clone()));
+                done += l.len() as u64 + 1;
                 let label = format!("{}:{k}", a.category);
                 let item = match table::parse_matrix(&l, &loc) {
                     Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {

@@ -53,6 +53,7 @@ pub(super) fn kernel_stop(budget: &Budget) -> impl Fn() -> bool + '_ {
     let calls = Cell::new(0u64);
     move || {
         calls.set(calls.get() + 1);
+        super::watch::steps(calls.get().saturating_mul(STOP_EVERY));
         budget
             .max_nodes
             .is_some_and(|m| calls.get().saturating_mul(STOP_EVERY) >= m)
@@ -172,6 +173,8 @@ fn read_failed(
 /// Runs `catcheck check`.
 pub fn run(a: CheckArgs) -> Result<i32, CliError> {
     let budget = start_budget(a.budget.timeout, a.budget.max_steps)?;
+    // Reading, then the kernel's check: a bar over bytes, then a counter of kernel steps.
+    let watch = super::watch::Watch::start("catcheck check", a.json);
     let stop = kernel_stop(&budget);
     let m = method(a.assoc);
     let limit = a.max_errors.max(1);
@@ -182,7 +185,17 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
                 Ok(t) => t,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };
+            super::watch::stage(&format!(
+                "kernel check of {} {}",
+                t.entries.len(),
+                if t.entries.len() == 1 {
+                    "entry"
+                } else {
+                    "entries"
+                }
+            ));
             let r = check_theory_until(&t, m, limit, &stop);
+            watch.finish();
             if t.entries.is_empty() && !a.json && r.stopped.is_none() {
                 outln!("{}: no entries", t.file)?;
             }
@@ -204,6 +217,24 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
             let lines = match theory::table::file_lines(&a.file) {
                 Ok(l) => l,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
+            };
+            // A bar over the file's bytes (a counter of them for standard input), advanced as
+            // each line is read; the line number in the stage text.
+            let lines: theory::table::Lines = if super::watch::live() {
+                let size = (!theory::is_stdin(&a.file))
+                    .then(|| std::fs::metadata(&a.file).ok().map(|m| m.len()))
+                    .flatten();
+                super::watch::bar_over(&format!("kernel check of {file}"), size, "bytes");
+                // The bytes of the lines before the one being checked.
+                let mut done = 0u64;
+                Box::new(lines.inspect(move |l| {
+                    if let Ok((n, text)) = l {
+                        super::watch::advance(done, Some(format!("kernel check of line {n}")));
+                        done += text.len() as u64 + 1;
+                    }
+                }))
+            } else {
+                lines
             };
             // Each line's verdict is printed as soon as it is known (JSON Lines stream).
             let mut each = |v: &Verdict| print(v, a.json).map_err(TableFail::Cli);

@@ -36,12 +36,13 @@ pub mod help;
 /// Writes `args` to standard output; the error of a failed write (the macros [`outln!`] and
 /// [`out!`]).
 pub fn out(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
-    catcheck::status::write_stdout(args).map_err(CliError::from)
+    // Off the terminal while it is written, if a progress line is live.
+    watch::suspend(|| catcheck::status::write_stdout(args)).map_err(CliError::from)
 }
 
 /// Writes `args` to standard error; the error of a failed write (the macro [`errln!`]).
 pub fn err(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
-    catcheck::status::write_stderr(args).map_err(CliError::from)
+    watch::suspend(|| catcheck::status::write_stderr(args)).map_err(CliError::from)
 }
 
 pub use catcheck::status::{
@@ -285,3 +286,4 @@ mod mob;
 mod robot;
 mod search;
 pub mod universal;
+mod watch;

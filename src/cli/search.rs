@@ -10,7 +10,9 @@ use super::args::{
     BudgetArgs, EquivalenceArgs, Format, FuncatArgs, FunctorsArgs, IsoArgs, SkeletonArgs,
     VerifyArgs,
 };
+use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
+use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
@@ -50,9 +52,15 @@ pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
 }
 
 /// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node
-/// budget counts search nodes, not the kernel's steps).
+/// budget counts search nodes, not the kernel's steps). Each call stands for
+/// [`STOP_EVERY`] steps, shown on the progress line.
 fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
-    || budget.expired()
+    let calls = std::cell::Cell::new(0u64);
+    move || {
+        calls.set(calls.get() + 1);
+        super::watch::steps(calls.get().saturating_mul(STOP_EVERY));
+        budget.expired()
+    }
 }
 
 /// Why a command's input is not there: the clock ran out while it was read or checked by the
@@ -151,6 +159,7 @@ fn load_in(t: &Theory, file: &str, name: &str, budget: &Budget) -> Result<Loaded
 /// refused.
 pub(super) fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, LoadFail> {
     let NamedCategory { label, category } = named;
+    super::watch::stage(&format!("kernel check of {label}"));
     match category.check_until(&clock(budget)) {
         Err(s) => Err(LoadFail::Stopped(
             format!("{label}: stopped in the kernel's check of the input: {s}"),
@@ -388,6 +397,8 @@ fn section_error(e: SearchError) -> CliError {
 /// Runs `catcheck functors`.
 pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
+    // Reading and the kernel's check; the search has a bar of its own.
+    let watch = Watch::start("catcheck functors", a.json);
     let src = load_or!("functors", a, load(&a.source, a.format, &bud));
     let dst = load_or!("functors", a, load(&a.target, a.format, &bud));
     let mut fixes = Vec::new();
@@ -418,6 +429,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let mut first: Option<FoundMap> = None;
     let mut hit_limit = false;
     let json_out = a.json;
+    watch.finish();
     // A counter while the search runs (not with --all, which prints each functor as found).
     let bar = match mode {
         Mode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
@@ -671,9 +683,13 @@ fn exit_of<W>(d: &Decision<W>) -> i32 {
 /// Runs `catcheck iso`.
 pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
+    let watch = Watch::start("catcheck iso", a.json);
     let l = load_or!("iso", a, load(&a.left, a.format, &bud));
     let r = load_or!("iso", a, load(&a.right, a.format, &bud));
+    // The library reports its phases (invariants, colour refinement, search, re-check).
+    super::watch::stage("search");
     let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
+    watch.finish();
     let mut out = json!({
         "command": "iso",
         "left": l.label,
@@ -762,6 +778,7 @@ struct ThinSkeletonWitnessJson {
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     let budget = super::check::start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let watch = Watch::start("catcheck skeleton", a.json);
     let undecided = |reason: String, phase: &str| -> Result<i32, CliError> {
         let reason = format!(
             "{reason}; stopped by {}",
@@ -786,6 +803,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         }
     };
     let stop = super::check::kernel_stop(&budget);
+    super::watch::stage(&format!("kernel check of {}", named.label));
     let c = match named.category.check_until(&stop) {
         Err(s) => {
             return undecided(
@@ -813,6 +831,8 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         }
     };
     let onames = obj_names(&c.category);
+    // The library reports its phases (invertible arrows, skeleton table, ...).
+    super::watch::stage("skeleton");
     let (classes, reps, out, emitted, cert): (
         Vec<Vec<usize>>,
         Vec<usize>,
@@ -899,6 +919,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
             (classes, reps, out, emitted, cert)
         }
     };
+    watch.finish();
     if let Some(path) = &a.emit {
         write_json(path, &emitted)?;
     }
@@ -1047,9 +1068,12 @@ fn candidate<'t>(
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
+    let watch = Watch::start("catcheck equivalence", a.json);
     let (l, r, theory) = load_or!("equivalence", a, two_categories(&a, &bud));
     let cand = candidate(&l, &r, theory.as_ref());
+    super::watch::stage("search");
     let cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
+    watch.finish();
     let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
     let mut out = json!({
         "command": "equivalence",
@@ -1175,8 +1199,11 @@ fn equivalence_json(c: &FiniteCategory, d: &FiniteCategory, w: &EquivalenceWitne
 /// Runs `catcheck funcat`.
 pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let bud = budget(&a.budget)?;
+    // Reading and the kernel's check; building Fun(A, B) has a spinner of its own.
+    let watch = Watch::start("catcheck funcat", a.json);
     let s = load_or!("funcat", a, load(&a.source, a.format, &bud));
     let t = load_or!("funcat", a, load(&a.target, a.format, &bud));
+    watch.finish();
     let (c, d) = (
         expand(&s.category, &s.label, WHY_FUNCAT)?,
         expand(&t.category, &t.label, WHY_FUNCAT)?,
@@ -1263,12 +1290,16 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     // The clock starts before the certificate is read: the reading looks at it.
     let budget = super::check::start_budget(a.timeout, None)?;
+    let watch = Watch::start("catcheck verify", a.json);
     let file = catcheck::theory::input_name(&a.certificate);
     let text = match read_text(&a.certificate) {
         Ok(t) => t,
         Err(e) => return load_failed("verify", a.json, a.timeout, read_fail(e, &file)),
     };
-    let verdict = match verify_cert(text, &|| budget.expired()) {
+    super::watch::stage(&format!("checking the certificate {file}"));
+    let verdict = verify_cert(text, &clock(&budget));
+    watch.finish();
+    let verdict = match verdict {
         Ok(r) => r,
         Err(s) => {
             let phase = if s.phase.starts_with("the kernel's check") {

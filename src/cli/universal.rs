@@ -11,6 +11,7 @@
 
 use super::args::{AdjointArgs, BudgetArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
 use super::search::{LoadFail, Loaded};
+use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
 use catcheck::core::thin::Preorder;
@@ -233,6 +234,8 @@ fn arrow_by_name(c: &FiniteCategory, label: &str, name: &str) -> Result<ArrowId,
 pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
     let json = a.json;
     let timeout = a.budget.timeout;
+    // Reading, the kernel's checks and the construction; cleared at the end.
+    let _watch = Watch::start(&format!("catcheck {}", side.word()), json);
     finish(side.word(), json, timeout, limit_run(a, side))
 }
 
@@ -256,6 +259,8 @@ fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
 pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
     let timeout = a.budget.timeout;
+    // Reading, the kernel's checks and the construction; cleared at the end.
+    let _watch = Watch::start(&format!("catcheck {}", which.command()), json);
     finish(which.command(), json, timeout, named_two_run(a, which))
 }
 
@@ -326,6 +331,8 @@ fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
 pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
     let timeout = a.budget.timeout;
+    // Reading, the kernel's checks and the construction; cleared at the end.
+    let _watch = Watch::start(&format!("catcheck {}", which.command()), json);
     finish(which.command(), json, timeout, named_one_run(a, which))
 }
 
@@ -387,6 +394,7 @@ fn answer(
     let code = match d {
         Diagram::Thin { c, objects } => {
             doc.insert("kind".into(), "thin".into());
+            super::watch::stage(&format!("computing the {}", side.word()));
             match thin_limit(&c, &objects, side)? {
                 ThinLimit::Exists(apex) => {
                     let name = c.object_name(apex).into_owned();
@@ -419,6 +427,7 @@ fn answer(
         }
         Diagram::Explicit { j, c, d } => {
             doc.insert("kind".into(), "explicit".into());
+            super::watch::stage(&format!("computing the {}", side.word()));
             match explicit_limit(&j, &c, &d, side, budget)? {
                 LimitAnswer::Exists(cone) => {
                     let apex = c.object_name(cone.apex).into_owned();
@@ -490,6 +499,8 @@ fn answer(
 pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
     let json = a.json;
     let timeout = a.budget.timeout;
+    // Reading, the kernel's checks and the construction; cleared at the end.
+    let _watch = Watch::start(&format!("catcheck {}", "adjoint"), json);
     finish("adjoint", json, timeout, adjoint_run(a))
 }
 
@@ -536,6 +547,7 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let word = which.word();
     let mut doc = Map::new();
     doc.insert("kind".into(), "thin".into());
+    super::watch::stage("computing the adjoint");
     let answer = match thin_adjoint_until(p, q, f, which, &|| b.expired())? {
         Ok(answer) => answer,
         Err(s) => {
@@ -625,6 +637,7 @@ fn explicit_adjoint_run(
     let word = which.word();
     let mut doc = Map::new();
     doc.insert("kind".into(), "explicit".into());
+    super::watch::stage("computing the adjoint");
     let code = match explicit_adjoint(c, d, f, which, b)? {
         ExplicitAdjointAnswer::Exists(adj) => {
             let gname = format!("{name}_{word}_adjoint");
@@ -744,6 +757,8 @@ fn explicit_adjoint_run(
 pub fn kan(a: KanArgs) -> Result<i32, CliError> {
     let json = a.json;
     let timeout = a.budget.timeout;
+    // Reading, the kernel's checks and the construction; cleared at the end.
+    let _watch = Watch::start(&format!("catcheck {}", "kan"), json);
     finish("kan", json, timeout, kan_run(a))
 }
 
@@ -815,6 +830,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
             FunctorMap::Explicit(f),
         ) => {
             doc.insert("kind".into(), "explicit".into());
+            super::watch::stage(&format!("computing the {word}"));
             match kan_extension(&ca, &cb, &cc, k, f, side, MAX_ARROWS, &b)? {
                 KanAnswer::Exists(ext) => {
                     let objects: Vec<(String, Value)> = cb
@@ -938,6 +954,7 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
             FunctorMap::Thin(f),
         ) => {
             doc.insert("kind".into(), "thin".into());
+            super::watch::stage(&format!("computing the {word}"));
             match thin_kan_extension(&pa, &pb, &pc, k, f, side, &|| b.expired())? {
                 ThinKanAnswer::Exists(ext) => {
                     let objects: Vec<(String, Value)> = pb

@@ -84,6 +84,57 @@ pub fn read_expired() -> bool {
         .is_some_and(|d| std::time::Instant::now() >= d)
 }
 
+/// How far a read has got, told to the observer of its thread ([`set_read_observer`]): the
+/// command line turns it into its progress line (the reader itself draws nothing).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ReadReport<'a> {
+    /// The reading of the file (its name as errors say it) begins.
+    File(&'a str),
+    /// Bytes read from the file so far, of its size when it is a regular file (every 1 MiB).
+    Read {
+        /// Bytes read.
+        done: u64,
+        /// The file's size, if known.
+        total: Option<u64>,
+    },
+    /// Bytes of the text parsed as JSON so far, of the text's length (every 1024 values).
+    Parsed {
+        /// About this many bytes parsed.
+        done: u64,
+        /// The text's length.
+        total: u64,
+    },
+    /// The JSON is parsed; its entries are being built (and resolved).
+    Entries,
+}
+
+/// The observer of [`set_read_observer`].
+pub type ReadObserver = std::rc::Rc<dyn Fn(ReadReport<'_>)>;
+
+thread_local! {
+    /// The observer of the reads on this thread ([`set_read_observer`]).
+    static READ_OBSERVER: std::cell::RefCell<Option<ReadObserver>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// Installs `observer` (`None`: none) as the observer of every read on this thread, returning
+/// the previous one; the readers tell it how far they got when they look at the reading
+/// deadline (every 1 MiB read, every 1024 values parsed), so that it costs about as much.
+pub fn set_read_observer(observer: Option<ReadObserver>) -> Option<ReadObserver> {
+    READ_OBSERVER.with(|o| o.replace(observer))
+}
+
+/// Tells `r` to the observer of this thread ([`set_read_observer`]), if any.
+#[cold]
+#[inline(never)]
+pub fn read_report(r: ReadReport<'_>) {
+    let f = READ_OBSERVER.with(|o| o.borrow().clone());
+    if let Some(f) = f {
+        f(r);
+    }
+}
+
 thread_local! {
     /// Steps counted by [`read_tick`].
     static READ_STEPS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
@@ -92,12 +143,17 @@ thread_local! {
 /// One step of a reading loop: [`read_expired`], looked at every 1024 steps only.
 #[inline]
 pub fn read_tick() -> bool {
-    let n = READ_STEPS.with(|c| {
+    read_step().is_multiple_of(1024) && read_expired()
+}
+
+/// Counts one step of a reading loop ([`read_tick`]); the count so far.
+#[inline]
+pub(crate) fn read_step() -> u64 {
+    READ_STEPS.with(|c| {
         let n = c.get().wrapping_add(1);
         c.set(n);
         n
-    });
-    n.is_multiple_of(1024) && read_expired()
+    })
 }
 
 /// `1234000` as `1,234,000`.
@@ -368,6 +424,7 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
         return read_stdin();
     }
     let name = path.display().to_string();
+    read_report(ReadReport::File(&name));
     read_limited_text(path, MAX_FILE_BYTES).map_err(|m| read_error(&name, m))
 }
 
@@ -433,6 +490,12 @@ fn read_chunks(
     let mut valid = 0;
     for k in 0u64.. {
         // The reading deadline ([`set_read_deadline`]), looked at every 1 MiB.
+        if k % 16 == 0 {
+            read_report(ReadReport::Read {
+                done: bytes.len() as u64,
+                total: size,
+            });
+        }
         if k % 16 == 0 && read_expired() {
             let of = size
                 .map(|n| format!(" of {}", grouped(n)))
@@ -536,6 +599,7 @@ fn read_stdin() -> Result<String, TheoryError> {
 /// The text of standard input, read once per process and kept ([`read_checked`], with the
 /// limit of a file); an error if it was streamed instead ([`take_stdin_stream`]).
 pub(crate) fn stdin_text() -> Result<&'static str, TheoryError> {
+    read_report(ReadReport::File(STDIN_NAME));
     match STDIN_TEXT.get_or_init(|| read_checked(std::io::stdin().lock(), MAX_FILE_BYTES)) {
         Ok(t) => Ok(t),
         Err(m) => Err(read_error(STDIN_NAME, m.clone())),
@@ -568,6 +632,7 @@ const ROOT_KEYS: &[&str] = &["catcheck", "description", "entries"];
 
 /// Resolves a document read by [`Doc::parse`].
 fn parse_doc(doc: &Doc, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
+    read_report(ReadReport::Entries);
     parse_value(doc, kinds)
         .map(|entries| Theory {
             file: file.to_string(),

@@ -577,6 +577,7 @@ pub fn line_reader(
         return Ok(LineReader::new(r, super::STDIN_NAME, super::MAX_FILE_BYTES));
     }
     let name = path.display().to_string();
+    super::read_report(super::ReadReport::File(&name));
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
     let file = std::fs::File::open(path).map_err(|e| io(format!("cannot read: {e}")))?;
     let meta = file

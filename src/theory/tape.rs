@@ -397,7 +397,13 @@ impl Builder<'_> {
         if payload >= PAYLOAD_LIMIT || self.doc.tape.len() >= u32::MAX as usize - 2 {
             return Err(self.too_large());
         }
-        if super::read_tick() {
+        if super::read_step().is_multiple_of(1024) && {
+            super::read_report(super::ReadReport::Parsed {
+                done: self.at as u64,
+                total: self.text.1 as u64,
+            });
+            super::read_expired()
+        } {
             let m = format!(
                 "parsed about {} of {} bytes",
                 super::grouped(self.at as u64),
