@@ -199,6 +199,36 @@ mod tests {
     }
 
     #[test]
+    fn the_observer_hears_phases_and_the_nodes_at_each_clock_read_on_its_thread_only() {
+        let heard = Rc::new(RefCell::new(Vec::new()));
+        let h = heard.clone();
+        let prev = set_observer(Some(Rc::new(move |r: Report<'_>| {
+            h.borrow_mut().push(format!("{r:?}"))
+        })));
+        assert!(prev.is_none());
+        report(Report::Phase("search"));
+        let b = Budget::unlimited();
+        for n in 1..=2 * CLOCK_EVERY {
+            assert!(!b.exhausted(n));
+        }
+        std::thread::scope(|s| {
+            s.spawn(|| report(Report::Phase("elsewhere")))
+                .join()
+                .unwrap()
+        });
+        assert!(set_observer(None).is_some());
+        report(Report::Phase("after"));
+        assert_eq!(
+            *heard.borrow(),
+            [
+                "Phase(\"search\")".to_string(),
+                format!("Nodes({CLOCK_EVERY})"),
+                format!("Nodes({})", 2 * CLOCK_EVERY)
+            ]
+        );
+    }
+
+    #[test]
     fn a_deadline_is_seen_within_clock_every_nodes() {
         let b = Budget::new(None, Some(Duration::ZERO));
         assert!(b.expired());

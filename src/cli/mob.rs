@@ -185,7 +185,11 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         let opts = MobOptions {
             max_states: a.max_states,
         };
-        theory = match load_file_with(Path::new(file), &opts) {
+        // A progress line while the file is read (the Mob's own work has none of its own).
+        let watch = super::watch::Watch::start("catcheck mob", a.json);
+        let loaded = load_file_with(Path::new(file), &opts);
+        watch.finish();
+        theory = match loaded {
             Ok(t) => t,
             Err(e) => {
                 let shown = catcheck::theory::input_name(Path::new(file));

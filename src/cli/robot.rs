@@ -32,7 +32,11 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     // The clock starts before the file is read: the reading looks at it too.
     let deadline = deadline(Some(a.timeout))?;
     catcheck::theory::set_read_deadline(deadline);
-    let theory = match load_file_with(Path::new(file), &mob_opts) {
+    // A progress line while the file is read; Definitions 9-14 have their own spinner.
+    let watch = super::watch::Watch::start("catcheck robot", a.json);
+    let loaded = load_file_with(Path::new(file), &mob_opts);
+    watch.finish();
+    let theory = match loaded {
         Ok(t) => t,
         Err(e) => {
             let shown = catcheck::theory::input_name(Path::new(file));

@@ -78,7 +78,7 @@ impl State {
         if self.kind.get() == Kind::Bar {
             *self.phase.borrow_mut() = msg.to_string();
             self.bar
-                .set_message(format!("{}: {msg}", self.label.borrow()));
+                .set_message(fit(&format!("{}: {msg}", self.label.borrow())));
             return;
         }
         *self.label.borrow_mut() = msg.to_string();
@@ -94,11 +94,11 @@ impl State {
             Kind::Bar => {
                 let phase = self.phase.borrow();
                 let sep = if phase.is_empty() { "" } else { ": " };
-                self.bar.set_message(format!(
+                self.bar.set_message(fit(&format!(
                     "{}: {phase}{sep}{} {unit}",
                     self.label.borrow(),
                     theory::grouped(n)
-                ));
+                )));
                 return;
             }
             Kind::Spin => {
