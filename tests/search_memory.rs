@@ -121,3 +121,41 @@ fn counting_functors_builds_no_witness_it_does_not_show() {
         "{so}"
     );
 }
+
+#[test]
+fn skeleton_builds_no_witness_document_it_does_not_print() {
+    // Without --json, --emit or --certificate the witness's JSON, the emitted file and the
+    // certificate are not built: for 300,000 objects they took 1.4 GB and 9 s, beyond this
+    // memory limit. With --certificate the certificate is written and verifies.
+    let d = fresh_dir("mem-skeleton");
+    let p = discrete_theory(&d, 300_000);
+    let p = p.to_str().unwrap();
+    let run = |args: &[&str]| {
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_catcheck"))
+            .args(args)
+            .output()
+            .unwrap();
+        (
+            out.status.code(),
+            String::from_utf8_lossy(&out.stdout).into_owned()
+                + &String::from_utf8_lossy(&out.stderr),
+        )
+    };
+    let (code, out) = run(&["skeleton", p, "--max-memory", "500M"]);
+    assert_eq!(code, Some(0), "{out}");
+    assert!(
+        out.contains("300000 objects in 300000 isomorphism classes"),
+        "{out}"
+    );
+    let small = discrete_theory(&fresh_dir("mem-skeleton-cert"), 3);
+    let cert = d.join("sk.json");
+    let (code, out) = run(&[
+        "skeleton",
+        small.to_str().unwrap(),
+        "--certificate",
+        cert.to_str().unwrap(),
+    ]);
+    assert_eq!(code, Some(0), "{out}");
+    let (code, out) = run(&["verify", cert.to_str().unwrap()]);
+    assert_eq!(code, Some(0), "{out}");
+}

@@ -841,8 +841,8 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         Vec<Vec<usize>>,
         Vec<usize>,
         Value,
-        TheoryFile,
-        Value,
+        Option<TheoryFile>,
+        Option<Value>,
     ) = match &c.category {
         Checked::Explicit(cat) => {
             let s = match catcheck::search::skeleton::skeleton_within(cat, &budget) {
@@ -857,42 +857,53 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
             let reps: Vec<usize> = s.representatives.iter().map(|x| x.index()).collect();
             let w = &s.witness;
             let sk = &s.category;
-            let out = json!({
-                "skeleton": SizeJson { objects: sk.n_objects(), arrows: sk.n_arrows().to_string() },
-                "witness": SkeletonWitnessJson {
+            // The witness's JSON, the emitted file and the certificate are built only when
+            // asked for (--json, --emit, --certificate): for 300,000 objects they took 9 s.
+            let witness = if a.json {
+                to_value(SkeletonWitnessJson {
                     retraction: functor_json(cat, sk, &w.forward),
                     inclusion: functor_json(sk, cat, &w.backward),
                     unit: nat_json(cat, cat, &w.unit),
                     counit: nat_json(sk, sk, &w.counit),
-                },
+                })
+            } else {
+                Value::Null
+            };
+            let out = json!({
+                "skeleton": SizeJson { objects: sk.n_objects(), arrows: sk.n_arrows().to_string() },
+                "witness": witness,
             });
-            let emitted = TheoryFile::new(
-                &format!(
-                    "the skeleton of {}, with its retraction and inclusion",
-                    c.label
-                ),
-                vec![
-                    Entry::Category(CategoryEntry::new("C", cat)),
-                    Entry::Category(CategoryEntry::new("skeleton", sk)),
-                    Entry::Functor(FunctorEntry::new(
-                        "retraction",
-                        ("C", cat),
-                        ("skeleton", sk),
-                        &w.forward,
-                    )),
-                    Entry::Functor(FunctorEntry::new(
-                        "inclusion",
-                        ("skeleton", sk),
-                        ("C", cat),
-                        &w.backward,
-                    )),
-                ],
-            );
-            let cert = certificate(
-                &any(&c.category),
-                &AnyCategory::Explicit(sk.table().clone()),
-                &Witness::Equivalence(w),
-            );
+            let emitted = a.emit.is_some().then(|| {
+                TheoryFile::new(
+                    &format!(
+                        "the skeleton of {}, with its retraction and inclusion",
+                        c.label
+                    ),
+                    vec![
+                        Entry::Category(CategoryEntry::new("C", cat)),
+                        Entry::Category(CategoryEntry::new("skeleton", sk)),
+                        Entry::Functor(FunctorEntry::new(
+                            "retraction",
+                            ("C", cat),
+                            ("skeleton", sk),
+                            &w.forward,
+                        )),
+                        Entry::Functor(FunctorEntry::new(
+                            "inclusion",
+                            ("skeleton", sk),
+                            ("C", cat),
+                            &w.backward,
+                        )),
+                    ],
+                )
+            });
+            let cert = a.certificate.is_some().then(|| {
+                certificate(
+                    &any(&c.category),
+                    &AnyCategory::Explicit(sk.table().clone()),
+                    &Witness::Equivalence(w),
+                )
+            });
             (classes, reps, out, emitted, cert)
         }
         Checked::Thin(p) => {
@@ -901,34 +912,43 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
                 .map(|k| p.members(k).iter().map(|x| x.index()).collect())
                 .collect();
             let reps: Vec<usize> = classes.iter().map(|k| k[0]).collect();
-            let out = json!({
-                "skeleton": SizeJson { objects: s.n_objects(), arrows: s.n_arrows().to_string() },
-                "witness": ThinSkeletonWitnessJson {
+            let witness = if a.json {
+                to_value(ThinSkeletonWitnessJson {
                     retraction: monotone_json(p, &s, &r),
                     inclusion: monotone_json(&s, p, &i),
-                },
+                })
+            } else {
+                Value::Null
+            };
+            let out = json!({
+                "skeleton": SizeJson { objects: s.n_objects(), arrows: s.n_arrows().to_string() },
+                "witness": witness,
             });
-            let emitted = TheoryFile::new(
-                &format!(
-                    "the skeleton of {} (its poset of strongly connected components)",
-                    c.label
-                ),
-                vec![Entry::Thin(ThinEntry::new("skeleton", &s))],
-            );
-            let cert = certificate(
-                &any(&c.category),
-                &AnyCategory::Thin(s.clone()),
-                &Witness::Thin(Claim::Equivalence, &r, &i),
-            );
+            let emitted = a.emit.is_some().then(|| {
+                TheoryFile::new(
+                    &format!(
+                        "the skeleton of {} (its poset of strongly connected components)",
+                        c.label
+                    ),
+                    vec![Entry::Thin(ThinEntry::new("skeleton", &s))],
+                )
+            });
+            let cert = a.certificate.is_some().then(|| {
+                certificate(
+                    &any(&c.category),
+                    &AnyCategory::Thin(s.clone()),
+                    &Witness::Thin(Claim::Equivalence, &r, &i),
+                )
+            });
             (classes, reps, out, emitted, cert)
         }
     };
     watch.finish();
-    if let Some(path) = &a.emit {
-        write_json(path, &emitted)?;
+    if let (Some(path), Some(emitted)) = (&a.emit, &emitted) {
+        write_json(path, emitted)?;
     }
-    if let Some(path) = &a.certificate {
-        write_json(path, &cert)?;
+    if let (Some(path), Some(cert)) = (&a.certificate, &cert) {
+        write_json(path, cert)?;
     }
     let class_names: Vec<Vec<&str>> = classes
         .iter()
