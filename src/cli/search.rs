@@ -644,16 +644,25 @@ struct PairJson<M> {
     forward: M,
 }
 
-fn iso_witness_json(a: &Checked, b: &Checked, w: &AnyIso) -> Value {
+/// The witness `{"forward": F, "backward": G}` by names; with `both` false the forward functor
+/// only (all that the text output shows: building the names of a big witness takes seconds).
+fn iso_witness_json(a: &Checked, b: &Checked, w: &AnyIso, both: bool) -> Value {
+    let pair = |forward: Value, backward: &dyn Fn() -> Value| {
+        if both {
+            json!({"forward": forward, "backward": backward()})
+        } else {
+            json!({ "forward": forward })
+        }
+    };
     match (w, a, b) {
-        (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => to_value(PairJson {
-            forward: functor_json(c, d, &w.forward),
-            backward: functor_json(d, c, &w.backward),
-        }),
+        (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
+            pair(to_value(functor_json(c, d, &w.forward)), &|| {
+                to_value(functor_json(d, c, &w.backward))
+            })
+        }
         (AnyIso::Thin(f, g), _, _) => match (thin_view(a), thin_view(b)) {
-            (Some(p), Some(q)) => to_value(PairJson {
-                forward: monotone_json(&p, &q, f),
-                backward: monotone_json(&q, &p, g),
+            (Some(p), Some(q)) => pair(to_value(monotone_json(&p, &q, f)), &|| {
+                to_value(monotone_json(&q, &p, g))
             }),
             _ => Value::Null,
         },
@@ -703,7 +712,7 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
         "nodes": ans.nodes,
     });
     if let Decision::Yes(w) = &ans.decision {
-        out["witness"] = iso_witness_json(&l.category, &r.category, w);
+        out["witness"] = iso_witness_json(&l.category, &r.category, w, a.json);
         if let Some(path) = &a.certificate {
             write_json(path, &iso_certificate(&l.category, &r.category, w)?)?;
         }
@@ -1124,12 +1133,14 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     if let Decision::Yes(w) = &eq.decision {
         let (wj, cert) = match (w, &l.category, &r.category) {
             (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => (
-                equivalence_json(c, d, w),
-                certificate(
-                    &any(&l.category),
-                    &any(&r.category),
-                    &Witness::Equivalence(w),
-                ),
+                equivalence_json(c, d, w, a.json),
+                a.certificate.is_some().then(|| {
+                    certificate(
+                        &any(&l.category),
+                        &any(&r.category),
+                        &Witness::Equivalence(w),
+                    )
+                }),
             ),
             (AnyEquivalence::Explicit(_), _, _) => {
                 return Err(CliError(
@@ -1143,21 +1154,23 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
                         forward: monotone_json(&p, &q, f),
                         backward: monotone_json(&q, &p, g),
                     }),
-                    certificate(
-                        &AnyCategory::Thin(p.clone()),
-                        &AnyCategory::Thin(q.clone()),
-                        &Witness::Thin(Claim::Equivalence, f, g),
-                    ),
+                    a.certificate.is_some().then(|| {
+                        certificate(
+                            &AnyCategory::Thin(p.clone()),
+                            &AnyCategory::Thin(q.clone()),
+                            &Witness::Thin(Claim::Equivalence, f, g),
+                        )
+                    }),
                 )
             }
         };
         out["witness"] = wj;
-        if let Some(path) = &a.certificate {
-            write_json(path, &cert)?;
+        if let (Some(path), Some(cert)) = (&a.certificate, &cert) {
+            write_json(path, cert)?;
         }
     }
-    if let Decision::Yes(w) = iso {
-        out["isomorphism"] = iso_witness_json(&l.category, &r.category, w);
+    if let (Decision::Yes(w), true) = (iso, a.json) {
+        out["isomorphism"] = iso_witness_json(&l.category, &r.category, w, true);
     }
     if a.json {
         super::print_json("equivalence", &out)?;
@@ -1209,13 +1222,27 @@ struct EquivalenceJson {
     unit: BTreeMap<String, String>,
 }
 
-fn equivalence_json(c: &FiniteCategory, d: &FiniteCategory, w: &EquivalenceWitness) -> Value {
-    to_value(EquivalenceJson {
-        forward: functor_json(c, d, &w.forward),
-        backward: functor_json(d, c, &w.backward),
-        unit: nat_json(c, c, &w.unit),
-        counit: nat_json(d, d, &w.counit),
-    })
+/// The witness by names; with `full` false F and G only (all that the text output shows: the
+/// unit's and counit's names of a big witness take seconds to build).
+fn equivalence_json(
+    c: &FiniteCategory,
+    d: &FiniteCategory,
+    w: &EquivalenceWitness,
+    full: bool,
+) -> Value {
+    if full {
+        to_value(EquivalenceJson {
+            forward: functor_json(c, d, &w.forward),
+            backward: functor_json(d, c, &w.backward),
+            unit: nat_json(c, c, &w.unit),
+            counit: nat_json(d, d, &w.counit),
+        })
+    } else {
+        to_value(PairJson {
+            forward: functor_json(c, d, &w.forward),
+            backward: functor_json(d, c, &w.backward),
+        })
+    }
 }
 
 // ---------------------------------------------------------------- funcat
