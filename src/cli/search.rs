@@ -788,6 +788,16 @@ struct ThinSkeletonWitnessJson {
     retraction: MonotoneJson,
 }
 
+/// What `skeleton` prints and writes: the classes, their representatives, the JSON fields of
+/// the answer, and the `--emit` file and `--certificate` when asked for.
+type SkeletonOutput = (
+    Vec<Vec<usize>>,
+    Vec<usize>,
+    Value,
+    Option<TheoryFile>,
+    Option<Value>,
+);
+
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     let budget = super::check::start_budget(a.budget.timeout, a.budget.max_steps)?;
@@ -846,13 +856,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     let onames = obj_names(&c.category);
     // The library reports its phases (invertible arrows, skeleton table, ...).
     super::watch::stage("skeleton");
-    let (classes, reps, out, emitted, cert): (
-        Vec<Vec<usize>>,
-        Vec<usize>,
-        Value,
-        Option<TheoryFile>,
-        Option<Value>,
-    ) = match &c.category {
+    let (classes, reps, out, emitted, cert): SkeletonOutput = match &c.category {
         Checked::Explicit(cat) => {
             let s = match catcheck::search::skeleton::skeleton_within(cat, &budget) {
                 Err(s) => return undecided(format!("{}: stopped in the {s}", c.label), s.phase),
