@@ -6,7 +6,7 @@
 
 use catcheck::core::axioms::{check_category, check_category_until, AssocMethod, Phase};
 use catcheck_gen::families::abelian_group;
-use catcheck_gen::files::{discrete_theory, fresh_dir};
+use catcheck_gen::files::{cyclic_line, discrete_theory, fresh_dir, z2k_line};
 
 use std::cell::Cell;
 use std::path::{Path, PathBuf};
@@ -19,29 +19,6 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
 /// The bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
-}
-
-/// A composition-table line of the group `Z_n` (`i∘j = i + j mod n`).
-fn cyclic_line(n: usize) -> String {
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let r: Vec<String> = (0..n).map(|j| ((i + j) % n).to_string()).collect();
-            format!("[{}]", r.join(","))
-        })
-        .collect();
-    format!("[{}]\n", rows.join(","))
-}
-
-/// A composition-table line of `Z2^k` (`i∘j = i xor j`).
-fn z2k_line(k: u32) -> String {
-    let n = 1usize << k;
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let r: Vec<String> = (0..n).map(|j| (i ^ j).to_string()).collect();
-            format!("[{}]", r.join(","))
-        })
-        .collect();
-    format!("[{}]\n", rows.join(","))
 }
 
 /// A theory file with the group `Z_n` as an explicit category given by its composition table.

@@ -3,6 +3,7 @@
 //! `CATCHECK_PROGRESS=always` the bar is drawn to the pipe, with a count, a rate and a time
 //! estimate, and standard output is the same as without it.
 
+use catcheck_gen::files::{cyclic_line, z2k_line};
 use std::process::Command;
 
 /// Runs `catcheck` with `args`, and with `CATCHECK_PROGRESS` set to `progress` (or removed):
@@ -130,29 +131,6 @@ fn accuracy_gives_the_tracker_timings_their_own_stage() {
         "{lines:?}"
     );
     let _ = std::fs::remove_dir_all(&dir);
-}
-
-/// A composition-table line of the group `Z_n` (`i∘j = i + j mod n`).
-fn cyclic_line(n: usize) -> String {
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let r: Vec<String> = (0..n).map(|j| ((i + j) % n).to_string()).collect();
-            format!("[{}]", r.join(","))
-        })
-        .collect();
-    format!("[{}]\n", rows.join(","))
-}
-
-/// A composition-table line of `Z2^k` (`i∘j = i xor j`).
-fn z2k_line(k: u32) -> String {
-    let n = 1usize << k;
-    let rows: Vec<String> = (0..n)
-        .map(|i| {
-            let r: Vec<String> = (0..n).map(|j| (i ^ j).to_string()).collect();
-            format!("[{}]", r.join(","))
-        })
-        .collect();
-    format!("[{}]\n", rows.join(","))
 }
 
 /// `args` run three times: without `CATCHECK_PROGRESS` (standard error is a pipe: nothing

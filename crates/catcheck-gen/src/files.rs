@@ -51,3 +51,27 @@ pub fn chain_theory(d: &Path, n: usize) -> PathBuf {
     std::fs::write(&p, text).unwrap();
     p
 }
+
+/// A composition-table line (the SmallCategories format, one line) of the group `Z_n`
+/// (`i∘j = i + j mod n`), `n >= 1`.
+pub fn cyclic_line(n: usize) -> String {
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| ((i + j) % n).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
+
+/// A composition-table line of the group `Z2^k` (`i∘j = i xor j`).
+pub fn z2k_line(k: u32) -> String {
+    let n = 1usize << k;
+    let rows: Vec<String> = (0..n)
+        .map(|i| {
+            let r: Vec<String> = (0..n).map(|j| (i ^ j).to_string()).collect();
+            format!("[{}]", r.join(","))
+        })
+        .collect();
+    format!("[{}]\n", rows.join(","))
+}
