@@ -28,13 +28,15 @@ fn past_the_budget_is_exit_3_with_a_message() {
         .output()
         .unwrap();
     check(out);
-    // Under `ulimit -v` the system's refusal is the same exit 3. (The search itself needs about
-    // 55 MB since its structures are O(n + arrows); these limits are below that.)
+    // Under `ulimit -v` the system's refusal is the same exit 3. (`iso` of 30,000 objects needs
+    // about 31 MB of resident memory, which fits in 40,000 KB of address space with the program
+    // itself; 300,000 objects, about ten times that, do not.)
+    let big = discrete_theory(&d, 300_000);
     let out = Command::new("sh")
         .arg("-c")
         .arg(format!(
             "ulimit -v 40000 && exec '{EXE}' iso '{0}' '{0}'",
-            p.display()
+            big.display()
         ))
         .output()
         .unwrap();
@@ -58,7 +60,7 @@ fn an_unreadable_budget_is_a_usage_error() {
 fn the_max_memory_flag_wins_over_the_variable() {
     let d = fresh_dir("oom-flag");
     let p = discrete_theory(&d, 30_000);
-    // The flag's 10M is below what `iso` of 30,000 objects needs (about 55 MB), the
+    // The flag's 10M is below what `iso` of 30,000 objects needs (about 31 MB), the
     // variable's 1G above it: the flag decides.
     let out = Command::new(EXE)
         .args(["--max-memory", "10M", "iso"])
