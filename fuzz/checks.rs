@@ -38,7 +38,12 @@ const CANON_NODES: u64 = 20_000;
 /// Theory files (`catcheck check FILE`): the theory-file reader with every kind the command
 /// line reads, both associativity checks, and the table reader on the same bytes.
 pub fn theory(data: &[u8]) {
-    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&Default::default()));
+    // Block models and transition systems are limited to 20,000 states here (the refusal
+    // above the limit is fuzzed too): a legitimate model of a million states takes 5 s to build
+    // in a release build and over 28 s in the instrumented fuzz build, which libFuzzer reports
+    // as a timeout (a found input: two block models of 64 areas, 766,480 arrangements).
+    let opts = catcheck::mob::MobOptions { max_states: 20_000 };
+    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&opts));
 }
 
 /// Table files (`catcheck check --format table`, `catcheck canon --format table`): the whole
