@@ -1,5 +1,5 @@
 //! The body of the `args` fuzz target, shared by `fuzz/fuzz_targets/args.rs` and
-//! `tests/fuzz_replay.rs` (both include it with `#[path]`).
+//! `tests/it/fuzz_replay.rs` (both include it with `#[path]`).
 //!
 //! The input is a command line, one argument per line (`catcheck` itself is implied). It goes
 //! through the real flag definitions of the program (`src/cli/args.rs` and `src/cli/help.rs`,

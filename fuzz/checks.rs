@@ -1,5 +1,5 @@
 //! The bodies of the fuzz targets, one function per target, shared by the targets under
-//! `fuzz/fuzz_targets/` and by the replay test `tests/fuzz_replay.rs` (both include this file
+//! `fuzz/fuzz_targets/` and by the replay test `tests/it/fuzz_replay.rs` (both include this file
 //! with `#[path]`), so that `cargo test` runs exactly what the fuzzer runs.
 //!
 //! Each function feeds arbitrary bytes to one reader of untrusted input and asserts that it

@@ -1,6 +1,6 @@
 //! Command lines (one argument per line) through the program's own flag definitions and the
 //! library's checks of the size and number arguments: the body is `args_check::args`
-//! (fuzz/args_check.rs). `tests/fuzz_replay.rs` runs the same body over the seeds and past
+//! (fuzz/args_check.rs). `tests/it/fuzz_replay.rs` runs the same body over the seeds and past
 //! crashes on `cargo test`.
 #![no_main]
 use libfuzzer_sys::fuzz_target;

@@ -1,5 +1,5 @@
 //! Certificates (`catcheck verify`): the body is `checks::certificate` (fuzz/checks.rs).
-//! `tests/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
+//! `tests/it/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 

@@ -1,5 +1,5 @@
 //! The arguments N, S, B of `catcheck count`: the body is `checks::count` (fuzz/checks.rs).
-//! `tests/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
+//! `tests/it/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 

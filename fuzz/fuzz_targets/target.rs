@@ -1,5 +1,5 @@
 //! Target files (`gripper ... --target-file`): the body is `checks::target_file` (fuzz/checks.rs).
-//! `tests/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
+//! `tests/it/fuzz_replay.rs` runs the same body over the seeds and past crashes on `cargo test`.
 #![no_main]
 use libfuzzer_sys::fuzz_target;
 

@@ -26,7 +26,7 @@
 //! - Everything is deterministic given its input: the random generators take a seeded
 //!   [`rand::rngs::StdRng`] (from [`random::rng`]) and draw from it in a fixed order, so a seed
 //!   names one input across runs and machines (the benchmarks print their seed), and proptest
-//!   strategies replay from the `tests/*.proptest-regressions` files of the tests using them.
+//!   strategies replay from the `tests/proptest-regressions/*.txt` files of the test modules using them.
 //! - Generators build valid categories by construction (through `catcheck::construct`); a
 //!   generator never returns an invalid category, and where a construction could fail for
 //!   internal reasons it panics, since a generator bug must fail the test that uses it.

@@ -4,7 +4,7 @@
 //!
 //! The strategies are kept small (a few hundred arrows at most) so that the reference checks
 //! stay fast; [`cases`] scales the number of cases with `CATCHECK_HEAVY=1`. A strategy's shape
-//! is part of the replay format of the `*.proptest-regressions` files: changing it changes what
+//! is part of the replay format of the `tests/proptest-regressions/*.txt` files: changing it changes what
 //! a stored seed replays.
 
 use catcheck::construct;

@@ -146,7 +146,7 @@ fn every_library_module_is_in_the_layer_table() {
     for m in declared {
         assert!(
             LAYERS.iter().any(|(n, _)| *n == m),
-            "src/lib.rs declares `pub mod {m}`, which the layer table of tests/layers.rs lacks"
+            "src/lib.rs declares `pub mod {m}`, which the layer table of tests/it/layers.rs lacks"
         );
     }
 }

@@ -268,7 +268,7 @@ fn numbered_sections(text: &str) -> Vec<u32> {
 
 /// The lines of a file that are searched: all of them, or the comments only for this file.
 fn searched_lines(rel: &Path, text: &str) -> Vec<(usize, String)> {
-    let own = rel == Path::new("tests/doc_links.rs");
+    let own = rel == Path::new("tests/it/doc_links.rs");
     text.lines()
         .enumerate()
         .filter_map(|(k, l)| {

@@ -4,7 +4,7 @@
 //! budget of `check` (`--max-steps`, counted by the kernel in blocks of 65,536) stops them at
 //! a known place, so the phase is checked exactly; `--timeout 1` on inputs whose loading and
 //! checking take longer stops within the bound (10% or 0.2 s, with the slack of
-//! tests/budgets.rs). Inputs are generated here.
+//! tests/it/budgets.rs). Inputs are generated here.
 
 use catcheck_gen::cli::last_json;
 use catcheck_gen::files::{discrete_theory, fresh_dir};
@@ -244,13 +244,11 @@ fn the_labelled_check_takes_a_budget() {
 fn enumerate_merge_takes_a_time_limit() {
     use std::process::{Command, Stdio};
     let mut yes = Command::new("yes").stdout(Stdio::piped()).spawn().unwrap();
-    let start = std::time::Instant::now();
-    let out = Command::new(env!("CARGO_BIN_EXE_catcheck"))
-        .args(["enumerate", "merge", "-", "--timeout", "0.05", "--json"])
-        .stdin(yes.stdout.take().unwrap())
-        .output()
-        .unwrap();
-    let took = start.elapsed();
+    let (out, took) = catcheck_gen::cli::output_timed(
+        Command::new(env!("CARGO_BIN_EXE_catcheck"))
+            .args(["enumerate", "merge", "-", "--timeout", "0.05", "--json"])
+            .stdin(yes.stdout.take().unwrap()),
+    );
     let _ = yes.kill();
     let _ = yes.wait();
     let text = String::from_utf8_lossy(&out.stdout);

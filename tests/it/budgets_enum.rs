@@ -2,7 +2,7 @@
 //! phases that did not read the clock (the thin closure and isomorphism, funcat's natural
 //! transformations and its table, the Mob of a block model, the gripper's exploration) stop
 //! within the bound: "within 10% or 0.2 s of the limit", measured on the wall clock with
-//! the slack of tests/budgets.rs (startup and reading the input included). Inputs are generated
+//! the slack of tests/it/budgets.rs (startup and reading the input included). Inputs are generated
 //! here.
 
 use catcheck_gen::files::{discrete_theory, fresh_dir};

@@ -2,7 +2,6 @@
 //! The inputs are generated here (explicit discrete categories written to a temporary
 //! directory) and each run is capped with `ulimit -v`, so the old O(n²) structures (1.9 GB for
 //! an `iso` of 30,000 objects, 11.9 GB for `funcat` of 100,000) fail the test by aborting.
-#![cfg(unix)]
 
 use catcheck_gen::files::{discrete_theory, fresh_dir};
 

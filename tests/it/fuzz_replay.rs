@@ -11,23 +11,15 @@
 use proptest::prelude::*;
 use std::path::{Path, PathBuf};
 
-#[path = "../fuzz/checks.rs"]
+#[path = "../../fuzz/checks.rs"]
 mod checks;
 
-/// The flag definitions of the `catcheck` program, as `src/main.rs` sees them (the `args`
-/// target includes them the same way).
-#[allow(dead_code, missing_docs)]
-#[path = "../src/cli/args.rs"]
-mod cli_args;
-#[allow(dead_code, missing_docs)]
-#[path = "../src/cli/help.rs"]
-mod cli_help;
-mod cli {
-    pub(crate) use super::cli_args as args;
-    pub(crate) use super::cli_help as help;
-}
+// The flag definitions of the `catcheck` program (`crate::cli`) are included at the top of the
+// test binary (`tests/it/main.rs`), where `fuzz/args_check.rs` and `src/cli/help.rs` look for
+// them.
+use crate::cli;
 
-#[path = "../fuzz/args_check.rs"]
+#[path = "../../fuzz/args_check.rs"]
 mod args_check;
 
 /// Every target: its name and its body.

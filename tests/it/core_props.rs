@@ -1,4 +1,3 @@
-#![allow(clippy::needless_range_loop)]
 //! Properties of the checking core on generated categories (see `common` for the generators).
 
 use catcheck::construct;

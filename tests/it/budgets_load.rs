@@ -2,7 +2,7 @@
 //! file starts its clock before reading it, and the reader, the thin category's closure and the
 //! kernel's check of the input look at it. With `--timeout 0.05` and an input whose loading alone
 //! takes several seconds, each stops within the bound (10% or 0.2 s, with the slack of
-//! tests/budgets.rs for start-up and a loaded machine), exit status 3, saying "undecided" and
+//! tests/it/budgets.rs for start-up and a loaded machine), exit status 3, saying "undecided" and
 //! where: `reading FILE: ...` (`phase` `reading` with `--json`). Inputs are generated here: an
 //! explicit discrete category of 1,500,000 objects (17 MB; `check` of it took 2.47 s, 7.05 s
 //! before the names were kept compactly, at load 3) and thin chains (`catcheck_gen::files`).

@@ -1,4 +1,4 @@
-//! The JSON contract of `catcheck-bench` (GUIDE.md, "JSON output"), as `tests/json_contract.rs`
+//! The JSON contract of `catcheck-bench` (GUIDE.md, "JSON output"), as `tests/it/json_contract.rs`
 //! checks it for `catcheck`: every benchmark with `--json` writes one document or JSON Lines,
 //! nothing else on standard output, `command` (`"bench SUB"`) and `catcheck_version` (the
 //! version of the `catcheck` package) in every record, every key of the one type of GUIDE.md's

@@ -3,7 +3,7 @@
 //! standard output; every document and record has `command` and `catcheck_version`; every key
 //! has the one type of GUIDE.md's table. The commands run are exactly those whose help page
 //! offers `--json`, so a new command without a case here fails.
-//! `crates/catcheck-bench/tests/json_contract.rs` does the same for `catcheck-bench`.
+//! `crates/catcheck-bench/tests/it/json_contract.rs` does the same for `catcheck-bench`.
 
 use catcheck_gen::cli::run;
 use catcheck_gen::json_contract::{commands, documents, key_types, KeyTypes, Shape};

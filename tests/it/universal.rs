@@ -86,7 +86,7 @@ fn every_command_exits_as_documented() {
             "two arrows into one object",
         ),
         (&["pullback", "#Diamond", "a", "b"], 2, "is thin"),
-        // Between explicit categories (tests/adjoint_explicit.rs): A and B have no arrow to P.
+        // Between explicit categories (tests/it/adjoint_explicit.rs): A and B have no arrow to P.
         (
             &["adjoint", "#product_AB", "--right"],
             1,
