@@ -3,7 +3,7 @@ KeyboardInterrupt stands in for it here) and leave the interpreter usable."""
 
 import pathlib
 import signal
-import time
+import sys
 
 import pytest
 
@@ -19,52 +19,90 @@ def discrete(k):
     return Category.from_table([[i if i == j else k for j in range(k)] for i in range(k)])
 
 
-@pytest.fixture
-def alarm():
-    def raise_interrupt(signum, frame):
+class Alarm:
+    """SIGALRM raising KeyboardInterrupt, armed once a named function of the extension has
+    started (a profile hook sees its call), so that the signal always finds it running, at any
+    load: no call below can end within the delay, whatever the machine's speed (each test gives
+    its input's uninterrupted time). The handler notes whether that function was still running
+    when the signal's exception was raised: a function that does not stop on a signal would end
+    first, and the exception would come after its return (which fails the test, without
+    measuring any time)."""
+
+    def __init__(self):
+        self.inside = []  # one entry per signal: was the function running when it was raised?
+        self.running = False
+        self.code = None
+
+    def handler(self, signum, frame):
+        # Raised inside the function (its own check for signals), the innermost Python frame is
+        # its caller's; raised on the function's return, it is the profile hook's (the hook is
+        # Python code, run before `running` is cleared) or a later one's.
+        self.inside.append(self.running and frame is not None and frame.f_code is not self.code)
         raise KeyboardInterrupt
 
-    old = signal.signal(signal.SIGALRM, raise_interrupt)
+    def profile(self, name, seconds):
+        def hook(frame, event, arg):
+            if getattr(arg, "__name__", None) != name:
+                return
+            if event == "c_call":
+                self.running = True
+                signal.setitimer(signal.ITIMER_REAL, seconds)
+            elif event in ("c_return", "c_exception"):
+                self.running = False
+                signal.setitimer(signal.ITIMER_REAL, 0)
 
-    def arm(seconds):
-        signal.setitimer(signal.ITIMER_REAL, seconds)
+        self.code = hook.__code__
+        return hook
 
-    yield arm
+
+@pytest.fixture
+def alarm():
+    a = Alarm()
+    old = signal.signal(signal.SIGALRM, a.handler)
+    yield a
+    sys.setprofile(None)
     signal.setitimer(signal.ITIMER_REAL, 0)
     signal.signal(signal.SIGALRM, old)
 
 
-def stopped_within(call, alarm, seconds=0.3, limit=2.0):
-    alarm(seconds)
-    t = time.monotonic()
-    with pytest.raises(KeyboardInterrupt):
-        call()
-    took = time.monotonic() - t
-    assert took < limit, took
-    return took
+def stopped_within(call, alarm, name, seconds=0.3):
+    """Runs `call`, which calls the extension's function `name` once; the alarm goes off
+    `seconds` after that function starts and must stop it while it runs."""
+    alarm.inside.clear()
+    sys.setprofile(alarm.profile(name, seconds))
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            call()
+    finally:
+        sys.setprofile(None)
+        signal.setitimer(signal.ITIMER_REAL, 0)
+    assert alarm.inside == [True], f"{name}: the signal came after it returned"
 
 
 def test_counting_functors_is_interrupted(alarm):
     d = discrete(12)  # 12^12 ≈ 8.9e12 functors: hours of search
-    stopped_within(lambda: catcheck.count_functors(d, d), alarm)
+    stopped_within(lambda: catcheck.count_functors(d, d), alarm, "count_functors")
     # The interpreter and the package still work.
     assert catcheck.count_functors(discrete(3), discrete(3)) == 27
 
 
 def test_isomorphism_search_is_interrupted_or_fast(alarm):
-    # Not every search is long: a decided answer before the alarm is fine too.
+    # Not every search is long: a decided answer before the alarm is fine too (its return
+    # disarms the alarm).
     a = discrete(12)
-    alarm(0.3)
+    sys.setprofile(alarm.profile("is_isomorphic", 0.3))
     try:
         assert catcheck.is_isomorphic(a, a) is True
     except KeyboardInterrupt:
-        pass
+        assert alarm.inside == [True]
     finally:
+        sys.setprofile(None)
         signal.setitimer(signal.ITIMER_REAL, 0)
 
 
 def test_simulate_is_interrupted(alarm):
-    stopped_within(lambda: catcheck.simulate(runs=100000, cycles=3000, threads=2), alarm)
+    stopped_within(lambda: catcheck.simulate(runs=100000, cycles=3000, threads=2), alarm,
+                   "simulate_lists")
     assert catcheck.simulate(runs=1, cycles=3)["runs"] == 1
 
 
@@ -102,8 +140,8 @@ def discrete_3m(tmp_path_factory):
 
 def test_canon_is_interrupted_in_both_forms(alarm, z2_10):
     # canon of Z2^10 took 45 s (a group: every row a permutation); lexmin longer.
-    stopped_within(lambda: catcheck.canon(z2_10), alarm, limit=5.0)
-    stopped_within(lambda: catcheck.canon(z2_10, lexmin=True), alarm, limit=5.0)
+    stopped_within(lambda: catcheck.canon(z2_10), alarm, "canon")
+    stopped_within(lambda: catcheck.canon(z2_10, lexmin=True), alarm, "canon")
     small = Category.from_table(z2_table(2))
     assert catcheck.canon(small).n_arrows == 4
     assert catcheck.canon(small, lexmin=True).to_line() == (
@@ -115,28 +153,27 @@ def test_from_table_of_a_big_table_is_interrupted(alarm):
     # the kernel's axiom check). Stopped in the conversion and, later, in the worker.
     rows = z2_table(12)
     for seconds in (0.3, 2.0):
-        stopped_within(lambda: Category.from_table(rows), alarm, seconds=seconds,
-                       limit=seconds + 4.0)
+        stopped_within(lambda: Category.from_table(rows), alarm, "from_table", seconds=seconds)
     assert Category.from_table(z2_table(3)).n_arrows == 8
 
 
 def test_from_file_of_a_big_file_is_interrupted(alarm, discrete_3m):
-    stopped_within(lambda: Category.from_file(discrete_3m), alarm, limit=3.0)
-    stopped_within(lambda: Category.from_file(discrete_3m), alarm, seconds=2.0, limit=5.0)
+    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file")
+    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file", seconds=2.0)
     assert Category.from_file(ROOT_SEARCH, "Z6").n_arrows == 6
 
 
 def test_skeleton_of_a_big_category_is_interrupted(alarm, discrete_3m):
     c = Category.from_file(discrete_3m)
     # Its skeleton (every phase linear in 3,000,000 objects) took 17.6 s.
-    stopped_within(lambda: catcheck.skeleton(c), alarm, limit=3.0)
+    stopped_within(lambda: catcheck.skeleton(c), alarm, "skeleton")
     assert catcheck.skeleton(Category.from_file(ROOT_SEARCH, "Z6")).n_arrows == 6
 
 
 def test_the_largest_exact_count_is_interrupted(alarm):
     # B + M - 1 = 2^27 - 1, the largest exact count: 15.4 s (it took over 10 minutes, holding
     # the GIL, before the counts went to Python through their limbs instead of decimal).
-    stopped_within(lambda: catcheck.count(2**26, 0), alarm, limit=5.0)
+    stopped_within(lambda: catcheck.count(2**26, 0), alarm, "count")
     assert catcheck.count(1024, 7)["transitions"] == 48048
 
 
@@ -149,5 +186,5 @@ def test_robot_of_a_big_scene_is_interrupted(alarm):
     arm = catcheck.TransitionSystem(states, steps, 0, name="arm")
     scene = catcheck.Composite(states, steps, 0, parts={"robot": (states, arm),
                                                        "target": ["t"] * k}, name="scene")
-    stopped_within(lambda: catcheck.robot(scene), alarm, limit=3.0)
+    stopped_within(lambda: catcheck.robot(scene), alarm, "robot_json")
     assert catcheck.robot(ROOT / "theories" / "jamming_gripper.json")["holds"] is True
