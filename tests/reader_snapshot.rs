@@ -15,10 +15,10 @@
 //! `CATCHECK_UPDATE_SNAPSHOT=1 cargo test --release --test reader_snapshot`.
 
 use catcheck::core::certificate::read_entry;
+use catcheck::core::certificate::Claim;
 use catcheck::core::explicit::FiniteCategory;
 use catcheck::core::functor::{EquivalenceWitness, Functor, IsoWitness, NaturalTransformation};
 use catcheck::core::thin_functor::MonotoneMap;
-use catcheck::core::certificate::Claim;
 use catcheck::core::{AnyCategory, CategoryRef};
 use catcheck::search::certificate::{certificate, verify, Witness};
 use catcheck::theory::{parse_str, Body};
@@ -75,7 +75,13 @@ fn render_explicit(c: &FiniteCategory, out: &mut String) {
     }
     for g in c.arrows() {
         for (f, h) in c.row(g) {
-            let _ = write!(out, "{}.{}={:?};", g.index(), f.index(), h.map(|h| h.index()));
+            let _ = write!(
+                out,
+                "{}.{}={:?};",
+                g.index(),
+                f.index(),
+                h.map(|h| h.index())
+            );
         }
     }
 }
@@ -224,7 +230,10 @@ fn identity_certificates(c: CategoryRef<'_>) -> Vec<(&'static str, String)> {
             let any = AnyCategory::Explicit(c.clone());
             vec![
                 ("iso", certificate(&any, &any, &Witness::Iso(&iso))),
-                ("equivalence", certificate(&any, &any, &Witness::Equivalence(&eq))),
+                (
+                    "equivalence",
+                    certificate(&any, &any, &Witness::Equivalence(&eq)),
+                ),
                 ("functor", certificate(&any, &any, &Witness::Functor(&id))),
             ]
             .into_iter()
@@ -315,5 +324,9 @@ fn every_file_reads_as_the_snapshot_says() {
             panic!("{file}: line {}\n  snapshot: {x}\n  now:      {y}", i + 1);
         }
     }
-    assert_eq!(a.len(), b.len(), "the snapshot and this build read a different number of lines");
+    assert_eq!(
+        a.len(),
+        b.len(),
+        "the snapshot and this build read a different number of lines"
+    );
 }

@@ -222,7 +222,7 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         let v: serde_json::Value = serde_json::from_str(doc)
             .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
         // A key given twice is refused (as in theory files), not read as its last value.
-        if let Err(e) = catcheck::theory::tape::Doc::parse(doc, None) {
+        if let Err(e) = catcheck::theory::tape::parse(doc, None) {
             if catcheck::theory::read_expired() {
                 return stopped(i);
             }

@@ -2,8 +2,10 @@
 //!
 //! A [`Node`] is a JSON value together with its path (`entries[2].arrows[3].dom`). Every
 //! accessor returns a [`TheoryError`] naming the path, what was expected and what was found.
+//! The values, their descriptions and the rendering of paths are the kernel's one JSON reader's
+//! ([`crate::core::json`]).
 
-use super::tape::{Array, Json, JsonRef, Object};
+use super::tape::{Array, Json, Object};
 use super::TheoryError;
 
 /// A JSON value and where it sits in the file.
@@ -17,35 +19,8 @@ pub struct Node<'a> {
 /// The owned path of a node (kept separately so that child nodes can borrow it).
 pub struct PathBuf(pub String);
 
-/// What a JSON value is, in words ("a string", "the number 3", ...).
-pub fn describe(v: Json<'_>) -> String {
-    match v.view() {
-        JsonRef::Null => "null".into(),
-        JsonRef::Bool(b) => format!("the boolean {b}"),
-        JsonRef::Number(n) => format!("the number {n}"),
-        JsonRef::String(s) => {
-            let s: String = s.chars().take(40).collect();
-            format!("the string {s:?}")
-        }
-        JsonRef::Array(a) => format!("an array of {} elements", a.len()),
-        JsonRef::Object(o) => format!("an object with {} keys", o.len()),
-    }
-}
-
-/// Appends one key to a path: `.key` after something (`key` first) for a key of letters,
-/// digits and `_`; otherwise `["key"]` quoted, so that an empty key, or one with a dot or a
-/// space, still names one place (`[""]`, `entries[0].objects["a.b"]`).
-pub(crate) fn push_key(s: &mut String, key: &str) {
-    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if plain {
-        if !s.is_empty() {
-            s.push('.');
-        }
-        s.push_str(key);
-    } else {
-        s.push_str(&format!("[{key:?}]"));
-    }
-}
+pub use crate::core::json::describe;
+pub(crate) use crate::core::json::push_key;
 
 impl<'a> Node<'a> {
     /// The root node of a document.

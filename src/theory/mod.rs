@@ -390,10 +390,10 @@ pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
     // the text's size; see [`tape`]).
     // Standard input is parsed where it is kept ([`stdin_text`]), not from a copy.
     let doc = if is_stdin(path) {
-        Doc::parse(stdin_text()?, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+        tape::parse(stdin_text()?, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
     } else {
         let text = read_text(path)?;
-        Doc::parse(&text, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+        tape::parse(&text, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
     };
     parse_doc(&doc, &name, kinds)
 }
@@ -626,14 +626,14 @@ pub(crate) fn take_stdin_stream() -> Option<std::io::StdinLock<'static>> {
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
 pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    let doc = Doc::parse(text, Some(ROOT_KEYS)).map_err(|e| e.in_file(file))?;
+    let doc = tape::parse(text, Some(ROOT_KEYS)).map_err(|e| e.in_file(file))?;
     parse_doc(&doc, file, kinds)
 }
 
 /// The keys of a theory file's root object.
 const ROOT_KEYS: &[&str] = &["catcheck", "description", "entries"];
 
-/// Resolves a document read by [`Doc::parse`].
+/// Resolves a document read by [`tape::parse`].
 fn parse_doc(doc: &Doc, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
     read_report(ReadReport::Entries);
     parse_value(doc, kinds)

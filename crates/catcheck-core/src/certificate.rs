@@ -63,7 +63,6 @@
 
 mod entry;
 mod json;
-mod tape;
 
 use crate::category::{Checked, InvalidCategory};
 use crate::functor::{
@@ -345,7 +344,7 @@ fn witness_stopped(s: crate::functor::CheckStopped) -> Fail {
     })
 }
 
-fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail> {
+fn verify_doc(doc: &crate::json::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail> {
     let root = Node::root(doc.root());
     root.only_keys(TOP_KEYS)?;
     let version = root.require("catcheck_certificate")?;

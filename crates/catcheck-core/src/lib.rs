@@ -56,6 +56,7 @@
 //! | [`thin_functor`] | the same between thin categories (monotone maps) |
 //! | [`universal`] | cones, limits and colimits; greatest lower bounds; Galois connections |
 //! | [`certificate`] | `verify`: re-checking a certificate file with this crate alone |
+//! | [`json`] | the one JSON reader (a compact tape, strict: duplicate keys, size limits), shared with the library's theory reader |
 
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -68,6 +69,7 @@ pub mod certificate;
 pub mod explicit;
 pub mod functor;
 pub mod ids;
+pub mod json;
 pub mod thin;
 pub mod thin_functor;
 pub mod universal;

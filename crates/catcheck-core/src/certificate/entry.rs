@@ -24,10 +24,10 @@
 //! are those the data structures need (names resolve, ids in range, a composite is given once).
 
 use super::json::Node;
-use super::tape::View;
 use super::CertError;
 use crate::explicit::{BuildError, FiniteCategory, Names};
 use crate::ids::{ArrowId, ObjId};
+use crate::json::View;
 use crate::thin::Preorder;
 use crate::AnyCategory;
 use std::borrow::Cow;

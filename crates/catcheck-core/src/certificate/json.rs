@@ -5,8 +5,9 @@
 //! certificate allocates nothing for paths. Every accessor fails with a
 //! [`Malformed`](super::Malformed) naming the path, what was expected and what was found.
 
-use super::tape::{Array, Doc, Json, Object, View};
 use super::{CertError, Malformed};
+pub(crate) use crate::json::describe;
+use crate::json::{push_key, Array, Doc, Json, Object, ParseOptions, ReadHook};
 use std::fmt;
 
 /// Where a value sits in the document: a chain of keys and indices from the root.
@@ -21,61 +22,27 @@ pub(crate) enum Path<'a> {
 }
 
 impl Path<'_> {
-    /// Writes the path without the root marker; returns whether anything was written.
-    fn write(&self, f: &mut fmt::Formatter<'_>) -> Result<bool, fmt::Error> {
+    /// Appends the path (without the root marker) to `s`.
+    fn push_to(&self, s: &mut String) {
         match self {
-            Path::Root => Ok(false),
+            Path::Root => {}
             Path::Key(parent, key) => {
-                let mut s = String::new();
-                push_key(&mut s, parent.write(f)?, key);
-                f.write_str(&s)?;
-                Ok(true)
+                parent.push_to(s);
+                push_key(s, key);
             }
             Path::Index(parent, i) => {
-                parent.write(f)?;
-                write!(f, "[{i}]")?;
-                Ok(true)
+                parent.push_to(s);
+                s.push_str(&format!("[{i}]"));
             }
         }
-    }
-}
-
-/// Appends one key to a path being written: `.key` after something (`key` first) for a key of
-/// letters, digits and `_`; otherwise `["key"]` quoted, so that an empty key or one with a dot
-/// still names a place (`[""]`, `left["a.b"]`).
-pub(crate) fn push_key(s: &mut String, after: bool, key: &str) {
-    let plain = !key.is_empty() && key.chars().all(|c| c.is_ascii_alphanumeric() || c == '_');
-    if plain {
-        if after {
-            s.push('.');
-        }
-        s.push_str(key);
-    } else {
-        s.push_str(&format!("[{key:?}]"));
     }
 }
 
 impl fmt::Display for Path<'_> {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        if !self.write(f)? {
-            f.write_str("(root)")?;
-        }
-        Ok(())
-    }
-}
-
-/// What a JSON value is, in words ("the string \"a\"", "the number -1", ...).
-pub(crate) fn describe(v: Json<'_>) -> String {
-    match v.view() {
-        View::Null => "null".into(),
-        View::Bool(b) => format!("the boolean {b}"),
-        View::Number(n) => format!("the number {n}"),
-        View::String(s) => {
-            let s: String = s.chars().take(40).collect();
-            format!("the string {s:?}")
-        }
-        View::Array(a) => format!("an array of {} elements", a.len()),
-        View::Object(o) => format!("an object with {} keys", o.len()),
+        let mut s = String::new();
+        self.push_to(&mut s);
+        f.write_str(if s.is_empty() { "(root)" } else { &s })
     }
 }
 
@@ -147,7 +114,7 @@ impl<'v, 'p> Node<'v, 'p> {
 
     /// Rejects every key of this object outside `allowed` (a misspelt key is never ignored).
     pub fn only_keys(&self, allowed: &[&str]) -> Result<(), CertError> {
-        for (k, v) in self.object()?.entries() {
+        for (k, v) in self.object()?.iter() {
             if !allowed.contains(&k) {
                 return Err(self.key(v, k).fail(format!(
                     "unknown key {k:?} (allowed here: {})",
@@ -184,7 +151,7 @@ impl<'v, 'p> Node<'v, 'p> {
     ) -> Result<impl Iterator<Item = (&'v str, Node<'v, 's>)> + 's, CertError> {
         Ok(self
             .object()?
-            .entries()
+            .iter()
             .map(move |(k, value)| (k, self.key(value, k))))
     }
 }
@@ -192,20 +159,39 @@ impl<'v, 'p> Node<'v, 'p> {
 /// The largest certificate the verifier reads (bytes of text).
 pub const MAX_CERTIFICATE_BYTES: usize = 1 << 30;
 
+/// How the verifier reads a certificate's text.
+const OPTIONS: ParseOptions<'static> = ParseOptions {
+    root_keys: None,
+    what: "certificate",
+    // Most certificates are mostly small values: about one word per four bytes.
+    bytes_per_word: 4,
+};
+
 /// Parses the text of a certificate: JSON, at most [`MAX_CERTIFICATE_BYTES`] long, with no key
 /// given twice in one object (the error names the key and its path), into a compact
-/// [`Doc`] (about the text's size in memory, see [`super::tape`]).
+/// [`Doc`] (about the text's size in memory, see [`crate::json`]).
 pub(crate) fn parse_strict(text: &str) -> Result<Doc, CertError> {
-    if text.len() > MAX_CERTIFICATE_BYTES {
-        return Err(CertError::Malformed(Malformed {
+    // A predicate that never says stop never stops the reading.
+    parse_strict_until(text, &|| false).unwrap_or_else(|_| {
+        Err(CertError::Malformed(Malformed {
             at: "(root)".into(),
-            message: format!(
-                "{} bytes of text, above the limit of {MAX_CERTIFICATE_BYTES}",
-                text.len()
-            ),
-        }));
+            message: "internal error: stopped without a stop predicate".into(),
+        }))
+    })
+}
+
+/// The verifier's hook: asks `stop` every 64th time it is asked, every 65,536 values.
+struct Every64<'s> {
+    stop: &'s dyn Fn() -> bool,
+    asked: u64,
+}
+
+impl ReadHook for Every64<'_> {
+    fn expired(&mut self) -> bool {
+        self.asked += 1;
+        self.asked.is_multiple_of(64) && (self.stop)()
     }
-    Doc::parse(text).map_err(CertError::Malformed)
+    fn parsed(&mut self, _done: u64, _total: u64) {}
 }
 
 /// [`parse_strict`] that asks `stop` every 65,536 values read; `Err` with the number of values
@@ -215,7 +201,21 @@ pub(crate) fn parse_strict_until(
     stop: &dyn Fn() -> bool,
 ) -> Result<Result<Doc, CertError>, u64> {
     if text.len() > MAX_CERTIFICATE_BYTES {
-        return Ok(parse_strict(text));
+        return Ok(Err(CertError::Malformed(Malformed {
+            at: "(root)".into(),
+            message: format!(
+                "{} bytes of text, above the limit of {MAX_CERTIFICATE_BYTES}",
+                text.len()
+            ),
+        })));
     }
-    Ok(Doc::parse_until(text, stop)?.map_err(CertError::Malformed))
+    let mut hook = Every64 { stop, asked: 0 };
+    match Doc::parse(text, &OPTIONS, &mut hook) {
+        Ok(d) => Ok(Ok(d)),
+        Err(e) if e.kind == crate::json::ErrorKind::Stopped => Err(e.values),
+        Err(e) => Ok(Err(CertError::Malformed(Malformed {
+            at: e.at,
+            message: e.message,
+        }))),
+    }
 }
