@@ -278,7 +278,7 @@ fn snapshot() -> String {
             lines.push(format!("{rel}: not UTF-8"));
             continue;
         };
-        lines.push(format!("{rel}"));
+        lines.push(rel.clone());
         lines.push(format!("  theory: {}", theory_line(&text, &kinds)));
         lines.push(format!("  certificate: {}", cert_line(&text)));
         kernel_entry_lines(&text, &mut lines);
