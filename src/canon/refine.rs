@@ -132,6 +132,10 @@ pub(crate) fn refine_table(c: &FiniteCategory, col: &mut Vec<u32>) {
 /// [`refine_table`] that counts its work on `meter` (each arrow's signature costs its row and
 /// column) and stops when the deadline passes: `Err` with the round and the arrows done. The
 /// colouring is then left as it was before the round.
+///
+/// The signatures of a round are written one after the other into one buffer (no allocation
+/// per arrow) and the arrows are ranked by sorting their indices by signature; the colours are
+/// those of [`rank`] on the signatures as vectors (lexicographic order, a prefix first).
 pub(crate) fn refine_metered(
     c: &FiniteCategory,
     col: &mut Vec<u32>,
@@ -143,8 +147,21 @@ pub(crate) fn refine_metered(
         return Ok(());
     }
     let mut round = 1u64;
+    // Each signature is 5 words and two per composite in its row and column.
+    let (mut words, mut widest) = (0usize, 0usize);
+    for a in c.arrows() {
+        let (r, k) = (c.incoming(c.dom(a)).len(), c.outgoing(c.cod(a)).len());
+        words += 5 + 2 * (r + k);
+        widest = widest.max(r.max(k));
+    }
+    let mut buf: Vec<u32> = Vec::with_capacity(words);
+    let mut start: Vec<usize> = Vec::with_capacity(m + 1);
+    let mut keys: Vec<u64> = Vec::with_capacity(widest);
+    let mut order: Vec<u32> = (0..m as u32).collect();
+    let mut new = vec![0u32; m];
     loop {
-        let mut sigs: Vec<Vec<u32>> = Vec::with_capacity(m);
+        buf.clear();
+        start.clear();
         for a in c.arrows() {
             let w = c.incoming(c.dom(a)).len() + c.outgoing(c.cod(a)).len() + 1;
             if meter.spend(w as u64) {
@@ -152,17 +169,27 @@ pub(crate) fn refine_metered(
                     phase: "colour refinement",
                     progress: format!(
                         "round {round}, {} of {} arrows, {} colours",
-                        crate::core::axioms::grouped(sigs.len() as u64),
+                        crate::core::axioms::grouped(a.index() as u64),
                         crate::core::axioms::grouped(m as u64),
                         crate::core::axioms::grouped(k as u64)
                     ),
                 });
             }
-            sigs.push(signature(c, col, a));
+            start.push(buf.len());
+            signature_into(c, col, a, &mut keys, &mut buf);
         }
-        let new = rank(&sigs);
-        let k2 = n_colours(&new);
-        *col = new;
+        start.push(buf.len());
+        let sig = |i: u32| &buf[start[i as usize]..start[i as usize + 1]];
+        order.sort_unstable_by(|&x, &y| sig(x).cmp(sig(y)));
+        let mut colour = 0u32;
+        for (i, &a) in order.iter().enumerate() {
+            if i > 0 && sig(order[i - 1]) != sig(a) {
+                colour += 1;
+            }
+            new[a as usize] = colour;
+        }
+        let k2 = colour as usize + 1;
+        col.copy_from_slice(&new);
         if k2 == k || k2 == m {
             return Ok(());
         }
@@ -171,31 +198,40 @@ pub(crate) fn refine_metered(
     }
 }
 
-fn signature(c: &FiniteCategory, col: &[u32], a: ArrowId) -> Vec<u32> {
+/// Appends the signature of `a` (the module doc's) to `out`, as the sequence
+/// `col[a], col[1_dom a], col[1_cod a], |row|, row keys (two words each), u32::MAX, column
+/// keys (two words each)`, each list of keys sorted; `keys` is scratch space.
+fn signature_into(
+    c: &FiniteCategory,
+    col: &[u32],
+    a: ArrowId,
+    keys: &mut Vec<u64>,
+    out: &mut Vec<u32>,
+) {
     let (x, y) = (c.dom(a), c.cod(a));
-    let mut row: Vec<u64> = c.row(a).map(|(f, h)| key(col, a, f, h)).collect();
-    row.sort_unstable();
-    let mut column: Vec<u64> = c
-        .outgoing(y)
-        .iter()
-        .map(|&h| key(col, a, h, c.compose(h, a)))
-        .collect();
-    column.sort_unstable();
-    let mut s = Vec::with_capacity(5 + 2 * (row.len() + column.len()));
-    s.push(col[a.index()]);
-    s.push(col[c.identity(x).index()]);
-    s.push(col[c.identity(y).index()]);
-    s.push(row.len() as u32);
-    for p in row {
-        s.push((p >> 32) as u32);
-        s.push(p as u32);
+    out.push(col[a.index()]);
+    out.push(col[c.identity(x).index()]);
+    out.push(col[c.identity(y).index()]);
+    keys.clear();
+    keys.extend(c.row(a).map(|(f, h)| key(col, a, f, h)));
+    keys.sort_unstable();
+    out.push(keys.len() as u32);
+    for &p in keys.iter() {
+        out.push((p >> 32) as u32);
+        out.push(p as u32);
     }
-    s.push(u32::MAX);
-    for p in column {
-        s.push((p >> 32) as u32);
-        s.push(p as u32);
+    out.push(u32::MAX);
+    keys.clear();
+    keys.extend(
+        c.outgoing(y)
+            .iter()
+            .map(|&h| key(col, a, h, c.compose(h, a))),
+    );
+    keys.sort_unstable();
+    for &p in keys.iter() {
+        out.push((p >> 32) as u32);
+        out.push(p as u32);
     }
-    s
 }
 
 /// The key of one composite `v` of `a` with `other` (either side): the colours of `other` and of
@@ -212,4 +248,98 @@ fn key(col: &[u32], a: ArrowId, other: ArrowId, v: Option<ArrowId>) -> u64 {
         | (vc << 2)
         | (u64::from(same_a) << 1)
         | u64::from(same_other)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::construct::{cyclic_group, product_group};
+    use crate::enumerate::{enumerate, Options};
+
+    // The signature as one vector per arrow, as refinement computed it before the flat
+    // buffer (verbatim): the reference the flat one must match.
+    fn signature_vec(c: &FiniteCategory, col: &[u32], a: ArrowId) -> Vec<u32> {
+        let (x, y) = (c.dom(a), c.cod(a));
+        let mut row: Vec<u64> = c.row(a).map(|(f, h)| key(col, a, f, h)).collect();
+        row.sort_unstable();
+        let mut column: Vec<u64> = c
+            .outgoing(y)
+            .iter()
+            .map(|&h| key(col, a, h, c.compose(h, a)))
+            .collect();
+        column.sort_unstable();
+        let mut s = Vec::with_capacity(5 + 2 * (row.len() + column.len()));
+        s.push(col[a.index()]);
+        s.push(col[c.identity(x).index()]);
+        s.push(col[c.identity(y).index()]);
+        s.push(row.len() as u32);
+        for p in row {
+            s.push((p >> 32) as u32);
+            s.push(p as u32);
+        }
+        s.push(u32::MAX);
+        for p in column {
+            s.push((p >> 32) as u32);
+            s.push(p as u32);
+        }
+        s
+    }
+
+    fn refine_reference(c: &FiniteCategory, col: &mut Vec<u32>) {
+        let m = c.n_arrows();
+        let mut k = n_colours(col);
+        if k == m {
+            return;
+        }
+        loop {
+            let sigs: Vec<Vec<u32>> = c.arrows().map(|a| signature_vec(c, col, a)).collect();
+            let new = rank(&sigs);
+            let k2 = n_colours(&new);
+            *col = new;
+            if k2 == k || k2 == m {
+                return;
+            }
+            k = k2;
+        }
+    }
+
+    #[test]
+    fn the_flat_refinement_gives_the_colours_of_ranking_the_signature_vectors() {
+        let mut cats: Vec<Category> = Vec::new();
+        for arrows in 1..=5 {
+            enumerate(
+                &Options {
+                    arrows,
+                    objects: None,
+                    skeletal: false,
+                },
+                &mut |f| cats.push(f.category().unwrap()),
+            );
+        }
+        cats.extend([cyclic_group(12), product_group(2, 6), product_group(4, 4)]);
+        let mut compared = 0;
+        for c in &cats {
+            let m = c.n_arrows();
+            let start = initial(c);
+            // The initial colouring, and each arrow individualised in it (as the search does).
+            let mut colourings = vec![start.clone()];
+            for a in 0..m {
+                let t = start[a];
+                let mut child: Vec<u32> = start
+                    .iter()
+                    .map(|&x| if x >= t { x + 1 } else { x })
+                    .collect();
+                child[a] = t;
+                colourings.push(child);
+            }
+            for col in colourings {
+                let (mut ours, mut reference) = (col.clone(), col);
+                refine_table(c, &mut ours);
+                refine_reference(c, &mut reference);
+                assert_eq!(ours, reference, "{}", crate::theory::table::to_line(c));
+                compared += 1;
+            }
+        }
+        assert!(compared > 1000, "{compared}");
+    }
 }
