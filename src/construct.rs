@@ -396,8 +396,8 @@ pub fn relabel(
     Ok((checked(r, "a relabelled category"), fun))
 }
 
-/// [`relabel`] on a table, before the check.
-fn relabel_table(
+/// [`relabel`] on a table, before the check (the canonical form checks it by the isomorphism).
+pub(crate) fn relabel_table(
     c: &FiniteCategory,
     obj_perm: &[usize],
     arrow_perm: &[usize],

@@ -47,7 +47,7 @@ pub mod lexmin;
 pub mod refine;
 pub mod search;
 
-use crate::core::functor::{check_isomorphism_until, Functor, IsoWitness};
+use crate::core::functor::{check_isomorphism_until, CheckStopped, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
 use crate::search::budget::{report, Budget, Report};
@@ -171,37 +171,45 @@ impl Canonical {
         source: &Category,
         stop: &dyn Fn() -> bool,
     ) -> Result<(), CanonError> {
-        let inv = |p: &[usize]| {
-            let mut v = vec![0usize; p.len()];
-            for (i, &x) in p.iter().enumerate() {
-                v[x] = i;
-            }
-            v
-        };
-        let (ia, io) = (inv(&self.arrows), inv(&self.objects));
-        let fwd = Functor {
-            objects: self.objects.iter().map(|&x| oid(x)).collect(),
-            arrows: self.arrows.iter().map(|&a| aid(a)).collect(),
-        };
-        let bwd = Functor {
-            objects: io.iter().map(|&x| oid(x)).collect(),
-            arrows: ia.iter().map(|&a| aid(a)).collect(),
-        };
         check_isomorphism_until(
             source,
             &self.category,
-            &IsoWitness {
-                forward: fwd,
-                backward: bwd,
-            },
+            &witness(&self.arrows, &self.objects),
             stop,
         )
-        .map_err(|s| CanonError::OutOfTime {
-            phase: "kernel check of the relabelling",
-            progress: s.to_string(),
-            nodes: self.stats.nodes,
-        })?
+        .map_err(|s| stopped_in_check(s, self.stats.nodes))?
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))
+    }
+}
+
+/// The isomorphism of a relabelling (`arrows[a]`, `objects[x]`: the new labels) and its inverse.
+fn witness(arrows: &[usize], objects: &[usize]) -> IsoWitness {
+    let inv = |p: &[usize]| {
+        let mut v = vec![0usize; p.len()];
+        for (i, &x) in p.iter().enumerate() {
+            v[x] = i;
+        }
+        v
+    };
+    let (ia, io) = (inv(arrows), inv(objects));
+    IsoWitness {
+        forward: Functor {
+            objects: objects.iter().map(|&x| oid(x)).collect(),
+            arrows: arrows.iter().map(|&a| aid(a)).collect(),
+        },
+        backward: Functor {
+            objects: io.iter().map(|&x| oid(x)).collect(),
+            arrows: ia.iter().map(|&a| aid(a)).collect(),
+        },
+    }
+}
+
+/// The error of a kernel check of the relabelling stopped by the deadline.
+fn stopped_in_check(s: CheckStopped, nodes: u64) -> CanonError {
+    CanonError::OutOfTime {
+        phase: "kernel check of the relabelling",
+        progress: s.to_string(),
+        nodes,
     }
 }
 
@@ -286,15 +294,20 @@ fn relabelled(
     budget: &Budget,
 ) -> Result<Canonical, CanonError> {
     report(Report::Phase("re-check"));
-    let (category, _) = crate::construct::relabel(c, &objects, &arrows)
+    let (table, _) = crate::construct::relabel_table(c, &objects, &arrows)
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
-    let cf = Canonical {
+    // The kernel checks the isomorphism from `c` onto the relabelled table once; that makes the
+    // table a category (Category::isomorphic_image_until), with no second check of its axioms.
+    let category = Category::isomorphic_image_until(c, table, &witness(&arrows, &objects), &|| {
+        budget.expired()
+    })
+    .map_err(|s| stopped_in_check(s, stats.nodes))?
+    .map_err(|e| CanonError::WitnessRejected(e.1.to_string()))?;
+    Ok(Canonical {
         arrows,
         objects,
         category,
         certificate,
         stats,
-    };
-    cf.verify_until(c, &|| budget.expired())?;
-    Ok(cf)
+    })
 }

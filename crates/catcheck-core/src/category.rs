@@ -6,8 +6,10 @@
 //!
 //! # The invariant
 //!
-//! Its field is private and its only constructors, [`Category::new`] and
-//! [`Category::check_with`], run the full check, so a function that takes a `Category` can rely
+//! Its field is private and its constructors, [`Category::new`] and [`Category::check_with`],
+//! run the full check, or, for a table with an isomorphism from a `Category` onto it,
+//! [`Category::isomorphic_image_until`] checks the isomorphism (which implies the axioms), so a
+//! function that takes a `Category` can rely
 //! on the table being total on composable pairs, well-typed, unital and associative without
 //! checking again. There is no mutable access: [`Category::table`] and `Deref` give
 //! `&FiniteCategory` only, and [`Category::into_table`] gives the guarantee up. A [`Preorder`]
@@ -38,6 +40,7 @@
 
 use crate::axioms::{check_category, check_category_until, AssocMethod, Report, Stopped};
 use crate::explicit::FiniteCategory;
+use crate::functor::{check_isomorphism_until, CheckStopped, IsoWitness, WitnessError};
 use crate::thin::Preorder;
 use std::fmt;
 use std::ops::Deref;
@@ -107,6 +110,30 @@ impl Category {
             Ok(Category { table })
         } else {
             Err(Box::new(InvalidCategory { table, report }))
+        })
+    }
+
+    /// `table` as a category, because `w` is an isomorphism from the checked category `source`
+    /// onto it: the witness is checked here, by [`check_isomorphism_until`] asking `stop`, and
+    /// the axioms are not checked again, since they follow. (The forward functor `F` is typed
+    /// and maps every composable pair of `source` to a pair of `table` whose composite is
+    /// defined and is `F` of theirs; the backward functor `G` is typed and the round trips are
+    /// identities, so `F` is a bijection on objects and on arrows and every composable pair of
+    /// `table` is `F` of one of `source`; so the composition of `table` is that of `source`
+    /// carried across by `F`, total, well-typed, unital and associative. This is how the
+    /// canonical form builds its relabelled category: one kernel check instead of two.)
+    ///
+    /// `Err` when `stop` said stop; `Ok(Err)`, with the table back and the reason, when `w` is
+    /// not an isomorphism.
+    pub fn isomorphic_image_until(
+        source: &Category,
+        table: FiniteCategory,
+        w: &IsoWitness,
+        stop: &dyn Fn() -> bool,
+    ) -> Result<Result<Category, Box<(FiniteCategory, WitnessError)>>, CheckStopped> {
+        Ok(match check_isomorphism_until(source, &table, w, stop)? {
+            Ok(()) => Ok(Category { table }),
+            Err(e) => Err(Box::new((table, e))),
         })
     }
 
@@ -192,5 +219,87 @@ impl crate::AnyCategory {
             }
             crate::AnyCategory::Thin(p) => Ok(Checked::Thin(p)),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::functor::Functor;
+    use crate::ids::{ArrowId, ObjId};
+
+    /// The cyclic group of order 3 with its arrows numbered by `perm` (`perm[k]` is the id of
+    /// the element k), composition `i + j mod 3` carried across, or broken when `broken`.
+    fn z3(perm: [u32; 3], broken: bool) -> FiniteCategory {
+        let o = ObjId::from_u32(0);
+        let a = |k: u32| ArrowId::from_u32(perm[k as usize]);
+        let mut t = FiniteCategory::new(1, vec![o; 3], vec![o; 3], vec![a(0)]).unwrap();
+        for i in 0..3 {
+            for j in 0..3 {
+                let k = if broken && i == 1 && j == 1 {
+                    1
+                } else {
+                    (i + j) % 3
+                };
+                t.set_composite(a(i), a(j), a(k)).unwrap();
+            }
+        }
+        t
+    }
+
+    fn witness(f: [u32; 3]) -> IsoWitness {
+        let mut g = [0u32; 3];
+        for (i, &x) in f.iter().enumerate() {
+            g[x as usize] = i as u32;
+        }
+        let o = vec![ObjId::from_u32(0)];
+        IsoWitness {
+            forward: Functor {
+                objects: o.clone(),
+                arrows: f.iter().map(|&x| ArrowId::from_u32(x)).collect(),
+            },
+            backward: Functor {
+                objects: o,
+                arrows: g.iter().map(|&x| ArrowId::from_u32(x)).collect(),
+            },
+        }
+    }
+
+    #[test]
+    fn an_isomorphic_image_is_a_category_and_a_wrong_witness_or_table_is_refused() {
+        let source = Category::new(z3([0, 1, 2], false)).unwrap();
+        let never = || false;
+        // Arrows renumbered 0 -> 0, 1 -> 2, 2 -> 1, with the witness of that renumbering.
+        let image = Category::isomorphic_image_until(
+            &source,
+            z3([0, 2, 1], false),
+            &witness([0, 2, 1]),
+            &never,
+        )
+        .unwrap()
+        .unwrap();
+        assert!(Category::new(image.into_table()).is_ok());
+        // The same table with a witness that is not a functor onto it.
+        let bad = witness([0, 1, 2]);
+        let t = z3([0, 2, 1], false);
+        assert!(Category::isomorphic_image_until(&source, t, &bad, &never)
+            .unwrap()
+            .is_err());
+        // A table that is not a category (1 + 1 = 1: not associative, not a group) has no
+        // isomorphism from a category, whatever the witness.
+        let broken = z3([0, 1, 2], true);
+        assert!(Category::new(broken.clone()).is_err());
+        for f in [[0, 1, 2], [0, 2, 1]] {
+            let r = Category::isomorphic_image_until(&source, broken.clone(), &witness(f), &never);
+            assert!(r.unwrap().is_err(), "{f:?}");
+        }
+        // A stop predicate that says stop stops it.
+        let r = Category::isomorphic_image_until(
+            &source,
+            z3([0, 1, 2], false),
+            &witness([0, 1, 2]),
+            &|| true,
+        );
+        assert!(r.is_err());
     }
 }
