@@ -269,7 +269,8 @@ mod tests {
     fn an_isomorphic_image_is_a_category_and_a_wrong_witness_or_table_is_refused() {
         let source = Category::new(z3([0, 1, 2], false)).unwrap();
         let never = || false;
-        // Arrows renumbered 0 -> 0, 1 -> 2, 2 -> 1, with the witness of that renumbering.
+        // Arrows renumbered 0 -> 0, 1 -> 2, 2 -> 1, with the witness of that renumbering (an
+        // automorphism of Z3: the kernel accepts it as an isomorphism onto that table).
         let image = Category::isomorphic_image_until(
             &source,
             z3([0, 2, 1], false),
@@ -279,8 +280,9 @@ mod tests {
         .unwrap()
         .unwrap();
         assert!(Category::new(image.into_table()).is_ok());
-        // The same table with a witness that is not a functor onto it.
-        let bad = witness([0, 1, 2]);
+        // The same table with a witness that is not a functor onto it (a bijection that does
+        // not keep the identity).
+        let bad = witness([1, 0, 2]);
         let t = z3([0, 2, 1], false);
         assert!(Category::isomorphic_image_until(&source, t, &bad, &never)
             .unwrap()
