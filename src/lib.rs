@@ -5,7 +5,8 @@
 //! answers (theory files, search, counts, simulations) and hands its witnesses to the core.
 //!
 //! Search, isomorphism, skeletons, equivalence and canonical forms take checked categories: a
-//! composition table becomes a [`core::Category`] only through the kernel's axiom check, and
+//! composition table becomes a [`core::Category`] only through a kernel check (of its axioms, or
+//! of an isomorphism from a category already checked), and
 //! the constructions of [`construct`] return checked categories.
 //!
 //! ```
