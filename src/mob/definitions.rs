@@ -343,6 +343,36 @@ pub fn robot_report(
     target: Option<(&Preorder, &MonotoneMap)>,
     opts: &Options,
 ) -> Result<RobotReport, MobError> {
+    check_functors(c, r, pr, target)?;
+    let mut out = Vec::new();
+    out.push(control_verdict(c, r, pr, target, opts)?);
+    let (v10, p_iso) = hard_verdict(c, r, pr, opts)?;
+    out.push(v10);
+    let v11 = soft_verdict(c, r, pr, &p_iso, opts)?;
+    let soft = v11.holds;
+    out.push(v11);
+    let Some((t, pt)) = target else {
+        out.extend(not_applicable_verdicts());
+        return Ok(RobotReport {
+            verdicts: out,
+            has_target: false,
+        });
+    };
+    out.extend(critical_verdicts(c, t, pt, soft, opts)?);
+    Ok(RobotReport {
+        verdicts: out,
+        has_target: true,
+    })
+}
+
+/// The first step of [`robot_report`]: `pr` (and the target's projection, when there is one)
+/// must be functors; the first broken arrow is [`MobError::NotAFunctor`].
+fn check_functors(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    target: Option<(&Preorder, &MonotoneMap)>,
+) -> Result<(), MobError> {
     if let Some(v) = check_monotone(c, r, pr, 1).first() {
         return Err(MobError::NotAFunctor {
             part: "robot",
@@ -357,10 +387,19 @@ pub fn robot_report(
             });
         }
     }
-    let ex = opts.examples;
-    let mut out = Vec::new();
+    Ok(())
+}
 
-    // Definition 9.
+/// Definition 9 (control): the sections of `P_robot`, counted by [`sections`]; the one shown
+/// is re-checked by the core (a failure is [`MobError::WitnessRejected`]).
+fn control_verdict(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    target: Option<(&Preorder, &MonotoneMap)>,
+    opts: &Options,
+) -> Result<Verdict, MobError> {
+    let ex = opts.examples;
     let s = sections(c, r, pr, opts.max_section_nodes);
     let v9 = if let Some(rho) = s.empty_fibre {
         verdict(
@@ -368,7 +407,8 @@ pub fn robot_report(
             "control",
             Some(false),
             format!(
-                "does not hold: robot state {} is the projection of no composite state, so P_robot has no section",
+                "does not hold: robot state {} is the projection of no composite state, so \
+                P_robot has no section",
                 r.object_name(rho)
             ),
             Facts::Control {
@@ -417,7 +457,8 @@ pub fn robot_report(
             "sections"
         };
         let drives = if target.is_some() {
-            "; the robot controls the target through s: robot state η puts the target at P_target(s(η))"
+            "; the robot controls the target through s: robot state η puts the target at \
+            P_target(s(η))"
         } else {
             ""
         };
@@ -426,7 +467,8 @@ pub fn robot_report(
             "control",
             Some(true),
             format!(
-                "holds: {count} {plural} s of P_robot (P_robot∘s = Id, re-checked by the core); one: {}{more}{drives}",
+                "holds: {count} {plural} s of P_robot (P_robot∘s = Id, re-checked by the core); \
+                one: {}{more}{drives}",
                 shown.join(", ")
             ),
             Facts::Control {
@@ -440,7 +482,9 @@ pub fn robot_report(
             9,
             "control",
             Some(false),
-            "does not hold: exhaustive search, no functor s with P_robot∘s = Id (every choice of fibres breaks an arrow of Mob(robot))".into(),
+            "does not hold: exhaustive search, no functor s with P_robot∘s = Id (every choice of \
+            fibres breaks an arrow of Mob(robot))"
+                .into(),
             Facts::Control {
                 sections: "0".into(),
                 complete: true,
@@ -463,55 +507,71 @@ pub fn robot_report(
             },
         )
     };
-    out.push(v9);
+    Ok(v9)
+}
 
-    // Definition 10. The projection is tried first: when it is an isomorphism it is the witness.
+/// Definition 10 (hard). The projection is tried first: when it is an isomorphism it is the
+/// witness; otherwise [`thin_isomorphism`] searches on `opts.budget`. Returns the verdict and
+/// the projection's inverse (or why it is not an isomorphism), which Definition 11 reuses.
+fn hard_verdict(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    opts: &Options,
+) -> Result<(Verdict, Result<MonotoneMap, String>), MobError> {
+    let ex = opts.examples;
     let p_iso = projection_is_isomorphism(c, r, pr);
     let v10 = match &p_iso {
-        Ok(g) => Pair::Hard.verdict(
-Some(true),
-format!(
-                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} each; inverse re-checked by the core): {}",
+        Ok(g) => {
+            let detail = format!(
+                "holds: P_robot is an isomorphism Mob(composite) ≅ Mob(robot) ({} each; inverse \
+                re-checked by the core): {}",
                 plural(c.n_objects(), "object"),
                 map_text(c, r, pr, ex)
-            ),
-true,
-witness(c, r, pr, g),
-),
+            );
+            Pair::Hard.verdict(Some(true), detail, true, witness(c, r, pr, g))
+        }
         Err(pwhy) => match thin_isomorphism(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 check_thin_isomorphism(c, r, &f, &g).map_err(|e| {
                     MobError::rejected("the isomorphism found", e.describe(c, r, &f))
                 })?;
-                Pair::Hard.verdict(
-Some(true),
-format!(
-                        "holds: Mob(composite) ≅ Mob(robot) ({} each; isomorphism re-checked by the core): {}; though P_robot itself is not one ({pwhy})",
-                        plural(c.n_objects(), "object"),
-                        map_text(c, r, &f, ex)
-                    ),
-false,
-witness(c, r, &f, &g),
-)
+                let detail = format!(
+                    "holds: Mob(composite) ≅ Mob(robot) ({} each; isomorphism re-checked by the \
+                    core): {}; though P_robot itself is not one ({pwhy})",
+                    plural(c.n_objects(), "object"),
+                    map_text(c, r, &f, ex)
+                );
+                Pair::Hard.verdict(Some(true), detail, false, witness(c, r, &f, &g))
             }
-            Decision::No(why) => Pair::Hard.verdict(
-Some(false),
-format!("does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an isomorphism ({pwhy})"),
-false,
-None,
-),
-            Decision::Undecided(why) => Pair::Hard.verdict(
-None,
-format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})"),
-false,
-None,
-),
+            Decision::No(why) => {
+                let detail = format!(
+                    "does not hold: Mob(composite) ≇ Mob(robot): {why}; P_robot is not an \
+                    isomorphism ({pwhy})"
+                );
+                Pair::Hard.verdict(Some(false), detail, false, None)
+            }
+            Decision::Undecided(why) => {
+                let detail = format!("undecided: {why}; P_robot is not an isomorphism ({pwhy})");
+                Pair::Hard.verdict(None, detail, false, None)
+            }
         },
     };
-    out.push(v10);
+    Ok((v10, p_iso))
+}
 
-    // Definition 11. Likewise: when the projection is an equivalence it is the witness.
-    let p_eq = match &p_iso {
+/// Definition 11 (soft). Likewise: when the projection is an isomorphism (`p_iso`, from
+/// Definition 10) or an equivalence it is the witness; otherwise [`thin_equivalence`] searches
+/// on `opts.budget`.
+fn soft_verdict(
+    c: &Preorder,
+    r: &Preorder,
+    pr: &MonotoneMap,
+    p_iso: &Result<MonotoneMap, String>,
+    opts: &Options,
+) -> Result<Verdict, MobError> {
+    let ex = opts.examples;
+    let p_eq = match p_iso {
         Ok(g) => Ok(g.clone()),
         // On the searches' clock (the test is linear, but a big scene takes seconds).
         Err(_) => thin_functor_is_equivalence_until(c, r, pr, &|| opts.budget.expired()),
@@ -524,74 +584,79 @@ None,
             None,
         ),
         Ok(g) => {
-            crate::core::check_thin_equivalence(c, r, pr, g).map_err(|e| {
-                MobError::rejected("the quasi-inverse found", e.describe(c, r, pr))
-            })?;
-            Pair::Soft.verdict(
-Some(true),
-format!(
-                    "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, essentially surjective; skeletons of {}; quasi-inverse G re-checked by the core, η and ε are reachability facts): G: {}",
-                    plural(c.n_components(), "object"),
-                    map_text(r, c, g, ex)
-                ),
-true,
-witness(c, r, pr, g),
-)
+            crate::core::check_thin_equivalence(c, r, pr, g)
+                .map_err(|e| MobError::rejected("the quasi-inverse found", e.describe(c, r, pr)))?;
+            let detail = format!(
+                "holds: P_robot is an equivalence Mob(composite) ≃ Mob(robot) (full, faithful, \
+                essentially surjective; skeletons of {}; quasi-inverse G re-checked by the core, \
+                η and ε are reachability facts): G: {}",
+                plural(c.n_components(), "object"),
+                map_text(r, c, g, ex)
+            );
+            Pair::Soft.verdict(Some(true), detail, true, witness(c, r, pr, g))
         }
         Err(pwhy) => match thin_equivalence(c, r, &opts.budget)? {
             Decision::Yes((f, g)) => {
                 crate::core::check_thin_equivalence(c, r, &f, &g).map_err(|e| {
                     MobError::rejected("the equivalence found", e.describe(c, r, &f))
                 })?;
-                Pair::Soft.verdict(
-Some(true),
-format!(
-                        "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G re-checked by the core): F: {}; G: {}; though P_robot itself is not an equivalence ({pwhy})",
-                        plural(c.n_components(), "object"),
-                        map_text(c, r, &f, ex),
-                        map_text(r, c, &g, ex)
-                    ),
-false,
-witness(c, r, &f, &g),
-)
+                let detail = format!(
+                    "holds: Mob(composite) ≃ Mob(robot) (isomorphic skeletons of {}; F, G \
+                    re-checked by the core): F: {}; G: {}; though P_robot itself is not an \
+                    equivalence ({pwhy})",
+                    plural(c.n_components(), "object"),
+                    map_text(c, r, &f, ex),
+                    map_text(r, c, &g, ex)
+                );
+                Pair::Soft.verdict(Some(true), detail, false, witness(c, r, &f, &g))
             }
-            Decision::No(why) => Pair::Soft.verdict(
-Some(false),
-format!("does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an equivalence ({pwhy})"),
-false,
-None,
-),
-            Decision::Undecided(why) => Pair::Soft.verdict(
-None,
-format!("undecided: {why}; P_robot is not an equivalence ({pwhy})"),
-false,
-None,
-),
+            Decision::No(why) => {
+                let detail = format!(
+                    "does not hold: Mob(composite) ≄ Mob(robot): {why}; P_robot is not an \
+                    equivalence ({pwhy})"
+                );
+                Pair::Soft.verdict(Some(false), detail, false, None)
+            }
+            Decision::Undecided(why) => {
+                let detail = format!("undecided: {why}; P_robot is not an equivalence ({pwhy})");
+                Pair::Soft.verdict(None, detail, false, None)
+            }
         },
     };
-    let soft = v11.holds;
-    out.push(v11);
+    Ok(v11)
+}
 
-    // Definitions 12-14.
-    let Some((t, pt)) = target else {
-        for (d, n) in [
-            (12u8, "critical state"),
-            (13, "effective"),
-            (14, "effectively soft"),
-        ] {
-            out.push(verdict(
-                d,
-                n,
-                None,
-                "not applicable: needs a composite with a target part".into(),
-                Facts::NotApplicable { applicable: false },
-            ));
-        }
-        return Ok(RobotReport {
-            verdicts: out,
-            has_target: false,
-        });
-    };
+/// Definitions 12-14 without a target part: three verdicts "not applicable".
+fn not_applicable_verdicts() -> Vec<Verdict> {
+    [
+        (12u8, "critical state"),
+        (13, "effective"),
+        (14, "effectively soft"),
+    ]
+    .into_iter()
+    .map(|(d, n)| {
+        verdict(
+            d,
+            n,
+            None,
+            "not applicable: needs a composite with a target part".into(),
+            Facts::NotApplicable { applicable: false },
+        )
+    })
+    .collect()
+}
+
+/// Definitions 12-14 with the target `(t, pt)`: the critical states (12, searched by
+/// [`critical_states_with`] on `opts.budget`), whether every state reaches one (13), and,
+/// with `soft` (the verdict of Definition 11), effective softness (14).
+fn critical_verdicts(
+    c: &Preorder,
+    t: &Preorder,
+    pt: &MonotoneMap,
+    soft: Option<bool>,
+    opts: &Options,
+) -> Result<[Verdict; 3], MobError> {
+    let ex = opts.examples;
     let cs = critical_states_with(c, t, pt, &opts.budget, opts.critical_through_projection)?;
     let n_crit = cs.critical.len();
     let via: usize = cs
@@ -630,7 +695,7 @@ None,
     if let Some(w) = &first_not {
         detail12.push_str(&format!("; not critical, e.g.: {w}"));
     }
-    out.push(verdict(
+    let v12 = verdict(
         12,
         "critical state",
         if n_crit > 0 {
@@ -647,7 +712,7 @@ None,
             through_projection: via,
             examples: first_names(c, &cs.critical),
         },
-    ));
+    );
     let (fail, unknown) = not_reaching(c, &cs);
     let effective = if !fail.is_empty() {
         Some(false)
@@ -669,7 +734,7 @@ None,
             unknown.len()
         ),
     };
-    out.push(verdict(
+    let v13 = verdict(
         13,
         "effective",
         effective,
@@ -678,7 +743,7 @@ None,
             not_reaching: fail.len(),
             examples: first_names(c, &fail),
         },
-    ));
+    );
     let has_crit = if n_crit > 0 {
         Some(true)
     } else if und > 0 {
@@ -686,6 +751,18 @@ None,
     } else {
         Some(false)
     };
+    let v14 = effectively_soft_verdict(soft, has_crit, effective, n_crit);
+    Ok([v12, v13, v14])
+}
+
+/// Definition 14 from the verdicts it combines: `soft` (11), `has_crit` (12), `effective` (13,
+/// shown beside it) and the number of critical states.
+fn effectively_soft_verdict(
+    soft: Option<bool>,
+    has_crit: Option<bool>,
+    effective: Option<bool>,
+    n_crit: usize,
+) -> Verdict {
     let es = match (soft, has_crit) {
         (Some(true), Some(true)) => Some(true),
         (Some(false), _) | (_, Some(false)) => Some(false),
@@ -711,15 +788,11 @@ None,
         ),
         None => format!("undecided ({eff_word})"),
     };
-    out.push(verdict(
+    verdict(
         14,
         "effectively soft",
         es,
         detail14,
         Facts::EffectivelySoft { effective },
-    ));
-    Ok(RobotReport {
-        verdicts: out,
-        has_target: true,
-    })
+    )
 }
