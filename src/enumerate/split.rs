@@ -386,7 +386,7 @@ pub fn census_split_within(
     census: &Census,
     part: Part,
     threads: usize,
-    mut visit: Option<Visit<'_>>,
+    visit: Option<Visit<'_>>,
     progress: &mut dyn FnMut(&Progress),
     budget: &Budget,
 ) -> Result<SplitReport, EnumerateError> {
@@ -411,32 +411,7 @@ pub fn census_split_within(
         stats.by_objects.insert(sh.k, 0);
         stats.skeletal_by_objects.insert(sh.k, 0);
     }
-    for (s, lay) in layouts.iter().enumerate() {
-        let order = lay.group_order();
-        if order > super::fill::MAX_GROUP as u128 {
-            return Err(EnumerateError::GroupTooLarge {
-                objects: shs[s].k,
-                order,
-            });
-        }
-    }
-    // The size of the group tables, from the shapes alone, before any is built.
-    let mut total: u128 = 0;
-    let mut largest = (0usize, 0u128);
-    for (s, lay) in layouts.iter().enumerate() {
-        let b = super::fill::table_bytes(lay);
-        total = total.saturating_add(b);
-        if b > largest.1 {
-            largest = (shs[s].k, b);
-        }
-    }
-    if largest.1 > super::fill::MAX_GROUP_BYTES || total > super::fill::MAX_GROUP_BYTES {
-        return Err(EnumerateError::TablesTooLarge {
-            objects: largest.0,
-            bytes: largest.1,
-            total,
-        });
-    }
+    check_groups(&shs, &layouts)?;
     let plan = plan(&layouts, part.modulus, budget).map_err(out_of_budget)?;
     let total_units = plan.units.len() as u64;
     let top = plan.top;
@@ -454,292 +429,54 @@ pub fn census_split_within(
             stats.nodes += t;
         }
     }
-    // The last unit of each shape in this part, for the progress calls.
-    let mut per_k: BTreeMap<usize, (usize, usize)> = BTreeMap::new();
-    for (s, sh) in shs.iter().enumerate() {
-        if part.owns(s as u64) {
-            per_k.entry(sh.k).or_default().1 += 1;
-        }
-    }
     let threads = threads.max(1);
-    let collect = visit.is_some();
-    let next = AtomicUsize::new(0);
-    // Set by the worker that sees the budget run out: the others stop at their next unit.
-    let halt = AtomicBool::new(false);
-    // The search nodes of the units started so far (for the node limit across workers).
-    let unit_nodes = AtomicU64::new(0);
-    let plan_nodes = stats.nodes;
-    let mut error: Option<EnumerateError> = None;
-    let mut forms: HashSet<Vec<u8>> = HashSet::new();
-    let mut skeleton_forms: BTreeMap<(usize, usize), HashSet<Vec<u8>>> = BTreeMap::new();
-    let mut shape_done = vec![false; shs.len()];
-    // Shapes of this part with no unit of this part are done from the start, in order.
-    let mut remaining = vec![0usize; shs.len()];
-    for u in &units {
-        remaining[u.shape] += 1;
-    }
-    let part_units = units.len() as u64;
-    // Reports the end of shape `s` (`shape_end`), or a unit of shape `s` done.
-    let mut report = |s: usize,
-                      shape_end: bool,
-                      units_done: u64,
-                      found: u64,
-                      per_k: &mut BTreeMap<usize, (usize, usize)>| {
-        if shape_end {
-            if !part.owns(s as u64) || shape_done[s] {
-                return;
-            }
-            shape_done[s] = true;
-            per_k.get_mut(&shs[s].k).expect("counted above").0 += 1;
-        }
-        let (shapes_done, shapes) = per_k.get(&shs[s].k).copied().unwrap_or_default();
-        progress(&Progress {
-            objects: shs[s].k,
-            shapes_done,
-            shapes,
-            units_done,
-            units: part_units,
-            found,
-        });
+    let workers = Workers {
+        census,
+        units: &units,
+        layouts: &layouts,
+        budget,
+        collect: visit.is_some(),
+        next: AtomicUsize::new(0),
+        halt: AtomicBool::new(false),
+        unit_nodes: AtomicU64::new(0),
+        plan_nodes: stats.nodes,
     };
+    let mut merger = Merger::new(&shs, &units, part, stats, visit, progress);
     std::thread::scope(|scope| {
         let (tx, rx) = std::sync::mpsc::channel::<(usize, UnitResult)>();
         for _ in 0..threads.min(units.len().max(1)) {
             let tx = tx.clone();
-            let (units, layouts, next) = (&units, &layouts, &next);
-            let (halt, unit_nodes) = (&halt, &unit_nodes);
-            scope.spawn(move || {
-                let mut cache: Option<(usize, Filler)> = None;
-                loop {
-                    if halt.load(Ordering::Relaxed) {
-                        break;
-                    }
-                    let i = next.fetch_add(1, Ordering::Relaxed);
-                    let Some(unit) = units.get(i) else { break };
-                    let stop = |i: usize, tx: &std::sync::mpsc::Sender<(usize, UnitResult)>| {
-                        halt.store(true, Ordering::Relaxed);
-                        let r = UnitResult {
-                            stopped: true,
-                            ..UnitResult::default()
-                        };
-                        let _ = tx.send((i, r));
-                    };
-                    if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
-                        drop(cache.take()); // the old tables go before the new are built
-                        match Filler::with_budget(&layouts[unit.shape], *budget) {
-                            Some(f) => cache = Some((unit.shape, f)),
-                            None => {
-                                stop(i, &tx);
-                                break;
-                            }
-                        }
-                    }
-                    let (_, filler) = cache.as_mut().expect("just set");
-                    // The node limit: what the units started so far have not used.
-                    let used = plan_nodes + unit_nodes.load(Ordering::Relaxed);
-                    let mut b = *budget;
-                    if let Some(m) = budget.max_nodes {
-                        if used >= m {
-                            stop(i, &tx);
-                            break;
-                        }
-                        b.max_nodes = Some(filler.nodes + (m - used));
-                    }
-                    filler.set_budget(b);
-                    let lay = &layouts[unit.shape];
-                    let mut r = UnitResult::default();
-                    let before = filler.nodes;
-                    filler.run_unit(&unit.path, &mut |tab| {
-                        let s = super::is_skeletal(lay, tab);
-                        if s {
-                            r.skel += 1;
-                        }
-                        if census.options.skeletal && !s {
-                            return;
-                        }
-                        r.count += 1;
-                        if r.error.is_some() {
-                            return;
-                        }
-                        let found = super::Found {
-                            layout: lay,
-                            table: tab,
-                            skeletal: s,
-                        };
-                        let c = match found.category() {
-                            Ok(c) => c,
-                            Err(e) => {
-                                r.error = Some(EnumerateError::NotACategory(e));
-                                return;
-                            }
-                        };
-                        if census.verify {
-                            let f = form(&c).and_then(|f| {
-                                let sk = crate::search::skeleton::skeleton(&c)
-                                    .map_err(EnumerateError::Skeleton)?;
-                                let size = (sk.category.n_arrows(), sk.category.n_objects());
-                                Ok((f, form(&sk.category)?, size))
-                            });
-                            match f {
-                                Ok((form, skeleton, size)) => r.forms.push(UnitForm {
-                                    form,
-                                    skeleton,
-                                    size,
-                                    line: crate::theory::table::to_line(&c),
-                                }),
-                                Err(e) => {
-                                    r.error = Some(e);
-                                    return;
-                                }
-                            }
-                        }
-                        if collect {
-                            r.cats.push(c);
-                        }
-                    });
-                    r.nodes = filler.nodes - before;
-                    unit_nodes.fetch_add(r.nodes, Ordering::Relaxed);
-                    if filler.stopped {
-                        r.stopped = true;
-                        halt.store(true, Ordering::Relaxed);
-                        let _ = tx.send((i, r));
-                        break;
-                    }
-                    if tx.send((i, r)).is_err() {
-                        break;
-                    }
-                }
-            });
+            let workers = &workers;
+            scope.spawn(move || workers.work(tx));
         }
         drop(tx);
         let mut pending: BTreeMap<usize, UnitResult> = BTreeMap::new();
         let mut flushed = 0usize;
-        let mut s_next = 0usize;
-        let mut emit_error: Option<EnumerateError> = None;
-        let mut units_done = 0u64;
-        let mut found = 0u64;
-        let mut stopped_at: Option<usize> = None;
-        let mut flush = |i: usize,
-                         r: UnitResult,
-                         s_next: &mut usize,
-                         per_k: &mut BTreeMap<usize, (usize, usize)>| {
-            if r.stopped || stopped_at.is_some() {
-                // The budget ran out in this unit: it and the units after it are not counted.
-                stopped_at.get_or_insert(i);
-                return;
-            }
-            let sh = units[i].shape;
-            // Shapes before this unit's shape are finished.
-            while *s_next < sh {
-                report(*s_next, true, units_done, found, per_k);
-                *s_next += 1;
-            }
-            let k = shs[sh].k;
-            *stats.by_objects.get_mut(&k).expect("inserted") += r.count;
-            *stats.skeletal_by_objects.get_mut(&k).expect("inserted") += r.skel;
-            stats.nodes += r.nodes;
-            if error.is_some() || emit_error.is_some() {
-                return;
-            }
-            if let Some(e) = r.error {
-                error = Some(e);
-                return;
-            }
-            for UnitForm {
-                form: f,
-                skeleton: sk,
-                size,
-                line,
-            } in r.forms
-            {
-                if !forms.insert(f) {
-                    error = Some(EnumerateError::DuplicateForm(line));
-                    return;
-                }
-                skeleton_forms.entry(size).or_default().insert(sk);
-            }
-            if let Some(v) = visit.as_mut() {
-                for c in &r.cats {
-                    if let Err(e) = v(c) {
-                        emit_error = Some(EnumerateError::Visit(e));
-                        return;
-                    }
-                }
-            }
-            remaining[sh] -= 1;
-            units_done += 1;
-            found += r.count;
-            if remaining[sh] == 0 {
-                report(sh, true, units_done, found, per_k);
-                *s_next = sh + 1;
-            } else {
-                report(sh, false, units_done, found, per_k);
-            }
-        };
         let mut any_stopped = false;
         for (i, r) in rx {
             any_stopped |= r.stopped;
             pending.insert(i, r);
             while let Some(r) = pending.remove(&flushed) {
-                flush(flushed, r, &mut s_next, &mut per_k);
+                merger.flush(flushed, r);
                 flushed += 1;
             }
         }
-        if any_stopped || halt.load(Ordering::Relaxed) {
-            // Units after a stopped one may have finished: only those in order before it count.
-            if error.is_none() && emit_error.is_none() {
-                error = Some(EnumerateError::OutOfBudget {
-                    phase: format!(
-                        "enumerating: {units_done} of {part_units} work units finished in order, {found} categories counted in them"
-                    ),
-                    nodes: stats.nodes,
-                    units_done,
-                    units: part_units,
-                    found,
-                });
-            }
-        } else {
-            while s_next < shs.len() {
-                report(s_next, true, units_done, found, &mut per_k);
-                s_next += 1;
-            }
-        }
-        if error.is_none() {
-            error = emit_error;
-        }
+        merger.finish(any_stopped || workers.halt.load(Ordering::Relaxed));
     });
     let enumeration = start.elapsed();
-    if let Some(e) = error {
+    if let Some(e) = merger.error {
         return Err(e);
     }
+    let stats = merger.stats;
     let verified = if census.verify {
-        let mut missing = 0;
-        for (&(m, k), sks) in &skeleton_forms {
-            missing += if m == opts.arrows {
-                // A skeleton with as many arrows is the category itself, of this run.
-                sks.iter().filter(|f| !forms.contains(*f)).count()
-            } else {
-                let Some(skeletal) = skeletal_forms(m, k, budget)? else {
-                    return Err(EnumerateError::OutOfBudget {
-                        phase: format!(
-                            "verifying: enumerating the skeletal categories with {m} arrows and {k} objects, to find the skeletons among them"
-                        ),
-                        nodes: stats.nodes,
-                        units_done: units.len() as u64,
-                        units: units.len() as u64,
-                        found: stats.by_objects.values().sum(),
-                    });
-                };
-                sks.iter().filter(|f| !skeletal.contains(*f)).count()
-            };
-        }
-        if missing > 0 {
-            return Err(EnumerateError::SkeletonsMissing(missing));
-        }
-        Some(Verified {
-            distinct_forms: forms.len(),
-            distinct_skeletons: skeleton_forms.values().map(HashSet::len).sum(),
-        })
+        Some(verify_skeletons(
+            census,
+            &merger.forms,
+            &merger.skeleton_forms,
+            &stats,
+            units.len() as u64,
+            budget,
+        )?)
     } else {
         None
     };
@@ -756,6 +493,400 @@ pub fn census_split_within(
             units: total_units,
         },
         units_in_part: units.len() as u64,
+    })
+}
+
+/// Before any work in [`census_split_within`]: every shape's layout group must be within the
+/// filler ([`EnumerateError::GroupTooLarge`]), and the size of the group tables, from the
+/// shapes alone, before any is built, within [`super::fill::MAX_GROUP_BYTES`]
+/// ([`EnumerateError::TablesTooLarge`]).
+fn check_groups(shs: &[Shape], layouts: &[Layout]) -> Result<(), EnumerateError> {
+    for (s, lay) in layouts.iter().enumerate() {
+        let order = lay.group_order();
+        if order > super::fill::MAX_GROUP as u128 {
+            return Err(EnumerateError::GroupTooLarge {
+                objects: shs[s].k,
+                order,
+            });
+        }
+    }
+    let mut total: u128 = 0;
+    let mut largest = (0usize, 0u128);
+    for (s, lay) in layouts.iter().enumerate() {
+        let b = super::fill::table_bytes(lay);
+        total = total.saturating_add(b);
+        if b > largest.1 {
+            largest = (shs[s].k, b);
+        }
+    }
+    if largest.1 > super::fill::MAX_GROUP_BYTES || total > super::fill::MAX_GROUP_BYTES {
+        return Err(EnumerateError::TablesTooLarge {
+            objects: largest.0,
+            bytes: largest.1,
+            total,
+        });
+    }
+    Ok(())
+}
+
+/// What the worker threads of [`census_split_within`] share: the units of the part, the
+/// layouts, the work queue and the limits.
+struct Workers<'a> {
+    census: &'a Census,
+    units: &'a [Unit],
+    layouts: &'a [Layout],
+    budget: &'a Budget,
+    /// Whether the categories are kept for the visitor.
+    collect: bool,
+    /// The next unit to take.
+    next: AtomicUsize,
+    /// Set by the worker that sees the budget run out: the others stop at their next unit.
+    halt: AtomicBool,
+    /// The search nodes of the units started so far (for the node limit across workers).
+    unit_nodes: AtomicU64,
+    /// The search nodes above the units (counted against the node limit first).
+    plan_nodes: u64,
+}
+
+impl Workers<'_> {
+    /// One worker: takes units from the queue until there are none left or the budget runs
+    /// out (it then sets `halt`), runs each on a filler of its shape (kept while the shape
+    /// stays the same) within what is left of the node limit, and sends each unit's result,
+    /// with its index, to the calling thread.
+    fn work(&self, tx: std::sync::mpsc::Sender<(usize, UnitResult)>) {
+        let (census, budget, collect) = (self.census, self.budget, self.collect);
+        let mut cache: Option<(usize, Filler)> = None;
+        loop {
+            if self.halt.load(Ordering::Relaxed) {
+                break;
+            }
+            let i = self.next.fetch_add(1, Ordering::Relaxed);
+            let Some(unit) = self.units.get(i) else {
+                break;
+            };
+            let stop = |i: usize, tx: &std::sync::mpsc::Sender<(usize, UnitResult)>| {
+                self.halt.store(true, Ordering::Relaxed);
+                let r = UnitResult {
+                    stopped: true,
+                    ..UnitResult::default()
+                };
+                let _ = tx.send((i, r));
+            };
+            if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
+                drop(cache.take()); // the old tables go before the new are built
+                match Filler::with_budget(&self.layouts[unit.shape], *budget) {
+                    Some(f) => cache = Some((unit.shape, f)),
+                    None => {
+                        stop(i, &tx);
+                        break;
+                    }
+                }
+            }
+            let (_, filler) = cache.as_mut().expect("just set");
+            // The node limit: what the units started so far have not used.
+            let used = self.plan_nodes + self.unit_nodes.load(Ordering::Relaxed);
+            let mut b = *budget;
+            if let Some(m) = budget.max_nodes {
+                if used >= m {
+                    stop(i, &tx);
+                    break;
+                }
+                b.max_nodes = Some(filler.nodes + (m - used));
+            }
+            filler.set_budget(b);
+            let lay = &self.layouts[unit.shape];
+            let mut r = UnitResult::default();
+            let before = filler.nodes;
+            filler.run_unit(&unit.path, &mut |tab| {
+                let s = super::is_skeletal(lay, tab);
+                if s {
+                    r.skel += 1;
+                }
+                if census.options.skeletal && !s {
+                    return;
+                }
+                r.count += 1;
+                if r.error.is_some() {
+                    return;
+                }
+                let found = super::Found {
+                    layout: lay,
+                    table: tab,
+                    skeletal: s,
+                };
+                let c = match found.category() {
+                    Ok(c) => c,
+                    Err(e) => {
+                        r.error = Some(EnumerateError::NotACategory(e));
+                        return;
+                    }
+                };
+                if census.verify {
+                    let f = form(&c).and_then(|f| {
+                        let sk = crate::search::skeleton::skeleton(&c)
+                            .map_err(EnumerateError::Skeleton)?;
+                        let size = (sk.category.n_arrows(), sk.category.n_objects());
+                        Ok((f, form(&sk.category)?, size))
+                    });
+                    match f {
+                        Ok((form, skeleton, size)) => r.forms.push(UnitForm {
+                            form,
+                            skeleton,
+                            size,
+                            line: crate::theory::table::to_line(&c),
+                        }),
+                        Err(e) => {
+                            r.error = Some(e);
+                            return;
+                        }
+                    }
+                }
+                if collect {
+                    r.cats.push(c);
+                }
+            });
+            r.nodes = filler.nodes - before;
+            self.unit_nodes.fetch_add(r.nodes, Ordering::Relaxed);
+            if filler.stopped {
+                r.stopped = true;
+                self.halt.store(true, Ordering::Relaxed);
+                let _ = tx.send((i, r));
+                break;
+            }
+            if tx.send((i, r)).is_err() {
+                break;
+            }
+        }
+    }
+}
+
+/// The calling thread's side of [`census_split_within`]: takes the units' results in unit
+/// order, adds up their counts, checks their forms, hands their categories to the visitor and
+/// reports the progress.
+struct Merger<'a, 'v> {
+    shs: &'a [Shape],
+    units: &'a [Unit],
+    part: Part,
+    /// The number of units of this part.
+    part_units: u64,
+    visit: Option<Visit<'v>>,
+    progress: &'a mut dyn FnMut(&Progress),
+    stats: Stats,
+    /// The first error of a unit (or the budget running out).
+    error: Option<EnumerateError>,
+    /// The first error of the visitor.
+    emit_error: Option<EnumerateError>,
+    forms: HashSet<Vec<u8>>,
+    skeleton_forms: BTreeMap<(usize, usize), HashSet<Vec<u8>>>,
+    shape_done: Vec<bool>,
+    /// The units of each shape not yet merged.
+    remaining: Vec<usize>,
+    /// For each object number, the shapes of this part done and in all, for the progress calls.
+    per_k: BTreeMap<usize, (usize, usize)>,
+    /// The first shape not yet reported finished.
+    s_next: usize,
+    units_done: u64,
+    found: u64,
+    /// The unit in which the budget ran out.
+    stopped_at: Option<usize>,
+}
+
+impl<'a, 'v> Merger<'a, 'v> {
+    /// The merger of the units `units` of part `part`, from `stats` (the counts of the plan).
+    fn new(
+        shs: &'a [Shape],
+        units: &'a [Unit],
+        part: Part,
+        stats: Stats,
+        visit: Option<Visit<'v>>,
+        progress: &'a mut dyn FnMut(&Progress),
+    ) -> Self {
+        // The last unit of each shape in this part, for the progress calls.
+        let mut per_k: BTreeMap<usize, (usize, usize)> = BTreeMap::new();
+        for (s, sh) in shs.iter().enumerate() {
+            if part.owns(s as u64) {
+                per_k.entry(sh.k).or_default().1 += 1;
+            }
+        }
+        // Shapes of this part with no unit of this part are done from the start, in order.
+        let mut remaining = vec![0usize; shs.len()];
+        for u in units {
+            remaining[u.shape] += 1;
+        }
+        Merger {
+            shs,
+            units,
+            part,
+            part_units: units.len() as u64,
+            visit,
+            progress,
+            stats,
+            error: None,
+            emit_error: None,
+            forms: HashSet::new(),
+            skeleton_forms: BTreeMap::new(),
+            shape_done: vec![false; shs.len()],
+            remaining,
+            per_k,
+            s_next: 0,
+            units_done: 0,
+            found: 0,
+            stopped_at: None,
+        }
+    }
+
+    /// Reports the end of shape `s` (`shape_end`), or a unit of shape `s` done.
+    fn report(&mut self, s: usize, shape_end: bool) {
+        if shape_end {
+            if !self.part.owns(s as u64) || self.shape_done[s] {
+                return;
+            }
+            self.shape_done[s] = true;
+            self.per_k.get_mut(&self.shs[s].k).expect("counted above").0 += 1;
+        }
+        let (shapes_done, shapes) = self.per_k.get(&self.shs[s].k).copied().unwrap_or_default();
+        (self.progress)(&Progress {
+            objects: self.shs[s].k,
+            shapes_done,
+            shapes,
+            units_done: self.units_done,
+            units: self.part_units,
+            found: self.found,
+        });
+    }
+
+    /// Merges the result `r` of unit `i` (the units come in order).
+    fn flush(&mut self, i: usize, r: UnitResult) {
+        if r.stopped || self.stopped_at.is_some() {
+            // The budget ran out in this unit: it and the units after it are not counted.
+            self.stopped_at.get_or_insert(i);
+            return;
+        }
+        let sh = self.units[i].shape;
+        // Shapes before this unit's shape are finished.
+        while self.s_next < sh {
+            self.report(self.s_next, true);
+            self.s_next += 1;
+        }
+        let k = self.shs[sh].k;
+        *self.stats.by_objects.get_mut(&k).expect("inserted") += r.count;
+        *self
+            .stats
+            .skeletal_by_objects
+            .get_mut(&k)
+            .expect("inserted") += r.skel;
+        self.stats.nodes += r.nodes;
+        if self.error.is_some() || self.emit_error.is_some() {
+            return;
+        }
+        if let Some(e) = r.error {
+            self.error = Some(e);
+            return;
+        }
+        for UnitForm {
+            form: f,
+            skeleton: sk,
+            size,
+            line,
+        } in r.forms
+        {
+            if !self.forms.insert(f) {
+                self.error = Some(EnumerateError::DuplicateForm(line));
+                return;
+            }
+            self.skeleton_forms.entry(size).or_default().insert(sk);
+        }
+        if let Some(v) = self.visit.as_mut() {
+            for c in &r.cats {
+                if let Err(e) = v(c) {
+                    self.emit_error = Some(EnumerateError::Visit(e));
+                    return;
+                }
+            }
+        }
+        self.remaining[sh] -= 1;
+        self.units_done += 1;
+        self.found += r.count;
+        if self.remaining[sh] == 0 {
+            self.report(sh, true);
+            self.s_next = sh + 1;
+        } else {
+            self.report(sh, false);
+        }
+    }
+
+    /// After the last result: with `stopped` (the budget ran out somewhere) the error says how
+    /// far the run got in order; otherwise the shapes left are reported finished. The error
+    /// of the run, if any, is left in `error`.
+    fn finish(&mut self, stopped: bool) {
+        if stopped {
+            // Units after a stopped one may have finished: only those in order before it count.
+            if self.error.is_none() && self.emit_error.is_none() {
+                let (units_done, part_units, found) =
+                    (self.units_done, self.part_units, self.found);
+                self.error = Some(EnumerateError::OutOfBudget {
+                    phase: format!(
+                        "enumerating: {units_done} of {part_units} work units finished in order, \
+                        {found} categories counted in them"
+                    ),
+                    nodes: self.stats.nodes,
+                    units_done,
+                    units: part_units,
+                    found,
+                });
+            }
+        } else {
+            while self.s_next < self.shs.len() {
+                self.report(self.s_next, true);
+                self.s_next += 1;
+            }
+        }
+        if self.error.is_none() {
+            self.error = self.emit_error.take();
+        }
+    }
+}
+
+/// `--verify` after the enumeration of [`census_split_within`]: every skeleton met (`skeleton_forms`,
+/// by numbers of arrows and objects) is among the skeletal categories of its size (this run's
+/// `forms` for the cell's own number of arrows, a census within `budget` for fewer), else
+/// [`EnumerateError::SkeletonsMissing`].
+fn verify_skeletons(
+    census: &Census,
+    forms: &HashSet<Vec<u8>>,
+    skeleton_forms: &BTreeMap<(usize, usize), HashSet<Vec<u8>>>,
+    stats: &Stats,
+    n_units: u64,
+    budget: &Budget,
+) -> Result<Verified, EnumerateError> {
+    let opts = &census.options;
+    let mut missing = 0;
+    for (&(m, k), sks) in skeleton_forms {
+        missing += if m == opts.arrows {
+            // A skeleton with as many arrows is the category itself, of this run.
+            sks.iter().filter(|f| !forms.contains(*f)).count()
+        } else {
+            let Some(skeletal) = skeletal_forms(m, k, budget)? else {
+                return Err(EnumerateError::OutOfBudget {
+                    phase: format!(
+                        "verifying: enumerating the skeletal categories with {m} arrows and {k} \
+                        objects, to find the skeletons among them"
+                    ),
+                    nodes: stats.nodes,
+                    units_done: n_units,
+                    units: n_units,
+                    found: stats.by_objects.values().sum(),
+                });
+            };
+            sks.iter().filter(|f| !skeletal.contains(*f)).count()
+        };
+    }
+    if missing > 0 {
+        return Err(EnumerateError::SkeletonsMissing(missing));
+    }
+    Ok(Verified {
+        distinct_forms: forms.len(),
+        distinct_skeletons: skeleton_forms.values().map(HashSet::len).sum(),
     })
 }
 
