@@ -219,19 +219,57 @@ pub fn write_fig4(
         &TargetKind::B,
         &mut files,
     )?;
-    let params = |target: TargetKind, smin: u32| Params {
-        unit: cfg.unit,
-        cycles: cfg.cycles,
-        ..Params::paper(target, smin)
-    };
 
     // Panels D and F: 2 targets x 4 S_min.
     let start = std::time::Instant::now();
+    let curves = simulate_curves(cfg, progress)?;
+    let seconds = start.elapsed().as_secs_f64();
+    let cycles_simulated = 8 * (cfg.runs * cfg.cycles) as u64;
+    let cross = [
+        panel_d(&mut files, cfg, 0, &curves[0])?,
+        panel_d(&mut files, cfg, 1, &curves[1])?,
+    ];
+    let identical_until_a = (0..=cfg.cycles)
+        .find(|&t| (1..4).any(|k| curves[0][k].ra_sum[t] != curves[0][0].ra_sum[t]));
+    let (a2, b2) = (&curves[0][0], &curves[1][0]);
+    panel_f(&mut files, cfg, a2, b2)?;
+    panel_g(&mut files, cfg, a2, b2)?;
+    panel_c(&mut files, cfg)?;
+    panel_e(&mut files)?;
+
+    Ok(Fig4Summary {
+        files: files.names(),
+        crossovers_a: cross[0],
+        crossovers_b: cross[1],
+        identical_until_a,
+        ra_a: (a2.ra_mean(0), a2.ra_mean(cfg.cycles)),
+        ra_b: (b2.ra_mean(0), b2.ra_mean(cfg.cycles)),
+        seconds,
+        cycles_simulated,
+    })
+}
+
+/// The paper's parameters for `target` and `smin`, with the height unit and the cycles of
+/// `cfg`.
+fn params(cfg: &Fig4Config, target: TargetKind, smin: u32) -> Params {
+    Params {
+        unit: cfg.unit,
+        cycles: cfg.cycles,
+        ..Params::paper(target, smin)
+    }
+}
+
+/// The simulations behind panels D, F and G: for TARGET A then B, the statistics of
+/// `cfg.runs` runs for `S_min = 2, 3, 4, 5`.
+fn simulate_curves(
+    cfg: &Fig4Config,
+    progress: Option<&Progress>,
+) -> Result<Vec<Vec<Stats>>, GripperError> {
     let mut curves: Vec<Vec<Stats>> = Vec::new();
     for target in [TargetKind::A, TargetKind::B] {
         let mut v = Vec::new();
         for smin in 2..=5 {
-            let m = params(target.clone(), smin).model()?;
+            let m = params(cfg, target.clone(), smin).model()?;
             v.push(simulate::<Incremental>(
                 &m,
                 cfg.seed,
@@ -243,57 +281,68 @@ pub fn write_fig4(
         }
         curves.push(v);
     }
-    let seconds = start.elapsed().as_secs_f64();
-    let cycles_simulated = 8 * (cfg.runs * cfg.cycles) as u64;
+    Ok(curves)
+}
+
+/// Panel D for target `ti` (0: A, `fig4d`; 1: B, `fig4d_b`) from its four curves `v`
+/// (`S_min = 2..5`): the CSV and the chart; returns the crossovers 5→4, 4→3, 3→2.
+fn panel_d(
+    files: &mut FileSet,
+    cfg: &Fig4Config,
+    ti: usize,
+    v: &[Stats],
+) -> Result<[Option<usize>; 3], GripperError> {
     let colors = ["red", "green", "blue", "cyan"];
-    let mut cross = [[None; 3]; 2];
-    for (ti, tname) in ["A", "B"].iter().enumerate() {
-        let v = &curves[ti];
-        cross[ti] = [
-            crossover_int(&v[3].ra_sum, &v[2].ra_sum),
-            crossover_int(&v[2].ra_sum, &v[1].ra_sum),
-            crossover_int(&v[1].ra_sum, &v[0].ra_sum),
-        ];
-        let mut csv = String::from("cycle");
-        for smin in 2..=5 {
-            csv.push_str(&format!(",ra_smin{smin},sem_smin{smin}"));
+    let tname = ["A", "B"][ti];
+    let cross = [
+        crossover_int(&v[3].ra_sum, &v[2].ra_sum),
+        crossover_int(&v[2].ra_sum, &v[1].ra_sum),
+        crossover_int(&v[1].ra_sum, &v[0].ra_sum),
+    ];
+    let mut csv = String::from("cycle");
+    for smin in 2..=5 {
+        csv.push_str(&format!(",ra_smin{smin},sem_smin{smin}"));
+    }
+    csv.push('\n');
+    for t in 0..=cfg.cycles {
+        csv.push_str(&t.to_string());
+        for st in v {
+            csv.push_str(&format!(",{:.8},{:.8}", st.ra_mean(t), st.ra_sem(t)));
         }
         csv.push('\n');
-        for t in 0..=cfg.cycles {
-            csv.push_str(&t.to_string());
-            for st in v {
-                csv.push_str(&format!(",{:.8},{:.8}", st.ra_mean(t), st.ra_sem(t)));
-            }
-            csv.push('\n');
-        }
-        let name = if ti == 0 { "fig4d" } else { "fig4d_b" };
-        write(&mut files, &format!("{name}.csv"), &csv)?;
-        let labels = ["5→4", "4→3", "3→2"];
-        let chart = Chart {
-            title: format!(
-                "Fig. 4{}: R_a, TARGET {tname}, S_max = 7, {} runs",
-                if ti == 0 { "D" } else { "D (B)" },
-                cfg.runs
-            ),
-            xlabel: "cycle".into(),
-            ylabel: "R_a".into(),
-            series: (0..4)
-                .map(|k| ra_series(&v[k], &format!("S_min = {}", k + 2), colors[k]))
-                .collect(),
-            markers: cross[ti]
-                .iter()
-                .zip(labels)
-                .filter_map(|(c, l)| c.map(|c| (c as f64, format!("{l} at {c}"))))
-                .collect(),
-            ..Chart::default()
-        };
-        write(&mut files, &format!("{name}.svg"), &chart.to_svg())?;
     }
-    let identical_until_a = (0..=cfg.cycles)
-        .find(|&t| (1..4).any(|k| curves[0][k].ra_sum[t] != curves[0][0].ra_sum[t]));
+    let name = if ti == 0 { "fig4d" } else { "fig4d_b" };
+    write(files, &format!("{name}.csv"), &csv)?;
+    let labels = ["5→4", "4→3", "3→2"];
+    let chart = Chart {
+        title: format!(
+            "Fig. 4{}: R_a, TARGET {tname}, S_max = 7, {} runs",
+            if ti == 0 { "D" } else { "D (B)" },
+            cfg.runs
+        ),
+        xlabel: "cycle".into(),
+        ylabel: "R_a".into(),
+        series: (0..4)
+            .map(|k| ra_series(&v[k], &format!("S_min = {}", k + 2), colors[k]))
+            .collect(),
+        markers: cross
+            .iter()
+            .zip(labels)
+            .filter_map(|(c, l)| c.map(|c| (c as f64, format!("{l} at {c}"))))
+            .collect(),
+        ..Chart::default()
+    };
+    write(files, &format!("{name}.svg"), &chart.to_svg())?;
+    Ok(cross)
+}
 
-    // Panel F.
-    let (a2, b2) = (&curves[0][0], &curves[1][0]);
+/// Panel F: mean `R_a` for TARGET A (`a2`) and B (`b2`), `S_min = 2`.
+fn panel_f(
+    files: &mut FileSet,
+    cfg: &Fig4Config,
+    a2: &Stats,
+    b2: &Stats,
+) -> Result<(), GripperError> {
     let mut csv = String::from("cycle,ra_a,sem_a,ra_b,sem_b\n");
     for t in 0..=cfg.cycles {
         csv.push_str(&format!(
@@ -304,7 +353,7 @@ pub fn write_fig4(
             b2.ra_sem(t)
         ));
     }
-    write(&mut files, "fig4f.csv", &csv)?;
+    write(files, "fig4f.csv", &csv)?;
     let chart = Chart {
         title: format!("Fig. 4F: R_a, TARGET A and B, S_min = 2, {} runs", cfg.runs),
         xlabel: "cycle".into(),
@@ -315,11 +364,19 @@ pub fn write_fig4(
         ],
         ..Chart::default()
     };
-    write(&mut files, "fig4f.svg", &chart.to_svg())?;
+    write(files, "fig4f.svg", &chart.to_svg())
+}
 
-    // Panel G: particles, window t-9..t; mean over runs and run 0.
+/// Panel G: particles, window t-9..t; mean over runs (of `a2`, `b2`) and run 0 (simulated
+/// again here).
+fn panel_g(
+    files: &mut FileSet,
+    cfg: &Fig4Config,
+    a2: &Stats,
+    b2: &Stats,
+) -> Result<(), GripperError> {
     let run0 = |target: TargetKind| -> Result<Vec<f64>, GripperError> {
-        let m = params(target, 2).model()?;
+        let m = params(cfg, target, 2).model()?;
         let mut sim: Sim<Incremental> = Sim::new(&m, cfg.seed, 0);
         let mut v = vec![0.0];
         for _ in 0..cfg.cycles {
@@ -345,7 +402,7 @@ pub fn write_fig4(
             mean_a[t], mean_b[t], r0a[t], r0b[t]
         ));
     }
-    write(&mut files, "fig4g.csv", &csv)?;
+    write(files, "fig4g.csv", &csv)?;
     let pts = |v: &[f64]| {
         v.iter()
             .enumerate()
@@ -365,10 +422,13 @@ pub fn write_fig4(
         ],
         ..Chart::default()
     };
-    write(&mut files, "fig4g.svg", &chart.to_svg())?;
+    write(files, "fig4g.svg", &chart.to_svg())
+}
 
-    // Panel C: snapshots of one run, TARGET B.
-    let m = params(TargetKind::B, 2).model()?;
+/// Panel C: snapshots of one run (run 0), TARGET B, at cycles 0, 50, ..., 3000 (those within
+/// `cfg.cycles`).
+fn panel_c(files: &mut FileSet, cfg: &Fig4Config) -> Result<(), GripperError> {
+    let m = params(cfg, TargetKind::B, 2).model()?;
     let snaps: Vec<usize> = [0usize, 50, 100, 200, 500, 1000, 3000]
         .into_iter()
         .filter(|&c| c <= cfg.cycles)
@@ -395,7 +455,7 @@ pub fn write_fig4(
         }
         csv.push('\n');
     }
-    write(&mut files, "fig4c.csv", &csv)?;
+    write(files, "fig4c.csv", &csv)?;
     let palette = ["#999", "#c8a", "#a6c", "#46c", "#2a8", "#c60", "#d00"];
     let mut series = vec![Series::new(
         "TARGET B",
@@ -426,9 +486,11 @@ pub fn write_fig4(
         series,
         ..Chart::default()
     };
-    write(&mut files, "fig4c.svg", &chart.to_svg())?;
+    write(files, "fig4c.svg", &chart.to_svg())
+}
 
-    // Panel E.
+/// Panel E: the exact numbers of states and transitions of the block model for `S = 0..9`.
+fn panel_e(files: &mut FileSet) -> Result<(), GripperError> {
     let mut csv = String::from("scale,areas,states,transitions,log10_states,log10_transitions\n");
     let mut rows = Vec::new();
     for s in 0..=9u32 {
@@ -441,19 +503,8 @@ pub fn write_fig4(
         csv.push_str(&format!("{s},{m},{st},{tr},{ls:.3},{lt:.3}\n"));
         rows.push((s, m, ls, lt));
     }
-    write(&mut files, "fig4e.csv", &csv)?;
-    write(&mut files, "fig4e.svg", &panel_e_svg(&rows))?;
-
-    Ok(Fig4Summary {
-        files: files.names(),
-        crossovers_a: cross[0],
-        crossovers_b: cross[1],
-        identical_until_a,
-        ra_a: (a2.ra_mean(0), a2.ra_mean(cfg.cycles)),
-        ra_b: (b2.ra_mean(0), b2.ra_mean(cfg.cycles)),
-        seconds,
-        cycles_simulated,
-    })
+    write(files, "fig4e.csv", &csv)?;
+    write(files, "fig4e.svg", &panel_e_svg(&rows))
 }
 
 #[cfg(test)]
