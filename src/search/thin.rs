@@ -266,44 +266,14 @@ pub fn component_isomorphism(
     weighted: bool,
     budget: &Budget,
 ) -> (Matching, SearchStats) {
-    let empty = SearchStats {
-        nodes: 0,
-        found: 0,
-        completion: super::budget::Completion::Complete,
-    };
+    let empty = NO_SEARCH;
     let k = p.n_components();
-    if k != q.n_components() {
-        return (
-            Matching::None(format!(
-                "different numbers of isomorphism classes of objects (strongly connected components): {} and {}",
-                k,
-                q.n_components()
-            )),
-            empty,
-        );
-    }
-    if weighted {
-        let mut a: Vec<usize> = (0..k).map(|c| p.members(c).len()).collect();
-        let mut b: Vec<usize> = (0..k).map(|c| q.members(c).len()).collect();
-        a.sort_unstable();
-        b.sort_unstable();
-        if a != b {
-            return (
-                Matching::None("different multisets of component sizes".to_string()),
-                empty,
-            );
-        }
+    if let Some(why) = size_difference(p, q, weighted) {
+        return (Matching::None(why), empty);
     }
     // Every phase below reads the clock: the popcounts and the Hasse diagram once each, a
     // refinement round on the Hasse diagram once (`O(covers)`), the passes over the
     // reachability relation every [`ROWS_EVERY`] rows.
-    let expired = |phase: String| {
-        let stats = SearchStats {
-            completion: super::budget::Completion::OutOfBudget,
-            ..empty
-        };
-        (Matching::Expired(phase), stats)
-    };
     if budget.expired() {
         return expired(format!("before comparing the {k} components"));
     }
@@ -324,14 +294,6 @@ pub fn component_isomorphism(
             empty,
         );
     }
-    // Refine in lockstep. First on the Hasse diagram (`O(covers)` a round) until the class
-    // count is stable; then, unless the colouring is discrete or nearly so, on the whole
-    // reachability relation as well (`O(reachable pairs)` a round, each round followed by one
-    // on the Hasse diagram) until stable again. Every colour is an isomorphism invariant, so
-    // both phases are sound; the second makes the colouring at least as fine as the
-    // reachability refinement alone would. The class count of `p` decides when to stop; the
-    // colour histograms of `p` and `q` are compared when the phase changes and at the end (a
-    // difference at any round would persist: each colour hashes the previous one).
     if budget.expired() {
         return expired(format!(
             "after the up-set sizes of the {k} components, before their Hasse diagrams"
@@ -349,45 +311,134 @@ pub fn component_isomorphism(
             "after the Hasse diagrams of the {k} components, before colour refinement"
         ));
     }
+    let graphs = (&hp_graph, &hq_graph);
+    let refined = match refine_colours(p, q, graphs, (&up_p, &up_q), weighted, budget) {
+        Ok(refined) => refined,
+        Err(early) => return early,
+    };
+    match_by_colours(p, q, &refined, graphs, budget)
+}
+
+/// The statistics of an answer found without a search.
+const NO_SEARCH: SearchStats = SearchStats {
+    nodes: 0,
+    found: 0,
+    completion: super::budget::Completion::Complete,
+};
+
+/// The answer of [`component_isomorphism`] when the time limit ran out (or the stop flag was
+/// set) in `phase`.
+fn expired(phase: String) -> (Matching, SearchStats) {
+    let stats = SearchStats {
+        completion: super::budget::Completion::OutOfBudget,
+        ..NO_SEARCH
+    };
+    (Matching::Expired(phase), stats)
+}
+
+/// The first step of [`component_isomorphism`]: why `p` and `q` cannot match, from their
+/// numbers of components and (when `weighted`) the multisets of the components' sizes.
+fn size_difference(p: &Preorder, q: &Preorder, weighted: bool) -> Option<String> {
+    let k = p.n_components();
+    if k != q.n_components() {
+        return Some(format!(
+            "different numbers of isomorphism classes of objects (strongly connected components): {} and {}",
+            k,
+            q.n_components()
+        ));
+    }
+    if weighted {
+        let mut a: Vec<usize> = (0..k).map(|c| p.members(c).len()).collect();
+        let mut b: Vec<usize> = (0..k).map(|c| q.members(c).len()).collect();
+        a.sort_unstable();
+        b.sort_unstable();
+        if a != b {
+            return Some("different multisets of component sizes".to_string());
+        }
+    }
+    None
+}
+
+/// The colourings of both sides' components after [`refine_colours`].
+struct Refined {
+    cp: Vec<u64>,
+    cq: Vec<u64>,
+    /// The rounds made.
+    rounds: usize,
+    /// Whether the reachability relation was brought in.
+    on_reachability: bool,
+}
+
+/// Why the colourings `cp` and `cq` show the sides are not isomorphic (different colour
+/// histograms), after `rounds` rounds.
+fn colour_difference(
+    cp: &[u64],
+    cq: &[u64],
+    rounds: usize,
+    on_reachability: bool,
+) -> Option<String> {
+    let (hp, hq) = (hist(cp), hist(cq));
+    (hp != hq).then(|| {
+        let what = if on_reachability {
+            "the Hasse diagram and the reachability relation"
+        } else {
+            "the Hasse diagram"
+        };
+        format!(
+            "colour refinement on {what} separates them after {rounds} rounds ({} and {} colour classes)",
+            hp.len(),
+            hq.len()
+        )
+    })
+}
+
+/// The phase of colour refinement of `k` components, for [`Matching::Expired`].
+fn refining(k: usize, rounds: usize, classes: usize, on_reachability: bool) -> String {
+    format!(
+        "in colour refinement of the {k} components {}, round {} of at most {} ({classes} colour classes so far)",
+        if on_reachability {
+            "on the reachability relation"
+        } else {
+            "on the Hasse diagram"
+        },
+        rounds + 1,
+        2 * k
+    )
+}
+
+/// The colour refinement of [`component_isomorphism`], from the up-set sizes `ups` and on the
+/// Hasse diagrams `graphs`; `Err` is the answer when it separates the sides or the clock runs
+/// out (read once a round, and by the passes over the reachability relation).
+///
+/// Refine in lockstep. First on the Hasse diagram (`O(covers)` a round) until the class
+/// count is stable; then, unless the colouring is discrete or nearly so, on the whole
+/// reachability relation as well (`O(reachable pairs)` a round, each round followed by one
+/// on the Hasse diagram) until stable again. Every colour is an isomorphism invariant, so
+/// both phases are sound; the second makes the colouring at least as fine as the
+/// reachability refinement alone would. The class count of `p` decides when to stop; the
+/// colour histograms of `p` and `q` are compared when the phase changes and at the end (a
+/// difference at any round would persist: each colour hashes the previous one).
+fn refine_colours(
+    p: &Preorder,
+    q: &Preorder,
+    (hp_graph, hq_graph): (&Covers, &Covers),
+    (up_p, up_q): (&[u32], &[u32]),
+    weighted: bool,
+    budget: &Budget,
+) -> Result<Refined, (Matching, SearchStats)> {
+    let k = p.n_components();
     let mut rounds = 0;
-    let mut cp = hasse_initial_colours(p, &hp_graph, &up_p, weighted);
-    let mut cq = hasse_initial_colours(q, &hq_graph, &up_q, weighted);
+    let mut cp = hasse_initial_colours(p, hp_graph, up_p, weighted);
+    let mut cq = hasse_initial_colours(q, hq_graph, up_q, weighted);
     let mut prev = 0;
     let mut on_reachability = false;
-    let differ = |cp: &[u64], cq: &[u64], rounds: usize, on_reachability: bool| {
-        let (hp, hq) = (hist(cp), hist(cq));
-        (hp != hq).then(|| {
-            let what = if on_reachability {
-                "the Hasse diagram and the reachability relation"
-            } else {
-                "the Hasse diagram"
-            };
-            format!(
-                "colour refinement on {what} separates them after {rounds} rounds ({} and {} colour classes)",
-                hp.len(),
-                hq.len()
-            )
-        })
-    };
-    let refining = |rounds: usize, classes: usize, on_reachability: bool| {
-        format!(
-            "in colour refinement of the {k} components {}, round {} of at most {} ({classes} colour classes so far)",
-            if on_reachability {
-                "on the reachability relation"
-            } else {
-                "on the Hasse diagram"
-            },
-            rounds + 1,
-            2 * k
-        )
-    };
     loop {
         let classes = class_count(&cp);
         if classes == k {
             break;
         }
         if budget.expired() {
-            return expired(refining(rounds, classes, on_reachability));
+            return Err(expired(refining(k, rounds, classes, on_reachability)));
         }
         let stable = rounds > 0 && classes == prev;
         // nearly discrete: the search settles the rest cheaply
@@ -397,8 +448,8 @@ pub fn component_isomorphism(
             break;
         }
         if stable {
-            if let Some(why) = differ(&cp, &cq, rounds, on_reachability) {
-                return (Matching::None(why), empty);
+            if let Some(why) = colour_difference(&cp, &cq, rounds, on_reachability) {
+                return Err((Matching::None(why), NO_SEARCH));
             }
             // the Hasse diagram is exhausted: bring in the reachability relation, starting
             // from its round 0 (up- and down-set sizes) combined with the colours so far
@@ -407,7 +458,7 @@ pub fn component_isomorphism(
                 initial_colours(p, weighted, budget),
                 initial_colours(q, weighted, budget),
             ) else {
-                return expired(refining(rounds, classes, on_reachability));
+                return Err(expired(refining(k, rounds, classes, on_reachability)));
             };
             for (x, y) in cp.iter_mut().zip(ip) {
                 *x = mix(*x ^ y.rotate_left(7));
@@ -420,16 +471,43 @@ pub fn component_isomorphism(
         if on_reachability {
             let (Some(rp), Some(rq)) = (refine_round(p, &cp, budget), refine_round(q, &cq, budget))
             else {
-                return expired(refining(rounds, classes, on_reachability));
+                return Err(expired(refining(k, rounds, classes, on_reachability)));
             };
-            cp = hasse_round(&hp_graph, &rp);
-            cq = hasse_round(&hq_graph, &rq);
+            cp = hasse_round(hp_graph, &rp);
+            cq = hasse_round(hq_graph, &rq);
         } else {
-            cp = hasse_round(&hp_graph, &cp);
-            cq = hasse_round(&hq_graph, &cq);
+            cp = hasse_round(hp_graph, &cp);
+            cq = hasse_round(hq_graph, &cq);
         }
         rounds += 1;
     }
+    Ok(Refined {
+        cp,
+        cq,
+        rounds,
+        on_reachability,
+    })
+}
+
+/// The last step of [`component_isomorphism`]: from the refined colourings, the
+/// colour-preserving bijection when every class is one component, else the search of
+/// [`match_components`] among the components of equal colour.
+fn match_by_colours(
+    p: &Preorder,
+    q: &Preorder,
+    refined: &Refined,
+    graphs: (&Covers, &Covers),
+    budget: &Budget,
+) -> (Matching, SearchStats) {
+    let empty = NO_SEARCH;
+    let k = p.n_components();
+    let Refined {
+        cp,
+        cq,
+        rounds,
+        on_reachability,
+    } = refined;
+    let (rounds, on_reachability) = (*rounds, *on_reachability);
     // Both sides' components sorted by colour: equal colour sequences (equal histograms) or
     // not isomorphic; then the runs of equal colour are the classes, aligned on both sides.
     let sorted = |col: &[u64]| -> Vec<(u64, u32)> {
@@ -441,9 +519,9 @@ pub fn component_isomorphism(
         v.sort_unstable();
         v
     };
-    let (sp, sq) = (sorted(&cp), sorted(&cq));
+    let (sp, sq) = (sorted(cp), sorted(cq));
     if sp.iter().zip(&sq).any(|(a, b)| a.0 != b.0) {
-        let why = differ(&cp, &cq, rounds, on_reachability)
+        let why = colour_difference(cp, cq, rounds, on_reachability)
             .expect("different colour sequences are different histograms");
         return (Matching::None(why), empty);
     }
@@ -485,7 +563,7 @@ pub fn component_isomorphism(
     }
     order.sort_unstable();
     let order: Vec<usize> = order.into_iter().map(|x| x.1).collect();
-    let stats = match_components(p, q, &order, &cands, (&hp_graph, &hq_graph), budget);
+    let stats = match_components(p, q, &order, &cands, graphs, budget);
     match stats.0 {
         Some(m) => (Matching::Found(m), stats.1),
         None if stats.1.completion == super::budget::Completion::Complete => (
