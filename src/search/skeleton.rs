@@ -114,26 +114,87 @@ pub fn skeleton_within(
     skeleton_from(c, &props, &mut meter)
 }
 
+/// What a step of [`skeleton_from`] gives: `Err` where the deadline stopped it, `Ok(Err)` when
+/// the kernel rejected what was built.
+type Step<T> = Result<Result<T, SearchError>, SkeletonStopped>;
+
+/// The `?` of a [`Step`] on its inner `Result`: the value, or return `Ok(Err(e))`.
+macro_rules! tri {
+    ($e:expr) => {
+        match $e {
+            Ok(v) => v,
+            Err(e) => return Ok(Err(e)),
+        }
+    };
+}
+
+/// `k of total unit` at `phase`.
+fn stopped_at(phase: &'static str, k: u64, total: u64, unit: &str) -> SkeletonStopped {
+    SkeletonStopped {
+        phase,
+        progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
+    }
+}
+
 /// The rest of [`skeleton_within`], with the arrows' properties.
 fn skeleton_from(
     c: &Category,
     props: &[super::props::ArrowProps],
     meter: &mut Meter<'_>,
-) -> Result<Result<Skeleton, SearchError>, SkeletonStopped> {
-    let m = c.n_arrows() as u64;
-    let of = |phase, k: u64, total: u64, unit: &str| SkeletonStopped {
-        phase,
-        progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
-    };
-    macro_rules! tri {
-        ($e:expr) => {
-            match $e {
-                Ok(v) => v,
-                Err(e) => return Ok(Err(e)),
-            }
-        };
-    }
+) -> Step<Skeleton> {
     report(Report::Phase("skeleton table"));
+    let cl = iso_classes(c, props);
+    let (iso_to_rep, iso_from_rep) = tri!(isos_to_representatives(c, props, &cl, meter)?);
+    let (built, table) = tri!(skeleton_table(c, &cl.reps, meter)?);
+    let budget = meter.budget();
+    let sk = tri!(skeleton_axioms(built, budget)?);
+    let witness = tri!(retraction(
+        c,
+        &cl,
+        &table,
+        &sk,
+        iso_to_rep,
+        &iso_from_rep,
+        meter
+    )?);
+    if meter.budget().expired() {
+        return Err(SkeletonStopped {
+            phase: "kernel check of the equivalence",
+            progress: "not started (the skeleton and its retraction were built)".into(),
+        });
+    }
+    report(Report::Phase("kernel check of the equivalence"));
+    match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
+        Err(s) => {
+            return Err(SkeletonStopped {
+                phase: "kernel check of the equivalence",
+                progress: s.to_string(),
+            })
+        }
+        Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton's equivalence", e))),
+    }
+    Ok(Ok(Skeleton {
+        classes: cl.classes,
+        representatives: cl.reps,
+        category: sk,
+        witness,
+        arrow_in_source: table.arrow_in_source,
+    }))
+}
+
+/// The isomorphism classes of the objects of a category.
+struct Classes {
+    /// The classes, each in object order, in the order of their smallest objects.
+    classes: Vec<Vec<ObjId>>,
+    /// The representative (smallest object) of each class.
+    reps: Vec<ObjId>,
+    /// The class of each object.
+    class_of: Vec<usize>,
+}
+
+/// The isomorphism classes of the objects of `c`: a union-find over the invertible arrows
+/// (`props[a].iso`), each class represented by its smallest object.
+fn iso_classes(c: &Category, props: &[super::props::ArrowProps]) -> Classes {
     let n = c.n_objects();
     let mut parent: Vec<usize> = (0..n).collect();
     for a in c.arrows() {
@@ -161,16 +222,31 @@ fn skeleton_from(
         classes[class_index[r]].push(ObjId::from_u32(x as u32));
     }
     let class_of: Vec<usize> = (0..n).map(|x| class_index[root[x]]).collect();
-    // i_x: x → rep(x), an isomorphism (the identity on representatives).
+    Classes {
+        classes,
+        reps,
+        class_of,
+    }
+}
+
+/// For each object `x`, an isomorphism `i_x: x → rep(x)` (the identity on representatives)
+/// and its inverse, metered by the arrows out of `x` searched.
+fn isos_to_representatives(
+    c: &Category,
+    props: &[super::props::ArrowProps],
+    cl: &Classes,
+    meter: &mut Meter<'_>,
+) -> Step<(Vec<ArrowId>, Vec<ArrowId>)> {
+    let n = c.n_objects();
     let mut iso_to_rep = Vec::with_capacity(n);
     let mut iso_from_rep = Vec::with_capacity(n);
     for x in c.objects() {
-        let r = reps[class_of[x.index()]];
+        let r = cl.reps[cl.class_of[x.index()]];
         let i = if r == x {
             c.identity(x)
         } else {
             if meter.spend(c.outgoing(x).len() as u64) {
-                return Err(of(
+                return Err(stopped_at(
                     "isomorphisms to the representatives",
                     x.index() as u64,
                     n as u64,
@@ -193,7 +269,27 @@ fn skeleton_from(
         iso_to_rep.push(i);
         iso_from_rep.push(inv);
     }
-    // The skeleton: arrows of C between representatives.
+    Ok(Ok((iso_to_rep, iso_from_rep)))
+}
+
+/// Where the skeleton's arrows are in `C` and back.
+struct Table {
+    /// For each arrow of the skeleton, the arrow of `C` it is.
+    arrow_in_source: Vec<ArrowId>,
+    /// For each arrow of `C` between representatives, its index in the skeleton (else
+    /// `u32::MAX`).
+    skel_index: Vec<u32>,
+}
+
+/// The skeleton's table: the arrows of `c` between the representatives `reps`, composed as
+/// in `c` (one meter step per composite looked up), with their names; not yet checked by the
+/// kernel.
+fn skeleton_table(
+    c: &Category,
+    reps: &[ObjId],
+    meter: &mut Meter<'_>,
+) -> Step<(crate::core::FiniteCategory, Table)> {
+    let n = c.n_objects();
     let mut skel_index = vec![u32::MAX; c.n_arrows()];
     let mut arrow_in_source = Vec::new();
     let mut ends = Vec::new();
@@ -260,7 +356,17 @@ fn skeleton_from(
     tri!(sk
         .set_names(Some(onames), Some(anames))
         .map_err(|e| SearchError::rejected("the skeleton's names", e)));
-    let budget = meter.budget();
+    Ok(Ok((
+        sk,
+        Table {
+            arrow_in_source,
+            skel_index,
+        },
+    )))
+}
+
+/// The kernel's check of the skeleton's axioms, on `budget`'s clock.
+fn skeleton_axioms(sk: crate::core::FiniteCategory, budget: &Budget) -> Step<Category> {
     report(Report::Phase("axioms of the skeleton"));
     let sk = match Category::check_until(sk, AssocMethod::Generators, 1, &|| budget.expired()) {
         Err(s) => {
@@ -271,12 +377,27 @@ fn skeleton_from(
         }
         Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton", e))),
     };
+    Ok(Ok(sk))
+}
+
+/// The retraction `R: C → Sk` (`f: x → y` to `i_y ∘ f ∘ i_x⁻¹`, one meter step per arrow), the
+/// inclusion `I`, and the equivalence `(R, I, η = i, ε = 1)`.
+fn retraction(
+    c: &Category,
+    cl: &Classes,
+    table: &Table,
+    sk: &Category,
+    iso_to_rep: Vec<ArrowId>,
+    iso_from_rep: &[ArrowId],
+    meter: &mut Meter<'_>,
+) -> Step<EquivalenceWitness> {
+    let m = c.n_arrows() as u64;
     // Retraction R and inclusion I.
     report(Report::Phase("retraction"));
     let mut r_arrows = Vec::with_capacity(c.n_arrows());
     for f in c.arrows() {
         if meter.spend(1) {
-            return Err(of("retraction", f.index() as u64, m, "arrows"));
+            return Err(stopped_at("retraction", f.index() as u64, m, "arrows"));
         }
         let (x, y) = (c.dom(f), c.cod(f));
         let g = tri!(c
@@ -285,20 +406,20 @@ fn skeleton_from(
             .ok_or_else(|| {
                 SearchError::rejected("the retraction", "a composite of the category is undefined")
             }));
-        r_arrows.push(ArrowId::from_u32(skel_index[g.index()]));
+        r_arrows.push(ArrowId::from_u32(table.skel_index[g.index()]));
     }
     let retraction = Functor {
         objects: c
             .objects()
-            .map(|x| ObjId::from_u32(class_of[x.index()] as u32))
+            .map(|x| ObjId::from_u32(cl.class_of[x.index()] as u32))
             .collect(),
         arrows: r_arrows,
     };
     let inclusion = Functor {
-        objects: reps.clone(),
-        arrows: arrow_in_source.clone(),
+        objects: cl.reps.clone(),
+        arrows: table.arrow_in_source.clone(),
     };
-    let witness = EquivalenceWitness {
+    Ok(Ok(EquivalenceWitness {
         forward: retraction,
         backward: inclusion,
         unit: NaturalTransformation {
@@ -307,28 +428,5 @@ fn skeleton_from(
         counit: NaturalTransformation {
             components: sk.objects().map(|k| sk.identity(k)).collect(),
         },
-    };
-    if meter.budget().expired() {
-        return Err(SkeletonStopped {
-            phase: "kernel check of the equivalence",
-            progress: "not started (the skeleton and its retraction were built)".into(),
-        });
-    }
-    report(Report::Phase("kernel check of the equivalence"));
-    match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
-        Err(s) => {
-            return Err(SkeletonStopped {
-                phase: "kernel check of the equivalence",
-                progress: s.to_string(),
-            })
-        }
-        Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton's equivalence", e))),
-    }
-    Ok(Ok(Skeleton {
-        classes,
-        representatives: reps,
-        category: sk,
-        witness,
-        arrow_in_source,
     }))
 }
