@@ -335,6 +335,29 @@ pub fn functor_category(
             limit: max_arrows,
         });
     }
+    let functors = functor_objects(a, b, max_objects, budget)?;
+    let trans = transformation_arrows(a, b, &functors, max_arrows, budget)?;
+    let cat = composition_table(a, b, &functors, &trans, budget)?;
+    Ok(FunctorCategory {
+        category: cat,
+        functors,
+        transformations: trans,
+    })
+}
+
+/// [`FuncatError::Undecided`]: the clock ran out in `what`, after `so_far` items.
+fn late(what: &'static str, so_far: u64) -> FuncatError {
+    FuncatError::Undecided { what, so_far }
+}
+
+/// The objects of `Fun(a, b)`: every functor (at most `max_objects`, else
+/// [`FuncatError::TooLarge`]), each re-checked by the kernel on `budget`'s clock.
+fn functor_objects(
+    a: &Category,
+    b: &Category,
+    max_objects: u64,
+    budget: &Budget,
+) -> Result<Vec<Functor>, FuncatError> {
     let mut functors: Vec<Functor> = Vec::new();
     let stats = search_unchecked(a, b, &Constraints::default(), budget, |f| {
         if (functors.len() as u64) < max_objects {
@@ -356,7 +379,6 @@ pub fn functor_category(
         });
     }
     // Every phase below reads the clock: the checks and the table every few thousand steps.
-    let late = |what: &'static str, so_far: u64| FuncatError::Undecided { what, so_far };
     for (i, f) in functors.iter().enumerate() {
         if budget.tick(i as u64) {
             return Err(late(
@@ -368,6 +390,19 @@ pub fn functor_category(
             return Err(rejected("a functor found", v.describe(a, b, f)));
         }
     }
+    Ok(functors)
+}
+
+/// The arrows of `Fun(a, b)`: every natural transformation between the `functors` (at most
+/// `max_arrows`, else [`FuncatError::TooLarge`]), as `(source, target, transformation)`, each
+/// re-checked by the kernel on `budget`'s clock.
+fn transformation_arrows(
+    a: &Category,
+    b: &Category,
+    functors: &[Functor],
+    max_arrows: u64,
+    budget: &Budget,
+) -> Result<Vec<(usize, usize, NaturalTransformation)>, FuncatError> {
     let k = functors.len();
     let mut trans: Vec<(usize, usize, NaturalTransformation)> = Vec::new();
     let mut total = 0u64;
@@ -419,6 +454,20 @@ pub fn functor_category(
             ));
         }
     }
+    Ok(trans)
+}
+
+/// The category `Fun(a, b)` on the `functors` and the transformations `trans`: identities,
+/// the table of vertical composites (on `budget`'s clock), the names `F0, ...`, `t0, ...`,
+/// and the kernel's check of the axioms.
+fn composition_table(
+    a: &Category,
+    b: &Category,
+    functors: &[Functor],
+    trans: &[(usize, usize, NaturalTransformation)],
+    budget: &Budget,
+) -> Result<Category, FuncatError> {
+    let k = functors.len();
     let index: HashMap<(usize, usize, Vec<ArrowId>), usize> = trans
         .iter()
         .enumerate()
@@ -500,9 +549,5 @@ pub fn functor_category(
         Err(s) => return Err(late("checking the axioms (in the kernel)", s.done)),
         Ok(r) => r.map_err(|e| rejected("Fun(A, B)", e))?,
     };
-    Ok(FunctorCategory {
-        category: cat,
-        functors,
-        transformations: trans,
-    })
+    Ok(cat)
 }
