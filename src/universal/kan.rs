@@ -24,6 +24,7 @@
 //! undecided answer, never a guess.
 
 use std::collections::HashMap;
+use std::ops::ControlFlow;
 
 use crate::budget::Budget;
 use crate::core::functor::{check_functor, check_natural, Functor, NaturalTransformation};
@@ -108,6 +109,55 @@ pub fn kan_extension(
             )));
         }
     }
+    let (cones, indices) = match pointwise(a, b, c, k, f, side, max_arrows, budget)? {
+        ControlFlow::Continue(found) => found,
+        ControlFlow::Break(answer) => return Ok(answer),
+    };
+    // The legs by (a, h), for each b.
+    let legs: Vec<HashMap<(ObjId, ArrowId), ArrowId>> = indices
+        .iter()
+        .zip(&cones)
+        .map(|(ix, cone)| ix.iter().copied().zip(cone.legs.iter().copied()).collect())
+        .collect();
+    let arrows = arrow_images(b, c, side, &cones, &indices, &legs)?;
+    let functor = Functor {
+        objects: cones.iter().map(|k| k.apex).collect(),
+        arrows,
+    };
+    if let Some(v) = check_functor(bt, ct, &functor, 1).into_iter().next() {
+        return Err(internal(&format!(
+            "the extension is not a functor: {}",
+            v.describe(bt, ct, &functor)
+        )));
+    }
+    let transformation = universal_transformation(a, b, c, k, f, side, &functor, &legs)?;
+    Ok(KanAnswer::Exists(KanExtension {
+        functor,
+        transformation,
+        cones,
+        indices,
+    }))
+}
+
+/// The (co)limit cones and their comma categories' objects, one per object of `B`.
+type Pointwise = (Vec<Cone>, Vec<Vec<(ObjId, ArrowId)>>);
+
+/// The first step of [`kan_extension`]: for each object `y` of `B`, the (co)limit of `F ∘
+/// projection` over the comma category of `y` (within what is left of `budget`'s nodes), and
+/// the comma category's objects `(a, h)` in the order of the legs. `Break` is the answer when
+/// some `y` has none or the budget or the size limit stopped it.
+#[allow(clippy::too_many_arguments)]
+fn pointwise(
+    a: &Category,
+    b: &Category,
+    c: &Category,
+    k: &Functor,
+    f: &Functor,
+    side: Side,
+    max_arrows: usize,
+    budget: &Budget,
+) -> Result<ControlFlow<KanAnswer, Pointwise>, Rejected> {
+    let (bt, ct) = (b.table(), c.table());
     let mut used = 0u64;
     let mut cones = Vec::with_capacity(bt.n_objects());
     let mut indices = Vec::with_capacity(bt.n_objects());
@@ -116,11 +166,13 @@ pub fn kan_extension(
             max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
             deadline: budget.deadline,
         };
-        let undecided = |reason: String, budget: bool| KanAnswer::Undecided {
-            at: y,
-            done: y.index(),
-            reason,
-            budget,
+        let undecided = |reason: String, budget: bool| {
+            ControlFlow::Break(KanAnswer::Undecided {
+                at: y,
+                done: y.index(),
+                reason,
+                budget,
+            })
         };
         let comma = match kan_comma(a, b, k, y, side, max_arrows, &left) {
             Ok(cm) => cm,
@@ -144,21 +196,23 @@ pub fn kan_extension(
         match explicit_limit(&comma.category, c, &d, side, &left)? {
             LimitAnswer::Exists(cone) => cones.push(cone),
             LimitAnswer::NoLimit(why) => {
-                return Ok(KanAnswer::NoExtension {
+                return Ok(ControlFlow::Break(KanAnswer::NoExtension {
                     at: y,
                     reason: why.describe(comma.category.table(), ct, side),
-                })
+                }))
             }
             LimitAnswer::Undecided {
                 cones,
                 refuted,
                 steps,
             } => {
-                return Ok(undecided(format!(
-                    "the budget ran out after {steps} steps of its {}: {cones} {}s tried, {refuted} refuted",
+                let reason = format!(
+                    "the budget ran out after {steps} steps of its {}: {cones} {}s tried, \
+                     {refuted} refuted",
                     side.word(),
                     side.cone_word()
-                ), true))
+                );
+                return Ok(undecided(reason, true));
             }
         }
         indices.push(
@@ -169,12 +223,21 @@ pub fn kan_extension(
                 .collect::<Vec<_>>(),
         );
     }
-    // The legs by (a, h), for each b.
-    let legs: Vec<HashMap<(ObjId, ArrowId), ArrowId>> = indices
-        .iter()
-        .zip(&cones)
-        .map(|(ix, cone)| ix.iter().copied().zip(cone.legs.iter().copied()).collect())
-        .collect();
+    Ok(ControlFlow::Continue((cones, indices)))
+}
+
+/// The extension's image of each arrow `g: y → y'` of `B`: the one arrow between the apexes
+/// that the (co)cones' universal property gives, found among all of them by the conditions
+/// on the legs (exactly one must fit).
+fn arrow_images(
+    b: &Category,
+    c: &Category,
+    side: Side,
+    cones: &[Cone],
+    indices: &[Vec<(ObjId, ArrowId)>],
+    legs: &[HashMap<(ObjId, ArrowId), ArrowId>],
+) -> Result<Vec<ArrowId>, Rejected> {
+    let (bt, ct) = (b.table(), c.table());
     let mut arrows = Vec::with_capacity(bt.n_arrows());
     for g in bt.arrows() {
         let (y, y2) = (bt.dom(g), bt.cod(g));
@@ -225,16 +288,23 @@ pub fn kan_extension(
         }
         arrows.push(fits[0]);
     }
-    let functor = Functor {
-        objects: cones.iter().map(|k| k.apex).collect(),
-        arrows,
-    };
-    if let Some(v) = check_functor(bt, ct, &functor, 1).into_iter().next() {
-        return Err(internal(&format!(
-            "the extension is not a functor: {}",
-            v.describe(bt, ct, &functor)
-        )));
-    }
+    Ok(arrows)
+}
+
+/// The universal transformation `η: F ⇒ Lan_K F ∘ K` (or `ε: Ran_K F ∘ K ⇒ F`): at `x`, the
+/// leg at `(x, 1_{K x})`; re-checked natural by the kernel.
+#[allow(clippy::too_many_arguments)]
+fn universal_transformation(
+    a: &Category,
+    b: &Category,
+    c: &Category,
+    k: &Functor,
+    f: &Functor,
+    side: Side,
+    functor: &Functor,
+    legs: &[HashMap<(ObjId, ArrowId), ArrowId>],
+) -> Result<NaturalTransformation, Rejected> {
+    let (at, bt, ct) = (a.table(), b.table(), c.table());
     let components: Vec<ArrowId> = at
         .objects()
         .map(|x| {
@@ -246,7 +316,7 @@ pub fn kan_extension(
         })
         .collect::<Result<_, _>>()?;
     let transformation = NaturalTransformation { components };
-    let Some(lk) = k.then(&functor) else {
+    let Some(lk) = k.then(functor) else {
         return Err(internal("the extension ∘ K is out of range"));
     };
     let (src, dst) = match side {
@@ -262,12 +332,7 @@ pub fn kan_extension(
             v.describe(at, ct, src, dst, &transformation)
         )));
     }
-    Ok(KanAnswer::Exists(KanExtension {
-        functor,
-        transformation,
-        cones,
-        indices,
-    }))
+    Ok(transformation)
 }
 
 fn internal(m: &str) -> Rejected {
