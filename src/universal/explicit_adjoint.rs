@@ -355,12 +355,83 @@ fn search(
         over[fill[y]] = x;
         fill[y] += 1;
     }
-    let over = |y: ObjId| &over[over_start[y.index()]..over_start[y.index() + 1]];
-    // Scratch counts of factorizations, by arrow of D (reset after each use).
-    let mut count = vec![0u32; dt.n_arrows()];
+    let mut s = Search {
+        ct,
+        dt,
+        f,
+        op,
+        budget,
+        hc,
+        hd,
+        ops,
+        over_start,
+        over,
+        // Scratch counts of factorizations, by arrow of D (reset after each use).
+        count: vec![0u32; dt.n_arrows()],
+    };
     let mut g_objects = Vec::with_capacity(dt.n_objects());
     let mut eps = Vec::with_capacity(dt.n_objects());
     for y in dt.objects() {
+        let (c0, e) = match s.universal_arrow(y, progress)? {
+            Ok(found) => found,
+            Err(no) => return Ok(Err(no)),
+        };
+        g_objects.push(c0);
+        eps.push(e);
+        progress.objects_done += 1;
+    }
+    let (g_arrows, eta) = s.adjoint_arrows(&g_objects, &eps)?;
+    Ok(Ok((
+        Functor {
+            objects: g_objects,
+            arrows: g_arrows,
+        },
+        eps,
+        eta,
+    )))
+}
+
+/// The state of [`search`]: the categories in the view, their hom-sets, the objects of `C`
+/// over each object of `D`, and the operations counted for the clock.
+struct Search<'a> {
+    ct: &'a FiniteCategory,
+    dt: &'a FiniteCategory,
+    f: &'a Functor,
+    op: bool,
+    budget: &'a Budget,
+    hc: Homs<'a>,
+    hd: Homs<'a>,
+    /// The operations so far (the clock is read every few thousand).
+    ops: u64,
+    /// `over[over_start[y]..over_start[y + 1]]`: the objects of `C` over `y`.
+    over_start: Vec<usize>,
+    over: Vec<ObjId>,
+    /// Scratch counts of factorizations, by arrow of D (reset after each use).
+    count: Vec<u32>,
+}
+
+impl Search<'_> {
+    /// A universal arrow `ε_y: F c0 → y` at the object `y` of `D`: the first candidate `(c0,
+    /// e)` through which every arrow `F x → y` factors uniquely, or the candidates tried and
+    /// (the first [`KEPT_REFUTATIONS`] of) their refutations.
+    fn universal_arrow(
+        &mut self,
+        y: ObjId,
+        progress: &mut AdjointProgress,
+    ) -> Result<Result<(ObjId, ArrowId), NoUniversalArrow>, Halt> {
+        let stop = "universal arrows";
+        let Search {
+            f,
+            budget,
+            hc,
+            hd,
+            ops,
+            over_start,
+            over,
+            count,
+            ..
+        } = self;
+        let over = |y: ObjId| &over[over_start[y.index()]..over_start[y.index() + 1]];
         let into = hd.arrows_into(y);
         // The groups of arrows into y by source: (source, range).
         let mut groups: Vec<(ObjId, usize, usize)> = Vec::new();
@@ -388,8 +459,8 @@ fn search(
                                 return Err(Halt::Stopped(stop));
                             }
                             let hs = hc.hom(x, c0);
-                            ops += (hs.len() + fs.len()) as u64;
-                            if budget.tick(ops) || (hs.len() > 4096 && budget.expired()) {
+                            *ops += (hs.len() + fs.len()) as u64;
+                            if budget.tick(*ops) || (hs.len() > 4096 && budget.expired()) {
                                 return Err(Halt::Stopped(stop));
                             }
                             for &h in hs {
@@ -444,60 +515,73 @@ fn search(
                 refutations,
             }));
         };
-        g_objects.push(c0);
-        eps.push(e);
-        progress.objects_done += 1;
+        Ok(Ok((c0, e)))
     }
-    // The unique h: G y → G y' with ε_y' ∘ F h = k ∘ ε_y, for every k: y → y'.
-    let stop = "arrows of the adjoint";
-    // The one h: x → x' with ε_y ∘ F h = target, where ε_y: F x' → y.
-    let mut factor = |x: ObjId, x2: ObjId, e: ArrowId, target: ArrowId| -> Result<ArrowId, Halt> {
-        let hs = hc.hom(x, x2);
-        ops += hs.len() as u64 + 1;
-        if budget.tick(ops) || (hs.len() > 4096 && budget.expired()) {
-            return Err(Halt::Stopped(stop));
+
+    /// From the universal arrows (`G` on objects, `eps`): `G` on arrows and the unit, each
+    /// the one arrow that factors through a universal arrow.
+    fn adjoint_arrows(
+        &mut self,
+        g_objects: &[ObjId],
+        eps: &[ArrowId],
+    ) -> Result<(Vec<ArrowId>, Vec<ArrowId>), Halt> {
+        let Search {
+            ct,
+            dt,
+            f,
+            op,
+            budget,
+            hc,
+            hd,
+            ops,
+            ..
+        } = self;
+        let (ct, dt, f, op, budget) = (*ct, *dt, *f, *op, *budget);
+        // The unique h: G y → G y' with ε_y' ∘ F h = k ∘ ε_y, for every k: y → y'.
+        let stop = "arrows of the adjoint";
+        // The one h: x → x' with ε_y ∘ F h = target, where ε_y: F x' → y.
+        let mut factor =
+            |x: ObjId, x2: ObjId, e: ArrowId, target: ArrowId| -> Result<ArrowId, Halt> {
+                let hs = hc.hom(x, x2);
+                *ops += hs.len() as u64 + 1;
+                if budget.tick(*ops) || (hs.len() > 4096 && budget.expired()) {
+                    return Err(Halt::Stopped(stop));
+                }
+                hs.iter()
+                    .copied()
+                    .find(|&h| hd.compose(e, f.arrows[h.index()]) == Some(target))
+                    .ok_or_else(|| broken("a universal arrow does not factor").into())
+            };
+        let mut g_arrows = Vec::with_capacity(dt.n_arrows());
+        for k in dt.arrows() {
+            let (y, y2) = if op {
+                (dt.cod(k), dt.dom(k))
+            } else {
+                (dt.dom(k), dt.cod(k))
+            };
+            let target = hd
+                .compose(k, eps[y.index()])
+                .ok_or_else(|| broken("k ∘ ε is not composed"))?;
+            g_arrows.push(factor(
+                g_objects[y.index()],
+                g_objects[y2.index()],
+                eps[y2.index()],
+                target,
+            )?);
         }
-        hs.iter()
-            .copied()
-            .find(|&h| hd.compose(e, f.arrows[h.index()]) == Some(target))
-            .ok_or_else(|| broken("a universal arrow does not factor").into())
-    };
-    let mut g_arrows = Vec::with_capacity(dt.n_arrows());
-    for k in dt.arrows() {
-        let (y, y2) = if op {
-            (dt.cod(k), dt.dom(k))
-        } else {
-            (dt.dom(k), dt.cod(k))
-        };
-        let target = hd
-            .compose(k, eps[y.index()])
-            .ok_or_else(|| broken("k ∘ ε is not composed"))?;
-        g_arrows.push(factor(
-            g_objects[y.index()],
-            g_objects[y2.index()],
-            eps[y2.index()],
-            target,
-        )?);
+        // The unit: the one h: x → G F x with ε_{F x} ∘ F h = 1_{F x}.
+        let mut eta = Vec::with_capacity(ct.n_objects());
+        for x in ct.objects() {
+            let fx = f.objects[x.index()];
+            eta.push(
+                factor(x, g_objects[fx.index()], eps[fx.index()], dt.identity(fx)).map_err(
+                    |h| match h {
+                        Halt::Stopped(_) => Halt::Stopped("unit and counit"),
+                        r => r,
+                    },
+                )?,
+            );
+        }
+        Ok((g_arrows, eta))
     }
-    // The unit: the one h: x → G F x with ε_{F x} ∘ F h = 1_{F x}.
-    let mut eta = Vec::with_capacity(ct.n_objects());
-    for x in ct.objects() {
-        let fx = f.objects[x.index()];
-        eta.push(
-            factor(x, g_objects[fx.index()], eps[fx.index()], dt.identity(fx)).map_err(
-                |h| match h {
-                    Halt::Stopped(_) => Halt::Stopped("unit and counit"),
-                    r => r,
-                },
-            )?,
-        );
-    }
-    Ok(Ok((
-        Functor {
-            objects: g_objects,
-            arrows: g_arrows,
-        },
-        eps,
-        eta,
-    )))
 }
