@@ -19,7 +19,10 @@ use crate::core::explicit::FiniteCategory;
 use crate::core::functor::{check_functor_until, check_natural_until};
 use crate::core::thin_functor::{check_monotone_until, check_thin_natural_until};
 use crate::core::CategoryRef;
-use crate::theory::{table, Body, CategoryEntry, Entry, FunctorMap, Kinds, Theory, TheoryError};
+use crate::theory::{
+    table, Body, CategoryEntry, Entry, FunctorEntry, FunctorMap, Kinds, NaturalEntry, Theory,
+    TheoryError,
+};
 use hashbrown::HashSet;
 use serde::Serialize;
 use std::fmt;
@@ -200,25 +203,7 @@ pub fn check_entry_until(
 ) -> Result<Verdict, EntryStopped> {
     let mut v = Verdict::new(e.name.clone(), e.kind());
     match &e.body {
-        Body::Category(ce) => {
-            let c = &ce.category;
-            let r: Report = check_category_until(c, m, limit, stop).map_err(EntryStopped::from)?;
-            v.valid = r.is_valid();
-            for x in &r.violations {
-                v.errors.push(Counterexample::new(
-                    x.kind(),
-                    x.describe(c),
-                    violation_path(ce, x).as_deref(),
-                ));
-            }
-            v.summary = category_summary(c);
-            v.sizes = Sizes {
-                objects: Some(c.n_objects()),
-                arrows: Some(c.n_arrows().to_string()),
-                truncated: Some(r.truncated),
-                ..Sizes::default()
-            };
-        }
+        Body::Category(ce) => return check_category_entry(v, ce, m, limit, stop),
         Body::Thin(p) => {
             v.summary = format!(
                 "thin category, {}, {} arrows, {}",
@@ -233,106 +218,8 @@ pub fn check_entry_until(
                 ..Sizes::default()
             };
         }
-        Body::Functor(fe) => {
-            let (Some(src), Some(dst)) = (t.category_view(&fe.source), t.category_view(&fe.target))
-            else {
-                return Ok(v.fail("unresolved", "source or target missing".into()));
-            };
-            v.summary = format!("functor {} → {}", fe.source, fe.target);
-            if let Some(bad) = invalid_category(&[&fe.source, &fe.target], invalid) {
-                return Ok(v.fail(
-                    "invalid_category",
-                    format!("cannot check: {bad} is not a valid category"),
-                ));
-            }
-            match (&fe.map, src, dst) {
-                (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
-                    let vs = check_functor_until(s, d, f, limit, stop)
-                        .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
-                    for x in vs {
-                        v.push(x.kind(), x.describe(s, d, f));
-                    }
-                }
-                (FunctorMap::Thin(f), CategoryRef::Thin(s), CategoryRef::Thin(d)) => {
-                    let vs = check_monotone_until(s, d, f, limit, stop)
-                        .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
-                    for x in vs {
-                        v.push(x.kind(), x.describe(s, d, f));
-                    }
-                }
-                _ => v.push(
-                    "mismatch",
-                    "functor kind does not match its categories".into(),
-                ),
-            }
-            v.valid = v.errors.is_empty();
-        }
-        Body::Natural(ne) => {
-            let fun = |n: &str| match t.get(n).map(|e| &e.body) {
-                Some(Body::Functor(f)) => Some(f),
-                _ => None,
-            };
-            let (Some(f), Some(g)) = (fun(&ne.source), fun(&ne.target)) else {
-                return Ok(v.fail("unresolved", "source or target functor missing".into()));
-            };
-            v.summary = format!(
-                "natural {} {} ⇒ {} ({} → {})",
-                if ne.iso {
-                    "isomorphism"
-                } else {
-                    "transformation"
-                },
-                ne.source,
-                ne.target,
-                f.source,
-                f.target
-            );
-            if let Some(bad) = invalid_category(&[&f.source, &f.target], invalid) {
-                return Ok(v.fail(
-                    "invalid_category",
-                    format!("cannot check: {bad} is not a valid category"),
-                ));
-            }
-            let (Some(src), Some(dst)) = (t.category_view(&f.source), t.category_view(&f.target))
-            else {
-                return Ok(v.fail("unresolved", "source or target missing".into()));
-            };
-            match (&f.map, &g.map, src, dst, &ne.components) {
-                (
-                    FunctorMap::Explicit(ff),
-                    FunctorMap::Explicit(gg),
-                    CategoryRef::Explicit(s),
-                    CategoryRef::Explicit(d),
-                    Some(tt),
-                ) => {
-                    let vs = check_natural_until(s, d, ff, gg, tt, ne.iso, limit, stop).map_err(
-                        |x| EntryStopped::kernel("natural", "natural transformation", x),
-                    )?;
-                    for x in vs {
-                        v.push(x.kind(), x.describe(s, d, ff, gg, tt));
-                    }
-                }
-                (
-                    FunctorMap::Thin(ff),
-                    FunctorMap::Thin(gg),
-                    CategoryRef::Thin(s),
-                    CategoryRef::Thin(d),
-                    None,
-                ) => {
-                    let vs = check_thin_natural_until(s, d, ff, gg, ne.iso, limit, stop).map_err(
-                        |x| EntryStopped::kernel("natural", "natural transformation", x),
-                    )?;
-                    for x in vs {
-                        v.push(x.kind(), x.describe(s, d, ff));
-                    }
-                }
-                _ => v.push(
-                    "mismatch",
-                    "transformation kind does not match its functors".into(),
-                ),
-            }
-            v.valid = v.errors.is_empty();
-        }
+        Body::Functor(fe) => return check_functor_entry(t, v, fe, limit, invalid, stop),
+        Body::Natural(ne) => return check_natural_entry(t, v, ne, limit, invalid, stop),
         // An added kind summarises and checks its own entries.
         Body::Extension(x) => {
             v.summary = x.summary();
@@ -342,6 +229,153 @@ pub fn check_entry_until(
             v.valid = v.errors.is_empty();
         }
     }
+    Ok(v)
+}
+
+/// The verdict `v` on an explicit category: the kernel's check of its axioms, asking `stop`.
+fn check_category_entry(
+    mut v: Verdict,
+    ce: &CategoryEntry,
+    m: AssocMethod,
+    limit: usize,
+    stop: &dyn Fn() -> bool,
+) -> Result<Verdict, EntryStopped> {
+    let c = &ce.category;
+    let r: Report = check_category_until(c, m, limit, stop).map_err(EntryStopped::from)?;
+    v.valid = r.is_valid();
+    for x in &r.violations {
+        v.errors.push(Counterexample::new(
+            x.kind(),
+            x.describe(c),
+            violation_path(ce, x).as_deref(),
+        ));
+    }
+    v.summary = category_summary(c);
+    v.sizes = Sizes {
+        objects: Some(c.n_objects()),
+        arrows: Some(c.n_arrows().to_string()),
+        truncated: Some(r.truncated),
+        ..Sizes::default()
+    };
+    Ok(v)
+}
+
+/// The verdict `v` on a functor of `t`: its categories must resolve and be valid, then the
+/// kernel's check of the map (explicit or thin), asking `stop`.
+fn check_functor_entry(
+    t: &Theory,
+    mut v: Verdict,
+    fe: &FunctorEntry,
+    limit: usize,
+    invalid: &HashSet<String>,
+    stop: &dyn Fn() -> bool,
+) -> Result<Verdict, EntryStopped> {
+    let (Some(src), Some(dst)) = (t.category_view(&fe.source), t.category_view(&fe.target)) else {
+        return Ok(v.fail("unresolved", "source or target missing".into()));
+    };
+    v.summary = format!("functor {} → {}", fe.source, fe.target);
+    if let Some(bad) = invalid_category(&[&fe.source, &fe.target], invalid) {
+        return Ok(v.fail(
+            "invalid_category",
+            format!("cannot check: {bad} is not a valid category"),
+        ));
+    }
+    match (&fe.map, src, dst) {
+        (FunctorMap::Explicit(f), CategoryRef::Explicit(s), CategoryRef::Explicit(d)) => {
+            let vs = check_functor_until(s, d, f, limit, stop)
+                .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
+            for x in vs {
+                v.push(x.kind(), x.describe(s, d, f));
+            }
+        }
+        (FunctorMap::Thin(f), CategoryRef::Thin(s), CategoryRef::Thin(d)) => {
+            let vs = check_monotone_until(s, d, f, limit, stop)
+                .map_err(|x| EntryStopped::kernel("functor", "functor", x))?;
+            for x in vs {
+                v.push(x.kind(), x.describe(s, d, f));
+            }
+        }
+        _ => v.push(
+            "mismatch",
+            "functor kind does not match its categories".into(),
+        ),
+    }
+    v.valid = v.errors.is_empty();
+    Ok(v)
+}
+
+/// The verdict `v` on a natural transformation of `t`: its functors and their categories must
+/// resolve and be valid, then the kernel's check of the components (explicit or thin),
+/// asking `stop`.
+fn check_natural_entry(
+    t: &Theory,
+    mut v: Verdict,
+    ne: &NaturalEntry,
+    limit: usize,
+    invalid: &HashSet<String>,
+    stop: &dyn Fn() -> bool,
+) -> Result<Verdict, EntryStopped> {
+    let fun = |n: &str| match t.get(n).map(|e| &e.body) {
+        Some(Body::Functor(f)) => Some(f),
+        _ => None,
+    };
+    let (Some(f), Some(g)) = (fun(&ne.source), fun(&ne.target)) else {
+        return Ok(v.fail("unresolved", "source or target functor missing".into()));
+    };
+    v.summary = format!(
+        "natural {} {} ⇒ {} ({} → {})",
+        if ne.iso {
+            "isomorphism"
+        } else {
+            "transformation"
+        },
+        ne.source,
+        ne.target,
+        f.source,
+        f.target
+    );
+    if let Some(bad) = invalid_category(&[&f.source, &f.target], invalid) {
+        return Ok(v.fail(
+            "invalid_category",
+            format!("cannot check: {bad} is not a valid category"),
+        ));
+    }
+    let (Some(src), Some(dst)) = (t.category_view(&f.source), t.category_view(&f.target)) else {
+        return Ok(v.fail("unresolved", "source or target missing".into()));
+    };
+    match (&f.map, &g.map, src, dst, &ne.components) {
+        (
+            FunctorMap::Explicit(ff),
+            FunctorMap::Explicit(gg),
+            CategoryRef::Explicit(s),
+            CategoryRef::Explicit(d),
+            Some(tt),
+        ) => {
+            let vs = check_natural_until(s, d, ff, gg, tt, ne.iso, limit, stop)
+                .map_err(|x| EntryStopped::kernel("natural", "natural transformation", x))?;
+            for x in vs {
+                v.push(x.kind(), x.describe(s, d, ff, gg, tt));
+            }
+        }
+        (
+            FunctorMap::Thin(ff),
+            FunctorMap::Thin(gg),
+            CategoryRef::Thin(s),
+            CategoryRef::Thin(d),
+            None,
+        ) => {
+            let vs = check_thin_natural_until(s, d, ff, gg, ne.iso, limit, stop)
+                .map_err(|x| EntryStopped::kernel("natural", "natural transformation", x))?;
+            for x in vs {
+                v.push(x.kind(), x.describe(s, d, ff));
+            }
+        }
+        _ => v.push(
+            "mismatch",
+            "transformation kind does not match its functors".into(),
+        ),
+    }
+    v.valid = v.errors.is_empty();
     Ok(v)
 }
 
