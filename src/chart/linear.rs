@@ -91,25 +91,74 @@ pub fn side_by_side(charts: &[Chart]) -> String {
     o
 }
 
+/// Where a chart's plot sits and the ranges it shows: the map from data to SVG coordinates.
+struct Frame {
+    /// Left and top margins.
+    l: f64,
+    t: f64,
+    /// The plot's width and height.
+    pw: f64,
+    ph: f64,
+    /// The x range (of `log10 x` on a logarithmic axis) and the padded y range.
+    x0: f64,
+    x1: f64,
+    y0: f64,
+    y1: f64,
+    log_x: bool,
+}
+
+impl Frame {
+    /// `x` on the axis's scale (`log10 x` on a logarithmic axis).
+    #[inline]
+    fn tx(&self, x: f64) -> f64 {
+        if self.log_x {
+            x.log10()
+        } else {
+            x
+        }
+    }
+
+    /// The SVG x of data `x`.
+    #[inline]
+    fn sx(&self, x: f64) -> f64 {
+        self.sxt(self.tx(x))
+    }
+
+    /// The SVG x of `xt`, on the axis's scale already.
+    #[inline]
+    fn sxt(&self, xt: f64) -> f64 {
+        self.l + (xt - self.x0) / (self.x1 - self.x0) * self.pw
+    }
+
+    /// The SVG y of data `y`.
+    #[inline]
+    fn sy(&self, y: f64) -> f64 {
+        self.t + (self.y1 - y) / (self.y1 - self.y0) * self.ph
+    }
+}
+
 impl Chart {
     /// The SVG document.
     pub fn to_svg(&self) -> String {
         side_by_side(std::slice::from_ref(self))
     }
 
-    /// The chart's elements, in coordinates `0..720 × 0..440`.
-    fn draw(&self, o: &mut String) {
+    /// The points of the series that can be drawn.
+    fn drawable_points(&self) -> impl Iterator<Item = &(f64, f64)> {
+        self.series
+            .iter()
+            .flat_map(|s| s.points.iter())
+            .filter(|(x, y)| drawable(*x, *y, self.log_x, false))
+    }
+
+    /// The chart's frame: the ranges of the drawable points (`0..1` when there are none, a
+    /// span of 1 when they are all equal), the y range padded by 5%.
+    fn frame(&self) -> Frame {
         let (w, h) = (W, H);
         let (l, r, t, b) = (80.0, 170.0, 40.0, 55.0);
         let tx = |x: f64| if self.log_x { x.log10() } else { x };
-        let pts = || {
-            self.series
-                .iter()
-                .flat_map(|s| s.points.iter())
-                .filter(|(x, y)| drawable(*x, *y, self.log_x, false))
-        };
         let (mut x0, mut x1, mut y0, mut y1) = (f64::MAX, f64::MIN, f64::MAX, f64::MIN);
-        for &(x, y) in pts() {
+        for &(x, y) in self.drawable_points() {
             x0 = x0.min(tx(x));
             x1 = x1.max(tx(x));
             y0 = y0.min(y);
@@ -128,9 +177,24 @@ impl Chart {
         let (y0, y1) = (y0 - pad, y1 + pad);
         let pw = w - l - r;
         let ph = h - t - b;
-        let sx = |x: f64| l + (tx(x) - x0) / (x1 - x0) * pw;
-        let sxt = |xt: f64| l + (xt - x0) / (x1 - x0) * pw;
-        let sy = |y: f64| t + (y1 - y) / (y1 - y0) * ph;
+        Frame {
+            l,
+            t,
+            pw,
+            ph,
+            x0,
+            x1,
+            y0,
+            y1,
+            log_x: self.log_x,
+        }
+    }
+
+    /// The chart's elements, in coordinates `0..720 × 0..440`.
+    fn draw(&self, o: &mut String) {
+        let h = H;
+        let f = self.frame();
+        let (l, t, pw, ph) = (f.l, f.t, f.pw, f.ph);
         let _ = writeln!(
             o,
             r#"<text x="{}" y="22" text-anchor="middle" font-size="14">{}</text>"#,
@@ -141,11 +205,35 @@ impl Chart {
             o,
             r##"<rect x="{l}" y="{t}" width="{pw}" height="{ph}" fill="none" stroke="#444"/>"##
         );
+        self.draw_ticks(o, &f);
+        let _ = writeln!(
+            o,
+            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
+            l + pw / 2.0,
+            h - 12.0,
+            escape(&self.xlabel)
+        );
+        let _ = writeln!(
+            o,
+            r#"<text x="18" y="{0}" text-anchor="middle" transform="rotate(-90 18 {0})">{1}</text>"#,
+            t + ph / 2.0,
+            escape(&self.ylabel)
+        );
+        self.draw_annotations(o, &f);
+        self.draw_series(o, &f);
+        self.draw_legend(o, &f);
+    }
+
+    /// The y ticks, then the x ticks (at 1, 2 and 5 times each power of ten on a logarithmic
+    /// axis), with their grid lines.
+    fn draw_ticks(&self, o: &mut String, f: &Frame) {
+        let (l, t, pw, ph) = (f.l, f.t, f.pw, f.ph);
+        let (x0, x1, y0, y1) = (f.x0, f.x1, f.y0, f.y1);
         // y ticks
         let ys = nice_step(y1 - y0, 6.0);
         let mut v = (y0 / ys).ceil() * ys;
         while v <= y1 + 1e-12 {
-            let y = sy(v);
+            let y = f.sy(v);
             let _ = writeln!(
                 o,
                 r##"<line x1="{l}" y1="{y:.2}" x2="{:.2}" y2="{y:.2}" stroke="#ddd"/><text x="{:.2}" y="{:.2}" text-anchor="end">{}</text>"##,
@@ -161,18 +249,18 @@ impl Chart {
             // ticks at 1, 2 and 5 times each power of ten within the range
             let mut e = x0.floor();
             while e <= x1 + 1e-12 {
-                for f in [1.0f64, 2.0, 5.0] {
-                    let v = e + f.log10();
+                for m in [1.0f64, 2.0, 5.0] {
+                    let v = e + m.log10();
                     if v < x0 - 1e-12 || v > x1 + 1e-12 {
                         continue;
                     }
-                    let x = sxt(v);
+                    let x = f.sxt(v);
                     let _ = writeln!(
                         o,
                         r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#ddd"/><text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"##,
                         t + ph,
                         t + ph + 16.0,
-                        fmt_tick(f * 10f64.powf(e))
+                        fmt_tick(m * 10f64.powf(e))
                     );
                 }
                 e += 1.0;
@@ -180,12 +268,12 @@ impl Chart {
         } else {
             let mut xs = nice_step(x1 - x0, 8.0);
             // whole steps when every x is a whole number (scales, sizes)
-            if xs < 1.0 && pts().all(|(x, _)| x.fract() == 0.0) {
+            if xs < 1.0 && self.drawable_points().all(|(x, _)| x.fract() == 0.0) {
                 xs = 1.0;
             }
             let mut v = (x0 / xs).ceil() * xs;
             while v <= x1 + 1e-12 {
-                let x = sxt(v);
+                let x = f.sxt(v);
                 let _ = writeln!(
                     o,
                     r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#ddd"/><text x="{x:.2}" y="{:.2}" text-anchor="middle">{}</text>"##,
@@ -196,24 +284,16 @@ impl Chart {
                 v += xs;
             }
         }
-        let _ = writeln!(
-            o,
-            r#"<text x="{}" y="{}" text-anchor="middle">{}</text>"#,
-            l + pw / 2.0,
-            h - 12.0,
-            escape(&self.xlabel)
-        );
-        let _ = writeln!(
-            o,
-            r#"<text x="18" y="{0}" text-anchor="middle" transform="rotate(-90 18 {0})">{1}</text>"#,
-            t + ph / 2.0,
-            escape(&self.ylabel)
-        );
+    }
+
+    /// The vertical markers and the text labels.
+    fn draw_annotations(&self, o: &mut String, f: &Frame) {
+        let (l, t, pw, ph) = (f.l, f.t, f.pw, f.ph);
         for (mx, label) in &self.markers {
             if !mx.is_finite() {
                 continue;
             }
-            let x = sx(*mx);
+            let x = f.sx(*mx);
             let _ = writeln!(
                 o,
                 r##"<line x1="{x:.2}" y1="{t}" x2="{x:.2}" y2="{:.2}" stroke="#888" stroke-dasharray="3,3"/><text x="{:.2}" y="{:.2}" font-size="10" fill="#555">{}</text>"##,
@@ -227,7 +307,7 @@ impl Chart {
             if !drawable(*x, *y, self.log_x, false) {
                 continue;
             }
-            let (px, py) = (sx(*x), sy(*y));
+            let (px, py) = (f.sx(*x), f.sy(*y));
             let (anchor, dx) = if px > l + pw / 2.0 {
                 ("end", -6.0)
             } else {
@@ -241,6 +321,10 @@ impl Chart {
                 escape(text)
             );
         }
+    }
+
+    /// Each series as a group: its line (a path) and its point markers.
+    fn draw_series(&self, o: &mut String, f: &Frame) {
         for (i, s) in self.series.iter().enumerate() {
             let good = s.drawable(self.log_x, false);
             let _ = writeln!(o, r#"<g class="series" data-series="{i}">"#);
@@ -251,8 +335,8 @@ impl Chart {
                         d,
                         "{}{:.2},{:.2}",
                         if k == 0 { "M" } else { " L" },
-                        sx(*x),
-                        sy(*y)
+                        f.sx(*x),
+                        f.sy(*y)
                     );
                 }
                 let _ = writeln!(
@@ -263,11 +347,16 @@ impl Chart {
             }
             if let Some(m) = s.style.marker() {
                 for (x, y) in &good {
-                    let _ = writeln!(o, "{}", marker_svg(m, sx(*x), sy(*y), &s.color, 2));
+                    let _ = writeln!(o, "{}", marker_svg(m, f.sx(*x), f.sy(*y), &s.color, 2));
                 }
             }
             o.push_str("</g>\n");
         }
+    }
+
+    /// The legend at the right: a sample and the name of each series.
+    fn draw_legend(&self, o: &mut String, f: &Frame) {
+        let (l, t, pw) = (f.l, f.t, f.pw);
         o.push_str("<g class=\"legend\">\n");
         for (i, s) in self.series.iter().enumerate() {
             let ly = t + 10.0 + 18.0 * i as f64;
