@@ -348,6 +348,40 @@ fn witness_stopped(s: crate::functor::CheckStopped) -> Fail {
 fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail> {
     let root = Node::root(doc.root());
     root.only_keys(TOP_KEYS)?;
+    let claim = read_claim(root)?;
+    let (left, right) = read_sides(root, stop)?;
+    let witness = root.require("witness")?;
+    witness.object()?;
+    let keys: &[&str] = match (claim, &left) {
+        (Claim::Functor, _) => &["forward"],
+        (Claim::Equivalence, Checked::Explicit(_)) => &["forward", "backward", "unit", "counit"],
+        _ => &["forward", "backward"],
+    };
+    witness.only_keys(keys)?;
+    match (&left, &right) {
+        (Checked::Explicit(c), Checked::Explicit(d)) => {
+            check_explicit_witness(claim, c, d, witness, stop)?;
+            Ok(Verified {
+                claim,
+                kind: "explicit",
+            })
+        }
+        (Checked::Thin(p), Checked::Thin(q)) => {
+            check_thin_witness(claim, p, q, witness, stop)?;
+            Ok(Verified {
+                claim,
+                kind: "thin",
+            })
+        }
+        // Unreachable after the kind comparison in `read_sides`; refused rather than assumed.
+        _ => Err(root
+            .fail("left and right must both be explicit (\"category\") or both thin")
+            .into()),
+    }
+}
+
+/// The certificate's version (must be 1) and its claim.
+fn read_claim(root: Node<'_, '_>) -> Result<Claim, Fail> {
     let version = root.require("catcheck_certificate")?;
     if version.value.as_u64() != Some(1) {
         return Err(version
@@ -365,6 +399,12 @@ fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail
         .ok_or_else(|| {
             claim_node.expected("the claim \"isomorphism\", \"equivalence\" or \"functor\"")
         })?;
+    Ok(claim)
+}
+
+/// The certificate's `left` and `right` categories, read (with distinct names and of the same
+/// kind) and checked by the kernel, asking `stop`.
+fn read_sides(root: Node<'_, '_>, stop: &dyn Fn() -> bool) -> Result<(Checked, Checked), Fail> {
     let clock = entry::Clock::new(stop);
     let read = |node: Node<'_, '_>| -> Result<(String, AnyCategory), Fail> {
         entry::read_entry_until(node, &clock).map_err(|e| match e {
@@ -411,93 +451,91 @@ fn verify_doc(doc: &tape::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail
     };
     let left = check(Side::Left, left)?;
     let right = check(Side::Right, right)?;
-    let witness = root.require("witness")?;
-    witness.object()?;
-    let keys: &[&str] = match (claim, &left) {
-        (Claim::Functor, _) => &["forward"],
-        (Claim::Equivalence, Checked::Explicit(_)) => &["forward", "backward", "unit", "counit"],
-        _ => &["forward", "backward"],
-    };
-    witness.only_keys(keys)?;
+    Ok((left, right))
+}
+
+/// The kernel's check of the witness of `claim` between explicit categories `c` and `d`,
+/// asking `stop`.
+fn check_explicit_witness(
+    claim: Claim,
+    c: &crate::Category,
+    d: &crate::Category,
+    witness: Node<'_, '_>,
+    stop: &dyn Fn() -> bool,
+) -> Result<(), Fail> {
     let rejected = |r: Rejection| CertError::Rejected(r);
-    match (&left, &right) {
-        (Checked::Explicit(c), Checked::Explicit(d)) => {
-            let forward = functor_of(witness.require("forward")?)?;
-            match claim {
-                Claim::Functor => {
-                    let vs =
-                        check_functor_until(c, d, &forward, 1, stop).map_err(witness_stopped)?;
-                    if let Some(v) = vs.into_iter().next() {
-                        let description = v.describe(c, d, &forward);
-                        return Err(rejected(Rejection::NotAFunctor {
-                            violation: v,
-                            description,
-                        })
-                        .into());
-                    }
-                }
-                Claim::Isomorphism => {
-                    let w = IsoWitness {
-                        forward,
-                        backward: functor_of(witness.require("backward")?)?,
-                    };
-                    check_isomorphism_until(c, d, &w, stop)
-                        .map_err(witness_stopped)?
-                        .map_err(|e| rejected(Rejection::Witness(e)))?;
-                }
-                Claim::Equivalence => {
-                    let w = EquivalenceWitness {
-                        forward,
-                        backward: functor_of(witness.require("backward")?)?,
-                        unit: transformation_of(witness.require("unit")?)?,
-                        counit: transformation_of(witness.require("counit")?)?,
-                    };
-                    check_equivalence_until(c, d, &w, stop)
-                        .map_err(witness_stopped)?
-                        .map_err(|e| rejected(Rejection::Witness(e)))?;
-                }
+    let forward = functor_of(witness.require("forward")?)?;
+    match claim {
+        Claim::Functor => {
+            let vs = check_functor_until(c, d, &forward, 1, stop).map_err(witness_stopped)?;
+            if let Some(v) = vs.into_iter().next() {
+                let description = v.describe(c, d, &forward);
+                return Err(rejected(Rejection::NotAFunctor {
+                    violation: v,
+                    description,
+                })
+                .into());
             }
-            Ok(Verified {
-                claim,
-                kind: "explicit",
-            })
         }
-        (Checked::Thin(p), Checked::Thin(q)) => {
-            let forward = monotone_of(witness.require("forward")?)?;
-            match claim {
-                Claim::Functor => {
-                    let vs =
-                        check_monotone_until(p, q, &forward, 1, stop).map_err(witness_stopped)?;
-                    if let Some(v) = vs.into_iter().next() {
-                        let description = v.describe(p, q, &forward);
-                        return Err(rejected(Rejection::NotMonotone {
-                            violation: v,
-                            description,
-                        })
-                        .into());
-                    }
-                }
-                Claim::Isomorphism | Claim::Equivalence => {
-                    let backward = monotone_of(witness.require("backward")?)?;
-                    let r = if claim == Claim::Isomorphism {
-                        check_thin_isomorphism_until(p, q, &forward, &backward, stop)
-                    } else {
-                        check_thin_equivalence_until(p, q, &forward, &backward, stop)
-                    };
-                    r.map_err(witness_stopped)?
-                        .map_err(|v| rejected(Rejection::ThinWitness(v)))?;
-                }
-            }
-            Ok(Verified {
-                claim,
-                kind: "thin",
-            })
+        Claim::Isomorphism => {
+            let w = IsoWitness {
+                forward,
+                backward: functor_of(witness.require("backward")?)?,
+            };
+            check_isomorphism_until(c, d, &w, stop)
+                .map_err(witness_stopped)?
+                .map_err(|e| rejected(Rejection::Witness(e)))?;
         }
-        // Unreachable after the kind comparison above; refused rather than assumed.
-        _ => Err(root
-            .fail("left and right must both be explicit (\"category\") or both thin")
-            .into()),
+        Claim::Equivalence => {
+            let w = EquivalenceWitness {
+                forward,
+                backward: functor_of(witness.require("backward")?)?,
+                unit: transformation_of(witness.require("unit")?)?,
+                counit: transformation_of(witness.require("counit")?)?,
+            };
+            check_equivalence_until(c, d, &w, stop)
+                .map_err(witness_stopped)?
+                .map_err(|e| rejected(Rejection::Witness(e)))?;
+        }
     }
+    Ok(())
+}
+
+/// The kernel's check of the witness of `claim` between thin categories `p` and `q`, asking
+/// `stop`.
+fn check_thin_witness(
+    claim: Claim,
+    p: &crate::Preorder,
+    q: &crate::Preorder,
+    witness: Node<'_, '_>,
+    stop: &dyn Fn() -> bool,
+) -> Result<(), Fail> {
+    let rejected = |r: Rejection| CertError::Rejected(r);
+    let forward = monotone_of(witness.require("forward")?)?;
+    match claim {
+        Claim::Functor => {
+            let vs = check_monotone_until(p, q, &forward, 1, stop).map_err(witness_stopped)?;
+            if let Some(v) = vs.into_iter().next() {
+                let description = v.describe(p, q, &forward);
+                return Err(rejected(Rejection::NotMonotone {
+                    violation: v,
+                    description,
+                })
+                .into());
+            }
+        }
+        Claim::Isomorphism | Claim::Equivalence => {
+            let backward = monotone_of(witness.require("backward")?)?;
+            let r = if claim == Claim::Isomorphism {
+                check_thin_isomorphism_until(p, q, &forward, &backward, stop)
+            } else {
+                check_thin_equivalence_until(p, q, &forward, &backward, stop)
+            };
+            r.map_err(witness_stopped)?
+                .map_err(|v| rejected(Rejection::ThinWitness(v)))?;
+        }
+    }
+    Ok(())
 }
 
 /// Reads one `"category"` or `"thin"` entry with the verifier's reader: its name and its
