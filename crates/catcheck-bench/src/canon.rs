@@ -20,7 +20,7 @@ use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut
 use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::random::{random_relabel, rng};
 use std::collections::HashMap;
-use std::time::Instant;
+use std::time::{Duration, Instant};
 
 /// Class ids from keys: inputs with equal keys get the same id (numbered by first occurrence).
 fn classes<K: std::hash::Hash + Eq + Clone>(keys: &[K]) -> Vec<usize> {
@@ -45,6 +45,18 @@ fn first_disagreement(a: &[usize], b: &[usize]) -> (usize, usize) {
     (0, 0)
 }
 
+/// A human line: to standard output, or with `--json` (`$json`) to standard error (standard
+/// output is then the one document).
+macro_rules! say {
+    ($json:expr; $($t:tt)*) => {
+        if $json {
+            errln!($($t)*)
+        } else {
+            outln!($($t)*)
+        }
+    };
+}
+
 /// Runs `catcheck-bench canon`.
 pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     if a.arrows > MAX_ARROWS.min(8) {
@@ -53,30 +65,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             a.arrows
         )));
     }
-    let mut sources: Vec<(String, Category)> = Vec::new();
-    let mut invalid = None;
-    enumerate(
-        &Options {
-            arrows: a.arrows,
-            objects: None,
-            skeletal: false,
-        },
-        &mut |f| match f.category() {
-            Ok(c) => sources.push((format!("n{}#{}", a.arrows, sources.len()), c)),
-            Err(e) => invalid = Some(e.to_string()),
-        },
-    );
-    if let Some(e) = invalid {
-        return Err(BenchError::Library(e));
-    }
-    for n in 2..=a.groups_up_to {
-        sources.push((format!("Z{n}"), cyclic_group(n)));
-        for d in 2..n {
-            if n % d == 0 && d <= n / d {
-                sources.push((format!("Z{d}xZ{}", n / d), product_group(d, n / d)));
-            }
-        }
-    }
+    let sources = sources(&a)?;
     // Z_d x Z_(n/d) is isomorphic to Z_n when gcd = 1: such sources are not distinct classes.
     let mut rng = rng(a.seed);
     let mut inputs: Vec<(usize, Category)> = Vec::new();
@@ -88,17 +77,8 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     }
     // With --json the human lines go to standard error: standard output is the one document.
     let json = a.json;
-    macro_rules! say {
-        ($($t:tt)*) => {
-            if json {
-                errln!($($t)*)
-            } else {
-                outln!($($t)*)
-            }
-        };
-    }
     let n_inputs = inputs.len();
-    say!(
+    say!(json;
         "bench canon: {} categories ({} sources with {} arrows{}, {} relabelled copies each)",
         n_inputs,
         sources.len(),
@@ -152,14 +132,14 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     }
     let n_classes = ours_classes.iter().max().map(|&m| m + 1).unwrap_or(0);
     let per = |d: std::time::Duration| d.as_secs_f64() * 1e6 / n_inputs.max(1) as f64;
-    say!(
+    say!(json;
         "{:<28} {:>10} {:>14} {:>9}",
         "tool",
         "total s",
         "µs/category",
         "vs catcheck"
     )?;
-    say!(
+    say!(json;
         "{:<28} {:>10.4} {:>14.2} {:>9}",
         "catcheck canon (in memory)",
         ours_time.as_secs_f64(),
@@ -171,10 +151,71 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
         "catcheck".into(),
         serde_json::json!({"seconds": ours_time.as_secs_f64(), "us_per_category": per(ours_time)}),
     );
+    let skipped = baselines(&a, &inputs, &sources, &expected, ours_time, &mut json_tools)?;
+    say!(json;
+        "answers checked: {n_classes} classes; catcheck{} agree{}, and every relabelling is re-checked by the core",
+        if skipped.is_none() { ", nauty and Traces" } else { "" },
+        if skipped.is_none() { "" } else { "s with the sources" }
+    )?;
+    if a.json {
+        // `class_count` (was `classes`, which is the list of classes in `catcheck skeleton`).
+        crate::print_json(
+            "bench canon",
+            serde_json::json!({"inputs": n_inputs, "class_count": n_classes, "tools": json_tools,
+                "skipped": skipped, "agree": true}),
+        )?;
+    }
+    Ok(EXIT_HOLDS)
+}
+
+/// The source categories: every category with `--arrows` arrows (from the enumerator), then
+/// the abelian groups `Z_n` and `Z_d x Z_(n/d)` up to `--groups-up-to`.
+fn sources(a: &CanonArgs) -> Result<Vec<(String, Category)>, BenchError> {
+    let mut sources: Vec<(String, Category)> = Vec::new();
+    let mut invalid = None;
+    enumerate(
+        &Options {
+            arrows: a.arrows,
+            objects: None,
+            skeletal: false,
+        },
+        &mut |f| match f.category() {
+            Ok(c) => sources.push((format!("n{}#{}", a.arrows, sources.len()), c)),
+            Err(e) => invalid = Some(e.to_string()),
+        },
+    );
+    if let Some(e) = invalid {
+        return Err(BenchError::Library(e));
+    }
+    for n in 2..=a.groups_up_to {
+        sources.push((format!("Z{n}"), cyclic_group(n)));
+        for d in 2..n {
+            if n % d == 0 && d <= n / d {
+                sources.push((format!("Z{d}xZ{}", n / d), product_group(d, n / d)));
+            }
+        }
+    }
+    Ok(sources)
+}
+
+/// nauty and Traces (dreadnaut) on the same inputs, when it is installed: their classes must
+/// be `expected`; their net times (a run that only reads the graphs subtracted) are printed
+/// and recorded in `json_tools`. Returns why they were skipped, if they were.
+fn baselines(
+    a: &CanonArgs,
+    inputs: &[(usize, Category)],
+    sources: &[(String, Category)],
+    expected: &[usize],
+    ours_time: Duration,
+    json_tools: &mut serde_json::Map<String, serde_json::Value>,
+) -> Result<Option<String>, BenchError> {
+    let json = a.json;
+    let n_inputs = inputs.len();
+    let per = |d: Duration| d.as_secs_f64() * 1e6 / n_inputs.max(1) as f64;
     let mut skipped = None;
     match dreadnaut_available(&a.dreadnaut) {
         Err(why) => {
-            say!("nauty and Traces skipped: {why}")?;
+            say!(json; "nauty and Traces skipped: {why}")?;
             skipped = Some(why.to_string());
         }
         Ok(()) => {
@@ -200,7 +241,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                     )));
                 }
                 let net = d.saturating_sub(reading);
-                say!(
+                say!(json;
                     "{:<28} {:>10.4} {:>14.2} {:>9.2}",
                     format!("{name} (dreadnaut, net)"),
                     net.as_secs_f64(),
@@ -213,7 +254,7 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
                         "us_per_category": per(net)}),
                 );
             }
-            say!(
+            say!(json;
                 "(graphs: {} vertices in all, encoded in {:.4} s, not counted; net = dreadnaut's wall time minus a run that only reads the same graphs, {:.4} s)",
                 vertices,
                 enc.as_secs_f64(),
@@ -221,18 +262,5 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
             )?;
         }
     }
-    say!(
-        "answers checked: {n_classes} classes; catcheck{} agree{}, and every relabelling is re-checked by the core",
-        if skipped.is_none() { ", nauty and Traces" } else { "" },
-        if skipped.is_none() { "" } else { "s with the sources" }
-    )?;
-    if a.json {
-        // `class_count` (was `classes`, which is the list of classes in `catcheck skeleton`).
-        crate::print_json(
-            "bench canon",
-            serde_json::json!({"inputs": n_inputs, "class_count": n_classes, "tools": json_tools,
-                "skipped": skipped, "agree": true}),
-        )?;
-    }
-    Ok(EXIT_HOLDS)
+    Ok(skipped)
 }

@@ -7,7 +7,7 @@
 
 use crate::args::GripperArgs;
 use crate::error::{library, BenchError};
-use catcheck::gripper::{simulate, Incremental, Keep, Params, Progress, TargetKind};
+use catcheck::gripper::{simulate, Incremental, Keep, Params, Progress, Stats, TargetKind};
 use catcheck::progress::Bar;
 use catcheck::status::{EXIT_FAILS, EXIT_HOLDS};
 use std::path::Path;
@@ -96,6 +96,26 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
         ])
         .output();
     bar.finish();
+    let code = numpy_record(&a, np, &script, &stn, (cps1, cpsn, cpu_cps1), &mut out);
+    if a.json {
+        crate::print_json("bench gripper", out)?;
+        return Ok(code);
+    }
+    print_text(&a, &out, model.unit, all, (s1, sn), (cps1, cpsn, cpu_cps1))?;
+    Ok(code)
+}
+
+/// The NumPy reference's record for the `--json` document (or why it was skipped), with its
+/// checks: NumPy's mean `R_a` within 4 standard errors of catcheck's (`stn`) at every cycle it
+/// reports; the exit status is [`EXIT_FAILS`] when one fails.
+fn numpy_record(
+    a: &GripperArgs,
+    np: std::io::Result<std::process::Output>,
+    script: &Path,
+    stn: &Stats,
+    (cps1, cpsn, cpu_cps1): (f64, f64, Option<f64>),
+    out: &mut serde_json::Value,
+) -> i32 {
     let mut code = EXIT_HOLDS;
     let numpy: Result<serde_json::Value, String> = match np {
         Err(e) => Err(format!("cannot run {}: {e}", a.python)),
@@ -144,14 +164,23 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
                 "ra_checks": checks});
         }
     }
-    if a.json {
-        crate::print_json("bench gripper", out)?;
-        return Ok(code);
-    }
+    code
+}
+
+/// The text report: the model, catcheck's speeds (`all` threads), NumPy's and the checks, from
+/// the record `out`.
+fn print_text(
+    a: &GripperArgs,
+    out: &serde_json::Value,
+    unit: f64,
+    all: usize,
+    (s1, sn): (f64, f64),
+    (cps1, cpsn, cpu_cps1): (f64, f64, Option<f64>),
+) -> Result<(), BenchError> {
     outln!(
         "gripper, N = 1024, TARGET A, S = {}..7, unit {}, {} cycles per run",
         a.smin,
-        model.unit,
+        unit,
         a.cycles
     )?;
     outln!(
@@ -204,7 +233,7 @@ pub fn run(a: GripperArgs) -> Result<i32, BenchError> {
             }
         }
     }
-    Ok(code)
+    Ok(())
 }
 
 /// This process's CPU time (user + system), from `/proc/self/stat` (Linux; `USER_HZ` = 100

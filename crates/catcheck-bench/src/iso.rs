@@ -188,117 +188,7 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
         ));
     }
     let mut r = rng(a.seed);
-    let orders: &[usize] = if a.quick {
-        &[16, 32, 64]
-    } else {
-        &[16, 32, 64, 128, 256]
-    };
-    let posets: &[usize] = if a.quick {
-        &[50, 200]
-    } else {
-        &[50, 200, 500, 1000, 2000]
-    };
-    let monoids: &[(usize, usize)] = if a.quick {
-        &[(100, 200)]
-    } else {
-        &[(100, 200), (200, 400), (400, 800)]
-    };
-    let blocks: &[usize] = if a.quick { &[4, 6] } else { &[4, 6, 8] };
-    // (m, n, a, b, c): Z_m × Z_n against Z_m ⋊_a Z_n (same element orders, not isomorphic), and
-    // Z_m ⋊_b Z_n ≅ Z_m ⋊_c Z_n (c a power of b prime to n).
-    let two_generated: &[(usize, usize, usize, usize, usize)] = if a.quick {
-        &[(16, 16, 9, 3, 11), (32, 8, 17, 3, 27)]
-    } else {
-        &[
-            (16, 16, 9, 3, 11),
-            (32, 8, 17, 3, 27),
-            (32, 32, 17, 3, 11),
-            (64, 16, 33, 5, 13),
-        ]
-    };
-    let mut cases: Vec<(&'static str, String, Vec<Pair>)> = Vec::new();
-    for &n in orders {
-        let k = n.trailing_zeros() as usize;
-        let g = abelian_group(&vec![2; k]);
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Explicit(g.clone(), relabelled(&mut r, &g)))
-            .collect();
-        cases.push(("group Z2^k", n.to_string(), pairs));
-        let g = abelian_group(&[4, n / 4]);
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Explicit(g.clone(), relabelled(&mut r, &g)))
-            .collect();
-        cases.push(("group Z4 x Z(n/4)", n.to_string(), pairs));
-        let g = dihedral_group(n / 2);
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Explicit(g.clone(), relabelled(&mut r, &g)))
-            .collect();
-        cases.push(("group D(n/2)", n.to_string(), pairs));
-    }
-    for &n in posets {
-        let pairs = (0..a.pairs)
-            .map(|_| {
-                let p = random_poset_with_degree(&mut r, n, 3.0);
-                let q = relabelled_preorder(&mut r, &p);
-                Pair::Thin(p, q)
-            })
-            .collect();
-        cases.push(("poset (thin)", n.to_string(), pairs));
-    }
-    for &(lo, hi) in monoids {
-        let mut pairs = Vec::new();
-        for _ in 0..a.pairs {
-            let m = random_monoid_sized(&mut r, 5, lo, hi).ok_or_else(|| {
-                BenchError::Library(format!("no random monoid of size {lo}..{hi} found"))
-            })?;
-            let m2 = relabelled(&mut r, &m);
-            pairs.push(Pair::Explicit(m, m2));
-        }
-        cases.push(("random monoid", format!("{lo}-{hi} arrows"), pairs));
-    }
-    for &m in blocks {
-        let p = block_model_mob(m, m);
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Thin(p.clone(), relabelled_preorder(&mut r, &p)))
-            .collect();
-        cases.push((
-            "block model Mob (thin)",
-            format!("M=B={m}, {} states", p.n_objects()),
-            pairs,
-        ));
-    }
-    for &(m, n, s, b, c) in two_generated {
-        let semi = |x: usize| {
-            semidirect_cyclic(m, n, x)
-                .ok_or_else(|| BenchError::Library(format!("Z{m} ⋊_{x} Z{n} is not a group")))
-        };
-        let (prod, sd) = (cyclic_product(m, n), semi(s)?);
-        let size = format!("{} ({m}x{n}, a={s})", m * n);
-        for only in [false, true] {
-            let pairs = (0..a.pairs)
-                .map(|_| Pair::NotIso(relabelled(&mut r, &prod), sd.clone(), only))
-                .collect();
-            let family = if only {
-                "group ZmxZn/Zm:Zn gens"
-            } else {
-                "group ZmxZn/Zm:Zn (no)"
-            };
-            cases.push((family, size.clone(), pairs));
-        }
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Explicit(sd.clone(), relabelled(&mut r, &sd)))
-            .collect();
-        cases.push(("group Zm:Zn relabelled", size.clone(), pairs));
-        let (sb, sc) = (semi(b)?, semi(c)?);
-        let pairs = (0..a.pairs)
-            .map(|_| Pair::Explicit(sb.clone(), relabelled(&mut r, &sc)))
-            .collect();
-        cases.push((
-            "group Zm:b Zn/Zm:c Zn",
-            format!("{} ({m}x{n}, {b}/{c})", m * n),
-            pairs,
-        ));
-    }
+    let mut cases = cases(&a, &mut r)?;
     let timeout = Duration::from_secs(a.nauty_timeout);
     if let Some(f) = &a.family {
         cases.retain(|(family, _, _)| family.contains(f.as_str()));
@@ -324,32 +214,7 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
     let bar = Bar::new("catcheck-bench iso", "", cases.len() as u64, "rows", a.json);
     for (family, size, pairs) in &cases {
         bar.set_message(format!("{family} {size}"));
-        let mut row = Row {
-            family,
-            size: size.clone(),
-            pairs: pairs.len(),
-            ours: 0.0,
-            nauty: Some(0.0),
-            traces: Some(0.0),
-        };
-        for p in pairs {
-            row.ours += ours(p)?;
-            let (ga, gb) = match p {
-                Pair::Explicit(x, y) | Pair::NotIso(x, y, _) => {
-                    (category_graph(x), category_graph(y))
-                }
-                Pair::Thin(x, y) => (thin_graph(x), thin_graph(y)),
-            };
-            let expect = p.isomorphic();
-            let n = theirs(&ga, &gb, Engine::Nauty, timeout, expect)?;
-            row.nauty = row.nauty.zip(n).map(|(s, t)| s + t);
-            let t = theirs(&ga, &gb, Engine::Traces, timeout, expect)?;
-            row.traces = row.traces.zip(t).map(|(s, t)| s + t);
-        }
-        let k = pairs.len() as f64;
-        row.ours /= k;
-        row.nauty = row.nauty.map(|s| s / k);
-        row.traces = row.traces.map(|s| s / k);
+        let row = measure(family, size, pairs, timeout)?;
         rows += 1;
         bar.inc(1);
         let base = match (row.nauty, row.traces) {
@@ -405,4 +270,159 @@ pub fn run(a: IsoArgs) -> Result<i32, BenchError> {
         )?;
     }
     Ok(EXIT_HOLDS)
+}
+
+/// A case of the benchmark: the family, the size in words, the pairs.
+type Case = (&'static str, String, Vec<Pair>);
+
+/// The cases of the benchmark, `(family, size, pairs)`, drawn from `r` in order (smaller sizes
+/// with `--quick`).
+fn cases(a: &IsoArgs, r: &mut StdRng) -> Result<Vec<Case>, BenchError> {
+    let orders: &[usize] = if a.quick {
+        &[16, 32, 64]
+    } else {
+        &[16, 32, 64, 128, 256]
+    };
+    let posets: &[usize] = if a.quick {
+        &[50, 200]
+    } else {
+        &[50, 200, 500, 1000, 2000]
+    };
+    let monoids: &[(usize, usize)] = if a.quick {
+        &[(100, 200)]
+    } else {
+        &[(100, 200), (200, 400), (400, 800)]
+    };
+    let blocks: &[usize] = if a.quick { &[4, 6] } else { &[4, 6, 8] };
+    // (m, n, a, b, c): Z_m × Z_n against Z_m ⋊_a Z_n (same element orders, not isomorphic), and
+    // Z_m ⋊_b Z_n ≅ Z_m ⋊_c Z_n (c a power of b prime to n).
+    let two_generated: &[(usize, usize, usize, usize, usize)] = if a.quick {
+        &[(16, 16, 9, 3, 11), (32, 8, 17, 3, 27)]
+    } else {
+        &[
+            (16, 16, 9, 3, 11),
+            (32, 8, 17, 3, 27),
+            (32, 32, 17, 3, 11),
+            (64, 16, 33, 5, 13),
+        ]
+    };
+    let mut cases: Vec<(&'static str, String, Vec<Pair>)> = Vec::new();
+    for &n in orders {
+        let k = n.trailing_zeros() as usize;
+        let g = abelian_group(&vec![2; k]);
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Explicit(g.clone(), relabelled(r, &g)))
+            .collect();
+        cases.push(("group Z2^k", n.to_string(), pairs));
+        let g = abelian_group(&[4, n / 4]);
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Explicit(g.clone(), relabelled(r, &g)))
+            .collect();
+        cases.push(("group Z4 x Z(n/4)", n.to_string(), pairs));
+        let g = dihedral_group(n / 2);
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Explicit(g.clone(), relabelled(r, &g)))
+            .collect();
+        cases.push(("group D(n/2)", n.to_string(), pairs));
+    }
+    for &n in posets {
+        let pairs = (0..a.pairs)
+            .map(|_| {
+                let p = random_poset_with_degree(r, n, 3.0);
+                let q = relabelled_preorder(r, &p);
+                Pair::Thin(p, q)
+            })
+            .collect();
+        cases.push(("poset (thin)", n.to_string(), pairs));
+    }
+    for &(lo, hi) in monoids {
+        let mut pairs = Vec::new();
+        for _ in 0..a.pairs {
+            let m = random_monoid_sized(r, 5, lo, hi).ok_or_else(|| {
+                BenchError::Library(format!("no random monoid of size {lo}..{hi} found"))
+            })?;
+            let m2 = relabelled(r, &m);
+            pairs.push(Pair::Explicit(m, m2));
+        }
+        cases.push(("random monoid", format!("{lo}-{hi} arrows"), pairs));
+    }
+    for &m in blocks {
+        let p = block_model_mob(m, m);
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Thin(p.clone(), relabelled_preorder(r, &p)))
+            .collect();
+        cases.push((
+            "block model Mob (thin)",
+            format!("M=B={m}, {} states", p.n_objects()),
+            pairs,
+        ));
+    }
+    for &(m, n, s, b, c) in two_generated {
+        let semi = |x: usize| {
+            semidirect_cyclic(m, n, x)
+                .ok_or_else(|| BenchError::Library(format!("Z{m} ⋊_{x} Z{n} is not a group")))
+        };
+        let (prod, sd) = (cyclic_product(m, n), semi(s)?);
+        let size = format!("{} ({m}x{n}, a={s})", m * n);
+        for only in [false, true] {
+            let pairs = (0..a.pairs)
+                .map(|_| Pair::NotIso(relabelled(r, &prod), sd.clone(), only))
+                .collect();
+            let family = if only {
+                "group ZmxZn/Zm:Zn gens"
+            } else {
+                "group ZmxZn/Zm:Zn (no)"
+            };
+            cases.push((family, size.clone(), pairs));
+        }
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Explicit(sd.clone(), relabelled(r, &sd)))
+            .collect();
+        cases.push(("group Zm:Zn relabelled", size.clone(), pairs));
+        let (sb, sc) = (semi(b)?, semi(c)?);
+        let pairs = (0..a.pairs)
+            .map(|_| Pair::Explicit(sb.clone(), relabelled(r, &sc)))
+            .collect();
+        cases.push((
+            "group Zm:b Zn/Zm:c Zn",
+            format!("{} ({m}x{n}, {b}/{c})", m * n),
+            pairs,
+        ));
+    }
+    Ok(cases)
+}
+
+/// The row of one case: the mean times of catcheck, nauty and Traces over its `pairs` (each
+/// answer checked; `None` for an engine over `timeout` on some pair).
+fn measure(
+    family: &'static str,
+    size: &str,
+    pairs: &[Pair],
+    timeout: Duration,
+) -> Result<Row, BenchError> {
+    let mut row = Row {
+        family,
+        size: size.to_string(),
+        pairs: pairs.len(),
+        ours: 0.0,
+        nauty: Some(0.0),
+        traces: Some(0.0),
+    };
+    for p in pairs {
+        row.ours += ours(p)?;
+        let (ga, gb) = match p {
+            Pair::Explicit(x, y) | Pair::NotIso(x, y, _) => (category_graph(x), category_graph(y)),
+            Pair::Thin(x, y) => (thin_graph(x), thin_graph(y)),
+        };
+        let expect = p.isomorphic();
+        let n = theirs(&ga, &gb, Engine::Nauty, timeout, expect)?;
+        row.nauty = row.nauty.zip(n).map(|(s, t)| s + t);
+        let t = theirs(&ga, &gb, Engine::Traces, timeout, expect)?;
+        row.traces = row.traces.zip(t).map(|(s, t)| s + t);
+    }
+    let k = pairs.len() as f64;
+    row.ours /= k;
+    row.nauty = row.nauty.map(|s| s / k);
+    row.traces = row.traces.map(|s| s / k);
+    Ok(row)
 }
