@@ -232,7 +232,7 @@ fn baselines(
                     .map_err(|e| BenchError::Baseline(e.to_string()))?;
                 let theirs = classes(&hashes);
                 if theirs != expected {
-                    let (i, j) = first_disagreement(&theirs, &expected);
+                    let (i, j) = first_disagreement(&theirs, expected);
                     return Err(BenchError::WrongAnswer(format!(
                         "{name}'s classes differ from catcheck's canonical forms: inputs {} and {} (sources {} and {}) are {} by {name} and {} by catcheck",
                         i, j, sources[inputs[i].0].0, sources[inputs[j].0].0,
