@@ -282,6 +282,7 @@ mod check;
 mod count;
 mod enumerate;
 mod gripper;
+mod load;
 mod mob;
 mod robot;
 mod search;

@@ -1,24 +1,27 @@
 //! `catcheck functors`, `iso`, `skeleton`, `equivalence`, `funcat` and `verify`.
 //!
 //! Each command parses its arguments, loads its categories (checked by the kernel: an explicit
-//! table that breaks the axioms is refused here with its violation), makes one library call and
-//! prints the result. Every positive answer was re-checked by the kernel inside the library
-//! (functors, isomorphisms, equivalences, skeletons, functor categories); a failed re-check is a
-//! typed internal error, reported with exit status 2.
+//! table that breaks the axioms is refused here with its violation, see [`super::load`]),
+//! makes one library call and prints the result: the text printers name only the entries they
+//! show (a witness of 300,000 objects is not turned into names to show six of them), the
+//! `--json` printers build the document. Every positive answer was re-checked by the kernel
+//! inside the library (functors, isomorphisms, equivalences, skeletons, functor categories); a
+//! failed re-check is a typed internal error, reported with exit status 2.
 
 use super::args::{
-    BudgetArgs, EquivalenceArgs, Format, FuncatArgs, FunctorsArgs, IsoArgs, SkeletonArgs,
-    VerifyArgs,
+    EquivalenceArgs, Format, FuncatArgs, FunctorsArgs, IsoArgs, SkeletonArgs, VerifyArgs,
+};
+use super::load::{
+    budget, checked_until, clock, finish, finish_with, load, load_in, load_theory, read_fail,
+    resolve, Loaded, Stop,
 };
 use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
-use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
-use catcheck::mob::read::load_file;
 use catcheck::progress::Bar;
 use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
@@ -28,154 +31,22 @@ use catcheck::search::emit::{
     functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, NamedFunctor as NamedMap,
     TheoryFile, ThinEntry,
 };
-use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap};
+use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap, Comparison};
 use catcheck::search::funcat::{functor_category, FuncatError};
 use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
+use catcheck::search::skeleton::Skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion, SearchError};
-use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
+use catcheck::theory::spec::split_entry;
 use catcheck::theory::{read_text, Body, FunctorMap, Theory};
 use serde::Serialize;
-use serde_json::{json, Value};
+use serde_json::{json, Map, Value};
 use std::collections::BTreeMap;
 use std::path::Path;
 
 /// Human output shows at most this many entries of a map.
 const SHOW: usize = 6;
-
-/// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
-/// input is read: the reading deadline of this thread is its deadline
-/// ([`super::check::start_budget`]).
-pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    super::check::start_budget(b.timeout, b.max_nodes)
-}
-
-/// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node
-/// budget counts search nodes, not the kernel's steps). Each call stands for
-/// [`STOP_EVERY`] steps, shown on the progress line.
-fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
-    let calls = std::cell::Cell::new(0u64);
-    move || {
-        calls.set(calls.get() + 1);
-        super::watch::steps(calls.get().saturating_mul(STOP_EVERY));
-        budget.expired()
-    }
-}
-
-/// Why a command's input is not there: the clock ran out while it was read or checked by the
-/// kernel (the words of where and how far; the answer is undecided, exit status 3), or an
-/// error (exit status 2).
-pub(super) enum LoadFail {
-    /// Where the clock stopped it, and the phase (`reading`, `kernel check`).
-    Stopped(String, &'static str),
-    /// Any other error.
-    Error(CliError),
-}
-
-impl From<CliError> for LoadFail {
-    fn from(e: CliError) -> Self {
-        LoadFail::Error(e)
-    }
-}
-
-/// The file of a category spec (`FILE#NAME`, `FILE:K`), as messages name it.
-fn spec_file(spec: &str, format: Format) -> String {
-    let file = spec.split_once('#').map_or(spec, |(f, _)| f);
-    let file = match format {
-        Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
-        Format::Theory => file,
-    };
-    catcheck::theory::input_name(Path::new(file))
-}
-
-/// A reading error of `file`: [`LoadFail::Stopped`] when the reading deadline stopped it.
-fn read_fail(e: catcheck::theory::TheoryError, file: &str) -> LoadFail {
-    match super::check::reading_stopped(&e, file) {
-        Some(r) => LoadFail::Stopped(r, "reading"),
-        None => LoadFail::Error(e.into()),
-    }
-}
-
-/// The undecided answer of `command` when its input was not loaded in time (exit status 3),
-/// or the error: `undecided: reading FILE: ...; stopped by the time limit (--timeout T s)`,
-/// with `--json` one document `{"undecided": true, "reason", "phase"}`.
-fn load_failed(command: &str, json: bool, timeout: f64, e: LoadFail) -> Result<i32, CliError> {
-    match e {
-        LoadFail::Stopped(r, phase) => {
-            let reason = format!("{r}; stopped by the time limit (--timeout {timeout} s)");
-            let fields = json!({ "phase": phase });
-            super::check::print_undecided(command, json, "", &reason, fields)?;
-            Ok(EXIT_UNDECIDED)
-        }
-        LoadFail::Error(e) => Err(e),
-    }
-}
-
-/// Reads a theory file (its reading deadline set by [`budget`]).
-pub(super) fn load_theory(file: &str) -> Result<Theory, LoadFail> {
-    load_file(Path::new(file))
-        .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
-}
-
-/// The value of a [`LoadFail`] result, or the command's answer: `load_or!(cmd, args, expr)`.
-macro_rules! load_or {
-    ($cmd:expr, $a:expr, $e:expr) => {
-        match $e {
-            Ok(v) => v,
-            Err(e) => return load_failed($cmd, $a.json, $a.budget.timeout, e),
-        }
-    };
-}
-
-/// A category named on the command line, checked by the kernel.
-pub(super) struct Loaded {
-    /// How it was named (`file#name`, `file:3`).
-    pub(super) label: String,
-    /// The category.
-    pub(super) category: Checked,
-}
-
-/// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
-/// set ([`budget`]) and the kernel's check asks it.
-fn load(spec: &str, format: Format, budget: &Budget) -> Result<Loaded, LoadFail> {
-    let named = match format {
-        Format::Theory => catcheck::mob::read::resolve_theory_owned(spec),
-        Format::Table => resolve_table(spec),
-    };
-    let named = named.map_err(|e| read_fail(e, &spec_file(spec, format)))?;
-    checked(named, budget)
-}
-
-/// A category of an already loaded theory, checked as [`load`] checks it.
-fn load_in(t: &Theory, file: &str, name: &str, budget: &Budget) -> Result<Loaded, LoadFail> {
-    checked(
-        resolve_in(t, file, Some(name)).map_err(CliError::from)?,
-        budget,
-    )
-}
-
-/// The kernel's check, on the clock of `budget`: an explicit category that fails the axioms is
-/// refused.
-pub(super) fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, LoadFail> {
-    let NamedCategory { label, category } = named;
-    super::watch::stage(&format!("kernel check of {label}"));
-    match category.check_until(&clock(budget)) {
-        Err(s) => Err(LoadFail::Stopped(
-            format!("{label}: stopped in the kernel's check of the input: {s}"),
-            "kernel check",
-        )),
-        Ok(Ok(category)) => Ok(Loaded { label, category }),
-        Ok(Err(e)) => Err(LoadFail::Error(CliError(format!(
-            "{label} is not a category ({}); `catcheck check` reports why",
-            e.report
-                .violations
-                .first()
-                .map(|v| v.describe(&e.table))
-                .unwrap_or_default()
-        )))),
-    }
-}
 
 /// A library error: the message (an internal error says so), exit status 2.
 fn internal(e: impl std::fmt::Display) -> CliError {
@@ -239,36 +110,77 @@ fn nat_json(
 fn to_value(v: impl Serialize) -> Value {
     serde_json::to_value(v).unwrap_or(Value::Null)
 }
-
-fn show_map(label: &str, v: &Value) -> Result<(), CliError> {
-    if let Some(m) = v.as_object() {
-        // A short map is shown whole; a long one by its first SHOW pairs and a count.
-        let shown = if m.len() <= 2 * SHOW { m.len() } else { SHOW };
-        let items: Vec<String> = m
-            .iter()
-            .take(shown)
-            .map(|(k, v)| format!("{k} ↦ {}", v.as_str().unwrap_or("?")))
-            .collect();
-        let more = if m.len() > shown {
-            format!(
-                ", ... ({} more; --json or --certificate gives all)",
-                m.len() - shown
-            )
-        } else {
-            String::new()
-        };
-        outln!("  {label}: {}{more}", items.join(", "))?;
-    }
-    Ok(())
+/// The names a map is shown by: those of `--json`, `--emit` and certificates.
+struct Names {
+    objects: Vec<String>,
+    arrows: Vec<String>,
 }
 
-fn show_functor(v: &Value) -> Result<(), CliError> {
-    for k in ["objects", "arrows"] {
-        if let Some(m) = v.get(k) {
-            show_map(k, m)?;
+impl Names {
+    fn of(c: &FiniteCategory) -> Names {
+        let (objects, arrows) = names(c);
+        Names { objects, arrows }
+    }
+
+    fn thin(p: &Preorder) -> Names {
+        Names {
+            objects: thin_names(p),
+            arrows: Vec::new(),
         }
     }
-    Ok(())
+}
+
+/// Prints `  LABEL: k ↦ v, ...`, the map `keys[x] ↦ image(x)` in the order of its names (as
+/// `--json` lists it): a short map whole, a long one by its first SHOW pairs and a count. Only
+/// the pairs shown are formatted.
+fn show_pairs<'a>(
+    label: &str,
+    keys: &[String],
+    image: impl Fn(usize) -> &'a str,
+) -> Result<(), CliError> {
+    let n = keys.len();
+    let shown = if n <= 2 * SHOW { n } else { SHOW };
+    let by_name = |x: &usize, y: &usize| keys[*x].cmp(&keys[*y]);
+    let mut first: Vec<usize> = (0..n).collect();
+    if shown < n {
+        first.select_nth_unstable_by(shown, by_name);
+        first.truncate(shown);
+    }
+    first.sort_unstable_by(by_name);
+    let items: Vec<String> = first
+        .iter()
+        .map(|&x| format!("{} ↦ {}", keys[x], image(x)))
+        .collect();
+    let more = if n > shown {
+        format!(
+            ", ... ({} more; --json or --certificate gives all)",
+            n - shown
+        )
+    } else {
+        String::new()
+    };
+    outln!("  {label}: {}{more}", items.join(", "))
+}
+
+/// Prints a functor `s → t` by its first objects and arrows.
+fn show_explicit(s: &Names, t: &Names, f: &Functor) -> Result<(), CliError> {
+    show_pairs("objects", &s.objects, |x| &t.objects[f.objects[x].index()])?;
+    show_pairs("arrows", &s.arrows, |x| &t.arrows[f.arrows[x].index()])
+}
+
+/// Prints a monotone map `s → t` by its first objects.
+fn show_monotone(s: &Names, t: &Names, f: &MonotoneMap) -> Result<(), CliError> {
+    show_pairs("objects", &s.objects, |x| &t.objects[f.objects[x].index()])
+}
+
+/// Prints `f: c → d` between explicit categories.
+fn show_functor(c: &FiniteCategory, d: &FiniteCategory, f: &Functor) -> Result<(), CliError> {
+    show_explicit(&Names::of(c), &Names::of(d), f)
+}
+
+/// Prints `f: p → q` between preorders.
+fn show_thin(p: &Preorder, q: &Preorder, f: &MonotoneMap) -> Result<(), CliError> {
+    show_monotone(&Names::thin(p), &Names::thin(q), f)
 }
 
 // ---------------------------------------------------------------- functors
@@ -359,14 +271,35 @@ impl Mode {
     }
 }
 
-/// One functor found, by names, and its certificate.
-struct FoundMap {
-    json: Value,
-    cert: Value,
+impl Mode {
+    fn of(a: &FunctorsArgs) -> Mode {
+        if a.count {
+            Mode::Count
+        } else if a.all {
+            Mode::All
+        } else {
+            Mode::First
+        }
+    }
+}
+
+/// One functor found.
+enum FoundMap {
+    Explicit(Functor),
+    Thin(MonotoneMap),
+}
+
+/// What the functor search found: how many, the first, and how it ended.
+struct FunctorsFound {
+    found: u64,
+    first: Option<FoundMap>,
+    hit_limit: bool,
+    completion: Completion,
+    nodes: u64,
 }
 
 /// A `--section-of` functor, read from its theory file.
-fn section_of(spec: &str) -> Result<FunctorMap, LoadFail> {
+fn section_of(spec: &str) -> Result<FunctorMap, Stop> {
     let (file, name) = split_entry(spec);
     let name = name.ok_or_else(|| {
         CliError(format!(
@@ -396,20 +329,22 @@ fn section_error(e: SearchError) -> CliError {
 
 /// Runs `catcheck functors`.
 pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
+    let run = functors_run(&a);
+    finish("functors", a.json, a.budget.timeout, run)
+}
+
+fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
     let bud = budget(&a.budget)?;
     // Reading and the kernel's check; the search has a bar of its own.
     let watch = Watch::start("catcheck functors", a.json);
-    let src = load_or!("functors", a, load(&a.source, a.format, &bud));
-    let dst = load_or!("functors", a, load(&a.target, a.format, &bud));
-    let mut fixes = Vec::new();
-    for f in &a.fix {
-        fixes.push(parse_fix(f, &src.category, &dst.category)?);
-    }
-    let section = load_or!(
-        "functors",
-        a,
-        a.section_of.as_deref().map(section_of).transpose()
-    );
+    let src = load(&a.source, a.format, &bud)?;
+    let dst = load(&a.target, a.format, &bud)?;
+    let fixes = a
+        .fix
+        .iter()
+        .map(|f| parse_fix(f, &src.category, &dst.category))
+        .collect::<Result<Vec<_>, _>>()?;
+    let section = a.section_of.as_deref().map(section_of).transpose()?;
     let side = match (&src.category, &dst.category) {
         (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
         _ => Side::Explicit(
@@ -417,222 +352,332 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
             expand(&dst.category, &dst.label, WHY_MIXED)?,
         ),
     };
-    let mode = if a.count {
-        Mode::Count
-    } else if a.all {
-        Mode::All
-    } else {
-        Mode::First
-    };
-    let limit = a.limit.unwrap_or(u64::MAX);
-    let mut found: u64 = 0;
-    let mut first: Option<FoundMap> = None;
-    let mut hit_limit = false;
-    let json_out = a.json;
-    let want_cert = a.certificate.is_some();
+    let mode = Mode::of(a);
     watch.finish();
+    let found = search_functors(a, mode, &side, &fixes, section, &bud)?;
+    if let (Some(path), Some(f)) = (&a.certificate, &found.first) {
+        write_json(path, &functor_certificate(&side, f))?;
+    }
+    let what = format!("{} → {}", src.label, dst.label);
+    if a.json {
+        print_functors_json(a, mode, &src, &dst, &side, &found)?;
+    } else {
+        print_functors_text(a, mode, &what, &side, &found)?;
+    }
+    Ok(if functors_undecided(a, mode, &found) {
+        EXIT_UNDECIDED
+    } else if found.found > 0 {
+        EXIT_HOLDS
+    } else {
+        EXIT_FAILS
+    })
+}
+
+/// The constraints of an explicit search.
+fn explicit_constraints(
+    a: &FunctorsArgs,
+    fixes: &[(bool, usize, usize)],
+    section: Option<FunctorMap>,
+) -> Result<Constraints, CliError> {
+    let section_of = match section {
+        None => None,
+        Some(FunctorMap::Explicit(p)) => Some(p),
+        Some(FunctorMap::Thin(_)) => {
+            return Err(CliError(
+                "--section-of: a functor between thin categories, but the search is between explicit ones".into(),
+            ))
+        }
+    };
+    let mut cons = Constraints {
+        full: a.full,
+        faithful: a.faithful,
+        bijective_on_objects: a.bijective_on_objects,
+        section_of,
+        ..Constraints::default()
+    };
+    for &(obj, x, y) in fixes {
+        if obj {
+            cons.fix_objects
+                .push((ObjId::from_u32(x as u32), ObjId::from_u32(y as u32)));
+        } else {
+            cons.fix_arrows
+                .push((ArrowId::from_u32(x as u32), ArrowId::from_u32(y as u32)));
+        }
+    }
+    Ok(cons)
+}
+
+/// The constraints of a search between preorders.
+fn thin_constraints(
+    a: &FunctorsArgs,
+    fixes: &[(bool, usize, usize)],
+    section: Option<FunctorMap>,
+) -> Result<ThinConstraints, CliError> {
+    let section_of = match section {
+        None => None,
+        Some(FunctorMap::Thin(s)) => Some(s),
+        Some(FunctorMap::Explicit(_)) => {
+            return Err(CliError(
+                "--section-of: a functor between explicit categories, but the search is between thin ones".into(),
+            ))
+        }
+    };
+    if fixes.iter().any(|f| !f.0) {
+        return Err(CliError(
+            "--fix: thin categories have only objects to fix".into(),
+        ));
+    }
+    Ok(ThinConstraints {
+        fix_objects: fixes
+            .iter()
+            .map(|&(_, x, y)| (ObjId::from_u32(x as u32), ObjId::from_u32(y as u32)))
+            .collect(),
+        full: a.full,
+        bijective_on_objects: a.bijective_on_objects,
+        section_of,
+    })
+}
+
+/// The count of the functors found so far, and the output of `--all` as they are found.
+struct Tally {
+    mode: Mode,
+    json: bool,
+    limit: u64,
+    found: u64,
+    hit_limit: bool,
+    write_failed: Option<CliError>,
+    bar: Bar,
+}
+
+impl Tally {
+    /// One more functor (its JSON and its text built only if `--all` prints it); whether to go
+    /// on. A failed write of `--all`'s output stops the search; the error is the command's.
+    fn each(
+        &mut self,
+        json: impl FnOnce() -> Value,
+        text: impl FnOnce() -> Result<(), CliError>,
+    ) -> bool {
+        self.found += 1;
+        self.bar.set_position(self.found);
+        if self.mode == Mode::All {
+            let wrote = if self.json {
+                // One JSON Lines record per functor; the summary document comes last.
+                let record = json!({"index": self.found - 1, "functor": json()});
+                outln!(
+                    "{}",
+                    super::json_text("functors", &record).unwrap_or_default()
+                )
+            } else {
+                outln!("functor {}:", self.found - 1).and_then(|()| text())
+            };
+            if let Err(e) = wrote {
+                self.write_failed = Some(e);
+                return false;
+            }
+        }
+        if self.found >= self.limit {
+            self.hit_limit = true;
+            return false;
+        }
+        self.mode != Mode::First
+    }
+}
+
+/// The library's search (`functors` between explicit categories, monotone maps between
+/// preorders), counted, the first functor kept, `--all` printed as found.
+fn search_functors(
+    a: &FunctorsArgs,
+    mode: Mode,
+    side: &Side,
+    fixes: &[(bool, usize, usize)],
+    section: Option<FunctorMap>,
+    bud: &Budget,
+) -> Result<FunctorsFound, CliError> {
     // A counter while the search runs (not with --all, which prints each functor as found).
     let bar = match mode {
         Mode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
         Mode::First => Bar::spinner("catcheck functors", "searching", a.json),
         Mode::All => Bar::spinner("catcheck functors", "", true),
     };
-    // Called with each functor the library found and re-checked; returns whether to go on.
-    // A failed write of --all's output stops the search; the error is the command's.
-    let mut write_failed: Option<CliError> = None;
-    // The functor's JSON is built only when it is shown (the first, or every one with --all):
-    // counting costs O(source) per functor, not O(target) for the names.
-    let mut each = |v: &dyn Fn() -> Value, cert: &dyn Fn() -> Value| -> bool {
-        found += 1;
-        bar.set_position(found);
-        // Built only where shown or written: the first functor's JSON is shown by the
-        // first-functor mode only, its certificate written only with --certificate (for a
-        // 1,500,000-object category they took 40 s and 4 GB when built in --count mode).
-        let v = if (first.is_none() && mode == Mode::First) || mode == Mode::All {
-            v()
-        } else {
-            Value::Null
-        };
-        if first.is_none() {
-            first = Some(FoundMap {
-                json: v.clone(),
-                cert: if want_cert { cert() } else { Value::Null },
-            });
-        }
-        if mode == Mode::All {
-            let wrote = if json_out {
-                // One JSON Lines record per functor; the summary document comes last.
-                outln!(
-                    "{}",
-                    super::json_text("functors", &json!({"index": found - 1, "functor": v}))
-                        .unwrap_or_default()
-                )
-            } else {
-                outln!("functor {}:", found - 1).and_then(|()| show_functor(&v))
-            };
-            if let Err(e) = wrote {
-                write_failed = Some(e);
-                return false;
-            }
-        }
-        if found >= limit {
-            hit_limit = true;
-            return false;
-        }
-        mode != Mode::First
+    let mut tally = Tally {
+        mode,
+        json: a.json,
+        limit: a.limit.unwrap_or(u64::MAX),
+        found: 0,
+        hit_limit: false,
+        write_failed: None,
+        bar,
     };
-    let stats = match &side {
+    // Names for the text of --all, made once.
+    let text = mode == Mode::All && !a.json;
+    let mut first = None;
+    let stats = match side {
         Side::Explicit(c, d) => {
-            let section_of = match section {
-                None => None,
-                Some(FunctorMap::Explicit(p)) => Some(p),
-                Some(FunctorMap::Thin(_)) => {
-                    return Err(CliError(
-                        "--section-of: a functor between thin categories, but the search is between explicit ones".into(),
-                    ))
-                }
-            };
-            let mut cons = Constraints {
-                full: a.full,
-                faithful: a.faithful,
-                bijective_on_objects: a.bijective_on_objects,
-                section_of,
-                ..Constraints::default()
-            };
-            for &(obj, x, y) in &fixes {
-                if obj {
-                    cons.fix_objects
-                        .push((ObjId::from_u32(x as u32), ObjId::from_u32(y as u32)));
-                } else {
-                    cons.fix_arrows
-                        .push((ArrowId::from_u32(x as u32), ArrowId::from_u32(y as u32)));
-                }
-            }
-            functor_search(c, d, &cons, &bud, |f| {
-                each(&|| to_value(functor_json(c, d, f)), &|| {
-                    let (ca, da) = (
-                        AnyCategory::Explicit(c.table().clone()),
-                        AnyCategory::Explicit(d.table().clone()),
-                    );
-                    certificate(&ca, &da, &Witness::Functor(f))
-                })
+            let cons = explicit_constraints(a, fixes, section)?;
+            let names = text.then(|| (Names::of(c), Names::of(d)));
+            functor_search(c, d, &cons, bud, |f| {
+                first.get_or_insert_with(|| FoundMap::Explicit(f.clone()));
+                tally.each(
+                    || to_value(functor_json(c, d, f)),
+                    || {
+                        names
+                            .as_ref()
+                            .map_or(Ok(()), |(s, t)| show_explicit(s, t, f))
+                    },
+                )
             })
             .map_err(section_error)?
         }
         Side::Thin(p, q) => {
-            let section_of = match section {
-                None => None,
-                Some(FunctorMap::Thin(s)) => Some(s),
-                Some(FunctorMap::Explicit(_)) => {
-                    return Err(CliError(
-                        "--section-of: a functor between explicit categories, but the search is between thin ones".into(),
-                    ))
-                }
-            };
-            if fixes.iter().any(|f| !f.0) {
-                return Err(CliError(
-                    "--fix: thin categories have only objects to fix".into(),
-                ));
-            }
-            let cons = ThinConstraints {
-                fix_objects: fixes
-                    .iter()
-                    .map(|&(_, x, y)| (ObjId::from_u32(x as u32), ObjId::from_u32(y as u32)))
-                    .collect(),
-                full: a.full,
-                bijective_on_objects: a.bijective_on_objects,
-                section_of,
-            };
-            monotone_maps(p, q, &cons, &bud, |f| {
-                each(&|| to_value(monotone_json(p, q, f)), &|| {
-                    let (pa, qa) = (AnyCategory::Thin(p.clone()), AnyCategory::Thin(q.clone()));
-                    certificate(&pa, &qa, &Witness::Monotone(f))
-                })
+            let cons = thin_constraints(a, fixes, section)?;
+            let names = text.then(|| (Names::thin(p), Names::thin(q)));
+            monotone_maps(p, q, &cons, bud, |f| {
+                first.get_or_insert_with(|| FoundMap::Thin(f.clone()));
+                tally.each(
+                    || to_value(monotone_json(p, q, f)),
+                    || {
+                        names
+                            .as_ref()
+                            .map_or(Ok(()), |(s, t)| show_monotone(s, t, f))
+                    },
+                )
             })
             .map_err(section_error)?
         }
     };
-    drop(bar);
-    if let Some(e) = write_failed {
+    drop(tally.bar);
+    if let Some(e) = tally.write_failed {
         return Err(e);
     }
-    if let (Some(path), Some(f)) = (&a.certificate, &first) {
-        write_json(path, &f.cert)?;
+    Ok(FunctorsFound {
+        found: tally.found,
+        first,
+        hit_limit: tally.hit_limit,
+        completion: stats.completion,
+        nodes: stats.nodes,
+    })
+}
+
+/// The certificate of a functor found.
+fn functor_certificate(side: &Side, f: &FoundMap) -> Value {
+    match (side, f) {
+        (Side::Explicit(c, d), FoundMap::Explicit(f)) => certificate(
+            &AnyCategory::Explicit(c.table().clone()),
+            &AnyCategory::Explicit(d.table().clone()),
+            &Witness::Functor(f),
+        ),
+        (Side::Thin(p, q), FoundMap::Thin(f)) => certificate(
+            &AnyCategory::Thin(p.clone()),
+            &AnyCategory::Thin(q.clone()),
+            &Witness::Monotone(f),
+        ),
+        _ => Value::Null,
     }
-    let complete = stats.completion == Completion::Complete && (!hit_limit || mode == Mode::First);
-    let undecided = !(complete || mode == Mode::First && found > 0);
-    let what = format!("{} → {}", src.label, dst.label);
+}
+
+/// Whether the search went through: every functor counted (or the first found).
+fn functors_complete(mode: Mode, found: &FunctorsFound) -> bool {
+    found.completion == Completion::Complete && (!found.hit_limit || mode == Mode::First)
+}
+
+fn functors_undecided(_a: &FunctorsArgs, mode: Mode, found: &FunctorsFound) -> bool {
+    !(functors_complete(mode, found) || mode == Mode::First && found.found > 0)
+}
+
+/// Why the answer is not a whole one (a lower bound, or no functor), when it is not.
+fn functors_reason(a: &FunctorsArgs, mode: Mode, found: &FunctorsFound) -> Option<String> {
+    let complete = functors_complete(mode, found);
+    let nodes = found.nodes;
+    match mode {
+        Mode::Count | Mode::All if !complete => Some(if found.hit_limit {
+            format!("stopped at --limit {}", a.limit.unwrap_or(u64::MAX))
+        } else {
+            format!("search budget exhausted after {nodes} nodes")
+        }),
+        Mode::First if found.found == 0 => Some(if complete {
+            format!("exhausted search: no such functor ({nodes} nodes)")
+        } else {
+            format!("search budget exhausted after {nodes} nodes without finding one")
+        }),
+        _ => None,
+    }
+}
+
+/// The JSON of a functor found, by names.
+fn found_json(side: &Side, f: &FoundMap) -> Value {
+    match (side, f) {
+        (Side::Explicit(c, d), FoundMap::Explicit(f)) => to_value(functor_json(c, d, f)),
+        (Side::Thin(p, q), FoundMap::Thin(f)) => to_value(monotone_json(p, q, f)),
+        _ => Value::Null,
+    }
+}
+
+fn print_functors_json(
+    a: &FunctorsArgs,
+    mode: Mode,
+    src: &Loaded,
+    dst: &Loaded,
+    side: &Side,
+    found: &FunctorsFound,
+) -> Result<(), CliError> {
+    let complete = functors_complete(mode, found);
     let mut out = json!({
         "command": "functors",
         "source": src.label,
         "target": dst.label,
         "mode": mode.name(),
         "complete": complete,
-        "nodes": stats.nodes,
+        "nodes": found.nodes,
     });
+    let reason = functors_reason(a, mode, found);
     match mode {
         Mode::Count | Mode::All => {
-            out["count"] = json!(found.to_string());
+            out["count"] = json!(found.found.to_string());
             if !complete {
                 out["count_is_lower_bound"] = json!(true);
-                out["reason"] = json!(if hit_limit {
-                    format!("stopped at --limit {limit}")
-                } else {
-                    format!("search budget exhausted after {} nodes", stats.nodes)
-                });
             }
         }
         Mode::First => {
-            out["found"] = json!(found > 0);
-            if let Some(f) = &first {
-                out["functor"] = f.json.clone();
-            }
-            if found == 0 {
-                out["reason"] = json!(if complete {
-                    format!("exhausted search: no such functor ({} nodes)", stats.nodes)
-                } else {
-                    format!(
-                        "search budget exhausted after {} nodes without finding one",
-                        stats.nodes
-                    )
-                });
+            out["found"] = json!(found.found > 0);
+            if let Some(f) = &found.first {
+                out["functor"] = found_json(side, f);
             }
         }
     }
-    if a.json {
-        super::print_json("functors", &out)?;
-    } else {
-        match mode {
-            Mode::Count | Mode::All => {
-                if complete {
-                    outln!("{found} functors {what}")?;
-                } else {
-                    outln!(
-                        "undecided: at least {found} functors {what} ({})",
-                        out["reason"].as_str().unwrap_or("")
-                    )?;
-                }
-            }
-            Mode::First => match &first {
-                Some(f) => {
-                    outln!("a functor {what} (re-checked by the core):")?;
-                    show_functor(&f.json)?;
-                }
-                None => outln!(
-                    "{}: {}",
-                    if complete { "no functor" } else { "undecided" },
-                    out["reason"].as_str().unwrap_or("")
-                )?,
-            },
-        }
+    if let Some(r) = reason {
+        out["reason"] = json!(r);
     }
-    Ok(if undecided {
-        EXIT_UNDECIDED
-    } else if found > 0 {
-        EXIT_HOLDS
-    } else {
-        EXIT_FAILS
-    })
+    super::print_json("functors", &out)
+}
+
+fn print_functors_text(
+    a: &FunctorsArgs,
+    mode: Mode,
+    what: &str,
+    side: &Side,
+    found: &FunctorsFound,
+) -> Result<(), CliError> {
+    let complete = functors_complete(mode, found);
+    let reason = functors_reason(a, mode, found).unwrap_or_default();
+    let n = found.found;
+    match (mode, &found.first) {
+        (Mode::Count | Mode::All, _) if complete => outln!("{n} functors {what}"),
+        (Mode::Count | Mode::All, _) => {
+            outln!("undecided: at least {n} functors {what} ({reason})")
+        }
+        (Mode::First, Some(f)) => {
+            outln!("a functor {what} (re-checked by the core):")?;
+            match (side, f) {
+                (Side::Explicit(c, d), FoundMap::Explicit(f)) => show_functor(c, d, f),
+                (Side::Thin(p, q), FoundMap::Thin(f)) => show_thin(p, q, f),
+                _ => Ok(()),
+            }
+        }
+        (Mode::First, None) => outln!(
+            "{}: {reason}",
+            if complete { "no functor" } else { "undecided" }
+        ),
+    }
 }
 
 // ---------------------------------------------------------------- iso
@@ -695,47 +740,64 @@ fn exit_of<W>(d: &Decision<W>) -> i32 {
 
 /// Runs `catcheck iso`.
 pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
+    let run = iso_run(&a);
+    finish("iso", a.json, a.budget.timeout, run)
+}
+
+fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     let bud = budget(&a.budget)?;
     let watch = Watch::start("catcheck iso", a.json);
-    let l = load_or!("iso", a, load(&a.left, a.format, &bud));
-    let r = load_or!("iso", a, load(&a.right, a.format, &bud));
+    let l = load(&a.left, a.format, &bud)?;
+    let r = load(&a.right, a.format, &bud)?;
     // The library reports its phases (invariants, colour refinement, search, re-check).
     super::watch::stage("search");
     let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
     watch.finish();
-    let mut out = json!({
-        "command": "iso",
-        "left": l.label,
-        "right": r.label,
-        "isomorphic": decision_json(&ans.decision),
-        "reason": ans.decision.reason(),
-        "nodes": ans.nodes,
-    });
-    if let Decision::Yes(w) = &ans.decision {
-        out["witness"] = iso_witness_json(&l.category, &r.category, w, a.json);
-        if let Some(path) = &a.certificate {
-            write_json(path, &iso_certificate(&l.category, &r.category, w)?)?;
-        }
+    if let (Decision::Yes(w), Some(path)) = (&ans.decision, &a.certificate) {
+        write_json(path, &iso_certificate(&l.category, &r.category, w)?)?;
     }
     if a.json {
+        let mut out = json!({
+            "command": "iso",
+            "left": l.label,
+            "right": r.label,
+            "isomorphic": decision_json(&ans.decision),
+            "reason": ans.decision.reason(),
+            "nodes": ans.nodes,
+        });
+        if let Decision::Yes(w) = &ans.decision {
+            out["witness"] = iso_witness_json(&l.category, &r.category, w, true);
+        }
         super::print_json("iso", &out)?;
     } else {
         match &ans.decision {
-            Decision::Yes(_) => {
+            Decision::Yes(w) => {
                 outln!(
                     "isomorphic: {} ≅ {} (witness re-checked by the core)",
                     l.label,
                     r.label
                 )?;
-                if let Some(f) = out["witness"].get("forward") {
-                    show_functor(f)?;
-                }
+                show_forward(&l.category, &r.category, w)?;
             }
             Decision::No(why) => outln!("not isomorphic: {why}")?,
             Decision::Undecided(why) => outln!("undecided: {why}")?,
         }
     }
     Ok(exit_of(&ans.decision))
+}
+
+/// Prints the forward functor of an isomorphism `a → b`.
+fn show_forward(a: &Checked, b: &Checked, w: &AnyIso) -> Result<(), CliError> {
+    match (w, a, b) {
+        (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
+            show_functor(c, d, &w.forward)
+        }
+        (AnyIso::Thin(f, _), _, _) => match (thin_view(a), thin_view(b)) {
+            (Some(p), Some(q)) => show_thin(&p, &q, f),
+            _ => Ok(()),
+        },
+        _ => Ok(()),
+    }
 }
 
 /// The preorders of a thin witness between `a` and `b` (an explicit one read as a preorder, as
@@ -788,224 +850,214 @@ struct ThinSkeletonWitnessJson {
     retraction: MonotoneJson,
 }
 
-/// What `skeleton` prints and writes: the classes, their representatives, the JSON fields of
-/// the answer, and the `--emit` file and `--certificate` when asked for.
-type SkeletonOutput = (
-    Vec<Vec<usize>>,
-    Vec<usize>,
-    Value,
-    Option<TheoryFile>,
-    Option<Value>,
-);
+/// The library's skeleton of a checked category.
+#[allow(clippy::large_enum_variant)] // one value per run
+enum SkeletonOf<'c> {
+    /// Of an explicit category: the skeleton, its classes and the equivalence.
+    Explicit(&'c Category, Skeleton),
+    /// Of a preorder: its poset of components, the retraction and the inclusion.
+    Thin(&'c Preorder, Preorder, MonotoneMap, MonotoneMap),
+}
+
+impl SkeletonOf<'_> {
+    /// The number of isomorphism classes.
+    fn n_classes(&self) -> usize {
+        match self {
+            SkeletonOf::Explicit(_, s) => s.classes.len(),
+            SkeletonOf::Thin(p, ..) => p.n_components(),
+        }
+    }
+
+    /// The members of class `k` (its representative first).
+    fn class(&self, k: usize) -> Vec<usize> {
+        match self {
+            SkeletonOf::Explicit(_, s) => s.classes[k].iter().map(|x| x.index()).collect(),
+            SkeletonOf::Thin(p, ..) => p.members(k).iter().map(|x| x.index()).collect(),
+        }
+    }
+
+    /// The representative of class `k`.
+    fn rep(&self, k: usize) -> usize {
+        match self {
+            SkeletonOf::Explicit(_, s) => s.representatives[k].index(),
+            SkeletonOf::Thin(p, ..) => p.members(k)[0].index(),
+        }
+    }
+
+    /// The size of the skeleton.
+    fn size(&self) -> SizeJson {
+        match self {
+            SkeletonOf::Explicit(_, s) => SizeJson {
+                objects: s.category.n_objects(),
+                arrows: s.category.n_arrows().to_string(),
+            },
+            SkeletonOf::Thin(_, s, ..) => SizeJson {
+                objects: s.n_objects(),
+                arrows: s.n_arrows().to_string(),
+            },
+        }
+    }
+}
 
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
     let budget = super::check::start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let run = skeleton_run(&a, &budget);
+    let limit = || super::check::ran_out(&budget, a.budget.timeout);
+    let fields = Map::from_iter([("category".to_string(), Value::from(a.category.clone()))]);
+    finish_with("skeleton", a.json, limit, fields, run)
+}
+
+fn skeleton_run(a: &SkeletonArgs, budget: &Budget) -> Result<i32, Stop> {
     let watch = Watch::start("catcheck skeleton", a.json);
-    let undecided = |reason: String, phase: &str| -> Result<i32, CliError> {
-        let reason = format!(
-            "{reason}; stopped by {}",
-            super::check::ran_out(&budget, a.budget.timeout)
-        );
-        let fields = json!({"category": a.category, "phase": phase});
-        super::check::print_undecided("skeleton", a.json, "", &reason, fields)?;
-        Ok(super::EXIT_UNDECIDED)
-    };
-    let named = match a.format {
-        Format::Theory => catcheck::mob::read::resolve_theory_owned(&a.category),
-        Format::Table => resolve_table(&a.category),
-    };
-    let named = match named {
-        Ok(n) => n,
-        Err(e) => {
-            let file = spec_file(&a.category, a.format);
-            return match super::check::reading_stopped(&e, &file) {
-                Some(r) => undecided(r, "reading"),
-                None => Err(e.into()),
-            };
-        }
-    };
-    let stop = super::check::kernel_stop(&budget);
-    super::watch::stage(&format!("kernel check of {}", named.label));
-    let c = match named.category.check_until(&stop) {
-        Err(s) => {
-            return undecided(
-                format!(
-                    "{}: stopped in the kernel's check of the input: {s}",
-                    named.label
-                ),
-                "kernel check",
-            )
-        }
-        Ok(Ok(category)) => Loaded {
-            label: named.label,
-            category,
-        },
-        Ok(Err(e)) => {
-            return Err(CliError(format!(
-                "{} is not a category ({}); `catcheck check` reports why",
-                named.label,
-                e.report
-                    .violations
-                    .first()
-                    .map(|v| v.describe(&e.table))
-                    .unwrap_or_default()
-            )))
-        }
-    };
-    let onames = obj_names(&c.category);
+    let named = resolve(&a.category, a.format)?;
+    let c = checked_until(named, &super::check::kernel_stop(budget))?;
     // The library reports its phases (invertible arrows, skeleton table, ...).
     super::watch::stage("skeleton");
-    let (classes, reps, out, emitted, cert): SkeletonOutput = match &c.category {
-        Checked::Explicit(cat) => {
-            let s = match catcheck::search::skeleton::skeleton_within(cat, &budget) {
-                Err(s) => return undecided(format!("{}: stopped in the {s}", c.label), s.phase),
-                Ok(r) => r.map_err(internal)?,
-            };
-            let classes: Vec<Vec<usize>> = s
-                .classes
-                .iter()
-                .map(|k| k.iter().map(|x| x.index()).collect())
-                .collect();
-            let reps: Vec<usize> = s.representatives.iter().map(|x| x.index()).collect();
-            let w = &s.witness;
-            let sk = &s.category;
-            // The witness's JSON, the emitted file and the certificate are built only when
-            // asked for (--json, --emit, --certificate): for 300,000 objects they took 9 s.
-            let witness = if a.json {
-                to_value(SkeletonWitnessJson {
-                    retraction: functor_json(cat, sk, &w.forward),
-                    inclusion: functor_json(sk, cat, &w.backward),
-                    unit: nat_json(cat, cat, &w.unit),
-                    counit: nat_json(sk, sk, &w.counit),
-                })
-            } else {
-                Value::Null
-            };
-            let out = json!({
-                "skeleton": SizeJson { objects: sk.n_objects(), arrows: sk.n_arrows().to_string() },
-                "witness": witness,
-            });
-            let emitted = a.emit.is_some().then(|| {
-                TheoryFile::new(
-                    &format!(
-                        "the skeleton of {}, with its retraction and inclusion",
-                        c.label
-                    ),
-                    vec![
-                        Entry::Category(CategoryEntry::new("C", cat)),
-                        Entry::Category(CategoryEntry::new("skeleton", sk)),
-                        Entry::Functor(FunctorEntry::new(
-                            "retraction",
-                            ("C", cat),
-                            ("skeleton", sk),
-                            &w.forward,
-                        )),
-                        Entry::Functor(FunctorEntry::new(
-                            "inclusion",
-                            ("skeleton", sk),
-                            ("C", cat),
-                            &w.backward,
-                        )),
-                    ],
-                )
-            });
-            let cert = a.certificate.is_some().then(|| {
-                certificate(
-                    &any(&c.category),
-                    &AnyCategory::Explicit(sk.table().clone()),
-                    &Witness::Equivalence(w),
-                )
-            });
-            (classes, reps, out, emitted, cert)
-        }
+    let s = match &c.category {
+        Checked::Explicit(cat) => match catcheck::search::skeleton::skeleton_within(cat, budget) {
+            Err(s) => {
+                let reason = format!("{}: stopped in the {s}", c.label);
+                return Err(Stop::Undecided(reason, s.phase));
+            }
+            Ok(r) => SkeletonOf::Explicit(cat, r.map_err(internal)?),
+        },
         Checked::Thin(p) => {
             let (s, r, i) = thin_skeleton(p).map_err(internal)?;
-            let classes: Vec<Vec<usize>> = (0..p.n_components())
-                .map(|k| p.members(k).iter().map(|x| x.index()).collect())
-                .collect();
-            let reps: Vec<usize> = classes.iter().map(|k| k[0]).collect();
-            let witness = if a.json {
-                to_value(ThinSkeletonWitnessJson {
-                    retraction: monotone_json(p, &s, &r),
-                    inclusion: monotone_json(&s, p, &i),
-                })
-            } else {
-                Value::Null
-            };
-            let out = json!({
-                "skeleton": SizeJson { objects: s.n_objects(), arrows: s.n_arrows().to_string() },
-                "witness": witness,
-            });
-            let emitted = a.emit.is_some().then(|| {
-                TheoryFile::new(
-                    &format!(
-                        "the skeleton of {} (its poset of strongly connected components)",
-                        c.label
-                    ),
-                    vec![Entry::Thin(ThinEntry::new("skeleton", &s))],
-                )
-            });
-            let cert = a.certificate.is_some().then(|| {
-                certificate(
-                    &any(&c.category),
-                    &AnyCategory::Thin(s.clone()),
-                    &Witness::Thin(Claim::Equivalence, &r, &i),
-                )
-            });
-            (classes, reps, out, emitted, cert)
+            SkeletonOf::Thin(p, s, r, i)
         }
     };
+    // The emitted file and the certificate are built only when asked for: for 300,000
+    // objects they took seconds.
+    let emitted = a.emit.as_ref().map(|p| (p, skeleton_file(&c.label, &s)));
+    let cert = a
+        .certificate
+        .as_ref()
+        .map(|p| (p, skeleton_certificate(&c.category, &s)));
     watch.finish();
-    if let (Some(path), Some(emitted)) = (&a.emit, &emitted) {
+    if let Some((path, emitted)) = &emitted {
         write_json(path, emitted)?;
     }
-    if let (Some(path), Some(cert)) = (&a.certificate, &cert) {
+    if let Some((path, cert)) = &cert {
         write_json(path, cert)?;
     }
-    let class_names: Vec<Vec<&str>> = classes
-        .iter()
-        .map(|k| k.iter().map(|&x| onames[x].as_str()).collect())
+    let names = obj_names(&c.category);
+    if a.json {
+        print_skeleton_json(&c, &s, &names)?;
+    } else {
+        print_skeleton_text(&c, &s, &names)?;
+    }
+    Ok(EXIT_HOLDS)
+}
+
+/// The `--emit` file of a skeleton.
+fn skeleton_file(label: &str, s: &SkeletonOf) -> TheoryFile {
+    match s {
+        SkeletonOf::Explicit(cat, s) => {
+            let (w, sk) = (&s.witness, &s.category);
+            TheoryFile::new(
+                &format!("the skeleton of {label}, with its retraction and inclusion"),
+                vec![
+                    Entry::Category(CategoryEntry::new("C", cat)),
+                    Entry::Category(CategoryEntry::new("skeleton", sk)),
+                    Entry::Functor(FunctorEntry::new(
+                        "retraction",
+                        ("C", cat),
+                        ("skeleton", sk),
+                        &w.forward,
+                    )),
+                    Entry::Functor(FunctorEntry::new(
+                        "inclusion",
+                        ("skeleton", sk),
+                        ("C", cat),
+                        &w.backward,
+                    )),
+                ],
+            )
+        }
+        SkeletonOf::Thin(_, s, ..) => TheoryFile::new(
+            &format!("the skeleton of {label} (its poset of strongly connected components)"),
+            vec![Entry::Thin(ThinEntry::new("skeleton", s))],
+        ),
+    }
+}
+
+/// The `--certificate` of a skeleton: the equivalence `c ≃ skeleton`.
+fn skeleton_certificate(c: &Checked, s: &SkeletonOf) -> Value {
+    match s {
+        SkeletonOf::Explicit(_, s) => certificate(
+            &any(c),
+            &AnyCategory::Explicit(s.category.table().clone()),
+            &Witness::Equivalence(&s.witness),
+        ),
+        SkeletonOf::Thin(_, s, r, i) => certificate(
+            &any(c),
+            &AnyCategory::Thin(s.clone()),
+            &Witness::Thin(Claim::Equivalence, r, i),
+        ),
+    }
+}
+
+/// The equivalence of a skeleton by names.
+fn skeleton_witness_json(s: &SkeletonOf) -> Value {
+    match s {
+        SkeletonOf::Explicit(cat, s) => {
+            let (w, sk) = (&s.witness, &s.category);
+            to_value(SkeletonWitnessJson {
+                retraction: functor_json(cat, sk, &w.forward),
+                inclusion: functor_json(sk, cat, &w.backward),
+                unit: nat_json(cat, cat, &w.unit),
+                counit: nat_json(sk, sk, &w.counit),
+            })
+        }
+        SkeletonOf::Thin(p, s, r, i) => to_value(ThinSkeletonWitnessJson {
+            retraction: monotone_json(p, s, r),
+            inclusion: monotone_json(s, p, i),
+        }),
+    }
+}
+
+fn print_skeleton_json(c: &Loaded, s: &SkeletonOf, names: &[String]) -> Result<(), CliError> {
+    let classes: Vec<Vec<&str>> = (0..s.n_classes())
+        .map(|k| s.class(k).iter().map(|&x| names[x].as_str()).collect())
         .collect();
-    let rep_names: Vec<&str> = reps.iter().map(|&x| onames[x].as_str()).collect();
-    let mut full = json!({
+    let reps: Vec<&str> = (0..s.n_classes())
+        .map(|k| names[s.rep(k)].as_str())
+        .collect();
+    let full = json!({
         "command": "skeleton",
         "category": c.label,
         "objects": c.category.n_objects(),
-        "classes": class_names,
-        "representatives": rep_names,
+        "classes": classes,
+        "representatives": reps,
+        "skeleton": s.size(),
+        "witness": skeleton_witness_json(s),
     });
-    if let (Some(m), Some(o)) = (full.as_object_mut(), out.as_object()) {
-        for (k, v) in o {
-            m.insert(k.clone(), v.clone());
-        }
-    }
-    if a.json {
-        super::print_json("skeleton", &full)?;
-    } else {
+    super::print_json("skeleton", &full)
+}
+
+fn print_skeleton_text(c: &Loaded, s: &SkeletonOf, names: &[String]) -> Result<(), CliError> {
+    let size = s.size();
+    let n = s.n_classes();
+    outln!(
+        "{}: {} objects in {n} isomorphism classes; skeleton with {} objects and {} arrows (equivalence re-checked by the core)",
+        c.label,
+        c.category.n_objects(),
+        size.objects,
+        size.arrows
+    )?;
+    for k in 0..n.min(SHOW) {
+        let class: Vec<&str> = s.class(k).iter().map(|&x| names[x].as_str()).collect();
         outln!(
-            "{}: {} objects in {} isomorphism classes; skeleton with {} objects and {} arrows (equivalence re-checked by the core)",
-            c.label,
-            c.category.n_objects(),
-            classes.len(),
-            full["skeleton"]["objects"],
-            full["skeleton"]["arrows"].as_str().unwrap_or("?")
+            "  class {k}: representative {}: {{{}}}",
+            class[0],
+            class.join(", ")
         )?;
-        for (k, class) in class_names.iter().take(SHOW).enumerate() {
-            outln!(
-                "  class {k}: representative {}: {{{}}}",
-                class[0],
-                class.join(", ")
-            )?;
-        }
-        if class_names.len() > SHOW {
-            outln!(
-                "  ... ({} more classes; --json gives all)",
-                class_names.len() - SHOW
-            )?;
-        }
     }
-    Ok(EXIT_HOLDS)
+    if n > SHOW {
+        outln!("  ... ({} more classes; --json gives all)", n - SHOW)?;
+    }
+    Ok(())
 }
 
 // ---------------------------------------------------------------- equivalence
@@ -1015,7 +1067,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 fn two_categories(
     a: &EquivalenceArgs,
     bud: &Budget,
-) -> Result<(Loaded, Loaded, Option<Theory>), LoadFail> {
+) -> Result<(Loaded, Loaded, Option<Theory>), Stop> {
     match a.files.as_slice() {
         [l, r] => {
             if a.left.is_some() || a.right.is_some() {
@@ -1030,8 +1082,8 @@ fn two_categories(
                     if lf == rf {
                         let t = load_theory(lf)?;
                         return Ok((
-                            load_in(&t, lf, ln, bud)?,
-                            load_in(&t, rf, rn, bud)?,
+                            load_in(&t, lf, Some(ln), bud)?,
+                            load_in(&t, rf, Some(rn), bud)?,
                             Some(t),
                         ));
                     }
@@ -1063,8 +1115,8 @@ fn two_categories(
                 _ => return Err(CliError("give both --left and --right".into()).into()),
             };
             Ok((
-                load_in(&t, file, &l, bud)?,
-                load_in(&t, file, &r, bud)?,
+                load_in(&t, file, Some(&l), bud)?,
+                load_in(&t, file, Some(&r), bud)?,
                 Some(t),
             ))
         }
@@ -1104,13 +1156,90 @@ fn candidate<'t>(
 
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
+    let run = equivalence_run(&a);
+    finish("equivalence", a.json, a.budget.timeout, run)
+}
+
+fn equivalence_run(a: &EquivalenceArgs) -> Result<i32, Stop> {
     let bud = budget(&a.budget)?;
     let watch = Watch::start("catcheck equivalence", a.json);
-    let (l, r, theory) = load_or!("equivalence", a, two_categories(&a, &bud));
-    let cand = candidate(&l, &r, theory.as_ref());
+    let (l, r, theory) = two_categories(a, &bud)?;
+    let (name, cand) = candidate(&l, &r, theory.as_ref()).unzip();
     super::watch::stage("search");
-    let cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
+    let cmp = compare(&l.category, &r.category, cand, &bud).map_err(internal)?;
     watch.finish();
+    if let Decision::Yes(w) = &cmp.equivalence.decision {
+        let thin = witness_kinds(w, &l.category, &r.category)?;
+        if let Some(path) = &a.certificate {
+            write_json(path, &equivalence_certificate(&l, &r, w, thin.as_ref()))?;
+        }
+    }
+    let name = name.filter(|_| cmp.candidate.is_some());
+    if a.json {
+        print_equivalence_json(&l, &r, &cmp, name)?;
+    } else {
+        print_equivalence_text(&l, &r, &cmp, name)?;
+    }
+    Ok(exit_of(&cmp.equivalence.decision))
+}
+
+/// The preorders of a thin witness (`None` for an explicit one); an error for a witness of
+/// the wrong kind.
+fn witness_kinds(
+    w: &AnyEquivalence,
+    a: &Checked,
+    b: &Checked,
+) -> Result<Option<(Preorder, Preorder)>, CliError> {
+    match (w, a, b) {
+        (AnyEquivalence::Explicit(_), Checked::Explicit(_), Checked::Explicit(_)) => Ok(None),
+        (AnyEquivalence::Explicit(_), _, _) => Err(CliError(
+            "internal error: an explicit witness between thin categories".into(),
+        )),
+        (AnyEquivalence::Thin(..), _, _) => thin_pair(a, b).map(Some),
+    }
+}
+
+/// The certificate of an equivalence `l ≃ r` (`thin`: the preorders of a thin witness).
+fn equivalence_certificate(
+    l: &Loaded,
+    r: &Loaded,
+    w: &AnyEquivalence,
+    thin: Option<&(Preorder, Preorder)>,
+) -> Value {
+    match (w, thin) {
+        (AnyEquivalence::Thin(f, g), Some((p, q))) => certificate(
+            &AnyCategory::Thin(p.clone()),
+            &AnyCategory::Thin(q.clone()),
+            &Witness::Thin(Claim::Equivalence, f, g),
+        ),
+        (AnyEquivalence::Explicit(w), _) => certificate(
+            &any(&l.category),
+            &any(&r.category),
+            &Witness::Equivalence(w),
+        ),
+        _ => Value::Null,
+    }
+}
+
+/// The candidate's verdict: whether it is an equivalence (unknown when the budget ran out
+/// before it was decided), and why.
+fn candidate_verdict(v: &Result<AnyEquivalence, CandidateError>) -> (Option<bool>, String) {
+    let stopped = matches!(v, Err(CandidateError::Stopped(_)));
+    let reason = match v {
+        Ok(_) => {
+            "full, faithful and essentially surjective; witness re-checked by the core".to_string()
+        }
+        Err(why) => why.to_string(),
+    };
+    ((!stopped).then_some(v.is_ok()), reason)
+}
+
+fn print_equivalence_json(
+    l: &Loaded,
+    r: &Loaded,
+    cmp: &Comparison,
+    candidate: Option<&str>,
+) -> Result<(), CliError> {
     let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
     let mut out = json!({
         "command": "equivalence",
@@ -1122,99 +1251,85 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
         "isomorphic_reason": iso.reason(),
         "nodes": eq.nodes,
     });
-    if let (Some((name, _)), Some(verdict)) = (&cand, &cmp.candidate) {
-        let stopped = matches!(verdict, Err(CandidateError::Stopped(_)));
-        out["candidate"] = json!({
-            "functor": name,
-            // Unknown (null) when the budget ran out before the candidate was decided.
-            "equivalence": if stopped { Value::Null } else { json!(verdict.is_ok()) },
-            "reason": match verdict {
-                Ok(_) => "full, faithful and essentially surjective; witness re-checked by the core".to_string(),
-                Err(why) => why.to_string(),
-            },
-        });
+    if let (Some(name), Some(verdict)) = (candidate, &cmp.candidate) {
+        let (is, reason) = candidate_verdict(verdict);
+        out["candidate"] = json!({"functor": name, "equivalence": is, "reason": reason});
     }
     if let Decision::Yes(w) = &eq.decision {
-        let (wj, cert) = match (w, &l.category, &r.category) {
-            (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => (
-                equivalence_json(c, d, w, a.json),
-                a.certificate.is_some().then(|| {
-                    certificate(
-                        &any(&l.category),
-                        &any(&r.category),
-                        &Witness::Equivalence(w),
-                    )
-                }),
-            ),
-            (AnyEquivalence::Explicit(_), _, _) => {
-                return Err(CliError(
-                    "internal error: an explicit witness between thin categories".into(),
-                ))
+        out["witness"] = match (w, &l.category, &r.category) {
+            (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
+                equivalence_json(c, d, w, true)
             }
             (AnyEquivalence::Thin(f, g), _, _) => {
                 let (p, q) = thin_pair(&l.category, &r.category)?;
-                (
-                    to_value(PairJson {
-                        forward: monotone_json(&p, &q, f),
-                        backward: monotone_json(&q, &p, g),
-                    }),
-                    a.certificate.is_some().then(|| {
-                        certificate(
-                            &AnyCategory::Thin(p.clone()),
-                            &AnyCategory::Thin(q.clone()),
-                            &Witness::Thin(Claim::Equivalence, f, g),
-                        )
-                    }),
-                )
+                to_value(PairJson {
+                    forward: monotone_json(&p, &q, f),
+                    backward: monotone_json(&q, &p, g),
+                })
             }
+            _ => Value::Null,
         };
-        out["witness"] = wj;
-        if let (Some(path), Some(cert)) = (&a.certificate, &cert) {
-            write_json(path, cert)?;
-        }
     }
-    if let (Decision::Yes(w), true) = (iso, a.json) {
+    if let Decision::Yes(w) = iso {
         out["isomorphism"] = iso_witness_json(&l.category, &r.category, w, true);
     }
-    if a.json {
-        super::print_json("equivalence", &out)?;
-    } else {
-        let word = |d: Option<bool>| match d {
-            Some(true) => "yes",
-            Some(false) => "no",
+    super::print_json("equivalence", &out)
+}
+
+fn print_equivalence_text(
+    l: &Loaded,
+    r: &Loaded,
+    cmp: &Comparison,
+    candidate: Option<&str>,
+) -> Result<(), CliError> {
+    let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
+    let word = |d: Option<bool>| match d {
+        Some(true) => "yes",
+        Some(false) => "no",
+        None => "undecided",
+    };
+    outln!(
+        "equivalent: {} ({})",
+        word(eq.decision.as_bool()),
+        eq.decision.reason()
+    )?;
+    outln!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason())?;
+    if let (Some(name), Some(verdict)) = (candidate, &cmp.candidate) {
+        let (is, reason) = candidate_verdict(verdict);
+        let is = match is {
+            Some(true) => "an equivalence",
+            Some(false) => "not an equivalence",
             None => "undecided",
         };
-        outln!(
-            "equivalent: {} ({})",
-            word(eq.decision.as_bool()),
-            eq.decision.reason()
-        )?;
-        outln!("isomorphic: {} ({})", word(iso.as_bool()), iso.reason())?;
-        if let Some(c) = out.get("candidate") {
-            outln!(
-                "candidate {}: {} ({})",
-                c["functor"].as_str().unwrap_or(""),
-                match c["equivalence"].as_bool() {
-                    Some(true) => "an equivalence",
-                    Some(false) => "not an equivalence",
-                    None => "undecided",
-                },
-                c["reason"].as_str().unwrap_or("")
-            )?;
+        outln!("candidate {name}: {is} ({reason})")?;
+    }
+    let Decision::Yes(w) = &eq.decision else {
+        return Ok(());
+    };
+    let (fl, gl) = (
+        format!("F: {} → {}", l.label, r.label),
+        format!("G: {} → {}", r.label, l.label),
+    );
+    match (w, &l.category, &r.category) {
+        (AnyEquivalence::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
+            let (cn, dn) = (Names::of(c), Names::of(d));
+            outln!("{fl}")?;
+            show_explicit(&cn, &dn, &w.forward)?;
+            outln!("{gl}")?;
+            show_explicit(&dn, &cn, &w.backward)?;
         }
-        if let Some(f) = out["witness"].get("forward") {
-            outln!("F: {} → {}", l.label, r.label)?;
-            show_functor(f)?;
-        }
-        if let Some(g) = out["witness"].get("backward") {
-            outln!("G: {} → {}", r.label, l.label)?;
-            show_functor(g)?;
-        }
-        if let Some(Decision::Yes(AnyEquivalence::Thin(..))) = Some(&eq.decision) {
+        (AnyEquivalence::Thin(f, g), _, _) => {
+            let (p, q) = thin_pair(&l.category, &r.category)?;
+            let (pn, qn) = (Names::thin(&p), Names::thin(&q));
+            outln!("{fl}")?;
+            show_monotone(&pn, &qn, f)?;
+            outln!("{gl}")?;
+            show_monotone(&qn, &pn, g)?;
             outln!("η: Id ⇒ G∘F and ε: F∘G ⇒ Id: each component is a reachability fact x ≅ G(F x), F(G y) ≅ y, checked by the core")?;
         }
+        _ => {}
     }
-    Ok(exit_of(&eq.decision))
+    Ok(())
 }
 
 /// An explicit equivalence by names.
@@ -1253,11 +1368,16 @@ fn equivalence_json(
 
 /// Runs `catcheck funcat`.
 pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
+    let run = funcat_run(&a);
+    finish("funcat", a.json, a.budget.timeout, run)
+}
+
+fn funcat_run(a: &FuncatArgs) -> Result<i32, Stop> {
     let bud = budget(&a.budget)?;
     // Reading and the kernel's check; building Fun(A, B) has a spinner of its own.
     let watch = Watch::start("catcheck funcat", a.json);
-    let s = load_or!("funcat", a, load(&a.source, a.format, &bud));
-    let t = load_or!("funcat", a, load(&a.target, a.format, &bud));
+    let s = load(&a.source, a.format, &bud)?;
+    let t = load(&a.target, a.format, &bud)?;
     watch.finish();
     let (c, d) = (
         expand(&s.category, &s.label, WHY_FUNCAT)?,
@@ -1282,7 +1402,7 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
             }
             return Ok(EXIT_UNDECIDED);
         }
-        Err(e) => return Err(internal(e)),
+        Err(e) => return Err(internal(e).into()),
     };
     let cat = &fc.category;
     if let Some(path) = &a.emit {
@@ -1302,22 +1422,22 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
             ),
         )?;
     }
-    let functors: Vec<Value> = fc
-        .functors
-        .iter()
-        .map(|f| to_value(functor_json(&c, &d, f)))
-        .collect();
-    let out = json!({
-        "command": "funcat",
-        "source": s.label,
-        "target": t.label,
-        "built": true,
-        "objects": cat.n_objects(),
-        "arrows": cat.n_arrows().to_string(),
-        "composable_pairs": cat.n_composable_pairs().to_string(),
-        "functors": functors,
-    });
     if a.json {
+        let functors: Vec<Value> = fc
+            .functors
+            .iter()
+            .map(|f| to_value(functor_json(&c, &d, f)))
+            .collect();
+        let out = json!({
+            "command": "funcat",
+            "source": s.label,
+            "target": t.label,
+            "built": true,
+            "objects": cat.n_objects(),
+            "arrows": cat.n_arrows().to_string(),
+            "composable_pairs": cat.n_composable_pairs().to_string(),
+            "functors": functors,
+        });
         super::print_json("funcat", &out)?;
     } else {
         outln!(
@@ -1328,9 +1448,10 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
             cat.n_arrows(),
             cat.n_composable_pairs()
         )?;
-        for (i, f) in functors.iter().enumerate().take(SHOW) {
+        let (cn, dn) = (Names::of(&c), Names::of(&d));
+        for (i, f) in fc.functors.iter().enumerate().take(SHOW) {
             outln!("F{i}:")?;
-            show_functor(f)?;
+            show_explicit(&cn, &dn, f)?;
         }
         if let Some(p) = &a.emit {
             outln!("written to {}", p.display())?;
@@ -1343,14 +1464,16 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
 
 /// Runs `catcheck verify`.
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
+    let run = verify_run(&a);
+    finish("verify", a.json, a.timeout, run)
+}
+
+fn verify_run(a: &VerifyArgs) -> Result<i32, Stop> {
     // The clock starts before the certificate is read: the reading looks at it.
     let budget = super::check::start_budget(a.timeout, None)?;
     let watch = Watch::start("catcheck verify", a.json);
     let file = catcheck::theory::input_name(&a.certificate);
-    let text = match read_text(&a.certificate) {
-        Ok(t) => t,
-        Err(e) => return load_failed("verify", a.json, a.timeout, read_fail(e, &file)),
-    };
+    let text = read_text(&a.certificate).map_err(|e| read_fail(e, &file))?;
     super::watch::stage(&format!("checking the certificate {file}"));
     let verdict = verify_cert(text, &clock(&budget));
     watch.finish();
@@ -1362,8 +1485,7 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
             } else {
                 "reading"
             };
-            let stopped = LoadFail::Stopped(format!("{file}: stopped in {s}"), phase);
-            return load_failed("verify", a.json, a.timeout, stopped);
+            return Err(Stop::Undecided(format!("{file}: stopped in {s}"), phase));
         }
     };
     let (code, out) = match verdict {

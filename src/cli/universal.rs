@@ -10,7 +10,7 @@
 //! 3 undecided (the budget ran out).
 
 use super::args::{AdjointArgs, BudgetArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
-use super::search::{LoadFail, Loaded};
+use super::load::{budget, finish, load_in, load_theory, stop, Loaded, Stop};
 use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
@@ -18,12 +18,14 @@ use catcheck::core::thin::Preorder;
 use catcheck::core::thin_functor::check_monotone;
 use catcheck::core::{ArrowId, Category, CategoryRef, Checked, FiniteCategory, ObjId};
 use catcheck::search::Budget;
-use catcheck::theory::spec::{resolve_in, split_entry};
+use catcheck::theory::spec::split_entry;
 use catcheck::theory::{Body, FunctorEntry, FunctorMap, Theory};
 use catcheck::universal::adjoint::{thin_adjoint_until, AdjointAnswer, Which};
 use catcheck::universal::comma::MAX_ARROWS;
 use catcheck::universal::explicit::{explicit_limit, LimitAnswer};
-use catcheck::universal::explicit_adjoint::{explicit_adjoint, ExplicitAdjointAnswer};
+use catcheck::universal::explicit_adjoint::{
+    explicit_adjoint, ExplicitAdjoint, ExplicitAdjointAnswer,
+};
 use catcheck::universal::kan::{
     extension_word, kan_extension, thin_kan_extension, KanAnswer, ThinKanAnswer,
 };
@@ -77,69 +79,9 @@ impl Named {
     }
 }
 
-/// The budget, its clock started before anything is read (as for the other searches).
-fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    super::search::budget(b)
-}
-
-/// How a command ends early: an error (exit status 2), or the reading deadline of `--timeout`
-/// passed while the input was read (undecided, exit status 3, saying how far it got).
-enum Stop {
-    Error(CliError),
-    /// Where the clock stopped it, and the phase (`reading`, `kernel check`, `search`).
-    Undecided(String, &'static str),
-}
-
-impl From<LoadFail> for Stop {
-    fn from(e: LoadFail) -> Self {
-        match e {
-            LoadFail::Stopped(reason, phase) => Stop::Undecided(reason, phase),
-            LoadFail::Error(e) => Stop::Error(e),
-        }
-    }
-}
-
-impl<T: std::fmt::Display> From<T> for Stop {
-    fn from(e: T) -> Self {
-        Stop::Error(CliError(e.to_string()))
-    }
-}
-
-impl From<CliError> for Stop {
-    fn from(e: CliError) -> Self {
-        Stop::Error(e)
-    }
-}
-
-/// The exit status of `run`, printing the undecided record of a read that ran out of time
-/// (naming the limit, `--timeout T s`, as the other commands do).
-fn finish(
-    command: &str,
-    json: bool,
-    timeout: f64,
-    run: Result<i32, Stop>,
-) -> Result<i32, CliError> {
-    match run {
-        Ok(code) => Ok(code),
-        Err(Stop::Error(e)) => Err(e),
-        Err(Stop::Undecided(mut reason, phase)) => {
-            if !reason.contains("(--timeout ") {
-                reason = format!("{reason}; stopped by the time limit (--timeout {timeout} s)");
-            }
-            super::check::print_undecided(command, json, "", &reason, json!({ "phase": phase }))?;
-            Ok(EXIT_UNDECIDED)
-        }
-    }
-}
-
-/// An input error of a [`Stop`] function.
-fn stop(message: String) -> Stop {
-    Stop::Error(CliError(message))
-}
-
 /// Reads a theory file, on the clock of [`budget`].
 fn load(file: &str) -> Result<Theory, Stop> {
-    Ok(super::search::load_theory(file)?)
+    load_theory(file)
 }
 
 /// The category `name` of `t`, checked by the kernel on the clock of `budget`.
@@ -149,8 +91,7 @@ fn category(
     name: Option<&str>,
     budget: &Budget,
 ) -> Result<(String, Checked), Stop> {
-    let named = resolve_in(t, file, name)?;
-    let Loaded { label, category } = super::search::checked(named, budget)?;
+    let Loaded { label, category } = load_in(t, file, name, budget)?;
     Ok((label, category))
 }
 
@@ -392,107 +333,130 @@ fn answer(
     let mut doc = Map::new();
     doc.insert("diagram".into(), shown.into());
     let code = match d {
-        Diagram::Thin { c, objects } => {
-            doc.insert("kind".into(), "thin".into());
-            super::watch::stage(&format!("computing the {}", side.word()));
-            match thin_limit(&c, &objects, side)? {
-                ThinLimit::Exists(apex) => {
-                    let name = c.object_name(apex).into_owned();
-                    doc.insert("exists".into(), true.into());
-                    doc.insert("apex".into(), name.clone().into());
-                    doc.insert("legs".into(), Value::Null);
-                    if !json_out {
-                        let what = match (side, objects.is_empty()) {
-                            (Side::Limit, false) => "greatest lower bound",
-                            (Side::Colimit, false) => "least upper bound",
-                            (Side::Limit, true) => "greatest object",
-                            (Side::Colimit, true) => "least object",
-                        };
-                        outln!(
-                            "{title}: {name}, the {what} (re-checked by the core; every object isomorphic to it is one too)"
-                        )?;
-                    }
-                    EXIT_HOLDS
-                }
-                ThinLimit::NoLimit(why) => {
-                    let reason = why.describe(&c, side);
-                    doc.insert("exists".into(), false.into());
-                    doc.insert("reason".into(), reason.clone().into());
-                    if !json_out {
-                        outln!("no {title}: {reason}")?;
-                    }
-                    EXIT_FAILS
-                }
-            }
-        }
+        Diagram::Thin { c, objects } => thin_answer(&mut doc, title, &c, &objects, side, json_out)?,
         Diagram::Explicit { j, c, d } => {
-            doc.insert("kind".into(), "explicit".into());
-            super::watch::stage(&format!("computing the {}", side.word()));
-            match explicit_limit(&j, &c, &d, side, budget)? {
-                LimitAnswer::Exists(cone) => {
-                    let apex = c.object_name(cone.apex).into_owned();
-                    let legs: Map<String, Value> = cone
-                        .legs
-                        .iter()
-                        .enumerate()
-                        .map(|(x, &l)| {
-                            (
-                                j.object_name(ObjId::from_u32(x as u32)).into_owned(),
-                                Value::from(c.arrow_name(l).into_owned()),
-                            )
-                        })
-                        .collect();
-                    if !json_out {
-                        outln!("{title}: {apex} (re-checked by the core: every {} factors through it by exactly one arrow)", side.cone_word())?;
-                        for (k, v) in legs.iter().take(SHOW) {
-                            outln!("  leg at {k}: {}", v.as_str().unwrap_or_default())?;
-                        }
-                        if legs.len() > SHOW {
-                            outln!("  ... ({} legs)", legs.len())?;
-                        }
-                    }
-                    doc.insert("exists".into(), true.into());
-                    doc.insert("apex".into(), apex.into());
-                    doc.insert("legs".into(), Value::Object(legs));
-                    EXIT_HOLDS
-                }
-                LimitAnswer::NoLimit(why) => {
-                    let reason = why.describe(&j, &c, side);
-                    doc.insert("exists".into(), false.into());
-                    doc.insert("reason".into(), reason.clone().into());
-                    if !json_out {
-                        outln!("no {title}: {reason}")?;
-                    }
-                    EXIT_FAILS
-                }
-                LimitAnswer::Undecided {
-                    cones,
-                    refuted,
-                    steps,
-                } => {
-                    let reason = format!(
-                        "ran out of {} after {steps} steps: {cones} {}s tried as candidates, {refuted} refuted",
-                        ran_out(budget, args),
-                        side.cone_word()
-                    );
-                    if json_out {
-                        doc.insert("undecided".into(), true.into());
-                        doc.insert("reason".into(), reason.into());
-                        doc.insert("cones".into(), cones.into());
-                        doc.insert("refuted".into(), refuted.into());
-                        doc.insert("steps".into(), steps.into());
-                    } else {
-                        outln!("undecided: {title}: {reason}")?;
-                    }
-                    EXIT_UNDECIDED
-                }
-            }
+            explicit_answer(&mut doc, title, (&j, &c, &d), side, budget, args, json_out)?
         }
     };
     if json_out {
         super::print_json(command, &Value::Object(doc))?;
     }
     Ok(code)
+}
+
+/// The limit of the objects `objects` of the preorder `c`: printed, or put in `doc`.
+fn thin_answer(
+    doc: &mut Map<String, Value>,
+    title: &str,
+    c: &Preorder,
+    objects: &[ObjId],
+    side: Side,
+    json_out: bool,
+) -> Result<i32, Stop> {
+    doc.insert("kind".into(), "thin".into());
+    super::watch::stage(&format!("computing the {}", side.word()));
+    Ok(match thin_limit(c, objects, side)? {
+        ThinLimit::Exists(apex) => {
+            let name = c.object_name(apex).into_owned();
+            doc.insert("exists".into(), true.into());
+            doc.insert("apex".into(), name.clone().into());
+            doc.insert("legs".into(), Value::Null);
+            if !json_out {
+                let what = match (side, objects.is_empty()) {
+                    (Side::Limit, false) => "greatest lower bound",
+                    (Side::Colimit, false) => "least upper bound",
+                    (Side::Limit, true) => "greatest object",
+                    (Side::Colimit, true) => "least object",
+                };
+                outln!(
+                    "{title}: {name}, the {what} (re-checked by the core; every object isomorphic to it is one too)"
+                )?;
+            }
+            EXIT_HOLDS
+        }
+        ThinLimit::NoLimit(why) => {
+            let reason = why.describe(c, side);
+            doc.insert("exists".into(), false.into());
+            doc.insert("reason".into(), reason.clone().into());
+            if !json_out {
+                outln!("no {title}: {reason}")?;
+            }
+            EXIT_FAILS
+        }
+    })
+}
+
+/// The limit of the diagram `d: j → c` of explicit categories: printed, or put in `doc`.
+fn explicit_answer(
+    doc: &mut Map<String, Value>,
+    title: &str,
+    (j, c, d): (&Category, &Category, &Functor),
+    side: Side,
+    budget: &Budget,
+    args: &BudgetArgs,
+    json_out: bool,
+) -> Result<i32, Stop> {
+    doc.insert("kind".into(), "explicit".into());
+    super::watch::stage(&format!("computing the {}", side.word()));
+    Ok(match explicit_limit(j, c, d, side, budget)? {
+        LimitAnswer::Exists(cone) => {
+            let apex = c.object_name(cone.apex).into_owned();
+            let legs: Map<String, Value> = cone
+                .legs
+                .iter()
+                .enumerate()
+                .map(|(x, &l)| {
+                    (
+                        j.object_name(ObjId::from_u32(x as u32)).into_owned(),
+                        Value::from(c.arrow_name(l).into_owned()),
+                    )
+                })
+                .collect();
+            if !json_out {
+                outln!("{title}: {apex} (re-checked by the core: every {} factors through it by exactly one arrow)", side.cone_word())?;
+                for (k, v) in legs.iter().take(SHOW) {
+                    outln!("  leg at {k}: {}", v.as_str().unwrap_or_default())?;
+                }
+                if legs.len() > SHOW {
+                    outln!("  ... ({} legs)", legs.len())?;
+                }
+            }
+            doc.insert("exists".into(), true.into());
+            doc.insert("apex".into(), apex.into());
+            doc.insert("legs".into(), Value::Object(legs));
+            EXIT_HOLDS
+        }
+        LimitAnswer::NoLimit(why) => {
+            let reason = why.describe(j, c, side);
+            doc.insert("exists".into(), false.into());
+            doc.insert("reason".into(), reason.clone().into());
+            if !json_out {
+                outln!("no {title}: {reason}")?;
+            }
+            EXIT_FAILS
+        }
+        LimitAnswer::Undecided {
+            cones,
+            refuted,
+            steps,
+        } => {
+            let reason = format!(
+                "ran out of {} after {steps} steps: {cones} {}s tried as candidates, {refuted} refuted",
+                ran_out(budget, args),
+                side.cone_word()
+            );
+            if json_out {
+                doc.insert("undecided".into(), true.into());
+                doc.insert("reason".into(), reason.into());
+                doc.insert("cones".into(), cones.into());
+                doc.insert("refuted".into(), refuted.into());
+                doc.insert("steps".into(), steps.into());
+            } else {
+                outln!("undecided: {title}: {reason}")?;
+            }
+            EXIT_UNDECIDED
+        }
+    })
 }
 
 /// Runs `catcheck adjoint`.
@@ -544,9 +508,6 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
             "reading",
         ));
     }
-    let word = which.word();
-    let mut doc = Map::new();
-    doc.insert("kind".into(), "thin".into());
     super::watch::stage("computing the adjoint");
     let answer = match thin_adjoint_until(p, q, f, which, &|| b.expired())? {
         Ok(answer) => answer,
@@ -560,6 +521,21 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
             ))
         }
     };
+    thin_adjoint_answer(&a, &name, fe, (p, q), which, answer)
+}
+
+/// The answer of `adjoint` for a monotone map `F: P → Q`: printed, or the `--json` document.
+fn thin_adjoint_answer(
+    a: &AdjointArgs,
+    name: &str,
+    fe: &FunctorEntry,
+    (p, q): (&Preorder, &Preorder),
+    which: Which,
+    answer: AdjointAnswer,
+) -> Result<i32, Stop> {
+    let word = which.word();
+    let mut doc = Map::new();
+    doc.insert("kind".into(), "thin".into());
     let code = match answer {
         AdjointAnswer::Exists(g) => {
             let gname = format!("{name}_{word}_adjoint");
@@ -640,88 +616,7 @@ fn explicit_adjoint_run(
     super::watch::stage("computing the adjoint");
     let code = match explicit_adjoint(c, d, f, which, b)? {
         ExplicitAdjointAnswer::Exists(adj) => {
-            let gname = format!("{name}_{word}_adjoint");
-            let g = &adj.functor;
-            let objects: Map<String, Value> = d
-                .objects()
-                .map(|y| {
-                    let image = c.object_name(g.objects[y.index()]).into_owned();
-                    (d.object_name(y).into_owned(), Value::from(image))
-                })
-                .collect();
-            let arrows: Map<String, Value> = d
-                .arrows()
-                .map(|k| {
-                    let image = c.arrow_name(g.arrows[k.index()]).into_owned();
-                    (d.arrow_name(k).into_owned(), Value::from(image))
-                })
-                .collect();
-            // Right: unit on C (in C), counit on D (in D); left: unit on D, counit on C.
-            let components = |on: &Category, t: &[ArrowId]| -> Map<String, Value> {
-                on.objects()
-                    .map(|x| {
-                        let arrow = on.arrow_name(t[x.index()]).into_owned();
-                        (on.object_name(x).into_owned(), Value::from(arrow))
-                    })
-                    .collect()
-            };
-            let (unit, counit) = match which {
-                Which::Right => (
-                    components(c, &adj.unit.components),
-                    components(d, &adj.counit.components),
-                ),
-                Which::Left => (
-                    components(d, &adj.unit.components),
-                    components(c, &adj.counit.components),
-                ),
-            };
-            if !a.json {
-                let (law, eta, eps) = match which {
-                    Which::Right => (
-                        "ε_F ∘ F η = 1_F and G ε ∘ η_G = 1_G",
-                        "η_c: c → G F c",
-                        "ε_d: F G d → d",
-                    ),
-                    Which::Left => (
-                        "ε_G ∘ G η = 1_G and F ε ∘ η_F = 1_F",
-                        "η_d: d → F G d",
-                        "ε_c: G F c → c",
-                    ),
-                };
-                outln!(
-                    "{name}: {} → {} has a {word} adjoint {gname}: {} → {} (re-checked by the core: the triangle identities {law})",
-                    fe.source, fe.target, fe.target, fe.source
-                )?;
-                for (title, m) in [
-                    ("objects", &objects),
-                    ("arrows", &arrows),
-                    (eta, &unit),
-                    (eps, &counit),
-                ] {
-                    outln!("  {title}:")?;
-                    for (k, v) in m.iter().take(SHOW) {
-                        outln!("    {k} ↦ {}", v.as_str().unwrap_or_default())?;
-                    }
-                    if m.len() > SHOW {
-                        outln!("    ... ({} in all)", m.len())?;
-                    }
-                }
-            }
-            doc.insert("exists".into(), true.into());
-            doc.insert(
-                "adjoint".into(),
-                json!({
-                    "kind": "functor",
-                    "name": gname,
-                    "source": fe.target,
-                    "target": fe.source,
-                    "objects": Value::Object(objects),
-                    "arrows": Value::Object(arrows),
-                }),
-            );
-            doc.insert("unit_components".into(), Value::Object(unit));
-            doc.insert("counit_components".into(), Value::Object(counit));
-            EXIT_HOLDS
+            explicit_adjoint_exists(a, name, fe, (c, d), which, &adj, &mut doc)?
         }
         ExplicitAdjointAnswer::NoAdjoint(why) => {
             let reason = why.describe(c, d, which);
@@ -753,6 +648,102 @@ fn explicit_adjoint_run(
     Ok(code)
 }
 
+/// The adjoint `G` found of `F: C → D` between explicit categories, its unit and counit:
+/// printed, or put in `doc`.
+fn explicit_adjoint_exists(
+    a: &AdjointArgs,
+    name: &str,
+    fe: &FunctorEntry,
+    (c, d): (&Category, &Category),
+    which: Which,
+    adj: &ExplicitAdjoint,
+    doc: &mut Map<String, Value>,
+) -> Result<i32, Stop> {
+    let word = which.word();
+    let gname = format!("{name}_{word}_adjoint");
+    let g = &adj.functor;
+    let objects: Map<String, Value> = d
+        .objects()
+        .map(|y| {
+            let image = c.object_name(g.objects[y.index()]).into_owned();
+            (d.object_name(y).into_owned(), Value::from(image))
+        })
+        .collect();
+    let arrows: Map<String, Value> = d
+        .arrows()
+        .map(|k| {
+            let image = c.arrow_name(g.arrows[k.index()]).into_owned();
+            (d.arrow_name(k).into_owned(), Value::from(image))
+        })
+        .collect();
+    // Right: unit on C (in C), counit on D (in D); left: unit on D, counit on C.
+    let components = |on: &Category, t: &[ArrowId]| -> Map<String, Value> {
+        on.objects()
+            .map(|x| {
+                let arrow = on.arrow_name(t[x.index()]).into_owned();
+                (on.object_name(x).into_owned(), Value::from(arrow))
+            })
+            .collect()
+    };
+    let (unit, counit) = match which {
+        Which::Right => (
+            components(c, &adj.unit.components),
+            components(d, &adj.counit.components),
+        ),
+        Which::Left => (
+            components(d, &adj.unit.components),
+            components(c, &adj.counit.components),
+        ),
+    };
+    if !a.json {
+        let (law, eta, eps) = match which {
+            Which::Right => (
+                "ε_F ∘ F η = 1_F and G ε ∘ η_G = 1_G",
+                "η_c: c → G F c",
+                "ε_d: F G d → d",
+            ),
+            Which::Left => (
+                "ε_G ∘ G η = 1_G and F ε ∘ η_F = 1_F",
+                "η_d: d → F G d",
+                "ε_c: G F c → c",
+            ),
+        };
+        outln!(
+            "{name}: {} → {} has a {word} adjoint {gname}: {} → {} (re-checked by the core: the triangle identities {law})",
+            fe.source, fe.target, fe.target, fe.source
+        )?;
+        for (title, m) in [
+            ("objects", &objects),
+            ("arrows", &arrows),
+            (eta, &unit),
+            (eps, &counit),
+        ] {
+            outln!("  {title}:")?;
+            for (k, v) in m.iter().take(SHOW) {
+                outln!("    {k} ↦ {}", v.as_str().unwrap_or_default())?;
+            }
+            if m.len() > SHOW {
+                outln!("    ... ({} in all)", m.len())?;
+            }
+        }
+    }
+    doc.insert("exists".into(), true.into());
+    doc.insert(
+        "adjoint".into(),
+        json!({
+            "kind": "functor",
+            "name": gname,
+            "source": fe.target,
+            "target": fe.source,
+            "objects": Value::Object(objects),
+            "arrows": Value::Object(arrows),
+        }),
+    );
+    doc.insert("unit_components".into(), Value::Object(unit));
+    doc.insert("counit_components".into(), Value::Object(counit));
+    Ok(EXIT_HOLDS)
+}
+
 /// Runs `catcheck kan`.
 pub fn kan(a: KanArgs) -> Result<i32, CliError> {
     let json = a.json;
@@ -760,6 +751,100 @@ pub fn kan(a: KanArgs) -> Result<i32, CliError> {
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", "kan"), json);
     finish("kan", json, timeout, kan_run(a))
+}
+
+/// The names of a Kan extension's output: `Lan_K_F: B → C` (or `Ran`) and its transformation.
+struct KanNames<'a> {
+    word: &'static str,
+    kname: &'a str,
+    fname: &'a str,
+    lname: String,
+    tname: &'static str,
+    /// B, the source of the extension.
+    source: &'a str,
+    /// C, its target.
+    target: &'a str,
+}
+
+impl KanNames<'_> {
+    /// The `--json` entry of the extension.
+    fn entry(&self, objects: Map<String, Value>, arrows: Option<Map<String, Value>>) -> Value {
+        let mut e = json!({
+            "kind": "functor",
+            "name": self.lname,
+            "source": self.source,
+            "target": self.target,
+            "objects": Value::Object(objects),
+        });
+        if let Some(arrows) = arrows {
+            e["arrows"] = Value::Object(arrows);
+        }
+        e
+    }
+
+    /// The undecided answer at `at`.
+    fn undecided(
+        &self,
+        json_out: bool,
+        doc: &mut Map<String, Value>,
+        at: String,
+        reason: String,
+    ) -> Result<i32, Stop> {
+        if json_out {
+            doc.insert("undecided".into(), true.into());
+            doc.insert("at".into(), at.into());
+            doc.insert("reason".into(), reason.into());
+        } else {
+            outln!(
+                "undecided: the {} Kan extension of {} along {}: at {at}: {reason}",
+                self.word,
+                self.fname,
+                self.kname
+            )?;
+        }
+        Ok(EXIT_UNDECIDED)
+    }
+
+    /// The answer that there is no extension: it fails at `at`.
+    fn none(
+        &self,
+        json_out: bool,
+        doc: &mut Map<String, Value>,
+        at: String,
+        reason: String,
+    ) -> Result<i32, Stop> {
+        if !json_out {
+            outln!(
+                "{} has no {} Kan extension along {}: at {at}: {reason}",
+                self.fname,
+                self.word,
+                self.kname
+            )?;
+        }
+        doc.insert("exists".into(), false.into());
+        doc.insert("at".into(), at.into());
+        doc.insert("reason".into(), reason.into());
+        Ok(EXIT_FAILS)
+    }
+}
+
+/// Prints `  k ↦ v` for the first SHOW pairs of `pairs` (`n` in all), then `  ... (n WHAT)`.
+fn show_first(
+    pairs: impl Iterator<Item = (String, String)>,
+    n: usize,
+    what: &str,
+    prefix: &str,
+) -> Result<(), CliError> {
+    for (k, v) in pairs.take(SHOW) {
+        outln!(
+            "  {prefix}{k}{}{v}",
+            if prefix.is_empty() { " ↦ " } else { ": " }
+        )?;
+    }
+    if n > SHOW {
+        outln!("  ... ({n} {what})")?;
+    }
+    Ok(())
 }
 
 fn kan_run(a: KanArgs) -> Result<i32, Stop> {
@@ -783,44 +868,25 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
     let (_, ca) = category(&tk, &kfile, Some(&ke.source), &b)?;
     let (_, cb) = category(&tk, &kfile, Some(&ke.target), &b)?;
     let (_, cc) = category(&tk, &kfile, Some(&fe.target), &b)?;
-    let lname = match side {
-        Side::Colimit => format!("Lan_{kname}_{fname}"),
-        Side::Limit => format!("Ran_{kname}_{fname}"),
-    };
-    let tname = match side {
-        Side::Colimit => "η",
-        Side::Limit => "ε",
+    let names = KanNames {
+        word,
+        kname: &kname,
+        fname: &fname,
+        lname: match side {
+            Side::Colimit => format!("Lan_{kname}_{fname}"),
+            Side::Limit => format!("Ran_{kname}_{fname}"),
+        },
+        tname: match side {
+            Side::Colimit => "η",
+            Side::Limit => "ε",
+        },
+        source: &ke.target,
+        target: &fe.target,
     };
     let mut doc = Map::new();
     doc.insert("side".into(), word.into());
     doc.insert("along".into(), a.along.clone().into());
     doc.insert("extended".into(), a.functor.clone().into());
-    let entry = |objects: Map<String, Value>, arrows: Option<Map<String, Value>>| {
-        let mut e = json!({
-            "kind": "functor",
-            "name": lname,
-            "source": ke.target,
-            "target": fe.target,
-            "objects": Value::Object(objects),
-        });
-        if let Some(arrows) = arrows {
-            e["arrows"] = Value::Object(arrows);
-        }
-        e
-    };
-    let undecided =
-        |doc: &mut Map<String, Value>, at: String, reason: String| -> Result<i32, Stop> {
-            if a.json {
-                doc.insert("undecided".into(), true.into());
-                doc.insert("at".into(), at.into());
-                doc.insert("reason".into(), reason.into());
-            } else {
-                outln!(
-                "undecided: the {word} Kan extension of {fname} along {kname}: at {at}: {reason}"
-            )?;
-            }
-            Ok(EXIT_UNDECIDED)
-        };
     let code = match (ca, cb, cc, &ke.map, &fe.map) {
         (
             Checked::Explicit(ca),
@@ -831,120 +897,9 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
         ) => {
             doc.insert("kind".into(), "explicit".into());
             super::watch::stage(&format!("computing the {word}"));
-            match kan_extension(&ca, &cb, &cc, k, f, side, MAX_ARROWS, &b)? {
-                KanAnswer::Exists(ext) => {
-                    let objects: Vec<(String, Value)> = cb
-                        .objects()
-                        .map(|y| {
-                            (
-                                cb.object_name(y).into_owned(),
-                                Value::from(
-                                    cc.object_name(ext.functor.objects[y.index()]).into_owned(),
-                                ),
-                            )
-                        })
-                        .collect();
-                    let arrows: Vec<(String, Value)> = cb
-                        .arrows()
-                        .map(|g| {
-                            (
-                                cb.arrow_name(g).into_owned(),
-                                Value::from(
-                                    cc.arrow_name(ext.functor.arrows[g.index()]).into_owned(),
-                                ),
-                            )
-                        })
-                        .collect();
-                    let comps: Vec<(String, Value)> = ca
-                        .objects()
-                        .map(|x| {
-                            (
-                                ca.object_name(x).into_owned(),
-                                Value::from(
-                                    cc.arrow_name(ext.transformation.components[x.index()])
-                                        .into_owned(),
-                                ),
-                            )
-                        })
-                        .collect();
-                    if !a.json {
-                        let (what, law) = match side {
-                            Side::Colimit => (
-                                "colimit over (K ↓ b)",
-                                format!("{tname}: {fname} ⇒ {lname} ∘ {kname}"),
-                            ),
-                            Side::Limit => (
-                                "limit over (b ↓ K)",
-                                format!("{tname}: {lname} ∘ {kname} ⇒ {fname}"),
-                            ),
-                        };
-                        outln!(
-                            "the {word} Kan extension of {fname} along {kname}: {lname}: {} → {} (re-checked by the core: a functor, each value the {what}, {law} natural)",
-                            ke.target, fe.target
-                        )?;
-                        for (k, v) in objects.iter().take(SHOW) {
-                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
-                        }
-                        if objects.len() > SHOW {
-                            outln!("  ... ({} objects)", objects.len())?;
-                        }
-                        for (k, v) in arrows.iter().take(SHOW) {
-                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
-                        }
-                        if arrows.len() > SHOW {
-                            outln!("  ... ({} arrows)", arrows.len())?;
-                        }
-                        for (k, v) in comps.iter().take(SHOW) {
-                            outln!("  {tname} at {k}: {}", v.as_str().unwrap_or_default())?;
-                        }
-                        if comps.len() > SHOW {
-                            outln!("  ... ({} components)", comps.len())?;
-                        }
-                    }
-                    doc.insert("exists".into(), true.into());
-                    doc.insert(
-                        "extension".into(),
-                        entry(
-                            objects.into_iter().collect(),
-                            Some(arrows.into_iter().collect()),
-                        ),
-                    );
-                    doc.insert(
-                        "transformation".into(),
-                        Value::Object(comps.into_iter().collect()),
-                    );
-                    EXIT_HOLDS
-                }
-                KanAnswer::NoExtension { at, reason } => {
-                    let at = cb.object_name(at).into_owned();
-                    if !a.json {
-                        outln!(
-                            "{fname} has no {word} Kan extension along {kname}: at {at}: {reason}"
-                        )?;
-                    }
-                    doc.insert("exists".into(), false.into());
-                    doc.insert("at".into(), at.into());
-                    doc.insert("reason".into(), reason.into());
-                    EXIT_FAILS
-                }
-                KanAnswer::Undecided {
-                    at,
-                    done,
-                    reason,
-                    budget: stopped,
-                } => {
-                    let why = if stopped {
-                        format!(
-                            "{reason} ({} ran out; {done} objects of {} done)",
-                            ran_out(&b, &a.budget),
-                            ke.target
-                        )
-                    } else {
-                        format!("{reason} ({done} objects of {} done)", ke.target)
-                    };
-                    undecided(&mut doc, cb.object_name(at).into_owned(), why)?
-                }
-            }
+            let answer = kan_extension(&ca, &cb, &cc, k, f, side, MAX_ARROWS, &b)?;
+            let cats = (&ca, &cb, &cc);
+            kan_explicit(&a, &names, cats, answer, side, &b, &mut doc)?
         }
         (
             Checked::Thin(pa),
@@ -955,59 +910,8 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
         ) => {
             doc.insert("kind".into(), "thin".into());
             super::watch::stage(&format!("computing the {word}"));
-            match thin_kan_extension(&pa, &pb, &pc, k, f, side, &|| b.expired())? {
-                ThinKanAnswer::Exists(ext) => {
-                    let objects: Vec<(String, Value)> = pb
-                        .objects()
-                        .map(|y| {
-                            (
-                                pb.object_name(y).into_owned(),
-                                Value::from(pc.object_name(ext.objects[y.index()]).into_owned()),
-                            )
-                        })
-                        .collect();
-                    if !a.json {
-                        let what = match side {
-                            Side::Colimit => "least upper bound of {F a : K a ≤ b}",
-                            Side::Limit => "greatest lower bound of {F a : b ≤ K a}",
-                        };
-                        outln!(
-                            "the {word} Kan extension of {fname} along {kname}: {lname}: {} → {} (re-checked by the core: monotone, each value the {what})",
-                            ke.target, fe.target
-                        )?;
-                        for (k, v) in objects.iter().take(SHOW) {
-                            outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
-                        }
-                        if objects.len() > SHOW {
-                            outln!("  ... ({} objects)", objects.len())?;
-                        }
-                    }
-                    doc.insert("exists".into(), true.into());
-                    doc.insert(
-                        "extension".into(),
-                        entry(objects.into_iter().collect(), None),
-                    );
-                    doc.insert("transformation".into(), Value::Null);
-                    EXIT_HOLDS
-                }
-                ThinKanAnswer::NoExtension { at, reason } => {
-                    let at = pb.object_name(at).into_owned();
-                    if !a.json {
-                        outln!(
-                            "{fname} has no {word} Kan extension along {kname}: at {at}: {reason}"
-                        )?;
-                    }
-                    doc.insert("exists".into(), false.into());
-                    doc.insert("at".into(), at.into());
-                    doc.insert("reason".into(), reason.into());
-                    EXIT_FAILS
-                }
-                ThinKanAnswer::Undecided { at } => {
-                    let at = pb.object_name(at).into_owned();
-                    let why = format!("stopped by {}", ran_out(&b, &a.budget));
-                    undecided(&mut doc, at, why)?
-                }
-            }
+            let answer = thin_kan_extension(&pa, &pb, &pc, k, f, side, &|| b.expired())?;
+            kan_thin(&a, &names, (&pb, &pc), answer, side, &b, &mut doc)?
         }
         _ => {
             return Err(stop(format!(
@@ -1020,4 +924,136 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
         super::print_json("kan", &Value::Object(doc))?;
     }
     Ok(code)
+}
+
+/// The answer of `kan` between explicit categories `A`, `B`, `C`: printed, or put in `doc`.
+fn kan_explicit(
+    a: &KanArgs,
+    n: &KanNames,
+    (ca, cb, cc): (&Category, &Category, &Category),
+    answer: KanAnswer,
+    side: Side,
+    b: &Budget,
+    doc: &mut Map<String, Value>,
+) -> Result<i32, Stop> {
+    let ext = match answer {
+        KanAnswer::Exists(ext) => ext,
+        KanAnswer::NoExtension { at, reason } => {
+            return n.none(
+                a.json,
+                doc,
+                cb.object_name(at).into_owned(),
+                reason.to_string(),
+            )
+        }
+        KanAnswer::Undecided {
+            at,
+            done,
+            reason,
+            budget: stopped,
+        } => {
+            let why = if stopped {
+                format!(
+                    "{reason} ({} ran out; {done} objects of {} done)",
+                    ran_out(b, &a.budget),
+                    n.source
+                )
+            } else {
+                format!("{reason} ({done} objects of {} done)", n.source)
+            };
+            return n.undecided(a.json, doc, cb.object_name(at).into_owned(), why);
+        }
+    };
+    let objects = cb.objects().map(|y| {
+        let image = cc.object_name(ext.functor.objects[y.index()]);
+        (cb.object_name(y).into_owned(), image.into_owned())
+    });
+    let arrows = cb.arrows().map(|g| {
+        let image = cc.arrow_name(ext.functor.arrows[g.index()]);
+        (cb.arrow_name(g).into_owned(), image.into_owned())
+    });
+    let comps = ca.objects().map(|x| {
+        let arrow = cc.arrow_name(ext.transformation.components[x.index()]);
+        (ca.object_name(x).into_owned(), arrow.into_owned())
+    });
+    if a.json {
+        let pairs = |it: &mut dyn Iterator<Item = (String, String)>| -> Map<String, Value> {
+            it.map(|(k, v)| (k, Value::from(v))).collect()
+        };
+        let (mut objects, mut arrows, mut comps) = (objects, arrows, comps);
+        let ext = n.entry(pairs(&mut objects), Some(pairs(&mut arrows)));
+        doc.insert("exists".into(), true.into());
+        doc.insert("extension".into(), ext);
+        doc.insert("transformation".into(), Value::Object(pairs(&mut comps)));
+        return Ok(EXIT_HOLDS);
+    }
+    let (what, law) = match side {
+        Side::Colimit => (
+            "colimit over (K ↓ b)",
+            format!("{}: {} ⇒ {} ∘ {}", n.tname, n.fname, n.lname, n.kname),
+        ),
+        Side::Limit => (
+            "limit over (b ↓ K)",
+            format!("{}: {} ∘ {} ⇒ {}", n.tname, n.lname, n.kname, n.fname),
+        ),
+    };
+    outln!(
+        "the {} Kan extension of {} along {}: {}: {} → {} (re-checked by the core: a functor, each value the {what}, {law} natural)",
+        n.word, n.fname, n.kname, n.lname, n.source, n.target
+    )?;
+    show_first(objects, cb.n_objects(), "objects", "")?;
+    show_first(arrows, cb.n_arrows(), "arrows", "")?;
+    let at = format!("{} at ", n.tname);
+    show_first(comps, ca.n_objects(), "components", &at)?;
+    Ok(EXIT_HOLDS)
+}
+
+/// The answer of `kan` between preorders `B`, `C` (of `A` only the maps): printed, or put in
+/// `doc`.
+fn kan_thin(
+    a: &KanArgs,
+    n: &KanNames,
+    (pb, pc): (&Preorder, &Preorder),
+    answer: ThinKanAnswer,
+    side: Side,
+    b: &Budget,
+    doc: &mut Map<String, Value>,
+) -> Result<i32, Stop> {
+    let ext = match answer {
+        ThinKanAnswer::Exists(ext) => ext,
+        ThinKanAnswer::NoExtension { at, reason } => {
+            return n.none(
+                a.json,
+                doc,
+                pb.object_name(at).into_owned(),
+                reason.to_string(),
+            )
+        }
+        ThinKanAnswer::Undecided { at } => {
+            let at = pb.object_name(at).into_owned();
+            let why = format!("stopped by {}", ran_out(b, &a.budget));
+            return n.undecided(a.json, doc, at, why);
+        }
+    };
+    let objects = pb.objects().map(|y| {
+        let image = pc.object_name(ext.objects[y.index()]);
+        (pb.object_name(y).into_owned(), image.into_owned())
+    });
+    if a.json {
+        let objects = objects.map(|(k, v)| (k, Value::from(v))).collect();
+        doc.insert("exists".into(), true.into());
+        doc.insert("extension".into(), n.entry(objects, None));
+        doc.insert("transformation".into(), Value::Null);
+        return Ok(EXIT_HOLDS);
+    }
+    let what = match side {
+        Side::Colimit => "least upper bound of {F a : K a ≤ b}",
+        Side::Limit => "greatest lower bound of {F a : b ≤ K a}",
+    };
+    outln!(
+        "the {} Kan extension of {} along {}: {}: {} → {} (re-checked by the core: monotone, each value the {what})",
+        n.word, n.fname, n.kname, n.lname, n.source, n.target
+    )?;
+    show_first(objects, pb.n_objects(), "objects", "")?;
+    Ok(EXIT_HOLDS)
 }

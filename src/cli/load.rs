@@ -1,0 +1,183 @@
+//! What every command that reads categories does before its library call, and how it ends
+//! early: the budget's clock started before anything is read, the inputs read and checked by
+//! the kernel on that clock, and one error type, [`Stop`], for "the command cannot go on"
+//! (an input error, exit status 2, or a clock or budget that ran out, undecided, exit status 3),
+//! turned into the command's answer in one place, [`finish`].
+
+use super::args::{BudgetArgs, Format};
+use super::{CliError, EXIT_UNDECIDED};
+use catcheck::core::axioms::STOP_EVERY;
+use catcheck::core::Checked;
+use catcheck::search::Budget;
+use catcheck::theory::spec::{resolve_in, resolve_table, NamedCategory};
+use catcheck::theory::Theory;
+use serde_json::{Map, Value};
+use std::path::Path;
+
+/// How a command ends before its answer: an error (exit status 2), or undecided (exit status
+/// 3): the clock or the budget ran out while the input was read, checked by the kernel or
+/// searched.
+pub(super) enum Stop {
+    /// An input or internal error.
+    Error(CliError),
+    /// Where it stopped (the words of where and how far), and the phase (`reading`,
+    /// `kernel check`, `search`).
+    Undecided(String, &'static str),
+}
+
+impl<T: std::fmt::Display> From<T> for Stop {
+    fn from(e: T) -> Self {
+        Stop::Error(CliError(e.to_string()))
+    }
+}
+
+impl From<CliError> for Stop {
+    fn from(e: CliError) -> Self {
+        Stop::Error(e)
+    }
+}
+
+/// An input error of a [`Stop`] function.
+pub(super) fn stop(message: String) -> Stop {
+    Stop::Error(CliError(message))
+}
+
+/// The exit status of `run`; an undecided [`Stop`] is printed as the command's answer:
+/// `undecided: REASON; stopped by the time limit (--timeout T s)` (the limit added when the
+/// reason does not name it), with `--json` one document `{"undecided": true, "reason",
+/// "phase"}`.
+pub(super) fn finish(
+    command: &str,
+    json: bool,
+    timeout: f64,
+    run: Result<i32, Stop>,
+) -> Result<i32, CliError> {
+    let limit = || format!("the time limit (--timeout {timeout} s)");
+    finish_with(command, json, limit, Map::new(), run)
+}
+
+/// [`finish`], the limit named by `limit` (called when the reason does not name one), the
+/// undecided `--json` document with `fields` too.
+pub(super) fn finish_with(
+    command: &str,
+    json: bool,
+    limit: impl FnOnce() -> String,
+    mut fields: Map<String, Value>,
+    run: Result<i32, Stop>,
+) -> Result<i32, CliError> {
+    match run {
+        Ok(code) => Ok(code),
+        Err(Stop::Error(e)) => Err(e),
+        Err(Stop::Undecided(mut reason, phase)) => {
+            if !reason.contains("(--timeout ") {
+                reason = format!("{reason}; stopped by {}", limit());
+            }
+            fields.insert("phase".into(), phase.into());
+            super::check::print_undecided(command, json, "", &reason, Value::Object(fields))?;
+            Ok(EXIT_UNDECIDED)
+        }
+    }
+}
+
+/// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
+/// input is read: the reading deadline of this thread is its deadline
+/// ([`super::check::start_budget`]).
+pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
+    super::check::start_budget(b.timeout, b.max_nodes)
+}
+
+/// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node
+/// budget counts search nodes, not the kernel's steps). Each call stands for
+/// [`STOP_EVERY`] steps, shown on the progress line.
+pub(super) fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
+    let calls = std::cell::Cell::new(0u64);
+    move || {
+        calls.set(calls.get() + 1);
+        super::watch::steps(calls.get().saturating_mul(STOP_EVERY));
+        budget.expired()
+    }
+}
+
+/// The file of a category spec (`FILE#NAME`, `FILE:K`), as messages name it.
+fn spec_file(spec: &str, format: Format) -> String {
+    let file = spec.split_once('#').map_or(spec, |(f, _)| f);
+    let file = match format {
+        Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
+        Format::Theory => file,
+    };
+    catcheck::theory::input_name(Path::new(file))
+}
+
+/// A reading error of `file`: undecided when the reading deadline stopped it.
+pub(super) fn read_fail(e: catcheck::theory::TheoryError, file: &str) -> Stop {
+    match super::check::reading_stopped(&e, file) {
+        Some(r) => Stop::Undecided(r, "reading"),
+        None => Stop::Error(e.into()),
+    }
+}
+
+/// Reads a theory file (its reading deadline set by [`budget`]).
+pub(super) fn load_theory(file: &str) -> Result<Theory, Stop> {
+    catcheck::mob::read::load_file(Path::new(file))
+        .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
+}
+
+/// A category named on the command line, checked by the kernel.
+pub(super) struct Loaded {
+    /// How it was named (`file#name`, `file:3`).
+    pub(super) label: String,
+    /// The category.
+    pub(super) category: Checked,
+}
+
+/// Reads the category `spec` (not yet checked).
+pub(super) fn resolve(spec: &str, format: Format) -> Result<NamedCategory, Stop> {
+    let named = match format {
+        Format::Theory => catcheck::mob::read::resolve_theory_owned(spec),
+        Format::Table => resolve_table(spec),
+    };
+    named.map_err(|e| read_fail(e, &spec_file(spec, format)))
+}
+
+/// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
+/// set ([`budget`]) and the kernel's check asks it.
+pub(super) fn load(spec: &str, format: Format, budget: &Budget) -> Result<Loaded, Stop> {
+    checked(resolve(spec, format)?, budget)
+}
+
+/// A category of an already loaded theory, checked as [`load`] checks it.
+pub(super) fn load_in(
+    t: &Theory,
+    file: &str,
+    name: Option<&str>,
+    budget: &Budget,
+) -> Result<Loaded, Stop> {
+    checked(resolve_in(t, file, name)?, budget)
+}
+
+/// The kernel's check, on the clock of `budget`: an explicit category that fails the axioms is
+/// refused.
+pub(super) fn checked(named: NamedCategory, budget: &Budget) -> Result<Loaded, Stop> {
+    checked_until(named, &clock(budget))
+}
+
+/// The kernel's check, stopped when `stop` says so.
+pub(super) fn checked_until(named: NamedCategory, stop: &dyn Fn() -> bool) -> Result<Loaded, Stop> {
+    let NamedCategory { label, category } = named;
+    super::watch::stage(&format!("kernel check of {label}"));
+    match category.check_until(stop) {
+        Err(s) => Err(Stop::Undecided(
+            format!("{label}: stopped in the kernel's check of the input: {s}"),
+            "kernel check",
+        )),
+        Ok(Ok(category)) => Ok(Loaded { label, category }),
+        Ok(Err(e)) => Err(Stop::Error(CliError(format!(
+            "{label} is not a category ({}); `catcheck check` reports why",
+            e.report
+                .violations
+                .first()
+                .map(|v| v.describe(&e.table))
+                .unwrap_or_default()
+        )))),
+    }
+}
