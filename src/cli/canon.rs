@@ -149,76 +149,75 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             };
             one(&a, &budget, item.0, item.1, &mut status)?;
         }
-        Format::Table => {
-            let shown = catcheck::theory::input_name(Path::new(&a.category));
-            // One line at a time: memory follows the largest table, not the file.
-            let lines = match table::file_lines(Path::new(&a.category)) {
-                Ok(l) => l,
-                Err(e) => {
-                    let r = read_or_stop(e, &shown)?;
-                    one(
-                        &a,
-                        &budget,
-                        a.category.clone(),
-                        Outcome2::Stopped(r),
-                        &mut status,
-                    )?;
-                    return Ok(status);
-                }
-            };
-            let size = (!catcheck::theory::is_stdin(Path::new(&a.category)))
-                .then(|| std::fs::metadata(&a.category).ok().map(|m| m.len()))
-                .flatten();
-            super::watch::bar_over(&format!("canonical forms of {shown}"), size, "bytes");
-            let mut done = 0u64;
-            let mut seen = 0;
-            for (i, item) in lines.enumerate() {
-                seen += 1;
-                let (k, l) = match item {
-                    Ok(x) => x,
-                    Err(e) => {
-                        let r = read_or_stop(e, &shown)?;
-                        let label = format!("{}:{}", a.category, i + 1);
-                        one(&a, &budget, label, Outcome2::Stopped(r), &mut status)?;
-                        break;
-                    }
-                };
-                let loc = format!("line {k}");
-                // The bytes of the lines before this one.
-                super::watch::advance(done, Some(loc.clone()));
-                done += l.len() as u64 + 1;
-                let label = format!("{}:{k}", a.category);
-                let item = match table::parse_matrix(&l, &loc) {
-                    Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {
-                        Outcome2::Stopped(format!("reading {shown}: {loc}: {}", e.message))
-                    }
-                    Err(mut e) => {
-                        e.file = shown.clone();
-                        return Err(e.into());
-                    }
-                    Ok(m) => match table::from_matrix(&m) {
-                        Err(e) => Outcome2::Invalid(e.reason),
-                        Ok(t) => checked(t, &budget),
-                    },
-                };
-                let stopped = matches!(item, Outcome2::Stopped(_));
-                let stopped = one(&a, &budget, label, item, &mut status)? || stopped;
-                if stopped {
-                    if !a.json {
-                        errln!(
-                            "{shown}: stopped at table line {} (line {k} of the file)",
-                            i + 1
-                        )?;
-                    }
-                    break;
-                }
-            }
-            if seen == 0 {
-                return Err(CliError(format!("{shown}: the file holds no table")));
-            }
-        }
+        Format::Table => table_file(&a, &budget, &mut status)?,
     }
     Ok(status)
+}
+
+/// `canon --format table FILE`: the canonical form of every table of the file, one line at a
+/// time, until one stops on the clock.
+fn table_file(a: &CanonArgs, budget: &Budget, status: &mut i32) -> Result<(), CliError> {
+    let shown = catcheck::theory::input_name(Path::new(&a.category));
+    // One line at a time: memory follows the largest table, not the file.
+    let lines = match table::file_lines(Path::new(&a.category)) {
+        Ok(l) => l,
+        Err(e) => {
+            let r = read_or_stop(e, &shown)?;
+            one(a, budget, a.category.clone(), Outcome2::Stopped(r), status)?;
+            return Ok(());
+        }
+    };
+    let size = (!catcheck::theory::is_stdin(Path::new(&a.category)))
+        .then(|| std::fs::metadata(&a.category).ok().map(|m| m.len()))
+        .flatten();
+    super::watch::bar_over(&format!("canonical forms of {shown}"), size, "bytes");
+    let mut done = 0u64;
+    let mut seen = 0;
+    for (i, item) in lines.enumerate() {
+        seen += 1;
+        let (k, l) = match item {
+            Ok(x) => x,
+            Err(e) => {
+                let r = read_or_stop(e, &shown)?;
+                let label = format!("{}:{}", a.category, i + 1);
+                one(a, budget, label, Outcome2::Stopped(r), status)?;
+                break;
+            }
+        };
+        let loc = format!("line {k}");
+        // The bytes of the lines before this one.
+        super::watch::advance(done, Some(loc.clone()));
+        done += l.len() as u64 + 1;
+        let label = format!("{}:{k}", a.category);
+        let item = match table::parse_matrix(&l, &loc) {
+            Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {
+                Outcome2::Stopped(format!("reading {shown}: {loc}: {}", e.message))
+            }
+            Err(mut e) => {
+                e.file = shown.clone();
+                return Err(e.into());
+            }
+            Ok(m) => match table::from_matrix(&m) {
+                Err(e) => Outcome2::Invalid(e.reason),
+                Ok(t) => checked(t, budget),
+            },
+        };
+        let stopped = matches!(item, Outcome2::Stopped(_));
+        let stopped = one(a, budget, label, item, status)? || stopped;
+        if stopped {
+            if !a.json {
+                errln!(
+                    "{shown}: stopped at table line {} (line {k} of the file)",
+                    i + 1
+                )?;
+            }
+            break;
+        }
+    }
+    if seen == 0 {
+        return Err(CliError(format!("{shown}: the file holds no table")));
+    }
+    Ok(())
 }
 
 /// Raises the exit status by an input's outcome: 1 (a line is not a category, so the claim

@@ -159,15 +159,14 @@ fn read_failed(
     budget: &Budget,
     json: bool,
 ) -> Result<i32, CliError> {
-    match reading_stopped(&e, file) {
-        Some(r) => {
-            let reason = format!("{r}; stopped by {}", ran_out(budget, b.timeout));
-            let fields = serde_json::json!({"name": file, "phase": "reading", "progress": r});
-            print_undecided("check", json, "", &reason, fields)?;
-            Ok(EXIT_UNDECIDED)
-        }
-        None => Err(e.into()),
+    let stop = super::load::read_fail(e, file);
+    let mut fields = serde_json::Map::new();
+    fields.insert("name".into(), file.into());
+    if let super::load::Stop::Undecided(r, _) = &stop {
+        fields.insert("progress".into(), r.clone().into());
     }
+    let limit = || ran_out(budget, b.timeout);
+    super::load::finish_with("check", json, limit, fields, Err(stop))
 }
 
 /// Runs `catcheck check`.

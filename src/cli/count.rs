@@ -204,92 +204,9 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
     let method = method_of(a.method);
     let mut out = String::new();
     if a.all_scales {
-        let max = BlockModel::max_scale(a.n).map_err(|e| describe(&e, &a))?;
-        let b = match a.blocks {
-            Some(b) => format!("B = {b} blocks"),
-            None => "B = M blocks".to_string(),
-        };
-        if !a.json {
-            out.push_str(&format!(
-                "N = {} pixels, {b}, method {}\n{:>3} {:>13} {:>13} {:>14} {:>18}  {}  {}\n",
-                a.n,
-                method.name(),
-                "S",
-                "M",
-                "B",
-                "log10(states)",
-                "log10(transitions)",
-                "states",
-                "transitions"
-            ));
-        }
-        for scale in 0..=max {
-            let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, &a))?;
-            let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, &a))?;
-            if a.json {
-                out.push_str(&json_row(&model, method, &s, &t));
-                out.push('\n');
-            } else {
-                out.push_str(&format!(
-                    "{:>3} {:>13} {:>13} {:>14} {:>18}  {}  {}\n",
-                    scale,
-                    model.areas(),
-                    model.blocks(),
-                    log10_text(&s),
-                    log10_text(&t),
-                    value_text(&s),
-                    value_text(&t)
-                ));
-            }
-        }
+        all_scales(&a, method, &mut out)?;
     } else {
-        let scale = a.scale.unwrap_or(0); // clap requires --scale or --all-scales
-        let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, &a))?;
-        let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, &a))?;
-        for c in [&s, &t] {
-            if let Count::Overflow(l) = c {
-                let what = if std::ptr::eq(c, &s) {
-                    "states"
-                } else {
-                    "transitions"
-                };
-                let e = CountError::Overflow { what, log10: *l };
-                return Err(describe(&e, &a));
-            }
-        }
-        if a.json {
-            out.push_str(&json_row(&model, method, &s, &t));
-            out.push('\n');
-        } else {
-            let (sa, sk) = model.states_binomial();
-            let (f, ta, tk) = model.transitions_binomial();
-            let eq = |c: &Count| match c {
-                Count::Approx(e) if !e.is_exact() => "≈",
-                _ => "=",
-            };
-            out.push_str(&format!(
-                "N = {} pixels, scale S = {}: M = {} areas, B = {} blocks; method {}\n",
-                model.n(),
-                model.scale(),
-                model.areas(),
-                model.blocks(),
-                method.name()
-            ));
-            out.push_str(&format!(
-                "states      = C({sa}, {sk}) {} {}  (log10 {}{})\n",
-                eq(&s),
-                value_text(&s).trim_start_matches('≈'),
-                log10_text(&s),
-                method_note(method, &s)
-            ));
-            out.push_str(&format!(
-                "transitions = {f}·C({ta}, {tk}) {} {}  (log10 {}{})\n",
-                eq(&t),
-                value_text(&t).trim_start_matches('≈'),
-                log10_text(&t),
-                method_note(method, &t)
-            ));
-        }
+        one_scale(&a, method, &mut out)?;
     }
     let clock = Instant::now();
     // A closed standard output is exit status 141 (it was 0 here: the error was dropped).
@@ -299,4 +216,99 @@ pub fn run(a: CountArgs) -> Result<i32, CliError> {
         errln!("catcheck: profile: writing {} bytes: {ms:.1} ms", out.len())?;
     }
     Ok(code)
+}
+
+/// The table of `--all-scales`, appended to `out`.
+fn all_scales(a: &CountArgs, method: Method, out: &mut String) -> Result<(), CliError> {
+    let max = BlockModel::max_scale(a.n).map_err(|e| describe(&e, a))?;
+    let b = match a.blocks {
+        Some(b) => format!("B = {b} blocks"),
+        None => "B = M blocks".to_string(),
+    };
+    if !a.json {
+        out.push_str(&format!(
+            "N = {} pixels, {b}, method {}\n{:>3} {:>13} {:>13} {:>14} {:>18}  {}  {}\n",
+            a.n,
+            method.name(),
+            "S",
+            "M",
+            "B",
+            "log10(states)",
+            "log10(transitions)",
+            "states",
+            "transitions"
+        ));
+    }
+    for scale in 0..=max {
+        let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, a))?;
+        let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, a))?;
+        if a.json {
+            out.push_str(&json_row(&model, method, &s, &t));
+            out.push('\n');
+        } else {
+            out.push_str(&format!(
+                "{:>3} {:>13} {:>13} {:>14} {:>18}  {}  {}\n",
+                scale,
+                model.areas(),
+                model.blocks(),
+                log10_text(&s),
+                log10_text(&t),
+                value_text(&s),
+                value_text(&t)
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The counts of one scale, appended to `out`.
+fn one_scale(a: &CountArgs, method: Method, out: &mut String) -> Result<(), CliError> {
+    let scale = a.scale.unwrap_or(0); // clap requires --scale or --all-scales
+    let model = BlockModel::new(a.n, scale, a.blocks).map_err(|e| describe(&e, a))?;
+    let (s, t) = compute(&model, method, a.json).map_err(|e| describe(&e, a))?;
+    for c in [&s, &t] {
+        if let Count::Overflow(l) = c {
+            let what = if std::ptr::eq(c, &s) {
+                "states"
+            } else {
+                "transitions"
+            };
+            let e = CountError::Overflow { what, log10: *l };
+            return Err(describe(&e, a));
+        }
+    }
+    if a.json {
+        out.push_str(&json_row(&model, method, &s, &t));
+        out.push('\n');
+    } else {
+        let (sa, sk) = model.states_binomial();
+        let (f, ta, tk) = model.transitions_binomial();
+        let eq = |c: &Count| match c {
+            Count::Approx(e) if !e.is_exact() => "≈",
+            _ => "=",
+        };
+        out.push_str(&format!(
+            "N = {} pixels, scale S = {}: M = {} areas, B = {} blocks; method {}\n",
+            model.n(),
+            model.scale(),
+            model.areas(),
+            model.blocks(),
+            method.name()
+        ));
+        out.push_str(&format!(
+            "states      = C({sa}, {sk}) {} {}  (log10 {}{})\n",
+            eq(&s),
+            value_text(&s).trim_start_matches('≈'),
+            log10_text(&s),
+            method_note(method, &s)
+        ));
+        out.push_str(&format!(
+            "transitions = {f}·C({ta}, {tk}) {} {}  (log10 {}{})\n",
+            eq(&t),
+            value_text(&t).trim_start_matches('≈'),
+            log10_text(&t),
+            method_note(method, &t)
+        ));
+    }
+    Ok(())
 }

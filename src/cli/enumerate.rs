@@ -24,6 +24,15 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         .map_err(|e| CliError(format!("--timeout: {e}")))?;
     let budget = Budget::new(a.budget.max_nodes, Some(timeout));
     let part = a.part.unwrap_or(Part::WHOLE);
+    let threads = threads_of(&a, arrows, part)?;
+    if a.labelled_check {
+        return labelled_check(&a, arrows, &budget);
+    }
+    census(&a, arrows, part, threads, &budget)
+}
+
+/// The number of threads, after the checks of the flags against one another.
+fn threads_of(a: &EnumerateArgs, arrows: usize, part: Part) -> Result<usize, CliError> {
     if a.verify && part.modulus() > 1 {
         return Err(CliError(
             "--verify checks a whole cell; it cannot be combined with --part".to_string(),
@@ -46,9 +55,17 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
             )));
         }
     }
-    if a.labelled_check {
-        return labelled_check(&a, arrows, &budget);
-    }
+    Ok(threads)
+}
+
+/// The census of `--arrows N`: counted (written with `--emit`), then printed.
+fn census(
+    a: &EnumerateArgs,
+    arrows: usize,
+    part: Part,
+    threads: usize,
+    budget: &Budget,
+) -> Result<i32, CliError> {
     let mut emit = match &a.emit {
         // Whole or absent: a temporary renamed over the file at the end (written directly
         // when the file is a device or FIFO, `--emit /dev/stdout`).
@@ -102,36 +119,12 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
                 p.found
             ));
         },
-        &budget,
+        budget,
     );
     drop(bar);
     let report = match report {
         Ok(r) => r,
-        Err(e @ (EnumerateError::GroupTooLarge { .. } | EnumerateError::TablesTooLarge { .. })) => {
-            return undecided(&options, part, &e.to_string(), None, a.json);
-        }
-        Err(EnumerateError::OutOfBudget {
-            phase,
-            nodes,
-            units_done,
-            units,
-            found,
-        }) => {
-            let why = format!("{} ran out while {phase}", limit_words(&a, &budget));
-            let far = Far {
-                nodes,
-                units_done,
-                units,
-                found,
-            };
-            return undecided(&options, part, &why, Some(far), a.json);
-        }
-        Err(e) if e.is_internal() => return Err(CliError(e.to_string())),
-        // `--emit /dev/stdout | head`: a closed pipe, exit status 141 as for standard output.
-        Err(EnumerateError::Visit(e)) if e.kind() == std::io::ErrorKind::BrokenPipe => {
-            return Ok(super::EXIT_CLOSED_STDOUT);
-        }
-        Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
+        Err(e) => return census_error(a, &options, part, e, budget),
     };
     if let Some(w) = emit {
         match w.commit() {
@@ -142,7 +135,56 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
             Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
         }
     }
-    let summary = PartSummary::of(&options, &report);
+    print_census(a, arrows, part, &options, &report)
+}
+
+/// The answer of a census that did not go through: undecided (a limit ran out, or a group or
+/// table too large to try), a closed pipe, or an error.
+fn census_error(
+    a: &EnumerateArgs,
+    options: &Options,
+    part: Part,
+    e: EnumerateError,
+    budget: &Budget,
+) -> Result<i32, CliError> {
+    match e {
+        e @ (EnumerateError::GroupTooLarge { .. } | EnumerateError::TablesTooLarge { .. }) => {
+            undecided(options, part, &e.to_string(), None, a.json)
+        }
+        EnumerateError::OutOfBudget {
+            phase,
+            nodes,
+            units_done,
+            units,
+            found,
+        } => {
+            let why = format!("{} ran out while {phase}", limit_words(a, budget));
+            let far = Far {
+                nodes,
+                units_done,
+                units,
+                found,
+            };
+            undecided(options, part, &why, Some(far), a.json)
+        }
+        e if e.is_internal() => Err(CliError(e.to_string())),
+        // `--emit /dev/stdout | head`: a closed pipe, exit status 141 as for standard output.
+        EnumerateError::Visit(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
+            Ok(super::EXIT_CLOSED_STDOUT)
+        }
+        e => Err(CliError(format!("--emit: cannot write: {e}"))),
+    }
+}
+
+/// The summary of a census (`--json`: its document).
+fn print_census(
+    a: &EnumerateArgs,
+    arrows: usize,
+    part: Part,
+    options: &Options,
+    report: &catcheck::enumerate::split::SplitReport,
+) -> Result<i32, CliError> {
+    let summary = PartSummary::of(options, report);
     let verified = report.report.verified.map(|v| {
         format!(
             "; verified: {} distinct canonical forms, the {} distinct skeletons are all among the skeletal categories with <= {} arrows",
@@ -368,31 +410,51 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize, budget: &Budget) -> Result<i
         super::EXIT_FAILS
     };
     if a.json {
-        let cells: Vec<serde_json::Value> = r
-            .cells
-            .iter()
-            .map(|c| {
-                serde_json::json!({
-                    "objects": c.objects,
-                    "classes": c.classes.to_string(),
-                    "labelled": c.labelled.to_string(),
-                    "orbit_sum": c.orbit_sum.to_string(),
-                    "holds": c.holds(),
-                })
-            })
-            .collect();
-        let j = serde_json::json!({
-            "arrows": arrows.to_string(),
-            "objects": a.objects,
-            "labelled": r.labelled().to_string(),
-            "orbit_sum": r.orbit_sum().to_string(),
-            "holds": r.holds(),
-            "cells": cells,
-            "seconds": seconds,
-        });
-        super::print_json("enumerate", &j)?;
-        return Ok(code);
+        print_labelled_json(a, arrows, &r, seconds)?;
+    } else {
+        print_labelled_text(arrows, &r, seconds)?;
     }
+    Ok(code)
+}
+
+/// The `--json` document of `--labelled-check`.
+fn print_labelled_json(
+    a: &EnumerateArgs,
+    arrows: usize,
+    r: &labelled::LabelledCheck,
+    seconds: f64,
+) -> Result<(), CliError> {
+    let cells: Vec<serde_json::Value> = r
+        .cells
+        .iter()
+        .map(|c| {
+            serde_json::json!({
+                "objects": c.objects,
+                "classes": c.classes.to_string(),
+                "labelled": c.labelled.to_string(),
+                "orbit_sum": c.orbit_sum.to_string(),
+                "holds": c.holds(),
+            })
+        })
+        .collect();
+    let j = serde_json::json!({
+        "arrows": arrows.to_string(),
+        "objects": a.objects,
+        "labelled": r.labelled().to_string(),
+        "orbit_sum": r.orbit_sum().to_string(),
+        "holds": r.holds(),
+        "cells": cells,
+        "seconds": seconds,
+    });
+    super::print_json("enumerate", &j)
+}
+
+/// The table of `--labelled-check`.
+fn print_labelled_text(
+    arrows: usize,
+    r: &labelled::LabelledCheck,
+    seconds: f64,
+) -> Result<(), CliError> {
     outln!(
         "labelled categories with {} arrows (arrow set 0..{}) against the sum of {}!/|Aut(C)| over the classes generated",
         arrows,
@@ -431,7 +493,7 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize, budget: &Budget) -> Result<i
             "FAILS: a cell disagrees"
         }
     )?;
-    Ok(code)
+    Ok(())
 }
 
 /// How far a census got when its budget ran out.

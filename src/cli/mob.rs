@@ -3,11 +3,13 @@
 //! of an explicit category (`catcheck::mob::generators`).
 
 use super::args::MobArgs;
+use super::load::Stop;
 use super::CliError;
 use catcheck::core::Category;
 use catcheck::mob::read::load_file_with;
 use catcheck::mob::sizes::{mob_sizes, MobItem, MobSize};
 use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
+use catcheck::search::Budget;
 use catcheck::theory::spec::split_entry;
 use catcheck::theory::{Body, Entry, Theory};
 use serde::Serialize;
@@ -144,123 +146,166 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     let budget = catcheck::search::Budget::new(None, Some(timeout));
     // Reading the theory file (and building its closures) looks at the same clock.
     catcheck::theory::set_read_deadline(budget.deadline);
-    let late = |phase: &str| format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
+    match mob_run(&a, &budget) {
+        Ok(code) => Ok(code),
+        Err(Stop::Error(e)) => Err(e),
+        Err(Stop::Undecided(why, _)) => undecided(&a, &why),
+    }
+}
+
+/// The time limit ran out in `phase`: `the time limit (--timeout T s) ran out PHASE`.
+fn late(a: &MobArgs, phase: &str) -> Stop {
+    let why = format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
+    Stop::Undecided(why, "")
+}
+
+fn mob_run(a: &MobArgs, budget: &Budget) -> Result<i32, Stop> {
     let owned_block;
     let theory;
     let items: Vec<MobItem<'_>> = if let Some(b) = &a.block {
-        let m = parse_block(b)?;
-        // A large Mob takes seconds to build: a spinner (on a terminal, without --json).
-        let bar = (m.n_states_at_most(100_000).is_none()).then(|| {
-            catcheck::progress::Bar::spinner(
-                "catcheck mob",
-                &format!(
-                    "building the Mob of the {} ({} arrangements, {} moves)",
-                    m.describe(),
-                    mob::block::short_decimal(&m.n_states()),
-                    mob::block::short_decimal(&m.n_moves())
-                ),
-                a.json,
-            )
-        });
-        let built = m.build_within(a.max_states, None, &budget);
-        drop(bar);
-        owned_block = match built {
-            Ok(mob) => mob,
-            Err(mob::block::BlockError::OutOfBudget { model, phase }) => {
-                return undecided(
-                    &a,
-                    &late(&format!("building the Mob of the {model}, while {phase}")),
-                );
-            }
-            Err(e) => return Err(CliError(format!("--block {b}: {e}"))),
-        };
+        let (describe, block) = build_block(a, b, budget)?;
+        owned_block = block;
         let p = &owned_block.preorder;
         vec![MobItem {
-            size: MobSize::of(format!("block {b}"), m.describe(), p, vec![]),
+            size: MobSize::of(format!("block {b}"), describe, p, vec![]),
             mob: p,
         }]
     } else {
         let spec = a.file.as_deref().unwrap_or_default();
         let (file, name) = split_entry(spec);
-        let opts = MobOptions {
-            max_states: a.max_states,
-        };
-        // A progress line while the file is read (the Mob's own work has none of its own).
-        let watch = super::watch::Watch::start("catcheck mob", a.json);
-        let loaded = load_file_with(Path::new(file), &opts);
-        watch.finish();
-        theory = match loaded {
-            Ok(t) => t,
-            Err(e) => {
-                let shown = catcheck::theory::input_name(Path::new(file));
-                return match super::check::reading_stopped(&e, &shown) {
-                    Some(r) => undecided(&a, &late(&format!("while {r}"))),
-                    None => Err(e.into()),
-                };
-            }
-        };
-        if budget.expired() {
-            return undecided(
-                &a,
-                &late(&format!(
-                    "reading {file} (building its transition systems), before the sizes"
-                )),
-            );
-        }
+        theory = read_theory(a, file, budget)?;
         if let Some(out) = &a.dot {
             if let Some(e) = explicit_entry(&theory, file, name)? {
-                return draw_explicit(&a, out, file, e);
+                return Ok(draw_explicit(a, out, file, e)?);
             }
         }
         mob_sizes(&theory, file, name)?
     };
     if budget.expired() {
-        return undecided(
-            &a,
-            &late(&format!(
+        return Err(late(
+            a,
+            &format!(
                 "computing the sizes of {} categor{}, before printing them",
                 items.len(),
                 if items.len() == 1 { "y" } else { "ies" }
-            )),
-        );
+            ),
+        ));
     }
     if let Some(out) = &a.dot {
-        if out == "-" && a.json {
-            return Err(CliError(
-                "--dot - writes the drawing to standard output; with --json give --dot FILE".into(),
-            ));
+        if let Some(code) = draw_dot(a, out, &items, budget)? {
+            return Ok(code);
         }
-        let [one] = items.as_slice() else {
-            return Err(CliError(format!(
-                "--dot draws one category; the file holds {}: name one as FILE#NAME",
-                items.len()
-            )));
-        };
-        let dot = hasse::to_dot(one.mob, &one.size.name, a.dot_max)
-            .map_err(|e| CliError(format!("--dot: {e}")))?;
-        if budget.expired() {
-            return undecided(&a, &late("drawing the Hasse diagram, before writing it"));
-        }
-        if out == "-" {
-            out!("{dot}")?;
-            return Ok(0);
-        }
-        catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
-            .map_err(|e| CliError(format!("--dot {out}: cannot write: {e}")))?;
     }
+    print_mob(a, &items)?;
+    Ok(0)
+}
+
+/// The Mob of `--block N,S`, built on the clock, and the model's description.
+fn build_block(a: &MobArgs, b: &str, budget: &Budget) -> Result<(String, mob::Mob), Stop> {
+    let m = parse_block(b)?;
+    // A large Mob takes seconds to build: a spinner (on a terminal, without --json).
+    let bar = (m.n_states_at_most(100_000).is_none()).then(|| {
+        catcheck::progress::Bar::spinner(
+            "catcheck mob",
+            &format!(
+                "building the Mob of the {} ({} arrangements, {} moves)",
+                m.describe(),
+                mob::block::short_decimal(&m.n_states()),
+                mob::block::short_decimal(&m.n_moves())
+            ),
+            a.json,
+        )
+    });
+    let built = m.build_within(a.max_states, None, budget);
+    drop(bar);
+    match built {
+        Ok(mob) => Ok((m.describe(), mob)),
+        Err(mob::block::BlockError::OutOfBudget { model, phase }) => Err(late(
+            a,
+            &format!("building the Mob of the {model}, while {phase}"),
+        )),
+        Err(e) => Err(CliError(format!("--block {b}: {e}")).into()),
+    }
+}
+
+/// The theory file of `catcheck mob FILE`, read on the clock.
+fn read_theory(a: &MobArgs, file: &str, budget: &Budget) -> Result<Theory, Stop> {
+    let opts = MobOptions {
+        max_states: a.max_states,
+    };
+    // A progress line while the file is read (the Mob's own work has none of its own).
+    let watch = super::watch::Watch::start("catcheck mob", a.json);
+    let loaded = load_file_with(Path::new(file), &opts);
+    watch.finish();
+    let theory = match loaded {
+        Ok(t) => t,
+        Err(e) => {
+            let shown = catcheck::theory::input_name(Path::new(file));
+            return Err(match super::check::reading_stopped(&e, &shown) {
+                Some(r) => late(a, &format!("while {r}")),
+                None => e.into(),
+            });
+        }
+    };
+    if budget.expired() {
+        return Err(late(
+            a,
+            &format!("reading {file} (building its transition systems), before the sizes"),
+        ));
+    }
+    Ok(theory)
+}
+
+/// `--dot`: the Hasse diagram of the one category's skeleton, written (the exit status when
+/// it went to standard output, which is then all the output).
+fn draw_dot(
+    a: &MobArgs,
+    out: &str,
+    items: &[MobItem<'_>],
+    budget: &Budget,
+) -> Result<Option<i32>, Stop> {
+    if out == "-" && a.json {
+        return Err(CliError(
+            "--dot - writes the drawing to standard output; with --json give --dot FILE".into(),
+        )
+        .into());
+    }
+    let [one] = items else {
+        return Err(CliError(format!(
+            "--dot draws one category; the file holds {}: name one as FILE#NAME",
+            items.len()
+        ))
+        .into());
+    };
+    let dot = hasse::to_dot(one.mob, &one.size.name, a.dot_max)
+        .map_err(|e| CliError(format!("--dot: {e}")))?;
+    if budget.expired() {
+        return Err(late(a, "drawing the Hasse diagram, before writing it"));
+    }
+    if out == "-" {
+        out!("{dot}")?;
+        return Ok(Some(0));
+    }
+    catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
+        .map_err(|e| CliError(format!("--dot {out}: cannot write: {e}")))?;
+    Ok(None)
+}
+
+/// The sizes of the categories (`--json`: their document).
+fn print_mob(a: &MobArgs, items: &[MobItem<'_>]) -> Result<(), CliError> {
     if a.json {
         let r = Report {
             entries: items.iter().map(|it| &it.size).collect(),
         };
         // Through a `Value`: its keys come out sorted, as they always have.
-        super::print_json("mob", &r)?;
+        super::print_json("mob", &r)
     } else {
-        for it in &items {
+        for it in items {
             out!("{}", it.size.text())?;
         }
         if let Some(out) = &a.dot {
             outln!("Hasse diagram of the skeleton written to {out}")?;
         }
+        Ok(())
     }
-    Ok(0)
 }

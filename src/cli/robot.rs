@@ -2,6 +2,7 @@
 //! `catcheck::mob::scene`).
 
 use super::args::{CriticalArg, RobotArgs};
+use super::load::{finish, read_fail, Stop};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::mob::definitions::Options;
 use catcheck::mob::read::load_file_with;
@@ -25,6 +26,11 @@ fn deadline(timeout: Option<f64>) -> Result<Option<Instant>, CliError> {
 
 /// Runs `catcheck robot`.
 pub fn run(a: RobotArgs) -> Result<i32, CliError> {
+    let run = robot_run(&a);
+    finish("robot", a.json, a.timeout, run)
+}
+
+fn robot_run(a: &RobotArgs) -> Result<i32, Stop> {
     let (file, name) = split_entry(&a.file);
     let mob_opts = MobOptions {
         max_states: a.max_states,
@@ -36,22 +42,8 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     let watch = super::watch::Watch::start("catcheck robot", a.json);
     let loaded = load_file_with(Path::new(file), &mob_opts);
     watch.finish();
-    let theory = match loaded {
-        Ok(t) => t,
-        Err(e) => {
-            let shown = catcheck::theory::input_name(Path::new(file));
-            return match super::check::reading_stopped(&e, &shown) {
-                Some(r) => {
-                    let reason =
-                        format!("{r}; stopped by the time limit (--timeout {} s)", a.timeout);
-                    let fields = serde_json::json!({"phase": "reading"});
-                    super::check::print_undecided("robot", a.json, "", &reason, fields)?;
-                    Ok(EXIT_UNDECIDED)
-                }
-                None => Err(e.into()),
-            };
-        }
-    };
+    let shown = catcheck::theory::input_name(Path::new(file));
+    let theory = loaded.map_err(|e| read_fail(e, &shown))?;
     let opts = Options {
         max_section_nodes: a.max_section_nodes,
         budget: Budget {
