@@ -8,6 +8,40 @@
 //! composition table becomes a [`core::Category`] only through the kernel's axiom check, and
 //! the constructions of [`construct`] return checked categories.
 //!
+//! The commonest path: a theory file's JSON text, read into checked categories, compared.
+//!
+//! ```
+//! use catcheck::core::Checked;
+//! use catcheck::search::equivalence::{any_equivalence, AnyEquivalence};
+//! use catcheck::search::iso::Decision;
+//! use catcheck::search::Budget;
+//! use catcheck::theory::{parse_str, Kinds};
+//!
+//! // Two isomorphic objects a ≅ b, written once as a table and once as a preorder, and a
+//! // category with one object.
+//! let text = r#"{ "catcheck": 1, "entries": [
+//!   { "kind": "category", "name": "Pair", "objects": ["a", "b"],
+//!     "arrows": [["f", "a", "b"], ["g", "b", "a"]],
+//!     "composition": [["g", "f", "1_a"], ["f", "g", "1_b"]] },
+//!   { "kind": "thin", "name": "Twins", "objects": ["a", "b"], "relation": [["a", "b"], ["b", "a"]] },
+//!   { "kind": "category", "name": "Point", "objects": ["*"], "arrows": [] } ] }"#;
+//! let theory = parse_str(text, "example.json", &Kinds::basic()).unwrap();
+//! // Only the kernel's axiom check makes a `Checked` category (an invalid table is refused
+//! // here, with its counterexample).
+//! let check = |name: &str| theory.category(name).unwrap().check().unwrap();
+//! let (pair, twins, point) = (check("Pair"), check("Twins"), check("Point"));
+//! assert!(matches!(twins, Checked::Thin(_)));
+//!
+//! // Pair ≃ Point, with a witness (F, G and the natural isomorphisms) the kernel re-checked.
+//! let ans = any_equivalence(&pair, &point, &Budget::unlimited()).unwrap();
+//! assert!(matches!(ans.decision, Decision::Yes(AnyEquivalence::Explicit(_))));
+//! // The explicit table and the preorder are the same category up to equivalence.
+//! let ans = any_equivalence(&pair, &twins, &Budget::unlimited()).unwrap();
+//! assert_eq!(ans.decision.as_bool(), Some(true));
+//! ```
+//!
+//! Categories can also be built in code ([`construct`]), and compared up to isomorphism:
+//!
 //! ```
 //! use catcheck::construct::{cyclic_group, product_group};
 //! use catcheck::core::{ArrowId, Category, FiniteCategory, ObjId};
@@ -21,21 +55,6 @@
 //! t.fill_identity_composites();
 //! let e = Category::new(t).unwrap_err();
 //! assert_eq!(e.report.violations[0].kind(), "missing_composite");
-//!
-//! // Two isomorphic objects a ≅ b (a thin category, as an explicit table) are equivalent to one
-//! // object, though not isomorphic to it; the witness passes the kernel's equivalence check.
-//! use catcheck::construct::from_preorder;
-//! use catcheck::core::{check_equivalence, Preorder};
-//! use catcheck::search::equivalence::equivalence;
-//! use catcheck::search::iso::Decision;
-//! let two = from_preorder(&Preorder::from_relation(2, &[(0, 1), (1, 0)]).unwrap()).unwrap();
-//! let one = from_preorder(&Preorder::from_relation(1, &[]).unwrap()).unwrap();
-//! match equivalence(&two, &one, &Budget::unlimited()).unwrap().decision {
-//!     Decision::Yes(w) => assert!(check_equivalence(&two, &one, &w).is_ok()),
-//!     other => panic!("expected an equivalence, got {other:?}"),
-//! }
-//! let iso = isomorphism(&two, &one, &Budget::unlimited()).unwrap();
-//! assert_eq!(iso.decision.as_bool(), Some(false));
 //! ```
 //!
 //! | module | what |

@@ -7,7 +7,7 @@ use catcheck::construct::{
 };
 use catcheck::core::{Category, FiniteCategory};
 use catcheck::enumerate::{enumerate, Options};
-use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
+use catcheck_gen::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use catcheck_gen::random::{random_relabel, rng};
 use proptest::prelude::*;
 use std::collections::HashMap;

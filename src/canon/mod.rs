@@ -28,8 +28,8 @@
 //! lexicographically least table with the identities first, by a branch and bound over the
 //! relabellings (refinement cannot be used there).
 //!
-//! [`crate::search::nauty`] encodes a category as a vertex-coloured graph for nauty and Traces
-//! (the benchmark and the cross-check tests).
+//! `catcheck_gen::nauty` (in the test generators' crate) encodes a category as a vertex-coloured
+//! graph for nauty and Traces (the benchmark and the cross-check tests).
 //!
 //! # Example
 //!

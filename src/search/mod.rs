@@ -54,7 +54,6 @@
 //! | [`certificate`] | certificates: writing witnesses, and re-checking them with the core only |
 //! | [`emit`] | writing categories as theory-file entries (typed, serialised with serde) |
 //! | [`error`] | [`SearchError`]: unusable input, or a witness the kernel rejected |
-//! | [`nauty`] | categories as coloured graphs, and running nauty and Traces (`dreadnaut`) on them |
 
 pub mod backtrack;
 pub use crate::budget;
@@ -69,7 +68,6 @@ pub mod generated;
 pub mod invariants;
 pub mod iso;
 pub mod meter;
-pub mod nauty;
 pub mod props;
 pub mod skeleton;
 pub mod thin;

@@ -16,7 +16,7 @@ use catcheck::canon::{canonical_form_with_budget, DEFAULT_MAX_NODES};
 use catcheck::construct::{cyclic_group, product_group};
 use catcheck::core::Category;
 use catcheck::enumerate::{enumerate, Options, MAX_ARROWS};
-use catcheck::search::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
+use catcheck_gen::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::random::{random_relabel, rng};
 use std::collections::HashMap;

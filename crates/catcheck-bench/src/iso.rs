@@ -23,7 +23,7 @@ use catcheck::core::{Category, Preorder};
 use catcheck::progress::Bar;
 use catcheck::search::generated::{isomorphism_by_generators_with, Options};
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
-use catcheck::search::nauty::{
+use catcheck_gen::nauty::{
     category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
     NautyError,
 };

@@ -7,7 +7,7 @@ fn bench(args: &[&str]) -> (i32, String, String) {
 }
 
 fn dreadnaut_installed() -> bool {
-    catcheck::search::nauty::dreadnaut_available("dreadnaut").is_ok()
+    catcheck_gen::nauty::dreadnaut_available("dreadnaut").is_ok()
 }
 
 #[test]

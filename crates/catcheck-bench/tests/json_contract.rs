@@ -27,7 +27,7 @@ fn every_benchmark_writes_the_documented_json() {
     let t = key_types(&std::fs::read_to_string("../../GUIDE.md").unwrap());
     let version = root_version();
     assert_eq!(version, catcheck::VERSION);
-    let dreadnaut = catcheck::search::nauty::dreadnaut_available("dreadnaut").is_ok();
+    let dreadnaut = catcheck_gen::nauty::dreadnaut_available("dreadnaut").is_ok();
     let cases: [(&str, Shape, &[&str]); 5] = [
         (
             "bench axioms",

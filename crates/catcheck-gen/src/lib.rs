@@ -40,5 +40,6 @@ pub mod cli;
 pub mod families;
 pub mod files;
 pub mod json_contract;
+pub mod nauty;
 pub mod random;
 pub mod strategies;

@@ -1,7 +1,9 @@
 //! Categories as coloured graphs for nauty and Traces (`dreadnaut`), the independent tool the
 //! tests cross-check against and the benchmarks compare with: the one graph type, the one pair
-//! of encodings and the one way of running `dreadnaut` of the library (the canonical-form
-//! benchmark and the isomorphism benchmark both use them).
+//! of encodings and the one way of running `dreadnaut` of the project (the canonical-form
+//! benchmark and the isomorphism benchmark both use them). It lives here, beside the test
+//! generators, and not in the library: only the tests and the benchmarks run nauty, so the
+//! encodings are not part of the library's public API.
 //!
 //! # Encodings
 //!
@@ -13,7 +15,7 @@
 //! graphs are.
 //!
 //! Thin category: one vertex per strongly connected component, for each covering pair `c < d`
-//! of the poset of components (its Hasse diagram, [`crate::hasse::covers`], which determines
+//! of the poset of components (its Hasse diagram, [`catcheck::hasse::covers`], which determines
 //! it) a path `c – e – e' – d`
 //! through two gadget vertices of two more colours, and one vertex per object (a fourth colour)
 //! adjacent to its component. The object vertices make nauty label every object, as an
@@ -25,8 +27,8 @@
 //! reported CPU time, to 0.01 s, is the time it spent labelling); [`run_dreadnaut`] labels many
 //! graphs in one process and returns a key per canonical graph.
 
-use crate::core::{Category, Preorder};
-use crate::hasse::covers;
+use catcheck::core::{Category, Preorder};
+use catcheck::hasse::covers;
 use std::fmt;
 use std::io::Write;
 use std::process::{Command, Stdio};
