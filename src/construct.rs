@@ -34,6 +34,60 @@ pub enum ConstructError {
         /// The limit given.
         limit: usize,
     },
+    /// An argument that must be at least 1 was 0 (the order of a group).
+    Zero {
+        /// The construction.
+        function: &'static str,
+        /// The argument.
+        argument: &'static str,
+    },
+    /// A slice argument (or a row of one) of the wrong length.
+    WrongLength {
+        /// The construction.
+        function: &'static str,
+        /// The argument, with its index when it is a row (`table[1]`, `generators[0]`).
+        argument: String,
+        /// Its length.
+        len: usize,
+        /// The length it must have.
+        expected: usize,
+    },
+    /// An index argument (or an entry of one) out of range.
+    OutOfRange {
+        /// The construction.
+        function: &'static str,
+        /// The argument, with the index of the entry (`table[1][0]`, `edges[2].1`).
+        argument: String,
+        /// Its value.
+        value: usize,
+        /// The bound: the value must be below it.
+        bound: usize,
+    },
+    /// A permutation argument that maps two indices to the same value.
+    NotAPermutation {
+        /// The construction.
+        function: &'static str,
+        /// The argument.
+        argument: &'static str,
+        /// The first index.
+        first: usize,
+        /// The second index, mapped to the same value.
+        second: usize,
+        /// The value.
+        value: usize,
+    },
+    /// The category would have more than `limit` elements or arrows (its table of composable
+    /// pairs would pass [`DEFAULT_MAX_PAIRS`]); refused before it is built.
+    TooLarge {
+        /// The construction.
+        function: &'static str,
+        /// What was counted ("elements", "arrows").
+        what: &'static str,
+        /// At least this many (the count, or where the count stopped).
+        count: u128,
+        /// The limit.
+        limit: u128,
+    },
 }
 
 impl fmt::Display for ConstructError {
@@ -45,6 +99,46 @@ impl fmt::Display for ConstructError {
                 write!(f, "the graph has a cycle: its free category is infinite")
             }
             ConstructError::TooManyPaths { limit } => write!(f, "more than {limit} paths"),
+            ConstructError::Zero { function, argument } => {
+                write!(f, "{function}: {argument} = 0, expected at least 1")
+            }
+            ConstructError::WrongLength {
+                function,
+                argument,
+                len,
+                expected,
+            } => write!(
+                f,
+                "{function}: {argument} has {len} entries, expected {expected}"
+            ),
+            ConstructError::OutOfRange {
+                function,
+                argument,
+                value,
+                bound,
+            } => write!(
+                f,
+                "{function}: {argument} = {value}, out of range (expected below {bound})"
+            ),
+            ConstructError::NotAPermutation {
+                function,
+                argument,
+                first,
+                second,
+                value,
+            } => write!(
+                f,
+                "{function}: {argument}[{first}] = {argument}[{second}] = {value}: not a permutation"
+            ),
+            ConstructError::TooLarge {
+                function,
+                what,
+                count,
+                limit,
+            } => write!(
+                f,
+                "{function}: at least {count} {what}, above the limit of {limit} (the table would pass {DEFAULT_MAX_PAIRS} composable pairs)"
+            ),
         }
     }
 }
@@ -93,18 +187,44 @@ pub(crate) fn try_table_from_fn(
     identities: &[usize],
     mut compose: impl FnMut(usize, usize) -> Option<usize>,
 ) -> Result<Option<FiniteCategory>, BuildError> {
-    let dom = ends.iter().map(|&(d, _)| oid(d)).collect();
-    let cod = ends.iter().map(|&(_, c)| oid(c)).collect();
-    let ids = identities.iter().map(|&i| aid(i)).collect();
+    // Every id is converted with a check: an index past the ids' range is an error, not a panic
+    // (the kernel's builder then checks the ranges against the counts).
+    let m = ends.len();
+    let object = |a: usize, which: &str, x: usize| {
+        ObjId::new(x).ok_or_else(|| BuildError::ObjectOutOfRange {
+            context: format!("arrow {a} {which}"),
+            value: x,
+            n_objects,
+        })
+    };
+    let arrow = |context: &dyn Fn() -> String, a: usize| {
+        ArrowId::new(a).ok_or_else(|| BuildError::ArrowOutOfRange {
+            context: context(),
+            value: a,
+            n_arrows: m,
+        })
+    };
+    let mut dom = Vec::with_capacity(m);
+    let mut cod = Vec::with_capacity(m);
+    for (a, &(d, c)) in ends.iter().enumerate() {
+        dom.push(object(a, "dom", d)?);
+        cod.push(object(a, "cod", c)?);
+    }
+    let ids = identities
+        .iter()
+        .enumerate()
+        .map(|(x, &i)| arrow(&|| format!("identity of object {x}"), i))
+        .collect::<Result<Vec<_>, _>>()?;
     let mut c = FiniteCategory::with_budget(n_objects, dom, cod, ids, DEFAULT_MAX_PAIRS)?;
-    for g in 0..ends.len() {
-        let d = ends[g].0;
-        let fs: Vec<ArrowId> = c.incoming(oid(d)).to_vec();
+    for g in 0..m {
+        let g = aid(g); // below the count the builder accepted
+        let fs: Vec<ArrowId> = c.incoming(c.dom(g)).to_vec();
         for f in fs {
-            let Some(h) = compose(g, f.index()) else {
+            let Some(h) = compose(g.index(), f.index()) else {
                 return Ok(None);
             };
-            c.set_composite(aid(g), f, aid(h))?;
+            let h = arrow(&|| "composite (value)".to_string(), h)?;
+            c.set_composite(g, f, h)?;
         }
     }
     Ok(Some(c))
@@ -131,33 +251,130 @@ pub fn from_fn(
 /// A monoid as a one-object category from its multiplication table `table[g][f] = g·f` (applied
 /// as "`f` then `g`") and its unit; [`ConstructError::NotACategory`] when the table is not
 /// associative or `unit` is not a unit.
+///
+/// Every row of `table` must have one entry per element ([`ConstructError::WrongLength`]), and
+/// every entry and `unit` must be an element ([`ConstructError::OutOfRange`]).
 pub fn monoid(table: &[Vec<usize>], unit: usize) -> Result<Category, ConstructError> {
+    const F: &str = "monoid";
     let m = table.len();
+    if unit >= m {
+        return Err(out_of_range(F, "unit".to_string(), unit, m));
+    }
+    for (g, row) in table.iter().enumerate() {
+        if row.len() != m {
+            return Err(ConstructError::WrongLength {
+                function: F,
+                argument: format!("table[{g}]"),
+                len: row.len(),
+                expected: m,
+            });
+        }
+        if let Some((f, &h)) = row.iter().enumerate().find(|&(_, &h)| h >= m) {
+            return Err(out_of_range(F, format!("table[{g}][{f}]"), h, m));
+        }
+    }
     let ends = vec![(0, 0); m];
     from_fn(1, &ends, &[unit], |g, f| table[g][f])
 }
 
-/// The cyclic group `Z_n` (`n ≥ 1`) as a one-object category (arrow `i` is `i mod n`).
-pub fn cyclic_group(n: usize) -> Category {
-    product_group(n, 1)
+fn out_of_range(
+    function: &'static str,
+    argument: String,
+    value: usize,
+    bound: usize,
+) -> ConstructError {
+    ConstructError::OutOfRange {
+        function,
+        argument,
+        value,
+        bound,
+    }
 }
 
-/// The group `Z_n × Z_m` (`n, m ≥ 1`) as a one-object category (arrow `i·m + j` is `(i, j)`).
-pub fn product_group(n: usize, m: usize) -> Category {
-    let size = n * m;
-    let ends = vec![(0, 0); size];
+/// The largest number of elements of a one-object category built here: its table has one
+/// composable pair for every two elements, and the kernel's builder takes at most
+/// [`DEFAULT_MAX_PAIRS`] (10,000 elements).
+pub const MAX_ELEMENTS: usize = isqrt(DEFAULT_MAX_PAIRS) as usize;
+
+const fn isqrt(v: u64) -> u64 {
+    let mut r = 0u64;
+    while (r + 1) * (r + 1) <= v {
+        r += 1;
+    }
+    r
+}
+
+/// The cyclic group `Z_n` as a one-object category (arrow `i` is `i mod n`).
+/// [`ConstructError::Zero`] when `n = 0`, [`ConstructError::TooLarge`] above [`MAX_ELEMENTS`].
+pub fn cyclic_group(n: usize) -> Result<Category, ConstructError> {
+    if n == 0 {
+        return Err(ConstructError::Zero {
+            function: "cyclic_group",
+            argument: "n",
+        });
+    }
+    group_table("cyclic_group", n, 1)
+}
+
+/// The group `Z_n × Z_m` as a one-object category (arrow `i·m + j` is `(i, j)`).
+/// [`ConstructError::Zero`] when `n` or `m` is 0, [`ConstructError::TooLarge`] when `n·m`
+/// passes [`MAX_ELEMENTS`].
+pub fn product_group(n: usize, m: usize) -> Result<Category, ConstructError> {
+    for (argument, v) in [("n", n), ("m", m)] {
+        if v == 0 {
+            return Err(ConstructError::Zero {
+                function: "product_group",
+                argument,
+            });
+        }
+    }
+    group_table("product_group", n, m)
+}
+
+/// `Z_n × Z_m` for `n, m ≥ 1`, its size checked before anything is built.
+fn group_table(function: &'static str, n: usize, m: usize) -> Result<Category, ConstructError> {
+    let size = n as u128 * m as u128;
+    if size > MAX_ELEMENTS as u128 {
+        return Err(ConstructError::TooLarge {
+            function,
+            what: "elements",
+            count: size,
+            limit: MAX_ELEMENTS as u128,
+        });
+    }
+    let ends = vec![(0, 0); n * m];
     let t = table_from_fn(1, &ends, &[0], |g, f| {
         let (a, b) = (g / m, g % m);
         let (c, d) = (f / m, f % m);
         ((a + c) % n) * m + (b + d) % m
-    })
-    .expect("a product of cyclic groups fits");
-    checked(t, "a product of cyclic groups")
+    })?;
+    Ok(checked(t, "a product of cyclic groups"))
 }
 
 /// The monoid of all transformations of `{0..k}` generated by `generators` (each a vector of
 /// length `k`), under composition, with the identity; arrow 0 is the identity.
-pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> Category {
+///
+/// [`ConstructError::WrongLength`] for a generator whose length is not `k`,
+/// [`ConstructError::OutOfRange`] for an entry not below `k`, [`ConstructError::TooLarge`] as
+/// soon as the closure passes [`MAX_ELEMENTS`] elements (before the table is built).
+pub fn transformation_monoid(
+    k: usize,
+    generators: &[Vec<usize>],
+) -> Result<Category, ConstructError> {
+    const F: &str = "transformation_monoid";
+    for (i, g) in generators.iter().enumerate() {
+        if g.len() != k {
+            return Err(ConstructError::WrongLength {
+                function: F,
+                argument: format!("generators[{i}]"),
+                len: g.len(),
+                expected: k,
+            });
+        }
+        if let Some((x, &v)) = g.iter().enumerate().find(|&(_, &v)| v >= k) {
+            return Err(out_of_range(F, format!("generators[{i}][{x}]"), v, k));
+        }
+    }
     let id: Vec<usize> = (0..k).collect();
     let mut elems: Vec<Vec<usize>> = vec![id.clone()];
     let mut index: HashMap<Vec<usize>, usize> = HashMap::new();
@@ -170,6 +387,14 @@ pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> Category {
             if !index.contains_key(&t) {
                 index.insert(t.clone(), elems.len());
                 elems.push(t);
+                if elems.len() > MAX_ELEMENTS {
+                    return Err(ConstructError::TooLarge {
+                        function: F,
+                        what: "elements",
+                        count: elems.len() as u128,
+                        limit: MAX_ELEMENTS as u128,
+                    });
+                }
             }
         }
         i += 1;
@@ -178,16 +403,25 @@ pub fn transformation_monoid(k: usize, generators: &[Vec<usize>]) -> Category {
     let t = table_from_fn(1, &ends, &[0], |g, f| {
         let t: Vec<usize> = elems[f].iter().map(|&x| elems[g][x]).collect();
         index[&t]
-    })
-    .expect("a transformation monoid fits");
-    checked(t, "a transformation monoid")
+    })?;
+    Ok(checked(t, "a transformation monoid"))
 }
 
 /// A preorder as an explicit category: one arrow `x → y` per pair `x ≤ y`, named `x<=y`, in
 /// the order of `x`, then `y`. Time O(objects + arrows · log) (the pairs are read from the
 /// components' reachability bitsets, not from all `n²` pairs); use [`expand`] for a size check
-/// first.
+/// first. [`ConstructError::TooLarge`] (before anything is built) above [`DEFAULT_MAX_PAIRS`]
+/// arrows: every arrow makes a composable pair with an identity.
 pub fn from_preorder(p: &Preorder) -> Result<Category, ConstructError> {
+    let arrows = p.n_arrows();
+    if arrows > num_bigint::BigUint::from(DEFAULT_MAX_PAIRS) {
+        return Err(ConstructError::TooLarge {
+            function: "from_preorder",
+            what: "arrows",
+            count: u128::try_from(&arrows).unwrap_or(u128::MAX),
+            limit: DEFAULT_MAX_PAIRS as u128,
+        });
+    }
     let n = p.n_objects();
     let mut ends = Vec::new();
     let mut index = HashMap::new();
@@ -263,12 +497,25 @@ pub fn expand(c: &crate::core::Checked) -> Result<Category, ExpandError> {
 
 /// The free category on a directed acyclic graph: arrows are the paths (identities included).
 /// Returns an error if the graph has a cycle (the free category would be infinite) or the
-/// paths exceed `max_arrows`.
+/// paths exceed `max_arrows`, and [`ConstructError::OutOfRange`] for an edge whose end is not
+/// below `n`.
 pub fn free_category(
     n: usize,
     edges: &[(usize, usize)],
     max_arrows: usize,
 ) -> Result<Category, ConstructError> {
+    for (i, &(a, b)) in edges.iter().enumerate() {
+        for (end, x) in [("0", a), ("1", b)] {
+            if x >= n {
+                return Err(out_of_range(
+                    "free_category",
+                    format!("edges[{i}].{end}"),
+                    x,
+                    n,
+                ));
+            }
+        }
+    }
     // paths as sequences of edge indices; identity = empty path at x.
     let mut paths: Vec<(usize, usize, Vec<usize>)> = (0..n).map(|x| (x, x, Vec::new())).collect();
     let mut frontier: Vec<usize> = (0..n).collect();
@@ -331,7 +578,16 @@ pub fn opposite(c: &Category) -> Category {
 }
 
 /// The product `C × D` (arrow `(a, b)` has index `a·|D| + b`, object `(x, y)` has `x·|D₀| + y`).
+/// Its size is checked before anything is built: its composable pairs are the products of
+/// those of `C` and `D` ([`BuildError::TooLarge`] above [`DEFAULT_MAX_PAIRS`]).
 pub fn product(c: &Category, d: &Category) -> Result<Category, ConstructError> {
+    let pairs = c.n_composable_pairs() as u128 * d.n_composable_pairs() as u128;
+    if pairs > DEFAULT_MAX_PAIRS as u128 {
+        return Err(ConstructError::Build(BuildError::TooLarge {
+            pairs,
+            limit: DEFAULT_MAX_PAIRS,
+        }));
+    }
     let (dn, dm) = (d.n_objects(), d.n_arrows());
     let mut ends = Vec::with_capacity(c.n_arrows() * dm);
     for a in c.arrows() {
@@ -386,17 +642,50 @@ pub fn disjoint_union(c: &Category, d: &Category) -> Result<Category, ConstructE
 
 /// Relabels a category: object `x` becomes `obj_perm[x]`, arrow `a` becomes `arrow_perm[a]`.
 /// Returns the relabelled category and the isomorphism functor from the source to it.
-/// The permutations must be permutations of the right sizes.
+/// [`ConstructError::WrongLength`], [`ConstructError::OutOfRange`] or
+/// [`ConstructError::NotAPermutation`] unless both are permutations of the right sizes.
 pub fn relabel(
     c: &Category,
     obj_perm: &[usize],
     arrow_perm: &[usize],
 ) -> Result<(Category, Functor), ConstructError> {
+    permutation("obj_perm", obj_perm, c.n_objects())?;
+    permutation("arrow_perm", arrow_perm, c.n_arrows())?;
     let (r, fun) = relabel_table(c, obj_perm, arrow_perm)?;
     Ok((checked(r, "a relabelled category"), fun))
 }
 
-/// [`relabel`] on a table, before the check.
+/// Whether `perm` (the argument `argument` of [`relabel`]) is a permutation of `0..n`.
+fn permutation(argument: &'static str, perm: &[usize], n: usize) -> Result<(), ConstructError> {
+    const F: &str = "relabel";
+    if perm.len() != n {
+        return Err(ConstructError::WrongLength {
+            function: F,
+            argument: argument.to_string(),
+            len: perm.len(),
+            expected: n,
+        });
+    }
+    let mut first = vec![usize::MAX; n];
+    for (i, &v) in perm.iter().enumerate() {
+        if v >= n {
+            return Err(out_of_range(F, format!("{argument}[{i}]"), v, n));
+        }
+        if first[v] != usize::MAX {
+            return Err(ConstructError::NotAPermutation {
+                function: F,
+                argument,
+                first: first[v],
+                second: i,
+                value: v,
+            });
+        }
+        first[v] = i;
+    }
+    Ok(())
+}
+
+/// [`relabel`] on a table, before the check (its permutations checked).
 fn relabel_table(
     c: &FiniteCategory,
     obj_perm: &[usize],

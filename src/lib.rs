@@ -13,7 +13,7 @@
 //! use catcheck::core::{ArrowId, Category, FiniteCategory, ObjId};
 //! use catcheck::search::{iso::isomorphism, Budget};
 //! // Z6 ≅ Z2 × Z3, with a witness the kernel re-checked.
-//! let ans = isomorphism(&cyclic_group(6), &product_group(2, 3), &Budget::unlimited()).unwrap();
+//! let ans = isomorphism(&cyclic_group(6).unwrap(), &product_group(2, 3).unwrap(), &Budget::unlimited()).unwrap();
 //! assert_eq!(ans.decision.as_bool(), Some(true));
 //! // A table whose composite x∘x is missing is refused with its violation.
 //! let mut t = FiniteCategory::new(1, vec![ObjId::from_u32(0); 2], vec![ObjId::from_u32(0); 2],

@@ -486,7 +486,7 @@ proptest! {
     /// `C → 1` has a right (left) adjoint exactly when `C` has a terminal (initial) object.
     #[test]
     fn to_the_point_exactly_with_a_terminal_object(c in tiny()) {
-        let one = construct::cyclic_group(1);
+        let one = construct::cyclic_group(1).unwrap();
         let f = Functor {
             objects: vec![o(0); c.n_objects()],
             arrows: vec![ArrowId::from_u32(0); c.n_arrows()],
@@ -535,8 +535,8 @@ proptest! {
 /// A map that is not a functor is refused (exit status 2 at the command line), not answered.
 #[test]
 fn a_map_that_is_not_a_functor_is_rejected() {
-    let c = construct::cyclic_group(2);
-    let one = construct::cyclic_group(1);
+    let c = construct::cyclic_group(2).unwrap();
+    let one = construct::cyclic_group(1).unwrap();
     let bad = Functor {
         objects: vec![o(0)],
         arrows: vec![ArrowId::from_u32(0)],

@@ -43,19 +43,19 @@ fn form(c: &Category) -> Vec<u32> {
 
 /// Larger categories with many automorphisms and several objects.
 fn zoo() -> Vec<(&'static str, Category)> {
-    let z2 = cyclic_group(2);
+    let z2 = cyclic_group(2).unwrap();
     let z2_2 = product(&z2, &z2).unwrap();
     let z2_3 = product(&z2_2, &z2).unwrap();
     let z2_4 = product(&z2_3, &z2).unwrap();
     let z2_5 = product(&z2_4, &z2).unwrap();
-    let s3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]);
-    let full_t3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0], vec![0, 0, 2]]);
+    let s3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]).unwrap();
+    let full_t3 = transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0], vec![0, 0, 2]]).unwrap();
     vec![
-        ("Z8", cyclic_group(8)),
-        ("Z2xZ4", product_group(2, 4)),
+        ("Z8", cyclic_group(8).unwrap()),
+        ("Z2xZ4", product_group(2, 4).unwrap()),
         ("Z2^3", z2_3),
-        ("Z4xZ4", product_group(4, 4)),
-        ("Z2xZ8", product_group(2, 8)),
+        ("Z4xZ4", product_group(4, 4).unwrap()),
+        ("Z2xZ8", product_group(2, 8).unwrap()),
         ("Z2^4", z2_4),
         ("Z2^5", z2_5),
         ("S3", s3.clone()),

@@ -121,9 +121,9 @@ fn labelled_counter_variants_agree() {
 #[test]
 fn automorphism_counts_of_known_categories() {
     use catcheck::construct::{cyclic_group, product_group};
-    assert_eq!(automorphisms(&cyclic_group(5)).unwrap(), 4); // (Z/5)^×
-    assert_eq!(automorphisms(&product_group(2, 2)).unwrap(), 6); // GL(2, 2)
-    assert_eq!(automorphisms(&cyclic_group(8)).unwrap(), 4);
+    assert_eq!(automorphisms(&cyclic_group(5).unwrap()).unwrap(), 4); // (Z/5)^×
+    assert_eq!(automorphisms(&product_group(2, 2).unwrap()).unwrap(), 6); // GL(2, 2)
+    assert_eq!(automorphisms(&cyclic_group(8).unwrap()).unwrap(), 4);
 }
 
 #[test]

@@ -100,10 +100,10 @@ fn a_table_that_is_not_a_category_never_reaches_the_search() {
 fn isomorphism_of_explicit_thin_and_mixed_categories() {
     let b = Budget::unlimited();
     let (z6, z2z3, z2z2, z4) = (
-        cyclic_group(6),
-        product_group(2, 3),
-        product_group(2, 2),
-        cyclic_group(4),
+        cyclic_group(6).unwrap(),
+        product_group(2, 3).unwrap(),
+        product_group(2, 2).unwrap(),
+        cyclic_group(4).unwrap(),
     );
     let ans = isomorphism(&z6, &z2z3, &b).unwrap();
     match &ans.decision {
@@ -166,7 +166,7 @@ fn skeletons_and_equivalence() {
     let s = skeleton(&c).unwrap();
     assert_eq!(s.category.n_objects(), 1);
     assert!(check_equivalence(&c, &s.category, &s.witness).is_ok());
-    let one = cyclic_group(1);
+    let one = cyclic_group(1).unwrap();
     match equivalence(&c, &one, &b).unwrap().decision {
         Decision::Yes(w) => assert!(check_equivalence(&c, &one, &w).is_ok()),
         d => panic!("C ≃ 1: {d:?}"),
@@ -176,7 +176,7 @@ fn skeletons_and_equivalence() {
         Some(false)
     );
     assert_eq!(
-        equivalence(&c, &cyclic_group(2), &b)
+        equivalence(&c, &cyclic_group(2).unwrap(), &b)
             .unwrap()
             .decision
             .as_bool(),
@@ -211,7 +211,7 @@ fn skeletons_and_equivalence() {
 
 #[test]
 fn candidate_functors_are_checked_first() {
-    let z4 = cyclic_group(4);
+    let z4 = cyclic_group(4).unwrap();
     // the identity is an equivalence
     let id = Functor::identity(&z4);
     let w = explicit_functor_is_equivalence(&z4, &z4, &id).unwrap();
@@ -262,7 +262,7 @@ fn candidate_functors_are_checked_first() {
 #[test]
 fn functor_search_returns_checked_functors() {
     let b = Budget::unlimited();
-    let (z4, z6) = (cyclic_group(4), cyclic_group(6));
+    let (z4, z6) = (cyclic_group(4).unwrap(), cyclic_group(6).unwrap());
     let mut seen = Vec::new();
     let stats = search(&z4, &z6, &Constraints::default(), &b, |f| {
         seen.push(f.clone());
@@ -333,7 +333,11 @@ fn functor_categories_are_checked_categories() {
 
 #[test]
 fn canonical_forms_of_checked_categories() {
-    let (z6, z2z3, z4) = (cyclic_group(6), product_group(2, 3), cyclic_group(4));
+    let (z6, z2z3, z4) = (
+        cyclic_group(6).unwrap(),
+        product_group(2, 3).unwrap(),
+        cyclic_group(4).unwrap(),
+    );
     let (f6, f23, f4) = (
         canonical_form(&z6).unwrap(),
         canonical_form(&z2z3).unwrap(),
@@ -343,7 +347,7 @@ fn canonical_forms_of_checked_categories() {
     assert_ne!(f6.certificate, f4.certificate);
     f6.verify(&z6).unwrap();
     assert!(matches!(
-        canonical_form_with_budget(&product_group(2, 8), 1),
+        canonical_form_with_budget(&product_group(2, 8).unwrap(), 1),
         Err(CanonError::OutOfBudget { .. })
     ));
 }
@@ -376,7 +380,7 @@ fn census_hands_out_checked_categories() {
 
 #[test]
 fn constructions_are_checked() {
-    let z2 = cyclic_group(2);
+    let z2 = cyclic_group(2).unwrap();
     let p = product(&z2, &z2).unwrap();
     assert_eq!(p.n_arrows(), 4);
     let u = disjoint_union(&z2, &z2).unwrap();
@@ -389,7 +393,7 @@ fn constructions_are_checked() {
         free_category(2, &[(0, 1), (1, 0)], 100),
         Err(ConstructError::Cyclic)
     ));
-    let t = transformation_monoid(2, &[vec![1, 0]]);
+    let t = transformation_monoid(2, &[vec![1, 0]]).unwrap();
     assert_eq!(
         isomorphism(&t, &z2, &Budget::unlimited())
             .unwrap()
@@ -416,8 +420,8 @@ fn hasse_covers_of_a_preorder() {
 fn comparison_with_a_candidate_functor() {
     use catcheck::search::equivalence::{compare, CandidateMap};
     let b = Budget::unlimited();
-    let z4 = Checked::Explicit(cyclic_group(4));
-    let id = Functor::identity(&cyclic_group(4));
+    let z4 = Checked::Explicit(cyclic_group(4).unwrap());
+    let id = Functor::identity(&cyclic_group(4).unwrap());
     let cmp = compare(&z4, &z4, Some(CandidateMap::Explicit(&id)), &b).unwrap();
     assert!(matches!(
         cmp.candidate,
@@ -446,7 +450,7 @@ fn comparison_with_a_candidate_functor() {
         Some(Err(CandidateError::NotAFunctor(_)))
     ));
     // not equivalent: not isomorphic either, without a second search
-    let z2 = Checked::Explicit(cyclic_group(2));
+    let z2 = Checked::Explicit(cyclic_group(2).unwrap());
     let cmp = compare(&z4, &z2, None, &b).unwrap();
     assert_eq!(cmp.equivalence.decision.as_bool(), Some(false));
     assert!(cmp

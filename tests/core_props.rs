@@ -172,7 +172,7 @@ fn known_invalid_tables_are_caught_by_both_methods() {
 
 #[test]
 fn light_test_visits_fewer_triples_on_a_cyclic_group() {
-    let c = construct::cyclic_group(30);
+    let c = construct::cyclic_group(30).unwrap();
     let gens = generating_set(&c);
     // The identity and the generator 1.
     assert_eq!(gens.len(), 2, "{gens:?}");

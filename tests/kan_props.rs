@@ -519,7 +519,7 @@ fn corrupted_witnesses_are_rejected_by_the_kernel() {
 /// corrupted projection is not a functor.
 #[test]
 fn a_corrupted_construction_is_rejected_by_the_kernel() {
-    let c = construct::cyclic_group(2);
+    let c = construct::cyclic_group(2).unwrap();
     let id = Functor::identity(c.table());
     let m = comma(&c, &c, &c, &id, &id, MAX_ARROWS, &Budget::unlimited()).unwrap();
     let t = m.category.table();
@@ -562,7 +562,7 @@ fn a_corrupted_construction_is_rejected_by_the_kernel() {
 /// runs out stops it.
 #[test]
 fn sizes_and_budgets_are_refused_not_allocated() {
-    let c = construct::cyclic_group(12);
+    let c = construct::cyclic_group(12).unwrap();
     let id = Functor::identity(c.table());
     // The arrow category of Z12: 12 objects, 12³ = 1728 arrows (u, v, and h' = v h u⁻¹).
     match comma(&c, &c, &c, &id, &id, 1727, &Budget::unlimited()) {

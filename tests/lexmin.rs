@@ -275,7 +275,7 @@ fn agrees_with_the_canonical_form_on_isomorphism() {
 #[test]
 fn cyclic_group_of_order_twelve() {
     // the least table puts an involution first: row 1 starts [1, 0] (1∘1 = 0 beats 1∘1 = 2)
-    let z = cyclic_group(12);
+    let z = cyclic_group(12).unwrap();
     let want = line(&z);
     let m = table::parse_matrix(&want, "lexmin").unwrap();
     assert_eq!(&m[1][..2], &[1, 0]);
@@ -293,11 +293,11 @@ fn groups_equal_brute_force() {
     // relabelled, against all (n-1)! relabellings
     use catcheck::construct::{product_group, transformation_monoid};
     let gs = [
-        cyclic_group(6),
-        cyclic_group(7),
-        product_group(2, 4),
-        product_group(2, 2),
-        transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]),
+        cyclic_group(6).unwrap(),
+        cyclic_group(7).unwrap(),
+        product_group(2, 4).unwrap(),
+        product_group(2, 2).unwrap(),
+        transformation_monoid(3, &[vec![1, 0, 2], vec![1, 2, 0]]).unwrap(),
     ];
     let sizes: Vec<usize> = gs.iter().map(|g| g.n_arrows()).collect();
     assert_eq!(sizes, [6, 7, 8, 4, 6]);
@@ -313,7 +313,7 @@ fn groups_equal_brute_force() {
 
 #[test]
 fn out_of_budget_is_an_error() {
-    let z = cyclic_group(6);
+    let z = cyclic_group(6).unwrap();
     match lexmin_form_with_budget(&z, 2) {
         Err(CanonError::OutOfBudget { nodes }) => assert!(nodes > 2),
         other => panic!("expected OutOfBudget, got {other:?}"),

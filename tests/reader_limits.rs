@@ -447,7 +447,7 @@ fn a_section_of_the_wrong_length_is_explained_in_words() {
     use catcheck::search::thin::{monotone_maps, ThinConstraints};
     use catcheck::search::Budget;
     let b = Budget::unlimited();
-    let (z4, z6) = (cyclic_group(4), cyclic_group(6));
+    let (z4, z6) = (cyclic_group(4).unwrap(), cyclic_group(6).unwrap());
     // no object images at all: the kernel's "wrong_length"
     let cons = Constraints {
         section_of: Some(Functor {

@@ -80,7 +80,11 @@ fn brute_force(c: &FiniteCategory, d: &FiniteCategory) -> Vec<Functor> {
 fn homomorphisms_between_cyclic_groups_number_the_gcd() {
     for n in 1..=12 {
         for m in 1..=12 {
-            let got = count(&cyclic_group(n), &cyclic_group(m), &Constraints::default());
+            let got = count(
+                &cyclic_group(n).unwrap(),
+                &cyclic_group(m).unwrap(),
+                &Constraints::default(),
+            );
             assert_eq!(got as usize, gcd(n, m), "Z{n} → Z{m}");
         }
     }
@@ -90,8 +94,8 @@ fn homomorphisms_between_cyclic_groups_number_the_gcd() {
 fn homomorphisms_agree_with_brute_force_on_small_groups() {
     for (a, b) in [(2, 2), (2, 3), (3, 2), (4, 2), (1, 2)] {
         for (c, d) in [
-            (product_group(a, b), cyclic_group(a * b)),
-            (cyclic_group(a * b), product_group(a, b)),
+            (product_group(a, b).unwrap(), cyclic_group(a * b).unwrap()),
+            (cyclic_group(a * b).unwrap(), product_group(a, b).unwrap()),
         ] {
             let bf = brute_force(&c, &d);
             assert_eq!(count(&c, &d, &Constraints::default()), bf.len() as u64);
@@ -253,8 +257,8 @@ use rand::Rng;
 fn sections_of_a_projection() {
     // P: Z2 × Z3 → Z3 (second projection, group hom); its sections are the homomorphisms
     // s: Z3 → Z2 × Z3 with P s = Id: exactly one (s(j) = (0, j)).
-    let c = product_group(2, 3);
-    let d = cyclic_group(3);
+    let c = product_group(2, 3).unwrap();
+    let d = cyclic_group(3).unwrap();
     let p = Functor {
         objects: vec![ObjId::new(0).unwrap()],
         arrows: (0..6).map(|a| ArrowId::new(a % 3).unwrap()).collect(),
@@ -366,7 +370,7 @@ proptest! {
 
 #[test]
 fn groups_of_order_16_with_equal_element_orders_are_told_apart_by_the_search() {
-    let z4z4 = product_group(4, 4);
+    let z4z4 = product_group(4, 4).unwrap();
     let semi = z4_semidirect_z4();
     let z2q8 = z2_times_q8();
     for g in [&semi, &z2q8] {
@@ -406,7 +410,7 @@ fn groups_of_order_16_with_equal_element_orders_are_told_apart_by_the_search() {
 
 #[test]
 fn an_exhausted_budget_is_undecided() {
-    let z4z4 = product_group(4, 4);
+    let z4z4 = product_group(4, 4).unwrap();
     let semi = z4_semidirect_z4();
     let cons = Constraints {
         isomorphism: true,
@@ -426,13 +430,13 @@ fn functor_categories() {
     let fc = functor_category(&two, &two, 100, 100, &Budget::unlimited()).unwrap();
     assert_eq!((fc.category.n_objects(), fc.category.n_arrows()), (3, 6));
     assert!(check_category(&fc.category, AssocMethod::Reference, 1).is_valid());
-    let one = cyclic_group(1);
-    let z3 = cyclic_group(3);
+    let one = cyclic_group(1).unwrap();
+    let z3 = cyclic_group(3).unwrap();
     let fc = functor_category(&one, &z3, 100, 100, &Budget::unlimited()).unwrap();
     yes(&isomorphism(&fc.category, &z3, &Budget::unlimited())
         .unwrap()
         .decision);
-    let z2 = cyclic_group(2);
+    let z2 = cyclic_group(2).unwrap();
     let fc = functor_category(&z2, &z2, 100, 100, &Budget::unlimited()).unwrap();
     // two functors (trivial T, identity I); t: F ⇒ G is an element g with g F(a) = G(a) g,
     // which in an abelian group means F = G: two transformations T ⇒ T, two I ⇒ I
@@ -440,7 +444,7 @@ fn functor_categories() {
     assert_eq!(fc.category.n_arrows(), 4);
     assert!(check_category(&fc.category, AssocMethod::Reference, 1).is_valid());
     // the size limit is exact
-    match functor_category(&z3, &cyclic_group(6), 2, 100, &Budget::unlimited()) {
+    match functor_category(&z3, &cyclic_group(6).unwrap(), 2, 100, &Budget::unlimited()) {
         Err(catcheck::search::funcat::FuncatError::TooLarge { count, .. }) => assert_eq!(count, 3),
         other => panic!("expected a refusal, got {other:?}"),
     }

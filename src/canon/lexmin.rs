@@ -276,7 +276,7 @@ fn transposition_is_automorphism(table: &[usize], n: usize, x: usize, y: usize) 
 /// ```
 /// use catcheck::canon::lexmin_form;
 /// use catcheck::construct::cyclic_group;
-/// let z3 = cyclic_group(3);
+/// let z3 = cyclic_group(3).unwrap();
 /// // the line of Z/3 in the database's file cats3-1.txt
 /// assert_eq!(lexmin_form(&z3).unwrap().table_line(), "[[0, 1, 2], [1, 2, 0], [2, 0, 1]]");
 /// ```

@@ -36,7 +36,7 @@
 //! ```
 //! use catcheck::canon::canonical_form;
 //! use catcheck::construct::{cyclic_group, relabel};
-//! let z4 = cyclic_group(4);
+//! let z4 = cyclic_group(4).unwrap();
 //! let (r, _) = relabel(&z4, &[0], &[2, 0, 3, 1]).unwrap();
 //! let (a, b) = (canonical_form(&z4).unwrap(), canonical_form(&r).unwrap());
 //! assert_eq!(a.table_line(), b.table_line());

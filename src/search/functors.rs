@@ -38,7 +38,7 @@
 //! ```
 //! use catcheck::construct::cyclic_group;
 //! use catcheck::search::{functors::{search, Constraints}, Budget};
-//! let (z4, z6) = (cyclic_group(4), cyclic_group(6));
+//! let (z4, z6) = (cyclic_group(4).unwrap(), cyclic_group(6).unwrap());
 //! let stats = search(&z4, &z6, &Constraints::default(), &Budget::unlimited(), |_| true).unwrap();
 //! assert_eq!(stats.found, 2); // gcd(4, 6)
 //! ```

@@ -66,7 +66,7 @@
 //! ```
 //! use catcheck::construct::product_group;
 //! use catcheck::search::{generated::isomorphism_by_generators, iso::Decision, Budget};
-//! let (a, b) = (product_group(4, 4), product_group(2, 8));
+//! let (a, b) = (product_group(4, 4).unwrap(), product_group(2, 8).unwrap());
 //! let ans = isomorphism_by_generators(&a, &b, &Budget::unlimited()).unwrap().unwrap();
 //! assert!(matches!(ans.decision, Decision::No(_)));
 //! let ans = isomorphism_by_generators(&a, &a, &Budget::unlimited()).unwrap().unwrap();

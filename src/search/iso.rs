@@ -26,9 +26,9 @@
 //! ```
 //! use catcheck::construct::{cyclic_group, product_group};
 //! use catcheck::search::{iso::{isomorphism, Decision}, Budget};
-//! let d = isomorphism(&cyclic_group(6), &product_group(2, 3), &Budget::unlimited()).unwrap();
+//! let d = isomorphism(&cyclic_group(6).unwrap(), &product_group(2, 3).unwrap(), &Budget::unlimited()).unwrap();
 //! assert!(matches!(d.decision, Decision::Yes(_)));
-//! let d = isomorphism(&cyclic_group(4), &product_group(2, 2), &Budget::unlimited()).unwrap();
+//! let d = isomorphism(&cyclic_group(4).unwrap(), &product_group(2, 2).unwrap(), &Budget::unlimited()).unwrap();
 //! assert!(matches!(d.decision, Decision::No(_)));
 //! ```
 

@@ -42,7 +42,9 @@ pub fn run(a: AxiomsArgs) -> Result<i32, BenchError> {
             })?;
         cases.push((
             format!("Z{n} x Z{m}"),
-            construct::product_group(n, m).into_table(),
+            construct::product_group(n, m)
+                .map_err(|e| BenchError::Library(e.to_string()))?
+                .into_table(),
         ));
     }
     for &n in &a.posets {

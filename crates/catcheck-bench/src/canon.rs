@@ -69,11 +69,13 @@ pub fn run(a: CanonArgs) -> Result<i32, BenchError> {
     if let Some(e) = invalid {
         return Err(BenchError::Library(e));
     }
+    let library = |e: catcheck::construct::ConstructError| BenchError::Library(e.to_string());
     for n in 2..=a.groups_up_to {
-        sources.push((format!("Z{n}"), cyclic_group(n)));
+        sources.push((format!("Z{n}"), cyclic_group(n).map_err(library)?));
         for d in 2..n {
             if n % d == 0 && d <= n / d {
-                sources.push((format!("Z{d}xZ{}", n / d), product_group(d, n / d)));
+                let g = product_group(d, n / d).map_err(library)?;
+                sources.push((format!("Z{d}xZ{}", n / d), g));
             }
         }
     }

@@ -61,6 +61,7 @@ pub fn random_monoid(r: &mut StdRng, k: usize, g: usize) -> Category {
         .map(|_| (0..k).map(|_| r.gen_range(0..k)).collect())
         .collect();
     transformation_monoid(k, &gens)
+        .expect("a transformation monoid of at most 10,000 elements (MAX_ELEMENTS)")
 }
 
 /// A random transformation monoid on `k` points with two generators whose size lies in

@@ -39,8 +39,8 @@ pub fn poset_category(max_n: usize) -> impl Strategy<Value = Category> {
 /// Cyclic and product groups.
 pub fn group() -> impl Strategy<Value = Category> {
     prop_oneof![
-        (1usize..=12).prop_map(construct::cyclic_group),
-        (1usize..=4, 1usize..=4).prop_map(|(a, b)| construct::product_group(a, b)),
+        (1usize..=12).prop_map(|n| construct::cyclic_group(n).unwrap()),
+        (1usize..=4, 1usize..=4).prop_map(|(a, b)| construct::product_group(a, b).unwrap()),
     ]
 }
 
@@ -63,7 +63,9 @@ pub fn transformation_monoid() -> impl Strategy<Value = Category> {
                 proptest::collection::vec(proptest::collection::vec(0..k, k), 1..=2),
             )
         })
-        .prop_map(|(k, gens)| construct::transformation_monoid(k, &gens))
+        .prop_map(|(k, gens)| {
+            construct::transformation_monoid(k, &gens).expect("k <= 3 points: at most 27 elements")
+        })
 }
 
 /// A basic construction.
