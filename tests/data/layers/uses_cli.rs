@@ -1,0 +1,2 @@
+//! The library may not use the command line.
+use crate::cli::args::Cli;
