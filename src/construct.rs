@@ -10,6 +10,11 @@
 //! (possibly invalid) tables. A construction that is valid by its mathematics but fails the
 //! check is reported as [`ConstructError::NotACategory`] (only [`from_fn`] and [`monoid`], whose
 //! composition is given by the caller, can meet that on purpose).
+//!
+//! No construction panics on an argument: a zero order, a ragged table, an index or a
+//! permutation out of range, a size above the kernel's budget of composable pairs (checked
+//! before anything is built) are each a [`ConstructError`] naming the construction, the
+//! argument and its value.
 
 use crate::core::explicit::{BuildError, FiniteCategory, DEFAULT_MAX_PAIRS};
 use crate::core::functor::Functor;
