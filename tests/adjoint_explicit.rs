@@ -1,4 +1,4 @@
-//! Adjoints of functors between explicit categories (issue 14): the search of
+//! Adjoints of functors between explicit categories: the search of
 //! `catcheck::universal::explicit_adjoint` against a brute force written here, independently of
 //! the library and the kernel (every functor `G: D → C` listed by catcheck's functor search,
 //! every family of unit and counit components listed as a product of hom-sets, naturality and

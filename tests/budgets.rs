@@ -1,6 +1,6 @@
-//! Issue 13 items 3-5 (budgets): sizes are estimated before enumerating, `--timeout` is kept
-//! to within the issue's bound, and every search command has a documented default budget.
-//! Inputs are generated here. The one timing bound is the issue's "stops within 10% or 0.2 s
+//! Budgets: sizes are estimated before enumerating, `--timeout` is kept
+//! to within the bound GUIDE.md documents, and every search command has a documented default budget.
+//! Inputs are generated here. The one timing bound is the documented "stops within 10% or 0.2 s
 //! of the limit", measured on the wall clock with a generous slack for a loaded 2-core machine
 //! (startup and reading the input included).
 
@@ -14,7 +14,7 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
 
 const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
 
-/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }

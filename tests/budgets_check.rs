@@ -1,6 +1,6 @@
-//! Issue 13, "Budgets everywhere", for `check`, `canon`, `skeleton` and reading: each takes
+//! Budgets everywhere, for `check`, `canon`, `skeleton` and reading: each takes
 //! `--timeout` with the documented default of 600 s, and with `--timeout 1` (0.1 where the
-//! clock must fall in the reading) stops within the issue's bound (10% or 0.2 s, with the slack of tests/budgets.rs for startup and a loaded
+//! clock must fall in the reading) stops within the documented bound (10% or 0.2 s, with the slack of tests/budgets.rs for startup and a loaded
 //! machine), exit status 3, saying "undecided" and how far it got. The clock starts before the
 //! input is read, and the readers look at it. Inputs are generated here.
 
@@ -16,7 +16,7 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
     catcheck_gen::cli::run_timed(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }

@@ -1,7 +1,7 @@
-//! Issue 13 (budgets, the rest): `enumerate`, `mob` and `gripper mob` take `--timeout`, and the
+//! Budgets of the other commands: `enumerate`, `mob` and `gripper mob` take `--timeout`, and the
 //! phases that did not read the clock (the thin closure and isomorphism, funcat's natural
 //! transformations and its table, the Mob of a block model, the gripper's exploration) stop
-//! within the issue's bound: "within 10% or 0.2 s of the limit", measured on the wall clock with
+//! within the documented bound: "within 10% or 0.2 s of the limit", measured on the wall clock with
 //! the slack of tests/budgets.rs (startup and reading the input included). Inputs are generated
 //! here.
 
@@ -16,7 +16,7 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
 
 const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
 
-/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }

@@ -1,9 +1,9 @@
-//! Issue 13, "Budgets everywhere", for the last steps that were not interrupted: the kernel's
+//! Budgets everywhere, for the last steps that were not interrupted: the kernel's
 //! checks of a functor or natural transformation entry of `check`, and the re-checks of the
 //! witnesses (skeleton, iso, equivalence, canon, verify) once the search is done. The step
 //! budget of `check` (`--max-steps`, counted by the kernel in blocks of 65,536) stops them at
 //! a known place, so the phase is checked exactly; `--timeout 1` on inputs whose loading and
-//! checking take longer stops within the issue's bound (10% or 0.2 s, with the slack of
+//! checking take longer stops within the documented bound (10% or 0.2 s, with the slack of
 //! tests/budgets.rs). Inputs are generated here.
 
 use catcheck_gen::cli::last_json;
@@ -15,7 +15,7 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
     catcheck_gen::cli::run_timed(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }
@@ -197,7 +197,7 @@ fn verify_of_a_big_certificate_stops_in_time_in_every_phase() {
 
 /// `enumerate --labelled-check` reads the budget in both of its stages: the node limit stops
 /// the plain count at once, and `--timeout 1` stops the cell of 7 arrows (about a minute of
-/// work) within the issue's bound.
+/// work) within the documented bound.
 #[test]
 fn the_labelled_check_takes_a_budget() {
     let (code, out, err, _) = run(&[

@@ -1,7 +1,7 @@
-//! Issue 13, "Budgets everywhere", for loading: every command that reads a theory or table
+//! Budgets everywhere, for loading: every command that reads a theory or table
 //! file starts its clock before reading it, and the reader, the thin category's closure and the
 //! kernel's check of the input look at it. With `--timeout 0.05` and an input whose loading alone
-//! takes several seconds, each stops within the issue's bound (10% or 0.2 s, with the slack of
+//! takes several seconds, each stops within the documented bound (10% or 0.2 s, with the slack of
 //! tests/budgets.rs for start-up and a loaded machine), exit status 3, saying "undecided" and
 //! where: `reading FILE: ...` (`phase` `reading` with `--json`). Inputs are generated here: an
 //! explicit discrete category of 1,500,000 objects (17 MB; `check` of it took 2.47 s, 7.05 s
@@ -16,7 +16,7 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
     catcheck_gen::cli::run_timed(env!("CARGO_BIN_EXE_catcheck"), args)
 }
 
-/// The issue's bound with slack ([`catcheck_gen::cli::timeout_bound`]).
+/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
 fn bound(limit: f64) -> Duration {
     catcheck_gen::cli::timeout_bound(limit)
 }

@@ -1,4 +1,4 @@
-//! The census of small categories (issue 11): the labelled cross-check (orbit counting), the
+//! The census of small categories: the labelled cross-check (orbit counting), the
 //! per-cell counts against the table in `tests/data/census/cells.json`, and the `--json` and
 //! progress behaviour of `catcheck enumerate`.
 //!

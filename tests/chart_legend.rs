@@ -1,5 +1,5 @@
 //! The charts' legends show each series in its own style, and Fig. 4E tells states from
-//! transitions at the paper's scales (issue 12 item 6). The SVG documents are parsed into
+//! transitions at the paper's scales. The SVG documents are parsed into
 //! elements and attributes: every legend entry `i` is compared with the marks of series `i`.
 
 use catcheck::chart::{panels, side_by_side, Chart, Panel, Series, Style};

@@ -1,4 +1,4 @@
-//! The command-line conventions of `catcheck` (issue 12 item 3), through the built binary: `-`
+//! The command-line conventions of `catcheck`, through the built binary: `-`
 //! reads standard input, `--target A`/`B` in either case, a closed standard output ends with
 //! status 141, `completions` and `man`, and every `--help` page ends with examples that run and
 //! the exit statuses.

@@ -1,4 +1,4 @@
-//! Issue 13 item 8: outputs are whole or absent and never clobber an input. An output flag
+//! Outputs are whole or absent and never clobber an input. An output flag
 //! naming an input file (by any spelling) is refused with exit 2 naming both; `--emit` leaves
 //! an existing file alone until the work is done; a full disk leaves no part of `gripper fig4`.
 

@@ -247,7 +247,7 @@ fn lgamma_relative_error_grows_with_n() {
     }
 }
 
-/// N = 2^20 exactly: 631,303 digits (the figure).
+/// N = 2^20 exactly: 631,303 digits (the figure of GUIDE.md).
 #[test]
 fn the_large_case_has_631303_digits() {
     if !heavy() {

@@ -1,4 +1,4 @@
-//! Issue 13 item 6: the approximate methods of `catcheck count` keep their promise. The value
+//! The approximate methods of `catcheck count` keep their promise. The value
 //! printed (after rounding to the printed digits) is within the printed relative-error bound of
 //! the exact count, checked in exact rational arithmetic against the exact method (big integers,
 //! `catcheck::count::binomial`) over random `(N, S, B)`, including huge `N` with few areas or
@@ -183,7 +183,7 @@ fn models() -> impl Strategy<Value = BlockModel> {
     .prop_filter("exact count cheap", cheap)
 }
 
-/// The issue's two cases, the largest few-area and few-block models, and every scale of
+/// The two cases once wrong, the largest few-area and few-block models, and every scale of
 /// N = 1024 and N = 2^16.
 #[test]
 fn corner_cases_keep_the_printed_bound() {
@@ -259,7 +259,7 @@ fn parse_line(line: &str) -> (String, String) {
     (value.to_string(), bound.to_string())
 }
 
-/// The command line, text and JSON, against the exact value: the issue's two cases and random
+/// The command line, text and JSON, against the exact value: the two cases once wrong and random
 /// models.
 fn check_cli(model: &BlockModel, method: &str) -> Result<(), String> {
     let (n, s, b) = (
@@ -314,7 +314,7 @@ fn check_cli(model: &BlockModel, method: &str) -> Result<(), String> {
     Ok(())
 }
 
-/// Issue 13 item 6, as reported: `--scale 39 --blocks 2^40` printed 1e12 (≤ 6.7e-2) against
+/// The two cases once wrong: `--scale 39 --blocks 2^40` printed 1e12 (≤ 6.7e-2) against
 /// 1,099,511,627,777 (9.05% away); `--scale 20 --blocks 3` printed 1.921541e17 (≤ 3.0e-8)
 /// against 192154133857304576 (1.8e-7 away).
 #[test]

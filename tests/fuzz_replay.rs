@@ -154,7 +154,7 @@ fn certificate_seeds_are_accepted_or_rejected_as_named() {
 }
 
 /// The seeds of `args` are command lines the program's parser reads (one argument per line):
-/// each parses, or is refused only for a value out of its range (the reproducers such as
+/// each parses, or is refused only for a value out of its range (the inputs once wrong, such as
 /// `--timeout 1e10`, which the flag's own parser refuses), never for an unknown flag or command.
 #[test]
 fn args_seeds_parse() {

@@ -1,4 +1,4 @@
-//! The JSON contract of `catcheck` (issue 12 item 2; GUIDE.md, "JSON output"): every command
+//! The JSON contract of `catcheck` (GUIDE.md, "JSON output"): every command
 //! with `--json` writes one document, or JSON Lines where documented, and nothing else on
 //! standard output; every document and record has `command` and `catcheck_version`; every key
 //! has the one type of GUIDE.md's table. The commands run are exactly those whose help page
@@ -707,7 +707,7 @@ fn every_command_writes_the_documented_json() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// The documents of two commands of the issue, read by name and type.
+/// The documents of two commands, read by name and type.
 #[test]
 fn arrows_is_a_decimal_string_in_every_command() {
     let (_, out, _) = run(EXE, &["canon", "--json", "theories/search.json#Z6"]);

@@ -1,7 +1,7 @@
-//! `catcheck kan` (issue 14): exit statuses (0 the extension exists, 1 a pointwise colimit or
+//! `catcheck kan`: exit statuses (0 the extension exists, 1 a pointwise colimit or
 //! limit is missing, named, 2 input error, 3 undecided), the `--json` document, the extension
 //! pasted back into the file as a functor entry, thin categories, and `--timeout` kept to the
-//! issue's bound.
+//! documented bound.
 
 use catcheck_gen::cli::{last_json, run, run_timed, timeout_bound};
 use catcheck_gen::files::fresh_dir;

@@ -1,4 +1,4 @@
-//! Comma categories, slices, categories of cones and Kan extensions (issue 14) against what is
+//! Comma categories, slices, categories of cones and Kan extensions against what is
 //! known of them and against brute force written here: the comma of two identities is the
 //! arrow category, a slice of a poset is a down-set, the limit is the terminal object of the
 //! category of cones (the colimit the initial cocone), Lan along an identity or a fully faithful

@@ -1,4 +1,4 @@
-//! Issue 13 items 7 and 9: messages name the flag given and its real range, a unit that the
+//! Messages name the flag given and its real range, a unit that the
 //! gripper model cannot represent is refused, and `gripper calibrate` never picks a best unit
 //! from nothing.
 

@@ -1,4 +1,4 @@
-//! Issue 13: an allocation failure is exit status 3 with a message, never an abort (exit 134):
+//! An allocation failure is exit status 3 with a message, never an abort (exit 134):
 //! past `CATCHECK_MAX_MEMORY`, and when the system refuses (`ulimit -v`).
 
 use catcheck_gen::files::{discrete_theory, fresh_dir};

@@ -1,4 +1,4 @@
-//! The readers' limits (issue 13): memory bounded by the input's size, the file limit applied to
+//! The readers' limits: memory bounded by the input's size, the file limit applied to
 //! files that are not regular (`/dev/zero`), duplicate JSON keys refused with their path,
 //! projection labels of one form, and human messages.
 //!
@@ -74,7 +74,7 @@ fn write_repeated(path: &Path, head: &str, item: &str, count: usize, tail: &str)
     std::fs::metadata(path).unwrap().len()
 }
 
-/// The bound of the issue: a small multiple of the file's size, plus the program itself.
+/// The bound: a small multiple of the file's size, plus the program itself.
 fn bound_kb(file_bytes: u64) -> u64 {
     3 * file_bytes / 1024 + 40_000
 }

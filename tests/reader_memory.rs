@@ -1,4 +1,4 @@
-//! Issue 13 (reader memory): a theory file of a million short names is read within a small
+//! Reader memory: a theory file of a million short names is read within a small
 //! multiple of its size; `FILE:K` and standard input are read line by line; and `check` exits 1,
 //! not 3, when its budget runs out after an entry was found INVALID.
 //!

@@ -1,4 +1,4 @@
-//! Issue 13 item 2 (search memory): the search structures for n objects are O(n + arrows).
+//! Search memory: the search structures for n objects are O(n + arrows).
 //! The inputs are generated here (explicit discrete categories written to a temporary
 //! directory) and each run is capped with `ulimit -v`, so the old O(n²) structures (1.9 GB for
 //! an `iso` of 30,000 objects, 11.9 GB for `funcat` of 100,000) fail the test by aborting.

@@ -1,7 +1,7 @@
-//! The commands of issue 14's first part: `limit`, `colimit`, the named limits and `adjoint`,
+//! The commands of limits, colimits and adjoints: `limit`, `colimit`, the named limits and `adjoint`,
 //! on `theories/universal.json` and on inputs generated here: exit statuses (0 exists, 1 not
 //! with a reason, 2 input error, 3 undecided), `--json` documents, a 100,000-object thin
-//! category answered on its bitsets, and `--timeout` kept to the issue's bound.
+//! category answered on its bitsets, and `--timeout` kept to the documented bound.
 
 use catcheck_gen::cli::{last_json, run, run_timed, timeout_bound};
 use catcheck_gen::files::{chain_theory, fresh_dir};
@@ -364,7 +364,7 @@ fn chain_with_functor(tag: &str, n: usize, map: impl Fn(usize) -> usize) -> Stri
     format!("{}#F", p.display())
 }
 
-/// Issue 14: Galois connections in time near-linear in the preorders' size. On a chain of
+/// Galois connections in time near-linear in the preorders' size. On a chain of
 /// 30,000 objects (just under the closure's limit of 32,768 components), the identity has both
 /// adjoints (itself), and `i ↦ ⌊i/2⌋` has the right adjoint `q ↦ min(2q + 1, 29999)` (the
 /// greatest `p` with `⌊p/2⌋ ≤ q`) and no left adjoint (`{p : q ≤ ⌊p/2⌋}` is empty from
@@ -451,7 +451,7 @@ fn cycles_with_identity(d: &std::path::Path, n: usize, m: usize) -> String {
     format!("{}#F", p.display())
 }
 
-/// `adjoint --timeout` keeps to the issue's bound on an input of 1,000,000 objects (31,250
+/// `adjoint --timeout` keeps to the documented bound on an input of 1,000,000 objects (31,250
 /// cycles of 32, 52 MB), whose whole run takes several seconds: the indexing of the functor
 /// entry's names (once for an endofunctor) is on the clock, and the categories are not copied
 /// out of the file's entries (that took about 1.3 s off the clock for a 30,000-object chain).

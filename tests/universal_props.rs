@@ -1,4 +1,4 @@
-//! Limits, colimits and adjoints (issue 14) against brute force written here, independently of
+//! Limits, colimits and adjoints against brute force written here, independently of
 //! the kernel's and the library's code: every cone over a diagram listed by a plain product of
 //! hom-sets, the universal property counted cone by cone; meets and joins of preorders from
 //! their lower and upper bounds; adjoints of monotone maps from the sets `{p : f p ≤ q}`.

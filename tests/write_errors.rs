@@ -1,4 +1,4 @@
-//! Issue 13 item 1: a write error on standard output or standard error is exit status 2 with a
+//! A write error on standard output or standard error is exit status 2 with a
 //! message (141 for a closed pipe, tests/cli_conventions.rs), never a panic (exit 101). The
 //! full disk is `/dev/full`, whose every write fails with ENOSPC.
 

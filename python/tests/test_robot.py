@@ -11,7 +11,7 @@ SCENES = ["theories/rigid_gripper.json", "theories/jamming_gripper.json",
           "theories/too_soft_gripper.json", "theories/clumsy_gripper.json",
           "theories/gripper_s7_composite.json", "theories/gripper_s7.json"]
 
-# Added to every --json document of the CLI (issue 12 item 2); an older CLI lacks them.
+# Added to every --json document of the CLI; an older CLI lacks them.
 NEW_KEYS = {"command", "catcheck_version"}
 
 

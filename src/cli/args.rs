@@ -183,7 +183,7 @@ pub enum AssocArg {
     Reference,
 }
 
-// ---- issue 4: search (functors, iso, skeleton, equivalence, funcat, verify) ----
+// ---- search (functors, iso, skeleton, equivalence, funcat, verify) ----
 
 /// Search limits shared by the search commands.
 #[derive(Debug, Args, Clone)]
@@ -376,7 +376,7 @@ pub struct MovedBenchArgs {
     pub rest: Vec<String>,
 }
 
-// ---- issue 5: mob (catcheck mob, catcheck robot) ----
+// ---- categories of mobility (catcheck mob, catcheck robot) ----
 
 /// `catcheck mob`.
 #[derive(Debug, Args)]
@@ -735,7 +735,7 @@ pub struct GripperMobArgs {
     pub json: bool,
 }
 
-// ---- issue 7: canonical forms and enumeration (canon, enumerate) ----
+// ---- canonical forms and enumeration (canon, enumerate) ----
 
 /// `catcheck canon`.
 #[derive(Debug, Args)]

@@ -94,7 +94,7 @@ pub fn exit_cleanly_on_interrupt() {
 
 /// Keeps `x` alive to the end of the process rather than freeing it: for the big structures of a
 /// command (a theory of millions of objects), called just before the last output, since the
-/// process exits right after and freeing millions of heap blocks took seconds (issue 13).
+/// process exits right after and freeing millions of heap blocks took seconds (3,000,000 objects).
 /// The library itself never does this: its values drop normally.
 pub(crate) fn leak<T>(x: T) {
     std::mem::forget(x);

@@ -1,5 +1,5 @@
 //! The isomorphism and equivalence tests on preorders used by this module: those of
-//! [`crate::search`] (issue 4: isomorphism of the condensation posets with component sizes as
+//! [`crate::search`] (isomorphism of the condensation posets with component sizes as
 //! colours, equivalence as isomorphism of the posets, colour refinement then backtracking), with
 //! the three-way [`Decision`] answer, and [`thin_functor_is_equivalence`], which decides whether
 //! a *given* functor of thin categories is an equivalence (full, faithful, essentially

@@ -58,7 +58,7 @@ pub struct CountArgs {
     /// Smallest N as log2 N (scale 0: M = B = N).
     #[arg(long, default_value_t = 4, value_parser = clap::value_parser!(u32).range(0..=26))]
     pub min_log2_n: u32,
-    /// Largest N as log2 N (the full range is 22; Python needs ~30 s at 20).
+    /// Largest N as log2 N (the range of BENCHMARKS.md goes to 22; Python needs ~30 s at 20).
     #[arg(long, default_value_t = 18, value_parser = clap::value_parser!(u32).range(0..=26))]
     pub max_log2_n: u32,
     /// Largest N, as log2 N, at which Python's math.comb is run (it is quadratic-time).

@@ -1,4 +1,4 @@
-//! Issue 13 item 1 for `catcheck-bench`: a write error on standard output or standard error is
+//! Write errors of `catcheck-bench`: a write error on standard output or standard error is
 //! exit status 2 with a message, never a panic (exit 101). `/dev/full` fails every write.
 
 use std::fs::File;

@@ -36,7 +36,7 @@ pub fn run_timed(exe: &str, args: &[&str]) -> (i32, String, String, std::time::D
     (code, out, err, t.elapsed())
 }
 
-/// How long a command given `--timeout limit` may take: the bound (10% of the limit or
+/// How long a command given `--timeout limit` may take: the documented bound (10% of the limit or
 /// 0.2 s, whichever is larger) plus 1.5 s of slack for start-up and a loaded 2-core machine.
 pub fn timeout_bound(limit: f64) -> std::time::Duration {
     std::time::Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)

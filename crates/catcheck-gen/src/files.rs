@@ -1,5 +1,5 @@
 //! Files for the command-line tests: fresh temporary folders, their listings, and generated
-//! theory files too large to ship (issue 13's reproducers).
+//! theory files too large to ship (the inputs of the budget, memory and reader-limit tests).
 
 use std::path::{Path, PathBuf};
 
