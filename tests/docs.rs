@@ -31,6 +31,10 @@ use std::time::{Duration, Instant};
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
 
+/// This file, as the docs name it beside a block it does not run (if it moves, change this and
+/// the docs' sentences together).
+const THIS: &str = "tests/docs.rs";
+
 /// The files whose sessions are run.
 const FILES: &[&str] = &["README.md", "GUIDE.md"];
 
@@ -120,7 +124,7 @@ fn mode(file: &str, b: &Block) -> Result<Option<Mode>, String> {
     if m != Mode::Run {
         // The paragraph just above the block (after the last blank line of the text before it).
         let para = b.before.trim_end().rsplit("\n\n").next().unwrap_or("");
-        if !para.contains("tests/docs.rs") {
+        if !para.contains(THIS) {
             return Err(format!(
                 "{file}:{}: a ```{} block without a sentence just above it naming tests/docs.rs and \
                  saying why it is not run",
