@@ -115,9 +115,9 @@ fn wait_with_cpu(
     (child.wait().unwrap(), None)
 }
 
-/// How long a command given `--timeout limit` may take: the bound (10% of the limit or
-/// 0.2 s, whichever is larger) plus 1.5 s of slack for start-up, for the time that
-/// [`output_timed`] gives.
+/// How long a command given `--timeout limit` may take: the documented bound (10% of the limit or
+/// 0.2 s, whichever is larger) plus 1.5 s of slack for start-up and a loaded 2-core machine, for
+/// the time that [`output_timed`] gives.
 pub fn timeout_bound(limit: f64) -> std::time::Duration {
     std::time::Duration::from_secs_f64(limit + (0.1 * limit).max(0.2) + 1.5)
 }
