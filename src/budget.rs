@@ -1,53 +1,34 @@
-//! Budgets: a node (or step) limit and a wall-clock deadline, shared by every long computation
-//! of the library (the searches, canonical forms, enumeration, the categories of mobility and
-//! the gripper's exploration); `catcheck::search::budget` is the same module. A layer of its own
-//! below all of them (it uses nothing of the crate).
+//! Budgets: a node (or step) limit, a wall-clock deadline, a stop flag and the progress
+//! observers, shared by every long computation of the library (the searches, canonical forms,
+//! enumeration, the categories of mobility, the gripper's exploration and the readers of theory
+//! and table files); `catcheck::search::budget` is the same module. A layer of its own below all
+//! of them (it uses nothing of the crate).
 //!
 //! A search that runs out of budget stops and reports how far it got; callers turn that into the
 //! answer "undecided" (exit status 3), never into a negative answer.
+//!
+//! Design decisions:
+//! - Limits are a value, [`Budget`], passed to each call (in the style of regex-automata's
+//!   `Config`: built with `with_*` methods, cheap to clone). There are no thread-local limits:
+//!   two computations on one thread with different budgets do not see each other's limits, and a
+//!   worker thread handed a budget sees its stop flag.
+//! - The hot path ([`Budget::exhausted`], [`Budget::tick`]) reads plain fields: the clock, the
+//!   stop flag (one relaxed atomic load) and the node observer only every [`CLOCK_EVERY`] nodes
+//!   or [`TICK_EVERY`] steps.
+//! - The observers are `Send + Sync` so that a budget can go to worker threads; the command
+//!   line's observer draws on its own thread only (`src/cli/watch.rs`).
+//! - A budget knows the limits it was given ([`Budget::timeout`], [`Budget::max_nodes`],
+//!   [`Budget::max_states`], [`Budget::max_memory`]) and says which one stopped a computation,
+//!   by its flag ([`Budget::stopped_by`]: `the time limit (--timeout 1 s)`, `interrupted`), so
+//!   that every undecided message can name it.
 
-use std::cell::RefCell;
-use std::rc::Rc;
+use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
 use std::time::{Duration, Instant};
 
-thread_local! {
-    /// The stop flag of [`with_stop_flag`] on this thread, if one is installed.
-    static STOP: RefCell<Option<Arc<AtomicBool>>> = const { RefCell::new(None) };
-}
-
-/// Runs `f` with `stop` as this thread's stop flag: once another thread sets it, every search
-/// of this module that `f` runs on this thread ends as out of budget, as at a deadline (the
-/// flag is read with the clock, every [`CLOCK_EVERY`] nodes and at every phase check
-/// [`Budget::expired`]), and so does every read of a theory or table file on this thread (the
-/// reading clock, `crate::theory::read_expired`, reads [`stop_requested`] too). The caller
-/// knows it set the flag and says "interrupted" instead of "undecided". The Python bindings use this to let Ctrl-C stop a
-/// search; the previous flag (if any) is restored afterwards, also when `f` panics.
-pub fn with_stop_flag<T>(stop: Arc<AtomicBool>, f: impl FnOnce() -> T) -> T {
-    struct Restore(Option<Arc<AtomicBool>>);
-    impl Drop for Restore {
-        fn drop(&mut self) {
-            let prev = self.0.take();
-            STOP.with(|s| *s.borrow_mut() = prev);
-        }
-    }
-    let _restore = Restore(STOP.with(|s| s.borrow_mut().replace(stop)));
-    f()
-}
-
-/// Whether this thread's stop flag ([`with_stop_flag`]) is set (`false` when none is
-/// installed). For loops that read no [`Budget`], such as the reader's.
-pub fn stop_requested() -> bool {
-    STOP.with(|s| {
-        s.borrow()
-            .as_ref()
-            .is_some_and(|f| f.load(Ordering::Relaxed))
-    })
-}
-
-/// What a long computation tells the observer of its thread ([`set_observer`]) as it runs:
-/// the command line turns it into its progress line; the library itself draws nothing.
+/// What a long computation tells the observer of its budget ([`Budget::with_observer`]) as it
+/// runs: the command line turns it into its progress line; the library itself draws nothing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 #[non_exhaustive]
 pub enum Report<'a> {
@@ -58,40 +39,94 @@ pub enum Report<'a> {
     Nodes(u64),
 }
 
-/// The observer of [`set_observer`].
-pub type Observer = Rc<dyn Fn(Report<'_>)>;
+/// The observer of the computations run with a budget ([`Budget::with_observer`]).
+pub type Observer = Arc<dyn Fn(Report<'_>) + Send + Sync>;
 
-thread_local! {
-    /// The observer of [`set_observer`] on this thread, if one is installed.
-    static OBSERVER: RefCell<Option<Observer>> = const { RefCell::new(None) };
+/// How far a read has got, told to the read observer of its budget
+/// ([`Budget::with_read_observer`]): the command line turns it into its progress line (the
+/// reader itself draws nothing). `crate::theory::ReadReport` is the same type.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[non_exhaustive]
+pub enum ReadReport<'a> {
+    /// The reading of the file (its name as errors say it) begins.
+    File(&'a str),
+    /// Bytes read from the file so far, of its size when it is a regular file (every 1 MiB).
+    Read {
+        /// Bytes read.
+        done: u64,
+        /// The file's size, if known.
+        total: Option<u64>,
+    },
+    /// Bytes of the text parsed as JSON so far, of the text's length (every 1024 values).
+    Parsed {
+        /// About this many bytes parsed.
+        done: u64,
+        /// The text's length.
+        total: u64,
+    },
+    /// The JSON is parsed; its entries are being built (and resolved).
+    Entries,
 }
 
-/// Installs `observer` (`None`: none) as the observer of the computations run on this thread,
-/// returning the previous one. It is called with every [`report`]: phases as they begin, the
-/// node count of a search when its clock is read, so that its cost is that of reading the
-/// clock. Computations on other threads report nothing.
-pub fn set_observer(observer: Option<Observer>) -> Option<Observer> {
-    OBSERVER.with(|o| o.replace(observer))
-}
+/// The observer of the reads run with a budget ([`Budget::with_read_observer`]).
+pub type ReadObserver = Arc<dyn Fn(ReadReport<'_>) + Send + Sync>;
 
-/// Tells `r` to the observer of this thread ([`set_observer`]), if any.
-#[cold]
-#[inline(never)]
-pub fn report(r: Report<'_>) {
-    // A clone, so that the observer may install another one.
-    let f = OBSERVER.with(|o| o.borrow().clone());
-    if let Some(f) = f {
-        f(r);
-    }
-}
-
-/// Limits on a search.
-#[derive(Debug, Clone, Copy, Default)]
+/// The limits of one call: a node limit, a wall-clock deadline, a stop flag, the progress
+/// observers, and (for the messages and the commands that have them) a state limit and a
+/// memory limit. Cheap to clone (two `Arc`s at most).
+///
+/// ```
+/// use catcheck::budget::Budget;
+/// use std::sync::{atomic::AtomicBool, Arc};
+/// use std::time::Duration;
+///
+/// let stop = Arc::new(AtomicBool::new(false));
+/// let b = Budget::unlimited()
+///     .with_timeout(Some(Duration::from_secs(5)))
+///     .with_max_nodes(Some(1_000_000))
+///     .with_stop(stop.clone());
+/// assert!(!b.expired());
+/// stop.store(true, std::sync::atomic::Ordering::Relaxed);
+/// assert!(b.expired());
+/// assert_eq!(b.stopped_by(), "interrupted");
+/// ```
+#[derive(Clone, Default)]
 pub struct Budget {
     /// The largest number of search nodes visited (`None`: no limit).
     pub max_nodes: Option<u64>,
     /// The wall-clock deadline (`None`: no limit).
     pub deadline: Option<Instant>,
+    /// The stop flag: once set (by another thread, or a signal handler), every computation run
+    /// with this budget ends as out of budget at its next look at the clock. The caller knows
+    /// it set the flag and says "interrupted" instead of "undecided".
+    pub stop: Option<Arc<AtomicBool>>,
+    /// The timeout the deadline was made of ([`Budget::with_timeout`]), to name it.
+    pub timeout: Option<Duration>,
+    /// The state limit of the command (`--max-states`), to name it; the computations that
+    /// have one take it as a parameter of their own.
+    pub max_states: Option<usize>,
+    /// The memory limit (`--max-memory`, bytes), to name it; the allocator of `crate::memory`
+    /// enforces it for the whole process.
+    pub max_memory: Option<usize>,
+    /// The observer of phases and node counts.
+    pub observer: Option<Observer>,
+    /// The observer of reads.
+    pub read_observer: Option<ReadObserver>,
+}
+
+impl std::fmt::Debug for Budget {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Budget")
+            .field("max_nodes", &self.max_nodes)
+            .field("deadline", &self.deadline)
+            .field("stop", &self.stop)
+            .field("timeout", &self.timeout)
+            .field("max_states", &self.max_states)
+            .field("max_memory", &self.max_memory)
+            .field("observer", &self.observer.is_some())
+            .field("read_observer", &self.read_observer.is_some())
+            .finish()
+    }
 }
 
 impl Budget {
@@ -100,17 +135,74 @@ impl Budget {
         Budget::default()
     }
 
-    /// A budget of at most `max_nodes` nodes and `timeout` of wall-clock time.
+    /// A budget of at most `max_nodes` nodes and `timeout` of wall-clock time (from now).
     pub fn new(max_nodes: Option<u64>, timeout: Option<Duration>) -> Self {
+        Budget::unlimited()
+            .with_max_nodes(max_nodes)
+            .with_timeout(timeout)
+    }
+
+    /// This budget with the node limit `max_nodes`.
+    pub fn with_max_nodes(mut self, max_nodes: Option<u64>) -> Self {
+        self.max_nodes = max_nodes;
+        self
+    }
+
+    /// This budget with a deadline `timeout` from now (`None`: none).
+    pub fn with_timeout(mut self, timeout: Option<Duration>) -> Self {
+        self.timeout = timeout;
+        self.deadline = timeout.map(|t| Instant::now() + t);
+        self
+    }
+
+    /// This budget with the deadline `deadline` (`None`: none); its timeout is not known.
+    pub fn with_deadline(mut self, deadline: Option<Instant>) -> Self {
+        self.deadline = deadline;
+        self
+    }
+
+    /// This budget with the stop flag `stop`.
+    pub fn with_stop(mut self, stop: Arc<AtomicBool>) -> Self {
+        self.stop = Some(stop);
+        self
+    }
+
+    /// This budget naming the state limit `max_states` (`--max-states`).
+    pub fn with_max_states(mut self, max_states: Option<usize>) -> Self {
+        self.max_states = max_states;
+        self
+    }
+
+    /// This budget naming the memory limit `max_memory` (`--max-memory`, bytes).
+    pub fn with_max_memory(mut self, max_memory: Option<usize>) -> Self {
+        self.max_memory = max_memory;
+        self
+    }
+
+    /// This budget with the observer of phases and node counts `observer`.
+    pub fn with_observer(mut self, observer: Option<Observer>) -> Self {
+        self.observer = observer;
+        self
+    }
+
+    /// This budget with the observer of reads `observer`.
+    pub fn with_read_observer(mut self, observer: Option<ReadObserver>) -> Self {
+        self.read_observer = observer;
+        self
+    }
+
+    /// This budget's time limit, stop flag and observers, without its node limit: for a phase
+    /// that counts steps of its own.
+    pub fn clock_only(&self) -> Self {
         Budget {
-            max_nodes,
-            deadline: timeout.map(|t| Instant::now() + t),
+            max_nodes: None,
+            ..self.clone()
         }
     }
 
-    /// Whether a search that has visited `nodes` nodes must stop. The clock (and the stop flag
-    /// of [`with_stop_flag`]) is read every [`CLOCK_EVERY`] nodes only (reading it costs about
-    /// 25 ns, so this is cheap; a node costs at least its propagation).
+    /// Whether a search that has visited `nodes` nodes must stop. The clock (and the stop flag)
+    /// is read every [`CLOCK_EVERY`] nodes only (reading it costs about 25 ns, so this is
+    /// cheap; a node costs at least its propagation).
     #[inline]
     pub fn exhausted(&self, nodes: u64) -> bool {
         if let Some(m) = self.max_nodes {
@@ -118,21 +210,30 @@ impl Budget {
                 return true;
             }
         }
-        nodes.is_multiple_of(CLOCK_EVERY) && {
-            report(Report::Nodes(nodes));
-            self.expired()
-        }
+        nodes.is_multiple_of(CLOCK_EVERY) && self.clock_read(nodes)
     }
 
-    /// Whether the deadline has passed or the stop flag of [`with_stop_flag`] is set, reading
-    /// the clock now. The phases that are not node loops (invariants, colour refinement,
-    /// closures, table checks, candidate scans) call this every few thousand elementary steps
-    /// (see [`Budget::tick`]), so that every phase stops close to the deadline.
-    pub fn expired(&self) -> bool {
-        if stop_requested() {
-            return true;
+    /// The clock read of [`Budget::exhausted`]: the node count to the observer, then
+    /// [`Budget::expired`].
+    #[inline(never)]
+    fn clock_read(&self, nodes: u64) -> bool {
+        if let Some(o) = &self.observer {
+            o(Report::Nodes(nodes));
         }
-        self.deadline.is_some_and(|d| Instant::now() >= d)
+        self.expired()
+    }
+
+    /// Whether the deadline has passed or the stop flag is set, reading the clock now. The
+    /// phases that are not node loops (invariants, colour refinement, closures, table checks,
+    /// candidate scans) call this every few thousand elementary steps (see [`Budget::tick`]),
+    /// so that every phase stops close to the deadline.
+    pub fn expired(&self) -> bool {
+        self.stopped() || self.deadline.is_some_and(|d| Instant::now() >= d)
+    }
+
+    /// Whether the stop flag is set.
+    pub fn stopped(&self) -> bool {
+        self.stop.as_ref().is_some_and(|f| f.load(Ordering::Relaxed))
     }
 
     /// Whether a phase loop at iteration `i` must stop: [`Budget::expired`], read every
@@ -142,12 +243,138 @@ impl Budget {
         i.is_multiple_of(TICK_EVERY) && self.expired()
     }
 
-    /// Whether this budget can ever run out (a node limit, a deadline, or a stop flag
-    /// installed on this thread).
+    /// Whether this budget can ever run out (a node limit, a deadline, or a stop flag).
     pub fn is_limited(&self) -> bool {
-        self.max_nodes.is_some() || self.deadline.is_some() || STOP.with(|s| s.borrow().is_some())
+        self.max_nodes.is_some() || self.deadline.is_some() || self.stop.is_some()
+    }
+
+    /// Tells `r` to the observer, if any.
+    #[cold]
+    #[inline(never)]
+    pub fn report(&self, r: Report<'_>) {
+        if let Some(o) = &self.observer {
+            o(r);
+        }
+    }
+
+    /// Tells `r` to the read observer, if any.
+    #[cold]
+    #[inline(never)]
+    pub fn read_report(&self, r: ReadReport<'_>) {
+        if let Some(o) = &self.read_observer {
+            o(r);
+        }
+    }
+
+    /// The limit that stopped a computation run with this budget, in words naming its flag:
+    /// `interrupted` when the stop flag is set, else `the time limit (--timeout T s)` when the
+    /// deadline has passed (or no other limit is known), else `the node budget (--max-nodes
+    /// N)`. For the messages of the answer "undecided".
+    pub fn stopped_by(&self) -> String {
+        if self.stopped() {
+            return "interrupted".to_string();
+        }
+        let timed_out = self.deadline.is_some_and(|d| Instant::now() >= d);
+        match self.max_nodes {
+            Some(n) if !timed_out => format!("the node budget (--max-nodes {n})"),
+            _ => self.time_limit(),
+        }
+    }
+
+    /// `why` (the reason of an answer "undecided") naming the limit that stopped it: as it is
+    /// when it names one already (a flag, or `interrupted`), else with `; stopped by ` and
+    /// [`Budget::stopped_by`] (`...; stopped by the time limit (--timeout 1 s)`). The one place
+    /// where the commands name the limit of an undecided answer, whatever the phase.
+    pub fn name_limit(&self, why: &str) -> String {
+        if LIMIT_WORDS.iter().any(|w| why.contains(w)) {
+            why.to_string()
+        } else {
+            format!("{why}; stopped by {}", self.stopped_by())
+        }
+    }
+
+    /// The time limit in words: `the time limit (--timeout T s)` (T in seconds, as given), or
+    /// `the time limit` when its timeout is not known.
+    pub fn time_limit(&self) -> String {
+        match self.timeout {
+            Some(t) => format!("the time limit (--timeout {} s)", t.as_secs_f64()),
+            None => "the time limit".to_string(),
+        }
+    }
+
+    /// The read limits of this budget: its deadline, stop flag and read observer, with a step
+    /// counter ([`ReadLimits::tick`]).
+    pub fn read_limits(&self) -> ReadLimits {
+        ReadLimits {
+            budget: self.clone(),
+            steps: Cell::new(0),
+        }
     }
 }
+
+/// The limits of one read of a theory or table file ([`Budget::read_limits`]): the deadline,
+/// stop flag and read observer of a budget, and the count of the reading loop's steps. A reader
+/// holds one per read; its methods are the checks a reading loop makes.
+#[derive(Clone, Debug, Default)]
+pub struct ReadLimits {
+    budget: Budget,
+    steps: Cell<u64>,
+}
+
+impl ReadLimits {
+    /// No limits (and no observer).
+    pub fn unlimited() -> Self {
+        ReadLimits::default()
+    }
+
+    /// The budget these limits were made of.
+    pub fn budget(&self) -> &Budget {
+        &self.budget
+    }
+
+    /// Whether the deadline has passed or the stop flag is set: either stops the read.
+    pub fn expired(&self) -> bool {
+        self.budget.expired()
+    }
+
+    /// Counts one step of a reading loop; the count so far.
+    #[inline]
+    pub fn step(&self) -> u64 {
+        let n = self.steps.get().wrapping_add(1);
+        self.steps.set(n);
+        n
+    }
+
+    /// One step of a reading loop: [`ReadLimits::expired`], looked at every 1024 steps only.
+    #[inline]
+    pub fn tick(&self) -> bool {
+        self.step().is_multiple_of(1024) && self.expired()
+    }
+
+    /// Tells `r` to the read observer, if any.
+    #[inline]
+    pub fn report(&self, r: ReadReport<'_>) {
+        if self.budget.read_observer.is_some() {
+            self.budget.read_report(r);
+        }
+    }
+
+    /// The deadline, for readers that build with a budget of their own (the block models of
+    /// `crate::mob`).
+    pub fn deadline(&self) -> Option<Instant> {
+        self.budget.deadline
+    }
+}
+
+/// The words that name a limit in a reason ([`Budget::name_limit`]).
+const LIMIT_WORDS: [&str; 6] = [
+    "--timeout",
+    "--max-nodes",
+    "--max-steps",
+    "--max-states",
+    "--max-memory",
+    "interrupted",
+];
 
 /// [`Budget::exhausted`] reads the clock every this many search nodes.
 pub const CLOCK_EVERY: u64 = 64;
@@ -182,52 +409,82 @@ pub struct SearchStats {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::sync::Mutex;
 
     #[test]
-    fn the_stop_flag_ends_a_search_on_its_thread_only_while_installed() {
+    fn the_stop_flag_ends_a_search_run_with_its_budget_only() {
         let flag = Arc::new(AtomicBool::new(false));
-        let b = Budget::unlimited();
-        with_stop_flag(flag.clone(), || {
-            assert!(!b.exhausted(1024));
-            flag.store(true, Ordering::Relaxed);
-            assert!(b.exhausted(1024));
-            assert!(!b.exhausted(1025), "read every CLOCK_EVERY nodes only");
-            assert!(b.expired(), "a phase check reads it at once");
-            assert!(b.tick(0) && !b.tick(1));
-            // Another thread has no flag.
-            std::thread::scope(|s| s.spawn(|| assert!(!b.exhausted(1024))).join().unwrap());
-        });
-        assert!(!b.exhausted(1024), "removed after the call");
+        let b = Budget::unlimited().with_stop(flag.clone());
+        let other = Budget::unlimited();
+        assert!(!b.exhausted(1024));
+        flag.store(true, Ordering::Relaxed);
+        assert!(b.exhausted(1024));
+        assert!(!b.exhausted(1025), "read every CLOCK_EVERY nodes only");
+        assert!(b.expired(), "a phase check reads it at once");
+        assert!(b.tick(0) && !b.tick(1));
+        assert!(b.read_limits().expired(), "and a read");
+        // Another thread handed the budget sees the flag; a budget without it does not.
+        std::thread::scope(|s| s.spawn(|| assert!(b.exhausted(1024))).join().unwrap());
+        assert!(!other.exhausted(1024) && !other.expired());
+        assert_eq!(b.stopped_by(), "interrupted");
     }
 
     #[test]
-    fn the_observer_hears_phases_and_the_nodes_at_each_clock_read_on_its_thread_only() {
-        let heard = Rc::new(RefCell::new(Vec::new()));
+    fn two_budgets_on_one_thread_do_not_see_each_others_limits() {
+        let late = Budget::new(Some(10), Some(Duration::from_secs(3600)));
+        let past = Budget::new(None, Some(Duration::ZERO));
+        assert!(past.expired() && !late.expired());
+        assert!(late.exhausted(10) && !past.exhausted(10));
+        assert!(past.read_limits().expired() && !late.read_limits().expired());
+        assert_eq!(late.stopped_by(), "the node budget (--max-nodes 10)");
+        assert_eq!(past.stopped_by(), "the time limit (--timeout 0 s)");
+        let half = Budget::new(None, Some(Duration::from_millis(500)));
+        assert_eq!(half.time_limit(), "the time limit (--timeout 0.5 s)");
+        assert_eq!(Budget::unlimited().time_limit(), "the time limit");
+        assert_eq!(
+            past.name_limit("the time limit ran out in the skeleton"),
+            "the time limit ran out in the skeleton; stopped by the time limit (--timeout 0 s)"
+        );
+        let named = "x; stopped by the time limit (--timeout 5 s)";
+        assert_eq!(past.name_limit(named), named, "named once");
+    }
+
+    #[test]
+    fn the_observer_hears_phases_and_the_nodes_at_each_clock_read_of_its_budget_only() {
+        let heard = Arc::new(Mutex::new(Vec::new()));
         let h = heard.clone();
-        let prev = set_observer(Some(Rc::new(move |r: Report<'_>| {
-            h.borrow_mut().push(format!("{r:?}"))
+        let b = Budget::unlimited().with_observer(Some(Arc::new(move |r: Report<'_>| {
+            h.lock().unwrap().push(format!("{r:?}"))
         })));
-        assert!(prev.is_none());
-        report(Report::Phase("search"));
-        let b = Budget::unlimited();
+        b.report(Report::Phase("search"));
         for n in 1..=2 * CLOCK_EVERY {
             assert!(!b.exhausted(n));
         }
-        std::thread::scope(|s| {
-            s.spawn(|| report(Report::Phase("elsewhere")))
-                .join()
-                .unwrap()
-        });
-        assert!(set_observer(None).is_some());
-        report(Report::Phase("after"));
+        let quiet = Budget::unlimited();
+        quiet.report(Report::Phase("elsewhere"));
+        assert!(!quiet.exhausted(CLOCK_EVERY));
         assert_eq!(
-            *heard.borrow(),
+            *heard.lock().unwrap(),
             [
                 "Phase(\"search\")".to_string(),
                 format!("Nodes({CLOCK_EVERY})"),
                 format!("Nodes({})", 2 * CLOCK_EVERY)
             ]
         );
+    }
+
+    #[test]
+    fn the_read_limits_tick_every_1024_steps_and_report_to_the_read_observer() {
+        let heard = Arc::new(Mutex::new(0usize));
+        let h = heard.clone();
+        let b = Budget::new(None, Some(Duration::ZERO))
+            .with_read_observer(Some(Arc::new(move |_| *h.lock().unwrap() += 1)));
+        let r = b.read_limits();
+        let ticks: Vec<u64> = (1..=2048).filter(|_| r.tick()).map(|_| 0).collect();
+        assert_eq!(ticks.len(), 2, "the clock is looked at every 1024 steps");
+        r.report(ReadReport::Entries);
+        assert_eq!(*heard.lock().unwrap(), 1);
+        assert!(!ReadLimits::unlimited().expired());
     }
 
     #[test]

@@ -505,7 +505,8 @@ pub fn check_table(
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
     let mut kept = Vec::new();
-    let mut r = check_table_until(text, file, m, limit, &|| false, &mut |v: &Verdict| {
+    let none = crate::theory::ReadLimits::unlimited();
+    let mut r = check_table_until(text, file, m, limit, &|| false, &none, &mut |v: &Verdict| {
         kept.push(v.clone());
         Ok::<(), CheckError>(())
     })?;
@@ -517,19 +518,20 @@ pub fn check_table(
 /// verdict to `each` as soon as it is known (so that a caller can print them as they come; an
 /// error of `each`, a failed write, ends the check with that error). Only their summary is
 /// returned ([`TableCheck::verdicts`] is empty: memory does not grow with the number of lines),
-/// with where the check stopped. A line that `stop` interrupts while it is being read
-/// ([`crate::theory::set_read_deadline`]) stops the check there too, with the phase `reading`.
+/// with where the check stopped. A line whose reading `read` stops (its deadline or stop flag,
+/// [`crate::theory::ReadLimits`]) stops the check there too, with the phase `reading`.
 pub fn check_table_until<E: From<CheckError>>(
     text: &str,
     file: &str,
     m: AssocMethod,
     limit: usize,
     stop: &dyn Fn() -> bool,
+    read: &crate::theory::ReadLimits,
     each: &mut dyn FnMut(&Verdict) -> Result<(), E>,
 ) -> Result<TableCheck, E> {
     let n_lines = table::lines(text).count();
     let lines = table::lines(text).map(|(k, l)| Ok((k, l.to_string())));
-    check_table_lines_until(lines, Some(n_lines), file, m, limit, stop, each)
+    check_table_lines_until(lines, Some(n_lines), file, m, limit, stop, read, each)
 }
 
 /// [`check_table`] of lines read one at a time (`table::file_lines`), so that only one table
@@ -541,7 +543,8 @@ pub fn check_table_lines(
     limit: usize,
 ) -> Result<TableCheck, CheckError> {
     let mut kept = Vec::new();
-    let mut r = check_table_lines_until(lines, None, file, m, limit, &|| false, &mut |v| {
+    let none = crate::theory::ReadLimits::unlimited();
+    let mut r = check_table_lines_until(lines, None, file, m, limit, &|| false, &none, &mut |v| {
         kept.push(v.clone());
         Ok::<(), CheckError>(())
     })?;
@@ -554,6 +557,7 @@ pub fn check_table_lines(
 /// record then has no `of`). A line whose reading the deadline stopped
 /// ([`crate::theory::ErrorKind::OutOfTime`]) stops the check with the phase `reading`; any
 /// other reading error ends it with [`CheckError::Read`].
+#[allow(clippy::too_many_arguments)]
 pub fn check_table_lines_until<E: From<CheckError>>(
     lines: impl Iterator<Item = Result<(usize, String), TheoryError>>,
     n_lines: Option<usize>,
@@ -561,6 +565,7 @@ pub fn check_table_lines_until<E: From<CheckError>>(
     m: AssocMethod,
     limit: usize,
     stop: &dyn Fn() -> bool,
+    read: &crate::theory::ReadLimits,
     each: &mut dyn FnMut(&Verdict) -> Result<(), E>,
 ) -> Result<TableCheck, E> {
     let mut out = TableCheck {
@@ -611,7 +616,7 @@ pub fn check_table_lines_until<E: From<CheckError>>(
             out.stopped = Some(reading(k, format!("table line {k} not started")));
             return Ok(out);
         }
-        match table::parse_matrix(line, &loc) {
+        match table::parse_matrix_with(line, &loc, read) {
             Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
                 out.stopped = Some(reading(k, format!("reading the table: {}", e.message)));
                 return Ok(out);

@@ -470,10 +470,7 @@ fn definition_11_reads_the_searches_clock() {
     );
     // With the deadline past, the verdict is undecided, not a guess.
     let past = Options {
-        budget: Budget {
-            max_nodes: None,
-            deadline: Some(std::time::Instant::now()),
-        },
+        budget: Budget::unlimited().with_deadline(Some(std::time::Instant::now())),
         ..Options::default()
     };
     let rep = robot_report(&c, &r, &pr, None, &past).unwrap();

@@ -6,7 +6,7 @@
 //! Python), releases the GIL while it works, and runs the work on a worker thread while the
 //! calling thread checks for signals every 50 ms: Ctrl-C (`KeyboardInterrupt`) sets a stop
 //! flag, and the call raises `KeyboardInterrupt`. The flag is read by the searches, skeletons,
-//! canonical forms and the reader's clock ([`catcheck::search::with_stop_flag`]), the kernel's
+//! canonical forms and the readers (the stop flag is in the [`Budget`] of each call), the kernel's
 //! axiom checks (`check_until`), the exact counts
 //! ([`catcheck::count::exact_counts_until`]) and the simulation
 //! ([`catcheck::gripper::Progress::stop`]).
@@ -29,7 +29,7 @@ use catcheck::search::equivalence::{compare, AnyEquivalence};
 use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::thin::{monotone_maps, ThinConstraints};
-use catcheck::search::{with_stop_flag, Budget, Completion};
+use catcheck::search::{Budget, Completion};
 use catcheck::theory::{self, table};
 use hashbrown::HashSet;
 use pyo3::create_exception;
@@ -236,18 +236,19 @@ fn finish(py: Python<'_>, r: Result<Loaded, Fail>) -> PyResult<PyCategory> {
 
 /// One table line (JSON text) as a checked category, checked as `catcheck check --format table`
 /// checks it; `label` names it, `at` is the location of its counterexamples (`line K`). Runs on
-/// a worker under [`with_stop_flag`]: the reading (`parse_matrix` reads the flag with its clock)
+/// a worker with the stop flag in its [`Budget`]: the reading (`parse_matrix` reads the flag with its clock)
 /// and the kernel's axiom check ([`Category::check_until`]) stop when `stop` is set.
 fn category_of_line(
     line: &str,
     label: &str,
     show_at: bool,
     max_errors: usize,
-    stop: &AtomicBool,
+    stop: &Arc<AtomicBool>,
 ) -> Result<Loaded, Fail> {
     let is_stop = || stop.load(Ordering::Relaxed);
+    let read = Budget::unlimited().with_stop(stop.clone()).read_limits();
     // The usual case, a valid table: read and checked once.
-    if let Ok(m) = table::parse_matrix(line, "table") {
+    if let Ok(m) = table::parse_matrix_with(line, "table", &read) {
         if let Ok(t) = table::from_matrix(&m) {
             drop(m);
             match Category::check_until(t, AssocMethod::Generators, 1, &is_stop) {
@@ -273,6 +274,7 @@ fn category_of_line(
         AssocMethod::Generators,
         max_errors.max(1),
         &is_stop,
+        &read,
         &mut |v: &Verdict| {
             if kept.is_empty() {
                 kept.push(v.clone());
@@ -303,20 +305,22 @@ fn category_of_line(
 }
 
 /// The category of a file, as [`PyCategory::from_file`] names it, read and checked on a worker
-/// under [`with_stop_flag`]: the reading, the building of its entries and the kernel's axiom
+/// with the stop flag in its [`Budget`]: the reading, the building of its entries and the kernel's axiom
 /// check stop when `stop` is set.
 fn category_of_file(
     path: &std::path::Path,
     name: Option<&str>,
     format: &str,
     max_errors: usize,
-    stop: &AtomicBool,
+    stop: &Arc<AtomicBool>,
 ) -> Result<Loaded, Fail> {
+    let budget = Budget::unlimited().with_stop(stop.clone());
     let file = path.display().to_string();
     let is_stop = || stop.load(Ordering::Relaxed);
     let fail = |e: &dyn std::fmt::Display| Fail::or_stopped(stop, e);
     if format == "theory" {
-        let t = catcheck::mob::read::load_file(path).map_err(|e| fail(&e))?;
+        let t = catcheck::mob::read::load_file_within(path, &Default::default(), &budget)
+            .map_err(|e| fail(&e))?;
         let named = theory::spec::resolve_in(&t, &file, name).map_err(|e| fail(&e))?;
         let entry_name = catcheck::theory::spec::split_entry(&named.label)
             .1
@@ -345,7 +349,7 @@ fn category_of_file(
             }
         };
     }
-    let text = theory::read_text(path).map_err(|e| fail(&e))?;
+    let text = theory::read_text_within(path, &budget).map_err(|e| fail(&e))?;
     let all: Vec<(usize, &str)> = table::lines(&text).collect();
     let (k, l) = match name {
         Some(k) => {
@@ -496,9 +500,7 @@ impl PyCategory {
         let line = rows_to_line(rows)?;
         let label = name.unwrap_or_else(|| "table".to_string());
         let r = interruptible(py, |stop| {
-            with_stop_flag(stop.clone(), || {
-                category_of_line(&line, &label, false, max_errors, &stop)
-            })
+            category_of_line(&line, &label, false, max_errors, &stop)
         })?;
         finish(py, r)
     }
@@ -530,9 +532,7 @@ impl PyCategory {
             )));
         }
         let r = interruptible(py, |stop| {
-            with_stop_flag(stop.clone(), || {
-                category_of_file(&path, name.as_deref(), format, max_errors, &stop)
-            })
+            category_of_file(&path, name.as_deref(), format, max_errors, &stop)
         })?;
         finish(py, r)
     }
@@ -683,7 +683,7 @@ fn each_functor(
     stop: Arc<AtomicBool>,
     mut on_each: impl FnMut(Value) -> bool,
 ) -> PyResult<bool> {
-    let bud = Budget::unlimited();
+    let bud = Budget::unlimited().with_stop(stop);
     let stats = match (&a.inner, &b.inner) {
         (Checked::Thin(p), Checked::Thin(q)) => {
             // Every functor between thin categories is faithful: `faithful` adds nothing.
@@ -691,9 +691,7 @@ fn each_functor(
                 full,
                 ..ThinConstraints::default()
             };
-            with_stop_flag(stop, || {
-                monotone_maps(p, q, &cons, &bud, |f| on_each(monotone(p, q, f)))
-            })
+            monotone_maps(p, q, &cons, &bud, |f| on_each(monotone(p, q, f)))
         }
         _ => {
             let (c, d) = (expand(a)?, expand(b)?);
@@ -702,9 +700,7 @@ fn each_functor(
                 faithful,
                 ..Constraints::default()
             };
-            with_stop_flag(stop, || {
-                functor_search(&c, &d, &cons, &bud, |f| on_each(named_functor(&c, &d, f)))
-            })
+            functor_search(&c, &d, &cons, &bud, |f| on_each(named_functor(&c, &d, f)))
         }
     }
     .map_err(error)?;
@@ -776,9 +772,7 @@ fn find_functor<'py>(
 #[pyfunction]
 fn is_isomorphic(py: Python<'_>, a: &PyCategory, b: &PyCategory) -> PyResult<bool> {
     let d = interruptible(py, |stop| {
-        with_stop_flag(stop, || {
-            any_isomorphism(&a.inner, &b.inner, &Budget::unlimited()).map(|x| x.decision)
-        })
+        any_isomorphism(&a.inner, &b.inner, &Budget::unlimited().with_stop(stop)).map(|x| x.decision)
     })?
     .map_err(error)?;
     d.as_bool().ok_or_else(interrupted)
@@ -798,9 +792,7 @@ fn equivalence<'py>(
     b: &PyCategory,
 ) -> PyResult<Bound<'py, PyAny>> {
     let cmp = interruptible(py, |stop| {
-        with_stop_flag(stop, || {
-            compare(&a.inner, &b.inner, None, &Budget::unlimited())
-        })
+        compare(&a.inner, &b.inner, None, &Budget::unlimited().with_stop(stop))
     })?
     .map_err(error)?;
     let (eq, iso) = (&cmp.equivalence.decision, &cmp.isomorphism);
@@ -840,9 +832,10 @@ fn equivalence<'py>(
 #[pyfunction]
 fn skeleton(py: Python<'_>, c: &PyCategory) -> PyResult<PyCategory> {
     let inner = interruptible(py, |stop| {
-        with_stop_flag(stop, || match &c.inner {
+        match &c.inner {
             Checked::Explicit(cat) => {
-                match catcheck::search::skeleton::skeleton_within(cat, &Budget::unlimited()) {
+                let budget = Budget::unlimited().with_stop(stop);
+                match catcheck::search::skeleton::skeleton_within(cat, &budget) {
                     Ok(r) => r
                         .map(|s| Checked::Explicit(s.category))
                         .map_err(|e| Fail::Error(e.to_string())),
@@ -853,7 +846,7 @@ fn skeleton(py: Python<'_>, c: &PyCategory) -> PyResult<PyCategory> {
             Checked::Thin(p) => catcheck::search::thin::skeleton(p)
                 .map(|(s, _, _)| Checked::Thin(s))
                 .map_err(|e| Fail::Error(e.to_string())),
-        })
+        }
     })??;
     Ok(PyCategory {
         inner,
@@ -873,20 +866,19 @@ fn skeleton(py: Python<'_>, c: &PyCategory) -> PyResult<PyCategory> {
 #[pyo3(signature = (c, lexmin=false))]
 fn canon(py: Python<'_>, c: &PyCategory, lexmin: bool) -> PyResult<PyCategory> {
     let form = interruptible(py, |stop| {
-        with_stop_flag(stop, || {
-            let cat = catcheck::construct::expand(&c.inner)
-                .map_err(|e| Fail::Error(format!("{}: {e}", c.label)))?;
-            let max = catcheck::canon::DEFAULT_MAX_NODES;
-            let r = if lexmin {
-                catcheck::canon::lexmin::lexmin_form_within(&cat, max, &Budget::unlimited())
-            } else {
-                catcheck::canon::canonical_form_within(&cat, max, &Budget::unlimited())
-            };
-            r.map_err(|e| match e {
-                // An unlimited budget runs out of time only by the stop flag.
-                catcheck::canon::CanonError::OutOfTime { .. } => Fail::Stopped,
-                e => Fail::Error(e.to_string()),
-            })
+        let budget = Budget::unlimited().with_stop(stop);
+        let cat = catcheck::construct::expand(&c.inner)
+            .map_err(|e| Fail::Error(format!("{}: {e}", c.label)))?;
+        let max = catcheck::canon::DEFAULT_MAX_NODES;
+        let r = if lexmin {
+            catcheck::canon::lexmin::lexmin_form_within(&cat, max, &budget)
+        } else {
+            catcheck::canon::canonical_form_within(&cat, max, &budget)
+        };
+        r.map_err(|e| match e {
+            // An unlimited budget runs out of time only by the stop flag.
+            catcheck::canon::CanonError::OutOfTime { .. } => Fail::Stopped,
+            e => Fail::Error(e.to_string()),
         })
     })??;
     Ok(PyCategory {
@@ -1086,26 +1078,30 @@ fn simulate_lists<'py>(
 }
 
 /// Definitions 9-14 of the scene of a theory file, read (from `path`, else from `text`) and
-/// checked on a worker under [`with_stop_flag`]: the reading, the building of the categories
+/// checked on a worker with the stop flag in its [`Budget`]: the reading, the building of the categories
 /// of mobility and the searches stop when the flag is set.
 fn robot_worker(
     path: Option<&std::path::Path>,
     text: Option<&str>,
     file: &str,
     name: Option<&str>,
-    stop: &AtomicBool,
+    stop: &Arc<AtomicBool>,
 ) -> Result<catcheck::mob::scene::RobotAnswer, Fail> {
+    let budget = Budget::unlimited().with_stop(stop.clone());
     let owned;
     let text = match (path, text) {
         (Some(p), _) => {
-            owned = theory::read_text(p).map_err(|e| Fail::or_stopped(stop, e))?;
+            owned = theory::read_text_within(p, &budget).map_err(|e| Fail::or_stopped(stop, e))?;
             owned.as_str()
         }
         (None, Some(t)) => t,
         (None, None) => return Err(Fail::Error("internal error: no scene".into())),
     };
-    let t = catcheck::mob::read::parse_str(text, file).map_err(|e| Fail::or_stopped(stop, e))?;
-    let ans = catcheck::mob::scene::check_robot(&t, file, name, &Options::default())
+    let t = catcheck::mob::read::parse_str_within(text, file, &budget)
+        .map_err(|e| Fail::or_stopped(stop, e))?;
+    let mut opts = Options::default();
+    opts.budget.stop = Some(stop.clone());
+    let ans = catcheck::mob::scene::check_robot(&t, file, name, &opts)
         .map_err(|e| Fail::or_stopped(stop, e))?;
     if stop.load(Ordering::Relaxed) {
         return Err(Fail::Stopped); // an answer cut short by the flag ("undecided")
@@ -1139,9 +1135,7 @@ fn robot_json<'py>(
     name: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
     let ans = interruptible(py, |stop| {
-        with_stop_flag(stop.clone(), || {
-            robot_worker(None, Some(text), file, name, &stop)
-        })
+        robot_worker(None, Some(text), file, name, &stop)
     })??;
     robot_doc(py, &ans)
 }
@@ -1158,9 +1152,7 @@ fn robot_file<'py>(
 ) -> PyResult<Bound<'py, PyAny>> {
     let file = theory::input_name(&path);
     let ans = interruptible(py, |stop| {
-        with_stop_flag(stop.clone(), || {
-            robot_worker(Some(&path), None, &file, name, &stop)
-        })
+        robot_worker(Some(&path), None, &file, name, &stop)
     })??;
     robot_doc(py, &ans)
 }

@@ -342,7 +342,7 @@ pub fn lexmin_form_within(
         automorphisms: Vec::new(),
         stats: SearchStats::default(),
         max_nodes,
-        budget: *budget,
+        budget: budget.clone(),
     };
     s.go(0)?;
     // the search always reaches a leaf (the empty category's is the empty labelling)

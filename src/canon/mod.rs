@@ -50,7 +50,7 @@ pub mod search;
 use crate::core::functor::{check_isomorphism_until, Functor, IsoWitness};
 use crate::core::ids::{ArrowId, ObjId};
 use crate::core::Category;
-use crate::search::budget::{report, Budget, Report};
+use crate::search::budget::{Budget, Report};
 pub use lexmin::{lexmin_form, lexmin_form_with_budget, lexmin_form_within};
 pub use search::SearchStats;
 use std::fmt;
@@ -248,13 +248,13 @@ pub fn canonical_form_within(
             arrows: c.n_arrows(),
         });
     }
-    report(Report::Phase("colour refinement"));
+    budget.report(Report::Phase("colour refinement"));
     let col = refine::initial_within(c, budget).map_err(|e| CanonError::OutOfTime {
         phase: e.phase,
         progress: e.progress,
         nodes: 0,
     })?;
-    report(Report::Phase("canonical search"));
+    budget.report(Report::Phase("canonical search"));
     let (lab, cert, stats) = search::canonical_labelling_within(c, col, max_nodes, budget)
         .map_err(|e| match e.time {
             None => CanonError::OutOfBudget { nodes: e.nodes },
@@ -285,7 +285,7 @@ fn relabelled(
     stats: SearchStats,
     budget: &Budget,
 ) -> Result<Canonical, CanonError> {
-    report(Report::Phase("re-check"));
+    budget.report(Report::Phase("re-check"));
     let (category, _) = crate::construct::relabel(c, &objects, &arrows)
         .map_err(|e| CanonError::WitnessRejected(e.to_string()))?;
     let cf = Canonical {

@@ -39,7 +39,7 @@ use crate::core::axioms::grouped;
 use crate::core::explicit::FiniteCategory;
 use crate::core::ids::ArrowId;
 use crate::core::Category;
-use crate::search::budget::{report, Budget, Report};
+use crate::search::budget::{Budget, Report};
 use crate::search::meter::Meter;
 
 /// Counters of one search.
@@ -185,7 +185,7 @@ impl Search<'_> {
             });
         }
         // Every node: a node costs at least a refinement, and the clock is read here too.
-        report(Report::Nodes(self.stats.nodes));
+        self.meter.budget().report(Report::Nodes(self.stats.nodes));
         if self.meter.budget().expired() {
             return Err(self.out_of_time("canonical search", String::new()));
         }

@@ -25,10 +25,7 @@ enum Outcome {
 
 fn canon_of(label: &str, c: &Category, lexmin: bool, b: &Budget) -> Result<Outcome, CliError> {
     let max = b.max_nodes.unwrap_or(catcheck::canon::DEFAULT_MAX_NODES);
-    let time = Budget {
-        max_nodes: None,
-        ..*b
-    };
+    let time = b.clock_only();
     let form = if lexmin {
         lexmin_form_within(c, max, &time)
     } else {
@@ -54,10 +51,7 @@ fn canon_of(label: &str, c: &Category, lexmin: bool, b: &Budget) -> Result<Outco
 /// in words, or how far the check got).
 fn checked(t: FiniteCategory, b: &Budget) -> Outcome2 {
     // The node budget is the search's; the kernel's check has the clock only.
-    let time = Budget {
-        max_nodes: None,
-        ..*b
-    };
+    let time = b.clock_only();
     let stop = super::check::kernel_stop(&time);
     super::watch::stage("kernel check");
     match Category::check_until(t, AssocMethod::Generators, 1, &stop) {
@@ -111,10 +105,7 @@ fn read_or_stop(e: TheoryError, file: &str) -> Result<String, CliError> {
 /// record and the later lines none (exit status 3).
 pub fn run(a: CanonArgs) -> Result<i32, CliError> {
     let budget = super::check::start_budget(a.budget.timeout, None)?;
-    let budget = Budget {
-        max_nodes: a.budget.max_nodes,
-        ..budget
-    };
+    let budget = budget.with_max_nodes(a.budget.max_nodes);
     // Reading, the kernel's check, then the library's phases (colour refinement, canonical
     // search, re-check); with a table file, a bar over its bytes, line by line.
     let _watch = super::watch::Watch::start("catcheck canon", a.json);
@@ -127,7 +118,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
         Some((_, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()));
     match a.format {
         Format::Theory => {
-            let item = match catcheck::mob::read::resolve_theory(&a.category) {
+            let item = match catcheck::mob::read::resolve_theory_within(&a.category, &budget) {
                 Ok((nc, _)) => (nc.label.clone(), explicit(&nc.label, nc.category, &budget)?),
                 Err(e) => {
                     let file = catcheck::theory::input_name(Path::new(spec_file));
@@ -138,7 +129,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             one(&a, &budget, item.0, item.1, &mut status)?;
         }
         Format::Table if is_line => {
-            let item = match spec::resolve_table(&a.category) {
+            let item = match spec::resolve_table_within(&a.category, &budget) {
                 Ok(nc) => (nc.label.clone(), explicit(&nc.label, nc.category, &budget)?),
                 Err(e) => {
                     let file = a.category.rsplit_once(':').map_or("", |(f, _)| f);
@@ -152,7 +143,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
         Format::Table => {
             let shown = catcheck::theory::input_name(Path::new(&a.category));
             // One line at a time: memory follows the largest table, not the file.
-            let lines = match table::file_lines(Path::new(&a.category)) {
+            let lines = match table::file_lines_within(Path::new(&a.category), &budget) {
                 Ok(l) => l,
                 Err(e) => {
                     let r = read_or_stop(e, &shown)?;
@@ -172,6 +163,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
             super::watch::bar_over(&format!("canonical forms of {shown}"), size, "bytes");
             let mut done = 0u64;
             let mut seen = 0;
+            let read = budget.read_limits();
             for (i, item) in lines.enumerate() {
                 seen += 1;
                 let (k, l) = match item {
@@ -188,7 +180,7 @@ pub fn run(a: CanonArgs) -> Result<i32, CliError> {
                 super::watch::advance(done, Some(loc.clone()));
                 done += l.len() as u64 + 1;
                 let label = format!("{}:{k}", a.category);
-                let item = match table::parse_matrix(&l, &loc) {
+                let item = match table::parse_matrix_with(&l, &loc, &read) {
                     Err(e) if e.kind == catcheck::theory::ErrorKind::OutOfTime => {
                         Outcome2::Stopped(format!("reading {shown}: {loc}: {}", e.message))
                     }

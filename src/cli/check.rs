@@ -24,14 +24,16 @@ fn method(a: AssocArg) -> AssocMethod {
     }
 }
 
-/// The budget of `--timeout` (0: none) and `--max-steps`, its clock started now; the reading
-/// deadline of this thread is set to its deadline.
+/// The budget of `--timeout` (0: none) and `--max-steps`, its clock started now, with the
+/// observers of the progress line ([`super::watch::observed`]): the readers and the searches
+/// are handed it.
 pub(super) fn start_budget(timeout: f64, max_steps: Option<u64>) -> Result<Budget, CliError> {
     let t =
         super::args::timeout_duration(timeout).map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let b = Budget::new(max_steps, (timeout > 0.0).then_some(t));
-    theory::set_read_deadline(b.deadline);
-    Ok(b)
+    Ok(super::watch::observed(Budget::new(
+        max_steps,
+        (timeout > 0.0).then_some(t),
+    )))
 }
 
 /// What ran out, in words: `the time limit (--timeout 5 s)` or `the step budget (--max-steps N)`.
@@ -181,7 +183,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
     let file = theory::input_name(&a.file);
     match a.format {
         Format::Theory => {
-            let t = match theory::load_file(&a.file, &mob::kinds(&MobOptions::default())) {
+            let t = match theory::load_file_within(&a.file, &mob::kinds(&MobOptions::default()), &budget) {
                 Ok(t) => t,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };
@@ -214,7 +216,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
         }
         Format::Table => {
             // One line at a time: memory follows the largest table, not the file.
-            let lines = match theory::table::file_lines(&a.file) {
+            let lines = match theory::table::file_lines_within(&a.file, &budget) {
                 Ok(l) => l,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };
@@ -238,8 +240,9 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
             };
             // Each line's verdict is printed as soon as it is known (JSON Lines stream).
             let mut each = |v: &Verdict| print(v, a.json).map_err(TableFail::Cli);
+            let read = budget.read_limits();
             let r = check_table_lines_until::<TableFail>(
-                lines, None, &file, m, limit, &stop, &mut each,
+                lines, None, &file, m, limit, &stop, &read, &mut each,
             )
             .map_err(|e| match e {
                 TableFail::Cli(c) => c,

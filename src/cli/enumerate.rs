@@ -182,7 +182,9 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
             .map_err(|e| CliError(format!("--timeout: {e}")))?;
         Some(std::time::Instant::now() + d)
     };
-    catcheck::theory::set_read_deadline(deadline);
+    let budget = super::watch::observed(catcheck::budget::Budget::unlimited())
+        .with_deadline(deadline);
+    let read = budget.read_limits();
     let mut parts = Vec::new();
     for (i, f) in m.files.iter().enumerate() {
         let name = catcheck::theory::input_name(f);
@@ -205,12 +207,12 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
             }
             Ok(super::EXIT_UNDECIDED)
         };
-        if catcheck::theory::read_expired() {
+        if read.expired() {
             return stopped(i);
         }
-        let text = match catcheck::theory::read_text(f) {
+        let text = match catcheck::theory::read_text_with(f, &read) {
             Ok(t) => t,
-            Err(_) if catcheck::theory::read_expired() => return stopped(i),
+            Err(_) if read.expired() => return stopped(i),
             Err(e) => return Err(CliError(format!("merge: {name}: {}", e.message))),
         };
         // The whole file is one JSON document, or its last line is.
@@ -222,8 +224,8 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         let v: serde_json::Value = serde_json::from_str(doc)
             .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
         // A key given twice is refused (as in theory files), not read as its last value.
-        if let Err(e) = catcheck::theory::tape::Doc::parse(doc, None) {
-            if catcheck::theory::read_expired() {
+        if let Err(e) = catcheck::theory::tape::Doc::parse_with(doc, None, read.clone()) {
+            if read.expired() {
                 return stopped(i);
             }
             return Err(CliError(format!("merge: {name}: {e}")));

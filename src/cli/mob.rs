@@ -5,7 +5,7 @@
 use super::args::MobArgs;
 use super::CliError;
 use catcheck::core::Category;
-use catcheck::mob::read::load_file_with;
+use catcheck::mob::read::load_file_within;
 use catcheck::mob::sizes::{mob_sizes, MobItem, MobSize};
 use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
 use catcheck::theory::spec::split_entry;
@@ -141,9 +141,8 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     // The clock starts here: reading, building, sizing and drawing all count.
     let timeout = super::args::timeout_duration(a.timeout)
         .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let budget = catcheck::search::Budget::new(None, Some(timeout));
     // Reading the theory file (and building its closures) looks at the same clock.
-    catcheck::theory::set_read_deadline(budget.deadline);
+    let budget = super::watch::observed(catcheck::search::Budget::new(None, Some(timeout)));
     let late = |phase: &str| format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
     let owned_block;
     let theory;
@@ -187,7 +186,7 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
         };
         // A progress line while the file is read (the Mob's own work has none of its own).
         let watch = super::watch::Watch::start("catcheck mob", a.json);
-        let loaded = load_file_with(Path::new(file), &opts);
+        let loaded = load_file_within(Path::new(file), &opts, &budget);
         watch.finish();
         theory = match loaded {
             Ok(t) => t,

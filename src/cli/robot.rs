@@ -4,7 +4,7 @@
 use super::args::{CriticalArg, RobotArgs};
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::mob::definitions::Options;
-use catcheck::mob::read::load_file_with;
+use catcheck::mob::read::load_file_within;
 use catcheck::mob::scene::check_robot;
 use catcheck::mob::thin_iso::Budget;
 use catcheck::mob::MobOptions;
@@ -31,10 +31,10 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     };
     // The clock starts before the file is read: the reading looks at it too.
     let deadline = deadline(Some(a.timeout))?;
-    catcheck::theory::set_read_deadline(deadline);
+    let read_budget = super::watch::observed(Budget::unlimited().with_deadline(deadline));
     // A progress line while the file is read; Definitions 9-14 have their own spinner.
     let watch = super::watch::Watch::start("catcheck robot", a.json);
-    let loaded = load_file_with(Path::new(file), &mob_opts);
+    let loaded = load_file_within(Path::new(file), &mob_opts, &read_budget);
     watch.finish();
     let theory = match loaded {
         Ok(t) => t,
@@ -54,10 +54,7 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     };
     let opts = Options {
         max_section_nodes: a.max_section_nodes,
-        budget: Budget {
-            max_nodes: Some(a.max_nodes),
-            deadline,
-        },
+        budget: read_budget.clone().with_max_nodes(Some(a.max_nodes)),
         examples: a.examples,
         critical_through_projection: a.critical == CriticalArg::ThroughProjection,
     };

@@ -18,7 +18,8 @@ use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
-use catcheck::mob::read::load_file;
+use catcheck::mob::read::load_file_within;
+use catcheck::mob::MobOptions;
 use catcheck::progress::Bar;
 use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
@@ -34,8 +35,8 @@ use catcheck::search::functors::{search as functor_search, Constraints};
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion, SearchError};
-use catcheck::theory::spec::{resolve_in, resolve_table, split_entry, NamedCategory};
-use catcheck::theory::{read_text, Body, FunctorMap, Theory};
+use catcheck::theory::spec::{resolve_in, resolve_table_within, split_entry, NamedCategory};
+use catcheck::theory::{read_text_within, Body, FunctorMap, Theory};
 use serde::Serialize;
 use serde_json::{json, Value};
 use std::collections::BTreeMap;
@@ -49,6 +50,15 @@ const SHOW: usize = 6;
 /// ([`super::check::start_budget`]).
 pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     super::check::start_budget(b.timeout, b.max_nodes)
+}
+
+/// `d` with its undecided reason naming the limit of `bud` that stopped it
+/// ([`Budget::name_limit`]), whatever the phase.
+fn limit_named<W>(d: Decision<W>, bud: &Budget) -> Decision<W> {
+    match d {
+        Decision::Undecided(why) => Decision::Undecided(bud.name_limit(&why)),
+        d => d,
+    }
 }
 
 /// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node
@@ -112,9 +122,9 @@ fn load_failed(command: &str, json: bool, timeout: f64, e: LoadFail) -> Result<i
     }
 }
 
-/// Reads a theory file (its reading deadline set by [`budget`]).
-pub(super) fn load_theory(file: &str) -> Result<Theory, LoadFail> {
-    load_file(Path::new(file))
+/// Reads a theory file within `budget` ([`budget`]).
+pub(super) fn load_theory(file: &str, budget: &Budget) -> Result<Theory, LoadFail> {
+    load_file_within(Path::new(file), &MobOptions::default(), budget)
         .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
 }
 
@@ -136,12 +146,12 @@ pub(super) struct Loaded {
     pub(super) category: Checked,
 }
 
-/// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
-/// set ([`budget`]) and the kernel's check asks it.
+/// Reads and checks the category `spec`, on the clock of `budget`: the reading and the
+/// kernel's check ask it.
 fn load(spec: &str, format: Format, budget: &Budget) -> Result<Loaded, LoadFail> {
     let named = match format {
-        Format::Theory => catcheck::mob::read::resolve_theory_owned(spec),
-        Format::Table => resolve_table(spec),
+        Format::Theory => catcheck::mob::read::resolve_theory_owned_within(spec, budget),
+        Format::Table => resolve_table_within(spec, budget),
     };
     let named = named.map_err(|e| read_fail(e, &spec_file(spec, format)))?;
     checked(named, budget)
@@ -366,14 +376,14 @@ struct FoundMap {
 }
 
 /// A `--section-of` functor, read from its theory file.
-fn section_of(spec: &str) -> Result<FunctorMap, LoadFail> {
+fn section_of(spec: &str, bud: &Budget) -> Result<FunctorMap, LoadFail> {
     let (file, name) = split_entry(spec);
     let name = name.ok_or_else(|| {
         CliError(format!(
             "--section-of {spec:?}: expected FILE#NAME of a functor entry"
         ))
     })?;
-    let t = load_theory(file)?;
+    let t = load_theory(file, bud)?;
     let e = t
         .get(name)
         .ok_or_else(|| CliError(format!("--section-of: {file} has no entry named {name:?}")))?;
@@ -408,7 +418,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let section = load_or!(
         "functors",
         a,
-        a.section_of.as_deref().map(section_of).transpose()
+        a.section_of
+            .as_deref()
+            .map(|s| section_of(s, &bud))
+            .transpose()
     );
     let side = match (&src.category, &dst.category) {
         (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
@@ -578,7 +591,7 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 out["reason"] = json!(if hit_limit {
                     format!("stopped at --limit {limit}")
                 } else {
-                    format!("search budget exhausted after {} nodes", stats.nodes)
+                    bud.name_limit(&format!("search budget exhausted after {} nodes", stats.nodes))
                 });
             }
         }
@@ -591,10 +604,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 out["reason"] = json!(if complete {
                     format!("exhausted search: no such functor ({} nodes)", stats.nodes)
                 } else {
-                    format!(
+                    bud.name_limit(&format!(
                         "search budget exhausted after {} nodes without finding one",
                         stats.nodes
-                    )
+                    ))
                 });
             }
         }
@@ -701,7 +714,8 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     let r = load_or!("iso", a, load(&a.right, a.format, &bud));
     // The library reports its phases (invariants, colour refinement, search, re-check).
     super::watch::stage("search");
-    let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
+    let mut ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
+    ans.decision = limit_named(ans.decision, &bud);
     watch.finish();
     let mut out = json!({
         "command": "iso",
@@ -812,8 +826,8 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
         Ok(super::EXIT_UNDECIDED)
     };
     let named = match a.format {
-        Format::Theory => catcheck::mob::read::resolve_theory_owned(&a.category),
-        Format::Table => resolve_table(&a.category),
+        Format::Theory => catcheck::mob::read::resolve_theory_owned_within(&a.category, &budget),
+        Format::Table => resolve_table_within(&a.category, &budget),
     };
     let named = match named {
         Ok(n) => n,
@@ -1028,7 +1042,7 @@ fn two_categories(
                 // Two entries of one file: read it once.
                 if let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(l), split_entry(r)) {
                     if lf == rf {
-                        let t = load_theory(lf)?;
+                        let t = load_theory(lf, bud)?;
                         return Ok((
                             load_in(&t, lf, ln, bud)?,
                             load_in(&t, rf, rn, bud)?,
@@ -1045,7 +1059,7 @@ fn two_categories(
                     CliError("with --format table, give two specs FILE:K FILE:L".into()).into(),
                 );
             }
-            let t = load_theory(file)?;
+            let t = load_theory(file, bud)?;
             let (l, r) = match (&a.left, &a.right) {
                 (Some(l), Some(r)) => (l.clone(), r.clone()),
                 (None, None) => {
@@ -1109,7 +1123,9 @@ pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let (l, r, theory) = load_or!("equivalence", a, two_categories(&a, &bud));
     let cand = candidate(&l, &r, theory.as_ref());
     super::watch::stage("search");
-    let cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
+    let mut cmp = compare(&l.category, &r.category, cand.map(|c| c.1), &bud).map_err(internal)?;
+    cmp.equivalence.decision = limit_named(cmp.equivalence.decision, &bud);
+    cmp.isomorphism = limit_named(cmp.isomorphism, &bud);
     watch.finish();
     let (eq, iso) = (&cmp.equivalence, &cmp.isomorphism);
     let mut out = json!({
@@ -1269,9 +1285,9 @@ pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let fc = match fc {
         Ok(fc) => fc,
         Err(FuncatError::Undecided { what, so_far }) => {
-            let msg = format!(
+            let msg = bud.name_limit(&format!(
                 "undecided: the search budget ran out while {what} of Fun(A, B) ({so_far} so far)"
-            );
+            ));
             if a.json {
                 super::print_json(
                     "funcat",
@@ -1347,7 +1363,7 @@ pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     let budget = super::check::start_budget(a.timeout, None)?;
     let watch = Watch::start("catcheck verify", a.json);
     let file = catcheck::theory::input_name(&a.certificate);
-    let text = match read_text(&a.certificate) {
+    let text = match read_text_within(&a.certificate, &budget) {
         Ok(t) => t,
         Err(e) => return load_failed("verify", a.json, a.timeout, read_fail(e, &file)),
     };

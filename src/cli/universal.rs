@@ -138,8 +138,8 @@ fn stop(message: String) -> Stop {
 }
 
 /// Reads a theory file, on the clock of [`budget`].
-fn load(file: &str) -> Result<Theory, Stop> {
-    Ok(super::search::load_theory(file)?)
+fn load(file: &str, budget: &Budget) -> Result<Theory, Stop> {
+    Ok(super::search::load_theory(file, budget)?)
 }
 
 /// The category `name` of `t`, checked by the kernel on the clock of `budget`.
@@ -169,12 +169,12 @@ enum Diagram {
 }
 
 /// The functor entry of `spec` (`FILE#F`): the theory, the file, the entry's name and its maps.
-fn functor_entry(spec: &str) -> Result<(Theory, String, String), Stop> {
+fn functor_entry(spec: &str, budget: &Budget) -> Result<(Theory, String, String), Stop> {
     let (file, name) = split_entry(spec);
     let Some(name) = name else {
         return Err(stop(format!("{spec}: name the functor entry as FILE#NAME")));
     };
-    let t = load(file)?;
+    let t = load(file, budget)?;
     let e = t
         .get(name)
         .ok_or_else(|| CliError(format!("{file}: no entry named {name:?}")))?;
@@ -188,7 +188,7 @@ fn functor_entry(spec: &str) -> Result<(Theory, String, String), Stop> {
 }
 
 fn diagram_of(spec: &str, budget: &Budget) -> Result<Diagram, Stop> {
-    let (t, file, name) = functor_entry(spec)?;
+    let (t, file, name) = functor_entry(spec, budget)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };
@@ -267,7 +267,7 @@ pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
 fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
-    let t = load(file)?;
+    let t = load(file, &b)?;
     let (label, c) = category(&t, file, name, &b)?;
     let side = which.side();
     let shown = format!("{} {label} {} {}", which.command(), a.first, a.second);
@@ -339,7 +339,7 @@ pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
 fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
     let b = budget(&a.budget)?;
     let (file, name) = split_entry(&a.category);
-    let t = load(file)?;
+    let t = load(file, &b)?;
     let (label, c) = category(&t, file, name, &b)?;
     let shown = format!("{} {label}", which.command());
     let title = format!("{} object of {label}", which.command());
@@ -507,7 +507,7 @@ pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
 fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let which = if a.right { Which::Right } else { Which::Left };
     let b = budget(&a.budget)?;
-    let (t, file, name) = functor_entry(&a.functor)?;
+    let (t, file, name) = functor_entry(&a.functor, &b)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };
@@ -766,8 +766,8 @@ fn kan_run(a: KanArgs) -> Result<i32, Stop> {
     let side = if a.right { Side::Limit } else { Side::Colimit };
     let word = extension_word(side);
     let b = budget(&a.budget)?;
-    let (tk, kfile, kname) = functor_entry(&a.along)?;
-    let (tf, ffile, fname) = functor_entry(&a.functor)?;
+    let (tk, kfile, kname) = functor_entry(&a.along, &b)?;
+    let (tf, ffile, fname) = functor_entry(&a.functor, &b)?;
     let Some(Body::Functor(ke)) = tk.get(&kname).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
     };

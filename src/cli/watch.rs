@@ -4,9 +4,10 @@
 //!
 //! A [`Watch`] is one [`Bar`] for the whole command. It listens to what the library reports on
 //! this thread, the library itself drawing nothing:
-//! - the reader ([`theory::set_read_observer`]): `reading FILE` as a bar over the file's bytes,
+//! - the reader (the read observer of the command's budget, [`observed`]): `reading FILE` as a
+//!   bar over the file's bytes,
 //!   then `parsing FILE` over the text's bytes, then a spinner while the entries are built;
-//! - the searches ([`budget::set_observer`]): each phase as a spinner with its name (`colour
+//! - the searches (the observer of the command's budget, [`observed`]): each phase as a spinner with its name (`colour
 //!   refinement`, `search`, `re-check`), and a counter of search nodes with its rate once the
 //!   search reads its clock;
 //! - the kernel's stop predicates of the commands ([`steps`], from
@@ -14,15 +15,16 @@
 //! - the command's own stages ([`stage`], [`bar_over`]).
 //!
 //! When the bar is hidden (standard error not a terminal, `--json`, `CATCHECK_PROGRESS=never`)
-//! nothing is installed: the library's reports then find no observer, at the cost of reading a
-//! thread-local. Lines written to standard output while the bar runs go through
+//! no [`Watch`] is live: the observers of [`observed`] then find none, at the cost of reading a
+//! thread-local of the command line. Lines written to standard output while the bar runs go through
 //! [`Bar::suspend`] ([`suspend`], called by [`super::out`]).
 
-use catcheck::budget::{self, Report};
+use catcheck::budget::{Budget, Report};
 use catcheck::progress::{self, Bar};
 use catcheck::theory::{self, ReadReport};
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
+use std::sync::Arc;
 
 /// The longest stage text drawn, in characters (the line stays within 100 columns).
 const MAX_TEXT: usize = 48;
@@ -199,10 +201,6 @@ impl Watch {
             file: RefCell::new(String::new()),
             phase: RefCell::new(String::new()),
         });
-        let s = state.clone();
-        budget::set_observer(Some(Rc::new(move |r| s.report(r))));
-        let s = state.clone();
-        theory::set_read_observer(Some(Rc::new(move |r| s.read(r))));
         CURRENT.with(|c| *c.borrow_mut() = Some(state.clone()));
         Watch { state: Some(state) }
     }
@@ -215,12 +213,22 @@ impl Watch {
 impl Drop for Watch {
     fn drop(&mut self) {
         if let Some(state) = self.state.take() {
-            budget::set_observer(None);
-            theory::set_read_observer(None);
             CURRENT.with(|c| *c.borrow_mut() = None);
             state.bar.finish();
         }
     }
+}
+
+/// `budget` with the observers of the progress line: what the library reports goes to the live
+/// [`Watch`] of the thread that reports it, if any (a worker thread has none: it draws
+/// nothing). The library reads no thread-local; this drawing state of the command line is its
+/// own.
+pub(super) fn observed(budget: Budget) -> Budget {
+    budget
+        .with_observer(Some(Arc::new(|r: Report<'_>| with_current(|s| s.report(r)))))
+        .with_read_observer(Some(Arc::new(|r: ReadReport<'_>| {
+            with_current(|s| s.read(r))
+        })))
 }
 
 /// Starts the stage `msg` of the live [`Watch`] (a spinner), if any.

@@ -210,7 +210,7 @@ pub fn count_within(
             if mask.count_ones() as usize == objects {
                 let ids: Vec<usize> = (0..arrows).filter(|&a| mask >> a & 1 == 1).collect();
                 let (found, n) =
-                    Counter::new(arrows, ids, how.kernel_check, *budget, nodes).run(objects)?;
+                    Counter::new(arrows, ids, how.kernel_check, budget.clone(), nodes).run(objects)?;
                 nodes = n;
                 total += found as u128;
             }
@@ -219,7 +219,7 @@ pub fn count_within(
     } else {
         let ids: Vec<usize> = (0..objects).collect();
         let (fixed, nodes) =
-            Counter::new(arrows, ids, how.kernel_check, *budget, nodes).run(objects)?;
+            Counter::new(arrows, ids, how.kernel_check, budget.clone(), nodes).run(objects)?;
         Ok((binomial(arrows, objects) * fixed as u128, nodes))
     }
 }

@@ -169,7 +169,7 @@ pub(crate) fn enumerate_budgeted(
         let mut skel = 0u64;
         for (i, sh) in shs.iter().enumerate() {
             let lay = Layout::new(sh);
-            let mut filler = fill::Filler::with_budget(&lay, *budget)?;
+            let mut filler = fill::Filler::with_budget(&lay, budget.clone())?;
             filler.run(&mut |tab| {
                 let s = is_skeletal(&lay, tab);
                 if s {

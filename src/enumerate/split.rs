@@ -296,7 +296,7 @@ fn plan(layouts: &[Layout], modulus: u64, budget: &Budget) -> Result<Plan, Strin
     let target = target_units(modulus);
     let mut fillers: Vec<Filler> = Vec::with_capacity(layouts.len());
     for (s, lay) in layouts.iter().enumerate() {
-        match Filler::with_budget(lay, *budget) {
+        match Filler::with_budget(lay, budget.clone()) {
             Some(f) => fillers.push(f),
             None => {
                 return Err(format!(
@@ -526,7 +526,7 @@ pub fn census_split_within(
                     };
                     if cache.as_ref().is_none_or(|(s, _)| *s != unit.shape) {
                         drop(cache.take()); // the old tables go before the new are built
-                        match Filler::with_budget(&layouts[unit.shape], *budget) {
+                        match Filler::with_budget(&layouts[unit.shape], budget.clone()) {
                             Some(f) => cache = Some((unit.shape, f)),
                             None => {
                                 stop(i, &tx);
@@ -537,7 +537,7 @@ pub fn census_split_within(
                     let (_, filler) = cache.as_mut().expect("just set");
                     // The node limit: what the units started so far have not used.
                     let used = plan_nodes + unit_nodes.load(Ordering::Relaxed);
-                    let mut b = *budget;
+                    let mut b = budget.clone();
                     if let Some(m) = budget.max_nodes {
                         if used >= m {
                             stop(i, &tx);

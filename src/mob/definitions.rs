@@ -154,10 +154,7 @@ impl Default for Options {
     fn default() -> Self {
         Options {
             max_section_nodes: 1_000_000,
-            budget: Budget {
-                max_nodes: Some(10_000_000),
-                deadline: None,
-            },
+            budget: Budget::unlimited().with_max_nodes(Some(10_000_000)),
             examples: 3,
             critical_through_projection: false,
         }

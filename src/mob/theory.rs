@@ -507,10 +507,7 @@ pub fn parse_block_model(
         Ok(Some(out))
     })?;
     // On the reading clock: a block model of a million arrangements takes seconds to build.
-    let budget = crate::search::Budget {
-        max_nodes: None,
-        deadline: crate::theory::read_deadline(),
-    };
+    let budget = node.value.limits().budget().clock_only();
     let mob = model
         .build_within(opts.max_states, initial.as_deref(), &budget)
         .map_err(|e| match e {
@@ -556,12 +553,12 @@ pub fn parse_coarse_grain(
             format!("stopped here before {what} (the file was read and parsed)"),
         )
     };
-    if crate::theory::read_expired() {
+    if node.value.limits().expired() {
         return Err(stopped("building the coarse-graining map"));
     }
     let f = coarse_map(&fine.model, &coarse.model, opts.max_states)
         .map_err(|e| node.fail(e.to_string()))?;
-    if crate::theory::read_expired() {
+    if node.value.limits().expired() {
         return Err(stopped("the check that the coarse-graining is monotone"));
     }
     check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e| node.fail(e.to_string()))?;

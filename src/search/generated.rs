@@ -108,10 +108,7 @@ fn mix(mut x: u64) -> u64 {
 
 /// Whether the deadline (or the stop flag) has been reached, ignoring the node limit.
 fn clock_out(budget: &Budget) -> bool {
-    Budget {
-        max_nodes: None,
-        ..*budget
-    }
+    budget.clock_only()
     .exhausted(0)
 }
 

@@ -74,5 +74,5 @@ pub mod props;
 pub mod skeleton;
 pub mod thin;
 
-pub use budget::{with_stop_flag, Budget, Completion, SearchStats};
+pub use budget::{Budget, Completion, SearchStats};
 pub use error::SearchError;

@@ -33,7 +33,7 @@
 //! assert_eq!(s.category.n_objects(), 1);
 //! ```
 
-use super::budget::{report, Budget, Report};
+use super::budget::{Budget, Report};
 use super::error::SearchError;
 use super::meter::Meter;
 use super::props::arrow_props_metered;
@@ -108,7 +108,7 @@ pub fn skeleton_within(
         phase,
         progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
     };
-    report(Report::Phase("invertible arrows"));
+    budget.report(Report::Phase("invertible arrows"));
     let props = arrow_props_metered(c, &mut meter)
         .map_err(|k| of("invertible arrows", k as u64, m, "arrows"))?;
     skeleton_from(c, &props, &mut meter)
@@ -133,7 +133,7 @@ fn skeleton_from(
             }
         };
     }
-    report(Report::Phase("skeleton table"));
+    meter.budget().report(Report::Phase("skeleton table"));
     let n = c.n_objects();
     let mut parent: Vec<usize> = (0..n).collect();
     for a in c.arrows() {
@@ -261,7 +261,7 @@ fn skeleton_from(
         .set_names(Some(onames), Some(anames))
         .map_err(|e| SearchError::rejected("the skeleton's names", e)));
     let budget = meter.budget();
-    report(Report::Phase("axioms of the skeleton"));
+    budget.report(Report::Phase("axioms of the skeleton"));
     let sk = match Category::check_until(sk, AssocMethod::Generators, 1, &|| budget.expired()) {
         Err(s) => {
             return Err(SkeletonStopped {
@@ -272,7 +272,7 @@ fn skeleton_from(
         Ok(r) => tri!(r.map_err(|e| SearchError::rejected("the skeleton", e))),
     };
     // Retraction R and inclusion I.
-    report(Report::Phase("retraction"));
+    meter.budget().report(Report::Phase("retraction"));
     let mut r_arrows = Vec::with_capacity(c.n_arrows());
     for f in c.arrows() {
         if meter.spend(1) {
@@ -314,7 +314,7 @@ fn skeleton_from(
             progress: "not started (the skeleton and its retraction were built)".into(),
         });
     }
-    report(Report::Phase("kernel check of the equivalence"));
+    meter.budget().report(Report::Phase("kernel check of the equivalence"));
     match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
         Err(s) => {
             return Err(SkeletonStopped {

@@ -175,7 +175,7 @@ pub fn each<'a>(
 ) -> Result<(), TheoryError> {
     for (i, v) in node.array()?.iter().enumerate() {
         let p = node.index_path(i);
-        if super::read_tick() {
+        if node.value.limits().tick() {
             return Err(TheoryError::of(
                 super::ErrorKind::OutOfTime,
                 "",
@@ -195,7 +195,7 @@ pub fn each_key<'a>(
 ) -> Result<(), TheoryError> {
     for (k, v) in node.object()?.iter() {
         let p = node.key_path(k);
-        if super::read_tick() {
+        if node.value.limits().tick() {
             return Err(TheoryError::of(
                 super::ErrorKind::OutOfTime,
                 "",

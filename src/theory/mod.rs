@@ -51,113 +51,26 @@ pub enum ErrorKind {
     Content,
     /// A name on the command line (`FILE#name`, `FILE:K`) does not resolve.
     Resolve,
-    /// The reading deadline ([`set_read_deadline`]) passed first: not an input error but an
+    /// The deadline (or the stop flag) of the read's budget ([`ReadLimits`]) passed first: not an input error but an
     /// unfinished read (the command's answer is "undecided", exit status 3). The message says
     /// how far it got (`12,345 of 129,752,109 bytes read`).
     OutOfTime,
 }
 
-thread_local! {
-    /// The deadline of the reading on this thread ([`set_read_deadline`]).
-    static READ_DEADLINE: std::cell::Cell<Option<std::time::Instant>> =
-        const { std::cell::Cell::new(None) };
-}
+/// How far a read has got, told to the read observer of the budget of the read
+/// ([`crate::budget::Budget::with_read_observer`]).
+pub use crate::budget::ReadReport;
 
-/// Sets the deadline of every read on this thread (`None`: none), returning the previous one.
-/// The readers ([`read_text`], [`tape::Doc::parse`], the entries' arrays, [`table::parse_matrix`])
-/// look at the clock as they go and stop with an [`ErrorKind::OutOfTime`] error saying how far
-/// they got. A command's `--timeout` sets it before the input is read.
-pub fn set_read_deadline(deadline: Option<std::time::Instant>) -> Option<std::time::Instant> {
-    READ_DEADLINE.with(|d| d.replace(deadline))
-}
+/// The observer of reads ([`crate::budget::Budget::with_read_observer`]).
+pub use crate::budget::ReadObserver;
 
-/// The reading deadline of this thread ([`set_read_deadline`]), for readers that build with a
-/// budget of their own (the block models of `crate::mob`).
-pub fn read_deadline() -> Option<std::time::Instant> {
-    READ_DEADLINE.with(|d| d.get())
-}
-
-/// Whether the reading deadline of this thread has passed, or this thread's stop flag
-/// ([`crate::budget::with_stop_flag`], how the Python bindings stop a call on Ctrl-C) is set:
-/// either stops the read with an [`ErrorKind::OutOfTime`] error.
-pub fn read_expired() -> bool {
-    crate::budget::stop_requested()
-        || READ_DEADLINE
-            .with(|d| d.get())
-            .is_some_and(|d| std::time::Instant::now() >= d)
-}
-
-/// How far a read has got, told to the observer of its thread ([`set_read_observer`]): the
-/// command line turns it into its progress line (the reader itself draws nothing).
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-#[non_exhaustive]
-pub enum ReadReport<'a> {
-    /// The reading of the file (its name as errors say it) begins.
-    File(&'a str),
-    /// Bytes read from the file so far, of its size when it is a regular file (every 1 MiB).
-    Read {
-        /// Bytes read.
-        done: u64,
-        /// The file's size, if known.
-        total: Option<u64>,
-    },
-    /// Bytes of the text parsed as JSON so far, of the text's length (every 1024 values).
-    Parsed {
-        /// About this many bytes parsed.
-        done: u64,
-        /// The text's length.
-        total: u64,
-    },
-    /// The JSON is parsed; its entries are being built (and resolved).
-    Entries,
-}
-
-/// The observer of [`set_read_observer`].
-pub type ReadObserver = std::rc::Rc<dyn Fn(ReadReport<'_>)>;
-
-thread_local! {
-    /// The observer of the reads on this thread ([`set_read_observer`]).
-    static READ_OBSERVER: std::cell::RefCell<Option<ReadObserver>> =
-        const { std::cell::RefCell::new(None) };
-}
-
-/// Installs `observer` (`None`: none) as the observer of every read on this thread, returning
-/// the previous one; the readers tell it how far they got when they look at the reading
-/// deadline (every 1 MiB read, every 1024 values parsed), so that it costs about as much.
-pub fn set_read_observer(observer: Option<ReadObserver>) -> Option<ReadObserver> {
-    READ_OBSERVER.with(|o| o.replace(observer))
-}
-
-/// Tells `r` to the observer of this thread ([`set_read_observer`]), if any.
-#[cold]
-#[inline(never)]
-pub fn read_report(r: ReadReport<'_>) {
-    let f = READ_OBSERVER.with(|o| o.borrow().clone());
-    if let Some(f) = f {
-        f(r);
-    }
-}
-
-thread_local! {
-    /// Steps counted by [`read_tick`].
-    static READ_STEPS: std::cell::Cell<u64> = const { std::cell::Cell::new(0) };
-}
-
-/// One step of a reading loop: [`read_expired`], looked at every 1024 steps only.
-#[inline]
-pub fn read_tick() -> bool {
-    read_step().is_multiple_of(1024) && read_expired()
-}
-
-/// Counts one step of a reading loop ([`read_tick`]); the count so far.
-#[inline]
-pub(crate) fn read_step() -> u64 {
-    READ_STEPS.with(|c| {
-        let n = c.get().wrapping_add(1);
-        c.set(n);
-        n
-    })
-}
+/// The limits of one read ([`crate::budget::Budget::read_limits`]): the readers
+/// ([`read_text_within`], [`tape::Doc::parse_with`], the entries' arrays,
+/// [`table::parse_matrix_within`]) look at its clock and stop flag as they go and stop with an
+/// [`ErrorKind::OutOfTime`] error saying how far they got, and tell its read observer how far
+/// they got when they look (every 1 MiB read, every 1024 values parsed), so that it costs
+/// about as much.
+pub use crate::budget::ReadLimits;
 
 /// `1234000` as `1,234,000`.
 pub fn grouped(n: u64) -> String {
@@ -385,15 +298,28 @@ impl Entry {
 /// Reads and resolves a theory file with the given kinds (`-`: standard input, see
 /// [`read_text`]).
 pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
+    load_file_within(path, kinds, &crate::budget::Budget::unlimited())
+}
+
+/// [`load_file`] within `budget`: its deadline and stop flag stop the reading, the parsing and
+/// the building of the entries (an [`ErrorKind::OutOfTime`] error saying how far it got), and
+/// its read observer hears how far it got.
+pub fn load_file_within(
+    path: &Path,
+    kinds: &Kinds,
+    budget: &crate::budget::Budget,
+) -> Result<Theory, TheoryError> {
+    let limits = budget.read_limits();
     let name = input_name(path);
     // The text is dropped once its compact tree is built (the tree takes at most about twice
     // the text's size; see [`tape`]).
     // Standard input is parsed where it is kept ([`stdin_text`]), not from a copy.
     let doc = if is_stdin(path) {
-        Doc::parse(stdin_text()?, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+        let text = stdin_text(&limits)?;
+        Doc::parse_with(text, Some(ROOT_KEYS), limits).map_err(|e| e.in_file(&name))?
     } else {
-        let text = read_text(path)?;
-        Doc::parse(&text, Some(ROOT_KEYS)).map_err(|e| e.in_file(&name))?
+        let text = read_text_with(path, &limits)?;
+        Doc::parse_with(&text, Some(ROOT_KEYS), limits).map_err(|e| e.in_file(&name))?
     };
     parse_doc(&doc, &name, kinds)
 }
@@ -423,12 +349,27 @@ pub fn input_name(path: &Path) -> String {
 /// errors; standard input is read once, so naming `-` twice (`iso - -`) reads the same text
 /// twice.
 pub fn read_text(path: &Path) -> Result<String, TheoryError> {
+    read_text_with(path, &ReadLimits::unlimited())
+}
+
+/// [`read_text`] within `budget`: its deadline and stop flag are looked at every 1 MiB (an
+/// [`ErrorKind::OutOfTime`] error saying how far it got), and its read observer hears how far
+/// it got.
+pub fn read_text_within(path: &Path, budget: &crate::budget::Budget) -> Result<String, TheoryError> {
+    read_text_with(path, &budget.read_limits())
+}
+
+/// [`read_text`] within `limits`.
+pub fn read_text_with(path: &Path, limits: &ReadLimits) -> Result<String, TheoryError> {
     if is_stdin(path) {
-        return read_stdin();
+        return stdin_text(limits).map(str::to_string);
     }
     let name = path.display().to_string();
-    read_report(ReadReport::File(&name));
-    read_limited_text(path, MAX_FILE_BYTES).map_err(|m| read_error(&name, m))
+    limits.report(ReadReport::File(&name));
+    let (file, hint) = open_limited(path, MAX_FILE_BYTES).map_err(|m| read_error(&name, m))?;
+    read_chunks(file, MAX_FILE_BYTES, hint, true, limits)
+        .and_then(into_text)
+        .map_err(|m| read_error(&name, m))
 }
 
 /// Reads at most `limit` bytes of the file at `path`: a regular file larger than `limit` is
@@ -437,13 +378,13 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
 /// bytes (plus one chunk). The error is a message in words.
 pub fn read_limited(path: &Path, limit: u64) -> Result<Vec<u8>, String> {
     let (file, hint) = open_limited(path, limit)?;
-    read_chunks(file, limit, hint, false)
+    read_chunks(file, limit, hint, false, &ReadLimits::unlimited())
 }
 
 /// [`read_limited`], and the bytes must be text ([`read_checked`]).
 pub fn read_limited_text(path: &Path, limit: u64) -> Result<String, String> {
     let (file, hint) = open_limited(path, limit)?;
-    read_chunks(file, limit, hint, true).and_then(into_text)
+    read_chunks(file, limit, hint, true, &ReadLimits::unlimited()).and_then(into_text)
 }
 
 /// Opens `path`, refusing a regular file above `limit`; its size when it is a regular file.
@@ -469,7 +410,7 @@ pub const READ_CHUNK: usize = 1 << 16;
 /// no other anywhere, not even inside a string, and a table line is JSON). The error names the
 /// byte offset of the first bad byte. A stream of valid-looking text still stops at `limit`.
 pub fn read_checked(r: impl std::io::Read, limit: u64) -> Result<String, String> {
-    read_chunks(r, limit, None, true).and_then(into_text)
+    read_chunks(r, limit, None, true, &ReadLimits::unlimited()).and_then(into_text)
 }
 
 /// The bytes of `r`, at most `limit` (`size`: the expected length, to allocate once); with
@@ -480,6 +421,7 @@ fn read_chunks(
     limit: u64,
     size: Option<u64>,
     text: bool,
+    limits: &ReadLimits,
 ) -> Result<Vec<u8>, String> {
     let mut bytes: Vec<u8> = Vec::new();
     if let Some(n) = size {
@@ -492,14 +434,14 @@ fn read_chunks(
     // Bytes before `valid` are known to be UTF-8 (a sequence may straddle two chunks).
     let mut valid = 0;
     for k in 0u64.. {
-        // The reading deadline ([`set_read_deadline`]), looked at every 1 MiB.
+        // The reading deadline ([`ReadLimits`]), looked at every 1 MiB.
         if k % 16 == 0 {
-            read_report(ReadReport::Read {
+            limits.report(ReadReport::Read {
                 done: bytes.len() as u64,
                 total: size,
             });
         }
-        if k % 16 == 0 && read_expired() {
+        if k % 16 == 0 && limits.expired() {
             let of = size
                 .map(|n| format!(" of {}", grouped(n)))
                 .unwrap_or_default();
@@ -579,7 +521,7 @@ fn into_text(bytes: Vec<u8>) -> Result<String, String> {
     String::from_utf8(bytes).map_err(|e| format!("not UTF-8 text: {e}"))
 }
 
-/// The error message of a read stopped by the deadline ([`set_read_deadline`]): it starts
+/// The error message of a read stopped by the deadline ([`ReadLimits`]): it starts
 /// with this (the rest says how far it got), so that [`read_limited`]'s callers can tell it
 /// from an input error.
 pub const OUT_OF_TIME: &str = "stopped at the time limit: ";
@@ -593,17 +535,13 @@ fn read_error(name: &str, m: String) -> TheoryError {
     }
 }
 
-/// Standard input as UTF-8 text, read once per process (with the size limit of a file, checked
-/// as it is read: [`read_checked`]).
-fn read_stdin() -> Result<String, TheoryError> {
-    stdin_text().map(str::to_string)
-}
-
 /// The text of standard input, read once per process and kept ([`read_checked`], with the
 /// limit of a file); an error if it was streamed instead ([`take_stdin_stream`]).
-pub(crate) fn stdin_text() -> Result<&'static str, TheoryError> {
-    read_report(ReadReport::File(STDIN_NAME));
-    match STDIN_TEXT.get_or_init(|| read_checked(std::io::stdin().lock(), MAX_FILE_BYTES)) {
+pub(crate) fn stdin_text(limits: &ReadLimits) -> Result<&'static str, TheoryError> {
+    limits.report(ReadReport::File(STDIN_NAME));
+    match STDIN_TEXT.get_or_init(|| {
+        read_chunks(std::io::stdin().lock(), MAX_FILE_BYTES, None, true, limits).and_then(into_text)
+    }) {
         Ok(t) => Ok(t),
         Err(m) => Err(read_error(STDIN_NAME, m.clone())),
     }
@@ -626,7 +564,18 @@ pub(crate) fn take_stdin_stream() -> Option<std::io::StdinLock<'static>> {
 
 /// Parses a theory file from text (`file` names it in errors) with the given kinds.
 pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    let doc = Doc::parse(text, Some(ROOT_KEYS)).map_err(|e| e.in_file(file))?;
+    parse_str_within(text, file, kinds, &crate::budget::Budget::unlimited())
+}
+
+/// [`parse_str`] within `budget` (as [`load_file_within`]).
+pub fn parse_str_within(
+    text: &str,
+    file: &str,
+    kinds: &Kinds,
+    budget: &crate::budget::Budget,
+) -> Result<Theory, TheoryError> {
+    let doc =
+        Doc::parse_with(text, Some(ROOT_KEYS), budget.read_limits()).map_err(|e| e.in_file(file))?;
     parse_doc(&doc, file, kinds)
 }
 
@@ -635,7 +584,7 @@ const ROOT_KEYS: &[&str] = &["catcheck", "description", "entries"];
 
 /// Resolves a document read by [`Doc::parse`].
 fn parse_doc(doc: &Doc, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    read_report(ReadReport::Entries);
+    doc.limits().report(ReadReport::Entries);
     parse_value(doc, kinds)
         .map(|entries| Theory {
             file: file.to_string(),
@@ -1031,12 +980,12 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
             Ok(())
         })
     })?;
-    // The closure looks at the reading deadline ([`set_read_deadline`]) as it goes.
+    // The closure looks at the reading deadline ([`ReadLimits`]) as it goes.
     let mut p = Preorder::from_relation_u32_with_stop(
         index.len(),
         &edges,
         crate::core::thin::DEFAULT_MAX_CLOSURE_BITS,
-        &mut read_expired,
+        &mut || node.value.limits().expired(),
     )
     .map_err(|e| match e {
         crate::core::ThinError::Stopped { .. }
@@ -1088,12 +1037,12 @@ fn indexing_stopped(node: Node<'_>, what: &str, done: usize, of: usize) -> Theor
 }
 
 /// The index of a category's object names (a repeated name resolves to its first), for the
-/// entry at `node`, on the reading clock ([`read_tick`]).
+/// entry at `node`, on the reading clock ([`ReadLimits::tick`]).
 fn object_index(node: Node<'_>, c: CategoryRef<'_>) -> Result<NameIndex, TheoryError> {
     let n = c.n_objects();
     let mut ix = NameIndex::with_capacity(n);
     for i in 0..n {
-        if read_tick() {
+        if node.value.limits().tick() {
             return Err(indexing_stopped(node, "objects", i, n));
         }
         ix.push(&c.object_name(oid(i)));
@@ -1107,7 +1056,7 @@ fn arrow_index(node: Node<'_>, c: &FiniteCategory) -> Result<NameIndex, TheoryEr
     let n = c.n_arrows();
     let mut ix = NameIndex::with_capacity(n);
     for (i, a) in c.arrows().enumerate() {
-        if read_tick() {
+        if node.value.limits().tick() {
             return Err(indexing_stopped(node, "arrows", i, n));
         }
         ix.push(&c.arrow_name(a));

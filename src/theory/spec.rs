@@ -2,7 +2,8 @@
 //! a theory file), `FILE` alone when the file holds exactly one category, or a composition-table
 //! file with `--format table` (`FILE:K` picks line K; a file of one line needs no `:K`).
 
-use super::{input_name, load_file, table, ErrorKind, Kinds, Theory, TheoryError};
+use super::{input_name, load_file_within, table, ErrorKind, Kinds, Theory, TheoryError};
+use crate::budget::Budget;
 use crate::core::AnyCategory;
 use std::path::Path;
 
@@ -26,8 +27,17 @@ pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
 /// The category of a theory file entry named by `spec` (`FILE#name` or `FILE`), read with
 /// `kinds`.
 pub fn resolve_theory(spec: &str, kinds: &Kinds) -> Result<(NamedCategory, Theory), TheoryError> {
+    resolve_theory_within(spec, kinds, &Budget::unlimited())
+}
+
+/// [`resolve_theory`], read within `budget` ([`super::load_file_within`]).
+pub fn resolve_theory_within(
+    spec: &str,
+    kinds: &Kinds,
+    budget: &Budget,
+) -> Result<(NamedCategory, Theory), TheoryError> {
     let (file, name) = split_entry(spec);
-    let theory = load_file(Path::new(file), kinds)?;
+    let theory = load_file_within(Path::new(file), kinds, budget)?;
     let named = resolve_in(&theory, file, name)?;
     Ok((named, theory))
 }
@@ -36,8 +46,17 @@ pub fn resolve_theory(spec: &str, kinds: &Kinds) -> Result<(NamedCategory, Theor
 /// (the rest of the theory is dropped): for a large thin category the copy of its closure is
 /// most of the time spent after reading.
 pub fn resolve_theory_owned(spec: &str, kinds: &Kinds) -> Result<NamedCategory, TheoryError> {
+    resolve_theory_owned_within(spec, kinds, &Budget::unlimited())
+}
+
+/// [`resolve_theory_owned`], read within `budget` ([`super::load_file_within`]).
+pub fn resolve_theory_owned_within(
+    spec: &str,
+    kinds: &Kinds,
+    budget: &Budget,
+) -> Result<NamedCategory, TheoryError> {
     let (file, name) = split_entry(spec);
-    let mut theory = load_file(Path::new(file), kinds)?;
+    let mut theory = load_file_within(Path::new(file), kinds, budget)?;
     // Resolved first (the messages and checks of `resolve_in`), on a view of the entry.
     let name = match name {
         Some(n) => n.to_string(),
@@ -123,6 +142,12 @@ fn names(t: &Theory) -> String {
 
 /// The category of a table file line named by `spec` (`FILE:K` or `FILE`).
 pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
+    resolve_table_within(spec, &Budget::unlimited())
+}
+
+/// [`resolve_table`] within `budget`: its deadline and stop flag stop the reading of the line.
+pub fn resolve_table_within(spec: &str, budget: &Budget) -> Result<NamedCategory, TheoryError> {
+    let limits = budget.read_limits();
     let (file, line) = match spec.rsplit_once(':') {
         Some((f, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()) => (f, Some(k)),
         _ => (spec, None),
@@ -132,14 +157,14 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
     // Line by line (at most one line held): a file up to line K, or to its second table.
     // Standard input is read whole once instead, so that `-:1` and `-:2` can both be named.
     let mut reader = if super::is_stdin(Path::new(file)) {
-        let text = super::stdin_text()?;
+        let text = super::stdin_text(&limits)?;
         table::LineReader::new(
             Box::new(text.as_bytes()) as Box<dyn std::io::BufRead>,
             &shown,
             super::MAX_FILE_BYTES,
         )
     } else {
-        table::line_reader(Path::new(file))?
+        table::line_reader_with(Path::new(file), &limits)?
     };
     let (k, l) = match line {
         Some(k) => {
@@ -199,7 +224,7 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
         }
     };
     let loc = format!("line {k}");
-    let m = table::parse_matrix(&l, &loc).map_err(|mut e| {
+    let m = table::parse_matrix_with(&l, &loc, &limits).map_err(|mut e| {
         e.file = shown.clone();
         e
     })?;

@@ -50,9 +50,19 @@ enum Stop {
 /// [`MAX_TABLE_ARROWS`] rows or a row more than [`MAX_TABLE_ARROWS`] entries, so memory stays
 /// within about 8 bytes per cell of a table within the limit.
 pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, TheoryError> {
+    parse_matrix_with(line, location, &super::ReadLimits::unlimited())
+}
+
+/// [`parse_matrix`] within `limits`: its deadline and stop flag are looked at every row (an
+/// [`ErrorKind::OutOfTime`] error naming the row).
+pub fn parse_matrix_with(
+    line: &str,
+    location: &str,
+    limits: &super::ReadLimits,
+) -> Result<Vec<Vec<usize>>, TheoryError> {
     let mut stop = None;
     let mut de = serde_json::Deserializer::from_str(line);
-    let read = serde::de::DeserializeSeed::deserialize(Rows(&mut stop), &mut de)
+    let read = serde::de::DeserializeSeed::deserialize(Rows(&mut stop, limits), &mut de)
         .and_then(|rows| de.end().map(|()| rows));
     let rows = match (read, stop) {
         (_, Some(Stop::OutOfTime(i))) => {
@@ -132,7 +142,7 @@ pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, Theor
 }
 
 /// The typed reader of a table line: a list of [`Row`]s.
-struct Rows<'s>(&'s mut Option<Stop>);
+struct Rows<'s>(&'s mut Option<Stop>, &'s super::ReadLimits);
 
 impl<'de> serde::de::DeserializeSeed<'de> for Rows<'_> {
     type Value = Vec<Row>;
@@ -157,7 +167,7 @@ impl<'de> serde::de::Visitor<'de> for Rows<'_> {
             if rows.len() > MAX_TABLE_ARROWS {
                 return Err(refuse(self.0, Stop::TooManyRows));
             }
-            if super::read_expired() {
+            if self.1.expired() {
                 return Err(refuse(self.0, Stop::OutOfTime(rows.len())));
             }
             match seq.next_element_seed(RowSeed(rows.len(), &mut *self.0))? {
@@ -565,19 +575,35 @@ pub fn file_lines(path: &std::path::Path) -> Result<Lines, TheoryError> {
     Ok(Box::new(line_reader(path)?))
 }
 
+/// [`file_lines`], telling the read observer of `budget` that the file is read.
+pub fn file_lines_within(
+    path: &std::path::Path,
+    budget: &crate::budget::Budget,
+) -> Result<Lines, TheoryError> {
+    Ok(Box::new(line_reader_with(path, &budget.read_limits())?))
+}
+
 /// A line iterator of the table file at `path` (see [`file_lines`]).
 pub fn line_reader(
     path: &std::path::Path,
 ) -> Result<LineReader<Box<dyn std::io::BufRead>>, TheoryError> {
+    line_reader_with(path, &super::ReadLimits::unlimited())
+}
+
+/// [`line_reader`] within `limits` (its read observer hears that the file is read).
+pub fn line_reader_with(
+    path: &std::path::Path,
+    limits: &super::ReadLimits,
+) -> Result<LineReader<Box<dyn std::io::BufRead>>, TheoryError> {
     if super::is_stdin(path) {
         let r: Box<dyn std::io::BufRead> = match super::take_stdin_stream() {
             Some(lock) => Box::new(lock),
-            None => Box::new(super::stdin_text()?.as_bytes()),
+            None => Box::new(super::stdin_text(limits)?.as_bytes()),
         };
         return Ok(LineReader::new(r, super::STDIN_NAME, super::MAX_FILE_BYTES));
     }
     let name = path.display().to_string();
-    super::read_report(super::ReadReport::File(&name));
+    limits.report(super::ReadReport::File(&name));
     let io = |m: String| TheoryError::of(ErrorKind::Io, &name, "", m);
     let file = std::fs::File::open(path).map_err(|e| io(format!("cannot read: {e}")))?;
     let meta = file
@@ -604,22 +630,21 @@ mod tests {
     use std::sync::Arc;
 
     #[test]
-    fn the_stop_flag_of_the_thread_stops_the_reading() {
+    fn the_stop_flag_of_the_budget_stops_the_reading() {
         let line = "[[0, 1], [1, 0]]";
         let flag = Arc::new(AtomicBool::new(false));
-        crate::budget::with_stop_flag(flag.clone(), || {
-            assert!(!crate::theory::read_expired());
-            assert_eq!(
-                parse_matrix(line, "t").unwrap(),
-                vec![vec![0, 1], vec![1, 0]]
-            );
-            flag.store(true, Ordering::Relaxed);
-            assert!(crate::theory::read_expired());
-            let e = parse_matrix(line, "t").unwrap_err();
-            assert_eq!(e.kind, crate::theory::ErrorKind::OutOfTime, "{e}");
-        });
-        // Removed after the call: the reading goes on as before.
-        assert!(!crate::theory::read_expired());
+        let b = crate::budget::Budget::unlimited().with_stop(flag.clone());
+        let limits = b.read_limits();
+        assert!(!limits.expired());
+        assert_eq!(
+            parse_matrix_with(line, "t", &limits).unwrap(),
+            vec![vec![0, 1], vec![1, 0]]
+        );
+        flag.store(true, Ordering::Relaxed);
+        assert!(limits.expired());
+        let e = parse_matrix_with(line, "t", &limits).unwrap_err();
+        assert_eq!(e.kind, crate::theory::ErrorKind::OutOfTime, "{e}");
+        // A read without the flag on the same thread goes on as before.
         assert!(parse_matrix(line, "t").is_ok());
     }
 }

@@ -41,6 +41,8 @@ pub struct Doc {
     strs: String,
     ends: Vec<u32>,
     nums: Vec<Number>,
+    /// The limits of the read that made it (the entries' readers look at them too).
+    limits: super::ReadLimits,
 }
 
 /// A value of a [`Doc`] (cheap to copy).
@@ -84,6 +86,11 @@ pub struct Object<'a> {
 }
 
 impl Doc {
+    /// The limits of the read that made this document ([`Doc::parse_with`]).
+    pub fn limits(&self) -> &super::ReadLimits {
+        &self.limits
+    }
+
     /// The root value.
     pub fn root(&self) -> Json<'_> {
         Json { doc: self, pos: 0 }
@@ -100,8 +107,22 @@ impl Doc {
     /// unknown root key ([`ErrorKind::Content`], at its path), a document too large for the
     /// layout ([`ErrorKind::Io`]).
     pub fn parse(text: &str, root_keys: Option<&[&str]>) -> Result<Doc, TheoryError> {
+        Doc::parse_with(text, root_keys, super::ReadLimits::unlimited())
+    }
+
+    /// [`Doc::parse`] within `limits`: its clock and stop flag are looked at every 1024 values
+    /// (an [`ErrorKind::OutOfTime`] error saying how far it got), and the document keeps them
+    /// for the readers of its entries ([`Doc::limits`]).
+    pub fn parse_with(
+        text: &str,
+        root_keys: Option<&[&str]>,
+        limits: super::ReadLimits,
+    ) -> Result<Doc, TheoryError> {
         let mut b = Builder {
-            doc: Doc::default(),
+            doc: Doc {
+                limits,
+                ..Doc::default()
+            },
             path: Vec::new(),
             err: None,
             root_keys,
@@ -128,6 +149,11 @@ impl Doc {
 }
 
 impl<'a> Json<'a> {
+    /// The limits of the read of its document ([`Doc::limits`]).
+    pub fn limits(&self) -> &'a super::ReadLimits {
+        &self.doc.limits
+    }
+
     fn word(&self) -> u32 {
         self.doc.tape[self.pos]
     }
@@ -354,7 +380,7 @@ struct Builder<'r> {
     err: Option<TheoryError>,
     root_keys: Option<&'r [&'r str]>,
     /// The text's address and length, and the offset of the last string seen in it: how far
-    /// parsing got, for a read stopped by the deadline ([`super::set_read_deadline`]).
+    /// parsing got, for a read stopped by the deadline ([`Doc::parse_with`]).
     text: (usize, usize),
     at: usize,
 }
@@ -397,12 +423,12 @@ impl Builder<'_> {
         if payload >= PAYLOAD_LIMIT || self.doc.tape.len() >= u32::MAX as usize - 2 {
             return Err(self.too_large());
         }
-        if super::read_step().is_multiple_of(1024) && {
-            super::read_report(super::ReadReport::Parsed {
+        if self.doc.limits.step().is_multiple_of(1024) && {
+            self.doc.limits.report(super::ReadReport::Parsed {
                 done: self.at as u64,
                 total: self.text.1 as u64,
             });
-            super::read_expired()
+            self.doc.limits.expired()
         } {
             let m = format!(
                 "parsed about {} of {} bytes",

@@ -114,7 +114,7 @@ pub fn kan_extension(
     for y in bt.objects() {
         let left = Budget {
             max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            deadline: budget.deadline,
+            ..budget.clone()
         };
         let undecided = |reason: String, budget: bool| KanAnswer::Undecided {
             at: y,
@@ -139,7 +139,7 @@ pub fn kan_extension(
         };
         let left = Budget {
             max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            deadline: budget.deadline,
+            ..budget.clone()
         };
         match explicit_limit(&comma.category, c, &d, side, &left)? {
             LimitAnswer::Exists(cone) => cones.push(cone),
