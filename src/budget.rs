@@ -233,7 +233,9 @@ impl Budget {
 
     /// Whether the stop flag is set.
     pub fn stopped(&self) -> bool {
-        self.stop.as_ref().is_some_and(|f| f.load(Ordering::Relaxed))
+        self.stop
+            .as_ref()
+            .is_some_and(|f| f.load(Ordering::Relaxed))
     }
 
     /// Whether a phase loop at iteration `i` must stop: [`Budget::expired`], read every

@@ -506,10 +506,18 @@ pub fn check_table(
 ) -> Result<TableCheck, CheckError> {
     let mut kept = Vec::new();
     let none = crate::theory::ReadLimits::unlimited();
-    let mut r = check_table_until(text, file, m, limit, &|| false, &none, &mut |v: &Verdict| {
-        kept.push(v.clone());
-        Ok::<(), CheckError>(())
-    })?;
+    let mut r = check_table_until(
+        text,
+        file,
+        m,
+        limit,
+        &|| false,
+        &none,
+        &mut |v: &Verdict| {
+            kept.push(v.clone());
+            Ok::<(), CheckError>(())
+        },
+    )?;
     r.verdicts = kept;
     Ok(r)
 }

@@ -28,19 +28,30 @@ fn a_stop_flag_in_the_value_stops_a_read_and_a_search() {
     let e = catcheck::theory::parse_str_within(&text, "d.json", &kinds, &stopped).unwrap_err();
     assert_eq!(e.kind, ErrorKind::OutOfTime, "{e}");
     // The same text on the same thread with another budget reads.
-    let t = catcheck::theory::parse_str_within(&text, "d.json", &kinds, &Budget::unlimited())
-        .unwrap();
+    let t =
+        catcheck::theory::parse_str_within(&text, "d.json", &kinds, &Budget::unlimited()).unwrap();
     assert_eq!(t.entries.len(), 1);
     // A search: Z3 → Z3 has 3 functors; with the flag set it stops at its first clock read.
     let z3 = catcheck::construct::cyclic_group(3);
-    let all = search(&z3, &z3, &Constraints::default(), &Budget::unlimited(), |_| true).unwrap();
+    let all = search(
+        &z3,
+        &z3,
+        &Constraints::default(),
+        &Budget::unlimited(),
+        |_| true,
+    )
+    .unwrap();
     assert_eq!(all.completion, Completion::Complete);
     let big = catcheck::construct::cyclic_group(64);
     let s = search(&big, &big, &Constraints::default(), &stopped, |_| true).unwrap();
     assert_eq!(s.completion, Completion::OutOfBudget, "{s:?}");
     flag.store(false, Ordering::Relaxed);
     let s = search(&z3, &z3, &Constraints::default(), &stopped, |_| true).unwrap();
-    assert_eq!(s.completion, Completion::Complete, "the flag cleared: {s:?}");
+    assert_eq!(
+        s.completion,
+        Completion::Complete,
+        "the flag cleared: {s:?}"
+    );
 }
 
 #[test]
@@ -55,7 +66,8 @@ fn two_reads_on_one_thread_keep_their_own_deadlines_and_observers() {
     let e = catcheck::theory::parse_str_within(&text, "d.json", &kinds, &past).unwrap_err();
     assert_eq!(e.kind, ErrorKind::OutOfTime, "{e}");
     assert!(
-        past.name_limit(&e.message).ends_with("stopped by the time limit (--timeout 0 s)"),
+        past.name_limit(&e.message)
+            .ends_with("stopped by the time limit (--timeout 0 s)"),
         "{}",
         past.name_limit(&e.message)
     );
@@ -63,5 +75,9 @@ fn two_reads_on_one_thread_keep_their_own_deadlines_and_observers() {
     assert!(heard_past > 0, "the observer of the first read heard it");
     // The second read, on the same thread, has a deadline an hour away and no observer.
     assert!(catcheck::theory::parse_str_within(&text, "d.json", &kinds, &late).is_ok());
-    assert_eq!(*heard.lock().unwrap(), heard_past, "and did not hear the second");
+    assert_eq!(
+        *heard.lock().unwrap(),
+        heard_past,
+        "and did not hear the second"
+    );
 }

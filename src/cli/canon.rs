@@ -280,8 +280,12 @@ fn one(
         }
         Outcome::Budget(nodes) => {
             raise(status, super::EXIT_UNDECIDED);
+            let max = a
+                .budget
+                .max_nodes
+                .unwrap_or(catcheck::canon::DEFAULT_MAX_NODES);
             let msg = format!(
-                "undecided: the canonical search stopped after {nodes} tree nodes (the budget)"
+                "undecided: the canonical search stopped after {nodes} tree nodes (the node budget, --max-nodes {max})"
             );
             if a.json {
                 super::print_json(

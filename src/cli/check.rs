@@ -183,7 +183,11 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
     let file = theory::input_name(&a.file);
     match a.format {
         Format::Theory => {
-            let t = match theory::load_file_within(&a.file, &mob::kinds(&MobOptions::default()), &budget) {
+            let t = match theory::load_file_within(
+                &a.file,
+                &mob::kinds(&MobOptions::default()),
+                &budget,
+            ) {
                 Ok(t) => t,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };

@@ -182,8 +182,8 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
             .map_err(|e| CliError(format!("--timeout: {e}")))?;
         Some(std::time::Instant::now() + d)
     };
-    let budget = super::watch::observed(catcheck::budget::Budget::unlimited())
-        .with_deadline(deadline);
+    let budget =
+        super::watch::observed(catcheck::budget::Budget::unlimited()).with_deadline(deadline);
     let read = budget.read_limits();
     let mut parts = Vec::new();
     for (i, f) in m.files.iter().enumerate() {

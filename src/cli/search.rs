@@ -46,8 +46,7 @@ use std::path::Path;
 const SHOW: usize = 6;
 
 /// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
-/// input is read: the reading deadline of this thread is its deadline
-/// ([`super::check::start_budget`]).
+/// input is read: the readers are handed it too ([`super::check::start_budget`]).
 pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     super::check::start_budget(b.timeout, b.max_nodes)
 }
@@ -591,7 +590,10 @@ pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
                 out["reason"] = json!(if hit_limit {
                     format!("stopped at --limit {limit}")
                 } else {
-                    bud.name_limit(&format!("search budget exhausted after {} nodes", stats.nodes))
+                    bud.name_limit(&format!(
+                        "search budget exhausted after {} nodes",
+                        stats.nodes
+                    ))
                 });
             }
         }

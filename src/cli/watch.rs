@@ -225,7 +225,9 @@ impl Drop for Watch {
 /// own.
 pub(super) fn observed(budget: Budget) -> Budget {
     budget
-        .with_observer(Some(Arc::new(|r: Report<'_>| with_current(|s| s.report(r)))))
+        .with_observer(Some(Arc::new(|r: Report<'_>| {
+            with_current(|s| s.report(r))
+        })))
         .with_read_observer(Some(Arc::new(|r: ReadReport<'_>| {
             with_current(|s| s.read(r))
         })))

@@ -209,8 +209,8 @@ pub fn count_within(
         for mask in 0u32..(1 << arrows) {
             if mask.count_ones() as usize == objects {
                 let ids: Vec<usize> = (0..arrows).filter(|&a| mask >> a & 1 == 1).collect();
-                let (found, n) =
-                    Counter::new(arrows, ids, how.kernel_check, budget.clone(), nodes).run(objects)?;
+                let (found, n) = Counter::new(arrows, ids, how.kernel_check, budget.clone(), nodes)
+                    .run(objects)?;
                 nodes = n;
                 total += found as u128;
             }

@@ -108,8 +108,7 @@ fn mix(mut x: u64) -> u64 {
 
 /// Whether the deadline (or the stop flag) has been reached, ignoring the node limit.
 fn clock_out(budget: &Budget) -> bool {
-    budget.clock_only()
-    .exhausted(0)
+    budget.clock_only().exhausted(0)
 }
 
 fn a_id(i: u32) -> ArrowId {

@@ -314,7 +314,9 @@ fn skeleton_from(
             progress: "not started (the skeleton and its retraction were built)".into(),
         });
     }
-    meter.budget().report(Report::Phase("kernel check of the equivalence"));
+    meter
+        .budget()
+        .report(Report::Phase("kernel check of the equivalence"));
     match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
         Err(s) => {
             return Err(SkeletonStopped {

@@ -355,7 +355,10 @@ pub fn read_text(path: &Path) -> Result<String, TheoryError> {
 /// [`read_text`] within `budget`: its deadline and stop flag are looked at every 1 MiB (an
 /// [`ErrorKind::OutOfTime`] error saying how far it got), and its read observer hears how far
 /// it got.
-pub fn read_text_within(path: &Path, budget: &crate::budget::Budget) -> Result<String, TheoryError> {
+pub fn read_text_within(
+    path: &Path,
+    budget: &crate::budget::Budget,
+) -> Result<String, TheoryError> {
     read_text_with(path, &budget.read_limits())
 }
 
@@ -574,8 +577,8 @@ pub fn parse_str_within(
     kinds: &Kinds,
     budget: &crate::budget::Budget,
 ) -> Result<Theory, TheoryError> {
-    let doc =
-        Doc::parse_with(text, Some(ROOT_KEYS), budget.read_limits()).map_err(|e| e.in_file(file))?;
+    let doc = Doc::parse_with(text, Some(ROOT_KEYS), budget.read_limits())
+        .map_err(|e| e.in_file(file))?;
     parse_doc(&doc, file, kinds)
 }
 
