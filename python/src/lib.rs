@@ -772,7 +772,8 @@ fn find_functor<'py>(
 #[pyfunction]
 fn is_isomorphic(py: Python<'_>, a: &PyCategory, b: &PyCategory) -> PyResult<bool> {
     let d = interruptible(py, |stop| {
-        any_isomorphism(&a.inner, &b.inner, &Budget::unlimited().with_stop(stop)).map(|x| x.decision)
+        any_isomorphism(&a.inner, &b.inner, &Budget::unlimited().with_stop(stop))
+            .map(|x| x.decision)
     })?
     .map_err(error)?;
     d.as_bool().ok_or_else(interrupted)
@@ -792,7 +793,12 @@ fn equivalence<'py>(
     b: &PyCategory,
 ) -> PyResult<Bound<'py, PyAny>> {
     let cmp = interruptible(py, |stop| {
-        compare(&a.inner, &b.inner, None, &Budget::unlimited().with_stop(stop))
+        compare(
+            &a.inner,
+            &b.inner,
+            None,
+            &Budget::unlimited().with_stop(stop),
+        )
     })?
     .map_err(error)?;
     let (eq, iso) = (&cmp.equivalence.decision, &cmp.isomorphism);
@@ -1134,9 +1140,7 @@ fn robot_json<'py>(
     file: &str,
     name: Option<&str>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    let ans = interruptible(py, |stop| {
-        robot_worker(None, Some(text), file, name, &stop)
-    })??;
+    let ans = interruptible(py, |stop| robot_worker(None, Some(text), file, name, &stop))??;
     robot_doc(py, &ans)
 }
 
