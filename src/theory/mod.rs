@@ -66,7 +66,7 @@ pub use crate::budget::ReadObserver;
 
 /// The limits of one read ([`crate::budget::Budget::read_limits`]): the readers
 /// ([`read_text_within`], [`tape::Doc::parse_with`], the entries' arrays,
-/// [`table::parse_matrix_within`]) look at its clock and stop flag as they go and stop with an
+/// [`table::parse_matrix_with`]) look at its clock and stop flag as they go and stop with an
 /// [`ErrorKind::OutOfTime`] error saying how far they got, and tell its read observer how far
 /// they got when they look (every 1 MiB read, every 1024 values parsed), so that it costs
 /// about as much.
