@@ -9,7 +9,8 @@ use super::{CliError, EXIT_UNDECIDED};
 use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::Checked;
 use catcheck::search::Budget;
-use catcheck::theory::spec::{resolve_in, resolve_table, NamedCategory};
+use catcheck::mob::MobOptions;
+use catcheck::theory::spec::{resolve_in, resolve_table_within, NamedCategory};
 use catcheck::theory::Theory;
 use serde_json::{Map, Value};
 use std::path::Path;
@@ -69,7 +70,7 @@ pub(super) fn finish_with(
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
         Err(Stop::Undecided(mut reason, phase)) => {
-            if !reason.contains("(--timeout ") {
+            if !catcheck::budget::names_a_limit(&reason) {
                 reason = format!("{reason}; stopped by {}", limit());
             }
             fields.insert("phase".into(), phase.into());
@@ -80,8 +81,7 @@ pub(super) fn finish_with(
 }
 
 /// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
-/// input is read: the reading deadline of this thread is its deadline
-/// ([`super::check::start_budget`]).
+/// input is read: the readers are handed it too ([`super::check::start_budget`]).
 pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
     super::check::start_budget(b.timeout, b.max_nodes)
 }
@@ -116,9 +116,9 @@ pub(super) fn read_fail(e: catcheck::theory::TheoryError, file: &str) -> Stop {
     }
 }
 
-/// Reads a theory file (its reading deadline set by [`budget`]).
-pub(super) fn load_theory(file: &str) -> Result<Theory, Stop> {
-    catcheck::mob::read::load_file(Path::new(file))
+/// Reads a theory file within `budget` ([`budget`]).
+pub(super) fn load_theory(file: &str, budget: &Budget) -> Result<Theory, Stop> {
+    catcheck::mob::read::load_file_within(Path::new(file), &MobOptions::default(), budget)
         .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
 }
 
@@ -130,19 +130,19 @@ pub(super) struct Loaded {
     pub(super) category: Checked,
 }
 
-/// Reads the category `spec` (not yet checked).
-pub(super) fn resolve(spec: &str, format: Format) -> Result<NamedCategory, Stop> {
+/// Reads the category `spec` (not yet checked) within `budget`.
+pub(super) fn resolve(spec: &str, format: Format, budget: &Budget) -> Result<NamedCategory, Stop> {
     let named = match format {
-        Format::Theory => catcheck::mob::read::resolve_theory_owned(spec),
-        Format::Table => resolve_table(spec),
+        Format::Theory => catcheck::mob::read::resolve_theory_owned_within(spec, budget),
+        Format::Table => resolve_table_within(spec, budget),
     };
     named.map_err(|e| read_fail(e, &spec_file(spec, format)))
 }
 
-/// Reads and checks the category `spec`, on the clock of `budget`: its reading deadline is
-/// set ([`budget`]) and the kernel's check asks it.
+/// Reads and checks the category `spec`, on the clock of `budget`: the reading and the
+/// kernel's check ask it.
 pub(super) fn load(spec: &str, format: Format, budget: &Budget) -> Result<Loaded, Stop> {
-    checked(resolve(spec, format)?, budget)
+    checked(resolve(spec, format, budget)?, budget)
 }
 
 /// A category of an already loaded theory, checked as [`load`] checks it.

@@ -6,7 +6,7 @@ use super::args::MobArgs;
 use super::load::Stop;
 use super::CliError;
 use catcheck::core::Category;
-use catcheck::mob::read::load_file_with;
+use catcheck::mob::read::load_file_within;
 use catcheck::mob::sizes::{mob_sizes, MobItem, MobSize};
 use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
 use catcheck::search::Budget;
@@ -143,9 +143,8 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
     // The clock starts here: reading, building, sizing and drawing all count.
     let timeout = super::args::timeout_duration(a.timeout)
         .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let budget = catcheck::search::Budget::new(None, Some(timeout));
     // Reading the theory file (and building its closures) looks at the same clock.
-    catcheck::theory::set_read_deadline(budget.deadline);
+    let budget = super::watch::observed(catcheck::search::Budget::new(None, Some(timeout)));
     match mob_run(&a, &budget) {
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
@@ -235,7 +234,7 @@ fn read_theory(a: &MobArgs, file: &str, budget: &Budget) -> Result<Theory, Stop>
     };
     // A progress line while the file is read (the Mob's own work has none of its own).
     let watch = super::watch::Watch::start("catcheck mob", a.json);
-    let loaded = load_file_with(Path::new(file), &opts);
+    let loaded = load_file_within(Path::new(file), &opts, budget);
     watch.finish();
     let theory = match loaded {
         Ok(t) => t,

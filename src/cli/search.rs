@@ -39,7 +39,7 @@ use catcheck::search::skeleton::Skeleton;
 use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
 use catcheck::search::{Budget, Completion, SearchError};
 use catcheck::theory::spec::split_entry;
-use catcheck::theory::{read_text, Body, FunctorMap, Theory};
+use catcheck::theory::{read_text_within, Body, FunctorMap, Theory};
 use serde::Serialize;
 use serde_json::{json, Map, Value};
 use std::collections::BTreeMap;
@@ -299,14 +299,14 @@ struct FunctorsFound {
 }
 
 /// A `--section-of` functor, read from its theory file.
-fn section_of(spec: &str) -> Result<FunctorMap, Stop> {
+fn section_of(spec: &str, bud: &Budget) -> Result<FunctorMap, Stop> {
     let (file, name) = split_entry(spec);
     let name = name.ok_or_else(|| {
         CliError(format!(
             "--section-of {spec:?}: expected FILE#NAME of a functor entry"
         ))
     })?;
-    let t = load_theory(file)?;
+    let t = load_theory(file, bud)?;
     let e = t
         .get(name)
         .ok_or_else(|| CliError(format!("--section-of: {file} has no entry named {name:?}")))?;
@@ -344,7 +344,11 @@ fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
         .iter()
         .map(|f| parse_fix(f, &src.category, &dst.category))
         .collect::<Result<Vec<_>, _>>()?;
-    let section = a.section_of.as_deref().map(section_of).transpose()?;
+    let section = a
+        .section_of
+        .as_deref()
+        .map(|s| section_of(s, &bud))
+        .transpose()?;
     let side = match (&src.category, &dst.category) {
         (Checked::Thin(p), Checked::Thin(q)) => Side::Thin(p.clone(), q.clone()),
         _ => Side::Explicit(
@@ -360,9 +364,9 @@ fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
     }
     let what = format!("{} → {}", src.label, dst.label);
     if a.json {
-        print_functors_json(a, mode, &src, &dst, &side, &found)?;
+        print_functors_json(a, mode, &src, &dst, &side, &found, &bud)?;
     } else {
-        print_functors_text(a, mode, &what, &side, &found)?;
+        print_functors_text(a, mode, &what, &side, &found, &bud)?;
     }
     Ok(if functors_undecided(a, mode, &found) {
         EXIT_UNDECIDED
@@ -585,19 +589,27 @@ fn functors_undecided(_a: &FunctorsArgs, mode: Mode, found: &FunctorsFound) -> b
 }
 
 /// Why the answer is not a whole one (a lower bound, or no functor), when it is not.
-fn functors_reason(a: &FunctorsArgs, mode: Mode, found: &FunctorsFound) -> Option<String> {
+/// An unfinished search's reason names the limit of `bud` that stopped it ([`Budget::name_limit`]).
+fn functors_reason(
+    a: &FunctorsArgs,
+    mode: Mode,
+    found: &FunctorsFound,
+    bud: &Budget,
+) -> Option<String> {
     let complete = functors_complete(mode, found);
     let nodes = found.nodes;
     match mode {
         Mode::Count | Mode::All if !complete => Some(if found.hit_limit {
             format!("stopped at --limit {}", a.limit.unwrap_or(u64::MAX))
         } else {
-            format!("search budget exhausted after {nodes} nodes")
+            bud.name_limit(&format!("search budget exhausted after {nodes} nodes"))
         }),
         Mode::First if found.found == 0 => Some(if complete {
             format!("exhausted search: no such functor ({nodes} nodes)")
         } else {
-            format!("search budget exhausted after {nodes} nodes without finding one")
+            bud.name_limit(&format!(
+                "search budget exhausted after {nodes} nodes without finding one"
+            ))
         }),
         _ => None,
     }
@@ -619,6 +631,7 @@ fn print_functors_json(
     dst: &Loaded,
     side: &Side,
     found: &FunctorsFound,
+    bud: &Budget,
 ) -> Result<(), CliError> {
     let complete = functors_complete(mode, found);
     let mut out = json!({
@@ -629,7 +642,7 @@ fn print_functors_json(
         "complete": complete,
         "nodes": found.nodes,
     });
-    let reason = functors_reason(a, mode, found);
+    let reason = functors_reason(a, mode, found, bud);
     match mode {
         Mode::Count | Mode::All => {
             out["count"] = json!(found.found.to_string());
@@ -656,9 +669,10 @@ fn print_functors_text(
     what: &str,
     side: &Side,
     found: &FunctorsFound,
+    bud: &Budget,
 ) -> Result<(), CliError> {
     let complete = functors_complete(mode, found);
-    let reason = functors_reason(a, mode, found).unwrap_or_default();
+    let reason = functors_reason(a, mode, found, bud).unwrap_or_default();
     let n = found.found;
     match (mode, &found.first) {
         (Mode::Count | Mode::All, _) if complete => outln!("{n} functors {what}"),
@@ -744,6 +758,15 @@ pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     finish("iso", a.json, a.budget.timeout, run)
 }
 
+/// `d` with its undecided reason naming the limit of `bud` that stopped it
+/// ([`Budget::name_limit`]), whatever the phase.
+fn limit_named<W>(d: Decision<W>, bud: &Budget) -> Decision<W> {
+    match d {
+        Decision::Undecided(why) => Decision::Undecided(bud.name_limit(&why)),
+        d => d,
+    }
+}
+
 fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     let bud = budget(&a.budget)?;
     let watch = Watch::start("catcheck iso", a.json);
@@ -751,7 +774,8 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     let r = load(&a.right, a.format, &bud)?;
     // The library reports its phases (invariants, colour refinement, search, re-check).
     super::watch::stage("search");
-    let ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
+    let mut ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
+    ans.decision = limit_named(ans.decision, &bud);
     watch.finish();
     if let (Decision::Yes(w), Some(path)) = (&ans.decision, &a.certificate) {
         write_json(path, &iso_certificate(&l.category, &r.category, w)?)?;
@@ -910,7 +934,7 @@ pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
 
 fn skeleton_run(a: &SkeletonArgs, budget: &Budget) -> Result<i32, Stop> {
     let watch = Watch::start("catcheck skeleton", a.json);
-    let named = resolve(&a.category, a.format)?;
+    let named = resolve(&a.category, a.format, budget)?;
     let c = checked_until(named, &super::check::kernel_stop(budget))?;
     // The library reports its phases (invertible arrows, skeleton table, ...).
     super::watch::stage("skeleton");
@@ -1080,7 +1104,7 @@ fn two_categories(
                 // Two entries of one file: read it once.
                 if let ((lf, Some(ln)), (rf, Some(rn))) = (split_entry(l), split_entry(r)) {
                     if lf == rf {
-                        let t = load_theory(lf)?;
+                        let t = load_theory(lf, bud)?;
                         return Ok((
                             load_in(&t, lf, Some(ln), bud)?,
                             load_in(&t, rf, Some(rn), bud)?,
@@ -1097,7 +1121,7 @@ fn two_categories(
                     CliError("with --format table, give two specs FILE:K FILE:L".into()).into(),
                 );
             }
-            let t = load_theory(file)?;
+            let t = load_theory(file, bud)?;
             let (l, r) = match (&a.left, &a.right) {
                 (Some(l), Some(r)) => (l.clone(), r.clone()),
                 (None, None) => {
@@ -1166,7 +1190,9 @@ fn equivalence_run(a: &EquivalenceArgs) -> Result<i32, Stop> {
     let (l, r, theory) = two_categories(a, &bud)?;
     let (name, cand) = candidate(&l, &r, theory.as_ref()).unzip();
     super::watch::stage("search");
-    let cmp = compare(&l.category, &r.category, cand, &bud).map_err(internal)?;
+    let mut cmp = compare(&l.category, &r.category, cand, &bud).map_err(internal)?;
+    cmp.equivalence.decision = limit_named(cmp.equivalence.decision, &bud);
+    cmp.isomorphism = limit_named(cmp.isomorphism, &bud);
     watch.finish();
     if let Decision::Yes(w) = &cmp.equivalence.decision {
         let thin = witness_kinds(w, &l.category, &r.category)?;
@@ -1389,9 +1415,9 @@ fn funcat_run(a: &FuncatArgs) -> Result<i32, Stop> {
     let fc = match fc {
         Ok(fc) => fc,
         Err(FuncatError::Undecided { what, so_far }) => {
-            let msg = format!(
+            let msg = bud.name_limit(&format!(
                 "undecided: the search budget ran out while {what} of Fun(A, B) ({so_far} so far)"
-            );
+            ));
             if a.json {
                 super::print_json(
                     "funcat",
@@ -1473,7 +1499,7 @@ fn verify_run(a: &VerifyArgs) -> Result<i32, Stop> {
     let budget = super::check::start_budget(a.timeout, None)?;
     let watch = Watch::start("catcheck verify", a.json);
     let file = catcheck::theory::input_name(&a.certificate);
-    let text = read_text(&a.certificate).map_err(|e| read_fail(e, &file))?;
+    let text = read_text_within(&a.certificate, &budget).map_err(|e| read_fail(e, &file))?;
     super::watch::stage(&format!("checking the certificate {file}"));
     let verdict = verify_cert(text, &clock(&budget));
     watch.finish();

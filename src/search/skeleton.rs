@@ -33,7 +33,7 @@
 //! assert_eq!(s.category.n_objects(), 1);
 //! ```
 
-use super::budget::{report, Budget, Report};
+use super::budget::{Budget, Report};
 use super::error::SearchError;
 use super::meter::Meter;
 use super::props::arrow_props_metered;
@@ -108,7 +108,7 @@ pub fn skeleton_within(
         phase,
         progress: format!("{} of {} {unit}", grouped(k), grouped(total)),
     };
-    report(Report::Phase("invertible arrows"));
+    budget.report(Report::Phase("invertible arrows"));
     let props = arrow_props_metered(c, &mut meter)
         .map_err(|k| of("invertible arrows", k as u64, m, "arrows"))?;
     skeleton_from(c, &props, &mut meter)
@@ -142,7 +142,7 @@ fn skeleton_from(
     props: &[super::props::ArrowProps],
     meter: &mut Meter<'_>,
 ) -> Step<Skeleton> {
-    report(Report::Phase("skeleton table"));
+    meter.budget().report(Report::Phase("skeleton table"));
     let cl = iso_classes(c, props);
     let (iso_to_rep, iso_from_rep) = tri!(isos_to_representatives(c, props, &cl, meter)?);
     let (built, table) = tri!(skeleton_table(c, &cl.reps, meter)?);
@@ -163,7 +163,7 @@ fn skeleton_from(
             progress: "not started (the skeleton and its retraction were built)".into(),
         });
     }
-    report(Report::Phase("kernel check of the equivalence"));
+    budget.report(Report::Phase("kernel check of the equivalence"));
     match check_equivalence_until(c, &sk, &witness, &|| budget.expired()) {
         Err(s) => {
             return Err(SkeletonStopped {
@@ -367,7 +367,7 @@ fn skeleton_table(
 
 /// The kernel's check of the skeleton's axioms, on `budget`'s clock.
 fn skeleton_axioms(sk: crate::core::FiniteCategory, budget: &Budget) -> Step<Category> {
-    report(Report::Phase("axioms of the skeleton"));
+    budget.report(Report::Phase("axioms of the skeleton"));
     let sk = match Category::check_until(sk, AssocMethod::Generators, 1, &|| budget.expired()) {
         Err(s) => {
             return Err(SkeletonStopped {
@@ -393,7 +393,7 @@ fn retraction(
 ) -> Step<EquivalenceWitness> {
     let m = c.n_arrows() as u64;
     // Retraction R and inclusion I.
-    report(Report::Phase("retraction"));
+    meter.budget().report(Report::Phase("retraction"));
     let mut r_arrows = Vec::with_capacity(c.n_arrows());
     for f in c.arrows() {
         if meter.spend(1) {

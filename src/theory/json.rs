@@ -6,7 +6,7 @@
 //! ([`crate::core::json`]).
 
 use super::tape::{Array, Json, Object};
-use super::TheoryError;
+use super::{ReadLimits, TheoryError};
 
 /// A JSON value and where it sits in the file.
 #[derive(Clone, Copy)]
@@ -14,6 +14,8 @@ pub struct Node<'a> {
     /// The value.
     pub value: Json<'a>,
     path: &'a str,
+    /// The limits of the read (the readers of big arrays look at them as they go).
+    limits: &'a ReadLimits,
 }
 
 /// The owned path of a node (kept separately so that child nodes can borrow it).
@@ -23,14 +25,27 @@ pub use crate::core::json::describe;
 pub(crate) use crate::core::json::push_key;
 
 impl<'a> Node<'a> {
-    /// The root node of a document.
-    pub fn root(value: Json<'a>) -> Self {
-        Node { value, path: "" }
+    /// The root node of a document, read within `limits`.
+    pub fn root(value: Json<'a>, limits: &'a ReadLimits) -> Self {
+        Node {
+            value,
+            path: "",
+            limits,
+        }
     }
 
-    /// A node with an explicit path.
-    pub fn with_path(value: Json<'a>, path: &'a str) -> Self {
-        Node { value, path }
+    /// A node below this one (in the same read) with an explicit path.
+    pub fn child(&self, value: Json<'a>, path: &'a str) -> Self {
+        Node {
+            value,
+            path,
+            limits: self.limits,
+        }
+    }
+
+    /// The limits of the read this node belongs to.
+    pub fn limits(&self) -> &'a ReadLimits {
+        self.limits
     }
 
     /// The path of this node (`(root)` for the document itself).
@@ -126,7 +141,7 @@ pub fn with_key<'a, T>(
         None => f(None),
         Some(v) => {
             let p = node.key_path(key);
-            f(Some(Node::with_path(v, &p)))
+            f(Some(node.child(v, &p)))
         }
     }
 }
@@ -150,7 +165,7 @@ pub fn each<'a>(
 ) -> Result<(), TheoryError> {
     for (i, v) in node.array()?.iter().enumerate() {
         let p = node.index_path(i);
-        if super::read_tick() {
+        if node.limits().tick() {
             return Err(TheoryError::of(
                 super::ErrorKind::OutOfTime,
                 "",
@@ -158,7 +173,7 @@ pub fn each<'a>(
                 "stopped here while building the entries (the file was read and parsed)",
             ));
         }
-        f(i, Node::with_path(v, &p))?;
+        f(i, node.child(v, &p))?;
     }
     Ok(())
 }
@@ -170,7 +185,7 @@ pub fn each_key<'a>(
 ) -> Result<(), TheoryError> {
     for (k, v) in node.object()?.iter() {
         let p = node.key_path(k);
-        if super::read_tick() {
+        if node.limits().tick() {
             return Err(TheoryError::of(
                 super::ErrorKind::OutOfTime,
                 "",
@@ -178,7 +193,7 @@ pub fn each_key<'a>(
                 "stopped here while building the entries (the file was read and parsed)",
             ));
         }
-        f(k, Node::with_path(v, &p))?;
+        f(k, node.child(v, &p))?;
     }
     Ok(())
 }
@@ -197,7 +212,7 @@ pub fn tuple<const K: usize>(
     let mut out = [0; K];
     for (i, (slot, x)) in out.iter_mut().zip(v.iter()).enumerate() {
         let p = node.index_path(i);
-        *slot = f(Node::with_path(x, &p))?;
+        *slot = f(node.child(x, &p))?;
     }
     Ok(out)
 }

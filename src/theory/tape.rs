@@ -1,43 +1,40 @@
 //! The theory reader's JSON: the kernel's one JSON reader ([`crate::core::json`]), with the
-//! options of a theory file and the reading hook of this thread.
+//! options of a theory file and the reading hook of one read.
 //!
 //! The document, its values and its strictness (a duplicate key refused at its first repeat,
 //! with its path; the keys of the root object limited to those of the format, refused before
 //! their value is read; the layout's size limits) are the kernel's, shared with the certificate
-//! verifier. This module maps its errors to [`TheoryError`]s and gives it [`ThreadHook`], the
-//! one place where the reader meets the reading deadline, the stop flag and the progress
-//! observer of this thread.
+//! verifier. This module maps its errors to [`TheoryError`]s and makes a read's [`ReadLimits`]
+//! its hook, the one place where the kernel's reader meets the deadline, the stop flag and the
+//! progress observer of the read (all passed in, none a thread-local).
 
-use super::{ErrorKind, ReadReport, TheoryError};
+use super::{ErrorKind, ReadLimits, ReadReport, TheoryError};
 use crate::core::json::{self, ParseOptions, ReadHook};
 
 pub use crate::core::json::{Array, Doc, Entries, Items, Json, Object, View as JsonRef};
 
-/// The reading hook of this thread: asks [`super::read_expired`] (the reading deadline and the
-/// stop flag) and tells [`super::read_report`] (the progress observer), every
-/// [`json::HOOK_EVERY`] values parsed.
-pub struct ThreadHook;
-
-impl ReadHook for ThreadHook {
+/// The reading hook of one read: the deadline and stop flag of its [`ReadLimits`] stop it, and its
+/// read observer hears how far the parsing got, every [`json::HOOK_EVERY`] values parsed.
+impl ReadHook for &ReadLimits {
     fn expired(&mut self) -> bool {
-        super::read_expired()
+        ReadLimits::expired(self)
     }
     fn parsed(&mut self, done: u64, total: u64) {
-        super::read_report(ReadReport::Parsed { done, total });
+        self.report(ReadReport::Parsed { done, total });
     }
 }
 
-/// Reads `text` into a [`Doc`], on this thread's hook ([`ThreadHook`]). `root_keys`, when
-/// given, are the only keys allowed in a root object: another key is refused before its value
-/// is read. Errors: malformed JSON ([`ErrorKind::Syntax`], at `line L, column C`), a duplicate
-/// key or an unknown root key ([`ErrorKind::Content`], at its path), a document too large for
-/// the layout ([`ErrorKind::Io`]), the deadline passed ([`ErrorKind::OutOfTime`], saying how
-/// far it got). The file is not named (the caller adds it).
+/// Reads `text` into a [`Doc`], without limits. `root_keys`, when given, are the only keys
+/// allowed in a root object: another key is refused before its value is read. Errors: malformed
+/// JSON ([`ErrorKind::Syntax`], at `line L, column C`), a duplicate key or an unknown root key
+/// ([`ErrorKind::Content`], at its path), a document too large for the layout
+/// ([`ErrorKind::Io`]). The file is not named (the caller adds it).
 pub fn parse(text: &str, root_keys: Option<&[&str]>) -> Result<Doc, TheoryError> {
-    parse_with(text, root_keys, &mut ThreadHook)
+    parse_with(text, root_keys, &mut &ReadLimits::unlimited())
 }
 
-/// [`parse`] on the given hook.
+/// [`parse`] on the given hook (a read's [`ReadLimits`]: the deadline passed or the stop flag
+/// set is an [`ErrorKind::OutOfTime`] error saying how far it got).
 pub fn parse_with(
     text: &str,
     root_keys: Option<&[&str]>,

@@ -164,7 +164,7 @@ fn pointwise(
     for y in bt.objects() {
         let left = Budget {
             max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            deadline: budget.deadline,
+            ..budget.clone()
         };
         let undecided = |reason: String, budget: bool| {
             ControlFlow::Break(KanAnswer::Undecided {
@@ -191,7 +191,7 @@ fn pointwise(
         };
         let left = Budget {
             max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            deadline: budget.deadline,
+            ..budget.clone()
         };
         match explicit_limit(&comma.category, c, &d, side, &left)? {
             LimitAnswer::Exists(cone) => cones.push(cone),
