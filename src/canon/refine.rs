@@ -316,7 +316,7 @@ mod tests {
                 &mut |f| cats.push(f.category().unwrap()),
             );
         }
-        cats.extend([cyclic_group(12), product_group(2, 6), product_group(4, 4)]);
+        cats.extend([cyclic_group(12).unwrap(), product_group(2, 6).unwrap(), product_group(4, 4).unwrap()]);
         let mut compared = 0;
         for c in &cats {
             let m = c.n_arrows();

@@ -26,6 +26,7 @@ mod cli {
 
 mod adjoint_explicit;
 mod bench_moved;
+mod budget_values;
 mod budgets;
 mod budgets_check;
 mod budgets_enum;
@@ -39,12 +40,15 @@ mod chart_legend;
 mod checked_api;
 mod cli_check;
 mod cli_conventions;
+mod cli_printers;
 mod clobber;
+mod constructors;
 #[allow(clippy::needless_range_loop)]
 mod core_props;
 mod count;
 mod count_bounds;
 mod doc_links;
+mod docs;
 mod enumerate;
 mod enumerate_split;
 mod fuzz_replay;
@@ -62,8 +66,10 @@ mod mob_cli;
 mod mob_generators;
 mod out_of_memory;
 mod progress;
+mod public_api;
 mod reader_limits;
 mod reader_memory;
+mod reader_snapshot;
 mod search;
 mod search_cli;
 #[cfg(unix)]

@@ -21,7 +21,7 @@
 //!   writes outside the repository).
 //!
 //! A heavy or ignored block must say so in the text just above it, naming this file
-//! (`tests/docs.rs`) and why; a session in any other fence (```` ```text ````, a bare fence) is an
+//! (`tests/it/docs.rs`) and why; a session in any other fence (```` ```text ````, a bare fence) is an
 //! error. So no block is skipped without a visible reason.
 
 use std::collections::BTreeSet;
@@ -33,7 +33,7 @@ const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
 
 /// This file, as the docs name it beside a block it does not run (if it moves, change this and
 /// the docs' sentences together).
-const THIS: &str = "tests/docs.rs";
+const THIS: &str = "tests/it/docs.rs";
 
 /// The files whose sessions are run.
 const FILES: &[&str] = &["README.md", "GUIDE.md"];
@@ -108,7 +108,7 @@ fn mode(file: &str, b: &Block) -> Result<Option<Mode>, String> {
         other if session => {
             return Err(format!(
                 "{file}:{}: a shell session in a ```{other} fence: make it ```console (run by \
-                 tests/docs.rs) or mark it ```console,heavy or ```console,ignore with the reason \
+                 tests/it/docs.rs) or mark it ```console,heavy or ```console,ignore with the reason \
                  in the text above it",
                 b.line
             ))
@@ -126,7 +126,7 @@ fn mode(file: &str, b: &Block) -> Result<Option<Mode>, String> {
         let para = b.before.trim_end().rsplit("\n\n").next().unwrap_or("");
         if !para.contains(THIS) {
             return Err(format!(
-                "{file}:{}: a ```{} block without a sentence just above it naming tests/docs.rs and \
+                "{file}:{}: a ```{} block without a sentence just above it naming tests/it/docs.rs and \
                  saying why it is not run",
                 b.line, b.info
             ));
@@ -328,7 +328,7 @@ fn the_matcher_keeps_its_promises() {
     let silent = blocks("Some text.\n\n```console,ignore\n$ catcheck check x\n```\n");
     assert!(mode("GUIDE.md", &silent[0]).is_err());
     let marked =
-        blocks("(`tests/docs.rs` does not run this: slow.)\n\n```console,ignore\n$ x\n```\n");
+        blocks("(`tests/it/docs.rs` does not run this: slow.)\n\n```console,ignore\n$ x\n```\n");
     assert_eq!(mode("GUIDE.md", &marked[0]), Ok(Some(Mode::Ignore)));
     let plain = blocks("```sh\ncargo build\n```\n");
     assert_eq!(mode("GUIDE.md", &plain[0]), Ok(None));

@@ -12,7 +12,7 @@
 //! category of the theory files, and of the same mutations of them.
 //!
 //! Regenerate (only when a change of behaviour is intended, and say so in the commit):
-//! `CATCHECK_UPDATE_SNAPSHOT=1 cargo test --release --test reader_snapshot`.
+//! `CATCHECK_UPDATE_SNAPSHOT=1 cargo test --release --test it reader_snapshot::`.
 
 use catcheck::core::certificate::read_entry;
 use catcheck::core::certificate::Claim;

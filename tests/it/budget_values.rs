@@ -32,7 +32,7 @@ fn a_stop_flag_in_the_value_stops_a_read_and_a_search() {
         catcheck::theory::parse_str_within(&text, "d.json", &kinds, &Budget::unlimited()).unwrap();
     assert_eq!(t.entries.len(), 1);
     // A search: Z3 → Z3 has 3 functors; with the flag set it stops at its first clock read.
-    let z3 = catcheck::construct::cyclic_group(3);
+    let z3 = catcheck::construct::cyclic_group(3).unwrap();
     let all = search(
         &z3,
         &z3,
@@ -42,7 +42,7 @@ fn a_stop_flag_in_the_value_stops_a_read_and_a_search() {
     )
     .unwrap();
     assert_eq!(all.completion, Completion::Complete);
-    let big = catcheck::construct::cyclic_group(64);
+    let big = catcheck::construct::cyclic_group(64).unwrap();
     let s = search(&big, &big, &Constraints::default(), &stopped, |_| true).unwrap();
     assert_eq!(s.completion, Completion::OutOfBudget, "{s:?}");
     flag.store(false, Ordering::Relaxed);

@@ -285,7 +285,7 @@ fn check(crate_name: &str, root: &str, list: &str) {
         .count();
     let _ = writeln!(
         text,
-        "# The public API of {crate_name}: {} items, {fns} functions. Checked by tests/public_api.rs;",
+        "# The public API of {crate_name}: {} items, {fns} functions. Checked by tests/it/public_api.rs;",
         api.len()
     );
     let _ = writeln!(
