@@ -171,10 +171,12 @@ pub struct JsonError {
 
 impl Doc {
     /// The root value.
+    #[inline]
     pub fn root(&self) -> Json<'_> {
         Json { doc: self, pos: 0 }
     }
 
+    #[inline]
     fn str_at(&self, i: usize) -> &str {
         let start = if i == 0 { 0 } else { self.ends[i - 1] as usize };
         &self.strs[start..self.ends[i] as usize]
@@ -221,19 +223,23 @@ impl Doc {
 }
 
 impl<'a> Json<'a> {
+    #[inline]
     fn word(&self) -> u32 {
         self.doc.tape[self.pos]
     }
 
+    #[inline]
     fn tag(&self) -> u32 {
         self.word() & 7
     }
 
+    #[inline]
     fn payload(&self) -> usize {
         (self.word() >> 3) as usize
     }
 
     /// The tape position just past this value.
+    #[inline]
     fn end(&self) -> usize {
         match self.tag() {
             ARR | OBJ => self.doc.tape[self.pos + 1] as usize,
@@ -242,6 +248,7 @@ impl<'a> Json<'a> {
     }
 
     /// What this value is.
+    #[inline]
     pub fn view(&self) -> View<'a> {
         let (doc, pos, len) = (self.doc, self.pos, self.payload());
         match self.tag() {
@@ -257,16 +264,19 @@ impl<'a> Json<'a> {
     }
 
     /// Whether it is `null`.
+    #[inline]
     pub fn is_null(&self) -> bool {
         self.tag() == NULL
     }
 
     /// Whether it is a number.
+    #[inline]
     pub fn is_number(&self) -> bool {
         matches!(self.tag(), INT | NUM)
     }
 
     /// It as a boolean, if it is one.
+    #[inline]
     pub fn as_bool(&self) -> Option<bool> {
         match self.tag() {
             FALSE => Some(false),
@@ -276,6 +286,7 @@ impl<'a> Json<'a> {
     }
 
     /// It as a non-negative integer that fits `u64`, if it is one.
+    #[inline]
     pub fn as_u64(&self) -> Option<u64> {
         match self.tag() {
             INT => Some(self.payload() as u64),
@@ -285,11 +296,13 @@ impl<'a> Json<'a> {
     }
 
     /// It as a string, if it is one.
+    #[inline]
     pub fn as_str(&self) -> Option<&'a str> {
         (self.tag() == STR).then(|| self.doc.str_at(self.payload()))
     }
 
     /// It as an array, if it is one.
+    #[inline]
     pub fn as_array(&self) -> Option<Array<'a>> {
         match self.view() {
             View::Array(a) => Some(a),
@@ -298,6 +311,7 @@ impl<'a> Json<'a> {
     }
 
     /// It as an object, if it is one.
+    #[inline]
     pub fn as_object(&self) -> Option<Object<'a>> {
         match self.view() {
             View::Object(o) => Some(o),
@@ -315,6 +329,7 @@ pub struct Items<'a> {
 
 impl<'a> Iterator for Items<'a> {
     type Item = Json<'a>;
+    #[inline]
     fn next(&mut self) -> Option<Json<'a>> {
         if self.left == 0 {
             return None;
@@ -327,6 +342,7 @@ impl<'a> Iterator for Items<'a> {
         self.next = v.end();
         Some(v)
     }
+    #[inline]
     fn size_hint(&self) -> (usize, Option<usize>) {
         (self.left, Some(self.left))
     }
@@ -336,16 +352,19 @@ impl ExactSizeIterator for Items<'_> {}
 
 impl<'a> Array<'a> {
     /// The number of elements.
+    #[inline]
     pub fn len(&self) -> usize {
         self.len
     }
 
     /// Whether it has no element.
+    #[inline]
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// The elements in order.
+    #[inline]
     pub fn iter(&self) -> Items<'a> {
         Items {
             doc: self.doc,
@@ -355,6 +374,7 @@ impl<'a> Array<'a> {
     }
 
     /// The element `i` (O(i): the elements before it are skipped).
+    #[inline]
     pub fn get(&self, i: usize) -> Option<Json<'a>> {
         self.iter().nth(i)
     }
@@ -369,6 +389,7 @@ pub struct Entries<'a> {
 
 impl<'a> Iterator for Entries<'a> {
     type Item = (&'a str, Json<'a>);
+    #[inline]
     fn next(&mut self) -> Option<Self::Item> {
         if self.left == 0 {
             return None;
@@ -385,6 +406,7 @@ impl<'a> Iterator for Entries<'a> {
         self.next = value.end();
         Some((key.as_str().unwrap_or_default(), value))
     }
+    #[inline]
     fn size_hint(&self) -> (usize, Option<usize>) {
         (self.left, Some(self.left))
     }
@@ -394,16 +416,19 @@ impl ExactSizeIterator for Entries<'_> {}
 
 impl<'a> Object<'a> {
     /// The number of keys.
+    #[inline]
     pub fn len(&self) -> usize {
         self.len
     }
 
     /// Whether it has no key.
+    #[inline]
     pub fn is_empty(&self) -> bool {
         self.len == 0
     }
 
     /// The keys and values in file order.
+    #[inline]
     pub fn iter(&self) -> Entries<'a> {
         Entries {
             doc: self.doc,
@@ -413,16 +438,19 @@ impl<'a> Object<'a> {
     }
 
     /// The keys in file order.
+    #[inline]
     pub fn keys(&self) -> impl Iterator<Item = &'a str> {
         self.iter().map(|(k, _)| k)
     }
 
     /// The value at `key` (keys are unique: the reader refuses duplicates).
+    #[inline]
     pub fn get(&self, key: &str) -> Option<Json<'a>> {
         self.iter().find(|(k, _)| *k == key).map(|(_, v)| v)
     }
 
     /// Whether `key` is present.
+    #[inline]
     pub fn contains_key(&self, key: &str) -> bool {
         self.get(key).is_some()
     }
