@@ -119,12 +119,14 @@ pub fn n_colours(col: &[u32]) -> usize {
 }
 
 /// Refines `col` to the coarsest stable colouring below it (in place).
+// The public signature of before (a `&mut Vec`), though a slice is all it needs now.
+#[allow(clippy::ptr_arg)]
 pub fn refine(c: &Category, col: &mut Vec<u32>) {
     refine_table(c, col)
 }
 
 /// [`refine`] on the table (the search's nodes hold the table of a checked category).
-pub(crate) fn refine_table(c: &FiniteCategory, col: &mut Vec<u32>) {
+pub(crate) fn refine_table(c: &FiniteCategory, col: &mut [u32]) {
     let budget = Budget::unlimited();
     let _ = refine_metered(c, col, &mut Meter::new(&budget));
 }
@@ -138,7 +140,7 @@ pub(crate) fn refine_table(c: &FiniteCategory, col: &mut Vec<u32>) {
 /// those of [`rank`] on the signatures as vectors (lexicographic order, a prefix first).
 pub(crate) fn refine_metered(
     c: &FiniteCategory,
-    col: &mut Vec<u32>,
+    col: &mut [u32],
     meter: &mut Meter<'_>,
 ) -> Result<(), Stopped> {
     let mut k = n_colours(col);
