@@ -228,16 +228,23 @@ fn an_invalid_entry_wins_over_a_budget_that_runs_out_later() {
 fn a_table_file_of_a_million_lines_is_checked_without_keeping_its_verdicts() {
     // 1,000,000 lines `[[0]]` (6 MB): `check --format table` printed each verdict as it came
     // but also kept all of them (a `Verdict` a line), 302 MB at its peak; now it keeps their
-    // count (5 MB), and the heap budget of 2 MiB is a third of the file.
+    // count (5 MB), and the heap budget of 2 MiB is a third of the file. By default 300,000
+    // lines (the old code's verdicts, about 90 MB, are still 45 times the budget; the run took
+    // 132 s of the test suite at load 14 with a million); a million with `CATCHECK_HEAVY=1`.
+    let n: usize = if std::env::var("CATCHECK_HEAVY").is_ok_and(|v| v == "1") {
+        1_000_000
+    } else {
+        300_000
+    };
     let d = fresh_dir("rmem-verdicts");
-    let p = many_tables(&d, 1_000_000);
+    let p = many_tables(&d, n);
     let ps = p.to_str().unwrap();
     let args = ["--max-memory", "2M", "check", "--format", "table", ps];
     let (code, out, err) = run(bin(), &args);
     assert_eq!(code, 0, "{}{err}", &out[out.len().saturating_sub(2000)..]);
-    assert_eq!(out.lines().count(), 1_000_000, "{err}");
+    assert_eq!(out.lines().count(), n, "{err}");
     assert!(
-        out.ends_with(":1000000: category, 1 object, 1 arrow: valid\n"),
+        out.ends_with(&format!(":{n}: category, 1 object, 1 arrow: valid\n")),
         "{err}"
     );
     // The same from standard input, and one INVALID line among them: exit 1.
@@ -246,15 +253,16 @@ fn a_table_file_of_a_million_lines_is_checked_without_keeping_its_verdicts() {
         &p,
     );
     assert_eq!(code, 0, "{err}");
-    assert_eq!(out.lines().count(), 1_000_000, "{err}");
+    assert_eq!(out.lines().count(), n, "{err}");
     let mut text = std::fs::read_to_string(&p).unwrap();
-    let at = 6 * 700_000;
+    let line = n / 10 * 7;
+    let at = 6 * line;
     text.replace_range(at..at + 6, "[[1]]\n");
     std::fs::write(&p, text).unwrap();
     let (code, out, err) = run(bin(), &args);
     assert_eq!(code, 1, "{err}");
     let bad: Vec<&str> = out.lines().filter(|l| l.contains("INVALID")).collect();
     assert_eq!(bad.len(), 1, "{err}");
-    assert!(bad[0].contains(":700001: "), "{}", bad[0]);
+    assert!(bad[0].contains(&format!(":{}: ", line + 1)), "{}", bad[0]);
     let _ = std::fs::remove_dir_all(&d);
 }
