@@ -318,7 +318,11 @@ mod tests {
                 &mut |f| cats.push(f.category().unwrap()),
             );
         }
-        cats.extend([cyclic_group(12).unwrap(), product_group(2, 6).unwrap(), product_group(4, 4).unwrap()]);
+        cats.extend([
+            cyclic_group(12).unwrap(),
+            product_group(2, 6).unwrap(),
+            product_group(4, 4).unwrap(),
+        ]);
         let mut compared = 0;
         for c in &cats {
             let m = c.n_arrows();

@@ -578,8 +578,7 @@ pub fn parse_str_within(
     budget: &crate::budget::Budget,
 ) -> Result<Theory, TheoryError> {
     let limits = budget.read_limits();
-    let doc =
-        tape::parse_with(text, Some(ROOT_KEYS), &mut &limits).map_err(|e| e.in_file(file))?;
+    let doc = tape::parse_with(text, Some(ROOT_KEYS), &mut &limits).map_err(|e| e.in_file(file))?;
     parse_doc(&doc, &limits, file, kinds)
 }
 

@@ -149,10 +149,7 @@ impl Lister {
             }
             Item::Struct(s) if is_public(&s.vis) => {
                 let name = format!("{path}::{}", s.ident);
-                self.push(
-                    &s.attrs,
-                    format!("struct {name}{}", tokens(&s.generics)),
-                );
+                self.push(&s.attrs, format!("struct {name}{}", tokens(&s.generics)));
                 for (i, f) in s.fields.iter().enumerate() {
                     if is_public(&f.vis) {
                         let field = f
@@ -160,10 +157,7 @@ impl Lister {
                             .as_ref()
                             .map(|i| i.to_string())
                             .unwrap_or_else(|| i.to_string());
-                        self.push(
-                            &f.attrs,
-                            format!("field {name}.{field}: {}", tokens(&f.ty)),
-                        );
+                        self.push(&f.attrs, format!("field {name}.{field}: {}", tokens(&f.ty)));
                     }
                 }
             }
@@ -199,7 +193,12 @@ impl Lister {
             }
             Item::Type(t) if is_public(&t.vis) => self.push(
                 &t.attrs,
-                format!("type {path}::{}{} = {}", t.ident, tokens(&t.generics), tokens(&t.ty)),
+                format!(
+                    "type {path}::{}{} = {}",
+                    t.ident,
+                    tokens(&t.generics),
+                    tokens(&t.ty)
+                ),
             ),
             Item::Const(c) if is_public(&c.vis) => self.push(
                 &c.attrs,
@@ -212,9 +211,7 @@ impl Lister {
             Item::Use(u) if is_public(&u.vis) => {
                 self.push(&u.attrs, format!("use {path}: {}", tokens(&u.tree)))
             }
-            Item::Macro(m)
-                if m.attrs.iter().any(|a| a.path().is_ident("macro_export")) =>
-            {
+            Item::Macro(m) if m.attrs.iter().any(|a| a.path().is_ident("macro_export")) => {
                 let name = m.ident.as_ref().map(|i| i.to_string()).unwrap_or_default();
                 self.push(&m.attrs, format!("macro {name}!"));
             }
@@ -243,10 +240,9 @@ impl Lister {
             None => {
                 for ii in &i.items {
                     match ii {
-                        syn::ImplItem::Fn(f) if is_public(&f.vis) => self.push(
-                            &f.attrs,
-                            format!("fn {path}::{ty}::{}", sig(&f.sig)),
-                        ),
+                        syn::ImplItem::Fn(f) if is_public(&f.vis) => {
+                            self.push(&f.attrs, format!("fn {path}::{ty}::{}", sig(&f.sig)))
+                        }
                         syn::ImplItem::Const(c) if is_public(&c.vis) => self.push(
                             &c.attrs,
                             format!("const {path}::{ty}::{}: {}", c.ident, tokens(&c.ty)),
@@ -260,8 +256,7 @@ impl Lister {
 }
 
 fn parse(file: &Path) -> syn::File {
-    let text = std::fs::read_to_string(file)
-        .unwrap_or_else(|e| panic!("{}: {e}", file.display()));
+    let text = std::fs::read_to_string(file).unwrap_or_else(|e| panic!("{}: {e}", file.display()));
     syn::parse_file(&text).unwrap_or_else(|e| panic!("{}: {e}", file.display()))
 }
 

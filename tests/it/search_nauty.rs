@@ -6,8 +6,8 @@
 use catcheck::construct::opposite;
 use catcheck::core::{Category, Preorder};
 use catcheck::search::iso::{isomorphism, thin_isomorphism};
-use catcheck_gen::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck::search::Budget;
+use catcheck_gen::nauty::{category_graph, compare, dreadnaut_available, thin_graph, Engine};
 use catcheck_gen::random::*;
 use rand::Rng;
 

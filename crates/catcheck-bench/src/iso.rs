@@ -23,14 +23,14 @@ use catcheck::core::{Category, Preorder};
 use catcheck::progress::Bar;
 use catcheck::search::generated::{isomorphism_by_generators_with, Options};
 use catcheck::search::iso::{isomorphism, thin_isomorphism, Decision};
-use catcheck_gen::nauty::{
-    category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
-    NautyError,
-};
 use catcheck::search::Budget;
 use catcheck::status::EXIT_HOLDS;
 use catcheck_gen::families::{
     abelian_group, block_model_mob, cyclic_product, dihedral_group, semidirect_cyclic,
+};
+use catcheck_gen::nauty::{
+    category_graph, compare_with_timeout, dreadnaut_available, thin_graph, ColouredGraph, Engine,
+    NautyError,
 };
 use catcheck_gen::random::{
     random_monoid_sized, random_poset_with_degree, random_relabel, relabelled_preorder, rng,
