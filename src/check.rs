@@ -740,7 +740,7 @@ pub fn fuzz_one(bytes: &[u8], kinds: &Kinds) {
 }
 
 /// `1 object`, `2 objects`.
-pub fn plural(n: usize, word: &str) -> String {
+pub(crate) fn plural(n: usize, word: &str) -> String {
     if n == 1 {
         format!("1 {word}")
     } else {

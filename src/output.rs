@@ -36,7 +36,7 @@ pub struct AtomicFile {
 }
 
 /// The temporary name of `target`: `.NAME.tmp-PID` in the same directory.
-pub fn temporary_name(target: &Path) -> PathBuf {
+pub(crate) fn temporary_name(target: &Path) -> PathBuf {
     let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
@@ -194,7 +194,7 @@ pub fn remove_temporaries() -> usize {
 /// [`remove_temporaries`] for the out-of-memory handler ([`crate::memory`]): the same, unless
 /// the registry is locked (perhaps by the very thread that ran out of memory while it held the
 /// lock): then nothing is removed rather than waiting forever.
-pub fn remove_temporaries_if_free() -> usize {
+pub(crate) fn remove_temporaries_if_free() -> usize {
     let Ok(reg) = LIVE.try_lock() else {
         return 0;
     };

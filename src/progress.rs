@@ -144,11 +144,11 @@ pub fn template(unit: &str) -> String {
 }
 
 /// The template of a spinner: the stage and the elapsed time.
-pub const SPINNER_TEMPLATE: &str = "{prefix}: {spinner} {msg} ({elapsed})";
+pub(crate) const SPINNER_TEMPLATE: &str = "{prefix}: {spinner} {msg} ({elapsed})";
 
 /// The template of a counter (a spinner that counts `unit` without a known total): the count,
 /// the rate and the elapsed time.
-pub fn counter_template(unit: &str) -> String {
+pub(crate) fn counter_template(unit: &str) -> String {
     let unit: String = unit.chars().filter(|c| !matches!(c, '{' | '}')).collect();
     format!("{{prefix}}: {{spinner}} {{msg}}: {{human_pos}} {unit}, {{per_sec}} ({{elapsed}})")
 }

@@ -89,7 +89,7 @@ pub fn write_stdout(args: std::fmt::Arguments<'_>) -> Result<(), OutputError> {
 }
 
 /// Flushes standard output (as at exit), recording a closed pipe as [`write_stdout`] does.
-pub fn flush_stdout() -> Result<(), OutputError> {
+pub(crate) fn flush_stdout() -> Result<(), OutputError> {
     std::io::stdout().lock().flush().map_err(|error| {
         note_stdout_error(&error);
         OutputError {

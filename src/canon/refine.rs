@@ -44,7 +44,7 @@ pub fn initial(c: &Category) -> Vec<u32> {
 
 /// [`initial`] that reads the clock of `budget` as it goes (each arrow's powers and hom-set
 /// sizes cost up to `O(m)`): `Err` with how far it got when the deadline passed.
-pub fn initial_within(c: &Category, budget: &Budget) -> Result<Vec<u32>, Stopped> {
+pub(crate) fn initial_within(c: &Category, budget: &Budget) -> Result<Vec<u32>, Stopped> {
     let mut meter = Meter::new(budget);
     let m = c.n_arrows() as u64;
     let mut done = 0u64;
@@ -114,7 +114,7 @@ pub fn rank<K: Ord + Clone>(keys: &[K]) -> Vec<u32> {
 }
 
 /// The number of colours of a colouring (colours are `0..k`).
-pub fn n_colours(col: &[u32]) -> usize {
+pub(crate) fn n_colours(col: &[u32]) -> usize {
     col.iter().map(|&c| c as usize + 1).max().unwrap_or(0)
 }
 

@@ -95,7 +95,7 @@ pub fn canonical_labelling(
 
 /// [`canonical_labelling`] that also stops when `budget`'s deadline passes: the clock is read
 /// at every tree node and, through a [`Meter`], inside every refinement and certificate.
-pub fn canonical_labelling_within(
+pub(crate) fn canonical_labelling_within(
     c: &Category,
     col: Vec<u32>,
     max_nodes: u64,

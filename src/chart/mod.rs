@@ -61,7 +61,7 @@ pub enum Marker {
 }
 
 /// The dash pattern of dashed lines (`stroke-dasharray`).
-pub const DASH: &str = "6,4";
+pub(crate) const DASH: &str = "6,4";
 
 impl Style {
     /// Whether the points are joined by a line.

@@ -42,7 +42,7 @@ fn bound(r: u64) -> f64 {
 }
 
 /// `C(n, k)` in `f64` and the number of roundings done, or `None` on overflow.
-pub fn binomial_f64(n: u64, k: u64) -> Option<(f64, u64)> {
+pub(crate) fn binomial_f64(n: u64, k: u64) -> Option<(f64, u64)> {
     if k > n {
         return Some((0.0, 0));
     }

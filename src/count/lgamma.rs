@@ -118,7 +118,7 @@ fn stirling_series(x: f64) -> f64 {
 /// nothing cancels (the error analysis is in the [module doc](self)):
 /// `k < 15`: `Σ_{i=1..k} ln((m + i) / i)`; otherwise
 /// `k ln(n/k) - m ln1p(-k/n) - ½ ln(2π k m / n) + s(n) - s(k) - s(m)`.
-pub fn ln_binomial_with_bound(n: u64, k: u64) -> (f64, f64) {
+pub(crate) fn ln_binomial_with_bound(n: u64, k: u64) -> (f64, f64) {
     if k > n {
         return (f64::NEG_INFINITY, 0.0);
     }

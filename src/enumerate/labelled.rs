@@ -188,7 +188,7 @@ pub fn count(arrows: usize, objects: usize, how: &Counting) -> Result<u128, Labe
 /// [`count`] within `budget` (read every [`crate::search::budget::CLOCK_EVERY`] nodes of the
 /// backtracking): the count and the search nodes, or [`LabelledError::OutOfBudget`] (with
 /// `objects` and `nodes` filled in; the caller sets `cells_done`).
-pub fn count_within(
+pub(crate) fn count_within(
     arrows: usize,
     objects: usize,
     how: &Counting,
@@ -528,7 +528,7 @@ pub fn orbit_sum(arrows: usize, objects: usize) -> Result<(u64, u128), LabelledE
 
 /// [`orbit_sum`] within `budget` (the enumeration and each automorphism search read it), or
 /// [`LabelledError::OutOfBudget`] with stage `"orbits"`.
-pub fn orbit_sum_within(
+pub(crate) fn orbit_sum_within(
     arrows: usize,
     objects: usize,
     budget: &Budget,

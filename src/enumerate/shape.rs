@@ -165,7 +165,7 @@ pub fn shapes(n: usize, k: usize) -> Vec<Shape> {
 
 /// [`shapes`], asking `stop` at every candidate shape (each costs up to `k!` conjugates):
 /// `None` when it said stop.
-pub fn shapes_until(n: usize, k: usize, stop: &dyn Fn() -> bool) -> Option<Vec<Shape>> {
+pub(crate) fn shapes_until(n: usize, k: usize, stop: &dyn Fn() -> bool) -> Option<Vec<Shape>> {
     if k > n || (k == 0 && n > 0) {
         return Some(Vec::new());
     }

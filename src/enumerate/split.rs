@@ -177,7 +177,7 @@ fn fnv1a(bytes: impl IntoIterator<Item = u8>) -> u64 {
 }
 
 /// The digest of a cell and its shape list (see the module docs).
-pub fn shape_digest(opts: &Options, shapes: &[Shape]) -> u64 {
+pub(crate) fn shape_digest(opts: &Options, shapes: &[Shape]) -> u64 {
     let mut bytes: Vec<u8> = b"catcheck-enumerate-shapes-v1".to_vec();
     bytes.push(opts.arrows as u8);
     bytes.push(opts.objects.map_or(0xff, |k| k as u8));

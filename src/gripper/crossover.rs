@@ -13,7 +13,7 @@ pub fn crossover(coarse: &[f64], fine: &[f64]) -> Option<usize> {
 }
 
 /// The same, on integer sums (equal run counts), which avoids any rounding.
-pub fn crossover_int(coarse: &[i128], fine: &[i128]) -> Option<usize> {
+pub(crate) fn crossover_int(coarse: &[i128], fine: &[i128]) -> Option<usize> {
     crossover_of(coarse, fine)
 }
 

@@ -138,7 +138,7 @@ pub type PanelERow = (u32, usize, f64, f64);
 /// apart the two are, `log10(transitions / states)`, against `log10 M` (grey, dashed): about one
 /// more decade of transitions per decade of areas, the gap the left panel can only hint at on an
 /// axis of 150 decades.
-pub fn panel_e_svg(rows: &[PanelERow]) -> String {
+pub(crate) fn panel_e_svg(rows: &[PanelERow]) -> String {
     let shown: Vec<_> = rows
         .iter()
         .filter(|r| PANEL_E_SCALES.contains(&r.0))

@@ -146,7 +146,7 @@ impl std::fmt::Display for MobRefusal {
 impl std::error::Error for MobRefusal {}
 
 /// The largest pixel count accepted.
-pub const MOB_MAX_N: usize = 64;
+pub(crate) const MOB_MAX_N: usize = 64;
 
 /// Checks the pixel count before anything else (a target file is read against it).
 pub fn check_pixels(n: usize) -> Result<(), GripperError> {
@@ -182,7 +182,7 @@ pub fn shape_of(model: &Model, g: &[i64]) -> Vec<i64> {
 }
 
 /// The maximizing `(S, P, D)` of a state (area sums at `S_min`), all of them; empty at rest.
-pub fn maximizers(model: &Model, shape: &[i64]) -> Vec<(u32, usize, i64)> {
+pub(crate) fn maximizers(model: &Model, shape: &[i64]) -> Vec<(u32, usize, i64)> {
     let t0: Vec<i64> = model
         .target
         .chunks(1 << model.smin)

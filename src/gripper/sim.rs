@@ -81,7 +81,7 @@ pub trait Fitness {
 
 /// `D` of area `a` from the area sums `h` of one scale (edge rule at both ends).
 #[inline]
-pub fn d_of(h: &[i64], a: usize) -> i64 {
+pub(crate) fn d_of(h: &[i64], a: usize) -> i64 {
     let m = h.len();
     if a == 0 {
         2 * (h[0] - h[1])

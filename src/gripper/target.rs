@@ -22,7 +22,7 @@ pub enum TargetKind {
 
 /// `sin(2π·k/n)` for integers, with `k` reduced exactly so that symmetric phases give
 /// bit-identical values.
-pub fn sin_turn(k: i64, n: i64) -> f64 {
+pub(crate) fn sin_turn(k: i64, n: i64) -> f64 {
     let mut k = k.rem_euclid(n);
     let mut sign = 1.0;
     // Work on 4k/n to stay exact in integers: quadrant boundaries at n/4, n/2, 3n/4.

@@ -48,9 +48,9 @@ use std::fmt;
 /// The largest `N` accepted (`2^40`).
 pub const MAX_N: u64 = 1 << 40;
 /// The largest block count accepted (`2^31`; counts are stored as `u32`).
-pub const MAX_BLOCKS: u64 = 1 << 31;
+pub(crate) const MAX_BLOCKS: u64 = 1 << 31;
 /// Arrangements are named (`(1,0,2)`) only up to this many states; beyond, by their rank.
-pub const MAX_NAMED: usize = 1_000_000;
+pub(crate) const MAX_NAMED: usize = 1_000_000;
 
 /// Why a block model could not be made or built.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -144,7 +144,7 @@ impl std::error::Error for BlockError {}
 
 /// The peak bytes per arrangement when building at `B = M = 16`, from the measured 28 bytes a
 /// move and 46 bytes an arrangement (BENCHMARKS.md).
-pub const BYTES_PER_STATE_HINT: usize = 480;
+pub(crate) const BYTES_PER_STATE_HINT: usize = 480;
 
 /// The block model: `N` pixels, scale `S`, `M = N / 2^S` areas, `B` blocks.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -376,7 +376,7 @@ impl BlockModel {
 }
 
 /// `(1,0,2)`.
-pub fn arrangement_name(c: &[u32]) -> String {
+pub(crate) fn arrangement_name(c: &[u32]) -> String {
     let mut s = String::with_capacity(2 * c.len() + 2);
     s.push('(');
     for (i, x) in c.iter().enumerate() {
@@ -706,7 +706,7 @@ pub fn short_decimal(x: &BigUint) -> String {
 }
 
 /// As [`short_decimal`] for a decimal string.
-pub fn short_decimal_str(s: &str) -> String {
+pub(crate) fn short_decimal_str(s: &str) -> String {
     if s.len() <= 30 {
         return s.to_string();
     }

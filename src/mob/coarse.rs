@@ -55,7 +55,7 @@ impl fmt::Display for CoarseError {
 impl std::error::Error for CoarseError {}
 
 /// Checks that `coarse` is `fine` coarse-grained once: same `N` and `B`, scale one more.
-pub fn check_pair(fine: &BlockModel, coarse: &BlockModel) -> Result<(), CoarseError> {
+pub(crate) fn check_pair(fine: &BlockModel, coarse: &BlockModel) -> Result<(), CoarseError> {
     if fine.n != coarse.n {
         return Err(CoarseError::Mismatch(format!(
             "coarse-graining needs the same n, found {} and {}",
@@ -78,7 +78,7 @@ pub fn check_pair(fine: &BlockModel, coarse: &BlockModel) -> Result<(), CoarseEr
 }
 
 /// The object map of coarse-graining, arrangement rank → arrangement rank (no checks).
-pub fn coarse_map(
+pub(crate) fn coarse_map(
     fine: &BlockModel,
     coarse: &BlockModel,
     limit: usize,

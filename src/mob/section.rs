@@ -80,7 +80,7 @@ pub struct Sections {
 
 /// The search is not attempted for parts with more objects than this (its recursion is one
 /// level per part object).
-pub const MAX_PART_OBJECTS: usize = 20_000;
+pub(crate) const MAX_PART_OBJECTS: usize = 20_000;
 
 #[derive(Clone, Copy)]
 struct Class {

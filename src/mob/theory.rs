@@ -277,7 +277,7 @@ fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSy
 }
 
 /// Reads a `transition_system` entry.
-pub fn parse_transition_system(
+pub(crate) fn parse_transition_system(
     node: Node<'_>,
     opts: &MobOptions,
 ) -> Result<SystemEntry, TheoryError> {
@@ -327,7 +327,7 @@ fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
 }
 
 /// Reads a `composite` entry.
-pub fn parse_composite(
+pub(crate) fn parse_composite(
     node: Node<'_>,
     entries: &[Entry],
     opts: &MobOptions,
@@ -470,7 +470,7 @@ fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
 }
 
 /// Reads a `block_model` entry and builds its `Mob` (refused above [`MobOptions::max_states`]).
-pub fn parse_block_model(
+pub(crate) fn parse_block_model(
     node: Node<'_>,
     opts: &MobOptions,
 ) -> Result<BlockModelEntry, TheoryError> {
@@ -533,7 +533,7 @@ fn out_of_time(node: Node<'_>, message: String) -> TheoryError {
 }
 
 /// Reads a `coarse_grain` entry: a functor entry between two block models.
-pub fn parse_coarse_grain(
+pub(crate) fn parse_coarse_grain(
     node: Node<'_>,
     entries: &[Entry],
     opts: &MobOptions,

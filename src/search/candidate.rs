@@ -98,7 +98,7 @@ pub fn explicit_functor_is_equivalence(
 
 /// [`explicit_functor_is_equivalence`], asking `stop` every few thousand steps (and in the
 /// kernel's checks): [`CandidateError::Stopped`] when it says so.
-pub fn explicit_functor_is_equivalence_until(
+pub(crate) fn explicit_functor_is_equivalence_until(
     c: &Category,
     d: &Category,
     f: &Functor,

@@ -240,11 +240,11 @@ fn value(v: impl Serialize) -> Value {
 }
 
 /// `c` as a `"kind": "category"` entry, as JSON ([`CategoryEntry`]).
-pub fn category_entry(name: &str, c: &FiniteCategory) -> Value {
+pub(crate) fn category_entry(name: &str, c: &FiniteCategory) -> Value {
     value(CategoryEntry::new(name, c))
 }
 
 /// `p` as a `"kind": "thin"` entry, as JSON ([`ThinEntry`]).
-pub fn thin_entry(name: &str, p: &Preorder) -> Value {
+pub(crate) fn thin_entry(name: &str, p: &Preorder) -> Value {
     value(ThinEntry::new(name, p))
 }

@@ -694,7 +694,11 @@ fn match_components(
 }
 
 /// The isomorphism `p → q` (and its inverse) given by a size-preserving component matching.
-pub fn iso_from_matching(p: &Preorder, q: &Preorder, m: &[usize]) -> (MonotoneMap, MonotoneMap) {
+pub(crate) fn iso_from_matching(
+    p: &Preorder,
+    q: &Preorder,
+    m: &[usize],
+) -> (MonotoneMap, MonotoneMap) {
     let mut f = vec![ObjId::default(); p.n_objects()];
     let mut g = vec![ObjId::default(); q.n_objects()];
     for (c, &d) in m.iter().enumerate() {
@@ -708,7 +712,7 @@ pub fn iso_from_matching(p: &Preorder, q: &Preorder, m: &[usize]) -> (MonotoneMa
 
 /// The equivalence `p → q` (and back) given by a component matching: each object goes to the
 /// first member of the matched component.
-pub fn equivalence_from_matching(
+pub(crate) fn equivalence_from_matching(
     p: &Preorder,
     q: &Preorder,
     m: &[usize],

@@ -131,7 +131,7 @@ impl<'a> Node<'a> {
 }
 
 /// Calls `f` with the child of `node` at `key` (with its path), if present.
-pub fn with_key<'a, T>(
+pub(crate) fn with_key<'a, T>(
     node: Node<'a>,
     key: &str,
     f: impl FnOnce(Option<Node<'_>>) -> Result<T, TheoryError>,
@@ -147,7 +147,7 @@ pub fn with_key<'a, T>(
 }
 
 /// Calls `f` with the child of `node` at `key`, which must be present.
-pub fn require<'a, T>(
+pub(crate) fn require<'a, T>(
     node: Node<'a>,
     key: &str,
     f: impl FnOnce(Node<'_>) -> Result<T, TheoryError>,
@@ -179,7 +179,7 @@ pub fn each<'a>(
 }
 
 /// Calls `f` with every key of the object `node` and the node of its value (with its path).
-pub fn each_key<'a>(
+pub(crate) fn each_key<'a>(
     node: Node<'a>,
     mut f: impl FnMut(&str, Node<'_>) -> Result<(), TheoryError>,
 ) -> Result<(), TheoryError> {

@@ -19,7 +19,7 @@ use std::fmt;
 use std::sync::Arc;
 
 /// The names of the built-in kinds, in the order error messages list them.
-pub const BUILT_IN: [&str; 4] = ["category", "thin", "functor", "natural"];
+pub(crate) const BUILT_IN: [&str; 4] = ["category", "thin", "functor", "natural"];
 
 /// A kind of entry added to the reader.
 pub trait EntryKind: fmt::Debug + Send + Sync {

@@ -65,7 +65,7 @@ pub use crate::budget::ReadReport;
 pub use crate::budget::ReadObserver;
 
 /// The limits of one read ([`crate::budget::Budget::read_limits`]): the readers
-/// ([`read_text_within`], [`tape::Doc::parse_with`], the entries' arrays,
+/// ([`read_text_within`], [`tape::parse_with`], the entries' arrays,
 /// [`table::parse_matrix_with`]) look at its clock and stop flag as they go and stop with an
 /// [`ErrorKind::OutOfTime`] error saying how far they got, and tell its read observer how far
 /// they got when they look (every 1 MiB read, every 1024 values parsed), so that it costs
@@ -325,10 +325,10 @@ pub fn load_file_within(
 }
 
 /// The path that names standard input on the command line.
-pub const STDIN_PATH: &str = "-";
+pub(crate) const STDIN_PATH: &str = "-";
 
 /// How errors name standard input (the path `-`).
-pub const STDIN_NAME: &str = "standard input";
+pub(crate) const STDIN_NAME: &str = "standard input";
 
 /// Whether `path` is `-`, standard input.
 pub fn is_stdin(path: &Path) -> bool {
@@ -656,7 +656,7 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
 }
 
 /// Reads a list of unique names.
-pub fn parse_names(
+pub(crate) fn parse_names(
     node: Node<'_>,
     what: &str,
 ) -> Result<(Vec<String>, HashMap<String, usize>), TheoryError> {
@@ -674,7 +674,7 @@ pub fn parse_names(
 }
 
 /// Reads a list of unique names into a [`NameIndex`] (the names once, in one buffer).
-pub fn parse_name_index(node: Node<'_>, what: &str) -> Result<NameIndex, TheoryError> {
+pub(crate) fn parse_name_index(node: Node<'_>, what: &str) -> Result<NameIndex, TheoryError> {
     let mut index = NameIndex::new();
     index.reserve_exact(node.array()?.len(), name_bytes(node));
     each(node, |_, n| {

@@ -591,7 +591,7 @@ pub fn line_reader(
 }
 
 /// [`line_reader`] within `limits` (its read observer hears that the file is read).
-pub fn line_reader_with(
+pub(crate) fn line_reader_with(
     path: &std::path::Path,
     limits: &super::ReadLimits,
 ) -> Result<LineReader<Box<dyn std::io::BufRead>>, TheoryError> {
