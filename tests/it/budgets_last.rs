@@ -147,10 +147,12 @@ fn skeleton_and_equivalence_of_a_big_input_stop_in_time() {
     let d = fresh_dir("last-skeleton");
     let p = discrete_theory(&d, 600_000);
     let s = p.to_string_lossy().into_owned();
-    // 24 s and 27 s of CPU here without a limit: a margin of 8 over --timeout 1 on a machine 3
-    // times faster.
-    stops_in_time(&["skeleton", &s], "1");
-    stops_in_time(&["equivalence", &s, &s], "1");
+    // Without a limit, 1.0 s (skeleton) and 3.3 s (equivalence) of wall time here (release
+    // build, 2 cores, load 4): --timeout 0.1 and 0.3 leave a margin of 10 on a machine 3 times
+    // faster. (With --timeout 1 the skeleton finished first on a quiet machine.) Whichever phase
+    // the clock runs out in (reading, skeleton, search), the answer names the limit.
+    stops_in_time(&["skeleton", &s], "0.1");
+    stops_in_time(&["equivalence", &s, &s], "0.3");
     let _ = std::fs::remove_dir_all(d);
 }
 

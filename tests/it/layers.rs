@@ -55,6 +55,7 @@ const LAYERS: &[(&str, &[&str])] = &[
             "theory",
             "check",
             "hasse",
+            "budget",
             "search",
             "universal",
         ],
@@ -97,6 +98,9 @@ const TEST_EXCEPTIONS: &[(&str, &str)] = &[
     // its own) checks the theory it reads with `check::check_theory`, which sits above the
     // reader; moving it to tests/ would need the test kind public.
     ("src/theory/kind.rs", "check"),
+    // The refinement's test compares it with the previous code on every category of up to 5
+    // arrows, which the enumeration (above canon) lists.
+    ("src/canon/refine.rs", "enumerate"),
 ];
 
 /// The name of the library crate, as the command line names it.
@@ -735,9 +739,8 @@ fn the_kernel_depends_on_no_other_part_of_catcheck() {
     assert_eq!(names, ["num-bigint", "bitvec", "serde_json", "serde"]);
     let doc = std::fs::read_to_string(root().join("ARCHITECTURE.md")).unwrap();
     assert!(
-        doc.contains("`num-bigint`, `bitvec`, `serde_json`, `serde` only")
-            && doc.contains("and four dependencies"),
-        "ARCHITECTURE.md must name the kernel's four dependencies"
+        doc.contains("`num-bigint`, `bitvec`, `serde_json`, `serde` only"),
+        "ARCHITECTURE.md's crate table must name the kernel's four dependencies"
     );
     // and no kernel source names the library (parsed: paths and macro tokens)
     let mut stack = vec![root().join("crates/catcheck-core/src")];

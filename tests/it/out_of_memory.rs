@@ -19,7 +19,10 @@ fn check(out: std::process::Output) {
 #[test]
 fn past_the_budget_is_exit_3_with_a_message() {
     let d = fresh_dir("oom");
-    let p = discrete_theory(&d, 30_000);
+    // `iso` of 300,000 objects peaks at about 150 MB resident here, far past 10M (30,000 objects,
+    // 21 MB resident with the program, came too close once the text printers stopped building
+    // the witness's JSON).
+    let p = discrete_theory(&d, 300_000);
     let out = Command::new(EXE)
         .args(["iso"])
         .arg(&p)
@@ -29,7 +32,7 @@ fn past_the_budget_is_exit_3_with_a_message() {
         .unwrap();
     check(out);
     // Under `ulimit -v` the system's refusal is the same exit 3. (`iso` of 30,000 objects needs
-    // about 31 MB of resident memory, which fits in 40,000 KB of address space with the program
+    // about 21 MB of resident memory, which fits in 40,000 KB of address space with the program
     // itself; 300,000 objects, about ten times that, do not.)
     let big = discrete_theory(&d, 300_000);
     let out = Command::new("sh")
@@ -59,8 +62,8 @@ fn an_unreadable_budget_is_a_usage_error() {
 #[test]
 fn the_max_memory_flag_wins_over_the_variable() {
     let d = fresh_dir("oom-flag");
-    let p = discrete_theory(&d, 30_000);
-    // The flag's 10M is below what `iso` of 30,000 objects needs (about 31 MB), the
+    let p = discrete_theory(&d, 300_000);
+    // The flag's 10M is below what `iso` of 300,000 objects needs (about 150 MB), the
     // variable's 1G above it: the flag decides.
     let out = Command::new(EXE)
         .args(["--max-memory", "10M", "iso"])
