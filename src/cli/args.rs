@@ -28,6 +28,32 @@ pub fn parse_timeout(s: &str) -> Result<f64, String> {
     timeout_duration(t).map(|_| t)
 }
 
+/// `--timeout`'s help worded for one command: `#[command(mut_args(timeout_help("...")))]` on
+/// the struct that flattens [`TimeLimit`] (`mut_args`, unlike `mut_arg`, keeps the arguments in
+/// their order, which the completion scripts follow).
+fn timeout_help(help: &'static str) -> impl FnMut(clap::Arg) -> clap::Arg {
+    move |a| {
+        if a.get_id() == "timeout" {
+            a.help(help)
+        } else {
+            a
+        }
+    }
+}
+
+/// `--timeout SECONDS`, the one declaration of the flag: flattened (`#[command(flatten)]`) into
+/// every command that has a time limit, [`BudgetArgs`] and [`StepBudgetArgs`] included. A
+/// command words its help with [`timeout_help`]; its budget, the clock started, is
+/// `TimeLimit::budget` (in `load.rs`), the one place where the flag becomes the library's
+/// `Budget` (`--timeout 0`: no limit).
+#[derive(Debug, Args, Clone, Copy, PartialEq)]
+pub struct TimeLimit {
+    /// Stop after this many seconds of wall-clock time (undecided, exit status 3). Default 600
+    /// (GUIDE.md "Limits"); at most 1e9; 0 is no limit.
+    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
+    pub timeout: f64,
+}
+
 /// catcheck: verify finite categories exactly, and apply them to soft robotics.
 ///
 /// Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided,
@@ -153,16 +179,19 @@ pub struct CheckArgs {
 /// The limits of the commands that check or build rather than search (`check`, `skeleton`):
 /// a time limit and a limit on elementary steps (composites looked up).
 #[derive(Debug, Args, Clone)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time, reading the input included \
+     (undecided, exit status 3, saying how far it got); every phase reads the clock. \
+     Default 600 (GUIDE.md \"Limits\"); at most 1e9; 0 is no limit",
+)))]
 pub struct StepBudgetArgs {
     /// Stop after about this many elementary steps (composites looked up, counted in blocks of
     /// 65,536): undecided, exit status 3, saying how far it got. No default limit.
     #[arg(long)]
     pub max_steps: Option<u64>,
-    /// Stop after this many seconds of wall-clock time, reading the input included (undecided,
-    /// exit status 3, saying how far it got); every phase reads the clock. Default 600
-    /// (GUIDE.md "Limits"); at most 1e9; 0 is no limit.
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// Input format of a category file.
@@ -187,14 +216,18 @@ pub enum AssocArg {
 
 /// Search limits shared by the search commands.
 #[derive(Debug, Args, Clone)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying \
+     how far it got); every phase reads the clock. Default 600 (GUIDE.md \"Limits\"); at \
+     most 1e9",
+)))]
 pub struct BudgetArgs {
     /// Stop after this many search nodes (the answer is then "undecided", exit status 3).
     #[arg(long)]
     pub max_nodes: Option<u64>,
-    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how
-    /// far it got); every phase reads the clock. Default 600 (GUIDE.md "Limits"); at most 1e9.
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// `catcheck functors`. A category is `FILE#name`, `FILE` or `FILE:K`; `-` as FILE (`-#name`)
@@ -355,14 +388,17 @@ pub struct FuncatArgs {
 
 /// `catcheck verify`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time, reading included (undecided, exit \
+     status 3, saying how far it got). Default 600 (GUIDE.md \"Limits\"); at most 1e9; 0 is \
+     no limit",
+)))]
 pub struct VerifyArgs {
     /// The certificate.
     pub certificate: PathBuf,
-    /// Stop after this many seconds of wall-clock time, reading included (undecided, exit
-    /// status 3, saying how far it got). Default 600 (GUIDE.md "Limits"); at most 1e9; 0 is no
-    /// limit.
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
     /// Machine output.
     #[arg(long)]
     pub json: bool,
@@ -380,6 +416,10 @@ pub struct MovedBenchArgs {
 
 /// `catcheck mob`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying \
+     which phase and how far it got). Default 600 (GUIDE.md \"Limits\"); at most 1e9",
+)))]
 pub struct MobArgs {
     /// The theory file, or FILE#name for one entry (all category entries when no name is given).
     #[arg(required_unless_present = "block", allow_hyphen_values = true)]
@@ -397,10 +437,9 @@ pub struct MobArgs {
     /// The largest skeleton (objects), or explicit category (arrows), drawn by --dot.
     #[arg(long, default_value_t = catcheck::mob::hasse::DEFAULT_MAX_DOT)]
     pub dot_max: usize,
-    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying which
-    /// phase and how far it got). Default 600 (GUIDE.md "Limits"); at most 1e9.
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
     /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
@@ -411,6 +450,10 @@ pub struct MobArgs {
 /// Exit status: 0 effectively soft (Def. 14; Def. 11 soft when the file has no target part),
 /// 1 not, 2 input error, 3 undecided.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Seconds of wall-clock time for all the isomorphism and equivalence searches together \
+     (undecided beyond). Default 600 (GUIDE.md \"Limits\")",
+)))]
 pub struct RobotArgs {
     /// The theory file holding one composite (FILE#name to pick one), or two categories and a
     /// functor between them (read as P_robot: composite → robot, with no target part).
@@ -425,10 +468,9 @@ pub struct RobotArgs {
     /// Search nodes of each isomorphism or equivalence search (undecided beyond).
     #[arg(long, default_value_t = 10_000_000)]
     pub max_nodes: u64,
-    /// Seconds of wall-clock time for all the isomorphism and equivalence searches together
-    /// (undecided beyond). Default 600 (GUIDE.md "Limits").
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
     /// How many examples to name per line.
     #[arg(long, default_value_t = 3)]
     pub examples: usize,
@@ -686,6 +728,10 @@ pub struct GripperAccuracyArgs {
 
 /// `catcheck gripper mob`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying \
+     how far the exploration got). Default 600 (GUIDE.md \"Limits\"); at most 1e9",
+)))]
 pub struct GripperMobArgs {
     /// Pixels N (a power of two, 8 to 32 is the useful range).
     #[arg(long, default_value_t = 16)]
@@ -714,10 +760,9 @@ pub struct GripperMobArgs {
     /// Refuse (exit 3) above this many states.
     #[arg(long, default_value_t = 200_000)]
     pub max_states: usize,
-    /// Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how
-    /// far the exploration got). Default 600 (GUIDE.md "Limits"); at most 1e9.
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
     /// The target part's state: `held` ("held" when the gripper is at rest, "free" otherwise)
     /// or `constant` (one state).
     #[arg(long, value_enum, default_value = "held")]
@@ -814,6 +859,10 @@ pub enum EnumerateCommand {
 
 /// `catcheck enumerate merge`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Wall-clock limit in seconds for reading the parts (undecided beyond, exit status 3; \
+     0 is no limit)",
+)))]
 pub struct MergeArgs {
     /// The `--json` outputs of the parts, one file each.
     #[arg(required = true)]
@@ -821,10 +870,9 @@ pub struct MergeArgs {
     /// Machine output: one JSON document on standard output.
     #[arg(long)]
     pub json: bool,
-    /// Wall-clock limit in seconds for reading the parts (undecided beyond, exit status 3; 0 is
-    /// no limit).
-    #[arg(long, default_value_t = catcheck::search::budget::DEFAULT_TIMEOUT_SECS, value_parser = parse_timeout)]
-    pub timeout: f64,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// `catcheck limit` and `catcheck colimit`.

@@ -104,8 +104,7 @@ fn read_or_stop(e: TheoryError, file: &str) -> Result<String, CliError> {
 /// record printed at once; when the budget runs out, the line being done gets an undecided
 /// record and the later lines none (exit status 3).
 pub fn run(a: CanonArgs) -> Result<i32, CliError> {
-    let budget = super::check::start_budget(a.budget.timeout, None)?;
-    let budget = budget.with_max_nodes(a.budget.max_nodes);
+    let budget = super::watch::observed(a.budget.budget()?);
     // Reading, the kernel's check, then the library's phases (colour refinement, canonical
     // search, re-check); with a table file, a bar over its bytes, line by line.
     let _watch = super::watch::Watch::start("catcheck canon", a.json);
@@ -300,7 +299,7 @@ fn one(
             stopped = true;
             let reason = format!(
                 "{why}; stopped by {}",
-                super::check::ran_out(budget, a.budget.timeout)
+                super::check::ran_out(budget, a.budget.time.timeout)
             );
             let fields = serde_json::json!({"label": label, "phase": phase, "nodes": nodes});
             super::check::print_undecided(

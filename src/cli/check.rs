@@ -24,18 +24,6 @@ fn method(a: AssocArg) -> AssocMethod {
     }
 }
 
-/// The budget of `--timeout` (0: none) and `--max-steps`, its clock started now, with the
-/// observers of the progress line ([`super::watch::observed`]): the readers and the searches
-/// are handed it.
-pub(super) fn start_budget(timeout: f64, max_steps: Option<u64>) -> Result<Budget, CliError> {
-    let t =
-        super::args::timeout_duration(timeout).map_err(|e| CliError(format!("--timeout: {e}")))?;
-    Ok(super::watch::observed(Budget::new(
-        max_steps,
-        (timeout > 0.0).then_some(t),
-    )))
-}
-
 /// What ran out, in words: `the time limit (--timeout 5 s)` or `the step budget (--max-steps N)`.
 pub(super) fn ran_out(budget: &Budget, timeout: f64) -> String {
     if budget.expired() {
@@ -147,7 +135,7 @@ fn print_stopped(
         s.name,
         s.position,
         s.progress,
-        ran_out(budget, b.timeout)
+        ran_out(budget, b.time.timeout)
     );
     let fields = serde_json::to_value(s).map_err(|e| CliError(e.to_string()))?;
     print_undecided("check", json, "", &reason, fields)
@@ -167,13 +155,13 @@ fn read_failed(
     if let super::load::Stop::Undecided(r, _) = &stop {
         fields.insert("progress".into(), r.clone().into());
     }
-    let limit = || ran_out(budget, b.timeout);
+    let limit = || ran_out(budget, b.time.timeout);
     super::load::finish_with("check", json, limit, fields, Err(stop))
 }
 
 /// Runs `catcheck check`.
 pub fn run(a: CheckArgs) -> Result<i32, CliError> {
-    let budget = start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let budget = super::watch::observed(a.budget.budget()?);
     // Reading, then the kernel's check: a bar over bytes, then a counter of kernel steps.
     let watch = super::watch::Watch::start("catcheck check", a.json);
     let stop = kernel_stop(&budget);

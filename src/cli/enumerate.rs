@@ -20,9 +20,7 @@ pub fn run(a: EnumerateArgs) -> Result<i32, CliError> {
         .arrows
         .expect("clap requires --arrows without a subcommand");
     // The clock starts here: the shapes, the plan, the search and the verification all count.
-    let timeout = super::args::timeout_duration(a.budget.timeout)
-        .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let budget = Budget::new(a.budget.max_nodes, Some(timeout));
+    let budget = a.budget.budget()?;
     let part = a.part.unwrap_or(Part::WHOLE);
     let threads = threads_of(&a, arrows, part)?;
     if a.labelled_check {
@@ -217,15 +215,7 @@ fn print_census(
 /// Runs `catcheck enumerate merge`.
 fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
     // The clock starts before the first part is read; the readers look at it.
-    let deadline = if m.timeout == 0.0 {
-        None
-    } else {
-        let d = super::args::timeout_duration(m.timeout)
-            .map_err(|e| CliError(format!("--timeout: {e}")))?;
-        Some(std::time::Instant::now() + d)
-    };
-    let budget =
-        super::watch::observed(catcheck::budget::Budget::unlimited()).with_deadline(deadline);
+    let budget = super::watch::observed(m.time.budget()?);
     let read = budget.read_limits();
     let mut parts = Vec::new();
     for (i, f) in m.files.iter().enumerate() {
@@ -234,7 +224,7 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
         let stopped = |parts: usize| -> Result<i32, CliError> {
             let reason = format!(
                 "the time limit (--timeout {} s) ran out while reading {name}, after {parts} of {} parts",
-                m.timeout,
+                m.time.timeout,
                 m.files.len()
             );
             if m.json {
@@ -514,7 +504,7 @@ fn limit_words(a: &EnumerateArgs, budget: &Budget) -> String {
         .is_none_or(|d| std::time::Instant::now() >= d);
     match a.budget.max_nodes {
         Some(m) if !timed_out => format!("the node limit (--max-nodes {m})"),
-        _ => format!("the time limit (--timeout {} s)", a.budget.timeout),
+        _ => format!("the time limit (--timeout {} s)", a.budget.time.timeout),
     }
 }
 

@@ -409,9 +409,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         check_pixels, generate_within, GenerateError, MobRequest, TargetState,
     };
     // The clock starts before the parameters are checked and the target is read.
-    let timeout = super::args::timeout_duration(a.timeout)
-        .map_err(|e| CliError(format!("--timeout: {e}")))?;
-    let budget = catcheck::search::Budget::new(None, Some(timeout));
+    let budget = a.time.budget()?;
     if a.json && a.out.is_none() {
         return Err(CliError(
             "--json needs --out FILE (without it the theory file itself goes to standard output)"

@@ -4,7 +4,7 @@
 //! (an input error, exit status 2, or a clock or budget that ran out, undecided, exit status 3),
 //! turned into the command's answer in one place, [`finish`].
 
-use super::args::{BudgetArgs, Format};
+use super::args::{BudgetArgs, Format, StepBudgetArgs, TimeLimit};
 use super::{CliError, EXIT_UNDECIDED};
 use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::Checked;
@@ -80,10 +80,32 @@ pub(super) fn finish_with(
     }
 }
 
-/// The budget of `--timeout` (0: none) and `--max-nodes`, its clock started now, before any
-/// input is read: the readers are handed it too ([`super::check::start_budget`]).
-pub(super) fn budget(b: &BudgetArgs) -> Result<Budget, CliError> {
-    super::check::start_budget(b.timeout, b.max_nodes)
+impl TimeLimit {
+    /// The budget of `--timeout` (0: no limit), its clock started now: the one place where the
+    /// flag becomes the library's limits value. A command calls it before it reads its input
+    /// (the readers are handed the budget too) and attaches its observers itself
+    /// ([`super::watch::observed`]).
+    pub(super) fn budget(&self) -> Result<Budget, CliError> {
+        let t = super::args::timeout_duration(self.timeout)
+            .map_err(|e| CliError(format!("--timeout: {e}")))?;
+        Ok(Budget::new(None, (self.timeout > 0.0).then_some(t)))
+    }
+}
+
+impl BudgetArgs {
+    /// The budget of `--timeout` ([`TimeLimit::budget`]) and `--max-nodes`, its clock started
+    /// now.
+    pub(super) fn budget(&self) -> Result<Budget, CliError> {
+        Ok(self.time.budget()?.with_max_nodes(self.max_nodes))
+    }
+}
+
+impl StepBudgetArgs {
+    /// The budget of `--timeout` ([`TimeLimit::budget`]) and `--max-steps`, its clock started
+    /// now.
+    pub(super) fn budget(&self) -> Result<Budget, CliError> {
+        Ok(self.time.budget()?.with_max_nodes(self.max_steps))
+    }
 }
 
 /// A stop predicate of the kernel's checks: the deadline of `budget` has passed (the node

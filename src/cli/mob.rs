@@ -141,10 +141,8 @@ fn undecided(a: &MobArgs, why: &str) -> Result<i32, CliError> {
 /// Runs `catcheck mob`.
 pub fn run(a: MobArgs) -> Result<i32, CliError> {
     // The clock starts here: reading, building, sizing and drawing all count.
-    let timeout = super::args::timeout_duration(a.timeout)
-        .map_err(|e| CliError(format!("--timeout: {e}")))?;
     // Reading the theory file (and building its closures) looks at the same clock.
-    let budget = super::watch::observed(catcheck::search::Budget::new(None, Some(timeout)));
+    let budget = super::watch::observed(a.time.budget()?);
     match mob_run(&a, &budget) {
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
@@ -154,7 +152,10 @@ pub fn run(a: MobArgs) -> Result<i32, CliError> {
 
 /// The time limit ran out in `phase`: `the time limit (--timeout T s) ran out PHASE`.
 fn late(a: &MobArgs, phase: &str) -> Stop {
-    let why = format!("the time limit (--timeout {} s) ran out {phase}", a.timeout);
+    let why = format!(
+        "the time limit (--timeout {} s) ran out {phase}",
+        a.time.timeout
+    );
     Stop::Undecided(why, "")
 }
 

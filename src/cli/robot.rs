@@ -7,27 +7,14 @@ use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::mob::definitions::Options;
 use catcheck::mob::read::load_file_within;
 use catcheck::mob::scene::check_robot;
-use catcheck::mob::thin_iso::Budget;
 use catcheck::mob::MobOptions;
 use catcheck::theory::spec::split_entry;
 use std::path::Path;
-use std::time::Instant;
-
-fn deadline(timeout: Option<f64>) -> Result<Option<Instant>, CliError> {
-    match timeout {
-        None => Ok(None),
-        // `--timeout 0` is no limit, as for every command (`budget::DEFAULT_TIMEOUT_SECS`).
-        Some(0.0) => Ok(None),
-        Some(t) => super::args::timeout_duration(t)
-            .map(|d| Some(Instant::now() + d))
-            .map_err(|e| CliError(format!("--timeout: {e}"))),
-    }
-}
 
 /// Runs `catcheck robot`.
 pub fn run(a: RobotArgs) -> Result<i32, CliError> {
     let run = robot_run(&a);
-    finish("robot", a.json, a.timeout, run)
+    finish("robot", a.json, a.time.timeout, run)
 }
 
 fn robot_run(a: &RobotArgs) -> Result<i32, Stop> {
@@ -36,8 +23,7 @@ fn robot_run(a: &RobotArgs) -> Result<i32, Stop> {
         max_states: a.max_states,
     };
     // The clock starts before the file is read: the reading looks at it too.
-    let deadline = deadline(Some(a.timeout))?;
-    let read_budget = super::watch::observed(Budget::unlimited().with_deadline(deadline));
+    let read_budget = super::watch::observed(a.time.budget()?);
     // A progress line while the file is read; Definitions 9-14 have their own spinner.
     let watch = super::watch::Watch::start("catcheck robot", a.json);
     let loaded = load_file_within(Path::new(file), &mob_opts, &read_budget);

@@ -12,8 +12,8 @@ use super::args::{
     EquivalenceArgs, Format, FuncatArgs, FunctorsArgs, IsoArgs, SkeletonArgs, VerifyArgs,
 };
 use super::load::{
-    budget, checked_until, clock, finish, finish_with, load, load_in, load_theory, read_fail,
-    resolve, Loaded, Stop,
+    checked_until, clock, finish, finish_with, load, load_in, load_theory, read_fail, resolve,
+    Loaded, Stop,
 };
 use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
@@ -330,11 +330,11 @@ fn section_error(e: SearchError) -> CliError {
 /// Runs `catcheck functors`.
 pub fn functors(a: FunctorsArgs) -> Result<i32, CliError> {
     let run = functors_run(&a);
-    finish("functors", a.json, a.budget.timeout, run)
+    finish("functors", a.json, a.budget.time.timeout, run)
 }
 
 fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
-    let bud = budget(&a.budget)?;
+    let bud = super::watch::observed(a.budget.budget()?);
     // Reading and the kernel's check; the search has a bar of its own.
     let watch = Watch::start("catcheck functors", a.json);
     let src = load(&a.source, a.format, &bud)?;
@@ -755,7 +755,7 @@ fn exit_of<W>(d: &Decision<W>) -> i32 {
 /// Runs `catcheck iso`.
 pub fn iso(a: IsoArgs) -> Result<i32, CliError> {
     let run = iso_run(&a);
-    finish("iso", a.json, a.budget.timeout, run)
+    finish("iso", a.json, a.budget.time.timeout, run)
 }
 
 /// `d` with its undecided reason naming the limit of `bud` that stopped it
@@ -768,7 +768,7 @@ fn limit_named<W>(d: Decision<W>, bud: &Budget) -> Decision<W> {
 }
 
 fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
-    let bud = budget(&a.budget)?;
+    let bud = super::watch::observed(a.budget.budget()?);
     let watch = Watch::start("catcheck iso", a.json);
     let l = load(&a.left, a.format, &bud)?;
     let r = load(&a.right, a.format, &bud)?;
@@ -925,9 +925,9 @@ impl SkeletonOf<'_> {
 
 /// Runs `catcheck skeleton`.
 pub fn skeleton(a: SkeletonArgs) -> Result<i32, CliError> {
-    let budget = super::check::start_budget(a.budget.timeout, a.budget.max_steps)?;
+    let budget = super::watch::observed(a.budget.budget()?);
     let run = skeleton_run(&a, &budget);
-    let limit = || super::check::ran_out(&budget, a.budget.timeout);
+    let limit = || super::check::ran_out(&budget, a.budget.time.timeout);
     let fields = Map::from_iter([("category".to_string(), Value::from(a.category.clone()))]);
     finish_with("skeleton", a.json, limit, fields, run)
 }
@@ -1181,11 +1181,11 @@ fn candidate<'t>(
 /// Runs `catcheck equivalence`.
 pub fn equivalence(a: EquivalenceArgs) -> Result<i32, CliError> {
     let run = equivalence_run(&a);
-    finish("equivalence", a.json, a.budget.timeout, run)
+    finish("equivalence", a.json, a.budget.time.timeout, run)
 }
 
 fn equivalence_run(a: &EquivalenceArgs) -> Result<i32, Stop> {
-    let bud = budget(&a.budget)?;
+    let bud = super::watch::observed(a.budget.budget()?);
     let watch = Watch::start("catcheck equivalence", a.json);
     let (l, r, theory) = two_categories(a, &bud)?;
     let (name, cand) = candidate(&l, &r, theory.as_ref()).unzip();
@@ -1395,11 +1395,11 @@ fn equivalence_json(
 /// Runs `catcheck funcat`.
 pub fn funcat(a: FuncatArgs) -> Result<i32, CliError> {
     let run = funcat_run(&a);
-    finish("funcat", a.json, a.budget.timeout, run)
+    finish("funcat", a.json, a.budget.time.timeout, run)
 }
 
 fn funcat_run(a: &FuncatArgs) -> Result<i32, Stop> {
-    let bud = budget(&a.budget)?;
+    let bud = super::watch::observed(a.budget.budget()?);
     // Reading and the kernel's check; building Fun(A, B) has a spinner of its own.
     let watch = Watch::start("catcheck funcat", a.json);
     let s = load(&a.source, a.format, &bud)?;
@@ -1491,12 +1491,12 @@ fn funcat_run(a: &FuncatArgs) -> Result<i32, Stop> {
 /// Runs `catcheck verify`.
 pub fn verify(a: VerifyArgs) -> Result<i32, CliError> {
     let run = verify_run(&a);
-    finish("verify", a.json, a.timeout, run)
+    finish("verify", a.json, a.time.timeout, run)
 }
 
 fn verify_run(a: &VerifyArgs) -> Result<i32, Stop> {
     // The clock starts before the certificate is read: the reading looks at it.
-    let budget = super::check::start_budget(a.timeout, None)?;
+    let budget = super::watch::observed(a.time.budget()?);
     let watch = Watch::start("catcheck verify", a.json);
     let file = catcheck::theory::input_name(&a.certificate);
     let text = read_text_within(&a.certificate, &budget).map_err(|e| read_fail(e, &file))?;

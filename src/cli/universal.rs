@@ -10,7 +10,7 @@
 //! 3 undecided (the budget ran out).
 
 use super::args::{AdjointArgs, BudgetArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
-use super::load::{budget, finish, load_in, load_theory, stop, Loaded, Stop};
+use super::load::{finish, load_in, load_theory, stop, Loaded, Stop};
 use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::functor::Functor;
@@ -174,14 +174,14 @@ fn arrow_by_name(c: &FiniteCategory, label: &str, name: &str) -> Result<ArrowId,
 /// Runs `catcheck limit` (`side` Limit) or `catcheck colimit`.
 pub fn limit(a: LimitArgs, side: Side) -> Result<i32, CliError> {
     let json = a.json;
-    let timeout = a.budget.timeout;
+    let timeout = a.budget.time.timeout;
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", side.word()), json);
     finish(side.word(), json, timeout, limit_run(a, side))
 }
 
 fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
-    let b = budget(&a.budget)?;
+    let b = super::watch::observed(a.budget.budget()?);
     let d = diagram_of(&a.diagram, &b)?;
     let title = format!("{} of {}", side.word(), a.diagram);
     answer(
@@ -199,14 +199,14 @@ fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
 /// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
 pub fn named_two(a: TwoArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
-    let timeout = a.budget.timeout;
+    let timeout = a.budget.time.timeout;
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", which.command()), json);
     finish(which.command(), json, timeout, named_two_run(a, which))
 }
 
 fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
-    let b = budget(&a.budget)?;
+    let b = super::watch::observed(a.budget.budget()?);
     let (file, name) = split_entry(&a.category);
     let t = load(file, &b)?;
     let (label, c) = category(&t, file, name, &b)?;
@@ -271,14 +271,14 @@ fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
 /// Runs `catcheck terminal` or `catcheck initial`.
 pub fn named_one(a: OneArgs, which: Named) -> Result<i32, CliError> {
     let json = a.json;
-    let timeout = a.budget.timeout;
+    let timeout = a.budget.time.timeout;
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", which.command()), json);
     finish(which.command(), json, timeout, named_one_run(a, which))
 }
 
 fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
-    let b = budget(&a.budget)?;
+    let b = super::watch::observed(a.budget.budget()?);
     let (file, name) = split_entry(&a.category);
     let t = load(file, &b)?;
     let (label, c) = category(&t, file, name, &b)?;
@@ -308,7 +308,7 @@ fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
 
 fn ran_out(budget: &Budget, args: &BudgetArgs) -> String {
     if budget.expired() {
-        format!("the time limit (--timeout {} s)", args.timeout)
+        format!("the time limit (--timeout {} s)", args.time.timeout)
     } else {
         match budget.max_nodes {
             Some(n) => format!("the node budget (--max-nodes {n})"),
@@ -462,7 +462,7 @@ fn explicit_answer(
 /// Runs `catcheck adjoint`.
 pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
     let json = a.json;
-    let timeout = a.budget.timeout;
+    let timeout = a.budget.time.timeout;
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", "adjoint"), json);
     finish("adjoint", json, timeout, adjoint_run(a))
@@ -470,7 +470,7 @@ pub fn adjoint(a: AdjointArgs) -> Result<i32, CliError> {
 
 fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     let which = if a.right { Which::Right } else { Which::Left };
-    let b = budget(&a.budget)?;
+    let b = super::watch::observed(a.budget.budget()?);
     let (t, file, name) = functor_entry(&a.functor, &b)?;
     let Some(Body::Functor(fe)) = t.get(&name).map(|e| &e.body) else {
         unreachable!("functor_entry returns functor entries")
@@ -503,7 +503,7 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
         return Err(Stop::Undecided(
             format!(
                 "{}: stopped after reading the file; stopped by the time limit (--timeout {} s)",
-                a.functor, a.budget.timeout
+                a.functor, a.budget.time.timeout
             ),
             "reading",
         ));
@@ -515,7 +515,7 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
             return Err(Stop::Undecided(
                 format!(
                     "{}: stopped after {s}; stopped by the time limit (--timeout {} s)",
-                    a.functor, a.budget.timeout
+                    a.functor, a.budget.time.timeout
                 ),
                 "search",
             ))
@@ -747,7 +747,7 @@ fn explicit_adjoint_exists(
 /// Runs `catcheck kan`.
 pub fn kan(a: KanArgs) -> Result<i32, CliError> {
     let json = a.json;
-    let timeout = a.budget.timeout;
+    let timeout = a.budget.time.timeout;
     // Reading, the kernel's checks and the construction; cleared at the end.
     let _watch = Watch::start(&format!("catcheck {}", "kan"), json);
     finish("kan", json, timeout, kan_run(a))
@@ -850,7 +850,7 @@ fn show_first(
 fn kan_run(a: KanArgs) -> Result<i32, Stop> {
     let side = if a.right { Side::Limit } else { Side::Colimit };
     let word = extension_word(side);
-    let b = budget(&a.budget)?;
+    let b = super::watch::observed(a.budget.budget()?);
     let (tk, kfile, kname) = functor_entry(&a.along, &b)?;
     let (tf, ffile, fname) = functor_entry(&a.functor, &b)?;
     let Some(Body::Functor(ke)) = tk.get(&kname).map(|e| &e.body) else {
