@@ -1,4 +1,4 @@
-//! Limits are values (issue 21, item 2): a stop flag or a deadline in one call's [`Budget`]
+//! Limits are values: a stop flag or a deadline in one call's [`Budget`]
 //! stops that call's reading and search, and no other call on the same thread sees it (the
 //! thread-local limits this replaced did not keep them apart).
 
