@@ -334,7 +334,7 @@ fn the_lister_sees_what_it_claims() {
     // A small crate in a string: what is listed and what is not.
     let src = r#"
         pub mod a { pub fn f(x: u32) -> u32 { x } pub(crate) fn g() {} fn h() {}
-            pub struct S { pub x: u8, y: u8 } impl S { pub fn new() -> S { todo!() } fn p() {} }
+            pub struct S { pub x: u8, y: u8 } impl S { pub fn new() -> S { S { x: 0, y: 0 } } fn p() {} }
             impl std::fmt::Display for S { fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result { Ok(()) } }
             #[cfg(test)] pub mod t { pub fn hidden() {} }
         }
