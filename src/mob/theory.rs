@@ -15,6 +15,7 @@ use super::coarse::{check as check_coarse, check_pair, coarse_map};
 use super::composite::{Composite, PartSpec};
 use super::system::{Mob, TransitionSystem};
 use super::MobOptions;
+use crate::core::json::Path as JsonPath;
 use crate::core::{CategoryRef, Preorder};
 use crate::theory::json::{each, require, tuple, with_key, Node};
 use crate::theory::tape::JsonRef;
@@ -187,10 +188,12 @@ struct States {
 
 fn too_many(n: Node<'_>, count: usize, opts: &MobOptions) -> Result<(), TheoryError> {
     if count > opts.max_states {
-        return Err(n.fail(format!(
-            "{count} states, above the limit of {} (raise it with --max-states)",
-            opts.max_states
-        )));
+        return Err(n
+            .fail(format!(
+                "{count} states, above the limit of {} (raise it with --max-states)",
+                opts.max_states
+            ))
+            .into());
     }
     Ok(())
 }
@@ -198,10 +201,12 @@ fn too_many(n: Node<'_>, count: usize, opts: &MobOptions) -> Result<(), TheoryEr
 fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError> {
     let obj = node.object()?;
     match (obj.contains_key("states"), obj.contains_key("n_states")) {
-        (true, true) => Err(node.fail("give \"states\" or \"n_states\", not both")),
-        (false, false) => {
-            Err(node.fail("missing key \"states\" (a list of names) or \"n_states\" (a count)"))
-        }
+        (true, true) => Err(node
+            .fail("give \"states\" or \"n_states\", not both")
+            .into()),
+        (false, false) => Err(node
+            .fail("missing key \"states\" (a list of names) or \"n_states\" (a count)")
+            .into()),
         (true, false) => {
             let (names, index) = require(node, "states", |n| {
                 too_many(n, n.array()?.len(), opts)?;
@@ -219,9 +224,9 @@ fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError
                 let k = n.usize()?;
                 too_many(n, k, opts)?;
                 if k == 0 {
-                    return Err(
-                        n.fail("a transition system needs at least one state (the initial one)")
-                    );
+                    return Err(n
+                        .fail("a transition system needs at least one state (the initial one)")
+                        .into());
                 }
                 Ok(k)
             })?;
@@ -241,23 +246,23 @@ fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
             .index
             .get(s)
             .copied()
-            .ok_or_else(|| n.fail(format!("unknown state {s:?}"))),
+            .ok_or_else(|| n.fail(format!("unknown state {s:?}")).into()),
         JsonRef::String(s) => Err(n.fail(format!(
             "unknown state {s:?}: the states are given by \"n_states\", so name them by index 0..{}",
             st.n.saturating_sub(1)
-        ))),
+        )).into()),
         JsonRef::Number(_) => {
             let i = n.usize()?;
             if i >= st.n {
                 Err(n.fail(format!(
                     "state index {i} out of range (there are {} states)",
                     st.n
-                )))
+                )).into())
             } else {
                 Ok(i)
             }
         }
-        _ => Err(n.error("a state (name or index)")),
+        _ => Err(n.expected("a state (name or index)").into()),
     }
 }
 
@@ -273,7 +278,7 @@ fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSy
         })
     })?;
     TransitionSystem::new(st.n, initial, steps, Some(st.names))
-        .map_err(|e| node.fail(e.to_string()))
+        .map_err(|e| node.fail(e.to_string()).into())
 }
 
 /// Reads a `transition_system` entry.
@@ -302,7 +307,11 @@ fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
     let (s, is_string) = match n.value.view() {
         JsonRef::String(s) => (s.to_string(), true),
         JsonRef::Number(_) => (n.usize()?.to_string(), false),
-        _ => return Err(n.error("a label (a string or a non-negative integer)")),
+        _ => {
+            return Err(n
+                .expected("a label (a string or a non-negative integer)")
+                .into())
+        }
     };
     match *first {
         None => *first = Some(is_string),
@@ -319,7 +328,7 @@ fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
             };
             return Err(n.fail(format!(
                 "label {shown} is {this}, but the labels before it are {that}: write all the labels of a projection as strings or all as integers (1 and \"1\" would name the same state)"
-            )));
+            )).into());
         }
         Some(_) => {}
     }
@@ -349,7 +358,7 @@ pub(crate) fn parse_composite(
             if obj.contains_key(k) {
                 return Err(node.fail(format!(
                     "give the composite's dynamics inline or as \"system\", not both (found \"system\" and {k:?})"
-                )));
+                )).into());
             }
         }
         let (name, e) = system_ref(node, "system", entries)?;
@@ -363,19 +372,22 @@ pub(crate) fn parse_composite(
     require(node, "parts", |parts| {
         let m = parts.object()?;
         if m.is_empty() {
-            return Err(parts.fail("a composite needs at least one part (robot, target, ...)"));
+            return Err(parts
+                .fail("a composite needs at least one part (robot, target, ...)")
+                .into());
         }
         for (pname, pv) in m.iter() {
-            let pp = parts.key_path(pname);
-            let part = parts.child(pv, &pp);
+            let part = parts.key(pv, pname);
             part.only_keys(&["projection", "system"])?;
             let labels = require(part, "projection", |proj| {
                 let v = proj.array()?;
                 if v.len() != n {
-                    return Err(proj.fail(format!(
+                    return Err(proj
+                        .fail(format!(
                         "expected {n} labels (one per composite state, in state order), found {}",
                         v.len()
-                    )));
+                    ))
+                        .into());
                 }
                 let mut out = Vec::with_capacity(n);
                 let mut first = None;
@@ -450,11 +462,13 @@ fn entry_of<'e, T: Extension>(
     match entries.iter().find(|e| e.name == s) {
         Some(e) => match e.extension::<T>() {
             Some(t) => Ok((s.to_string(), t)),
-            None => Err(n.fail(format!("{s:?} is not a {kind} entry"))),
+            None => Err(n.fail(format!("{s:?} is not a {kind} entry")).into()),
         },
-        None => Err(n.fail(format!(
-            "unknown {what} {s:?} (entries must come before the entries that use them)"
-        ))),
+        None => Err(n
+            .fail(format!(
+                "unknown {what} {s:?} (entries must come before the entries that use them)"
+            ))
+            .into()),
     }
 }
 
@@ -463,7 +477,7 @@ fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
         v.map(|v| {
             v.value
                 .as_u64()
-                .ok_or_else(|| v.error("a non-negative integer"))
+                .ok_or_else(|| v.expected("a non-negative integer").into())
         })
         .transpose()
     })
@@ -492,13 +506,17 @@ pub(crate) fn parse_block_model(
             super::BlockError::BadScale { .. } => "scale",
             _ => "blocks",
         };
-        TheoryError::at(&node.key_path(key), e.to_string())
+        TheoryError::at(&JsonPath::Key(&node.path, key).to_string(), e.to_string())
     })?;
     let initial = with_key(node, "initial", |v| {
         let Some(v) = v else { return Ok(None) };
         let mut out = Vec::new();
         each(v, |_, c| {
-            out.push(c.value.as_u64().ok_or_else(|| c.error("a block count"))?);
+            out.push(
+                c.value
+                    .as_u64()
+                    .ok_or_else(|| c.expected("a block count"))?,
+            );
             Ok(())
         })?;
         model
@@ -507,12 +525,12 @@ pub(crate) fn parse_block_model(
         Ok(Some(out))
     })?;
     // On the reading clock: a block model of a million arrangements takes seconds to build.
-    let budget = node.limits().budget().clock_only();
+    let budget = node.context.budget().clock_only();
     let mob = model
         .build_within(opts.max_states, initial.as_deref(), &budget)
         .map_err(|e| match e {
             super::block::BlockError::OutOfBudget { .. } => out_of_time(node, e.to_string()),
-            e => node.fail(e.to_string()),
+            e => node.fail(e.to_string()).into(),
         })?;
     Ok(BlockModelEntry {
         model,
@@ -524,12 +542,7 @@ pub(crate) fn parse_block_model(
 /// The reading deadline passed while the entry at `node` was built: an unfinished read, not an
 /// input error (the command is undecided).
 fn out_of_time(node: Node<'_>, message: String) -> TheoryError {
-    TheoryError::of(
-        crate::theory::ErrorKind::OutOfTime,
-        "",
-        node.path(),
-        message,
-    )
+    TheoryError::of(crate::theory::ErrorKind::OutOfTime, "", &node.at(), message)
 }
 
 /// Reads a `coarse_grain` entry: a functor entry between two block models.
@@ -553,12 +566,12 @@ pub(crate) fn parse_coarse_grain(
             format!("stopped here before {what} (the file was read and parsed)"),
         )
     };
-    if node.limits().expired() {
+    if node.context.expired() {
         return Err(stopped("building the coarse-graining map"));
     }
     let f = coarse_map(&fine.model, &coarse.model, opts.max_states)
         .map_err(|e| node.fail(e.to_string()))?;
-    if node.limits().expired() {
+    if node.context.expired() {
         return Err(stopped("the check that the coarse-graining is monotone"));
     }
     check_coarse(&fine.mob, &coarse.mob, &f).map_err(|e| node.fail(e.to_string()))?;

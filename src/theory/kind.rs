@@ -124,7 +124,7 @@ mod tests {
         }
         fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
             node.only_keys(&["kind", "name", "text"])?;
-            let t = super::super::json::require(node, "text", |n| n.str().map(str::to_string))?;
+            let t = super::super::json::require(node, "text", |n| Ok(n.str()?.to_string()))?;
             Ok(Body::Extension(Arc::new(Note(t))))
         }
     }
@@ -186,7 +186,7 @@ mod tests {
                 "category"
             }
             fn parse(&self, node: Node<'_>, _: &[Entry]) -> Result<Body, TheoryError> {
-                Err(node.fail("fake"))
+                Err(node.fail("fake").into())
             }
         }
         let kinds = Kinds::basic().with(Fake);

@@ -26,6 +26,7 @@ pub use names::{NameIndex, NameLookup};
 use crate::core::explicit::{BuildError, FiniteCategory, Names};
 use crate::core::functor::{Functor, NaturalTransformation};
 use crate::core::ids::{ArrowId, ObjId};
+use crate::core::json::Path as JsonPath;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{AnyCategory, CategoryRef};
@@ -607,22 +608,22 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
     with_key(root, "catcheck", |v| match v {
         None => Ok(()),
         Some(v) if v.value.as_u64() == Some(1) => Ok(()),
-        Some(v) => Err(v.error("the format version 1")),
+        Some(v) => Err(v.expected("the format version 1").into()),
     })?;
     let mut entries: Vec<Entry> = Vec::new();
     let mut seen: HashMap<String, String> = HashMap::new();
     require(root, "entries", |list| {
         each(list, |_, node| {
-            let name = require(node, "name", |n| n.str().map(str::to_string))?;
+            let name = require(node, "name", |n| Ok(n.str()?.to_string()))?;
             if let Some(first) = seen.get(&name) {
                 return Err(TheoryError::at(
-                    &node.key_path("name"),
+                    &JsonPath::Key(&node.path, "name").to_string(),
                     format!("duplicate entry name {name:?} (first at {first})"),
                 ));
             }
-            let kind = require(node, "kind", |k| k.str().map(str::to_string))?;
+            let kind = require(node, "kind", |k| Ok(k.str()?.to_string()))?;
             let description = with_key(node, "description", |d| {
-                d.map(|d| d.str().map(str::to_string)).transpose()
+                d.map(|d| Ok(d.str()?.to_string())).transpose()
             })?;
             let body = match kind.as_str() {
                 "category" => Body::Category(parse_category(node)?),
@@ -633,7 +634,7 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
                     Some(k) => k.parse(node, &entries)?,
                     None => {
                         return Err(TheoryError::at(
-                            &node.key_path("kind"),
+                            &JsonPath::Key(&node.path, "kind").to_string(),
                             format!(
                                 "unknown kind {other:?} (known: {})",
                                 kinds.names().join(", ")
@@ -642,10 +643,10 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
                     }
                 },
             };
-            seen.insert(name.clone(), node.path().to_string());
+            seen.insert(name.clone(), node.at());
             entries.push(Entry {
                 name,
-                path: node.path().to_string(),
+                path: node.at(),
                 description,
                 body,
             });
@@ -665,7 +666,7 @@ pub(crate) fn parse_names(
     each(node, |i, n| {
         let s = n.str()?.to_string();
         if index.insert(s.clone(), i).is_some() {
-            return Err(n.fail(format!("duplicate {what} name {s:?}")));
+            return Err(n.fail(format!("duplicate {what} name {s:?}")).into());
         }
         names.push(s);
         Ok(())
@@ -714,11 +715,11 @@ pub fn lookup(node: Node<'_>, index: &impl NameLookup, what: &str) -> Result<usi
     let s = node.str()?;
     index
         .index_of(s)
-        .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")))
+        .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")).into())
 }
 
 fn build_error(node: Node<'_>, e: BuildError) -> TheoryError {
-    node.fail(e.to_string())
+    node.fail(e.to_string()).into()
 }
 
 fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
@@ -751,15 +752,16 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     Ok(())
                 }
                 Err(names::InsertError::Duplicate(_)) => {
-                    Err(a.fail(format!("duplicate arrow name {name:?}")))
+                    Err(a.fail(format!("duplicate arrow name {name:?}")).into())
                 }
-                Err(names::InsertError::Full) => Err(a.fail("more than 4 GiB of arrow names")),
+                Err(names::InsertError::Full) => {
+                    Err(a.fail("more than 4 GiB of arrow names").into())
+                }
             };
             let (d, c) = match a.value.view() {
                 JsonRef::Array(v) if v.len() == 3 => {
-                    let p = [a.index_path(0), a.index_path(1), a.index_path(2)];
                     let mut v = v.iter();
-                    let mut next = |i: usize| a.child(v.next().expect("3 elements"), &p[i]);
+                    let mut next = |i: usize| a.index(v.next().expect("3 elements"), i);
                     add(next(0).str()?)?;
                     let d = lookup(next(1), &oindex, "object")?;
                     let c = lookup(next(2), &oindex, "object")?;
@@ -773,9 +775,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     (d, c)
                 }
                 _ => {
-                    return Err(
-                        a.error("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]")
-                    )
+                    return Err(a
+                        .expected("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]")
+                        .into())
                 }
             };
             dom.push(ObjId::new(d).expect("object index fits"));
@@ -822,7 +824,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             name.push_str(&onames[x]);
             if aindex.contains(&name) {
                 return Err(TheoryError::at(
-                    node.path(),
+                    &node.at(),
                     format!(
                         "object {:?} has no identity given, and the implicit name {name:?} is taken by an arrow; list it under \"identities\"",
                         &onames[x]
@@ -836,7 +838,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                 aindex.push_unlooked(&name)
             };
             if !added {
-                return Err(node.fail("more than 4 GiB of arrow names"));
+                return Err(node.fail("more than 4 GiB of arrow names").into());
             }
             dom.push(ObjId::new(x).expect("fits"));
             cod.push(ObjId::new(x).expect("fits"));
@@ -854,7 +856,9 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
         FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| build_error(node, e))?;
     let mut composite_paths = HashMap::new();
     if has_triples && has_table {
-        return Err(node.fail("give \"composition\" or \"composition_table\", not both"));
+        return Err(node
+            .fail("give \"composition\" or \"composition_table\", not both")
+            .into());
     }
     with_key(node, "composition", |comp| {
         let Some(comp) = comp else { return Ok(()) };
@@ -864,7 +868,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             })?;
             let (g, f, h) = (aid(g), aid(f), aid(h));
             set(&mut c, t, g, f, h, aindex.names())?;
-            composite_paths.insert((g, f), t.path().to_string());
+            composite_paths.insert((g, f), t.at());
             Ok(())
         })
     })?;
@@ -872,18 +876,22 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     with_key(node, "composition_table", |tab| {
         let Some(tab) = tab else { return Ok(()) };
         let given = n_listed;
-        table = Some((tab.path().to_string(), given));
+        table = Some((tab.at(), given));
         let rows = tab.array()?;
         if rows.len() != given {
-            return Err(tab.fail(format!(
-                "expected {given} rows (one per listed arrow, in order), found {}",
-                rows.len()
-            )));
+            return Err(tab
+                .fail(format!(
+                    "expected {given} rows (one per listed arrow, in order), found {}",
+                    rows.len()
+                ))
+                .into());
         }
         each(tab, |gi, row| {
             let cells = row.array()?;
             if cells.len() != given {
-                return Err(row.fail(format!("expected {given} entries, found {}", cells.len())));
+                return Err(row
+                    .fail(format!("expected {given} entries, found {}", cells.len()))
+                    .into());
             }
             each(row, |fi, cell| {
                 if cell.value.is_null() {
@@ -939,7 +947,7 @@ fn filled(
     slots
         .iter()
         .enumerate()
-        .map(|(i, s)| s.ok_or_else(|| node.fail(missing(i))))
+        .map(|(i, s)| s.ok_or_else(|| node.fail(missing(i)).into()))
         .collect()
 }
 
@@ -951,7 +959,11 @@ fn set(
     h: ArrowId,
     names: &Names,
 ) -> Result<(), TheoryError> {
-    c.set_composite(g, f, h).map_err(|e| match e {
+    let e = match c.set_composite(g, f, h) {
+        Ok(()) => return Ok(()),
+        Err(e) => e,
+    };
+    Err(match e {
         BuildError::NotComposable { .. } => at.fail(format!(
             "composite {}∘{} given, but {} ends where {} does not start",
             &names[g.index()],
@@ -967,7 +979,8 @@ fn set(
             &names[new.index()]
         )),
         other => at.fail(other.to_string()),
-    })
+    }
+    .into())
 }
 
 fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
@@ -993,17 +1006,17 @@ fn parse_thin(node: Node<'_>) -> Result<Preorder, TheoryError> {
         index.len(),
         &edges,
         crate::core::thin::DEFAULT_MAX_CLOSURE_BITS,
-        &mut || node.limits().expired(),
+        &mut || node.context.expired(),
     )
     .map_err(|e| match e {
         crate::core::ThinError::Stopped { .. }
         | crate::core::ThinError::StoppedInComponents { .. } => TheoryError::of(
             ErrorKind::OutOfTime,
             "",
-            node.path(),
+            &node.at(),
             format!("building the thin category: {e}"),
         ),
-        e => node.fail(e.to_string()),
+        e => node.fail(e.to_string()).into(),
     })?;
     p.set_compact_names(Some(index.into_names()))
         .map_err(|e| node.fail(e.to_string()))?;
@@ -1035,7 +1048,7 @@ fn indexing_stopped(node: Node<'_>, what: &str, done: usize, of: usize) -> Theor
     TheoryError::of(
         ErrorKind::OutOfTime,
         "",
-        node.path(),
+        &node.at(),
         format!(
             "stopped here while indexing the names of the {what} it refers to ({} of {}; the file was read and parsed)",
             grouped(done as u64),
@@ -1050,7 +1063,7 @@ fn object_index(node: Node<'_>, c: CategoryRef<'_>) -> Result<NameIndex, TheoryE
     let n = c.n_objects();
     let mut ix = NameIndex::with_capacity(n);
     for i in 0..n {
-        if node.limits().tick() {
+        if node.context.tick() {
             return Err(indexing_stopped(node, "objects", i, n));
         }
         ix.push(&c.object_name(oid(i)));
@@ -1064,7 +1077,7 @@ fn arrow_index(node: Node<'_>, c: &FiniteCategory) -> Result<NameIndex, TheoryEr
     let n = c.n_arrows();
     let mut ix = NameIndex::with_capacity(n);
     for (i, a) in c.arrows().enumerate() {
-        if node.limits().tick() {
+        if node.context.tick() {
             return Err(indexing_stopped(node, "arrows", i, n));
         }
         ix.push(&c.arrow_name(a));
@@ -1111,9 +1124,9 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
     let map = match (src, dst) {
         (CategoryRef::Thin(_), CategoryRef::Thin(_)) => {
             if node.object()?.contains_key("arrows") {
-                return Err(
-                    node.fail("a functor between thin categories is given by \"objects\" alone")
-                );
+                return Err(node
+                    .fail("a functor between thin categories is given by \"objects\" alone")
+                    .into());
             }
             FunctorMap::Thin(MonotoneMap { objects })
         }
@@ -1152,11 +1165,13 @@ fn parse_functor(node: Node<'_>, entries: &[Entry]) -> Result<FunctorEntry, Theo
             FunctorMap::Explicit(Functor { objects, arrows })
         }
         _ => {
-            return Err(node.fail(format!(
-                "functors between a {} and a {} category are not supported; convert one side",
-                src.kind(),
-                dst.kind()
-            )))
+            return Err(node
+                .fail(format!(
+                    "functors between a {} and a {} category are not supported; convert one side",
+                    src.kind(),
+                    dst.kind()
+                ))
+                .into())
         }
     };
     Ok(FunctorEntry {
@@ -1181,10 +1196,12 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
             let s = n.str()?;
             match entries.iter().find(|e| e.name == s).map(|e| &e.body) {
                 Some(Body::Functor(f)) => Ok(f.clone()),
-                Some(_) => Err(n.fail(format!("{s:?} is not a functor"))),
-                None => Err(n.fail(format!(
+                Some(_) => Err(n.fail(format!("{s:?} is not a functor")).into()),
+                None => Err(n
+                    .fail(format!(
                     "unknown functor {s:?} (functors must come before the entries that use them)"
-                ))),
+                ))
+                    .into()),
             }
         })
     };
@@ -1193,9 +1210,9 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
         return Err(node.fail(format!(
             "the functors go {} → {} and {} → {}; a natural transformation needs the same source and target",
             f.source, f.target, g.source, g.target
-        )));
+        )).into());
     }
-    let iso = with_key(node, "iso", |v| v.map(|v| v.bool()).transpose())?.unwrap_or(false);
+    let iso = with_key(node, "iso", |v| Ok(v.map(|v| v.bool()).transpose()?))?.unwrap_or(false);
     let src = entries
         .iter()
         .find(|e| e.name == f.source)
@@ -1227,7 +1244,7 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
             if node.object()?.contains_key("components") {
                 return Err(node.fail(
                     "between thin categories the components are implied; leave out \"components\"",
-                ));
+                ).into());
             }
             None
         }
@@ -1241,5 +1258,5 @@ fn parse_natural(node: Node<'_>, entries: &[Entry]) -> Result<NaturalEntry, Theo
 }
 
 fn f_name(node: Node<'_>, key: &str) -> Result<String, TheoryError> {
-    require(node, key, |n| n.str().map(str::to_string))
+    require(node, key, |n| Ok(n.str()?.to_string()))
 }

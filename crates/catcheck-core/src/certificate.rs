@@ -337,6 +337,12 @@ impl From<CertError> for Fail {
     }
 }
 
+impl From<crate::json::WalkError> for Fail {
+    fn from(e: crate::json::WalkError) -> Self {
+        Fail::Cert(e.into())
+    }
+}
+
 fn witness_stopped(s: crate::functor::CheckStopped) -> Fail {
     Fail::Stopped(VerifyStopped {
         phase: "the kernel's check of the witness",
@@ -345,7 +351,7 @@ fn witness_stopped(s: crate::functor::CheckStopped) -> Fail {
 }
 
 fn verify_doc(doc: &crate::json::Doc, stop: &dyn Fn() -> bool) -> Result<Verified, Fail> {
-    let root = Node::root(doc.root());
+    let root = Node::root(doc.root(), ());
     root.only_keys(TOP_KEYS)?;
     let claim = read_claim(root)?;
     let (left, right) = read_sides(root, stop)?;
@@ -542,7 +548,7 @@ fn check_thin_witness(
 /// relative to the entry (`arrows[3]`). The verifier reads `left` and `right` with this.
 pub fn read_entry(entry: &Value) -> Result<(String, AnyCategory), CertError> {
     let doc = json::parse_strict(&entry.to_string())?;
-    entry::read_entry(Node::root(doc.root()))
+    entry::read_entry(Node::root(doc.root(), ()))
 }
 
 /// An array of indices (`u32` ids no larger than [`MAX_ID`]).
@@ -553,7 +559,7 @@ fn indices(node: Node<'_, '_>) -> Result<Vec<u32>, CertError> {
                 .as_u64()
                 .filter(|&n| n <= u64::from(MAX_ID))
                 .map(|n| n as u32)
-                .ok_or_else(|| x.expected("a non-negative integer index"))
+                .ok_or_else(|| x.expected("a non-negative integer index").into())
         })
         .collect()
 }

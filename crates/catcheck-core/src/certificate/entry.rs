@@ -77,7 +77,7 @@ impl<'a> Clock<'a> {
         self.n.set(n);
         if n.is_multiple_of(4096) && (self.stop)() {
             self.stopped.set(true);
-            return Err(at.fail("stopped"));
+            return Err(at.fail("stopped").into());
         }
         Ok(())
     }
@@ -103,9 +103,11 @@ pub(super) fn read_entry_until(
         "category" => AnyCategory::Explicit(read_category(node, clock)?),
         "thin" => AnyCategory::Thin(read_thin(node, clock)?),
         other => {
-            return Err(kind.fail(format!(
-                "a certificate holds only \"category\" and \"thin\" entries, found {other:?}"
-            )))
+            return Err(kind
+                .fail(format!(
+                    "a certificate holds only \"category\" and \"thin\" entries, found {other:?}"
+                ))
+                .into())
         }
     };
     Ok((name, category))
@@ -123,7 +125,7 @@ fn names<'v>(
         clock.tick(item)?;
         let s = item.str()?;
         if index.insert(Cow::Borrowed(s), i).is_some() {
-            return Err(item.fail(format!("duplicate {what} name {s:?}")));
+            return Err(item.fail(format!("duplicate {what} name {s:?}")).into());
         }
         push_name(&mut names, item, s)?;
     }
@@ -135,7 +137,7 @@ fn push_name(names: &mut Names, at: Node<'_, '_>, s: &str) -> Result<(), CertErr
     if names.push(s) {
         Ok(())
     } else {
-        Err(at.fail("more than 4 GiB of names"))
+        Err(at.fail("more than 4 GiB of names").into())
     }
 }
 
@@ -145,15 +147,15 @@ fn lookup(node: Node<'_, '_>, index: &Index<'_>, what: &str) -> Result<usize, Ce
     index
         .get(s)
         .copied()
-        .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")))
+        .ok_or_else(|| node.fail(format!("unknown {what} {s:?}")).into())
 }
 
 fn obj(node: Node<'_, '_>, i: usize) -> Result<ObjId, CertError> {
-    ObjId::new(i).ok_or_else(|| node.fail(format!("object index {i} is too large")))
+    ObjId::new(i).ok_or_else(|| node.fail(format!("object index {i} is too large")).into())
 }
 
 fn arrow(node: Node<'_, '_>, i: usize) -> Result<ArrowId, CertError> {
-    ArrowId::new(i).ok_or_else(|| node.fail(format!("arrow index {i} is too large")))
+    ArrowId::new(i).ok_or_else(|| node.fail(format!("arrow index {i} is too large")).into())
 }
 
 fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory, CertError> {
@@ -186,11 +188,13 @@ fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory
                 )
             }
             _ => {
-                return Err(a.expected("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]"))
+                return Err(a
+                    .expected("an arrow: {\"name\", \"dom\", \"cod\"} or [name, dom, cod]")
+                    .into())
             }
         };
         if aindex.insert(Cow::Borrowed(name), anames.len()).is_some() {
-            return Err(a.fail(format!("duplicate arrow name {name:?}")));
+            return Err(a.fail(format!("duplicate arrow name {name:?}")).into());
         }
         push_name(&mut anames, a, name)?;
         dom.push(obj(a, d)?);
@@ -219,7 +223,7 @@ fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory
                     return Err(node.fail(format!(
                         "object {:?} has no identity given, and the implicit name {name:?} is taken by an arrow; list it under \"identities\"",
                         &onames[x]
-                    )));
+                    )).into());
                 }
                 let i = anames.len();
                 push_name(&mut anames, node, &name)?;
@@ -236,14 +240,16 @@ fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory
     let triples = node.get("composition")?;
     let table = node.get("composition_table")?;
     if triples.is_some() && table.is_some() {
-        return Err(node.fail("give \"composition\" or \"composition_table\", not both"));
+        return Err(node
+            .fail("give \"composition\" or \"composition_table\", not both")
+            .into());
     }
     if let Some(triples) = triples {
         for t in triples.items()? {
             clock.tick(t)?;
             let v: Vec<_> = match t.value.view() {
                 View::Array(v) if v.len() == 3 => v.iter().collect(),
-                _ => return Err(t.expected("a triple [g, f, h] meaning g∘f = h")),
+                _ => return Err(t.expected("a triple [g, f, h] meaning g∘f = h").into()),
             };
             let mut ids = [ArrowId::default(); 3];
             for (i, id) in ids.iter_mut().enumerate() {
@@ -256,18 +262,22 @@ fn read_category(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<FiniteCategory
     if let Some(table) = table {
         let rows = table.array()?;
         if rows.len() != n_listed {
-            return Err(table.fail(format!(
-                "expected {n_listed} rows (one per listed arrow, in order), found {}",
-                rows.len()
-            )));
+            return Err(table
+                .fail(format!(
+                    "expected {n_listed} rows (one per listed arrow, in order), found {}",
+                    rows.len()
+                ))
+                .into());
         }
         for (gi, row) in table.items()?.enumerate() {
             let cells = row.array()?;
             if cells.len() != n_listed {
-                return Err(row.fail(format!(
-                    "expected {n_listed} entries, found {}",
-                    cells.len()
-                )));
+                return Err(row
+                    .fail(format!(
+                        "expected {n_listed} entries, found {}",
+                        cells.len()
+                    ))
+                    .into());
             }
             for (fi, cell) in row.items()?.enumerate() {
                 clock.tick(cell)?;
@@ -299,22 +309,25 @@ fn set(
     names: &Names,
 ) -> Result<(), CertError> {
     let name = |a: ArrowId| &names[a.index()];
-    c.set_composite(g, f, h).map_err(|e| match e {
-        BuildError::NotComposable { .. } => at.fail(format!(
-            "composite {}∘{} given, but {} ends where {} does not start",
-            name(g),
-            name(f),
-            name(f),
-            name(g)
-        )),
-        BuildError::Conflict { old, new, .. } => at.fail(format!(
-            "composite {}∘{} given twice: first {}, now {}",
-            name(g),
-            name(f),
-            name(old),
-            name(new)
-        )),
-        other => at.fail(other.to_string()),
+    c.set_composite(g, f, h).map_err(|e| -> CertError {
+        match e {
+            BuildError::NotComposable { .. } => at.fail(format!(
+                "composite {}∘{} given, but {} ends where {} does not start",
+                name(g),
+                name(f),
+                name(f),
+                name(g)
+            )),
+            BuildError::Conflict { old, new, .. } => at.fail(format!(
+                "composite {}∘{} given twice: first {}, now {}",
+                name(g),
+                name(f),
+                name(old),
+                name(new)
+            )),
+            other => at.fail(other.to_string()),
+        }
+        .into()
     })
 }
 
@@ -327,7 +340,7 @@ fn read_thin(node: Node<'_, '_>, clock: &Clock<'_>) -> Result<Preorder, CertErro
             clock.tick(e)?;
             let v: Vec<_> = match e.value.view() {
                 View::Array(v) if v.len() == 2 => v.iter().collect(),
-                _ => return Err(e.expected("a pair [x, y] meaning x → y")),
+                _ => return Err(e.expected("a pair [x, y] meaning x → y").into()),
             };
             let part = |i: usize| e.index(v[i], i);
             edges.push((

@@ -1,158 +1,21 @@
-//! Walking the untrusted JSON of a certificate, with the path of every value.
-//!
-//! A [`Node`] is a JSON value and its path (`left.arrows[3].dom`). The path is a chain of
-//! borrowed links to the parent, rendered only when an error is made, so that walking a large
-//! certificate allocates nothing for paths. Every accessor fails with a
-//! [`Malformed`](super::Malformed) naming the path, what was expected and what was found.
+//! Reading the untrusted JSON of a certificate: the kernel's one JSON reader
+//! ([`crate::json`]) with the verifier's options and stop hook, and its walker's refusals as
+//! [`Malformed`](super::Malformed) errors (the path, what was expected and what was found).
 
 use super::{CertError, Malformed};
 pub(crate) use crate::json::describe;
-use crate::json::{push_key, Array, Doc, Json, Object, ParseOptions, ReadHook};
-use std::fmt;
+use crate::json::{Doc, ParseOptions, ReadHook, WalkError};
 
-/// Where a value sits in the document: a chain of keys and indices from the root.
-#[derive(Clone, Copy)]
-pub(crate) enum Path<'a> {
-    /// The document itself.
-    Root,
-    /// The value at `key` of the object at the parent path.
-    Key(&'a Path<'a>, &'a str),
-    /// The element `index` of the array at the parent path.
-    Index(&'a Path<'a>, usize),
-}
+/// A node of a certificate: the kernel's one walker ([`crate::json::Node`]), with no context.
+pub(crate) type Node<'v, 'p> = crate::json::Node<'v, 'p>;
 
-impl Path<'_> {
-    /// Appends the path (without the root marker) to `s`.
-    fn push_to(&self, s: &mut String) {
-        match self {
-            Path::Root => {}
-            Path::Key(parent, key) => {
-                parent.push_to(s);
-                push_key(s, key);
-            }
-            Path::Index(parent, i) => {
-                parent.push_to(s);
-                s.push_str(&format!("[{i}]"));
-            }
-        }
-    }
-}
-
-impl fmt::Display for Path<'_> {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let mut s = String::new();
-        self.push_to(&mut s);
-        f.write_str(if s.is_empty() { "(root)" } else { &s })
-    }
-}
-
-/// A JSON value (borrowed from the document for `'v`) and its path (borrowed for `'p`).
-#[derive(Clone, Copy)]
-pub(crate) struct Node<'v, 'p> {
-    /// The value.
-    pub value: Json<'v>,
-    /// Where it is.
-    pub path: Path<'p>,
-}
-
-impl<'v, 'p> Node<'v, 'p> {
-    /// The document.
-    pub fn root(value: Json<'v>) -> Self {
-        Node {
-            value,
-            path: Path::Root,
-        }
-    }
-
-    /// A child of this node: `value`, found at `key` of this object.
-    pub fn key<'s>(&'s self, value: Json<'v>, key: &'s str) -> Node<'v, 's> {
-        Node {
-            value,
-            path: Path::Key(&self.path, key),
-        }
-    }
-
-    /// A child of this node: `value`, found at `index` of this array.
-    pub fn index<'s>(&'s self, value: Json<'v>, index: usize) -> Node<'v, 's> {
-        Node {
-            value,
-            path: Path::Index(&self.path, index),
-        }
-    }
-
-    /// A rejection of this value with a free message.
-    pub fn fail(&self, message: impl Into<String>) -> CertError {
+/// The one place where the walker's refusals become the verifier's errors.
+impl From<WalkError> for CertError {
+    fn from(e: WalkError) -> Self {
         CertError::Malformed(Malformed {
-            at: self.path.to_string(),
-            message: message.into(),
+            at: e.at,
+            message: e.message,
         })
-    }
-
-    /// A rejection of this value: "expected `what`, found ...".
-    pub fn expected(&self, what: &str) -> CertError {
-        self.fail(format!("expected {what}, found {}", describe(self.value)))
-    }
-
-    /// This value as an object.
-    pub fn object(&self) -> Result<Object<'v>, CertError> {
-        self.value
-            .as_object()
-            .ok_or_else(|| self.expected("an object"))
-    }
-
-    /// This value as an array.
-    pub fn array(&self) -> Result<Array<'v>, CertError> {
-        self.value
-            .as_array()
-            .ok_or_else(|| self.expected("an array"))
-    }
-
-    /// This value as a string.
-    pub fn str(&self) -> Result<&'v str, CertError> {
-        self.value.as_str().ok_or_else(|| self.expected("a string"))
-    }
-
-    /// Rejects every key of this object outside `allowed` (a misspelt key is never ignored).
-    pub fn only_keys(&self, allowed: &[&str]) -> Result<(), CertError> {
-        for (k, v) in self.object()?.iter() {
-            if !allowed.contains(&k) {
-                return Err(self.key(v, k).fail(format!(
-                    "unknown key {k:?} (allowed here: {})",
-                    allowed.join(", ")
-                )));
-            }
-        }
-        Ok(())
-    }
-
-    /// The value at `key` of this object, if present.
-    pub fn get<'s>(&'s self, key: &'s str) -> Result<Option<Node<'v, 's>>, CertError> {
-        Ok(self.object()?.get(key).map(|value| self.key(value, key)))
-    }
-
-    /// The value at `key` of this object, which must be present.
-    pub fn require<'s>(&'s self, key: &'s str) -> Result<Node<'v, 's>, CertError> {
-        self.get(key)?
-            .ok_or_else(|| self.fail(format!("missing key {key:?}")))
-    }
-
-    /// The elements of this array, with their paths.
-    pub fn items<'s>(&'s self) -> Result<impl Iterator<Item = Node<'v, 's>> + 's, CertError> {
-        Ok(self
-            .array()?
-            .iter()
-            .enumerate()
-            .map(move |(i, value)| self.index(value, i)))
-    }
-
-    /// The entries of this object, with their paths.
-    pub fn entries<'s>(
-        &'s self,
-    ) -> Result<impl Iterator<Item = (&'v str, Node<'v, 's>)> + 's, CertError> {
-        Ok(self
-            .object()?
-            .iter()
-            .map(move |(k, value)| (k, self.key(value, k))))
     }
 }
 
