@@ -736,6 +736,46 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     // Names in one buffer each, indexed by 32-bit slots (a `String` per name in a list and
     // again in a map cost about 150 bytes a name).
     let oindex = require(node, "objects", |n| parse_name_index(n, "object"))?;
+    let (mut aindex, mut dom, mut cod) = parse_arrows(node, &oindex)?;
+    let n_listed = aindex.len();
+    let given = parse_identities(node, &oindex, &aindex)?;
+    let has_triples = node.object()?.contains_key("composition");
+    let has_table = node.object()?.contains_key("composition_table");
+    let ids = implicit_identities(
+        node,
+        oindex.names(),
+        given,
+        &mut aindex,
+        (&mut dom, &mut cod),
+        has_triples || has_table,
+    )?;
+    // Nothing looks an object up by name any more: its table goes before the category is built.
+    let onames = oindex.into_names();
+    let mut c =
+        FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| build_error(node, e))?;
+    if has_triples && has_table {
+        return Err(node
+            .fail("give \"composition\" or \"composition_table\", not both")
+            .into());
+    }
+    let composite_paths = parse_composition(node, &mut c, &aindex)?;
+    let table = parse_composition_table(node, &mut c, &aindex, n_listed)?;
+    c.fill_identity_composites();
+    c.set_compact_names(Some(onames), Some(aindex.into_names()))
+        .map_err(|e| build_error(node, e))?;
+    Ok(CategoryEntry {
+        category: c,
+        composite_paths,
+        table,
+    })
+}
+
+/// The listed arrows of a `category` entry (`arrows`): their names, in order, and their
+/// domains and codomains.
+fn parse_arrows(
+    node: Node<'_>,
+    oindex: &NameIndex,
+) -> Result<(NameIndex, Vec<ObjId>, Vec<ObjId>), TheoryError> {
     let mut aindex = NameIndex::new();
     let mut dom = Vec::new();
     let mut cod = Vec::new();
@@ -763,15 +803,15 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                     let mut v = v.iter();
                     let mut next = |i: usize| a.index(v.next().expect("3 elements"), i);
                     add(next(0).str()?)?;
-                    let d = lookup(next(1), &oindex, "object")?;
-                    let c = lookup(next(2), &oindex, "object")?;
+                    let d = lookup(next(1), oindex, "object")?;
+                    let c = lookup(next(2), oindex, "object")?;
                     (d, c)
                 }
                 JsonRef::Object(_) => {
                     a.only_keys(&["name", "dom", "cod"])?;
                     require(a, "name", |n| add(n.str()?))?;
-                    let d = require(a, "dom", |n| lookup(n, &oindex, "object"))?;
-                    let c = require(a, "cod", |n| lookup(n, &oindex, "object"))?;
+                    let d = require(a, "dom", |n| lookup(n, oindex, "object"))?;
+                    let c = require(a, "cod", |n| lookup(n, oindex, "object"))?;
                     (d, c)
                 }
                 _ => {
@@ -785,31 +825,51 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             Ok(())
         })
     })?;
-    let n_listed = aindex.len();
-    let onames = oindex.names();
-    // Identities: given, or implicit arrows named 1_X (4 bytes an object, `NONE` until known).
-    const NONE: u32 = u32::MAX;
-    let mut identity: Vec<u32> = vec![NONE; onames.len()];
+    Ok((aindex, dom, cod))
+}
+
+/// No identity known yet (a slot of [`parse_identities`]).
+const NO_IDENTITY: u32 = u32::MAX;
+
+/// The identities given under `identities`: one slot per object, its arrow or
+/// [`NO_IDENTITY`] (4 bytes an object).
+fn parse_identities(
+    node: Node<'_>,
+    oindex: &NameIndex,
+    aindex: &NameIndex,
+) -> Result<Vec<u32>, TheoryError> {
+    let mut identity: Vec<u32> = vec![NO_IDENTITY; oindex.names().len()];
     with_key(node, "identities", |ids| {
         let Some(ids) = ids else { return Ok(()) };
         each_key(ids, |k, vn| {
             let x = oindex
                 .get(k)
                 .ok_or_else(|| vn.fail(format!("unknown object {k:?}")))?;
-            identity[x] = lookup(vn, &aindex, "arrow")? as u32;
+            identity[x] = lookup(vn, aindex, "arrow")? as u32;
             Ok(())
         })
     })?;
-    let has_triples = node.object()?.contains_key("composition");
-    let has_table = node.object()?.contains_key("composition_table");
-    // The implicit identities, allocated once; entered in the name table only when composites
-    // are given (nothing else looks an arrow up by name).
-    let missing = identity.iter().filter(|&&i| i == NONE).count();
+    Ok(identity)
+}
+
+/// Every identity: the given ones, and for each other object `X` an implicit arrow named
+/// `1_X` added after the listed ones (to `aindex`, and its domain and codomain to `dom_cod`),
+/// allocated once. The implicit names are entered in the name table only when composites
+/// are given (`looked_up`: nothing else looks an arrow up by name).
+fn implicit_identities(
+    node: Node<'_>,
+    onames: &Names,
+    mut identity: Vec<u32>,
+    aindex: &mut NameIndex,
+    (dom, cod): (&mut Vec<ObjId>, &mut Vec<ObjId>),
+    looked_up: bool,
+) -> Result<Vec<ArrowId>, TheoryError> {
+    let missing = identity.iter().filter(|&&i| i == NO_IDENTITY).count();
     let missing_bytes: usize = (0..onames.len())
-        .filter(|&x| identity[x] == NONE)
+        .filter(|&x| identity[x] == NO_IDENTITY)
         .map(|x| 2 + onames[x].len())
         .sum();
-    if has_triples || has_table {
+    if looked_up {
         aindex.reserve_exact(missing, missing_bytes);
     } else {
         aindex.reserve_names_exact(missing, missing_bytes);
@@ -818,7 +878,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
     cod.reserve_exact(missing);
     let mut name = String::new();
     for (x, slot) in identity.iter_mut().enumerate() {
-        if *slot == NONE {
+        if *slot == NO_IDENTITY {
             name.clear();
             name.push_str("1_");
             name.push_str(&onames[x]);
@@ -832,7 +892,7 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                 ));
             }
             let i = aindex.len();
-            let added = if has_triples || has_table {
+            let added = if looked_up {
                 aindex.insert(&name).is_ok()
             } else {
                 aindex.push_unlooked(&name)
@@ -845,37 +905,45 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
             *slot = u32::try_from(i).map_err(|_| node.fail("more than 2^32 arrows"))?;
         }
     }
-    let ids: Vec<ArrowId> = identity
+    Ok(identity
         .iter()
         .map(|&i| ArrowId::new(i as usize).expect("fits"))
-        .collect();
-    drop(identity);
-    // Nothing looks an object up by name any more: its table goes before the category is built.
-    let onames = oindex.into_names();
-    let mut c =
-        FiniteCategory::new(onames.len(), dom, cod, ids).map_err(|e| build_error(node, e))?;
+        .collect())
+}
+
+/// Sets the composites given as triples under `composition`; the path of each, by `(g, f)`.
+fn parse_composition(
+    node: Node<'_>,
+    c: &mut FiniteCategory,
+    aindex: &NameIndex,
+) -> Result<HashMap<(ArrowId, ArrowId), String>, TheoryError> {
     let mut composite_paths = HashMap::new();
-    if has_triples && has_table {
-        return Err(node
-            .fail("give \"composition\" or \"composition_table\", not both")
-            .into());
-    }
     with_key(node, "composition", |comp| {
         let Some(comp) = comp else { return Ok(()) };
         each(comp, |_, t| {
             let [g, f, h] = tuple(t, "a triple [g, f, h] meaning g∘f = h", |n| {
-                lookup(n, &aindex, "arrow")
+                lookup(n, aindex, "arrow")
             })?;
             let (g, f, h) = (aid(g), aid(f), aid(h));
-            set(&mut c, t, g, f, h, aindex.names())?;
+            set(c, t, g, f, h, aindex.names())?;
             composite_paths.insert((g, f), t.at());
             Ok(())
         })
     })?;
+    Ok(composite_paths)
+}
+
+/// Sets the composites given as a `composition_table` (one row and one column per listed
+/// arrow, `null` for none); its path and its number of arrows, if given.
+fn parse_composition_table(
+    node: Node<'_>,
+    c: &mut FiniteCategory,
+    aindex: &NameIndex,
+    given: usize,
+) -> Result<Option<(String, usize)>, TheoryError> {
     let mut table = None;
     with_key(node, "composition_table", |tab| {
         let Some(tab) = tab else { return Ok(()) };
-        let given = n_listed;
         table = Some((tab.at(), given));
         let rows = tab.array()?;
         if rows.len() != given {
@@ -897,20 +965,13 @@ fn parse_category(node: Node<'_>) -> Result<CategoryEntry, TheoryError> {
                 if cell.value.is_null() {
                     return Ok(());
                 }
-                let h = lookup(cell, &aindex, "arrow")?;
-                set(&mut c, cell, aid(gi), aid(fi), aid(h), aindex.names())?;
+                let h = lookup(cell, aindex, "arrow")?;
+                set(c, cell, aid(gi), aid(fi), aid(h), aindex.names())?;
                 Ok(())
             })
         })
     })?;
-    c.fill_identity_composites();
-    c.set_compact_names(Some(onames), Some(aindex.into_names()))
-        .map_err(|e| build_error(node, e))?;
-    Ok(CategoryEntry {
-        category: c,
-        composite_paths,
-        table,
-    })
+    Ok(table)
 }
 
 fn aid(i: usize) -> ArrowId {

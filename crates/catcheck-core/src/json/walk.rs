@@ -198,3 +198,46 @@ impl<'v, 'p, C: Copy> Node<'v, 'p, C> {
             .map(move |(k, value)| (k, self.key(value, k))))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::json::{Doc, NoHook, ParseOptions};
+
+    fn error(at: &str, message: &str) -> WalkError {
+        WalkError {
+            at: at.into(),
+            message: message.into(),
+        }
+    }
+
+    #[test]
+    fn errors_name_the_path_what_was_expected_and_what_was_found() {
+        let text = r#"{"a": [1, {"b c": "x"}], "n": true}"#;
+        let d = Doc::parse(text, &ParseOptions::default(), &mut NoHook).unwrap();
+        let root = Node::root(d.root(), ());
+        let a = root.require("a").unwrap();
+        let second = a.items().unwrap().nth(1).unwrap();
+        let e = second.require("b c").unwrap().usize().unwrap_err();
+        let found = "expected a non-negative integer, found the string \"x\"";
+        assert_eq!(e, error("a[1][\"b c\"]", found));
+        assert_eq!(
+            root.require("z").err(),
+            Some(error("(root)", "missing key \"z\""))
+        );
+        assert_eq!(
+            root.only_keys(&["a"]).unwrap_err(),
+            error("n", "unknown key \"n\" (allowed here: a)")
+        );
+        assert_eq!(
+            a.object().err(),
+            Some(error(
+                "a",
+                "expected an object, found an array of 2 elements"
+            ))
+        );
+        assert_eq!(a.items().unwrap().next().unwrap().usize(), Ok(1));
+        assert_eq!(root.require("n").unwrap().bool(), Ok(true));
+        assert!(root.get("z").unwrap().is_none());
+    }
+}
