@@ -15,7 +15,7 @@ use super::coarse::{check as check_coarse, check_pair, coarse_map};
 use super::composite::{Composite, PartSpec};
 use super::system::{Mob, TransitionSystem};
 use super::MobOptions;
-use crate::core::json::Path as JsonPath;
+use crate::core::json::walk::Path as JsonPath;
 use crate::core::{CategoryRef, Preorder};
 use crate::theory::json::{each, require, tuple, with_key, Node};
 use crate::theory::tape::JsonRef;

@@ -1,6 +1,6 @@
 //! Walking a theory file with the path of every value, so that each error says where.
 //!
-//! A [`Node`] is the kernel's one typed walker ([`crate::core::json::Node`], shared with the
+//! A [`Node`] is the kernel's one typed walker ([`crate::core::json::walk::Node`], shared with the
 //! certificate verifier) carrying the read's [`ReadLimits`] as its context. Its accessors fail
 //! with the kernel's plain [`WalkError`] (the path, what was expected and what was found);
 //! `From<WalkError> for TheoryError`, here, is the one place that makes it a [`TheoryError`].
@@ -8,13 +8,13 @@
 //! objects ask the limits whether to stop.
 
 use super::{ErrorKind, ReadLimits, TheoryError};
-use crate::core::json::WalkError;
+use crate::core::json::walk::WalkError;
 
 pub use crate::core::json::describe;
 
 /// A value of a theory file, where it sits, and the limits of the read it belongs to (the
 /// readers of big arrays look at them as they go).
-pub type Node<'a> = crate::core::json::Node<'a, 'a, &'a ReadLimits>;
+pub type Node<'a> = crate::core::json::walk::Node<'a, 'a, &'a ReadLimits>;
 
 /// The one place where the walker's refusals become theory errors (of kind
 /// [`ErrorKind::Content`], at the value's path).

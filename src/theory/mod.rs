@@ -26,7 +26,7 @@ pub use names::{NameIndex, NameLookup};
 use crate::core::explicit::{BuildError, FiniteCategory, Names};
 use crate::core::functor::{Functor, NaturalTransformation};
 use crate::core::ids::{ArrowId, ObjId};
-use crate::core::json::Path as JsonPath;
+use crate::core::json::walk::Path as JsonPath;
 use crate::core::thin::Preorder;
 use crate::core::thin_functor::MonotoneMap;
 use crate::core::{AnyCategory, CategoryRef};

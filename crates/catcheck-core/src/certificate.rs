@@ -337,8 +337,8 @@ impl From<CertError> for Fail {
     }
 }
 
-impl From<crate::json::WalkError> for Fail {
-    fn from(e: crate::json::WalkError) -> Self {
+impl From<crate::json::walk::WalkError> for Fail {
+    fn from(e: crate::json::walk::WalkError) -> Self {
         Fail::Cert(e.into())
     }
 }

@@ -29,8 +29,8 @@
 //! holding the tape position just past its last element, so that a value is skipped in O(1).
 //! An object's elements are key, value, key, value, ... with each key a string word.
 //!
-//! On the tape sits the one typed walker of both readers ([`Node`], in `json/walk.rs`): a value
-//! with its JSON path, whose accessors fail with one plain [`WalkError`] (path, what was
+//! On the tape sits the one typed walker of both readers ([`walk::Node`]): a value with its
+//! JSON path, whose accessors fail with one plain [`walk::WalkError`] (path, what was
 //! expected, what was found). The verifier and the theory reader each turn that error into
 //! their own (`CertError`, the library's `TheoryError`) in one `From` impl, so a message of
 //! either reader is made here once; a node carries a per-read context the walker only copies
@@ -39,9 +39,7 @@
 //!
 //! This module only stores text and names places in it; it decides nothing.
 
-mod walk;
-
-pub use walk::{Node, Path, WalkError};
+pub mod walk;
 
 use serde::de::{DeserializeSeed, MapAccess, SeqAccess, Visitor};
 use serde_json::Number;

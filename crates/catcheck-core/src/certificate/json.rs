@@ -4,10 +4,11 @@
 
 use super::{CertError, Malformed};
 pub(crate) use crate::json::describe;
-use crate::json::{Doc, ParseOptions, ReadHook, WalkError};
+use crate::json::walk::WalkError;
+use crate::json::{Doc, ParseOptions, ReadHook};
 
-/// A node of a certificate: the kernel's one walker ([`crate::json::Node`]), with no context.
-pub(crate) type Node<'v, 'p> = crate::json::Node<'v, 'p>;
+/// A node of a certificate: the kernel's one walker ([`crate::json::walk::Node`]), with no context.
+pub(crate) type Node<'v, 'p> = crate::json::walk::Node<'v, 'p>;
 
 /// The one place where the walker's refusals become the verifier's errors.
 impl From<WalkError> for CertError {
