@@ -6,7 +6,7 @@
 //! cargo run --release --example count_bignum -- 20     # N = 2^20 (default)
 //! ```
 
-use catcheck::count::exact::legendre;
+use catcheck::count::legendre;
 use catcheck::count::primes::primes_up_to;
 use catcheck::count::product::{pack_words, product_tree};
 use std::time::Instant;

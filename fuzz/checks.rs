@@ -121,7 +121,7 @@ pub fn certificate(data: &[u8]) {
 /// taken from the first bytes (mostly a valid power of two, sometimes any number), then the
 /// model built from the profile. An accepted profile has exactly `n` finite heights.
 pub fn target_file(data: &[u8]) {
-    use catcheck::gripper::{target::parse_profile, Params, TargetKind};
+    use catcheck::gripper::{parse_profile, Params, TargetKind};
     let Some((&first, rest)) = data.split_first() else {
         return;
     };

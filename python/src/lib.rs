@@ -22,7 +22,7 @@ use catcheck::core::{
 use catcheck::count::{
     exact_counts_until, log10_natural, BlockModel, CountError, MAX_EXACT_TOP, MAX_SIZE,
 };
-use catcheck::gripper::{simulate_with, stats::MAX_RUNS, Keep, Params, Progress, Tracker};
+use catcheck::gripper::{simulate_with, Keep, Params, Progress, Tracker, MAX_RUNS};
 use catcheck::mob::definitions::Options;
 use catcheck::search::emit::{functor_map, names, thin_names};
 use catcheck::search::equivalence::{compare, AnyEquivalence};
@@ -877,7 +877,7 @@ fn canon(py: Python<'_>, c: &PyCategory, lexmin: bool) -> PyResult<PyCategory> {
             .map_err(|e| Fail::Error(format!("{}: {e}", c.label)))?;
         let max = catcheck::canon::DEFAULT_MAX_NODES;
         let r = if lexmin {
-            catcheck::canon::lexmin::lexmin_form_within(&cat, max, &budget)
+            catcheck::canon::lexmin_form_within(&cat, max, &budget)
         } else {
             catcheck::canon::canonical_form_within(&cat, max, &budget)
         };
@@ -1003,10 +1003,10 @@ fn simulate_lists<'py>(
             )))
         }
     };
-    if n < 4 || !n.is_power_of_two() || n > catcheck::gripper::params::MAX_N {
+    if n < 4 || !n.is_power_of_two() || n > catcheck::gripper::MAX_N {
         return Err(error(format!(
             "--n {n}: the pixel count must be a power of two between 4 and {}",
-            catcheck::gripper::params::MAX_N
+            catcheck::gripper::MAX_N
         )));
     }
     if runs == 0 {

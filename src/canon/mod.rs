@@ -43,7 +43,7 @@
 //! a.verify(&z4).unwrap();
 //! ```
 
-pub mod lexmin;
+pub(crate) mod lexmin;
 pub mod refine;
 pub mod search;
 

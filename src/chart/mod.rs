@@ -22,8 +22,8 @@
 //! - Every piece of text (titles, labels, legend, notes, markers) goes through one escaping
 //!   function, so a name such as `a < b & c` cannot break the document.
 
-pub mod linear;
-pub mod loglog;
+pub(crate) mod linear;
+pub(crate) mod loglog;
 
 pub use linear::{side_by_side, Chart};
 pub use loglog::{panels, Panel};

@@ -7,7 +7,7 @@ use super::args::{
 };
 use super::CliError;
 use catcheck::gripper::{
-    simulate_with, stats::MAX_RUNS, target::parse_profile, Keep, Model, Params, Progress,
+    simulate_with, MAX_RUNS, parse_profile, Keep, Model, Params, Progress,
     TargetKind, Tracker,
 };
 use catcheck::progress::Bar;
@@ -63,11 +63,11 @@ pub(super) fn target_kind(
 
 pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
     // The pixel count is checked before a target file is read against it.
-    if m.n < 4 || !m.n.is_power_of_two() || m.n > catcheck::gripper::params::MAX_N {
+    if m.n < 4 || !m.n.is_power_of_two() || m.n > catcheck::gripper::MAX_N {
         return Err(CliError(format!(
             "--n {}: the pixel count must be a power of two between 4 and {}",
             m.n,
-            catcheck::gripper::params::MAX_N
+            catcheck::gripper::MAX_N
         )));
     }
     Ok(Params {
@@ -183,7 +183,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
         let p = Params {
             unit: u,
             cycles: a.cycles,
-            ..Params::paper(catcheck::gripper::target::TargetKind::A, 2)
+            ..Params::paper(catcheck::gripper::TargetKind::A, 2)
         };
         p.model().map_err(|e| as_units(u, e))?;
     }
@@ -417,10 +417,10 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         ));
     }
     check_pixels(a.n)?;
-    if a.horizon > catcheck::gripper::params::MAX_CYCLES {
+    if a.horizon > catcheck::gripper::MAX_CYCLES {
         return Err(CliError(format!(
             "--horizon: between 0 and {} cycles, got {}",
-            catcheck::gripper::params::MAX_CYCLES,
+            catcheck::gripper::MAX_CYCLES,
             a.horizon
         )));
     }

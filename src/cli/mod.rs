@@ -30,8 +30,8 @@ macro_rules! errln {
     };
 }
 
-pub mod args;
-pub mod help;
+mod args;
+mod help;
 
 /// Writes `args` to standard output; the error of a failed write (the macros [`outln!`] and
 /// [`out!`]).
@@ -286,5 +286,5 @@ mod load;
 mod mob;
 mod robot;
 mod search;
-pub mod universal;
+mod universal;
 mod watch;

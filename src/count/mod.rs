@@ -73,12 +73,12 @@
 //! ```
 
 pub mod brute;
-pub mod by_method;
+pub(crate) mod by_method;
 pub mod closed;
-pub mod estimate;
-pub mod exact;
-pub mod float;
-pub mod lgamma;
+pub(crate) mod estimate;
+pub(crate) mod exact;
+pub(crate) mod float;
+pub(crate) mod lgamma;
 mod model;
 pub mod primes;
 pub mod product;
@@ -86,11 +86,11 @@ pub mod product;
 pub use by_method::{count_by, Count, Observer, Quiet};
 pub use estimate::Estimate;
 pub use exact::{
-    binomial, binomial_until, exact_counts, exact_counts_until, log10_natural,
+    binomial, binomial_until, exact_counts, exact_counts_until, legendre, log10_natural,
     transitions_from_states, CountStopped, ExactCounts,
 };
 pub use float::{f64_counts, f64_states, f64_transitions};
-pub use lgamma::lgamma_counts;
+pub use lgamma::{lgamma_counts, ln_gamma};
 pub use model::{BlockModel, CountError, Method, MAX_EXACT_TOP, MAX_SIZE};
 
 /// The two counts of a block model as approximations.

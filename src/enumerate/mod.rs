@@ -42,7 +42,7 @@
 
 pub mod fill;
 pub mod labelled;
-pub mod shape;
+pub(crate) mod shape;
 pub mod split;
 
 pub use fill::is_skeletal;

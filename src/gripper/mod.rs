@@ -23,22 +23,23 @@
 //! [`params`].
 
 pub mod accuracy;
-pub mod blockmax;
+pub(crate) mod blockmax;
 pub mod calibrate;
-pub mod crossover;
-pub mod error;
+pub(crate) mod crossover;
+pub(crate) mod error;
 pub mod fig4;
 pub mod mob;
-pub mod params;
-pub mod reference;
-pub mod rng;
-pub mod sim;
-pub mod stats;
-pub mod target;
+pub(crate) mod params;
+pub(crate) mod reference;
+pub(crate) mod rng;
+pub(crate) mod sim;
+pub(crate) mod stats;
+pub(crate) mod target;
 
+pub use crossover::crossover;
 pub use error::GripperError;
-pub use params::{Model, Params, DEFAULT_UNIT, SUBUNITS};
+pub use params::{Model, Params, DEFAULT_UNIT, MAX_CYCLES, MAX_N, SUBUNITS};
 pub use reference::FullRecompute;
 pub use sim::{Fitness, Incremental, Move, Sim, Step};
-pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker};
-pub use target::TargetKind;
+pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker, MAX_RUNS};
+pub use target::{parse_profile, TargetKind};

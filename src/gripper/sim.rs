@@ -26,7 +26,6 @@ use super::blockmax::BlockMax;
 use super::params::Model;
 use rand::{Rng, RngCore};
 
-pub use super::rng::splitmix64;
 use super::rng::Xoshiro256pp;
 
 /// The random stream of run `run` under `seed`: independent of which thread runs it.

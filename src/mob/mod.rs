@@ -44,7 +44,7 @@ pub mod coarse;
 pub mod composite;
 pub mod critical;
 pub mod definitions;
-pub mod error;
+pub(crate) mod error;
 pub mod generators;
 pub mod hasse;
 pub mod read;

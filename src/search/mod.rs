@@ -55,20 +55,20 @@
 //! | [`emit`] | writing categories as theory-file entries (typed, serialised with serde) |
 //! | [`error`] | [`SearchError`]: unusable input, or a witness the kernel rejected |
 
-pub mod backtrack;
+pub(crate) mod backtrack;
 pub use crate::budget;
 pub mod candidate;
 pub mod certificate;
 pub mod emit;
 pub mod equivalence;
-pub mod error;
+pub(crate) mod error;
 pub mod funcat;
 pub mod functors;
 pub mod generated;
 pub mod invariants;
 pub mod iso;
-pub mod meter;
-pub mod props;
+pub(crate) mod meter;
+pub(crate) mod props;
 pub mod skeleton;
 pub mod thin;
 

@@ -14,8 +14,8 @@
 //! kernel alone.
 
 pub mod json;
-pub mod kind;
-pub mod names;
+pub(crate) mod kind;
+pub(crate) mod names;
 pub mod spec;
 pub mod table;
 pub mod tape;
