@@ -262,7 +262,7 @@ impl Budget {
     /// Tells `r` to the read observer, if any.
     #[cold]
     #[inline(never)]
-    pub fn read_report(&self, r: ReadReport<'_>) {
+    pub(crate) fn read_report(&self, r: ReadReport<'_>) {
         if let Some(o) = &self.read_observer {
             o(r);
         }
@@ -297,7 +297,7 @@ impl Budget {
 
     /// The time limit in words: `the time limit (--timeout T s)` (T in seconds, as given), or
     /// `the time limit` when its timeout is not known.
-    pub fn time_limit(&self) -> String {
+    pub(crate) fn time_limit(&self) -> String {
         match self.timeout {
             Some(t) => format!("the time limit (--timeout {} s)", t.as_secs_f64()),
             None => "the time limit".to_string(),

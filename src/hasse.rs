@@ -79,7 +79,7 @@ impl Covers {
     }
 
     /// The components covered by `c` (its lower covers).
-    pub fn downs(&self, c: usize) -> &[u32] {
+    pub(crate) fn downs(&self, c: usize) -> &[u32] {
         &self.down[self.down_start[c] as usize..self.down_start[c + 1] as usize]
     }
 }

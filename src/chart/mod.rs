@@ -65,7 +65,7 @@ pub(crate) const DASH: &str = "6,4";
 
 impl Style {
     /// Whether the points are joined by a line.
-    pub fn has_line(self) -> bool {
+    pub(crate) fn has_line(self) -> bool {
         matches!(
             self,
             Style::Line

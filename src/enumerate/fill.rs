@@ -120,7 +120,7 @@ impl<'a> Filler<'a> {
     /// As [`Filler::new`], with `budget` for the search (see [`Filler::set_budget`]) and for
     /// building the group, which reads the clock every [`crate::search::budget::TICK_EVERY`]
     /// permutations: `None` when it runs out first.
-    pub fn with_budget(lay: &'a Layout, budget: Budget) -> Option<Filler<'a>> {
+    pub(crate) fn with_budget(lay: &'a Layout, budget: Budget) -> Option<Filler<'a>> {
         let n = lay.n;
         let k = lay.shape.k;
         let mut tab = vec![NONE; n * n];
@@ -200,7 +200,7 @@ impl<'a> Filler<'a> {
     }
 
     /// The number of cells to fill.
-    pub fn n_cells(&self) -> usize {
+    pub(crate) fn n_cells(&self) -> usize {
         self.cells.len()
     }
 
@@ -232,7 +232,7 @@ impl<'a> Filler<'a> {
     /// order, and returns the number of search nodes above them in the subtree of `path` (its
     /// root included), as [`Filler::units`] does for the root. Panics if `path` is not such a
     /// path.
-    pub fn units_under(&mut self, path: &[u8], depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+    pub(crate) fn units_under(&mut self, path: &[u8], depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
         if self.cand.iter().any(|c| c.is_empty()) {
             return 0;
         }
@@ -252,7 +252,7 @@ impl<'a> Filler<'a> {
     /// depth `limit` (and never below the last cell). Calls `unit` with the path
     /// of each unit in the order of [`Filler::run`] and returns the search nodes above the units
     /// (as [`Filler::units`]); none when some cell has no candidate.
-    pub fn heavy_split_units(
+    pub(crate) fn heavy_split_units(
         &mut self,
         depth: usize,
         limit: usize,

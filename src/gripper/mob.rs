@@ -442,7 +442,7 @@ impl MobSystem {
     }
 
     /// The theory file of this system (the format the Mob reader reads).
-    pub fn theory_file(&self, name: &str, description: &str, target: TargetState) -> TheoryFile {
+    pub(crate) fn theory_file(&self, name: &str, description: &str, target: TargetState) -> TheoryFile {
         let robot: Vec<String> = self
             .states
             .iter()

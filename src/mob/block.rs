@@ -236,7 +236,7 @@ impl BlockModel {
     }
 
     /// The `catcheck count` command that counts this model.
-    pub fn count_command(&self) -> String {
+    pub(crate) fn count_command(&self) -> String {
         let mut s = format!("catcheck count --n {} --scale {}", self.n, self.scale);
         if self.blocks != self.areas {
             s.push_str(&format!(" --blocks {}", self.blocks));
@@ -274,13 +274,13 @@ impl BlockModel {
 
     /// The default initial arrangement: the blocks spread as evenly as possible, the remainder
     /// one each to the leftmost areas.
-    pub fn default_initial(&self) -> Vec<u64> {
+    pub(crate) fn default_initial(&self) -> Vec<u64> {
         let (q, r) = (self.blocks / self.areas, self.blocks % self.areas);
         (0..self.areas).map(|i| q + u64::from(i < r)).collect()
     }
 
     /// Checks an initial arrangement.
-    pub fn check_initial(&self, counts: &[u64]) -> Result<(), BlockError> {
+    pub(crate) fn check_initial(&self, counts: &[u64]) -> Result<(), BlockError> {
         if counts.len() as u64 != self.areas {
             return Err(BlockError::BadInitial(format!(
                 "an initial arrangement needs one count per area ({}), found {}",
@@ -501,7 +501,7 @@ impl Ranker {
 
     /// As [`Ranker::all_moves`], calling `stop(r)` before the moves of the arrangement of rank
     /// `r`: `Err(r)` (the arrangements done) when it returns `true`.
-    pub fn moves_within(
+    pub(crate) fn moves_within(
         &self,
         stop: &mut dyn FnMut(u64) -> bool,
     ) -> Result<Vec<(usize, usize)>, u64> {

@@ -152,7 +152,7 @@ impl TransitionSystem {
     }
 
     /// The name of state `i` (its index when no names were given).
-    pub fn state_name(&self, i: usize) -> String {
+    pub(crate) fn state_name(&self, i: usize) -> String {
         match &self.names {
             Some(n) => n[i].clone(),
             None => i.to_string(),
@@ -290,7 +290,7 @@ impl Mob {
     }
 
     /// A `Mob` whose every state is reachable and numbered as itself (the block model).
-    pub fn from_complete(preorder: Preorder, initial: ObjId) -> Mob {
+    pub(crate) fn from_complete(preorder: Preorder, initial: ObjId) -> Mob {
         let n = preorder.n_objects();
         Mob {
             preorder,
@@ -321,7 +321,7 @@ impl Mob {
     }
 
     /// The number of states of the system (reachable or not).
-    pub fn n_system_states(&self) -> usize {
+    pub(crate) fn n_system_states(&self) -> usize {
         self.n_system_states
     }
 

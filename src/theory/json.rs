@@ -58,14 +58,14 @@ impl<'a> Node<'a> {
     }
 
     /// The path of a key below this node.
-    pub fn key_path(&self, key: &str) -> String {
+    pub(crate) fn key_path(&self, key: &str) -> String {
         let mut s = self.path.to_string();
         push_key(&mut s, key);
         s
     }
 
     /// The path of an index below this node.
-    pub fn index_path(&self, i: usize) -> String {
+    pub(crate) fn index_path(&self, i: usize) -> String {
         format!("{}[{i}]", self.path)
     }
 
@@ -117,7 +117,7 @@ impl<'a> Node<'a> {
     }
 
     /// Rejects keys other than `allowed` (a misspelt key is an error, not silently ignored).
-    pub fn only_keys(&self, allowed: &[&str]) -> Result<(), TheoryError> {
+    pub(crate) fn only_keys(&self, allowed: &[&str]) -> Result<(), TheoryError> {
         for k in self.object()?.keys() {
             if !allowed.contains(&k) {
                 return Err(TheoryError::at(

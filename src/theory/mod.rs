@@ -240,7 +240,7 @@ impl Theory {
     }
 
     /// A borrowed view of the category of the entry called `name`, if it is one.
-    pub fn category_view(&self, name: &str) -> Option<CategoryRef<'_>> {
+    pub(crate) fn category_view(&self, name: &str) -> Option<CategoryRef<'_>> {
         self.get(name).and_then(|e| e.view())
     }
 
@@ -267,7 +267,7 @@ impl Entry {
     }
 
     /// Whether this entry is a category (without building a copy of it).
-    pub fn is_category(&self) -> bool {
+    pub(crate) fn is_category(&self) -> bool {
         self.view().is_some()
     }
 
@@ -280,7 +280,7 @@ impl Entry {
     }
 
     /// This entry as a category, if it is one (a copy; see [`Entry::view`]).
-    pub fn as_category(&self) -> Option<AnyCategory> {
+    pub(crate) fn as_category(&self) -> Option<AnyCategory> {
         self.view().map(|v| v.to_owned())
     }
 

@@ -457,7 +457,7 @@ impl<R: std::io::BufRead> LineReader<R> {
     }
 
     /// The number of lines read so far (the line number of the last one).
-    pub fn lines_read(&self) -> usize {
+    pub(crate) fn lines_read(&self) -> usize {
         self.line
     }
 
