@@ -4,7 +4,7 @@
 //! valid by construction (the preorder is built by closure), functors by the functor laws (or
 //! monotonicity), natural transformations by naturality (and invertibility when claimed). A
 //! functor or transformation whose categories are invalid is reported as not checkable. An entry
-//! of a kind added to the reader (see [`crate::theory::kind`]) is summarised and checked by its
+//! of a kind added to the reader (see `crate::theory::kind`) is summarised and checked by its
 //! kind ([`Extension::summary`](crate::theory::Extension::summary),
 //! [`Extension::problems`](crate::theory::Extension::problems)): this module knows no added
 //! kind.

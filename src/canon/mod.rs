@@ -24,7 +24,7 @@
 //! to the core's [`crate::core::check_isomorphism`] ([`Canonical::verify`]) before returning,
 //! so every form comes with a checked isomorphism from the input.
 //!
-//! [`lexmin`] computes another canonical form, the SmallCategories database's: the
+//! `lexmin` computes another canonical form, the SmallCategories database's: the
 //! lexicographically least table with the identities first, by a branch and bound over the
 //! relabellings (refinement cannot be used there).
 //!

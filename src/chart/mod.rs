@@ -5,8 +5,8 @@
 //! | file | what |
 //! |---|---|
 //! | this file | [`Series`], [`Style`] and [`Marker`], shared by both layouts; the stroke, markers and [`legend_sample`] of a style; escaping of text |
-//! | [`linear`] | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers, labels; [`side_by_side`] charts in one document |
-//! | [`loglog`] | [`Panel`] and [`panels`]: log-log panels side by side, with a note under each |
+//! | `linear` | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers, labels; [`side_by_side`] charts in one document |
+//! | `loglog` | [`Panel`] and [`panels`]: log-log panels side by side, with a note under each |
 //!
 //! Design decisions:
 //! - The output is deterministic text (fixed number formatting and element order), so that a

@@ -7,8 +7,7 @@ use super::args::{
 };
 use super::CliError;
 use catcheck::gripper::{
-    simulate_with, MAX_RUNS, parse_profile, Keep, Model, Params, Progress,
-    TargetKind, Tracker,
+    parse_profile, simulate_with, Keep, Model, Params, Progress, TargetKind, Tracker, MAX_RUNS,
 };
 use catcheck::progress::Bar;
 use std::path::Path;

@@ -53,12 +53,12 @@
 //!
 //! | method | module | result | cost at `M = B = 2^20` |
 //! |---|---|---|---|
-//! | exact (default) | [`exact`] | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (BENCHMARKS.md) |
-//! | `f64` | [`float`] | a floating-point product with a proven error bound; refuses with [`CountError::Overflow`] outside the `f64` range | overflows: transitions from `M = B = 512`, states from 1024 |
-//! | `lgamma` | [`lgamma`] | `exp` of Stirling's series in a form where nothing cancels; never overflows, proven bound about `24 u ln C` | `O(1)`, proven relative-error bound 4.2e-9 |
+//! | exact (default) | `exact` | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (BENCHMARKS.md) |
+//! | `f64` | `float` | a floating-point product with a proven error bound; refuses with [`CountError::Overflow`] outside the `f64` range | overflows: transitions from `M = B = 512`, states from 1024 |
+//! | `lgamma` | `lgamma` | `exp` of Stirling's series in a form where nothing cancels; never overflows, proven bound about `24 u ln C` | `O(1)`, proven relative-error bound 4.2e-9 |
 //!
 //! Approximate results are [`Estimate`]s: a natural logarithm, an upper bound on the relative
-//! error, and never `inf` or `NaN`. [`count_by`] (in [`by_method`]) gives both counts by a
+//! error, and never `inf` or `NaN`. [`count_by`] (in `by_method`) gives both counts by a
 //! chosen method, as `catcheck count` prints them.
 //!
 //! # Example

@@ -8,7 +8,7 @@
 //! Cells are the composable pairs `(g, f)` of non-identity arrows, in a fixed order (nested
 //! squares: by `max(g, f)`, then `(g, f)`). A table `T` assigns each cell an arrow; a layout permutation `π` acts by
 //! `(π·T)(πg, πf) = π(T(g, f))`. Two tables in one layout give isomorphic categories exactly when
-//! they are in one orbit (see [`super::shape`]), so keeping the tables with `T ≤ π·T`
+//! they are in one orbit (see `super::shape`), so keeping the tables with `T ≤ π·T`
 //! (lexicographically, cells in order, arrows compared by index) for every `π` keeps exactly
 //! one table per isomorphism class: the orbit's minimum.
 //!
@@ -232,7 +232,12 @@ impl<'a> Filler<'a> {
     /// order, and returns the number of search nodes above them in the subtree of `path` (its
     /// root included), as [`Filler::units`] does for the root. Panics if `path` is not such a
     /// path.
-    pub(crate) fn units_under(&mut self, path: &[u8], depth: usize, unit: &mut dyn FnMut(&[u8])) -> u64 {
+    pub(crate) fn units_under(
+        &mut self,
+        path: &[u8],
+        depth: usize,
+        unit: &mut dyn FnMut(&[u8]),
+    ) -> u64 {
         if self.cand.iter().any(|c| c.is_empty()) {
             return 0;
         }

@@ -5,7 +5,7 @@
 //! Generation is orderly, in two stages, so that nothing is stored and nothing is deduplicated
 //! after the fact:
 //!
-//! 1. [`shape`]: the object structure, i.e. the number of non-identity arrows in each hom-set, a
+//! 1. `shape`: the object structure, i.e. the number of non-identity arrows in each hom-set, a
 //!    `k×k` matrix taken up to simultaneous permutation of rows and columns (one lexicographically
 //!    smallest representative per class), dropping matrices that cannot be closed under
 //!    composition.
@@ -17,7 +17,7 @@
 //!
 //! The two stages are independent: isomorphic categories have conjugate shapes, and within one
 //! layout isomorphic tables are exactly the orbits of the group (proved in the module docs of
-//! [`shape`] and [`fill`]). The tests check the result three ways: against the published totals
+//! `shape` and [`fill`]). The tests check the result three ways: against the published totals
 //! (OEIS A125696, A058129), against a brute-force count that tries every table and every
 //! relabelling, and with the canonical form of [`crate::canon`] (no two emitted categories share
 //! one, and the core accepts each).

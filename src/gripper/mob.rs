@@ -3,7 +3,7 @@
 //!
 //! # The system
 //! Heights are whole units and the target is quantised to whole units (the model of
-//! [`super::params`] with `Q = 1`). From a state, STEP 1-2 give the set of maximizing `(S, P)`
+//! `super::params` with `Q = 1`). From a state, STEP 1-2 give the set of maximizing `(S, P)`
 //! (all of them: a tie is a branch); for each, STEP 3 fixes the area's change, and STEP 4
 //! branches over every choice of `2^(S−1)` distinct pixels in the left neighbour and every
 //! choice in the right one (an edge area has exactly one successor).
@@ -442,7 +442,12 @@ impl MobSystem {
     }
 
     /// The theory file of this system (the format the Mob reader reads).
-    pub(crate) fn theory_file(&self, name: &str, description: &str, target: TargetState) -> TheoryFile {
+    pub(crate) fn theory_file(
+        &self,
+        name: &str,
+        description: &str,
+        target: TargetState,
+    ) -> TheoryFile {
         let robot: Vec<String> = self
             .states
             .iter()

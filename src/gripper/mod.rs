@@ -4,14 +4,14 @@
 //!
 //! | file | what |
 //! |---|---|
-//! | [`error`] | every rejection, saying what and where |
-//! | [`target`] | TARGET A and B (eq. 15), target files |
-//! | [`params`] | parameters, validation, the exact integer model |
-//! | [`rng`] | xoshiro256++ per run, seeded from `(seed, run)` |
-//! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
-//! | [`blockmax`] | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
-//! | [`reference`](mod@reference) | the full-recomputation tracker the incremental one is tested against |
-//! | [`stats`] | many runs over threads; exact sums over runs; progress |
+//! | `error` | every rejection, saying what and where |
+//! | `target` | TARGET A and B (eq. 15), target files |
+//! | `params` | parameters, validation, the exact integer model |
+//! | `rng` | xoshiro256++ per run, seeded from `(seed, run)` |
+//! | `sim` | STEPS 1-5, the incremental tracker of the fitting measure |
+//! | `blockmax` | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
+//! | `reference` | the full-recomputation tracker the incremental one is tested against |
+//! | `stats` | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
 //! | [`mob`] | the branching transition system of all runs of a small gripper, as a theory file |
@@ -20,7 +20,7 @@
 //!
 //! Design decisions are recorded in each module's doc; the central one (exact integer
 //! arithmetic, so that ties are exact and incremental == full recomputation bit for bit) is in
-//! [`params`].
+//! `params`.
 
 pub mod accuracy;
 pub(crate) mod blockmax;

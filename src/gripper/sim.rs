@@ -98,7 +98,7 @@ pub(crate) fn d_of(h: &[i64], a: usize) -> i64 {
 /// - Area sums: at the finest scale, the move's area (sub-area by sub-area) and each neighbour
 ///   pixel; at each coarser scale, the areas over the move's pixel span, from their two halves.
 /// - Keys: the areas over the span and one more on each side (their neighbours' sums changed);
-///   then the [`BlockMax`] blocks meeting those ranges.
+///   then the `BlockMax` blocks meeting those ranges.
 #[derive(Debug, Clone)]
 pub struct Incremental {
     hsum: Vec<Vec<i64>>,

@@ -11,7 +11,7 @@
 //! | [`section`] | Definition 9: sections of a projection (control) |
 //! | [`critical`] | Definitions 12 and 13: critical states, effectiveness |
 //! | [`definitions`] | Definitions 9-14 together, as `catcheck robot` reports them |
-//! | [`error`] | the typed errors of these checks |
+//! | `error` | the typed errors of these checks |
 //! | [`hasse`] | the Hasse diagram of a skeleton, for Graphviz |
 //! | [`generators`] | the drawing of an explicit category: its generating arrows, the composites listed |
 //! | [`theory`] | the theory-file kinds `transition_system`, `composite`, `block_model`, `coarse_grain` |

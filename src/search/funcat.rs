@@ -5,7 +5,7 @@
 //! Objects are the functors `A → B` (found by the engine of [`super::functors`], in the order
 //! it finds them), arrows the natural transformations between them, composed componentwise
 //! (`(s∘t)_X = s_X ∘ t_X`), with identity components as identities. The natural
-//! transformations `F ⇒ G` are enumerated by [`super::backtrack`] over the objects of `A`
+//! transformations `F ⇒ G` are enumerated by `super::backtrack` over the objects of `A`
 //! (the candidates of `t_X` are `B(F X, G X)`), checking the naturality square of every arrow
 //! between objects already assigned. Every functor and every transformation found is
 //! re-checked by the core ([`crate::core::check_functor`], [`crate::core::check_natural`]), and

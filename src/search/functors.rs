@@ -14,7 +14,7 @@
 //! Pruning before propagation: candidates of a generator `g: x → y` are the arrows
 //! `F x → F y` that have the local properties of `g` (isomorphisms go to isomorphisms,
 //! idempotents to idempotents, powers of endomorphisms satisfy the same relation, see
-//! [`super::props`]); under the constraints "faithful", "full" and "isomorphism" the hom-set
+//! `super::props`); under the constraints "faithful", "full" and "isomorphism" the hom-set
 //! sizes between placed objects must compare (`≤`, `≥`, `=`); in an isomorphism search the
 //! colour classes of [`super::invariants`] must match.
 //!

@@ -3,7 +3,7 @@
 //!
 //! # Colour refinement
 //!
-//! Every arrow starts with a colour made of its local properties ([`super::props`]) and the
+//! Every arrow starts with a colour made of its local properties (`super::props`) and the
 //! size of its hom-set; every object with the sizes of its endomorphism monoid and its in- and
 //! out-degree. A round recolours each arrow `a` by its colour, the colours of its ends, and the
 //! multisets `{(colour b, colour(b∘a))}` over the arrows `b` after it and

@@ -10,7 +10,7 @@
 //!
 //! This reader knows the kinds `category`, `thin`, `functor` and `natural`; a layer above adds
 //! its own kinds through a [`Kinds`] value passed to [`parse_str`] and [`load_file`] (see
-//! [`kind`]; `crate::mob` adds the categories of mobility). The reader depends on the checking
+//! `kind`; `crate::mob` adds the categories of mobility). The reader depends on the checking
 //! kernel alone.
 
 pub mod json;
