@@ -5,8 +5,8 @@
 //! | file | what |
 //! |---|---|
 //! | this file | [`Series`], [`Style`] and [`Marker`], shared by both layouts; the stroke, markers and [`legend_sample`] of a style; escaping of text |
-//! | [`linear`] | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers, labels; [`side_by_side`] charts in one document |
-//! | [`loglog`] | [`Panel`] and [`panels`]: log-log panels side by side, with a note under each |
+//! | `linear` | [`Chart`]: one chart, linear y axis, linear or logarithmic x axis, markers, labels; [`side_by_side`] charts in one document |
+//! | `loglog` | [`Panel`] and [`panels`]: log-log panels side by side, with a note under each |
 //!
 //! Design decisions:
 //! - The output is deterministic text (fixed number formatting and element order), so that a
@@ -22,8 +22,8 @@
 //! - Every piece of text (titles, labels, legend, notes, markers) goes through one escaping
 //!   function, so a name such as `a < b & c` cannot break the document.
 
-pub mod linear;
-pub mod loglog;
+pub(crate) mod linear;
+pub(crate) mod loglog;
 
 pub use linear::{side_by_side, Chart};
 pub use loglog::{panels, Panel};
@@ -65,7 +65,7 @@ pub(crate) const DASH: &str = "6,4";
 
 impl Style {
     /// Whether the points are joined by a line.
-    pub fn has_line(self) -> bool {
+    pub(crate) fn has_line(self) -> bool {
         matches!(
             self,
             Style::Line

@@ -53,12 +53,12 @@
 //!
 //! | method | module | result | cost at `M = B = 2^20` |
 //! |---|---|---|---|
-//! | exact (default) | [`exact`] | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (BENCHMARKS.md) |
-//! | `f64` | [`float`] | a floating-point product with a proven error bound; refuses with [`CountError::Overflow`] outside the `f64` range | overflows: transitions from `M = B = 512`, states from 1024 |
-//! | `lgamma` | [`lgamma`] | `exp` of Stirling's series in a form where nothing cancels; never overflows, proven bound about `24 u ln C` | `O(1)`, proven relative-error bound 4.2e-9 |
+//! | exact (default) | `exact` | big integers: prime factorisation by Legendre's formula, a balanced product tree ([`product`]) | 0.15 s of CPU with both decimal conversions (BENCHMARKS.md) |
+//! | `f64` | `float` | a floating-point product with a proven error bound; refuses with [`CountError::Overflow`] outside the `f64` range | overflows: transitions from `M = B = 512`, states from 1024 |
+//! | `lgamma` | `lgamma` | `exp` of Stirling's series in a form where nothing cancels; never overflows, proven bound about `24 u ln C` | `O(1)`, proven relative-error bound 4.2e-9 |
 //!
 //! Approximate results are [`Estimate`]s: a natural logarithm, an upper bound on the relative
-//! error, and never `inf` or `NaN`. [`count_by`] (in [`by_method`]) gives both counts by a
+//! error, and never `inf` or `NaN`. [`count_by`] (in `by_method`) gives both counts by a
 //! chosen method, as `catcheck count` prints them.
 //!
 //! # Example
@@ -73,12 +73,12 @@
 //! ```
 
 pub mod brute;
-pub mod by_method;
+pub(crate) mod by_method;
 pub mod closed;
-pub mod estimate;
-pub mod exact;
-pub mod float;
-pub mod lgamma;
+pub(crate) mod estimate;
+pub(crate) mod exact;
+pub(crate) mod float;
+pub(crate) mod lgamma;
 mod model;
 pub mod primes;
 pub mod product;
@@ -86,11 +86,11 @@ pub mod product;
 pub use by_method::{count_by, Count, Observer, Quiet};
 pub use estimate::Estimate;
 pub use exact::{
-    binomial, binomial_until, exact_counts, exact_counts_until, log10_natural,
+    binomial, binomial_until, exact_counts, exact_counts_until, legendre, log10_natural,
     transitions_from_states, CountStopped, ExactCounts,
 };
 pub use float::{f64_counts, f64_states, f64_transitions};
-pub use lgamma::lgamma_counts;
+pub use lgamma::{lgamma_counts, ln_gamma};
 pub use model::{BlockModel, CountError, Method, MAX_EXACT_TOP, MAX_SIZE};
 
 /// The two counts of a block model as approximations.

@@ -4,14 +4,14 @@
 //!
 //! | file | what |
 //! |---|---|
-//! | [`error`] | every rejection, saying what and where |
-//! | [`target`] | TARGET A and B (eq. 15), target files |
-//! | [`params`] | parameters, validation, the exact integer model |
-//! | [`rng`] | xoshiro256++ per run, seeded from `(seed, run)` |
-//! | [`sim`] | STEPS 1-5, the incremental tracker of the fitting measure |
-//! | [`blockmax`] | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
-//! | [`reference`](mod@reference) | the full-recomputation tracker the incremental one is tested against |
-//! | [`stats`] | many runs over threads; exact sums over runs; progress |
+//! | `error` | every rejection, saying what and where |
+//! | `target` | TARGET A and B (eq. 15), target files |
+//! | `params` | parameters, validation, the exact integer model |
+//! | `rng` | xoshiro256++ per run, seeded from `(seed, run)` |
+//! | `sim` | STEPS 1-5, the incremental tracker of the fitting measure |
+//! | `blockmax` | block maxima with tie counts: the maximizing `(S, P)` without a full scan |
+//! | `reference` | the full-recomputation tracker the incremental one is tested against |
+//! | `stats` | many runs over threads; exact sums over runs; progress |
 //! | [`crossover`] | crossover cycles of `R_a` curves |
 //! | [`fig4`] | the panels of Fig. 4 (CSV and SVG), exact block-model counts for panel E |
 //! | [`mob`] | the branching transition system of all runs of a small gripper, as a theory file |
@@ -20,25 +20,26 @@
 //!
 //! Design decisions are recorded in each module's doc; the central one (exact integer
 //! arithmetic, so that ties are exact and incremental == full recomputation bit for bit) is in
-//! [`params`].
+//! `params`.
 
 pub mod accuracy;
-pub mod blockmax;
+pub(crate) mod blockmax;
 pub mod calibrate;
-pub mod crossover;
-pub mod error;
+pub(crate) mod crossover;
+pub(crate) mod error;
 pub mod fig4;
 pub mod mob;
-pub mod params;
-pub mod reference;
-pub mod rng;
-pub mod sim;
-pub mod stats;
-pub mod target;
+pub(crate) mod params;
+pub(crate) mod reference;
+pub(crate) mod rng;
+pub(crate) mod sim;
+pub(crate) mod stats;
+pub(crate) mod target;
 
+pub use crossover::crossover;
 pub use error::GripperError;
-pub use params::{Model, Params, DEFAULT_UNIT, SUBUNITS};
+pub use params::{Model, Params, DEFAULT_UNIT, MAX_CYCLES, MAX_N, SUBUNITS};
 pub use reference::FullRecompute;
 pub use sim::{Fitness, Incremental, Move, Sim, Step};
-pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker};
-pub use target::TargetKind;
+pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker, MAX_RUNS};
+pub use target::{parse_profile, TargetKind};

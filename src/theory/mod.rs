@@ -10,12 +10,12 @@
 //!
 //! This reader knows the kinds `category`, `thin`, `functor` and `natural`; a layer above adds
 //! its own kinds through a [`Kinds`] value passed to [`parse_str`] and [`load_file`] (see
-//! [`kind`]; `crate::mob` adds the categories of mobility). The reader depends on the checking
+//! `kind`; `crate::mob` adds the categories of mobility). The reader depends on the checking
 //! kernel alone.
 
 pub mod json;
-pub mod kind;
-pub mod names;
+pub(crate) mod kind;
+pub(crate) mod names;
 pub mod spec;
 pub mod table;
 pub mod tape;
@@ -241,7 +241,7 @@ impl Theory {
     }
 
     /// A borrowed view of the category of the entry called `name`, if it is one.
-    pub fn category_view(&self, name: &str) -> Option<CategoryRef<'_>> {
+    pub(crate) fn category_view(&self, name: &str) -> Option<CategoryRef<'_>> {
         self.get(name).and_then(|e| e.view())
     }
 
@@ -268,7 +268,7 @@ impl Entry {
     }
 
     /// Whether this entry is a category (without building a copy of it).
-    pub fn is_category(&self) -> bool {
+    pub(crate) fn is_category(&self) -> bool {
         self.view().is_some()
     }
 
@@ -281,7 +281,7 @@ impl Entry {
     }
 
     /// This entry as a category, if it is one (a copy; see [`Entry::view`]).
-    pub fn as_category(&self) -> Option<AnyCategory> {
+    pub(crate) fn as_category(&self) -> Option<AnyCategory> {
         self.view().map(|v| v.to_owned())
     }
 
