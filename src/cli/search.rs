@@ -32,12 +32,13 @@ use catcheck::search::emit::{
     TheoryFile, ThinEntry,
 };
 use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap, Comparison};
+use catcheck::search::find::{find_functors, FindMode, FindPair, Found, FoundMap, FunctorsFound};
 use catcheck::search::funcat::{functor_category, FuncatError};
-use catcheck::search::functors::{search as functor_search, Constraints};
+use catcheck::search::functors::Constraints;
 use catcheck::search::iso::{any_isomorphism, as_preorder, AnyIso, Decision};
 use catcheck::search::skeleton::Skeleton;
-use catcheck::search::thin::{monotone_maps, skeleton as thin_skeleton, ThinConstraints};
-use catcheck::search::{Budget, Completion, SearchError};
+use catcheck::search::thin::{skeleton as thin_skeleton, ThinConstraints};
+use catcheck::search::{Budget, SearchError};
 use catcheck::theory::spec::split_entry;
 use catcheck::theory::{read_text_within, Body, FunctorMap, Theory};
 use serde::Serialize;
@@ -250,52 +251,15 @@ fn parse_fix(fix: &str, src: &Checked, dst: &Checked) -> Result<(bool, usize, us
     Ok((object, x, y))
 }
 
-/// What `catcheck functors` reports.
-#[derive(Clone, Copy, PartialEq, Eq)]
-enum Mode {
-    /// The first functor found (`--all` and `--count` not given).
-    First,
-    /// Every functor, listed.
-    All,
-    /// The number of functors.
-    Count,
-}
-
-impl Mode {
-    fn name(self) -> &'static str {
-        match self {
-            Mode::First => "first",
-            Mode::All => "all",
-            Mode::Count => "count",
-        }
+/// What `catcheck functors` is asked for: `--count`, `--all`, or the first functor.
+fn mode_of(a: &FunctorsArgs) -> FindMode {
+    if a.count {
+        FindMode::Count
+    } else if a.all {
+        FindMode::All
+    } else {
+        FindMode::First
     }
-}
-
-impl Mode {
-    fn of(a: &FunctorsArgs) -> Mode {
-        if a.count {
-            Mode::Count
-        } else if a.all {
-            Mode::All
-        } else {
-            Mode::First
-        }
-    }
-}
-
-/// One functor found.
-enum FoundMap {
-    Explicit(Functor),
-    Thin(MonotoneMap),
-}
-
-/// What the functor search found: how many, the first, and how it ended.
-struct FunctorsFound {
-    found: u64,
-    first: Option<FoundMap>,
-    hit_limit: bool,
-    completion: Completion,
-    nodes: u64,
 }
 
 /// A `--section-of` functor, read from its theory file.
@@ -356,7 +320,7 @@ fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
             expand(&dst.category, &dst.label, WHY_MIXED)?,
         ),
     };
-    let mode = Mode::of(a);
+    let mode = mode_of(a);
     watch.finish();
     let found = search_functors(a, mode, &side, &fixes, section, &bud)?;
     if let (Some(path), Some(f)) = (&a.certificate, &found.first) {
@@ -364,16 +328,38 @@ fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
     }
     let what = format!("{} → {}", src.label, dst.label);
     if a.json {
-        print_functors_json(a, mode, &src, &dst, &side, &found, &bud)?;
+        print_functors_json(&src, &dst, &side, &found)?;
     } else {
-        print_functors_text(a, mode, &what, &side, &found, &bud)?;
+        print_functors_text(&what, &side, &found)?;
     }
-    Ok(if functors_undecided(a, mode, &found) {
+    Ok(if found.undecided() {
         EXIT_UNDECIDED
     } else if found.found > 0 {
         EXIT_HOLDS
     } else {
         EXIT_FAILS
+    })
+}
+
+/// The `--section-of` functor when it is between categories of the kind the search is
+/// between (`search`: `explicit` or `thin`, `pick` takes that kind), else the refusal.
+fn section_as<T>(
+    section: Option<FunctorMap>,
+    search: &str,
+    pick: impl FnOnce(FunctorMap) -> Option<T>,
+) -> Result<Option<T>, CliError> {
+    let Some(s) = section else {
+        return Ok(None);
+    };
+    let other = if search == "explicit" {
+        "thin"
+    } else {
+        "explicit"
+    };
+    pick(s).map(Some).ok_or_else(|| {
+        CliError(format!(
+            "--section-of: a functor between {other} categories, but the search is between {search} ones"
+        ))
     })
 }
 
@@ -383,15 +369,10 @@ fn explicit_constraints(
     fixes: &[(bool, usize, usize)],
     section: Option<FunctorMap>,
 ) -> Result<Constraints, CliError> {
-    let section_of = match section {
-        None => None,
-        Some(FunctorMap::Explicit(p)) => Some(p),
-        Some(FunctorMap::Thin(_)) => {
-            return Err(CliError(
-                "--section-of: a functor between thin categories, but the search is between explicit ones".into(),
-            ))
-        }
-    };
+    let section_of = section_as(section, "explicit", |s| match s {
+        FunctorMap::Explicit(p) => Some(p),
+        FunctorMap::Thin(_) => None,
+    })?;
     let mut cons = Constraints {
         full: a.full,
         faithful: a.faithful,
@@ -417,15 +398,10 @@ fn thin_constraints(
     fixes: &[(bool, usize, usize)],
     section: Option<FunctorMap>,
 ) -> Result<ThinConstraints, CliError> {
-    let section_of = match section {
-        None => None,
-        Some(FunctorMap::Thin(s)) => Some(s),
-        Some(FunctorMap::Explicit(_)) => {
-            return Err(CliError(
-                "--section-of: a functor between explicit categories, but the search is between thin ones".into(),
-            ))
-        }
-    };
+    let section_of = section_as(section, "thin", |s| match s {
+        FunctorMap::Thin(s) => Some(s),
+        FunctorMap::Explicit(_) => None,
+    })?;
     if fixes.iter().any(|f| !f.0) {
         return Err(CliError(
             "--fix: thin categories have only objects to fix".into(),
@@ -442,56 +418,11 @@ fn thin_constraints(
     })
 }
 
-/// The count of the functors found so far, and the output of `--all` as they are found.
-struct Tally {
-    mode: Mode,
-    json: bool,
-    limit: u64,
-    found: u64,
-    hit_limit: bool,
-    write_failed: Option<CliError>,
-    bar: Bar,
-}
-
-impl Tally {
-    /// One more functor (its JSON and its text built only if `--all` prints it); whether to go
-    /// on. A failed write of `--all`'s output stops the search; the error is the command's.
-    fn each(
-        &mut self,
-        json: impl FnOnce() -> Value,
-        text: impl FnOnce() -> Result<(), CliError>,
-    ) -> bool {
-        self.found += 1;
-        self.bar.set_position(self.found);
-        if self.mode == Mode::All {
-            let wrote = if self.json {
-                // One JSON Lines record per functor; the summary document comes last.
-                let record = json!({"index": self.found - 1, "functor": json()});
-                outln!(
-                    "{}",
-                    super::json_text("functors", &record).unwrap_or_default()
-                )
-            } else {
-                outln!("functor {}:", self.found - 1).and_then(|()| text())
-            };
-            if let Err(e) = wrote {
-                self.write_failed = Some(e);
-                return false;
-            }
-        }
-        if self.found >= self.limit {
-            self.hit_limit = true;
-            return false;
-        }
-        self.mode != Mode::First
-    }
-}
-
-/// The library's search (`functors` between explicit categories, monotone maps between
-/// preorders), counted, the first functor kept, `--all` printed as found.
+/// The library's search ([`find_functors`]) with a bar, `--all` printed as found (one JSON
+/// Lines record, or the text, per functor).
 fn search_functors(
     a: &FunctorsArgs,
-    mode: Mode,
+    mode: FindMode,
     side: &Side,
     fixes: &[(bool, usize, usize)],
     section: Option<FunctorMap>,
@@ -499,67 +430,59 @@ fn search_functors(
 ) -> Result<FunctorsFound, CliError> {
     // A counter while the search runs (not with --all, which prints each functor as found).
     let bar = match mode {
-        Mode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
-        Mode::First => Bar::spinner("catcheck functors", "searching", a.json),
-        Mode::All => Bar::spinner("catcheck functors", "", true),
-    };
-    let mut tally = Tally {
-        mode,
-        json: a.json,
-        limit: a.limit.unwrap_or(u64::MAX),
-        found: 0,
-        hit_limit: false,
-        write_failed: None,
-        bar,
+        FindMode::Count => Bar::counter("catcheck functors", "counting", "functors", a.json),
+        FindMode::First => Bar::spinner("catcheck functors", "searching", a.json),
+        FindMode::All => Bar::spinner("catcheck functors", "", true),
     };
     // Names for the text of --all, made once.
-    let text = mode == Mode::All && !a.json;
-    let mut first = None;
-    let stats = match side {
+    let text = mode == FindMode::All && !a.json;
+    let (explicit, thin);
+    let (pair, names) = match side {
         Side::Explicit(c, d) => {
-            let cons = explicit_constraints(a, fixes, section)?;
+            explicit = explicit_constraints(a, fixes, section)?;
             let names = text.then(|| (Names::of(c), Names::of(d)));
-            functor_search(c, d, &cons, bud, |f| {
-                first.get_or_insert_with(|| FoundMap::Explicit(f.clone()));
-                tally.each(
-                    || to_value(functor_json(c, d, f)),
-                    || {
-                        names
-                            .as_ref()
-                            .map_or(Ok(()), |(s, t)| show_explicit(s, t, f))
-                    },
-                )
-            })
-            .map_err(section_error)?
+            (FindPair::Explicit(c, d, &explicit), names)
         }
         Side::Thin(p, q) => {
-            let cons = thin_constraints(a, fixes, section)?;
+            thin = thin_constraints(a, fixes, section)?;
             let names = text.then(|| (Names::thin(p), Names::thin(q)));
-            monotone_maps(p, q, &cons, bud, |f| {
-                first.get_or_insert_with(|| FoundMap::Thin(f.clone()));
-                tally.each(
-                    || to_value(monotone_json(p, q, f)),
-                    || {
-                        names
-                            .as_ref()
-                            .map_or(Ok(()), |(s, t)| show_monotone(s, t, f))
-                    },
-                )
-            })
-            .map_err(section_error)?
+            (FindPair::Thin(p, q, &thin), names)
         }
     };
-    drop(tally.bar);
-    if let Some(e) = tally.write_failed {
-        return Err(e);
-    }
-    Ok(FunctorsFound {
-        found: tally.found,
-        first,
-        hit_limit: tally.hit_limit,
-        completion: stats.completion,
-        nodes: stats.nodes,
+    let mut write_failed = None;
+    let found = find_functors(pair, mode, a.limit, bud, |index, f| {
+        bar.set_position(index + 1);
+        if mode != FindMode::All {
+            return true;
+        }
+        let wrote = if a.json {
+            // One JSON Lines record per functor; the summary document comes last.
+            let record = json!({"index": index, "functor": found_ref_json(side, f)});
+            outln!(
+                "{}",
+                super::json_text("functors", &record).unwrap_or_default()
+            )
+        } else {
+            outln!("functor {index}:").and_then(|()| match (&names, f) {
+                (Some((s, t)), Found::Explicit(f)) => show_explicit(s, t, f),
+                (Some((s, t)), Found::Thin(f)) => show_monotone(s, t, f),
+                (None, _) => Ok(()),
+            })
+        };
+        match wrote {
+            Ok(()) => true,
+            Err(e) => {
+                write_failed = Some(e);
+                false
+            }
+        }
     })
+    .map_err(section_error)?;
+    drop(bar);
+    match write_failed {
+        Some(e) => Err(e),
+        None => Ok(found),
+    }
 }
 
 /// The certificate of a functor found.
@@ -579,107 +502,68 @@ fn functor_certificate(side: &Side, f: &FoundMap) -> Value {
     }
 }
 
-/// Whether the search went through: every functor counted (or the first found).
-fn functors_complete(mode: Mode, found: &FunctorsFound) -> bool {
-    found.completion == Completion::Complete && (!found.hit_limit || mode == Mode::First)
-}
-
-fn functors_undecided(_a: &FunctorsArgs, mode: Mode, found: &FunctorsFound) -> bool {
-    !(functors_complete(mode, found) || mode == Mode::First && found.found > 0)
-}
-
-/// Why the answer is not a whole one (a lower bound, or no functor), when it is not.
-/// An unfinished search's reason names the limit of `bud` that stopped it ([`Budget::name_limit`]).
-fn functors_reason(
-    a: &FunctorsArgs,
-    mode: Mode,
-    found: &FunctorsFound,
-    bud: &Budget,
-) -> Option<String> {
-    let complete = functors_complete(mode, found);
-    let nodes = found.nodes;
-    match mode {
-        Mode::Count | Mode::All if !complete => Some(if found.hit_limit {
-            format!("stopped at --limit {}", a.limit.unwrap_or(u64::MAX))
-        } else {
-            bud.name_limit(&format!("search budget exhausted after {nodes} nodes"))
-        }),
-        Mode::First if found.found == 0 => Some(if complete {
-            format!("exhausted search: no such functor ({nodes} nodes)")
-        } else {
-            bud.name_limit(&format!(
-                "search budget exhausted after {nodes} nodes without finding one"
-            ))
-        }),
-        _ => None,
-    }
-}
-
 /// The JSON of a functor found, by names.
-fn found_json(side: &Side, f: &FoundMap) -> Value {
+fn found_ref_json(side: &Side, f: Found<'_>) -> Value {
     match (side, f) {
-        (Side::Explicit(c, d), FoundMap::Explicit(f)) => to_value(functor_json(c, d, f)),
-        (Side::Thin(p, q), FoundMap::Thin(f)) => to_value(monotone_json(p, q, f)),
+        (Side::Explicit(c, d), Found::Explicit(f)) => to_value(functor_json(c, d, f)),
+        (Side::Thin(p, q), Found::Thin(f)) => to_value(monotone_json(p, q, f)),
         _ => Value::Null,
     }
 }
 
+/// The JSON of the first functor found, by names.
+fn found_json(side: &Side, f: &FoundMap) -> Value {
+    match f {
+        FoundMap::Explicit(f) => found_ref_json(side, Found::Explicit(f)),
+        FoundMap::Thin(f) => found_ref_json(side, Found::Thin(f)),
+    }
+}
+
 fn print_functors_json(
-    a: &FunctorsArgs,
-    mode: Mode,
     src: &Loaded,
     dst: &Loaded,
     side: &Side,
     found: &FunctorsFound,
-    bud: &Budget,
 ) -> Result<(), CliError> {
-    let complete = functors_complete(mode, found);
+    let complete = found.complete();
     let mut out = json!({
         "command": "functors",
         "source": src.label,
         "target": dst.label,
-        "mode": mode.name(),
+        "mode": found.mode.name(),
         "complete": complete,
         "nodes": found.nodes,
     });
-    let reason = functors_reason(a, mode, found, bud);
-    match mode {
-        Mode::Count | Mode::All => {
+    match found.mode {
+        FindMode::Count | FindMode::All => {
             out["count"] = json!(found.found.to_string());
             if !complete {
                 out["count_is_lower_bound"] = json!(true);
             }
         }
-        Mode::First => {
+        FindMode::First => {
             out["found"] = json!(found.found > 0);
             if let Some(f) = &found.first {
                 out["functor"] = found_json(side, f);
             }
         }
     }
-    if let Some(r) = reason {
+    if let Some(r) = &found.reason {
         out["reason"] = json!(r);
     }
     super::print_json("functors", &out)
 }
 
-fn print_functors_text(
-    a: &FunctorsArgs,
-    mode: Mode,
-    what: &str,
-    side: &Side,
-    found: &FunctorsFound,
-    bud: &Budget,
-) -> Result<(), CliError> {
-    let complete = functors_complete(mode, found);
-    let reason = functors_reason(a, mode, found, bud).unwrap_or_default();
+fn print_functors_text(what: &str, side: &Side, found: &FunctorsFound) -> Result<(), CliError> {
+    let complete = found.complete();
+    let reason = found.reason.as_deref().unwrap_or_default();
     let n = found.found;
-    match (mode, &found.first) {
-        (Mode::Count | Mode::All, _) if complete => outln!("{n} functors {what}"),
-        (Mode::Count | Mode::All, _) => {
+    match (found.mode, &found.first) {
+        (FindMode::Count | FindMode::All, _) if complete => outln!("{n} functors {what}"),
+        (FindMode::Count | FindMode::All, _) => {
             outln!("undecided: at least {n} functors {what} ({reason})")
         }
-        (Mode::First, Some(f)) => {
+        (FindMode::First, Some(f)) => {
             outln!("a functor {what} (re-checked by the core):")?;
             match (side, f) {
                 (Side::Explicit(c, d), FoundMap::Explicit(f)) => show_functor(c, d, f),
@@ -687,7 +571,7 @@ fn print_functors_text(
                 _ => Ok(()),
             }
         }
-        (Mode::First, None) => outln!(
+        (FindMode::First, None) => outln!(
             "{}: {reason}",
             if complete { "no functor" } else { "undecided" }
         ),

@@ -42,6 +42,7 @@
 //! | module | what |
 //! |---|---|
 //! | [`functors`] | the functor search engine: generators, propagation through composition, pruning |
+//! | [`find`] | the one call of `catcheck functors`: the search counted, its first functor kept, the reason of an answer that is not whole |
 //! | [`invariants`] | counts, hom-set profiles, colour refinement |
 //! | [`iso`] | isomorphism of categories (explicit and thin) |
 //! | [`meter`] | a work meter over a budget, for phases whose steps differ in cost |
@@ -62,6 +63,7 @@ pub mod certificate;
 pub mod emit;
 pub mod equivalence;
 pub mod error;
+pub mod find;
 pub mod funcat;
 pub mod functors;
 pub mod generated;
