@@ -3,6 +3,7 @@
 //! relabelling re-checked by the kernel (an isomorphism from the input).
 
 use super::args::{CanonArgs, Format};
+use super::load::Undecided;
 use super::CliError;
 use catcheck::canon::{canonical_form_within, lexmin_form_within, CanonError};
 use catcheck::core::explicit::FiniteCategory;
@@ -282,17 +283,15 @@ fn one(
                 .budget
                 .max_nodes
                 .unwrap_or(catcheck::canon::DEFAULT_MAX_NODES);
-            let msg = format!(
-                "undecided: the canonical search stopped after {nodes} tree nodes (the node budget, --max-nodes {max})"
+            let reason = format!(
+                "the canonical search stopped after {nodes} tree nodes (the node budget, --max-nodes {max})"
             );
-            if a.json {
-                super::print_json(
-                    "canon",
-                    &serde_json::json!({"label": label, "undecided": true, "reason": msg, "phase": "canonical search", "nodes": nodes}),
-                )?;
-            } else {
-                outln!("# {label}: {msg}")?;
-            }
+            // Its JSON reason has always begun with the word "undecided".
+            Undecided::new("canon", reason.clone())
+                .prefix(format!("# {label}: "))
+                .json_reason(format!("undecided: {reason}"))
+                .fields(serde_json::json!({"label": label, "phase": "canonical search", "nodes": nodes}))
+                .print(a.json)?;
         }
         Outcome::Stopped(why, phase, nodes) => {
             raise(status, super::EXIT_UNDECIDED);
@@ -302,13 +301,10 @@ fn one(
                 super::check::ran_out(budget, a.budget.time.timeout)
             );
             let fields = serde_json::json!({"label": label, "phase": phase, "nodes": nodes});
-            super::check::print_undecided(
-                "canon",
-                a.json,
-                &format!("# {label}: "),
-                &reason,
-                fields,
-            )?;
+            Undecided::new("canon", reason)
+                .prefix(format!("# {label}: "))
+                .fields(fields)
+                .print(a.json)?;
         }
     }
     Ok(stopped)

@@ -66,28 +66,6 @@ pub(super) fn reading_stopped(e: &TheoryError, file: &str) -> Option<String> {
     Some(format!("reading {f}: {}{at}", e.message))
 }
 
-/// Prints the undecided record of `command`: `undecided: REASON` (prefixed by `prefix`) or,
-/// with `--json`, one JSON object with `undecided: true`, `reason` and the keys of `fields`.
-pub(super) fn print_undecided(
-    command: &str,
-    json: bool,
-    prefix: &str,
-    reason: &str,
-    fields: serde_json::Value,
-) -> Result<(), CliError> {
-    if json {
-        let mut m = match fields {
-            serde_json::Value::Object(m) => m,
-            _ => serde_json::Map::new(),
-        };
-        m.insert("undecided".into(), true.into());
-        m.insert("reason".into(), reason.into());
-        super::print_json(command, &serde_json::Value::Object(m))
-    } else {
-        outln!("{prefix}undecided: {reason}")
-    }
-}
-
 fn print(v: &Verdict, json_out: bool) -> Result<(), CliError> {
     if json_out {
         // One JSON Lines record per entry (or table line); keys sorted, as they always have been.
@@ -138,7 +116,9 @@ fn print_stopped(
         ran_out(budget, b.time.timeout)
     );
     let fields = serde_json::to_value(s).map_err(|e| CliError(e.to_string()))?;
-    print_undecided("check", json, "", &reason, fields)
+    super::load::Undecided::new("check", reason)
+        .fields(fields)
+        .print(json)
 }
 
 /// A reading error: the undecided record (exit 3) when the deadline stopped it, else the error.

@@ -5,6 +5,7 @@
 //! ([`catcheck::enumerate::census`]).
 
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
+use super::load::Undecided;
 use super::CliError;
 use catcheck::enumerate::split::{census_split_within, merge, Part, PartSummary};
 use catcheck::enumerate::{labelled, Census, EnumerateError, Options, MAX_ARROWS};
@@ -227,17 +228,9 @@ fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
                 m.time.timeout,
                 m.files.len()
             );
-            if m.json {
-                let j = serde_json::json!({
-                    "undecided": true,
-                    "reason": reason,
-                    "phase": "reading",
-                });
-                super::print_json("enumerate merge", &j)?;
-            } else {
-                outln!("undecided: {reason}")?;
-            }
-            Ok(super::EXIT_UNDECIDED)
+            Undecided::new("enumerate merge", reason)
+                .fields(serde_json::json!({"phase": "reading"}))
+                .exit(m.json)
         };
         if read.expired() {
             return stopped(i);
@@ -378,20 +371,15 @@ fn labelled_check(a: &EnumerateArgs, arrows: usize, budget: &Budget) -> Result<i
                 limit_words(a, budget),
                 if cells_done == 1 { "" } else { "s" }
             );
-            if a.json {
-                let j = serde_json::json!({
-                    "arrows": arrows.to_string(),
-                    "objects": a.objects,
-                    "undecided": true,
-                    "reason": reason,
-                    "phase": stage,
-                    "nodes": nodes,
-                });
-                super::print_json("enumerate", &j)?;
-            } else {
-                outln!("undecided: {reason}")?;
-            }
-            return Ok(super::EXIT_UNDECIDED);
+            let fields = serde_json::json!({
+                "arrows": arrows.to_string(),
+                "objects": a.objects,
+                "phase": stage,
+                "nodes": nodes,
+            });
+            return Undecided::new("enumerate", reason)
+                .fields(fields)
+                .exit(a.json);
         }
         Err(e) => return Err(CliError(e.to_string())),
     };
@@ -516,33 +504,22 @@ fn undecided(
     far: Option<Far>,
     json: bool,
 ) -> Result<i32, CliError> {
-    if json {
-        let mut j = serde_json::json!({
-            "arrows": options.arrows.to_string(),
-            "objects": options.objects,
-            "skeletal_only": options.skeletal,
-            "part": {"res": part.res(), "mod": part.modulus()},
-            "undecided": true,
-            "reason": reason,
-        });
-        if let Some(f) = &far {
-            j["nodes"] = f.nodes.into();
-            j["units_done"] = f.units_done.into();
-            j["units"] = f.units.into();
-            j["categories_counted"] = f.found.into();
-        }
-        super::print_json("enumerate", &j)?;
-    } else {
-        outln!("undecided: {reason}")?;
-        if let Some(f) = &far {
-            outln!(
-                "  so far: {} of {} work units, {} categories counted, {} search nodes",
-                f.units_done,
-                f.units,
-                f.found,
-                f.nodes
-            )?;
-        }
+    let mut fields = serde_json::json!({
+        "arrows": options.arrows.to_string(),
+        "objects": options.objects,
+        "skeletal_only": options.skeletal,
+        "part": {"res": part.res(), "mod": part.modulus()},
+    });
+    let mut answer = Undecided::new("enumerate", reason);
+    if let Some(f) = &far {
+        fields["nodes"] = f.nodes.into();
+        fields["units_done"] = f.units_done.into();
+        fields["units"] = f.units.into();
+        fields["categories_counted"] = f.found.into();
+        answer = answer.then(format!(
+            "  so far: {} of {} work units, {} categories counted, {} search nodes",
+            f.units_done, f.units, f.found, f.nodes
+        ));
     }
-    Ok(super::EXIT_UNDECIDED)
+    answer.fields(fields).exit(json)
 }

@@ -5,6 +5,7 @@ use super::args::{
     GripperMobArgs, GripperModelArgs, GripperRunArgs, GripperSimulateArgs, TargetArg,
     TargetStateArg,
 };
+use super::load::Undecided;
 use super::CliError;
 use catcheck::gripper::{
     simulate_with, stats::MAX_RUNS, target::parse_profile, Keep, Model, Params, Progress,
@@ -219,13 +220,17 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
         let mut v = serde_json::json!({
             "paper_crossovers": PAPER_CROSSOVERS, "runs": a.run.runs, "cycles": a.cycles,
             "seed": a.run.seed, "results": results, "best_unit": best,
-            "undecided": reason.is_some(),
         });
-        if let Some(r) = &reason {
-            v["reason"] = serde_json::Value::String(r.clone());
-        }
-        super::print_json("gripper calibrate", &v)?;
-        return Ok(code);
+        return match &reason {
+            Some(r) => Undecided::new("gripper calibrate", r.clone())
+                .fields(v)
+                .exit(true),
+            None => {
+                v["undecided"] = false.into();
+                super::print_json("gripper calibrate", &v)?;
+                Ok(code)
+            }
+        };
     }
     let show = |c: Option<usize>| c.map_or("-".to_string(), |c| c.to_string());
     outln!(
@@ -255,7 +260,7 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     }
     match (best, reason) {
         (Some(b), _) => outln!("best unit: {b}")?,
-        (None, Some(why)) => outln!("undecided: {why}")?,
+        (None, Some(why)) => Undecided::new("gripper calibrate", why).print(false)?,
         (None, None) => {}
     }
     Ok(code)

@@ -74,9 +74,88 @@ pub(super) fn finish_with(
                 reason = format!("{reason}; stopped by {}", limit());
             }
             fields.insert("phase".into(), phase.into());
-            super::check::print_undecided(command, json, "", &reason, Value::Object(fields))?;
-            Ok(EXIT_UNDECIDED)
+            Undecided::new(command, reason)
+                .fields(Value::Object(fields))
+                .exit(json)
         }
+    }
+}
+
+/// An answer "undecided" (exit status 3), as every command prints it: the text line
+/// `PREFIXundecided: REASON` and the lines after it, or with `--json` one document with
+/// `undecided: true`, `reason` and the command's own keys. The one printer of "undecided".
+pub(super) struct Undecided {
+    command: String,
+    reason: String,
+    prefix: String,
+    json_reason: Option<String>,
+    fields: Map<String, Value>,
+    more: Vec<String>,
+}
+
+impl Undecided {
+    /// The answer of `command` (the name its `--json` document is printed under), for `reason`.
+    pub(super) fn new(command: &str, reason: impl Into<String>) -> Undecided {
+        Undecided {
+            command: command.to_string(),
+            reason: reason.into(),
+            prefix: String::new(),
+            json_reason: None,
+            fields: Map::new(),
+            more: Vec::new(),
+        }
+    }
+
+    /// The text line begins with `prefix` (the input it is about: `# LABEL: `).
+    pub(super) fn prefix(mut self, prefix: impl Into<String>) -> Undecided {
+        self.prefix = prefix.into();
+        self
+    }
+
+    /// The `--json` document's `reason` is `reason` (where its words have always differed from
+    /// the text line's).
+    pub(super) fn json_reason(mut self, reason: impl Into<String>) -> Undecided {
+        self.json_reason = Some(reason.into());
+        self
+    }
+
+    /// The keys of `fields` (an object; anything else adds none) in the `--json` document too.
+    pub(super) fn fields(mut self, fields: Value) -> Undecided {
+        if let Value::Object(m) = fields {
+            self.fields.extend(m);
+        }
+        self
+    }
+
+    /// A line after the text line (how far it got).
+    pub(super) fn then(mut self, line: impl Into<String>) -> Undecided {
+        self.more.push(line.into());
+        self
+    }
+
+    /// Prints the answer (with `--json` its document).
+    pub(super) fn print(self, json: bool) -> Result<(), CliError> {
+        if json {
+            let mut m = self.fields;
+            m.insert("undecided".into(), true.into());
+            m.insert(
+                "reason".into(),
+                self.json_reason.unwrap_or(self.reason).into(),
+            );
+            super::print_json(&self.command, &Value::Object(m))
+        } else {
+            outln!("{}undecided: {}", self.prefix, self.reason)?;
+            for line in &self.more {
+                outln!("{line}")?;
+            }
+            Ok(())
+        }
+    }
+
+    /// Prints the answer ([`Undecided::print`]): exit status 3.
+    pub(super) fn exit(self, json: bool) -> Result<i32, CliError> {
+        self.print(json)?;
+        Ok(EXIT_UNDECIDED)
     }
 }
 

@@ -127,15 +127,9 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
 /// "undecided: the time limit ran out ...", exit status 3 (`--json`: the same words under
 /// `reason`, with `undecided: true`).
 fn undecided(a: &MobArgs, why: &str) -> Result<i32, CliError> {
-    if a.json {
-        super::print_json(
-            "mob",
-            &serde_json::json!({"undecided": true, "reason": why, "entries": []}),
-        )?;
-    } else {
-        outln!("undecided: {why}")?;
-    }
-    Ok(super::EXIT_UNDECIDED)
+    super::load::Undecided::new("mob", why)
+        .fields(serde_json::json!({"entries": []}))
+        .exit(a.json)
 }
 
 /// Runs `catcheck mob`.
