@@ -560,12 +560,7 @@ fn thin_adjoint_answer(
                     "{name}: {} → {} has a {word} adjoint {gname}: {} → {} (re-checked by the core: {law})",
                     fe.source, fe.target, fe.target, fe.source
                 )?;
-                for (k, v) in objects.iter().take(SHOW) {
-                    outln!("  {k} ↦ {}", v.as_str().unwrap_or_default())?;
-                }
-                if q.n_objects() > SHOW {
-                    outln!("  ... ({} objects)", q.n_objects())?;
-                }
+                show_map("  ", &objects, q.n_objects(), "objects")?;
             }
             doc.insert("exists".into(), true.into());
             doc.insert(
@@ -719,12 +714,7 @@ fn explicit_adjoint_exists(
             (eps, &counit),
         ] {
             outln!("  {title}:")?;
-            for (k, v) in m.iter().take(SHOW) {
-                outln!("    {k} ↦ {}", v.as_str().unwrap_or_default())?;
-            }
-            if m.len() > SHOW {
-                outln!("    ... ({} in all)", m.len())?;
-            }
+            show_map("    ", m, m.len(), "in all")?;
         }
     }
     doc.insert("exists".into(), true.into());
@@ -1056,4 +1046,21 @@ fn kan_thin(
     )?;
     show_first(objects, pb.n_objects(), "objects", "")?;
     Ok(EXIT_HOLDS)
+}
+
+/// Prints the first [`SHOW`] entries of the name map `m` (`INDENTk ↦ v`, in the order of its
+/// keys), then `INDENT... (COUNT WHAT)` when `count` (how many there are) is more.
+fn show_map(
+    indent: &str,
+    m: &Map<String, Value>,
+    count: usize,
+    what: &str,
+) -> Result<(), CliError> {
+    for (k, v) in m.iter().take(SHOW) {
+        outln!("{indent}{k} ↦ {}", v.as_str().unwrap_or_default())?;
+    }
+    if count > SHOW {
+        outln!("{indent}... ({count} {what})")?;
+    }
+    Ok(())
 }
