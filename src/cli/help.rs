@@ -19,150 +19,152 @@ pub const EXIT_STATUSES: &str = "Exit statuses:
 /// `bench`). Every line runs from the repository's root as it stands (`tests/cli_conventions.rs`
 /// runs them); a line may pipe or chain with `&&` and `>`.
 pub fn examples(path: &str) -> Option<&'static [&'static str]> {
-    Some(match path {
-        "" => &[
+    EXAMPLES.iter().find(|(p, _)| *p == path).map(|(_, e)| *e)
+}
+
+/// The examples of every command with a help page, by its path ([`examples`]).
+const EXAMPLES: &[(&str, &[&str])] = &[
+    ("", &[
             "catcheck check theories/group_z3.json",
             "catcheck iso theories/search.json#Z6 theories/search.json#Z2xZ3",
             "catcheck robot theories/jamming_gripper.json",
-        ],
-        "check" => &[
+    ]),
+    ("check", &[
             "catcheck check theories/free_square.json",
             "catcheck check --json theories/invalid/not_associative.json",
             "cat theories/group_z3.json | catcheck check -",
-        ],
-        "count" => &[
+    ]),
+    ("count", &[
             "catcheck count --n 1024 --scale 3",
             "catcheck count --n 1024 --all-scales --method lgamma",
             "catcheck count --n 65536 --scale 2 --json",
-        ],
-        "functors" => &[
+    ]),
+    ("functors", &[
             "catcheck functors --count theories/search.json#Z4 theories/search.json#Z6",
             "catcheck functors --all --json theories/search.json#Chain2 theories/search.json#Chain3",
-        ],
-        "iso" => &[
+    ]),
+    ("iso", &[
             "catcheck iso theories/search.json#Z6 theories/search.json#Z2xZ3",
             "catcheck iso theories/search.json#Z4 theories/search.json#V4 --json",
-        ],
-        "skeleton" => &[
+    ]),
+    ("skeleton", &[
             "catcheck skeleton theories/iso_objects.json#twins",
             "catcheck skeleton theories/search.json#TwoIsoPlusArrow --json",
-        ],
-        "equivalence" => &[
+    ]),
+    ("equivalence", &[
             "catcheck equivalence theories/iso_objects.json --left twins --right arrow",
             "catcheck equivalence theories/search.json#Z6 theories/search.json#Z2xZ3 --json",
-        ],
-        "funcat" => &[
+    ]),
+    ("funcat", &[
             "catcheck funcat theories/search.json#Chain2 theories/search.json#Chain3",
             "catcheck funcat theories/search.json#Chain2 theories/search.json#Chain2 --emit fun.json",
-        ],
-        "verify" => &[
+    ]),
+    ("verify", &[
             "catcheck iso theories/search.json#Z6 theories/search.json#Z2xZ3 --certificate iso.json && catcheck verify iso.json",
             "catcheck skeleton theories/iso_objects.json#twins --certificate sk.json && catcheck verify --json sk.json",
-        ],
-        "gripper" => &[
+    ]),
+    ("gripper", &[
             "catcheck gripper simulate --target B --runs 10 --cycles 300",
             "catcheck gripper mob --n 8 --out gripper8.json && catcheck robot gripper8.json",
-        ],
-        "gripper simulate" => &[
+    ]),
+    ("gripper simulate", &[
             "catcheck gripper simulate --target A --runs 10 --cycles 300",
             "catcheck gripper simulate --target B --runs 20 --cycles 500 --scales --out b.csv",
-        ],
-        "gripper fig4" => &[
+    ]),
+    ("gripper fig4", &[
             "catcheck gripper fig4 --out fig4 --runs 10 --cycles 1500",
             "catcheck gripper fig4 --out fig4 --runs 10 --cycles 1500 --json",
-        ],
-        "gripper calibrate" => &[
+    ]),
+    ("gripper calibrate", &[
             "catcheck gripper calibrate --units 0.015,0.015625 --runs 10",
             "catcheck gripper calibrate --units 0.015625 --runs 10 --json",
-        ],
-        "gripper accuracy" => &[
+    ]),
+    ("gripper accuracy", &[
             "catcheck gripper accuracy --out acc --runs-list 10,20 --resamples 10 --cycles 1500 --tracker-n 128,256 --tracker-runs 2",
-        ],
-        "gripper mob" => &[
+    ]),
+    ("gripper mob", &[
             "catcheck gripper mob --n 8",
             "catcheck gripper mob --n 8 --target B --out gripper8.json --json",
-        ],
-        "mob" => &[
+    ]),
+    ("mob", &[
             "catcheck mob theories/poset_divisors12.json",
             "catcheck mob --block 16,2 --json",
             "catcheck mob theories/poset_divisors12.json --dot -",
-        ],
-        "robot" => &[
+    ]),
+    ("robot", &[
             "catcheck robot theories/jamming_gripper.json",
             "catcheck robot theories/too_soft_gripper.json --json",
             "catcheck robot theories/rigid_gripper.json#pick_and_place",
-        ],
-        "canon" => &[
+    ]),
+    ("canon", &[
             "catcheck canon theories/search.json#Z6",
             "catcheck enumerate --arrows 4 --emit cats4.txt && catcheck canon --format table cats4.txt",
-        ],
-        "enumerate" => &[
+    ]),
+    ("enumerate", &[
             "catcheck enumerate --arrows 5",
             "catcheck enumerate --arrows 6 --objects 2 --json",
             "catcheck enumerate --arrows 5 --labelled-check",
-        ],
-        "enumerate merge" => &[
+    ]),
+    ("enumerate merge", &[
             "catcheck enumerate --arrows 5 --part 0/2 --json > p0.json && catcheck enumerate --arrows 5 --part 1/2 --json > p1.json && catcheck enumerate merge p0.json p1.json",
-        ],
-        "completions" => &[
+    ]),
+    ("completions", &[
             "catcheck completions bash > catcheck.bash",
             "catcheck completions zsh > _catcheck",
             "catcheck completions fish > catcheck.fish",
-        ],
-        "man" => &["catcheck man > catcheck.1"],
-        "limit" => &[
+    ]),
+    ("man", &["catcheck man > catcheck.1"]),
+    ("limit", &[
             "catcheck limit theories/universal.json#product_AB",
             "catcheck limit theories/universal.json#meet_ab --json",
-        ],
-        "colimit" => &[
+    ]),
+    ("colimit", &[
             "catcheck colimit theories/universal.json#join_ab",
             "catcheck colimit theories/universal.json#pair_AB --json",
-        ],
-        "product" => &[
+    ]),
+    ("product", &[
             "catcheck product theories/universal.json#Span A B",
             "catcheck product theories/universal.json#Diamond a b --json",
-        ],
-        "coproduct" => &[
+    ]),
+    ("coproduct", &[
             "catcheck coproduct theories/universal.json#Diamond a b",
             "catcheck coproduct theories/universal.json#TwoBottoms a b --json",
-        ],
-        "equalizer" => &[
+    ]),
+    ("equalizer", &[
             "catcheck equalizer theories/universal.json#Fork f g",
             "catcheck equalizer theories/universal.json#Fork f g --json",
-        ],
-        "coequalizer" => &[
+    ]),
+    ("coequalizer", &[
             "catcheck coequalizer theories/universal.json#Fork f g",
             "catcheck coequalizer theories/universal.json#Fork f g --json",
-        ],
-        "pullback" => &[
+    ]),
+    ("pullback", &[
             "catcheck pullback theories/universal.json#Square f g",
             "catcheck pullback theories/universal.json#Square f g --json",
-        ],
-        "pushout" => &[
+    ]),
+    ("pushout", &[
             "catcheck pushout theories/universal.json#Square h k",
             "catcheck pushout theories/universal.json#Square h k --json",
-        ],
-        "terminal" => &[
+    ]),
+    ("terminal", &[
             "catcheck terminal theories/universal.json#Diamond",
             "catcheck terminal theories/universal.json#Span --json",
-        ],
-        "initial" => &[
+    ]),
+    ("initial", &[
             "catcheck initial theories/universal.json#Diamond",
             "catcheck initial theories/universal.json#TwoBottoms --json",
-        ],
-        "adjoint" => &[
+    ]),
+    ("adjoint", &[
             "catcheck adjoint theories/universal.json#collapse --right",
             "catcheck adjoint theories/universal.json#collapse --left --json",
             "catcheck adjoint theories/adjoints.json#diagonal --right",
-        ],
-        "kan" => &[
+    ]),
+    ("kan", &[
             "catcheck kan theories/kan.json#K theories/kan.json#F --left",
             "catcheck kan theories/kan.json#K theories/kan.json#F --right --json",
             "catcheck kan theories/kan.json#to_point theories/kan.json#F --left",
-        ],
-        _ => return None,
-    })
-}
+    ]),
+];
 
 /// The text after a help page: the examples of `path`, then [`EXIT_STATUSES`].
 pub fn after_help(examples: &[&str]) -> String {
