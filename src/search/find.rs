@@ -169,3 +169,79 @@ pub fn find_functors(
     };
     Ok(result)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::construct::cyclic_group;
+
+    fn z(n: usize) -> Category {
+        cyclic_group(n).expect("a cyclic group")
+    }
+
+    /// The homomorphisms `Z4 → Z2`: two, counted whole, each handed out once, in order.
+    #[test]
+    fn counts_every_functor_and_hands_each_out() {
+        let (c, d) = (z(4), z(2));
+        let cons = Constraints::default();
+        let mut seen = Vec::new();
+        let found = find_functors(
+            FindPair::Explicit(&c, &d, &cons),
+            FindMode::Count,
+            None,
+            &Budget::unlimited(),
+            |i, _| {
+                seen.push(i);
+                true
+            },
+        )
+        .expect("the search runs");
+        assert_eq!(found.found, 2);
+        assert_eq!(seen, [0, 1]);
+        assert!(found.complete() && !found.undecided());
+        assert_eq!(found.reason, None);
+        assert!(found.first.is_some());
+    }
+
+    /// A count stopped at its limit is a lower bound, undecided, with the limit as its reason;
+    /// the first functor alone is a whole answer.
+    #[test]
+    fn a_limit_makes_a_lower_bound_and_the_first_is_whole() {
+        let (c, d) = (z(4), z(2));
+        let cons = Constraints::default();
+        let bud = Budget::unlimited();
+        let pair = FindPair::Explicit(&c, &d, &cons);
+        let count = find_functors(pair, FindMode::Count, Some(1), &bud, |_, _| true).unwrap();
+        assert!(count.hit_limit && !count.complete() && count.undecided());
+        assert_eq!(count.reason.as_deref(), Some("stopped at --limit 1"));
+        let first = find_functors(pair, FindMode::First, None, &bud, |_, _| true).unwrap();
+        assert_eq!((first.found, first.undecided()), (1, false));
+        assert_eq!(first.reason, None);
+    }
+
+    /// The one homomorphism `Z2 → Z3` is the trivial one, not faithful: the search for a
+    /// faithful functor is exhausted, and says so.
+    #[test]
+    fn an_exhausted_search_says_none() {
+        let (c, d) = (z(2), z(3));
+        let cons = Constraints {
+            faithful: true,
+            ..Constraints::default()
+        };
+        let found = find_functors(
+            FindPair::Explicit(&c, &d, &cons),
+            FindMode::First,
+            None,
+            &Budget::unlimited(),
+            |_, _| true,
+        )
+        .unwrap();
+        assert_eq!(found.found, 0);
+        assert!(!found.undecided());
+        let reason = found.reason.unwrap();
+        assert!(
+            reason.starts_with("exhausted search: no such functor ("),
+            "{reason}"
+        );
+    }
+}

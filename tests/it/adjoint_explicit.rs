@@ -630,12 +630,12 @@ fn the_command_answers_the_shipped_examples() {
 fn the_explicit_adjoint_is_a_functor_entry_of_the_file() {
     let (_, out, _) = cat(&["adjoint", &format!("{A}#diagonal"), "--left", "--json"]);
     let g = last_json(&out)["adjoint"].clone();
-    let mut file: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(A).unwrap()).unwrap();
-    file["entries"].as_array_mut().unwrap().push(g);
-    let d = catcheck_gen::files::fresh_dir("adjoint-explicit-entry");
-    let p = d.join("with_adjoint.json");
-    std::fs::write(&p, file.to_string()).unwrap();
+    let p = catcheck_gen::cli::with_entries(
+        A,
+        [g],
+        &catcheck_gen::files::fresh_dir("adjoint-explicit-entry"),
+        "with_adjoint.json",
+    );
     let (c, out, err) = cat(&["check", p.to_str().unwrap()]);
     assert_eq!(c, 0, "{out}{err}");
     assert!(

@@ -5,9 +5,9 @@
 //! the slack of tests/it/budgets.rs (startup and reading the input included). Inputs are generated
 //! here.
 
-use catcheck_gen::files::{discrete_theory, fresh_dir};
+use catcheck_gen::cli::timeout_bound;
+use catcheck_gen::files::{chain_theory, discrete_theory, fresh_dir};
 
-use std::path::{Path, PathBuf};
 use std::time::Duration;
 
 fn run(args: &[&str]) -> (i32, String, String, Duration) {
@@ -15,16 +15,6 @@ fn run(args: &[&str]) -> (i32, String, String, Duration) {
 }
 
 const Z3: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/theories/group_z3.json");
-
-/// The documented bound with slack ([`catcheck_gen::cli::timeout_bound`]).
-fn bound(limit: f64) -> Duration {
-    catcheck_gen::cli::timeout_bound(limit)
-}
-
-/// A thin chain `o0 -> o1 -> ... -> o{n-1}` ([`catcheck_gen::files::chain_theory`]).
-fn chain(d: &Path, n: usize) -> PathBuf {
-    catcheck_gen::files::chain_theory(d, n)
-}
 
 #[test]
 fn enumerate_stops_at_its_timeout_with_how_far_it_got() {
@@ -50,7 +40,7 @@ fn enumerate_stops_at_its_timeout_with_how_far_it_got() {
         "{out}"
     );
     assert!(out.contains("so far:") || out.contains("planning"), "{out}");
-    assert!(t < bound(0.1), "{t:?}");
+    assert!(t < timeout_bound(0.1), "{t:?}");
     // The same facts in JSON.
     let (code, out, err, t) = run(&[
         "enumerate",
@@ -69,7 +59,7 @@ fn enumerate_stops_at_its_timeout_with_how_far_it_got() {
         v["reason"].as_str().unwrap().contains("time limit"),
         "{out}"
     );
-    assert!(t < bound(0.1), "{t:?}");
+    assert!(t < timeout_bound(0.1), "{t:?}");
 }
 
 #[test]
@@ -135,7 +125,7 @@ fn mob_of_a_block_model_stops_at_its_timeout() {
         out.contains(" of 3268760") || out.contains("the 3268760 arrangements ("),
         "how far: {out}"
     );
-    assert!(t < bound(0.1), "{t:?}");
+    assert!(t < timeout_bound(0.1), "{t:?}");
     let (code, out, err, _) = run(&[&args[..], &["--json"]].concat());
     assert_eq!(code, 3, "{out}{err}");
     let v: serde_json::Value = serde_json::from_str(out.trim()).unwrap();
@@ -164,7 +154,7 @@ fn gripper_mob_stops_at_its_timeout() {
         "{err}"
     );
     assert!(err.contains("states found"), "{err}");
-    assert!(t < bound(1.0), "{t:?}");
+    assert!(t < timeout_bound(1.0), "{t:?}");
 }
 
 #[test]
@@ -172,14 +162,14 @@ fn iso_of_two_thin_chains_keeps_a_one_second_timeout() {
     // The closure of a 20,000-chain (50 MB of bits) took seconds per file on the old code
     // (bit by bit), and no phase of the thin isomorphism read the clock.
     let d = fresh_dir("bud-thin-iso");
-    let p = chain(&d, 20_000);
+    let p = chain_theory(&d, 20_000);
     let p = p.to_str().unwrap();
     let (code, out, err, t) = run(&["iso", p, p, "--timeout", "1"]);
     assert!(code == 0 || code == 3, "{out}{err}");
     if code == 3 {
         assert!(out.contains("undecided"), "{out}");
     }
-    assert!(t < bound(1.0), "{t:?}");
+    assert!(t < timeout_bound(1.0), "{t:?}");
 }
 
 #[test]
@@ -195,7 +185,7 @@ fn funcat_with_a_big_list_of_transformations_stops_at_its_timeout() {
         "{out}"
     );
     assert!(out.contains("so far"), "{out}");
-    assert!(t < bound(1.0), "{t:?}");
+    assert!(t < timeout_bound(1.0), "{t:?}");
 }
 
 #[test]

@@ -6,29 +6,12 @@ use catcheck::construct::{
     cyclic_group, disjoint_union, opposite, product, product_group, transformation_monoid,
 };
 use catcheck::core::{Category, FiniteCategory};
-use catcheck::enumerate::{enumerate, Options};
+use catcheck_gen::cli::last_json;
+use catcheck_gen::families::all_categories;
 use catcheck_gen::nauty::{category_graph, dreadnaut_available, run_dreadnaut, Engine, Mode};
 use catcheck_gen::random::{random_relabel, rng};
 use proptest::prelude::*;
 use std::collections::HashMap;
-
-fn all(n: usize) -> Vec<Category> {
-    let mut v = Vec::new();
-    enumerate(
-        &Options {
-            arrows: n,
-            objects: None,
-            skeletal: false,
-        },
-        &mut |f| {
-            v.push(
-                f.category()
-                    .expect("the kernel accepts every generated category"),
-            )
-        },
-    );
-    v
-}
 
 /// A random relabelling of `c` (the generator crate's), seeded.
 fn shuffle(c: &Category, seed: u64) -> Category {
@@ -72,7 +55,7 @@ proptest! {
     /// A random relabelling of any category with 5 arrows gets its source's form.
     #[test]
     fn relabelling_keeps_the_form(i in 0usize..329, seed in any::<u64>()) {
-        thread_local!(static CATS: Vec<Category> = all(5));
+        thread_local!(static CATS: Vec<Category> = all_categories(5));
         let c = CATS.with(|v| v[i].clone());
         prop_assert_eq!(form(&shuffle(&c, seed)), form(&c));
     }
@@ -89,7 +72,7 @@ proptest! {
 fn relabelled_enumerations_collide_only_with_their_source() {
     // Every category with 6 arrows relabelled: the forms of the copies are exactly the forms of
     // the sources, which are pairwise distinct.
-    let cats = all(6);
+    let cats = all_categories(6);
     let mut index = HashMap::new();
     for (i, c) in cats.iter().enumerate() {
         assert!(index.insert(form(c), i).is_none());
@@ -135,7 +118,7 @@ fn agrees_with_nauty_and_traces() {
     }
     let mut cats: Vec<Category> = Vec::new();
     for n in 1..=5 {
-        for c in all(n) {
+        for c in all_categories(n) {
             cats.push(shuffle(&c, cats.len() as u64));
             cats.push(c);
         }
@@ -177,14 +160,14 @@ fn cli_theory_entries() {
     assert_ne!(l, r, "a monoid and its opposite, not isomorphic");
     let (code, out, _) = run(&["canon", &format!("{f}#left_zero"), "--json"]);
     assert_eq!(code, 0);
-    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let j = last_json(&out);
     assert_eq!(j["verified"], true);
     // A decimal string, as in every document (GUIDE.md, "JSON output").
     assert_eq!(j["arrows"], "3");
     // A thin category gets the form of the same category built explicitly.
     let (code, out, err) = run(&["canon", &format!("{f}#chain3"), "--json"]);
     assert_eq!(code, 0, "{err}");
-    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let j = last_json(&out);
     let chain = catcheck::construct::free_category(3, &[(0, 1), (1, 2)], 100).unwrap();
     let expected = canonical_form(&chain).unwrap().table_line();
     let expected: serde_json::Value = serde_json::from_str(&expected).unwrap();
@@ -211,7 +194,7 @@ fn cli_table_file() {
     assert!(lines[4].starts_with("# ") && lines[4].contains("not a category"));
     let (code, out, _) = run(&["canon", "--format", "table", &format!("{f}:6"), "--json"]);
     assert_eq!(code, 0);
-    let j: serde_json::Value = serde_json::from_str(out.lines().last().unwrap()).unwrap();
+    let j = last_json(&out);
     assert_eq!(j["canonical"].to_string(), "[[0,3,3],[3,1,2],[2,3,3]]");
     let (code, _, err) = run(&["canon", "--format", "table", "tests/data/canon/missing.txt"]);
     assert_eq!(code, 2);
@@ -225,8 +208,8 @@ fn cli_table_file() {
 fn agrees_with_the_isomorphism_search() {
     use catcheck::search::budget::Budget;
     use catcheck::search::iso::{isomorphism, Decision};
-    let mut cats = all(4);
-    cats.extend(all(3));
+    let mut cats = all_categories(4);
+    cats.extend(all_categories(3));
     let forms: Vec<Vec<u32>> = cats.iter().map(form).collect();
     for i in 0..cats.len() {
         for j in 0..=i {
@@ -265,7 +248,7 @@ fn skeleton_agrees_with_brute_force_classes() {
         reps.len()
     }
     for n in 1..=5 {
-        for c in all(n) {
+        for c in all_categories(n) {
             let s = catcheck::search::skeleton::skeleton(&c).expect("skeleton");
             let line = catcheck::theory::table::to_line(&c);
             assert_eq!(s.category.n_objects(), classes(&c), "{line}");

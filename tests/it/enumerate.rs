@@ -6,10 +6,10 @@
 use catcheck::canon::canonical_form;
 use catcheck::core::axioms::{check_category, AssocMethod};
 use catcheck::core::explicit::FiniteCategory;
-use catcheck::core::Category;
 use catcheck::enumerate::{enumerate, is_skeletal, Options};
 use catcheck::search::skeleton::skeleton;
 use catcheck::theory::table;
+use catcheck_gen::families::all_categories;
 use std::collections::{BTreeMap, HashSet};
 
 /// OEIS A125696: categories with n arrows up to isomorphism, n = 0..7.
@@ -19,24 +19,6 @@ const MONOIDS: [u64; 8] = [0, 1, 2, 7, 35, 228, 2237, 31559];
 
 fn heavy() -> bool {
     std::env::var("CATCHECK_HEAVY").is_ok_and(|v| v == "1")
-}
-
-fn all(n: usize) -> Vec<Category> {
-    let mut v = Vec::new();
-    enumerate(
-        &Options {
-            arrows: n,
-            objects: None,
-            skeletal: false,
-        },
-        &mut |f| {
-            v.push(
-                f.category()
-                    .expect("the kernel accepts every generated category"),
-            )
-        },
-    );
-    v
 }
 
 fn run(args: &[&str]) -> (i32, String, String) {
@@ -120,7 +102,7 @@ fn heavy_total_8() {
 #[test]
 fn every_emitted_is_a_category_and_distinct() {
     for n in 0..=5 {
-        let cats = all(n);
+        let cats = all_categories(n);
         let mut forms = HashSet::new();
         for c in &cats {
             let r = check_category(c, AssocMethod::Reference, 1);
@@ -192,7 +174,7 @@ fn skeletal_filter_and_skeletons() {
             },
         );
         assert_eq!(count, expected, "n = {n}");
-        for c in all(n) {
+        for c in all_categories(n) {
             let s = skeleton(&c).expect("skeleton").category;
             assert!(check_category(&s, AssocMethod::Reference, 1)
                 .violations

@@ -8,7 +8,6 @@
 use catcheck_gen::cli::run;
 use catcheck_gen::json_contract::{commands, documents, key_types, KeyTypes, Shape};
 use std::collections::BTreeSet;
-use std::path::PathBuf;
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
 const VERSION: &str = env!("CARGO_PKG_VERSION");
@@ -19,13 +18,6 @@ const NO_JSON: &[&str] = &["", "completions", "gripper", "man"];
 
 fn table() -> KeyTypes {
     key_types(&std::fs::read_to_string("GUIDE.md").unwrap())
-}
-
-fn scratch() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("catcheck-json-contract-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 /// One run: the command's name, how it writes, and its arguments (`{d}` is the scratch
@@ -647,7 +639,7 @@ fn run_case(c: &Case, d: &str, t: &KeyTypes) -> (i32, String) {
 #[test]
 fn every_command_writes_the_documented_json() {
     let t = table();
-    let dir = scratch();
+    let dir = catcheck_gen::files::fresh_dir("json-contract");
     let d = dir.display().to_string();
     std::fs::write(
         dir.join("tables.txt"),

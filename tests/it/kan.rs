@@ -3,8 +3,8 @@
 //! pasted back into the file as a functor entry, thin categories, and `--timeout` kept to the
 //! documented bound.
 
-use catcheck_gen::cli::{last_json, run, run_timed, timeout_bound};
-use catcheck_gen::files::fresh_dir;
+use catcheck_gen::cli::{last_json, run, run_timed, timeout_bound, with_entries};
+use catcheck_gen::files::{fresh_dir, t4_theory};
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
 const KAN: &str = "theories/kan.json";
@@ -93,20 +93,21 @@ fn kan_json_is_one_document() {
 /// it (explicit and thin).
 #[test]
 fn the_extension_is_a_functor_entry_of_the_file() {
-    let mut file: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(KAN).unwrap()).unwrap();
-    for (k, f, side) in [
+    let extensions = [
         ("K", "F", "--left"),
         ("K", "F", "--right"),
         ("incl", "pick", "--left"),
-    ] {
+    ]
+    .map(|(k, f, side)| {
         let (_, out, _) = kan(k, f, &[side, "--json"]);
-        let e = last_json(&out)["extension"].clone();
-        file["entries"].as_array_mut().unwrap().push(e);
-    }
-    let d = fresh_dir("kan-entry");
-    let p = d.join("with_extensions.json");
-    std::fs::write(&p, file.to_string()).unwrap();
+        last_json(&out)["extension"].clone()
+    });
+    let p = with_entries(
+        KAN,
+        extensions,
+        &fresh_dir("kan-entry"),
+        "with_extensions.json",
+    );
     let (c, out, err) = run(EXE, &["check", p.to_str().unwrap()]);
     assert_eq!(c, 0, "{out}{err}");
     for line in [
@@ -121,40 +122,10 @@ fn the_extension_is_a_functor_entry_of_the_file() {
 /// The monoid T4 of all maps of a 4-element set (256 arrows, one object X), and Lan of three
 /// copies of X along `Three → 1`: the coproduct X + X + X, over 256³ cocones.
 fn t4_file() -> String {
-    let d = fresh_dir("kan-monoid");
-    let maps: Vec<[usize; 4]> = (0..256)
-        .map(|c| [c % 4, (c / 4) % 4, (c / 16) % 4, (c / 64) % 4])
-        .collect();
-    let name = |m: &[usize; 4]| format!("m{}{}{}{}", m[0], m[1], m[2], m[3]);
-    let id = [0, 1, 2, 3];
-    let arrows: Vec<String> = maps
-        .iter()
-        .filter(|m| **m != id)
-        .map(|m| format!("[\"{}\",\"X\",\"X\"]", name(m)))
-        .collect();
-    let mut comp = Vec::new();
-    for g in maps.iter().filter(|m| **m != id) {
-        for f in maps.iter().filter(|m| **m != id) {
-            let gf = [g[f[0]], g[f[1]], g[f[2]], g[f[3]]];
-            let gf = if gf == id {
-                "1_X".to_string()
-            } else {
-                name(&gf)
-            };
-            comp.push(format!("[\"{}\",\"{}\",\"{gf}\"]", name(g), name(f)));
-        }
-    }
-    let p = d.join("t4.json");
-    std::fs::write(
-        &p,
-        format!(
-            r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"T4","objects":["X"],"arrows":[{}],"composition":[{}]}},{{"kind":"category","name":"Three","objects":["a","b","c"],"arrows":[]}},{{"kind":"category","name":"Point","objects":["*"],"arrows":[]}},{{"kind":"functor","name":"XXX","source":"Three","target":"T4","objects":{{"a":"X","b":"X","c":"X"}}}},{{"kind":"functor","name":"K","source":"Three","target":"Point","objects":{{"a":"*","b":"*","c":"*"}}}}]}}"#,
-            arrows.join(","),
-            comp.join(",")
-        ),
-    )
-    .unwrap();
-    p.display().to_string()
+    let extra = r#",{"kind":"category","name":"Point","objects":["*"],"arrows":[]},{"kind":"functor","name":"K","source":"Three","target":"Point","objects":{"a":"*","b":"*","c":"*"}}"#;
+    t4_theory(&fresh_dir("kan-monoid"), extra)
+        .display()
+        .to_string()
 }
 
 #[test]

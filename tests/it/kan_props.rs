@@ -141,6 +141,11 @@ fn lan(a: &Category, b: &Category, c: &Category, k: &Functor, f: &Functor) -> Ka
     kan_extension(a, b, c, k, f, Side::Colimit, MAX_ARROWS, &bounded()).unwrap()
 }
 
+/// The right extension, with no budget (the fixed examples are small).
+fn ran(a: &Category, b: &Category, c: &Category, k: &Functor, f: &Functor) -> KanAnswer {
+    kan_extension(a, b, c, k, f, Side::Limit, MAX_ARROWS, &Budget::unlimited()).unwrap()
+}
+
 /// The budget of the generated cases: one whose cocones are too many to list quickly is
 /// undecided and rejected (skipped), never passed.
 fn bounded() -> Budget {
@@ -405,17 +410,7 @@ fn the_example_has_both_extensions() {
         .map(|&x| c.arrow_name(x).into_owned())
         .collect();
     assert_eq!(arrows, ["1_A", "1_B", "1_S", "a", "b"]);
-    let KanAnswer::Exists(r) = kan_extension(
-        &a,
-        &b,
-        &c,
-        &k,
-        &f,
-        Side::Limit,
-        MAX_ARROWS,
-        &Budget::unlimited(),
-    )
-    .unwrap() else {
+    let KanAnswer::Exists(r) = ran(&a, &b, &c, &k, &f) else {
         panic!("Ran exists")
     };
     let objects: Vec<String> = r.functor.objects.iter().map(|&x| name(x)).collect();
@@ -457,17 +452,7 @@ fn corrupted_witnesses_are_rejected_by_the_kernel() {
     let KanAnswer::Exists(l) = lan(&a, &b, &c, &k, &f) else {
         panic!("Lan exists")
     };
-    let KanAnswer::Exists(r) = kan_extension(
-        &a,
-        &b,
-        &c,
-        &k,
-        &f,
-        Side::Limit,
-        MAX_ARROWS,
-        &Budget::unlimited(),
-    )
-    .unwrap() else {
+    let KanAnswer::Exists(r) = ran(&a, &b, &c, &k, &f) else {
         panic!("Ran exists")
     };
     let (bt, ct) = (b.table(), c.table());

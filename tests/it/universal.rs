@@ -4,7 +4,7 @@
 //! category answered on its bitsets, and `--timeout` kept to the documented bound.
 
 use catcheck_gen::cli::{last_json, run, run_timed, timeout_bound};
-use catcheck_gen::files::{chain_theory, fresh_dir};
+use catcheck_gen::files::{chain_theory, fresh_dir, t4_theory};
 use std::fmt::Write as _;
 
 const EXE: &str = env!("CARGO_BIN_EXE_catcheck");
@@ -174,12 +174,12 @@ fn json_documents_name_the_apex_the_legs_and_the_reason() {
 fn the_adjoint_is_a_functor_entry_of_the_file() {
     let (_, out, _) = cat(&["adjoint", &spec("collapse"), "--right", "--json"]);
     let g = last_json(&out)["adjoint"].clone();
-    let mut file: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(U).unwrap()).unwrap();
-    file["entries"].as_array_mut().unwrap().push(g);
-    let d = fresh_dir("universal-adjoint");
-    let p = d.join("with_adjoint.json");
-    std::fs::write(&p, file.to_string()).unwrap();
+    let p = catcheck_gen::cli::with_entries(
+        U,
+        [g],
+        &fresh_dir("universal-adjoint"),
+        "with_adjoint.json",
+    );
     let (c, out, err) = cat(&["check", p.to_str().unwrap()]);
     assert_eq!(c, 0, "{out}{err}");
     assert!(
@@ -251,40 +251,9 @@ fn a_30000_object_chain_has_meets_and_joins() {
 /// `XXX` of three copies of its object: 16,777,216 cones, each candidate tested against a
 /// listing of them, beyond any small budget.
 fn transformation_monoid_file() -> String {
-    let d = fresh_dir("universal-monoid");
-    let maps: Vec<[usize; 4]> = (0..256)
-        .map(|c| [c % 4, (c / 4) % 4, (c / 16) % 4, (c / 64) % 4])
-        .collect();
-    let name = |m: &[usize; 4]| format!("m{}{}{}{}", m[0], m[1], m[2], m[3]);
-    let id = [0, 1, 2, 3];
-    let arrows: Vec<String> = maps
-        .iter()
-        .filter(|m| **m != id)
-        .map(|m| format!("[\"{}\",\"X\",\"X\"]", name(m)))
-        .collect();
-    let mut comp = Vec::new();
-    for g in maps.iter().filter(|m| **m != id) {
-        for f in maps.iter().filter(|m| **m != id) {
-            let gf = [g[f[0]], g[f[1]], g[f[2]], g[f[3]]];
-            let gf = if gf == id {
-                "1_X".to_string()
-            } else {
-                name(&gf)
-            };
-            comp.push(format!("[\"{}\",\"{}\",\"{gf}\"]", name(g), name(f)));
-        }
-    }
-    let p = d.join("t4.json");
-    std::fs::write(
-        &p,
-        format!(
-            r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"T4","objects":["X"],"arrows":[{}],"composition":[{}]}},{{"kind":"category","name":"Three","objects":["a","b","c"],"arrows":[]}},{{"kind":"functor","name":"XXX","source":"Three","target":"T4","objects":{{"a":"X","b":"X","c":"X"}}}}]}}"#,
-            arrows.join(","),
-            comp.join(",")
-        ),
-    )
-    .unwrap();
-    p.display().to_string()
+    t4_theory(&fresh_dir("universal-monoid"), "")
+        .display()
+        .to_string()
 }
 
 #[test]

@@ -28,6 +28,27 @@ pub fn last_json(stdout: &str) -> serde_json::Value {
     serde_json::from_str(line).unwrap_or_else(|e| panic!("not JSON ({e}): {stdout}"))
 }
 
+/// Writes a copy of the theory file `theory` with `entries` added after its own (the entries a
+/// command printed with `--json`, pasted back) to `d/name`, and returns that path. Panics when
+/// the file cannot be read, is not a theory file, or the copy cannot be written.
+pub fn with_entries(
+    theory: &str,
+    entries: impl IntoIterator<Item = serde_json::Value>,
+    d: &std::path::Path,
+    name: &str,
+) -> std::path::PathBuf {
+    let text = std::fs::read_to_string(theory).unwrap_or_else(|e| panic!("{theory}: {e}"));
+    let mut file: serde_json::Value =
+        serde_json::from_str(&text).unwrap_or_else(|e| panic!("{theory}: not JSON ({e})"));
+    file["entries"]
+        .as_array_mut()
+        .unwrap_or_else(|| panic!("{theory}: no entries"))
+        .extend(entries);
+    let p = d.join(name);
+    std::fs::write(&p, file.to_string()).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
+    p
+}
+
 /// [`run`], and how long the program took ([`output_timed`]): for the tests of `--timeout`
 /// (tests/it/budgets*.rs), which compare it with [`timeout_bound`].
 pub fn run_timed(exe: &str, args: &[&str]) -> (i32, String, String, std::time::Duration) {

@@ -240,3 +240,23 @@ pub fn add_iso_copy(c: &Category, x: usize) -> Category {
     })
     .expect("a category with a copy of an object is a category")
 }
+
+/// Every category with `n` arrows up to isomorphism (`catcheck::enumerate`'s census), each
+/// checked by the kernel. Panics if the kernel refuses one: the enumeration is wrong.
+pub fn all_categories(n: usize) -> Vec<Category> {
+    let mut v = Vec::new();
+    catcheck::enumerate::enumerate(
+        &catcheck::enumerate::Options {
+            arrows: n,
+            objects: None,
+            skeletal: false,
+        },
+        &mut |f| {
+            v.push(
+                f.category()
+                    .expect("the kernel accepts every generated category"),
+            )
+        },
+    );
+    v
+}

@@ -75,3 +75,44 @@ pub fn z2k_line(k: u32) -> String {
         .collect();
     format!("[{}]\n", rows.join(","))
 }
+
+/// Writes a theory file with the monoid `T4` of all maps of a 4-element set (256 arrows, one
+/// object `X`, composed as maps), the discrete category `Three` (objects `a`, `b`, `c`), the
+/// functor `XXX: Three → T4` sending each object to `X`, and `extra` (more entries, each
+/// beginning with a comma) to `d/t4.json`, and returns that path: `X + X + X` and `X × X × X`
+/// are over 256³ cocones and cones, beyond any small budget.
+pub fn t4_theory(d: &Path, extra: &str) -> PathBuf {
+    let maps: Vec<[usize; 4]> = (0..256)
+        .map(|c| [c % 4, (c / 4) % 4, (c / 16) % 4, (c / 64) % 4])
+        .collect();
+    let name = |m: &[usize; 4]| format!("m{}{}{}{}", m[0], m[1], m[2], m[3]);
+    let id = [0, 1, 2, 3];
+    let arrows: Vec<String> = maps
+        .iter()
+        .filter(|m| **m != id)
+        .map(|m| format!("[\"{}\",\"X\",\"X\"]", name(m)))
+        .collect();
+    let mut comp = Vec::new();
+    for g in maps.iter().filter(|m| **m != id) {
+        for f in maps.iter().filter(|m| **m != id) {
+            let gf = [g[f[0]], g[f[1]], g[f[2]], g[f[3]]];
+            let gf = if gf == id {
+                "1_X".to_string()
+            } else {
+                name(&gf)
+            };
+            comp.push(format!("[\"{}\",\"{}\",\"{gf}\"]", name(g), name(f)));
+        }
+    }
+    let p = d.join("t4.json");
+    std::fs::write(
+        &p,
+        format!(
+            r#"{{"catcheck":1,"entries":[{{"kind":"category","name":"T4","objects":["X"],"arrows":[{}],"composition":[{}]}},{{"kind":"category","name":"Three","objects":["a","b","c"],"arrows":[]}},{{"kind":"functor","name":"XXX","source":"Three","target":"T4","objects":{{"a":"X","b":"X","c":"X"}}}}{extra}]}}"#,
+            arrows.join(","),
+            comp.join(",")
+        ),
+    )
+    .unwrap();
+    p
+}
