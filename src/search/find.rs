@@ -56,7 +56,7 @@ pub enum Found<'a> {
 
 impl Found<'_> {
     /// The functor, owned.
-    pub fn to_owned(self) -> FoundMap {
+    pub fn owned(self) -> FoundMap {
         match self {
             Found::Explicit(f) => FoundMap::Explicit(f.clone()),
             Found::Thin(f) => FoundMap::Thin(f.clone()),
@@ -124,7 +124,7 @@ pub fn find_functors(
     let mut first = None;
     let mut hit_limit = false;
     let mut visit = |f: Found<'_>| {
-        first.get_or_insert_with(|| f.to_owned());
+        first.get_or_insert_with(|| f.owned());
         found += 1;
         if !each(found - 1, f) {
             return false;
