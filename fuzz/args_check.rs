@@ -79,7 +79,9 @@ pub fn args(data: &[u8]) {
             }
             GripperCommand::Mob(a) => {
                 use catcheck::gripper::mob::TargetState;
-                use catcheck::gripper::mob::{check_model, check_pixels, generate, MobRequest};
+                use catcheck::gripper::mob::{
+                    check_model, check_pixels, generate_within, MobRequest,
+                };
                 if check_pixels(a.n).is_err() {
                     return;
                 }
@@ -101,11 +103,12 @@ pub fn args(data: &[u8]) {
                 let req = MobRequest {
                     params,
                     horizon: a.horizon.min(MOB_HORIZON),
-                    max_states: a.max_states.min(MOB_STATES),
                     allow_open: a.allow_open,
                     target_state: TargetState::Held,
                 };
-                let _ = generate(&req);
+                let budget = catcheck::budget::Budget::unlimited()
+                    .with_max_states(Some(a.max_states.min(MOB_STATES)));
+                let _ = generate_within(&req, &budget);
             }
         },
         Command::Enumerate(e) => {

@@ -42,13 +42,13 @@ pub fn theory(data: &[u8]) {
     // above the limit is fuzzed too): a legitimate model of a million states takes 5 s to build
     // in a release build and over 28 s in the instrumented fuzz build, which libFuzzer reports
     // as a timeout (a found input: two block models of 64 areas, 766,480 arrangements).
-    let opts = catcheck::mob::MobOptions { max_states: 20_000 };
-    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(&opts));
+    let budget = catcheck::budget::Budget::unlimited().with_max_states(Some(20_000));
+    catcheck::check::fuzz_one(data, &catcheck::mob::kinds(), &budget.read_limits());
 }
 
 /// Table files (`catcheck check --format table`, `catcheck canon --format table`): the whole
 /// file through `check_table`; every line through the matrix reader, the structure inference
-/// and the kernel, with the round trip `parse_matrix(to_line(c)) == m`; and the canonical form
+/// and the kernel, with the round trip `parse_matrix_with(to_line(c), &catcheck::theory::ReadLimits::unlimited()) == m`; and the canonical form
 /// of the first small tables (the form's own table has the same form).
 pub fn table(data: &[u8]) {
     use catcheck::theory::table;
@@ -59,14 +59,18 @@ pub fn table(data: &[u8]) {
     let _ = catcheck::check::check_table(text, "fuzz", AssocMethod::Generators, 3);
     for (i, (k, line)) in table::lines(text).enumerate() {
         let loc = format!("line {k}");
-        let Ok(m) = table::parse_matrix(line, &loc) else {
+        let Ok(m) =
+            table::parse_matrix_with(line, &loc, &catcheck::theory::ReadLimits::unlimited())
+        else {
             continue;
         };
         let Ok(c) = table::from_matrix(&m) else {
             continue;
         };
         let again = table::to_line(&c);
-        let back = table::parse_matrix(&again, &loc).expect("to_line writes a readable line");
+        let back =
+            table::parse_matrix_with(&again, &loc, &catcheck::theory::ReadLimits::unlimited())
+                .expect("to_line writes a readable line");
         assert_eq!(back, m, "table round trip: {line} -> {again}");
         if m.len() > CANON_ARROWS || i >= CANON_TABLES {
             continue;
@@ -81,7 +85,12 @@ pub fn table(data: &[u8]) {
         form.verify(&checked)
             .expect("a canonical form verifies against its source");
         let line2 = form.table_line();
-        let m2 = table::parse_matrix(&line2, "canonical").expect("a canonical line is readable");
+        let m2 = table::parse_matrix_with(
+            &line2,
+            "canonical",
+            &catcheck::theory::ReadLimits::unlimited(),
+        )
+        .expect("a canonical line is readable");
         let c2 = table::from_matrix(&m2).expect("a canonical table is a category");
         let c2 = Category::new(c2).expect("a canonical table passes the kernel");
         if let Ok(form2) = catcheck::canon::canonical_form_with_budget(&c2, CANON_NODES) {

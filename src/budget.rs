@@ -2,7 +2,7 @@
 //! observers, shared by every long computation of the library (the searches, canonical forms,
 //! enumeration, the categories of mobility, the gripper's exploration and the readers of theory
 //! and table files); `catcheck::search::budget` is the same module. A layer of its own below all
-//! of them (it uses nothing of the crate).
+//! of them (it uses nothing of the crate but the byte counter of `crate::memory`).
 //!
 //! A search that runs out of budget stops and reports how far it got; callers turn that into the
 //! answer "undecided" (exit status 3), never into a negative answer.
@@ -19,8 +19,23 @@
 //!   line's observer draws on its own thread only (`src/cli/watch.rs`).
 //! - A budget knows the limits it was given ([`Budget::timeout`], [`Budget::max_nodes`],
 //!   [`Budget::max_states`], [`Budget::max_memory`]) and says which one stopped a computation,
-//!   by its flag ([`Budget::stopped_by`]: `the time limit (--timeout 1 s)`, `interrupted`), so
-//!   that every undecided message can name it.
+//!   by its flag ([`Budget::stopped_by`]: `the time limit (--timeout 1 s)`, `the memory limit
+//!   (--max-memory 1G)`, `interrupted`), so that every undecided message can name it.
+//! - The state limit lives here only: the computations that build state spaces (the categories
+//!   of mobility, the gripper's exploration) read [`Budget::states_limit`], which is
+//!   [`Budget::max_states`] or [`DEFAULT_MAX_STATES`] when unset.
+//! - The memory limit is a limit of the call like the others: [`Budget::expired`] (the periodic
+//!   check, every [`CLOCK_EVERY`] nodes or [`TICK_EVERY`] steps, so no cost per node) compares
+//!   the heap bytes in use, as the counting allocator of `crate::memory` counts them, with
+//!   [`MEMORY_STOP_NUM`]/[`MEMORY_STOP_DEN`] of the budget's limit, and stops the computation
+//!   (undecided) once they pass it; the rest of the limit is left for the allocations between
+//!   two checks and for writing the answer. The count is of the whole process, not of the one
+//!   call. The process-wide allocator stays the backstop: a single allocation that would pass
+//!   its limit (`--max-memory`) ends the process with exit status 3.
+//! - Without the counting allocator as the global allocator (a library user who did not
+//!   install `catcheck::memory::Budget`) the bytes in use are unknown, and
+//!   [`Budget::with_max_memory`] refuses a limit ([`MemoryNotCounted`]) rather than pretend to
+//!   enforce it.
 
 use std::cell::Cell;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -102,12 +117,14 @@ pub struct Budget {
     pub stop: Option<Arc<AtomicBool>>,
     /// The timeout the deadline was made of ([`Budget::with_timeout`]), to name it.
     pub timeout: Option<Duration>,
-    /// The state limit of the command (`--max-states`), to name it; the computations that
-    /// have one take it as a parameter of their own.
+    /// The state limit (`--max-states`): the largest state space a computation builds
+    /// (`None`: [`DEFAULT_MAX_STATES`], see [`Budget::states_limit`]).
     pub max_states: Option<usize>,
-    /// The memory limit (`--max-memory`, bytes), to name it; the allocator of `crate::memory`
-    /// enforces it for the whole process.
-    pub max_memory: Option<usize>,
+    /// The memory limit (`--max-memory`, bytes), set by [`Budget::with_max_memory`] only.
+    max_memory: Option<usize>,
+    /// Set when the memory limit stopped a computation, shared by the clones of the budget:
+    /// [`Budget::stopped_by`] names it after the memory is given back.
+    memory_hit: Arc<AtomicBool>,
     /// The observer of phases and node counts.
     pub observer: Option<Observer>,
     /// The observer of reads.
@@ -123,6 +140,7 @@ impl std::fmt::Debug for Budget {
             .field("timeout", &self.timeout)
             .field("max_states", &self.max_states)
             .field("max_memory", &self.max_memory)
+            .field("memory_hit", &self.memory_hit.load(Ordering::Relaxed))
             .field("observer", &self.observer.is_some())
             .field("read_observer", &self.read_observer.is_some())
             .finish()
@@ -167,16 +185,48 @@ impl Budget {
         self
     }
 
-    /// This budget naming the state limit `max_states` (`--max-states`).
+    /// This budget with the state limit `max_states` (`--max-states`; `None`:
+    /// [`DEFAULT_MAX_STATES`]).
     pub fn with_max_states(mut self, max_states: Option<usize>) -> Self {
         self.max_states = max_states;
         self
     }
 
-    /// This budget naming the memory limit `max_memory` (`--max-memory`, bytes).
-    pub fn with_max_memory(mut self, max_memory: Option<usize>) -> Self {
+    /// The state limit of the computations run with this budget: [`Budget::max_states`], or
+    /// [`DEFAULT_MAX_STATES`] when unset.
+    pub fn states_limit(&self) -> usize {
+        self.max_states.unwrap_or(DEFAULT_MAX_STATES)
+    }
+
+    /// This budget with the memory limit `max_memory` (`--max-memory`, bytes; `None`: none):
+    /// its periodic check stops a computation once the heap bytes in use pass
+    /// [`MEMORY_STOP_NUM`]/[`MEMORY_STOP_DEN`] of it (see the module). Refused
+    /// ([`MemoryNotCounted`]) when the counting allocator `catcheck::memory::Budget` is not the
+    /// global allocator of the process: the bytes in use are not known then.
+    ///
+    /// ```
+    /// use catcheck::budget::Budget;
+    /// // A doctest does not install the counting allocator: the limit is refused, not ignored.
+    /// assert!(Budget::unlimited().with_max_memory(Some(1 << 30)).is_err());
+    /// assert!(Budget::unlimited().with_max_memory(None).is_ok());
+    /// ```
+    pub fn with_max_memory(mut self, max_memory: Option<usize>) -> Result<Self, MemoryNotCounted> {
+        if max_memory.is_some() && crate::memory::in_use().is_none() {
+            return Err(MemoryNotCounted);
+        }
         self.max_memory = max_memory;
-        self
+        Ok(self)
+    }
+
+    /// Whether the memory limit has stopped a computation run with this budget (or a clone of
+    /// it), as [`Budget::over_memory`] found; without reading the bytes in use again.
+    pub fn memory_stopped(&self) -> bool {
+        self.max_memory.is_some() && self.memory_hit.load(Ordering::Relaxed)
+    }
+
+    /// The memory limit of this budget (`--max-memory`, bytes), if any.
+    pub fn max_memory(&self) -> Option<usize> {
+        self.max_memory
     }
 
     /// This budget with the observer of phases and node counts `observer`.
@@ -228,7 +278,24 @@ impl Budget {
     /// candidate scans) call this every few thousand elementary steps (see [`Budget::tick`]),
     /// so that every phase stops close to the deadline.
     pub fn expired(&self) -> bool {
-        self.stopped() || self.deadline.is_some_and(|d| Instant::now() >= d)
+        self.stopped() || self.deadline.is_some_and(|d| Instant::now() >= d) || self.over_memory()
+    }
+
+    /// Whether the memory limit has stopped a computation run with this budget, reading the
+    /// bytes in use now (see the module): once it has, it stays so.
+    pub fn over_memory(&self) -> bool {
+        let Some(limit) = self.max_memory else {
+            return false;
+        };
+        if self.memory_hit.load(Ordering::Relaxed) {
+            return true;
+        }
+        let stop_at = limit / MEMORY_STOP_DEN * MEMORY_STOP_NUM;
+        let over = crate::memory::in_use().is_some_and(|used| used > stop_at);
+        if over {
+            self.memory_hit.store(true, Ordering::Relaxed);
+        }
+        over
     }
 
     /// Whether the stop flag is set.
@@ -245,9 +312,13 @@ impl Budget {
         i.is_multiple_of(TICK_EVERY) && self.expired()
     }
 
-    /// Whether this budget can ever run out (a node limit, a deadline, or a stop flag).
+    /// Whether this budget can ever run out (a node limit, a deadline, a stop flag or a memory
+    /// limit).
     pub fn is_limited(&self) -> bool {
-        self.max_nodes.is_some() || self.deadline.is_some() || self.stop.is_some()
+        self.max_nodes.is_some()
+            || self.deadline.is_some()
+            || self.stop.is_some()
+            || self.max_memory.is_some()
     }
 
     /// Tells `r` to the observer, if any.
@@ -269,12 +340,16 @@ impl Budget {
     }
 
     /// The limit that stopped a computation run with this budget, in words naming its flag:
-    /// `interrupted` when the stop flag is set, else `the time limit (--timeout T s)` when the
-    /// deadline has passed (or no other limit is known), else `the node budget (--max-nodes
-    /// N)`. For the messages of the answer "undecided".
+    /// `interrupted` when the stop flag is set, else `the memory limit (--max-memory SIZE)`
+    /// when the memory limit stopped it ([`Budget::over_memory`]), else `the time limit
+    /// (--timeout T s)` when the deadline has passed (or no other limit is known), else `the
+    /// node budget (--max-nodes N)`. For the messages of the answer "undecided".
     pub fn stopped_by(&self) -> String {
         if self.stopped() {
             return "interrupted".to_string();
+        }
+        if let Some(m) = self.max_memory.filter(|_| self.memory_stopped()) {
+            return format!("the memory limit (--max-memory {})", size_words(m));
         }
         let timed_out = self.deadline.is_some_and(|d| Instant::now() >= d);
         match self.max_nodes {
@@ -366,6 +441,44 @@ impl ReadLimits {
     pub fn deadline(&self) -> Option<Instant> {
         self.budget.deadline
     }
+}
+
+/// The error of [`Budget::with_max_memory`]: the counting allocator of `crate::memory` is not
+/// the global allocator of this process, so the bytes in use are not known and a memory limit
+/// could not be kept.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct MemoryNotCounted;
+
+impl std::fmt::Display for MemoryNotCounted {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(
+            "a memory limit needs catcheck::memory::Budget as the global allocator \
+             (#[global_allocator]), which counts the bytes in use",
+        )
+    }
+}
+
+impl std::error::Error for MemoryNotCounted {}
+
+/// A memory limit stops a computation once the bytes in use pass `MEMORY_STOP_NUM /
+/// MEMORY_STOP_DEN` of it ([`Budget::over_memory`]).
+pub const MEMORY_STOP_NUM: usize = 7;
+/// See [`MEMORY_STOP_NUM`].
+pub const MEMORY_STOP_DEN: usize = 8;
+
+/// The default state limit of the computations that build state spaces, when the budget sets
+/// none ([`Budget::states_limit`]).
+pub const DEFAULT_MAX_STATES: usize = 1_000_000;
+
+/// `bytes` as `--max-memory` would take it: with the largest suffix T, G, M or K (powers of
+/// 1024) that divides it, else in bytes (`1G`, `1536M`, `1000`).
+pub fn size_words(bytes: usize) -> String {
+    for (shift, suffix) in [(40, 'T'), (30, 'G'), (20, 'M'), (10, 'K')] {
+        if bytes != 0 && bytes.is_multiple_of(1usize << shift) {
+            return format!("{}{suffix}", bytes >> shift);
+        }
+    }
+    bytes.to_string()
 }
 
 /// The words that name a limit in a reason ([`Budget::name_limit`]).

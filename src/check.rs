@@ -713,17 +713,17 @@ pub fn check_table_lines_until<E: From<CheckError>>(
 /// Reads `bytes` as a theory file (with `kinds`) and as a table file and checks everything in
 /// them; the fuzz target and its stable-toolchain replay test call this, which must never
 /// panic.
-pub fn fuzz_one(bytes: &[u8], kinds: &Kinds) {
+pub fn fuzz_one(bytes: &[u8], kinds: &Kinds, limits: &crate::theory::ReadLimits) {
     let Ok(text) = std::str::from_utf8(bytes) else {
         return;
     };
-    if let Ok(t) = crate::theory::parse_str(text, "fuzz", kinds) {
+    if let Ok(t) = crate::theory::parse_str_within(text, "fuzz", kinds, limits.budget()) {
         for m in [AssocMethod::Reference, AssocMethod::Generators] {
             let _ = check_theory(&t, m, 3);
         }
     }
     for (k, line) in table::lines(text) {
-        if let Ok(mx) = table::parse_matrix(line, &format!("line {k}")) {
+        if let Ok(mx) = table::parse_matrix_with(line, &format!("line {k}"), limits) {
             if mx.len() <= 64 {
                 if let Ok(c) = table::from_matrix(&mx) {
                     let r = check_category(&c, AssocMethod::Reference, 3);

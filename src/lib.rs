@@ -16,7 +16,7 @@
 //! use catcheck::search::equivalence::{any_equivalence, AnyEquivalence};
 //! use catcheck::search::iso::Decision;
 //! use catcheck::search::Budget;
-//! use catcheck::theory::{parse_str, Kinds};
+//! use catcheck::theory::{parse_str_within, Kinds};
 //!
 //! // Two isomorphic objects a ≅ b, written once as a table and once as a preorder, and a
 //! // category with one object.
@@ -26,7 +26,8 @@
 //!     "composition": [["g", "f", "1_a"], ["f", "g", "1_b"]] },
 //!   { "kind": "thin", "name": "Twins", "objects": ["a", "b"], "relation": [["a", "b"], ["b", "a"]] },
 //!   { "kind": "category", "name": "Point", "objects": ["*"], "arrows": [] } ] }"#;
-//! let theory = parse_str(text, "example.json", &Kinds::basic()).unwrap();
+//! // Every read takes its limits; this one has none.
+//! let theory = parse_str_within(text, "example.json", &Kinds::basic(), &Budget::unlimited()).unwrap();
 //! // Only the kernel's axiom check makes a `Checked` category (an invalid table is refused
 //! // here, with its counterexample).
 //! let check = |name: &str| theory.category(name).unwrap().check().unwrap();

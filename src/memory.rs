@@ -16,6 +16,12 @@
 //!   runs the exit handlers, which may allocate or wait on locks.
 //! - A `try_reserve` that would fail ends the process the same way: the budget is for the whole
 //!   program, not one container.
+//! - This process-wide limit is the backstop. The limit of one call is
+//!   [`crate::budget::Budget::with_max_memory`]: the budget's periodic check compares
+//!   [`in_use`] with it and stops the computation (undecided) before the allocator has to end
+//!   the process; the allocator still catches a single allocation that would pass the limit
+//!   between two checks. When [`Budget`] is not the global allocator (a library user),
+//!   [`in_use`] is `None` and a budget with a memory limit cannot be made.
 
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -23,6 +29,9 @@ use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 static LIMIT: AtomicUsize = AtomicUsize::new(usize::MAX);
 static USED: AtomicUsize = AtomicUsize::new(0);
 static FAILING: AtomicBool = AtomicBool::new(false);
+/// Set by the first allocation through [`Budget`]: the counter counts the process's heap only
+/// when [`Budget`] is its global allocator.
+static COUNTING: AtomicBool = AtomicBool::new(false);
 
 /// The global allocator of the programs: [`System`] under a byte budget (see the module).
 #[derive(Debug)]
@@ -63,6 +72,9 @@ impl Budget {
     }
 
     fn take(&self, size: usize) -> bool {
+        if !COUNTING.load(Ordering::Relaxed) {
+            COUNTING.store(true, Ordering::Relaxed);
+        }
         if FAILING.load(Ordering::Relaxed) {
             return true;
         }
@@ -147,6 +159,16 @@ unsafe impl GlobalAlloc for Budget {
         }
         p
     }
+}
+
+/// The heap bytes in use, as the counting allocator [`Budget`] counts them, or `None` when it is
+/// not the global allocator of this process (a library user that did not install it; the
+/// counter would say 0 then, so it says nothing). The periodic check of a
+/// [`crate::budget::Budget`] with a memory limit reads it.
+pub fn in_use() -> Option<usize> {
+    COUNTING
+        .load(Ordering::Relaxed)
+        .then(|| USED.load(Ordering::Relaxed))
 }
 
 /// Parses a `CATCHECK_MAX_MEMORY` value: bytes, or a number with K, M, G or T (powers of 1024).

@@ -12,7 +12,7 @@ use catcheck::check::{
     check_table_lines_until, check_theory_until, CheckError, CheckStopped, Verdict,
 };
 use catcheck::core::axioms::{AssocMethod, STOP_EVERY};
-use catcheck::mob::{self, MobOptions};
+use catcheck::mob;
 use catcheck::search::Budget;
 use catcheck::theory::{self, ErrorKind, TheoryError};
 use std::cell::Cell;
@@ -170,11 +170,7 @@ pub fn run(a: CheckArgs) -> Result<i32, CliError> {
     let file = theory::input_name(&a.file);
     match a.format {
         Format::Theory => {
-            let t = match theory::load_file_within(
-                &a.file,
-                &mob::kinds(&MobOptions::default()),
-                &budget,
-            ) {
+            let t = match theory::load_file_within(&a.file, &mob::kinds(), &budget) {
                 Ok(t) => t,
                 Err(e) => return read_failed(e, &file, &a.budget, &budget, a.json),
             };

@@ -38,15 +38,17 @@ pub fn run(a: GripperArgs) -> Result<i32, CliError> {
     }
 }
 
+/// The target of the model: A, B, or the profile of the target file, read within `budget`.
 pub(super) fn target_kind(
     target: TargetArg,
     file: &Option<std::path::PathBuf>,
     n: usize,
+    budget: &catcheck::budget::Budget,
 ) -> Result<TargetKind, CliError> {
     match file {
         Some(path) => {
             let shown = catcheck::theory::input_name(path);
-            let text = catcheck::theory::read_text(path).map_err(|e| {
+            let text = catcheck::theory::read_text_within(path, budget).map_err(|e| {
                 CliError(format!(
                     "{shown}: cannot read the target file: {}",
                     e.message
@@ -72,7 +74,13 @@ pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
     }
     Ok(Params {
         n: m.n,
-        target: target_kind(m.target, &m.target_file, m.n)?,
+        // These commands have no time limit of their own (no `--timeout`): the read has none.
+        target: target_kind(
+            m.target,
+            &m.target_file,
+            m.n,
+            &catcheck::budget::Budget::unlimited(),
+        )?,
         waves: m.waves,
         smin: m.smin,
         smax: m.smax,
@@ -409,7 +417,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
         check_pixels, generate_within, GenerateError, MobRequest, TargetState,
     };
     // The clock starts before the parameters are checked and the target is read.
-    let budget = a.time.budget()?;
+    let budget = a.time.budget()?.with_max_states(Some(a.max_states));
     if a.json && a.out.is_none() {
         return Err(CliError(
             "--json needs --out FILE (without it the theory file itself goes to standard output)"
@@ -427,7 +435,7 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
     let req = MobRequest {
         params: Params {
             n: a.n,
-            target: target_kind(a.target, &a.target_file, a.n)?,
+            target: target_kind(a.target, &a.target_file, a.n, &budget)?,
             waves: a.waves,
             smin: a.smin,
             smax: a.smax.unwrap_or(a.n.trailing_zeros() - 1),
@@ -435,7 +443,6 @@ fn run_mob(a: GripperMobArgs) -> Result<i32, CliError> {
             cycles: a.horizon.max(1),
         },
         horizon: a.horizon,
-        max_states: a.max_states,
         allow_open: a.allow_open,
         target_state: match a.target_state {
             TargetStateArg::Held => TargetState::Held,

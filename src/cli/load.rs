@@ -8,7 +8,6 @@ use super::args::{BudgetArgs, Format, StepBudgetArgs, TimeLimit};
 use super::{CliError, EXIT_UNDECIDED};
 use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::Checked;
-use catcheck::mob::MobOptions;
 use catcheck::search::Budget;
 use catcheck::theory::spec::{resolve_in, resolve_table_within, NamedCategory};
 use catcheck::theory::Theory;
@@ -71,7 +70,8 @@ pub(super) fn finish_with(
         Err(Stop::Error(e)) => Err(e),
         Err(Stop::Undecided(mut reason, phase)) => {
             if !catcheck::budget::names_a_limit(&reason) {
-                reason = format!("{reason}; stopped by {}", limit());
+                let limit = memory_stopped().unwrap_or_else(limit);
+                reason = format!("{reason}; stopped by {limit}");
             }
             fields.insert("phase".into(), phase.into());
             super::check::print_undecided(command, json, "", &reason, Value::Object(fields))?;
@@ -80,15 +80,37 @@ pub(super) fn finish_with(
     }
 }
 
+/// The last budget with a memory limit the command made ([`TimeLimit::budget`]); its clones,
+/// which the computations ran with, share the record of whether the memory limit stopped them.
+static MEMORY_BUDGET: std::sync::Mutex<Option<Budget>> = std::sync::Mutex::new(None);
+
+/// `the memory limit (--max-memory SIZE)` when the memory limit stopped the command's budget.
+fn memory_stopped() -> Option<String> {
+    let last = MEMORY_BUDGET.lock().ok()?;
+    last.as_ref()
+        .filter(|b| b.memory_stopped())
+        .map(Budget::stopped_by)
+}
+
 impl TimeLimit {
-    /// The budget of `--timeout` (0: no limit), its clock started now: the one place where the
-    /// flag becomes the library's limits value. A command calls it before it reads its input
+    /// The budget of `--timeout` (0: no limit) and of `--max-memory` (the memory limit of the
+    /// call, beside the process's allocator), its clock started now: the one place where the
+    /// flags become the library's limits value. A command calls it before it reads its input
     /// (the readers are handed the budget too) and attaches its observers itself
     /// ([`super::watch::observed`]).
     pub(super) fn budget(&self) -> Result<Budget, CliError> {
         let t = super::args::timeout_duration(self.timeout)
             .map_err(|e| CliError(format!("--timeout: {e}")))?;
-        Ok(Budget::new(None, (self.timeout > 0.0).then_some(t)))
+        let b = Budget::new(None, (self.timeout > 0.0).then_some(t))
+            .with_max_memory(super::max_memory())
+            .map_err(|e| CliError(format!("--max-memory: {e}")))?;
+        if b.max_memory().is_some() {
+            // The undecided printer names the memory limit when it stopped this budget.
+            if let Ok(mut last) = MEMORY_BUDGET.lock() {
+                *last = Some(b.clone());
+            }
+        }
+        Ok(b)
     }
 }
 
@@ -140,7 +162,7 @@ pub(super) fn read_fail(e: catcheck::theory::TheoryError, file: &str) -> Stop {
 
 /// Reads a theory file within `budget` ([`budget`]).
 pub(super) fn load_theory(file: &str, budget: &Budget) -> Result<Theory, Stop> {
-    catcheck::mob::read::load_file_within(Path::new(file), &MobOptions::default(), budget)
+    catcheck::mob::read::load_file_within(Path::new(file), budget)
         .map_err(|e| read_fail(e, &catcheck::theory::input_name(Path::new(file))))
 }
 

@@ -8,7 +8,7 @@ use super::CliError;
 use catcheck::core::Category;
 use catcheck::mob::read::load_file_within;
 use catcheck::mob::sizes::{mob_sizes, MobItem, MobSize};
-use catcheck::mob::{self, generators, hasse, BlockModel, MobOptions};
+use catcheck::mob::{self, generators, hasse, BlockModel};
 use catcheck::search::Budget;
 use catcheck::theory::spec::split_entry;
 use catcheck::theory::{Body, Entry, Theory};
@@ -142,7 +142,7 @@ fn undecided(a: &MobArgs, why: &str) -> Result<i32, CliError> {
 pub fn run(a: MobArgs) -> Result<i32, CliError> {
     // The clock starts here: reading, building, sizing and drawing all count.
     // Reading the theory file (and building its closures) looks at the same clock.
-    let budget = super::watch::observed(a.time.budget()?);
+    let budget = super::watch::observed(a.time.budget()?.with_max_states(Some(a.max_states)));
     match mob_run(&a, &budget) {
         Ok(code) => Ok(code),
         Err(Stop::Error(e)) => Err(e),
@@ -216,7 +216,7 @@ fn build_block(a: &MobArgs, b: &str, budget: &Budget) -> Result<(String, mob::Mo
             a.json,
         )
     });
-    let built = m.build_within(a.max_states, None, budget);
+    let built = m.build_within(budget.states_limit(), None, budget);
     drop(bar);
     match built {
         Ok(mob) => Ok((m.describe(), mob)),
@@ -230,12 +230,9 @@ fn build_block(a: &MobArgs, b: &str, budget: &Budget) -> Result<(String, mob::Mo
 
 /// The theory file of `catcheck mob FILE`, read on the clock.
 fn read_theory(a: &MobArgs, file: &str, budget: &Budget) -> Result<Theory, Stop> {
-    let opts = MobOptions {
-        max_states: a.max_states,
-    };
     // A progress line while the file is read (the Mob's own work has none of its own).
     let watch = super::watch::Watch::start("catcheck mob", a.json);
-    let loaded = load_file_within(Path::new(file), &opts, budget);
+    let loaded = load_file_within(Path::new(file), budget);
     watch.finish();
     let theory = match loaded {
         Ok(t) => t,

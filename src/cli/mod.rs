@@ -100,6 +100,16 @@ pub(crate) fn leak<T>(x: T) {
     std::mem::forget(x);
 }
 
+/// The `--max-memory` of the command line, if given: the process's limit (the allocator's
+/// backstop, [`catcheck::memory::set_limit`]) and the memory limit of every budget the commands
+/// make ([`load::TimeLimit::budget`]).
+static MAX_MEMORY: std::sync::OnceLock<usize> = std::sync::OnceLock::new();
+
+/// The `--max-memory` of the command line, if given.
+pub(crate) fn max_memory() -> Option<usize> {
+    MAX_MEMORY.get().copied()
+}
+
 /// Parses the command line and runs the command; returns the exit status.
 pub fn run() -> i32 {
     let parsed = help::command()
@@ -118,6 +128,7 @@ pub fn run() -> i32 {
     };
     if let Some(bytes) = cli.max_memory {
         catcheck::memory::set_limit(bytes);
+        let _ = MAX_MEMORY.set(bytes);
     }
     if let Err(CliError(msg)) = refuse_to_overwrite_an_input(std::env::args_os().skip(1)) {
         return catcheck::status::report_error("catcheck", &format_args!("{msg}"));

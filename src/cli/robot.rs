@@ -7,7 +7,6 @@ use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::mob::definitions::Options;
 use catcheck::mob::read::load_file_within;
 use catcheck::mob::scene::check_robot;
-use catcheck::mob::MobOptions;
 use catcheck::theory::spec::split_entry;
 use std::path::Path;
 
@@ -19,14 +18,11 @@ pub fn run(a: RobotArgs) -> Result<i32, CliError> {
 
 fn robot_run(a: &RobotArgs) -> Result<i32, Stop> {
     let (file, name) = split_entry(&a.file);
-    let mob_opts = MobOptions {
-        max_states: a.max_states,
-    };
     // The clock starts before the file is read: the reading looks at it too.
-    let read_budget = super::watch::observed(a.time.budget()?);
+    let read_budget = super::watch::observed(a.time.budget()?.with_max_states(Some(a.max_states)));
     // A progress line while the file is read; Definitions 9-14 have their own spinner.
     let watch = super::watch::Watch::start("catcheck robot", a.json);
-    let loaded = load_file_within(Path::new(file), &mob_opts, &read_budget);
+    let loaded = load_file_within(Path::new(file), &read_budget);
     watch.finish();
     let shown = catcheck::theory::input_name(Path::new(file));
     let theory = loaded.map_err(|e| read_fail(e, &shown))?;

@@ -37,7 +37,7 @@
 //!   and the category is effective exactly when every state can reach rest.
 
 //!
-//! [`generate`] is `catcheck gripper mob`: it checks the parameters, explores the system and
+//! [`generate_within`] is `catcheck gripper mob`: it checks the parameters, explores the system and
 //! returns the theory file ([`TheoryFile`]) and a summary ([`MobSummary`]) as typed values whose
 //! `serde::Serialize` forms are the file and the `--json` line.
 
@@ -305,32 +305,17 @@ fn successors_at_most(model: &Model, shape: &[i64], limit: u128) -> Option<Vec<V
     Some(out)
 }
 
-/// Explores the system from the flat start.
-pub fn explore(
-    model: &Model,
-    horizon: usize,
-    max_states: usize,
-    allow_open: bool,
-) -> Result<MobSystem, MobRefusal> {
-    explore_within(
-        model,
-        horizon,
-        max_states,
-        allow_open,
-        &crate::budget::Budget::unlimited(),
-    )
-}
-
-/// As [`explore`] within `budget`'s time limit: the clock is read every
-/// [`crate::budget::TICK_EVERY`] states explored and before the sort of the
-/// transitions ([`MobRefusal::OutOfTime`]).
+/// Explores the system from the flat start within `budget`: at most its state limit
+/// ([`crate::budget::Budget::states_limit`]) of states; its clock is read every
+/// [`crate::budget::TICK_EVERY`] states explored and before the sort of the transitions
+/// ([`MobRefusal::OutOfTime`]).
 pub fn explore_within(
     model: &Model,
     horizon: usize,
-    max_states: usize,
     allow_open: bool,
     budget: &crate::budget::Budget,
 ) -> Result<MobSystem, MobRefusal> {
+    let max_states = budget.states_limit();
     let mut explored = 0u64;
     let mut index: HashMap<Vec<i64>, u32> = HashMap::new();
     let mut states = vec![vec![0i64; model.n >> model.smin]];
@@ -531,8 +516,6 @@ pub struct MobRequest {
     pub params: Params,
     /// Cycles explored from the flat start.
     pub horizon: usize,
-    /// The cap on the number of states.
-    pub max_states: usize,
     /// Whether a system cut by the horizon is written anyway.
     pub allow_open: bool,
     /// What the target part's state is.
@@ -609,13 +592,8 @@ impl From<GripperError> for GenerateError {
 }
 
 /// `catcheck gripper mob`: checks the parameters, explores every run from the flat start and
-/// returns the theory file with its summary.
-pub fn generate(req: &MobRequest) -> Result<Generated, GenerateError> {
-    generate_within(req, &crate::budget::Budget::unlimited())
-}
-
-/// As [`generate`] within `budget`'s time limit (`catcheck gripper mob --timeout`): the
-/// exploration reads the clock ([`explore_within`]).
+/// returns the theory file with its summary, within `budget` (`--timeout`, `--max-states`):
+/// the exploration reads its clock and its state limit ([`explore_within`]).
 pub fn generate_within(
     req: &MobRequest,
     budget: &crate::budget::Budget,
@@ -626,7 +604,7 @@ pub fn generate_within(
     let profile = p.target.profile(p.n, p.waves);
     let model = Model::new(p, &profile, 1)?;
     check_model(&model)?;
-    let sys = explore_within(&model, req.horizon, req.max_states, req.allow_open, budget)
+    let sys = explore_within(&model, req.horizon, req.allow_open, budget)
         .map_err(GenerateError::Refused)?;
     let ts = req.target_state;
     let tname = p.target.name();
@@ -746,7 +724,8 @@ mod tests {
     #[test]
     fn explore_is_closed_and_reaches_rest_on_a_tiny_model() {
         let m = small(8, 1, 2, 0.5, TargetKind::A);
-        let sys = explore(&m, 200, 100_000, false);
+        let within = |n| crate::budget::Budget::unlimited().with_max_states(Some(n));
+        let sys = explore_within(&m, 200, false, &within(100_000));
         let sys = sys.unwrap_or_else(|e| panic!("{e}"));
         assert!(sys.states.len() > 1);
         assert_eq!(sys.open, 0);
@@ -755,7 +734,7 @@ mod tests {
         }
         // refusals
         assert!(matches!(
-            explore(&m, 200, 1, false),
+            explore_within(&m, 200, false, &within(1)),
             Err(MobRefusal::TooManyStates { .. })
         ));
     }

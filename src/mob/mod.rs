@@ -28,10 +28,11 @@
 //!   module registers its kinds with it ([`kinds`]), and `catcheck check` asks each entry's kind
 //!   for its summary and problems. This module uses [`crate::search`] (isomorphism and
 //!   equivalence of preorders); nothing below it uses this module.
-//! - Sizes are checked before anything is built: a limit on the number of states
-//!   ([`MobOptions::max_states`], set per call by `--max-states`) refuses, with the exact size,
-//!   any transition system or block model above it. The limit travels with each call (in the
-//!   kinds given to the reader), never in a global; the default is [`DEFAULT_MAX_STATES`].
+//! - Sizes are checked before anything is built: a limit on the number of states (the budget's
+//!   state limit, [`crate::budget::Budget::states_limit`], set per call by `--max-states`)
+//!   refuses, with the exact size, any transition system or block model above it. The limit
+//!   travels with each call (in the budget the reader is given), never in a global; the
+//!   default is [`DEFAULT_MAX_STATES`].
 //! - Every functor this module derives (projections, coarse-graining, sections, witnesses) is
 //!   handed to the checking core before it is reported; a witness the core rejects is
 //!   [`MobError::WitnessRejected`], an error, never an answer.
@@ -63,20 +64,6 @@ pub use system::{Mob, SystemError, TransitionSystem};
 pub use theory::kinds;
 
 /// The default limit on the number of states of a transition system or block model that is
-/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see BENCHMARKS.md).
-pub const DEFAULT_MAX_STATES: usize = 1_000_000;
-
-/// The limits of reading and building categories of mobility, given per call.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct MobOptions {
-    /// The largest number of states of a transition system or block model that is built.
-    pub max_states: usize,
-}
-
-impl Default for MobOptions {
-    fn default() -> Self {
-        MobOptions {
-            max_states: DEFAULT_MAX_STATES,
-        }
-    }
-}
+/// built (one million: about 0.5 GiB for a block model with `B = M = 16`, see BENCHMARKS.md):
+/// the budget's, [`crate::budget::DEFAULT_MAX_STATES`].
+pub use crate::budget::DEFAULT_MAX_STATES;

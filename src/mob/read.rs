@@ -1,65 +1,37 @@
 //! Reading theory files with the basic kinds and the kinds of this module: what every command
-//! of `catcheck` reads. The functions of [`crate::theory`] of the same names, with
-//! [`super::kinds`] of the given (or default) [`MobOptions`].
+//! of `catcheck` reads. The readers of [`crate::theory`] of the same names, with
+//! [`super::kinds`]; every read takes its limits, a [`Budget`], explicitly (its state limit,
+//! [`Budget::states_limit`], bounds the transition systems and block models read).
 
-use super::{kinds, MobOptions};
+use super::kinds;
 use crate::budget::Budget;
 use crate::theory::spec::NamedCategory;
 use crate::theory::{Theory, TheoryError};
 use std::path::Path;
 
-/// [`crate::theory::parse_str`] with the basic and mob kinds, default options.
-pub fn parse_str(text: &str, file: &str) -> Result<Theory, TheoryError> {
-    crate::theory::parse_str(text, file, &kinds(&MobOptions::default()))
-}
-
-/// [`crate::theory::load_file`] with the basic and mob kinds, default options.
-pub fn load_file(path: &Path) -> Result<Theory, TheoryError> {
-    load_file_with(path, &MobOptions::default())
-}
-
-/// [`crate::theory::load_file`] with the basic and mob kinds and `opts`.
-pub fn load_file_with(path: &Path, opts: &MobOptions) -> Result<Theory, TheoryError> {
-    crate::theory::load_file(path, &kinds(opts))
-}
-
-/// [`crate::theory::spec::resolve_theory_owned`] with the basic and mob kinds, default options:
-/// the category alone, moved out of the theory read.
-pub fn resolve_theory_owned(spec: &str) -> Result<NamedCategory, TheoryError> {
-    crate::theory::spec::resolve_theory_owned(spec, &kinds(&MobOptions::default()))
-}
-
-/// [`crate::theory::spec::resolve_theory`] with the basic and mob kinds, default options.
-pub fn resolve_theory(spec: &str) -> Result<(NamedCategory, Theory), TheoryError> {
-    crate::theory::spec::resolve_theory(spec, &kinds(&MobOptions::default()))
-}
-
-/// [`parse_str`] within `budget` ([`crate::theory::parse_str_within`]).
+/// [`crate::theory::parse_str_within`] with the basic and mob kinds.
 pub fn parse_str_within(text: &str, file: &str, budget: &Budget) -> Result<Theory, TheoryError> {
-    crate::theory::parse_str_within(text, file, &kinds(&MobOptions::default()), budget)
+    crate::theory::parse_str_within(text, file, &kinds(), budget)
 }
 
-/// [`load_file_with`] within `budget` ([`crate::theory::load_file_within`]).
-pub fn load_file_within(
-    path: &Path,
-    opts: &MobOptions,
-    budget: &Budget,
-) -> Result<Theory, TheoryError> {
-    crate::theory::load_file_within(path, &kinds(opts), budget)
+/// [`crate::theory::load_file_within`] with the basic and mob kinds.
+pub fn load_file_within(path: &Path, budget: &Budget) -> Result<Theory, TheoryError> {
+    crate::theory::load_file_within(path, &kinds(), budget)
 }
 
-/// [`resolve_theory_owned`] read within `budget`.
+/// [`crate::theory::spec::resolve_theory_owned_within`] with the basic and mob kinds: the
+/// category alone, moved out of the theory read.
 pub fn resolve_theory_owned_within(
     spec: &str,
     budget: &Budget,
 ) -> Result<NamedCategory, TheoryError> {
-    crate::theory::spec::resolve_theory_owned_within(spec, &kinds(&MobOptions::default()), budget)
+    crate::theory::spec::resolve_theory_owned_within(spec, &kinds(), budget)
 }
 
-/// [`resolve_theory`] read within `budget`.
+/// [`crate::theory::spec::resolve_theory_within`] with the basic and mob kinds.
 pub fn resolve_theory_within(
     spec: &str,
     budget: &Budget,
 ) -> Result<(NamedCategory, Theory), TheoryError> {
-    crate::theory::spec::resolve_theory_within(spec, &kinds(&MobOptions::default()), budget)
+    crate::theory::spec::resolve_theory_within(spec, &kinds(), budget)
 }

@@ -92,7 +92,7 @@ pub struct TransitionSystem {
 
 impl TransitionSystem {
     /// A transition system; every step and the initial state are checked to be in range (the
-    /// reader checks `n_states` against [`super::MobOptions::max_states`] before this).
+    /// reader checks `n_states` against the budget's state limit before this).
     pub fn new(
         n_states: usize,
         initial: usize,

@@ -3,18 +3,17 @@
 //!
 //! Each reader checks everything against the file before anything is built: states named in
 //! steps exist, projections have one label per composite state, sizes are within
-//! [`MobOptions::max_states`], a coarse-graining joins two block models of the same `N` and `B`
+//! the state limit of the reading budget ([`crate::budget::Budget::states_limit`]), a coarse-graining joins two block models of the same `N` and `B`
 //! at scales `S` and `S + 1`. Every error names the JSON path. The categories are built while
 //! reading, so that every command can take them as thin categories.
 //!
-//! The four kinds are registered with the basic reader by [`kinds`]; each kind's value carries
-//! the [`MobOptions`] of the call (no limit is global).
+//! The four kinds are registered with the basic reader by [`kinds`]; each reads the state limit
+//! of the budget of the call it is read in (no limit is global).
 
 use super::block::BlockModel;
 use super::coarse::{check as check_coarse, check_pair, coarse_map};
 use super::composite::{Composite, PartSpec};
 use super::system::{Mob, TransitionSystem};
-use super::MobOptions;
 use crate::core::{CategoryRef, Preorder};
 use crate::theory::json::{each, require, tuple, with_key, Node};
 use crate::theory::tape::JsonRef;
@@ -24,8 +23,9 @@ use crate::theory::{
 use hashbrown::HashMap;
 use std::sync::Arc;
 
-/// The basic kinds and the four kinds of this module, reading with `opts`.
-pub fn kinds(opts: &MobOptions) -> Kinds {
+/// The basic kinds and the four kinds of this module (their state limit is the reading
+/// budget's, [`crate::budget::Budget::states_limit`]).
+pub fn kinds() -> Kinds {
     [
         Which::TransitionSystem,
         Which::Composite,
@@ -33,9 +33,7 @@ pub fn kinds(opts: &MobOptions) -> Kinds {
         Which::CoarseGrain,
     ]
     .into_iter()
-    .fold(Kinds::basic(), |k, which| {
-        k.with(MobKind { which, opts: *opts })
-    })
+    .fold(Kinds::basic(), |k, which| k.with(MobKind { which }))
 }
 
 /// The kinds of this module.
@@ -52,13 +50,11 @@ pub enum Which {
     CoarseGrain,
 }
 
-/// One kind of this module with the options it reads with.
+/// One kind of this module.
 #[derive(Debug, Clone, Copy)]
 pub struct MobKind {
     /// Which kind.
     pub which: Which,
-    /// The limits.
-    pub opts: MobOptions,
 }
 
 impl EntryKind for MobKind {
@@ -72,7 +68,7 @@ impl EntryKind for MobKind {
     }
 
     fn parse(&self, node: Node<'_>, entries: &[Entry]) -> Result<Body, TheoryError> {
-        let o = &self.opts;
+        let o = node.limits().budget().states_limit();
         Ok(match self.which {
             Which::TransitionSystem => Body::Extension(Arc::new(parse_transition_system(node, o)?)),
             Which::Composite => Body::Extension(Arc::new(parse_composite(node, entries, o)?)),
@@ -185,17 +181,17 @@ struct States {
     named: bool,
 }
 
-fn too_many(n: Node<'_>, count: usize, opts: &MobOptions) -> Result<(), TheoryError> {
-    if count > opts.max_states {
+fn too_many(n: Node<'_>, count: usize, max_states: usize) -> Result<(), TheoryError> {
+    if count > max_states {
         return Err(n.fail(format!(
             "{count} states, above the limit of {} (raise it with --max-states)",
-            opts.max_states
+            max_states
         )));
     }
     Ok(())
 }
 
-fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError> {
+fn parse_states(node: Node<'_>, max_states: usize) -> Result<States, TheoryError> {
     let obj = node.object()?;
     match (obj.contains_key("states"), obj.contains_key("n_states")) {
         (true, true) => Err(node.fail("give \"states\" or \"n_states\", not both")),
@@ -204,7 +200,7 @@ fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError
         }
         (true, false) => {
             let (names, index) = require(node, "states", |n| {
-                too_many(n, n.array()?.len(), opts)?;
+                too_many(n, n.array()?.len(), max_states)?;
                 crate::theory::parse_names(n, "state")
             })?;
             Ok(States {
@@ -217,7 +213,7 @@ fn parse_states(node: Node<'_>, opts: &MobOptions) -> Result<States, TheoryError
         (false, true) => {
             let n = require(node, "n_states", |n| {
                 let k = n.usize()?;
-                too_many(n, k, opts)?;
+                too_many(n, k, max_states)?;
                 if k == 0 {
                     return Err(
                         n.fail("a transition system needs at least one state (the initial one)")
@@ -261,8 +257,8 @@ fn state_ref(n: Node<'_>, st: &States) -> Result<usize, TheoryError> {
     }
 }
 
-fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSystem, TheoryError> {
-    let st = parse_states(node, opts)?;
+fn parse_inline_system(node: Node<'_>, max_states: usize) -> Result<TransitionSystem, TheoryError> {
+    let st = parse_states(node, max_states)?;
     let initial = require(node, "initial", |n| state_ref(n, &st))?;
     let mut steps = Vec::new();
     require(node, "steps", |list| {
@@ -279,7 +275,7 @@ fn parse_inline_system(node: Node<'_>, opts: &MobOptions) -> Result<TransitionSy
 /// Reads a `transition_system` entry.
 pub(crate) fn parse_transition_system(
     node: Node<'_>,
-    opts: &MobOptions,
+    max_states: usize,
 ) -> Result<SystemEntry, TheoryError> {
     node.only_keys(&[
         "kind",
@@ -290,7 +286,7 @@ pub(crate) fn parse_transition_system(
         "initial",
         "steps",
     ])?;
-    let system = parse_inline_system(node, opts)?;
+    let system = parse_inline_system(node, max_states)?;
     let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
     Ok(SystemEntry { system, mob })
 }
@@ -330,7 +326,7 @@ fn label(n: Node<'_>, first: &mut Option<bool>) -> Result<String, TheoryError> {
 pub(crate) fn parse_composite(
     node: Node<'_>,
     entries: &[Entry],
-    opts: &MobOptions,
+    max_states: usize,
 ) -> Result<CompositeEntry, TheoryError> {
     node.only_keys(&[
         "kind",
@@ -355,7 +351,7 @@ pub(crate) fn parse_composite(
         let (name, e) = system_ref(node, "system", entries)?;
         (e.system.clone(), Some(name))
     } else {
-        (parse_inline_system(node, opts)?, None)
+        (parse_inline_system(node, max_states)?, None)
     };
     let mob = system.mob().map_err(|e| node.fail(e.to_string()))?;
     let n = system.n_states();
@@ -469,10 +465,10 @@ fn u64_key(node: Node<'_>, key: &str) -> Result<Option<u64>, TheoryError> {
     })
 }
 
-/// Reads a `block_model` entry and builds its `Mob` (refused above [`MobOptions::max_states`]).
+/// Reads a `block_model` entry and builds its `Mob` (refused above the reading budget's state limit).
 pub(crate) fn parse_block_model(
     node: Node<'_>,
-    opts: &MobOptions,
+    max_states: usize,
 ) -> Result<BlockModelEntry, TheoryError> {
     node.only_keys(&[
         "kind",
@@ -509,7 +505,7 @@ pub(crate) fn parse_block_model(
     // On the reading clock: a block model of a million arrangements takes seconds to build.
     let budget = node.limits().budget().clock_only();
     let mob = model
-        .build_within(opts.max_states, initial.as_deref(), &budget)
+        .build_within(max_states, initial.as_deref(), &budget)
         .map_err(|e| match e {
             super::block::BlockError::OutOfBudget { .. } => out_of_time(node, e.to_string()),
             e => node.fail(e.to_string()),
@@ -536,7 +532,7 @@ fn out_of_time(node: Node<'_>, message: String) -> TheoryError {
 pub(crate) fn parse_coarse_grain(
     node: Node<'_>,
     entries: &[Entry],
-    opts: &MobOptions,
+    max_states: usize,
 ) -> Result<FunctorEntry, TheoryError> {
     node.only_keys(&["kind", "name", "description", "source", "target"])?;
     let block = |key: &str| -> Result<(String, &BlockModelEntry), TheoryError> {
@@ -556,8 +552,8 @@ pub(crate) fn parse_coarse_grain(
     if node.limits().expired() {
         return Err(stopped("building the coarse-graining map"));
     }
-    let f = coarse_map(&fine.model, &coarse.model, opts.max_states)
-        .map_err(|e| node.fail(e.to_string()))?;
+    let f =
+        coarse_map(&fine.model, &coarse.model, max_states).map_err(|e| node.fail(e.to_string()))?;
     if node.limits().expired() {
         return Err(stopped("the check that the coarse-graining is monotone"));
     }

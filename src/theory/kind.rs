@@ -4,7 +4,7 @@
 //! Design decisions:
 //! - The basic reader knows nothing of what is built on it. A layer that adds kinds (the
 //!   categories of mobility of `crate::mob`) implements [`EntryKind`] for each and passes them,
-//!   in a [`Kinds`] value, to [`super::parse_str`] / [`super::load_file`]; its entries are kept
+//!   in a [`Kinds`] value, to [`super::parse_str_within`] / [`super::load_file_within`]; its entries are kept
 //!   as [`Extension`] values, which say what they denote (a thin category or nothing), how
 //!   `catcheck check` summarises them, and what is wrong with them.
 //! - Limits that an added kind needs (the number of states it may build) are fields of that
@@ -108,6 +108,7 @@ impl Kinds {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::budget::Budget;
     use crate::check::check_theory;
     use crate::core::axioms::AssocMethod;
 
@@ -156,7 +157,9 @@ mod tests {
 
     #[test]
     fn an_added_kind_is_read_summarised_and_checked_by_itself() {
-        let e = super::super::parse_str(TEXT, "t.json", &Kinds::basic()).unwrap_err();
+        let e =
+            super::super::parse_str_within(TEXT, "t.json", &Kinds::basic(), &Budget::unlimited())
+                .unwrap_err();
         assert!(
             e.to_string().contains(
                 "entries[0].kind: unknown kind \"note\" (known: category, thin, functor, natural)"
@@ -168,7 +171,8 @@ mod tests {
             kinds.names(),
             vec!["category", "thin", "functor", "natural", "note"]
         );
-        let t = super::super::parse_str(TEXT, "t.json", &kinds).unwrap();
+        let t =
+            super::super::parse_str_within(TEXT, "t.json", &kinds, &Budget::unlimited()).unwrap();
         assert_eq!(t.entries[0].kind(), "note");
         assert!(!t.entries[0].is_category());
         assert_eq!(t.entries[0].extension::<Note>().unwrap().0, "hi");
@@ -193,6 +197,8 @@ mod tests {
         assert_eq!(kinds.names(), BUILT_IN.to_vec());
         let text =
             r#"{"entries": [{"kind": "category", "name": "C", "objects": ["x"], "arrows": []}]}"#;
-        assert!(super::super::parse_str(text, "t.json", &kinds).is_ok());
+        assert!(
+            super::super::parse_str_within(text, "t.json", &kinds, &Budget::unlimited()).is_ok()
+        );
     }
 }

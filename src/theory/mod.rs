@@ -296,12 +296,8 @@ impl Entry {
 }
 
 /// Reads and resolves a theory file with the given kinds (`-`: standard input, see
-/// [`read_text`]).
-pub fn load_file(path: &Path, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    load_file_within(path, kinds, &crate::budget::Budget::unlimited())
-}
-
-/// [`load_file`] within `budget`: its deadline and stop flag stop the reading, the parsing and
+/// [`read_text_within`]) within `budget` (a caller that wants no limits passes
+/// `&Budget::unlimited()`, visibly): its deadline and stop flag stop the reading, the parsing and
 /// the building of the entries (an [`ErrorKind::OutOfTime`] error saying how far it got), and
 /// its read observer hears how far it got.
 pub fn load_file_within(
@@ -345,14 +341,9 @@ pub fn input_name(path: &Path) -> String {
 }
 
 /// Reads a file as UTF-8 text, with a size limit ([`MAX_FILE_BYTES`]), checked as it is read
-/// ([`read_checked`]). The path `-` reads standard input instead, named "standard input" in
-/// errors; standard input is read once, so naming `-` twice (`iso - -`) reads the same text
-/// twice.
-pub fn read_text(path: &Path) -> Result<String, TheoryError> {
-    read_text_with(path, &ReadLimits::unlimited())
-}
-
-/// [`read_text`] within `budget`: its deadline and stop flag are looked at every 1 MiB (an
+/// ([`read_checked`]), within `budget`. The path `-` reads standard input instead, named
+/// "standard input" in errors; standard input is read once, so naming `-` twice (`iso - -`)
+/// reads the same text twice. Its deadline and stop flag are looked at every 1 MiB (an
 /// [`ErrorKind::OutOfTime`] error saying how far it got), and its read observer hears how far
 /// it got.
 pub fn read_text_within(
@@ -565,12 +556,8 @@ pub(crate) fn take_stdin_stream() -> Option<std::io::StdinLock<'static>> {
     fresh.then(|| std::io::stdin().lock())
 }
 
-/// Parses a theory file from text (`file` names it in errors) with the given kinds.
-pub fn parse_str(text: &str, file: &str, kinds: &Kinds) -> Result<Theory, TheoryError> {
-    parse_str_within(text, file, kinds, &crate::budget::Budget::unlimited())
-}
-
-/// [`parse_str`] within `budget` (as [`load_file_within`]).
+/// Parses a theory file from text (`file` names it in errors) with the given kinds, within
+/// `budget` (as [`load_file_within`]).
 pub fn parse_str_within(
     text: &str,
     file: &str,

@@ -48,12 +48,8 @@ enum Stop {
 /// The line is read by a typed streaming reader: rows go straight into integer vectors (no
 /// generic JSON tree), and reading stops as soon as the table has more than
 /// [`MAX_TABLE_ARROWS`] rows or a row more than [`MAX_TABLE_ARROWS`] entries, so memory stays
-/// within about 8 bytes per cell of a table within the limit.
-pub fn parse_matrix(line: &str, location: &str) -> Result<Vec<Vec<usize>>, TheoryError> {
-    parse_matrix_with(line, location, &super::ReadLimits::unlimited())
-}
-
-/// [`parse_matrix`] within `limits`: its deadline and stop flag are looked at every row (an
+/// within about 8 bytes per cell of a table within the limit. Within `limits` (a caller that
+/// wants none passes `&ReadLimits::unlimited()`, visibly): its deadline and stop flag are looked at every row (an
 /// [`ErrorKind::OutOfTime`] error naming the row).
 pub fn parse_matrix_with(
     line: &str,
@@ -645,6 +641,6 @@ mod tests {
         let e = parse_matrix_with(line, "t", &limits).unwrap_err();
         assert_eq!(e.kind, crate::theory::ErrorKind::OutOfTime, "{e}");
         // A read without the flag on the same thread goes on as before.
-        assert!(parse_matrix(line, "t").is_ok());
+        assert!(parse_matrix_with(line, "t", &crate::theory::ReadLimits::unlimited()).is_ok());
     }
 }

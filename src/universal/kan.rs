@@ -162,10 +162,9 @@ fn pointwise(
     let mut cones = Vec::with_capacity(bt.n_objects());
     let mut indices = Vec::with_capacity(bt.n_objects());
     for y in bt.objects() {
-        let left = Budget {
-            max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            ..budget.clone()
-        };
+        let left = budget
+            .clone()
+            .with_max_nodes(budget.max_nodes.map(|m| m.saturating_sub(used)));
         let undecided = |reason: String, budget: bool| {
             ControlFlow::Break(KanAnswer::Undecided {
                 at: y,
@@ -189,10 +188,9 @@ fn pointwise(
                 "internal error: F ∘ projection out of range".into(),
             ));
         };
-        let left = Budget {
-            max_nodes: budget.max_nodes.map(|m| m.saturating_sub(used)),
-            ..budget.clone()
-        };
+        let left = budget
+            .clone()
+            .with_max_nodes(budget.max_nodes.map(|m| m.saturating_sub(used)));
         match explicit_limit(&comma.category, c, &d, side, &left)? {
             LimitAnswer::Exists(cone) => cones.push(cone),
             LimitAnswer::NoLimit(why) => {

@@ -81,3 +81,45 @@ fn two_reads_on_one_thread_keep_their_own_deadlines_and_observers() {
         "and did not hear the second"
     );
 }
+
+#[test]
+fn a_memory_limit_in_the_value_stops_a_skeleton_undecided_naming_it() {
+    use catcheck::core::{AnyCategory, Category};
+    use catcheck::search::skeleton::skeleton_within;
+    let kinds = Kinds::basic();
+    let t = catcheck::theory::parse_str_within(
+        &discrete(300_000),
+        "d.json",
+        &kinds,
+        &Budget::unlimited(),
+    )
+    .unwrap();
+    let Some(AnyCategory::Explicit(fc)) = t.category("D") else {
+        panic!("D is an explicit category")
+    };
+    let d = Category::new(fc).unwrap();
+    // This test binary counts its heap (`main.rs`): the limit is a little above what is in use
+    // now; the skeleton of 300,000 objects needs tens of megabytes more.
+    let used = catcheck::memory::in_use().expect("the counting allocator is installed");
+    let limit = used + (4 << 20);
+    let small = Budget::unlimited().with_max_memory(Some(limit)).unwrap();
+    let stopped = skeleton_within(&d, &small).unwrap_err();
+    assert!(small.memory_stopped(), "{stopped}");
+    assert_eq!(
+        small.stopped_by(),
+        format!(
+            "the memory limit (--max-memory {})",
+            catcheck::budget::size_words(limit)
+        )
+    );
+    assert!(
+        small
+            .name_limit(&stopped.to_string())
+            .contains("; stopped by the memory limit (--max-memory "),
+        "{}",
+        small.name_limit(&stopped.to_string())
+    );
+    // The same category with another budget, without a memory limit, has its skeleton.
+    assert!(skeleton_within(&d, &Budget::unlimited()).is_ok_and(|r| r.is_ok()));
+    assert!(!Budget::unlimited().memory_stopped());
+}

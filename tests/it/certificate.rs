@@ -8,7 +8,7 @@ use catcheck::core::{
     AnyCategory, ArrowId, EquivalenceWitness, FiniteCategory, Functor, IsoWitness, MonotoneMap,
     NaturalTransformation, ObjId, Preorder,
 };
-use catcheck::mob::read::{load_file, parse_str};
+use catcheck::mob::read::{load_file_within, parse_str_within};
 use catcheck::search::certificate::{certificate, verify, CertError, Claim, Witness};
 use serde_json::{json, Value};
 use std::path::PathBuf;
@@ -36,7 +36,7 @@ const FILES: &[&str] = &[
 ];
 
 fn category(file: &str, name: &str) -> AnyCategory {
-    let t = load_file(&theory_path(file)).unwrap();
+    let t = load_file_within(&theory_path(file), &catcheck::budget::Budget::unlimited()).unwrap();
     t.category(name)
         .unwrap_or_else(|| panic!("{file}#{name} is a category"))
 }
@@ -66,7 +66,8 @@ fn same(a: &AnyCategory, b: &AnyCategory) -> bool {
 fn the_kernel_reads_every_category_of_the_theory_files_as_the_library_does() {
     let mut n = 0;
     for file in FILES {
-        let theory = load_file(&theory_path(file)).unwrap();
+        let theory =
+            load_file_within(&theory_path(file), &catcheck::budget::Budget::unlimited()).unwrap();
         for e in category_entries(file) {
             let (name, kernel) = read_entry(&e).unwrap_or_else(|err| panic!("{file}: {err}"));
             let library = theory.category(&name).unwrap();
@@ -113,7 +114,10 @@ fn the_kernel_refuses_what_the_library_refuses() {
     ];
     for e in bad {
         let file = json!({"catcheck": 1, "entries": [e]}).to_string();
-        assert!(parse_str(&file, "t").is_err(), "the library accepts {e}");
+        assert!(
+            parse_str_within(&file, "t", &catcheck::budget::Budget::unlimited()).is_err(),
+            "the library accepts {e}"
+        );
         assert!(
             matches!(read_entry(&e), Err(CertError::Malformed(_))),
             "the kernel accepts {e}"
@@ -131,7 +135,10 @@ fn the_kernel_refuses_what_the_library_refuses() {
     for e in good {
         let file = json!({"catcheck": 1, "entries": [e]}).to_string();
         let (name, kernel) = read_entry(&e).unwrap();
-        let library = parse_str(&file, "t").unwrap().category(&name).unwrap();
+        let library = parse_str_within(&file, "t", &catcheck::budget::Budget::unlimited())
+            .unwrap()
+            .category(&name)
+            .unwrap();
         assert!(same(&kernel, &library), "{e}");
     }
 }

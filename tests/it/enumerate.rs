@@ -156,7 +156,12 @@ fn emit_file_round_trips() {
     assert_eq!(lines.len(), 55);
     let mut by = BTreeMap::new();
     for (k, l) in lines {
-        let m = table::parse_matrix(l, &format!("line {k}")).unwrap();
+        let m = table::parse_matrix_with(
+            l,
+            &format!("line {k}"),
+            &catcheck::theory::ReadLimits::unlimited(),
+        )
+        .unwrap();
         let c = table::from_matrix(&m).expect("a category structure");
         assert!(check_category(&c, AssocMethod::Reference, 1)
             .violations

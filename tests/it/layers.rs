@@ -36,7 +36,7 @@ const LAYERS: &[(&str, &[&str])] = &[
     ("hasse", &["core"]),
     ("chart", &[]),
     ("progress", &[]),
-    ("budget", &[]),
+    ("budget", &["memory"]),
     ("output", &[]),
     ("status", &["progress", "output"]),
     ("memory", &["output", "status"]),

@@ -219,7 +219,12 @@ fn database_lines_are_fixed_points_under_shuffles() {
     for k in 1..=6 {
         let db = std::fs::read_to_string(data(6, k)).unwrap();
         for (no, l) in table::lines(&db).step_by(7) {
-            let m = table::parse_matrix(l, &format!("line {no}")).unwrap();
+            let m = table::parse_matrix_with(
+                l,
+                &format!("line {no}"),
+                &catcheck::theory::ReadLimits::unlimited(),
+            )
+            .unwrap();
             let c = Category::new(table::from_matrix(&m).unwrap()).unwrap();
             for _ in 0..3 {
                 seed += 1;
@@ -277,7 +282,8 @@ fn cyclic_group_of_order_twelve() {
     // the least table puts an involution first: row 1 starts [1, 0] (1∘1 = 0 beats 1∘1 = 2)
     let z = cyclic_group(12).unwrap();
     let want = line(&z);
-    let m = table::parse_matrix(&want, "lexmin").unwrap();
+    let m = table::parse_matrix_with(&want, "lexmin", &catcheck::theory::ReadLimits::unlimited())
+        .unwrap();
     assert_eq!(&m[1][..2], &[1, 0]);
     assert_eq!(m[0], (0..12).collect::<Vec<_>>());
     let (r, _) = relabel(&z, &[0], &[0, 7, 3, 11, 5, 9, 1, 4, 8, 2, 10, 6]).unwrap();

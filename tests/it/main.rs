@@ -10,6 +10,12 @@
 //! `tests/proptest-regressions/m.txt` (its default place for a module of a test binary whose
 //! folder holds a `main.rs`).
 
+/// The counting allocator of the `catcheck` program, so that a budget's memory limit can be
+/// tested in this process ([`catcheck::memory::in_use`]); no process-wide limit is set
+/// (`catcheck::memory::init` is not called), so it never ends the process.
+#[global_allocator]
+static ALLOC: catcheck::memory::Budget = catcheck::memory::Budget::new("it");
+
 /// The flag definitions of the `catcheck` program, as `src/main.rs` sees them (the `args` fuzz
 /// target includes them the same way); `fuzz_replay` checks them, through `fuzz/args_check.rs`,
 /// which names them `crate::cli`.

@@ -396,7 +396,7 @@ proptest! {
             entries.push(serde_json::Value::Object(e));
         }
         let text = serde_json::json!({"entries": entries}).to_string();
-        let _ = catcheck::mob::read::parse_str(&text, "fuzz.json");
+        let _ = catcheck::mob::read::parse_str_within(&text, "fuzz.json", &catcheck::budget::Budget::unlimited());
     }
 }
 
@@ -444,7 +444,7 @@ proptest! {
             let mut k = i % count_leaves(&v);
             prop_assert!(replace_leaf(&mut v, &mut k, &new));
         }
-        let _ = catcheck::mob::read::parse_str(&v.to_string(), "mutated.json");
+        let _ = catcheck::mob::read::parse_str_within(&v.to_string(), "mutated.json", &catcheck::budget::Budget::unlimited());
     }
 }
 

@@ -431,10 +431,13 @@ fn critical_through_projection_is_the_stricter_reading() {
 
 #[test]
 fn check_problems_name_the_bad_projection() {
-    let t = catcheck::mob::read::load_file(std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/data/mob/not_a_functor.json"
-    )))
+    let t = catcheck::mob::read::load_file_within(
+        std::path::Path::new(concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/data/mob/not_a_functor.json"
+        )),
+        &catcheck::budget::Budget::unlimited(),
+    )
     .unwrap();
     let e = t.get("c").unwrap();
     let catcheck::theory::Body::Extension(x) = &e.body else {
@@ -525,28 +528,28 @@ fn reads_a_file_written_by_catcheck_gripper_mob() {
 fn the_state_limit_travels_with_each_call() {
     // The same file read twice in one process, with two limits, gives both answers (and a
     // third read with the first limit gives the first answer again): no limit is global.
-    use catcheck::mob::read::load_file_with;
-    use catcheck::mob::MobOptions;
+    use catcheck::budget::Budget;
+    use catcheck::mob::read::load_file_within;
     let f = std::path::Path::new(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/theories/gripper_s7.json"
     ));
-    let low = MobOptions { max_states: 6000 };
-    let high = MobOptions { max_states: 7000 };
-    let refused = |o: &MobOptions| load_file_with(f, o).map(|_| ()).unwrap_err().to_string();
+    let low = Budget::unlimited().with_max_states(Some(6000));
+    let high = Budget::unlimited().with_max_states(Some(7000));
+    let refused = |b: &Budget| load_file_within(f, b).map(|_| ()).unwrap_err().to_string();
     assert!(
         refused(&low)
             .contains("has 6435 arrangements and 48048 moves, above the limit of 6000 states"),
         "{}",
         refused(&low)
     );
-    let t = load_file_with(f, &high).expect("6435 states are within 7000");
+    let t = load_file_within(f, &high).expect("6435 states are within 7000");
     assert!(t.category_names().len() >= 2);
     assert!(refused(&low).contains("above the limit of 6000 states"));
     // Two threads at once, each with its own limit.
     let (a, b) = std::thread::scope(|s| {
-        let a = s.spawn(|| load_file_with(f, &low).is_err());
-        let b = s.spawn(|| load_file_with(f, &high).is_ok());
+        let a = s.spawn(|| load_file_within(f, &low).is_err());
+        let b = s.spawn(|| load_file_within(f, &high).is_ok());
         (a.join().unwrap(), b.join().unwrap())
     });
     assert!(a && b);
@@ -594,7 +597,7 @@ fn brute_adjoint(
 /// adjoints exist on both sides and are quasi-inverses, so sections.
 #[test]
 fn robot_reports_the_adjoints_of_the_projection() {
-    use catcheck::mob::{read::load_file_with, scene::pick, MobOptions};
+    use catcheck::mob::{read::load_file_within, scene::pick};
     let small = [
         "theories/clumsy_gripper.json",
         "theories/jamming_gripper.json",
@@ -606,7 +609,11 @@ fn robot_reports_the_adjoints_of_the_projection() {
         let (code, out, err) = run(&["robot", file, "--json"]);
         assert!(code == 0 || code == 1, "{file}: {err}");
         let j = last_json(&out);
-        let t = load_file_with(std::path::Path::new(file), &MobOptions::default()).unwrap();
+        let t = load_file_within(
+            std::path::Path::new(file),
+            &catcheck::budget::Budget::unlimited(),
+        )
+        .unwrap();
         let s = pick(file, None, &t).unwrap();
         for (side, right) in [("left", false), ("right", true)] {
             let got = &j["adjoints"][side];

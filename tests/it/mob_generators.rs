@@ -107,7 +107,8 @@ fn the_rule_holds_on_the_shipped_theories() {
         if p.extension().is_none_or(|x| x != "json") {
             continue;
         }
-        let t = catcheck::mob::read::load_file(&p).unwrap();
+        let t = catcheck::mob::read::load_file_within(&p, &catcheck::budget::Budget::unlimited())
+            .unwrap();
         for e in &t.entries {
             if let Body::Category(ce) = &e.body {
                 if let Ok(c) = Category::new(ce.category.clone()) {

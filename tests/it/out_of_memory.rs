@@ -64,12 +64,29 @@ fn the_max_memory_flag_wins_over_the_variable() {
     let d = fresh_dir("oom-flag");
     let p = discrete_theory(&d, 300_000);
     // The flag's 10M is below what `iso` of 300,000 objects needs (about 150 MB), the
-    // variable's 1G above it: the flag decides.
+    // variable's 1G above it: the flag decides. The flag is the memory limit of the command's
+    // budget too: the reading stops at its periodic check, undecided (exit status 3), naming
+    // the flag, before the allocator has to end the process.
     let out = Command::new(EXE)
         .args(["--max-memory", "10M", "iso"])
         .arg(&p)
         .arg(&p)
         .env("CATCHECK_MAX_MEMORY", "1G")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout).into_owned();
+    assert_eq!(out.status.code(), Some(3), "{text}");
+    assert!(text.starts_with("undecided: reading "), "{text}");
+    assert!(
+        text.ends_with("; stopped by the memory limit (--max-memory 10M)\n"),
+        "{text}"
+    );
+    // With the variable alone the limit is the process's only: the allocator ends it.
+    let out = Command::new(EXE)
+        .args(["iso"])
+        .arg(&p)
+        .arg(&p)
+        .env("CATCHECK_MAX_MEMORY", "10M")
         .output()
         .unwrap();
     let err = String::from_utf8_lossy(&out.stderr).into_owned();

@@ -21,7 +21,7 @@ use catcheck::core::functor::{EquivalenceWitness, Functor, IsoWitness, NaturalTr
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{AnyCategory, CategoryRef};
 use catcheck::search::certificate::{certificate, verify, Witness};
-use catcheck::theory::{parse_str, Body};
+use catcheck::theory::{parse_str_within, Body};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -103,7 +103,7 @@ fn render_category(c: CategoryRef<'_>, out: &mut String) {
 /// The theory reader's result on `text`: per entry its name, kind, path and a digest of what
 /// was read, or the exact error.
 fn theory_line(text: &str, kinds: &catcheck::theory::Kinds) -> String {
-    match parse_str(text, "FILE", kinds) {
+    match parse_str_within(text, "FILE", kinds, &catcheck::budget::Budget::unlimited()) {
         Err(e) => format!("error {:?}: {e}", e.kind),
         Ok(t) => {
             let mut s = String::from("ok");
@@ -265,7 +265,7 @@ fn identity_certificates(c: CategoryRef<'_>) -> Vec<(&'static str, String)> {
 
 /// The snapshot as this build reads the files.
 fn snapshot() -> String {
-    let kinds = catcheck::mob::kinds(&catcheck::mob::MobOptions::default());
+    let kinds = catcheck::mob::kinds();
     let mut files = Vec::new();
     for dir in ["theories", "tests/data", "fuzz/seeds", "fuzz/regressions"] {
         files_under(&root().join(dir), &mut files);
@@ -287,7 +287,12 @@ fn snapshot() -> String {
             lines.push(format!("  {m} certificate: {}", cert_line(&t)));
         }
         // The certificates of the identity witnesses of each (small) category of the file.
-        if let Ok(t) = parse_str(&text, "FILE", &kinds) {
+        if let Ok(t) = parse_str_within(
+            &text,
+            "FILE",
+            &kinds,
+            &catcheck::budget::Budget::unlimited(),
+        ) {
             for e in &t.entries {
                 let Some(c) = e.view() else { continue };
                 if c.n_objects() > 200 {

@@ -1,10 +1,10 @@
 //! One test per rejection path of the theory-file reader: each asserts where and what.
 
-use catcheck::mob::read::{parse_str, resolve_theory};
+use catcheck::mob::read::{parse_str_within, resolve_theory_within};
 use catcheck::theory::{spec, table};
 
 fn err(text: &str) -> String {
-    match parse_str(text, "t.json") {
+    match parse_str_within(text, "t.json", &catcheck::budget::Budget::unlimited()) {
         Ok(_) => panic!("accepted: {text}"),
         Err(e) => e.to_string(),
     }
@@ -270,24 +270,45 @@ fn deep_nesting_is_an_error_not_a_crash() {
 
 #[test]
 fn table_rejections() {
-    assert!(table::parse_matrix("[[0, 1]", "line 1")
-        .unwrap_err()
-        .message
-        .contains("malformed table"));
-    assert!(table::parse_matrix("[[0, 1], [1]]", "line 1")
-        .unwrap_err()
-        .message
-        .contains("row 1: expected 2 entries"));
-    assert!(table::parse_matrix("[[0, 5], [1, 1]]", "line 1")
-        .unwrap_err()
-        .message
-        .contains("row 0, column 1: expected an arrow index 0..=2, found 5"));
-    assert!(table::parse_matrix("[[0, -1], [1, 1]]", "line 1")
-        .unwrap_err()
-        .message
-        .contains("found -1"));
+    assert!(table::parse_matrix_with(
+        "[[0, 1]",
+        "line 1",
+        &catcheck::theory::ReadLimits::unlimited()
+    )
+    .unwrap_err()
+    .message
+    .contains("malformed table"));
+    assert!(table::parse_matrix_with(
+        "[[0, 1], [1]]",
+        "line 1",
+        &catcheck::theory::ReadLimits::unlimited()
+    )
+    .unwrap_err()
+    .message
+    .contains("row 1: expected 2 entries"));
+    assert!(table::parse_matrix_with(
+        "[[0, 5], [1, 1]]",
+        "line 1",
+        &catcheck::theory::ReadLimits::unlimited()
+    )
+    .unwrap_err()
+    .message
+    .contains("row 0, column 1: expected an arrow index 0..=2, found 5"));
+    assert!(table::parse_matrix_with(
+        "[[0, -1], [1, 1]]",
+        "line 1",
+        &catcheck::theory::ReadLimits::unlimited()
+    )
+    .unwrap_err()
+    .message
+    .contains("found -1"));
     // Well-formed but not a category: arrow 1 has no identity on its domain side.
-    let m = table::parse_matrix("[[0, 2], [2, 2]]", "line 1").unwrap();
+    let m = table::parse_matrix_with(
+        "[[0, 2], [2, 2]]",
+        "line 1",
+        &catcheck::theory::ReadLimits::unlimited(),
+    )
+    .unwrap();
     assert!(table::from_matrix(&m)
         .unwrap_err()
         .reason
@@ -301,10 +322,16 @@ fn command_line_names() {
     let two = dir.join("two.json");
     std::fs::write(&two, r#"{"entries": [{"kind": "thin", "name": "P", "objects": ["a"]}, {"kind": "thin", "name": "Q", "objects": ["b"]}]}"#).unwrap();
     let f = two.display().to_string();
-    let e = resolve_theory(&f).unwrap_err().to_string();
+    let e = resolve_theory_within(&f, &catcheck::budget::Budget::unlimited())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("holds 2 categories; name one as"), "{e}");
-    assert!(resolve_theory(&format!("{f}#Q")).is_ok());
-    let e = resolve_theory(&format!("{f}#R")).unwrap_err().to_string();
+    assert!(
+        resolve_theory_within(&format!("{f}#Q"), &catcheck::budget::Budget::unlimited()).is_ok()
+    );
+    let e = resolve_theory_within(&format!("{f}#R"), &catcheck::budget::Budget::unlimited())
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("no entry named \"R\""), "{e}");
     let t = dir.join("t.txt");
     std::fs::write(&t, "[[0]]\n[[0, 2], [2, 1]]\n").unwrap();
@@ -336,19 +363,37 @@ fn thin_closure_beyond_the_memory_budget() {
 
 #[test]
 fn errors_say_what_kind_they_are() {
-    use catcheck::theory::{read_text, ErrorKind, Kinds};
-    let kind = |text: &str| parse_str(text, "t.json").unwrap_err().kind;
+    use catcheck::theory::{read_text_within, ErrorKind, Kinds};
+    let kind = |text: &str| {
+        parse_str_within(text, "t.json", &catcheck::budget::Budget::unlimited())
+            .unwrap_err()
+            .kind
+    };
     assert_eq!(kind("{\"entries\": ["), ErrorKind::Syntax);
     assert_eq!(kind(r#"{"entries": 3}"#), ErrorKind::Content);
-    let e = read_text(std::path::Path::new("no/such/file.json")).unwrap_err();
+    let e = read_text_within(
+        std::path::Path::new("no/such/file.json"),
+        &catcheck::budget::Budget::unlimited(),
+    )
+    .unwrap_err();
     assert_eq!(e.kind, ErrorKind::Io);
     assert_eq!(e.file, "no/such/file.json");
-    let e = resolve_theory("no/such/file.json#X").unwrap_err();
+    let e = resolve_theory_within(
+        "no/such/file.json#X",
+        &catcheck::budget::Budget::unlimited(),
+    )
+    .unwrap_err();
     assert_eq!(e.kind, ErrorKind::Io);
     // The basic reader alone does not know the kinds of categories of mobility, and says which
     // it knows.
     let text = r#"{"entries": [{"kind": "transition_system", "name": "T"}]}"#;
-    let e = catcheck::theory::parse_str(text, "t.json", &Kinds::basic()).unwrap_err();
+    let e = catcheck::theory::parse_str_within(
+        text,
+        "t.json",
+        &Kinds::basic(),
+        &catcheck::budget::Budget::unlimited(),
+    )
+    .unwrap_err();
     assert_eq!(e.kind, ErrorKind::Content);
     assert!(
         e.to_string().contains(
