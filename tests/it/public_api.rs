@@ -10,13 +10,15 @@
 //! The list is read from the source with `syn` (no nightly rustdoc is needed): starting at the
 //! crate root it follows the `pub mod` declarations (a module that is not `pub` is not part of
 //! the API, but what a `pub use` re-exports from it is: the `pub use` line is listed), and lists
-//! every `pub` item of a public module: functions with their signatures, types with their
+//! every `pub` item of a public module, and every item a `pub use` brings out of a module that
+//! is not public, under the path a user names it by: functions with their signatures, types with their
 //! public fields and variants, traits with their items, constants, statics, type aliases, the
 //! public methods and associated items of inherent `impl` blocks, and the trait `impl`s of the
 //! crate's types (`impl Display for TheoryError`). `pub(crate)`, `pub(super)` and `pub(in ..)`
 //! are not public. Items under `#[cfg(test)]` are left out; other `cfg` attributes are shown.
 
 use quote::ToTokens;
+use std::collections::{HashMap, HashSet};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
@@ -93,8 +95,77 @@ fn has_path_attr(attrs: &[syn::Attribute]) -> Option<String> {
     None
 }
 
+/// The lister: the lines of the public items, and what a `pub use` may bring out of a module
+/// that is not public.
+#[derive(Default)]
 struct Lister {
     lines: Vec<String>,
+    /// The lines of the `pub` items of modules that are not public, by (module, item name),
+    /// written with the item's own path: listed only where a public `pub use` re-exports them.
+    hidden: HashMap<(String, String), Vec<String>>,
+    /// The `pub use` names: (cfg prefix, the module of the `use`, whether that module is
+    /// public, the module the name comes from, the name there (`*`: all), the name here).
+    uses: Vec<(String, String, bool, String, String, String)>,
+}
+
+/// The name of the type an `impl` block is for (`Budget` of `impl Budget`, `S` of `impl<T> S<T>`).
+fn self_name(ty: &syn::Type) -> Option<String> {
+    match ty {
+        syn::Type::Path(p) => p.path.segments.last().map(|s| s.ident.to_string()),
+        _ => None,
+    }
+}
+
+/// The names a `use` tree brings in: (path segments before the name, name, name here).
+fn flatten(
+    tree: &syn::UseTree,
+    prefix: &mut Vec<String>,
+    out: &mut Vec<(Vec<String>, String, String)>,
+) {
+    match tree {
+        syn::UseTree::Path(p) => {
+            prefix.push(p.ident.to_string());
+            flatten(&p.tree, prefix, out);
+            prefix.pop();
+        }
+        syn::UseTree::Name(n) => {
+            out.push((prefix.clone(), n.ident.to_string(), n.ident.to_string()))
+        }
+        syn::UseTree::Rename(r) => {
+            out.push((prefix.clone(), r.ident.to_string(), r.rename.to_string()))
+        }
+        syn::UseTree::Glob(_) => out.push((prefix.clone(), "*".into(), "*".into())),
+        syn::UseTree::Group(g) => {
+            for t in &g.items {
+                flatten(t, prefix, out);
+            }
+        }
+    }
+}
+
+/// The module a `use` path in module `here` of crate `root` names (`crate::`, `self::`,
+/// `super::`, or a child module of `here`).
+fn resolve(root: &str, here: &str, segments: &[String]) -> String {
+    let mut at = here.to_string();
+    let mut rest = segments;
+    match segments.first().map(String::as_str) {
+        Some("crate") => {
+            at = root.to_string();
+            rest = &segments[1..];
+        }
+        Some("self") => rest = &segments[1..],
+        _ => {}
+    }
+    for s in rest {
+        if s == "super" {
+            if let Some((parent, _)) = at.rsplit_once("::") {
+                at = parent.to_string();
+            }
+        } else {
+            at = format!("{at}::{s}");
+        }
+    }
+    at
 }
 
 impl Lister {
@@ -104,24 +175,58 @@ impl Lister {
     }
 
     /// Lists the items of the module `path` read from `file` (its own items: `items`); `dir` is
-    /// the folder of its child modules' files.
-    fn module(&mut self, path: &str, items: &[syn::Item], dir: &Path) {
+    /// the folder of its child modules' files. A module that is not `public` keeps the lines of
+    /// its `pub` items aside, for the `pub use` lines that re-export them.
+    fn module(&mut self, path: &str, items: &[syn::Item], dir: &Path, public: bool) {
+        // Types of this module that are not public: their trait impls are not API.
+        let private: HashSet<String> = items
+            .iter()
+            .filter_map(|i| match i {
+                syn::Item::Struct(s) if !is_public(&s.vis) => Some(s.ident.to_string()),
+                syn::Item::Enum(e) if !is_public(&e.vis) => Some(e.ident.to_string()),
+                _ => None,
+            })
+            .collect();
         for item in items {
-            self.item(path, item, dir);
+            let before = self.lines.len();
+            let name = self.item(path, item, dir, public, &private);
+            if !public {
+                let lines: Vec<String> = self.lines.drain(before..).collect();
+                if let Some(name) = name {
+                    self.hidden
+                        .entry((path.to_string(), name))
+                        .or_default()
+                        .extend(lines);
+                }
+            }
         }
     }
 
-    fn item(&mut self, path: &str, item: &syn::Item, dir: &Path) {
+    /// Lists `item` of module `path`; returns the name it is listed under (for a module that is
+    /// not public: the name a `pub use` would re-export).
+    fn item(
+        &mut self,
+        path: &str,
+        item: &syn::Item,
+        dir: &Path,
+        public: bool,
+        private: &HashSet<String>,
+    ) -> Option<String> {
         use syn::Item;
         match item {
             Item::Mod(m) => {
-                if !is_public(&m.vis) || is_test_only(&m.attrs) {
-                    return;
+                if is_test_only(&m.attrs) {
+                    return None;
                 }
                 let child = format!("{path}::{}", m.ident);
-                self.push(&m.attrs, format!("mod {child}"));
+                let child_public = public && is_public(&m.vis);
+                if child_public {
+                    self.push(&m.attrs, format!("mod {child}"));
+                }
                 match &m.content {
-                    Some((_, items)) => self.module(&child, items, &dir.join(m.ident.to_string())),
+                    Some((_, items)) => {
+                        self.module(&child, items, &dir.join(m.ident.to_string()), child_public)
+                    }
                     None => {
                         let (file, child_dir) = match has_path_attr(&m.attrs) {
                             Some(p) => {
@@ -139,13 +244,20 @@ impl Lister {
                                 }
                             }
                         };
+                        // A module that is not public and has no file here (a string crate
+                        // of the lister's own test) has nothing to list.
+                        if !child_public && !file.exists() {
+                            return None;
+                        }
                         let f = parse(&file);
-                        self.module(&child, &f.items, &child_dir);
+                        self.module(&child, &f.items, &child_dir, child_public);
                     }
                 }
+                None
             }
             Item::Fn(f) if is_public(&f.vis) => {
                 self.push(&f.attrs, format!("fn {path}::{}", sig(&f.sig)));
+                Some(f.sig.ident.to_string())
             }
             Item::Struct(s) if is_public(&s.vis) => {
                 let name = format!("{path}::{}", s.ident);
@@ -160,6 +272,7 @@ impl Lister {
                         self.push(&f.attrs, format!("field {name}.{field}: {}", tokens(&f.ty)));
                     }
                 }
+                Some(s.ident.to_string())
             }
             Item::Enum(e) if is_public(&e.vis) => {
                 let name = format!("{path}::{}", e.ident);
@@ -171,6 +284,7 @@ impl Lister {
                     }
                     self.push(&v.attrs, line);
                 }
+                Some(e.ident.to_string())
             }
             Item::Trait(t) if is_public(&t.vis) => {
                 let name = format!("{path}::{}", t.ident);
@@ -190,33 +304,63 @@ impl Lister {
                         _ => {}
                     }
                 }
+                Some(t.ident.to_string())
             }
-            Item::Type(t) if is_public(&t.vis) => self.push(
-                &t.attrs,
-                format!(
-                    "type {path}::{}{} = {}",
-                    t.ident,
-                    tokens(&t.generics),
-                    tokens(&t.ty)
-                ),
-            ),
-            Item::Const(c) if is_public(&c.vis) => self.push(
-                &c.attrs,
-                format!("const {path}::{}: {}", c.ident, tokens(&c.ty)),
-            ),
-            Item::Static(s) if is_public(&s.vis) => self.push(
-                &s.attrs,
-                format!("static {path}::{}: {}", s.ident, tokens(&s.ty)),
-            ),
+            Item::Type(t) if is_public(&t.vis) => {
+                self.push(
+                    &t.attrs,
+                    format!(
+                        "type {path}::{}{} = {}",
+                        t.ident,
+                        tokens(&t.generics),
+                        tokens(&t.ty)
+                    ),
+                );
+                Some(t.ident.to_string())
+            }
+            Item::Const(c) if is_public(&c.vis) => {
+                self.push(
+                    &c.attrs,
+                    format!("const {path}::{}: {}", c.ident, tokens(&c.ty)),
+                );
+                Some(c.ident.to_string())
+            }
+            Item::Static(s) if is_public(&s.vis) => {
+                self.push(
+                    &s.attrs,
+                    format!("static {path}::{}: {}", s.ident, tokens(&s.ty)),
+                );
+                Some(s.ident.to_string())
+            }
             Item::Use(u) if is_public(&u.vis) => {
-                self.push(&u.attrs, format!("use {path}: {}", tokens(&u.tree)))
+                if public {
+                    self.push(&u.attrs, format!("use {path}: {}", tokens(&u.tree)));
+                }
+                let mut names = Vec::new();
+                flatten(&u.tree, &mut Vec::new(), &mut names);
+                let root = path.split("::").next().unwrap_or(path).to_string();
+                let cfg = cfg_of(&u.attrs).unwrap_or_default();
+                for (segments, name, here) in names {
+                    let from = resolve(&root, path, &segments);
+                    self.uses
+                        .push((cfg.clone(), path.to_string(), public, from, name, here));
+                }
+                None
             }
             Item::Macro(m) if m.attrs.iter().any(|a| a.path().is_ident("macro_export")) => {
                 let name = m.ident.as_ref().map(|i| i.to_string()).unwrap_or_default();
                 self.push(&m.attrs, format!("macro {name}!"));
+                None
             }
-            Item::Impl(i) => self.implementation(path, i),
-            _ => {}
+            Item::Impl(i) => {
+                let name = self_name(&i.self_ty);
+                if name.as_ref().is_some_and(|n| private.contains(n)) {
+                    return None;
+                }
+                self.implementation(path, i);
+                name
+            }
+            _ => None,
         }
     }
 
@@ -253,6 +397,61 @@ impl Lister {
             }
         }
     }
+
+    /// The items that the `pub use` lines bring out of modules that are not public, listed
+    /// under the path a user names them by (`fn catcheck::gripper::Sim::new`, not the private
+    /// `gripper::sim::Sim::new`). Re-exports between private modules are followed first.
+    fn re_exports(&mut self) {
+        let rename = |lines: &[String], from: &str, name: &str, to: &str, here: &str| {
+            lines
+                .iter()
+                .map(|l| {
+                    l.replacen(&format!(" {from}::{name}"), &format!(" {to}::{here}"), 1)
+                        .replacen(&format!("impl {from}:"), &format!("impl {to}:"), 1)
+                })
+                .collect::<Vec<_>>()
+        };
+        let uses = std::mem::take(&mut self.uses);
+        for _ in 0..4 {
+            for (_, at, public, from, name, here) in &uses {
+                if *public || name == "*" {
+                    continue;
+                }
+                if let Some(lines) = self.hidden.get(&(from.clone(), name.clone())).cloned() {
+                    let moved = rename(&lines, from, name, at, here);
+                    let slot = self.hidden.entry((at.clone(), here.clone())).or_default();
+                    for l in moved {
+                        if !slot.contains(&l) {
+                            slot.push(l);
+                        }
+                    }
+                }
+            }
+        }
+        for (cfg, at, public, from, name, here) in &uses {
+            if !*public {
+                continue;
+            }
+            let keys: Vec<(String, String)> = if name == "*" {
+                self.hidden
+                    .keys()
+                    .filter(|(m, _)| m == from)
+                    .cloned()
+                    .collect()
+            } else {
+                vec![(from.clone(), name.clone())]
+            };
+            for key in keys {
+                let Some(lines) = self.hidden.get(&key) else {
+                    continue;
+                };
+                let here = if name == "*" { &key.1 } else { here };
+                for l in rename(lines, from, &key.1, at, here) {
+                    self.lines.push(format!("{cfg}{l}"));
+                }
+            }
+        }
+    }
 }
 
 fn parse(file: &Path) -> syn::File {
@@ -263,8 +462,9 @@ fn parse(file: &Path) -> syn::File {
 /// The public API of the crate whose root is `root` (`src/lib.rs`), as sorted lines.
 fn public_api(crate_name: &str, root: &Path) -> Vec<String> {
     let f = parse(root);
-    let mut l = Lister { lines: Vec::new() };
-    l.module(crate_name, &f.items, root.parent().unwrap());
+    let mut l = Lister::default();
+    l.module(crate_name, &f.items, root.parent().unwrap(), true);
+    l.re_exports();
     l.lines.sort();
     l.lines.dedup();
     l.lines
@@ -338,26 +538,33 @@ fn the_lister_sees_what_it_claims() {
             impl std::fmt::Display for S { fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result { Ok(()) } }
             #[cfg(test)] pub mod t { pub fn hidden() {} }
         }
-        mod private { pub fn not_listed() {} }
-        pub use private::not_listed as listed;
+        mod private { pub fn f2() {} pub struct P; impl P { pub fn m(&self) {} } fn hidden() {} }
+        pub use private::f2 as listed;
+        pub use self::private::P;
+        mod under { pub(crate) struct Q; impl From<u8> for Q { fn from(_: u8) -> Q { Q } } }
         pub(crate) mod inner { pub fn not_either() {} }
         pub enum E { A, B(u8) }
     "#;
     let f = syn::parse_file(src).unwrap();
-    let mut l = Lister { lines: Vec::new() };
-    l.module("k", &f.items, Path::new("/nonexistent"));
+    let mut l = Lister::default();
+    l.module("k", &f.items, Path::new("/nonexistent"), true);
+    l.re_exports();
     l.lines.sort();
     assert_eq!(
         l.lines,
         [
             "enum k::E",
             "field k::a::S.x: u8",
+            "fn k::P::m (& self)",
             "fn k::a::S::new () -> S",
             "fn k::a::f (x : u32) -> u32",
+            "fn k::listed ()",
             "impl k::a: impl std :: fmt :: Display for S",
             "mod k::a",
+            "struct k::P",
             "struct k::a::S",
-            "use k: private :: not_listed as listed",
+            "use k: private :: f2 as listed",
+            "use k: self :: private :: P",
             "variant k::E::A",
             "variant k::E::B (u8)",
         ]
