@@ -76,6 +76,7 @@
 //! | [`enumerate`] | every category with n arrows, once up to isomorphism |
 //! | [`universal`] | limits and colimits of diagrams, adjoints of monotone maps, re-checked by the kernel |
 //! | [`output`] | output files that are whole or absent (a temporary renamed on commit) |
+//! | [`output_path`] | where outputs go (`-`: standard output), checked against the inputs before any work |
 //! | [`status`] | exit statuses of the command-line programs |
 //! | `progress` | the progress bar of the long commands (feature `progress`, on with `cli`) |
 
@@ -97,6 +98,7 @@ pub mod hasse;
 pub mod memory;
 pub mod mob;
 pub mod output;
+pub mod output_path;
 #[cfg(feature = "progress")]
 pub mod progress;
 pub mod search;

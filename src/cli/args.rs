@@ -19,13 +19,46 @@ pub fn timeout_duration(t: f64) -> Result<Duration, String> {
     }
 }
 
-/// The parser of every `--timeout` flag (clap's `value_parser`): [`timeout_duration`]'s range.
+/// The parser of every `--timeout` flag (clap's `value_parser`): [`timeout_duration`]'s range,
+/// the value taken to the nanosecond ([`to_nanoseconds`]).
 pub fn parse_timeout(s: &str) -> Result<f64, String> {
     let t: f64 = s
         .trim()
         .parse()
         .map_err(|_| format!("expected a number of seconds from 0 to 1e9, found {s:?}"))?;
-    timeout_duration(t).map(|_| t)
+    timeout_duration(t).map(|_| to_nanoseconds(t))
+}
+
+/// `t` seconds to the nanosecond, the clock's resolution (a positive `t` below 1 ns is 1 ns, so
+/// that it stays a limit, not "no limit"): the value every message echoes, so that
+/// `--timeout 1e-300` is echoed as `0.000000001`, not with 300 zeros. A value that is already
+/// whole nanoseconds (up to the rounding of a float) is kept exactly as given.
+pub fn to_nanoseconds(t: f64) -> f64 {
+    if t == 0.0 {
+        return t;
+    }
+    let rounded = (t * 1e9).round().max(1.0) / 1e9;
+    if (rounded - t).abs() <= t * 1e-15 {
+        t
+    } else {
+        rounded
+    }
+}
+
+/// The parser of `--max-errors`: a whole number from 1 (a failing entry reports at least one
+/// counterexample, so 0 would say nothing true).
+pub fn parse_max_errors(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(0) => Err(
+            "expected a number of counterexamples from 1 up, found 0 (a failing entry \
+             always reports at least one)"
+                .into(),
+        ),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "expected a number of counterexamples from 1 up, found {s:?}"
+        )),
+    }
 }
 
 /// `--timeout`'s help worded for one command: `#[command(mut_args(timeout_help("...")))]` on
@@ -165,8 +198,8 @@ pub struct CheckArgs {
     /// Associativity check: `generators` (Light's test) or `reference` (every triple).
     #[arg(long, value_enum, default_value = "generators")]
     pub assoc: AssocArg,
-    /// How many counterexamples to report per entry.
-    #[arg(long, default_value_t = 3)]
+    /// How many counterexamples to report per entry (at least 1).
+    #[arg(long, default_value_t = 3, value_parser = parse_max_errors)]
     pub max_errors: usize,
     /// Time and step limits (reading the file included).
     #[command(flatten)]

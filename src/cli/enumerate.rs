@@ -68,7 +68,7 @@ fn census(
     let mut emit = match &a.emit {
         // Whole or absent: a temporary renamed over the file at the end (written directly
         // when the file is a device or FIFO, `--emit /dev/stdout`).
-        Some(p) => Some(catcheck::output::AtomicFile::create(p).map_err(|e| {
+        Some(p) => Some(catcheck::output_path::Output::of(p).create().map_err(|e| {
             CliError(format!(
                 "--emit {}: cannot create the file: {e}",
                 p.display()
@@ -131,7 +131,7 @@ fn census(
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
                 return Ok(super::EXIT_CLOSED_STDOUT);
             }
-            Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
+            Err(e) => return Err(emit_error(a, e)),
         }
     }
     print_census(a, arrows, part, &options, &report)
@@ -171,7 +171,20 @@ fn census_error(
         EnumerateError::Visit(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
             Ok(super::EXIT_CLOSED_STDOUT)
         }
+        EnumerateError::Visit(e) => Err(emit_error(a, e)),
         e => Err(CliError(format!("--emit: cannot write: {e}"))),
+    }
+}
+
+/// A failed write of `--emit FILE`, naming the file (`--emit -`: standard output).
+fn emit_error(a: &EnumerateArgs, error: std::io::Error) -> CliError {
+    match &a.emit {
+        Some(p) if p.as_os_str() == "-" => CliError::from(catcheck::status::OutputError {
+            stream: "standard output",
+            error,
+        }),
+        Some(p) => CliError(format!("--emit {}: cannot write: {error}", p.display())),
+        None => CliError(format!("--emit: cannot write: {error}")),
     }
 }
 

@@ -120,8 +120,9 @@ pub(super) fn threads(t: usize) -> usize {
 }
 
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
-    catcheck::output::write_whole(path, text.as_bytes())
-        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+    super::write_output(path, text.as_bytes(), |e| {
+        CliError(format!("{}: cannot write: {e}", path.display()))
+    })
 }
 
 fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {

@@ -9,7 +9,9 @@ use super::{CliError, EXIT_UNDECIDED};
 use catcheck::core::axioms::STOP_EVERY;
 use catcheck::core::Checked;
 use catcheck::search::Budget;
-use catcheck::theory::spec::{resolve_in, resolve_table_within, NamedCategory};
+use catcheck::theory::spec::{
+    resolve_in, resolve_table_within, split_entry, split_table_line, NamedCategory,
+};
 use catcheck::theory::Theory;
 use serde_json::{Map, Value};
 use std::path::Path;
@@ -221,12 +223,12 @@ pub(super) fn clock(budget: &Budget) -> impl Fn() -> bool + '_ {
     }
 }
 
-/// The file of a category spec (`FILE#NAME`, `FILE:K`), as messages name it.
+/// The file of a category spec (`FILE#NAME`, `FILE:K`), as messages name it: split as the
+/// reader splits it ([`split_entry`], [`split_table_line`]).
 fn spec_file(spec: &str, format: Format) -> String {
-    let file = spec.split_once('#').map_or(spec, |(f, _)| f);
     let file = match format {
-        Format::Table => file.rsplit_once(':').map_or(file, |(f, _)| f),
-        Format::Theory => file,
+        Format::Table => split_table_line(spec).0,
+        Format::Theory => split_entry(spec).0,
     };
     catcheck::theory::input_name(Path::new(file))
 }

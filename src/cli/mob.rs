@@ -88,12 +88,12 @@ fn draw_explicit(a: &MobArgs, out: &str, file: &str, e: &Entry) -> Result<i32, C
     })?;
     let dot = generators::to_dot(&c, &e.name, a.dot_max)
         .map_err(|err| CliError(format!("--dot: {err}")))?;
+    super::write_output(std::path::Path::new(out), dot.as_bytes(), |err| {
+        CliError(format!("--dot {out}: cannot write: {err}"))
+    })?;
     if out == "-" {
-        out!("{dot}")?;
         return Ok(0);
     }
-    catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
-        .map_err(|err| CliError(format!("--dot {out}: cannot write: {err}")))?;
     let g = generators::generators(&c);
     let non_identity = c.n_arrows() - c.n_objects();
     if a.json {
@@ -273,12 +273,12 @@ fn draw_dot(
     if budget.expired() {
         return Err(late(a, "drawing the Hasse diagram, before writing it"));
     }
+    super::write_output(std::path::Path::new(out), dot.as_bytes(), |e| {
+        CliError(format!("--dot {out}: cannot write: {e}"))
+    })?;
     if out == "-" {
-        out!("{dot}")?;
         return Ok(Some(0));
     }
-    catcheck::output::write_whole(std::path::Path::new(out), dot.as_bytes())
-        .map_err(|e| CliError(format!("--dot {out}: cannot write: {e}")))?;
     Ok(None)
 }
 

@@ -36,6 +36,10 @@ mod help;
 /// Writes `args` to standard output; the error of a failed write (the macros [`outln!`] and
 /// [`out!`]).
 pub fn out(args: std::fmt::Arguments<'_>) -> Result<(), CliError> {
+    // With an output `-` (`--emit -`), standard output is that output's alone.
+    if REPORT_ON_STDERR.load(std::sync::atomic::Ordering::Relaxed) {
+        return err(args);
+    }
     // Off the terminal while it is written, if a progress line is live.
     watch::suspend(|| catcheck::status::write_stdout(args)).map_err(CliError::from)
 }
@@ -130,7 +134,7 @@ pub fn run() -> i32 {
         catcheck::memory::set_limit(bytes);
         let _ = MAX_MEMORY.set(bytes);
     }
-    if let Err(CliError(msg)) = refuse_to_overwrite_an_input(std::env::args_os().skip(1)) {
+    if let Err(CliError(msg)) = check_outputs(&cli.command) {
         return catcheck::status::report_error("catcheck", &format_args!("{msg}"));
     }
     let result: Result<i32, CliError> = match cli.command {
@@ -172,74 +176,152 @@ pub fn run() -> i32 {
     catcheck::status::finish("catcheck", code)
 }
 
-/// The flags whose value is a file the command writes (`-` being standard output).
-const OUTPUT_FLAGS: [&str; 4] = ["--emit", "--certificate", "--out", "--dot"];
-
-/// Refuses (exit 2, naming both) an output flag whose file is one of the command's input files
-/// (`funcat in.json#Z6 in.json#Z6 --emit in.json` replaced its input): the same file by
-/// (device, inode), so that another spelling, `./in.json` or a link, is caught too. Inputs are
-/// every other argument, positional or a flag's value, that names an existing file (`FILE#name`
-/// by its FILE). `verify CERT` reads its certificate: there `--certificate` is not an output.
-fn refuse_to_overwrite_an_input(
-    args: impl Iterator<Item = std::ffi::OsString>,
-) -> Result<(), CliError> {
-    use std::os::unix::fs::MetadataExt;
-    let args: Vec<String> = args.map(|a| a.to_string_lossy().into_owned()).collect();
-    let verify = args.first().is_some_and(|a| a == "verify");
-    // (how it was given, path)
-    let mut outputs: Vec<(String, String)> = Vec::new();
-    let mut inputs: Vec<(String, String)> = Vec::new();
-    let mut i = 0;
-    while i < args.len() {
-        let a = &args[i];
-        let (flag, value) = match a.split_once('=') {
-            Some((f, v)) if f.starts_with("--") => (Some(f.to_string()), Some(v.to_string())),
-            _ if a.starts_with("--") => {
-                let v = args.get(i + 1).filter(|v| !v.starts_with("--")).cloned();
-                if v.is_some() {
-                    i += 1;
-                }
-                (Some(a.clone()), v)
-            }
-            _ => (None, Some(a.clone())),
-        };
-        i += 1;
-        let Some(value) = value else { continue };
-        match flag {
-            Some(f) if OUTPUT_FLAGS.contains(&f.as_str()) && !(verify && f == "--certificate") => {
-                if value != "-" {
-                    outputs.push((format!("{f} {value}"), value));
-                }
-            }
-            Some(f) => inputs.push((format!("{f} {value}"), value)),
-            None => inputs.push((format!("the input {value}"), value)),
+/// The outputs of a command (a file or folder an output flag names, `-` being standard output)
+/// and its inputs as the reader will open them (a theory spec split as the theory reader
+/// splits it, a table spec as the table reader does, a file read whole), from the parsed
+/// arguments, and whether it prints `--json`: what [`catcheck::output_path::check`] compares.
+/// `verify CERT` reads its certificate: it has no output.
+fn paths_of(
+    command: &args::Command,
+) -> (
+    Vec<catcheck::output_path::OutputArg>,
+    Vec<catcheck::output_path::InputArg>,
+    bool,
+) {
+    use catcheck::output_path::{InputArg, OutputArg};
+    use std::path::Path;
+    let spec = |value: &str, format: args::Format| {
+        let said = format!("the input {value}");
+        match format {
+            args::Format::Theory => InputArg::theory(&said, value),
+            args::Format::Table => InputArg::table(&said, value),
         }
-    }
-    let id = |p: &str| {
-        let file = p.split_once('#').map_or(p, |(f, _)| f);
-        std::fs::metadata(file)
-            .or_else(|_| std::fs::metadata(p))
-            .ok()
-            .filter(|m| m.is_file())
-            .map(|m| (m.dev(), m.ino()))
     };
-    for (said, out) in &outputs {
-        // An output is a whole path (`FILE#name` is an input's spelling only).
-        let Some(o) = std::fs::metadata(out)
-            .ok()
-            .filter(|m| m.is_file())
-            .map(|m| (m.dev(), m.ino()))
-        else {
-            continue;
-        };
-        if let Some((input, _)) = inputs.iter().find(|(_, p)| id(p) == Some(o)) {
-            return Err(CliError(format!(
-                "{said}: refusing to overwrite {input}, the same file; write the output to \
-                 another file"
-            )));
+    let file =
+        |flag: &str, path: &Path| InputArg::file(&format!("{flag} {}", path.display()), path);
+    let out = |flag: &str, value: &Option<std::path::PathBuf>, what: &str| {
+        value
+            .as_deref()
+            .map(|p| OutputArg::file(flag, p, what))
+            .into_iter()
+            .collect::<Vec<_>>()
+    };
+    let cert = "the certificate";
+    match command {
+        args::Command::Functors(a) => {
+            let mut inputs = vec![spec(&a.source, a.format), spec(&a.target, a.format)];
+            if let Some(s) = &a.section_of {
+                inputs.push(InputArg::theory(&format!("--section-of {s}"), s));
+            }
+            (out("--certificate", &a.certificate, cert), inputs, a.json)
         }
+        args::Command::Iso(a) => (
+            out("--certificate", &a.certificate, cert),
+            vec![spec(&a.left, a.format), spec(&a.right, a.format)],
+            a.json,
+        ),
+        args::Command::Skeleton(a) => {
+            let mut outputs = out("--emit", &a.emit, "the skeleton's theory file");
+            outputs.extend(out("--certificate", &a.certificate, cert));
+            (outputs, vec![spec(&a.category, a.format)], a.json)
+        }
+        args::Command::Equivalence(a) => {
+            let inputs = match a.files.as_slice() {
+                // One theory file holding both categories, read whole.
+                [one] => vec![InputArg::file(&format!("the input {one}"), Path::new(one))],
+                specs => specs.iter().map(|s| spec(s, a.format)).collect(),
+            };
+            (out("--certificate", &a.certificate, cert), inputs, a.json)
+        }
+        args::Command::Funcat(a) => (
+            out("--emit", &a.emit, "Fun(A, B) as a theory file"),
+            vec![spec(&a.source, a.format), spec(&a.target, a.format)],
+            a.json,
+        ),
+        args::Command::Mob(a) => {
+            let dot = a.dot.as_ref().map(std::path::PathBuf::from);
+            let inputs = a
+                .file
+                .iter()
+                .map(|f| spec(f, args::Format::Theory))
+                .collect();
+            (out("--dot", &dot, "the drawing"), inputs, a.json)
+        }
+        args::Command::Gripper(g) => match &g.command {
+            args::GripperCommand::Simulate(a) => (
+                out("--out", &a.out, "the CSV"),
+                a.model
+                    .target_file
+                    .iter()
+                    .map(|p| file("--target-file", p))
+                    .collect(),
+                a.json,
+            ),
+            args::GripperCommand::Fig4(a) => (
+                vec![OutputArg::folder("--out", &a.out, "the files of Fig. 4")],
+                vec![],
+                a.json,
+            ),
+            args::GripperCommand::Accuracy(a) => (
+                vec![OutputArg::folder("--out", &a.out, "the tables and charts")],
+                vec![],
+                a.json,
+            ),
+            args::GripperCommand::Mob(a) => (
+                out("--out", &a.out, "the theory file"),
+                a.target_file
+                    .iter()
+                    .map(|p| file("--target-file", p))
+                    .collect(),
+                a.json,
+            ),
+            args::GripperCommand::Calibrate(_) => (vec![], vec![], false),
+        },
+        args::Command::Enumerate(a) if a.command.is_none() => (
+            out("--emit", &a.emit, "the composition tables"),
+            vec![],
+            a.json,
+        ),
+        _ => (vec![], vec![], false),
+    }
+}
+
+/// Set when an output is standard output (`--emit -`): the command's own lines then go to
+/// standard error, so that standard output holds exactly that output.
+static REPORT_ON_STDERR: std::sync::atomic::AtomicBool = std::sync::atomic::AtomicBool::new(false);
+
+/// Refuses (exit 2) the outputs of `command` that [`catcheck::output_path::check`] refuses: an
+/// output that is one of the inputs as the reader opens them (`skeleton 'd#1/s.json#Z6' --emit
+/// 'd#1/s.json'`, `iso --format table T:1 T:1 --certificate T`), by device and inode, two
+/// outputs to one file, `-` for a folder, twice, or beside `--json`, and an output whose folder
+/// takes no file. With an output `-`, the command's own lines go to standard error.
+fn check_outputs(command: &args::Command) -> Result<(), CliError> {
+    let (outputs, inputs, json) = paths_of(command);
+    catcheck::output_path::check(&outputs, &inputs, json).map_err(CliError::from)?;
+    if outputs.iter().any(|o| o.output.is_stdout()) {
+        REPORT_ON_STDERR.store(true, std::sync::atomic::Ordering::Relaxed);
     }
     Ok(())
+}
+
+/// Writes `bytes` whole to the output `path` names (`-`: standard output,
+/// [`catcheck::output_path::Output`]): a failed write to standard output is its error
+/// (`writing standard output: ...`, or exit 141 for a closed pipe), a failed file write the
+/// error `file_error` makes of it.
+pub(crate) fn write_output(
+    path: &std::path::Path,
+    bytes: &[u8],
+    file_error: impl FnOnce(std::io::Error) -> CliError,
+) -> Result<(), CliError> {
+    let output = catcheck::output_path::Output::of(path);
+    match output.write_whole(bytes) {
+        Ok(()) => Ok(()),
+        Err(error) if output.is_stdout() => Err(CliError::from(catcheck::status::OutputError {
+            stream: "standard output",
+            error,
+        })),
+        Err(e) => Err(file_error(e)),
+    }
 }
 
 /// Writes `bytes` to standard output and flushes: `Ok(0)`, or exit status 141 when standard

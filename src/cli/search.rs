@@ -16,7 +16,7 @@ use super::load::{
     Loaded, Stop,
 };
 use super::watch::Watch;
-use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
+use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
     AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
@@ -56,8 +56,9 @@ fn internal(e: impl std::fmt::Display) -> CliError {
 
 fn write_json(path: &Path, v: &impl Serialize) -> Result<(), CliError> {
     let text = serde_json::to_string(v).map_err(internal)?;
-    catcheck::output::write_whole(path, (text + "\n").as_bytes())
-        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+    super::write_output(path, (text + "\n").as_bytes(), |e| {
+        CliError(format!("{}: cannot write: {e}", path.display()))
+    })
 }
 
 fn obj_names(c: &Checked) -> Vec<String> {
@@ -1408,11 +1409,9 @@ fn verify_run(a: &VerifyArgs) -> Result<i32, Stop> {
             EXIT_FAILS,
             json!({"command": "verify", "file": file, "verified": false, "reason": format!("rejected: {m}")}),
         ),
-        // Malformed (and any kind of error added later): "not a valid certificate: ...".
-        Err(e) => (
-            EXIT_USAGE,
-            json!({"command": "verify", "file": file, "verified": false, "reason": e.to_string()}),
-        ),
+        // Malformed (and any kind of error added later): "not a valid certificate: ...", an
+        // error like every other: its message on standard error only, `--json` or not.
+        Err(e) => return Err(Stop::Error(CliError(format!("{file}: {e}")))),
     };
     if a.json {
         super::print_json("verify", &out)?;
@@ -1422,8 +1421,6 @@ fn verify_run(a: &VerifyArgs) -> Result<i32, Stop> {
             out["claim"].as_str().unwrap_or("?"),
             out["kind"].as_str().unwrap_or("?")
         )?;
-    } else if code == EXIT_USAGE {
-        errln!("catcheck: {file}: {}", out["reason"].as_str().unwrap_or(""))?;
     } else {
         outln!("{file}: {}", out["reason"].as_str().unwrap_or(""))?;
     }

@@ -79,6 +79,9 @@ pub enum BlockError {
         limit: usize,
         /// The `catcheck count` command that counts it.
         count_command: String,
+        /// Whether the limit was set by the caller (a command's `--max-states`), so that the
+        /// message may say to raise it; a command without that flag has a fixed limit.
+        settable: bool,
     },
     /// Too many areas to build (the ranking table would be too large).
     TooManyAreas(u64),
@@ -113,6 +116,7 @@ impl fmt::Display for BlockError {
                 moves,
                 limit,
                 count_command,
+                settable,
             } => {
                 match states {
                     Some(s) => write!(f, "the {model} has {} arrangements", short_decimal_str(s))?,
@@ -121,11 +125,18 @@ impl fmt::Display for BlockError {
                 if let Some(m) = moves {
                     write!(f, " and {} moves", short_decimal_str(m))?;
                 }
-                write!(
-                    f,
-                    ", above the limit of {limit} states for building its Mob; count it without building it with `{count_command}`, or raise the limit with --max-states (about {} bytes a state; see BENCHMARKS.md)",
-                    BYTES_PER_STATE_HINT
-                )
+                if *settable {
+                    write!(
+                        f,
+                        ", above the limit of {limit} states for building its Mob; count it without building it with `{count_command}`, or raise the limit with --max-states (about {} bytes a state; see BENCHMARKS.md)",
+                        BYTES_PER_STATE_HINT
+                    )
+                } else {
+                    write!(
+                        f,
+                        ", above this command's fixed limit of {limit} states for building its Mob; count it without building it with `{count_command}` (this command's limit is fixed; `catcheck mob` can raise it)"
+                    )
+                }
             }
             BlockError::TooManyAreas(m) => write!(
                 f,
@@ -253,6 +264,7 @@ impl BlockModel {
             moves: exact.then(|| self.n_moves().to_string()),
             limit,
             count_command: self.count_command(),
+            settable: true,
         }
     }
 

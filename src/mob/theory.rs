@@ -182,12 +182,44 @@ struct States {
     named: bool,
 }
 
+/// Whether the reading budget's state limit was set by the command (its `--max-states`): only
+/// then do the messages say to raise it with that flag, which the other commands do not have.
+fn limit_settable(n: Node<'_>) -> bool {
+    n.context.budget().max_states.is_some()
+}
+
+/// `e`, its message worded for the command that reads ([`limit_settable`]).
+fn worded(n: Node<'_>, e: super::BlockError) -> super::BlockError {
+    match e {
+        super::BlockError::TooLarge {
+            model,
+            states,
+            moves,
+            limit,
+            count_command,
+            settable: _,
+        } => super::BlockError::TooLarge {
+            model,
+            states,
+            moves,
+            limit,
+            count_command,
+            settable: limit_settable(n),
+        },
+        e => e,
+    }
+}
+
 fn too_many(n: Node<'_>, count: usize, max_states: usize) -> Result<(), TheoryError> {
     if count > max_states {
+        let hint = if limit_settable(n) {
+            "(raise it with --max-states)"
+        } else {
+            "(this command's fixed limit; `catcheck mob` and `catcheck robot` can raise it)"
+        };
         return Err(n
             .fail(format!(
-                "{count} states, above the limit of {} (raise it with --max-states)",
-                max_states
+                "{count} states, above the limit of {max_states} {hint}"
             ))
             .into());
     }
@@ -526,7 +558,7 @@ pub(crate) fn parse_block_model(
         .build_within(max_states, initial.as_deref(), &budget)
         .map_err(|e| match e {
             super::block::BlockError::OutOfBudget { .. } => out_of_time(node, e.to_string()),
-            e => node.fail(e.to_string()).into(),
+            e => node.fail(worded(node, e).to_string()).into(),
         })?;
     Ok(BlockModelEntry {
         model,
@@ -565,8 +597,15 @@ pub(crate) fn parse_coarse_grain(
     if node.context.expired() {
         return Err(stopped("building the coarse-graining map"));
     }
-    let f =
-        coarse_map(&fine.model, &coarse.model, max_states).map_err(|e| node.fail(e.to_string()))?;
+    let f = coarse_map(&fine.model, &coarse.model, max_states).map_err(|e| {
+        let e = match e {
+            super::coarse::CoarseError::Block(b) => {
+                super::coarse::CoarseError::Block(worded(node, b))
+            }
+            e => e,
+        };
+        node.fail(e.to_string())
+    })?;
     if node.context.expired() {
         return Err(stopped("the check that the coarse-graining is monotone"));
     }

@@ -597,11 +597,22 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
         Some(v) if v.value.as_u64() == Some(1) => Ok(()),
         Some(v) => Err(v.expected("the format version 1").into()),
     })?;
+    // The file's description is a string, as an entry's is.
+    with_key(root, "description", |d| {
+        d.map(|d| d.str().map(|_| ())).transpose()?;
+        Ok(())
+    })?;
     let mut entries: Vec<Entry> = Vec::new();
     let mut seen: HashMap<String, String> = HashMap::new();
     require(root, "entries", |list| {
         each(list, |_, node| {
             let name = require(node, "name", |n| Ok(n.str()?.to_string()))?;
+            if let Some(why) = bad_entry_name(&name) {
+                return Err(TheoryError::at(
+                    &JsonPath::Key(&node.path, "name").to_string(),
+                    why,
+                ));
+            }
             if let Some(first) = seen.get(&name) {
                 return Err(TheoryError::at(
                     &JsonPath::Key(&node.path, "name").to_string(),
@@ -641,6 +652,26 @@ fn parse_value(doc: &Doc, limits: &ReadLimits, kinds: &Kinds) -> Result<Vec<Entr
         })
     })?;
     Ok(entries)
+}
+
+/// Why `name` cannot be an entry's name, if it cannot: the command line names an entry as
+/// `FILE#NAME`, split at the last `#` ([`spec::split_entry`]), so a name is not empty and holds
+/// no `#`; every entry of a file can then be named, and every label `FILE#NAME` printed names
+/// it back.
+pub fn bad_entry_name(name: &str) -> Option<String> {
+    if name.is_empty() {
+        Some(
+            "an entry name may not be empty (the command line names an entry as FILE#NAME)"
+                .to_string(),
+        )
+    } else if name.contains('#') {
+        Some(format!(
+            "entry name {name:?} holds '#', which the command line reads as the end of the file's \
+             name (FILE#NAME); rename the entry"
+        ))
+    } else {
+        None
+    }
 }
 
 /// Reads a list of unique names.

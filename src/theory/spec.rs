@@ -16,10 +16,23 @@ pub struct NamedCategory {
     pub category: AnyCategory,
 }
 
-/// Splits `FILE#name`.
+/// Splits `FILE#name` at its last `#` (an entry's name holds none, [`super::bad_entry_name`]):
+/// `d#1/s.json#Z6` is the entry `Z6` of the file `d#1/s.json`. A spec that ends in `#`, or has
+/// none, is a file alone. The one split of a theory spec: the reader and the command line's
+/// check of its outputs (`catcheck::output_path`) both use it.
 pub fn split_entry(spec: &str) -> (&str, Option<&str>) {
     match spec.rsplit_once('#') {
         Some((f, n)) if !n.is_empty() => (f, Some(n)),
+        _ => (spec, None),
+    }
+}
+
+/// Splits `FILE:K` (line K of a composition-table file) at its last `:` when K is a nonempty
+/// string of digits; otherwise the spec is a file alone. The one split of a table spec, as
+/// [`split_entry`] is of a theory spec.
+pub fn split_table_line(spec: &str) -> (&str, Option<&str>) {
+    match spec.rsplit_once(':') {
+        Some((f, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()) => (f, Some(k)),
         _ => (spec, None),
     }
 }
@@ -148,10 +161,7 @@ pub fn resolve_table(spec: &str) -> Result<NamedCategory, TheoryError> {
 /// [`resolve_table`] within `budget`: its deadline and stop flag stop the reading of the line.
 pub fn resolve_table_within(spec: &str, budget: &Budget) -> Result<NamedCategory, TheoryError> {
     let limits = budget.read_limits();
-    let (file, line) = match spec.rsplit_once(':') {
-        Some((f, k)) if !k.is_empty() && k.chars().all(|c| c.is_ascii_digit()) => (f, Some(k)),
-        _ => (spec, None),
-    };
+    let (file, line) = split_table_line(spec);
     let shown = input_name(Path::new(file));
     let err = |loc: String, m: String| TheoryError::of(ErrorKind::Resolve, &shown, &loc, m);
     // Line by line (at most one line held): a file up to line K, or to its second table.

@@ -56,6 +56,9 @@ pub fn parse_matrix_with(
     location: &str,
     limits: &super::ReadLimits,
 ) -> Result<Vec<Vec<usize>>, TheoryError> {
+    if line.starts_with(super::tape::BYTE_ORDER_MARK) {
+        return Err(super::tape::byte_order_mark(location));
+    }
     let mut stop = None;
     let mut de = serde_json::Deserializer::from_str(line);
     let read = serde::de::DeserializeSeed::deserialize(Rows(&mut stop, limits), &mut de)

@@ -40,6 +40,9 @@ pub fn parse_with(
     root_keys: Option<&[&str]>,
     hook: &mut dyn ReadHook,
 ) -> Result<Doc, TheoryError> {
+    if text.starts_with(BYTE_ORDER_MARK) {
+        return Err(byte_order_mark("line 1, column 1"));
+    }
     let opts = ParseOptions {
         root_keys,
         what: "file",
@@ -55,6 +58,22 @@ pub fn parse_with(
         };
         TheoryError::of(kind, "", &e.at, e.message)
     })
+}
+
+/// The UTF-8 byte-order mark (bytes EF BB BF), which some editors put at the start of a file.
+pub const BYTE_ORDER_MARK: char = '\u{feff}';
+
+/// The error of a text that starts with a byte-order mark, at `location`: named, since the JSON
+/// reader alone would say only "expected value" at the first column.
+pub fn byte_order_mark(location: &str) -> TheoryError {
+    TheoryError::of(
+        ErrorKind::Syntax,
+        "",
+        location,
+        "the text starts with a UTF-8 byte-order mark (bytes EF BB BF), which JSON does not \
+         allow; save the file without it"
+            .to_string(),
+    )
 }
 
 #[cfg(test)]
@@ -77,6 +96,12 @@ mod tests {
             (e.location.as_str(), e.kind),
             ("line 1, column 5", ErrorKind::Syntax)
         );
+        let e = parse("\u{feff}{}", None).unwrap_err();
+        assert_eq!(
+            (e.location.as_str(), e.kind),
+            ("line 1, column 1", ErrorKind::Syntax)
+        );
+        assert!(e.message.contains("byte-order mark"), "{e}");
         let stop = &mut StopNow;
         let e = parse_with(&format!("[{}0]", "0,".repeat(2000)), None, stop).unwrap_err();
         assert_eq!((e.location.as_str(), e.kind), ("", ErrorKind::OutOfTime));
