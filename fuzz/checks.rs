@@ -18,12 +18,13 @@ use catcheck::core::Category;
 pub type Body = fn(&[u8]);
 
 /// The names of the targets whose bodies are here, with the body.
-pub const TARGETS: [(&str, Body); 5] = [
+pub const TARGETS: [(&str, Body); 6] = [
     ("theory", theory),
     ("table", table),
     ("certificate", certificate),
     ("target", target_file),
     ("count", count),
+    ("paths", paths),
 ];
 
 /// The largest table (in arrows) whose canonical form is computed.
@@ -218,4 +219,160 @@ fn word(data: &[u8], at: usize) -> u64 {
         *x = data.get(at + i).copied().unwrap_or(0);
     }
     u64::from_le_bytes(b)
+}
+
+/// The folder of the `paths` target, made once per process: a theory file `a.json`, a symbolic
+/// link and a hard link to it, files whose names hold `#` and `:` (`d#1/s.json`, `b#c.json`,
+/// `x:1`), a table file `T` and a folder `dir`. Every path of an input stays inside it.
+fn paths_folder() -> &'static std::path::Path {
+    static DIR: std::sync::OnceLock<std::path::PathBuf> = std::sync::OnceLock::new();
+    DIR.get_or_init(|| {
+        let d = std::env::temp_dir().join(format!("catcheck-fuzz-paths-{}", std::process::id()));
+        let _ = std::fs::remove_dir_all(&d);
+        std::fs::create_dir_all(d.join("d#1")).expect("the fuzz folder");
+        std::fs::create_dir_all(d.join("dir")).expect("the fuzz folder");
+        for f in ["a.json", "d#1/s.json", "b#c.json", "x:1", "T"] {
+            std::fs::write(d.join(f), "{}").expect("a fuzz file");
+        }
+        let _ = std::os::unix::fs::symlink("a.json", d.join("link.json"));
+        let _ = std::fs::hard_link(d.join("a.json"), d.join("hard.json"));
+        d
+    })
+}
+
+/// A path of the `paths` target's input, kept inside [`paths_folder`]: only the characters
+/// `A-Za-z0-9#:._-`, components joined by `/`, no `..` and no empty component; `-` alone is
+/// kept (standard input or output).
+fn paths_spec(raw: &str) -> String {
+    if raw == "-" {
+        return raw.to_string();
+    }
+    let clean: String = raw
+        .chars()
+        .filter(|c| c.is_ascii_alphanumeric() || "#:._-/".contains(*c))
+        .take(64)
+        .collect();
+    let parts: Vec<&str> = clean
+        .split('/')
+        .filter(|p| !p.is_empty() && *p != "..")
+        .collect();
+    format!("{}/{}", paths_folder().display(), parts.join("/"))
+}
+
+/// The file the reader opens for an input, worked out here apart from the library (the
+/// contract of docs/theory-format.md): a theory spec is cut at its last `#` when a name follows,
+/// a table spec at its last `:` when only digits follow.
+fn paths_reader_file(kind: u8, spec: &str) -> String {
+    let cut = |sep: char, ok: &dyn Fn(&str) -> bool| match spec.rfind(sep) {
+        Some(i) if ok(&spec[i + 1..]) => spec[..i].to_string(),
+        _ => spec.to_string(),
+    };
+    match kind {
+        b'i' => cut('#', &|n: &str| !n.is_empty()),
+        b't' => cut(':', &|k: &str| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit())),
+        _ => spec.to_string(),
+    }
+}
+
+/// The (device, inode) of the regular file at `p`, links followed.
+fn paths_id(p: &str) -> Option<(u64, u64)> {
+    use std::os::unix::fs::MetadataExt;
+    std::fs::metadata(p)
+        .ok()
+        .filter(|m| m.is_file())
+        .map(|m| (m.dev(), m.ino()))
+}
+
+/// The names in [`paths_folder`], recursively, sorted.
+fn paths_listing() -> Vec<std::path::PathBuf> {
+    fn walk(d: &std::path::Path, out: &mut Vec<std::path::PathBuf>) {
+        let Ok(rd) = std::fs::read_dir(d) else { return };
+        for e in rd.flatten() {
+            let p = e.path();
+            if p.is_dir() && !p.is_symlink() {
+                walk(&p, out);
+            }
+            out.push(p);
+        }
+    }
+    let mut v = Vec::new();
+    walk(paths_folder(), &mut v);
+    v.sort();
+    v
+}
+
+/// The command line's check of its outputs (`catcheck::output_path::check`): the input is lines
+/// `KIND PATH`, KIND `i` a theory spec, `t` a table spec, `f` a file read whole, `o` an output
+/// file, `d` an output folder, and a line `j` for `--json` (at most 8 lines; the paths kept
+/// inside one folder of files with `#` and `:` in their names and links between them). It
+/// never panics, leaves the folder as it was (its probe of a folder is removed), and agrees
+/// with the contract worked out here: when it accepts, no output file is the file the reader
+/// opens for an input (by device and inode), there is at most one `-`, none beside `j` or as a
+/// folder; when it refuses an overwrite, there is one.
+pub fn paths(data: &[u8]) {
+    use catcheck::output_path::{check, InputArg, Output, OutputArg, PathError};
+    let text = String::from_utf8_lossy(data);
+    let mut inputs: Vec<(u8, String)> = Vec::new();
+    let mut outputs: Vec<(bool, String)> = Vec::new();
+    let mut json = false;
+    for line in text.lines().take(8) {
+        let Some(&kind) = line.as_bytes().first() else {
+            continue;
+        };
+        let raw = line.get(1..).unwrap_or("").trim();
+        match kind {
+            b'i' | b't' | b'f' => inputs.push((kind, paths_spec(raw))),
+            b'o' | b'd' => outputs.push((kind == b'd', paths_spec(raw))),
+            b'j' => json = true,
+            _ => {}
+        }
+    }
+    let ins: Vec<InputArg> = inputs
+        .iter()
+        .map(|(k, s)| match k {
+            b'i' => InputArg::theory("the input", s),
+            b't' => InputArg::table("the input", s),
+            _ => InputArg::file("--file", std::path::Path::new(s)),
+        })
+        .collect();
+    let outs: Vec<OutputArg> = outputs
+        .iter()
+        .map(|(folder, s)| {
+            let p = std::path::Path::new(s);
+            if *folder {
+                OutputArg::folder("--out", p, "the files")
+            } else {
+                OutputArg::file("--emit", p, "the file")
+            }
+        })
+        .collect();
+    let before = paths_listing();
+    let verdict = check(&outs, &ins, json);
+    assert_eq!(paths_listing(), before, "the check left a file behind");
+    assert_eq!(check(&outs, &ins, json), verdict, "the check is not repeatable");
+    let collides = outputs.iter().any(|(folder, o)| {
+        !folder
+            && o != "-"
+            && paths_id(o).is_some()
+            && inputs.iter().any(|(k, s)| {
+                // `-` is standard input, never a file of the folder.
+                let file = paths_reader_file(*k, s);
+                file != "-" && paths_id(&file) == paths_id(o)
+            })
+    });
+    let stdouts: Vec<&OutputArg> = outs.iter().filter(|o| o.output == Output::Stdout).collect();
+    match &verdict {
+        Ok(()) => {
+            assert!(!collides, "accepted an output onto an input: {outputs:?} {inputs:?}");
+            assert!(stdouts.len() <= 1, "accepted two outputs -");
+            assert!(
+                stdouts.iter().all(|o| !o.folder && !json),
+                "accepted - as a folder or beside --json"
+            );
+        }
+        Err(PathError::Overwrite { .. }) => {
+            assert!(collides, "refused an overwrite that is none: {verdict:?}")
+        }
+        Err(e) => assert!(!e.to_string().is_empty()),
+    }
 }

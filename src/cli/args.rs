@@ -90,7 +90,8 @@ pub struct TimeLimit {
 /// catcheck: verify finite categories exactly, and apply them to soft robotics.
 ///
 /// Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided,
-/// 141 standard output closed early. A file argument `-` reads standard input.
+/// 141 standard output closed early. A file argument `-` reads standard input; an output file
+/// `-` (`--emit -`, `--certificate -`, `--out -`) is standard output.
 #[derive(Debug, Parser)]
 #[command(name = "catcheck", version, about, long_about = None)]
 pub struct Cli {
@@ -308,7 +309,7 @@ pub struct FunctorsArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the first functor found as a certificate.
+    /// Write the first functor found as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -331,7 +332,7 @@ pub struct IsoArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the isomorphism as a certificate.
+    /// Write the isomorphism as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -349,10 +350,11 @@ pub struct SkeletonArgs {
     #[arg(long, value_enum, default_value = "theory")]
     pub format: Format,
     /// Write the skeleton as a theory file (with the source, the retraction and the inclusion
-    /// for explicit categories).
+    /// for explicit categories; `-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub emit: Option<PathBuf>,
-    /// Write the equivalence of the category with its skeleton as a certificate.
+    /// Write the equivalence of the category with its skeleton as a certificate (`-`: standard
+    /// output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Time and step limits (reading the file included).
@@ -382,7 +384,7 @@ pub struct EquivalenceArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the equivalence as a certificate.
+    /// Write the equivalence as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -408,7 +410,7 @@ pub struct FuncatArgs {
     /// Refuse when Fun(A, B) has more arrows (natural transformations).
     #[arg(long, default_value_t = 200_000)]
     pub max_arrows: u64,
-    /// Write Fun(A, B) as a theory file.
+    /// Write Fun(A, B) as a theory file (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub emit: Option<PathBuf>,
     /// Search limits.
@@ -660,7 +662,7 @@ pub struct GripperSimulateArgs {
     /// Runs, seed, threads.
     #[command(flatten)]
     pub run: GripperRunArgs,
-    /// Write the CSV here instead of standard output.
+    /// Write the CSV to this file instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Add the winning scale's distribution (fraction of runs per scale, and none) per cycle.
@@ -678,7 +680,7 @@ pub struct GripperSimulateArgs {
 /// `catcheck gripper fig4`.
 #[derive(Debug, Args)]
 pub struct GripperFig4Args {
-    /// Output directory (created if missing).
+    /// Output directory (created if missing; not `-`).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Height unit.
@@ -719,7 +721,7 @@ pub struct GripperCalibrateArgs {
 /// `catcheck gripper accuracy`.
 #[derive(Debug, Args)]
 pub struct GripperAccuracyArgs {
-    /// Output directory (created if missing).
+    /// Output directory (created if missing; not `-`).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Numbers of runs, comma-separated (the largest is also the bootstrap pool).
@@ -804,7 +806,7 @@ pub struct GripperMobArgs {
     /// the description says how many).
     #[arg(long)]
     pub allow_open: bool,
-    /// Write the theory file here instead of standard output.
+    /// Write the theory file to this file instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Print a JSON summary (states, transitions, critical-state labels) to standard output
@@ -862,7 +864,8 @@ pub struct EnumerateArgs {
     /// Only skeletal categories (no two distinct isomorphic objects).
     #[arg(long)]
     pub skeletal: bool,
-    /// Write every generated category to this file, one composition table per line.
+    /// Write every generated category to this file, one composition table per line (`-`:
+    /// standard output).
     #[arg(long)]
     pub emit: Option<PathBuf>,
     /// Also compute the canonical form of every generated category and check that no two are

@@ -120,7 +120,7 @@ fn seed_corpus_covers_the_inputs() {
         assert!(names.iter().any(|n| n == want), "{want} is not replayed");
     }
     assert!(names.len() >= 50, "only {} seeds", names.len());
-    for t in ["args", "count"] {
+    for t in ["args", "count", "paths"] {
         assert!(seed_paths(t).len() >= 4, "too few seeds of {t}");
     }
 }
