@@ -269,7 +269,9 @@ fn paths_reader_file(kind: u8, spec: &str) -> String {
     };
     match kind {
         b'i' => cut('#', &|n: &str| !n.is_empty()),
-        b't' => cut(':', &|k: &str| !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit())),
+        b't' => cut(':', &|k: &str| {
+            !k.is_empty() && k.bytes().all(|b| b.is_ascii_digit())
+        }),
         _ => spec.to_string(),
     }
 }
@@ -349,7 +351,11 @@ pub fn paths(data: &[u8]) {
     let before = paths_listing();
     let verdict = check(&outs, &ins, json);
     assert_eq!(paths_listing(), before, "the check left a file behind");
-    assert_eq!(check(&outs, &ins, json), verdict, "the check is not repeatable");
+    assert_eq!(
+        check(&outs, &ins, json),
+        verdict,
+        "the check is not repeatable"
+    );
     let collides = outputs.iter().any(|(folder, o)| {
         !folder
             && o != "-"
@@ -363,7 +369,10 @@ pub fn paths(data: &[u8]) {
     let stdouts: Vec<&OutputArg> = outs.iter().filter(|o| o.output == Output::Stdout).collect();
     match &verdict {
         Ok(()) => {
-            assert!(!collides, "accepted an output onto an input: {outputs:?} {inputs:?}");
+            assert!(
+                !collides,
+                "accepted an output onto an input: {outputs:?} {inputs:?}"
+            );
             assert!(stdouts.len() <= 1, "accepted two outputs -");
             assert!(
                 stdouts.iter().all(|o| !o.folder && !json),

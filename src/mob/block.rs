@@ -134,7 +134,7 @@ impl fmt::Display for BlockError {
                 } else {
                     write!(
                         f,
-                        ", above this command's fixed limit of {limit} states for building its Mob; count it without building it with `{count_command}` (`catcheck mob` can raise the limit)"
+                        ", above the limit of {limit} states for building its Mob (this command's fixed limit; `catcheck mob` can raise it); count it without building it with `{count_command}`"
                     )
                 }
             }

@@ -429,11 +429,6 @@ const CASES: &[Case] = &[
     case("verify", Shape::One, &["verify", "--json", "{d}/sk.json"]),
     case("verify", Shape::One, &["verify", "--json", "{d}/fun.json"]),
     case(
-        "verify",
-        Shape::One,
-        &["verify", "--json", "{d}/not_a_certificate.json"],
-    ),
-    case(
         "gripper simulate",
         Shape::One,
         &[
@@ -646,7 +641,6 @@ fn every_command_writes_the_documented_json() {
         "[[0]]\n[[0,1],[1,0]]\n[[0,0],[0,0]]\n",
     )
     .unwrap();
-    std::fs::write(dir.join("not_a_certificate.json"), "{}").unwrap();
     let mut covered = BTreeSet::new();
     for c in CASES {
         let (code, out) = run_case(c, &d, &t);
@@ -670,12 +664,9 @@ fn every_command_writes_the_documented_json() {
             let (_, out1) = run_case(&p1, &d, &t);
             std::fs::write(dir.join("p1.json"), out1).unwrap();
         }
-        // Only the refused certificate exits 2 here (its document says why).
-        assert!(
-            code != 2 || c.args.contains(&"{d}/not_a_certificate.json"),
-            "{:?}",
-            c.args
-        );
+        // No case here is an error: an error prints no document (its message is on standard
+        // error only, `verify` of a malformed certificate included).
+        assert!(code != 2, "{:?}", c.args);
         covered.insert(c.command.to_string());
     }
     // The commands run are exactly the commands whose help offers --json.

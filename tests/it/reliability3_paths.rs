@@ -60,7 +60,10 @@ fn an_output_onto_an_input_whose_path_holds_a_hash_is_refused() {
     ] {
         let (code, _, err) = run(&d, args);
         assert_eq!(code, Some(2), "{args:?}: {err}");
-        assert!(err.contains("refusing to overwrite the input"), "{args:?}: {err}");
+        assert!(
+            err.contains("refusing to overwrite the input"),
+            "{args:?}: {err}"
+        );
     }
     assert_eq!(std::fs::read(d.join("d#1/s.json")).unwrap(), original);
     assert_eq!(std::fs::read(d.join("a#b.json")).unwrap(), original);
@@ -76,9 +79,33 @@ fn an_output_onto_a_table_file_named_by_its_line_is_refused() {
     let d = fresh_dir("r3-table-line");
     let table = "[[0]]\n[[0]]\n";
     for args in [
-        &["iso", "--format", "table", "T:1", "T:1", "--certificate", "T"][..],
-        &["functors", "--format", "table", "T:1", "T:2", "--certificate", "T"],
-        &["equivalence", "--format", "table", "T:1", "T:2", "--certificate", "./T"],
+        &[
+            "iso",
+            "--format",
+            "table",
+            "T:1",
+            "T:1",
+            "--certificate",
+            "T",
+        ][..],
+        &[
+            "functors",
+            "--format",
+            "table",
+            "T:1",
+            "T:2",
+            "--certificate",
+            "T",
+        ],
+        &[
+            "equivalence",
+            "--format",
+            "table",
+            "T:1",
+            "T:2",
+            "--certificate",
+            "./T",
+        ],
     ] {
         std::fs::write(d.join("T"), table).unwrap();
         let (code, _, err) = run(&d, args);
@@ -163,7 +190,14 @@ fn two_outputs_to_one_file_are_refused() {
     let z6 = format!("{}#Z6", search_json().display());
     let (code, _, err) = run(
         &d,
-        &["skeleton", &z6, "--emit", "x.json", "--certificate", "./x.json"],
+        &[
+            "skeleton",
+            &z6,
+            "--emit",
+            "x.json",
+            "--certificate",
+            "./x.json",
+        ],
     );
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("the same file as --emit x.json"), "{err}");
@@ -214,8 +248,7 @@ fn verify_of_a_malformed_certificate_is_an_error_on_standard_error() {
         assert_eq!(code, Some(2), "{args:?}: {out}{err}");
         assert!(out.is_empty(), "{args:?}: {out}");
         assert_eq!(
-            err,
-            "catcheck: c.json: not a valid certificate: (root): missing key \"claim\"\n",
+            err, "catcheck: c.json: not a valid certificate: (root): missing key \"claim\"\n",
             "{args:?}"
         );
     }
@@ -282,9 +315,16 @@ fn a_byte_order_mark_and_a_non_string_description_are_named() {
     let (code, _, err) = run(&d, &["check", "bom.json"]);
     assert_eq!(code, Some(2), "{err}");
     assert!(err.contains("byte-order mark"), "{err}");
-    let (code, out, err) = run_stdin(&d, &["check", "--format", "table", "-"], Some(b"\xef\xbb\xbf[[0]]\n"));
+    let (code, out, err) = run_stdin(
+        &d,
+        &["check", "--format", "table", "-"],
+        Some(b"\xef\xbb\xbf[[0]]\n"),
+    );
     assert_ne!(code, Some(0), "{out}{err}");
-    assert!(format!("{out}{err}").contains("byte-order mark"), "{out}{err}");
+    assert!(
+        format!("{out}{err}").contains("byte-order mark"),
+        "{out}{err}"
+    );
     std::fs::write(
         d.join("desc.json"),
         r#"{"catcheck": 1, "description": 5, "entries": []}"#,
@@ -292,7 +332,10 @@ fn a_byte_order_mark_and_a_non_string_description_are_named() {
     .unwrap();
     let (code, _, err) = run(&d, &["check", "desc.json"]);
     assert_eq!(code, Some(2), "{err}");
-    assert!(err.contains("desc.json: description: expected a string"), "{err}");
+    assert!(
+        err.contains("desc.json: description: expected a string"),
+        "{err}"
+    );
 }
 
 /// The state-limit refusal said "raise it with --max-states" in commands that have no such flag.
@@ -313,7 +356,10 @@ fn the_state_limit_message_names_only_flags_the_command_has() {
     ] {
         let (code, _, err) = run(&d, args);
         assert_eq!(code, Some(2), "{args:?}: {err}");
-        assert!(err.contains("above the limit of 1000000"), "{args:?}: {err}");
+        assert!(
+            err.contains("above the limit of 1000000"),
+            "{args:?}: {err}"
+        );
         assert!(!err.contains("--max-states"), "{args:?}: {err}");
     }
     let (code, _, err) = run(&d, &["mob", "big.json#t"]);

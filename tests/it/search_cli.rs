@@ -323,6 +323,13 @@ fn verify_fails_closed() {
         std::fs::write(&p, v.to_string()).unwrap();
         let (code, out, err) = run(&["verify", p.to_str().unwrap(), "--json"]);
         assert_eq!(code, want, "{name}: {out}{err}");
+        if want == 2 {
+            // Malformed: an error, its message on standard error only, `--json` or not.
+            assert!(out.is_empty(), "{name}: {out}");
+            assert!(err.contains("not a valid certificate"), "{name}: {err}");
+            assert!(err.contains(text), "{name}: {err}");
+            continue;
+        }
         let j = last_json(&out);
         assert_eq!(j["verified"], false, "{name}");
         assert!(
