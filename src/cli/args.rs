@@ -19,13 +19,46 @@ pub fn timeout_duration(t: f64) -> Result<Duration, String> {
     }
 }
 
-/// The parser of every `--timeout` flag (clap's `value_parser`): [`timeout_duration`]'s range.
+/// The parser of every `--timeout` flag (clap's `value_parser`): [`timeout_duration`]'s range,
+/// the value taken to the nanosecond ([`to_nanoseconds`]).
 pub fn parse_timeout(s: &str) -> Result<f64, String> {
     let t: f64 = s
         .trim()
         .parse()
         .map_err(|_| format!("expected a number of seconds from 0 to 1e9, found {s:?}"))?;
-    timeout_duration(t).map(|_| t)
+    timeout_duration(t).map(|_| to_nanoseconds(t))
+}
+
+/// `t` seconds to the nanosecond, the clock's resolution (a positive `t` below 1 ns is 1 ns, so
+/// that it stays a limit, not "no limit"): the value every message echoes, so that
+/// `--timeout 1e-300` is echoed as `0.000000001`, not with 300 zeros. A value that is already
+/// whole nanoseconds (up to the rounding of a float) is kept exactly as given.
+pub fn to_nanoseconds(t: f64) -> f64 {
+    if t == 0.0 {
+        return t;
+    }
+    let rounded = (t * 1e9).round().max(1.0) / 1e9;
+    if (rounded - t).abs() <= t * 1e-15 {
+        t
+    } else {
+        rounded
+    }
+}
+
+/// The parser of `--max-errors`: a whole number from 1 (a failing entry reports at least one
+/// counterexample, so 0 would say nothing true).
+pub fn parse_max_errors(s: &str) -> Result<usize, String> {
+    match s.trim().parse::<usize>() {
+        Ok(0) => Err(
+            "expected a number of counterexamples from 1 up, found 0 (a failing entry \
+             always reports at least one)"
+                .into(),
+        ),
+        Ok(n) => Ok(n),
+        Err(_) => Err(format!(
+            "expected a number of counterexamples from 1 up, found {s:?}"
+        )),
+    }
 }
 
 /// `--timeout`'s help worded for one command: `#[command(mut_args(timeout_help("...")))]` on
@@ -57,7 +90,8 @@ pub struct TimeLimit {
 /// catcheck: verify finite categories exactly, and apply them to soft robotics.
 ///
 /// Exit statuses: 0 the property holds, 1 it does not, 2 input or usage error, 3 undecided,
-/// 141 standard output closed early. A file argument `-` reads standard input.
+/// 141 standard output closed early. A file argument `-` reads standard input; an output file
+/// `-` (`--emit -`, `--certificate -`, `--out -`) is standard output.
 #[derive(Debug, Parser)]
 #[command(name = "catcheck", version, about, long_about = None)]
 pub struct Cli {
@@ -165,8 +199,8 @@ pub struct CheckArgs {
     /// Associativity check: `generators` (Light's test) or `reference` (every triple).
     #[arg(long, value_enum, default_value = "generators")]
     pub assoc: AssocArg,
-    /// How many counterexamples to report per entry.
-    #[arg(long, default_value_t = 3)]
+    /// How many counterexamples to report per entry (at least 1).
+    #[arg(long, default_value_t = 3, value_parser = parse_max_errors)]
     pub max_errors: usize,
     /// Time and step limits (reading the file included).
     #[command(flatten)]
@@ -275,7 +309,7 @@ pub struct FunctorsArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the first functor found as a certificate.
+    /// Write the first functor found as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -298,7 +332,7 @@ pub struct IsoArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the isomorphism as a certificate.
+    /// Write the isomorphism as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -316,10 +350,11 @@ pub struct SkeletonArgs {
     #[arg(long, value_enum, default_value = "theory")]
     pub format: Format,
     /// Write the skeleton as a theory file (with the source, the retraction and the inclusion
-    /// for explicit categories).
+    /// for explicit categories; `-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub emit: Option<PathBuf>,
-    /// Write the equivalence of the category with its skeleton as a certificate.
+    /// Write the equivalence of the category with its skeleton as a certificate (`-`: standard
+    /// output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Time and step limits (reading the file included).
@@ -349,7 +384,7 @@ pub struct EquivalenceArgs {
     /// Search limits.
     #[command(flatten)]
     pub budget: BudgetArgs,
-    /// Write the equivalence as a certificate.
+    /// Write the equivalence as a certificate (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub certificate: Option<PathBuf>,
     /// Machine output.
@@ -375,7 +410,7 @@ pub struct FuncatArgs {
     /// Refuse when Fun(A, B) has more arrows (natural transformations).
     #[arg(long, default_value_t = 200_000)]
     pub max_arrows: u64,
-    /// Write Fun(A, B) as a theory file.
+    /// Write Fun(A, B) as a theory file (`-`: standard output).
     #[arg(long, value_name = "OUT.json")]
     pub emit: Option<PathBuf>,
     /// Search limits.
@@ -627,7 +662,7 @@ pub struct GripperSimulateArgs {
     /// Runs, seed, threads.
     #[command(flatten)]
     pub run: GripperRunArgs,
-    /// Write the CSV here instead of standard output.
+    /// Write the CSV to this file instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Add the winning scale's distribution (fraction of runs per scale, and none) per cycle.
@@ -645,7 +680,7 @@ pub struct GripperSimulateArgs {
 /// `catcheck gripper fig4`.
 #[derive(Debug, Args)]
 pub struct GripperFig4Args {
-    /// Output directory (created if missing).
+    /// Output directory (created if missing; not `-`).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Height unit.
@@ -686,7 +721,7 @@ pub struct GripperCalibrateArgs {
 /// `catcheck gripper accuracy`.
 #[derive(Debug, Args)]
 pub struct GripperAccuracyArgs {
-    /// Output directory (created if missing).
+    /// Output directory (created if missing; not `-`).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Numbers of runs, comma-separated (the largest is also the bootstrap pool).
@@ -771,7 +806,7 @@ pub struct GripperMobArgs {
     /// the description says how many).
     #[arg(long)]
     pub allow_open: bool,
-    /// Write the theory file here instead of standard output.
+    /// Write the theory file to this file instead of standard output (`-`: standard output).
     #[arg(long, value_name = "FILE")]
     pub out: Option<PathBuf>,
     /// Print a JSON summary (states, transitions, critical-state labels) to standard output
@@ -829,7 +864,8 @@ pub struct EnumerateArgs {
     /// Only skeletal categories (no two distinct isomorphic objects).
     #[arg(long)]
     pub skeletal: bool,
-    /// Write every generated category to this file, one composition table per line.
+    /// Write every generated category to this file, one composition table per line (`-`:
+    /// standard output).
     #[arg(long)]
     pub emit: Option<PathBuf>,
     /// Also compute the canonical form of every generated category and check that no two are
