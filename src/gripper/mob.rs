@@ -44,10 +44,11 @@
 use super::params::{Model, Params};
 use super::sim::d_of;
 use super::GripperError;
-use hashbrown::HashMap;
+use hashbrown::{DefaultHashBuilder, HashTable};
 use serde::Serialize;
 use std::collections::VecDeque;
 use std::fmt;
+use std::hash::BuildHasher;
 
 /// What the target part's state is (see the module doc).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -214,22 +215,11 @@ pub(crate) fn maximizers(model: &Model, shape: &[i64]) -> Vec<(u32, usize, i64)>
 /// per pixel at most: the distinct outcomes, at resolution `S_min`, of drawing `total` distinct
 /// pixels of an area of `r·cap`.
 fn spreads(r: usize, cap: i64, total: i64) -> Vec<Vec<i64>> {
-    fn rec(i: usize, r: usize, cap: i64, left: i64, cur: &mut Vec<i64>, out: &mut Vec<Vec<i64>>) {
-        if i == r {
-            if left == 0 {
-                out.push(cur.clone());
-            }
-            return;
-        }
-        let rest = (r - i - 1) as i64 * cap;
-        for c in (left - rest).max(0)..=left.min(cap) {
-            cur.push(c);
-            rec(i + 1, r, cap, left - c, cur, out);
-            cur.pop();
-        }
-    }
     let mut out = Vec::new();
-    rec(0, r, cap, total, &mut Vec::new(), &mut out);
+    spreads_rec(0, r, cap, total, &mut Vec::new(), &mut |v| {
+        out.push(v.to_vec());
+        true
+    });
     out
 }
 
@@ -259,16 +249,59 @@ fn count_spreads(r: usize, cap: i64, total: i64) -> u128 {
 
 /// Every successor of a state (empty at rest).
 pub fn successors(model: &Model, shape: &[i64]) -> Vec<Vec<i64>> {
-    successors_at_most(model, shape, u128::MAX).expect("no limit")
+    let mut out = Vec::new();
+    let listed = for_each_successor(
+        model,
+        shape,
+        u128::MAX,
+        &crate::budget::Budget::unlimited(),
+        |next| {
+            out.push(next);
+            Ok::<(), ()>(())
+        },
+    );
+    debug_assert!(matches!(listed, Ok(Listing::Listed)));
+    out
 }
 
-/// As [`successors`], or `None` without listing them when one maximizer alone gives more than
-/// `limit` distinct successors (the pairs of spreads on its two sides, counted first): the
-/// system then has more than `limit` states.
-fn successors_at_most(model: &Model, shape: &[i64], limit: u128) -> Option<Vec<Vec<i64>>> {
-    let mut out = Vec::new();
+/// How [`for_each_successor`] ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Listing {
+    /// Every successor was handed on.
+    Listed,
+    /// One maximizer alone gives more than the limit of distinct successors (counted before
+    /// any is listed): the system has more states than the limit. Nothing was handed on.
+    TooMany,
+    /// The budget ran out while the spreads were listed.
+    OutOfTime,
+}
+
+/// Hands every successor of a state to `each`, in the order [`successors`] lists them, one
+/// at a time (a state of a large model has up to `limit` of them: they are never all held at
+/// once), or nothing when one maximizer alone gives more than `limit` distinct successors
+/// (the pairs of spreads on its two sides, counted first: [`Listing::TooMany`]). The listing
+/// of the spreads reads `budget`'s clock every [`crate::budget::TICK_EVERY`] spreads; `each`
+/// reads it as it inserts (see [`explore_within`]) and stops the listing with its error.
+fn for_each_successor<E>(
+    model: &Model,
+    shape: &[i64],
+    limit: u128,
+    budget: &crate::budget::Budget,
+    mut each: impl FnMut(Vec<i64>) -> Result<(), E>,
+) -> Result<Listing, E> {
     let cap = 1i64 << model.smin;
-    for (s, p, d) in maximizers(model, shape) {
+    let found = maximizers(model, shape);
+    for &(s, p, _) in &found {
+        let r = 1usize << (s - model.smin);
+        let m = model.n >> s;
+        if p != 0 && p != m - 1 {
+            let n = count_spreads(r, cap, (1i64 << s) / 2);
+            if n.saturating_mul(n) > limit {
+                return Ok(Listing::TooMany);
+            }
+        }
+    }
+    for (s, p, d) in found {
         let r = 1usize << (s - model.smin);
         let m = model.n >> s;
         let dir = if d > 0 { -1 } else { 1 };
@@ -282,15 +315,13 @@ fn successors_at_most(model: &Model, shape: &[i64], limit: u128) -> Option<Vec<V
             for v in &mut next[nb * r..(nb + 1) * r] {
                 *v -= dir * cap;
             }
-            out.push(next);
+            each(next)?;
             continue;
         }
         let half = (1i64 << s) / 2;
-        let n = count_spreads(r, cap, half);
-        if n.saturating_mul(n) > limit {
-            return None;
-        }
-        let ways = spreads(r, cap, half);
+        let Some(ways) = spreads_within(r, cap, half, budget) else {
+            return Ok(Listing::OutOfTime);
+        };
         for wl in &ways {
             for wr in &ways {
                 let mut next = base.clone();
@@ -298,29 +329,92 @@ fn successors_at_most(model: &Model, shape: &[i64], limit: u128) -> Option<Vec<V
                     next[(p - 1) * r + i] -= dir * wl[i];
                     next[(p + 1) * r + i] -= dir * wr[i];
                 }
-                out.push(next);
+                each(next)?;
             }
         }
     }
-    Some(out)
+    Ok(Listing::Listed)
+}
+
+/// [`spreads`], or `None` when `budget` runs out while they are listed (its clock read every
+/// [`crate::budget::TICK_EVERY`] spreads).
+fn spreads_within(
+    r: usize,
+    cap: i64,
+    total: i64,
+    budget: &crate::budget::Budget,
+) -> Option<Vec<Vec<i64>>> {
+    if !budget.is_limited() {
+        return Some(spreads(r, cap, total));
+    }
+    let n = count_spreads(r, cap, total);
+    if n <= crate::budget::TICK_EVERY as u128 {
+        return Some(spreads(r, cap, total));
+    }
+    // Many spreads: listed in the same order, with a look at the clock between blocks.
+    let mut out = Vec::new();
+    let mut cur = Vec::new();
+    let mut stopped = false;
+    spreads_rec(0, r, cap, total, &mut cur, &mut |v| {
+        out.push(v.to_vec());
+        if budget.tick(out.len() as u64) {
+            stopped = true;
+        }
+        !stopped
+    });
+    (!stopped).then_some(out)
+}
+
+/// The recursion of [`spreads`]: `each` is called with every placement in order and stops the
+/// listing by returning `false`; returns whether it was not stopped.
+fn spreads_rec(
+    i: usize,
+    r: usize,
+    cap: i64,
+    left: i64,
+    cur: &mut Vec<i64>,
+    each: &mut dyn FnMut(&[i64]) -> bool,
+) -> bool {
+    if i == r {
+        return left != 0 || each(cur);
+    }
+    let rest = (r - i - 1) as i64 * cap;
+    for c in (left - rest).max(0)..=left.min(cap) {
+        cur.push(c);
+        let go_on = spreads_rec(i + 1, r, cap, left - c, cur, each);
+        cur.pop();
+        if !go_on {
+            return false;
+        }
+    }
+    true
 }
 
 /// Explores the system from the flat start within `budget`: at most its state limit
 /// ([`crate::budget::Budget::states_limit`]) of states; its clock is read every
-/// [`crate::budget::TICK_EVERY`] states explored and before the sort of the transitions
-/// ([`MobRefusal::OutOfTime`]).
+/// [`crate::budget::TICK_EVERY`] states explored, every [`crate::budget::TICK_EVERY`]
+/// successors listed (one state of a large model has up to the state limit of them), while
+/// many spreads are listed, and before the sort of the transitions ([`MobRefusal::OutOfTime`]).
 pub fn explore_within(
     model: &Model,
     horizon: usize,
     allow_open: bool,
     budget: &crate::budget::Budget,
 ) -> Result<MobSystem, MobRefusal> {
+    const PHASE: &str = "exploring the runs from the flat start";
     let max_states = budget.states_limit();
     let mut explored = 0u64;
-    let mut index: HashMap<Vec<i64>, u32> = HashMap::new();
-    let mut states = vec![vec![0i64; model.n >> model.smin]];
+    let mut listed = 0u64;
+    // The states one after another in one buffer (`w` sums each) and a table of their
+    // indices: no allocation per state, so that a refusal (the time limit) gives back its
+    // memory at once and the table grows without moving the states.
+    let w = model.n >> model.smin;
+    let mut flat = vec![0i64; w];
+    let mut n_states = 1usize;
+    let hasher = DefaultHashBuilder::default();
+    let mut index: HashTable<u32> = HashTable::new();
+    index.insert_unique(hasher.hash_one(&flat[..w]), 0, |_| 0);
     let mut depth = vec![0usize];
-    index.insert(states[0].clone(), 0);
     let mut rest = Vec::new();
     let mut steps = Vec::new();
     let mut queue = VecDeque::from([0u32]);
@@ -328,67 +422,92 @@ pub fn explore_within(
     while let Some(i) = queue.pop_front() {
         if budget.tick(explored) {
             return Err(MobRefusal::OutOfTime {
-                phase: "exploring the runs from the flat start",
-                states: states.len(),
+                phase: PHASE,
+                states: n_states,
                 explored: explored as usize,
                 transitions: steps.len(),
             });
         }
         explored += 1;
         let d = depth[i as usize];
-        let Some(succ) = successors_at_most(model, &states[i as usize], max_states as u128) else {
-            // More successors than the cap: not at rest; beyond the horizon it is only open.
-            if rest.len() <= i as usize {
-                rest.resize(i as usize + 1, false);
-            }
-            if d >= horizon {
-                open += 1;
-                continue;
-            }
-            return Err(MobRefusal::TooManyStates {
-                cap: max_states,
-                depth: d + 1,
-            });
-        };
         if rest.len() <= i as usize {
             rest.resize(i as usize + 1, false);
         }
-        rest[i as usize] = succ.is_empty();
+        let shape = flat[i as usize * w..(i as usize + 1) * w].to_vec();
         if d >= horizon {
-            if !succ.is_empty() {
+            // Beyond the horizon only whether it is at rest counts (a maximizer always has a
+            // successor); a state that is not is open.
+            let at_rest = maximizers(model, &shape).is_empty();
+            rest[i as usize] = at_rest;
+            if !at_rest {
                 open += 1;
             }
             continue;
         }
-        for nx in succ {
-            let j = match index.get(&nx) {
+        let mut any = false;
+        let listing = for_each_successor(model, &shape, max_states as u128, budget, |nx| {
+            any = true;
+            listed += 1;
+            if budget.tick(listed) {
+                return Err(MobRefusal::OutOfTime {
+                    phase: PHASE,
+                    states: n_states,
+                    explored: explored as usize,
+                    transitions: steps.len(),
+                });
+            }
+            let hash = hasher.hash_one(&nx[..]);
+            let at = |k: u32| &flat[k as usize * w..(k as usize + 1) * w];
+            let j = match index.find(hash, |&k| at(k) == &nx[..]) {
                 Some(&j) => j,
                 None => {
-                    let j = states.len() as u32;
-                    if states.len() >= max_states {
+                    let j = n_states as u32;
+                    if n_states >= max_states {
                         return Err(MobRefusal::TooManyStates {
                             cap: max_states,
                             depth: d + 1,
                         });
                     }
-                    index.insert(nx.clone(), j);
-                    states.push(nx);
+                    flat.extend_from_slice(&nx);
+                    n_states += 1;
+                    let flat = &flat;
+                    index.insert_unique(hash, j, |&k| {
+                        hasher.hash_one(&flat[k as usize * w..(k as usize + 1) * w])
+                    });
                     depth.push(d + 1);
                     queue.push_back(j);
                     j
                 }
             };
             steps.push((i, j));
+            Ok(())
+        })?;
+        match listing {
+            Listing::Listed => rest[i as usize] = !any,
+            Listing::TooMany => {
+                return Err(MobRefusal::TooManyStates {
+                    cap: max_states,
+                    depth: d + 1,
+                })
+            }
+            Listing::OutOfTime => {
+                return Err(MobRefusal::OutOfTime {
+                    phase: PHASE,
+                    states: n_states,
+                    explored: explored as usize,
+                    transitions: steps.len(),
+                })
+            }
         }
     }
     if open > 0 && !allow_open {
         return Err(MobRefusal::Open { open, horizon });
     }
-    rest.resize(states.len(), false);
+    rest.resize(n_states, false);
     if budget.expired() {
         return Err(MobRefusal::OutOfTime {
             phase: "sorting the transitions",
-            states: states.len(),
+            states: n_states,
             explored: explored as usize,
             transitions: steps.len(),
         });
@@ -396,7 +515,7 @@ pub fn explore_within(
     steps.sort_unstable();
     steps.dedup();
     Ok(MobSystem {
-        states,
+        states: flat.chunks(w.max(1)).map(<[i64]>::to_vec).collect(),
         steps,
         rest,
         depth,
