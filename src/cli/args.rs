@@ -620,6 +620,11 @@ pub enum TargetStateArg {
 
 /// `catcheck gripper simulate`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how \
+     many runs were done; no file is written). Default 600 (GUIDE.md \"Limits\"); at most \
+     1e9; 0 is no limit",
+)))]
 pub struct GripperSimulateArgs {
     /// The model.
     #[command(flatten)]
@@ -640,10 +645,18 @@ pub struct GripperSimulateArgs {
     /// Print a JSON summary to standard output (the CSV then goes only to --out).
     #[arg(long)]
     pub json: bool,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// `catcheck gripper fig4`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how \
+     many runs were done; no file is written). Default 600 (GUIDE.md \"Limits\"); at most \
+     1e9; 0 is no limit",
+)))]
 pub struct GripperFig4Args {
     /// Output directory (created if missing).
     #[arg(long, value_name = "DIR")]
@@ -660,10 +673,18 @@ pub struct GripperFig4Args {
     /// Print a JSON summary (files written, crossovers) to standard output.
     #[arg(long)]
     pub json: bool,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// `catcheck gripper calibrate`.
 #[derive(Debug, Args)]
+#[command(mut_args(timeout_help(
+    "Stop after this many seconds of wall-clock time (undecided, exit status 3, saying how \
+     many runs were done; no file is written). Default 600 (GUIDE.md \"Limits\"); at most \
+     1e9; 0 is no limit",
+)))]
 pub struct GripperCalibrateArgs {
     /// Candidate height units, comma-separated.
     #[arg(
@@ -681,6 +702,9 @@ pub struct GripperCalibrateArgs {
     /// Print the table as JSON.
     #[arg(long)]
     pub json: bool,
+    /// The time limit, `--timeout` (its help worded above).
+    #[command(flatten)]
+    pub time: TimeLimit,
 }
 
 /// `catcheck gripper accuracy`.

@@ -7,8 +7,10 @@ use super::args::{
 };
 use super::load::Undecided;
 use super::CliError;
+use catcheck::budget::Budget;
 use catcheck::gripper::{
-    parse_profile, simulate_with, Keep, Model, Params, Progress, TargetKind, Tracker, MAX_RUNS,
+    parse_profile, simulate_within, GripperError, Keep, Model, Params, Progress, TargetKind,
+    Tracker, MAX_RUNS,
 };
 use catcheck::progress::Bar;
 use std::path::Path;
@@ -63,7 +65,8 @@ pub(super) fn target_kind(
     }
 }
 
-pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
+/// The parameters of the model flags, a target file read within `budget`.
+pub(super) fn params(m: &GripperModelArgs, budget: &Budget) -> Result<Params, CliError> {
     // The pixel count is checked before a target file is read against it.
     if m.n < 4 || !m.n.is_power_of_two() || m.n > catcheck::gripper::MAX_N {
         return Err(CliError(format!(
@@ -74,13 +77,7 @@ pub(super) fn params(m: &GripperModelArgs) -> Result<Params, CliError> {
     }
     Ok(Params {
         n: m.n,
-        // These commands have no time limit of their own (no `--timeout`): the read has none.
-        target: target_kind(
-            m.target,
-            &m.target_file,
-            m.n,
-            &catcheck::budget::Budget::unlimited(),
-        )?,
+        target: target_kind(m.target, &m.target_file, m.n, budget)?,
         waves: m.waves,
         smin: m.smin,
         smax: m.smax,
@@ -119,13 +116,27 @@ pub(super) fn threads(t: usize) -> usize {
     }
 }
 
+/// The answer of `command` when `e` is the budget running out ([`GripperError::Undecided`]):
+/// undecided, exit status 3 (with `--json` one document `{"undecided": true, "reason",
+/// "phase": "simulation"}`); any other error is the command's error.
+fn undecided_or(command: &str, json: bool, e: GripperError) -> Result<i32, CliError> {
+    match e {
+        GripperError::Undecided { why } => Undecided::new(command, why)
+            .fields(serde_json::json!({"phase": "simulation"}))
+            .exit(json),
+        e => Err(e.into()),
+    }
+}
+
 fn write_file(path: &Path, text: &str) -> Result<(), CliError> {
     catcheck::output::write_whole(path, text.as_bytes())
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 
 fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
-    let p = params(&a.model)?;
+    // The clock starts before the parameters are checked and the target is read.
+    let budget = a.time.budget()?;
+    let p = params(&a.model, &budget)?;
     let threads = check_runs(&a.run)?;
     let model: Model = p.model()?;
     let keep = Keep {
@@ -139,7 +150,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
     } else {
         Tracker::Incremental
     };
-    let stats = simulate_with(
+    let stats = simulate_within(
         tracker,
         &model,
         a.run.seed,
@@ -147,8 +158,13 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
         threads,
         keep,
         Some(&progress),
+        &budget,
     );
     bar.finish();
+    let stats = match stats {
+        Ok(s) => s,
+        Err(e) => return undecided_or("gripper simulate", a.json, e),
+    };
     let secs = start.elapsed().as_secs_f64();
     let csv = stats.csv(a.scales);
     match &a.out {
@@ -165,7 +181,7 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
             "ra_initial": stats.ra_mean(0), "ra_final": stats.ra_mean(c),
             "ra_final_sem": stats.ra_sem(c),
             "seconds": secs,
-            "cycles_per_second": (stats.runs * c) as f64 / secs,
+            "cycles_per_second": stats.runs as f64 * c as f64 / secs,
             "csv": a.out.as_ref().map(|p| p.display().to_string()),
         });
         super::print_json("gripper simulate", &summary)?;
@@ -174,7 +190,8 @@ fn run_simulate(a: GripperSimulateArgs) -> Result<i32, CliError> {
 }
 
 fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
-    use catcheck::gripper::calibrate::{decide, evaluate, Decision, PAPER_CROSSOVERS};
+    use catcheck::gripper::calibrate::{decide, evaluate_within, Decision, PAPER_CROSSOVERS};
+    let budget = a.time.budget()?;
     let threads = check_runs(&a.run)?;
     if a.units.is_empty() {
         return Err(CliError("--units: give at least one unit".into()));
@@ -198,24 +215,31 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
     let (bar, progress) = runs_bar(
         "calibrate",
         &format!("{} units x 4 curves", a.units.len()),
-        (a.units.len() * 4 * a.run.runs) as u64,
+        (a.units.len() as u64)
+            .saturating_mul(4)
+            .saturating_mul(a.run.runs as u64),
         a.json,
     );
     let results = a
         .units
         .iter()
         .map(|&u| {
-            evaluate(
+            evaluate_within(
                 u,
                 a.cycles,
                 a.run.runs,
                 a.run.seed,
                 threads,
                 Some(&progress),
+                &budget,
             )
         })
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect::<Result<Vec<_>, _>>();
     bar.finish();
+    let results = match results {
+        Ok(r) => r,
+        Err(e) => return undecided_or("gripper calibrate", a.json, e),
+    };
     let results: Vec<_> = results.into_iter().map(|(r, _)| r).collect();
     // A best unit only when the scores tell one (never from no crossover, or a tie).
     let decision = decide(&results, a.run.runs, a.cycles);
@@ -274,14 +298,10 @@ fn run_calibrate(a: GripperCalibrateArgs) -> Result<i32, CliError> {
 }
 
 fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
-    use catcheck::gripper::fig4::{write_fig4, Fig4Config};
+    use catcheck::gripper::fig4::{write_fig4_within, Fig4Config};
+    let budget = a.time.budget()?;
     let threads = check_runs(&a.run)?;
-    std::fs::create_dir_all(&a.out).map_err(|e| {
-        CliError(format!(
-            "{}: cannot create the directory: {e}",
-            a.out.display()
-        ))
-    })?;
+    // The library checks every parameter before it creates the directory or computes anything.
     let cfg = Fig4Config {
         unit: a.unit,
         cycles: a.cycles,
@@ -289,9 +309,18 @@ fn run_fig4(a: GripperFig4Args) -> Result<i32, CliError> {
         seed: a.run.seed,
         threads,
     };
-    let (bar, progress) = runs_bar("fig4", "panels D and F", (8 * a.run.runs) as u64, a.json);
-    let s = write_fig4(&a.out, &cfg, Some(&progress))?;
+    let (bar, progress) = runs_bar(
+        "fig4",
+        "panels D and F",
+        8u64.saturating_mul(a.run.runs as u64),
+        a.json,
+    );
+    let s = write_fig4_within(&a.out, &cfg, Some(&progress), &budget);
     bar.finish();
+    let s = match s {
+        Ok(s) => s,
+        Err(e) => return undecided_or("gripper fig4", a.json, e),
+    };
     if a.json {
         super::print_json("gripper fig4", &s)?;
         return Ok(super::EXIT_HOLDS);

@@ -220,8 +220,9 @@ pub struct AccuracyCsv {
     pub incremental_vs_full: String,
 }
 
-/// Writes one file through `files`: when a write fails the files already written are removed
-/// too, so the tables and charts are all there or none ([`crate::output::FileSet`]).
+/// Writes one file through `files` (under its temporary name until the set is committed): when
+/// a write fails the files already written are removed too and the folder is as it was, so the
+/// tables and charts are all new or all old ([`crate::output::FileSet`]).
 fn write(files: &mut FileSet, name: &str, text: &str) -> Result<(), GripperError> {
     files
         .write(name, text.as_bytes())
@@ -366,6 +367,10 @@ pub fn write_accuracy(
         ..Chart::default()
     };
     write(&mut files, "incremental_vs_full.svg", &chart.to_svg())?;
+    files.commit().map_err(|(p, e)| GripperError::Io {
+        path: p.display().to_string(),
+        why: format!("cannot write: {e} (every file of the set was left as it was)"),
+    })?;
     Ok(AccuracyCsv {
         runs_vs_error,
         incremental_vs_full,

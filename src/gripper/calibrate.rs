@@ -20,10 +20,10 @@
 
 use super::crossover::crossover_int;
 use super::params::Params;
-use super::sim::Incremental;
-use super::stats::{simulate, Keep, Progress};
+use super::stats::{simulate_within, Keep, Progress, Tracker};
 use super::target::TargetKind;
 use super::GripperError;
+use crate::budget::Budget;
 
 /// The paper's crossovers: `S_min = 5` by 4, 4 by 3, 3 by 2 (TARGET A).
 pub const PAPER_CROSSOVERS: [usize; 3] = [375, 888, 1398];
@@ -151,7 +151,7 @@ pub fn score(c: &[Option<usize>; 3]) -> f64 {
 }
 
 /// Simulates TARGET A for `S_min = 2..=5` at one unit; returns the result and the four
-/// statistics (index 0 is `S_min = 2`).
+/// statistics (index 0 is `S_min = 2`). [`evaluate_within`] without a limit.
 pub fn evaluate(
     unit: f64,
     cycles: usize,
@@ -160,22 +160,51 @@ pub fn evaluate(
     threads: usize,
     progress: Option<&Progress>,
 ) -> Result<(UnitResult, Vec<super::Stats>), GripperError> {
+    evaluate_within(
+        unit,
+        cycles,
+        runs,
+        seed,
+        threads,
+        progress,
+        &Budget::unlimited(),
+    )
+}
+
+/// [`evaluate`] within `budget`: the four models are checked before any is simulated, and the
+/// simulations read the budget's clock ([`super::simulate_within`]; out of budget:
+/// [`GripperError::Undecided`]).
+pub fn evaluate_within(
+    unit: f64,
+    cycles: usize,
+    runs: usize,
+    seed: u64,
+    threads: usize,
+    progress: Option<&Progress>,
+    budget: &Budget,
+) -> Result<(UnitResult, Vec<super::Stats>), GripperError> {
+    let models = (2..=5)
+        .map(|smin| {
+            Params {
+                unit,
+                cycles,
+                ..Params::paper(TargetKind::A, smin)
+            }
+            .model()
+        })
+        .collect::<Result<Vec<_>, _>>()?;
     let mut all = Vec::new();
-    for smin in 2..=5 {
-        let p = Params {
-            unit,
-            cycles,
-            ..Params::paper(TargetKind::A, smin)
-        };
-        let m = p.model()?;
-        all.push(simulate::<Incremental>(
-            &m,
+    for m in &models {
+        all.push(simulate_within(
+            Tracker::Incremental,
+            m,
             seed,
             runs,
             threads,
             Keep::default(),
             progress,
-        ));
+            budget,
+        )?);
     }
     let cross = [
         crossover_int(&all[3].ra_sum, &all[2].ra_sum),

@@ -47,6 +47,12 @@ pub enum GripperError {
         /// What is too large.
         why: String,
     },
+    /// The budget (`--timeout`, `--max-memory`, the stop flag) ran out before the work was
+    /// done: undecided (exit status 3), nothing written.
+    Undecided {
+        /// How far it got, naming the limit that stopped it.
+        why: String,
+    },
 }
 
 impl fmt::Display for GripperError {
@@ -67,6 +73,7 @@ impl fmt::Display for GripperError {
             } => write!(f, "{path}: {why}"),
             GripperError::Io { path, why } => write!(f, "{path}: {why}"),
             GripperError::TooLarge { why } => write!(f, "too large: {why}"),
+            GripperError::Undecided { why } => write!(f, "undecided: {why}"),
         }
     }
 }

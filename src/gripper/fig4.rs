@@ -17,11 +17,12 @@
 //! against enumeration; docs/semantics.md section 4).
 
 use super::crossover::crossover_int;
-use super::params::Params;
+use super::params::{Model, Params};
 use super::sim::{Incremental, Sim};
-use super::stats::{simulate, Keep, Progress, Stats};
+use super::stats::{simulate_within, Keep, Progress, Stats, Tracker, CLOCK_EVERY_CYCLES, MAX_RUNS};
 use super::target::TargetKind;
 use super::GripperError;
+use crate::budget::Budget;
 use crate::chart::{side_by_side, Chart, Series, Style};
 use crate::count::closed;
 use crate::count::exact::log10_natural;
@@ -64,9 +65,9 @@ pub struct Fig4Summary {
     pub cycles_simulated: u64,
 }
 
-/// Writes one file of the figure through `files`: when a write fails (a full disk) the files
-/// this run already wrote are removed too, so the figure's files are all there or none
-/// ([`crate::output::FileSet`]).
+/// Writes one file of the figure through `files` (under its temporary name until the whole
+/// figure is committed): when a write fails (a full disk) the files this run already wrote are
+/// removed too and the folder is as it was ([`crate::output::FileSet`]).
 fn write(files: &mut FileSet, name: &str, text: &str) -> Result<(), GripperError> {
     files
         .write(name, text.as_bytes())
@@ -200,13 +201,63 @@ pub(crate) fn panel_e_svg(rows: &[PanelERow]) -> String {
     side_by_side(&[counts, gap])
 }
 
-/// Writes every panel into `dir` (which must exist).
+/// The models of the figure, every parameter of a [`Fig4Config`] checked
+/// ([`Fig4Config::check`]): for TARGET A then B, `S_min = 2, 3, 4, 5`.
+#[derive(Debug, Clone)]
+pub struct Fig4Models {
+    curves: [[Model; 4]; 2],
+}
+
+impl Fig4Config {
+    /// Checks every parameter (the runs, the height unit, the cycles, through [`Params::model`]
+    /// for each of the eight curves) and builds the models: [`write_fig4_within`] computes and
+    /// writes nothing before this has passed.
+    pub fn check(&self) -> Result<Fig4Models, GripperError> {
+        if self.runs == 0 || self.runs > MAX_RUNS {
+            return Err(GripperError::BadParameter {
+                name: "--runs",
+                why: format!("between 1 and {MAX_RUNS} runs, got {}", self.runs),
+            });
+        }
+        let four = |target: TargetKind| -> Result<[Model; 4], GripperError> {
+            Ok([
+                params(self, target.clone(), 2).model()?,
+                params(self, target.clone(), 3).model()?,
+                params(self, target.clone(), 4).model()?,
+                params(self, target, 5).model()?,
+            ])
+        };
+        Ok(Fig4Models {
+            curves: [four(TargetKind::A)?, four(TargetKind::B)?],
+        })
+    }
+}
+
+/// Writes every panel into `dir` (created if missing): [`write_fig4_within`] without a limit.
 pub fn write_fig4(
     dir: &Path,
     cfg: &Fig4Config,
     progress: Option<&Progress>,
 ) -> Result<Fig4Summary, GripperError> {
-    let mut files = FileSet::new(dir);
+    write_fig4_within(dir, cfg, progress, &Budget::unlimited())
+}
+
+/// Writes every panel into `dir` (created if missing), within `budget`: every parameter is
+/// checked first ([`Fig4Config::check`]), the simulations read the budget's clock
+/// ([`simulate_within`]), and the files are one set ([`FileSet`]), committed when the whole
+/// figure is written: on any error (a bad parameter, a file that cannot be written, the budget
+/// run out: [`GripperError::Undecided`]) the folder's files are as they were.
+pub fn write_fig4_within(
+    dir: &Path,
+    cfg: &Fig4Config,
+    progress: Option<&Progress>,
+    budget: &Budget,
+) -> Result<Fig4Summary, GripperError> {
+    let models = cfg.check()?;
+    let mut files = FileSet::create_in(dir).map_err(|e| GripperError::Io {
+        path: dir.display().to_string(),
+        why: format!("cannot create the directory: {e}"),
+    })?;
     profile_panel(
         "fig4a",
         "Fig. 4A: TARGET A = sin(2πx/N·8)",
@@ -222,9 +273,11 @@ pub fn write_fig4(
 
     // Panels D and F: 2 targets x 4 S_min.
     let start = std::time::Instant::now();
-    let curves = simulate_curves(cfg, progress)?;
+    let curves = simulate_curves(cfg, &models, progress, budget)?;
     let seconds = start.elapsed().as_secs_f64();
-    let cycles_simulated = 8 * (cfg.runs * cfg.cycles) as u64;
+    let cycles_simulated = 8u64
+        .saturating_mul(cfg.runs as u64)
+        .saturating_mul(cfg.cycles as u64);
     let cross = [
         panel_d(&mut files, cfg, 0, &curves[0])?,
         panel_d(&mut files, cfg, 1, &curves[1])?,
@@ -233,12 +286,17 @@ pub fn write_fig4(
         .find(|&t| (1..4).any(|k| curves[0][k].ra_sum[t] != curves[0][0].ra_sum[t]));
     let (a2, b2) = (&curves[0][0], &curves[1][0]);
     panel_f(&mut files, cfg, a2, b2)?;
-    panel_g(&mut files, cfg, a2, b2)?;
-    panel_c(&mut files, cfg)?;
+    panel_g(&mut files, cfg, &models, a2, b2, budget)?;
+    panel_c(&mut files, cfg, &models, budget)?;
     panel_e(&mut files)?;
 
+    let names = files.names();
+    files.commit().map_err(|(p, e)| GripperError::Io {
+        path: p.display().to_string(),
+        why: format!("cannot write: {e} (every file of the figure was left as it was)"),
+    })?;
     Ok(Fig4Summary {
-        files: files.names(),
+        files: names,
         crossovers_a: cross[0],
         crossovers_b: cross[1],
         identical_until_a,
@@ -260,28 +318,55 @@ fn params(cfg: &Fig4Config, target: TargetKind, smin: u32) -> Params {
 }
 
 /// The simulations behind panels D, F and G: for TARGET A then B, the statistics of
-/// `cfg.runs` runs for `S_min = 2, 3, 4, 5`.
+/// `cfg.runs` runs for `S_min = 2, 3, 4, 5`, within `budget`.
 fn simulate_curves(
     cfg: &Fig4Config,
+    models: &Fig4Models,
     progress: Option<&Progress>,
+    budget: &Budget,
 ) -> Result<Vec<Vec<Stats>>, GripperError> {
     let mut curves: Vec<Vec<Stats>> = Vec::new();
-    for target in [TargetKind::A, TargetKind::B] {
+    for four in &models.curves {
         let mut v = Vec::new();
-        for smin in 2..=5 {
-            let m = params(cfg, target.clone(), smin).model()?;
-            v.push(simulate::<Incremental>(
-                &m,
+        for m in four {
+            v.push(simulate_within(
+                Tracker::Incremental,
+                m,
                 cfg.seed,
                 cfg.runs,
                 cfg.threads,
                 Keep::default(),
                 progress,
-            ));
+                budget,
+            )?);
         }
         curves.push(v);
     }
     Ok(curves)
+}
+
+/// Run 0 of `m` for `cycles` cycles within `budget` (its clock read every
+/// [`CLOCK_EVERY_CYCLES`] cycles), `each` called with the simulator after every cycle.
+fn run0_within(
+    m: &Model,
+    seed: u64,
+    cycles: usize,
+    what: &str,
+    budget: &Budget,
+    mut each: impl FnMut(usize, &mut Sim<Incremental>),
+) -> Result<(), GripperError> {
+    let mut sim: Sim<Incremental> = Sim::new(m, seed, 0);
+    for t in 1..=cycles {
+        if t.is_multiple_of(CLOCK_EVERY_CYCLES) && budget.expired() {
+            return Err(GripperError::Undecided {
+                why: budget.name_limit(&format!(
+                    "{what} stopped at cycle {t} of {cycles} of its run"
+                )),
+            });
+        }
+        each(t, &mut sim);
+    }
+    Ok(())
 }
 
 /// Panel D for target `ti` (0: A, `fig4d`; 1: B, `fig4d_b`) from its four curves `v`
@@ -372,16 +457,22 @@ fn panel_f(
 fn panel_g(
     files: &mut FileSet,
     cfg: &Fig4Config,
+    models: &Fig4Models,
     a2: &Stats,
     b2: &Stats,
+    budget: &Budget,
 ) -> Result<(), GripperError> {
-    let run0 = |target: TargetKind| -> Result<Vec<f64>, GripperError> {
-        let m = params(cfg, target, 2).model()?;
-        let mut sim: Sim<Incremental> = Sim::new(&m, cfg.seed, 0);
+    let run0 = |ti: usize| -> Result<Vec<f64>, GripperError> {
         let mut v = vec![0.0];
-        for _ in 0..cfg.cycles {
-            v.push(sim.step().particles as f64);
-        }
+        let what = ["panel G, TARGET A", "panel G, TARGET B"][ti];
+        run0_within(
+            &models.curves[ti][0],
+            cfg.seed,
+            cfg.cycles,
+            what,
+            budget,
+            |_, sim| v.push(sim.step().particles as f64),
+        )?;
         Ok(window10(&v))
     };
     let mean_a = window10(
@@ -394,7 +485,7 @@ fn panel_g(
             .map(|t| b2.particles_mean(t))
             .collect::<Vec<_>>(),
     );
-    let (r0a, r0b) = (run0(TargetKind::A)?, run0(TargetKind::B)?);
+    let (r0a, r0b) = (run0(0)?, run0(1)?);
     let mut csv = String::from("cycle,a_mean,b_mean,a_run0,b_run0\n");
     for t in 0..=cfg.cycles {
         csv.push_str(&format!(
@@ -427,22 +518,28 @@ fn panel_g(
 
 /// Panel C: snapshots of one run (run 0), TARGET B, at cycles 0, 50, ..., 3000 (those within
 /// `cfg.cycles`).
-fn panel_c(files: &mut FileSet, cfg: &Fig4Config) -> Result<(), GripperError> {
-    let m = params(cfg, TargetKind::B, 2).model()?;
+fn panel_c(
+    files: &mut FileSet,
+    cfg: &Fig4Config,
+    models: &Fig4Models,
+    budget: &Budget,
+) -> Result<(), GripperError> {
+    let m = &models.curves[1][0];
     let snaps: Vec<usize> = [0usize, 50, 100, 200, 500, 1000, 3000]
         .into_iter()
         .filter(|&c| c <= cfg.cycles)
         .collect();
-    let mut sim: Sim<Incremental> = Sim::new(&m, cfg.seed, 0);
-    let mut shots: Vec<Vec<f64>> = Vec::new();
-    let mut t = 0;
-    for &c in &snaps {
-        while t < c {
-            sim.step();
-            t += 1;
+    let last = snaps.last().copied().unwrap_or(0);
+    let shot = |sim: &Sim<Incremental>| -> Vec<f64> {
+        sim.heights().iter().map(|&g| g as f64 * cfg.unit).collect()
+    };
+    let mut shots: Vec<Vec<f64>> = vec![shot(&Sim::new(m, cfg.seed, 0))];
+    run0_within(m, cfg.seed, last, "panel C", budget, |t, sim| {
+        sim.step();
+        if snaps.contains(&t) {
+            shots.push(shot(sim));
         }
-        shots.push(sim.heights().iter().map(|&g| g as f64 * cfg.unit).collect());
-    }
+    })?;
     let mut csv = String::from("x,target");
     for c in &snaps {
         csv.push_str(&format!(",gripper_t{c}"));

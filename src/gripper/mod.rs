@@ -41,5 +41,8 @@ pub use error::GripperError;
 pub use params::{Model, Params, DEFAULT_UNIT, MAX_CYCLES, MAX_N, SUBUNITS};
 pub use reference::FullRecompute;
 pub use sim::{Fitness, Incremental, Move, Sim, Step};
-pub use stats::{simulate, simulate_with, Keep, Progress, Stats, Tracker, MAX_RUNS};
+pub use stats::{
+    simulate, simulate_with, simulate_within, Keep, Progress, Stats, Tracker, CLOCK_EVERY_CYCLES,
+    MAX_RUNS,
+};
 pub use target::{parse_profile, TargetKind};

@@ -6,14 +6,25 @@
 //! sums, and everything printed from them, are the same for every thread count and every
 //! schedule. Threads are `std::thread::scope`d workers
 //! pulling run indices from an atomic counter; no dependency is needed for that.
+//!
+//! [`simulate_within`] runs within a [`Budget`] (`--timeout`): every worker reads its clock
+//! before each run and every [`CLOCK_EVERY_CYCLES`] cycles within a run, so a simulation of
+//! any size ends soon after its deadline, with an error ([`GripperError::Undecided`]) rather
+//! than statistics of part of the runs.
 
 use super::params::Model;
 use super::sim::{Fitness, Sim};
+use super::GripperError;
+use crate::budget::Budget;
 use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
 
 /// The largest number of runs accepted in one configuration (keeps the exact sums of squares
 /// inside `u128`).
 pub const MAX_RUNS: usize = 1 << 20;
+
+/// A worker of [`simulate_within`] reads the budget's clock every this many cycles of a run
+/// (a cycle costs a microsecond or more, a clock read some 25 ns).
+pub const CLOCK_EVERY_CYCLES: usize = 16;
 
 /// What to keep besides the means.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -298,8 +309,58 @@ pub fn simulate<F: Fitness>(
     keep: Keep,
     progress: Option<&Progress>,
 ) -> Stats {
+    // Without a budget nothing runs out: the error case does not occur.
+    simulate_runs::<F>(model, seed, runs, threads, keep, progress, None)
+        .unwrap_or_else(|_| Stats::empty(model, keep))
+}
+
+/// [`simulate_with`] within `budget`: the statistics of all `runs` runs, or, when the budget
+/// runs out first (its deadline, stop flag or memory limit; read before each run and every
+/// [`CLOCK_EVERY_CYCLES`] cycles), [`GripperError::Undecided`] saying how many runs were done
+/// and naming the limit ([`Budget::name_limit`]). A stopped `progress` ([`Progress::stop`])
+/// ends it as [`simulate`] does, with the runs done.
+#[allow(clippy::too_many_arguments)]
+pub fn simulate_within(
+    tracker: Tracker,
+    model: &Model,
+    seed: u64,
+    runs: usize,
+    threads: usize,
+    keep: Keep,
+    progress: Option<&Progress>,
+    budget: &Budget,
+) -> Result<Stats, GripperError> {
+    let b = Some(budget);
+    let run = match tracker {
+        Tracker::Incremental => simulate_runs::<crate::gripper::Incremental>(
+            model, seed, runs, threads, keep, progress, b,
+        ),
+        Tracker::Full => simulate_runs::<crate::gripper::FullRecompute>(
+            model, seed, runs, threads, keep, progress, b,
+        ),
+    };
+    run.map_err(|done| GripperError::Undecided {
+        why: budget.name_limit(&format!(
+            "the simulation stopped after {done} of {runs} runs of {} cycles (N = {}, S = {}..{})",
+            model.cycles, model.n, model.smin, model.smax
+        )),
+    })
+}
+
+/// The runs of [`simulate`], within `budget` if given: the statistics, or when the budget ran
+/// out the number of runs completed (the partial sums are not merged: they are thrown away).
+fn simulate_runs<F: Fitness>(
+    model: &Model,
+    seed: u64,
+    runs: usize,
+    threads: usize,
+    keep: Keep,
+    progress: Option<&Progress>,
+    budget: Option<&Budget>,
+) -> Result<Stats, usize> {
     let threads = threads.clamp(1, runs.max(1));
     let next = AtomicUsize::new(0);
+    let out_of_budget = AtomicBool::new(false);
     let parts: Vec<(Stats, KeptRuns)> = std::thread::scope(|sc| {
         let handles: Vec<_> = (0..threads)
             .map(|_| {
@@ -307,14 +368,21 @@ pub fn simulate<F: Fitness>(
                     let mut st = Stats::empty(model, keep);
                     let mut kept = Vec::new();
                     loop {
-                        if progress.is_some_and(Progress::stopped) {
+                        if progress.is_some_and(Progress::stopped)
+                            || out_of_budget.load(Ordering::Relaxed)
+                        {
                             break;
                         }
                         let r = next.fetch_add(1, Ordering::Relaxed);
                         if r >= runs {
                             break;
                         }
-                        let traj = run_into::<F>(model, seed, r as u64, &mut st, keep);
+                        let Some(traj) =
+                            run_into::<F>(model, seed, r as u64, &mut st, keep, budget)
+                        else {
+                            out_of_budget.store(true, Ordering::Relaxed);
+                            break;
+                        };
                         if keep.per_run {
                             kept.push((r, traj));
                         }
@@ -331,6 +399,9 @@ pub fn simulate<F: Fitness>(
             .map(|h| h.join().expect("simulation thread"))
             .collect()
     });
+    if out_of_budget.into_inner() {
+        return Err(parts.iter().map(|(st, _)| st.runs).sum());
+    }
     let mut total = Stats::empty(model, keep);
     let mut kept_all: Vec<(usize, Vec<i64>)> = Vec::new();
     for (st, kept) in parts {
@@ -341,7 +412,7 @@ pub fn simulate<F: Fitness>(
         kept_all.sort_by_key(|(r, _)| *r);
         total.per_run = kept_all.into_iter().flat_map(|(_, v)| v).collect();
     }
-    total
+    Ok(total)
 }
 
 fn run_into<F: Fitness>(
@@ -350,7 +421,15 @@ fn run_into<F: Fitness>(
     run: u64,
     st: &mut Stats,
     keep: Keep,
-) -> Vec<i64> {
+    budget: Option<&Budget>,
+) -> Option<Vec<i64>> {
+    // The clock, before the run and every `CLOCK_EVERY_CYCLES` cycles (`None`: it ran out; the
+    // run's partial sums are then in `st`, which the caller throws away).
+    let expired =
+        |t: usize| t.is_multiple_of(CLOCK_EVERY_CYCLES) && budget.is_some_and(Budget::expired);
+    if expired(0) {
+        return None;
+    }
     let mut sim: Sim<F> = Sim::new(model, seed, run);
     let ns = model.n_scales();
     let mut traj = if keep.per_run {
@@ -373,11 +452,14 @@ fn run_into<F: Fitness>(
     };
     record(st, 0, sim.ra_int(), None, 0);
     for t in 1..=model.cycles {
+        if expired(t) {
+            return None;
+        }
         let step = sim.step();
         record(st, t, sim.ra_int(), step.scale, step.particles);
     }
     st.runs += 1;
-    traj
+    Some(traj)
 }
 
 #[cfg(test)]

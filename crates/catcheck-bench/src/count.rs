@@ -292,10 +292,18 @@ pub fn run(a: CountArgs) -> Result<i32, BenchError> {
         .map_err(|e| BenchError::Usage(format!("--out {}: cannot create: {e}", a.out.display())))?;
     let csv = a.out.join("bench-count.csv");
     let svg = a.out.join("bench-count.svg");
-    catcheck::output::write_whole(&csv, csv_text(&rows).as_bytes())
-        .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", csv.display())))?;
-    catcheck::output::write_whole(&svg, svg_text(&rows).as_bytes())
-        .map_err(|e| BenchError::Usage(format!("{}: cannot write: {e}", svg.display())))?;
+    // The table and its chart are one set: both new or both as they were.
+    let cannot = |(p, e): (std::path::PathBuf, std::io::Error)| {
+        BenchError::Usage(format!("{}: cannot write: {e}", p.display()))
+    };
+    let mut files = catcheck::output::FileSet::new(&a.out);
+    files
+        .write("bench-count.csv", csv_text(&rows).as_bytes())
+        .map_err(cannot)?;
+    files
+        .write("bench-count.svg", svg_text(&rows).as_bytes())
+        .map_err(cannot)?;
+    files.commit().map_err(cannot)?;
     outln!("wrote {} and {}", csv.display(), svg.display())?;
     if failures.is_empty() {
         outln!("checks: all hold (exact digits equal the baselines'; errors within bounds)")?;
