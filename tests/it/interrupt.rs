@@ -2,8 +2,9 @@
 //! to a temporary `.NAME.tmp-PID` beside it and is renamed when complete; Ctrl-C (SIGINT) ends
 //! the command with status 130, removes the temporaries and leaves existing targets unchanged.
 //!
-//! The long runs are interrupted once they have started writing (their temporary, or a first
-//! panel, exists); no timing decides a pass.
+//! The long runs are interrupted once they have started writing (their temporary exists); no
+//! timing decides a pass. The files of `gripper fig4` are one set: an interrupted run leaves
+//! the earlier figure as it was.
 
 use catcheck_gen::files::{file_names, fresh_dir};
 
@@ -104,26 +105,46 @@ fn complete(p: &Path) -> bool {
 }
 
 #[test]
-fn an_interrupted_fig4_leaves_only_whole_files() {
+fn an_interrupted_fig4_leaves_the_earlier_figure_as_it_was() {
     let d = fresh_dir("interrupt-fig4");
     let out = d.join("f4");
     let o = out.to_str().unwrap();
+    // an earlier, small figure
+    let r = Command::new(bin())
+        .args(["gripper", "fig4", "--out", o])
+        .args(["--runs", "2", "--cycles", "50", "--threads", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(0));
+    let read = |n: &String| std::fs::read(out.join(n)).unwrap();
+    let before: Vec<_> = file_names(&out)
+        .into_iter()
+        .map(|n| (read(&n), n))
+        .collect();
+    assert_eq!(before.len(), 16);
     // the default 1000 runs of 3000 cycles for panels D and F, on one thread: many seconds;
-    // panels A and B are written first
+    // panels A and B are written (under their temporary names) first
     let mut child = spawn(&["gripper", "fig4", "--out", o, "--threads", "1"]);
-    let first = out.join("fig4b.svg");
-    wait_until(&mut child, "panel B was written", || first.exists());
+    let out2 = out.clone();
+    wait_until(&mut child, "panel B was written", || {
+        temporaries(&out2)
+            .iter()
+            .any(|n| n.starts_with(".fig4b.svg"))
+    });
     let (code, err) = interrupt(child);
     assert_eq!(code, Some(130), "stderr: {err}");
     assert!(temporaries(&out).is_empty(), "{:?}", file_names(&out));
-    let files = file_names(&out);
-    assert!(files.contains(&"fig4b.svg".to_string()), "{files:?}");
+    let after: Vec<_> = file_names(&out)
+        .into_iter()
+        .map(|n| (read(&n), n))
+        .collect();
     assert!(
-        !files.contains(&"fig4f.svg".to_string()),
-        "the run finished before the interrupt: {files:?}"
+        after == before,
+        "the earlier figure changed: {:?}",
+        file_names(&out)
     );
-    for f in &files {
-        assert!(complete(&out.join(f)), "{f} is not complete");
+    for f in file_names(&out) {
+        assert!(complete(&out.join(&f)), "{f} is not complete");
     }
     let _ = std::fs::remove_dir_all(&d);
 }
