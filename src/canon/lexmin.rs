@@ -40,8 +40,13 @@ use crate::core::axioms::grouped;
 use crate::core::Category;
 use crate::search::budget::Budget;
 
-/// The most automorphisms kept for pruning.
+/// The most automorphisms found at leaves kept for pruning (beside the group known at the start).
 const MAX_AUTOMORPHISMS: usize = 256;
+
+/// The most elements of the automorphism group listed before the search (the generators the
+/// canonical search found, closed under composition), and the most table entries they hold.
+const MAX_GROUP: usize = 5040;
+const MAX_GROUP_ENTRIES: usize = 1 << 21;
 
 /// What the prefix of a partial relabelling says against the best table.
 enum Verdict {
@@ -64,8 +69,11 @@ struct Search {
     /// `at[p]`: the old arrow with new label `p`.
     at: Vec<usize>,
     best: Option<(Vec<usize>, Vec<usize>)>,
-    /// Automorphisms found (two leaves with equal tables), as maps of old labels.
+    /// Automorphisms, as maps of old labels: the group listed before the search (the first
+    /// `known`), then those found at leaves with equal tables.
     automorphisms: Vec<Vec<usize>>,
+    /// How many of `automorphisms` were listed before the search.
+    known: usize,
     stats: SearchStats,
     max_nodes: u64,
     budget: Budget,
@@ -139,7 +147,7 @@ impl Search {
         match &self.best {
             Some((b, best_label)) if *b == t => {
                 // equal tables: `a ↦ λ_best⁻¹(λ(a))` is an automorphism
-                if self.automorphisms.len() < MAX_AUTOMORPHISMS {
+                if self.automorphisms.len() < self.known + MAX_AUTOMORPHISMS {
                     let mut best_at = vec![0usize; n];
                     for (a, &p) in best_label.iter().enumerate() {
                         best_at[p] = a;
@@ -153,16 +161,21 @@ impl Search {
         }
     }
 
-    /// Whether `x` is the image of a tried candidate under the automorphisms found that fix
-    /// the arrows labelled `0..t`.
-    fn in_orbit(&self, t: usize, tried: &[usize], x: usize) -> bool {
+    /// Whether `x` is the image of a tried candidate under the automorphisms that fix the
+    /// arrows labelled `0..t`: those of the group listed first in `stab` (the ones that fix
+    /// them), and those found at leaves since.
+    fn in_orbit(&self, t: usize, stab: &[usize], tried: &[usize], x: usize) -> bool {
         if tried.is_empty() {
             return false;
         }
-        let gens: Vec<&Vec<usize>> = self
-            .automorphisms
+        let gens: Vec<&Vec<usize>> = stab
             .iter()
-            .filter(|g| self.at[..t].iter().all(|&a| g[a] == a))
+            .map(|&i| &self.automorphisms[i])
+            .chain(
+                self.automorphisms[self.known..]
+                    .iter()
+                    .filter(|g| self.at[..t].iter().all(|&a| g[a] == a)),
+            )
             .collect();
         if gens.is_empty() {
             return false;
@@ -187,7 +200,9 @@ impl Search {
         false
     }
 
-    fn go(&mut self, t: usize) -> Result<(), CanonError> {
+    /// The subtree of the node with labels `0..t` assigned; `stab` lists the automorphisms of
+    /// the group listed first that fix the arrows labelled `0..t`.
+    fn go(&mut self, t: usize, stab: &[usize]) -> Result<(), CanonError> {
         self.stats.nodes += 1;
         if self.stats.nodes > self.max_nodes {
             return Err(CanonError::OutOfBudget {
@@ -220,19 +235,92 @@ impl Search {
             if self.label[x] != n || self.is_id[x] != want_id {
                 continue;
             }
-            if tried.iter().any(|&y| self.twin[y * n + x]) || self.in_orbit(t, &tried, x) {
+            if tried.iter().any(|&y| self.twin[y * n + x]) || self.in_orbit(t, stab, &tried, x) {
                 self.stats.automorphisms += 1;
                 continue;
             }
             tried.push(x);
             self.label[x] = t;
             self.at[t] = x;
-            let r = self.go(t + 1);
+            let fixing: Vec<usize> = stab
+                .iter()
+                .copied()
+                .filter(|&i| self.automorphisms[i][x] == x)
+                .collect();
+            let r = self.go(t + 1, &fixing);
             self.label[x] = n;
             r?;
         }
         Ok(())
     }
+}
+
+/// The automorphism group of `c` as far as it is listed before the search: the automorphisms
+/// the canonical search ([`super::search`]) finds, each re-checked on `table` (an automorphism
+/// maps every composite to the composite of the images, and identities to identities), closed
+/// under composition up to [`MAX_GROUP`] elements (a part of the group when it is larger: any
+/// automorphisms prune soundly). Nothing when that search runs out of `max_nodes`; its deadline
+/// is the least-table search's.
+fn known_group(
+    c: &Category,
+    table: &[usize],
+    is_id: &[bool],
+    n: usize,
+    max_nodes: u64,
+    budget: &Budget,
+) -> Result<Vec<Vec<usize>>, CanonError> {
+    let out_of_time = |phase: &'static str, progress: String| CanonError::OutOfTime {
+        phase,
+        progress,
+        nodes: 0,
+    };
+    if n == 0 {
+        return Ok(Vec::new());
+    }
+    let col =
+        super::refine::initial_within(c, budget).map_err(|e| out_of_time(e.phase, e.progress))?;
+    let gens = match super::search::automorphisms_within(c, col, max_nodes, budget) {
+        Ok(g) => g,
+        Err(e) => match e.time {
+            Some((phase, progress)) => return Err(out_of_time(phase, progress)),
+            None => return Ok(Vec::new()),
+        },
+    };
+    let is_auto = |g: &[usize]| {
+        let img = |a: usize| if a == n { n } else { g[a] };
+        let mut hit = vec![false; n];
+        g.iter()
+            .all(|&y| y < n && !std::mem::replace(&mut hit[y], true))
+            && (0..n).all(|a| (0..n).all(|b| img(table[a * n + b]) == table[g[a] * n + g[b]]))
+            && (0..n).all(|a| is_id[g[a]] == is_id[a])
+    };
+    let gens: Vec<Vec<usize>> = gens
+        .into_iter()
+        .map(|g| g.into_iter().map(|y| y as usize).collect::<Vec<usize>>())
+        .filter(|g| g.len() == n && is_auto(g))
+        .collect();
+    let cap = MAX_GROUP.min(MAX_GROUP_ENTRIES / n).max(1);
+    let identity: Vec<usize> = (0..n).collect();
+    let mut seen = std::collections::HashSet::new();
+    seen.insert(identity.clone());
+    let mut group = vec![identity];
+    let mut i = 0;
+    while i < group.len() && group.len() < cap {
+        if budget.expired() {
+            return Err(out_of_time(
+                "automorphism group",
+                format!("{} elements", group.len()),
+            ));
+        }
+        for g in &gens {
+            let h: Vec<usize> = group[i].iter().map(|&a| g[a]).collect();
+            if group.len() < cap && seen.insert(h.clone()) {
+                group.push(h);
+            }
+        }
+        i += 1;
+    }
+    Ok(group)
 }
 
 /// Whether the transposition `(x y)` is an automorphism of the table.
@@ -330,6 +418,8 @@ pub fn lexmin_form_within(
             }
         }
     }
+    let group = known_group(c, &table, &is_id, n, max_nodes, budget)?;
+    let known = group.len();
     let mut s = Search {
         n,
         k,
@@ -339,12 +429,14 @@ pub fn lexmin_form_within(
         label: vec![n; n],
         at: vec![n; n],
         best: None,
-        automorphisms: Vec::new(),
+        automorphisms: group,
+        known,
         stats: SearchStats::default(),
         max_nodes,
         budget: budget.clone(),
     };
-    s.go(0)?;
+    let all: Vec<usize> = (0..known).collect();
+    s.go(0, &all)?;
     // the search always reaches a leaf (the empty category's is the empty labelling)
     let (cert, arrows) = s.best.unwrap_or_default();
     let mut objects = vec![0usize; k];

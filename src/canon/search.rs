@@ -93,6 +93,18 @@ pub fn canonical_labelling(
     canonical_labelling_within(c, col, max_nodes, &Budget::unlimited())
 }
 
+/// The automorphisms (maps of arrows, `g[a]`) the search of [`canonical_labelling`] finds from
+/// the colouring `col`: the leaves with equal certificates. For the least-table search of
+/// [`super::lexmin`], which prunes by them from its first branch on (it re-checks each).
+pub(crate) fn automorphisms_within(
+    c: &Category,
+    col: Vec<u32>,
+    max_nodes: u64,
+    budget: &Budget,
+) -> Result<Vec<Vec<u32>>, OutOfBudget> {
+    Ok(labelling_search(c, col, max_nodes, budget)?.autos)
+}
+
 /// [`canonical_labelling`] that also stops when `budget`'s deadline passes: the clock is read
 /// at every tree node and, through a [`Meter`], inside every refinement and certificate.
 pub(crate) fn canonical_labelling_within(
@@ -101,6 +113,19 @@ pub(crate) fn canonical_labelling_within(
     max_nodes: u64,
     budget: &Budget,
 ) -> Result<(Vec<u32>, Vec<u32>, SearchStats), OutOfBudget> {
+    let s = labelling_search(c, col, max_nodes, budget)?;
+    let stats = s.stats;
+    let best = s.best.expect("the tree has a leaf");
+    Ok((best.lab, best.cert, stats))
+}
+
+/// The search of [`canonical_labelling_within`], run to its end.
+fn labelling_search<'a>(
+    c: &'a Category,
+    col: Vec<u32>,
+    max_nodes: u64,
+    budget: &'a Budget,
+) -> Result<Search<'a>, OutOfBudget> {
     let mut s = Search {
         c: c.table(),
         m: c.n_arrows(),
@@ -117,8 +142,7 @@ pub(crate) fn canonical_labelling_within(
         return Err(s.out_of_time(e.phase, e.progress));
     }
     s.rec(col)?;
-    let best = s.best.expect("the tree has a leaf");
-    Ok((best.lab, best.cert, s.stats))
+    Ok(s)
 }
 
 /// The certificate of a leaf, `None` when the meter says the deadline passed (it is told `m`

@@ -9,7 +9,7 @@
 //! category alone. Exit statuses: 0 it exists, 1 it does not (with the reason), 2 input error,
 //! 3 undecided (the budget ran out).
 
-use super::args::{AdjointArgs, BudgetArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
+use super::args::{AdjointArgs, KanArgs, LimitArgs, OneArgs, TwoArgs};
 use super::load::{finish, load_in, load_theory, stop, Loaded, Stop};
 use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED};
@@ -184,16 +184,7 @@ fn limit_run(a: LimitArgs, side: Side) -> Result<i32, Stop> {
     let b = super::watch::observed(a.budget.budget()?);
     let d = diagram_of(&a.diagram, &b)?;
     let title = format!("{} of {}", side.word(), a.diagram);
-    answer(
-        side.word(),
-        &a.diagram,
-        &title,
-        d,
-        side,
-        &b,
-        &a.budget,
-        a.json,
-    )
+    answer(side.word(), &a.diagram, &title, d, side, &b, a.json)
 }
 
 /// Runs a named limit with two objects or arrows (`product`, ..., `pushout`).
@@ -256,16 +247,7 @@ fn named_two_run(a: TwoArgs, which: Named) -> Result<i32, Stop> {
             Diagram::Explicit { j, c, d }
         }
     };
-    answer(
-        which.command(),
-        &shown,
-        &title,
-        d,
-        side,
-        &b,
-        &a.budget,
-        a.json,
-    )
+    answer(which.command(), &shown, &title, d, side, &b, a.json)
 }
 
 /// Runs `catcheck terminal` or `catcheck initial`.
@@ -294,26 +276,22 @@ fn named_one_run(a: OneArgs, which: Named) -> Result<i32, Stop> {
             Diagram::Explicit { j, c, d }
         }
     };
-    answer(
-        which.command(),
-        &shown,
-        &title,
-        d,
-        which.side(),
-        &b,
-        &a.budget,
-        a.json,
-    )
+    answer(which.command(), &shown, &title, d, which.side(), &b, a.json)
 }
 
-fn ran_out(budget: &Budget, args: &BudgetArgs) -> String {
-    if budget.expired() {
-        format!("the time limit (--timeout {} s)", args.time.timeout)
+/// The limit that stopped a computation run with `budget`, in words naming its flag: the
+/// budget's own [`Budget::stopped_by`] (interrupted, the memory limit, the time limit once its
+/// deadline has passed, else the node budget).
+fn ran_out(budget: &Budget) -> String {
+    budget.stopped_by()
+}
+
+/// `1 cone`, `2 cones`: a count with its noun, in the singular for one.
+fn count(n: u64, word: &str) -> String {
+    if n == 1 {
+        format!("1 {word}")
     } else {
-        match budget.max_nodes {
-            Some(n) => format!("the node budget (--max-nodes {n})"),
-            None => "the budget".to_string(),
-        }
+        format!("{n} {word}s")
     }
 }
 
@@ -327,7 +305,6 @@ fn answer(
     d: Diagram,
     side: Side,
     budget: &Budget,
-    args: &BudgetArgs,
     json_out: bool,
 ) -> Result<i32, Stop> {
     let mut doc = Map::new();
@@ -335,7 +312,7 @@ fn answer(
     let code = match d {
         Diagram::Thin { c, objects } => thin_answer(&mut doc, title, &c, &objects, side, json_out)?,
         Diagram::Explicit { j, c, d } => {
-            explicit_answer(&mut doc, title, (&j, &c, &d), side, budget, args, json_out)?
+            explicit_answer(&mut doc, title, (&j, &c, &d), side, budget, json_out)?
         }
     };
     if json_out {
@@ -393,7 +370,6 @@ fn explicit_answer(
     (j, c, d): (&Category, &Category, &Functor),
     side: Side,
     budget: &Budget,
-    args: &BudgetArgs,
     json_out: bool,
 ) -> Result<i32, Stop> {
     doc.insert("kind".into(), "explicit".into());
@@ -441,9 +417,10 @@ fn explicit_answer(
             steps,
         } => {
             let reason = format!(
-                "ran out of {} after {steps} steps: {cones} {}s tried as candidates, {refuted} refuted",
-                ran_out(budget, args),
-                side.cone_word()
+                "ran out of {} after {}: {} tried as candidates, {refuted} refuted",
+                ran_out(budget),
+                count(steps, "step"),
+                count(cones, side.cone_word())
             );
             if json_out {
                 doc.insert("undecided".into(), true.into());
@@ -502,8 +479,9 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
     if b.expired() {
         return Err(Stop::Undecided(
             format!(
-                "{}: stopped after reading the file; stopped by the time limit (--timeout {} s)",
-                a.functor, a.budget.time.timeout
+                "{}: stopped after reading the file; stopped by {}",
+                a.functor,
+                b.stopped_by()
             ),
             "reading",
         ));
@@ -514,8 +492,9 @@ fn adjoint_run(a: AdjointArgs) -> Result<i32, Stop> {
         Err(s) => {
             return Err(Stop::Undecided(
                 format!(
-                    "{}: stopped after {s}; stopped by the time limit (--timeout {} s)",
-                    a.functor, a.budget.time.timeout
+                    "{}: stopped after {s}; stopped by {}",
+                    a.functor,
+                    b.stopped_by()
                 ),
                 "search",
             ))
@@ -628,11 +607,7 @@ fn explicit_adjoint_run(
                 _ => "search",
             };
             return Err(Stop::Undecided(
-                format!(
-                    "{}: ran out of {} {progress}",
-                    a.functor,
-                    ran_out(b, &a.budget)
-                ),
+                format!("{}: ran out of {} {progress}", a.functor, ran_out(b)),
                 phase,
             ));
         }
@@ -944,12 +919,17 @@ fn kan_explicit(
         } => {
             let why = if stopped {
                 format!(
-                    "{reason} ({} ran out; {done} objects of {} done)",
-                    ran_out(b, &a.budget),
+                    "{reason} ({} ran out; {} of {} done)",
+                    ran_out(b),
+                    count(done as u64, "object"),
                     n.source
                 )
             } else {
-                format!("{reason} ({done} objects of {} done)", n.source)
+                format!(
+                    "{reason} ({} of {} done)",
+                    count(done as u64, "object"),
+                    n.source
+                )
             };
             return n.undecided(a.json, doc, cb.object_name(at).into_owned(), why);
         }
@@ -1021,7 +1001,7 @@ fn kan_thin(
         }
         ThinKanAnswer::Undecided { at } => {
             let at = pb.object_name(at).into_owned();
-            let why = format!("stopped by {}", ran_out(b, &a.budget));
+            let why = format!("stopped by {}", ran_out(b));
             return n.undecided(a.json, doc, at, why);
         }
     };

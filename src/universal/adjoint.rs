@@ -106,8 +106,9 @@ impl std::fmt::Display for AdjointStopped {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "the adjoint's images for {} of {} components of the target",
-            self.done, self.of
+            "the adjoint's images for {} of {} of the target",
+            self.done,
+            super::count(self.of as u64, "component")
         )
     }
 }

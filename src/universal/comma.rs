@@ -74,7 +74,11 @@ impl std::fmt::Display for ConstructionError {
                 "the construction has more than {limit} {what} (at least {at_least} counted): refused before building it"
             ),
             ConstructionError::Stopped { steps } => {
-                write!(f, "the budget ran out after {steps} steps of the construction")
+                write!(
+                    f,
+                    "the budget ran out after {} of the construction",
+                    super::count(*steps, "step")
+                )
             }
             ConstructionError::Rejected(m) => f.write_str(m),
         }
@@ -424,9 +428,9 @@ pub fn constant(c: &FiniteCategory, x: ObjId) -> Functor {
 fn in_range(c: &Category, x: ObjId) -> Result<(), ConstructionError> {
     if x.index() >= c.n_objects() {
         return Err(ConstructionError::Rejected(format!(
-            "object {} is not an object of the category ({} objects)",
+            "object {} is not an object of the category ({})",
             x.index(),
-            c.n_objects()
+            super::count(c.n_objects() as u64, "object")
         )));
     }
     Ok(())

@@ -86,10 +86,10 @@ impl NoUniversalArrow {
                     Which::Left => (format!("F h ∘ {e}"), format!("h: {c0} → {x}")),
                 };
                 format!(
-                    "the candidate ({c0}, {e}: {}) is refuted by {f}: {}, which is {through} for {} arrows {h}",
+                    "the candidate ({c0}, {e}: {}) is refuted by {f}: {}, which is {through} for {} {h}",
                     dir(&c0),
                     dir(&x),
-                    r.factorizations
+                    super::count(r.factorizations as u64, "arrow")
                 )
             })
             .collect();
@@ -100,8 +100,12 @@ impl NoUniversalArrow {
             ));
         }
         format!(
-            "at {at}: no universal arrow: none of the {} candidates is universal: {}",
-            self.candidates,
+            "at {at}: no universal arrow: {}: {}",
+            if self.candidates == 1 {
+                "the 1 candidate is not universal".to_string()
+            } else {
+                format!("none of the {} candidates is universal", self.candidates)
+            },
             parts.join("; ")
         )
     }
@@ -140,8 +144,12 @@ impl std::fmt::Display for AdjointProgress {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "in the phase {}: universal arrows found for {} of {} objects of the target, {} candidates tried, {} steps",
-            self.phase, self.objects_done, self.objects, self.candidates, self.steps
+            "in the phase {}: universal arrows found for {} of {} of the target, {} tried, {}",
+            self.phase,
+            self.objects_done,
+            super::count(self.objects as u64, "object"),
+            super::count(self.candidates, "candidate"),
+            super::count(self.steps, "step")
         )
     }
 }

@@ -205,10 +205,10 @@ fn pointwise(
                 steps,
             } => {
                 let reason = format!(
-                    "the budget ran out after {steps} steps of its {}: {cones} {}s tried, \
-                     {refuted} refuted",
+                    "the budget ran out after {} of its {}: {} tried, {refuted} refuted",
+                    super::count(steps, "step"),
                     side.word(),
-                    side.cone_word()
+                    super::count(cones, side.cone_word())
                 );
                 return Ok(undecided(reason, true));
             }

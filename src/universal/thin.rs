@@ -64,9 +64,9 @@ impl ThinNoLimit {
 pub fn thin_limit(p: &Preorder, objects: &[ObjId], side: Side) -> Result<ThinLimit, Rejected> {
     if let Some(x) = objects.iter().find(|x| x.index() >= p.n_objects()) {
         return Err(Rejected(format!(
-            "object {} out of range ({} objects)",
+            "object {} out of range ({})",
             x.index(),
-            p.n_objects()
+            super::count(p.n_objects() as u64, "object")
         )));
     }
     let targets: Vec<usize> = objects.iter().map(|&x| p.component(x)).collect();
