@@ -119,10 +119,11 @@ fn the_extension_is_a_functor_entry_of_the_file() {
     }
 }
 
-/// The monoid T4 of all maps of a 4-element set (256 arrows, one object X), and Lan of three
-/// copies of X along `Three → 1`: the coproduct X + X + X, over 256³ cocones.
+/// The monoid T4 of all maps of a 4-element set (256 arrows, one object X), and Lan of four
+/// copies of X along `Four → 1`: the coproduct X + X + X + X, over 256⁴ cocones (three copies,
+/// 256³ cocones, are counted once and decided in about two seconds: not beyond a small budget).
 fn t4_file() -> String {
-    let extra = r#",{"kind":"category","name":"Point","objects":["*"],"arrows":[]},{"kind":"functor","name":"K","source":"Three","target":"Point","objects":{"a":"*","b":"*","c":"*"}}"#;
+    let extra = r#",{"kind":"category","name":"Point","objects":["*"],"arrows":[]},{"kind":"category","name":"Four","objects":["a","b","c","d"],"arrows":[]},{"kind":"functor","name":"XXXX","source":"Four","target":"T4","objects":{"a":"X","b":"X","c":"X","d":"X"}},{"kind":"functor","name":"K","source":"Four","target":"Point","objects":{"a":"*","b":"*","c":"*","d":"*"}}"#;
     t4_theory(&fresh_dir("kan-monoid"), extra)
         .display()
         .to_string()
@@ -131,7 +132,7 @@ fn t4_file() -> String {
 #[test]
 fn an_exhausted_budget_is_undecided_within_the_timeout_bound() {
     let f = t4_file();
-    let (k, x) = (format!("{f}#K"), format!("{f}#XXX"));
+    let (k, x) = (format!("{f}#K"), format!("{f}#XXXX"));
     let (c, out, err) = run(
         EXE,
         &["kan", &k, &x, "--left", "--max-nodes", "1000", "--json"],

@@ -247,11 +247,12 @@ fn a_30000_object_chain_has_meets_and_joins() {
     assert_eq!(last_json(&out)["apex"], "o29999");
 }
 
-/// The monoid of all maps of a 4-element set (256 arrows, one object) `T4`, and the diagram
-/// `XXX` of three copies of its object: 16,777,216 cones, each candidate tested against a
-/// listing of them, beyond any small budget.
+/// The monoid of all maps of a 4-element set (256 arrows, one object) `T4`, the diagram `XXX`
+/// of three copies of its object (16,777,216 cones) and `XXXX` of four (4,294,967,296 cones:
+/// even counted once, beyond any small budget).
 fn transformation_monoid_file() -> String {
-    t4_theory(&fresh_dir("universal-monoid"), "")
+    let four = r#",{"kind":"category","name":"Four","objects":["a","b","c","d"],"arrows":[]},{"kind":"functor","name":"XXXX","source":"Four","target":"T4","objects":{"a":"X","b":"X","c":"X","d":"X"}}"#;
+    t4_theory(&fresh_dir("universal-monoid"), four)
         .display()
         .to_string()
 }
@@ -275,7 +276,7 @@ fn an_exhausted_budget_is_undecided_within_the_timeout_bound() {
         v["reason"].as_str().unwrap().contains("--max-nodes 1000"),
         "{v}"
     );
-    let (c, out, err, took) = run_timed(EXE, &["limit", &format!("{f}#XXX"), "--timeout", "1"]);
+    let (c, out, err, took) = run_timed(EXE, &["limit", &format!("{f}#XXXX"), "--timeout", "1"]);
     assert_eq!(c, 3, "{out}{err}");
     assert!(
         out.contains("undecided") && out.contains("--timeout 1"),
