@@ -78,6 +78,7 @@ mod reader_memory;
 mod reader_snapshot;
 mod reliability3_gripper;
 mod reliability3_paths;
+mod reliability3_univ;
 mod search;
 mod search_cli;
 #[cfg(unix)]
