@@ -18,12 +18,13 @@ use catcheck::core::Category;
 pub type Body = fn(&[u8]);
 
 /// The names of the targets whose bodies are here, with the body.
-pub const TARGETS: [(&str, Body); 5] = [
+pub const TARGETS: [(&str, Body); 6] = [
     ("theory", theory),
     ("table", table),
     ("certificate", certificate),
     ("target", target_file),
     ("count", count),
+    ("enumerate_merge", enumerate_merge),
 ];
 
 /// The largest table (in arrows) whose canonical form is computed.
@@ -209,6 +210,48 @@ pub fn count(data: &[u8]) {
             closed::transitions(model.areas(), model.blocks())
         );
     }
+}
+
+/// The part files of `catcheck enumerate merge`: the input is up to four part files separated
+/// by the byte 0x1e. Each goes through the part reader (`PartSummary::read`): a part it accepts
+/// passes its own consistency check and comes back the same from its JSON; the parts it accepts
+/// go through the merge's checks (`merge_within`, for cells of at most 7 arrows, whose shape list
+/// takes milliseconds), and a merge it accepts is the whole cell, consistent, with the sums of
+/// the parts.
+pub fn enumerate_merge(data: &[u8]) {
+    use catcheck::enumerate::split::{merge_within, Part, PartSummary};
+    let Ok(text) = std::str::from_utf8(data) else {
+        return;
+    };
+    let limits = catcheck::theory::ReadLimits::unlimited();
+    let mut parts = Vec::new();
+    for (i, t) in text.split('\u{1e}').take(4).enumerate() {
+        let Ok(p) = PartSummary::read(t, &limits) else {
+            continue;
+        };
+        assert_eq!(p.check(), Ok(()));
+        // The same part back from its JSON (`seconds` up to the last bits of its decimal form).
+        let back = PartSummary::from_json(&serde_json::Value::Object(p.to_json())).unwrap();
+        assert_eq!(
+            (&back.options, back.part, back.split, &back.stats),
+            (&p.options, p.part, p.split, &p.stats)
+        );
+        assert!((back.seconds - p.seconds).abs() <= 1e-9 * p.seconds.abs().max(1.0));
+        parts.push((format!("part{i}"), p));
+    }
+    if parts.is_empty() || parts.iter().any(|(_, p)| p.options.arrows > 7) {
+        return;
+    }
+    let Ok(m) = merge_within(&parts, &catcheck::budget::Budget::unlimited()) else {
+        return;
+    };
+    let whole = &m.summary;
+    assert_eq!(whole.part, Part::WHOLE);
+    assert_eq!(whole.check(), Ok(()));
+    let total: u128 = parts.iter().map(|(_, p)| p.stats.total() as u128).sum();
+    assert_eq!(whole.stats.total() as u128, total);
+    assert_eq!(whole.part.modulus(), 1);
+    assert_eq!(parts.len() as u64, parts[0].1.part.modulus());
 }
 
 /// The little-endian 64-bit word at `at` (zeros past the end).

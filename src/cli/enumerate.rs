@@ -7,7 +7,9 @@
 use super::args::{EnumerateArgs, EnumerateCommand, MergeArgs};
 use super::load::Undecided;
 use super::CliError;
-use catcheck::enumerate::split::{census_split_within, merge, Part, PartSummary};
+use catcheck::enumerate::split::{
+    census_split_within, merge_within, Part, PartFileError, PartSummary,
+};
 use catcheck::enumerate::{labelled, Census, EnumerateError, Options, MAX_ARROWS};
 use catcheck::search::Budget;
 use std::io::Write;
@@ -131,7 +133,12 @@ fn census(
             Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
                 return Ok(super::EXIT_CLOSED_STDOUT);
             }
-            Err(e) => return Err(CliError(format!("--emit: cannot write: {e}"))),
+            Err(e) => {
+                return Err(CliError(format!(
+                    "--emit {}: cannot write: {e}",
+                    a.emit.as_ref().expect("an --emit file").display()
+                )))
+            }
         }
     }
     print_census(a, arrows, part, &options, &report)
@@ -171,7 +178,12 @@ fn census_error(
         EnumerateError::Visit(e) if e.kind() == std::io::ErrorKind::BrokenPipe => {
             Ok(super::EXIT_CLOSED_STDOUT)
         }
-        e => Err(CliError(format!("--emit: cannot write: {e}"))),
+        e => Err(CliError(format!(
+            "--emit {}: cannot write: {e}",
+            a.emit
+                .as_ref()
+                .map_or(String::new(), |p| p.display().to_string())
+        ))),
     }
 }
 
@@ -215,64 +227,77 @@ fn print_census(
 
 /// Runs `catcheck enumerate merge`.
 fn run_merge(m: MergeArgs) -> Result<i32, CliError> {
-    // The clock starts before the first part is read; the readers look at it.
+    // The clock starts before the first part is read; the reading, the parsing and the checks
+    // look at it.
     let budget = super::watch::observed(m.time.budget()?);
     let read = budget.read_limits();
+    let stopped = |what: String, phase: &str| -> Result<i32, CliError> {
+        let reason = format!(
+            "the time limit (--timeout {} s) ran out while {what}",
+            m.time.timeout
+        );
+        Undecided::new("enumerate merge", reason)
+            .fields(serde_json::json!({ "phase": phase }))
+            .exit(m.json)
+    };
     let mut parts = Vec::new();
     for (i, f) in m.files.iter().enumerate() {
         let name = catcheck::theory::input_name(f);
         // Any failure after the deadline may be the deadline's doing: undecided, not an error.
-        let stopped = |parts: usize| -> Result<i32, CliError> {
-            let reason = format!(
-                "the time limit (--timeout {} s) ran out while reading {name}, after {parts} of {} parts",
-                m.time.timeout,
-                m.files.len()
-            );
-            Undecided::new("enumerate merge", reason)
-                .fields(serde_json::json!({"phase": "reading"}))
-                .exit(m.json)
+        let reading = |parts: usize| {
+            stopped(
+                format!("reading {name}, after {parts} of {} parts", m.files.len()),
+                "reading",
+            )
         };
         if read.expired() {
-            return stopped(i);
+            return reading(i);
         }
         let text = match catcheck::theory::read_text_with(f, &read) {
             Ok(t) => t,
-            Err(_) if read.expired() => return stopped(i),
+            Err(_) if read.expired() => return reading(i),
             Err(e) => return Err(CliError(format!("merge: {name}: {}", e.message))),
         };
-        // The whole file is one JSON document, or its last line is.
-        let doc = if serde_json::from_str::<serde_json::Value>(&text).is_ok() {
-            text.as_str()
-        } else {
-            text.lines().last().unwrap_or("")
+        let p = match PartSummary::read(&text, &read) {
+            Ok(p) => p,
+            Err(_) if read.expired() => return reading(i),
+            Err(PartFileError::Stopped) => return reading(i),
+            Err(e) => return Err(CliError(format!("merge: {name}: {e}"))),
         };
-        let v: serde_json::Value = serde_json::from_str(doc)
-            .map_err(|_| CliError(format!("merge: {name}: not the --json output of a part")))?;
-        // A key given twice is refused (as in theory files), not read as its last value.
-        if let Err(e) = catcheck::theory::tape::parse_with(doc, None, &mut &read) {
-            if read.expired() {
-                return stopped(i);
-            }
-            return Err(CliError(format!("merge: {name}: {e}")));
-        }
-        let p = PartSummary::from_json(&v).map_err(|e| CliError(format!("merge: {name}: {e}")))?;
+        drop(text);
         parts.push((name, p));
     }
-    let whole = merge(&parts)?;
+    let merged = match merge_within(&parts, &budget) {
+        Ok(w) => w,
+        Err(_) if budget.expired() => {
+            return stopped(
+                "listing the shapes of the cell to check the parts against".to_string(),
+                "checking",
+            )
+        }
+        Err(e) => return Err(e.into()),
+    };
+    let whole = &merged.summary;
+    if m.json {
+        print_json_summary(whole, "enumerate merge", false, Some(merged.checked))?;
+        return Ok(super::EXIT_HOLDS);
+    }
     let tail = vec![format!(
         "merged {} parts; shape-list digest {}",
         parts.len(),
         whole.split.digest_hex()
     )];
-    print_summary(
-        &whole,
-        "",
-        &tail,
-        m.json.then_some("enumerate merge"),
-        false,
-    )?;
+    print_table(whole, MERGE_TRUST, &tail)?;
+    outln!("the merge checked the parts' consistency:")?;
+    for c in merged.checked {
+        outln!("  - {c}")?;
+    }
     Ok(super::EXIT_HOLDS)
 }
+
+/// What the summary line says of the categories of a merge: the merge re-checks none.
+const MERGE_TRUST: &str =
+    "each part says its categories were re-checked by the core; the merge re-checked no category";
 
 /// Prints the table of counts, then `tail`; with `json` (the command's name), only the JSON
 /// document.
@@ -284,15 +309,39 @@ fn print_summary(
     verify: bool,
 ) -> Result<(), CliError> {
     if let Some(command) = json {
-        // Exactly one JSON document on standard output: no table before it.
-        let mut j = s.to_json();
-        j.insert("verified".to_string(), serde_json::Value::Bool(verify));
-        // The JSON contract (GUIDE.md, "JSON output"): `arrows` is a decimal string and `nodes`
-        // an integer in every document (`merge` reads either form of a part).
-        j.insert("arrows".to_string(), s.options.arrows.to_string().into());
-        j.insert("nodes".to_string(), s.stats.nodes.into());
-        return super::print_json(command, &j);
+        return print_json_summary(s, command, verify, None);
     }
+    print_table(
+        s,
+        &format!("every category re-checked by the core{verified}"),
+        tail,
+    )
+}
+
+/// The JSON document of a summary: [`PartSummary::to_json`], `verified`, and for a merge
+/// `merge_checked` (what the merge checked).
+fn print_json_summary(
+    s: &PartSummary,
+    command: &str,
+    verify: bool,
+    merge_checked: Option<&[&str]>,
+) -> Result<(), CliError> {
+    // Exactly one JSON document on standard output: no table before it.
+    let mut j = s.to_json();
+    j.insert("verified".to_string(), serde_json::Value::Bool(verify));
+    // The JSON contract (GUIDE.md, "JSON output"): `arrows` is a decimal string and `nodes`
+    // an integer in every document (`merge` reads either form of a part).
+    j.insert("arrows".to_string(), s.options.arrows.to_string().into());
+    j.insert("nodes".to_string(), s.stats.nodes.into());
+    if let Some(c) = merge_checked {
+        j.insert("merge_checked".to_string(), c.into());
+    }
+    super::print_json(command, &j)
+}
+
+/// The table of counts, the line of shapes, nodes and seconds ending with `trust` (what was
+/// re-checked), then `tail`.
+fn print_table(s: &PartSummary, trust: &str, tail: &[String]) -> Result<(), CliError> {
     let o = &s.options;
     let stats = &s.stats;
     let what = if o.skeletal {
@@ -329,7 +378,7 @@ fn print_summary(
         )?;
     }
     outln!(
-        "{} shapes, {} search nodes, {:.2} s; every category re-checked by the core{verified}",
+        "{} shapes, {} search nodes, {:.2} s; {trust}",
         stats.shapes,
         stats.nodes,
         s.seconds

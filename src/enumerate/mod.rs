@@ -114,14 +114,18 @@ pub struct Stats {
 }
 
 impl Stats {
-    /// The number of categories generated.
+    /// The number of categories generated (saturating at `u64::MAX`).
     pub fn total(&self) -> u64 {
-        self.by_objects.values().sum()
+        self.by_objects
+            .values()
+            .fold(0u64, |a, &c| a.saturating_add(c))
     }
 
-    /// The number of skeletal categories generated.
+    /// The number of skeletal categories generated (saturating at `u64::MAX`).
     pub fn skeletal_total(&self) -> u64 {
-        self.skeletal_by_objects.values().sum()
+        self.skeletal_by_objects
+            .values()
+            .fold(0u64, |a, &c| a.saturating_add(c))
     }
 }
 

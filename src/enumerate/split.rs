@@ -61,6 +61,8 @@ use super::{
 };
 use crate::core::Category;
 use crate::search::budget::Budget;
+use crate::theory::tape::{Json, JsonRef, Object};
+use crate::theory::ReadLimits;
 use hashbrown::HashSet;
 use std::collections::BTreeMap;
 use std::fmt;
@@ -73,21 +75,37 @@ pub struct Part {
     modulus: u64,
 }
 
-/// A part that is not `RES/MOD` with `0 <= RES < MOD`.
+/// The largest number of parts, `MOD`: 65,536. The plan aims at 16 work units per part (at
+/// least 1,024), so a larger `MOD` would make the plan itself (which every part computes) as
+/// large as the search; a census is split into at most thousands of parts in practice.
+pub const MAX_MODULUS: u64 = 1 << 16;
+
+/// A part that is not `RES/MOD` with `0 <= RES < MOD <= MAX_MODULUS`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct InvalidPart {
     /// The text given.
     pub given: String,
+    /// Whether it is `MOD` above [`MAX_MODULUS`] (else not `RES/MOD` with `RES < MOD`).
+    pub too_many: bool,
 }
 
 impl fmt::Display for InvalidPart {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "part {:?}: expected RES/MOD with 0 <= RES < MOD (e.g. 3/64)",
-            self.given
-        )
+        if self.too_many {
+            write!(
+                f,
+                "part {:?}: MOD is at most {MAX_MODULUS} (a part is at least 16 work units of the \
+                plan every part computes)",
+                self.given
+            )
+        } else {
+            write!(
+                f,
+                "part {:?}: expected RES/MOD with 0 <= RES < MOD (e.g. 3/64)",
+                self.given
+            )
+        }
     }
 }
 
@@ -97,13 +115,14 @@ impl Part {
     /// The whole cell, `0/1`.
     pub const WHOLE: Part = Part { res: 0, modulus: 1 };
 
-    /// Part `res` of `modulus`, or `Err` unless `res < modulus`.
+    /// Part `res` of `modulus`, or `Err` unless `res < modulus <= MAX_MODULUS`.
     pub fn new(res: u64, modulus: u64) -> Result<Part, InvalidPart> {
-        if res < modulus {
+        if res < modulus && modulus <= MAX_MODULUS {
             Ok(Part { res, modulus })
         } else {
             Err(InvalidPart {
                 given: format!("{res}/{modulus}"),
+                too_many: res < modulus,
             })
         }
     }
@@ -128,11 +147,15 @@ impl std::str::FromStr for Part {
     fn from_str(s: &str) -> Result<Part, InvalidPart> {
         let bad = || InvalidPart {
             given: s.to_string(),
+            too_many: false,
         };
         let (r, m) = s.split_once('/').ok_or_else(bad)?;
         let r: u64 = r.trim().parse().map_err(|_| bad())?;
         let m: u64 = m.trim().parse().map_err(|_| bad())?;
-        Part::new(r, m).map_err(|_| bad())
+        Part::new(r, m).map_err(|e| InvalidPart {
+            given: s.to_string(),
+            too_many: e.too_many,
+        })
     }
 }
 
@@ -334,7 +357,8 @@ fn plan(layouts: &[Layout], modulus: u64, budget: &Budget) -> Result<Plan, Strin
             return Err(why);
         }
         let n_units = units.len() as u64;
-        if n_units >= target || depth >= max_cells || top.iter().sum::<u64>() >= 16 * target {
+        let top_nodes = top.iter().fold(0u64, |a, &t| a.saturating_add(t));
+        if n_units >= target || depth >= max_cells || top_nodes >= target.saturating_mul(16) {
             break (units, top);
         }
         depth += 1;
@@ -953,51 +977,150 @@ impl PartSummary {
         }
     }
 
-    /// Reads the keys of [`PartSummary::to_json`] back.
+    /// Reads the keys of [`PartSummary::to_json`] back (as the document [`PartSummary::read`]
+    /// reads), and checks them against one another as it does.
     pub fn from_json(v: &serde_json::Value) -> Result<PartSummary, BadSummary> {
-        let bad = |key: &str| BadSummary {
-            key: key.to_string(),
+        let text = v.to_string();
+        let doc = crate::theory::tape::parse(&text, None)
+            .map_err(|e| BadSummary::contradicts("(root)", e.message))?;
+        PartSummary::from_doc(doc.root())
+    }
+
+    /// Reads a part file's text: the whole text is one JSON document, or its last line is (the
+    /// `--json` output of `catcheck enumerate --part`, or a log that ends with it). The document
+    /// has at most [`MAX_PART_BYTES`] bytes besides white space (a part has about one
+    /// thousand); it is read by the theory reader, after the white space outside its strings is
+    /// dropped, and every 1 MiB of the text looks at the deadline and the stop flag of
+    /// `limits` ([`PartFileError::Stopped`]). The keys are those of [`PART_KEYS`], each of its
+    /// type, and they must agree with one another and with the cell ([`PartSummary::check`]).
+    pub fn read(text: &str, limits: &ReadLimits) -> Result<PartSummary, PartFileError> {
+        let parse = |t: &str| -> Result<Option<crate::theory::tape::Doc>, PartFileError> {
+            let Some(t) = compact(t, limits)? else {
+                return Ok(None);
+            };
+            match crate::theory::tape::parse_with(&t, Some(PART_KEYS), &mut &*limits) {
+                Ok(doc) => Ok(Some(doc)),
+                Err(_) if limits.expired() => Err(PartFileError::Stopped),
+                Err(e) if e.kind == crate::theory::ErrorKind::OutOfTime => {
+                    Err(PartFileError::Stopped)
+                }
+                Err(e) => Err(PartFileError::of_json(e)),
+            }
         };
-        let uint = |v: &serde_json::Value, key: &str| -> Result<u64, BadSummary> {
-            match v {
-                serde_json::Value::Number(x) => x.as_u64().ok_or_else(|| bad(key)),
-                serde_json::Value::String(x) => x.parse().map_err(|_| bad(key)),
+        let doc = match parse(text) {
+            Ok(Some(doc)) => doc,
+            Err(PartFileError::Stopped) => return Err(PartFileError::Stopped),
+            whole => {
+                let last = last_line(text);
+                if last.len() == text.len() {
+                    return Err(whole.err().unwrap_or(PartFileError::TooLarge));
+                }
+                match parse(last)? {
+                    Some(doc) => doc,
+                    None => return Err(PartFileError::TooLarge),
+                }
+            }
+        };
+        PartSummary::from_doc(doc.root()).map_err(PartFileError::Bad)
+    }
+
+    /// The part in a parsed document (see [`PartSummary::read`]).
+    fn from_doc(v: Json<'_>) -> Result<PartSummary, BadSummary> {
+        let bad = |key: &str| BadSummary::malformed(key);
+        let root = v.as_object().ok_or_else(|| bad("(root)"))?;
+        if let Some(k) = root.keys().find(|k| !PART_KEYS.contains(k)) {
+            return Err(BadSummary::contradicts(
+                k,
+                "not a key of a part".to_string(),
+            ));
+        }
+        let uint = |v: Json<'_>, key: &str| -> Result<u64, BadSummary> {
+            if let Some(x) = v.as_u64() {
+                return Ok(x);
+            }
+            match v.as_str() {
+                Some(s) if !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit()) => {
+                    s.parse().map_err(|_| bad(key))
+                }
                 _ => Err(bad(key)),
             }
         };
-        let get = |key: &str| v.get(key).ok_or_else(|| bad(key));
-        let map = |key: &str| -> Result<BTreeMap<usize, u64>, BadSummary> {
-            let o = get(key)?.as_object().ok_or_else(|| bad(key))?;
-            o.iter()
-                .map(|(k, x)| Ok((k.parse().map_err(|_| bad(key))?, uint(x, key)?)))
-                .collect()
+        fn get<'a>(o: Object<'a>, key: &str, path: &str) -> Result<Json<'a>, BadSummary> {
+            o.get(key).ok_or_else(|| BadSummary::malformed(path))
+        }
+        let key = |key: &str| get(root, key, key);
+        let small = |v: Json<'_>, key: &str| -> Result<usize, BadSummary> {
+            usize::try_from(uint(v, key)?).map_err(|_| bad(key))
         };
-        let arrows = uint(get("arrows")?, "arrows")? as usize;
-        let objects = match get("objects")? {
-            serde_json::Value::Null => None,
-            x => Some(uint(x, "objects")? as usize),
+        let map = |k: &str| -> Result<BTreeMap<usize, u64>, BadSummary> {
+            let o = key(k)?.as_object().ok_or_else(|| bad(k))?;
+            let mut m = BTreeMap::new();
+            for (name, x) in o.iter() {
+                let path = format!("{k}.{name}");
+                let n = match name.bytes().all(|b| b.is_ascii_digit()) {
+                    true => name.parse::<usize>().map_err(|_| bad(&path))?,
+                    false => return Err(bad(&path)),
+                };
+                m.insert(n, uint(x, &path)?);
+            }
+            Ok(m)
         };
-        let skeletal = get("skeletal_only")?
+        let sub = |k: &str, keys: [&str; 2]| -> Result<[u64; 2], BadSummary> {
+            let o = key(k)?.as_object().ok_or_else(|| bad(k))?;
+            if let Some(x) = o.keys().find(|x| !keys.contains(x)) {
+                return Err(BadSummary::contradicts(
+                    &format!("{k}.{x}"),
+                    "not a key of a part".to_string(),
+                ));
+            }
+            let one = |x: &str| {
+                let path = format!("{k}.{x}");
+                uint(get(o, x, &path)?, &path)
+            };
+            Ok([one(keys[0])?, one(keys[1])?])
+        };
+        let arrows = small(key("arrows")?, "arrows")?;
+        let objects_v = key("objects")?;
+        let objects = match objects_v.is_null() {
+            true => None,
+            false => Some(small(objects_v, "objects")?),
+        };
+        let skeletal = key("skeletal_only")?
             .as_bool()
             .ok_or_else(|| bad("skeletal_only"))?;
-        let p = get("part")?;
-        let res = uint(p.get("res").ok_or_else(|| bad("part.res"))?, "part.res")?;
-        let modulus = uint(p.get("mod").ok_or_else(|| bad("part.mod"))?, "part.mod")?;
-        let part = Part::new(res, modulus).map_err(|_| bad("part"))?;
-        let digest = get("digest")?
+        let monoids = key("monoids")?.as_bool().ok_or_else(|| bad("monoids"))?;
+        let [res, modulus] = sub("part", ["res", "mod"])?;
+        let part =
+            Part::new(res, modulus).map_err(|e| BadSummary::contradicts("part", e.to_string()))?;
+        let digest = key("digest")?
             .as_str()
+            .filter(|d| d.len() == 16 && d.bytes().all(|b| b.is_ascii_hexdigit()))
             .and_then(|d| u64::from_str_radix(d, 16).ok())
             .ok_or_else(|| bad("digest"))?;
-        let sp = get("split")?;
-        let depth = uint(
-            sp.get("depth").ok_or_else(|| bad("split.depth"))?,
-            "split.depth",
-        )?;
-        let units = uint(
-            sp.get("units").ok_or_else(|| bad("split.units"))?,
-            "split.units",
-        )?;
-        Ok(PartSummary {
+        let [depth, units] = sub("split", ["depth", "units"])?;
+        let seconds = match key("seconds")?.view() {
+            JsonRef::Number(x) => x.as_f64(),
+            _ => None,
+        }
+        .ok_or_else(|| bad("seconds"))?;
+        if let Some(x) = root.get("verified") {
+            x.as_bool().ok_or_else(|| bad("verified"))?;
+        }
+        if let Some(x) = root.get("catcheck_version") {
+            x.as_str().ok_or_else(|| bad("catcheck_version"))?;
+        }
+        if let Some(x) = root.get("command") {
+            x.as_str()
+                .filter(|c| ["enumerate", "enumerate merge"].contains(c))
+                .ok_or_else(|| bad("command"))?;
+        }
+        if let Some(x) = root.get("merge_checked") {
+            let a = x.as_array().ok_or_else(|| bad("merge_checked"))?;
+            if a.iter().any(|c| c.as_str().is_none()) {
+                return Err(bad("merge_checked"));
+            }
+        }
+        let summary = PartSummary {
             options: Options {
                 arrows,
                 objects,
@@ -1006,35 +1129,304 @@ impl PartSummary {
             part,
             split: Split {
                 digest,
-                depth: depth as usize,
+                depth: usize::try_from(depth).map_err(|_| bad("split.depth"))?,
                 units,
             },
             stats: Stats {
                 by_objects: map("by_objects")?,
                 skeletal_by_objects: map("skeletal_by_objects")?,
-                shapes: uint(get("shapes")?, "shapes")?,
-                nodes: uint(get("nodes")?, "nodes")?,
+                shapes: uint(key("shapes")?, "shapes")?,
+                nodes: uint(key("nodes")?, "nodes")?,
             },
-            seconds: get("seconds")?.as_f64().ok_or_else(|| bad("seconds"))?,
-        })
+            seconds,
+        };
+        if monoids != (objects == Some(1)) {
+            return Err(BadSummary::contradicts(
+                "monoids",
+                format!("{monoids}, but objects is {objects:?}"),
+            ));
+        }
+        summary.check()?;
+        for (k, total, mut sum) in [
+            ("count", key("count")?, summary.stats.by_objects.values()),
+            (
+                "skeletal_count",
+                key("skeletal_count")?,
+                summary.stats.skeletal_by_objects.values(),
+            ),
+        ] {
+            let total = uint(total, k)?;
+            let sum = sum.try_fold(0u64, |a, &c| a.checked_add(c));
+            if sum != Some(total) {
+                let by = if k == "count" {
+                    "by_objects"
+                } else {
+                    "skeletal_by_objects"
+                };
+                return Err(BadSummary::contradicts(
+                    k,
+                    format!(
+                        "{total}, but the counts of {by} add up to {}",
+                        sum.map_or("more than 2^64 - 1".to_string(), |s| s.to_string())
+                    ),
+                ));
+            }
+        }
+        Ok(summary)
+    }
+
+    /// Checks what follows from the cell alone, without listing its shapes: at most
+    /// [`MAX_ARROWS`] arrows, at most as many objects as arrows; the same object numbers in
+    /// `by_objects` and `skeletal_by_objects`, each at most the number of arrows (and at least 1
+    /// when there are arrows), only `objects` itself when it is given; per object number the
+    /// skeletal count at most the count (equal with `skeletal_only`, for one object, where every
+    /// category is a monoid and skeletal, and for as many objects as arrows, where the one
+    /// category is discrete), and at most one category with as many objects as arrows; the
+    /// counts adding up within 64 bits; `seconds` finite and not negative; the split depth at
+    /// most the number of cells of a table, `arrows²`.
+    pub fn check(&self) -> Result<(), BadSummary> {
+        let (o, s) = (&self.options, &self.stats);
+        let n = o.arrows;
+        let no = |key: &str, why: String| Err(BadSummary::contradicts(key, why));
+        if n > MAX_ARROWS {
+            return no(
+                "arrows",
+                format!("{n}, but a cell has at most {MAX_ARROWS}"),
+            );
+        }
+        if let Some(k) = o.objects.filter(|&k| k > n) {
+            return no(
+                "objects",
+                format!("{k}, but a category with {n} arrows has at most {n} objects"),
+            );
+        }
+        if !s.by_objects.keys().eq(s.skeletal_by_objects.keys()) {
+            return no(
+                "skeletal_by_objects",
+                "its object numbers are not those of by_objects".to_string(),
+            );
+        }
+        for (&k, &c) in &s.by_objects {
+            let sk = s.skeletal_by_objects[&k];
+            let at = format!("by_objects.{k}");
+            if k > n || (k == 0 && n > 0) || o.objects.is_some_and(|x| x != k) {
+                return no(
+                    &at,
+                    format!(
+                        "a count for {k} objects in the cell of {n} arrows and {} objects",
+                        o.objects
+                            .map_or("any number of".to_string(), |x| x.to_string())
+                    ),
+                );
+            }
+            let equal = o.skeletal || k == 1 || k == n;
+            if sk > c || (equal && sk != c) {
+                let why = if o.skeletal {
+                    "with skeletal_only the counts are of skeletal categories"
+                } else if k == 1 {
+                    "every category with one object is skeletal"
+                } else if k == n {
+                    "the category with as many objects as arrows is discrete, and skeletal"
+                } else {
+                    "the skeletal categories are among the categories"
+                };
+                return no(
+                    &format!("skeletal_by_objects.{k}"),
+                    format!("{sk} skeletal of {c} categories, but {why}"),
+                );
+            }
+            if k == n && c > 1 {
+                return no(
+                    &at,
+                    format!("{c}, but there is one category with {n} arrows and {n} objects"),
+                );
+            }
+        }
+        for (k, m) in [
+            ("count", &s.by_objects),
+            ("skeletal_count", &s.skeletal_by_objects),
+        ] {
+            if m.values()
+                .try_fold(0u64, |a, &c| a.checked_add(c))
+                .is_none()
+            {
+                return no(k, "the counts add up to more than 2^64 - 1".to_string());
+            }
+        }
+        if !(self.seconds.is_finite() && self.seconds >= 0.0) {
+            return no("seconds", format!("{}, not a duration", self.seconds));
+        }
+        if self.split.depth > n * n {
+            return no(
+                "split.depth",
+                format!(
+                    "{}, but a table of {n} arrows has {} cells",
+                    self.split.depth,
+                    n * n
+                ),
+            );
+        }
+        Ok(())
     }
 }
 
-/// A part summary with a key missing or of the wrong type.
+/// The most bytes of a part's JSON document besides white space ([`PartSummary::read`]): 1 MiB,
+/// a thousand times those of a part.
+pub const MAX_PART_BYTES: usize = 1 << 20;
+
+/// `text` without the JSON white space outside its strings (which does not change what a JSON
+/// document means), or `None` when more than [`MAX_PART_BYTES`] bytes are left; the deadline
+/// of `limits` is looked at every 1 MiB.
+fn compact(text: &str, limits: &ReadLimits) -> Result<Option<String>, PartFileError> {
+    let mut out: Vec<u8> = Vec::new();
+    let (mut in_string, mut escaped) = (false, false);
+    for chunk in text.as_bytes().chunks(1 << 20) {
+        if limits.expired() {
+            return Err(PartFileError::Stopped);
+        }
+        for &b in chunk {
+            if in_string {
+                if escaped {
+                    escaped = false;
+                } else if b == b'\\' {
+                    escaped = true;
+                } else if b == b'"' {
+                    in_string = false;
+                }
+            } else if matches!(b, b' ' | b'\t' | b'\n' | b'\r') {
+                continue;
+            } else if b == b'"' {
+                in_string = true;
+            }
+            if out.len() == MAX_PART_BYTES {
+                return Ok(None);
+            }
+            out.push(b);
+        }
+    }
+    // Only ASCII bytes were dropped, so the rest is still UTF-8.
+    Ok(String::from_utf8(out).ok())
+}
+
+/// The last line of `text`, as `str::lines` gives it (a final line ending is not a line).
+fn last_line(text: &str) -> &str {
+    let t = text.strip_suffix('\n').unwrap_or(text);
+    let t = t
+        .strip_suffix('\r')
+        .filter(|_| t.len() < text.len())
+        .unwrap_or(t);
+    let line = t.rsplit('\n').next().unwrap_or("");
+    line.strip_suffix('\r').unwrap_or(line)
+}
+
+/// The keys a part's document may have: those of [`PartSummary::to_json`], and `verified`,
+/// `catcheck_version`, `command` of the program's output and `merge_checked` of a merge's.
+pub const PART_KEYS: &[&str] = &[
+    "arrows",
+    "objects",
+    "skeletal_only",
+    "monoids",
+    "count",
+    "by_objects",
+    "skeletal_count",
+    "skeletal_by_objects",
+    "shapes",
+    "nodes",
+    "seconds",
+    "part",
+    "digest",
+    "split",
+    "verified",
+    "catcheck_version",
+    "command",
+    "merge_checked",
+];
+
+/// Why [`PartSummary::read`] did not read a part file.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum PartFileError {
+    /// No JSON document: neither the text nor its last line is JSON.
+    NotJson,
+    /// The JSON reader refused the document (a duplicate key, a document too large).
+    Json(crate::theory::TheoryError),
+    /// The deadline of the read passed, or its stop flag was set.
+    Stopped,
+    /// Neither the text nor its last line has at most [`MAX_PART_BYTES`] bytes besides white
+    /// space.
+    TooLarge,
+    /// The document is not a part, or a part that contradicts itself.
+    Bad(BadSummary),
+}
+
+impl PartFileError {
+    fn of_json(e: crate::theory::TheoryError) -> PartFileError {
+        match e.kind {
+            crate::theory::ErrorKind::Syntax => PartFileError::NotJson,
+            _ => PartFileError::Json(e),
+        }
+    }
+}
+
+impl fmt::Display for PartFileError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            PartFileError::NotJson => write!(f, "not the --json output of a part"),
+            PartFileError::Json(e) => write!(f, "{e}"),
+            PartFileError::Stopped => write!(f, "the read was stopped"),
+            PartFileError::TooLarge => write!(
+                f,
+                "not the --json output of a part (a part's JSON has at most {MAX_PART_BYTES} \
+                bytes besides white space)"
+            ),
+            PartFileError::Bad(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for PartFileError {}
+
+/// A part summary with a key missing or of the wrong type, or whose values contradict one
+/// another or the cell.
 #[derive(Debug, Clone, PartialEq, Eq)]
 #[non_exhaustive]
 pub struct BadSummary {
     /// The key.
     pub key: String,
+    /// For a key that is present and well formed: how its value contradicts the others.
+    pub contradiction: Option<String>,
+}
+
+impl BadSummary {
+    fn malformed(key: &str) -> BadSummary {
+        BadSummary {
+            key: key.to_string(),
+            contradiction: None,
+        }
+    }
+
+    fn contradicts(key: &str, why: String) -> BadSummary {
+        BadSummary {
+            key: key.to_string(),
+            contradiction: Some(why),
+        }
+    }
 }
 
 impl fmt::Display for BadSummary {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(
-            f,
-            "not the JSON of a part of `catcheck enumerate` (key {:?} missing or malformed)",
-            self.key
-        )
+        match &self.contradiction {
+            None => write!(
+                f,
+                "not the JSON of a part of `catcheck enumerate` (key {:?} missing or malformed)",
+                self.key
+            ),
+            Some(why) => write!(
+                f,
+                "not a consistent part of `catcheck enumerate`: {}: {why}",
+                self.key
+            ),
+        }
     }
 }
 
@@ -1071,6 +1463,24 @@ pub enum MergeError {
         /// The first file, the reference.
         first: String,
     },
+    /// A part whose values contradict themselves or the cell ([`PartSummary::check`]), or the
+    /// shape list of the cell as this catcheck lists it.
+    Inconsistent {
+        /// The file.
+        file: String,
+        /// Its part.
+        part: Part,
+        /// What is wrong.
+        what: String,
+    },
+    /// The parts together contradict the cell (a sum beyond 64 bits, a count the whole cell
+    /// cannot have).
+    Whole {
+        /// What is wrong.
+        what: String,
+    },
+    /// The budget ran out while the cell's shapes were listed to check the parts against.
+    OutOfBudget,
 }
 
 impl fmt::Display for MergeError {
@@ -1093,6 +1503,14 @@ impl fmt::Display for MergeError {
                 f,
                 "merge: {file}: part {part} does not match {first}: different {what}"
             ),
+            MergeError::Inconsistent { file, part, what } => {
+                write!(f, "merge: {file}: part {part}: {what}")
+            }
+            MergeError::Whole { what } => write!(f, "merge: the parts together: {what}"),
+            MergeError::OutOfBudget => write!(
+                f,
+                "merge: the budget ran out while listing the shapes of the cell"
+            ),
         }
     }
 }
@@ -1108,15 +1526,58 @@ fn cell_name(o: &Options) -> String {
     )
 }
 
-/// Sums the parts `0/MOD .. MOD-1/MOD` of one cell (each with the name of its file) into the
-/// summary of the whole cell (part `0/1`; `seconds` is the sum over the parts). Refuses a
-/// missing or duplicated part, and a part of another cell, modulus, digest or split.
+/// What [`merge_within`] checked, in words, in order (`catcheck enumerate merge` prints them,
+/// and its `--json` has them as `merge_checked`). The merge re-checks no category: each part
+/// says its categories were checked by the kernel when they were generated.
+pub const MERGE_CHECKS: [&str; 8] = [
+    "each part's keys and their types",
+    "each part's count and skeletal_count are the sums of its by_objects and skeletal_by_objects",
+    "each part's counts per object number are within what the cell allows (object numbers at \
+    most the arrows and only the cell's; skeletal at most all, equal for one object, for as many \
+    objects as arrows and with skeletal_only; at most one discrete category)",
+    "every part has the cell, MOD, digest and split of the first",
+    "the digest is that of the cell's shape list as this catcheck lists it",
+    "each part's shapes are the shapes it owns and its object numbers those of the cell's shapes",
+    "the parts are 0/MOD .. MOD-1/MOD, each once",
+    "the sums fit 64 bits, and the whole cell has its one discrete category",
+];
+
+/// The result of [`merge_within`].
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub struct Merged {
+    /// The summary of the whole cell (part `0/1`; `seconds` the sum over the parts).
+    pub summary: PartSummary,
+    /// What was checked ([`MERGE_CHECKS`]).
+    pub checked: &'static [&'static str],
+}
+
+/// [`merge_within`] without limits: the summary of the whole cell.
 pub fn merge(parts: &[(String, PartSummary)]) -> Result<PartSummary, MergeError> {
+    merge_within(parts, &Budget::unlimited()).map(|m| m.summary)
+}
+
+/// Sums the parts `0/MOD .. MOD-1/MOD` of one cell (each with the name of its file) into the
+/// summary of the whole cell (part `0/1`; `seconds` is the sum over the parts), after the checks
+/// of [`MERGE_CHECKS`]: each part against itself and the cell ([`PartSummary::check`]), the parts
+/// against the first (cell, `MOD`, digest, split), the digest against the cell's shape list as
+/// this catcheck lists it (within `budget`: [`MergeError::OutOfBudget`] when it runs out), each
+/// part's shapes against those it owns, the parts complete and without repeats, the sums within
+/// 64 bits and the one discrete category of the cell. The counts of categories cannot be
+/// checked without enumerating them: the merge trusts each part for those within these bounds.
+pub fn merge_within(
+    parts: &[(String, PartSummary)],
+    budget: &Budget,
+) -> Result<Merged, MergeError> {
     let (first, p0) = parts.first().ok_or(MergeError::Empty)?;
     let mut seen: BTreeMap<u64, &str> = BTreeMap::new();
-    let mut stats = Stats::default();
-    let mut seconds = 0.0;
     for (file, p) in parts {
+        let inconsistent = |what: String| MergeError::Inconsistent {
+            file: file.clone(),
+            part: p.part,
+            what,
+        };
+        p.check().map_err(|e| inconsistent(e.to_string()))?;
         let mismatch = |what: String| MergeError::Mismatch {
             file: file.clone(),
             part: p.part,
@@ -1159,26 +1620,98 @@ pub fn merge(parts: &[(String, PartSummary)]) -> Result<PartSummary, MergeError>
                 file: file.clone(),
             });
         }
-        for (&k, &c) in &p.stats.by_objects {
-            *stats.by_objects.entry(k).or_default() += c;
-        }
-        for (&k, &c) in &p.stats.skeletal_by_objects {
-            *stats.skeletal_by_objects.entry(k).or_default() += c;
-        }
-        stats.shapes += p.stats.shapes;
-        stats.nodes += p.stats.nodes;
-        seconds += p.seconds;
     }
     if let Some(res) = (0..p0.part.modulus).find(|r| !seen.contains_key(r)) {
         return Err(MergeError::Missing {
             part: Part::new(res, p0.part.modulus).expect("res < mod"),
         });
     }
-    Ok(PartSummary {
-        options: p0.options.clone(),
+    // The cell's shapes as this catcheck lists them: the digest, each part's shapes and object
+    // numbers.
+    let opts = &p0.options;
+    let shs = cell_shapes_until(opts, budget).ok_or(MergeError::OutOfBudget)?;
+    let digest = shape_digest(opts, &shs);
+    let ks: std::collections::BTreeSet<usize> = shs.iter().map(|s| s.k).collect();
+    let n_shapes = shs.len() as u64;
+    let mut stats = Stats::default();
+    let mut seconds = 0.0;
+    let overflow = |what: &str| MergeError::Whole {
+        what: format!("the sum of the {what} is more than 2^64 - 1"),
+    };
+    for (file, p) in parts {
+        let inconsistent = |what: String| MergeError::Inconsistent {
+            file: file.clone(),
+            part: p.part,
+            what,
+        };
+        if p.split.digest != digest {
+            return Err(inconsistent(format!(
+                "digest {}, but this catcheck's shape list of the {} has digest {:016x} (a part \
+                of another version?)",
+                p.split.digest_hex(),
+                cell_name(opts),
+                digest
+            )));
+        }
+        let (res, m) = (p.part.res, p.part.modulus);
+        let owned = if res < n_shapes {
+            (n_shapes - 1 - res) / m + 1
+        } else {
+            0
+        };
+        if p.stats.shapes != owned {
+            return Err(inconsistent(format!(
+                "{} shapes, but the part owns {owned} of the cell's {n_shapes}",
+                p.stats.shapes
+            )));
+        }
+        if !p.stats.by_objects.keys().eq(ks.iter()) {
+            return Err(inconsistent(format!(
+                "counts for the object numbers {:?}, but the cell's shapes have {:?}",
+                p.stats.by_objects.keys().collect::<Vec<_>>(),
+                ks
+            )));
+        }
+        for (&k, &c) in &p.stats.by_objects {
+            let e = stats.by_objects.entry(k).or_default();
+            *e = e.checked_add(c).ok_or_else(|| overflow("counts"))?;
+        }
+        for (&k, &c) in &p.stats.skeletal_by_objects {
+            let e = stats.skeletal_by_objects.entry(k).or_default();
+            *e = e
+                .checked_add(c)
+                .ok_or_else(|| overflow("skeletal counts"))?;
+        }
+        stats.shapes += p.stats.shapes;
+        stats.nodes = stats
+            .nodes
+            .checked_add(p.stats.nodes)
+            .ok_or_else(|| overflow("search nodes"))?;
+        seconds += p.seconds;
+    }
+    let whole = PartSummary {
+        options: opts.clone(),
         part: Part::WHOLE,
         split: p0.split,
         stats,
         seconds,
+    };
+    whole.check().map_err(|e| MergeError::Whole {
+        what: e.to_string(),
+    })?;
+    let n = opts.arrows;
+    if let Some(&c) = whole.stats.by_objects.get(&n) {
+        if c != 1 {
+            return Err(MergeError::Whole {
+                what: format!(
+                    "{c} categories with {n} arrows and {n} objects, but there is one (the \
+                    discrete category)"
+                ),
+            });
+        }
+    }
+    Ok(Merged {
+        summary: whole,
+        checked: &MERGE_CHECKS,
     })
 }
