@@ -608,14 +608,16 @@ impl Workers<'_> {
             }
             let (_, filler) = cache.as_mut().expect("just set");
             // The node limit: what the units started so far have not used.
-            let used = self.plan_nodes + self.unit_nodes.load(Ordering::Relaxed);
+            let used = self
+                .plan_nodes
+                .saturating_add(self.unit_nodes.load(Ordering::Relaxed));
             let mut b = budget.clone();
             if let Some(m) = budget.max_nodes {
                 if used >= m {
                     stop(i, &tx);
                     break;
                 }
-                b.max_nodes = Some(filler.nodes + (m - used));
+                b.max_nodes = Some(filler.nodes.saturating_add(m - used));
             }
             filler.set_budget(b);
             let lay = &self.layouts[unit.shape];
