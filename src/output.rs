@@ -134,6 +134,94 @@ pub fn write_whole(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
     f.commit()
 }
 
+/// How a streamed write ([`write_streamed`]) did not end with the file written.
+#[derive(Debug)]
+#[non_exhaustive]
+pub enum StreamError {
+    /// The stop check said stop (a deadline, a memory limit, an interrupt): nothing was left
+    /// behind.
+    Stopped,
+    /// The write failed (the temporary is removed, the target untouched).
+    Io(std::io::Error),
+}
+
+impl std::fmt::Display for StreamError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StreamError::Stopped => f.write_str("stopped while writing"),
+            StreamError::Io(e) => write!(f, "{e}"),
+        }
+    }
+}
+
+impl std::error::Error for StreamError {}
+
+/// A streamed write looks at its stop check every this many bytes.
+pub const STREAM_CHECK_EVERY: usize = 1 << 16;
+
+/// The writer [`write_streamed`] hands its writing function: writes through to the file and
+/// fails (an error of kind [`std::io::ErrorKind::Other`]) once the stop check says stop,
+/// looked at every [`STREAM_CHECK_EVERY`] bytes.
+struct Checked<'a, W: Write> {
+    out: W,
+    stop: &'a dyn Fn() -> bool,
+    since: usize,
+    stopped: bool,
+}
+
+impl<W: Write> Write for Checked<'_, W> {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        if self.stopped {
+            return Err(std::io::Error::other("stopped"));
+        }
+        self.since += buf.len();
+        if self.since >= STREAM_CHECK_EVERY {
+            self.since = 0;
+            if (self.stop)() {
+                self.stopped = true;
+                return Err(std::io::Error::other("stopped"));
+            }
+        }
+        self.out.write(buf)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.out.flush()
+    }
+}
+
+/// Writes `target` whole or not at all, as it is made: `write` writes into an [`AtomicFile`]
+/// (buffered) instead of building the whole text in memory first, and the write stops
+/// ([`StreamError::Stopped`], no file left, the target untouched) once `stop` says so; `stop`
+/// is looked at before the file is created, every [`STREAM_CHECK_EVERY`] bytes, and before
+/// the commit.
+pub fn write_streamed(
+    target: &Path,
+    stop: &dyn Fn() -> bool,
+    write: impl FnOnce(&mut dyn Write) -> std::io::Result<()>,
+) -> Result<(), StreamError> {
+    if stop() {
+        return Err(StreamError::Stopped);
+    }
+    let f = AtomicFile::create(target).map_err(StreamError::Io)?;
+    let mut w = Checked {
+        out: f,
+        stop,
+        since: 0,
+        stopped: false,
+    };
+    let done = write(&mut w);
+    let Checked { out, stopped, .. } = w;
+    if stopped {
+        return Err(StreamError::Stopped);
+    }
+    done.map_err(StreamError::Io)?;
+    if stop() {
+        return Err(StreamError::Stopped);
+    }
+    out.commit().map_err(StreamError::Io)
+}
+
 /// A set of files written into one folder that are all there or none: each file is whole or
 /// absent by itself ([`write_whole`]), and when one write fails the files this set already
 /// wrote are removed too (a figure, or a table and its charts, is never left in part).
@@ -255,6 +343,25 @@ mod tests {
         let e = AtomicFile::create(&d.join("no/such/x")).unwrap_err();
         assert_eq!(e.kind(), std::io::ErrorKind::NotFound);
         assert!(names(&d).is_empty());
+        let _ = std::fs::remove_dir_all(&d);
+    }
+
+    #[test]
+    fn a_stopped_stream_leaves_no_file_and_a_whole_one_is_committed() {
+        let d = dir("stream");
+        let t = d.join("s.json");
+        let big = vec![b'x'; 4 * STREAM_CHECK_EVERY];
+        let calls = std::cell::Cell::new(0);
+        let stop = || {
+            calls.set(calls.get() + 1);
+            calls.get() > 2
+        };
+        let r = write_streamed(&t, &stop, |w| w.write_all(&big));
+        assert!(matches!(r, Err(StreamError::Stopped)), "{r:?}");
+        assert!(names(&d).is_empty(), "{:?}", names(&d));
+        write_streamed(&t, &|| false, |w| w.write_all(&big)).unwrap();
+        assert_eq!(std::fs::read(&t).unwrap().len(), big.len());
+        assert_eq!(names(&d), ["s.json"]);
         let _ = std::fs::remove_dir_all(&d);
     }
 

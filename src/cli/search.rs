@@ -19,17 +19,17 @@ use super::watch::Watch;
 use super::{CliError, EXIT_FAILS, EXIT_HOLDS, EXIT_UNDECIDED, EXIT_USAGE};
 use catcheck::core::thin_functor::MonotoneMap;
 use catcheck::core::{
-    AnyCategory, ArrowId, Category, Checked, EquivalenceWitness, FiniteCategory, Functor,
+    ArrowId, Category, CategoryRef, Checked, EquivalenceWitness, FiniteCategory, Functor,
     NaturalTransformation, ObjId, Preorder,
 };
 use catcheck::progress::Bar;
 use catcheck::search::candidate::CandidateError;
 use catcheck::search::certificate::{
-    certificate, verify_owned_until as verify_cert, CertError, Claim, Witness,
+    verify_owned_until as verify_cert, write_certificate, CertError, Claim, Witness,
 };
 use catcheck::search::emit::{
-    functor_map, names, thin_names, CategoryEntry, Entry, FunctorEntry, NamedFunctor as NamedMap,
-    TheoryFile, ThinEntry,
+    functor_map, names, thin_names, write_category_entry, write_functor_entry, write_theory_file,
+    write_thin_entry, EntryNames, NamedFunctor as NamedMap,
 };
 use catcheck::search::equivalence::{compare, AnyEquivalence, CandidateMap, Comparison};
 use catcheck::search::find::{find_functors, FindMode, FindPair, Found, FoundMap, FunctorsFound};
@@ -54,10 +54,43 @@ fn internal(e: impl std::fmt::Display) -> CliError {
     CliError(e.to_string())
 }
 
-fn write_json(path: &Path, v: &impl Serialize) -> Result<(), CliError> {
-    let text = serde_json::to_string(v).map_err(internal)?;
-    catcheck::output::write_whole(path, (text + "\n").as_bytes())
-        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+/// Writes `path` whole, as it is made (`write`, then a newline), on the clock of `bud`
+/// ([`catcheck::output::write_streamed`]): stopped by a limit, no file is left and the command
+/// is undecided, naming the limit.
+fn write_on_clock(
+    path: &Path,
+    bud: &Budget,
+    what: &str,
+    write: impl FnOnce(&mut dyn std::io::Write) -> std::io::Result<()>,
+) -> Result<(), Stop> {
+    use catcheck::output::{write_streamed, StreamError};
+    let done = write_streamed(path, &|| bud.expired(), |w| {
+        write(w)?;
+        w.write_all(b"\n")
+    });
+    match done {
+        Ok(()) => Ok(()),
+        Err(StreamError::Stopped) => Err(Stop::Undecided(
+            bud.name_limit(&format!(
+                "stopped while writing {what} {} (not written)",
+                path.display()
+            )),
+            "writing",
+        )),
+        Err(e) => Err(CliError(format!("{}: cannot write: {e}", path.display())).into()),
+    }
+}
+
+/// Undecided when a limit of `bud` has run out (read now): before and between the phases of
+/// the answer that grow with the input (naming a witness, building its document).
+fn on_clock(bud: &Budget, what: &str) -> Result<(), Stop> {
+    if bud.expired() {
+        return Err(Stop::Undecided(
+            bud.name_limit(&format!("stopped while {what}")),
+            "writing",
+        ));
+    }
+    Ok(())
 }
 
 fn obj_names(c: &Checked) -> Vec<String> {
@@ -65,11 +98,6 @@ fn obj_names(c: &Checked) -> Vec<String> {
         Checked::Explicit(c) => names(c).0,
         Checked::Thin(p) => thin_names(p),
     }
-}
-
-/// The certificate writer's view of a checked category.
-fn any(c: &Checked) -> AnyCategory {
-    c.view().to_owned()
 }
 
 fn functor_json(src: &FiniteCategory, dst: &FiniteCategory, f: &Functor) -> NamedMap {
@@ -324,7 +352,9 @@ fn functors_run(a: &FunctorsArgs) -> Result<i32, Stop> {
     watch.finish();
     let found = search_functors(a, mode, &side, &fixes, section, &bud)?;
     if let (Some(path), Some(f)) = (&a.certificate, &found.first) {
-        write_json(path, &functor_certificate(&side, f))?;
+        write_on_clock(path, &bud, "the certificate", |w| {
+            write_functor_certificate(w, &side, f)
+        })?;
     }
     let what = format!("{} → {}", src.label, dst.label);
     if a.json {
@@ -485,20 +515,26 @@ fn search_functors(
     }
 }
 
-/// The certificate of a functor found.
-fn functor_certificate(side: &Side, f: &FoundMap) -> Value {
+/// Writes the certificate of a functor found.
+fn write_functor_certificate(
+    w: &mut dyn std::io::Write,
+    side: &Side,
+    f: &FoundMap,
+) -> std::io::Result<()> {
     match (side, f) {
-        (Side::Explicit(c, d), FoundMap::Explicit(f)) => certificate(
-            &AnyCategory::Explicit(c.table().clone()),
-            &AnyCategory::Explicit(d.table().clone()),
+        (Side::Explicit(c, d), FoundMap::Explicit(f)) => write_certificate(
+            w,
+            CategoryRef::Explicit(c.table()),
+            CategoryRef::Explicit(d.table()),
             &Witness::Functor(f),
         ),
-        (Side::Thin(p, q), FoundMap::Thin(f)) => certificate(
-            &AnyCategory::Thin(p.clone()),
-            &AnyCategory::Thin(q.clone()),
+        (Side::Thin(p, q), FoundMap::Thin(f)) => write_certificate(
+            w,
+            CategoryRef::Thin(p),
+            CategoryRef::Thin(q),
             &Witness::Monotone(f),
         ),
-        _ => Value::Null,
+        _ => w.write_all(b"null"),
     }
 }
 
@@ -660,10 +696,13 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     super::watch::stage("search");
     let mut ans = any_isomorphism(&l.category, &r.category, &bud).map_err(internal)?;
     ans.decision = limit_named(ans.decision, &bud);
-    watch.finish();
     if let (Decision::Yes(w), Some(path)) = (&ans.decision, &a.certificate) {
-        write_json(path, &iso_certificate(&l.category, &r.category, w)?)?;
+        write_iso_certificate(path, &bud, &l.category, &r.category, w)?;
     }
+    if matches!(ans.decision, Decision::Yes(_)) {
+        on_clock(&bud, "writing the isomorphism")?;
+    }
+    watch.finish();
     if a.json {
         let mut out = json!({
             "command": "iso",
@@ -675,6 +714,7 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
         });
         if let Decision::Yes(w) = &ans.decision {
             out["witness"] = iso_witness_json(&l.category, &r.category, w, true);
+            on_clock(&bud, "writing the isomorphism")?;
         }
         super::print_json("iso", &out)?;
     } else {
@@ -685,7 +725,7 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
                     l.label,
                     r.label
                 )?;
-                show_forward(&l.category, &r.category, w)?;
+                show_forward(&l.category, &r.category, w, &bud)?;
             }
             Decision::No(why) => outln!("not isomorphic: {why}")?,
             Decision::Undecided(why) => outln!("undecided: {why}")?,
@@ -694,14 +734,24 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     Ok(exit_of(&ans.decision))
 }
 
-/// Prints the forward functor of an isomorphism `a → b`.
-fn show_forward(a: &Checked, b: &Checked, w: &AnyIso) -> Result<(), CliError> {
+/// Prints the forward functor of an isomorphism `a → b` (undecided when the clock of `bud`
+/// runs out while its names are made).
+fn show_forward(a: &Checked, b: &Checked, w: &AnyIso, bud: &Budget) -> Result<(), Stop> {
+    let what = "naming the isomorphism";
     match (w, a, b) {
         (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
-            show_functor(c, d, &w.forward)
+            let s = Names::of(c);
+            on_clock(bud, what)?;
+            let t = Names::of(d);
+            on_clock(bud, what)?;
+            Ok(show_explicit(&s, &t, &w.forward)?)
         }
         (AnyIso::Thin(f, _), _, _) => match (thin_view(a), thin_view(b)) {
-            (Some(p), Some(q)) => show_thin(&p, &q, f),
+            (Some(p), Some(q)) => {
+                let (s, t) = (Names::thin(&p), Names::thin(&q));
+                on_clock(bud, what)?;
+                Ok(show_monotone(&s, &t, f)?)
+            }
             _ => Ok(()),
         },
         _ => Ok(()),
@@ -719,18 +769,31 @@ fn thin_pair(a: &Checked, b: &Checked) -> Result<(Preorder, Preorder), CliError>
     }
 }
 
-fn iso_certificate(a: &Checked, b: &Checked, w: &AnyIso) -> Result<Value, CliError> {
-    Ok(match w {
-        AnyIso::Explicit(w) => certificate(&any(a), &any(b), &Witness::Iso(w)),
+/// Writes the certificate of the isomorphism `w: a ≅ b` to `path`, streamed on the clock.
+fn write_iso_certificate(
+    path: &Path,
+    bud: &Budget,
+    a: &Checked,
+    b: &Checked,
+    w: &AnyIso,
+) -> Result<(), Stop> {
+    match w {
+        AnyIso::Explicit(w) => write_on_clock(path, bud, "the certificate", |out| {
+            write_certificate(out, a.view(), b.view(), &Witness::Iso(w))
+        }),
         AnyIso::Thin(f, g) => {
             let (p, q) = thin_pair(a, b)?;
-            certificate(
-                &AnyCategory::Thin(p),
-                &AnyCategory::Thin(q),
-                &Witness::Thin(Claim::Isomorphism, f, g),
-            )
+            on_clock(bud, "writing the certificate")?;
+            write_on_clock(path, bud, "the certificate", |out| {
+                write_certificate(
+                    out,
+                    CategoryRef::Thin(&p),
+                    CategoryRef::Thin(&q),
+                    &Witness::Thin(Claim::Isomorphism, f, g),
+                )
+            })
         }
-    })
+    }
 }
 
 // ---------------------------------------------------------------- skeleton
@@ -835,21 +898,22 @@ fn skeleton_run(a: &SkeletonArgs, budget: &Budget) -> Result<i32, Stop> {
             SkeletonOf::Thin(p, s, r, i)
         }
     };
-    // The emitted file and the certificate are built only when asked for: for 300,000
-    // objects they took seconds.
-    let emitted = a.emit.as_ref().map(|p| (p, skeleton_file(&c.label, &s)));
-    let cert = a
-        .certificate
-        .as_ref()
-        .map(|p| (p, skeleton_certificate(&c.category, &s)));
-    watch.finish();
-    if let Some((path, emitted)) = &emitted {
-        write_json(path, emitted)?;
+    // The emitted file and the certificate are written as they are made, on the clock: for
+    // 1,000,000 objects building them whole took seconds and gigabytes.
+    on_clock(budget, "writing the skeleton")?;
+    if let Some(path) = &a.emit {
+        write_on_clock(path, budget, "the skeleton", |w| {
+            write_skeleton_file(w, &c.label, &s)
+        })?;
     }
-    if let Some((path, cert)) = &cert {
-        write_json(path, cert)?;
+    if let Some(path) = &a.certificate {
+        write_on_clock(path, budget, "the certificate", |w| {
+            write_skeleton_certificate(w, &c.category, &s)
+        })?;
     }
     let names = obj_names(&c.category);
+    on_clock(budget, "naming the skeleton")?;
+    watch.finish();
     if a.json {
         print_skeleton_json(&c, &s, &names)?;
     } else {
@@ -858,49 +922,68 @@ fn skeleton_run(a: &SkeletonArgs, budget: &Budget) -> Result<i32, Stop> {
     Ok(EXIT_HOLDS)
 }
 
-/// The `--emit` file of a skeleton.
-fn skeleton_file(label: &str, s: &SkeletonOf) -> TheoryFile {
+/// Writes the `--emit` file of a skeleton (the bytes of its [`TheoryFile`], streamed).
+fn write_skeleton_file(
+    out: &mut dyn std::io::Write,
+    label: &str,
+    s: &SkeletonOf,
+) -> std::io::Result<()> {
     match s {
         SkeletonOf::Explicit(cat, s) => {
             let (w, sk) = (&s.witness, &s.category);
-            TheoryFile::new(
+            let (cn, sn) = (EntryNames::of(cat), EntryNames::of(sk));
+            write_theory_file(
+                out,
                 &format!("the skeleton of {label}, with its retraction and inclusion"),
-                vec![
-                    Entry::Category(CategoryEntry::new("C", cat)),
-                    Entry::Category(CategoryEntry::new("skeleton", sk)),
-                    Entry::Functor(FunctorEntry::new(
-                        "retraction",
-                        ("C", cat),
-                        ("skeleton", sk),
-                        &w.forward,
-                    )),
-                    Entry::Functor(FunctorEntry::new(
-                        "inclusion",
-                        ("skeleton", sk),
-                        ("C", cat),
-                        &w.backward,
-                    )),
+                &mut [
+                    &mut |o| write_category_entry(o, "C", cat, &cn),
+                    &mut |o| write_category_entry(o, "skeleton", sk, &sn),
+                    &mut |o| {
+                        write_functor_entry(
+                            o,
+                            "retraction",
+                            ("C", &cn),
+                            ("skeleton", &sn),
+                            &w.forward,
+                        )
+                    },
+                    &mut |o| {
+                        write_functor_entry(
+                            o,
+                            "inclusion",
+                            ("skeleton", &sn),
+                            ("C", &cn),
+                            &w.backward,
+                        )
+                    },
                 ],
             )
         }
-        SkeletonOf::Thin(_, s, ..) => TheoryFile::new(
+        SkeletonOf::Thin(_, s, ..) => write_theory_file(
+            out,
             &format!("the skeleton of {label} (its poset of strongly connected components)"),
-            vec![Entry::Thin(ThinEntry::new("skeleton", s))],
+            &mut [&mut |o| write_thin_entry(o, "skeleton", s, &EntryNames::thin(s))],
         ),
     }
 }
 
-/// The `--certificate` of a skeleton: the equivalence `c ≃ skeleton`.
-fn skeleton_certificate(c: &Checked, s: &SkeletonOf) -> Value {
+/// Writes the `--certificate` of a skeleton: the equivalence `c ≃ skeleton`.
+fn write_skeleton_certificate(
+    out: &mut dyn std::io::Write,
+    c: &Checked,
+    s: &SkeletonOf,
+) -> std::io::Result<()> {
     match s {
-        SkeletonOf::Explicit(_, s) => certificate(
-            &any(c),
-            &AnyCategory::Explicit(s.category.table().clone()),
+        SkeletonOf::Explicit(_, s) => write_certificate(
+            out,
+            c.view(),
+            CategoryRef::Explicit(s.category.table()),
             &Witness::Equivalence(&s.witness),
         ),
-        SkeletonOf::Thin(_, s, r, i) => certificate(
-            &any(c),
-            &AnyCategory::Thin(s.clone()),
+        SkeletonOf::Thin(_, s, r, i) => write_certificate(
+            out,
+            c.view(),
+            CategoryRef::Thin(s),
             &Witness::Thin(Claim::Equivalence, r, i),
         ),
     }
@@ -1077,13 +1160,17 @@ fn equivalence_run(a: &EquivalenceArgs) -> Result<i32, Stop> {
     let mut cmp = compare(&l.category, &r.category, cand, &bud).map_err(internal)?;
     cmp.equivalence.decision = limit_named(cmp.equivalence.decision, &bud);
     cmp.isomorphism = limit_named(cmp.isomorphism, &bud);
-    watch.finish();
     if let Decision::Yes(w) = &cmp.equivalence.decision {
         let thin = witness_kinds(w, &l.category, &r.category)?;
         if let Some(path) = &a.certificate {
-            write_json(path, &equivalence_certificate(&l, &r, w, thin.as_ref()))?;
+            on_clock(&bud, "writing the certificate")?;
+            write_on_clock(path, &bud, "the certificate", |out| {
+                write_equivalence_certificate(out, &l, &r, w, thin.as_ref())
+            })?;
         }
+        on_clock(&bud, "writing the equivalence")?;
     }
+    watch.finish();
     let name = name.filter(|_| cmp.candidate.is_some());
     if a.json {
         print_equivalence_json(&l, &r, &cmp, name)?;
@@ -1109,25 +1196,29 @@ fn witness_kinds(
     }
 }
 
-/// The certificate of an equivalence `l ≃ r` (`thin`: the preorders of a thin witness).
-fn equivalence_certificate(
+/// Writes the certificate of an equivalence `l ≃ r` (`thin`: the preorders of a thin
+/// witness).
+fn write_equivalence_certificate(
+    out: &mut dyn std::io::Write,
     l: &Loaded,
     r: &Loaded,
     w: &AnyEquivalence,
     thin: Option<&(Preorder, Preorder)>,
-) -> Value {
+) -> std::io::Result<()> {
     match (w, thin) {
-        (AnyEquivalence::Thin(f, g), Some((p, q))) => certificate(
-            &AnyCategory::Thin(p.clone()),
-            &AnyCategory::Thin(q.clone()),
+        (AnyEquivalence::Thin(f, g), Some((p, q))) => write_certificate(
+            out,
+            CategoryRef::Thin(p),
+            CategoryRef::Thin(q),
             &Witness::Thin(Claim::Equivalence, f, g),
         ),
-        (AnyEquivalence::Explicit(w), _) => certificate(
-            &any(&l.category),
-            &any(&r.category),
+        (AnyEquivalence::Explicit(w), _) => write_certificate(
+            out,
+            l.category.view(),
+            r.category.view(),
             &Witness::Equivalence(w),
         ),
-        _ => Value::Null,
+        _ => out.write_all(b"null"),
     }
 }
 
@@ -1316,21 +1407,21 @@ fn funcat_run(a: &FuncatArgs) -> Result<i32, Stop> {
     };
     let cat = &fc.category;
     if let Some(path) = &a.emit {
-        let entries = vec![
-            Entry::Category(CategoryEntry::new("A", &c)),
-            Entry::Category(CategoryEntry::new("B", &d)),
-            Entry::Category(CategoryEntry::new("Fun", cat)),
-        ];
-        write_json(
-            path,
-            &TheoryFile::new(
-                &format!(
-                    "Fun(A, B) for A = {}, B = {}: object Fi is functor i, arrow tj natural transformation j",
-                    s.label, t.label
-                ),
-                entries,
-            ),
-        )?;
+        let description = format!(
+            "Fun(A, B) for A = {}, B = {}: object Fi is functor i, arrow tj natural transformation j",
+            s.label, t.label
+        );
+        write_on_clock(path, &bud, "Fun(A, B)", |w| {
+            write_theory_file(
+                w,
+                &description,
+                &mut [
+                    &mut |o| write_category_entry(o, "A", &c, &EntryNames::of(&c)),
+                    &mut |o| write_category_entry(o, "B", &d, &EntryNames::of(&d)),
+                    &mut |o| write_category_entry(o, "Fun", cat, &EntryNames::of(cat)),
+                ],
+            )
+        })?;
     }
     if a.json {
         let functors: Vec<Value> = fc

@@ -19,6 +19,7 @@ use crate::core::{ArrowId, FiniteCategory, Functor, Preorder};
 use serde::Serialize;
 use serde_json::Value;
 use std::collections::BTreeMap;
+use std::io::{self, Write};
 
 fn unique(names: Option<&[String]>, n: usize, prefix: &str) -> Vec<String> {
     if let Some(v) = names {
@@ -247,4 +248,218 @@ pub(crate) fn category_entry(name: &str, c: &FiniteCategory) -> Value {
 /// `p` as a `"kind": "thin"` entry, as JSON ([`ThinEntry`]).
 pub(crate) fn thin_entry(name: &str, p: &Preorder) -> Value {
     value(ThinEntry::new(name, p))
+}
+
+// ------------------------------------------------------------------ streamed writing
+//
+// The writers below write the same bytes as `serde_json::to_writer` of the entries above (the
+// keys of each object in alphabetical order, maps by their keys' byte order), without building
+// the entries or a `serde_json::Value` first: the names are made once per category and every
+// pair, triple and map is written as it is walked. A witness of a million objects is written in
+// the memory of its names.
+
+/// Writes `s` as a JSON string.
+pub(crate) fn write_str(w: &mut dyn Write, s: &str) -> io::Result<()> {
+    serde_json::to_writer(&mut *w, s).map_err(io::Error::from)
+}
+
+/// Writes `[s0,s1,...]`.
+fn write_strs<'a>(w: &mut dyn Write, items: impl Iterator<Item = &'a str>) -> io::Result<()> {
+    w.write_all(b"[")?;
+    for (i, s) in items.enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        write_str(w, s)?;
+    }
+    w.write_all(b"]")
+}
+
+/// Writes `[[a,b,..],[..],..]` (tuples of strings).
+fn write_tuples<'a, const K: usize>(
+    w: &mut dyn Write,
+    items: impl Iterator<Item = [&'a str; K]>,
+) -> io::Result<()> {
+    w.write_all(b"[")?;
+    for (i, t) in items.enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        write_strs(w, t.into_iter())?;
+    }
+    w.write_all(b"]")
+}
+
+/// Writes the map `keys[i] ↦ value(i)` for `i < keys.len()`, in the byte order of the keys
+/// (as a `BTreeMap<String, String>` is written).
+fn write_map<'a>(
+    w: &mut dyn Write,
+    keys: &'a [String],
+    value: impl Fn(usize) -> &'a str,
+) -> io::Result<()> {
+    let mut order: Vec<u32> = (0..keys.len() as u32).collect();
+    order.sort_unstable_by(|&x, &y| keys[x as usize].cmp(&keys[y as usize]));
+    w.write_all(b"{")?;
+    for (i, &x) in order.iter().enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        write_str(w, &keys[x as usize])?;
+        w.write_all(b":")?;
+        write_str(w, value(x as usize))?;
+    }
+    w.write_all(b"}")
+}
+
+/// The names of an explicit category as its entry writes them ([`names`]), made once.
+#[derive(Debug, Clone)]
+pub struct EntryNames {
+    /// The object names.
+    pub objects: Vec<String>,
+    /// The arrow names.
+    pub arrows: Vec<String>,
+}
+
+impl EntryNames {
+    /// The names of `c` ([`names`]).
+    pub fn of(c: &FiniteCategory) -> EntryNames {
+        let (objects, arrows) = names(c);
+        EntryNames { objects, arrows }
+    }
+
+    /// The names of `p` ([`thin_names`]; no arrows).
+    pub fn thin(p: &Preorder) -> EntryNames {
+        EntryNames {
+            objects: thin_names(p),
+            arrows: Vec::new(),
+        }
+    }
+}
+
+/// Writes `c` as the entry named `name` ([`CategoryEntry`]), by the names `n` (those of
+/// [`EntryNames::of`]`(c)`).
+pub fn write_category_entry(
+    w: &mut dyn Write,
+    name: &str,
+    c: &FiniteCategory,
+    n: &EntryNames,
+) -> io::Result<()> {
+    let (on, an) = (&n.objects, &n.arrows);
+    w.write_all(b"{\"arrows\":")?;
+    write_tuples(
+        w,
+        c.arrows().map(|a| {
+            [
+                an[a.index()].as_str(),
+                on[c.dom(a).index()].as_str(),
+                on[c.cod(a).index()].as_str(),
+            ]
+        }),
+    )?;
+    w.write_all(b",\"composition\":")?;
+    let is_id = |a: ArrowId| c.identity(c.dom(a)) == a;
+    write_tuples(
+        w,
+        c.arrows().filter(|&g| !is_id(g)).flat_map(|g| {
+            c.row(g).filter_map(move |(f, h)| match (is_id(f), h) {
+                (false, Some(h)) => Some([
+                    an[g.index()].as_str(),
+                    an[f.index()].as_str(),
+                    an[h.index()].as_str(),
+                ]),
+                _ => None,
+            })
+        }),
+    )?;
+    w.write_all(b",\"identities\":")?;
+    let ids: Vec<&str> = c
+        .objects()
+        .map(|x| an[c.identity(x).index()].as_str())
+        .collect();
+    write_map(w, on, |x| ids[x])?;
+    w.write_all(b",\"kind\":\"category\",\"name\":")?;
+    write_str(w, name)?;
+    w.write_all(b",\"objects\":")?;
+    write_strs(w, on.iter().map(String::as_str))?;
+    w.write_all(b"}")
+}
+
+/// Writes `p` as the entry named `name` ([`ThinEntry`]), by the names `n` (those of
+/// [`EntryNames::thin`]`(p)`).
+pub fn write_thin_entry(
+    w: &mut dyn Write,
+    name: &str,
+    p: &Preorder,
+    n: &EntryNames,
+) -> io::Result<()> {
+    let on = &n.objects;
+    w.write_all(b"{\"kind\":\"thin\",\"name\":")?;
+    write_str(w, name)?;
+    w.write_all(b",\"objects\":")?;
+    write_strs(w, on.iter().map(String::as_str))?;
+    w.write_all(b",\"relation\":")?;
+    write_tuples(
+        w,
+        p.generating_edges()
+            .iter()
+            .map(|&(a, b)| [on[a.index()].as_str(), on[b.index()].as_str()]),
+    )?;
+    w.write_all(b"}")
+}
+
+/// Writes `f` by names, `{"arrows": .., "objects": ..}` ([`NamedFunctor`]), from the names `s`
+/// of its source and `t` of its target.
+pub fn write_named_functor(
+    w: &mut dyn Write,
+    s: &EntryNames,
+    t: &EntryNames,
+    f: &Functor,
+) -> io::Result<()> {
+    w.write_all(b"{\"arrows\":")?;
+    write_map(w, &s.arrows, |a| t.arrows[f.arrows[a].index()].as_str())?;
+    w.write_all(b",\"objects\":")?;
+    write_map(w, &s.objects, |x| t.objects[f.objects[x].index()].as_str())?;
+    w.write_all(b"}")
+}
+
+/// Writes `f` as the functor entry named `name` from the entry `source` to `target`
+/// ([`FunctorEntry`]), by the names `s` and `t` of their categories.
+pub fn write_functor_entry(
+    w: &mut dyn Write,
+    name: &str,
+    source: (&str, &EntryNames),
+    target: (&str, &EntryNames),
+    f: &Functor,
+) -> io::Result<()> {
+    let (s, t) = (source.1, target.1);
+    w.write_all(b"{\"arrows\":")?;
+    write_map(w, &s.arrows, |a| t.arrows[f.arrows[a].index()].as_str())?;
+    w.write_all(b",\"kind\":\"functor\",\"name\":")?;
+    write_str(w, name)?;
+    w.write_all(b",\"objects\":")?;
+    write_map(w, &s.objects, |x| t.objects[f.objects[x].index()].as_str())?;
+    w.write_all(b",\"source\":")?;
+    write_str(w, source.0)?;
+    w.write_all(b",\"target\":")?;
+    write_str(w, target.0)?;
+    w.write_all(b"}")
+}
+
+/// Writes a theory file (`{"catcheck":1,"description":..,"entries":[..]}`, as [`TheoryFile`])
+/// whose entries each `entries` function writes, in order.
+pub fn write_theory_file(
+    w: &mut dyn Write,
+    description: &str,
+    entries: &mut [&mut dyn FnMut(&mut dyn Write) -> io::Result<()>],
+) -> io::Result<()> {
+    w.write_all(b"{\"catcheck\":1,\"description\":")?;
+    write_str(w, description)?;
+    w.write_all(b",\"entries\":[")?;
+    for (i, e) in entries.iter_mut().enumerate() {
+        if i > 0 {
+            w.write_all(b",")?;
+        }
+        e(w)?;
+    }
+    w.write_all(b"]}")
 }

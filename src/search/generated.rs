@@ -75,7 +75,7 @@
 
 use super::budget::Budget;
 use super::error::SearchError;
-use super::invariants::{first_difference, refine, Colours, Refined};
+use super::invariants::{first_difference_within, refine_within, Colours, Refined};
 use super::iso::{inverse_functor, Answer, Decision};
 use super::props::arrow_props;
 use crate::core::{
@@ -712,13 +712,26 @@ pub fn isomorphism_by_generators_with(
     budget: &Budget,
     options: &Options,
 ) -> Result<Option<Answer<IsoWitness>>, SearchError> {
-    if let Some(r) = first_difference(c, d) {
-        return Ok(Some(Answer {
-            decision: Decision::No(r),
+    let stopped = |phase: &str| {
+        Ok(Some(Answer {
+            decision: Decision::Undecided(format!("the time limit ran out {phase}")),
             nodes: 0,
-        }));
+        }))
+    };
+    match first_difference_within(c, d, budget) {
+        Err(()) => return stopped("while comparing the invariants"),
+        Ok(Some(r)) => {
+            return Ok(Some(Answer {
+                decision: Decision::No(r),
+                nodes: 0,
+            }))
+        }
+        Ok(None) => {}
     }
-    match refine(c, d, 64) {
+    let Some(refined) = refine_within(c, d, 64, budget) else {
+        return stopped("in the colour refinement");
+    };
+    match refined {
         Refined::Differ { round, what, .. } => Ok(Some(Answer {
             decision: Decision::No(format!(
                 "colour refinement separates the {what} after {round} rounds"

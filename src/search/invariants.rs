@@ -20,7 +20,9 @@
 //! The two categories are refined in lockstep with the same function, round by round, until
 //! the number of colour classes stops growing.
 
-use super::props::arrow_props;
+use super::budget::Budget;
+use super::meter::Meter;
+use super::props::arrow_props_metered;
 use crate::core::{Category, FiniteCategory};
 use hashbrown::HashMap;
 
@@ -47,9 +49,12 @@ pub struct Colours {
     pub arrows: Vec<u64>,
 }
 
-fn initial(c: &FiniteCategory) -> Colours {
-    let props = arrow_props(c);
+fn initial(c: &FiniteCategory, meter: &mut Meter<'_>) -> Option<Colours> {
+    let props = arrow_props_metered(c, meter).ok()?;
     let n = c.n_objects();
+    if meter.spend((n + c.n_arrows()) as u64) {
+        return None;
+    }
     let mut end = vec![0u64; n];
     for a in c.arrows() {
         if c.dom(a) == c.cod(a) {
@@ -65,15 +70,18 @@ fn initial(c: &FiniteCategory) -> Colours {
             )
         })
         .collect();
-    let arrows = c
-        .arrows()
-        .map(|a| {
+    let mut arrows = Vec::with_capacity(c.n_arrows());
+    for a in c.arrows() {
+        let hom = c.hom(c.dom(a), c.cod(a)).count() as u64;
+        if meter.spend(hom + 1) {
+            return None;
+        }
+        arrows.push({
             let p = props[a.index()];
             let flags = p.identity as u64
                 | (p.endo as u64) << 1
                 | (p.iso as u64) << 2
                 | (p.idempotent as u64) << 3;
-            let hom = c.hom(c.dom(a), c.cod(a)).count() as u64;
             h2(
                 h2(flags, (p.power.0 as u64) << 32 | p.power.1 as u64),
                 h2(
@@ -81,15 +89,19 @@ fn initial(c: &FiniteCategory) -> Colours {
                     h2(objects[c.dom(a).index()], objects[c.cod(a).index()]),
                 ),
             )
-        })
-        .collect();
-    Colours { objects, arrows }
+        });
+    }
+    Some(Colours { objects, arrows })
 }
 
-fn round(c: &FiniteCategory, old: &Colours) -> Colours {
-    let arrows = c
-        .arrows()
-        .map(|a| {
+fn round(c: &FiniteCategory, old: &Colours, meter: &mut Meter<'_>) -> Option<Colours> {
+    let mut arrows = Vec::with_capacity(c.n_arrows());
+    for a in c.arrows() {
+        let work = c.outgoing(c.cod(a)).len() + c.incoming(c.dom(a)).len() + 1;
+        if meter.spend(work as u64) {
+            return None;
+        }
+        arrows.push({
             let mut after = 0u64;
             for &b in c.outgoing(c.cod(a)) {
                 if let Some(ba) = c.compose(b, a) {
@@ -111,8 +123,11 @@ fn round(c: &FiniteCategory, old: &Colours) -> Colours {
                     h2(old.objects[c.dom(a).index()], old.objects[c.cod(a).index()]),
                 ),
             )
-        })
-        .collect();
+        });
+    }
+    if meter.spend((c.n_objects() + 2 * c.n_arrows()) as u64) {
+        return None;
+    }
     let objects = c
         .objects()
         .map(|x| {
@@ -127,7 +142,7 @@ fn round(c: &FiniteCategory, old: &Colours) -> Colours {
             h2(old.objects[x.index()], h2(out, inc))
         })
         .collect();
-    Colours { objects, arrows }
+    Some(Colours { objects, arrows })
 }
 
 fn histogram(v: &[u64]) -> Vec<(u64, usize)> {
@@ -181,7 +196,19 @@ pub enum Refined {
 ///
 /// Complexity: `O(rounds · composable pairs)`.
 pub fn refine(a: &Category, b: &Category, max_rounds: usize) -> Refined {
-    let (mut ca, mut cb) = (initial(a), initial(b));
+    refine_within(a, b, max_rounds, &Budget::unlimited()).expect("no limit")
+}
+
+/// [`refine`] on the clock of `budget` (every round, the initial colouring and each histogram
+/// count their steps on a [`Meter`]): `None` when it ran out.
+pub(crate) fn refine_within(
+    a: &Category,
+    b: &Category,
+    max_rounds: usize,
+    budget: &Budget,
+) -> Option<Refined> {
+    let mut meter = Meter::new(budget);
+    let (mut ca, mut cb) = (initial(a, &mut meter)?, initial(b, &mut meter)?);
     let mut prev = 0usize;
     let mut r = 0usize;
     loop {
@@ -189,52 +216,81 @@ pub fn refine(a: &Category, b: &Category, max_rounds: usize) -> Refined {
             ("objects", &ca.objects, &cb.objects),
             ("arrows", &ca.arrows, &cb.arrows),
         ] {
+            if meter.spend(4 * (x.len() + y.len()) as u64) {
+                return None;
+            }
             let (hx, hy) = (histogram(x), histogram(y));
             if hx != hy {
-                return Refined::Differ {
+                return Some(Refined::Differ {
                     round: r,
                     what,
                     classes: (hx.len(), hy.len()),
-                };
+                });
             }
+        }
+        if meter.spend(4 * (ca.objects.len() + ca.arrows.len()) as u64) {
+            return None;
         }
         let k = classes(&ca);
         if (r > 0 && k == prev) || r >= max_rounds || k == a.n_objects() + a.n_arrows() {
-            return Refined::Same {
+            return Some(Refined::Same {
                 left: ca,
                 right: cb,
                 rounds: r,
-            };
+            });
         }
         prev = k;
-        ca = round(a, &ca);
-        cb = round(b, &cb);
+        ca = round(a, &ca, &mut meter)?;
+        cb = round(b, &cb, &mut meter)?;
         r += 1;
     }
 }
 
 /// Cheap invariants, compared in order; returns the first that differs, in words.
 pub fn first_difference(a: &Category, b: &Category) -> Option<String> {
+    first_difference_within(a, b, &Budget::unlimited()).expect("no limit")
+}
+
+/// [`first_difference`] on the clock of `budget` (the hom-set profiles and the arrow
+/// properties count their steps on a [`Meter`]): `Err(())` when it ran out.
+#[allow(clippy::result_unit_err)]
+pub(crate) fn first_difference_within(
+    a: &Category,
+    b: &Category,
+    budget: &Budget,
+) -> Result<Option<String>, ()> {
+    let mut meter = Meter::new(budget);
+    Ok(first_difference_metered(a, b, &mut meter)?)
+}
+
+fn first_difference_metered(
+    a: &Category,
+    b: &Category,
+    meter: &mut Meter<'_>,
+) -> Result<Option<String>, ()> {
     if a.n_objects() != b.n_objects() {
-        return Some(format!(
+        return Ok(Some(format!(
             "different numbers of objects: {} and {}",
             a.n_objects(),
             b.n_objects()
-        ));
+        )));
     }
     if a.n_arrows() != b.n_arrows() {
-        return Some(format!(
+        return Ok(Some(format!(
             "different numbers of arrows: {} and {}",
             a.n_arrows(),
             b.n_arrows()
-        ));
+        )));
     }
     if a.n_composable_pairs() != b.n_composable_pairs() {
-        return Some(format!(
+        return Ok(Some(format!(
             "different numbers of composable pairs: {} and {}",
             a.n_composable_pairs(),
             b.n_composable_pairs()
-        ));
+        )));
+    }
+    if meter.spend(2 * (a.n_arrows() + b.n_arrows()) as u64) {
+        return Err(());
     }
     let profile = |c: &FiniteCategory| {
         let mut m: HashMap<(u32, u32), u64> = HashMap::new();
@@ -256,18 +312,22 @@ pub fn first_difference(a: &Category, b: &Category) -> Option<String> {
     };
     let (pa, pb) = (profile(a), profile(b));
     if pa.0 != pb.0 {
-        return Some(format!(
+        return Ok(Some(format!(
             "different sizes of endomorphism monoids: {:?} and {:?}",
             pa.0, pb.0
-        ));
+        )));
     }
     if pa.1 != pb.1 {
-        return Some(format!(
+        return Ok(Some(format!(
             "different multisets of sizes of non-empty hom-sets between distinct objects: {:?} and {:?}",
             pa.1, pb.1
-        ));
+        )));
     }
-    let (qa, qb) = (arrow_props(a), arrow_props(b));
+    let qa = arrow_props_metered(a, meter).map_err(|_| ())?;
+    let qb = arrow_props_metered(b, meter).map_err(|_| ())?;
+    if meter.spend(4 * (qa.len() + qb.len()) as u64) {
+        return Err(());
+    }
     let count = |q: &[super::props::ArrowProps], f: &dyn Fn(&super::props::ArrowProps) -> bool| {
         q.iter().filter(|p| f(p)).count()
     };
@@ -279,7 +339,7 @@ pub fn first_difference(a: &Category, b: &Category) -> Option<String> {
     for (name, t) in tests {
         let (x, y) = (count(&qa, &t), count(&qb, &t));
         if x != y {
-            return Some(format!("different numbers of {name}: {x} and {y}"));
+            return Ok(Some(format!("different numbers of {name}: {x} and {y}")));
         }
     }
     let mut oa: Vec<(u32, u32)> = qa.iter().filter(|p| p.endo).map(|p| p.power).collect();
@@ -287,11 +347,11 @@ pub fn first_difference(a: &Category, b: &Category) -> Option<String> {
     oa.sort_unstable();
     ob.sort_unstable();
     if oa != ob {
-        return Some(
+        return Ok(Some(
             "different multisets of (index, period) of endomorphisms (element orders)".to_string(),
-        );
+        ));
     }
-    None
+    Ok(None)
 }
 
 /// The colour classes as a list of arrows per class size, for messages.

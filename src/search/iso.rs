@@ -35,7 +35,7 @@
 use super::budget::{Budget, Completion, Report, SearchStats};
 use super::error::SearchError;
 use super::functors::{first_unchecked, Colouring, Constraints};
-use super::invariants::{first_difference, refine, Refined};
+use super::invariants::{first_difference_within, refine_within, Refined};
 use super::thin::{component_isomorphism, iso_from_matching, Matching};
 use crate::core::thin_functor::{check_thin_isomorphism_until, MonotoneMap};
 use crate::core::{
@@ -149,14 +149,27 @@ pub fn isomorphism(
     budget: &Budget,
 ) -> Result<Answer<IsoWitness>, SearchError> {
     budget.report(Report::Phase("invariants"));
-    if let Some(r) = first_difference(c, d) {
-        return Ok(Answer {
-            decision: Decision::No(r),
+    let stopped = |phase: &str| {
+        Ok(Answer {
+            decision: Decision::Undecided(format!("the time limit ran out {phase}")),
             nodes: 0,
-        });
+        })
+    };
+    match first_difference_within(c, d, budget) {
+        Err(()) => return stopped("while comparing the invariants"),
+        Ok(Some(r)) => {
+            return Ok(Answer {
+                decision: Decision::No(r),
+                nodes: 0,
+            })
+        }
+        Ok(None) => {}
     }
     budget.report(Report::Phase("colour refinement"));
-    let (left, right) = match refine(c, d, 64) {
+    let Some(refined) = refine_within(c, d, 64, budget) else {
+        return stopped("in the colour refinement");
+    };
+    let (left, right) = match refined {
         Refined::Differ {
             round,
             what,
@@ -197,6 +210,9 @@ pub fn isomorphism(
     };
     let (found, stats) = first_unchecked(c, d, &cons, budget);
     let decision = match found {
+        Some(_) if budget.expired() => {
+            Decision::Undecided("the time limit ran out before the re-check".into())
+        }
         Some(f) => {
             let w = IsoWitness {
                 backward: inverse_functor(c, d, &f),
