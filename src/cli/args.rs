@@ -269,8 +269,8 @@ pub struct FunctorsArgs {
     #[arg(long, value_name = "FILE#P", allow_hyphen_values = true)]
     pub section_of: Option<String>,
     /// Stop listing or counting after this many functors (the count is then a lower bound:
-    /// undecided, exit status 3).
-    #[arg(long)]
+    /// undecided, exit status 3); at least 1.
+    #[arg(long, value_parser = clap::value_parser!(u64).range(1..))]
     pub limit: Option<u64>,
     /// Search limits.
     #[command(flatten)]

@@ -590,14 +590,28 @@ fn print_functors_json(
     super::print_json("functors", &out)
 }
 
+/// `functor` for one, `functors` for any other number.
+fn functors_word(n: u64) -> &'static str {
+    if n == 1 {
+        "functor"
+    } else {
+        "functors"
+    }
+}
+
 fn print_functors_text(what: &str, side: &Side, found: &FunctorsFound) -> Result<(), CliError> {
     let complete = found.complete();
     let reason = found.reason.as_deref().unwrap_or_default();
     let n = found.found;
     match (found.mode, &found.first) {
-        (FindMode::Count | FindMode::All, _) if complete => outln!("{n} functors {what}"),
+        (FindMode::Count | FindMode::All, _) if complete => {
+            outln!("{n} {} {what}", functors_word(n))
+        }
         (FindMode::Count | FindMode::All, _) => {
-            outln!("undecided: at least {n} functors {what} ({reason})")
+            outln!(
+                "undecided: at least {n} {} {what} ({reason})",
+                functors_word(n)
+            )
         }
         (FindMode::First, Some(f)) => {
             outln!("a functor {what} (re-checked by the core):")?;
@@ -720,12 +734,13 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     } else {
         match &ans.decision {
             Decision::Yes(w) => {
+                let n = forward_names(&l.category, &r.category, &bud)?;
                 outln!(
                     "isomorphic: {} ≅ {} (witness re-checked by the core)",
                     l.label,
                     r.label
                 )?;
-                show_forward(&l.category, &r.category, w, &bud)?;
+                show_forward(w, n.as_ref())?;
             }
             Decision::No(why) => outln!("not isomorphic: {why}")?,
             Decision::Undecided(why) => outln!("undecided: {why}")?,
@@ -734,26 +749,35 @@ fn iso_run(a: &IsoArgs) -> Result<i32, Stop> {
     Ok(exit_of(&ans.decision))
 }
 
-/// Prints the forward functor of an isomorphism `a → b` (undecided when the clock of `bud`
-/// runs out while its names are made).
-fn show_forward(a: &Checked, b: &Checked, w: &AnyIso, bud: &Budget) -> Result<(), Stop> {
+/// The names the forward functor of an isomorphism `a → b` is shown by (`None`: nothing to
+/// show); undecided when the clock of `bud` runs out while they are made, before anything is
+/// printed.
+fn forward_names(a: &Checked, b: &Checked, bud: &Budget) -> Result<Option<(Names, Names)>, Stop> {
     let what = "naming the isomorphism";
-    match (w, a, b) {
-        (AnyIso::Explicit(w), Checked::Explicit(c), Checked::Explicit(d)) => {
+    let pair = match (a, b) {
+        (Checked::Explicit(c), Checked::Explicit(d)) => {
             let s = Names::of(c);
             on_clock(bud, what)?;
-            let t = Names::of(d);
-            on_clock(bud, what)?;
-            Ok(show_explicit(&s, &t, &w.forward)?)
+            (s, Names::of(d))
         }
-        (AnyIso::Thin(f, _), _, _) => match (thin_view(a), thin_view(b)) {
+        _ => match (thin_view(a), thin_view(b)) {
             (Some(p), Some(q)) => {
-                let (s, t) = (Names::thin(&p), Names::thin(&q));
+                let s = Names::thin(&p);
                 on_clock(bud, what)?;
-                Ok(show_monotone(&s, &t, f)?)
+                (s, Names::thin(&q))
             }
-            _ => Ok(()),
+            _ => return Ok(None),
         },
+    };
+    on_clock(bud, what)?;
+    Ok(Some(pair))
+}
+
+/// Prints the forward functor of an isomorphism by the names `n` ([`forward_names`]).
+fn show_forward(w: &AnyIso, n: Option<&(Names, Names)>) -> Result<(), CliError> {
+    match (w, n) {
+        (AnyIso::Explicit(w), Some((s, t))) => show_explicit(s, t, &w.forward),
+        (AnyIso::Thin(f, _), Some((s, t))) => show_monotone(s, t, f),
         _ => Ok(()),
     }
 }

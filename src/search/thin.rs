@@ -26,7 +26,7 @@
 //! Witnesses are object maps (the arrow maps are forced) whose checks in
 //! [`crate::core::thin_functor`] are reachability look-ups.
 
-use super::backtrack::{backtrack, UNSET};
+use super::backtrack::UNSET;
 use super::budget::{Budget, SearchStats};
 use super::error::SearchError;
 use crate::core::thin_functor::MonotoneMap;
@@ -858,52 +858,165 @@ fn monotone_maps_unchecked(
             }
         }
     }
-    let mut placed: Vec<usize> = Vec::new();
-    backtrack(
-        n,
-        &order,
-        |x, val| {
-            placed.retain(|&z| val[z] != UNSET);
+    monotone_search(p, q, cons, &fixed, &order, budget, |val| {
+        let m = MonotoneMap {
+            objects: val.iter().map(|&y| ObjId::from_u32(y)).collect(),
+        };
+        visit(&m)
+    })
+}
+
+/// The bounds on the image of the next object of [`monotone_search`]: it must lie above every
+/// object of `lower` and below every object of `upper`. Both are antichains of `q`: the images
+/// of the objects placed so far below (above) it, reduced to their maxima (minima), which
+/// imply the rest because the placed images are monotone among themselves.
+struct Frame {
+    var: usize,
+    lower: Vec<u32>,
+    upper: Vec<u32>,
+    next: u32,
+}
+
+/// Adds `w` to the antichain `a` of the bounds "above `w`" (`above`: keep the maxima) or
+/// "below `w`" (keep the minima) of `q`.
+fn add_bound(q: &Preorder, a: &mut Vec<u32>, w: u32, above: bool) {
+    let le = |x: u32, y: u32| {
+        let (x, y) = (ObjId::from_u32(x), ObjId::from_u32(y));
+        if above {
+            q.le(x, y)
+        } else {
+            q.le(y, x)
+        }
+    };
+    if a.iter().any(|&m| le(w, m)) {
+        return;
+    }
+    a.retain(|&m| !le(m, w));
+    a.push(w);
+}
+
+/// The backtracking search of monotone maps `p → q` in `order`: the same candidates, in the
+/// same order, as the check of each value against every object placed so far, but found from
+/// the bounds of a [`Frame`] (an image must lie above the maxima of the images placed below it
+/// and below the minima of those above) and one at a time, so that a chain of `n` objects costs
+/// `O(n)` a node instead of `O(n²)`, and no list of `n` candidates is kept per level. With
+/// `cons.full` the converse is checked against every object placed, as before.
+fn monotone_search(
+    p: &Preorder,
+    q: &Preorder,
+    cons: &ThinConstraints,
+    fixed: &[u32],
+    order: &[usize],
+    budget: &Budget,
+    mut visit: impl FnMut(&[u32]) -> bool,
+) -> SearchStats {
+    let n = p.n_objects();
+    let m = q.n_objects() as u32;
+    let mut stats = SearchStats {
+        nodes: 0,
+        found: 0,
+        completion: super::budget::Completion::Complete,
+    };
+    let mut val = vec![UNSET; n];
+    let mut used = vec![0u32; m as usize];
+    let mut marks = vec![(0u32, 0u32); m as usize];
+    let mut stamp = 0u32;
+    let mut frames: Vec<Frame> = Vec::new();
+    let mut descend = true;
+    let fits = |x: usize, y: u32, f: &Frame, val: &[u32], used: &[u32], depth: usize| {
+        if fixed[x] != UNSET && fixed[x] != y {
+            return false;
+        }
+        let (xo, yo) = (ObjId::from_u32(x as u32), ObjId::from_u32(y));
+        if let Some(s) = &cons.section_of {
+            if s.objects[y as usize] != xo {
+                return false;
+            }
+        }
+        if cons.bijective_on_objects && used[y as usize] > 0 {
+            return false;
+        }
+        if !f.lower.iter().all(|&w| q.le(ObjId::from_u32(w), yo))
+            || !f.upper.iter().all(|&w| q.le(yo, ObjId::from_u32(w)))
+        {
+            return false;
+        }
+        if cons.full {
+            return order[..depth].iter().all(|&z| {
+                let zo = ObjId::from_u32(z as u32);
+                let w = ObjId::from_u32(val[z]);
+                !(q.le(yo, w) && !p.le(xo, zo) || q.le(w, yo) && !p.le(zo, xo))
+            });
+        }
+        true
+    };
+    loop {
+        if descend {
+            descend = false;
+            let depth = frames.len();
+            if depth == order.len() {
+                stats.found += 1;
+                if !visit(&val) {
+                    return stats;
+                }
+                continue;
+            }
+            let x = order[depth];
             let xo = ObjId::from_u32(x as u32);
-            let out = (0..q.n_objects() as u32)
-                .filter(|&y| {
-                    if fixed[x] != UNSET && fixed[x] != y {
-                        return false;
-                    }
-                    let yo = ObjId::from_u32(y);
-                    if let Some(s) = &cons.section_of {
-                        if s.objects[y as usize] != xo {
-                            return false;
-                        }
-                    }
-                    placed.iter().all(|&z| {
-                        let zo = ObjId::from_u32(z as u32);
-                        let w = ObjId::from_u32(val[z]);
-                        if cons.bijective_on_objects && w == yo {
-                            return false;
-                        }
-                        // monotone on every pair (exact, not only generating edges)
-                        if p.le(xo, zo) && !q.le(yo, w) || p.le(zo, xo) && !q.le(w, yo) {
-                            return false;
-                        }
-                        if cons.full
-                            && (q.le(yo, w) && !p.le(xo, zo) || q.le(w, yo) && !p.le(zo, xo))
-                        {
-                            return false;
-                        }
-                        true
-                    })
-                })
-                .collect();
-            placed.push(x);
-            out
-        },
-        budget,
-        |val| {
-            let m = MonotoneMap {
-                objects: val.iter().map(|&y| ObjId::from_u32(y)).collect(),
+            let mut f = Frame {
+                var: x,
+                lower: Vec::new(),
+                upper: Vec::new(),
+                next: 0,
             };
-            visit(&m)
-        },
-    )
+            // Each image is added to a bound once (a map that sends many objects to one
+            // image adds it once).
+            if stamp == u32::MAX {
+                marks.fill((0, 0));
+                stamp = 0;
+            }
+            stamp += 1;
+            for &z in &order[..depth] {
+                let (zo, w) = (ObjId::from_u32(z as u32), val[z]);
+                if marks[w as usize].0 != stamp && p.le(zo, xo) {
+                    marks[w as usize].0 = stamp;
+                    add_bound(q, &mut f.lower, w, true);
+                }
+                if marks[w as usize].1 != stamp && p.le(xo, zo) {
+                    marks[w as usize].1 = stamp;
+                    add_bound(q, &mut f.upper, w, false);
+                }
+            }
+            frames.push(f);
+            continue;
+        }
+        let depth = frames.len();
+        let Some(f) = frames.last() else {
+            return stats;
+        };
+        let x = f.var;
+        if val[x] != UNSET {
+            used[val[x] as usize] -= 1;
+            val[x] = UNSET;
+        }
+        let mut y = f.next;
+        while y < m && !fits(x, y, f, &val, &used, depth - 1) {
+            y += 1;
+        }
+        if y < m {
+            if let Some(f) = frames.last_mut() {
+                f.next = y + 1;
+            }
+            val[x] = y;
+            used[y as usize] += 1;
+            stats.nodes += 1;
+            if budget.exhausted(stats.nodes) {
+                stats.completion = super::budget::Completion::OutOfBudget;
+                return stats;
+            }
+            descend = true;
+        } else {
+            frames.pop();
+        }
+    }
 }
