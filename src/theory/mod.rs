@@ -362,7 +362,8 @@ pub fn read_text_with(path: &Path, limits: &ReadLimits) -> Result<String, Theory
     let name = path.display().to_string();
     limits.report(ReadReport::File(&name));
     let (file, hint) = open_limited(path, MAX_FILE_BYTES).map_err(|m| read_error(&name, m))?;
-    read_chunks(file, MAX_FILE_BYTES, hint, true, limits)
+    let fd = stall_of(&file);
+    read_chunks_on(file, fd, MAX_FILE_BYTES, hint, true, limits)
         .and_then(into_text)
         .map_err(|m| read_error(&name, m))
 }
@@ -384,7 +385,7 @@ pub fn read_limited_text(path: &Path, limit: u64) -> Result<String, String> {
 
 /// Opens `path`, refusing a regular file above `limit`; its size when it is a regular file.
 fn open_limited(path: &Path, limit: u64) -> Result<(std::fs::File, Option<u64>), String> {
-    let file = std::fs::File::open(path).map_err(|e| format!("cannot read: {e}"))?;
+    let file = open_file(path).map_err(|e| format!("cannot read: {e}"))?;
     let meta = file.metadata().map_err(|e| format!("cannot read: {e}"))?;
     if meta.is_file() && meta.len() > limit {
         return Err(format!(
@@ -393,6 +394,128 @@ fn open_limited(path: &Path, limit: u64) -> Result<(std::fs::File, Option<u64>),
         ));
     }
     Ok((file, meta.is_file().then_some(meta.len())))
+}
+
+/// Opens `path` for reading. A FIFO is opened without waiting for a writer (`O_NONBLOCK`, then
+/// made blocking again): [`read_chunks`] waits for its data with `poll(2)` on the reading
+/// deadline instead, so that a FIFO nobody writes to cannot hold a command past its limit.
+fn open_file(path: &Path) -> std::io::Result<std::fs::File> {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::{FileTypeExt, OpenOptionsExt};
+        if std::fs::metadata(path).is_ok_and(|m| m.file_type().is_fifo()) {
+            let f = std::fs::OpenOptions::new()
+                .read(true)
+                .custom_flags(libc::O_NONBLOCK)
+                .open(path)?;
+            poll::set_blocking(&f)?;
+            return Ok(f);
+        }
+    }
+    std::fs::File::open(path)
+}
+
+/// Waiting for the bytes of a pipe, a FIFO or a terminal on the reading deadline.
+#[cfg(unix)]
+mod poll {
+    use super::ReadLimits;
+    use std::os::fd::{AsRawFd, RawFd};
+    use std::time::Instant;
+
+    /// The longest single wait, so that the stop flag (Ctrl-C) is seen this often (ms).
+    const SLICE_MS: u128 = 50;
+
+    /// Clears `O_NONBLOCK` on `f`.
+    pub(super) fn set_blocking(f: &impl AsRawFd) -> std::io::Result<()> {
+        let fd = f.as_raw_fd();
+        // SAFETY: fcntl on a descriptor `f` owns, with flags it returned.
+        let flags = unsafe { libc::fcntl(fd, libc::F_GETFL) };
+        if flags < 0 {
+            return Err(std::io::Error::last_os_error());
+        }
+        // SAFETY: as above.
+        if unsafe { libc::fcntl(fd, libc::F_SETFL, flags & !libc::O_NONBLOCK) } < 0 {
+            return Err(std::io::Error::last_os_error());
+        }
+        Ok(())
+    }
+
+    /// Whether reads of `fd` can wait for a writer (it is not a regular file or a block
+    /// device): a pipe, a FIFO, a socket, a terminal.
+    pub(super) fn can_stall(fd: RawFd) -> bool {
+        // SAFETY: fstat into a zeroed stat buffer of the right type.
+        let mut st: libc::stat = unsafe { std::mem::zeroed() };
+        if unsafe { libc::fstat(fd, &mut st) } != 0 {
+            return false;
+        }
+        let kind = st.st_mode & libc::S_IFMT;
+        kind != libc::S_IFREG && kind != libc::S_IFBLK
+    }
+
+    /// Waits until `fd` has bytes (or an end, or an error, for the read to tell), looking at
+    /// `limits` at least every [`SLICE_MS`]; `false` when they expired first.
+    pub(super) fn wait_readable(fd: RawFd, limits: &ReadLimits) -> bool {
+        loop {
+            if limits.expired() {
+                return false;
+            }
+            let ms = limits
+                .deadline()
+                .map_or(SLICE_MS, |d| {
+                    d.saturating_duration_since(Instant::now()).as_millis() + 1
+                })
+                .min(SLICE_MS) as libc::c_int;
+            let mut p = libc::pollfd {
+                fd,
+                events: libc::POLLIN,
+                revents: 0,
+            };
+            // SAFETY: one pollfd, valid for the call.
+            let r = unsafe { libc::poll(&mut p, 1, ms) };
+            if r > 0 {
+                return true;
+            }
+            if r < 0 && std::io::Error::last_os_error().kind() != std::io::ErrorKind::Interrupted {
+                return true;
+            }
+        }
+    }
+}
+
+/// The descriptor [`read_chunks`] waits on before each read (`None`: it reads without
+/// waiting): that of `r` when its reads can stall ([`poll::can_stall`]).
+#[cfg(unix)]
+fn stall_fd(r: &impl std::os::fd::AsRawFd) -> Option<i32> {
+    let fd = r.as_raw_fd();
+    poll::can_stall(fd).then_some(fd)
+}
+
+/// [`stall_fd`] where there is one (unix), else `None`.
+fn stall_of<T>(_r: &T) -> Option<i32>
+where
+    T: MaybeFd,
+{
+    _r.stall()
+}
+
+/// A reader whose descriptor [`read_chunks_on`] may wait on.
+trait MaybeFd {
+    /// Its descriptor, when its reads can stall.
+    fn stall(&self) -> Option<i32>;
+}
+
+#[cfg(unix)]
+impl<T: std::os::fd::AsRawFd> MaybeFd for T {
+    fn stall(&self) -> Option<i32> {
+        stall_fd(self)
+    }
+}
+
+#[cfg(not(unix))]
+impl<T> MaybeFd for T {
+    fn stall(&self) -> Option<i32> {
+        None
+    }
 }
 
 /// The size of one read of [`read_checked`] (bytes).
@@ -412,7 +535,21 @@ pub fn read_checked(r: impl std::io::Read, limit: u64) -> Result<String, String>
 /// `text`, each chunk is checked as [`read_checked`] says. The reading deadline is looked at
 /// every 1 MiB: `Err` with [`OUT_OF_TIME`] and how many bytes were read.
 fn read_chunks(
+    r: impl std::io::Read,
+    limit: u64,
+    size: Option<u64>,
+    text: bool,
+    limits: &ReadLimits,
+) -> Result<Vec<u8>, String> {
+    read_chunks_on(r, None, limit, size, text, limits)
+}
+
+/// [`read_chunks`], waiting for the bytes of `fd` (that of `r`, when its reads can stall: a
+/// pipe, a FIFO, a terminal) with `poll(2)` before each read, so that the deadline and the
+/// stop flag end a read that nobody writes to (`Err` with [`OUT_OF_TIME`]).
+fn read_chunks_on(
     mut r: impl std::io::Read,
+    fd: Option<i32>,
     limit: u64,
     size: Option<u64>,
     text: bool,
@@ -445,6 +582,17 @@ fn read_chunks(
                 grouped(bytes.len() as u64)
             ));
         }
+        #[cfg(unix)]
+        if let Some(fd) = fd {
+            if !poll::wait_readable(fd, limits) {
+                return Err(format!(
+                    "{OUT_OF_TIME}{} bytes read (waiting for more)",
+                    grouped(bytes.len() as u64)
+                ));
+            }
+        }
+        #[cfg(not(unix))]
+        let _ = fd;
         let n = match r.read(&mut chunk) {
             Ok(0) => break,
             Ok(n) => n,
@@ -535,7 +683,9 @@ fn read_error(name: &str, m: String) -> TheoryError {
 pub(crate) fn stdin_text(limits: &ReadLimits) -> Result<&'static str, TheoryError> {
     limits.report(ReadReport::File(STDIN_NAME));
     match STDIN_TEXT.get_or_init(|| {
-        read_chunks(std::io::stdin().lock(), MAX_FILE_BYTES, None, true, limits).and_then(into_text)
+        let stdin = std::io::stdin().lock();
+        let fd = stall_of(&stdin);
+        read_chunks_on(stdin, fd, MAX_FILE_BYTES, None, true, limits).and_then(into_text)
     }) {
         Ok(t) => Ok(t),
         Err(m) => Err(read_error(STDIN_NAME, m.clone())),
