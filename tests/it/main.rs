@@ -76,6 +76,7 @@ mod public_api;
 mod reader_limits;
 mod reader_memory;
 mod reader_snapshot;
+mod reliability3_search;
 mod search;
 mod search_cli;
 #[cfg(unix)]
