@@ -445,12 +445,15 @@ pub fn write_functor_entry(
     w.write_all(b"}")
 }
 
+/// One entry's writer, for [`write_theory_file`].
+pub type EntryWriter<'a> = &'a mut dyn FnMut(&mut dyn Write) -> io::Result<()>;
+
 /// Writes a theory file (`{"catcheck":1,"description":..,"entries":[..]}`, as [`TheoryFile`])
 /// whose entries each `entries` function writes, in order.
 pub fn write_theory_file(
     w: &mut dyn Write,
     description: &str,
-    entries: &mut [&mut dyn FnMut(&mut dyn Write) -> io::Result<()>],
+    entries: &mut [EntryWriter<'_>],
 ) -> io::Result<()> {
     w.write_all(b"{\"catcheck\":1,\"description\":")?;
     write_str(w, description)?;

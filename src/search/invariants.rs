@@ -260,7 +260,7 @@ pub(crate) fn first_difference_within(
     budget: &Budget,
 ) -> Result<Option<String>, ()> {
     let mut meter = Meter::new(budget);
-    Ok(first_difference_metered(a, b, &mut meter)?)
+    first_difference_metered(a, b, &mut meter)
 }
 
 fn first_difference_metered(

@@ -945,7 +945,7 @@ fn monotone_search(
             return order[..depth].iter().all(|&z| {
                 let zo = ObjId::from_u32(z as u32);
                 let w = ObjId::from_u32(val[z]);
-                !(q.le(yo, w) && !p.le(xo, zo) || q.le(w, yo) && !p.le(zo, xo))
+                (p.le(zo, xo) || !q.le(w, yo)) && (p.le(xo, zo) || !q.le(yo, w))
             });
         }
         true
