@@ -79,6 +79,7 @@ mod reader_snapshot;
 mod reliability3_enum;
 mod reliability3_gripper;
 mod reliability3_paths;
+mod reliability3_search;
 mod reliability3_univ;
 mod search;
 mod search_cli;
