@@ -9,7 +9,7 @@
 //! error: it is read, and the checks of [`crate::core`] report the violation.
 //!
 //! This reader knows the kinds `category`, `thin`, `functor` and `natural`; a layer above adds
-//! its own kinds through a [`Kinds`] value passed to [`parse_str`] and [`load_file`] (see
+//! its own kinds through a [`Kinds`] value passed to [`parse_str_within`] and [`load_file_within`] (see
 //! `kind`; `crate::mob` adds the categories of mobility). The reader depends on the checking
 //! kernel alone.
 
@@ -354,7 +354,7 @@ pub fn read_text_within(
     read_text_with(path, &budget.read_limits())
 }
 
-/// [`read_text`] within `limits`.
+/// [`read_text_within`] with the read limits `limits` (the budget and layout limits of one read).
 pub fn read_text_with(path: &Path, limits: &ReadLimits) -> Result<String, TheoryError> {
     if is_stdin(path) {
         return stdin_text(limits).map(str::to_string);

@@ -569,7 +569,7 @@ pub type Lines = Box<dyn Iterator<Item = Result<(usize, String), TheoryError>>>;
 
 /// The lines of the table file at `path`, read one at a time ([`LineReader`]) with the file
 /// limit [`super::MAX_FILE_BYTES`]. `-` streams standard input the same way (it can then not
-/// be read again), unless it was read whole already ([`super::read_text`]).
+/// be read again), unless it was read whole already ([`super::read_text_within`]).
 pub fn file_lines(path: &std::path::Path) -> Result<Lines, TheoryError> {
     Ok(Box::new(line_reader(path)?))
 }
