@@ -319,8 +319,7 @@ fn category_of_file(
     let is_stop = || stop.load(Ordering::Relaxed);
     let fail = |e: &dyn std::fmt::Display| Fail::or_stopped(stop, e);
     if format == "theory" {
-        let t = catcheck::mob::read::load_file_within(path, &budget)
-            .map_err(|e| fail(&e))?;
+        let t = catcheck::mob::read::load_file_within(path, &budget).map_err(|e| fail(&e))?;
         let named = theory::spec::resolve_in(&t, &file, name).map_err(|e| fail(&e))?;
         let entry_name = catcheck::theory::spec::split_entry(&named.label)
             .1
