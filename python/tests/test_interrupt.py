@@ -4,6 +4,7 @@ KeyboardInterrupt stands in for it here) and leave the interpreter usable."""
 import pathlib
 import signal
 import sys
+import time
 
 import pytest
 
@@ -134,7 +135,7 @@ def z2_10():
 
 @pytest.fixture(scope="module")
 def discrete_3m(tmp_path_factory):
-    # 3,000,000 objects, 32 MB: from_file took 5.5 to 6.9 s.
+    # 3,000,000 objects, 32 MB.
     return discrete_file(tmp_path_factory.mktemp("interrupt") / "discrete.json", 3_000_000)
 
 
@@ -158,8 +159,17 @@ def test_from_table_of_a_big_table_is_interrupted(alarm):
 
 
 def test_from_file_of_a_big_file_is_interrupted(alarm, discrete_3m):
-    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file")
-    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file", seconds=2.0)
+    # Early (reading) and late (building the category) in the call: the late alarm is set from
+    # how long a whole call takes on this machine now (1.2 s idle on 2 cores; it was 5.5 to 6.9 s
+    # before the reader's walker stopped building a path per value), so it lands inside the call
+    # on a fast machine as on a loaded one.
+    start = time.monotonic()
+    Category.from_file(discrete_3m)
+    whole = time.monotonic() - start
+    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file",
+                   seconds=min(0.3, whole / 4))
+    stopped_within(lambda: Category.from_file(discrete_3m), alarm, "from_file",
+                   seconds=whole / 2)
     assert Category.from_file(ROOT_SEARCH, "Z6").n_arrows == 6
 
 
